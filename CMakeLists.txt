@@ -1,0 +1,44 @@
+# shadelab: a real-time shading lab (OpenGL 3.3 core, headless EGL or GLFW window).
+cmake_minimum_required(VERSION 3.25)
+project(shadelab CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHADELAB_ASSERTS "Keep assert() on in optimized builds" OFF)
+option(SHADELAB_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(SHADELAB_TESTS "Build the tests" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Flags for our own targets only; third-party headers come in as SYSTEM.
+add_library(shadelab_flags INTERFACE)
+# Designated initializers that leave defaulted fields out are the style (Desc structs), so GCC's
+# -Wmissing-field-initializers (part of -Wextra) is turned off.
+target_compile_options(shadelab_flags INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+target_compile_definitions(shadelab_flags INTERFACE GLM_FORCE_XYZW_ONLY
+  SHADELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(SHADELAB_ASSERTS)
+  target_compile_options(shadelab_flags INTERFACE -UNDEBUG)
+endif()
+if(SHADELAB_SANITIZE)
+  target_compile_options(shadelab_flags INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(shadelab_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(SHADELAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

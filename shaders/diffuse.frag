@@ -1,0 +1,23 @@
+#version 330 core
+// Diffuse: slide 27, as it is meant — a world-space point light with 1/d^2 attenuation.
+in vec2 uv;         // interpolated texture coordinates
+in vec4 normal;     // interpolated normal, world space
+in vec4 worldPos;   // world space position of fragment
+
+uniform sampler2D pixels;    // texture sampler (sRGB: decoded to linear on sampling)
+uniform vec3 materialColor;  // multiplies the texture
+uniform vec3 lightPos;       // light position in world space
+uniform vec3 lightColor;     // slide 27: vec3(10, 10, 8), here times the scene's exposure
+
+out vec4 outputColor;
+
+void main() {
+  vec3 L = lightPos - worldPos.xyz;
+  float dist = length(L);  // not L.length(): in GLSL that is the component count, 3
+  L = normalize(L);
+  // Interpolation shortens normals; a back face (the teapot is open) is lit from its own side.
+  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
+  vec3 color = texture(pixels, uv).rgb * materialColor;
+  float attenuation = 1.0 / (dist * dist);
+  outputColor = vec4(color * max(0.0, dot(L, N)) * attenuation * lightColor, 1.0);
+}

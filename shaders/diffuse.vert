@@ -1,0 +1,21 @@
+#version 330 core
+// Diffuse: slide 25 — two matrices, one to the screen and one to world space.
+layout(location = 0) in vec3 vPosition;
+layout(location = 1) in vec3 vNormal;
+layout(location = 2) in vec2 vUV;
+
+uniform mat4 transform;      // full transform: model space to screen space
+uniform mat4 toWorld;        // model space to world space
+uniform mat3 normalToWorld;  // inverse transpose of toWorld: right under non-uniform scale too
+
+out vec4 worldPos;
+out vec4 normal;
+out vec2 uv;
+
+void main() {
+  gl_Position = transform * vec4(vPosition, 1.0);
+  worldPos = toWorld * vec4(vPosition, 1.0);
+  // Slide 25 writes toWorld * vec4(vNormal, 0), which holds for rotation and uniform scale only.
+  normal = vec4(normalToWorld * vNormal, 0.0);
+  uv = vUV;
+}

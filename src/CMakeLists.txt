@@ -1,0 +1,56 @@
+# Libraries, one per layer (ARCHITECTURE.md): each links only the layers below it.
+add_library(shadelab_base STATIC
+  base/color.cpp
+  base/file.cpp
+  base/image.cpp
+  base/image_io.cpp
+  base/params.cpp
+)
+target_include_directories(shadelab_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIVATE PkgConfig::STB)
+
+add_library(shadelab_scene STATIC
+  scene/camera.cpp
+  scene/mesh.cpp
+  scene/node.cpp
+  scene/obj.cpp
+  scene/procedural.cpp
+  scene/shapes.cpp
+  scene/teapot.cpp
+)
+target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader::tinyobjloader)
+
+add_library(shadelab_gpu STATIC
+  gpu/buffer.cpp
+  gpu/context.cpp
+  gpu/context_egl.cpp
+  gpu/context_glfw.cpp
+  gpu/debug.cpp
+  gpu/framebuffer.cpp
+  gpu/program.cpp
+  gpu/shader_source.cpp
+  gpu/texture.cpp
+)
+target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE glfw)
+
+add_library(shadelab_raster STATIC
+  raster/renderer.cpp
+)
+target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
+
+add_library(shadelab_demos STATIC
+  demos/common.cpp
+  demos/diffuse.cpp
+  demos/registry.cpp
+  demos/scenegraph.cpp
+)
+target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
+
+add_executable(shadelab
+  app/cmd_list.cpp
+  app/cmd_render.cpp
+  app/contact_sheet.cpp
+  app/main.cpp
+  app/shader_dir.cpp
+)
+target_link_libraries(shadelab PRIVATE shadelab_raster shadelab_demos CLI11::CLI11 PkgConfig::STB)

@@ -1,0 +1,37 @@
+// The command-line front end: each command is a function from its options to an exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "base/image.h"
+
+namespace shadelab {
+
+inline constexpr int kExitUsage = 2;  // bad input of any kind: one line on stderr, then exit 2
+
+// `--shader-dir` if given, else $SHADELAB_SHADER_DIR, else next to the binary (installed or in a
+// build tree), else the source tree the binary was built from.
+Result<std::string> findShaderDir(const std::string& override);
+
+struct RenderOptions {
+  std::string scene;
+  bool all = false;
+  std::string output;  // a file; a folder with --all
+  std::string size = "1280x720";
+  float time = 0.0f;
+  int msaa = 4;
+  std::vector<std::string> sets;  // "name=value"
+  std::string shaderDir;
+  bool glDebug = false;
+};
+
+int runList(bool verbose);
+int runRender(const RenderOptions& options);
+
+// A grid of labelled thumbnails, one per (name, image).
+Image8 createContactSheet(const std::vector<std::pair<std::string, Image8>>& images,
+                          int thumbWidth);
+
+}  // namespace shadelab

@@ -1,0 +1,33 @@
+// `shadelab list`: every scene and its parameters.
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "app/app.h"
+#include "demos/demo.h"
+
+namespace shadelab {
+
+int runList(bool verbose) {
+  for (const Demo& demo : demos()) {
+    fmt::print("{:<12} {}\n", demo.name, demo.description);
+    if (!verbose) continue;
+    Params params = demoParams(demo);
+    for (const Param& p : params.list()) {
+      std::string range;
+      if (p.type == ParamType::Int || p.type == ParamType::Float || p.type == ParamType::Vec3 ||
+          p.type == ParamType::Color)
+        range = p.type == ParamType::Int ? fmt::format(" [{}, {}]", int(p.min), int(p.max))
+                                         : fmt::format(" [{}, {}]", p.min, p.max);
+      if (p.type == ParamType::Choice)
+        range = fmt::format(" {{{}}}", fmt::format("{}", fmt::join(p.choices, "|")));
+      std::string value = formatParamValue(p, p.value);
+      fmt::print("    {:<18} {:<6} = {:<16}{}  {}\n", p.name, paramTypeName(p.type),
+                 value.empty() ? "\"\"" : value, range, p.description);
+    }
+  }
+  return 0;
+}
+
+}  // namespace shadelab

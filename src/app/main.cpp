@@ -1,0 +1,47 @@
+// shadelab: the command line (CLI11). Each command lives in its own cmd_*.cpp.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "app/app.h"
+
+int main(int argc, char** argv) {
+  using namespace shadelab;
+  CLI::App app{"shadelab: a real-time shading lab (OpenGL 3.3 core, headless or in a window)"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help for every command");
+
+  bool verbose = true;
+  CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
+  list->add_flag("!--brief", verbose, "names and descriptions only");
+
+  RenderOptions render;
+  CLI::App* cmd =
+      app.add_subcommand("render", "render a scene (or --all) to image files, headless");
+  cmd->add_option("scene", render.scene, "scene name (see `shadelab list`)");
+  cmd->add_flag("--all", render.all,
+                "render every scene into the folder -o, plus contact-sheet.png");
+  cmd->add_option("-o,--output", render.output,
+                  "output .png/.ppm/.pgm file (a folder with --all); default <scene>.png");
+  cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
+  cmd->add_option("--msaa", render.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  cmd->add_option("--set", render.sets, "set a parameter: --set name=value (repeatable)");
+  cmd->add_option("--shader-dir", render.shaderDir,
+                  "shader folder (default: found next to the binary)");
+  cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "shadelab: %s (see --help)\n", e.what());
+    return kExitUsage;
+  }
+  if (*list) return runList(verbose);
+  if (*cmd) return runRender(render);
+  return kExitUsage;
+}

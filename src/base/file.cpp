@@ -1,0 +1,68 @@
+// Whole-file reads and atomic writes (temp file + rename).
+#include "base/file.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+
+Result<std::vector<uint8_t>> readFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return makeError("{}: is a directory, expected a file", path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError("{}: cannot open for reading: {}", path, std::strerror(errno));
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  if (in.bad()) return makeError("{}: read error", path);
+  return bytes;
+}
+
+Result<std::string> readTextFile(const std::string& path) {
+  auto bytes = readFile(path);
+  if (!bytes) return bytes.error();
+  return std::string(bytes->begin(), bytes->end());
+}
+
+Result<void> writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes) {
+  std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return makeError("{}: cannot write: {}", path, std::strerror(errno));
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  ok = (std::fflush(f) == 0) && ok;
+  int savedErrno = errno;
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok) {
+    std::remove(tmp.c_str());
+    return makeError("{}: write failed: {}", path, std::strerror(savedErrno));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    savedErrno = errno;
+    std::remove(tmp.c_str());
+    return makeError("{}: cannot rename into place: {}", path, std::strerror(savedErrno));
+  }
+  return {};
+}
+
+Result<void> writeFileAtomic(const std::string& path, const std::string& text) {
+  return writeFileAtomic(path,
+                         std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+std::string fileExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,23 @@
+// Whole-file reads, and writes that never leave a half-written file behind.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+
+namespace shadelab {
+
+Result<std::vector<uint8_t>> readFile(const std::string& path);
+Result<std::string> readTextFile(const std::string& path);
+
+// Writes to a temporary file next to `path`, then renames it into place.
+Result<void> writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes);
+Result<void> writeFileAtomic(const std::string& path, const std::string& text);
+
+// Lower-cased extension without the dot ("png"), or "" when there is none.
+std::string fileExtension(const std::string& path);
+
+}  // namespace shadelab

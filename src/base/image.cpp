@@ -1,0 +1,57 @@
+// Small whole-image operations used by loaders, readback and the contact sheet.
+#include "base/image.h"
+
+#include <algorithm>
+
+namespace shadelab {
+
+Image8 convertChannels(const Image8& image, int channels) {
+  if (image.channels == channels) return image;
+  Image8 out = Image8::create(image.width, image.height, channels);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* s = image.at(x, y);
+      uint8_t* d = out.at(x, y);
+      for (int c = 0; c < channels; ++c) {
+        if (c == 3)
+          d[c] = image.channels == 4 ? s[3] : 255;
+        else
+          d[c] = image.channels >= 3 ? s[std::min(c, 2)] : s[0];
+      }
+    }
+  }
+  return out;
+}
+
+void blit(const Image8& src, Image8& dst, int x0, int y0) {
+  assert(src.channels == dst.channels);
+  for (int y = 0; y < src.height; ++y) {
+    int dy = y0 + y;
+    if (dy < 0 || dy >= dst.height) continue;
+    for (int x = 0; x < src.width; ++x) {
+      int dx = x0 + x;
+      if (dx < 0 || dx >= dst.width) continue;
+      std::copy_n(src.at(x, y), src.channels, dst.at(dx, dy));
+    }
+  }
+}
+
+Image8 resize(const Image8& src, int width, int height) {
+  Image8 out = Image8::create(width, height, src.channels);
+  for (int y = 0; y < height; ++y) {
+    int sy0 = y * src.height / height, sy1 = std::max(sy0 + 1, (y + 1) * src.height / height);
+    for (int x = 0; x < width; ++x) {
+      int sx0 = x * src.width / width, sx1 = std::max(sx0 + 1, (x + 1) * src.width / width);
+      for (int c = 0; c < src.channels; ++c) {
+        unsigned sum = 0;
+        for (int sy = sy0; sy < sy1; ++sy)
+          for (int sx = sx0; sx < sx1; ++sx) sum += src.at(sx, sy)[c];
+        unsigned n = unsigned((sy1 - sy0) * (sx1 - sx0));
+        out.at(x, y)[c] = uint8_t((sum + n / 2) / n);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,91 @@
+// Common demo Params and assets.
+#include "demos/common.h"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "base/image_io.h"
+#include "scene/obj.h"
+#include "scene/teapot.h"
+
+namespace shadelab {
+
+void declareCommonParams(Params& p, const CommonDefaults& d) {
+  p.addVec3("camera.eye", d.eye, -1000.0f, 1000.0f, "camera position, world space");
+  p.addVec3("camera.target", d.target, -1000.0f, 1000.0f, "point the camera looks at");
+  p.addVec3("camera.up", {0.0f, 1.0f, 0.0f}, -1.0f, 1.0f, "camera up direction (need not be unit)");
+  p.addFloat("camera.fov", d.fov, 0.05f, 3.0f, "vertical field of view, radians");
+  p.addVec3("light0.pos", d.lightPos, -1000.0f, 1000.0f, "point light position, world space");
+  p.addColor("light0.color", d.lightColor, 1000.0f, "point light intensity (linear RGB)");
+  p.addBool("light0.on", true, "point light on/off");
+  p.addFloat("exposure", d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
+  p.addPath("mesh", "OBJ file shown instead of the teapot (empty: Newell's teapot)");
+}
+
+void applyCommonParams(Scene& scene, const Params& p) {
+  scene.camera.eye = p.getVec3("camera.eye");
+  scene.camera.target = p.getVec3("camera.target");
+  scene.camera.up = p.getVec3("camera.up");
+  scene.camera.fovY = p.getFloat("camera.fov");
+  if (scene.lights.empty()) scene.lights.emplace_back();
+  scene.lights[0].position = p.getVec3("light0.pos");
+  scene.lights[0].color = p.getVec3("light0.color") * p.getFloat("exposure");
+  scene.lights[0].enabled = p.getBool("light0.on");
+}
+
+Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
+                            float scale, const Material& material,
+                            std::vector<std::string>& warnings) {
+  Node node{.name = name, .local = glm::scale(glm::mat4(1.0f), glm::vec3(scale))};
+  const std::string& path = params.getString("mesh");
+  int defaultMaterial = scene.addMaterial(material);
+  if (path.empty()) {
+    node.mesh = scene.addMesh(createTeapot());
+    node.material = defaultMaterial;
+    return node;
+  }
+  auto model = loadObj(path);
+  if (!model) return makeError("mesh: {}", model.error().message);
+  warnings.insert(warnings.end(), model->warnings.begin(), model->warnings.end());
+
+  // Fit: the largest extent matches the teapot's (6.43 wide), centered, resting on y = 0.
+  Bounds b = computeBounds(model->parts[0].mesh);
+  for (const ObjPart& part : model->parts) {
+    Bounds pb = computeBounds(part.mesh);
+    b.min = glm::min(b.min, pb.min);
+    b.max = glm::max(b.max, pb.max);
+  }
+  float extent = std::max({b.size().x, b.size().y, b.size().z});
+  float fit = extent > 0.0f ? 6.43f / extent : 1.0f;
+  glm::vec3 offset(-b.center().x, -b.min.y, -b.center().z);
+  glm::mat4 fitting = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(fit)), offset);
+
+  std::vector<int> materials;
+  for (const ObjMaterial& m : model->materials) {
+    Material mat = material;
+    mat.color = m.diffuse;
+    if (!m.texture.empty())
+      mat.texture = scene.addTexture({.name = m.texturePath, .image = m.texture});
+    materials.push_back(scene.addMaterial(mat));
+  }
+  for (ObjPart& part : model->parts) {
+    int mat = part.material >= 0 ? materials[size_t(part.material)] : defaultMaterial;
+    node.add({.name = part.name,
+              .local = fitting,
+              .mesh = scene.addMesh(std::move(part.mesh)),
+              .material = mat});
+  }
+  return node;
+}
+
+Result<int> addTextureParam(Scene& scene, const Params& params, const std::string& param,
+                            const std::function<Image8()>& fallback) {
+  const std::string& path = params.getString(param);
+  if (path.empty()) return scene.addTexture({.name = "procedural:" + param, .image = fallback()});
+  auto image = loadImage8(path);
+  if (!image) return makeError("{}: {}", param, image.error().message);
+  return scene.addTexture({.name = path, .image = std::move(*image)});
+}
+
+}  // namespace shadelab

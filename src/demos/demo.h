@@ -1,0 +1,35 @@
+// A demo: one technique's Scene, its Params and its animation. The framework does the rest.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "base/params.h"
+#include "scene/scene.h"
+
+namespace shadelab {
+
+struct Demo {
+  std::string name;
+  std::string description;
+  // Declares the demo's Params, the common ones (declareCommonParams) included.
+  std::function<void(Params&)> declare;
+  // Builds the scene from the Params; may load files (mesh, textures). Warnings are appended.
+  std::function<Result<Scene>(const Params&, std::vector<std::string>& warnings)> build;
+  // Sets transforms, lights and camera for time t (seconds); a pure function of (params, t).
+  std::function<void(Scene&, const Params&, float t)> animate;
+};
+
+// Every demo, in presentation order.
+const std::vector<Demo>& demos();
+const Demo* findDemo(const std::string& name);
+
+// A fresh set of the demo's Params at their defaults.
+Params demoParams(const Demo& demo);
+// Builds the scene and poses it at time t.
+Result<Scene> buildDemo(const Demo& demo, const Params& params, float t,
+                        std::vector<std::string>& warnings);
+
+}  // namespace shadelab

@@ -1,0 +1,50 @@
+// Buffers and vertex arrays.
+#include "gpu/buffer.h"
+
+namespace shadelab {
+
+Buffer Buffer::create(const BufferDesc& desc) {
+  GLuint id = 0;
+  glGenBuffers(1, &id);
+  Buffer buffer;
+  buffer.name_ = BufferName(id);
+  buffer.target_ = desc.target;
+  buffer.update(desc.data, desc.usage);
+  return buffer;
+}
+
+void Buffer::update(std::span<const std::byte> data, GLenum usage) {
+  // Element buffers bind through a VAO; use the copy target so no VAO state is touched.
+  glBindBuffer(GL_COPY_WRITE_BUFFER, name_.id());
+  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(data.size()), data.empty() ? nullptr : data.data(),
+               usage);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  size_ = data.size();
+}
+
+VertexArray VertexArray::create() {
+  GLuint id = 0;
+  glGenVertexArrays(1, &id);
+  VertexArray vao;
+  vao.name_ = VertexArrayName(id);
+  return vao;
+}
+
+void VertexArray::setAttribute(GLuint location, const Buffer& buffer, int components, size_t stride,
+                               size_t offset) {
+  bind();
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, GLsizei(stride),
+                        reinterpret_cast<const void*>(offset));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindVertexArray(0);
+}
+
+void VertexArray::setIndices(const Buffer& buffer) {
+  bind();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer.id());
+  glBindVertexArray(0);
+}
+
+}  // namespace shadelab

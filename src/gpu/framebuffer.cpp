@@ -1,0 +1,106 @@
+// Framebuffers and the screen quad.
+#include "gpu/framebuffer.h"
+
+#include <array>
+
+namespace shadelab {
+
+Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
+  GLint maxSize = 0, maxSamples = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  if (desc.width < 1 || desc.height < 1 || desc.width > maxSize || desc.height > maxSize)
+    return makeError("render target {}x{} is outside what the driver supports (1 to {} per side)",
+                     desc.width, desc.height, maxSize);
+  if (desc.samples < 1 || desc.samples > maxSamples)
+    return makeError("{} samples per pixel requested; the driver supports 1 to {}", desc.samples,
+                     maxSamples);
+
+  Framebuffer fb;
+  fb.width_ = desc.width;
+  fb.height_ = desc.height;
+  fb.samples_ = desc.samples;
+  GLuint id = 0;
+  glGenFramebuffers(1, &id);
+  fb.name_ = FramebufferName(id);
+  glBindFramebuffer(GL_FRAMEBUFFER, id);
+  auto renderbuffer = [&](GLenum format) {
+    GLuint rb = 0;
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    if (desc.samples > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, desc.samples, format, desc.width,
+                                       desc.height);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, format, desc.width, desc.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    return RenderbufferName(rb);
+  };
+  if (desc.samples > 1) {
+    fb.colorMsaa_ = renderbuffer(desc.colorFormat);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              fb.colorMsaa_.id());
+  } else {
+    fb.color_ = Texture2D::create({.width = desc.width,
+                                   .height = desc.height,
+                                   .format = desc.colorFormat,
+                                   .mipmaps = false,
+                                   .anisotropy = 1.0f,
+                                   .wrap = GL_CLAMP_TO_EDGE});
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, fb.color_.id(), 0);
+  }
+  if (desc.depthStencil) {
+    fb.depthStencil_ = renderbuffer(GL_DEPTH24_STENCIL8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              fb.depthStencil_.id());
+  }
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    return makeError("render target {}x{} ({} samples) is incomplete (status 0x{:x})", desc.width,
+                     desc.height, desc.samples, status);
+  return fb;
+}
+
+void Framebuffer::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, name_.id());
+  glViewport(0, 0, width_, height_);
+}
+
+void Framebuffer::resolveTo(const Framebuffer& target) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, target.width_, target.height_, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Image8 Framebuffer::readPixels() const {
+  Image8 image = Image8::create(width_, height_, 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  flipVertical(image);
+  return image;
+}
+
+ScreenQuad ScreenQuad::create() {
+  // x, y, u, v as a triangle strip.
+  static constexpr std::array<float, 16> kVertices = {-1, -1, 0, 0, 1, -1, 1, 0,
+                                                      -1, 1,  0, 1, 1, 1,  1, 1};
+  ScreenQuad quad;
+  quad.vertices_ = Buffer::create({.data = std::as_bytes(std::span(kVertices))});
+  quad.vao_ = VertexArray::create();
+  quad.vao_.setAttribute(0, quad.vertices_, 2, 4 * sizeof(float), 0);
+  quad.vao_.setAttribute(1, quad.vertices_, 2, 4 * sizeof(float), 2 * sizeof(float));
+  return quad;
+}
+
+void ScreenQuad::draw() const {
+  vao_.bind();
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,61 @@
+// Render targets: color + depth-stencil, optionally multisampled (resolved by a blit).
+#pragma once
+
+#include "base/error.h"
+#include "base/image.h"
+#include "gpu/buffer.h"
+#include "gpu/gl.h"
+#include "gpu/texture.h"
+
+namespace shadelab {
+
+struct FramebufferDesc {
+  int width = 0;
+  int height = 0;
+  int samples = 1;                  // 1: color is a texture; more: renderbuffers, resolve to read
+  GLenum colorFormat = GL_RGBA16F;  // linear HDR by default
+  bool depthStencil = true;
+};
+
+class Framebuffer {
+ public:
+  Framebuffer() = default;
+  // Fails when the size or sample count is beyond the driver's limits, or it is incomplete.
+  static Result<Framebuffer> create(const FramebufferDesc& desc);
+
+  // Binds for drawing and sets the viewport to the whole target.
+  void bind() const;
+  // Copies (and resolves) color into `target`, which must be single-sampled and the same size.
+  void resolveTo(const Framebuffer& target) const;
+  // Single-sampled targets only.
+  const Texture2D& colorTexture() const { return color_; }
+  // RGBA8 contents, top row first; single-sampled targets only (GL cannot read MSAA directly).
+  Image8 readPixels() const;
+
+  GLuint id() const { return name_.id(); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+
+ private:
+  FramebufferName name_;
+  Texture2D color_;
+  RenderbufferName colorMsaa_;
+  RenderbufferName depthStencil_;
+  int width_ = 0, height_ = 0, samples_ = 1;
+};
+
+// The course template's post-processing quad: four vertices covering the viewport, with UVs.
+class ScreenQuad {
+ public:
+  ScreenQuad() = default;
+  static ScreenQuad create();
+  // Draws with whatever program is bound: location 0 = vPosition (xy), 1 = vUV.
+  void draw() const;
+
+ private:
+  Buffer vertices_;
+  VertexArray vao_;
+};
+
+}  // namespace shadelab

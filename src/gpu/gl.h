@@ -1,0 +1,73 @@
+// The one place that includes the GL API (through libepoxy), plus the RAII handle every GL name
+// lives in.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <utility>
+
+namespace shadelab {
+
+// A move-only owner of one GL name: copy deleted, noexcept move, deletes on destruction,
+// default-constructed means empty.
+template <void (*Delete)(GLuint)>
+class GlHandle {
+ public:
+  GlHandle() = default;
+  explicit GlHandle(GLuint id) : id_(id) {}
+  GlHandle(const GlHandle&) = delete;
+  GlHandle& operator=(const GlHandle&) = delete;
+  GlHandle(GlHandle&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  GlHandle& operator=(GlHandle&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, 0);
+    }
+    return *this;
+  }
+  ~GlHandle() { reset(); }
+
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+  void reset() {
+    if (id_) Delete(id_);
+    id_ = 0;
+  }
+
+ private:
+  GLuint id_ = 0;
+};
+
+namespace gl_delete {
+inline void buffer(GLuint id) {
+  glDeleteBuffers(1, &id);
+}
+inline void vertexArray(GLuint id) {
+  glDeleteVertexArrays(1, &id);
+}
+inline void texture(GLuint id) {
+  glDeleteTextures(1, &id);
+}
+inline void framebuffer(GLuint id) {
+  glDeleteFramebuffers(1, &id);
+}
+inline void renderbuffer(GLuint id) {
+  glDeleteRenderbuffers(1, &id);
+}
+inline void program(GLuint id) {
+  glDeleteProgram(id);
+}
+inline void shader(GLuint id) {
+  glDeleteShader(id);
+}
+}  // namespace gl_delete
+
+using BufferName = GlHandle<gl_delete::buffer>;
+using VertexArrayName = GlHandle<gl_delete::vertexArray>;
+using TextureName = GlHandle<gl_delete::texture>;
+using FramebufferName = GlHandle<gl_delete::framebuffer>;
+using RenderbufferName = GlHandle<gl_delete::renderbuffer>;
+using ProgramName = GlHandle<gl_delete::program>;
+using ShaderName = GlHandle<gl_delete::shader>;
+
+}  // namespace shadelab

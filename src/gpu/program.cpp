@@ -1,0 +1,97 @@
+// Program compile/link with translated logs.
+#include "gpu/program.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gpu/shader_source.h"
+
+namespace shadelab {
+
+namespace {
+
+std::string infoLog(GLuint object, bool program) {
+  GLint length = 0;
+  program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
+          : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(size_t(std::max(length, 1)), '\0');
+  program ? glGetProgramInfoLog(object, length, nullptr, log.data())
+          : glGetShaderInfoLog(object, length, nullptr, log.data());
+  log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+  return log;
+}
+
+Result<ShaderName> compile(GLenum stage, const ShaderSource& source) {
+  ShaderName shader(glCreateShader(stage));
+  const char* text = source.text.c_str();
+  glShaderSource(shader.id(), 1, &text, nullptr);
+  glCompileShader(shader.id());
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log = translateShaderLog(infoLog(shader.id(), false), source.files);
+    return makeError("{}: does not compile:\n{}", source.files.front(), log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+Result<Program> Program::create(const ProgramDesc& desc) {
+  auto vsSource = loadShaderSource(desc.shaderDir, desc.vertex);
+  if (!vsSource) return vsSource.error();
+  auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment);
+  if (!fsSource) return fsSource.error();
+  auto vs = compile(GL_VERTEX_SHADER, *vsSource);
+  if (!vs) return vs.error();
+  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource);
+  if (!fs) return fs.error();
+
+  Program program;
+  program.name_ = ProgramName(glCreateProgram());
+  GLuint id = program.name_.id();
+  glAttachShader(id, vs->id());
+  glAttachShader(id, fs->id());
+  glLinkProgram(id);
+  glDetachShader(id, vs->id());
+  glDetachShader(id, fs->id());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(id, GL_LINK_STATUS, &ok);
+  if (!ok)
+    return makeError("{} + {}: do not link:\n{}", vsSource->files.front(), fsSource->files.front(),
+                     translateShaderLog(infoLog(id, true), vsSource->files));
+  program.files_ = vsSource->files;
+  program.files_.insert(program.files_.end(), fsSource->files.begin(), fsSource->files.end());
+  return program;
+}
+
+GLint Program::uniform(std::string_view name) {
+  auto it = uniforms_.find(name);
+  if (it != uniforms_.end()) return it->second;
+  GLint location = glGetUniformLocation(name_.id(), std::string(name).c_str());
+  uniforms_.emplace(std::string(name), location);
+  return location;
+}
+
+void Program::set(std::string_view name, int v) {
+  glUniform1i(uniform(name), v);
+}
+void Program::set(std::string_view name, float v) {
+  glUniform1f(uniform(name), v);
+}
+void Program::set(std::string_view name, glm::vec2 v) {
+  glUniform2fv(uniform(name), 1, glm::value_ptr(v));
+}
+void Program::set(std::string_view name, glm::vec3 v) {
+  glUniform3fv(uniform(name), 1, glm::value_ptr(v));
+}
+void Program::set(std::string_view name, glm::vec4 v) {
+  glUniform4fv(uniform(name), 1, glm::value_ptr(v));
+}
+void Program::set(std::string_view name, const glm::mat3& v) {
+  glUniformMatrix3fv(uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(std::string_view name, const glm::mat4& v) {
+  glUniformMatrix4fv(uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+}  // namespace shadelab

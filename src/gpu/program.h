@@ -1,0 +1,54 @@
+// Shader programs loaded from files, with #include, file:line errors and cached uniform locations.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "base/error.h"
+#include "gpu/gl.h"
+
+namespace shadelab {
+
+struct ProgramDesc {
+  std::string shaderDir;  // root of the shader tree (shaders/, or --shader-dir)
+  std::string vertex;     // file names inside shaderDir: "diffuse.vert"
+  std::string fragment;
+};
+
+class Program {
+ public:
+  Program() = default;
+  // Compiles and links; the error carries the full driver log with file names and lines.
+  static Result<Program> create(const ProgramDesc& desc);
+
+  void bind() const { glUseProgram(name_.id()); }
+  GLuint id() const { return name_.id(); }
+  // Every file the program was built from, includes too: what a hot reload should watch.
+  const std::vector<std::string>& files() const { return files_; }
+
+  // Location of a uniform, cached; -1 when the program has no such active uniform.
+  GLint uniform(std::string_view name);
+  // Set on the bound program; a name the shader does not use is ignored, as GL does.
+  void set(std::string_view name, int v);
+  void set(std::string_view name, float v);
+  void set(std::string_view name, glm::vec2 v);
+  void set(std::string_view name, glm::vec3 v);
+  void set(std::string_view name, glm::vec4 v);
+  void set(std::string_view name, const glm::mat3& v);
+  void set(std::string_view name, const glm::mat4& v);
+
+ private:
+  ProgramName name_;
+  std::vector<std::string> files_;
+  std::map<std::string, GLint, std::less<>> uniforms_;
+};
+
+}  // namespace shadelab

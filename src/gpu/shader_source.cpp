@@ -1,0 +1,140 @@
+// The #include preprocessor and the compile-log translator.
+#include "gpu/shader_source.h"
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include "base/file.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxIncludeDepth = 16;
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+std::string trimmed(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+class Assembler {
+ public:
+  explicit Assembler(std::string root) : root_(std::move(root)) {}
+
+  Result<ShaderSource> run(const std::string& file) {
+    fs::path path = fs::path(root_) / file;
+    if (auto r = emitFile(path, 0, /*top=*/true); !r) return r.error();
+    return ShaderSource{out_.str(), files_};
+  }
+
+ private:
+  Result<void> emitFile(const fs::path& path, int depth, bool top) {
+    std::string name = path.lexically_normal().string();
+    auto text = readTextFile(name);
+    if (!text) return text.error();
+    auto lines = splitLines(*text);
+    size_t first = 0;
+    while (first < lines.size() && trimmed(lines[first]).empty()) ++first;
+    if (first == lines.size()) return makeError("{}: shader file is empty", name);
+
+    int index = int(files_.size());
+    files_.push_back(name);
+    size_t start = 0;
+    if (top) {
+      std::string version = trimmed(lines[first]);
+      // Compact spaces so "#version  330   core" is accepted too.
+      version.erase(std::unique(version.begin(), version.end(),
+                                [](char a, char b) { return a == ' ' && b == ' '; }),
+                    version.end());
+      if (version != kGlslVersion)
+        return makeError("{}:{}: expected '{}' as the first line, found '{}'", name, first + 1,
+                         kGlslVersion, version);
+      out_ << kGlslVersion << "\n";
+      start = first + 1;
+    }
+    out_ << "#line " << start + 1 << " " << index << "\n";
+    for (size_t i = start; i < lines.size(); ++i) {
+      std::string t = trimmed(lines[i]);
+      if (t.starts_with("#version"))
+        return makeError("{}:{}: #version is only allowed on the first line of the main file", name,
+                         i + 1);
+      if (!t.starts_with("#include")) {
+        out_ << lines[i] << "\n";
+        continue;
+      }
+      size_t q0 = t.find('"'), q1 = t.rfind('"');
+      if (q0 == std::string::npos || q1 <= q0)
+        return makeError("{}:{}: expected #include \"file\"", name, i + 1);
+      std::string include = t.substr(q0 + 1, q1 - q0 - 1);
+      if (depth + 1 > kMaxIncludeDepth)
+        return makeError("{}:{}: includes nest deeper than {} (a cycle?)", name, i + 1,
+                         kMaxIncludeDepth);
+      fs::path local = path.parent_path() / include, shared = fs::path(root_) / include;
+      fs::path found = fs::is_regular_file(local)    ? local
+                       : fs::is_regular_file(shared) ? shared
+                                                     : fs::path();
+      if (found.empty())
+        return makeError("{}:{}: cannot find include '{}' (looked in {} and {})", name, i + 1,
+                         include, path.parent_path().string(), root_);
+      std::string key = fs::weakly_canonical(found).string();
+      if (std::find(included_.begin(), included_.end(), key) == included_.end()) {
+        included_.push_back(key);
+        if (auto r = emitFile(found, depth + 1, false); !r) return r;
+      }
+      out_ << "#line " << i + 2 << " " << index << "\n";
+    }
+    return {};
+  }
+
+  std::string root_;
+  std::ostringstream out_;
+  std::vector<std::string> files_;
+  std::vector<std::string> included_;
+};
+
+}  // namespace
+
+Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file) {
+  return Assembler(dir).run(file);
+}
+
+std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files) {
+  static const std::regex mesa(R"(^(\d+):(\d+)\(\d+\): (.*)$)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\) : (.*)$)");
+  static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+  auto fileName = [&](const std::string& index) {
+    size_t i = 0;
+    auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), i);
+    return ec == std::errc() && i < files.size() ? files[i] : "<source " + index + ">";
+  };
+  std::string out;
+  for (const std::string& line : splitLines(log)) {
+    std::smatch m;
+    std::string text = line;
+    if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia))
+      text = fileName(m[1]) + ":" + m[2].str() + ": " + m[3].str();
+    else if (std::regex_match(line, m, amd))
+      text = fileName(m[2]) + ":" + m[3].str() + ": " + m[1].str() + ": " + m[4].str();
+    if (trimmed(text).empty()) continue;
+    if (!out.empty()) out += "\n";
+    out += text;
+  }
+  return out;
+}
+
+}  // namespace shadelab

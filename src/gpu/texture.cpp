@@ -1,0 +1,77 @@
+// 2D textures.
+#include "gpu/texture.h"
+
+#include <algorithm>
+
+namespace shadelab {
+
+namespace {
+
+bool isFloatFormat(GLenum f) {
+  return f == GL_RGBA16F || f == GL_RGBA32F || f == GL_RGB16F || f == GL_RGB32F || f == GL_R32F ||
+         f == GL_RG16F || f == GL_R16F;
+}
+
+// GL 3.3 core has no one- or two-channel sRGB formats: such images are widened to RGB(A).
+void upload(const Image8& image, bool srgb) {
+  const Image8* src = &image;
+  Image8 widened;
+  if (srgb && image.channels < 3) {
+    widened = convertChannels(image, image.channels == 2 ? 4 : 3);
+    src = &widened;
+  }
+  static constexpr GLenum kLayout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  static constexpr GLenum kLinear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+  static constexpr GLenum kSrgb[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
+  int c = src->channels - 1;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(srgb ? kSrgb[c] : kLinear[c]), src->width, src->height, 0,
+               kLayout[c], GL_UNSIGNED_BYTE, src->pixels.data());
+}
+
+}  // namespace
+
+Texture2D Texture2D::create(const Texture2DDesc& desc) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  Texture2D texture;
+  texture.name_ = TextureName(id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  bool mipmaps = desc.mipmaps;
+  if (desc.image) {
+    texture.width_ = desc.image->width;
+    texture.height_ = desc.image->height;
+    upload(*desc.image, desc.srgb);
+  } else {
+    texture.width_ = desc.width;
+    texture.height_ = desc.height;
+    bool isFloat = isFloatFormat(desc.format);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(desc.format), desc.width, desc.height, 0, GL_RGBA,
+                 isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+    mipmaps = false;
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(desc.wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(desc.wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                  mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  if (mipmaps) glGenerateMipmap(GL_TEXTURE_2D);
+  bool anisotropic = epoxy_gl_version() >= 46 ||
+                     epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
+                     epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+  if (mipmaps && anisotropic && desc.anisotropy > 1.0f) {
+    GLfloat maxAnisotropy = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT,
+                    std::min(desc.anisotropy, maxAnisotropy));
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
+void Texture2D::bind(int unit) const {
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D, name_.id());
+}
+
+}  // namespace shadelab

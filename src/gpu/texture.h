@@ -1,0 +1,36 @@
+// 2D textures: from an 8-bit image (sRGB, mipmaps, anisotropic filtering) or empty render targets.
+#pragma once
+
+#include "base/image.h"
+#include "gpu/gl.h"
+
+namespace shadelab {
+
+struct Texture2DDesc {
+  const Image8* image = nullptr;  // 1-4 channels; null: an empty texture of width x height
+  int width = 0;                  // used when image is null
+  int height = 0;
+  GLenum format = GL_RGBA8;  // internal format when image is null
+  bool srgb = true;          // image holds color: sampling decodes sRGB to linear
+  bool mipmaps = true;
+  float anisotropy = 8.0f;  // clamped to the driver's maximum; 1 turns it off
+  GLenum wrap = GL_REPEAT;
+};
+
+class Texture2D {
+ public:
+  Texture2D() = default;
+  static Texture2D create(const Texture2DDesc& desc);
+
+  void bind(int unit) const;
+  GLuint id() const { return name_.id(); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  TextureName name_;
+  int width_ = 0;
+  int height_ = 0;
+};
+
+}  // namespace shadelab

@@ -1,0 +1,43 @@
+// Mesh: plain triangle data (positions, normals, UVs, tangents, indices), testable without GL.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace shadelab {
+
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   // unit length, one per position
+  std::vector<glm::vec2> uvs;       // one per position
+  std::vector<glm::vec4> tangents;  // xyz unit tangent, w = handedness (+-1); may be empty
+  std::vector<uint32_t> indices;    // three per triangle, counter-clockwise seen from outside
+
+  size_t vertexCount() const { return positions.size(); }
+  size_t triangleCount() const { return indices.size() / 3; }
+  bool operator==(const Mesh&) const = default;
+};
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 size() const { return max - min; }
+  glm::vec3 center() const { return 0.5f * (min + max); }
+};
+
+Bounds computeBounds(const Mesh& mesh);
+// Area-weighted vertex normals from the triangles; vertices on no triangle get (0, 1, 0).
+void computeNormals(Mesh& mesh);
+// Per-vertex tangents from UV derivatives, orthogonalized against the normal, w = handedness.
+void computeTangents(Mesh& mesh);
+// Applies a transform to positions, normals and tangents (normals by the inverse transpose).
+void transformMesh(Mesh& mesh, const glm::mat4& transform);
+// Appends `other` (its indices offset); both must carry the same attributes.
+void appendMesh(Mesh& mesh, const Mesh& other);
+
+}  // namespace shadelab

@@ -1,0 +1,274 @@
+// OBJ import: a strict pre-scan (line-numbered errors), then tinyobjloader, then mesh building.
+#include "scene/obj.h"
+
+#include <tiny_obj_loader.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "base/file.h"
+#include "base/image_io.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string_view> splitWords(std::string_view line) {
+  std::vector<std::string_view> words;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+// Checks what tinyobjloader accepts silently: numbers that are not finite, indices of 0, past
+// the end, before the start or beyond int, and missing material libraries.
+class PreScan {
+ public:
+  PreScan(const std::string& name, const std::string& baseDir) : name_(name), baseDir_(baseDir) {}
+
+  Result<void> run(std::string_view text) {
+    int lineNumber = 0;
+    size_t pos = 0;
+    while (pos <= text.size()) {
+      size_t end = text.find('\n', pos);
+      if (end == std::string_view::npos) end = text.size();
+      ++lineNumber;
+      if (auto r = line(text.substr(pos, end - pos), lineNumber); !r) return r;
+      pos = end + 1;
+    }
+    return {};
+  }
+
+ private:
+  Result<void> line(std::string_view text, int n) {
+    auto words = splitWords(text);
+    if (words.empty() || words[0].front() == '#') return {};
+    std::string_view key = words[0];
+    if (key == "v" || key == "vt" || key == "vn") {
+      size_t need = key == "vt" ? 1 : 3;
+      if (words.size() < need + 1)
+        return makeError("{}:{}: '{}' needs {} numbers, found {}", name_, n, key, need,
+                         words.size() - 1);
+      for (size_t i = 1; i < words.size(); ++i)
+        if (auto r = finite(words[i], n); !r) return r;
+      (key == "v" ? positions_ : key == "vt" ? uvs_ : normals_)++;
+    } else if (key == "f" || key == "l" || key == "p") {
+      for (size_t i = 1; i < words.size(); ++i)
+        if (auto r = faceVertex(words[i], n); !r) return r;
+    } else if (key == "mtllib") {
+      for (size_t i = 1; i < words.size(); ++i) {
+        fs::path p = fs::path(baseDir_) / std::string(words[i]);
+        if (!fs::is_regular_file(p))
+          return makeError("{}:{}: material library '{}' not found (looked for {})", name_, n,
+                           words[i], p.string());
+      }
+    }
+    return {};
+  }
+
+  Result<void> finite(std::string_view word, int n) {
+    std::string s(word);
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0')
+      return makeError("{}:{}: '{}' is not a number", name_, n, word);
+    if (!std::isfinite(v) || errno == ERANGE || std::abs(v) > 3.4e38)
+      return makeError("{}:{}: '{}' is not a finite 32-bit number", name_, n, word);
+    return {};
+  }
+
+  // "v", "v/t", "v//n", "v/t/n": each index 1-based, or negative (relative to the end so far).
+  Result<void> faceVertex(std::string_view word, int n) {
+    const long counts[3] = {positions_, uvs_, normals_};
+    const char* what[3] = {"vertex", "texture coordinate", "normal"};
+    for (int slot = 0; slot < 3 && !word.empty(); ++slot) {
+      size_t slash = word.find('/');
+      std::string_view part = word.substr(0, slash);
+      word = slash == std::string_view::npos ? std::string_view() : word.substr(slash + 1);
+      if (part.empty()) continue;
+      long long idx = 0;
+      auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), idx);
+      if (ec == std::errc::result_out_of_range ||
+          (ec == std::errc() && (idx > INT32_MAX || idx < INT32_MIN)))
+        return makeError("{}:{}: {} index {} overflows a 32-bit integer", name_, n, what[slot],
+                         part);
+      if (ec != std::errc() || ptr != part.data() + part.size())
+        return makeError("{}:{}: '{}' is not a {} index", name_, n, part, what[slot]);
+      if (idx == 0)
+        return makeError("{}:{}: {} index 0 is invalid (OBJ indices start at 1)", name_, n,
+                         what[slot]);
+      if (idx > counts[slot])
+        return makeError("{}:{}: {} index {} is past the end ({} defined so far)", name_, n,
+                         what[slot], idx, counts[slot]);
+      if (idx < 0 && -idx > counts[slot])
+        return makeError("{}:{}: relative {} index {} reaches before the first ({} defined so far)",
+                         name_, n, what[slot], idx, counts[slot]);
+    }
+    return {};
+  }
+
+  const std::string& name_;
+  const std::string& baseDir_;
+  long positions_ = 0, uvs_ = 0, normals_ = 0;
+};
+
+struct VertexKey {
+  int v, t, n;
+  bool operator==(const VertexKey&) const = default;
+};
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& k) const {
+    return (size_t(uint32_t(k.v)) * 73856093u) ^ (size_t(uint32_t(k.t)) * 19349663u) ^
+           (size_t(uint32_t(k.n)) * 83492791u);
+  }
+};
+
+// Builds one part's mesh from tinyobj faces; drops degenerate triangles.
+struct PartBuilder {
+  Mesh mesh;
+  bool missingNormals = false;
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> map;
+
+  uint32_t vertex(const tinyobj::attrib_t& a, const tinyobj::index_t& i) {
+    VertexKey key{i.vertex_index, i.texcoord_index, i.normal_index};
+    auto [it, inserted] = map.try_emplace(key, uint32_t(mesh.positions.size()));
+    if (!inserted) return it->second;
+    const float* p = &a.vertices[3 * size_t(i.vertex_index)];
+    mesh.positions.emplace_back(p[0], p[1], p[2]);
+    if (i.normal_index >= 0) {
+      const float* q = &a.normals[3 * size_t(i.normal_index)];
+      glm::vec3 nrm(q[0], q[1], q[2]);
+      float len = glm::length(nrm);
+      missingNormals |= !(len > 0.0f);
+      mesh.normals.push_back(len > 0.0f ? nrm / len : glm::vec3(0.0f));
+    } else {
+      missingNormals = true;
+      mesh.normals.emplace_back(0.0f);
+    }
+    if (i.texcoord_index >= 0) {
+      const float* t = &a.texcoords[2 * size_t(i.texcoord_index)];
+      mesh.uvs.emplace_back(t[0], 1.0f - t[1]);
+    } else {
+      mesh.uvs.emplace_back(0.0f);
+    }
+    return it->second;
+  }
+};
+
+bool indexInRange(const tinyobj::index_t& i, const tinyobj::attrib_t& a) {
+  auto ok = [](int idx, size_t count, bool optional) {
+    return (optional && idx == -1) || (idx >= 0 && size_t(idx) < count);
+  };
+  return ok(i.vertex_index, a.vertices.size() / 3, false) &&
+         ok(i.normal_index, a.normals.size() / 3, true) &&
+         ok(i.texcoord_index, a.texcoords.size() / 2, true);
+}
+
+Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::material_t>& in,
+                                                  const std::string& baseDir) {
+  std::vector<ObjMaterial> out;
+  for (const tinyobj::material_t& m : in) {
+    ObjMaterial mat{.name = m.name, .diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2]}};
+    if (!m.diffuse_texname.empty()) {
+      mat.texturePath = (fs::path(baseDir) / m.diffuse_texname).string();
+      auto image = loadImage8(mat.texturePath);
+      if (!image) return makeError("material '{}': map_Kd: {}", m.name, image.error().message);
+      mat.texture = std::move(*image);
+    }
+    out.push_back(std::move(mat));
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
+                          const std::string& baseDir) {
+  if (rawText.empty()) return makeError("{}: file is empty, expected an OBJ mesh", name);
+  if ((rawText.size() >= 2 && (uint8_t(rawText[0]) == 0xFF || uint8_t(rawText[0]) == 0xFE)) ||
+      rawText.find('\0') != std::string::npos)
+    return makeError("{}: looks like UTF-16 or binary data; expected an ASCII/UTF-8 OBJ text file",
+                     name);
+  std::string_view text = rawText;
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 byte order mark
+
+  if (auto r = PreScan(name, baseDir).run(text); !r) return r.error();
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  std::istringstream stream{std::string(text)};
+  tinyobj::MaterialFileReader reader(baseDir.empty() ? std::string("./") : baseDir + "/");
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true))
+    return makeError("{}: {}", name, err.empty() ? std::string("cannot parse OBJ") : err);
+
+  ObjModel model;
+  auto mats = convertMaterials(materials, baseDir);
+  if (!mats) return makeError("{}: {}", name, mats.error().message);
+  model.materials = std::move(*mats);
+
+  size_t degenerate = 0, linesOrPoints = 0;
+  for (const tinyobj::shape_t& shape : shapes) {
+    linesOrPoints += shape.lines.indices.size() + shape.points.indices.size();
+    std::map<int, PartBuilder> parts;  // by material id, in a stable order
+    size_t offset = 0;
+    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+      size_t count = shape.mesh.num_face_vertices[f];
+      int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+      if (material < -1 || material >= int(model.materials.size())) material = -1;
+      const tinyobj::index_t* idx = &shape.mesh.indices[offset];
+      offset += count;
+      if (count != 3) continue;  // triangulated by tinyobj; anything else is a broken face
+      for (int k = 0; k < 3; ++k)
+        if (!indexInRange(idx[k], attrib)) return makeError("{}: face index out of range", name);
+      PartBuilder& part = parts[material];
+      uint32_t a = part.vertex(attrib, idx[0]), b = part.vertex(attrib, idx[1]),
+               c = part.vertex(attrib, idx[2]);
+      const auto& p = part.mesh.positions;
+      if (glm::length(glm::cross(p[b] - p[a], p[c] - p[a])) <= 0.0f) {
+        ++degenerate;
+        continue;
+      }
+      part.mesh.indices.insert(part.mesh.indices.end(), {a, b, c});
+    }
+    for (auto& [material, part] : parts) {
+      if (part.mesh.indices.empty()) continue;
+      if (part.missingNormals) computeNormals(part.mesh);
+      computeTangents(part.mesh);
+      model.parts.push_back({shape.name, std::move(part.mesh), material});
+    }
+  }
+  if (degenerate)
+    model.warnings.push_back(
+        fmt::format("{}: dropped {} degenerate face(s) of zero area", name, degenerate));
+  if (model.parts.empty()) {
+    if (linesOrPoints)
+      return makeError("{}: has only points or lines, no faces; expected a triangle mesh", name);
+    return makeError("{}: has no faces; expected a triangle mesh", name);
+  }
+  return model;
+}
+
+Result<ObjModel> loadObj(const std::string& path) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return parseObj(*text, path, fs::path(path).parent_path().string());
+}
+
+}  // namespace shadelab

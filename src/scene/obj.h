@@ -1,0 +1,43 @@
+// Wavefront OBJ import through tinyobjloader, with every index and number checked first.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "base/error.h"
+#include "base/image.h"
+#include "scene/mesh.h"
+
+namespace shadelab {
+
+struct ObjMaterial {
+  std::string name;
+  glm::vec3 diffuse{0.8f};  // Kd, linear
+  std::string texturePath;  // map_Kd resolved against the .mtl's folder; "" when none
+  Image8 texture;           // loaded map_Kd, empty when none
+};
+
+// One shape's faces that share a material.
+struct ObjPart {
+  std::string name;
+  Mesh mesh;
+  int material = -1;  // index into ObjModel::materials, -1 for none
+};
+
+struct ObjModel {
+  std::vector<ObjPart> parts;
+  std::vector<ObjMaterial> materials;
+  std::vector<std::string> warnings;  // e.g. degenerate faces dropped
+};
+
+// Fails with "file:line: what, expected what" on: an index past the end, before the start or
+// overflowing int; a nan/inf/overflowing number; no faces at all (only points or lines, or an
+// empty file); UTF-16 or binary input; a missing .mtl or texture. Normals are generated when
+// missing; v is flipped so that v = 0 is the top row of an image, as everywhere in shadelab.
+Result<ObjModel> loadObj(const std::string& path);
+Result<ObjModel> parseObj(const std::string& text, const std::string& name,
+                          const std::string& baseDir);
+
+}  // namespace shadelab

@@ -1,0 +1,44 @@
+# Tests: unit (no GL), gl (one headless EGL context per process), window (under xvfb-run), cli.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(unit_tests
+  unit/test_image_io.cpp
+  unit/test_lecture_matrices.cpp
+  unit/test_obj.cpp
+  unit/test_params.cpp
+  unit/test_pcg.cpp
+  unit/test_procedural.cpp
+  unit/test_scene_graph.cpp
+  unit/test_shader_source.cpp
+  unit/test_shapes.cpp
+  unit/test_teapot.cpp
+)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_demos shadelab_gpu GTest::gtest_main)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+# One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
+add_executable(gl_tests
+  gl/gl_environment.cpp
+  gl/test_gl_diffuse.cpp
+  gl/test_gl_objects.cpp
+  gl/test_gl_program.cpp
+)
+target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_demos GTest::gtest)
+add_test(NAME gl_tests COMMAND gl_tests)
+
+add_executable(window_tests gl/test_window.cpp)
+target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(window_tests PRIVATE shadelab_raster shadelab_demos GTest::gtest_main)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:window_tests>)
+else()
+  message(WARNING "xvfb-run not found: the window tests will not run (scripts/bootstrap installs xvfb)")
+endif()
+add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:window_tests>
+  --gtest_filter=NoDisplay.*)
+
+add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The command line as a user meets it: exit codes, one-line errors, nothing half-written.
+# Usage: test_cli.sh path/to/shadelab
+set -u
+bin="$1"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# expect_error NAME FRAGMENT ARGS...: exit code 2, exactly one line on stderr containing FRAGMENT.
+expect_error() {
+  local name="$1" fragment="$2"
+  shift 2
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$? lines
+  lines=$(wc -l <"$tmp/err")
+  if [ "$rc" -ne 2 ]; then bad "$name: exit code $rc, expected 2 ($(cat "$tmp/err"))"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$name: $lines lines on stderr, expected 1:"; cat "$tmp/err"; return; fi
+  if ! grep -qF -- "$fragment" "$tmp/err"; then bad "$name: stderr lacks '$fragment': $(cat "$tmp/err")"; return; fi
+  ok
+}
+
+expect_success() {
+  local name="$1"
+  shift
+  if "$bin" "$@" >"$tmp/out" 2>"$tmp/err"; then ok; else bad "$name: exit $? ($(cat "$tmp/err"))"; fi
+}
+
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+
+# Help on every command.
+for cmd in "" "list" "render"; do
+  # shellcheck disable=SC2086
+  if "$bin" $cmd --help >"$tmp/out" 2>&1 && grep -q "Usage" "$tmp/out"; then ok; else bad "--help for '$cmd'"; fi
+done
+
+# list names every scene and its parameters.
+if "$bin" list >"$tmp/out" && grep -q '^diffuse' "$tmp/out" && grep -q '^scenegraph' "$tmp/out" &&
+  grep -q 'exposure' "$tmp/out" && grep -q 'mesh' "$tmp/out"; then ok; else bad "list"; fi
+
+# A real render, small; from another working directory, so the shaders are found by the binary.
+(cd "$tmp" && "$bin" render diffuse -o d.png --size 64x36 --time 0.5 >/dev/null 2>"$tmp/err")
+if [ -f "$tmp/d.png" ] && is_png "$tmp/d.png"; then ok; else bad "render diffuse: $(cat "$tmp/err")"; fi
+expect_success "ppm output" render diffuse -o "$tmp/d.ppm" --size 32x18 --msaa 1
+if [ "$(head -c 2 "$tmp/d.ppm")" = "P6" ]; then ok; else bad "ppm header"; fi
+expect_success "render with an OBJ mesh" render diffuse -o "$tmp/cube.png" --size 32x18 --set "mesh=$root/tests/data/obj/cube.obj"
+expect_success "render --all" render --all -o "$tmp/all" --size 64x36
+for f in diffuse.png scenegraph.png contact-sheet.png; do
+  if is_png "$tmp/all/$f"; then ok; else bad "render --all did not write $f"; fi
+done
+if ls "$tmp" "$tmp/all" | grep -q '\.tmp\.'; then bad "temporary files left behind"; else ok; fi
+
+# Bad input: one line on stderr, exit code 2.
+expect_error "unknown scene" "unknown scene 'nope'" render nope -o "$tmp/x.png"
+expect_error "no scene" "name a scene" render -o "$tmp/x.png"
+expect_error "bad size text" "expected WIDTHxHEIGHT" render diffuse -o "$tmp/x.png" --size big
+expect_error "zero size" "each side must be 1 to 16384" render diffuse -o "$tmp/x.png" --size 0x10
+expect_error "huge size" "each side must be 1 to 16384" render diffuse -o "$tmp/x.png" --size 20000x10
+expect_error "bad msaa" "--msaa 3" render diffuse -o "$tmp/x.png" --msaa 3
+expect_error "nan time" "--time" render diffuse -o "$tmp/x.png" --time nan
+expect_error "unknown parameter" "unknown parameter 'nope'" render diffuse -o "$tmp/x.png" --set nope=1
+expect_error "out of range" "outside the range" render diffuse -o "$tmp/x.png" --set exposure=-1
+expect_error "malformed set" "expected name=value" render diffuse -o "$tmp/x.png" --set exposure
+expect_error "unreadable mesh" "/no/such/mesh.obj" render diffuse -o "$tmp/x.png" --set mesh=/no/such/mesh.obj
+expect_error "broken mesh" "index-past-end.obj:4: vertex index 4 is past the end" render diffuse -o "$tmp/x.png" \
+  --set "mesh=$root/tests/data/obj/index-past-end.obj"
+expect_error "broken texture" "huge-header.png" render diffuse -o "$tmp/x.png" \
+  --set "floor.texture=$root/tests/data/png/huge-header.png"
+expect_error "missing output folder" "does not exist" render diffuse -o "$tmp/none/x.png"
+: >"$tmp/afile"
+expect_error "output under a file" "does not exist" render diffuse -o "$tmp/afile/x.png"
+expect_error "output is a folder" "is a folder" render diffuse -o "$tmp"
+expect_error "unknown image type" "unknown image type" render diffuse -o "$tmp/x.tiff"
+expect_error "all without -o" "pass -o DIR" render --all
+expect_error "unknown option" "see --help" render diffuse --bogus
+expect_error "no command" "see --help"
+expect_error "bad shader dir" "not a shader folder" render diffuse -o "$tmp/x.png" --shader-dir "$tmp"
+if [ -e "$tmp/x.png" ] || [ -e "$tmp/x.tiff" ]; then bad "a failed render left an output file"; else ok; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,158 @@
+// The `diffuse` scene: its golden image, and the physics behind it — the floor under the light
+// shows I * cos(theta) / d^2, computed here from the same camera, pixel by pixel.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/matrix.hpp>
+
+#include "base/color.h"
+#include "base/file.h"
+#include "base/image_io.h"
+#include "demos/demo.h"
+#include "gl/gl_environment.h"
+#include "raster/renderer.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+Result<Image8> renderDemo(const std::string& name, const std::vector<std::string>& sets, float t,
+                          const std::string& shaderDir, int msaa) {
+  const Demo* demo = findDemo(name);
+  if (!demo) return makeError("no demo {}", name);
+  Params params = demoParams(*demo);
+  for (const std::string& s : sets)
+    if (auto r = params.assign(s); !r) return r.error();
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, t, warnings);
+  if (!scene) return scene.error();
+  auto renderer =
+      Renderer::create({.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = msaa});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(*scene); !r) return r.error();
+  renderer->render(*scene);
+  return renderer->readback();
+}
+
+class DiffuseTest : public test::GlTest {};
+
+TEST_F(DiffuseTest, MatchesGolden) {
+  auto image = renderDemo("diffuse", {}, 0.5f, test::shaderDir(), 4);
+  ASSERT_TRUE(image) << image.error().message;
+  test::expectMatchesGolden(*image, "diffuse");
+}
+
+TEST_F(DiffuseTest, ScenegraphMatchesGolden) {
+  auto image = renderDemo("scenegraph", {}, 1.5f, test::shaderDir(), 4);
+  ASSERT_TRUE(image) << image.error().message;
+  test::expectMatchesGolden(*image, "scenegraph");
+}
+
+// The floor alone, plain gray (sRGB 200), under the scene's light: at each chosen floor point,
+// find its pixel, cast the ray through that pixel's center to the floor (y = 0) and compute
+// E = I * max(0, N.L) / d^2 times the albedo. Tolerance: one 8-bit sRGB code value per channel
+// (the HDR target is half float and the output is rounded to 8 bits).
+struct PhysicsCheck {
+  int checked = 0;
+  std::vector<std::string> failures;
+};
+
+PhysicsCheck checkFloorIrradiance(const std::string& shaderDir) {
+  PhysicsCheck result;
+  test::TempDir dir;
+  Image8 gray = Image8::create(4, 4, 3, 200);
+  if (!savePng(gray, dir.path("gray.png"))) return result;
+  const float exposure = 2.0f;
+  const glm::vec3 intensity = glm::vec3(10, 10, 8) * exposure, lightPos(0, 10, 0);
+  auto image = renderDemo(
+      "diffuse",
+      {"teapot.show=false", "floor.texture=" + dir.path("gray.png"),
+       "exposure=" + std::to_string(exposure), "camera.eye=0,7,9", "camera.target=0,0,0"},
+      0.0f, shaderDir, 1);
+  if (!image) {
+    result.failures.push_back(image.error().message);
+    return result;
+  }
+  Camera camera{.eye = {0, 7, 9}, .target = {0, 0, 0}};
+  glm::mat4 viewProj = camera.projection(float(kWidth) / kHeight) * camera.view();
+  glm::mat4 inverse = glm::inverse(viewProj);
+  const float albedo = srgb8ToLinear(200);
+  const glm::vec3 points[] = {{0, 0, 0},   {3, 0, 0},  {-3, 0, 1}, {0, 0, 4}, {5, 0, -3},
+                              {-6, 0, -6}, {2, 0, -8}, {-8, 0, 2}, {7, 0, 5}, {0, 0, -9}};
+  for (glm::vec3 p : points) {
+    glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
+    glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    int px = int(std::floor((ndc.x * 0.5f + 0.5f) * kWidth));
+    int py = int(std::floor((0.5f - ndc.y * 0.5f) * kHeight));  // top row first
+    if (px < 0 || py < 0 || px >= kWidth || py >= kHeight) continue;
+    // The floor point this pixel's center actually sees.
+    glm::vec2 center((px + 0.5f) / kWidth * 2.0f - 1.0f, 1.0f - (py + 0.5f) / kHeight * 2.0f);
+    glm::vec4 a = inverse * glm::vec4(center, -1.0f, 1.0f),
+              b = inverse * glm::vec4(center, 1.0f, 1.0f);
+    glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
+    glm::vec3 hit = origin + dir * (-origin.y / dir.y);
+    glm::vec3 L = lightPos - hit;
+    float d = glm::length(L);
+    float cosTheta = std::max(0.0f, L.y / d);  // N = (0, 1, 0)
+    glm::vec3 expected = albedo * intensity * cosTheta / (d * d);
+    const uint8_t* got = image->at(px, py);
+    ++result.checked;
+    for (int c = 0; c < 3; ++c) {
+      int want = linearToSrgb8(expected[c]);
+      if (std::abs(int(got[c]) - want) > 1) {
+        std::ostringstream s;
+        s << "floor (" << hit.x << ", " << hit.z << ") pixel (" << px << ", " << py << ") channel "
+          << c << ": got " << int(got[c]) << ", I cos(theta)/d^2 gives " << want;
+        result.failures.push_back(s.str());
+      }
+    }
+  }
+  return result;
+}
+
+TEST_F(DiffuseTest, FloorShowsInverseSquareIrradiance) {
+  PhysicsCheck check = checkFloorIrradiance(test::shaderDir());
+  EXPECT_GE(check.checked, 8) << "too few of the chosen floor points are in view";
+  for (const std::string& f : check.failures) ADD_FAILURE() << f;
+}
+
+// The same check against deliberately broken copies of diffuse.frag: it must fail them.
+class MutantShaderTest : public test::GlTest {
+ protected:
+  std::string mutate(const std::string& from, const std::string& to) {
+    std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
+                          std::filesystem::copy_options::recursive);
+    std::string path = dir.path("shaders/diffuse.frag");
+    auto text = readTextFile(path);
+    EXPECT_TRUE(text);
+    size_t at = text->find(from);
+    EXPECT_NE(at, std::string::npos) << "diffuse.frag no longer contains: " << from;
+    if (at != std::string::npos) text->replace(at, from.size(), to);
+    EXPECT_TRUE(writeFileAtomic(path, *text));
+    return dir.path("shaders");
+  }
+  test::TempDir dir;
+};
+
+TEST_F(MutantShaderTest, NoAttenuationFailsThePhysicsCheck) {
+  PhysicsCheck check = checkFloorIrradiance(mutate("1.0 / (dist * dist)", "1.0"));
+  EXPECT_GE(check.checked, 8);
+  EXPECT_GE(check.failures.size(), size_t(check.checked)) << "every point should be off";
+}
+
+TEST_F(MutantShaderTest, LinearFalloffFailsThePhysicsCheck) {
+  PhysicsCheck check = checkFloorIrradiance(mutate("1.0 / (dist * dist)", "10.0 / (dist * 100.0)"));
+  EXPECT_GE(check.failures.size(), size_t(check.checked / 2));
+}
+
+TEST_F(MutantShaderTest, NoCosineFailsThePhysicsCheck) {
+  PhysicsCheck check = checkFloorIrradiance(mutate("max(0.0, dot(L, N))", "1.0"));
+  EXPECT_GE(check.failures.size(), size_t(check.checked / 2));
+}
+
+}  // namespace
+}  // namespace shadelab

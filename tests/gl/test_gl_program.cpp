@@ -1,0 +1,114 @@
+// Programs on a real driver: compile errors name the right file and line, includes included.
+#include <cstdio>
+#include <filesystem>
+
+#include "gl/gl_environment.h"
+#include "gpu/program.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+class ProgramTest : public test::GlTest {
+ protected:
+  void write(const std::string& name, const std::string& text) {
+    FILE* f = std::fopen(dir.path(name).c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  std::string error(const std::string& vs, const std::string& fs) {
+    auto p = Program::create({.shaderDir = dir.path(), .vertex = vs, .fragment = fs});
+    return p ? std::string("(no error)") : p.error().message;
+  }
+  void SetUp() override {
+    test::GlTest::SetUp();
+    write("ok.vert",
+          "#version 330 core\nlayout(location = 0) in vec3 vPosition;\nuniform mat4 transform;\n"
+          "void main() { gl_Position = transform * vec4(vPosition, 1.0); }\n");
+    write("ok.frag",
+          "#version 330 core\nuniform vec3 color;\nout vec4 outputColor;\n"
+          "void main() { outputColor = vec4(color, 1.0); }\n");
+  }
+  test::TempDir dir;
+};
+
+TEST_F(ProgramTest, BuildsAndCachesUniformLocations) {
+  auto p = Program::create({.shaderDir = dir.path(), .vertex = "ok.vert", .fragment = "ok.frag"});
+  ASSERT_TRUE(p) << p.error().message;
+  EXPECT_NE(p->id(), 0u);
+  GLint a = p->uniform("transform");
+  EXPECT_GE(a, 0);
+  EXPECT_EQ(p->uniform("transform"), a);
+  EXPECT_EQ(p->uniform("notThere"), -1);
+  EXPECT_EQ(p->files().size(), 2u);
+  p->bind();
+  p->set("color", glm::vec3(1, 0, 0));
+  p->set("notThere", 1.0f);  // ignored, as GL does
+}
+
+TEST_F(ProgramTest, SyntaxErrorNamesTheFileAndLine) {
+  write("bad.frag",
+        "#version 330 core\nout vec4 outputColor;\n\nvoid main() { outputColor = vec4(1.0) }\n");
+  std::string e = error("ok.vert", "bad.frag");
+  EXPECT_NE(e.find("bad.frag: does not compile"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.frag:4: "), std::string::npos) << e;
+}
+
+TEST_F(ProgramTest, SyntaxErrorInAnIncludeNamesTheIncludedFile) {
+  write("lib.glsl", "// helpers\nfloat half(float x) { return x * 0.5 }\n");
+  write("uses.frag",
+        "#version 330 core\n#include \"lib.glsl\"\nout vec4 outputColor;\n"
+        "void main() { outputColor = vec4(half(1.0)); }\n");
+  std::string e = error("ok.vert", "uses.frag");
+  EXPECT_NE(e.find("lib.glsl:2: "), std::string::npos) << e;
+}
+
+TEST_F(ProgramTest, ErrorAfterAnIncludeKeepsTheMainFilesLineNumbers) {
+  write("lib.glsl", "float one() { return 1.0; }\nfloat two() { return 2.0; }\n");
+  write("after.frag",
+        "#version 330 core\n#include \"lib.glsl\"\nout vec4 outputColor;\n"
+        "void main() { outputColor = vec4(undefinedThing); }\n");
+  std::string e = error("ok.vert", "after.frag");
+  EXPECT_NE(e.find("after.frag:4: "), std::string::npos) << e;
+}
+
+TEST_F(ProgramTest, MissingIncludeIsReported) {
+  write("m.frag", "#version 330 core\n#include \"missing.glsl\"\nvoid main() {}\n");
+  std::string e = error("ok.vert", "m.frag");
+  EXPECT_NE(e.find("m.frag:2: cannot find include 'missing.glsl'"), std::string::npos) << e;
+}
+
+TEST_F(ProgramTest, MissingEmptyAndWrongVersionFiles) {
+  EXPECT_NE(error("ok.vert", "none.frag").find("none.frag: cannot open"), std::string::npos);
+  write("empty.frag", "");
+  EXPECT_NE(error("ok.vert", "empty.frag").find("empty.frag: shader file is empty"),
+            std::string::npos);
+  write("v450.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n");
+  EXPECT_NE(error("ok.vert", "v450.frag").find("v450.frag:1: expected '#version 330 core'"),
+            std::string::npos);
+}
+
+TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
+  // One uniform name with two types: each stage compiles, the program cannot link.
+  write(
+      "clash.vert",
+      "#version 330 core\nuniform vec3 clash;\nvoid main() { gl_Position = vec4(clash, 1.0); }\n");
+  write("clash.frag",
+        "#version 330 core\nuniform float clash;\nout vec4 c;\nvoid main() { c = vec4(clash); }\n");
+  std::string e = error("clash.vert", "clash.frag");
+  EXPECT_NE(e.find("do not link"), std::string::npos) << e;
+  EXPECT_NE(e.find("clash.vert"), std::string::npos) << e;
+  EXPECT_NE(e.find("clash.frag"), std::string::npos) << e;
+}
+
+TEST_F(ProgramTest, TheShippedShadersBuild) {
+  for (const char* name : {"diffuse", "post"}) {
+    auto p = Program::create({.shaderDir = test::shaderDir(),
+                              .vertex = std::string(name) + ".vert",
+                              .fragment = std::string(name) + ".frag"});
+    EXPECT_TRUE(p) << p.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -1,0 +1,70 @@
+// The GLFW window context (run under xvfb-run), and the clear failure without a display.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+bool haveDisplay() {
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (w && *w);
+}
+
+TEST(Window, RendersTheDiffuseSceneLikeTheHeadlessPath) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  auto context =
+      createWindowContext({.width = 320, .height = 180, .visible = false, .debug = true});
+  ASSERT_TRUE(context) << context.error().message;
+  EXPECT_GE((*context)->framebufferSize().x, 1);
+
+  const Demo* demo = findDemo("diffuse");
+  Params params = demoParams(*demo);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, 0.5f, warnings);
+  ASSERT_TRUE(scene);
+  auto renderer =
+      Renderer::create({.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
+  ASSERT_TRUE(renderer) << renderer.error().message;
+  ASSERT_TRUE(renderer->upload(*scene));
+  renderer->render(*scene);
+  Image8 windowed = renderer->readback();
+  (*context)->swapBuffers();
+  EXPECT_EQ((*context)->debugLog().errorCount(), 0);
+
+  // The same frame through EGL, in a second context, must be the same picture.
+  context->reset();
+  auto headless = createHeadlessContext({.debug = true});
+  ASSERT_TRUE(headless) << headless.error().message;
+  auto r2 =
+      Renderer::create({.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
+  ASSERT_TRUE(r2 && r2->upload(*scene));
+  r2->render(*scene);
+  Image8 offscreen = r2->readback();
+  ASSERT_EQ(windowed.pixels.size(), offscreen.pixels.size());
+  long diff = 0;
+  for (size_t i = 0; i < windowed.pixels.size(); ++i)
+    diff += std::abs(int(windowed.pixels[i]) - int(offscreen.pixels[i]));
+  EXPECT_LE(double(diff) / double(windowed.pixels.size()), 0.5)
+      << "mean difference per channel value";
+}
+
+TEST(NoDisplay, SaysSoInOneClearLine) {
+  if (haveDisplay()) GTEST_SKIP() << "a display is present";
+  auto context = createWindowContext({.visible = false});
+  ASSERT_FALSE(context);
+  const std::string& m = context.error().message;
+  EXPECT_NE(m.find("no display"), std::string::npos) << m;
+  EXPECT_NE(m.find("shadelab render"), std::string::npos) << m;
+  EXPECT_NE(m.find("xvfb-run"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace shadelab

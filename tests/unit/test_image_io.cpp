@@ -1,0 +1,115 @@
+// Image I/O: round trips through PNG and PNM; broken and oversized files are refused cleanly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "base/color.h"
+#include "base/file.h"
+#include "base/image_io.h"
+#include "base/pcg.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+Image8 noiseImage(int w, int h, int c, uint64_t seed) {
+  Image8 image = Image8::create(w, h, c);
+  Pcg32 rng(seed);
+  for (uint8_t& v : image.pixels) v = uint8_t(rng.nextU32());
+  return image;
+}
+
+TEST(ImageIo, PngRoundTripIsExactForEveryChannelCount) {
+  test::TempDir dir;
+  for (int c = 1; c <= 4; ++c) {
+    Image8 image = noiseImage(37, 19, c, uint64_t(c));
+    std::string path = dir.path("round" + std::to_string(c) + ".png");
+    ASSERT_TRUE(savePng(image, path));
+    auto loaded = loadImage8(path);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    EXPECT_EQ(*loaded, image) << c << " channels";
+  }
+}
+
+TEST(ImageIo, PnmRoundTrip) {
+  test::TempDir dir;
+  Image8 rgb = noiseImage(13, 7, 3, 9), gray = noiseImage(13, 7, 1, 10);
+  ASSERT_TRUE(saveImage(rgb, dir.path("a.ppm")));
+  ASSERT_TRUE(saveImage(gray, dir.path("a.pgm")));
+  auto a = loadImage8(dir.path("a.ppm")), b = loadImage8(dir.path("a.pgm"));
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, rgb);
+  EXPECT_EQ(*b, gray);
+  auto bytes = readFile(dir.path("a.pgm"));
+  ASSERT_TRUE(bytes);
+  EXPECT_EQ(std::string(bytes->begin(), bytes->begin() + 2), "P5");
+}
+
+TEST(ImageIo, WritesAtomicallyAndReportsUnwritablePaths) {
+  test::TempDir dir;
+  auto r = savePng(noiseImage(4, 4, 3, 1), dir.path("no-such-folder/x.png"));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("no-such-folder/x.png"), std::string::npos) << r.error().message;
+  ASSERT_TRUE(savePng(noiseImage(4, 4, 3, 1), dir.path("x.png")));
+  for (auto& entry : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(entry.path().filename(), "x.png") << "no temporary file left behind";
+  auto bad = saveImage(noiseImage(4, 4, 3, 1), dir.path("x.tiff"));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("expected .png, .ppm or .pgm"), std::string::npos);
+}
+
+TEST(ImageIo, LoadsAsRequestedChannelsAndAsLinearFloat) {
+  test::TempDir dir;
+  Image8 image = Image8::create(2, 1, 3, 0);
+  image.pixels = {255, 128, 0, 10, 20, 30};
+  ASSERT_TRUE(savePng(image, dir.path("c.png")));
+  auto rgba = loadImage8(dir.path("c.png"), 4);
+  ASSERT_TRUE(rgba);
+  EXPECT_EQ(rgba->channels, 4);
+  EXPECT_EQ(rgba->at(0, 0)[3], 255);
+  auto f = loadImageF(dir.path("c.png"));
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f->at(0, 0)[1], srgb8ToLinear(128), 1e-6f);
+}
+
+void expectBadImage(const std::string& file, const std::string& fragment) {
+  auto image = loadImage8(test::dataPath("png/" + file));
+  ASSERT_FALSE(image) << file << " decoded";
+  EXPECT_NE(image.error().message.find(file), std::string::npos) << image.error().message;
+  EXPECT_NE(image.error().message.find(fragment), std::string::npos) << image.error().message;
+}
+
+TEST(ImageBadInput, TruncatedPng) {
+  expectBadImage("truncated.png", "cannot decode");
+}
+TEST(ImageBadInput, ZeroSizeFile) {
+  expectBadImage("zero-size.png", "file is empty");
+}
+TEST(ImageBadInput, RandomBytes) {
+  expectBadImage("random-bytes.png", "not a readable image");
+}
+TEST(ImageBadInput, HugeHeaderIsRefusedBeforeDecoding) {
+  expectBadImage("huge-header.png", "60000x60000, larger than the 16384 px");
+}
+TEST(ImageBadInput, ZeroDimensions) {
+  expectBadImage("zero-dimensions.png", "image");
+}
+TEST(ImageBadInput, MissingFile) {
+  expectBadImage("missing.png", "cannot open");
+}
+
+TEST(ImageBadInput, DecodedSizeLimit) {
+  Image8 image = noiseImage(64, 64, 3, 3);
+  std::vector<uint8_t> png = encodePng(image);
+  auto r = decodeImage8(png, "mem.png", 0, {.maxSide = 16384, .maxDecodedBytes = 1000});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("MiB"), std::string::npos) << r.error().message;
+}
+
+TEST(Color, SrgbRoundTripsEveryCode) {
+  for (int c = 0; c < 256; ++c) EXPECT_EQ(linearToSrgb8(srgb8ToLinear(uint8_t(c))), c);
+  EXPECT_NEAR(srgbToLinear(0.5f), 0.21404f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace shadelab
