@@ -32,8 +32,9 @@ if(SHADELAB_ASSERTS)
   target_compile_options(shadelab_flags INTERFACE -UNDEBUG)
 endif()
 if(SHADELAB_SANITIZE)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ under the sanitizers.
   target_compile_options(shadelab_flags INTERFACE -fsanitize=address,undefined
-    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   target_link_options(shadelab_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

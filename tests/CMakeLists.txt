@@ -42,3 +42,11 @@ add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARG
   --gtest_filter=NoDisplay.*)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)
+
+if(SHADELAB_SANITIZE)
+  # Mesa unloads its driver at eglTerminate, so LeakSanitizer cannot name (or suppress) what the
+  # driver keeps until exit. Processes that load a driver run without leak detection; the unit
+  # tests, which cover every loader and the CPU-side code, keep it.
+  set_tests_properties(gl_tests window_tests window_no_display cli_tests PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

@@ -1,7 +1,8 @@
 // `shadelab render`: scenes to image files, headless.
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -25,11 +26,16 @@ struct Job {
 };
 
 Result<glm::ivec2> parseSize(const std::string& text) {
-  static const std::regex pattern(R"(^(\d{1,5})x(\d{1,5})$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern))
+  glm::ivec2 size(0);
+  size_t x = text.find('x');
+  auto number = [](std::string_view s, int& out) {
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return !s.empty() && s.size() <= 6 && ec == std::errc() && end == s.data() + s.size();
+  };
+  std::string_view all(text);
+  if (x == std::string::npos || !number(all.substr(0, x), size.x) ||
+      !number(all.substr(x + 1), size.y))
     return makeError("--size '{}': expected WIDTHxHEIGHT, e.g. 1280x720", text);
-  glm::ivec2 size(std::stoi(m[1]), std::stoi(m[2]));
   if (size.x < 1 || size.y < 1 || size.x > 16384 || size.y > 16384)
     return makeError("--size '{}': each side must be 1 to 16384 pixels", text);
   return size;

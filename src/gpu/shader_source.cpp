@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "base/file.h"
 
@@ -113,23 +114,56 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
   return Assembler(dir).run(file);
 }
 
+namespace {
+
+// Reads digits at `pos`; false when there are none.
+bool readNumber(const std::string& s, size_t& pos, std::string& out) {
+  size_t start = pos;
+  while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) ++pos;
+  out = s.substr(start, pos - start);
+  return pos > start;
+}
+
+bool consume(const std::string& s, size_t& pos, std::string_view text) {
+  if (s.compare(pos, text.size(), text) != 0) return false;
+  pos += text.size();
+  return true;
+}
+
+// "0:12(5): msg" (Mesa), "0(12) : msg" (NVIDIA), "ERROR: 0:12: msg" (AMD, Intel).
+bool parseLogLine(const std::string& line, std::string& source, std::string& number,
+                  std::string& message) {
+  size_t pos = 0;
+  std::string severity;
+  for (const char* s : {"ERROR: ", "WARNING: "})
+    if (consume(line, pos, s)) severity = std::string(s, std::strlen(s) - 2);
+  std::string column;
+  if (!readNumber(line, pos, source)) return false;
+  if (severity.empty() && consume(line, pos, "(")) {  // NVIDIA
+    if (!readNumber(line, pos, number) || !consume(line, pos, ") : ")) return false;
+  } else {
+    if (!consume(line, pos, ":") || !readNumber(line, pos, number)) return false;
+    if (consume(line, pos, "(") && !(readNumber(line, pos, column) && consume(line, pos, ")")))
+      return false;
+    if (!consume(line, pos, ": ")) return false;
+  }
+  message = (severity.empty() ? "" : severity + ": ") + line.substr(pos);
+  return true;
+}
+
+}  // namespace
+
 std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files) {
-  static const std::regex mesa(R"(^(\d+):(\d+)\(\d+\): (.*)$)");
-  static const std::regex nvidia(R"(^(\d+)\((\d+)\) : (.*)$)");
-  static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
-  auto fileName = [&](const std::string& index) {
-    size_t i = 0;
-    auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), i);
-    return ec == std::errc() && i < files.size() ? files[i] : "<source " + index + ">";
-  };
   std::string out;
   for (const std::string& line : splitLines(log)) {
-    std::smatch m;
-    std::string text = line;
-    if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia))
-      text = fileName(m[1]) + ":" + m[2].str() + ": " + m[3].str();
-    else if (std::regex_match(line, m, amd))
-      text = fileName(m[2]) + ":" + m[3].str() + ": " + m[1].str() + ": " + m[4].str();
+    std::string source, number, message, text = line;
+    if (parseLogLine(line, source, number, message)) {
+      size_t i = 0;
+      auto [end, ec] = std::from_chars(source.data(), source.data() + source.size(), i);
+      std::string file =
+          ec == std::errc() && i < files.size() ? files[i] : "<source " + source + ">";
+      text = file + ":" + number + ": " + message;
+    }
     if (trimmed(text).empty()) continue;
     if (!out.empty()) out += "\n";
     out += text;
