@@ -5,9 +5,11 @@ add_library(shadelab_base STATIC
   base/image.cpp
   base/image_io.cpp
   base/params.cpp
+  base/png_encode.cpp
 )
 target_include_directories(shadelab_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIVATE PkgConfig::STB)
+find_package(ZLIB REQUIRED)
+target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIVATE PkgConfig::STB ZLIB::ZLIB)
 
 add_library(shadelab_scene STATIC
   scene/camera.cpp

@@ -2,6 +2,9 @@
 #include "base/image.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "base/color.h"
 
 namespace shadelab {
 
@@ -34,6 +37,29 @@ void blit(const Image8& src, Image8& dst, int x0, int y0) {
       std::copy_n(src.at(x, y), src.channels, dst.at(dx, dy));
     }
   }
+}
+
+Image8 halve(const Image8& src, bool srgb) {
+  Image8 out =
+      Image8::create(std::max(1, src.width / 2), std::max(1, src.height / 2), src.channels);
+  int fx = src.width > 1 ? 2 : 1, fy = src.height > 1 ? 2 : 1;
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      for (int c = 0; c < src.channels; ++c) {
+        bool decode = srgb && c < 3;
+        float sum = 0.0f;
+        for (int dy = 0; dy < fy; ++dy)
+          for (int dx = 0; dx < fx; ++dx) {
+            uint8_t v = src.at(x * fx + dx, y * fy + dy)[c];
+            sum += decode ? srgb8ToLinear(v) : float(v) / 255.0f;
+          }
+        float mean = sum / float(fx * fy);
+        out.at(x, y)[c] = decode ? linearToSrgb8(mean)
+                                 : uint8_t(std::lround(std::clamp(mean, 0.0f, 1.0f) * 255.0f));
+      }
+    }
+  }
+  return out;
 }
 
 Image8 resize(const Image8& src, int width, int height) {

@@ -2,7 +2,6 @@
 #include "base/image_io.h"
 
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <climits>
 #include <cstring>
@@ -64,12 +63,6 @@ Result<int> checkHeader(std::span<const uint8_t> bytes, const std::string& name,
   return c;
 }
 
-void appendBytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<uint8_t>*>(context);
-  auto* p = static_cast<uint8_t*>(data);
-  out->insert(out->end(), p, p + size);
-}
-
 }  // namespace
 
 Result<Image8> decodeImage8(std::span<const uint8_t> bytes, const std::string& name, int channels,
@@ -114,13 +107,6 @@ Result<ImageF> loadImageF(const std::string& path, int channels, ImageLimits lim
   ImageF image = ImageF::create(w, h, *c);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size() * sizeof(float));
   return image;
-}
-
-std::vector<uint8_t> encodePng(const Image8& image) {
-  std::vector<uint8_t> out;
-  stbi_write_png_to_func(appendBytes, &out, image.width, image.height, image.channels,
-                         image.pixels.data(), image.width * image.channels);
-  return out;
 }
 
 std::vector<uint8_t> encodePnm(const Image8& image) {

@@ -13,20 +13,22 @@ bool isFloatFormat(GLenum f) {
 }
 
 // GL 3.3 core has no one- or two-channel sRGB formats: such images are widened to RGB(A).
-void upload(const Image8& image, bool srgb) {
-  const Image8* src = &image;
-  Image8 widened;
-  if (srgb && image.channels < 3) {
-    widened = convertChannels(image, image.channels == 2 ? 4 : 3);
-    src = &widened;
-  }
+// Mipmaps are made here, not by glGenerateMipmap: sRGB-correct on every driver, the same bits
+// everywhere, and llvmpipe's first glGenerateMipmap costs ~100 ms of shader compilation.
+int upload(const Image8& image, bool srgb, bool mipmaps) {
+  Image8 level =
+      srgb && image.channels < 3 ? convertChannels(image, image.channels == 2 ? 4 : 3) : image;
   static constexpr GLenum kLayout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
   static constexpr GLenum kLinear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
   static constexpr GLenum kSrgb[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
-  int c = src->channels - 1;
+  int c = level.channels - 1;
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GLint(srgb ? kSrgb[c] : kLinear[c]), src->width, src->height, 0,
-               kLayout[c], GL_UNSIGNED_BYTE, src->pixels.data());
+  for (int i = 0;; ++i) {
+    glTexImage2D(GL_TEXTURE_2D, i, GLint(srgb ? kSrgb[c] : kLinear[c]), level.width, level.height,
+                 0, kLayout[c], GL_UNSIGNED_BYTE, level.pixels.data());
+    if (!mipmaps || (level.width == 1 && level.height == 1)) return i;
+    level = halve(level, srgb);
+  }
 }
 
 }  // namespace
@@ -41,7 +43,8 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   if (desc.image) {
     texture.width_ = desc.image->width;
     texture.height_ = desc.image->height;
-    upload(*desc.image, desc.srgb);
+    int levels = upload(*desc.image, desc.srgb, mipmaps);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
   } else {
     texture.width_ = desc.width;
     texture.height_ = desc.height;
@@ -55,7 +58,6 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                   mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-  if (mipmaps) glGenerateMipmap(GL_TEXTURE_2D);
   bool anisotropic = epoxy_gl_version() >= 46 ||
                      epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
                      epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");

@@ -2,6 +2,7 @@
 #include "scene/procedural.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -23,24 +24,25 @@ float smooth(float t) {
 
 }  // namespace
 
-ValueNoise::ValueNoise(uint64_t seed, int periodX, int periodY)
-    : seed_(seed), periodX_(periodX), periodY_(periodY) {}
+ValueNoise::ValueNoise(uint64_t seed, int periodX, int periodY, int octaves)
+    : periodX_(periodX), periodY_(periodY) {
+  for (int o = 0; o < octaves; ++o) {
+    Pcg32 rng(seed, uint64_t(o));
+    std::vector<float>& table = tables_.emplace_back(size_t(periodX << o) * size_t(periodY << o));
+    for (float& v : table) v = rng.nextFloat();
+  }
+}
 
 float ValueNoise::lattice(int x, int y, int octave) const {
   int px = periodX_ << octave, py = periodY_ << octave;
   x = ((x % px) + px) % px;
   y = ((y % py) + py) % py;
-  // One short PCG stream per lattice point: a hash with good mixing, reproducible anywhere.
-  Pcg32 rng(seed_, (uint64_t(uint32_t(x)) << 32 | uint32_t(y)) * 8u + uint64_t(octave));
-  return rng.nextFloat();
-}
-
-float ValueNoise::at(float x, float y) const {
-  return fractal(x, y, 1);
+  return tables_[size_t(octave)][size_t(y) * size_t(px) + size_t(x)];
 }
 
 float ValueNoise::fractal(float x, float y, int octaves) const {
   float sum = 0.0f, amplitude = 0.5f, total = 0.0f;
+  assert(octaves <= int(tables_.size()));
   for (int o = 0; o < octaves; ++o) {
     float scale = float(1 << o);
     float sx = x * scale, sy = y * scale;

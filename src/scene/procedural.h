@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -33,19 +34,19 @@ Image8 createWoodTexture(const WoodDesc& desc = {});
 Image8 createCheckerTexture(const CheckerDesc& desc = {});
 
 // Smooth value noise in [0, 1], tiling every periodX x periodY lattice cells (at the first octave).
-// Deterministic for a seed.
+// Deterministic for a seed; the lattice values of `octaves` octaves are drawn up front.
 class ValueNoise {
  public:
-  ValueNoise(uint64_t seed, int periodX, int periodY);
-  float at(float x, float y) const;
-  // Sum of `octaves` octaves, each twice the frequency and half the amplitude; in [0, 1].
+  ValueNoise(uint64_t seed, int periodX, int periodY, int octaves = 4);
+  float at(float x, float y) const { return fractal(x, y, 1); }
+  // Sum of octaves (at most the constructor's), each twice the frequency and half the amplitude.
   float fractal(float x, float y, int octaves) const;
 
  private:
   float lattice(int x, int y, int octave) const;
-  uint64_t seed_;
   int periodX_;
   int periodY_;
+  std::vector<std::vector<float>> tables_;  // one lattice per octave, (periodX << o) wide
 };
 
 }  // namespace shadelab
