@@ -15,11 +15,21 @@ Image8 convertChannels(const Image8& image, int channels) {
     for (int x = 0; x < image.width; ++x) {
       const uint8_t* s = image.at(x, y);
       uint8_t* d = out.at(x, y);
-      for (int c = 0; c < channels; ++c) {
-        if (c == 3)
-          d[c] = image.channels == 4 ? s[3] : 255;
-        else
-          d[c] = image.channels >= 3 ? s[std::min(c, 2)] : s[0];
+      bool srcColor = image.channels >= 3, srcAlpha = image.channels == 2 || image.channels == 4;
+      // Color to gray by Rec. 709 luma weights, on the encoded values as video does.
+      uint8_t gray =
+          srcColor ? uint8_t(std::lround(0.2126f * s[0] + 0.7152f * s[1] + 0.0722f * s[2])) : s[0];
+      uint8_t alpha = srcAlpha ? s[image.channels - 1] : 255;
+      switch (channels) {
+        case 1:
+          d[0] = gray;
+          break;
+        case 2:
+          d[0] = gray, d[1] = alpha;
+          break;
+        default:
+          for (int c = 0; c < 3; ++c) d[c] = srcColor ? s[c] : s[0];
+          if (channels == 4) d[3] = alpha;
       }
     }
   }

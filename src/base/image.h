@@ -46,7 +46,8 @@ void flipVertical(ImageT<T>& image) {
   }
 }
 
-// Copies channels 0..n-1 (or repeats the last one when adding channels; alpha becomes opaque).
+// Converts between gray (1), gray + alpha (2), RGB (3) and RGBA (4): color to gray by luma,
+// gray to color by repeating it, a missing alpha becomes opaque.
 Image8 convertChannels(const Image8& image, int channels);
 
 // Copies a rectangle of `src` into `dst` at (x, y); both must have the same channel count.

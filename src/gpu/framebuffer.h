@@ -1,6 +1,8 @@
 // Render targets: color + depth-stencil, optionally multisampled (resolved by a blit).
 #pragma once
 
+#include <cassert>
+
 #include "base/error.h"
 #include "base/image.h"
 #include "gpu/buffer.h"
@@ -28,7 +30,7 @@ class Framebuffer {
   // Copies (and resolves) color into `target`, which must be single-sampled and the same size.
   void resolveTo(const Framebuffer& target) const;
   // Single-sampled targets only.
-  const Texture2D& colorTexture() const { return color_; }
+  const Texture2D& colorTexture() const { return assert(samples_ == 1), color_; }
   // RGBA8 contents, top row first; single-sampled targets only (GL cannot read MSAA directly).
   Image8 readPixels() const;
 

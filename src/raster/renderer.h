@@ -60,7 +60,7 @@ class Renderer {
 
   RendererDesc desc_;
   Framebuffer hdr_;       // multisampled when msaa > 1
-  Framebuffer resolved_;  // single-sampled copy of hdr_ (hdr_ itself when msaa == 1 is not used)
+  Framebuffer resolved_;  // single-sampled copy of hdr_; only made when msaa > 1
   Framebuffer output_;    // RGBA8, sRGB-encoded by the post pass
   ScreenQuad quad_;
   Program post_;

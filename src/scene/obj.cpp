@@ -195,25 +195,64 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
   return out;
 }
 
+// One part per material used by the shape; degenerate faces are counted, not kept.
+Result<void> addShapeParts(const tinyobj::shape_t& shape, const tinyobj::attrib_t& attrib,
+                           const std::string& name, ObjModel& model, size_t& degenerate) {
+  std::map<int, PartBuilder> parts;  // by material id, in a stable order
+  size_t offset = 0;
+  for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+    size_t count = shape.mesh.num_face_vertices[f];
+    int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+    if (material < -1 || material >= int(model.materials.size())) material = -1;
+    const tinyobj::index_t* idx = &shape.mesh.indices[offset];
+    offset += count;
+    if (count != 3) continue;  // tinyobj triangulates; anything else is not a face
+    for (int k = 0; k < 3; ++k)
+      if (!indexInRange(idx[k], attrib)) return makeError("{}: face index out of range", name);
+    PartBuilder& part = parts[material];
+    uint32_t a = part.vertex(attrib, idx[0]), b = part.vertex(attrib, idx[1]),
+             c = part.vertex(attrib, idx[2]);
+    const auto& p = part.mesh.positions;
+    if (glm::length(glm::cross(p[b] - p[a], p[c] - p[a])) <= 0.0f) {
+      ++degenerate;
+      continue;
+    }
+    part.mesh.indices.insert(part.mesh.indices.end(), {a, b, c});
+  }
+  for (auto& [material, part] : parts) {
+    if (part.mesh.indices.empty()) continue;
+    if (part.missingNormals) computeNormals(part.mesh);
+    computeTangents(part.mesh);
+    model.parts.push_back({shape.name, std::move(part.mesh), material});
+  }
+  return {};
+}
+
+// The text without a UTF-8 byte order mark, or an error for what is not OBJ text at all.
+Result<std::string_view> checkText(const std::string& raw, const std::string& name) {
+  if (raw.empty()) return makeError("{}: file is empty, expected an OBJ mesh", name);
+  bool utf16Bom = raw.size() >= 2 && (uint8_t(raw[0]) == 0xFF || uint8_t(raw[0]) == 0xFE);
+  if (utf16Bom || raw.find('\0') != std::string::npos)
+    return makeError("{}: looks like UTF-16 or binary data; expected an ASCII/UTF-8 OBJ text file",
+                     name);
+  std::string_view text = raw;
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  return text;
+}
+
 }  // namespace
 
 Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
                           const std::string& baseDir) {
-  if (rawText.empty()) return makeError("{}: file is empty, expected an OBJ mesh", name);
-  if ((rawText.size() >= 2 && (uint8_t(rawText[0]) == 0xFF || uint8_t(rawText[0]) == 0xFE)) ||
-      rawText.find('\0') != std::string::npos)
-    return makeError("{}: looks like UTF-16 or binary data; expected an ASCII/UTF-8 OBJ text file",
-                     name);
-  std::string_view text = rawText;
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 byte order mark
-
-  if (auto r = PreScan(name, baseDir).run(text); !r) return r.error();
+  auto text = checkText(rawText, name);
+  if (!text) return text.error();
+  if (auto r = PreScan(name, baseDir).run(*text); !r) return r.error();
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream stream{std::string(text)};
+  std::istringstream stream{std::string(*text)};
   tinyobj::MaterialFileReader reader(baseDir.empty() ? std::string("./") : baseDir + "/");
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true))
     return makeError("{}: {}", name, err.empty() ? std::string("cannot parse OBJ") : err);
@@ -222,37 +261,14 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
   auto mats = convertMaterials(materials, baseDir);
   if (!mats) return makeError("{}: {}", name, mats.error().message);
   model.materials = std::move(*mats);
+  std::istringstream warnings(warn);
+  for (std::string line; std::getline(warnings, line);)
+    if (!line.empty()) model.warnings.push_back(fmt::format("{}: {}", name, line));
 
   size_t degenerate = 0, linesOrPoints = 0;
   for (const tinyobj::shape_t& shape : shapes) {
     linesOrPoints += shape.lines.indices.size() + shape.points.indices.size();
-    std::map<int, PartBuilder> parts;  // by material id, in a stable order
-    size_t offset = 0;
-    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-      size_t count = shape.mesh.num_face_vertices[f];
-      int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-      if (material < -1 || material >= int(model.materials.size())) material = -1;
-      const tinyobj::index_t* idx = &shape.mesh.indices[offset];
-      offset += count;
-      if (count != 3) continue;  // triangulated by tinyobj; anything else is a broken face
-      for (int k = 0; k < 3; ++k)
-        if (!indexInRange(idx[k], attrib)) return makeError("{}: face index out of range", name);
-      PartBuilder& part = parts[material];
-      uint32_t a = part.vertex(attrib, idx[0]), b = part.vertex(attrib, idx[1]),
-               c = part.vertex(attrib, idx[2]);
-      const auto& p = part.mesh.positions;
-      if (glm::length(glm::cross(p[b] - p[a], p[c] - p[a])) <= 0.0f) {
-        ++degenerate;
-        continue;
-      }
-      part.mesh.indices.insert(part.mesh.indices.end(), {a, b, c});
-    }
-    for (auto& [material, part] : parts) {
-      if (part.mesh.indices.empty()) continue;
-      if (part.missingNormals) computeNormals(part.mesh);
-      computeTangents(part.mesh);
-      model.parts.push_back({shape.name, std::move(part.mesh), material});
-    }
+    if (auto r = addShapeParts(shape, attrib, name, model, degenerate); !r) return r.error();
   }
   if (degenerate)
     model.warnings.push_back(

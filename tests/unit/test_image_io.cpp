@@ -113,3 +113,30 @@ TEST(Color, SrgbRoundTripsEveryCode) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(Image, ConvertsChannelsByLumaAndKeepsAlpha) {
+  Image8 rgba = Image8::create(1, 1, 4);
+  rgba.pixels = {255, 0, 0, 128};
+  Image8 gray = convertChannels(rgba, 1);
+  EXPECT_EQ(gray.pixels[0], 54);  // 0.2126 * 255
+  Image8 grayAlpha = convertChannels(rgba, 2);
+  EXPECT_EQ(grayAlpha.pixels, (std::vector<uint8_t>{54, 128}));
+  Image8 back = convertChannels(grayAlpha, 4);
+  EXPECT_EQ(back.pixels, (std::vector<uint8_t>{54, 54, 54, 128}));
+  EXPECT_EQ(convertChannels(gray, 3).pixels, (std::vector<uint8_t>{54, 54, 54}));
+}
+
+TEST(Image, HalvesInLinearLightForSrgb) {
+  Image8 img = Image8::create(2, 1, 3);
+  img.pixels = {0, 0, 0, 255, 255, 255};
+  Image8 linear = halve(img, false), srgb = halve(img, true);
+  ASSERT_EQ(srgb.width, 1);
+  EXPECT_EQ(linear.pixels[0], 128);  // the mean of the codes
+  EXPECT_EQ(srgb.pixels[0], 188);    // the code of half the light: sRGB(0.5) = 0.735
+}
+
+}  // namespace
+}  // namespace shadelab
