@@ -156,3 +156,66 @@ TEST_F(MutantShaderTest, NoCosineFailsThePhysicsCheck) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Hot reload, as the viewer will use it: a good edit takes effect, a broken or empty file is an
+// error and the last good programs stay in use.
+class ReloadTest : public test::GlTest {
+ protected:
+  test::TempDir dir;
+};
+
+TEST_F(ReloadTest, KeepsTheLastGoodProgramsUntilTheFileIsFixed) {
+  std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
+                        std::filesystem::copy_options::recursive);
+  std::string frag = dir.path("shaders/diffuse.frag");
+  auto original = readTextFile(frag);
+  ASSERT_TRUE(original);
+  const Demo* demo = findDemo("diffuse");
+  Params params = demoParams(*demo);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, 0.5f, warnings);
+  ASSERT_TRUE(scene);
+  auto renderer =
+      Renderer::create({.shaderDir = dir.path("shaders"), .width = 64, .height = 36, .msaa = 1});
+  ASSERT_TRUE(renderer) << renderer.error().message;
+  ASSERT_TRUE(renderer->upload(*scene));
+  auto centre = [&] {
+    renderer->render(*scene);
+    Image8 image = renderer->readback();
+    const uint8_t* p = image.at(32, 30);  // the floor in front of the teapot
+    return glm::ivec3(p[0], p[1], p[2]);
+  };
+  glm::ivec3 wood = centre();
+  EXPECT_GT(wood.x, wood.z);  // brown: more red than blue
+
+  ASSERT_TRUE(writeFileAtomic(
+      frag, std::string("#version 330 core\nout vec4 outputColor;\n"
+                        "void main() { outputColor = vec4(0.0, 1.0, 0.0, 1.0); }\n")));
+  ASSERT_TRUE(renderer->reloadShaders());
+  EXPECT_EQ(centre(), glm::ivec3(0, 255, 0)) << "the edit takes effect";
+
+  ASSERT_TRUE(writeFileAtomic(
+      frag, std::string("#version 330 core\nout vec4 outputColor;\nvoid main() {\n")));
+  auto broken = renderer->reloadShaders();
+  ASSERT_FALSE(broken);
+  EXPECT_NE(broken.error().message.find("diffuse.frag:"), std::string::npos)
+      << broken.error().message;
+  EXPECT_EQ(centre(), glm::ivec3(0, 255, 0)) << "the last good program stays";
+
+  ASSERT_TRUE(writeFileAtomic(frag, std::string()));
+  auto empty = renderer->reloadShaders();
+  ASSERT_FALSE(empty);
+  EXPECT_NE(empty.error().message.find("shader file is empty"), std::string::npos)
+      << empty.error().message;
+  EXPECT_EQ(centre(), glm::ivec3(0, 255, 0));
+
+  ASSERT_TRUE(writeFileAtomic(frag, *original));
+  ASSERT_TRUE(renderer->reloadShaders());
+  EXPECT_EQ(centre(), wood) << "fixed: back to the original";
+}
+
+}  // namespace
+}  // namespace shadelab
