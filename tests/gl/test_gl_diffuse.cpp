@@ -10,6 +10,7 @@
 #include "base/color.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "demo_support.h"
 #include "demos/demo.h"
 #include "gl/gl_environment.h"
 #include "raster/renderer.h"
@@ -22,20 +23,10 @@ constexpr int kWidth = 320, kHeight = 180;
 
 Result<Image8> renderDemo(const std::string& name, const std::vector<std::string>& sets, float t,
                           const std::string& shaderDir, int msaa) {
-  const Demo* demo = findDemo(name);
-  if (!demo) return makeError("no demo {}", name);
-  Params params = demoParams(*demo);
-  for (const std::string& s : sets)
-    if (auto r = params.assign(s); !r) return r.error();
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, t, warnings);
+  auto scene = test::demoScene(name, sets, t);
   if (!scene) return scene.error();
-  auto renderer =
-      Renderer::create({.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = msaa});
-  if (!renderer) return renderer.error();
-  if (auto r = renderer->upload(*scene); !r) return r.error();
-  renderer->render(*scene);
-  return renderer->readback();
+  return test::renderScene(
+      *scene, {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = msaa});
 }
 
 class DiffuseTest : public test::GlTest {};
@@ -173,10 +164,7 @@ TEST_F(ReloadTest, KeepsTheLastGoodProgramsUntilTheFileIsFixed) {
   std::string frag = dir.path("shaders/diffuse.frag");
   auto original = readTextFile(frag);
   ASSERT_TRUE(original);
-  const Demo* demo = findDemo("diffuse");
-  Params params = demoParams(*demo);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, 0.5f, warnings);
+  auto scene = test::demoScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene);
   auto renderer =
       Renderer::create({.shaderDir = dir.path("shaders"), .width = 64, .height = 36, .msaa = 1});

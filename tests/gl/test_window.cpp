@@ -3,7 +3,7 @@
 
 #include <cstdlib>
 
-#include "demos/demo.h"
+#include "demo_support.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "test_support.h"
@@ -24,17 +24,11 @@ TEST(Window, RendersTheDiffuseSceneLikeTheHeadlessPath) {
   ASSERT_TRUE(context) << context.error().message;
   EXPECT_GE((*context)->framebufferSize().x, 1);
 
-  const Demo* demo = findDemo("diffuse");
-  Params params = demoParams(*demo);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, 0.5f, warnings);
-  ASSERT_TRUE(scene);
-  auto renderer =
-      Renderer::create({.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
-  ASSERT_TRUE(renderer) << renderer.error().message;
-  ASSERT_TRUE(renderer->upload(*scene));
-  renderer->render(*scene);
-  Image8 windowed = renderer->readback();
+  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  ASSERT_TRUE(scene) << scene.error().message;
+  RendererDesc desc{.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180};
+  auto windowed = test::renderScene(*scene, desc);
+  ASSERT_TRUE(windowed) << windowed.error().message;
   (*context)->swapBuffers();
   EXPECT_EQ((*context)->debugLog().errorCount(), 0);
 
@@ -42,16 +36,13 @@ TEST(Window, RendersTheDiffuseSceneLikeTheHeadlessPath) {
   context->reset();
   auto headless = createHeadlessContext({.debug = true});
   ASSERT_TRUE(headless) << headless.error().message;
-  auto r2 =
-      Renderer::create({.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
-  ASSERT_TRUE(r2 && r2->upload(*scene));
-  r2->render(*scene);
-  Image8 offscreen = r2->readback();
-  ASSERT_EQ(windowed.pixels.size(), offscreen.pixels.size());
+  auto offscreen = test::renderScene(*scene, desc);
+  ASSERT_TRUE(offscreen) << offscreen.error().message;
+  ASSERT_EQ(windowed->pixels.size(), offscreen->pixels.size());
   long diff = 0;
-  for (size_t i = 0; i < windowed.pixels.size(); ++i)
-    diff += std::abs(int(windowed.pixels[i]) - int(offscreen.pixels[i]));
-  EXPECT_LE(double(diff) / double(windowed.pixels.size()), 0.5)
+  for (size_t i = 0; i < windowed->pixels.size(); ++i)
+    diff += std::abs(int(windowed->pixels[i]) - int(offscreen->pixels[i]));
+  EXPECT_LE(double(diff) / double(windowed->pixels.size()), 0.5)
       << "mean difference per channel value";
 }
 

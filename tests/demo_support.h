@@ -1,0 +1,32 @@
+// Test helpers: a demo's scene from --set style assignments, and one frame of it rendered.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demos/demo.h"
+#include "raster/renderer.h"
+
+namespace shadelab::test {
+
+inline Result<Scene> demoScene(const std::string& name, const std::vector<std::string>& sets,
+                               float t) {
+  const Demo* demo = findDemo(name);
+  if (!demo) return makeError("no demo {}", name);
+  Params params = demoParams(*demo);
+  for (const std::string& s : sets)
+    if (auto r = params.assign(s); !r) return r.error();
+  std::vector<std::string> warnings;
+  return buildDemo(*demo, params, t, warnings);
+}
+
+// Needs a current context.
+inline Result<Image8> renderScene(const Scene& scene, const RendererDesc& desc) {
+  auto renderer = Renderer::create(desc);
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(scene); !r) return r.error();
+  renderer->render(scene);
+  return renderer->readback();
+}
+
+}  // namespace shadelab::test
