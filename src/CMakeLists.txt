@@ -56,3 +56,7 @@ add_executable(shadelab
   app/shader_dir.cpp
 )
 target_link_libraries(shadelab PRIVATE shadelab_raster shadelab_demos CLI11::CLI11 PkgConfig::STB)
+
+# `cmake --install`: the binary finds ../share/shadelab/shaders next to itself.
+install(TARGETS shadelab RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION share/shadelab/shaders)

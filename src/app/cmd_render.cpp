@@ -59,10 +59,8 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   std::vector<const Demo*> chosen;
   if (o.all) {
     if (o.output.empty()) return makeError("render --all: pass -o DIR for the images");
-    std::error_code ec;
-    fs::create_directories(o.output, ec);
-    if (!fs::is_directory(o.output))
-      return makeError("-o {}: cannot create folder: {}", o.output, ec.message());
+    if (fs::exists(o.output) && !fs::is_directory(o.output))
+      return makeError("-o {}: is a file, expected a folder for --all", o.output);
     for (const Demo& d : demos()) chosen.push_back(&d);
   } else {
     if (o.scene.empty())
@@ -82,9 +80,16 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
     if (!scene) return makeError("{}: {}", demo->name, scene.error().message);
     std::string output = o.all ? (fs::path(o.output) / (demo->name + ".png")).string()
                                : (o.output.empty() ? demo->name + ".png" : o.output);
-    if (auto r = checkOutputFile(output); !r) return r.error();
     jobs.push_back({demo, std::move(*scene), output});
   }
+  if (o.all) {
+    std::error_code ec;
+    fs::create_directories(o.output, ec);
+    if (!fs::is_directory(o.output))
+      return makeError("-o {}: cannot create folder: {}", o.output, ec.message());
+  }
+  for (const Job& job : jobs)
+    if (auto r = checkOutputFile(job.output); !r) return r.error();
   return jobs;
 }
 

@@ -2,6 +2,7 @@
 #include "demos/common.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -57,7 +58,10 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
     b.max = glm::max(b.max, pb.max);
   }
   float extent = std::max({b.size().x, b.size().y, b.size().z});
-  float fit = extent > 0.0f ? 6.43f / extent : 1.0f;
+  if (!std::isfinite(extent) || !(extent > 0.0f))
+    return makeError("mesh: {}: the model's extent ({}) cannot be fitted to the scene", path,
+                     extent);
+  float fit = 6.43f / extent;
   glm::vec3 offset(-b.center().x, -b.min.y, -b.center().z);
   glm::mat4 fitting = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(fit)), offset);
 

@@ -29,6 +29,7 @@ Result<Scene> buildDemo(const Demo& demo, const Params& params, float t,
   auto scene = demo.build(params, warnings);
   if (!scene) return scene.error();
   demo.animate(*scene, params, t);
+  if (auto r = validateCamera(scene->camera); !r) return r.error();
   return scene;
 }
 

@@ -31,6 +31,20 @@ glm::mat4 Camera::view() const {
   return v;
 }
 
+Result<void> validateCamera(const Camera& c) {
+  glm::vec3 forward = c.target - c.eye;
+  float distance = glm::length(forward);
+  if (!(distance > 1e-6f)) return makeError("camera: eye and target are the same point");
+  float upLength = glm::length(c.up);
+  if (!(upLength > 1e-6f)) return makeError("camera: up is a zero vector");
+  if (glm::length(glm::cross(forward / distance, c.up / upLength)) < 1e-4f)
+    return makeError("camera: up points along the view direction; pick another up");
+  if (!(c.fovY > 0.0f && c.fovY < 3.14159f))
+    return makeError("camera: field of view {} is outside (0, pi)", c.fovY);
+  if (!(c.near > 0.0f && c.far > c.near)) return makeError("camera: needs 0 < near < far");
+  return {};
+}
+
 glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(fovY, aspect, near, far);
 }

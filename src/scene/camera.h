@@ -2,7 +2,9 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+
 #include <glm/vec3.hpp>
+#include "base/error.h"
 
 namespace shadelab {
 
@@ -21,5 +23,9 @@ struct Camera {
   glm::mat4 toWorld() const;
   bool operator==(const Camera&) const = default;
 };
+
+// A camera whose view cannot be built is an error, not a black image: eye on the target, `up`
+// along the view direction, a field of view or clip range outside (0, pi) and 0 < near < far.
+Result<void> validateCamera(const Camera& camera);
 
 }  // namespace shadelab

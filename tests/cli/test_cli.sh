@@ -77,10 +77,29 @@ expect_error "output under a file" "does not exist" render diffuse -o "$tmp/afil
 expect_error "output is a folder" "is a folder" render diffuse -o "$tmp"
 expect_error "unknown image type" "unknown image type" render diffuse -o "$tmp/x.tiff"
 expect_error "all without -o" "pass -o DIR" render --all
+expect_error "all into a file" "is a file, expected a folder" render --all -o "$tmp/afile"
+expect_error "camera on its target" "eye and target are the same point" render diffuse -o "$tmp/x.png" \
+  --set camera.eye=1,2,3 --set camera.target=1,2,3
+expect_error "camera up along the view" "up points along the view direction" render diffuse -o "$tmp/x.png" \
+  --set camera.eye=0,5,0 --set camera.target=0,0,0
+expect_error "bad param in --all names the scene" "diffuse: parameter 'exposure'" render --all -o "$tmp/never" \
+  --set exposure=-1
 expect_error "unknown option" "see --help" render diffuse --bogus
 expect_error "no command" "see --help"
 expect_error "bad shader dir" "not a shader folder" render diffuse -o "$tmp/x.png" --shader-dir "$tmp"
-if [ -e "$tmp/x.png" ] || [ -e "$tmp/x.tiff" ]; then bad "a failed render left an output file"; else ok; fi
+if [ -e "$tmp/x.png" ] || [ -e "$tmp/x.tiff" ] || [ -e "$tmp/never" ]; then
+  bad "a failed render left an output file or folder"
+else
+  ok
+fi
+
+# `cmake --install` gives a binary that runs from anywhere.
+if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
+  (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then
+  ok
+else
+  bad "installed binary did not render"
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
