@@ -63,11 +63,14 @@ Result<Program> Renderer::loadProgram(const std::string& shader) const {
 
 Result<void> Renderer::upload(const Scene& scene) {
   std::map<std::string, Program> programs;
-  for (const Material& m : scene.materials) {
-    if (programs.count(m.shader)) continue;
-    auto program = loadProgram(m.shader);
+  // Nodes without a material draw with the default one.
+  std::vector<std::string> shaders = {Material{}.shader};
+  for (const Material& m : scene.materials) shaders.push_back(m.shader);
+  for (const std::string& shader : shaders) {
+    if (programs.count(shader)) continue;
+    auto program = loadProgram(shader);
     if (!program) return program.error();
-    programs.emplace(m.shader, std::move(*program));
+    programs.emplace(shader, std::move(*program));
   }
   programs_ = std::move(programs);
   meshes_.clear();
@@ -135,13 +138,14 @@ void Renderer::drawNode(const Scene& scene, const Node& node, const glm::mat4& w
   const Material& material =
       node.material >= 0 ? scene.materials[size_t(node.material)] : Material{};
   auto it = programs_.find(material.shader);
-  if (it == programs_.end()) return;  // only a scene without materials: nothing to draw with
+  assert(it != programs_.end() && "upload() the scene after changing its materials");
   Program& program = it->second;
   program.bind();
   program.set("transform", viewProj * world);
   program.set("toWorld", world);
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
   program.set("materialColor", material.color);
+  assert(material.texture < int(textures_.size()));
   const Texture2D& texture = material.texture >= 0 ? textures_[size_t(material.texture)] : white_;
   texture.bind(0);
   program.set("pixels", 0);
