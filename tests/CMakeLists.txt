@@ -15,7 +15,8 @@ add_executable(unit_tests
   unit/test_teapot.cpp
 )
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_demos shadelab_gpu GTest::gtest_main)
+# stb (its writers) only to make test files in formats shadelab reads but does not write.
+target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_demos shadelab_gpu PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.

@@ -140,3 +140,41 @@ TEST(Image, HalvesInLinearLightForSrgb) {
 
 }  // namespace
 }  // namespace shadelab
+
+#include <stb_image_write.h>
+
+namespace shadelab {
+namespace {
+
+TEST(ImageIo, LoadsJpeg) {
+  test::TempDir dir;
+  Image8 image = Image8::create(16, 8, 3, 0);
+  for (int x = 8; x < 16; ++x)
+    for (int y = 0; y < 8; ++y) std::fill_n(image.at(x, y), 3, uint8_t(255));
+  ASSERT_TRUE(stbi_write_jpg(dir.path("a.jpg").c_str(), 16, 8, 3, image.pixels.data(), 95));
+  auto loaded = loadImage8(dir.path("a.jpg"));
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->width, 16);
+  EXPECT_LT(loaded->at(2, 4)[0], 16);    // lossy, but black stays dark
+  EXPECT_GT(loaded->at(13, 4)[0], 240);  // and white stays light
+}
+
+TEST(ImageIo, LoadsRadianceHdrAsLinearFloat) {
+  // Two flat RGBE pixels, (1, 0.5, 0.25) and (4, 2, 8): each mantissa times 2^(e - 136).
+  test::TempDir dir;
+  std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 2\n";
+  std::vector<uint8_t> bytes(header.begin(), header.end());
+  for (uint8_t b : {128, 64, 32, 129, /**/ 64, 32, 128, 132}) bytes.push_back(b);
+  ASSERT_TRUE(writeFileAtomic(dir.path("a.hdr"), bytes));
+  auto image = loadImageF(dir.path("a.hdr"), 3);
+  ASSERT_TRUE(image) << image.error().message;
+  ASSERT_EQ(image->width, 2);
+  EXPECT_FLOAT_EQ(image->at(0, 0)[0], 1.0f);
+  EXPECT_FLOAT_EQ(image->at(0, 0)[1], 0.5f);
+  EXPECT_FLOAT_EQ(image->at(0, 0)[2], 0.25f);
+  EXPECT_FLOAT_EQ(image->at(1, 0)[0], 4.0f);
+  EXPECT_FLOAT_EQ(image->at(1, 0)[2], 8.0f);
+}
+
+}  // namespace
+}  // namespace shadelab
