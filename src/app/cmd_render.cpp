@@ -59,7 +59,8 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   std::vector<const Demo*> chosen;
   if (o.all) {
     if (o.output.empty()) return makeError("render --all: pass -o DIR for the images");
-    if (fs::exists(o.output) && !fs::is_directory(o.output))
+    std::error_code ec;
+    if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
       return makeError("-o {}: is a file, expected a folder for --all", o.output);
     for (const Demo& d : demos()) chosen.push_back(&d);
   } else {
@@ -83,9 +84,9 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
     jobs.push_back({demo, std::move(*scene), output});
   }
   if (o.all) {
-    std::error_code ec;
+    std::error_code ec, ignored;
     fs::create_directories(o.output, ec);
-    if (!fs::is_directory(o.output))
+    if (!fs::is_directory(o.output, ignored))
       return makeError("-o {}: cannot create folder: {}", o.output, ec.message());
   }
   for (const Job& job : jobs)

@@ -86,13 +86,14 @@ class Assembler {
         return makeError("{}:{}: includes nest deeper than {} (a cycle?)", name, i + 1,
                          kMaxIncludeDepth);
       fs::path local = path.parent_path() / include, shared = fs::path(root_) / include;
-      fs::path found = fs::is_regular_file(local)    ? local
-                       : fs::is_regular_file(shared) ? shared
-                                                     : fs::path();
+      std::error_code ec;
+      fs::path found = fs::is_regular_file(local, ec)    ? local
+                       : fs::is_regular_file(shared, ec) ? shared
+                                                         : fs::path();
       if (found.empty())
         return makeError("{}:{}: cannot find include '{}' (looked in {} and {})", name, i + 1,
                          include, path.parent_path().string(), root_);
-      std::string key = fs::weakly_canonical(found).string();
+      std::string key = fs::weakly_canonical(found, ec).string();
       if (std::find(included_.begin(), included_.end(), key) == included_.end()) {
         included_.push_back(key);
         if (auto r = emitFile(found, depth + 1, false); !r) return r;

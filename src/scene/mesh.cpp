@@ -94,13 +94,4 @@ void transformMesh(Mesh& mesh, const glm::mat4& transform) {
   }
 }
 
-void appendMesh(Mesh& mesh, const Mesh& other) {
-  auto base = uint32_t(mesh.positions.size());
-  mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
-  mesh.normals.insert(mesh.normals.end(), other.normals.begin(), other.normals.end());
-  mesh.uvs.insert(mesh.uvs.end(), other.uvs.begin(), other.uvs.end());
-  mesh.tangents.insert(mesh.tangents.end(), other.tangents.begin(), other.tangents.end());
-  for (uint32_t i : other.indices) mesh.indices.push_back(base + i);
-}
-
 }  // namespace shadelab

@@ -37,7 +37,5 @@ void computeNormals(Mesh& mesh);
 void computeTangents(Mesh& mesh);
 // Applies a transform to positions, normals and tangents (normals by the inverse transpose).
 void transformMesh(Mesh& mesh, const glm::mat4& transform);
-// Appends `other` (its indices offset); both must carry the same attributes.
-void appendMesh(Mesh& mesh, const Mesh& other);
 
 }  // namespace shadelab

@@ -72,7 +72,8 @@ class PreScan {
     } else if (key == "mtllib") {
       for (size_t i = 1; i < words.size(); ++i) {
         fs::path p = fs::path(baseDir_) / std::string(words[i]);
-        if (!fs::is_regular_file(p))
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec))
           return makeError("{}:{}: material library '{}' not found (looked for {})", name_, n,
                            words[i], p.string());
       }
