@@ -26,7 +26,11 @@ int main(int argc, char** argv) {
   cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
   cmd->add_option("--msaa", render.msaa, "samples per pixel (1 = off)")->capture_default_str();
-  cmd->add_option("--set", render.sets, "set a parameter: --set name=value (repeatable)");
+  // One value per --set, so `render --set k=v diffuse` leaves the scene name alone.
+  cmd->add_option("--set", render.sets, "set a parameter: --set name=value (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--shader-dir", render.shaderDir,
                   "shader folder (default: found next to the binary)");
   cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");

@@ -49,6 +49,7 @@ if [ -f "$tmp/d.png" ] && is_png "$tmp/d.png"; then ok; else bad "render diffuse
 expect_success "ppm output" render diffuse -o "$tmp/d.ppm" --size 32x18 --msaa 1
 if [ "$(head -c 2 "$tmp/d.ppm")" = "P6" ]; then ok; else bad "ppm header"; fi
 expect_success "render with an OBJ mesh" render diffuse -o "$tmp/cube.png" --size 32x18 --set "mesh=$root/tests/data/obj/cube.obj"
+expect_success "--set before the scene name" render --set exposure=2 --set spin=0 diffuse -o "$tmp/s.png" --size 32x18
 expect_success "render --all" render --all -o "$tmp/all" --size 64x36
 for f in diffuse.png scenegraph.png contact-sheet.png; do
   if is_png "$tmp/all/$f"; then ok; else bad "render --all did not write $f"; fi
