@@ -27,7 +27,8 @@ struct RenderOptions {
   bool glDebug = false;
 };
 
-int runList(bool verbose);
+// Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
+int runList(const std::string& scene, bool verbose);
 int runRender(const RenderOptions& options);
 
 // A grid of labelled thumbnails, one per (name, image).

@@ -9,8 +9,13 @@
 
 namespace shadelab {
 
-int runList(bool verbose) {
+int runList(const std::string& scene, bool verbose) {
+  if (!scene.empty() && !findDemo(scene)) {
+    fmt::print(stderr, "shadelab: unknown scene '{}' (see `shadelab list`)\n", scene);
+    return kExitUsage;
+  }
   for (const Demo& demo : demos()) {
+    if (!scene.empty() && demo.name != scene) continue;
     fmt::print("{:<12} {}\n", demo.name, demo.description);
     if (!verbose) continue;
     Params params = demoParams(demo);

@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "help for every command");
 
   bool verbose = true;
+  std::string listScene;
   CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
+  list->add_option("scene", listScene, "only this scene");
   list->add_flag("!--brief", verbose, "names and descriptions only");
 
   RenderOptions render;
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "shadelab: %s (see --help)\n", e.what());
     return kExitUsage;
   }
-  if (*list) return runList(verbose);
+  if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   return kExitUsage;
 }

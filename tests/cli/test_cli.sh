@@ -43,6 +43,13 @@ done
 if "$bin" list >"$tmp/out" && grep -q '^diffuse' "$tmp/out" && grep -q '^scenegraph' "$tmp/out" &&
   grep -q 'exposure' "$tmp/out" && grep -q 'mesh' "$tmp/out"; then ok; else bad "list"; fi
 
+if "$bin" list scenegraph >"$tmp/out" && ! grep -q '^diffuse' "$tmp/out" && grep -q 'target.radius' "$tmp/out"; then
+  ok
+else
+  bad "list scenegraph"
+fi
+expect_error "list of an unknown scene" "unknown scene 'nope'" list nope
+
 # A real render, small; from another working directory, so the shaders are found by the binary.
 (cd "$tmp" && "$bin" render diffuse -o d.png --size 64x36 --time 0.5 >/dev/null 2>"$tmp/err")
 if [ -f "$tmp/d.png" ] && is_png "$tmp/d.png"; then ok; else bad "render diffuse: $(cat "$tmp/err")"; fi
