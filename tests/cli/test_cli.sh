@@ -2,7 +2,7 @@
 # The command line as a user meets it: exit codes, one-line errors, nothing half-written.
 # Usage: test_cli.sh path/to/shadelab
 set -u
-bin="$1"
+bin="$(realpath "$1")"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
