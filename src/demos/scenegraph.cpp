@@ -15,8 +15,10 @@ namespace shadelab {
 
 namespace {
 
-const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);  // the head's pivot, in body space
-const float kHeadRadius = 0.35f;          // the head sits this far above its pivot
+const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);       // the head's pivot, in body space
+const float kHeadRadius = 0.35f;               // the head sits this far above its pivot
+const glm::vec3 kShoulder(0.62f, 1.9f, 0.0f);  // joints, each in its parent's space
+const glm::vec3 kElbow(0.0f, -0.8f, 0.0f);
 
 glm::mat4 translate(glm::vec3 v) {
   return glm::translate(glm::mat4(1.0f), v);
@@ -75,7 +77,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                 .local = translate({0, -0.4f, 0}) * scale({0.22f, 0.8f, 0.22f}),
                 .mesh = cube,
                 .material = cloth});
-  elbow.local = translate({0.0f, -0.8f, 0.0f});
   shoulder.add(std::move(elbow));
 
   Node body{.name = "body"};
@@ -97,13 +98,12 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
             .mesh = cube,
             .material = glow});
   body.add(std::move(head));
-  shoulder.local = translate({0.62f, 1.9f, 0.0f});
   body.add(std::move(shoulder));
   scene.root.add(std::move(body));
 
   scene.root.add({.name = "target", .mesh = sphere, .material = glow});
   applyCommonParams(scene, p);
-  return scene;
+  return scene;  // the joints are posed by animate()
 }
 
 glm::vec3 targetPosition(const Params& p, float t) {
@@ -116,12 +116,12 @@ void animate(Scene& scene, const Params& p, float time) {
   float t = time * p.getFloat("speed");
   glm::vec3 target = targetPosition(p, t);
   Node& body = *findNode(scene.root, "body");
-  body.local = translate({0.0f, 0.0f, 0.0f}) * rotate(0.4f * std::sin(0.5f * t), {0, 1, 0});
-  findNode(scene.root, "shoulder")->local = translate({0.62f, 1.9f, 0.0f}) *
+  body.local = rotate(0.4f * std::sin(0.5f * t), {0, 1, 0});
+  findNode(scene.root, "shoulder")->local = translate(kShoulder) *
                                             rotate(0.5f + 0.35f * std::sin(2.0f * t), {0, 0, 1}) *
                                             rotate(0.3f * std::sin(1.1f * t), {1, 0, 0});
   findNode(scene.root, "elbow")->local =
-      translate({0.0f, -0.8f, 0.0f}) * rotate(-0.9f + 0.4f * std::sin(2.0f * t), {1, 0, 0});
+      translate(kElbow) * rotate(-0.9f + 0.4f * std::sin(2.0f * t), {1, 0, 0});
   findNode(scene.root, "target")->local = translate(target) * scale(glm::vec3(0.15f));
 
   // The "Operations" slide, in body space: 1. translate the head down onto its pivot,

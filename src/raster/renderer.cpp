@@ -61,18 +61,25 @@ Result<Program> Renderer::loadProgram(const std::string& shader) const {
       {.shaderDir = desc_.shaderDir, .vertex = shader + ".vert", .fragment = shader + ".frag"});
 }
 
-Result<void> Renderer::upload(const Scene& scene) {
+Result<std::map<std::string, Program>> Renderer::loadPrograms(
+    const std::vector<std::string>& shaders) const {
   std::map<std::string, Program> programs;
-  // Nodes without a material draw with the default one.
-  std::vector<std::string> shaders = {Material{}.shader};
-  for (const Material& m : scene.materials) shaders.push_back(m.shader);
   for (const std::string& shader : shaders) {
     if (programs.count(shader)) continue;
     auto program = loadProgram(shader);
     if (!program) return program.error();
     programs.emplace(shader, std::move(*program));
   }
-  programs_ = std::move(programs);
+  return programs;
+}
+
+Result<void> Renderer::upload(const Scene& scene) {
+  // Nodes without a material draw with the default one.
+  std::vector<std::string> shaders = {Material{}.shader};
+  for (const Material& m : scene.materials) shaders.push_back(m.shader);
+  auto programs = loadPrograms(shaders);
+  if (!programs) return programs.error();
+  programs_ = std::move(*programs);
   meshes_.clear();
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(GpuMesh::create(mesh));
   textures_.clear();
@@ -82,16 +89,13 @@ Result<void> Renderer::upload(const Scene& scene) {
 }
 
 Result<void> Renderer::reloadShaders() {
-  std::map<std::string, Program> programs;
-  for (const auto& [shader, old] : programs_) {
-    auto program = loadProgram(shader);
-    if (!program) return program.error();
-    programs.emplace(shader, std::move(*program));
-  }
-  auto post = loadProgram("post");
-  if (!post) return post.error();
-  programs_ = std::move(programs);
-  post_ = std::move(*post);
+  std::vector<std::string> shaders = {"post"};
+  for (const auto& [shader, program] : programs_) shaders.push_back(shader);
+  auto programs = loadPrograms(shaders);
+  if (!programs) return programs.error();
+  post_ = std::move(programs->at("post"));
+  programs->erase("post");
+  programs_ = std::move(*programs);
   return {};
 }
 

@@ -53,6 +53,9 @@ class Renderer {
 
  private:
   Result<Program> loadProgram(const std::string& shader) const;
+  // Every named program, or the first error (then nothing changes).
+  Result<std::map<std::string, Program>> loadPrograms(
+      const std::vector<std::string>& shaders) const;
   void passOpaque(const Scene& scene);
   void passPost();
   void drawNode(const Scene& scene, const Node& node, const glm::mat4& world,
