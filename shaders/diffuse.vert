@@ -7,6 +7,7 @@ layout(location = 2) in vec2 vUV;
 uniform mat4 transform;      // full transform: model space to screen space
 uniform mat4 toWorld;        // model space to world space
 uniform mat3 normalToWorld;  // inverse transpose of toWorld: right under non-uniform scale too
+uniform vec4 clipPlane;      // world space; the mirror pass cuts what lies in front of the mirror
 
 out vec4 worldPos;
 out vec4 normal;
@@ -18,4 +19,5 @@ void main() {
   // Slide 25 writes toWorld * vec4(vNormal, 0), which holds for rotation and uniform scale only.
   normal = vec4(normalToWorld * vNormal, 0.0);
   uv = vUV;
+  gl_ClipDistance[0] = dot(clipPlane, worldPos);
 }

@@ -13,9 +13,11 @@ target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIV
 
 add_library(shadelab_scene STATIC
   scene/camera.cpp
+  scene/environment.cpp
   scene/mesh.cpp
   scene/node.cpp
   scene/obj.cpp
+  scene/plane.cpp
   scene/procedural.cpp
   scene/shapes.cpp
   scene/teapot.cpp
@@ -25,6 +27,7 @@ target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader:
 add_library(shadelab_gpu STATIC
   gpu/buffer.cpp
   gpu/context.cpp
+  gpu/cubemap.cpp
   gpu/context_egl.cpp
   gpu/context_glfw.cpp
   gpu/debug.cpp
@@ -37,12 +40,16 @@ target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE
 
 add_library(shadelab_raster STATIC
   raster/renderer.cpp
+  raster/renderer_mirror.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
 add_library(shadelab_demos STATIC
   demos/common.cpp
   demos/diffuse.cpp
+  demos/envmap.cpp
+  demos/mirror.cpp
+  demos/phong.cpp
   demos/registry.cpp
   demos/scenegraph.cpp
 )

@@ -49,27 +49,45 @@ void blit(const Image8& src, Image8& dst, int x0, int y0) {
   }
 }
 
-Image8 halve(const Image8& src, bool srgb) {
-  Image8 out =
-      Image8::create(std::max(1, src.width / 2), std::max(1, src.height / 2), src.channels);
+namespace {
+
+// Each output pixel is the mean of its 2x2 (or 2x1, 1x2) source block, as `mean` computes it.
+template <class T, class Mean>
+ImageT<T> halveBlocks(const ImageT<T>& src, Mean mean) {
+  ImageT<T> out =
+      ImageT<T>::create(std::max(1, src.width / 2), std::max(1, src.height / 2), src.channels);
   int fx = src.width > 1 ? 2 : 1, fy = src.height > 1 ? 2 : 1;
-  for (int y = 0; y < out.height; ++y) {
-    for (int x = 0; x < out.width; ++x) {
+  T block[4];
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
       for (int c = 0; c < src.channels; ++c) {
-        bool decode = srgb && c < 3;
-        float sum = 0.0f;
+        int n = 0;
         for (int dy = 0; dy < fy; ++dy)
-          for (int dx = 0; dx < fx; ++dx) {
-            uint8_t v = src.at(x * fx + dx, y * fy + dy)[c];
-            sum += decode ? srgb8ToLinear(v) : float(v) / 255.0f;
-          }
-        float mean = sum / float(fx * fy);
-        out.at(x, y)[c] = decode ? linearToSrgb8(mean)
-                                 : uint8_t(std::lround(std::clamp(mean, 0.0f, 1.0f) * 255.0f));
+          for (int dx = 0; dx < fx; ++dx) block[n++] = src.at(x * fx + dx, y * fy + dy)[c];
+        out.at(x, y)[c] = mean(block, n, c);
       }
-    }
-  }
   return out;
+}
+
+}  // namespace
+
+Image8 halve(const Image8& src, bool srgb) {
+  return halveBlocks(src, [srgb](const uint8_t* v, int n, int c) {
+    bool decode = srgb && c < 3;
+    float sum = 0.0f;
+    for (int i = 0; i < n; ++i) sum += decode ? srgb8ToLinear(v[i]) : float(v[i]) / 255.0f;
+    float mean = sum / float(n);
+    return decode ? linearToSrgb8(mean)
+                  : uint8_t(std::lround(std::clamp(mean, 0.0f, 1.0f) * 255.0f));
+  });
+}
+
+ImageF halve(const ImageF& src) {
+  return halveBlocks(src, [](const float* v, int n, int) {
+    float sum = 0.0f;
+    for (int i = 0; i < n; ++i) sum += v[i];
+    return sum / float(n);
+  });
 }
 
 Image8 resize(const Image8& src, int width, int height) {

@@ -56,6 +56,7 @@ void blit(const Image8& src, Image8& dst, int x, int y);
 // Half the size in each direction (at least 1 px), each pixel the mean of its 2x2 (or 2x1, 1x2)
 // source block; with `srgb`, averaged in linear light (alpha, channel 3, always linearly).
 Image8 halve(const Image8& src, bool srgb);
+ImageF halve(const ImageF& src);
 
 // Box-filtered downscale to the given size (each output pixel averages its source footprint).
 Image8 resize(const Image8& src, int width, int height);

@@ -2,8 +2,12 @@
 #include "demos/common.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <map>
 
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/image_io.h"
@@ -17,9 +21,18 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
   p.addVec3("camera.target", d.target, -1000.0f, 1000.0f, "point the camera looks at");
   p.addVec3("camera.up", {0.0f, 1.0f, 0.0f}, -1.0f, 1.0f, "camera up direction (need not be unit)");
   p.addFloat("camera.fov", d.fov, 0.05f, 3.0f, "vertical field of view, radians");
-  p.addVec3("light0.pos", d.lightPos, -1000.0f, 1000.0f, "point light position, world space");
-  p.addColor("light0.color", d.lightColor, 1000.0f, "point light intensity (linear RGB)");
-  p.addBool("light0.on", true, "point light on/off");
+  assert(d.lights.size() <= size_t(kMaxLights));
+  for (size_t i = 0; i < d.lights.size(); ++i) {
+    const LightDefaults& l = d.lights[i];
+    std::string n = fmt::format("light{}.", i);
+    p.addVec3(n + "pos", l.position, -1000.0f, 1000.0f, "point light position, world space");
+    p.addColor(n + "color", l.color, 1000.0f,
+               d.specular ? "point light diffuse intensity (linear RGB)"
+                          : "point light intensity (linear RGB)");
+    if (d.specular)
+      p.addColor(n + "specular", l.color, 1000.0f, "point light specular intensity (linear RGB)");
+    p.addBool(n + "on", l.on, "point light on/off");
+  }
   p.addFloat("exposure", d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
   p.addPath("mesh", "OBJ file shown instead of the teapot (empty: Newell's teapot)");
 }
@@ -29,10 +42,42 @@ void applyCommonParams(Scene& scene, const Params& p) {
   scene.camera.target = p.getVec3("camera.target");
   scene.camera.up = p.getVec3("camera.up");
   scene.camera.fovY = p.getFloat("camera.fov");
-  if (scene.lights.empty()) scene.lights.emplace_back();
-  scene.lights[0].position = p.getVec3("light0.pos");
-  scene.lights[0].color = p.getVec3("light0.color") * p.getFloat("exposure");
-  scene.lights[0].enabled = p.getBool("light0.on");
+  float exposure = p.getFloat("exposure");
+  scene.lights.clear();
+  for (int i = 0; i < kMaxLights; ++i) {
+    std::string n = fmt::format("light{}.", i);
+    if (!p.has(n + "pos")) break;
+    PointLight& l = scene.lights.emplace_back();
+    l.position = p.getVec3(n + "pos");
+    l.color = p.getVec3(n + "color") * exposure;
+    l.specular =
+        (p.has(n + "specular") ? p.getVec3(n + "specular") : p.getVec3(n + "color")) * exposure;
+    l.enabled = p.getBool(n + "on");
+  }
+}
+
+void declareSkyParams(Params& p) {
+  p.addPath("sky.file",
+            "sky: a 2:1 equirectangular .hdr/.png, or six faces as a pattern with '*' for "
+            "px nx py ny pz nz (empty: procedural)");
+  p.addVec3("sky.sun", SkyDesc{}.sunDirection, -1.0f, 1.0f,
+            "direction toward the procedural sky's sun");
+  p.addFloat("sky.intensity", 1.0f, 0.0f, 100.0f, "multiplies the sky's radiance");
+}
+
+Result<void> applySkyParams(Scene& scene, const Params& p) {
+  const std::string& file = p.getString("sky.file");
+  if (file.empty()) {
+    glm::vec3 sun = p.getVec3("sky.sun");
+    if (!(glm::length(sun) > 0.0f)) return makeError("sky.sun: must not be the zero vector");
+    scene.environment = createSky({.sunDirection = sun});
+  } else {
+    auto env = loadEnvironment(file);
+    if (!env) return makeError("sky.file: {}", env.error().message);
+    scene.environment = std::move(*env);
+  }
+  scene.environment.intensity = p.getFloat("sky.intensity");
+  return {};
 }
 
 Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
@@ -81,6 +126,25 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
               .material = mat});
   }
   return node;
+}
+
+Node withMaterials(Scene& scene, const Node& node, const std::function<void(Material&)>& edit) {
+  Node copy = node;
+  std::map<int, int> remap;  // old material -> its edited copy
+  std::function<void(Node&)> visit = [&](Node& n) {
+    if (n.material >= 0) {
+      auto [it, fresh] = remap.emplace(n.material, 0);
+      if (fresh) {
+        Material m = scene.materials[size_t(n.material)];
+        edit(m);
+        it->second = scene.addMaterial(std::move(m));
+      }
+      n.material = it->second;
+    }
+    for (Node& child : n.children) visit(child);
+  };
+  visit(copy);
+  return copy;
 }
 
 Result<int> addTextureParam(Scene& scene, const Params& params, const std::string& param,

@@ -11,21 +11,31 @@
 
 namespace shadelab {
 
+struct LightDefaults {
+  glm::vec3 position{0.0f, 10.0f, 0.0f};
+  glm::vec3 color{10.0f, 10.0f, 8.0f};  // slide 27
+  bool on = true;
+};
+
 // Defaults a demo gives the common Params.
 struct CommonDefaults {
   glm::vec3 eye{0.0f, 2.6f, 4.2f};
   glm::vec3 target{0.0f, 0.7f, 0.0f};
-  float fov = 1.2f;  // radians, the course template's
-  glm::vec3 lightPos{0.0f, 10.0f, 0.0f};
-  glm::vec3 lightColor{10.0f, 10.0f, 8.0f};  // slide 27
+  float fov = 1.2f;                                       // radians, the course template's
+  std::vector<LightDefaults> lights = {LightDefaults{}};  // light0, light1, ...
+  bool specular = false;  // the lights get a separate specular color (Phong scenes)
   float exposure = 5.0f;
 };
 
-// camera.eye, camera.target, camera.up, camera.fov, light0.pos, light0.color, light0.on,
-// exposure, mesh.
+// camera.eye, camera.target, camera.up, camera.fov; for each light N: lightN.pos, lightN.color,
+// lightN.on (and lightN.specular with `specular`); exposure; mesh.
 void declareCommonParams(Params& params, const CommonDefaults& defaults = {});
-// Camera and light 0 from the Params (light color times exposure).
+// Camera and lights from the Params (light colors times exposure).
 void applyCommonParams(Scene& scene, const Params& params);
+
+// sky.file, sky.sun, sky.intensity: the environment, procedural unless a file is named.
+void declareSkyParams(Params& params);
+Result<void> applySkyParams(Scene& scene, const Params& params);
 
 // The object a demo shows: Newell's teapot scaled by `scale`, or the OBJ named by the `mesh`
 // Param, fitted to the teapot's size and set on y = 0. Its parts use `material` unless the OBJ
@@ -33,6 +43,10 @@ void applyCommonParams(Scene& scene, const Params& params);
 Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
                             float scale, const Material& material,
                             std::vector<std::string>& warnings);
+
+// A copy of `node` whose every material is a new copy, changed by `edit`: the same meshes with
+// other materials (a row of teapots of different exponents).
+Node withMaterials(Scene& scene, const Node& node, const std::function<void(Material&)>& edit);
 
 // Texture from the path Param `param`, or `fallback()` when it is empty. Returns its index.
 Result<int> addTextureParam(Scene& scene, const Params& params, const std::string& param,

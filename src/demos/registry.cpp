@@ -6,9 +6,13 @@ namespace shadelab {
 
 Demo diffuseDemo();
 Demo scenegraphDemo();
+Demo phongDemo();
+Demo envmapDemo();
+Demo mirrorDemo();
 
 const std::vector<Demo>& demos() {
-  static const std::vector<Demo> all = {diffuseDemo(), scenegraphDemo()};
+  static const std::vector<Demo> all = {diffuseDemo(), scenegraphDemo(), phongDemo(), envmapDemo(),
+                                        mirrorDemo()};
   return all;
 }
 

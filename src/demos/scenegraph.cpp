@@ -33,7 +33,7 @@ glm::mat4 rotate(float angle, glm::vec3 axis) {
 void declare(Params& p) {
   declareCommonParams(p, {.eye = {0.5f, 2.9f, 6.0f},
                           .target = {0.0f, 1.3f, 0.0f},
-                          .lightPos = {4.0f, 9.0f, 6.0f},
+                          .lights = {{.position = {4.0f, 9.0f, 6.0f}}},
                           .exposure = 8.0f});
   p.addFloat("speed", 1.0f, 0.0f, 10.0f, "animation speed");
   p.addFloat("target.radius", 3.0f, 0.5f, 20.0f, "radius of the target's orbit");

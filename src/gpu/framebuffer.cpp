@@ -85,6 +85,16 @@ Image8 Framebuffer::readPixels() const {
   return image;
 }
 
+ImageF Framebuffer::readPixelsLinear() const {
+  ImageF image = ImageF::create(width_, height_, 3);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_FLOAT, image.pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  flipVertical(image);
+  return image;
+}
+
 ScreenQuad ScreenQuad::create() {
   // x, y, u, v as a triangle strip.
   static constexpr std::array<float, 16> kVertices = {-1, -1, 0, 0, 1, -1, 1, 0,

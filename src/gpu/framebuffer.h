@@ -33,6 +33,8 @@ class Framebuffer {
   const Texture2D& colorTexture() const { return assert(samples_ == 1), color_; }
   // RGBA8 contents, top row first; single-sampled targets only (GL cannot read MSAA directly).
   Image8 readPixels() const;
+  // RGB as floats (linear HDR targets), top row first; single-sampled targets only.
+  ImageF readPixelsLinear() const;
 
   GLuint id() const { return name_.id(); }
   int width() const { return width_; }

@@ -1,9 +1,32 @@
-// Renderer: scene upload and the frame's passes.
+// Renderer: scene upload, per-view uniforms, and the opaque, sky and post passes.
 #include "raster/renderer.h"
 
+#include <array>
+
+#include <fmt/format.h>
 #include <glm/matrix.hpp>
 
 namespace shadelab {
+
+namespace {
+
+const Material kDefaultMaterial{};
+
+struct LightUniformNames {
+  std::string position, diffuse, specular;
+};
+const std::array<LightUniformNames, kMaxLights>& lightUniformNames() {
+  static const auto names = [] {
+    std::array<LightUniformNames, kMaxLights> n;
+    for (int i = 0; i < kMaxLights; ++i)
+      n[size_t(i)] = {fmt::format("lights[{}].position", i), fmt::format("lights[{}].diffuse", i),
+                      fmt::format("lights[{}].specular", i)};
+    return n;
+  }();
+  return names;
+}
+
+}  // namespace
 
 GpuMesh GpuMesh::create(const Mesh& mesh) {
   GpuMesh g;
@@ -47,12 +70,17 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
       {.width = desc.width, .height = desc.height, .colorFormat = GL_RGBA8, .depthStencil = false});
   if (!output) return output.error();
   r.output_ = std::move(*output);
-  auto post = r.loadProgram("post");
-  if (!post) return post.error();
-  r.post_ = std::move(*post);
+  auto programs = r.loadPrograms({"post", "sky"});
+  if (!programs) return programs.error();
+  r.post_ = std::move(programs->at("post"));
+  r.sky_ = std::move(programs->at("sky"));
   r.quad_ = ScreenQuad::create();
   Image8 white = Image8::create(1, 1, 3, 255);
   r.white_ = Texture2D::create({.image = &white, .mipmaps = false});
+  ImageF black = ImageF::create(1, 1, 3, 0.0f);
+  r.black_ = Cubemap::create({.faces = {&black, &black, &black, &black, &black, &black}});
+  // Reflections cross cube faces at every angle: filter across their edges.
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   return r;
 }
 
@@ -74,86 +102,199 @@ Result<std::map<std::string, Program>> Renderer::loadPrograms(
 }
 
 Result<void> Renderer::upload(const Scene& scene) {
+  if (scene.lights.size() > size_t(kMaxLights))
+    return makeError("the scene has {} lights; the rasterizer draws at most {}",
+                     scene.lights.size(), kMaxLights);
+  // Mirrors need flat meshes; find their planes before anything changes.
+  std::vector<Plane> planes(scene.meshes.size());
+  int mirrors = 0;
+  std::string failure;
+  traverse(scene.root, [&](const Node& node, const glm::mat4&) {
+    if (node.mesh < 0 || node.material < 0 || !failure.empty()) return;
+    if (!scene.materials[size_t(node.material)].planarMirror) return;
+    ++mirrors;
+    auto plane = meshPlane(scene.meshes[size_t(node.mesh)]);
+    if (!plane)
+      failure = fmt::format("node '{}': {}", node.name, plane.error().message);
+    else
+      planes[size_t(node.mesh)] = *plane;
+  });
+  if (!failure.empty()) return makeError("{}", failure);
+  if (mirrors > 255)
+    return makeError("the scene has {} planar mirrors; the stencil buffer tells 255 apart",
+                     mirrors);
+  if (mirrors > 0 && scene.mirrorMethod == MirrorMethod::Texture)
+    if (auto r = ensureReflectionTarget(); !r) return r.error();
+
   // Nodes without a material draw with the default one.
-  std::vector<std::string> shaders = {Material{}.shader};
+  std::vector<std::string> shaders = {kDefaultMaterial.shader};
   for (const Material& m : scene.materials) shaders.push_back(m.shader);
   auto programs = loadPrograms(shaders);
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
   meshes_.clear();
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(GpuMesh::create(mesh));
+  meshPlanes_ = std::move(planes);
   textures_.clear();
   for (const Texture& t : scene.textures)
     textures_.push_back(Texture2D::create({.image = &t.image, .srgb = t.srgb}));
+  hasEnvironment_ = !scene.environment.empty();
+  environment_ = Cubemap();
+  if (hasEnvironment_) {
+    std::array<const ImageF*, 6> faces;
+    for (size_t f = 0; f < 6; ++f) faces[f] = &scene.environment.faces[f];
+    environment_ = Cubemap::create({.faces = faces});
+  }
+  return {};
+}
+
+Result<void> Renderer::ensureReflectionTarget() {
+  if (reflection_.id()) return {};
+  if (desc_.msaa > 1) {
+    auto msaa =
+        Framebuffer::create({.width = desc_.width, .height = desc_.height, .samples = desc_.msaa});
+    if (!msaa) return msaa.error();
+    reflectionMsaa_ = std::move(*msaa);
+  }
+  auto target = Framebuffer::create(
+      {.width = desc_.width, .height = desc_.height, .depthStencil = desc_.msaa == 1});
+  if (!target) return target.error();
+  reflection_ = std::move(*target);
   return {};
 }
 
 Result<void> Renderer::reloadShaders() {
-  std::vector<std::string> shaders = {"post"};
+  std::vector<std::string> shaders = {"post", "sky"};
   for (const auto& [shader, program] : programs_) shaders.push_back(shader);
   auto programs = loadPrograms(shaders);
   if (!programs) return programs.error();
   post_ = std::move(programs->at("post"));
+  sky_ = std::move(programs->at("sky"));
   programs->erase("post");
+  programs->erase("sky");
   programs_ = std::move(*programs);
   return {};
 }
 
+std::vector<Renderer::Drawable> Renderer::collect(const Scene& scene) const {
+  std::vector<Drawable> drawables;
+  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
+    if (node.mesh < 0) return;
+    assert(size_t(node.mesh) < meshes_.size() && "upload() the scene before render()");
+    const Material* m =
+        node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefaultMaterial;
+    Drawable d{.node = &node, .world = world, .material = m, .mirror = m->planarMirror};
+    if (d.mirror) d.plane = transformPlane(meshPlanes_[size_t(node.mesh)], world);
+    drawables.push_back(d);
+  });
+  return drawables;
+}
+
 void Renderer::render(const Scene& scene) {
-  passOpaque(scene);
+  RenderView direct{.view = scene.camera.view(),
+                    .projection = scene.camera.projection(float(desc_.width) / float(desc_.height)),
+                    .eye = scene.camera.eye};
+  std::vector<Drawable> drawables = collect(scene);
+  hdr_.bind();
+  glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  // Newell's teapot is open (lid gap, spout), so nothing is culled: the shaders light back faces
+  // with the flipped normal.
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
+  white_.bind(kUnitReflection);
+  passMirrors(scene, direct, drawables);
+  setViewUniforms(scene, direct);
+  passOpaque(direct, drawables);
+  passSky(scene, direct);
+  glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
   passPost();
 }
 
-// Opaque geometry in linear HDR. Newell's teapot is open (lid gap, spout), so nothing is culled:
-// the shaders light back faces with the flipped normal.
-void Renderer::passOpaque(const Scene& scene) {
-  hdr_.bind();
-  glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glm::mat4 viewProj =
-      scene.camera.projection(float(desc_.width) / float(desc_.height)) * scene.camera.view();
-
-  // The lecture's single world-space light: the first one that is on (or a black one).
-  PointLight light{.color = glm::vec3(0.0f)};
+// Per view: lights (the enabled ones, mirrored with the world), camera, clip plane, samplers.
+void Renderer::setViewUniforms(const Scene& scene, const RenderView& view) {
+  std::vector<PointLight> lights;
   for (const PointLight& l : scene.lights)
-    if (l.enabled) {
-      light = l;
-      break;
+    if (l.enabled && lights.size() < size_t(kMaxLights)) {
+      lights.push_back(l);
+      lights.back().position = glm::vec3(view.mirror * glm::vec4(l.position, 1.0f));
     }
+  // Slide 27's single light: the first one that is on (or a black one).
+  PointLight first = lights.empty() ? PointLight{.color = glm::vec3(0.0f)} : lights[0];
+  const auto& names = lightUniformNames();
   for (auto& [name, program] : programs_) {
     program.bind();
-    program.set("lightPos", light.position);
-    program.set("lightColor", light.color);
-    program.set("cameraPos", scene.camera.eye);
+    program.set("lightPos", first.position);
+    program.set("lightColor", first.color);
+    program.set("lightCount", int(lights.size()));
+    for (size_t i = 0; i < lights.size(); ++i) {
+      program.set(names[i].position, lights[i].position);
+      program.set(names[i].diffuse, lights[i].color);
+      program.set(names[i].specular, lights[i].specular);
+    }
+    program.set("ambient", scene.ambient);
+    program.set("cameraPos", view.eye);
+    program.set("clipPlane", view.clipPlane);
+    program.set("viewportSize", glm::vec2(desc_.width, desc_.height));
+    program.set("environmentIntensity", hasEnvironment_ ? scene.environment.intensity : 0.0f);
+    program.set("pixels", kUnitTexture);
+    program.set("environment", kUnitEnvironment);
+    program.set("reflection", kUnitReflection);
   }
-  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
-    drawNode(scene, node, world, viewProj);
-  });
-  glDisable(GL_DEPTH_TEST);
 }
 
-void Renderer::drawNode(const Scene& scene, const Node& node, const glm::mat4& world,
-                        const glm::mat4& viewProj) {
-  if (node.mesh < 0) return;
-  assert(size_t(node.mesh) < meshes_.size() && "upload() the scene before render()");
-  const Material& material =
-      node.material >= 0 ? scene.materials[size_t(node.material)] : Material{};
+// Opaque geometry in linear HDR. In the direct view the mirrors are skipped (passMirrors drew
+// them); in a mirror's view every other mirror is an opaque surface.
+void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& drawables) {
+  bool reflected = view.skipNode >= 0;
+  for (size_t i = 0; i < drawables.size(); ++i) {
+    if (int(i) == view.skipNode || (drawables[i].mirror && !reflected)) continue;
+    draw(drawables[i], view, 2);
+  }
+}
+
+// mirrorMode (shaders/mirror.frag): 0 = surface over the stencil reflection, 1 = surface mixed
+// with the reflection texture, 2 = the surface alone.
+void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
+  const Material& material = *d.material;
   auto it = programs_.find(material.shader);
   assert(it != programs_.end() && "upload() the scene after changing its materials");
   Program& program = it->second;
   program.bind();
-  program.set("transform", viewProj * world);
+  glm::mat4 world = view.mirror * d.world;
+  program.set("transform", view.projection * view.view * world);
   program.set("toWorld", world);
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
   program.set("materialColor", material.color);
+  program.set("specularColor", material.specular);
+  program.set("shininess", material.shininess);
+  program.set("blinnPhong", int(material.blinnPhong));
+  program.set("reflectivity", material.reflectivity);
+  program.set("fresnel", int(material.fresnel));
+  program.set("transmission", material.transmission);
+  program.set("ior", material.ior);
+  program.set("mirrorMode", mirrorMode);
   assert(material.texture < int(textures_.size()));
-  const Texture2D& texture = material.texture >= 0 ? textures_[size_t(material.texture)] : white_;
-  texture.bind(0);
-  program.set("pixels", 0);
-  meshes_[size_t(node.mesh)].draw();
+  (material.texture >= 0 ? textures_[size_t(material.texture)] : white_).bind(kUnitTexture);
+  meshes_[size_t(d.node->mesh)].draw();
+}
+
+// The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its
+// view direction (mirrored in a mirror's view).
+void Renderer::passSky(const Scene& scene, const RenderView& view) {
+  if (!hasEnvironment_) return;
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  sky_.bind();
+  glm::mat4 rotation = glm::mat4(glm::mat3(view.view * view.mirror));
+  sky_.set("skyTransform", glm::inverse(view.projection * rotation));
+  sky_.set("environmentIntensity", scene.environment.intensity);
+  sky_.set("environment", kUnitEnvironment);
+  quad_.draw();
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 }
 
 // Resolved linear HDR -> output: clamp and sRGB-encode (shaders/post.frag).
@@ -168,6 +309,10 @@ void Renderer::passPost() {
 
 Image8 Renderer::readback() const {
   return convertChannels(output_.readPixels(), 3);
+}
+
+ImageF Renderer::readbackLinear() const {
+  return (desc_.msaa > 1 ? resolved_ : hdr_).readPixelsLinear();
 }
 
 }  // namespace shadelab

@@ -1,4 +1,5 @@
-// The rasterizer: uploads a Scene and draws it as a sequence of passes (opaque -> post).
+// The rasterizer: uploads a Scene and draws it as a sequence of passes
+// (mirrors -> opaque -> sky -> post).
 #pragma once
 
 #include <map>
@@ -8,9 +9,11 @@
 #include "base/error.h"
 #include "base/image.h"
 #include "gpu/buffer.h"
+#include "gpu/cubemap.h"
 #include "gpu/framebuffer.h"
 #include "gpu/program.h"
 #include "gpu/texture.h"
+#include "scene/plane.h"
 #include "scene/scene.h"
 
 namespace shadelab {
@@ -31,13 +34,26 @@ struct GpuMesh {
   void draw() const;
 };
 
+// What one sub-pass draws with: the camera, and for a mirror's reflection the mirroring of the
+// world and the clip plane that keeps only what lies behind the mirror.
+struct RenderView {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::vec3 eye{0.0f};
+  glm::mat4 mirror{1.0f};           // world -> mirrored world (identity: the direct view)
+  glm::vec4 clipPlane{0, 0, 0, 1};  // world space; geometry where dot(plane, x) < 0 is cut
+  int skipNode = -1;                // a mirror does not reflect itself (index in drawables)
+};
+
 class Renderer {
  public:
-  // Needs a current GL context; fails on bad sizes, sample counts or post shaders.
+  // Needs a current GL context; fails on bad sizes, sample counts or post/sky shaders.
   static Result<Renderer> create(const RendererDesc& desc);
 
-  // Uploads meshes and textures and builds every program the materials name. Call again when the
-  // scene's meshes, textures or materials change; transforms, lights and camera may change freely.
+  // Uploads meshes, textures and the environment and builds every program the materials name.
+  // Call again when the scene's meshes, textures, materials or environment change; transforms,
+  // lights and camera may change freely. Fails on more than kMaxLights lights, or a planar
+  // mirror whose mesh is not flat.
   Result<void> upload(const Scene& scene);
   // Rebuilds every program from its files; on failure the old programs stay in use.
   Result<void> reloadShaders();
@@ -46,29 +62,59 @@ class Renderer {
   void render(const Scene& scene);
   // The last render, RGB8 sRGB, top row first.
   Image8 readback() const;
+  // The last render before the post pass: linear RGB, unclamped, top row first.
+  ImageF readbackLinear() const;
 
   int width() const { return desc_.width; }
   int height() const { return desc_.height; }
   const Framebuffer& output() const { return output_; }
 
  private:
+  // A node to draw this frame, with its world transform (flattened from the scene graph).
+  struct Drawable {
+    const Node* node;
+    glm::mat4 world;
+    const Material* material;
+    bool mirror;  // a planar mirror: drawn by passMirrors, not passOpaque
+    Plane plane;  // world space, mirrors only
+  };
+
+  // Texture units every program's samplers use: one sampler type per unit.
+  static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2;
+
   Result<Program> loadProgram(const std::string& shader) const;
   // Every named program, or the first error (then nothing changes).
   Result<std::map<std::string, Program>> loadPrograms(
       const std::vector<std::string>& shaders) const;
-  void passOpaque(const Scene& scene);
+  Result<void> ensureReflectionTarget();
+  std::vector<Drawable> collect(const Scene& scene) const;
+
+  void passMirrors(const Scene& scene, const RenderView& direct,
+                   const std::vector<Drawable>& drawables);
+  void drawReflection(const Scene& scene, const RenderView& direct,
+                      const std::vector<Drawable>& drawables, int mirror);
+  void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
+  void passSky(const Scene& scene, const RenderView& view);
   void passPost();
-  void drawNode(const Scene& scene, const Node& node, const glm::mat4& world,
-                const glm::mat4& viewProj);
+
+  void setViewUniforms(const Scene& scene, const RenderView& view);
+  void draw(const Drawable& d, const RenderView& view, int mirrorMode);
 
   RendererDesc desc_;
-  Framebuffer hdr_;       // multisampled when msaa > 1
-  Framebuffer resolved_;  // single-sampled copy of hdr_; only made when msaa > 1
-  Framebuffer output_;    // RGBA8, sRGB-encoded by the post pass
+  Framebuffer hdr_;             // multisampled when msaa > 1
+  Framebuffer resolved_;        // single-sampled copy of hdr_; only made when msaa > 1
+  Framebuffer output_;          // RGBA8, sRGB-encoded by the post pass
+  Framebuffer reflectionMsaa_;  // MirrorMethod::Texture: the mirrored scene, made on first use
+  Framebuffer reflection_;      // ... resolved into a texture the mirror samples
   ScreenQuad quad_;
   Program post_;
+  Program sky_;
   Texture2D white_;
+  Cubemap black_;  // bound when the scene has no environment
+  Cubemap environment_;
+  bool hasEnvironment_ = false;
   std::vector<GpuMesh> meshes_;
+  std::vector<Plane> meshPlanes_;  // by mesh: its plane where a planar mirror uses it
   std::vector<Texture2D> textures_;
   std::map<std::string, Program> programs_;  // by Material::shader
 };

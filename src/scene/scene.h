@@ -8,14 +8,19 @@
 
 #include "base/image.h"
 #include "scene/camera.h"
+#include "scene/environment.h"
 #include "scene/mesh.h"
 #include "scene/node.h"
 
 namespace shadelab {
 
+// The rasterizer draws with up to this many lights (a uniform array); the rest are an error.
+inline constexpr int kMaxLights = 8;
+
 struct PointLight {
   glm::vec3 position{0.0f, 10.0f, 0.0f};
-  glm::vec3 color{10.0f, 10.0f, 8.0f};  // radiant intensity; irradiance falls off as 1/d^2
+  glm::vec3 color{10.0f, 10.0f, 8.0f};     // diffuse intensity; irradiance falls off as 1/d^2
+  glm::vec3 specular{10.0f, 10.0f, 8.0f};  // specular intensity (Phong, slide 34)
   bool enabled = true;
   bool operator==(const PointLight&) const = default;
 };
@@ -27,11 +32,26 @@ struct Texture {
   bool operator==(const Texture&) const = default;
 };
 
+// One material model for every shader; each shader reads the fields its technique uses.
 struct Material {
   std::string shader = "diffuse";  // shaders/<shader>.vert + .frag
-  glm::vec3 color{1.0f};           // multiplies the texture (linear)
+  glm::vec3 color{1.0f};           // diffuse color; multiplies the texture (linear)
   int texture = -1;                // index into Scene::textures; -1: white
+  glm::vec3 specular{0.0f};        // Phong's specular color (slide 34)
+  float shininess = 32.0f;         // Phong's exponent alpha
+  bool blinnPhong = false;         // (N.H)^alpha instead of (R.L)^alpha
+  float reflectivity = 0.0f;       // mirror reflectance at normal incidence, 0..1
+  bool fresnel = false;            // Schlick: reflectance rises to 1 at grazing angles
+  float transmission = 0.0f;       // refraction: how much of the unreflected light is seen through
+  float ior = 1.5f;                // index of refraction for `transmission`
+  bool planarMirror = false;       // a flat mesh the renderer's mirror pass reflects the scene in
   bool operator==(const Material&) const = default;
+};
+
+// How the rasterizer draws planar mirrors (slides 38-42); the tracer needs no such choice.
+enum class MirrorMethod {
+  Stencil,  // mark the mirror's pixels, draw the reflected scene there, blend the surface on top
+  Texture,  // draw the reflected scene into a texture, which the mirror's surface looks up
 };
 
 struct Scene {
@@ -41,7 +61,10 @@ struct Scene {
   Node root{.name = "root"};
   std::vector<PointLight> lights;
   Camera camera;
-  glm::vec3 background{0.0f};  // linear clear color
+  glm::vec3 ambient{0.0f};     // Phong's ambient light (times the diffuse color)
+  Environment environment;     // the sky; empty: the background color, and black reflections
+  glm::vec3 background{0.0f};  // linear clear color when there is no environment
+  MirrorMethod mirrorMethod = MirrorMethod::Stencil;
 
   int addMesh(Mesh mesh) { return push(meshes, std::move(mesh)); }
   int addTexture(Texture texture) { return push(textures, std::move(texture)); }

@@ -1,0 +1,34 @@
+#version 330 core
+// Environment mapping: slide 43 — at the fragment we have V and N; reflect V about N (slide 37:
+// R = V - 2(V.N)N, V running from the eye) and look R up in the sky. Schlick's Fresnel mixes the
+// reflection with the Phong-lit surface; `transmission` lets a refracted ray look through the
+// surface (one interface, as for a thin shell: the ray does not exit again).
+#include "common/lights.glsl"
+#include "common/reflectance.glsl"
+
+in vec2 uv;
+in vec4 normal;
+in vec4 worldPos;
+
+uniform sampler2D pixels;
+uniform vec3 materialColor;
+uniform vec3 cameraPos;
+uniform samplerCube environment;  // the sky, linear HDR
+uniform float environmentIntensity;
+uniform float transmission;  // 0: opaque, 1: all the unreflected light is refracted sky
+uniform float ior;           // index of refraction
+
+out vec4 outputColor;
+
+vec3 sky(vec3 direction) {
+  return texture(environment, direction).rgb * environmentIntensity;
+}
+
+void main() {
+  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
+  vec3 V = normalize(cameraPos - worldPos.xyz);  // toward the eye
+  vec3 R = reflect(-V, N);
+  vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor);
+  if (transmission > 0.0) surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
+  outputColor = vec4(mix(surface, sky(R), reflectance(N, V)), 1.0);
+}

@@ -1,0 +1,34 @@
+#version 330 core
+// A planar mirror's surface (slides 38-42): Phong-lit, over the mirrored scene the renderer drew
+// behind it — in the frame buffer (stencil method) or in a texture (render-to-texture method).
+#include "common/lights.glsl"
+#include "common/reflectance.glsl"
+
+in vec2 uv;
+in vec4 normal;
+in vec4 worldPos;
+
+uniform sampler2D pixels;
+uniform vec3 materialColor;
+uniform vec3 cameraPos;
+uniform int mirrorMode;        // 0: blended over the stencil reflection, 1: mixed with the
+                               // reflection texture, 2: the surface alone (seen from behind)
+uniform sampler2D reflection;  // mode 1: the mirrored scene, screen-aligned
+uniform vec2 viewportSize;
+
+out vec4 outputColor;
+
+void main() {
+  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
+  vec3 V = normalize(cameraPos - worldPos.xyz);
+  vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor);
+  float F = reflectance(N, V);
+  if (mirrorMode == 0) {
+    outputColor = vec4(surface, 1.0 - F);  // blending: surface (1 - F) + reflection F
+  } else if (mirrorMode == 1) {
+    vec3 mirrored = texture(reflection, gl_FragCoord.xy / viewportSize).rgb;
+    outputColor = vec4(mix(surface, mirrored, F), 1.0);
+  } else {
+    outputColor = vec4(surface, 1.0);
+  }
+}

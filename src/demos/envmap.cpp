@@ -1,0 +1,89 @@
+// Scene `envmap` (slide 43): a mirror-finish teapot and a glass sphere floating in the sky; each
+// pixel reflects the view vector about the normal and looks the result up in the sky's cube map.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "demos/common.h"
+#include "demos/demo.h"
+#include "scene/shapes.h"
+
+namespace shadelab {
+
+namespace {
+
+void declareFinish(Params& p, const std::string& object, const std::string& finish,
+                   glm::vec3 color) {
+  p.addChoice(object + ".finish", finish, {"mirror", "fresnel", "glass"},
+              "mirror: constant reflectance; fresnel: Schlick, stronger at grazing angles; "
+              "glass: Fresnel reflection over refracted sky");
+  p.addFloat(object + ".reflectivity", 0.9f, 0.0f, 1.0f,
+             "reflectance facing the eye (mirror and fresnel finishes)");
+  p.addFloat(object + ".ior", 1.5f, 1.0f, 3.0f, "index of refraction (glass)");
+  p.addColor(object + ".color", color, 1.0f, "diffuse color under the reflection (linear)");
+}
+
+Material finishMaterial(const Params& p, const std::string& object) {
+  Material m{.shader = "envmap",
+             .color = p.getVec3(object + ".color"),
+             .specular = glm::vec3(0.5f),
+             .shininess = 200.0f,
+             .reflectivity = p.getFloat(object + ".reflectivity"),
+             .ior = p.getFloat(object + ".ior")};
+  const std::string& finish = p.getString(object + ".finish");
+  m.fresnel = finish != "mirror";
+  if (finish == "glass") {
+    float f0 = (m.ior - 1.0f) / (m.ior + 1.0f);
+    m.reflectivity = f0 * f0;  // 0.04 for ior 1.5
+    m.transmission = 1.0f;
+  }
+  return m;
+}
+
+void declare(Params& p) {
+  declareCommonParams(p, {.eye = {0.0f, 1.4f, 6.2f},
+                          .target = {0.2f, 0.8f, 0.0f},
+                          .fov = 0.9f,
+                          .lights = {{.position = {3.0f, 6.0f, 4.0f}}},
+                          .specular = true,
+                          .exposure = 3.0f});
+  declareSkyParams(p);
+  declareFinish(p, "teapot", "mirror", {0.05f, 0.05f, 0.05f});
+  declareFinish(p, "sphere", "glass", {0.0f, 0.0f, 0.0f});
+  p.addFloat("spin", 0.5f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
+}
+
+Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
+  Scene scene;
+  if (auto r = applySkyParams(scene, p); !r) return r.error();
+  auto hero = createHeroNode(scene, p, "teapot", 0.4f, finishMaterial(p, "teapot"), warnings);
+  if (!hero) return hero.error();
+  // An OBJ's own materials keep their colors and textures and take the finish.
+  scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
+  scene.root.add({.name = "sphere",
+                  .local = glm::translate(glm::mat4(1.0f), {1.9f, 0.9f, 0.3f}) *
+                           glm::scale(glm::mat4(1.0f), glm::vec3(0.9f)),
+                  .mesh = scene.addMesh(createSphere({.slices = 96, .stacks = 48})),
+                  .material = scene.addMaterial(finishMaterial(p, "sphere"))});
+  applyCommonParams(scene, p);
+  return scene;
+}
+
+void animate(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  if (Node* spinner = findNode(scene.root, "spinner"))
+    spinner->local = glm::translate(glm::mat4(1.0f), {-1.3f, 0.0f, 0.0f}) *
+                     glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
+}
+
+}  // namespace
+
+Demo envmapDemo() {
+  return {.name = "envmap",
+          .description =
+              "slide 43: a mirror teapot and a glass sphere in the sky, reflecting "
+              "(and refracting) a cube map",
+          .declare = declare,
+          .build = build,
+          .animate = animate};
+}
+
+}  // namespace shadelab

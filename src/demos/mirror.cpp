@@ -1,0 +1,130 @@
+// Scene `mirror` (slides 38-42): the teapot on a mirror floor, or before a wall mirror, in the
+// sky. The mirror is a hole through which a mirrored copy of the scene shows; the stencil method
+// and the render-to-texture method are one Param apart.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "demos/common.h"
+#include "demos/demo.h"
+#include "scene/procedural.h"
+#include "scene/shapes.h"
+
+namespace shadelab {
+
+namespace {
+
+glm::mat4 translate(glm::vec3 v) {
+  return glm::translate(glm::mat4(1.0f), v);
+}
+
+void declare(Params& p) {
+  declareCommonParams(p, {.eye = {0.0f, 2.3f, 5.6f},
+                          .target = {0.0f, 0.5f, 0.0f},
+                          .fov = 0.9f,
+                          .lights = {{.position = {3.0f, 6.0f, 4.0f}}},
+                          .specular = true,
+                          .exposure = 4.0f});
+  declareSkyParams(p);
+  p.addChoice("mirror.method", "stencil", {"stencil", "texture"},
+              "stencil: mark the mirror, draw the mirrored scene there; texture: render the "
+              "mirrored scene to a texture the mirror samples");
+  p.addChoice("mirror.placement", "floor", {"floor", "wall"},
+              "a mirror floor under the teapot, or a wall mirror behind it");
+  p.addFloat("mirror.size", 2.5f, 0.2f, 100.0f, "half the mirror's width");
+  p.addFloat("mirror.reflectivity", 0.85f, 0.0f, 1.0f, "reflectance facing the eye");
+  p.addBool("mirror.fresnel", false, "Schlick: the mirror reflects more at grazing angles");
+  p.addColor("mirror.color", {0.02f, 0.02f, 0.025f}, 1.0f, "the mirror surface's own color");
+  p.addColor("teapot.color", {0.55f, 0.12f, 0.08f}, 1.0f, "teapot diffuse color (linear)");
+  p.addFloat("spin", 0.6f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
+}
+
+Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
+  Scene scene;
+  if (auto r = applySkyParams(scene, p); !r) return r.error();
+  scene.mirrorMethod =
+      p.getString("mirror.method") == "texture" ? MirrorMethod::Texture : MirrorMethod::Stencil;
+  scene.ambient = glm::vec3(0.03f);
+  bool wall = p.getString("mirror.placement") == "wall";
+  float size = p.getFloat("mirror.size");
+
+  // The wooden floor: under the wall mirror at y = 0, or just below the floor mirror (which it
+  // must not show in: it lies behind the mirror's plane).
+  int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
+  scene.root.add({.name = "floor",
+                  .local = translate({0.0f, wall ? 0.0f : -0.02f, 0.0f}),
+                  .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
+                  .material = scene.addMaterial({.shader = "phong",
+                                                 .texture = wood,
+                                                 .specular = glm::vec3(0.08f),
+                                                 .shininess = 24.0f})});
+
+  Material glass{.shader = "mirror",
+                 .color = p.getVec3("mirror.color"),
+                 .specular = glm::vec3(0.3f),
+                 .shininess = 300.0f,
+                 .reflectivity = p.getFloat("mirror.reflectivity"),
+                 .fresnel = p.getBool("mirror.fresnel"),
+                 .planarMirror = true};
+  // A wall mirror stands on the floor at z = -2, facing +z: the plane turned up about x.
+  float height = 0.65f * size;
+  glm::mat4 place =
+      wall ? translate({0.0f, height + 0.05f, -2.0f}) *
+                 glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), {1.0f, 0.0f, 0.0f}) *
+                 glm::scale(glm::mat4(1.0f), {size, 1.0f, height})
+           : glm::scale(glm::mat4(1.0f), {size, 1.0f, size});
+  scene.root.add({.name = "mirror",
+                  .local = place,
+                  .mesh = scene.addMesh(createPlane()),
+                  .material = scene.addMaterial(glass)});
+
+  // A dark frame just behind the glass (so the mirror never shows it), a little larger.
+  glm::mat4 frame = wall ? translate({0.0f, height + 0.05f, -2.03f}) *
+                               glm::scale(glm::mat4(1.0f), {size + 0.06f, height + 0.06f, 0.025f})
+                         : translate({0.0f, -0.012f, 0.0f}) *
+                               glm::scale(glm::mat4(1.0f), {size + 0.06f, 0.01f, size + 0.06f});
+  scene.root.add({.name = "frame",
+                  .local = frame,
+                  .mesh = scene.addMesh(createCube()),
+                  .material = scene.addMaterial({.shader = "phong",
+                                                 .color = glm::vec3(0.02f),
+                                                 .specular = glm::vec3(0.2f),
+                                                 .shininess = 40.0f})});
+
+  auto hero = createHeroNode(scene, p, "teapot", 0.4f,
+                             {.shader = "phong",
+                              .color = p.getVec3("teapot.color"),
+                              .specular = glm::vec3(0.5f),
+                              .shininess = 60.0f},
+                             warnings);
+  if (!hero) return hero.error();
+  scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
+  scene.root.add(
+      {.name = "ball",
+       .local = translate({1.5f, 0.45f, 0.9f}) * glm::scale(glm::mat4(1.0f), glm::vec3(0.45f)),
+       .mesh = scene.addMesh(createSphere()),
+       .material = scene.addMaterial({.shader = "phong",
+                                      .color = {0.08f, 0.2f, 0.6f},
+                                      .specular = glm::vec3(0.6f),
+                                      .shininess = 120.0f})});
+  applyCommonParams(scene, p);
+  return scene;
+}
+
+void animate(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  if (Node* spinner = findNode(scene.root, "spinner"))
+    spinner->local = glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
+}
+
+}  // namespace
+
+Demo mirrorDemo() {
+  return {.name = "mirror",
+          .description =
+              "slides 38-42: a planar mirror by the stencil buffer (or a texture), "
+              "the teapot on a mirror floor or before a wall mirror",
+          .declare = declare,
+          .build = build,
+          .animate = animate};
+}
+
+}  // namespace shadelab

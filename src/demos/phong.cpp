@@ -1,0 +1,124 @@
+// Scene `phong` (slides 30-35): a row of teapots (or spheres) of rising specular exponent on a
+// wooden floor, under colored point lights: the full Phong model, or Blinn-Phong to compare.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "demos/common.h"
+#include "demos/demo.h"
+#include "scene/procedural.h"
+#include "scene/shapes.h"
+
+namespace shadelab {
+
+namespace {
+
+// Diffuse colors along the row (linear), so each highlight shows on its own hue.
+const glm::vec3 kPalette[] = {{0.60f, 0.08f, 0.06f}, {0.70f, 0.45f, 0.05f}, {0.10f, 0.40f, 0.10f},
+                              {0.06f, 0.20f, 0.60f}, {0.35f, 0.10f, 0.50f}, {0.60f, 0.60f, 0.60f},
+                              {0.05f, 0.40f, 0.45f}, {0.50f, 0.25f, 0.15f}};
+
+std::vector<LightDefaults> lightDefaults() {
+  std::vector<LightDefaults> lights = {
+      {.position = {-4.0f, 5.0f, 4.0f}, .color = {9.0f, 7.0f, 5.0f}},   // warm key
+      {.position = {4.5f, 4.0f, 3.0f}, .color = {4.0f, 5.5f, 9.0f}},    // cool fill
+      {.position = {0.0f, 3.0f, -5.0f}, .color = {6.0f, 2.0f, 5.0f}}};  // magenta rim
+  // The rest start off, spread on a circle, ready to be switched on.
+  for (int i = 3; i < kMaxLights; ++i) {
+    float a = float(i) * 0.9f;
+    lights.push_back({.position = {6.0f * std::cos(a), 5.0f, 6.0f * std::sin(a)},
+                      .color = {6.0f, 6.0f, 6.0f},
+                      .on = false});
+  }
+  return lights;
+}
+
+void declare(Params& p) {
+  declareCommonParams(p, {.eye = {0.0f, 2.6f, 6.4f},
+                          .target = {0.0f, 0.55f, 0.0f},
+                          .fov = 0.9f,
+                          .lights = lightDefaults(),
+                          .specular = true,
+                          .exposure = 4.0f});
+  p.addChoice("shape", "teapot", {"teapot", "sphere"}, "the objects in the row");
+  p.addInt("count", 4, 1, 8, "objects in the row");
+  p.addFloat("shininess.min", 4.0f, 1.0f, 10000.0f, "specular exponent of the first object");
+  p.addFloat("shininess.max", 256.0f, 1.0f, 10000.0f,
+             "specular exponent of the last (the row is spaced evenly in log(exponent))");
+  p.addChoice("specular.model", "phong", {"phong", "blinn-phong"},
+              "(R.L)^alpha as slide 34, or Blinn's (N.H)^alpha (a wider highlight)");
+  p.addColor("specular.color", {0.8f, 0.8f, 0.8f}, 1.0f, "the objects' specular color");
+  p.addColor("ambient", {0.03f, 0.03f, 0.035f}, 1.0f, "ambient light");
+  p.addPath("floor.texture", "image for the floor (empty: procedural wood)");
+  p.addFloat("orbit", 0.0f, -10.0f, 10.0f, "lights turn about the y axis, radians per second");
+}
+
+Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
+  Scene scene;
+  scene.ambient = p.getVec3("ambient");
+  scene.background = {0.015f, 0.015f, 0.02f};
+  auto wood = addTextureParam(scene, p, "floor.texture", [] { return createWoodTexture(); });
+  if (!wood) return wood.error();
+  scene.root.add({.name = "floor",
+                  .mesh = scene.addMesh(createPlane({.halfSize = 10.0f, .uvRepeat = 2.0f})),
+                  .material = scene.addMaterial({.shader = "phong",
+                                                 .color = glm::vec3(0.6f),
+                                                 .texture = *wood,
+                                                 .specular = glm::vec3(0.06f),
+                                                 .shininess = 24.0f})});
+
+  bool blinn = p.getString("specular.model") == "blinn-phong";
+  Material base{.shader = "phong", .specular = p.getVec3("specular.color"), .blinnPhong = blinn};
+  Node object;
+  if (p.getString("shape") == "sphere") {
+    object = {.name = "sphere",
+              .local = glm::translate(glm::mat4(1.0f), {0.0f, 0.8f, 0.0f}) *
+                       glm::scale(glm::mat4(1.0f), glm::vec3(0.8f)),
+              .mesh = scene.addMesh(createSphere({.slices = 96, .stacks = 48})),
+              .material = scene.addMaterial(base)};
+  } else {
+    auto hero = createHeroNode(scene, p, "teapot", 0.34f, base, warnings);
+    if (!hero) return hero.error();
+    object = std::move(*hero);
+  }
+
+  int count = p.getInt("count");
+  float lo = std::log(p.getFloat("shininess.min")), hi = std::log(p.getFloat("shininess.max"));
+  const float spacing = 2.5f;
+  for (int i = 0; i < count; ++i) {
+    float f = count > 1 ? float(i) / float(count - 1) : 0.0f;
+    float shininess = std::exp(lo + (hi - lo) * f);
+    bool tint = p.getString("mesh").empty();  // an OBJ keeps its own colors
+    Node n = withMaterials(scene, object, [&](Material& m) {
+      m.shininess = shininess;
+      if (tint) m.color = kPalette[i];
+    });
+    n.name = object.name + std::to_string(i);
+    float x = (float(i) - float(count - 1) * 0.5f) * spacing;
+    scene.root.add({.name = "slot" + std::to_string(i),
+                    .local = glm::translate(glm::mat4(1.0f), {x, 0.0f, 0.0f}),
+                    .children = {std::move(n)}});
+  }
+  applyCommonParams(scene, p);
+  return scene;
+}
+
+void animate(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.getFloat("orbit") * t, {0.0f, 1.0f, 0.0f});
+  for (PointLight& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+}
+
+}  // namespace
+
+Demo phongDemo() {
+  return {.name = "phong",
+          .description =
+              "slides 30-35: ambient + diffuse + specular, exponents rising along a "
+              "row, under colored point lights",
+          .declare = declare,
+          .build = build,
+          .animate = animate};
+}
+
+}  // namespace shadelab

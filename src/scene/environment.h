@@ -1,0 +1,61 @@
+// The sky: a cube map of six linear HDR faces — procedural or loaded — sampled as GL samples it.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "base/error.h"
+#include "base/image.h"
+
+namespace shadelab {
+
+// GL's face order and orientation (GL 3.3 spec, table 8.18): each face is square, RGB, linear,
+// top row first, and uploads as is.
+enum CubeFace { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
+inline constexpr const char* kCubeFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
+
+struct Environment {
+  std::string name;             // for messages: "procedural:sky" or the file(s)
+  std::array<ImageF, 6> faces;  // by CubeFace; all empty: no environment
+  float intensity = 1.0f;       // multiplies every texel
+  bool empty() const { return faces[0].empty(); }
+  int size() const { return faces[0].width; }
+  bool operator==(const Environment&) const = default;
+};
+
+// Where a direction meets the cube: face and (s, t) in [0, 1], t running down the face's rows.
+struct CubeCoord {
+  int face = kPosX;
+  float s = 0.5f, t = 0.5f;
+};
+CubeCoord cubeCoord(glm::vec3 direction);
+// The inverse: the (unnormalized) direction through (s, t) of a face.
+glm::vec3 cubeDirection(int face, float s, float t);
+// Bilinear within the face (edges clamped), times the intensity: what the tracer sees.
+glm::vec3 sampleEnvironment(const Environment& env, glm::vec3 direction);
+
+// A clear day: zenith to horizon gradient, a checkered ground plane fading into haze, a soft
+// horizon line and a sun disc with a glow. Colors are linear radiance.
+struct SkyDesc {
+  int size = 256;  // texels per face side
+  glm::vec3 zenith{0.10f, 0.25f, 0.62f};
+  glm::vec3 horizon{0.72f, 0.80f, 0.90f};
+  glm::vec3 ground{0.16f, 0.14f, 0.12f};
+  glm::vec3 sunDirection{0.45f, 0.55f, -0.70f};  // toward the sun; need not be unit
+  glm::vec3 sunColor{60.0f, 54.0f, 44.0f};
+  float sunRadius = 0.035f;  // angular radius, radians
+};
+Environment createSky(const SkyDesc& desc = {});
+// Six faces of one flat color each (by CubeFace): what the environment tests look into.
+Environment createFlatCube(const std::array<glm::vec3, 6>& colors, int size = 8);
+// An equirectangular (latitude-longitude) panorama resampled to faces of `size`: the image's
+// center column looks down -z, its top row is +y, u grows toward +x.
+Environment cubeFromEquirect(const ImageF& panorama, int size, const std::string& name);
+
+// A sky from files: one 2:1 equirectangular image (.hdr, or 8-bit sRGB such as .png), or six
+// square faces named by a pattern whose '*' stands for px nx py ny pz nz ("sky/*.png").
+Result<Environment> loadEnvironment(const std::string& spec);
+
+}  // namespace shadelab
