@@ -23,6 +23,9 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(gl_tests
   gl/gl_environment.cpp
   gl/test_gl_diffuse.cpp
+  gl/test_gl_envmap.cpp
+  gl/test_gl_mirror.cpp
+  gl/test_gl_phong.cpp
   gl/test_gl_objects.cpp
   gl/test_gl_program.cpp
 )

@@ -29,4 +29,12 @@ inline Result<Image8> renderScene(const Scene& scene, const RendererDesc& desc) 
   return renderer->readback();
 }
 
+// A demo's frame at time t, rendered with `desc`.
+inline Result<Image8> renderDemo(const std::string& name, const std::vector<std::string>& sets,
+                                 float t, const RendererDesc& desc) {
+  auto scene = demoScene(name, sets, t);
+  if (!scene) return scene.error();
+  return renderScene(*scene, desc);
+}
+
 }  // namespace shadelab::test

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "base/file.h"
 #include "base/image_io.h"
 #include "test_support.h"
@@ -62,24 +64,37 @@ void GlTest::TearDown() {
     if (m.error) ADD_FAILURE() << m.text;
 }
 
-void expectMatchesGolden(const Image8& image, const std::string& name) {
-  std::string png = sourcePath("tests/golden/" + name + ".png");
-  std::string rendererFile = sourcePath("tests/golden/" + name + ".renderer.txt");
-  const std::string& renderer = glContext()->info().renderer;
-  if (const char* update = std::getenv("SHADELAB_UPDATE_GOLDENS");
-      update && std::string(update) == "1") {
-    ASSERT_TRUE(savePng(image, png));
-    ASSERT_TRUE(writeFileAtomic(rendererFile, renderer + "\n"));
-    std::printf("updated %s\n", png.c_str());
-    return;
-  }
-  auto golden = loadImage8(png, 3);
-  ASSERT_TRUE(golden) << golden.error().message << " (make it with SHADELAB_UPDATE_GOLDENS=1)";
-  ASSERT_EQ(golden->width, image.width);
-  ASSERT_EQ(golden->height, image.height);
-  auto pinned = readTextFile(rendererFile);
-  bool exact = pinned && *pinned == renderer + "\n";
+std::string mutateShaders(const std::string& dir, const std::string& file, const std::string& from,
+                          const std::string& to) {
+  std::string root = dir + "/shaders";
+  std::filesystem::remove_all(root);
+  std::filesystem::copy(shaderDir(), root, std::filesystem::copy_options::recursive);
+  std::string path = root + "/" + file;
+  auto text = readTextFile(path);
+  EXPECT_TRUE(text) << path;
+  if (!text) return root;
+  size_t at = text->find(from);
+  EXPECT_NE(at, std::string::npos) << file << " no longer contains: " << from;
+  if (at != std::string::npos) text->replace(at, from.size(), to);
+  EXPECT_TRUE(writeFileAtomic(path, *text));
+  return root;
+}
 
+GoldenComparison compareWithGolden(const Image8& image, const std::string& name) {
+  GoldenComparison c;
+  auto golden = loadImage8(sourcePath("tests/golden/" + name + ".png"), 3);
+  if (!golden) {
+    c.summary = golden.error().message + " (make it with SHADELAB_UPDATE_GOLDENS=1)";
+    return c;
+  }
+  if (golden->width != image.width || golden->height != image.height) {
+    c.summary = fmt::format("golden is {}x{}, image is {}x{}", golden->width, golden->height,
+                            image.width, image.height);
+    return c;
+  }
+  c.loaded = true;
+  auto pinned = readTextFile(sourcePath("tests/golden/" + name + ".renderer.txt"));
+  c.pinned = pinned && *pinned == glContext()->info().renderer + "\n";
   long total = 0;
   int maxDiff = 0, bigDiffs = 0;
   for (size_t i = 0; i < image.pixels.size(); ++i) {
@@ -89,14 +104,30 @@ void expectMatchesGolden(const Image8& image, const std::string& name) {
     bigDiffs += d > 24;
   }
   double mean = double(total) / double(image.pixels.size());
-  bool ok = exact ? total == 0 : (mean <= 2.0 && bigDiffs <= int(image.pixels.size() / 100));
-  if (!ok) {
+  c.exact = total == 0;
+  c.tolerable = mean <= 2.0 && bigDiffs <= int(image.pixels.size() / 100);
+  c.summary =
+      fmt::format("mean {:.3f}, max {}, {} values off by more than 24", mean, maxDiff, bigDiffs);
+  return c;
+}
+
+void expectMatchesGolden(const Image8& image, const std::string& name) {
+  if (const char* update = std::getenv("SHADELAB_UPDATE_GOLDENS");
+      update && std::string(update) == "1") {
+    ASSERT_TRUE(savePng(image, sourcePath("tests/golden/" + name + ".png")));
+    ASSERT_TRUE(writeFileAtomic(sourcePath("tests/golden/" + name + ".renderer.txt"),
+                                glContext()->info().renderer + "\n"));
+    std::printf("updated golden %s\n", name.c_str());
+    return;
+  }
+  GoldenComparison c = compareWithGolden(image, name);
+  ASSERT_TRUE(c.loaded) << name << ": " << c.summary;
+  if (!c.ok()) {
     std::string actual = (std::filesystem::current_path() / (name + ".actual.png")).string();
     (void)savePng(image, actual);
     ADD_FAILURE() << name << " differs from its golden ("
-                  << (exact ? "exact comparison on " : "tolerance on ") << renderer << "): mean "
-                  << mean << ", max " << maxDiff << ", " << bigDiffs
-                  << " values off by more than 24; wrote " << actual;
+                  << (c.pinned ? "exact comparison on " : "tolerance on ")
+                  << glContext()->info().renderer << "): " << c.summary << "; wrote " << actual;
   }
 }
 

@@ -22,9 +22,25 @@ class GlTest : public ::testing::Test {
   void TearDown() override;
 };
 
+// How an image compares with tests/golden/<name>.png.
+struct GoldenComparison {
+  bool loaded = false;     // the golden exists and has the image's size
+  bool exact = false;      // no value differs
+  bool tolerable = false;  // within the tolerance used off the pinned renderer
+  bool pinned = false;     // this renderer made the golden: the comparison is exact
+  std::string summary;     // "mean 0.3, max 40, 12 values off by more than 24"
+  bool ok() const { return loaded && (pinned ? exact : tolerable); }
+};
+GoldenComparison compareWithGolden(const Image8& image, const std::string& name);
+
 // Compares with tests/golden/<name>.png: exactly on the renderer the golden was made on (its
 // name is in <name>.renderer.txt), within a stated tolerance elsewhere. SHADELAB_UPDATE_GOLDENS=1
 // rewrites the golden instead. A mismatch leaves the image beside the build for inspection.
 void expectMatchesGolden(const Image8& image, const std::string& name);
+
+// A copy of the shipped shaders in `dir` with the first `from` in `file` replaced by `to`: a
+// deliberately broken variant for a test to fail. Fails the test when `from` is not there.
+std::string mutateShaders(const std::string& dir, const std::string& file, const std::string& from,
+                          const std::string& to);
 
 }  // namespace shadelab::test

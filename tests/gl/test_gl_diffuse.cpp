@@ -115,16 +115,7 @@ TEST_F(DiffuseTest, FloorShowsInverseSquareIrradiance) {
 class MutantShaderTest : public test::GlTest {
  protected:
   std::string mutate(const std::string& from, const std::string& to) {
-    std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
-                          std::filesystem::copy_options::recursive);
-    std::string path = dir.path("shaders/diffuse.frag");
-    auto text = readTextFile(path);
-    EXPECT_TRUE(text);
-    size_t at = text->find(from);
-    EXPECT_NE(at, std::string::npos) << "diffuse.frag no longer contains: " << from;
-    if (at != std::string::npos) text->replace(at, from.size(), to);
-    EXPECT_TRUE(writeFileAtomic(path, *text));
-    return dir.path("shaders");
+    return test::mutateShaders(dir.path(), "diffuse.frag", from, to);
   }
   test::TempDir dir;
 };

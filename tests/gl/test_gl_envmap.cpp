@@ -1,0 +1,182 @@
+// The `envmap` scene's golden, and the lookups behind it: inside a cube of six flat colors, a
+// mirror sphere shows at each pixel the face that the test's own R = V - 2(V.N)N points at; the
+// sky behind shows the face of the view ray; refraction and Schlick's Fresnel follow their
+// formulas.
+#include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+#include "gl/pixel_rays.h"
+#include "raster/renderer.h"
+#include "scene/shapes.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kSize = 256;
+const std::array<glm::vec3, 6> kFaceColors = {
+    glm::vec3{0.9f, 0.1f, 0.1f}, glm::vec3{0.1f, 0.9f, 0.1f}, glm::vec3{0.1f, 0.1f, 0.9f},
+    glm::vec3{0.9f, 0.9f, 0.1f}, glm::vec3{0.9f, 0.1f, 0.9f}, glm::vec3{0.1f, 0.9f, 0.9f}};
+
+Scene cubeScene(const Material& sphere) {
+  Scene s;
+  s.environment = createFlatCube(kFaceColors, 64);
+  s.root.add({.name = "sphere",
+              .mesh = s.addMesh(createSphere({.slices = 256, .stacks = 128})),
+              .material = s.addMaterial(sphere)});
+  s.camera = {.eye = {0.6f, 0.9f, 4.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovY = 0.75f};
+  return s;
+}
+
+// The face a direction points at, or -1 when it is too close to an edge between faces to say.
+int clearFace(glm::vec3 d) {
+  glm::vec3 a = glm::abs(d);
+  float major = std::max({a.x, a.y, a.z});
+  float second = a.x + a.y + a.z - major - std::min({a.x, a.y, a.z});
+  if (major - second < 0.1f * major) return -1;
+  return cubeCoord(d).face;
+}
+
+class EnvmapTest : public test::GlTest {
+ protected:
+  ImageF render(const Scene& scene) {
+    auto renderer = Renderer::create(
+        {.shaderDir = test::shaderDir(), .width = kSize, .height = kSize, .msaa = 1});
+    EXPECT_TRUE(renderer) << renderer.error().message;
+    if (!renderer) return {};
+    EXPECT_TRUE(renderer->upload(scene));
+    renderer->render(scene);
+    return renderer->readbackLinear();
+  }
+
+  // For each pixel on the sphere (away from its silhouette) whose expected color `expect`
+  // computes, checks the rendered color within `tolerance`; returns how many were checked.
+  template <class Expect>
+  int checkSphere(const ImageF& image, const Camera& camera, float tolerance, Expect expect,
+                  float maxEdge = 0.9f) {
+    int checked = 0, bad = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        test::Ray ray = test::pixelRay(camera, kSize, kSize, x, y);
+        auto hit = test::hitSphere(ray, glm::vec3(0.0f), 1.0f);
+        if (!hit || hit->edge > maxEdge) continue;
+        glm::vec3 n = glm::normalize(ray.origin + ray.direction * hit->t);
+        std::optional<glm::vec3> want = expect(ray.direction, n);
+        if (!want) continue;
+        ++checked;
+        glm::vec3 got = test::pixelOf(image, x, y);
+        if (glm::distance(got, *want) > tolerance && bad++ < 5)
+          ADD_FAILURE() << "pixel (" << x << ", " << y << "): got " << got.x << " " << got.y << " "
+                        << got.z << ", expected " << want->x << " " << want->y << " " << want->z;
+      }
+    EXPECT_EQ(bad, 0);
+    return checked;
+  }
+};
+
+TEST_F(EnvmapTest, MirrorSphereShowsTheFaceTheReflectionVectorPointsAt) {
+  Scene scene = cubeScene({.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = 1.0f});
+  ImageF image = render(scene);
+  ASSERT_FALSE(image.empty());
+  std::array<int, 6> seen{};
+  int checked = checkSphere(image, scene.camera, 0.02f,
+                            [&](glm::vec3 d, glm::vec3 n) -> std::optional<glm::vec3> {
+                              int face = clearFace(glm::reflect(d, n));  // slide 37
+                              if (face < 0) return std::nullopt;
+                              ++seen[size_t(face)];
+                              return kFaceColors[size_t(face)];
+                            });
+  EXPECT_GT(checked, 5000);
+  for (int f = 0; f < 6; ++f) {
+    if (f == kNegZ) continue;  // behind the sphere, as seen in it
+    EXPECT_GT(seen[size_t(f)], 50) << "face " << kCubeFaceNames[f] << " unseen";
+  }
+}
+
+TEST_F(EnvmapTest, SkyShowsTheFaceOfTheViewRay) {
+  Scene scene = cubeScene({.shader = "envmap", .reflectivity = 1.0f});
+  ImageF image = render(scene);
+  ASSERT_FALSE(image.empty());
+  int checked = 0;
+  for (int y = 0; y < kSize; y += 3)
+    for (int x = 0; x < kSize; x += 3) {
+      test::Ray ray = test::pixelRay(scene.camera, kSize, kSize, x, y);
+      if (test::hitSphere(ray, glm::vec3(0.0f), 1.05f)) continue;
+      int face = clearFace(ray.direction);
+      if (face < 0) continue;
+      ++checked;
+      glm::vec3 got = test::pixelOf(image, x, y);
+      EXPECT_LT(glm::distance(got, kFaceColors[size_t(face)]), 0.02f)
+          << "sky pixel (" << x << ", " << y << ")";
+    }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST_F(EnvmapTest, RefractionLooksUpTheRefractedRay) {
+  const float ior = 1.5f;
+  Scene scene =
+      cubeScene({.shader = "envmap", .color = glm::vec3(0.0f), .transmission = 1.0f, .ior = ior});
+  ImageF image = render(scene);
+  ASSERT_FALSE(image.empty());
+  int checked = checkSphere(image, scene.camera, 0.02f,
+                            [&](glm::vec3 d, glm::vec3 n) -> std::optional<glm::vec3> {
+                              int face = clearFace(glm::refract(d, n, 1.0f / ior));
+                              if (face < 0) return std::nullopt;
+                              return kFaceColors[size_t(face)];
+                            });
+  EXPECT_GT(checked, 5000);
+}
+
+// Schlick: F = F0 + (1 - F0)(1 - N.V)^5 of the reflected face's color, the rest black.
+TEST_F(EnvmapTest, FresnelFollowsSchlick) {
+  const float f0 = 0.04f;
+  Scene scene = cubeScene(
+      {.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = f0, .fresnel = true});
+  ImageF image = render(scene);
+  ASSERT_FALSE(image.empty());
+  float darkest = 1.0f, brightest = 0.0f;
+  int checked = checkSphere(
+      image, scene.camera, 0.01f,
+      [&](glm::vec3 d, glm::vec3 n) -> std::optional<glm::vec3> {
+        int face = clearFace(glm::reflect(d, n));
+        if (face < 0) return std::nullopt;
+        float c = std::clamp(glm::dot(n, -d), 0.0f, 1.0f);
+        float F = f0 + (1.0f - f0) * std::pow(1.0f - c, 5.0f);
+        darkest = std::min(darkest, F);
+        brightest = std::max(brightest, F);
+        return F * kFaceColors[size_t(face)];
+      },
+      0.97f);
+  EXPECT_GT(checked, 5000);
+  EXPECT_LT(darkest, 0.05f);
+  EXPECT_GT(brightest, 0.2f) << "the checked pixels should reach toward grazing angles";
+}
+
+Result<Image8> renderEnvmapScene(const std::string& shaderDir) {
+  return test::renderDemo("envmap", {}, 0.5f,
+                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 4});
+}
+
+TEST_F(EnvmapTest, MatchesGolden) {
+  auto image = renderEnvmapScene(test::shaderDir());
+  ASSERT_TRUE(image) << image.error().message;
+  test::expectMatchesGolden(*image, "envmap");
+}
+
+TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
+  test::TempDir dir;
+  std::string shaders = test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-V, N);",
+                                            "vec3 R = -reflect(-V, N);");
+  auto image = renderEnvmapScene(shaders);
+  ASSERT_TRUE(image) << image.error().message;
+  test::GoldenComparison c = test::compareWithGolden(*image, "envmap");
+  ASSERT_TRUE(c.loaded) << c.summary;
+  EXPECT_FALSE(c.tolerable) << "a negated R should fail even the loose tolerance: " << c.summary;
+}
+
+}  // namespace
+}  // namespace shadelab
