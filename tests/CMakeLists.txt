@@ -4,9 +4,11 @@ include(GoogleTest)
 
 add_executable(unit_tests
   unit/test_image_io.cpp
+  unit/test_environment.cpp
   unit/test_lecture_matrices.cpp
   unit/test_obj.cpp
   unit/test_params.cpp
+  unit/test_plane.cpp
   unit/test_pcg.cpp
   unit/test_procedural.cpp
   unit/test_scene_graph.cpp

@@ -48,6 +48,12 @@ if "$bin" list scenegraph >"$tmp/out" && ! grep -q '^diffuse' "$tmp/out" && grep
 else
   bad "list scenegraph"
 fi
+if "$bin" list phong >"$tmp/out" && grep -q 'light7.specular' "$tmp/out" && grep -q 'specular.model' "$tmp/out" &&
+  "$bin" list mirror >"$tmp/out" && grep -q 'mirror.method' "$tmp/out" && grep -q 'sky.file' "$tmp/out"; then
+  ok
+else
+  bad "list phong / mirror: new parameters missing"
+fi
 expect_error "list of an unknown scene" "unknown scene 'nope'" list nope
 
 # A real render, small; from another working directory, so the shaders are found by the binary.
@@ -58,10 +64,26 @@ if [ "$(head -c 2 "$tmp/d.ppm")" = "P6" ]; then ok; else bad "ppm header"; fi
 expect_success "render with an OBJ mesh" render diffuse -o "$tmp/cube.png" --size 32x18 --set "mesh=$root/tests/data/obj/cube.obj"
 expect_success "--set before the scene name" render --set exposure=2 --set spin=0 diffuse -o "$tmp/s.png" --size 32x18
 expect_success "render --all" render --all -o "$tmp/all" --size 64x36
-for f in diffuse.png scenegraph.png contact-sheet.png; do
+for f in diffuse.png scenegraph.png phong.png envmap.png mirror.png contact-sheet.png; do
   if is_png "$tmp/all/$f"; then ok; else bad "render --all did not write $f"; fi
 done
 if ls "$tmp" "$tmp/all" | grep -q '\.tmp\.'; then bad "temporary files left behind"; else ok; fi
+
+# The lecture's other techniques, with their Params.
+expect_success "phong, Blinn-Phong, 8 lights" render phong -o "$tmp/p.png" --size 64x36 --set specular.model=blinn-phong \
+  --set light7.on=true --set shape=sphere
+expect_success "mirror by render-to-texture" render mirror -o "$tmp/m.png" --size 64x36 --set mirror.method=texture \
+  --set mirror.placement=wall
+for f in px nx py ny pz nz; do
+  "$bin" render diffuse -o "$tmp/face_$f.png" --size 16x16 --msaa 1 --set "camera.fov=0.$((RANDOM % 9 + 1))" >/dev/null 2>&1
+done
+expect_success "a sky from six faces" render envmap -o "$tmp/e.png" --size 64x32 --set "sky.file=$tmp/face_*.png"
+expect_success "a sky from a panorama" render envmap -o "$tmp/e2.png" --size 64x36 --set "sky.file=$tmp/e.png" \
+  --set teapot.finish=fresnel --set sphere.ior=1.33
+expect_error "sky not 2:1" "expected a 2:1 equirectangular panorama" render envmap -o "$tmp/x.png" --set "sky.file=$tmp/d.png"
+expect_error "sky face missing" "$tmp/nosuch_px.png" render mirror -o "$tmp/x.png" --set "sky.file=$tmp/nosuch_*.png"
+expect_error "sun direction zero" "sky.sun: must not be the zero vector" render envmap -o "$tmp/x.png" --set sky.sun=0,0,0
+expect_error "unknown mirror method" "mirror.method" render mirror -o "$tmp/x.png" --set mirror.method=magic
 
 # Bad input: one line on stderr, exit code 2.
 expect_error "unknown scene" "unknown scene 'nope'" render nope -o "$tmp/x.png"
