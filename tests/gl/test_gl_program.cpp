@@ -101,13 +101,18 @@ TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
   EXPECT_NE(e.find("clash.frag"), std::string::npos) << e;
 }
 
+// Every .vert/.frag pair in shaders/, found on disk so a new technique cannot be forgotten.
 TEST_F(ProgramTest, TheShippedShadersBuild) {
-  for (const char* name : {"diffuse", "post"}) {
-    auto p = Program::create({.shaderDir = test::shaderDir(),
-                              .vertex = std::string(name) + ".vert",
-                              .fragment = std::string(name) + ".frag"});
+  int built = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::shaderDir())) {
+    if (entry.path().extension() != ".frag") continue;
+    std::string name = entry.path().stem().string();
+    auto p = Program::create(
+        {.shaderDir = test::shaderDir(), .vertex = name + ".vert", .fragment = name + ".frag"});
     EXPECT_TRUE(p) << p.error().message;
+    ++built;
   }
+  EXPECT_GE(built, 6);
 }
 
 }  // namespace

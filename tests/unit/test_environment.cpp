@@ -122,8 +122,8 @@ TEST(Environment, EquirectangularPanoramaMapsOntoTheCube) {
 class EnvironmentFiles : public ::testing::Test {
  protected:
   void writeHdr(const std::string& name, const ImageF& image) {
-    ASSERT_TRUE(stbi_write_hdr(dir.path(name).c_str(), image.width, image.height, 3,
-                               image.pixels.data()));
+    ASSERT_TRUE(
+        stbi_write_hdr(dir.path(name).c_str(), image.width, image.height, 3, image.pixels.data()));
   }
   void writePng(const std::string& name, int w, int h, uint8_t value) {
     ASSERT_TRUE(savePng(Image8::create(w, h, 3, value), dir.path(name)));
@@ -169,8 +169,9 @@ TEST_F(EnvironmentFiles, RefusesWhatIsNotASky) {
   for (int f = 0; f < 6; ++f)
     writePng(std::string("b_") + kCubeFaceNames[f] + ".png", f == kNegY ? 16 : 8,
              f == kNegY ? 16 : 8, 0);
-  EXPECT_NE(error(dir.path("b_*.png")).find("b_ny.png: cube face is 16 px a side; the px face "
-                                            "is 8"),
+  EXPECT_NE(error(dir.path("b_*.png"))
+                .find("b_ny.png: cube face is 16 px a side; the px face "
+                      "is 8"),
             std::string::npos);
   for (int f = 0; f < 5; ++f) writePng(std::string("c_") + kCubeFaceNames[f] + ".png", 8, 8, 0);
   EXPECT_NE(error(dir.path("c_*.png")).find("c_nz.png"), std::string::npos);
