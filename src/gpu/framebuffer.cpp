@@ -75,24 +75,28 @@ void Framebuffer::resolveTo(const Framebuffer& target) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-Image8 Framebuffer::readPixels() const {
-  Image8 image = Image8::create(width_, height_, 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
+namespace {
+
+template <class T>
+ImageT<T> readColor(GLuint framebuffer, int width, int height, int channels, GLenum format,
+                    GLenum type) {
+  ImageT<T> image = ImageT<T>::create(width, height, channels);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  glReadPixels(0, 0, width, height, format, type, image.pixels.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  flipVertical(image);
+  flipVertical(image);  // GL reads the bottom row first
   return image;
 }
 
+}  // namespace
+
+Image8 Framebuffer::readPixels() const {
+  return readColor<uint8_t>(name_.id(), width_, height_, 4, GL_RGBA, GL_UNSIGNED_BYTE);
+}
+
 ImageF Framebuffer::readPixelsLinear() const {
-  ImageF image = ImageF::create(width_, height_, 3);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_FLOAT, image.pixels.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  flipVertical(image);
-  return image;
+  return readColor<float>(name_.id(), width_, height_, 3, GL_RGB, GL_FLOAT);
 }
 
 ScreenQuad ScreenQuad::create() {

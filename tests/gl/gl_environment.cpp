@@ -111,6 +111,15 @@ GoldenComparison compareWithGolden(const Image8& image, const std::string& name)
   return c;
 }
 
+void expectFailsGolden(const Result<Image8>& image, const std::string& name,
+                       const std::string& why) {
+  ASSERT_TRUE(image) << image.error().message;
+  GoldenComparison c = compareWithGolden(*image, name);
+  ASSERT_TRUE(c.loaded) << c.summary;
+  EXPECT_FALSE(c.tolerable) << name << " with " << why
+                            << " should fail even the loose tolerance: " << c.summary;
+}
+
 void expectMatchesGolden(const Image8& image, const std::string& name) {
   if (const char* update = std::getenv("SHADELAB_UPDATE_GOLDENS");
       update && std::string(update) == "1") {

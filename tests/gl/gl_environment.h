@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "base/error.h"
 #include "base/image.h"
 #include "gpu/context.h"
 
@@ -37,6 +38,11 @@ GoldenComparison compareWithGolden(const Image8& image, const std::string& name)
 // name is in <name>.renderer.txt), within a stated tolerance elsewhere. SHADELAB_UPDATE_GOLDENS=1
 // rewrites the golden instead. A mismatch leaves the image beside the build for inspection.
 void expectMatchesGolden(const Image8& image, const std::string& name);
+
+// The other side of a golden: a deliberately broken render must fail it, even by the loose
+// tolerance used off the pinned renderer. `why` names the breakage in the failure message.
+void expectFailsGolden(const Result<Image8>& image, const std::string& name,
+                       const std::string& why);
 
 // A copy of the shipped shaders in `dir` with the first `from` in `file` replaced by `to`: a
 // deliberately broken variant for a test to fail. Fails the test when `from` is not there.

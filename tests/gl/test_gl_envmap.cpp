@@ -171,11 +171,7 @@ TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
   test::TempDir dir;
   std::string shaders = test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-V, N);",
                                             "vec3 R = -reflect(-V, N);");
-  auto image = renderEnvmapScene(shaders);
-  ASSERT_TRUE(image) << image.error().message;
-  test::GoldenComparison c = test::compareWithGolden(*image, "envmap");
-  ASSERT_TRUE(c.loaded) << c.summary;
-  EXPECT_FALSE(c.tolerable) << "a negated R should fail even the loose tolerance: " << c.summary;
+  test::expectFailsGolden(renderEnvmapScene(shaders), "envmap", "R negated");
 }
 
 }  // namespace

@@ -186,10 +186,8 @@ TEST_F(MirrorGoldenTest, GoldenFailsWithoutTheClipPlane) {
   std::string noClip = test::mutateShaders(dir.path(), "common/vertex.glsl",
                                            "gl_ClipDistance[0] = dot(clipPlane, worldPos);",
                                            "gl_ClipDistance[0] = 1.0;");
-  test::GoldenComparison c = test::compareWithGolden(render(mirrorScene({}), 4, noClip), "mirror");
-  ASSERT_TRUE(c.loaded) << c.summary;
-  EXPECT_FALSE(c.tolerable) << "the floor behind the mirror should cover its reflection: "
-                            << c.summary;
+  // The wooden floor below the mirror then covers its reflection.
+  test::expectFailsGolden(render(mirrorScene({}), 4, noClip), "mirror", "no clip plane");
 }
 
 }  // namespace

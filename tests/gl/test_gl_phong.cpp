@@ -199,12 +199,7 @@ TEST_F(PhongTest, GoldenFailsWithoutTheSpecularTerm) {
   test::TempDir dir;
   std::string shaders =
       test::mutateShaders(dir.path(), "common/lights.glsl", "(diffuse + specular)", "diffuse");
-  auto image = renderPhongScene(shaders);
-  ASSERT_TRUE(image) << image.error().message;
-  test::GoldenComparison c = test::compareWithGolden(*image, "phong");
-  ASSERT_TRUE(c.loaded) << c.summary;
-  EXPECT_FALSE(c.tolerable) << "dropping specular should fail even the loose tolerance: "
-                            << c.summary;
+  test::expectFailsGolden(renderPhongScene(shaders), "phong", "the specular term dropped");
 }
 
 }  // namespace
