@@ -6,4 +6,5 @@ out vec2 ndc;
 void main() {
   ndc = vPosition;
   gl_Position = vec4(vPosition, 1.0, 1.0);
+  gl_ClipDistance[0] = 1.0;  // never clipped, also inside a mirror's view
 }

@@ -20,6 +20,8 @@ add_library(shadelab_scene STATIC
   scene/plane.cpp
   scene/procedural.cpp
   scene/shapes.cpp
+  scene/surface_maps.cpp
+  scene/tangents.cpp
   scene/teapot.cpp
 )
 target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader::tinyobjloader)
@@ -48,7 +50,9 @@ add_library(shadelab_demos STATIC
   demos/common.cpp
   demos/diffuse.cpp
   demos/envmap.cpp
+  demos/fur.cpp
   demos/mirror.cpp
+  demos/normalmap.cpp
   demos/phong.cpp
   demos/registry.cpp
   demos/scenegraph.cpp

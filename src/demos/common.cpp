@@ -56,6 +56,11 @@ void applyCommonParams(Scene& scene, const Params& p) {
   }
 }
 
+void orbitLights(Scene& scene, float angle) {
+  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), angle, {0.0f, 1.0f, 0.0f});
+  for (PointLight& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+}
+
 void declareSkyParams(Params& p) {
   p.addPath("sky.file",
             "sky: a 2:1 equirectangular .hdr/.png, or six faces as a pattern with '*' for "

@@ -33,6 +33,9 @@ void declareCommonParams(Params& params, const CommonDefaults& defaults = {});
 // Camera and lights from the Params (light colors times exposure).
 void applyCommonParams(Scene& scene, const Params& params);
 
+// Turns every light about the y axis by `angle` radians (a moving light).
+void orbitLights(Scene& scene, float angle);
+
 // sky.file, sky.sun, sky.intensity: the environment, procedural unless a file is named.
 void declareSkyParams(Params& params);
 Result<void> applySkyParams(Scene& scene, const Params& params);

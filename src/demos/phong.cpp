@@ -105,8 +105,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 void animate(Scene& scene, const Params& p, float t) {
   applyCommonParams(scene, p);
-  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.getFloat("orbit") * t, {0.0f, 1.0f, 0.0f});
-  for (PointLight& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+  orbitLights(scene, p.getFloat("orbit") * t);
 }
 
 }  // namespace

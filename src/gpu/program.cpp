@@ -93,5 +93,8 @@ void Program::set(std::string_view name, const glm::mat3& v) {
 void Program::set(std::string_view name, const glm::mat4& v) {
   glUniformMatrix4fv(uniform(name), 1, GL_FALSE, glm::value_ptr(v));
 }
+void Program::set(std::string_view name, std::span<const glm::mat4> v) {
+  glUniformMatrix4fv(uniform(name), GLsizei(v.size()), GL_FALSE, glm::value_ptr(v[0]));
+}
 
 }  // namespace shadelab

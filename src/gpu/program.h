@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,7 @@ class Program {
   void set(std::string_view name, glm::vec4 v);
   void set(std::string_view name, const glm::mat3& v);
   void set(std::string_view name, const glm::mat4& v);
+  void set(std::string_view name, std::span<const glm::mat4> v);  // a uniform mat4 array
 
  private:
   ProgramName name_;

@@ -43,6 +43,7 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   if (desc.image) {
     texture.width_ = desc.image->width;
     texture.height_ = desc.image->height;
+    texture.channels_ = desc.image->channels;
     int levels = upload(*desc.image, desc.srgb, mipmaps);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
   } else {

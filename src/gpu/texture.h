@@ -26,11 +26,13 @@ class Texture2D {
   GLuint id() const { return name_.id(); }
   int width() const { return width_; }
   int height() const { return height_; }
+  int channels() const { return channels_; }  // of the image it was made from (0: a target)
 
  private:
   TextureName name_;
   int width_ = 0;
   int height_ = 0;
+  int channels_ = 0;
 };
 
 }  // namespace shadelab

@@ -1,7 +1,9 @@
 // Renderer: scene upload, per-view uniforms, and the opaque, sky and post passes.
 #include "raster/renderer.h"
 
+#include <algorithm>
 #include <array>
+#include <span>
 
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
@@ -50,6 +52,12 @@ GpuMesh GpuMesh::create(const Mesh& mesh) {
 void GpuMesh::draw() const {
   vao.bind();
   glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+void GpuMesh::drawInstanced(int instances) const {
+  vao.bind();
+  glDrawElementsInstanced(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr, instances);
   glBindVertexArray(0);
 }
 
@@ -137,7 +145,8 @@ Result<void> Renderer::upload(const Scene& scene) {
   meshPlanes_ = std::move(planes);
   textures_.clear();
   for (const Texture& t : scene.textures)
-    textures_.push_back(Texture2D::create({.image = &t.image, .srgb = t.srgb}));
+    textures_.push_back(
+        Texture2D::create({.image = &t.image, .srgb = t.srgb, .anisotropy = t.anisotropy}));
   hasEnvironment_ = !scene.environment.empty();
   environment_ = Cubemap();
   if (hasEnvironment_) {
@@ -183,7 +192,11 @@ std::vector<Renderer::Drawable> Renderer::collect(const Scene& scene) const {
     assert(size_t(node.mesh) < meshes_.size() && "upload() the scene before render()");
     const Material* m =
         node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefaultMaterial;
-    Drawable d{.node = &node, .world = world, .material = m, .mirror = m->planarMirror};
+    Drawable d{.node = &node,
+               .world = world,
+               .material = m,
+               .mirror = m->planarMirror,
+               .fur = m->fur.shells > 0};
     if (d.mirror) d.plane = transformPlane(meshPlanes_[size_t(node.mesh)], world);
     drawables.push_back(d);
   });
@@ -206,8 +219,7 @@ void Renderer::render(const Scene& scene) {
   white_.bind(kUnitReflection);
   passMirrors(scene, direct, drawables);
   setViewUniforms(scene, direct);
-  passOpaque(direct, drawables);
-  passSky(scene, direct);
+  drawWorld(scene, direct, drawables);
   glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
   passPost();
@@ -242,7 +254,17 @@ void Renderer::setViewUniforms(const Scene& scene, const RenderView& view) {
     program.set("pixels", kUnitTexture);
     program.set("environment", kUnitEnvironment);
     program.set("reflection", kUnitReflection);
+    program.set("normalMap", kUnitNormalMap);
+    program.set("strands", kUnitStrands);
+    program.set("debugView", int(scene.debugView));
   }
+}
+
+void Renderer::drawWorld(const Scene& scene, const RenderView& view,
+                         const std::vector<Drawable>& drawables) {
+  passOpaque(view, drawables);
+  passSky(scene, view);
+  passFur(scene, view, drawables);
 }
 
 // Opaque geometry in linear HDR. In the direct view the mirrors are skipped (passMirrors drew
@@ -250,7 +272,8 @@ void Renderer::setViewUniforms(const Scene& scene, const RenderView& view) {
 void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& drawables) {
   bool reflected = view.skipNode >= 0;
   for (size_t i = 0; i < drawables.size(); ++i) {
-    if (int(i) == view.skipNode || (drawables[i].mirror && !reflected)) continue;
+    if (int(i) == view.skipNode || (drawables[i].mirror && !reflected) || drawables[i].fur)
+      continue;
     draw(drawables[i], view, 2);
   }
 }
@@ -267,6 +290,12 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   program.set("transform", view.projection * view.view * world);
   program.set("toWorld", world);
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
+  program.set("mirrorMode", mirrorMode);
+  setMaterialUniforms(program, material);
+  meshes_[size_t(d.node->mesh)].draw();
+}
+
+void Renderer::setMaterialUniforms(Program& program, const Material& material) {
   program.set("materialColor", material.color);
   program.set("specularColor", material.specular);
   program.set("shininess", material.shininess);
@@ -275,10 +304,62 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   program.set("fresnel", int(material.fresnel));
   program.set("transmission", material.transmission);
   program.set("ior", material.ior);
-  program.set("mirrorMode", mirrorMode);
   assert(material.texture < int(textures_.size()));
   (material.texture >= 0 ? textures_[size_t(material.texture)] : white_).bind(kUnitTexture);
-  meshes_[size_t(d.node->mesh)].draw();
+  assert(material.normalMap < int(textures_.size()));
+  bool mapped = material.normalMap >= 0;
+  const Texture2D& normalMap = mapped ? textures_[size_t(material.normalMap)] : white_;
+  normalMap.bind(kUnitNormalMap);
+  program.set("hasNormalMap", int(mapped));
+  program.set("normalMapChannels", normalMap.channels());
+  program.set("normalDecode", int(material.normalDecode));
+  program.set("normalGreenDown", int(material.normalGreenDown));
+  program.set("normalStrength", material.normalStrength);
+}
+
+// Shell fur (slides 54-60), after the sky so the strands blend over it: each fur node's shells,
+// inner to outer, blended, shell i drawn with the node's pose i / lagShells steps ago.
+void Renderer::passFur(const Scene& scene, const RenderView& view,
+                       const std::vector<Drawable>& drawables) {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (size_t i = 0; i < drawables.size(); ++i) {
+    const Drawable& d = drawables[i];
+    if (!d.fur || int(i) == view.skipNode) continue;
+    const Material& material = *d.material;
+    const Fur& fur = material.fur;
+    Program& program = programs_.find(material.shader)->second;
+    program.bind();
+    // The lecture's ring of previous matrices; steps it does not hold repeat the oldest it has.
+    std::array<glm::mat4, kFurHistory> past;
+    auto it = scene.pastWorlds.find(d.node->name);
+    for (size_t k = 0; k < past.size(); ++k) {
+      bool known = it != scene.pastWorlds.end() && !it->second.empty();
+      glm::mat4 world = !known ? d.world : it->second[std::min(k, it->second.size() - 1)];
+      past[k] = view.mirror * world;
+    }
+    program.set("viewProj", view.projection * view.view);
+    program.set("pastToWorld", std::span<const glm::mat4>(past));
+    program.set("shellOffset", fur.length / float(fur.shells));
+    program.set("shellCount", fur.shells);
+    program.set("lagShells", std::max(1, fur.lagShells));
+    program.set("furGravity", fur.gravity);
+    program.set("strandScale", fur.strandScale);
+    program.set("rootShade", fur.rootShade);
+    setMaterialUniforms(program, material);
+    (fur.strands >= 0 ? textures_[size_t(fur.strands)] : white_).bind(kUnitStrands);
+    const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
+    if (desc_.furInstancing) {
+      program.set("shellBase", 0);
+      mesh.drawInstanced(fur.shells);
+    } else {
+      for (int shell = 0; shell < fur.shells; ++shell) {
+        program.set("shellBase", shell);
+        mesh.draw();
+      }
+    }
+  }
+  glDisable(GL_BLEND);
 }
 
 // The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its

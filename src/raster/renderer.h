@@ -1,5 +1,5 @@
 // The rasterizer: uploads a Scene and draws it as a sequence of passes
-// (mirrors -> opaque -> sky -> post).
+// (mirrors -> opaque -> sky -> fur -> post).
 #pragma once
 
 #include <map>
@@ -22,7 +22,8 @@ struct RendererDesc {
   std::string shaderDir;  // required: where <shader>.vert/.frag live
   int width = 1280;
   int height = 720;
-  int msaa = 4;  // samples per pixel; 1 turns multisampling off
+  int msaa = 4;               // samples per pixel; 1 turns multisampling off
+  bool furInstancing = true;  // all of a fur's shells in one instanced draw; off: one draw each
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
@@ -32,6 +33,7 @@ struct GpuMesh {
   GLsizei indexCount = 0;
   static GpuMesh create(const Mesh& mesh);
   void draw() const;
+  void drawInstanced(int instances) const;
 };
 
 // What one sub-pass draws with: the camera, and for a mirror's reflection the mirroring of the
@@ -76,11 +78,13 @@ class Renderer {
     glm::mat4 world;
     const Material* material;
     bool mirror;  // a planar mirror: drawn by passMirrors, not passOpaque
+    bool fur;     // shells: drawn by passFur, not passOpaque
     Plane plane;  // world space, mirrors only
   };
 
   // Texture units every program's samplers use: one sampler type per unit.
-  static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2;
+  static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
+                       kUnitNormalMap = 3, kUnitStrands = 4;
 
   Result<Program> loadProgram(const std::string& shader) const;
   // Every named program, or the first error (then nothing changes).
@@ -95,10 +99,15 @@ class Renderer {
                       const std::vector<Drawable>& drawables, int mirror);
   void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
   void passSky(const Scene& scene, const RenderView& view);
+  void passFur(const Scene& scene, const RenderView& view, const std::vector<Drawable>& drawables);
+  // Everything but the mirrors' own surfaces: opaque, sky, fur.
+  void drawWorld(const Scene& scene, const RenderView& view,
+                 const std::vector<Drawable>& drawables);
   void passPost();
 
   void setViewUniforms(const Scene& scene, const RenderView& view);
   void draw(const Drawable& d, const RenderView& view, int mirrorMode);
+  void setMaterialUniforms(Program& program, const Material& material);
 
   RendererDesc desc_;
   Framebuffer hdr_;             // multisampled when msaa > 1

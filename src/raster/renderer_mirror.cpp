@@ -26,10 +26,9 @@ void Renderer::drawReflection(const Scene& scene, const RenderView& direct,
   setViewUniforms(scene, view);
   glEnable(GL_CLIP_DISTANCE0);
   glFrontFace(GL_CW);
-  passOpaque(view, drawables);
+  drawWorld(scene, view, drawables);  // the sky needs no clipping, and has no winding
   glFrontFace(GL_CCW);
   glDisable(GL_CLIP_DISTANCE0);
-  passSky(scene, view);
 }
 
 void Renderer::passMirrors(const Scene& scene, const RenderView& direct,

@@ -40,43 +40,6 @@ void computeNormals(Mesh& mesh) {
   }
 }
 
-void computeTangents(Mesh& mesh) {
-  assert(mesh.normals.size() == mesh.positions.size() && mesh.uvs.size() == mesh.positions.size());
-  std::vector<glm::vec3> tan(mesh.positions.size(), glm::vec3(0.0f));
-  std::vector<glm::vec3> bit(mesh.positions.size(), glm::vec3(0.0f));
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-    glm::vec3 e1 = mesh.positions[i[1]] - mesh.positions[i[0]];
-    glm::vec3 e2 = mesh.positions[i[2]] - mesh.positions[i[0]];
-    glm::vec2 d1 = mesh.uvs[i[1]] - mesh.uvs[i[0]];
-    glm::vec2 d2 = mesh.uvs[i[2]] - mesh.uvs[i[0]];
-    float det = d1.x * d2.y - d2.x * d1.y;
-    if (std::abs(det) < 1e-20f) continue;  // no UV area: contributes no direction
-    float r = 1.0f / det;
-    glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
-    glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
-    for (uint32_t v : i) {
-      tan[v] += sdir;
-      bit[v] += tdir;
-    }
-  }
-  mesh.tangents.resize(mesh.positions.size());
-  for (size_t v = 0; v < tan.size(); ++v) {
-    glm::vec3 n = mesh.normals[v];
-    glm::vec3 t = tan[v] - n * glm::dot(n, tan[v]);  // Gram-Schmidt
-    float len = glm::length(t);
-    if (!(len > 1e-12f)) {
-      // Any unit vector perpendicular to n.
-      glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-      t = glm::normalize(glm::cross(axis, n));
-    } else {
-      t /= len;
-    }
-    float w = glm::dot(glm::cross(n, t), bit[v]) < 0.0f ? -1.0f : 1.0f;
-    mesh.tangents[v] = glm::vec4(t, w);
-  }
-}
-
 void transformMesh(Mesh& mesh, const glm::mat4& transform) {
   glm::mat3 linear(transform);
   glm::mat3 normalMatrix = glm::transpose(glm::inverse(linear));

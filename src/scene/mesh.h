@@ -33,7 +33,10 @@ struct Bounds {
 Bounds computeBounds(const Mesh& mesh);
 // Area-weighted vertex normals from the triangles; vertices on no triangle get (0, 1, 0).
 void computeNormals(Mesh& mesh);
-// Per-vertex tangents from UV derivatives, orthogonalized against the normal, w = handedness.
+// Per-vertex tangents as MikkTSpace defines them (src/scene/tangents.cpp): xyz = dp/du in the
+// normal's tangent plane, w = +-1 so that w * cross(N, T) is dp/dv with v running *up* the
+// image (the convention normal maps are baked in; our UVs run down it). Vertices shared by
+// triangles of opposite UV orientation (mirrored UVs) are split, so the mesh may grow.
 void computeTangents(Mesh& mesh);
 // Applies a transform to positions, normals and tangents (normals by the inverse transpose).
 void transformMesh(Mesh& mesh, const glm::mat4& transform);

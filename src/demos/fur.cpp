@@ -1,0 +1,100 @@
+// Scene `fur` (slides 54-60): a furry teapot (or ball) spinning on a floor, its fur drawn as
+// shells, the outer shells lagging behind the spin as the lecture's ring of matrices makes them.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "demos/common.h"
+#include "demos/demo.h"
+#include "scene/procedural.h"
+#include "scene/shapes.h"
+#include "scene/surface_maps.h"
+
+namespace shadelab {
+
+namespace {
+
+void declare(Params& p) {
+  declareCommonParams(p, {.eye = {0.0f, 2.0f, 4.3f},
+                          .target = {0.0f, 0.7f, 0.0f},
+                          .fov = 0.9f,
+                          .lights = {{.position = {3.0f, 5.0f, 4.0f}, .color = {10, 9, 8}}},
+                          .specular = true,
+                          .exposure = 4.0f});
+  declareSkyParams(p);
+  p.addChoice("shape", "teapot", {"teapot", "sphere"}, "what wears the fur");
+  p.addFloat("spin", 1.5f, -20.0f, 20.0f, "rotation speed about y, radians per second");
+  p.addInt("fur.shells", 30, 1, 64, "shells, skin included (slide 59: 30)");
+  p.addFloat("fur.length", 0.6f, 0.0f, 5.0f,
+             "fur length in model units (slide 59: 30 shells of 0.02)");
+  p.addFloat("fur.density", 0.6f, 0.0f, 1.0f, "fraction of texels that grow a strand");
+  p.addFloat("fur.thickness", 1.5f, 0.1f, 10.0f, "strand width (larger: fewer, thicker strands)");
+  p.addFloat("fur.lag", 1.0f / 30.0f, 0.0f, 1.0f,
+             "seconds per step of the ring of past poses (shell i is i/4 steps behind); 0: off");
+  p.addFloat("fur.gravity", 0.08f, 0.0f, 2.0f, "how far the tips droop, world units");
+  p.addColor("fur.color", {0.8f, 0.77f, 0.72f}, 1.0f, "fur color at the tips (linear)");
+  p.addInt("fur.seed", 1, 0, 1000000, "seeds the strand texture");
+  p.addBool("floor.show", true, "draw the floor");
+}
+
+Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
+  Scene scene;
+  if (auto r = applySkyParams(scene, p); !r) return r.error();
+  scene.ambient = glm::vec3(0.04f);
+  scene.lagStep = p.getFloat("fur.lag");
+  if (p.getBool("floor.show")) {
+    int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
+    scene.root.add({.name = "floor",
+                    .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
+                    .material = scene.addMaterial({.shader = "phong",
+                                                   .texture = wood,
+                                                   .specular = glm::vec3(0.06f),
+                                                   .shininess = 24.0f})});
+  }
+  int strands = scene.addTexture(
+      {.name = "procedural:strands",
+       .image = createStrandTexture(128, p.getFloat("fur.density"), uint64_t(p.getInt("fur.seed"))),
+       .srgb = false,
+       .anisotropy = 1.0f});
+  Material fur{.shader = "fur",
+               .color = p.getVec3("fur.color"),
+               .specular = glm::vec3(0.08f),
+               .shininess = 12.0f,
+               .fur = {.shells = p.getInt("fur.shells"),
+                       .length = p.getFloat("fur.length"),
+                       .strands = strands,
+                       .strandScale = 1.5f / p.getFloat("fur.thickness"),
+                       .gravity = {0.0f, -p.getFloat("fur.gravity"), 0.0f}}};
+  Node furry;
+  if (p.getString("shape") == "sphere") {
+    furry = {.name = "ball",
+             .local = glm::translate(glm::mat4(1.0f), {0.0f, 1.1f, 0.0f}),
+             .mesh = scene.addMesh(createSphere({.radius = 1.0f, .slices = 64, .stacks = 32})),
+             .material = scene.addMaterial(fur)};
+  } else {
+    auto hero = createHeroNode(scene, p, "teapot", 0.45f, fur, warnings);
+    if (!hero) return hero.error();
+    furry = std::move(*hero);
+  }
+  scene.root.add({.name = "spinner", .children = {std::move(furry)}});
+  applyCommonParams(scene, p);
+  return scene;
+}
+
+void animate(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  if (Node* spinner = findNode(scene.root, "spinner"))
+    spinner->local = glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
+}
+
+}  // namespace
+
+Demo furDemo() {
+  return {.name = "fur",
+          .description =
+              "slides 54-60: shell fur on a spinning teapot, one instanced draw, the "
+              "outer shells lagging behind",
+          .declare = declare,
+          .build = build,
+          .animate = animate};
+}
+
+}  // namespace shadelab
