@@ -14,6 +14,7 @@ add_executable(unit_tests
   unit/test_scene_graph.cpp
   unit/test_shader_source.cpp
   unit/test_shapes.cpp
+  unit/test_tangents.cpp
   unit/test_teapot.cpp
 )
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -26,7 +27,9 @@ add_executable(gl_tests
   gl/gl_environment.cpp
   gl/test_gl_diffuse.cpp
   gl/test_gl_envmap.cpp
+  gl/test_gl_fur.cpp
   gl/test_gl_mirror.cpp
+  gl/test_gl_normalmap.cpp
   gl/test_gl_phong.cpp
   gl/test_gl_objects.cpp
   gl/test_gl_program.cpp

@@ -2,11 +2,16 @@
 // description: at every triangle corner, the face's dp/du projected into the vertex normal's
 // tangent plane and normalized, weighted by the corner's angle; summed over the corners that
 // share the vertex *and* the face's UV orientation; w is that orientation. A vertex used by
-// faces of both orientations (mirrored UVs) is split in two. Seams need nothing: a vertex on a
-// UV seam is already two vertices, each with its own UVs.
+// faces of both orientations (mirrored UVs) is split in two. One step beyond MikkTSpace: on a UV
+// seam (one point, two vertices with different UVs) the two sides are joined where the UV
+// direction carries on across it (a sphere's wrap, the teapot's patch borders), so the frame
+// does not jump there; where it turns (a rotated or mirrored UV island) each side keeps its own.
 #include <algorithm>
 #include <cassert>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 #include <glm/geometric.hpp>
 
@@ -77,6 +82,32 @@ void splitMirroredVertices(Mesh& mesh, const std::vector<Corner>& corners) {
   }
 }
 
+// Joins the tangent sums of vertices at one point, with one normal and one orientation, whose
+// directions agree within 45 degrees: the two sides of a seam the UVs run straight across.
+void joinAcrossSeams(const Mesh& mesh, const std::vector<int>& orientation,
+                     std::vector<glm::vec3>& sum) {
+  Bounds b = computeBounds(mesh);
+  float cell = 1e-5f * std::max(glm::length(b.size()), 1e-20f);
+  std::map<std::array<int64_t, 3>, std::vector<uint32_t>> atPoint;
+  for (uint32_t v = 0; v < mesh.positions.size(); ++v) {
+    glm::vec3 q = glm::round((mesh.positions[v] - b.min) / cell);
+    atPoint[{int64_t(q.x), int64_t(q.y), int64_t(q.z)}].push_back(v);
+  }
+  std::vector<glm::vec3> joined = sum;
+  for (const auto& [point, vertices] : atPoint) {
+    if (vertices.size() < 2) continue;
+    for (uint32_t a : vertices)
+      for (uint32_t b2 : vertices) {
+        if (a == b2 || orientation[a] != orientation[b2]) continue;
+        if (glm::dot(mesh.normals[a], mesh.normals[b2]) < 0.999f) continue;
+        float la = glm::length(sum[a]), lb = glm::length(sum[b2]);
+        if (la > 0.0f && lb > 0.0f && glm::dot(sum[a], sum[b2]) > 0.7071f * la * lb)
+          joined[a] += sum[b2];
+      }
+  }
+  sum = std::move(joined);
+}
+
 }  // namespace
 
 void computeTangents(Mesh& mesh) {
@@ -89,6 +120,7 @@ void computeTangents(Mesh& mesh) {
     sum[mesh.indices[c]] += corners[c].tangent;
     orientation[mesh.indices[c]] = corners[c].orientation;
   }
+  joinAcrossSeams(mesh, orientation, sum);
   mesh.tangents.resize(mesh.positions.size());
   for (size_t v = 0; v < sum.size(); ++v) {
     glm::vec3 n = mesh.normals[v];

@@ -1,0 +1,117 @@
+// Shell fur: one instanced draw is the same picture as a draw per shell; with lag the outer
+// shells trail a spin (and without it they do not); gravity pulls the tips down; the golden.
+#include <cmath>
+
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+#include "raster/renderer.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+Image8 renderFur(const std::vector<std::string>& sets, float t, bool instanced = true,
+                 const std::string& shaderDir = test::shaderDir(), int msaa = 4) {
+  auto image = test::renderDemo("fur", sets, t,
+                                {.shaderDir = shaderDir,
+                                 .width = kWidth,
+                                 .height = kHeight,
+                                 .msaa = msaa,
+                                 .furInstancing = instanced});
+  EXPECT_TRUE(image) << image.error().message;
+  return image ? *image : Image8();
+}
+
+class FurTest : public test::GlTest {};
+
+TEST_F(FurTest, OneInstancedDrawEqualsADrawPerShell) {
+  Image8 instanced = renderFur({}, 0.5f, true), separate = renderFur({}, 0.5f, false);
+  ASSERT_FALSE(instanced.empty());
+  EXPECT_TRUE(instanced == separate) << "30 shells, instanced or one by one, must match";
+}
+
+// Where the furry shape lies, seen from straight above on black: its coverage (any lit pixel)
+// and the direction of its long axis (from the coverage's second moments), in radians.
+struct Shape {
+  int pixels = 0;
+  glm::vec2 centroid{0.0f};
+  float axis = 0.0f;
+};
+Shape shapeOf(const Image8& image) {
+  Shape s;
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.at(x, y);
+      if (p[0] + p[1] + p[2] < 6) continue;
+      ++s.pixels;
+      sx += x;
+      sy += y;
+      sxx += double(x) * x;
+      syy += double(y) * y;
+      sxy += double(x) * y;
+    }
+  if (s.pixels == 0) return s;
+  double n = s.pixels, mx = sx / n, my = sy / n;
+  double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+  s.centroid = {float(mx), float(my)};
+  s.axis = float(0.5 * std::atan2(2.0 * cxy, cxx - cyy));
+  return s;
+}
+
+const std::vector<std::string> kFromAbove = {"camera.eye=0,9,0", "camera.target=0,0,0",
+                                             "camera.up=0,0,-1", "camera.fov=0.8",
+                                             "floor.show=false", "sky.intensity=0",
+                                             "fur.density=1",    "fur.length=1.2",
+                                             "fur.gravity=0",    "spin=1.5"};
+
+std::vector<std::string> with(std::vector<std::string> sets, const std::string& extra) {
+  sets.push_back(extra);
+  return sets;
+}
+
+// Slide 59's lag: shell i is drawn with the pose of i/4 steps ago. Spinning at 1.5 rad/s with
+// 0.05 s a step, the outermost shells are 7 steps (0.5 rad) behind; the whole fur's long axis
+// turns back toward where the teapot was, partway. Without lag it stays with the skin.
+TEST_F(FurTest, OuterShellsTrailTheSpinOnlyWithLag) {
+  const float t = 1.0f;
+  Shape skin = shapeOf(renderFur(with(kFromAbove, "fur.shells=1"), t, true, test::shaderDir(), 1));
+  Shape before =
+      shapeOf(renderFur(with(kFromAbove, "fur.shells=1"), t - 0.2f, true, test::shaderDir(), 1));
+  Shape lagging =
+      shapeOf(renderFur(with(kFromAbove, "fur.lag=0.05"), t, true, test::shaderDir(), 1));
+  Shape still = shapeOf(renderFur(with(kFromAbove, "fur.lag=0"), t, true, test::shaderDir(), 1));
+  ASSERT_GT(skin.pixels, 1000);
+  float back = before.axis - skin.axis;  // which way "earlier" turns the shape on screen
+  ASSERT_GT(std::abs(back), 0.2f) << "0.2 s at 1.5 rad/s should turn the teapot visibly";
+  float lag = lagging.axis - skin.axis, none = still.axis - skin.axis;
+  EXPECT_GT(lag * (back > 0 ? 1.0f : -1.0f), 0.05f)
+      << "with lag the fur's axis should turn toward the past: " << lag << " rad";
+  EXPECT_LT(std::abs(lag), 0.5f) << "but not past the outermost shell's 0.5 rad";
+  EXPECT_LT(std::abs(none), 0.02f) << "without lag the fur stays on the skin: " << none << " rad";
+  EXPECT_GT(lagging.pixels, skin.pixels) << "the fur covers more than the skin";
+}
+
+TEST_F(FurTest, GravityPullsTheTipsDown) {
+  const std::vector<std::string> side = {"floor.show=false", "sky.intensity=0", "fur.density=1",
+                                         "fur.length=1.2", "spin=0"};
+  Shape up = shapeOf(renderFur(with(side, "fur.gravity=0"), 0.0f, true, test::shaderDir(), 1));
+  Shape down = shapeOf(renderFur(with(side, "fur.gravity=0.6"), 0.0f, true, test::shaderDir(), 1));
+  EXPECT_GT(down.centroid.y - up.centroid.y, 1.0f) << "rows grow downward";
+}
+
+TEST_F(FurTest, MatchesGolden) {
+  test::expectMatchesGolden(renderFur({}, 0.5f), "fur");
+}
+
+TEST_F(FurTest, GoldenFailsWithoutTheShellOffset) {
+  test::TempDir dir;
+  std::string shaders = test::mutateShaders(
+      dir.path(), "fur.vert", "float(shell) * shellOffset * vNormal", "0.0 * vNormal");
+  test::expectFailsGolden(renderFur({}, 0.5f, true, shaders), "fur", "the shells not pushed out");
+}
+
+}  // namespace
+}  // namespace shadelab
