@@ -64,7 +64,7 @@ if [ "$(head -c 2 "$tmp/d.ppm")" = "P6" ]; then ok; else bad "ppm header"; fi
 expect_success "render with an OBJ mesh" render diffuse -o "$tmp/cube.png" --size 32x18 --set "mesh=$root/tests/data/obj/cube.obj"
 expect_success "--set before the scene name" render --set exposure=2 --set spin=0 diffuse -o "$tmp/s.png" --size 32x18
 expect_success "render --all" render --all -o "$tmp/all" --size 64x36
-for f in diffuse.png scenegraph.png phong.png envmap.png mirror.png contact-sheet.png; do
+for f in diffuse.png scenegraph.png phong.png envmap.png mirror.png normalmap.png fur.png contact-sheet.png; do
   if is_png "$tmp/all/$f"; then ok; else bad "render --all did not write $f"; fi
 done
 if ls "$tmp" "$tmp/all" | grep -q '\.tmp\.'; then bad "temporary files left behind"; else ok; fi
@@ -84,6 +84,15 @@ expect_error "sky not 2:1" "expected a 2:1 equirectangular panorama" render envm
 expect_error "sky face missing" "$tmp/nosuch_px.png" render mirror -o "$tmp/x.png" --set "sky.file=$tmp/nosuch_*.png"
 expect_error "sun direction zero" "sky.sun: must not be the zero vector" render envmap -o "$tmp/x.png" --set sky.sun=0,0,0
 expect_error "unknown mirror method" "mirror.method" render mirror -o "$tmp/x.png" --set mirror.method=magic
+expect_success "normal map from a file, 2 channels, DirectX green, debug view" render normalmap -o "$tmp/n.png" \
+  --size 64x36 --set "normalmap.file=$tmp/face_px.png" --set normalmap.channels=2 --set normalmap.green=directx \
+  --set debug=tangents
+"$bin" render diffuse -o "$tmp/gray.pgm" --size 16x16 --msaa 1 >/dev/null 2>&1
+expect_error "gray normal map" "expected a normal map in RGB" render normalmap -o "$tmp/x.png" --set "normalmap.file=$tmp/gray.pgm"
+expect_error "missing normal map" "normalmap.file: $tmp/none.png" render normalmap -o "$tmp/x.png" --set "normalmap.file=$tmp/none.png"
+expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "$tmp/f.png" --size 64x36 --set shape=sphere \
+  --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
+expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
 
 # Bad input: one line on stderr, exit code 2.
 expect_error "unknown scene" "unknown scene 'nope'" render nope -o "$tmp/x.png"
