@@ -54,6 +54,9 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
        .image = createStrandTexture(128, p.getFloat("fur.density"), uint64_t(p.getInt("fur.seed"))),
        .srgb = false,
        .anisotropy = 1.0f});
+  // Strands per UV unit: the teapot's UVs span one of its 32 patches, the sphere's all of it.
+  bool sphere = p.getString("shape") == "sphere";
+  float strandScale = sphere ? 8.0f : 1.5f;
   Material fur{.shader = "fur",
                .color = p.getVec3("fur.color"),
                .specular = glm::vec3(0.08f),
@@ -61,10 +64,10 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                .fur = {.shells = p.getInt("fur.shells"),
                        .length = p.getFloat("fur.length"),
                        .strands = strands,
-                       .strandScale = 1.5f / p.getFloat("fur.thickness"),
+                       .strandScale = strandScale / p.getFloat("fur.thickness"),
                        .gravity = {0.0f, -p.getFloat("fur.gravity"), 0.0f}}};
   Node furry;
-  if (p.getString("shape") == "sphere") {
+  if (sphere) {
     furry = {.name = "ball",
              .local = glm::translate(glm::mat4(1.0f), {0.0f, 1.1f, 0.0f}),
              .mesh = scene.addMesh(createSphere({.radius = 1.0f, .slices = 64, .stacks = 32})),
