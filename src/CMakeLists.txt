@@ -2,6 +2,7 @@
 add_library(shadelab_base STATIC
   base/color.cpp
   base/file.cpp
+  base/file_watch.cpp
   base/image.cpp
   base/image_io.cpp
   base/params.cpp
@@ -17,6 +18,7 @@ add_library(shadelab_scene STATIC
   scene/mesh.cpp
   scene/node.cpp
   scene/obj.cpp
+  scene/orbit.cpp
   scene/plane.cpp
   scene/procedural.cpp
   scene/shapes.cpp
@@ -59,14 +61,20 @@ add_library(shadelab_demos STATIC
 )
 target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
 
-add_executable(shadelab
+# The commands and the viewer, as a library so the window tests can drive the viewer.
+add_library(shadelab_app STATIC
   app/cmd_list.cpp
   app/cmd_render.cpp
   app/contact_sheet.cpp
-  app/main.cpp
+  app/options.cpp
+  app/param_panel.cpp
   app/shader_dir.cpp
+  app/viewer.cpp
 )
-target_link_libraries(shadelab PRIVATE shadelab_raster shadelab_demos CLI11::CLI11 PkgConfig::STB)
+target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
+
+add_executable(shadelab app/main.cpp)
+target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)
 
 # `cmake --install`: the binary finds ../share/shadelab/shaders next to itself.
 install(TARGETS shadelab RUNTIME DESTINATION bin)

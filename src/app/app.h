@@ -7,6 +7,8 @@
 #include "base/error.h"
 #include "base/image.h"
 
+#include <glm/vec2.hpp>
+
 namespace shadelab {
 
 inline constexpr int kExitUsage = 2;  // bad input of any kind: one line on stderr, then exit 2
@@ -26,6 +28,13 @@ struct RenderOptions {
   std::string shaderDir;
   bool glDebug = false;
 };
+
+// "1280x720" -> (1280, 720); each side 1 to 16384.
+Result<glm::ivec2> parseSize(const std::string& text);
+// -o: a .png/.ppm/.pgm file name in an existing folder.
+Result<void> checkOutputFile(const std::string& path);
+// --size, --time and --msaa together.
+Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 
 // Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
 int runList(const std::string& scene, bool verbose);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/app.h"
+#include "app/viewer.h"
 
 int main(int argc, char** argv) {
   using namespace shadelab;
@@ -37,6 +38,28 @@ int main(int argc, char** argv) {
                   "shader folder (default: found next to the binary)");
   cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
 
+  ViewOptions view;
+  float viewTime = 0.0f;
+  CLI::App* viewCmd = app.add_subcommand(
+      "view", "open a scene in a window: orbit/fly camera, every parameter as a widget, live "
+              "shader editing (needs a display)");
+  viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")->capture_default_str();
+  viewCmd->add_option("--size", view.size, "window size WIDTHxHEIGHT")->capture_default_str();
+  viewCmd->add_option("--msaa", view.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  viewCmd->add_option("--set", view.sets, "set a parameter: --set name=value (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI::Option* timeOption =
+      viewCmd->add_option("--time", viewTime, "fix the animation time, in seconds");
+  viewCmd->add_option("--frames", view.frames,
+                      "scripted: draw this many frames, then exit (0: until closed)");
+  viewCmd->add_option("--screenshot", view.screenshot,
+                      "scripted: write the last frame (without the panel) to this .png/.ppm");
+  viewCmd->add_option("--shader-dir", view.shaderDir,
+                      "shader folder (default: found next to the binary)");
+  viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -49,5 +72,9 @@ int main(int argc, char** argv) {
   }
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
+  if (*viewCmd) {
+    if (*timeOption) view.time = viewTime;
+    return runView(view);
+  }
   return kExitUsage;
 }

@@ -28,6 +28,9 @@ const Demo* findDemo(const std::string& name);
 
 // A fresh set of the demo's Params at their defaults.
 Params demoParams(const Demo& demo);
+// Poses a built scene at time t: animate, and for fur with lag, the ring of past poses from
+// animate at t - k * lagStep (reproducible: a function of params and t only).
+void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t);
 // Builds the scene and poses it at time t.
 Result<Scene> buildDemo(const Demo& demo, const Params& params, float t,
                         std::vector<std::string>& warnings);

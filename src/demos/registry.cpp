@@ -59,12 +59,17 @@ void recordFurHistory(const Demo& demo, Scene& scene, const Params& params, floa
 
 }  // namespace
 
+void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t) {
+  demo.animate(scene, params, t);
+  scene.pastWorlds.clear();
+  if (scene.lagStep > 0.0f) recordFurHistory(demo, scene, params, t);
+}
+
 Result<Scene> buildDemo(const Demo& demo, const Params& params, float t,
                         std::vector<std::string>& warnings) {
   auto scene = demo.build(params, warnings);
   if (!scene) return scene.error();
-  demo.animate(*scene, params, t);
-  if (scene->lagStep > 0.0f) recordFurHistory(demo, *scene, params, t);
+  poseDemo(demo, *scene, params, t);
   if (auto r = validateCamera(scene->camera); !r) return r.error();
   return scene;
 }

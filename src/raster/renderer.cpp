@@ -185,6 +185,18 @@ Result<void> Renderer::reloadShaders() {
   return {};
 }
 
+std::vector<std::string> Renderer::shaderFiles() const {
+  std::vector<std::string> files;
+  auto add = [&](const Program& p) {
+    for (const std::string& f : p.files())
+      if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+  };
+  add(post_);
+  add(sky_);
+  for (const auto& [name, program] : programs_) add(program);
+  return files;
+}
+
 std::vector<Renderer::Drawable> Renderer::collect(const Scene& scene) const {
   std::vector<Drawable> drawables;
   traverse(scene.root, [&](const Node& node, const glm::mat4& world) {

@@ -59,6 +59,8 @@ class Renderer {
   Result<void> upload(const Scene& scene);
   // Rebuilds every program from its files; on failure the old programs stay in use.
   Result<void> reloadShaders();
+  // Every file the programs were built from (includes too): what a live editor should watch.
+  std::vector<std::string> shaderFiles() const;
 
   // Draws the scene into the output target (linear HDR -> resolve -> post: sRGB).
   void render(const Scene& scene);

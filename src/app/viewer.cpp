@@ -1,0 +1,418 @@
+// The viewer: window, frame loop, input, panel, live shader reload.
+#include "app/viewer.h"
+
+#include "gpu/gl.h"  // epoxy before GLFW, which would otherwise pull in GL/gl.h
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <array>
+#include <cstdio>
+#include <deque>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "app/app.h"
+#include "app/param_panel.h"
+#include "base/file_watch.h"
+#include "base/image_io.h"
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+#include "scene/orbit.h"
+
+namespace shadelab {
+
+struct Viewer::State {
+  ViewOptions options;
+  std::string shaderDir;
+  std::unique_ptr<Context> context;
+  GLFWwindow* window = nullptr;
+  bool imgui = false;
+  std::optional<Renderer> renderer;
+  glm::ivec2 renderSize{0};
+
+  const Demo* demo = nullptr;
+  Params params;
+  Scene scene;
+  std::string sceneError;  // the last failed rebuild (the previous scene stays)
+  bool dirty = false;
+  double lastRebuild = 0.0;
+
+  float time = 0.0f, speed = 1.0f;
+  bool paused = false;
+  bool fly = false;
+  std::map<std::string, std::deque<glm::mat4>> furRing;  // newest first
+  double lastRingSample = -1e9;
+
+  FileWatch watch;
+  double lastWatch = 0.0;
+  std::string shaderError;
+
+  std::array<float, 240> frameMs{};
+  int frameCount = 0;
+  int screenshots = 0;
+  bool f12 = false;
+
+  Result<void> openWindow();
+  Result<void> selectScene(const Demo* demo, bool applySets);
+  Result<void> rebuild();
+  Result<void> resize(glm::ivec2 size);
+  void pose(double now);
+  void handleInput(float dt);
+  void drawPanel(float dt);
+  void checkShaders(double now);
+  void present();
+  Result<void> saveScreenshot(const std::string& path);
+};
+
+namespace {
+
+float now() {
+  return float(glfwGetTime());
+}
+
+}  // namespace
+
+Result<void> Viewer::State::openWindow() {
+  auto size = parseSize(options.size);
+  if (!size) return size.error();
+  auto ctx = createWindowContext({.width = size->x,
+                                  .height = size->y,
+                                  .title = "shadelab",
+                                  .visible = options.visible,
+                                  .vsync = options.frames == 0,
+                                  .debug = options.glDebug || kDebugBuild});
+  if (!ctx) return ctx.error();
+  context = std::move(*ctx);
+  window = static_cast<GLFWwindow*>(context->nativeWindow());
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // nothing written next to the user's files
+  ImGui::StyleColorsDark();
+  float xs = 1.0f, ys = 1.0f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  ImGui::GetStyle().ScaleAllSizes(xs);
+  io.FontGlobalScale = xs;  // DPI-aware text
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imgui = true;
+  // Scripted runs render exactly --size; a person's window renders at its framebuffer's size.
+  return resize(options.frames > 0 ? *size : context->framebufferSize());
+}
+
+Result<void> Viewer::State::resize(glm::ivec2 size) {
+  if (size.x < 1 || size.y < 1) return {};  // minimized: keep the old targets
+  auto r = Renderer::create(
+      {.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = options.msaa});
+  if (!r) return r.error();
+  renderer = std::move(*r);
+  renderSize = size;
+  if (demo) {
+    if (auto u = renderer->upload(scene); !u) return u.error();
+    watch.watch(renderer->shaderFiles());
+  }
+  return {};
+}
+
+Result<void> Viewer::State::selectScene(const Demo* d, bool applySets) {
+  Params p = demoParams(*d);
+  if (applySets)
+    for (const std::string& s : options.sets)
+      if (auto r = p.assign(s); !r) return makeError("{}: {}", d->name, r.error().message);
+  std::vector<std::string> warnings;
+  auto built = buildDemo(*d, p, options.time.value_or(time), warnings);
+  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
+  if (!built) return makeError("{}: {}", d->name, built.error().message);
+  if (auto u = renderer->upload(*built); !u) return makeError("{}: {}", d->name, u.error().message);
+  demo = d;
+  params = std::move(p);
+  scene = std::move(*built);
+  furRing.clear();
+  sceneError.clear();
+  watch.watch(renderer->shaderFiles());
+  glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
+  return {};
+}
+
+// After a Param changed: the scene again from the Params. On failure the last good scene stays.
+Result<void> Viewer::State::rebuild() {
+  dirty = false;
+  lastRebuild = now();
+  std::vector<std::string> warnings;
+  auto built = buildDemo(*demo, params, time, warnings);
+  if (!built) return built.error();
+  if (auto u = renderer->upload(*built); !u) {
+    (void)renderer->upload(scene);
+    return u.error();
+  }
+  scene = std::move(*built);
+  watch.watch(renderer->shaderFiles());
+  return {};
+}
+
+// The pose at the current time. Fur lag: a fixed --time takes the ring from the animation, as
+// headless rendering does; a live window samples what is on screen every lagStep seconds, so the
+// fur trails whatever the user does (spins, scrubbing time, pausing: then it settles).
+void Viewer::State::pose(double clock) {
+  if (options.time) {
+    poseDemo(*demo, scene, params, time);
+    return;
+  }
+  demo->animate(scene, params, time);
+  scene.pastWorlds.clear();
+  if (scene.lagStep <= 0.0f) return;
+  bool sample = clock - lastRingSample >= scene.lagStep;
+  if (sample) lastRingSample = clock;
+  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
+    if (node.mesh < 0 || node.material < 0) return;
+    if (scene.materials[size_t(node.material)].fur.shells <= 0) return;
+    std::deque<glm::mat4>& ring = furRing[node.name];
+    if (sample || ring.empty()) ring.push_front(world);
+    while (ring.size() > size_t(kFurHistory - 1)) ring.pop_back();
+    std::vector<glm::mat4>& past = scene.pastWorlds[node.name];
+    past.push_back(world);
+    past.insert(past.end(), ring.begin(), ring.end());
+  });
+}
+
+void Viewer::State::handleInput(float dt) {
+  ImGuiIO& io = ImGui::GetIO();
+  Camera camera = scene.camera;
+  Orbit orbit = Orbit::fromCamera(camera);
+  bool moved = false;
+  if (!io.WantCaptureMouse) {
+    glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && (delta.x != 0 || delta.y != 0)) {
+      if (fly) {  // look around: turn about the eye
+        glm::vec3 eye = orbit.eye();
+        orbit.rotate(-delta);
+        orbit.target = eye + (orbit.target - orbit.eye());
+      } else {
+        orbit.rotate(delta);
+      }
+      moved = true;
+    }
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) && (delta.x != 0 || delta.y != 0)) {
+      orbit.pan(delta, float(renderSize.y), camera.fovY);
+      moved = true;
+    }
+    if (io.MouseWheel != 0.0f) {
+      orbit.zoom(io.MouseWheel);
+      moved = true;
+    }
+  }
+  if (!io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (fly) {
+      glm::vec3 move(0.0f);
+      auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+      move.x = key(GLFW_KEY_D) - key(GLFW_KEY_A);
+      move.y = key(GLFW_KEY_E) - key(GLFW_KEY_Q);
+      move.z = key(GLFW_KEY_W) - key(GLFW_KEY_S);
+      if (move != glm::vec3(0.0f)) {
+        float speed = orbit.distance * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) ? 2.0f : 0.6f);
+        orbit.fly(move * speed * dt);
+        moved = true;
+      }
+    }
+  }
+  bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
+  if (f12Now && !f12)
+    if (auto r = saveScreenshot(fmt::format("shadelab-{}-{:03}.png", demo->name, ++screenshots));
+        !r)
+      fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
+  f12 = f12Now;
+  if (!moved) return;
+  // The camera lives in the Params, so the panel shows it and a rebuild keeps it.
+  (void)params.setValue("camera.eye", orbit.eye());
+  (void)params.setValue("camera.target", orbit.target);
+}
+
+Result<void> Viewer::State::saveScreenshot(const std::string& path) {
+  if (auto r = saveImage(renderer->readback(), path); !r) return r.error();
+  fmt::print("{}\n", path);
+  std::fflush(stdout);
+  return {};
+}
+
+void Viewer::State::drawPanel(float dt) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560), ImGuiCond_FirstUseEver);
+  ImGui::Begin("shadelab");
+  if (ImGui::BeginCombo("scene", demo->name.c_str())) {
+    for (const Demo& d : demos())
+      if (ImGui::Selectable(d.name.c_str(), &d == demo) && &d != demo)
+        if (auto r = selectScene(&d, false); !r) sceneError = r.error().message;
+    ImGui::EndCombo();
+  }
+  ImGui::TextWrapped("%s", demo->description.c_str());
+
+  ImGui::Checkbox("pause", &paused);
+  ImGui::SameLine();
+  if (ImGui::Button("step")) time += 1.0f / 60.0f;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("speed", &speed, 0.0f, 4.0f, "%.2fx");
+  ImGui::DragFloat("time", &time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
+  ImGui::Checkbox("fly (WASD, QE, drag to look)", &fly);
+
+  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
+  float sum = 0.0f;
+  for (float v : frameMs) sum += v;
+  int n = std::min(frameCount + 1, int(frameMs.size()));
+  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n), 1000.0f * float(n) / std::max(sum, 1e-3f));
+  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()), (frameCount + 1) % int(frameMs.size()),
+                   overlay.c_str(), 0.0f, 50.0f, ImVec2(0, 50));
+  ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
+              renderSize.x, renderSize.y, options.msaa);
+  if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
+  ImGui::Separator();
+  ParamPanelResult changed = drawParamPanel(params);
+  if (changed.changed) dirty = true;
+  if (dirty && (changed.finished || now() - lastRebuild > 0.25)) {
+    auto r = rebuild();
+    sceneError = r ? std::string() : r.error().message;
+  }
+  ImGui::End();
+
+  if (!shaderError.empty()) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10), ImGuiCond_Always,
+                            ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
+    ImGui::Begin("shader error", nullptr,
+                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
+    ImGui::TextWrapped("%s", shaderError.c_str());
+    ImGui::End();
+  }
+}
+
+// Live editing: on any change to a shader file, rebuild every program; on failure keep the last
+// good ones and show the error until a save fixes it.
+void Viewer::State::checkShaders(double clock) {
+  if (options.frames == 0 && clock - lastWatch < 0.25) return;
+  lastWatch = clock;
+  if (!watch.changed()) return;
+  auto r = renderer->reloadShaders();
+  std::string error = r ? std::string() : r.error().message;
+  if (error != shaderError) {
+    if (!error.empty()) fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
+    else fmt::print(stderr, "shadelab: shaders reloaded\n");
+  }
+  shaderError = error;
+  watch.watch(renderer->shaderFiles());  // an #include may have been added or removed
+}
+
+// The renderer's output, scaled to the window; the panel goes on top.
+void Viewer::State::present() {
+  glm::ivec2 fb = context->framebufferSize();
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb.x, fb.y);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer->output().id());
+  glBlitFramebuffer(0, 0, renderSize.x, renderSize.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT,
+                    GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Viewer::~Viewer() {
+  if (s_ && s_->imgui) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (s_) s_->renderer.reset();  // GL objects go before the context
+}
+
+Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
+  if (auto r = checkRenderSettings(options.size, options.time.value_or(0.0f), options.msaa); !r)
+    return r.error();
+  if (options.frames < 0) return makeError("--frames {}: expected 0 or more", options.frames);
+  if (!options.screenshot.empty()) {
+    if (options.frames == 0) return makeError("--screenshot needs --frames N (a scripted run)");
+    if (auto r = checkOutputFile(options.screenshot); !r) return r.error();
+  }
+  const Demo* demo = findDemo(options.scene);
+  if (!demo) return makeError("unknown scene '{}' (see `shadelab list`)", options.scene);
+  auto shaderDir = findShaderDir(options.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+
+  std::unique_ptr<Viewer> viewer(new Viewer);
+  viewer->s_ = std::make_unique<State>();
+  State& s = *viewer->s_;
+  s.options = options;
+  s.shaderDir = *shaderDir;
+  s.time = options.time.value_or(0.0f);
+  if (auto r = s.openWindow(); !r) return r.error();
+  if (auto r = s.selectScene(demo, true); !r) return r.error();
+  return viewer;
+}
+
+Result<void> Viewer::run() {
+  State& s = *s_;
+  double last = now();
+  for (int frame = 0; !glfwWindowShouldClose(s.window); ++frame) {
+    if (s.options.frames > 0 && frame >= s.options.frames) break;
+    glfwPollEvents();
+    double clock = now();
+    float dt = float(clock - last);
+    last = clock;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (s.options.frames == 0) s.handleInput(dt);
+    s.drawPanel(dt);
+    if (!s.paused && !s.options.time) s.time += dt * s.speed;
+    s.pose(clock);
+    s.checkShaders(clock);
+    glm::ivec2 fb = s.context->framebufferSize();
+    if (s.options.frames == 0 && fb != s.renderSize && fb.x > 0 && fb.y > 0)
+      if (auto r = s.resize(fb); !r) return r.error();
+    s.renderer->render(s.scene);
+    s.present();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    s.context->swapBuffers();
+    s.frameCount = frame + 1;
+    if (s.options.afterFrame) s.options.afterFrame(*this, frame);
+  }
+  if (!s.options.screenshot.empty())
+    if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();
+  if (s.context->debugLog().errorCount() > 0)
+    return makeError("{} OpenGL error(s) while viewing (printed above)",
+                     s.context->debugLog().errorCount());
+  return {};
+}
+
+const std::string& Viewer::shaderError() const {
+  return s_->shaderError;
+}
+
+Image8 Viewer::readback() const {
+  return s_->renderer->readback();
+}
+
+int runView(const ViewOptions& options) {
+  auto viewer = Viewer::open(options);
+  if (!viewer) {
+    fmt::print(stderr, "shadelab: {}\n", viewer.error().message);
+    return kExitUsage;
+  }
+  if (auto r = (*viewer)->run(); !r) {
+    fmt::print(stderr, "shadelab: {}\n", r.error().message);
+    return kExitUsage;
+  }
+  return 0;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,56 @@
+// `shadelab view`: a window onto any scene — orbit/fly camera, every Param as a widget, time
+// controls, a frame-time graph, screenshots — with live shader editing (save a shader, see it).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "base/image.h"
+
+namespace shadelab {
+
+class Viewer;
+
+struct ViewOptions {
+  std::string scene = "diffuse";
+  std::string size = "1280x720";  // the window; scripted runs render exactly this size
+  int msaa = 4;
+  std::vector<std::string> sets;  // "name=value"
+  std::string shaderDir;          // "" : found next to the binary
+  bool glDebug = false;
+  int frames = 0;                 // > 0: scripted — draw this many frames, then exit
+  std::optional<float> time;      // a fixed animation time (no clock)
+  std::string screenshot;         // written after the last scripted frame
+  bool visible = true;
+  // Called after every frame is shown (tests script edits between frames with it).
+  std::function<void(Viewer&, int frame)> afterFrame;
+};
+
+class Viewer {
+ public:
+  ~Viewer();
+  // Opens the window (fails with a clear message when there is no display) and the scene.
+  static Result<std::unique_ptr<Viewer>> open(const ViewOptions& options);
+  // The frame loop, until the window closes or the scripted frames are done.
+  Result<void> run();
+
+  // The last compile or link error of a shader edit ("" when the shaders are good).
+  const std::string& shaderError() const;
+  // The scene as last drawn (without the panel), RGB8 top row first.
+  Image8 readback() const;
+
+  struct State;
+
+ private:
+  Viewer() = default;
+  std::unique_ptr<State> s_;
+};
+
+// The command: one line on stderr and exit code 2 on any failure.
+int runView(const ViewOptions& options);
+
+}  // namespace shadelab
