@@ -38,9 +38,9 @@ target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_demos GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 
-add_executable(window_tests gl/test_window.cpp)
+add_executable(window_tests gl/test_window.cpp gl/test_viewer.cpp)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(window_tests PRIVATE shadelab_raster shadelab_demos GTest::gtest_main)
+target_link_libraries(window_tests PRIVATE shadelab_app GTest::gtest_main)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:window_tests>)
@@ -48,7 +48,7 @@ else()
   message(WARNING "xvfb-run not found: the window tests will not run (scripts/bootstrap installs xvfb)")
 endif()
 add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:window_tests>
-  --gtest_filter=NoDisplay.*)
+  --gtest_filter=NoDisplay.*:Viewer.BadOptions*)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)
 

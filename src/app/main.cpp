@@ -41,9 +41,11 @@ int main(int argc, char** argv) {
   ViewOptions view;
   float viewTime = 0.0f;
   CLI::App* viewCmd = app.add_subcommand(
-      "view", "open a scene in a window: orbit/fly camera, every parameter as a widget, live "
-              "shader editing (needs a display)");
-  viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")->capture_default_str();
+      "view",
+      "open a scene in a window: orbit/fly camera, every parameter as a widget, live "
+      "shader editing (needs a display)");
+  viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")
+      ->capture_default_str();
   viewCmd->add_option("--size", view.size, "window size WIDTHxHEIGHT")->capture_default_str();
   viewCmd->add_option("--msaa", view.msaa, "samples per pixel (1 = off)")->capture_default_str();
   viewCmd->add_option("--set", view.sets, "set a parameter: --set name=value (repeatable)")
@@ -56,6 +58,8 @@ int main(int argc, char** argv) {
                       "scripted: draw this many frames, then exit (0: until closed)");
   viewCmd->add_option("--screenshot", view.screenshot,
                       "scripted: write the last frame (without the panel) to this .png/.ppm");
+  viewCmd->add_flag("--with-panel", view.withPanel,
+                    "scripted: the screenshot shows the whole window, panel included");
   viewCmd->add_option("--shader-dir", view.shaderDir,
                       "shader folder (default: found next to the binary)");
   viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");

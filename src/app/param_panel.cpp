@@ -23,7 +23,9 @@ bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
   bool changed = false;
   const char* label = p.name.c_str();
   switch (p.type) {
-    case ParamType::Bool: changed = ImGui::Checkbox(label, &std::get<bool>(v)); break;
+    case ParamType::Bool:
+      changed = ImGui::Checkbox(label, &std::get<bool>(v));
+      break;
     case ParamType::Int:
       changed = ImGui::SliderInt(label, &std::get<int>(v), int(p.min), int(p.max));
       break;
@@ -36,7 +38,8 @@ bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
     }
     case ParamType::Vec3: {
       float speed = std::max(0.01f, (p.max - p.min) * 1e-4f);
-      changed = ImGui::DragFloat3(label, glm::value_ptr(std::get<glm::vec3>(v)), speed, p.min, p.max);
+      changed =
+          ImGui::DragFloat3(label, glm::value_ptr(std::get<glm::vec3>(v)), speed, p.min, p.max);
       break;
     }
     case ParamType::Color:
@@ -67,10 +70,11 @@ bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
       break;
     }
   }
-  if (ImGui::IsItemHovered() && !p.description.empty()) ImGui::SetTooltip("%s", p.description.c_str());
-  if (ImGui::IsItemDeactivatedAfterEdit() || (changed && (p.type == ParamType::Bool ||
-                                                          p.type == ParamType::Choice ||
-                                                          p.type == ParamType::Path)))
+  if (ImGui::IsItemHovered() && !p.description.empty())
+    ImGui::SetTooltip("%s", p.description.c_str());
+  if (ImGui::IsItemDeactivatedAfterEdit() ||
+      (changed &&
+       (p.type == ParamType::Bool || p.type == ParamType::Choice || p.type == ParamType::Path)))
     result.finished = true;
   if (changed && params.setValue(p.name, v)) return true;
   return false;

@@ -5,9 +5,9 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <array>
 #include <cstdio>
@@ -68,6 +68,8 @@ struct Viewer::State {
   void checkShaders(double now);
   void present();
   Result<void> saveScreenshot(const std::string& path);
+  Image8 windowPixels() const;
+  Image8 lastWindow;  // withPanel: the last frame's window, read before the swap
 };
 
 namespace {
@@ -236,8 +238,20 @@ void Viewer::State::handleInput(float dt) {
   (void)params.setValue("camera.target", orbit.target);
 }
 
+Image8 Viewer::State::windowPixels() const {
+  glm::ivec2 fb = context->framebufferSize();
+  Image8 image = Image8::create(fb.x, fb.y, 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, fb.x, fb.y, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  flipVertical(image);
+  return convertChannels(image, 3);
+}
+
 Result<void> Viewer::State::saveScreenshot(const std::string& path) {
-  if (auto r = saveImage(renderer->readback(), path); !r) return r.error();
+  const Image8& image =
+      options.withPanel && !lastWindow.empty() ? lastWindow : renderer->readback();
+  if (auto r = saveImage(image, path); !r) return r.error();
   fmt::print("{}\n", path);
   std::fflush(stdout);
   return {};
@@ -245,7 +259,8 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
 
 void Viewer::State::drawPanel(float dt) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
+                           ImGuiCond_FirstUseEver);
   ImGui::Begin("shadelab");
   if (ImGui::BeginCombo("scene", demo->name.c_str())) {
     for (const Demo& d : demos())
@@ -268,9 +283,11 @@ void Viewer::State::drawPanel(float dt) {
   float sum = 0.0f;
   for (float v : frameMs) sum += v;
   int n = std::min(frameCount + 1, int(frameMs.size()));
-  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n), 1000.0f * float(n) / std::max(sum, 1e-3f));
-  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()), (frameCount + 1) % int(frameMs.size()),
-                   overlay.c_str(), 0.0f, 50.0f, ImVec2(0, 50));
+  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
+                                    1000.0f * float(n) / std::max(sum, 1e-3f));
+  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
+                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
+                   ImVec2(0, 50));
   ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
               renderSize.x, renderSize.y, options.msaa);
   if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
@@ -285,8 +302,8 @@ void Viewer::State::drawPanel(float dt) {
 
   if (!shaderError.empty()) {
     ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10), ImGuiCond_Always,
-                            ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
     ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
     ImGui::Begin("shader error", nullptr,
                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
@@ -305,8 +322,10 @@ void Viewer::State::checkShaders(double clock) {
   auto r = renderer->reloadShaders();
   std::string error = r ? std::string() : r.error().message;
   if (error != shaderError) {
-    if (!error.empty()) fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
-    else fmt::print(stderr, "shadelab: shaders reloaded\n");
+    if (!error.empty())
+      fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
+    else
+      fmt::print(stderr, "shadelab: shaders reloaded\n");
   }
   shaderError = error;
   watch.watch(renderer->shaderFiles());  // an #include may have been added or removed
@@ -382,6 +401,7 @@ Result<void> Viewer::run() {
     s.present();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (s.options.withPanel && frame + 1 == s.options.frames) s.lastWindow = s.windowPixels();
     s.context->swapBuffers();
     s.frameCount = frame + 1;
     if (s.options.afterFrame) s.options.afterFrame(*this, frame);

@@ -22,9 +22,10 @@ struct ViewOptions {
   std::vector<std::string> sets;  // "name=value"
   std::string shaderDir;          // "" : found next to the binary
   bool glDebug = false;
-  int frames = 0;                 // > 0: scripted — draw this many frames, then exit
-  std::optional<float> time;      // a fixed animation time (no clock)
-  std::string screenshot;         // written after the last scripted frame
+  int frames = 0;             // > 0: scripted — draw this many frames, then exit
+  std::optional<float> time;  // a fixed animation time (no clock)
+  std::string screenshot;     // written after the last scripted frame
+  bool withPanel = false;     // the screenshot shows the whole window, panel included
   bool visible = true;
   // Called after every frame is shown (tests script edits between frames with it).
   std::function<void(Viewer&, int frame)> afterFrame;

@@ -1,4 +1,5 @@
-// Polling file watcher: which of a set of files changed (time, size, or existence) since last asked.
+// Polling file watcher: which of a set of files changed (time, size, or existence) since last
+// asked.
 #pragma once
 
 #include <cstdint>

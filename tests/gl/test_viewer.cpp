@@ -1,0 +1,137 @@
+// `shadelab view` under xvfb-run: a scripted run's screenshot is the headless render; live
+// shader editing keeps the last good program through broken and empty files and recovers; every
+// scene opens.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/viewer.h"
+#include "base/file.h"
+#include "base/image_io.h"
+#include "demo_support.h"
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+bool haveDisplay() {
+  const char* x = std::getenv("DISPLAY");
+  return x && *x;
+}
+
+ViewOptions scripted(const std::string& scene, int frames) {
+  return {.scene = scene,
+          .size = "160x90",
+          .shaderDir = test::sourcePath("shaders"),
+          .glDebug = true,
+          .frames = frames,
+          .time = 0.5f,
+          .visible = false};
+}
+
+TEST(Viewer, ScriptedScreenshotIsTheHeadlessRender) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  test::TempDir dir;
+  ViewOptions o = scripted("diffuse", 5);
+  o.size = "320x180";
+  o.screenshot = dir.path("view.png");
+  ASSERT_EQ(runView(o), 0);
+  auto shot = loadImage8(o.screenshot, 3);
+  ASSERT_TRUE(shot) << shot.error().message;
+
+  auto context = createHeadlessContext({.debug = true});
+  ASSERT_TRUE(context) << context.error().message;
+  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  ASSERT_TRUE(scene);
+  auto headless = test::renderScene(
+      *scene, {.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
+  ASSERT_TRUE(headless);
+  ASSERT_EQ(shot->pixels.size(), headless->pixels.size());
+  long total = 0;
+  for (size_t i = 0; i < shot->pixels.size(); ++i)
+    total += std::abs(int(shot->pixels[i]) - int(headless->pixels[i]));
+  // The same driver renders both; a GPU's window and EGL paths might round differently.
+  EXPECT_LE(double(total) / double(shot->pixels.size()), 0.5) << "mean difference per value";
+}
+
+// Frame by frame: break diffuse.frag, make it green, empty it, restore it. Each edit is written
+// after a frame and picked up before the next one is drawn.
+TEST(Viewer, LiveShaderEditingKeepsTheLastGoodProgramAndRecovers) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  test::TempDir dir;
+  std::filesystem::copy(test::sourcePath("shaders"), dir.path("shaders"),
+                        std::filesystem::copy_options::recursive);
+  std::string frag = dir.path("shaders/diffuse.frag");
+  auto original = readTextFile(frag);
+  ASSERT_TRUE(original);
+  const std::string green =
+      "#version 330 core\nout vec4 outputColor;\nvoid main() { outputColor = vec4(0, 1, 0, 1); }\n";
+
+  ViewOptions o = scripted("diffuse", 9);
+  o.shaderDir = dir.path("shaders");
+  Image8 first;
+  std::vector<std::string> log;
+  auto centre = [](const Image8& image) {
+    const uint8_t* p = image.at(image.width / 2, image.height * 5 / 6);  // the floor
+    return glm::ivec3(p[0], p[1], p[2]);
+  };
+  o.afterFrame = [&](Viewer& v, int frame) {
+    Image8 image = v.readback();
+    switch (frame) {
+      case 0:
+        first = image;
+        ASSERT_TRUE(writeFileAtomic(frag, std::string("#version 330 core\nvoid main() {\n")));
+        break;
+      case 1:
+        EXPECT_NE(v.shaderError().find("diffuse.frag:"), std::string::npos) << v.shaderError();
+        EXPECT_TRUE(image == first) << "a broken file leaves the last good picture";
+        ASSERT_TRUE(writeFileAtomic(frag, green));
+        break;
+      case 2:
+        EXPECT_EQ(v.shaderError(), "") << "fixed: the error goes away";
+        EXPECT_EQ(centre(image), glm::ivec3(0, 255, 0)) << "and the edit shows";
+        ASSERT_TRUE(writeFileAtomic(frag, std::string()));
+        break;
+      case 3:
+        EXPECT_NE(v.shaderError().find("empty"), std::string::npos) << v.shaderError();
+        EXPECT_EQ(centre(image), glm::ivec3(0, 255, 0)) << "an empty file is a broken one";
+        ASSERT_TRUE(writeFileAtomic(frag, *original));
+        break;
+      case 4:
+        EXPECT_EQ(v.shaderError(), "");
+        EXPECT_TRUE(image == first) << "restored: the original picture";
+        break;
+      default:
+        break;
+    }
+  };
+  EXPECT_EQ(runView(o), 0);
+}
+
+TEST(Viewer, EverySceneOpens) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  for (const Demo& d : demos()) EXPECT_EQ(runView(scripted(d.name, 2)), 0) << d.name;
+}
+
+TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
+  ViewOptions o = scripted("nope", 1);
+  auto v = Viewer::open(o);
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().message.find("unknown scene 'nope'"), std::string::npos);
+  o = scripted("diffuse", 0);
+  o.screenshot = "x.png";
+  v = Viewer::open(o);
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().message.find("--screenshot needs --frames"), std::string::npos);
+  o = scripted("diffuse", 1);
+  o.size = "big";
+  v = Viewer::open(o);
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().message.find("WIDTHxHEIGHT"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadelab
