@@ -7,6 +7,7 @@ add_executable(unit_tests
   unit/test_environment.cpp
   unit/test_lecture_matrices.cpp
   unit/test_obj.cpp
+  unit/test_orbit.cpp
   unit/test_params.cpp
   unit/test_plane.cpp
   unit/test_pcg.cpp

@@ -34,7 +34,7 @@ expect_success() {
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 
 # Help on every command.
-for cmd in "" "list" "render"; do
+for cmd in "" "list" "render" "view"; do
   # shellcheck disable=SC2086
   if "$bin" $cmd --help >"$tmp/out" 2>&1 && grep -q "Usage" "$tmp/out"; then ok; else bad "--help for '$cmd'"; fi
 done
@@ -93,6 +93,12 @@ expect_error "missing normal map" "normalmap.file: $tmp/none.png" render normalm
 expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "$tmp/f.png" --size 64x36 --set shape=sphere \
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
 expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
+
+# The viewer without a display: one clear line, exit code 2 (the window itself: window_tests).
+DISPLAY= WAYLAND_DISPLAY= expect_error "view without a display" "no display" view diffuse
+DISPLAY= WAYLAND_DISPLAY= expect_error "view: the message suggests the headless way" "shadelab render" view diffuse
+expect_error "view of an unknown scene" "unknown scene 'nope'" view nope
+expect_error "view --screenshot without --frames" "--screenshot needs --frames" view diffuse --screenshot "$tmp/v.png"
 
 # Bad input: one line on stderr, exit code 2.
 expect_error "unknown scene" "unknown scene 'nope'" render nope -o "$tmp/x.png"
