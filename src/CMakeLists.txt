@@ -48,6 +48,12 @@ add_library(shadelab_raster STATIC
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
+# The CPU side of the contrast: no OpenGL here.
+add_library(shadelab_trace STATIC
+  trace/golf.cpp
+)
+target_link_libraries(shadelab_trace PUBLIC shadelab_scene)
+
 add_library(shadelab_demos STATIC
   demos/common.cpp
   demos/diffuse.cpp
@@ -63,6 +69,7 @@ target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
+  app/cmd_golf.cpp
   app/cmd_list.cpp
   app/cmd_render.cpp
   app/contact_sheet.cpp
@@ -71,7 +78,7 @@ add_library(shadelab_app STATIC
   app/shader_dir.cpp
   app/viewer.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
+target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_trace shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
 
 add_executable(shadelab app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)

@@ -39,6 +39,8 @@ Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 // Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
 int runList(const std::string& scene, bool verbose);
 int runRender(const RenderOptions& options);
+// The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
+int runGolf(const std::string& output, int size);
 
 // A grid of labelled thumbnails, one per (name, image).
 Image8 createContactSheet(const std::vector<std::pair<std::string, Image8>>& images,

@@ -64,6 +64,13 @@ int main(int argc, char** argv) {
                       "shader folder (default: found next to the binary)");
   viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");
 
+  std::string golfOutput;
+  int golfSize = 80;
+  CLI::App* golf = app.add_subcommand(
+      "golf", "the title slide's 229-byte 2D ray tracer: its exact output (ASCII PGM)");
+  golf->add_option("-o,--output", golfOutput, "output .pgm (default: standard output)");
+  golf->add_option("--size", golfSize, "pixels a side (the slide: 80)")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -76,6 +83,7 @@ int main(int argc, char** argv) {
   }
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
+  if (*golf) return runGolf(golfOutput, golfSize);
   if (*viewCmd) {
     if (*timeOption) view.time = viewTime;
     return runView(view);
