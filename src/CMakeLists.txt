@@ -48,6 +48,13 @@ add_library(shadelab_raster STATIC
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
+# Image metrics; no OpenGL.
+add_library(shadelab_compare STATIC
+  compare/flip.cpp
+  compare/psnr_ssim.cpp
+)
+target_link_libraries(shadelab_compare PUBLIC shadelab_base)
+
 # The CPU side of the contrast: no OpenGL here.
 add_library(shadelab_trace STATIC
   trace/golf.cpp
@@ -69,6 +76,7 @@ target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
+  app/cmd_compare.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp
   app/cmd_render.cpp
@@ -78,7 +86,7 @@ add_library(shadelab_app STATIC
   app/shader_dir.cpp
   app/viewer.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_trace shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
+target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
 
 add_executable(shadelab app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)

@@ -7,6 +7,7 @@ add_executable(unit_tests
   unit/test_image_io.cpp
   unit/test_environment.cpp
   unit/test_lecture_matrices.cpp
+  unit/test_metrics.cpp
   unit/test_obj.cpp
   unit/test_orbit.cpp
   unit/test_params.cpp
@@ -21,7 +22,7 @@ add_executable(unit_tests
 )
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # stb (its writers) only to make test files in formats shadelab reads but does not write.
-target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_demos shadelab_gpu PkgConfig::STB GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_compare shadelab_demos shadelab_gpu PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.

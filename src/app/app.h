@@ -39,6 +39,16 @@ Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 // Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
 int runList(const std::string& scene, bool verbose);
 int runRender(const RenderOptions& options);
+struct ImageComparison {
+  float flipMean = 0, flipMax = 0;
+  double psnr = 0, ssim = 0;
+  Image8 heat;  // the FLIP heat map
+};
+Result<ImageComparison> compareImages(const Image8& reference, const Image8& test);
+std::string formatComparison(const ImageComparison& c);
+// `compare A B [-o heat]`: the numbers on stdout, the heat map to `heat` when given.
+int runCompareFiles(const std::string& a, const std::string& b, const std::string& heat);
+
 // The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
 int runGolf(const std::string& output, int size);
 

@@ -71,6 +71,13 @@ int main(int argc, char** argv) {
   golf->add_option("-o,--output", golfOutput, "output .pgm (default: standard output)");
   golf->add_option("--size", golfSize, "pixels a side (the slide: 80)")->capture_default_str();
 
+  std::vector<std::string> compareInputs;
+  std::string compareOutput;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "FLIP (mean, max), PSNR and SSIM of two images, and a FLIP heat map");
+  compare->add_option("images", compareInputs, "reference and test image")->expected(2)->required();
+  compare->add_option("-o,--output", compareOutput, "FLIP heat map (.png/.ppm)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -84,6 +91,7 @@ int main(int argc, char** argv) {
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
+  if (*compare) return runCompareFiles(compareInputs[0], compareInputs[1], compareOutput);
   if (*viewCmd) {
     if (*timeOption) view.time = viewTime;
     return runView(view);

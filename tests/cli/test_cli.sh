@@ -94,6 +94,16 @@ expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
 expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
 
+# compare and golf.
+"$bin" compare "$tmp/d.png" "$tmp/d.png" >"$tmp/out" 2>&1 && grep -q "FLIP mean 0.0000 max 0.0000 | PSNR inf | SSIM 1.0000" "$tmp/out" && ok || bad "compare identical: $(cat "$tmp/out")"
+expect_success "compare with a heat map" compare "$tmp/p.png" "$tmp/n.png" -o "$tmp/heat.png"
+if is_png "$tmp/heat.png"; then ok; else bad "compare -o wrote no heat map"; fi
+expect_error "compare different sizes" "images differ in size" compare "$tmp/d.png" "$tmp/e.png"
+expect_error "compare a missing file" "$tmp/none.png" compare "$tmp/d.png" "$tmp/none.png"
+if [ "$("$bin" golf | md5sum | cut -d' ' -f1)" = "bc4e44414a7cba9de7030e5887b7a51a" ]; then ok; else bad "golf output differs from the slide's program"; fi
+expect_success "golf at another size" golf --size 160 -o "$tmp/golf.pgm"
+expect_error "golf size zero" "--size 0" golf --size 0
+
 # The viewer without a display: one clear line, exit code 2 (the window itself: window_tests).
 DISPLAY= WAYLAND_DISPLAY= expect_error "view without a display" "no display" view diffuse
 DISPLAY= WAYLAND_DISPLAY= expect_error "view: the message suggests the headless way" "shadelab render" view diffuse
