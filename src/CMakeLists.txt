@@ -56,10 +56,13 @@ add_library(shadelab_compare STATIC
 target_link_libraries(shadelab_compare PUBLIC shadelab_base)
 
 # The CPU side of the contrast: no OpenGL here.
+find_package(embree 3 REQUIRED)
+find_package(Threads REQUIRED)
 add_library(shadelab_trace STATIC
   trace/golf.cpp
+  trace/tracer.cpp
 )
-target_link_libraries(shadelab_trace PUBLIC shadelab_scene)
+target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
 
 add_library(shadelab_demos STATIC
   demos/common.cpp
@@ -80,6 +83,7 @@ add_library(shadelab_app STATIC
   app/cmd_golf.cpp
   app/cmd_list.cpp
   app/cmd_render.cpp
+  app/cmd_trace.cpp
   app/contact_sheet.cpp
   app/options.cpp
   app/param_panel.cpp

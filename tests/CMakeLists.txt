@@ -36,9 +36,10 @@ add_executable(gl_tests
   gl/test_gl_phong.cpp
   gl/test_gl_objects.cpp
   gl/test_gl_program.cpp
+  gl/test_gl_trace.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_demos GTest::gtest)
+target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 
 add_executable(window_tests gl/test_window.cpp gl/test_viewer.cpp)

@@ -39,6 +39,21 @@ Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 // Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
 int runList(const std::string& scene, bool verbose);
 int runRender(const RenderOptions& options);
+struct TraceOptions {
+  std::string scene;
+  std::string output;
+  std::string size = "640x360";
+  float time = 0.0f;
+  int spp = 16;
+  int threads = 0;
+  std::vector<std::string> sets;
+  std::string shaderDir;  // compare: the rasterizer's shaders
+  bool quiet = false;     // no progress bar
+};
+int runTrace(const TraceOptions& options);
+// `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.
+int runCompareScene(const TraceOptions& options);
+
 struct ImageComparison {
   float flipMean = 0, flipMax = 0;
   double psnr = 0, ssim = 0;

@@ -71,12 +71,39 @@ int main(int argc, char** argv) {
   golf->add_option("-o,--output", golfOutput, "output .pgm (default: standard output)");
   golf->add_option("--size", golfSize, "pixels a side (the slide: 80)")->capture_default_str();
 
+  TraceOptions traceOptions;
+  auto traceFlags = [&](CLI::App* c) {
+    c->add_option("--size", traceOptions.size, "image size WIDTHxHEIGHT")->capture_default_str();
+    c->add_option("--time", traceOptions.time, "animation time in seconds")->capture_default_str();
+    c->add_option("--spp", traceOptions.spp, "samples per pixel")->capture_default_str();
+    c->add_option("--threads", traceOptions.threads, "threads (0: every core)");
+    c->add_option("--set", traceOptions.sets, "set a parameter: --set name=value (repeatable)")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    c->add_flag("--quiet", traceOptions.quiet, "no progress bar");
+  };
+  CLI::App* traceCmd = app.add_subcommand(
+      "trace",
+      "render a scene with the CPU reference ray tracer (true reflections, refraction, "
+      "optional shadows)");
+  traceCmd->add_option("scene", traceOptions.scene, "scene name")->required();
+  traceCmd->add_option("-o,--output", traceOptions.output,
+                       "output image (default <scene>-trace.png)");
+  traceFlags(traceCmd);
+
   std::vector<std::string> compareInputs;
-  std::string compareOutput;
-  CLI::App* compare = app.add_subcommand(
-      "compare", "FLIP (mean, max), PSNR and SSIM of two images, and a FLIP heat map");
-  compare->add_option("images", compareInputs, "reference and test image")->expected(2)->required();
-  compare->add_option("-o,--output", compareOutput, "FLIP heat map (.png/.ppm)");
+  CLI::App* compare =
+      app.add_subcommand("compare",
+                         "compare A.png B.png: FLIP (mean, max), PSNR, SSIM and a FLIP heat map; "
+                         "compare <scene>: raster | trace | FLIP side by side");
+  compare->add_option("inputs", compareInputs, "two images, or one scene name")
+      ->expected(1, 2)
+      ->required();
+  compare->add_option("-o,--output", traceOptions.output,
+                      "heat map (two images) or side-by-side sheet (a scene)");
+  compare->add_option("--shader-dir", traceOptions.shaderDir, "the rasterizer's shader folder");
+  traceFlags(compare);
 
   try {
     app.parse(argc, argv);
@@ -91,7 +118,13 @@ int main(int argc, char** argv) {
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
-  if (*compare) return runCompareFiles(compareInputs[0], compareInputs[1], compareOutput);
+  if (*traceCmd) return runTrace(traceOptions);
+  if (*compare) {
+    if (compareInputs.size() == 2)
+      return runCompareFiles(compareInputs[0], compareInputs[1], traceOptions.output);
+    traceOptions.scene = compareInputs[0];
+    return runCompareScene(traceOptions);
+  }
   if (*viewCmd) {
     if (*timeOption) view.time = viewTime;
     return runView(view);

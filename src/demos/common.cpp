@@ -34,6 +34,7 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
     p.addBool(n + "on", l.on, "point light on/off");
   }
   p.addFloat("exposure", d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
+  p.addBool("shadows", false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
   p.addPath("mesh", "OBJ file shown instead of the teapot (empty: Newell's teapot)");
 }
 
@@ -43,6 +44,7 @@ void applyCommonParams(Scene& scene, const Params& p) {
   scene.camera.up = p.getVec3("camera.up");
   scene.camera.fovY = p.getFloat("camera.fov");
   float exposure = p.getFloat("exposure");
+  scene.shadows = p.getBool("shadows");
   scene.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
     std::string n = fmt::format("light{}.", i);

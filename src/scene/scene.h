@@ -97,6 +97,7 @@ struct Scene {
   Environment environment;     // the sky; empty: the background color, and black reflections
   glm::vec3 background{0.0f};  // linear clear color when there is no environment
   MirrorMethod mirrorMethod = MirrorMethod::Stencil;
+  bool shadows = false;  // hard shadows where a renderer casts them (the tracer; not the raster)
   DebugView debugView = DebugView::Shaded;
   // Fur lag: pastWorlds[node][k] is the node's world transform k steps ago (k = 0: now), at most
   // kFurHistory of them. Filled by whoever animates the scene: buildDemo from animate at

@@ -94,7 +94,13 @@ expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
 expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
 
-# compare and golf.
+# trace, compare and golf.
+expect_success "trace" trace phong -o "$tmp/t.png" --size 48x27 --spp 2 --quiet --set shadows=true
+if is_png "$tmp/t.png"; then ok; else bad "trace wrote no PNG"; fi
+expect_success "compare a scene" compare mirror -o "$tmp/cmp.png" --size 48x27 --spp 2 --quiet
+if is_png "$tmp/cmp.png"; then ok; else bad "compare <scene> wrote no sheet"; fi
+expect_error "trace an unknown scene" "unknown scene 'nope'" trace nope --quiet
+expect_error "trace bad spp" "--spp 0" trace phong -o "$tmp/x.png" --spp 0 --quiet
 "$bin" compare "$tmp/d.png" "$tmp/d.png" >"$tmp/out" 2>&1 && grep -q "FLIP mean 0.0000 max 0.0000 | PSNR inf | SSIM 1.0000" "$tmp/out" && ok || bad "compare identical: $(cat "$tmp/out")"
 expect_success "compare with a heat map" compare "$tmp/p.png" "$tmp/n.png" -o "$tmp/heat.png"
 if is_png "$tmp/heat.png"; then ok; else bad "compare -o wrote no heat map"; fi

@@ -1,0 +1,123 @@
+// `shadelab trace`: the reference ray tracer; `shadelab compare <scene>`: raster | trace | FLIP.
+#include <chrono>
+#include <cstdio>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "app/app.h"
+#include "base/image_io.h"
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+#include "trace/tracer.h"
+
+namespace shadelab {
+
+namespace {
+
+Result<Scene> sceneFor(const TraceOptions& o) {
+  const Demo* demo = findDemo(o.scene);
+  if (!demo) return makeError("unknown scene '{}' (see `shadelab list`)", o.scene);
+  Params params = demoParams(*demo);
+  for (const std::string& s : o.sets)
+    if (auto r = params.assign(s); !r) return makeError("{}: {}", demo->name, r.error().message);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, o.time, warnings);
+  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
+  if (!scene) return makeError("{}: {}", demo->name, scene.error().message);
+  return scene;
+}
+
+// A progress bar on stderr, for traces that take more than a second.
+std::function<void(float)> progressBar() {
+  auto start = std::chrono::steady_clock::now();
+  return [start, shown = false](float f) mutable {
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (s < 1.0 && !shown) return;
+    shown = true;
+    int bar = int(f * 40.0f);
+    fmt::print(stderr, "\rtrace [{:<40}] {:3.0f}% {:.1f} s", std::string(size_t(bar), '#'),
+               f * 100.0f, s);
+    if (f >= 1.0f) fmt::print(stderr, "\n");
+  };
+}
+
+Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ivec2 size) {
+  return traceScene(scene, {.width = size.x,
+                            .height = size.y,
+                            .spp = o.spp,
+                            .threads = o.threads,
+                            .progress = o.quiet ? nullptr : progressBar()});
+}
+
+Result<void> trace(const TraceOptions& o) {
+  if (auto r = checkRenderSettings(o.size, o.time, 1); !r) return r.error();
+  auto size = parseSize(o.size);
+  std::string output = o.output.empty() ? o.scene + "-trace.png" : o.output;
+  if (auto r = checkOutputFile(output); !r) return r.error();
+  auto scene = sceneFor(o);
+  if (!scene) return scene.error();
+  auto traced = traceFor(o, *scene, *size);
+  if (!traced) return traced.error();
+  if (auto r = saveImage(traced->image, output); !r) return r.error();
+  fmt::print("{}\n", output);
+  fmt::print(stderr, "shadelab: traced {}x{} at {} spp in {:.2f} s: {:.2f} M rays/s\n", size->x,
+             size->y, o.spp, traced->seconds, double(traced->rays) / traced->seconds * 1e-6);
+  return {};
+}
+
+Result<void> compareScene(const TraceOptions& o) {
+  if (auto r = checkRenderSettings(o.size, o.time, 4); !r) return r.error();
+  auto size = parseSize(o.size);
+  std::string output = o.output.empty() ? o.scene + "-compare.png" : o.output;
+  if (auto r = checkOutputFile(output); !r) return r.error();
+  auto scene = sceneFor(o);
+  if (!scene) return scene.error();
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  Image8 raster;
+  {
+    auto context = createHeadlessContext({});
+    if (!context) return context.error();
+    auto renderer =
+        Renderer::create({.shaderDir = *shaderDir, .width = size->x, .height = size->y});
+    if (!renderer) return renderer.error();
+    if (auto r = renderer->upload(*scene); !r) return r.error();
+    renderer->render(*scene);
+    raster = renderer->readback();
+  }
+  auto traced = traceFor(o, *scene, *size);
+  if (!traced) return traced.error();
+  auto c = compareImages(traced->image, raster);
+  if (!c) return c.error();
+  std::string numbers = formatComparison(*c);
+  Image8 sheet = createContactSheet(
+      {{"raster", raster},
+       {"trace (reference)", traced->image},
+       {fmt::format("FLIP {:.3f} (max {:.2f})", c->flipMean, c->flipMax), c->heat}},
+      size->x);
+  if (auto r = saveImage(sheet, output); !r) return r.error();
+  fmt::print("{}: {}\n{}\n", o.scene, numbers, output);
+  return {};
+}
+
+}  // namespace
+
+int runTrace(const TraceOptions& options) {
+  if (auto r = trace(options); !r) {
+    fmt::print(stderr, "shadelab: {}\n", r.error().message);
+    return kExitUsage;
+  }
+  return 0;
+}
+
+int runCompareScene(const TraceOptions& options) {
+  if (auto r = compareScene(options); !r) {
+    fmt::print(stderr, "shadelab: {}\n", r.error().message);
+    return kExitUsage;
+  }
+  return 0;
+}
+
+}  // namespace shadelab

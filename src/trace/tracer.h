@@ -1,0 +1,36 @@
+// The CPU reference ray tracer: the same Scene, the same Phong and 1/d^2 equations as the
+// shaders, but with what a rasterizer fakes done for real — mirror reflections of the whole
+// scene on any surface, refraction through solids, hard shadows (Scene::shadows, off by default
+// to match the rasterizer). Embree finds the hits; tiles run on every core; each pixel has its own
+// PCG stream, so the image is the same for any thread count.
+#pragma once
+
+#include <functional>
+
+#include "base/error.h"
+#include "base/image.h"
+#include "scene/scene.h"
+
+namespace shadelab {
+
+struct TraceDesc {
+  int width = 1280;
+  int height = 720;
+  int spp = 16;      // samples per pixel (stratified jitter: antialiasing)
+  int maxDepth = 6;  // reflection and refraction bounces
+  int threads = 0;   // 0: every core
+  // Called with the fraction done, from the calling thread, now and then.
+  std::function<void(float)> progress;
+};
+
+struct TraceResult {
+  ImageF linear;  // RGB, linear, before clamping
+  Image8 image;   // RGB8 sRGB, as the rasterizer's post pass writes it
+  double seconds = 0.0;
+  uint64_t rays = 0;  // every ray cast: camera, bounce and shadow
+};
+
+// Fails on bad sizes or a scene Embree cannot take.
+Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc);
+
+}  // namespace shadelab

@@ -1,0 +1,112 @@
+// The rasterizer against the reference tracer on the same scenes: where both compute the same
+// equations (direct lighting without shadows, sky reflections, a planar mirror) FLIP stays below
+// a threshold set from measurement; a tracer without specular, or without the mirror, fails it.
+#include "compare/metrics.h"
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+#include "scene/shapes.h"
+#include "trace/tracer.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+struct Pair {
+  Image8 raster, traced;
+  float flip = 1.0f;
+};
+
+Pair renderBoth(const Scene& raster, const Scene& traced) {
+  Pair p;
+  auto r = test::renderScene(raster,
+                             {.shaderDir = test::shaderDir(), .width = kWidth, .height = kHeight});
+  EXPECT_TRUE(r) << r.error().message;
+  auto t = traceScene(traced, {.width = kWidth, .height = kHeight, .spp = 16});
+  EXPECT_TRUE(t) << t.error().message;
+  if (!r || !t) return p;
+  p.raster = *r;
+  p.traced = t->image;
+  auto f = computeFlip(p.traced, p.raster);
+  EXPECT_TRUE(f);
+  p.flip = f ? f->mean : 1.0f;
+  return p;
+}
+
+Scene demo(const std::string& name, const std::vector<std::string>& sets = {}) {
+  auto scene = test::demoScene(name, sets, 0.5f);
+  EXPECT_TRUE(scene) << scene.error().message;
+  return scene ? *scene : Scene();
+}
+
+// Measured (llvmpipe, 4x MSAA against 16 spp): diffuse 0.016, phong 0.020, mirror 0.020; the
+// differences are antialiasing and texture filtering (mipmaps against supersampling).
+constexpr float kThreshold = 0.03f;
+
+class TraceTest : public test::GlTest {};
+
+TEST_F(TraceTest, DirectLightingAgreesWithTheRasterizer) {
+  for (const char* name : {"diffuse", "phong"}) {
+    Scene scene = demo(name);
+    Pair p = renderBoth(scene, scene);
+    EXPECT_LT(p.flip, kThreshold) << name;
+  }
+}
+
+TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
+  Scene scene = demo("phong");
+  Scene dropped = scene;
+  for (Material& m : dropped.materials) m.specular = glm::vec3(0.0f);  // the tracer's term, gone
+  Pair p = renderBoth(scene, dropped);
+  EXPECT_GT(p.flip, kThreshold) << "specular dropped: FLIP " << p.flip;
+}
+
+// A mirror sphere alone in the sky: the environment map is exact here (nothing else to reflect).
+TEST_F(TraceTest, SkyReflectionMatchesTheEnvironmentMap) {
+  Scene s;
+  s.environment = createSky({.size = 128});
+  s.root.add({.name = "ball",
+              .mesh = s.addMesh(createSphere({.slices = 128, .stacks = 64})),
+              .material = s.addMaterial(
+                  {.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = 1.0f})});
+  s.camera = {.eye = {0.0f, 0.4f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovY = 0.9f};
+  Pair p = renderBoth(s, s);
+  EXPECT_LT(p.flip, kThreshold);
+}
+
+TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
+  Scene scene = demo("mirror");
+  Pair p = renderBoth(scene, scene);
+  EXPECT_LT(p.flip, kThreshold);
+  Scene dull = scene;
+  for (Material& m : dull.materials)
+    if (m.planarMirror) m.reflectivity = 0.0f;
+  Pair q = renderBoth(scene, dull);
+  EXPECT_GT(q.flip, kThreshold) << "no reflection in the tracer: FLIP " << q.flip;
+}
+
+TEST(Tracer, SameImageForAnyThreadCount) {
+  Scene scene = demo("envmap");
+  auto one = traceScene(scene, {.width = 64, .height = 36, .spp = 4, .threads = 1});
+  auto two = traceScene(scene, {.width = 64, .height = 36, .spp = 4, .threads = 2});
+  ASSERT_TRUE(one && two);
+  EXPECT_TRUE(one->image == two->image);
+  EXPECT_TRUE(one->linear == two->linear);
+  EXPECT_GT(one->rays, uint64_t(64 * 36 * 4));
+}
+
+TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
+  Scene lit = demo("diffuse"), shadowed = lit;
+  shadowed.shadows = true;
+  auto a = traceScene(lit, {.width = 96, .height = 54, .spp = 4});
+  auto b = traceScene(shadowed, {.width = 96, .height = 54, .spp = 4});
+  ASSERT_TRUE(a && b);
+  long darker = 0;
+  for (size_t i = 0; i < a->image.pixels.size(); ++i)
+    darker += b->image.pixels[i] + 20 < a->image.pixels[i];
+  EXPECT_GT(darker, 50);
+  EXPECT_FALSE(traceScene(lit, {.width = 0}));
+}
+
+}  // namespace
+}  // namespace shadelab
