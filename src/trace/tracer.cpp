@@ -21,16 +21,19 @@ namespace shadelab {
 
 namespace {
 
-// One node's mesh in world space, with what shading needs per vertex.
+// One node's mesh in world space, with what shading needs per vertex; a fur shell too.
 struct Surface {
   const Material* material = nullptr;
   Mesh mesh;
+  int shell = 0;        // fur: 0 is the skin
+  float height = 0.0f;  // fur: the shell's height h = shell / shells
+  const Texture* strands = nullptr;
 };
 
 struct World {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<Surface> surfaces;  // by Embree geometry ID
+  std::vector<Surface> surfaces;  // by Embree geometry ID; not resized once geometry exists
   float epsilon = 1e-4f;          // ray offset, scaled to the scene
   World() = default;
   World(const World&) = delete;
@@ -43,18 +46,67 @@ struct World {
 
 const Material kDefault{};
 
+glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw = false);
+
+// A fur shell lets rays through where no strand reaches its height (fur.frag's discard).
+void shellFilter(const RTCFilterFunctionNArguments* args) {
+  const Surface& s = *static_cast<const Surface*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    float u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
+    const uint32_t* idx = &s.mesh.indices[size_t(prim) * 3];
+    glm::vec2 uv =
+        (1.0f - u - v) * s.mesh.uvs[idx[0]] + u * s.mesh.uvs[idx[1]] + v * s.mesh.uvs[idx[2]];
+    float strand = sampleTexture(*s.strands, uv * s.material->fur.strandScale, true).x;
+    if (strand <= s.height) args->valid[i] = 0;
+  }
+}
+
+// Every drawn node's mesh in world space; a furry node adds its shells (fur.vert's geometry:
+// pushed out along the normal, posed i / lagShells steps back, the tips bent by gravity).
+std::vector<Surface> collectSurfaces(const Scene& scene) {
+  std::vector<Surface> out;
+  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
+    if (node.mesh < 0) return;
+    const Material* m = node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefault;
+    const Mesh& mesh = scene.meshes[size_t(node.mesh)];
+    out.push_back({.material = m, .mesh = mesh});
+    transformMesh(out.back().mesh, world);
+    const Fur& fur = m->fur;
+    if (fur.shells <= 1 || fur.strands < 0) return;
+    auto past = scene.pastWorlds.find(node.name);
+    for (int shell = 1; shell < fur.shells; ++shell) {
+      size_t k = size_t(std::min(shell / std::max(1, fur.lagShells), kFurHistory - 1));
+      glm::mat4 pose = world;
+      if (past != scene.pastWorlds.end() && !past->second.empty())
+        pose = past->second[std::min(k, past->second.size() - 1)];
+      Surface s{.material = m,
+                .mesh = mesh,
+                .shell = shell,
+                .height = float(shell) / float(fur.shells),
+                .strands = &scene.textures[size_t(fur.strands)]};
+      float offset = float(shell) * fur.length / float(fur.shells);
+      for (size_t i = 0; i < s.mesh.positions.size(); ++i)
+        s.mesh.positions[i] += offset * s.mesh.normals[i];
+      transformMesh(s.mesh, pose);
+      for (glm::vec3& p : s.mesh.positions) p += fur.gravity * s.height * s.height;
+      out.push_back(std::move(s));
+    }
+  });
+  return out;
+}
+
 Result<void> buildWorld(const Scene& scene, World& w) {
   w.device = rtcNewDevice(nullptr);
   if (!w.device)
     return makeError("Embree: cannot create a device (error {})", int(rtcGetDeviceError(nullptr)));
   w.scene = rtcNewScene(w.device);
+  w.surfaces = collectSurfaces(scene);
   Bounds all{glm::vec3(1e30f), glm::vec3(-1e30f)};
-  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
-    if (node.mesh < 0) return;
-    Surface s{.material = node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefault,
-              .mesh = scene.meshes[size_t(node.mesh)]};
-    transformMesh(s.mesh, world);
-    if (s.mesh.triangleCount() == 0) return;
+  for (size_t id = 0; id < w.surfaces.size(); ++id) {
+    Surface& s = w.surfaces[id];
+    if (s.mesh.triangleCount() == 0) continue;
     Bounds b = computeBounds(s.mesh);
     all.min = glm::min(all.min, b.min);
     all.max = glm::max(all.max, b.max);
@@ -67,12 +119,15 @@ Result<void> buildWorld(const Scene& scene, World& w) {
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
                                 s.mesh.triangleCount()));
     std::copy(s.mesh.indices.begin(), s.mesh.indices.end(), idx);
+    if (s.shell > 0) {
+      rtcSetGeometryUserData(g, &s);
+      rtcSetGeometryIntersectFilterFunction(g, shellFilter);
+      rtcSetGeometryOccludedFilterFunction(g, shellFilter);
+    }
     rtcCommitGeometry(g);
-    unsigned id = rtcAttachGeometry(w.scene, g);
+    rtcAttachGeometryByID(w.scene, g, unsigned(id));
     rtcReleaseGeometry(g);
-    if (w.surfaces.size() <= id) w.surfaces.resize(id + 1);
-    w.surfaces[id] = std::move(s);
-  });
+  }
   rtcCommitScene(w.scene);
   if (rtcGetDeviceError(w.device) != RTC_ERROR_NONE)
     return makeError("Embree: the scene could not be built (error {})",
@@ -82,7 +137,7 @@ Result<void> buildWorld(const Scene& scene, World& w) {
 }
 
 // Bilinear, repeating; sRGB textures decoded to linear as the GPU does.
-glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw = false) {
+glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw) {
   const Image8& im = t.image;
   float fx = (uv.x - std::floor(uv.x)) * float(im.width) - 0.5f;
   float fy = (uv.y - std::floor(uv.y)) * float(im.height) - 0.5f;
@@ -267,7 +322,8 @@ class Tracer {
     if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
     glm::vec3 v = -ray.direction;
     if (m.shader == "diffuse") return diffuse(h, albedo, rays);
-    if (m.fur.shells > 0) albedo *= m.fur.rootShade;  // the skin, shell 0
+    // Fur: darker toward the roots (fur.frag), the skin (shell 0) darkest.
+    if (m.fur.shells > 0) albedo *= glm::mix(m.fur.rootShade, 1.0f, h.surface->height);
     glm::vec3 n = m.shader == "normalmap" ? mappedNormal(h, m) : h.n;
     glm::vec3 surface = phong(h, n, v, albedo, m, rays);
     bool reflects = m.shader == "envmap" || (m.shader == "mirror" && m.planarMirror && h.front);

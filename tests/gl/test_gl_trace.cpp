@@ -95,6 +95,25 @@ TEST(Tracer, SameImageForAnyThreadCount) {
   EXPECT_GT(one->rays, uint64_t(64 * 36 * 4));
 }
 
+// Fur is traced as the shells' geometry: each shell passes rays where no strand reaches it.
+TEST(Tracer, FurShellsWidenTheSilhouette) {
+  const std::vector<std::string> plain = {"floor.show=false", "sky.intensity=0", "fur.length=1.5"};
+  auto covered = [&](std::vector<std::string> sets) {
+    auto t = traceScene(demo("fur", sets), {.width = 96, .height = 54, .spp = 4});
+    EXPECT_TRUE(t);
+    int n = 0;
+    for (size_t i = 0; i < t->image.pixels.size(); i += 3)
+      n += t->image.pixels[i] + t->image.pixels[i + 1] + t->image.pixels[i + 2] > 6;
+    return n;
+  };
+  std::vector<std::string> skin = plain, sparse = plain;
+  skin.push_back("fur.shells=1");
+  sparse.push_back("fur.density=0");
+  int furry = covered(plain), bare = covered(skin), none = covered(sparse);
+  EXPECT_GT(furry, bare + 100) << "the fur reaches past the skin";
+  EXPECT_LE(std::abs(none - bare), 5) << "without strands the shells let every ray through";
+}
+
 TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
   Scene lit = demo("diffuse"), shadowed = lit;
   shadowed.shadows = true;
