@@ -17,11 +17,22 @@ uniform samplerCube environment;  // the sky, linear HDR
 uniform float environmentIntensity;
 uniform float transmission;  // 0: opaque, 1: all the unreflected light is refracted sky
 uniform float ior;           // index of refraction
+uniform float glossiness;    // 0: sharp; else the exponent of the reflection's lobe
+uniform float environmentSize;  // texels a cube face side
 
 out vec4 outputColor;
 
 vec3 sky(vec3 direction) {
   return texture(environment, direction).rgb * environmentIntensity;
+}
+
+// A glossy reflection, approximated: the sky's mipmap level whose texels are as wide as the
+// lobe (cos^n falls to half at about 1.18 / sqrt(n) radians). The tracer samples the lobe.
+vec3 glossySky(vec3 direction) {
+  if (glossiness <= 0.0) return sky(direction);
+  float width = 1.18 / sqrt(glossiness);
+  float lod = max(0.0, log2(width * environmentSize * 2.0 / 3.14159265));
+  return textureLod(environment, direction, lod).rgb * environmentIntensity;
 }
 
 void main() {
@@ -30,5 +41,5 @@ void main() {
   vec3 R = reflect(-V, N);
   vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor);
   if (transmission > 0.0) surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
-  outputColor = vec4(mix(surface, sky(R), reflectance(N, V)), 1.0);
+  outputColor = vec4(mix(surface, glossySky(R), reflectance(N, V)), 1.0);
 }

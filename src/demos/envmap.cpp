@@ -19,6 +19,9 @@ void declareFinish(Params& p, const std::string& object, const std::string& fini
              "reflectance facing the eye (mirror and fresnel finishes)");
   p.addFloat(object + ".ior", 1.5f, 1.0f, 3.0f, "index of refraction (glass)");
   p.addColor(object + ".color", color, 1.0f, "diffuse color under the reflection (linear)");
+  p.addFloat(
+      object + ".gloss", 0.0f, 0.0f, 100000.0f,
+      "0: a sharp reflection; else the exponent of a glossy lobe around R (lower: blurrier)");
 }
 
 Material finishMaterial(const Params& p, const std::string& object) {
@@ -27,6 +30,7 @@ Material finishMaterial(const Params& p, const std::string& object) {
              .specular = glm::vec3(0.5f),
              .shininess = 200.0f,
              .reflectivity = p.getFloat(object + ".reflectivity"),
+             .glossiness = p.getFloat(object + ".gloss"),
              .ior = p.getFloat(object + ".ior")};
   const std::string& finish = p.getString(object + ".finish");
   m.fresnel = finish != "mirror";

@@ -263,6 +263,7 @@ void Renderer::setViewUniforms(const Scene& scene, const RenderView& view) {
     program.set("clipPlane", view.clipPlane);
     program.set("viewportSize", glm::vec2(desc_.width, desc_.height));
     program.set("environmentIntensity", hasEnvironment_ ? scene.environment.intensity : 0.0f);
+    program.set("environmentSize", float(hasEnvironment_ ? environment_.size() : 1));
     program.set("pixels", kUnitTexture);
     program.set("environment", kUnitEnvironment);
     program.set("reflection", kUnitReflection);
@@ -316,6 +317,7 @@ void Renderer::setMaterialUniforms(Program& program, const Material& material) {
   program.set("fresnel", int(material.fresnel));
   program.set("transmission", material.transmission);
   program.set("ior", material.ior);
+  program.set("glossiness", material.glossiness);
   assert(material.texture < int(textures_.size()));
   (material.texture >= 0 ? textures_[size_t(material.texture)] : white_).bind(kUnitTexture);
   assert(material.normalMap < int(textures_.size()));

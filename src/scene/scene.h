@@ -63,6 +63,8 @@ struct Material {
   bool blinnPhong = false;         // (N.H)^alpha instead of (R.L)^alpha
   float reflectivity = 0.0f;       // mirror reflectance at normal incidence, 0..1
   bool fresnel = false;            // Schlick: reflectance rises to 1 at grazing angles
+  float glossiness = 0.0f;         // 0: a sharp mirror; else the exponent of the lobe of
+                                   // reflected directions around R (lower: blurrier)
   float transmission = 0.0f;       // refraction: how much of the unreflected light is seen through
   float ior = 1.5f;                // index of refraction for `transmission`
   bool planarMirror = false;       // a flat mesh the renderer's mirror pass reflects the scene in

@@ -163,6 +163,24 @@ struct Ray {
   glm::vec3 origin, direction;
 };
 
+// One camera sample's walk: its random numbers and how many rays it cast.
+struct Path {
+  Pcg32& rng;
+  uint64_t rays = 0;
+};
+
+// A direction around `axis` with density ~ cos^exponent (the Phong lobe: slide 30's glossy
+// reflection, "multiple rays in directions close to the reflection vector").
+glm::vec3 samplePhongLobe(glm::vec3 axis, float exponent, Pcg32& rng) {
+  float cosTheta = std::pow(rng.nextFloat(), 1.0f / (exponent + 1.0f));
+  float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+  float phi = 2.0f * 3.14159265f * rng.nextFloat();
+  glm::vec3 t = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  glm::vec3 u = glm::normalize(glm::cross(t, axis)), v = glm::cross(axis, u);
+  return glm::normalize(sinTheta * std::cos(phi) * u + sinTheta * std::sin(phi) * v +
+                        cosTheta * axis);
+}
+
 struct Hit {
   const Surface* surface = nullptr;
   float t = 0.0f;
@@ -180,14 +198,14 @@ class Tracer {
       if (l.enabled && lights_.size() < size_t(kMaxLights)) lights_.push_back(l);
   }
 
-  glm::vec3 radiance(const Ray& ray, int depth, bool primary, uint64_t& rays) const {
+  glm::vec3 radiance(const Ray& ray, int depth, bool primary, Path& path) const {
     Hit h;
-    ++rays;
+    ++path.rays;
     if (!intersect(ray, h)) {
       if (!scene_.environment.empty()) return sampleEnvironment(scene_.environment, ray.direction);
       return primary ? scene_.background : glm::vec3(0.0f);
     }
-    return shade(ray, h, depth, rays);
+    return shade(ray, h, depth, path);
   }
 
  private:
@@ -252,7 +270,7 @@ class Tracer {
 
   // shaders/common/lights.glsl, term for term.
   glm::vec3 phong(const Hit& h, glm::vec3 n, glm::vec3 v, glm::vec3 albedo, const Material& m,
-                  uint64_t& rays) const {
+                  Path& path) const {
     glm::vec3 color = scene_.ambient * albedo;
     for (const PointLight& l : lights_) {
       glm::vec3 toLight = l.position - h.p;
@@ -260,7 +278,7 @@ class Tracer {
       glm::vec3 L = toLight / d;
       float nl = glm::dot(n, L);
       if (nl <= 0.0f) continue;
-      if (scene_.shadows && (++rays, occluded(offset(h, L), l.position))) continue;
+      if (scene_.shadows && (++path.rays, occluded(offset(h, L), l.position))) continue;
       float s = m.blinnPhong
                     ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(L + v))), m.shininess)
                     : std::pow(std::max(0.0f, glm::dot(L, glm::reflect(-v, n))), m.shininess);
@@ -270,14 +288,14 @@ class Tracer {
   }
 
   // shaders/diffuse.frag: slide 27's single light (the first that is on).
-  glm::vec3 diffuse(const Hit& h, glm::vec3 albedo, uint64_t& rays) const {
+  glm::vec3 diffuse(const Hit& h, glm::vec3 albedo, Path& path) const {
     if (lights_.empty()) return glm::vec3(0.0f);
     const PointLight& l = lights_[0];
     glm::vec3 toLight = l.position - h.p;
     float d = glm::length(toLight);
     float nl = glm::dot(h.n, toLight / d);
     if (nl <= 0.0f) return glm::vec3(0.0f);
-    if (scene_.shadows && (++rays, occluded(offset(h, toLight / d), l.position)))
+    if (scene_.shadows && (++path.rays, occluded(offset(h, toLight / d), l.position)))
       return glm::vec3(0.0f);
     return albedo * nl * l.color / (d * d);
   }
@@ -309,23 +327,23 @@ class Tracer {
     return m.reflectivity + (1.0f - m.reflectivity) * std::pow(1.0f - c, 5.0f);
   }
 
-  glm::vec3 bounce(const Hit& h, glm::vec3 direction, int depth, uint64_t& rays) const {
+  glm::vec3 bounce(const Hit& h, glm::vec3 direction, int depth, Path& path) const {
     if (depth <= 0)
       return scene_.environment.empty() ? glm::vec3(0.0f)
                                         : sampleEnvironment(scene_.environment, direction);
-    return radiance({offset(h, direction), direction}, depth - 1, false, rays);
+    return radiance({offset(h, direction), direction}, depth - 1, false, path);
   }
 
-  glm::vec3 shade(const Ray& ray, const Hit& h, int depth, uint64_t& rays) const {
+  glm::vec3 shade(const Ray& ray, const Hit& h, int depth, Path& path) const {
     const Material& m = *h.surface->material;
     glm::vec3 albedo = m.color;
     if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
     glm::vec3 v = -ray.direction;
-    if (m.shader == "diffuse") return diffuse(h, albedo, rays);
+    if (m.shader == "diffuse") return diffuse(h, albedo, path);
     // Fur: darker toward the roots (fur.frag), the skin (shell 0) darkest.
     if (m.fur.shells > 0) albedo *= glm::mix(m.fur.rootShade, 1.0f, h.surface->height);
     glm::vec3 n = m.shader == "normalmap" ? mappedNormal(h, m) : h.n;
-    glm::vec3 surface = phong(h, n, v, albedo, m, rays);
+    glm::vec3 surface = phong(h, n, v, albedo, m, path);
     bool reflects = m.shader == "envmap" || (m.shader == "mirror" && m.planarMirror && h.front);
     if (!reflects) return surface;
     // What the rasterizer fakes: the whole scene, reflected and refracted, for real.
@@ -333,13 +351,18 @@ class Tracer {
       float eta = h.front ? 1.0f / m.ior : m.ior;  // entering, or leaving the solid
       glm::vec3 t = glm::refract(ray.direction, n, eta);
       glm::vec3 through = glm::length(t) > 0.0f
-                              ? bounce(h, glm::normalize(t), depth, rays)
-                              : bounce(h, glm::reflect(ray.direction, n), depth, rays);
+                              ? bounce(h, glm::normalize(t), depth, path)
+                              : bounce(h, glm::reflect(ray.direction, n), depth, path);
       surface = glm::mix(surface, through, m.transmission);
     }
     float f = reflectance(m, n, v);
     if (f <= 0.0f) return surface;
-    return glm::mix(surface, bounce(h, glm::reflect(ray.direction, n), depth, rays), f);
+    glm::vec3 r = glm::reflect(ray.direction, n);
+    if (m.glossiness > 0.0f) {
+      glm::vec3 g = samplePhongLobe(r, m.glossiness, path.rng);
+      if (glm::dot(g, n) > 0.0f) r = g;  // below the surface: keep the mirror direction
+    }
+    return glm::mix(surface, bounce(h, r, depth, path), f);
   }
 
   const Scene& scene_;
@@ -386,7 +409,9 @@ Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
                       b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
             glm::vec3 origin = glm::vec3(a) / a.w;
             glm::vec3 dir = glm::normalize(glm::vec3(b) / b.w - origin);
-            sum += tracer.radiance({origin, dir}, desc.maxDepth, true, local);
+            Path path{rng};
+            sum += tracer.radiance({origin, dir}, desc.maxDepth, true, path);
+            local += path.rays;
           }
           glm::vec3 c = sum / float(desc.spp);
           for (int k = 0; k < 3; ++k) result.linear.at(x, y)[k] = c[k];

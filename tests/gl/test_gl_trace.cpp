@@ -114,6 +114,33 @@ TEST(Tracer, FurShellsWidenTheSilhouette) {
   EXPECT_LE(std::abs(none - bare), 5) << "without strands the shells let every ray through";
 }
 
+// Glossy reflection by rays around R: in a cube of six flat colors, a sharp mirror sphere shows
+// nearly only the faces' colors; a glossy one blends them where faces meet.
+TEST(Tracer, GlossyReflectionBlendsNeighbouringDirections) {
+  auto mixed = [](float glossiness) {
+    Scene s;
+    s.environment = createFlatCube({glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1),
+                                    glm::vec3(1, 1, 0), glm::vec3(1, 0, 1), glm::vec3(0, 1, 1)});
+    s.root.add({.name = "ball",
+                .mesh = s.addMesh(createSphere({.slices = 96, .stacks = 48})),
+                .material = s.addMaterial({.shader = "envmap",
+                                           .color = glm::vec3(0.0f),
+                                           .reflectivity = 1.0f,
+                                           .glossiness = glossiness})});
+    s.camera = {.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovY = 0.8f};
+    auto t = traceScene(s, {.width = 64, .height = 64, .spp = 16});
+    EXPECT_TRUE(t);
+    int n = 0;  // pixels whose channels are neither off nor on: a blend of faces
+    for (size_t i = 0; i < t->linear.pixels.size(); ++i) {
+      float v = t->linear.pixels[i];
+      n += v > 0.15f && v < 0.85f;
+    }
+    return n;
+  };
+  int sharp = mixed(0.0f), glossy = mixed(20.0f);
+  EXPECT_GT(glossy, 3 * sharp + 100) << sharp << " vs " << glossy;
+}
+
 TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
   Scene lit = demo("diffuse"), shadowed = lit;
   shadowed.shadows = true;
