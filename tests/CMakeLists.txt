@@ -47,7 +47,9 @@ target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(window_tests PRIVATE shadelab_app GTest::gtest_main)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  add_test(NAME window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:window_tests>)
+  # -noreset: by default the X server resets when its last client leaves, and a window opened in
+  # that moment fails (the viewer tests open and close one per scene).
+  add_test(NAME window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:window_tests>)
 else()
   message(WARNING "xvfb-run not found: the window tests will not run (scripts/bootstrap installs xvfb)")
 endif()

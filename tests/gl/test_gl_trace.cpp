@@ -2,6 +2,7 @@
 // equations (direct lighting without shadows, sky reflections, a planar mirror) FLIP stays below
 // a threshold set from measurement; a tracer without specular, or without the mirror, fails it.
 #include "compare/metrics.h"
+#include "demos/demo.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
@@ -83,6 +84,14 @@ TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
     if (m.planarMirror) m.reflectivity = 0.0f;
   Pair q = renderBoth(scene, dull);
   EXPECT_GT(q.flip, kThreshold) << "no reflection in the tracer: FLIP " << q.flip;
+}
+
+TEST(Tracer, TracesEveryScene) {
+  for (const Demo& d : demos()) {
+    auto t = traceScene(demo(d.name), {.width = 32, .height = 18, .spp = 1});
+    ASSERT_TRUE(t) << d.name << ": " << t.error().message;
+    EXPECT_GE(t->rays, uint64_t(32 * 18)) << d.name << ": a camera ray per pixel at least";
+  }
 }
 
 TEST(Tracer, SameImageForAnyThreadCount) {
