@@ -33,6 +33,10 @@ void declareCommonParams(Params& params, const CommonDefaults& defaults = {});
 // Camera and lights from the Params (light colors times exposure).
 void applyCommonParams(Scene& scene, const Params& params);
 
+// The node named "spinner", if any, turned about y by the `spin` Param (radians per second)
+// times t, after `offset`: the teapot that spins in most scenes.
+void spinSpinner(Scene& scene, const Params& params, float t, glm::vec3 offset = glm::vec3(0.0f));
+
 // Turns every light about the y axis by `angle` radians (a moving light).
 void orbitLights(Scene& scene, float angle);
 

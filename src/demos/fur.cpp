@@ -84,8 +84,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 void animate(Scene& scene, const Params& p, float t) {
   applyCommonParams(scene, p);
-  if (Node* spinner = findNode(scene.root, "spinner"))
-    spinner->local = glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
+  spinSpinner(scene, p, t);
 }
 
 }  // namespace
