@@ -79,6 +79,7 @@ target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
+  app/cmd_bench.cpp
   app/cmd_compare.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp

@@ -54,6 +54,18 @@ int runTrace(const TraceOptions& options);
 // `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.
 int runCompareScene(const TraceOptions& options);
 
+struct BenchOptions {
+  std::vector<std::string> scenes;  // empty: every scene
+  std::string size = "1280x720";
+  int frames = 30;
+  int msaa = 4;
+  float time = 0.5f;
+  std::vector<std::string> sets;  // applied to the scenes that have the parameter
+  std::string shaderDir;
+  bool json = false;
+};
+int runBench(const BenchOptions& options);
+
 struct ImageComparison {
   float flipMean = 0, flipMax = 0;
   double psnr = 0, ssim = 0;

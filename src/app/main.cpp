@@ -92,6 +92,25 @@ int main(int argc, char** argv) {
                        "output image (default <scene>-trace.png)");
   traceFlags(traceCmd);
 
+  BenchOptions benchOptions;
+  CLI::App* benchCmd = app.add_subcommand(
+      "bench",
+      "frame times (median, spread), first frame, CPU time, draws, triangles, samples, "
+      "memory, per scene");
+  benchCmd->add_option("scenes", benchOptions.scenes, "scenes (default: all)");
+  benchCmd->add_option("--size", benchOptions.size, "WIDTHxHEIGHT")->capture_default_str();
+  benchCmd->add_option("--frames", benchOptions.frames, "frames timed per scene")
+      ->capture_default_str();
+  benchCmd->add_option("--msaa", benchOptions.msaa, "samples per pixel")->capture_default_str();
+  benchCmd->add_option("--time", benchOptions.time, "animation time of the first frame")
+      ->capture_default_str();
+  benchCmd->add_option("--set", benchOptions.sets, "set a parameter where a scene has it")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  benchCmd->add_option("--shader-dir", benchOptions.shaderDir, "shader folder");
+  benchCmd->add_flag("--json", benchOptions.json, "machine-readable output");
+
   std::vector<std::string> compareInputs;
   CLI::App* compare =
       app.add_subcommand("compare",
@@ -119,6 +138,7 @@ int main(int argc, char** argv) {
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
   if (*traceCmd) return runTrace(traceOptions);
+  if (*benchCmd) return runBench(benchOptions);
   if (*compare) {
     if (compareInputs.size() == 2)
       return runCompareFiles(compareInputs[0], compareInputs[1], traceOptions.output);

@@ -220,6 +220,7 @@ void Renderer::render(const Scene& scene) {
                     .projection = scene.camera.projection(float(desc_.width) / float(desc_.height)),
                     .eye = scene.camera.eye};
   std::vector<Drawable> drawables = collect(scene);
+  stats_ = {};
   hdr_.bind();
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -306,6 +307,12 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   program.set("mirrorMode", mirrorMode);
   setMaterialUniforms(program, material);
   meshes_[size_t(d.node->mesh)].draw();
+  count(meshes_[size_t(d.node->mesh)]);
+}
+
+void Renderer::count(const GpuMesh& mesh, int instances) {
+  ++stats_.drawCalls;
+  stats_.triangles += uint64_t(mesh.indexCount / 3) * uint64_t(instances);
 }
 
 void Renderer::setMaterialUniforms(Program& program, const Material& material) {
@@ -366,10 +373,12 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
     if (desc_.furInstancing) {
       program.set("shellBase", 0);
       mesh.drawInstanced(fur.shells);
+      count(mesh, fur.shells);
     } else {
       for (int shell = 0; shell < fur.shells; ++shell) {
         program.set("shellBase", shell);
         mesh.draw();
+        count(mesh);
       }
     }
   }
@@ -388,6 +397,8 @@ void Renderer::passSky(const Scene& scene, const RenderView& view) {
   sky_.set("environmentIntensity", scene.environment.intensity);
   sky_.set("environment", kUnitEnvironment);
   quad_.draw();
+  stats_.drawCalls += 1;
+  stats_.triangles += 2;
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
 }
@@ -399,6 +410,8 @@ void Renderer::passPost() {
   (desc_.msaa > 1 ? resolved_ : hdr_).colorTexture().bind(0);
   post_.set("pixels", 0);
   quad_.draw();
+  stats_.drawCalls += 1;
+  stats_.triangles += 2;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -47,6 +47,12 @@ struct RenderView {
   int skipNode = -1;                // a mirror does not reflect itself (index in drawables)
 };
 
+// What the last render() submitted.
+struct RenderStats {
+  int drawCalls = 0;
+  uint64_t triangles = 0;  // instances counted
+};
+
 class Renderer {
  public:
   // Needs a current GL context; fails on bad sizes, sample counts or post/sky shaders.
@@ -69,6 +75,7 @@ class Renderer {
   // The last render before the post pass: linear RGB, unclamped, top row first.
   ImageF readbackLinear() const;
 
+  const RenderStats& stats() const { return stats_; }
   int width() const { return desc_.width; }
   int height() const { return desc_.height; }
   const Framebuffer& output() const { return output_; }
@@ -109,6 +116,7 @@ class Renderer {
 
   void setViewUniforms(const Scene& scene, const RenderView& view);
   void draw(const Drawable& d, const RenderView& view, int mirrorMode);
+  void count(const GpuMesh& mesh, int instances = 1);
   void setMaterialUniforms(Program& program, const Material& material);
 
   RendererDesc desc_;
@@ -128,6 +136,7 @@ class Renderer {
   std::vector<Plane> meshPlanes_;  // by mesh: its plane where a planar mirror uses it
   std::vector<Texture2D> textures_;
   std::map<std::string, Program> programs_;  // by Material::shader
+  RenderStats stats_;
 };
 
 }  // namespace shadelab

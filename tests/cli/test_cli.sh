@@ -94,6 +94,19 @@ expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
 expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
 
+# bench: a table, or JSON with every figure.
+expect_success "bench" bench diffuse fur --frames 2 --size 64x36 --set fur.shells=4
+if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 &&
+  grep -q '"renderer": "' "$tmp/b.json" && grep -q '"first_frame_ms"' "$tmp/b.json" &&
+  grep -q '"frame_ms": {"median"' "$tmp/b.json" && grep -q '"draw_calls": 6' "$tmp/b.json" &&
+  grep -q '"samples_passed"' "$tmp/b.json" && grep -q '"peak_rss_mb"' "$tmp/b.json"; then
+  ok
+else
+  bad "bench --json: $(cat "$tmp/b.json")"
+fi
+expect_error "bench an unknown scene" "unknown scene 'nope'" bench nope
+expect_error "bench zero frames" "--frames 0" bench diffuse --frames 0
+
 # trace, compare and golf.
 expect_success "trace" trace phong -o "$tmp/t.png" --size 48x27 --spp 2 --quiet --set shadows=true
 if is_png "$tmp/t.png"; then ok; else bad "trace wrote no PNG"; fi

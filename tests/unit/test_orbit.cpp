@@ -1,4 +1,4 @@
-// The viewer's camera control and file watching, without a window.
+// The viewer's camera control and file watching, and the bench's statistics, without a window.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "app/bench_stats.h"
 #include "base/file.h"
 #include "base/file_watch.h"
 #include "scene/orbit.h"
@@ -65,6 +66,23 @@ TEST(FileWatch, SeesWritesResizesAndDeletions) {
   EXPECT_TRUE(watch.changed());
   ASSERT_TRUE(writeFileAtomic(a, std::string("one")));
   EXPECT_TRUE(watch.changed()) << "back again";
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(BenchStats, MedianAndSpread) {
+  Spread s = summarize({5, 1, 4, 2, 3, 100});
+  EXPECT_DOUBLE_EQ(s.median, 3.5);
+  EXPECT_DOUBLE_EQ(s.min, 1);
+  EXPECT_DOUBLE_EQ(s.max, 100);
+  EXPECT_DOUBLE_EQ(s.p10, 1.5);
+  EXPECT_LT(s.p90, 100) << "one slow frame moves the 90th percentile only partway";
+  EXPECT_DOUBLE_EQ(summarize({}).median, 0);
+  EXPECT_DOUBLE_EQ(summarize({7}).p90, 7);
 }
 
 }  // namespace

@@ -1,0 +1,26 @@
+// Summaries of timing samples: median and spread, robust to the odd slow frame.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace shadelab {
+
+struct Spread {
+  double median = 0, p10 = 0, p90 = 0, min = 0, max = 0;
+};
+
+// Percentiles by linear interpolation between the sorted samples; empty input gives zeros.
+inline Spread summarize(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    double i = q * double(v.size() - 1);
+    size_t lo = size_t(std::floor(i)), hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (i - double(lo));
+  };
+  return {at(0.5), at(0.1), at(0.9), v.front(), v.back()};
+}
+
+}  // namespace shadelab

@@ -1,0 +1,184 @@
+// `shadelab bench`: per scene, where the frame's time goes — first frame (upload and shader
+// compilation), then frame times bounded by glFinish (median and spread), the time of the
+// render() call itself, GPU timer queries, draw calls, triangles, samples that passed the depth
+// test, peak memory.
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "app/app.h"
+#include "app/bench_stats.h"
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+struct SceneFigures {
+  std::string name;
+  double firstFrameMs = 0;
+  Spread frameMs, submitMs, gpuMs;
+  RenderStats stats;
+  uint64_t samplesPassed = 0;
+  double peakMb = 0;
+};
+
+Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
+                                const std::string& shaderDir) {
+  SceneFigures f{.name = demo.name};
+  Params params = demoParams(demo);
+  for (const std::string& s : o.sets)
+    if (params.has(s.substr(0, s.find('='))))
+      if (auto r = params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(demo, params, o.time, warnings);
+  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
+
+  auto start = Clock::now();
+  auto renderer =
+      Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(*scene); !r)
+    return makeError("{}: {}", demo.name, r.error().message);
+  renderer->render(*scene);
+  glFinish();
+  f.firstFrameMs = msSince(start);
+
+  GLuint queries[2];
+  glGenQueries(2, queries);
+  std::vector<double> frame, submit, gpu;
+  for (int i = 0; i < o.frames; ++i) {
+    poseDemo(demo, *scene, params, o.time + float(i) / 60.0f);  // an animated frame
+    auto t0 = Clock::now();
+    glBeginQuery(GL_SAMPLES_PASSED, queries[0]);
+    glBeginQuery(GL_TIME_ELAPSED, queries[1]);
+    renderer->render(*scene);
+    glEndQuery(GL_TIME_ELAPSED);
+    glEndQuery(GL_SAMPLES_PASSED);
+    submit.push_back(msSince(t0));  // the render() call returns: what the CPU spent submitting
+    glFinish();
+    frame.push_back(msSince(t0));
+    GLuint64 samples = 0, ns = 0;
+    glGetQueryObjectui64v(queries[0], GL_QUERY_RESULT, &samples);
+    glGetQueryObjectui64v(queries[1], GL_QUERY_RESULT, &ns);
+    f.samplesPassed = samples;
+    gpu.push_back(double(ns) * 1e-6);
+  }
+  glDeleteQueries(2, queries);
+  f.frameMs = summarize(frame);
+  f.submitMs = summarize(submit);
+  f.gpuMs = summarize(gpu);
+  f.stats = renderer->stats();
+  f.peakMb = peakRssMb();
+  return f;
+}
+
+std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
+                 const std::vector<SceneFigures>& all) {
+  auto spread = [](const Spread& s) {
+    return fmt::format(
+        "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
+        "\"max\": {:.3f}}}",
+        s.median, s.p10, s.p90, s.min, s.max);
+  };
+  std::string out = fmt::format(
+      "{{\n  \"renderer\": \"{}\",\n  \"version\": \"{}\",\n  \"size\": [{}, {}],\n  \"msaa\": "
+      "{},\n"
+      "  \"frames\": {},\n  \"context_ms\": {:.3f},\n  \"scenes\": [\n",
+      info.renderer, info.version, size.x, size.y, o.msaa, o.frames, contextMs);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const SceneFigures& f = all[i];
+    out += fmt::format(
+        "    {{\"name\": \"{}\", \"first_frame_ms\": {:.3f}, \"frame_ms\": {}, \"submit_ms\": {}, "
+        "\"gpu_timer_ms\": {}, \"draw_calls\": {}, \"triangles\": {}, \"samples_passed\": {}, "
+        "\"peak_rss_mb\": {:.1f}}}{}\n",
+        f.name, f.firstFrameMs, spread(f.frameMs), spread(f.submitMs), spread(f.gpuMs),
+        f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
+        i + 1 < all.size() ? "," : "");
+  }
+  return out + "  ]\n}\n";
+}
+
+Result<void> bench(const BenchOptions& o) {
+  if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
+  if (o.frames < 1 || o.frames > 100000)
+    return makeError("--frames {}: expected 1 to 100000", o.frames);
+  auto size = parseSize(o.size);
+  std::vector<const Demo*> chosen;
+  for (const std::string& name : o.scenes) {
+    const Demo* d = findDemo(name);
+    if (!d) return makeError("unknown scene '{}' (see `shadelab list`)", name);
+    chosen.push_back(d);
+  }
+  if (chosen.empty())
+    for (const Demo& d : demos()) chosen.push_back(&d);
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  // glibc would hand llvmpipe's per-frame memory back and fault it in again (2x slower frames).
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+
+  auto start = Clock::now();
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  double contextMs = msSince(start);
+  const GlInfo& info = (*context)->info();
+  std::vector<SceneFigures> all;
+  if (!o.json)
+    fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",
+               info.renderer, info.version, size->x, size->y, o.msaa, o.frames);
+  if (!o.json)
+    fmt::print("{:<11} {:>9} {:>22} {:>10} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene", "first ms",
+               "frame ms (p10-p90)", "submit ms", "gpu ms", "draws", "triangles", "samples",
+               "peak MB");
+  for (const Demo* d : chosen) {
+    auto f = benchScene(*d, o, *size, *shaderDir);
+    if (!f) return f.error();
+    if (!o.json)
+      fmt::print(
+          "{:<11} {:>9.1f} {:>22} {:>10.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n", f->name,
+          f->firstFrameMs,
+          fmt::format("{:.2f} ({:.1f}-{:.1f})", f->frameMs.median, f->frameMs.p10, f->frameMs.p90),
+          f->submitMs.median, f->gpuMs.median, f->stats.drawCalls, f->stats.triangles,
+          f->samplesPassed, f->peakMb);
+    all.push_back(std::move(*f));
+  }
+  if (o.json)
+    fmt::print("{}", json(info, *size, o, contextMs, all));
+  else
+    fmt::print(
+        "context creation {:.1f} ms. submit: the render() call itself (a software driver "
+        "rasterizes inside it); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
+        "samples: passed the depth test in all passes\n",
+        contextMs);
+  return {};
+}
+
+}  // namespace
+
+int runBench(const BenchOptions& options) {
+  if (auto r = bench(options); !r) {
+    fmt::print(stderr, "shadelab: {}\n", r.error().message);
+    return kExitUsage;
+  }
+  return 0;
+}
+
+}  // namespace shadelab
