@@ -90,7 +90,9 @@ add_library(shadelab_app STATIC
   app/param_panel.cpp
   app/shader_dir.cpp
   app/viewer.cpp
+  ${CMAKE_SOURCE_DIR}/bench/raw_reference.cpp
 )
+target_include_directories(shadelab_app PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
 
 add_executable(shadelab app/main.cpp)

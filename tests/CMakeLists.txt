@@ -36,9 +36,11 @@ add_executable(gl_tests
   gl/test_gl_phong.cpp
   gl/test_gl_objects.cpp
   gl/test_gl_program.cpp
+  gl/test_gl_raw.cpp
   gl/test_gl_trace.cpp
+  ${CMAKE_SOURCE_DIR}/bench/raw_reference.cpp
 )
-target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 

@@ -63,6 +63,7 @@ struct BenchOptions {
   std::vector<std::string> sets;  // applied to the scenes that have the parameter
   std::string shaderDir;
   bool json = false;
+  bool vsRaw = false;  // also time bench/raw_reference.cpp's raw-GL `diffuse`, and the ratio
 };
 int runBench(const BenchOptions& options);
 

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -14,6 +15,7 @@
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "raw_reference.h"
 
 namespace shadelab {
 
@@ -90,8 +92,45 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   return f;
 }
 
+// The framework and the raw-GL reference on the same static `diffuse` frame, alternated twice;
+// the best median of each.
+struct VsRaw {
+  double framework = 0, raw = 0;
+};
+Result<VsRaw> vsRaw(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir) {
+  const Demo* demo = findDemo("diffuse");
+  Params params = demoParams(*demo);
+  for (const std::string& s : o.sets)
+    if (params.has(s.substr(0, s.find('='))))
+      if (auto r = params.assign(s); !r) return r.error();
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, o.time, warnings);
+  if (!scene) return scene.error();
+  VsRaw best{1e30, 1e30};
+  for (int round = 0; round < 2; ++round) {
+    {
+      auto renderer = Renderer::create(
+          {.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
+      if (!renderer) return renderer.error();
+      if (auto r = renderer->upload(*scene); !r) return r.error();
+      std::vector<double> times;
+      for (int f = 0; f <= o.frames; ++f) {
+        auto t0 = Clock::now();
+        renderer->render(*scene);
+        glFinish();
+        if (f > 0) times.push_back(msSince(t0));
+      }
+      best.framework = std::min(best.framework, summarize(times).median);
+    }
+    auto raw = rawDiffuseFrames(*scene, size, o.msaa, o.frames, shaderDir);
+    if (!raw) return raw.error();
+    best.raw = std::min(best.raw, raw->medianMs);
+  }
+  return best;
+}
+
 std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
-                 const std::vector<SceneFigures>& all) {
+                 const std::vector<SceneFigures>& all, const VsRaw* raw) {
   auto spread = [](const Spread& s) {
     return fmt::format(
         "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
@@ -113,7 +152,13 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
         f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
         i + 1 < all.size() ? "," : "");
   }
-  return out + "  ]\n}\n";
+  out += "  ]";
+  if (raw)
+    out += fmt::format(
+        ",\n  \"vs_raw\": {{\"scene\": \"diffuse\", \"framework_ms\": {:.3f}, "
+        "\"raw_ms\": {:.3f}, \"ratio\": {:.3f}}}",
+        raw->framework, raw->raw, raw->framework / raw->raw);
+  return out + "\n}\n";
 }
 
 Result<void> bench(const BenchOptions& o) {
@@ -160,8 +205,17 @@ Result<void> bench(const BenchOptions& o) {
           f->samplesPassed, f->peakMb);
     all.push_back(std::move(*f));
   }
+  std::optional<VsRaw> raw;
+  if (o.vsRaw) {
+    auto r = vsRaw(o, *size, *shaderDir);
+    if (!r) return r.error();
+    raw = *r;
+    if (!o.json)
+      fmt::print("diffuse, static frame: framework {:.2f} ms, raw GL {:.2f} ms: {:.3f}x\n",
+                 raw->framework, raw->raw, raw->framework / raw->raw);
+  }
   if (o.json)
-    fmt::print("{}", json(info, *size, o, contextMs, all));
+    fmt::print("{}", json(info, *size, o, contextMs, all, raw ? &*raw : nullptr));
   else
     fmt::print(
         "context creation {:.1f} ms. submit: the render() call itself (a software driver "

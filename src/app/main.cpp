@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   benchCmd->add_option("--shader-dir", benchOptions.shaderDir, "shader folder");
   benchCmd->add_flag("--json", benchOptions.json, "machine-readable output");
+  benchCmd->add_flag("--vs-raw", benchOptions.vsRaw,
+                     "also time a raw-GL `diffuse` (bench/raw_reference.cpp): the framework's "
+                     "overhead as a ratio");
 
   std::vector<std::string> compareInputs;
   CLI::App* compare =
