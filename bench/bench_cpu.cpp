@@ -3,8 +3,12 @@
 // a time).
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
 #include "compare/metrics.h"
 #include "demos/demo.h"
+#include "scene/obj.h"
+#include "scene/teapot.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
@@ -42,6 +46,42 @@ void BM_TraceEnvmap(benchmark::State& s) {
 BENCHMARK(BM_TraceDiffuse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TraceDiffuseShadows)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TraceEnvmap)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_TeapotTessellation(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(createTeapot({.subdivisions = int(state.range(0))}));
+}
+BENCHMARK(BM_TeapotTessellation)->Arg(12)->Arg(32)->Unit(benchmark::kMillisecond);
+
+void BM_Tangents(benchmark::State& state) {
+  Mesh teapot = createTeapot({.subdivisions = 32});
+  for (auto _ : state) {
+    Mesh m = teapot;
+    computeTangents(m);
+    benchmark::DoNotOptimize(m.tangents.data());
+  }
+  state.counters["vertices/s"] = benchmark::Counter(
+      double(state.iterations()) * double(teapot.vertexCount()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Tangents)->Unit(benchmark::kMillisecond);
+
+// The teapot written as OBJ text, parsed (prescan, tinyobjloader, our checks, normals, tangents).
+void BM_ObjImport(benchmark::State& state) {
+  Mesh teapot = createTeapot({.subdivisions = 32});
+  std::string text;
+  for (glm::vec3 p : teapot.positions) text += fmt::format("v {} {} {}\n", p.x, p.y, p.z);
+  for (glm::vec2 t : teapot.uvs) text += fmt::format("vt {} {}\n", t.x, t.y);
+  for (glm::vec3 n : teapot.normals) text += fmt::format("vn {} {} {}\n", n.x, n.y, n.z);
+  for (size_t i = 0; i < teapot.indices.size(); i += 3) {
+    text += "f";
+    for (int k = 0; k < 3; ++k)
+      text += fmt::format(" {0}/{0}/{0}", teapot.indices[i + size_t(k)] + 1);
+    text += "\n";
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(parseObj(text, "teapot.obj", ""));
+  state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(text.size()));
+}
+BENCHMARK(BM_ObjImport)->Unit(benchmark::kMillisecond);
 
 void BM_Flip(benchmark::State& state) {
   Image8 a = Image8::create(640, 360, 3, 100), b = a;
