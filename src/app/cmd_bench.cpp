@@ -5,6 +5,7 @@
 #include <malloc.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
@@ -12,6 +13,7 @@
 
 #include "app/app.h"
 #include "app/bench_stats.h"
+#include "compare/metrics.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -129,8 +131,49 @@ Result<VsRaw> vsRaw(const BenchOptions& o, glm::ivec2 size, const std::string& s
   return best;
 }
 
+// Fur with the optimisation (back-facing shells culled) against the plain method: time and FLIP.
+struct FurMethods {
+  double culled = 0, plain = 0;
+  float flip = 0;
+};
+Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
+                              const std::string& shaderDir) {
+  const Demo* demo = findDemo("fur");
+  Params params = demoParams(*demo);
+  for (const std::string& s : o.sets)
+    if (params.has(s.substr(0, s.find('='))))
+      if (auto r = params.assign(s); !r) return r.error();
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, params, o.time, warnings);
+  if (!scene) return scene.error();
+  FurMethods m;
+  Image8 images[2];
+  for (int plain = 0; plain < 2; ++plain) {
+    auto renderer = Renderer::create({.shaderDir = shaderDir,
+                                      .width = size.x,
+                                      .height = size.y,
+                                      .msaa = o.msaa,
+                                      .furCullBackShells = plain == 0});
+    if (!renderer) return renderer.error();
+    if (auto r = renderer->upload(*scene); !r) return r.error();
+    std::vector<double> times;
+    for (int f = 0; f <= std::min(o.frames, 10); ++f) {
+      auto t0 = Clock::now();
+      renderer->render(*scene);
+      glFinish();
+      if (f > 0) times.push_back(msSince(t0));
+    }
+    (plain ? m.plain : m.culled) = summarize(times).median;
+    images[plain] = renderer->readback();
+  }
+  auto flip = computeFlip(images[1], images[0]);
+  if (!flip) return flip.error();
+  m.flip = flip->mean;
+  return m;
+}
+
 std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
-                 const std::vector<SceneFigures>& all, const VsRaw* raw) {
+                 const std::vector<SceneFigures>& all, const VsRaw* raw, const FurMethods* fur) {
   auto spread = [](const Spread& s) {
     return fmt::format(
         "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
@@ -158,6 +201,11 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
         ",\n  \"vs_raw\": {{\"scene\": \"diffuse\", \"framework_ms\": {:.3f}, "
         "\"raw_ms\": {:.3f}, \"ratio\": {:.3f}}}",
         raw->framework, raw->raw, raw->framework / raw->raw);
+  if (fur)
+    out += fmt::format(
+        ",\n  \"fur_methods\": {{\"culled_ms\": {:.3f}, \"plain_ms\": {:.3f}, "
+        "\"speedup\": {:.3f}, \"flip\": {:.4f}}}",
+        fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
   return out + "\n}\n";
 }
 
@@ -214,8 +262,20 @@ Result<void> bench(const BenchOptions& o) {
       fmt::print("diffuse, static frame: framework {:.2f} ms, raw GL {:.2f} ms: {:.3f}x\n",
                  raw->framework, raw->raw, raw->framework / raw->raw);
   }
+  std::optional<FurMethods> fur;
+  if (std::any_of(chosen.begin(), chosen.end(), [](const Demo* d) { return d->name == "fur"; })) {
+    auto r = furMethods(o, *size, *shaderDir);
+    if (!r) return r.error();
+    fur = *r;
+    if (!o.json)
+      fmt::print(
+          "fur: back-facing shells culled {:.1f} ms, plain {:.1f} ms: {:.2f}x faster, "
+          "FLIP {:.4f} between them\n",
+          fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
+  }
   if (o.json)
-    fmt::print("{}", json(info, *size, o, contextMs, all, raw ? &*raw : nullptr));
+    fmt::print("{}",
+               json(info, *size, o, contextMs, all, raw ? &*raw : nullptr, fur ? &*fur : nullptr));
   else
     fmt::print(
         "context creation {:.1f} ms. submit: the render() call itself (a software driver "

@@ -370,16 +370,27 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
     setMaterialUniforms(program, material);
     (fur.strands >= 0 ? textures_[size_t(fur.strands)] : white_).bind(kUnitStrands);
     const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
-    if (desc_.furInstancing) {
-      program.set("shellBase", 0);
-      mesh.drawInstanced(fur.shells);
-      count(mesh, fur.shells);
-    } else {
-      for (int shell = 0; shell < fur.shells; ++shell) {
+    auto drawShells = [&](int first, int n) {
+      if (n <= 0) return;
+      if (desc_.furInstancing) {
+        program.set("shellBase", first);
+        mesh.drawInstanced(n);
+        count(mesh, n);
+        return;
+      }
+      for (int shell = first; shell < first + n; ++shell) {
         program.set("shellBase", shell);
         mesh.draw();
         count(mesh);
       }
+    };
+    if (desc_.furCullBackShells) {
+      drawShells(0, 1);  // the skin, both sides (the teapot is open)
+      glEnable(GL_CULL_FACE);
+      drawShells(1, fur.shells - 1);
+      glDisable(GL_CULL_FACE);
+    } else {
+      drawShells(0, fur.shells);
     }
   }
   glDisable(GL_BLEND);

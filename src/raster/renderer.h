@@ -24,6 +24,10 @@ struct RendererDesc {
   int height = 720;
   int msaa = 4;               // samples per pixel; 1 turns multisampling off
   bool furInstancing = true;  // all of a fur's shells in one instanced draw; off: one draw each
+  // Shells facing away are culled: they lie behind the skin, which hides them anyway, but with
+  // the shader's discard the depth test comes too late to save their shading. Off: the plain
+  // method, every shell triangle shaded.
+  bool furCullBackShells = true;
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
