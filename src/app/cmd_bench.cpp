@@ -44,16 +44,30 @@ struct SceneFigures {
   double peakMb = 0;
 };
 
+// The demo's Params with the --set values it has (others belong to other scenes), and its scene.
+struct Built {
+  Params params;
+  Scene scene;
+};
+Result<Built> buildForBench(const Demo& demo, const BenchOptions& o) {
+  Built b{demoParams(demo), {}};
+  for (const std::string& s : o.sets)
+    if (b.params.has(s.substr(0, s.find('='))))
+      if (auto r = b.params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(demo, b.params, o.time, warnings);
+  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
+  b.scene = std::move(*scene);
+  return b;
+}
+
 Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
                                 const std::string& shaderDir) {
   SceneFigures f{.name = demo.name};
-  Params params = demoParams(demo);
-  for (const std::string& s : o.sets)
-    if (params.has(s.substr(0, s.find('='))))
-      if (auto r = params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(demo, params, o.time, warnings);
-  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
+  auto built = buildForBench(demo, o);
+  if (!built) return built.error();
+  Params& params = built->params;
+  Scene* scene = &built->scene;
 
   auto start = Clock::now();
   auto renderer =
@@ -101,13 +115,9 @@ struct VsRaw {
 };
 Result<VsRaw> vsRaw(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir) {
   const Demo* demo = findDemo("diffuse");
-  Params params = demoParams(*demo);
-  for (const std::string& s : o.sets)
-    if (params.has(s.substr(0, s.find('='))))
-      if (auto r = params.assign(s); !r) return r.error();
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, o.time, warnings);
-  if (!scene) return scene.error();
+  auto built = buildForBench(*demo, o);
+  if (!built) return built.error();
+  Scene* scene = &built->scene;
   VsRaw best{1e30, 1e30};
   for (int round = 0; round < 2; ++round) {
     {
@@ -139,13 +149,9 @@ struct FurMethods {
 Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
                               const std::string& shaderDir) {
   const Demo* demo = findDemo("fur");
-  Params params = demoParams(*demo);
-  for (const std::string& s : o.sets)
-    if (params.has(s.substr(0, s.find('='))))
-      if (auto r = params.assign(s); !r) return r.error();
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, o.time, warnings);
-  if (!scene) return scene.error();
+  auto built = buildForBench(*demo, o);
+  if (!built) return built.error();
+  Scene* scene = &built->scene;
   FurMethods m;
   Image8 images[2];
   for (int plain = 0; plain < 2; ++plain) {

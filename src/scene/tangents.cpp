@@ -7,8 +7,8 @@
 // direction carries on across it (a sphere's wrap, the teapot's patch borders), so the frame
 // does not jump there; where it turns (a rotated or mirrored UV island) each side keeps its own.
 #include <algorithm>
-#include <cassert>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <map>

@@ -2,8 +2,8 @@
 // equations (direct lighting without shadows, sky reflections, a planar mirror) FLIP stays below
 // a threshold set from measurement; a tracer without specular, or without the mirror, fails it.
 #include "compare/metrics.h"
-#include "demos/demo.h"
 #include "demo_support.h"
+#include "demos/demo.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "trace/tracer.h"
