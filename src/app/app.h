@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "base/image.h"
+#include "demos/demo.h"
 
 #include <glm/vec2.hpp>
 
@@ -33,6 +34,16 @@ struct RenderOptions {
 Result<glm::ivec2> parseSize(const std::string& text);
 // -o: a .png/.ppm/.pgm file name in an existing folder.
 Result<void> checkOutputFile(const std::string& path);
+// A demo's Params with `sets` ("name=value") applied, and its scene posed at time t; warnings
+// go to stderr. With `onlyKnown`, names the demo does not have are skipped (they are another
+// scene's: bench over many scenes).
+struct BuiltDemo {
+  Params params;
+  Scene scene;
+};
+Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::string>& sets,
+                                    float time, bool onlyKnown = false);
+
 // --size, --time and --msaa together.
 Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 

@@ -44,27 +44,10 @@ struct SceneFigures {
   double peakMb = 0;
 };
 
-// The demo's Params with the --set values it has (others belong to other scenes), and its scene.
-struct Built {
-  Params params;
-  Scene scene;
-};
-Result<Built> buildForBench(const Demo& demo, const BenchOptions& o) {
-  Built b{demoParams(demo), {}};
-  for (const std::string& s : o.sets)
-    if (b.params.has(s.substr(0, s.find('='))))
-      if (auto r = b.params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(demo, b.params, o.time, warnings);
-  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
-  b.scene = std::move(*scene);
-  return b;
-}
-
 Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
                                 const std::string& shaderDir) {
   SceneFigures f{.name = demo.name};
-  auto built = buildForBench(demo, o);
+  auto built = buildDemoWithSets(demo, o.sets, o.time, true);
   if (!built) return built.error();
   Params& params = built->params;
   Scene* scene = &built->scene;
@@ -115,7 +98,7 @@ struct VsRaw {
 };
 Result<VsRaw> vsRaw(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir) {
   const Demo* demo = findDemo("diffuse");
-  auto built = buildForBench(*demo, o);
+  auto built = buildDemoWithSets(*demo, o.sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
   VsRaw best{1e30, 1e30};
@@ -149,7 +132,7 @@ struct FurMethods {
 Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
                               const std::string& shaderDir) {
   const Demo* demo = findDemo("fur");
-  auto built = buildForBench(*demo, o);
+  auto built = buildDemoWithSets(*demo, o.sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
   FurMethods m;

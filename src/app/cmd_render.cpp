@@ -43,16 +43,11 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   }
   std::vector<Job> jobs;
   for (const Demo* demo : chosen) {
-    Params params = demoParams(*demo);
-    for (const std::string& s : o.sets)
-      if (auto r = params.assign(s); !r) return makeError("{}: {}", demo->name, r.error().message);
-    std::vector<std::string> warnings;
-    auto scene = buildDemo(*demo, params, time, warnings);
-    for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
-    if (!scene) return makeError("{}: {}", demo->name, scene.error().message);
+    auto built = buildDemoWithSets(*demo, o.sets, time);
+    if (!built) return built.error();
     std::string output = o.all ? (fs::path(o.output) / (demo->name + ".png")).string()
                                : (o.output.empty() ? demo->name + ".png" : o.output);
-    jobs.push_back({demo, std::move(*scene), output});
+    jobs.push_back({demo, std::move(built->scene), output});
   }
   if (o.all) {
     std::error_code ec, ignored;

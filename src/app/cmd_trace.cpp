@@ -19,14 +19,9 @@ namespace {
 Result<Scene> sceneFor(const TraceOptions& o) {
   const Demo* demo = findDemo(o.scene);
   if (!demo) return makeError("unknown scene '{}' (see `shadelab list`)", o.scene);
-  Params params = demoParams(*demo);
-  for (const std::string& s : o.sets)
-    if (auto r = params.assign(s); !r) return makeError("{}: {}", demo->name, r.error().message);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, o.time, warnings);
-  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
-  if (!scene) return makeError("{}: {}", demo->name, scene.error().message);
-  return scene;
+  auto built = buildDemoWithSets(*demo, o.sets, o.time);
+  if (!built) return built.error();
+  return std::move(built->scene);
 }
 
 // A progress bar on stderr, for traces that take more than a second.

@@ -6,6 +6,8 @@
 #include "app/app.h"
 #include "base/file.h"
 
+#include <fmt/format.h>
+
 namespace shadelab {
 
 namespace fs = std::filesystem;
@@ -37,6 +39,21 @@ Result<void> checkOutputFile(const std::string& path) {
   if (ext != "png" && ext != "ppm" && ext != "pgm")
     return makeError("-o {}: unknown image type '.{}', expected .png, .ppm or .pgm", path, ext);
   return {};
+}
+
+Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::string>& sets,
+                                    float time, bool onlyKnown) {
+  BuiltDemo b{demoParams(demo), {}};
+  for (const std::string& s : sets) {
+    if (onlyKnown && !b.params.has(s.substr(0, s.find('=')))) continue;
+    if (auto r = b.params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
+  }
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(demo, b.params, time, warnings);
+  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
+  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
+  b.scene = std::move(*scene);
+  return b;
 }
 
 Result<void> checkRenderSettings(const std::string& size, float time, int msaa) {

@@ -124,18 +124,14 @@ Result<void> Viewer::State::resize(glm::ivec2 size) {
 }
 
 Result<void> Viewer::State::selectScene(const Demo* d, bool applySets) {
-  Params p = demoParams(*d);
-  if (applySets)
-    for (const std::string& s : options.sets)
-      if (auto r = p.assign(s); !r) return makeError("{}: {}", d->name, r.error().message);
-  std::vector<std::string> warnings;
-  auto built = buildDemo(*d, p, options.time.value_or(time), warnings);
-  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
-  if (!built) return makeError("{}: {}", d->name, built.error().message);
-  if (auto u = renderer->upload(*built); !u) return makeError("{}: {}", d->name, u.error().message);
+  auto built = buildDemoWithSets(*d, applySets ? options.sets : std::vector<std::string>{},
+                                 options.time.value_or(time));
+  if (!built) return built.error();
+  if (auto u = renderer->upload(built->scene); !u)
+    return makeError("{}: {}", d->name, u.error().message);
   demo = d;
-  params = std::move(p);
-  scene = std::move(*built);
+  params = std::move(built->params);
+  scene = std::move(built->scene);
   furRing.clear();
   sceneError.clear();
   watch.watch(renderer->shaderFiles());

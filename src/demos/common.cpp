@@ -64,8 +64,14 @@ void spinSpinner(Scene& scene, const Params& p, float t, glm::vec3 offset) {
                      glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
 }
 
-void orbitLights(Scene& scene, float angle) {
-  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), angle, {0.0f, 1.0f, 0.0f});
+void animateSpinner(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  spinSpinner(scene, p, t);
+}
+
+void animateOrbitingLights(Scene& scene, const Params& p, float t) {
+  applyCommonParams(scene, p);
+  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.getFloat("orbit") * t, {0.0f, 1.0f, 0.0f});
   for (PointLight& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
 }
 

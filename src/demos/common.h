@@ -37,8 +37,10 @@ void applyCommonParams(Scene& scene, const Params& params);
 // times t, after `offset`: the teapot that spins in most scenes.
 void spinSpinner(Scene& scene, const Params& params, float t, glm::vec3 offset = glm::vec3(0.0f));
 
-// Turns every light about the y axis by `angle` radians (a moving light).
-void orbitLights(Scene& scene, float angle);
+// Whole animate() functions several scenes share: the common Params, then the spinner turned
+// by `spin` (diffuse, mirror, fur), or every light turned about y by `orbit` (phong, normalmap).
+void animateSpinner(Scene& scene, const Params& params, float t);
+void animateOrbitingLights(Scene& scene, const Params& params, float t);
 
 // sky.file, sky.sun, sky.intensity: the environment, procedural unless a file is named.
 void declareSkyParams(Params& params);

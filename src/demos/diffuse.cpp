@@ -46,11 +46,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   return scene;
 }
 
-void animate(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  spinSpinner(scene, p, t);
-}
-
 }  // namespace
 
 Demo diffuseDemo() {
@@ -59,7 +54,7 @@ Demo diffuseDemo() {
               "slides 20-28: a spinning teapot on a wooden floor, world-space point light, 1/d^2",
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animateSpinner};
 }
 
 }  // namespace shadelab

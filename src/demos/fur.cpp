@@ -82,11 +82,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   return scene;
 }
 
-void animate(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  spinSpinner(scene, p, t);
-}
-
 }  // namespace
 
 Demo furDemo() {
@@ -96,7 +91,7 @@ Demo furDemo() {
               "outer shells lagging behind",
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animateSpinner};
 }
 
 }  // namespace shadelab

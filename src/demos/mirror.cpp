@@ -109,11 +109,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   return scene;
 }
 
-void animate(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  spinSpinner(scene, p, t);
-}
-
 }  // namespace
 
 Demo mirrorDemo() {
@@ -123,7 +118,7 @@ Demo mirrorDemo() {
               "the teapot on a mirror floor or before a wall mirror",
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animateSpinner};
 }
 
 }  // namespace shadelab

@@ -110,11 +110,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   return scene;
 }
 
-void animate(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  orbitLights(scene, p.getFloat("orbit") * t);
-}
-
 }  // namespace
 
 Demo normalmapDemo() {
@@ -124,7 +119,7 @@ Demo normalmapDemo() {
               "maps (3 or 2 channels) under a circling light",
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animateOrbitingLights};
 }
 
 }  // namespace shadelab

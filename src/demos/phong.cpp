@@ -103,11 +103,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   return scene;
 }
 
-void animate(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  orbitLights(scene, p.getFloat("orbit") * t);
-}
-
 }  // namespace
 
 Demo phongDemo() {
@@ -117,7 +112,7 @@ Demo phongDemo() {
               "row, under colored point lights",
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animateOrbitingLights};
 }
 
 }  // namespace shadelab
