@@ -1,16 +1,22 @@
-// Raw GL for the `diffuse` scene: what a hand-written program would do, to hold the framework's
+// Raw GL for the lit scenes: what a hand-written program would do, to hold the framework's
 // frame time against (`shadelab bench --vs-raw`).
 #include "raw_reference.h"
+
+#include <time.h>
 
 #include "base/image.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
 #include <epoxy/gl.h>
+#include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
@@ -25,14 +31,13 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
-// The shaders' one include (#include "common/color.glsl"), pasted in.
-std::string source(const std::string& dir, const std::string& file) {
+// The shaders' includes (#include "common/....glsl", each once), pasted in.
+std::string source(const std::string& dir, const std::string& file, std::set<std::string>& seen) {
   std::string text = readAll(dir + "/" + file);
-  size_t at = text.find("#include \"");
-  if (at != std::string::npos) {
+  for (size_t at; (at = text.find("#include \"")) != std::string::npos;) {
     size_t end = text.find('"', at + 10);
     std::string name = text.substr(at + 10, end - at - 10);
-    text.replace(at, end + 1 - at, readAll(dir + "/" + name));
+    text.replace(at, end + 1 - at, seen.insert(name).second ? source(dir, name, seen) : "");
   }
   return text;
 }
@@ -41,7 +46,8 @@ GLuint program(const std::string& dir, const std::string& name) {
   GLuint p = glCreateProgram();
   for (auto [type, ext] :
        {std::pair{GL_VERTEX_SHADER, ".vert"}, std::pair{GL_FRAGMENT_SHADER, ".frag"}}) {
-    std::string text = source(dir, name + ext);
+    std::set<std::string> seen;
+    std::string text = source(dir, name + ext, seen);
     const char* c = text.c_str();
     GLuint s = glCreateShader(type);
     glShaderSource(s, 1, &c, nullptr);
@@ -54,7 +60,7 @@ GLuint program(const std::string& dir, const std::string& name) {
 }
 
 struct RawMesh {
-  GLuint vao = 0, buffers[4] = {};
+  GLuint vao = 0, buffers[5] = {};
   GLsizei count = 0;
 };
 
@@ -62,7 +68,7 @@ RawMesh upload(const Mesh& m) {
   RawMesh r;
   glGenVertexArrays(1, &r.vao);
   glBindVertexArray(r.vao);
-  glGenBuffers(4, r.buffers);
+  glGenBuffers(5, r.buffers);
   auto attribute = [&](int i, const void* data, size_t bytes, int size) {
     glBindBuffer(GL_ARRAY_BUFFER, r.buffers[i]);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
@@ -72,7 +78,9 @@ RawMesh upload(const Mesh& m) {
   attribute(0, m.positions.data(), m.positions.size() * sizeof(glm::vec3), 3);
   attribute(1, m.normals.data(), m.normals.size() * sizeof(glm::vec3), 3);
   attribute(2, m.uvs.data(), m.uvs.size() * sizeof(glm::vec2), 2);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.buffers[3]);
+  if (!m.tangents.empty())
+    attribute(3, m.tangents.data(), m.tangents.size() * sizeof(glm::vec4), 4);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.buffers[4]);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(),
                GL_STATIC_DRAW);
   r.count = GLsizei(m.indices.size());
@@ -80,52 +88,119 @@ RawMesh upload(const Mesh& m) {
   return r;
 }
 
-GLuint texture(const Texture* t) {
+// As the framework uploads a texture: CPU mipmaps, sRGB for color, anisotropy as asked.
+GLuint texture(const Image8& image, bool srgb, float anisotropy, bool mipmaps) {
   GLuint id;
   glGenTextures(1, &id);
   glBindTexture(GL_TEXTURE_2D, id);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  Image8 level = t ? convertChannels(t->image, 3) : Image8::create(1, 1, 3, 255);
-  int levels = 0;
-  for (;; ++levels) {  // the same CPU mipmaps the framework makes
-    glTexImage2D(GL_TEXTURE_2D, levels, GL_SRGB8, level.width, level.height, 0, GL_RGB,
-                 GL_UNSIGNED_BYTE, level.pixels.data());
-    if (level.width == 1 && level.height == 1) break;
-    level = halve(level, true);
+  Image8 level =
+      srgb && image.channels < 3 ? convertChannels(image, image.channels == 2 ? 4 : 3) : image;
+  const GLenum layout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+  const GLenum color[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
+  int c = level.channels - 1, levels = 0;
+  for (;; ++levels) {
+    glTexImage2D(GL_TEXTURE_2D, levels, GLint(srgb ? color[c] : linear[c]), level.width,
+                 level.height, 0, layout[c], GL_UNSIGNED_BYTE, level.pixels.data());
+    if (!mipmaps || (level.width == 1 && level.height == 1)) break;
+    level = halve(level, srgb);
   }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                  levels ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+                  mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (levels) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);  // as Texture2D
+  if (mipmaps && anisotropy > 1.0f)
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
   return id;
 }
 
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+// The uniforms a lit program reads, looked up once.
+struct Uniforms {
+  GLint transform, toWorld, normalToWorld, clipPlane, pixels, normalMap, materialColor, lightPos,
+      lightColor, lightCount, ambient, cameraPos, specularColor, shininess, blinnPhong,
+      hasNormalMap, normalMapChannels, normalDecode, normalGreenDown, normalStrength, debugView;
+  std::array<std::array<GLint, 3>, 8> lights;
+  explicit Uniforms(GLuint p) {
+    auto at = [p](const std::string& name) { return glGetUniformLocation(p, name.c_str()); };
+    transform = at("transform"), toWorld = at("toWorld"), normalToWorld = at("normalToWorld");
+    clipPlane = at("clipPlane"), pixels = at("pixels"), normalMap = at("normalMap");
+    materialColor = at("materialColor"), lightPos = at("lightPos"), lightColor = at("lightColor");
+    lightCount = at("lightCount"), ambient = at("ambient"), cameraPos = at("cameraPos");
+    specularColor = at("specularColor"), shininess = at("shininess");
+    blinnPhong = at("blinnPhong"), hasNormalMap = at("hasNormalMap");
+    normalMapChannels = at("normalMapChannels"), normalDecode = at("normalDecode");
+    normalGreenDown = at("normalGreenDown"), normalStrength = at("normalStrength");
+    debugView = at("debugView");
+    for (int i = 0; i < 8; ++i)
+      lights[size_t(i)] = {at(fmt::format("lights[{}].position", i)),
+                           at(fmt::format("lights[{}].diffuse", i)),
+                           at(fmt::format("lights[{}].specular", i))};
+  }
+};
+
 }  // namespace
 
-Result<RawFrames> rawDiffuseFrames(const Scene& scene, glm::ivec2 size, int msaa, int frames,
-                                   const std::string& shaderDir) {
-  GLuint diffuse = program(shaderDir, "diffuse"), post = program(shaderDir, "post");
-  GLint linked = 0;
-  glGetProgramiv(diffuse, GL_LINK_STATUS, &linked);
-  if (!linked) return makeError("raw reference: diffuse shaders do not link");
+std::string rawUnsupported(const Scene& scene) {
+  if (!scene.environment.empty()) return "it has a sky";
+  for (const Material& m : scene.materials) {
+    if (m.shader != "diffuse" && m.shader != "phong" && m.shader != "normalmap")
+      return fmt::format("a material uses the '{}' shader", m.shader);
+    if (m.planarMirror) return "it has a planar mirror";
+    if (m.fur.shells > 0) return "it has fur";
+  }
+  return "";
+}
 
+struct RawReference::State {
+  std::map<std::string, std::pair<GLuint, Uniforms>> programs;
+  GLuint post = 0, white = 0, fbo[3] = {}, rb[2] = {}, tex[2] = {}, quadVao = 0, quadVbo = 0;
+  GLint postPixels = -1;
+  std::vector<GLuint> textures;
   struct Draw {
     RawMesh mesh;
     glm::mat4 world;
-    glm::vec3 color;
-    GLuint texture;
+    const Material* material;
   };
   std::vector<Draw> draws;
+  glm::ivec2 size;
+  const Scene* scene = nullptr;
+
+  Result<void> setUp(const Scene& scene, int msaa, const std::string& shaderDir);
+  void frame();
+  ~State();
+};
+
+Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
+                                        const std::string& shaderDir) {
+  for (const Material& m : scene.materials)
+    if (!programs.contains(m.shader)) {
+      GLuint p = program(shaderDir, m.shader);
+      GLint linked = 0;
+      glGetProgramiv(p, GL_LINK_STATUS, &linked);
+      if (!linked) return makeError("raw reference: {} shaders do not link", m.shader);
+      programs.emplace(m.shader, std::pair{p, Uniforms(p)});
+    }
+  post = program(shaderDir, "post");
+  postPixels = glGetUniformLocation(post, "pixels");
+
+  for (const Texture& t : scene.textures)
+    textures.push_back(texture(t.image, t.srgb, t.anisotropy, true));
+  white = texture(Image8::create(1, 1, 3, 255), true, 1.0f, false);
+
   traverse(scene.root, [&](const Node& n, const glm::mat4& world) {
     if (n.mesh < 0) return;
-    const Material& m = scene.materials[size_t(n.material)];
-    draws.push_back({upload(scene.meshes[size_t(n.mesh)]), world, m.color,
-                     texture(m.texture >= 0 ? &scene.textures[size_t(m.texture)] : nullptr)});
+    draws.push_back(
+        {upload(scene.meshes[size_t(n.mesh)]), world, &scene.materials[size_t(n.material)]});
   });
 
   // Targets: multisampled HDR color + depth, a resolved HDR texture, the 8-bit output.
-  GLuint fbo[3], rb[2], tex[2];
   glGenFramebuffers(3, fbo);
   glGenRenderbuffers(2, rb);
   glGenTextures(2, tex);
@@ -145,7 +220,6 @@ Result<RawFrames> rawDiffuseFrames(const Scene& scene, glm::ivec2 size, int msaa
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex[i], 0);
   }
   const float quad[] = {-1, -1, 0, 0, 1, -1, 1, 0, -1, 1, 0, 1, 1, 1, 1, 1};
-  GLuint quadVao, quadVbo;
   glGenVertexArrays(1, &quadVao);
   glBindVertexArray(quadVao);
   glGenBuffers(1, &quadVbo);
@@ -156,73 +230,152 @@ Result<RawFrames> rawDiffuseFrames(const Scene& scene, glm::ivec2 size, int msaa
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(8));
 
-  glm::mat4 viewProj = scene.camera.projection(float(size.x) / float(size.y)) * scene.camera.view();
-  const PointLight& light = scene.lights.at(0);
-  auto loc = [](GLuint p, const char* n) { return glGetUniformLocation(p, n); };
-  std::vector<double> times;
-  for (int f = 0; f <= frames; ++f) {  // frame 0 warms up (shader compilation)
-    auto t0 = std::chrono::steady_clock::now();
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-    glViewport(0, 0, size.x, size.y);
-    glClearColor(scene.background.x, scene.background.y, scene.background.z, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glUseProgram(diffuse);
-    glUniform3fv(loc(diffuse, "lightPos"), 1, glm::value_ptr(light.position));
-    glUniform3fv(loc(diffuse, "lightColor"), 1, glm::value_ptr(light.color));
-    glUniform4f(loc(diffuse, "clipPlane"), 0, 0, 0, 1);
-    glUniform1i(loc(diffuse, "pixels"), 0);
-    for (const Draw& d : draws) {
-      glm::mat4 transform = viewProj * d.world;
-      glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(d.world)));
-      glUniformMatrix4fv(loc(diffuse, "transform"), 1, GL_FALSE, glm::value_ptr(transform));
-      glUniformMatrix4fv(loc(diffuse, "toWorld"), 1, GL_FALSE, glm::value_ptr(d.world));
-      glUniformMatrix3fv(loc(diffuse, "normalToWorld"), 1, GL_FALSE, glm::value_ptr(normalToWorld));
-      glUniform3fv(loc(diffuse, "materialColor"), 1, glm::value_ptr(d.color));
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, d.texture);
-      glBindVertexArray(d.mesh.vao);
-      glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
+  return {};
+}
+
+// One frame as a hand-written program draws it: clear, lit surfaces, resolve, post.
+void RawReference::State::frame() {
+  glm::mat4 viewProj =
+      scene->camera.projection(float(size.x) / float(size.y)) * scene->camera.view();
+  std::vector<PointLight> lights;
+  for (const PointLight& l : scene->lights)
+    if (l.enabled && lights.size() < 8) lights.push_back(l);
+  PointLight first = lights.empty() ? PointLight{.color = glm::vec3(0.0f)} : lights[0];
+  glm::vec3 eye = scene->camera.eye;
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glViewport(0, 0, size.x, size.y);
+  glClearColor(scene->background.x, scene->background.y, scene->background.z, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  for (auto& [name, entry] : programs) {
+    auto& [p, u] = entry;
+    glUseProgram(p);
+    glUniform3fv(u.lightPos, 1, glm::value_ptr(first.position));
+    glUniform3fv(u.lightColor, 1, glm::value_ptr(first.color));
+    glUniform1i(u.lightCount, int(lights.size()));
+    for (size_t i = 0; i < lights.size(); ++i) {
+      glUniform3fv(u.lights[i][0], 1, glm::value_ptr(lights[i].position));
+      glUniform3fv(u.lights[i][1], 1, glm::value_ptr(lights[i].color));
+      glUniform3fv(u.lights[i][2], 1, glm::value_ptr(lights[i].specular));
     }
-    glDisable(GL_DEPTH_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo[2]);
-    glUseProgram(post);
-    glBindTexture(GL_TEXTURE_2D, tex[0]);
-    glUniform1i(loc(post, "pixels"), 0);
-    glBindVertexArray(quadVao);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    glFinish();
-    if (f > 0)
-      times.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    glUniform3fv(u.ambient, 1, glm::value_ptr(scene->ambient));
+    glUniform3fv(u.cameraPos, 1, glm::value_ptr(eye));
+    glUniform4f(u.clipPlane, 0, 0, 0, 1);
+    glUniform1i(u.pixels, 0);
+    glUniform1i(u.normalMap, 3);
+    glUniform1i(u.debugView, int(scene->debugView));
   }
-  RawFrames result;
-  Image8 rgba = Image8::create(size.x, size.y, 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[2]);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels.data());
-  flipVertical(rgba);
-  result.image = convertChannels(rgba, 3);
+  for (const Draw& d : draws) {
+    const Material& m = *d.material;
+    auto& [p, u] = programs.at(m.shader);
+    glUseProgram(p);
+    glm::mat4 transform = viewProj * d.world;
+    glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(d.world)));
+    glUniformMatrix4fv(u.transform, 1, GL_FALSE, glm::value_ptr(transform));
+    glUniformMatrix4fv(u.toWorld, 1, GL_FALSE, glm::value_ptr(d.world));
+    glUniformMatrix3fv(u.normalToWorld, 1, GL_FALSE, glm::value_ptr(normalToWorld));
+    glUniform3fv(u.materialColor, 1, glm::value_ptr(m.color));
+    glUniform3fv(u.specularColor, 1, glm::value_ptr(m.specular));
+    glUniform1f(u.shininess, m.shininess);
+    glUniform1i(u.blinnPhong, int(m.blinnPhong));
+    bool mapped = m.normalMap >= 0;
+    glUniform1i(u.hasNormalMap, int(mapped));
+    glUniform1i(u.normalMapChannels,
+                mapped ? scene->textures[size_t(m.normalMap)].image.channels : 3);
+    glUniform1i(u.normalDecode, int(m.normalDecode));
+    glUniform1i(u.normalGreenDown, int(m.normalGreenDown));
+    glUniform1f(u.normalStrength, m.normalStrength);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glBindVertexArray(d.mesh.vao);
+    glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_DEPTH_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+  glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[2]);
+  glUseProgram(post);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  glUniform1i(postPixels, 0);
+  glBindVertexArray(quadVao);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+RawReference::State::~State() {
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   for (Draw& d : draws) {
     glDeleteVertexArrays(1, &d.mesh.vao);
-    glDeleteBuffers(4, d.mesh.buffers);
-    glDeleteTextures(1, &d.texture);
+    glDeleteBuffers(5, d.mesh.buffers);
   }
+  glDeleteTextures(GLsizei(textures.size()), textures.data());
+  glDeleteTextures(1, &white);
   glDeleteVertexArrays(1, &quadVao);
   glDeleteBuffers(1, &quadVbo);
   glDeleteFramebuffers(3, fbo);
   glDeleteRenderbuffers(2, rb);
   glDeleteTextures(2, tex);
-  glDeleteProgram(diffuse);
+  for (auto& [name, entry] : programs) glDeleteProgram(entry.first);
   glDeleteProgram(post);
+}
+
+Result<std::unique_ptr<RawReference>> RawReference::create(const Scene& scene, glm::ivec2 size,
+                                                           int msaa, const std::string& shaderDir) {
+  if (std::string why = rawUnsupported(scene); !why.empty())
+    return makeError("the raw-GL reference cannot draw this scene: {}", why);
+  std::unique_ptr<RawReference> r(new RawReference);
+  r->state_ = std::make_unique<State>();
+  r->state_->size = size;
+  r->state_->scene = &scene;
+  if (auto ok = r->state_->setUp(scene, msaa, shaderDir); !ok) return ok.error();
+  return r;
+}
+
+RawReference::~RawReference() = default;
+
+void RawReference::frame() {
+  state_->frame();
+}
+
+Image8 RawReference::readback() const {
+  glm::ivec2 size = state_->size;
+  Image8 rgba = Image8::create(size.x, size.y, 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->fbo[2]);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels.data());
+  flipVertical(rgba);
+  return convertChannels(rgba, 3);
+}
+
+Result<RawFrames> rawFrames(const Scene& scene, glm::ivec2 size, int msaa, int frames,
+                            const std::string& shaderDir) {
+  auto raw = RawReference::create(scene, size, msaa, shaderDir);
+  if (!raw) return raw.error();
+  std::vector<double> times, cpu;
+  for (int f = 0; f <= frames; ++f) {  // frame 0 warms up (shader compilation)
+    auto t0 = std::chrono::steady_clock::now();
+    double c0 = threadCpuMs();
+    (*raw)->frame();
+    glFinish();
+    if (f == 0) continue;
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(threadCpuMs() - c0);
+  }
   std::sort(times.begin(), times.end());
-  result.medianMs = times[times.size() / 2];
-  return result;
+  std::sort(cpu.begin(), cpu.end());
+  return RawFrames{.medianMs = times[times.size() / 2],
+                   .medianCpuMs = cpu[cpu.size() / 2],
+                   .image = (*raw)->readback()};
 }
 
 }  // namespace shadelab

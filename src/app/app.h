@@ -74,7 +74,8 @@ struct BenchOptions {
   std::vector<std::string> sets;  // applied to the scenes that have the parameter
   std::string shaderDir;
   bool json = false;
-  bool vsRaw = false;  // also time bench/raw_reference.cpp's raw-GL `diffuse`, and the ratio
+  bool vsRaw = false;     // also time bench/raw_reference.cpp's raw GL where it covers a scene
+  bool furSweep = false;  // fur: both methods against shell count and resolution
 };
 int runBench(const BenchOptions& options);
 

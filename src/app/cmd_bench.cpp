@@ -29,6 +29,14 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+// This thread's CPU time: our code and the driver's work on the calling thread (llvmpipe runs
+// vertex shading and binning there, rasterization on its own threads).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 double peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -38,7 +46,7 @@ double peakRssMb() {
 struct SceneFigures {
   std::string name;
   double firstFrameMs = 0;
-  Spread frameMs, submitMs, gpuMs;
+  Spread frameMs, submitMs, cpuMs, gpuMs;
   RenderStats stats;
   uint64_t samplesPassed = 0;
   double peakMb = 0;
@@ -64,10 +72,11 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
 
   GLuint queries[2];
   glGenQueries(2, queries);
-  std::vector<double> frame, submit, gpu;
+  std::vector<double> frame, submit, cpu, gpu;
   for (int i = 0; i < o.frames; ++i) {
     poseDemo(demo, *scene, params, o.time + float(i) / 60.0f);  // an animated frame
     auto t0 = Clock::now();
+    double c0 = threadCpuMs();
     glBeginQuery(GL_SAMPLES_PASSED, queries[0]);
     glBeginQuery(GL_TIME_ELAPSED, queries[1]);
     renderer->render(*scene);
@@ -76,6 +85,7 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
     submit.push_back(msSince(t0));  // the render() call returns: what the CPU spent submitting
     glFinish();
     frame.push_back(msSince(t0));
+    cpu.push_back(threadCpuMs() - c0);
     GLuint64 samples = 0, ns = 0;
     glGetQueryObjectui64v(queries[0], GL_QUERY_RESULT, &samples);
     glGetQueryObjectui64v(queries[1], GL_QUERY_RESULT, &ns);
@@ -85,43 +95,56 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   glDeleteQueries(2, queries);
   f.frameMs = summarize(frame);
   f.submitMs = summarize(submit);
+  f.cpuMs = summarize(cpu);
   f.gpuMs = summarize(gpu);
   f.stats = renderer->stats();
   f.peakMb = peakRssMb();
   return f;
 }
 
-// The framework and the raw-GL reference on the same static `diffuse` frame, alternated twice;
-// the best median of each.
+// The framework and the raw-GL reference on the same static frame of a scene, frame by frame
+// in turn (which goes first alternates), so drift in the machine's speed hits both alike.
+// CPU: this thread's time per frame, so framework - raw is what our code costs the CPU.
 struct VsRaw {
-  double framework = 0, raw = 0;
+  std::string scene;
+  double framework = 0, raw = 0, frameworkCpu = 0, rawCpu = 0;
 };
-Result<VsRaw> vsRaw(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir) {
-  const Demo* demo = findDemo("diffuse");
-  auto built = buildDemoWithSets(*demo, o.sets, o.time, true);
+Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
+                                   const std::string& shaderDir) {
+  auto built = buildDemoWithSets(demo, o.sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
-  VsRaw best{1e30, 1e30};
-  for (int round = 0; round < 2; ++round) {
-    {
-      auto renderer = Renderer::create(
-          {.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
-      if (!renderer) return renderer.error();
-      if (auto r = renderer->upload(*scene); !r) return r.error();
-      std::vector<double> times;
-      for (int f = 0; f <= o.frames; ++f) {
-        auto t0 = Clock::now();
-        renderer->render(*scene);
-        glFinish();
-        if (f > 0) times.push_back(msSince(t0));
-      }
-      best.framework = std::min(best.framework, summarize(times).median);
+  if (!rawUnsupported(*scene).empty()) return std::optional<VsRaw>();
+  auto renderer =
+      Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(*scene); !r) return r.error();
+  auto raw = RawReference::create(*scene, size, o.msaa, shaderDir);
+  if (!raw) return raw.error();
+  std::vector<double> times[2], cpu[2];
+  auto timed = [&](int which) {
+    auto t0 = Clock::now();
+    double c0 = threadCpuMs();
+    if (which == 0)
+      renderer->render(*scene);
+    else
+      (*raw)->frame();
+    glFinish();
+    return std::pair{msSince(t0), threadCpuMs() - c0};
+  };
+  timed(0), timed(1);  // shader compilation
+  for (int f = 0; f < 2 * o.frames; ++f)
+    for (int k = 0; k < 2; ++k) {
+      int which = (f + k) % 2;
+      auto [ms, cpuMs] = timed(which);
+      times[which].push_back(ms);
+      cpu[which].push_back(cpuMs);
     }
-    auto raw = rawDiffuseFrames(*scene, size, o.msaa, o.frames, shaderDir);
-    if (!raw) return raw.error();
-    best.raw = std::min(best.raw, raw->medianMs);
-  }
-  return best;
+  return std::optional<VsRaw>(VsRaw{.scene = demo.name,
+                                    .framework = summarize(times[0]).median,
+                                    .raw = summarize(times[1]).median,
+                                    .frameworkCpu = summarize(cpu[0]).median,
+                                    .rawCpu = summarize(cpu[1]).median});
 }
 
 // Fur with the optimisation (back-facing shells culled) against the plain method: time and FLIP.
@@ -129,10 +152,12 @@ struct FurMethods {
   double culled = 0, plain = 0;
   float flip = 0;
 };
-Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
-                              const std::string& shaderDir) {
+Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir,
+                              int frames, std::optional<int> shells = {}) {
   const Demo* demo = findDemo("fur");
-  auto built = buildDemoWithSets(*demo, o.sets, o.time, true);
+  std::vector<std::string> sets = o.sets;
+  if (shells) sets.push_back(fmt::format("fur.shells={}", *shells));
+  auto built = buildDemoWithSets(*demo, sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
   FurMethods m;
@@ -146,7 +171,7 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
     if (!renderer) return renderer.error();
     if (auto r = renderer->upload(*scene); !r) return r.error();
     std::vector<double> times;
-    for (int f = 0; f <= std::min(o.frames, 10); ++f) {
+    for (int f = 0; f <= frames; ++f) {
       auto t0 = Clock::now();
       renderer->render(*scene);
       glFinish();
@@ -161,8 +186,28 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size,
   return m;
 }
 
+// The fur's cost against shell count and resolution (half, once and 1.5 times --size), both
+// methods.
+struct FurSweepPoint {
+  glm::ivec2 size;
+  int shells;
+  FurMethods m;
+};
+Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 base,
+                                            const std::string& shaderDir) {
+  std::vector<FurSweepPoint> points;
+  for (glm::ivec2 size : {glm::max(base / 2, glm::ivec2(1)), base, base * 3 / 2})
+    for (int shells : {8, 16, 30, 60}) {
+      auto m = furMethods(o, size, shaderDir, 3, shells);
+      if (!m) return m.error();
+      points.push_back({size, shells, *m});
+    }
+  return points;
+}
+
 std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
-                 const std::vector<SceneFigures>& all, const VsRaw* raw, const FurMethods* fur) {
+                 const std::vector<SceneFigures>& all, const std::vector<VsRaw>& raw,
+                 const FurMethods* fur, const std::vector<FurSweepPoint>& sweep) {
   auto spread = [](const Spread& s) {
     return fmt::format(
         "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
@@ -178,23 +223,39 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
     const SceneFigures& f = all[i];
     out += fmt::format(
         "    {{\"name\": \"{}\", \"first_frame_ms\": {:.3f}, \"frame_ms\": {}, \"submit_ms\": {}, "
-        "\"gpu_timer_ms\": {}, \"draw_calls\": {}, \"triangles\": {}, \"samples_passed\": {}, "
+        "\"thread_cpu_ms\": {}, \"gpu_timer_ms\": {}, \"draw_calls\": {}, \"triangles\": {}, "
+        "\"samples_passed\": {}, "
         "\"peak_rss_mb\": {:.1f}}}{}\n",
-        f.name, f.firstFrameMs, spread(f.frameMs), spread(f.submitMs), spread(f.gpuMs),
-        f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
+        f.name, f.firstFrameMs, spread(f.frameMs), spread(f.submitMs), spread(f.cpuMs),
+        spread(f.gpuMs), f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
         i + 1 < all.size() ? "," : "");
   }
   out += "  ]";
-  if (raw)
-    out += fmt::format(
-        ",\n  \"vs_raw\": {{\"scene\": \"diffuse\", \"framework_ms\": {:.3f}, "
-        "\"raw_ms\": {:.3f}, \"ratio\": {:.3f}}}",
-        raw->framework, raw->raw, raw->framework / raw->raw);
+  if (!raw.empty()) {
+    out += ",\n  \"vs_raw\": [";
+    for (size_t i = 0; i < raw.size(); ++i)
+      out += fmt::format(
+          "{}\n    {{\"scene\": \"{}\", \"framework_ms\": {:.3f}, \"raw_ms\": {:.3f}, "
+          "\"ratio\": {:.3f}, \"framework_cpu_ms\": {:.3f}, \"raw_cpu_ms\": {:.3f}}}",
+          i ? "," : "", raw[i].scene, raw[i].framework, raw[i].raw, raw[i].framework / raw[i].raw,
+          raw[i].frameworkCpu, raw[i].rawCpu);
+    out += "\n  ]";
+  }
   if (fur)
     out += fmt::format(
         ",\n  \"fur_methods\": {{\"culled_ms\": {:.3f}, \"plain_ms\": {:.3f}, "
         "\"speedup\": {:.3f}, \"flip\": {:.4f}}}",
         fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
+  if (!sweep.empty()) {
+    out += ",\n  \"fur_sweep\": [";
+    for (size_t i = 0; i < sweep.size(); ++i)
+      out += fmt::format(
+          "{}\n    {{\"size\": [{}, {}], \"shells\": {}, \"culled_ms\": {:.3f}, "
+          "\"plain_ms\": {:.3f}, \"flip\": {:.4f}}}",
+          i ? "," : "", sweep[i].size.x, sweep[i].size.y, sweep[i].shells, sweep[i].m.culled,
+          sweep[i].m.plain, sweep[i].m.flip);
+    out += "\n  ]";
+  }
   return out + "\n}\n";
 }
 
@@ -227,33 +288,39 @@ Result<void> bench(const BenchOptions& o) {
     fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",
                info.renderer, info.version, size->x, size->y, o.msaa, o.frames);
   if (!o.json)
-    fmt::print("{:<11} {:>9} {:>22} {:>10} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene", "first ms",
-               "frame ms (p10-p90)", "submit ms", "gpu ms", "draws", "triangles", "samples",
-               "peak MB");
+    fmt::print("{:<11} {:>9} {:>22} {:>10} {:>7} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene",
+               "first ms", "frame ms (p10-p90)", "submit ms", "cpu ms", "gpu ms", "draws",
+               "triangles", "samples", "peak MB");
   for (const Demo* d : chosen) {
     auto f = benchScene(*d, o, *size, *shaderDir);
     if (!f) return f.error();
     if (!o.json)
       fmt::print(
-          "{:<11} {:>9.1f} {:>22} {:>10.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n", f->name,
-          f->firstFrameMs,
+          "{:<11} {:>9.1f} {:>22} {:>10.2f} {:>7.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n",
+          f->name, f->firstFrameMs,
           fmt::format("{:.2f} ({:.1f}-{:.1f})", f->frameMs.median, f->frameMs.p10, f->frameMs.p90),
-          f->submitMs.median, f->gpuMs.median, f->stats.drawCalls, f->stats.triangles,
-          f->samplesPassed, f->peakMb);
+          f->submitMs.median, f->cpuMs.median, f->gpuMs.median, f->stats.drawCalls,
+          f->stats.triangles, f->samplesPassed, f->peakMb);
     all.push_back(std::move(*f));
   }
-  std::optional<VsRaw> raw;
-  if (o.vsRaw) {
-    auto r = vsRaw(o, *size, *shaderDir);
-    if (!r) return r.error();
-    raw = *r;
-    if (!o.json)
-      fmt::print("diffuse, static frame: framework {:.2f} ms, raw GL {:.2f} ms: {:.3f}x\n",
-                 raw->framework, raw->raw, raw->framework / raw->raw);
-  }
+  std::vector<VsRaw> raw;
+  if (o.vsRaw)
+    for (const Demo* d : chosen) {
+      auto r = vsRaw(*d, o, *size, *shaderDir);
+      if (!r) return r.error();
+      if (!*r) continue;
+      raw.push_back(**r);
+      if (!o.json)
+        fmt::print(
+            "{}, static frame against raw GL: {:.2f} ms against {:.2f}: {:.3f}x; CPU on this "
+            "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",
+            raw.back().scene, raw.back().framework, raw.back().raw,
+            raw.back().framework / raw.back().raw, raw.back().frameworkCpu, raw.back().rawCpu,
+            raw.back().frameworkCpu - raw.back().rawCpu);
+    }
   std::optional<FurMethods> fur;
   if (std::any_of(chosen.begin(), chosen.end(), [](const Demo* d) { return d->name == "fur"; })) {
-    auto r = furMethods(o, *size, *shaderDir);
+    auto r = furMethods(o, *size, *shaderDir, std::min(o.frames, 10));
     if (!r) return r.error();
     fur = *r;
     if (!o.json)
@@ -262,13 +329,30 @@ Result<void> bench(const BenchOptions& o) {
           "FLIP {:.4f} between them\n",
           fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
   }
+  std::vector<FurSweepPoint> sweep;
+  if (o.furSweep) {
+    auto r = furSweep(o, *size, *shaderDir);
+    if (!r) return r.error();
+    sweep = std::move(*r);
+    if (!o.json) {
+      fmt::print("fur sweep, ms per frame, culled / plain (speedup):\n{:>10}", "shells");
+      for (int i = 0; i < 4; ++i) fmt::print(" {:>22}", sweep[size_t(i)].shells);
+      for (size_t i = 0; i < sweep.size(); ++i) {
+        const FurSweepPoint& p = sweep[i];
+        if (i % 4 == 0) fmt::print("\n{:>10}", fmt::format("{}x{}", p.size.x, p.size.y));
+        fmt::print(" {:>22}", fmt::format("{:.0f} / {:.0f} ({:.2f}x)", p.m.culled, p.m.plain,
+                                          p.m.plain / p.m.culled));
+      }
+      fmt::print("\n");
+    }
+  }
   if (o.json)
-    fmt::print("{}",
-               json(info, *size, o, contextMs, all, raw ? &*raw : nullptr, fur ? &*fur : nullptr));
+    fmt::print("{}", json(info, *size, o, contextMs, all, raw, fur ? &*fur : nullptr, sweep));
   else
     fmt::print(
         "context creation {:.1f} ms. submit: the render() call itself (a software driver "
-        "rasterizes inside it); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
+        "rasterizes inside it); cpu: this thread's CPU time per frame (ours and the driver's "
+        "front end); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
         "samples: passed the depth test in all passes\n",
         contextMs);
   return {};

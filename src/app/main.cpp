@@ -110,9 +110,12 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   benchCmd->add_option("--shader-dir", benchOptions.shaderDir, "shader folder");
   benchCmd->add_flag("--json", benchOptions.json, "machine-readable output");
-  benchCmd->add_flag("--vs-raw", benchOptions.vsRaw,
-                     "also time a raw-GL `diffuse` (bench/raw_reference.cpp): the framework's "
-                     "overhead as a ratio");
+  benchCmd->add_flag(
+      "--vs-raw", benchOptions.vsRaw,
+      "also time raw GL (bench/raw_reference.cpp) on the scenes it covers "
+      "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
+  benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
+                     "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");
 
   std::vector<std::string> compareInputs;
   CLI::App* compare =

@@ -104,6 +104,23 @@ if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 &&
 else
   bad "bench --json: $(cat "$tmp/b.json")"
 fi
+if "$bin" bench phong envmap fur --frames 2 --size 64x36 --vs-raw --fur-sweep --json \
+  --set fur.shells=4 >"$tmp/r.json" 2>&1 && python3 -c '
+import json, sys
+b = json.load(open(sys.argv[1]))
+raw = b["vs_raw"]
+assert [r["scene"] for r in raw] == ["phong"], raw  # the raw reference covers phong, not envmap or fur
+assert raw[0]["raw_ms"] > 0 and raw[0]["framework_ms"] > 0 and raw[0]["raw_cpu_ms"] > 0
+assert all(s["thread_cpu_ms"]["median"] > 0 for s in b["scenes"])
+sweep = b["fur_sweep"]
+assert [(p["size"], p["shells"]) for p in sweep[:5]] == [([32, 18], n) for n in (8, 16, 30, 60)] + [([64, 36], 8)]
+assert len(sweep) == 12 and sweep[-1]["size"] == [96, 54]
+assert all(p["culled_ms"] > 0 and p["plain_ms"] > 0 and 0 <= p["flip"] < 0.05 for p in sweep)
+' "$tmp/r.json"; then
+  ok
+else
+  bad "bench --vs-raw --fur-sweep --json: $(cat "$tmp/r.json")"
+fi
 expect_error "bench an unknown scene" "unknown scene 'nope'" bench nope
 expect_error "bench zero frames" "--frames 0" bench diffuse --frames 0
 

@@ -9,12 +9,14 @@ namespace {
 
 class RawReferenceTest : public test::GlTest {};
 
-TEST_F(RawReferenceTest, DrawsTheFrameworksDiffusePicture) {
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+class RawReferenceScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
+
+TEST_P(RawReferenceScenes, DrawsTheFrameworksPicture) {
+  auto scene = test::demoScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
   auto framework =
       test::renderScene(*scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180});
-  auto raw = rawDiffuseFrames(*scene, {320, 180}, 4, 1, test::shaderDir());
+  auto raw = rawFrames(*scene, {320, 180}, 4, 1, test::shaderDir());
   ASSERT_TRUE(framework && raw) << (raw ? "" : raw.error().message);
   ASSERT_EQ(raw->image.pixels.size(), framework->pixels.size());
   long total = 0;
@@ -22,6 +24,20 @@ TEST_F(RawReferenceTest, DrawsTheFrameworksDiffusePicture) {
     total += std::abs(int(raw->image.pixels[i]) - int(framework->pixels[i]));
   EXPECT_LE(double(total) / double(raw->image.pixels.size()), 0.05) << "mean difference per value";
   EXPECT_GT(raw->medianMs, 0.0);
+  EXPECT_GT(raw->medianCpuMs, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(LitScenes, RawReferenceScenes,
+                         testing::Values("diffuse", "scenegraph", "phong", "normalmap"));
+
+TEST_F(RawReferenceTest, RefusesWhatItDoesNotDraw) {
+  for (const char* name : {"envmap", "mirror", "fur"}) {
+    auto scene = test::demoScene(name, {}, 0.5f);
+    ASSERT_TRUE(scene);
+    EXPECT_FALSE(rawUnsupported(*scene).empty()) << name;
+    auto raw = rawFrames(*scene, {32, 18}, 1, 1, test::shaderDir());
+    EXPECT_FALSE(raw) << name;
+  }
 }
 
 }  // namespace
