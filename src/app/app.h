@@ -28,6 +28,7 @@ struct RenderOptions {
   std::vector<std::string> sets;  // "name=value"
   std::string shaderDir;
   bool glDebug = false;
+  bool timings = false;  // phase times on stderr
 };
 
 // "1280x720" -> (1280, 720); each side 1 to 16384.

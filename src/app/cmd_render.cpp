@@ -1,5 +1,6 @@
 // `shadelab render`: scenes to image files, headless.
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string_view>
@@ -18,6 +19,23 @@ namespace shadelab {
 namespace {
 
 namespace fs = std::filesystem;
+
+// --timings: where a render's wall time goes, phase by phase, on stderr.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(bool on) : on_(on) {}
+  void phase(std::string_view name) {
+    auto now = std::chrono::steady_clock::now();
+    if (on_)
+      fmt::print(stderr, "{:>8.1f} ms  {}\n",
+                 std::chrono::duration<double, std::milli>(now - last_).count(), name);
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 struct Job {
   const Demo* demo;
@@ -61,26 +79,34 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
 }
 
 Result<void> render(const RenderOptions& o) {
+  PhaseTimer timer(o.timings);
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
   auto size = parseSize(o.size);
   auto jobs = prepareJobs(o, o.time);
   if (!jobs) return jobs.error();
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
+  timer.phase("scenes built (meshes, textures)");
 
   auto context = createHeadlessContext({.debug = o.glDebug || kDebugBuild});
   if (!context) return context.error();
+  timer.phase("GL context");
   auto renderer = Renderer::create(
       {.shaderDir = *shaderDir, .width = size->x, .height = size->y, .msaa = o.msaa});
   if (!renderer) return renderer.error();
+  timer.phase("renderer (targets, shaders read)");
 
   std::vector<std::pair<std::string, Image8>> rendered;
   for (Job& job : *jobs) {
     if (auto r = renderer->upload(job.scene); !r)
       return makeError("{}: {}", job.demo->name, r.error().message);
+    timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
     renderer->render(job.scene);
     Image8 image = renderer->readback();
+    timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
+                            job.demo->name));
     if (auto r = saveImage(image, job.output); !r) return r.error();
+    timer.phase(fmt::format("{}: image written", job.demo->name));
     fmt::print("{}\n", job.output);
     if (o.all) rendered.emplace_back(job.demo->name, std::move(image));
   }

@@ -57,8 +57,12 @@ Result<void> trace(const TraceOptions& o) {
   if (!traced) return traced.error();
   if (auto r = saveImage(traced->image, output); !r) return r.error();
   fmt::print("{}\n", output);
-  fmt::print(stderr, "shadelab: traced {}x{} at {} spp in {:.2f} s: {:.2f} M rays/s\n", size->x,
-             size->y, o.spp, traced->seconds, double(traced->rays) / traced->seconds * 1e-6);
+  double camera = double(size->x) * double(size->y) * double(o.spp);
+  fmt::print(stderr,
+             "shadelab: traced {}x{} at {} spp in {:.2f} s: {:.2f} M rays/s ({:.2f} M camera "
+             "rays/s)\n",
+             size->x, size->y, o.spp, traced->seconds,
+             double(traced->rays) / traced->seconds * 1e-6, camera / traced->seconds * 1e-6);
   return {};
 }
 

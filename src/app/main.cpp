@@ -1,13 +1,38 @@
 // shadelab: the command line (CLI11). Each command lives in its own cmd_*.cpp.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "app/app.h"
 #include "app/viewer.h"
 
+namespace {
+
+// A software GL driver zero-fills every render target it allocates: 55 MB for a 1280x720 4x
+// MSAA frame, and on a VM each fresh 4 KiB page costs a fault (~70 ms of a 0.5 s render). With
+// transparent huge pages in `madvise` mode, glibc asks for them only when the tunable
+// glibc.malloc.hugetlb=1 is set before the process starts — so we start once more with it.
+// The image is the same; SHADELAB_NO_RELAUNCH=1 (or any GLIBC_TUNABLES) turns this off.
+void relaunchWithHugePages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") || std::getenv("SHADELAB_NO_RELAUNCH")) return;
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode((std::istreambuf_iterator<char>(thp)), std::istreambuf_iterator<char>());
+  if (mode.find("[madvise]") == std::string::npos) return;  // "always" needs no asking
+  setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  execv("/proc/self/exe", argv);
+  unsetenv("GLIBC_TUNABLES");  // exec failed: go on as we are
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace shadelab;
+  relaunchWithHugePages(argv);
   CLI::App app{"shadelab: a real-time shading lab (OpenGL 3.3 core, headless or in a window)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "help for every command");
@@ -37,6 +62,7 @@ int main(int argc, char** argv) {
   cmd->add_option("--shader-dir", render.shaderDir,
                   "shader folder (default: found next to the binary)");
   cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
+  cmd->add_flag("--timings", render.timings, "print where the wall time goes, phase by phase");
 
   ViewOptions view;
   float viewTime = 0.0f;

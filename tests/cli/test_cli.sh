@@ -94,6 +94,14 @@ expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
 expect_error "too many shells" "fur.shells" render fur -o "$tmp/x.png" --set fur.shells=65
 
+# render --timings: the phases of the wall time, on stderr.
+if "$bin" render diffuse -o "$tmp/t.png" --size 64x36 --timings 2>"$tmp/t.err" >/dev/null &&
+  grep -q "ms  GL context" "$tmp/t.err" && grep -q "ms  diffuse: image written" "$tmp/t.err"; then
+  ok
+else
+  bad "render --timings: $(cat "$tmp/t.err")"
+fi
+
 # bench: a table, or JSON with every figure.
 expect_success "bench" bench diffuse fur --frames 2 --size 64x36 --set fur.shells=4
 if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 &&
