@@ -15,6 +15,7 @@ target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIV
 add_library(shadelab_scene STATIC
   scene/camera.cpp
   scene/environment.cpp
+  scene/gltf.cpp
   scene/mesh.cpp
   scene/node.cpp
   scene/obj.cpp
@@ -26,7 +27,8 @@ add_library(shadelab_scene STATIC
   scene/tangents.cpp
   scene/teapot.cpp
 )
-target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader::tinyobjloader
+  PkgConfig::TINYGLTF)
 
 add_library(shadelab_gpu STATIC
   gpu/buffer.cpp

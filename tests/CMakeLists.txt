@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(unit_tests
+  unit/test_gltf.cpp
   unit/test_golf.cpp
   unit/test_image_io.cpp
   unit/test_environment.cpp

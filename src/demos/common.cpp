@@ -10,7 +10,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/file.h"
 #include "base/image_io.h"
+#include "scene/gltf.h"
 #include "scene/obj.h"
 #include "scene/teapot.h"
 
@@ -35,7 +37,7 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
   }
   p.addFloat("exposure", d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
   p.addBool("shadows", false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
-  p.addPath("mesh", "OBJ file shown instead of the teapot (empty: Newell's teapot)");
+  p.addPath("mesh", "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
 
 void applyCommonParams(Scene& scene, const Params& p) {
@@ -99,6 +101,83 @@ Result<void> applySkyParams(Scene& scene, const Params& p) {
   return {};
 }
 
+namespace {
+
+// An OBJ's parts as children of one node; its materials give color and texture, and where the
+// .mtl has them, specular (Ks, Ns) and a normal map (`norm`).
+Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaultMaterial) {
+  std::vector<int> materials;
+  for (const ObjMaterial& m : model.materials) {
+    Material mat = material;
+    mat.color = m.diffuse;
+    if (!m.texture.empty())
+      mat.texture = scene.addTexture({.name = m.texturePath, .image = m.texture});
+    if (m.specular) {
+      mat.specular = *m.specular;
+      mat.shininess = m.shininess;
+    }
+    if (!m.normalMap.empty()) {
+      mat.normalMap =
+          scene.addTexture({.name = m.normalMapPath, .image = m.normalMap, .srgb = false});
+      if (mat.shader == "phong") mat.shader = "normalmap";
+    }
+    materials.push_back(scene.addMaterial(mat));
+  }
+  Node root{.name = "model"};
+  for (ObjPart& part : model.parts) {
+    int mat = part.material >= 0 ? materials[size_t(part.material)] : defaultMaterial;
+    root.add({.name = part.name, .mesh = scene.addMesh(std::move(part.mesh)), .material = mat});
+  }
+  return root;
+}
+
+// A glTF's node hierarchy as it is; its materials give color, texture, normal map and, by
+// phongFromMetallicRoughness, specular and shininess. The scene keeps its own shader (its
+// technique), except that a Phong surface with a normal map becomes `normalmap`.
+Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defaultMaterial) {
+  std::vector<int> textures(model.images.size(), -1);
+  auto texture = [&](int image, bool srgb) {
+    if (image < 0) return -1;
+    if (textures[size_t(image)] < 0)
+      textures[size_t(image)] = scene.addTexture({.name = model.imageNames[size_t(image)],
+                                                  .image = model.images[size_t(image)],
+                                                  .srgb = srgb});
+    return textures[size_t(image)];
+  };
+  std::vector<int> materials;
+  for (const GltfMaterial& m : model.materials) {
+    Material mat = material;
+    PhongTerms phong = phongFromMetallicRoughness(glm::vec3(m.baseColor), m.metallic, m.roughness,
+                                                  material.blinnPhong);
+    mat.color = phong.color;
+    mat.specular = phong.specular;
+    mat.shininess = phong.shininess;
+    mat.texture = texture(m.baseColorImage, true);
+    if (m.normalImage >= 0) {
+      mat.normalMap = texture(m.normalImage, false);
+      mat.normalStrength = m.normalScale;
+      mat.normalDecode = NormalDecode::Exact;
+      mat.normalGreenDown = false;  // glTF maps are green-up
+      if (mat.shader == "phong") mat.shader = "normalmap";
+    }
+    materials.push_back(scene.addMaterial(mat));
+  }
+  std::vector<int> meshes;
+  for (Mesh& mesh : model.meshes) meshes.push_back(scene.addMesh(std::move(mesh)));
+  std::function<void(Node&)> remap = [&](Node& n) {
+    if (n.mesh >= 0) {
+      n.mesh = meshes[size_t(n.mesh)];
+      n.material = n.material >= 0 ? materials[size_t(n.material)] : defaultMaterial;
+    }
+    for (Node& child : n.children) remap(child);
+  };
+  Node root = std::move(model.root);
+  remap(root);
+  return root;
+}
+
+}  // namespace
+
 Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
                             float scale, const Material& material,
                             std::vector<std::string>& warnings) {
@@ -110,40 +189,38 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
     node.material = defaultMaterial;
     return node;
   }
-  auto model = loadObj(path);
-  if (!model) return makeError("mesh: {}", model.error().message);
-  warnings.insert(warnings.end(), model->warnings.begin(), model->warnings.end());
+  std::string ext = fileExtension(path);
+  Node model;
+  if (ext == "gltf" || ext == "glb") {
+    auto gltf = loadGltf(path);
+    if (!gltf) return makeError("mesh: {}", gltf.error().message);
+    warnings.insert(warnings.end(), gltf->warnings.begin(), gltf->warnings.end());
+    model = gltfNode(scene, *gltf, material, defaultMaterial);
+  } else {
+    auto obj = loadObj(path);
+    if (!obj) return makeError("mesh: {}", obj.error().message);
+    warnings.insert(warnings.end(), obj->warnings.begin(), obj->warnings.end());
+    model = objNode(scene, *obj, material, defaultMaterial);
+  }
 
   // Fit: the largest extent matches the teapot's (6.43 wide), centered, resting on y = 0.
-  Bounds b = computeBounds(model->parts[0].mesh);
-  for (const ObjPart& part : model->parts) {
-    Bounds pb = computeBounds(part.mesh);
-    b.min = glm::min(b.min, pb.min);
-    b.max = glm::max(b.max, pb.max);
-  }
+  Bounds b{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  traverse(model, [&](const Node& n, const glm::mat4& world) {
+    if (n.mesh < 0) return;
+    for (const glm::vec3& p : scene.meshes[size_t(n.mesh)].positions) {
+      glm::vec3 w(world * glm::vec4(p, 1.0f));
+      b.min = glm::min(b.min, w);
+      b.max = glm::max(b.max, w);
+    }
+  });
   float extent = std::max({b.size().x, b.size().y, b.size().z});
   if (!std::isfinite(extent) || !(extent > 0.0f))
     return makeError("mesh: {}: the model's extent ({}) cannot be fitted to the scene", path,
                      extent);
   float fit = 6.43f / extent;
   glm::vec3 offset(-b.center().x, -b.min.y, -b.center().z);
-  glm::mat4 fitting = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(fit)), offset);
-
-  std::vector<int> materials;
-  for (const ObjMaterial& m : model->materials) {
-    Material mat = material;
-    mat.color = m.diffuse;
-    if (!m.texture.empty())
-      mat.texture = scene.addTexture({.name = m.texturePath, .image = m.texture});
-    materials.push_back(scene.addMaterial(mat));
-  }
-  for (ObjPart& part : model->parts) {
-    int mat = part.material >= 0 ? materials[size_t(part.material)] : defaultMaterial;
-    node.add({.name = part.name,
-              .local = fitting,
-              .mesh = scene.addMesh(std::move(part.mesh)),
-              .material = mat});
-  }
+  model.local = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(fit)), offset) * model.local;
+  node.add(std::move(model));
   return node;
 }
 

@@ -3,6 +3,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -185,11 +186,25 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
   std::vector<ObjMaterial> out;
   for (const tinyobj::material_t& m : in) {
     ObjMaterial mat{.name = m.name, .diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2]}};
+    glm::vec3 ks(m.specular[0], m.specular[1], m.specular[2]);
+    for (float v : {mat.diffuse.x, mat.diffuse.y, mat.diffuse.z, ks.x, ks.y, ks.z, m.shininess})
+      if (!std::isfinite(v))
+        return makeError("material '{}': Kd, Ks and Ns must be finite numbers", m.name);
+    if (ks != glm::vec3(0.0f)) {  // tinyobjloader reads a missing Ks as 0: keep the scene's
+      mat.specular = ks;
+      mat.shininess = std::max(m.shininess, 1.0f);
+    }
     if (!m.diffuse_texname.empty()) {
       mat.texturePath = (fs::path(baseDir) / m.diffuse_texname).string();
       auto image = loadImage8(mat.texturePath);
       if (!image) return makeError("material '{}': map_Kd: {}", m.name, image.error().message);
       mat.texture = std::move(*image);
+    }
+    if (!m.normal_texname.empty()) {
+      mat.normalMapPath = (fs::path(baseDir) / m.normal_texname).string();
+      auto image = loadImage8(mat.normalMapPath);
+      if (!image) return makeError("material '{}': norm: {}", m.name, image.error().message);
+      mat.normalMap = std::move(*image);
     }
     out.push_back(std::move(mat));
   }

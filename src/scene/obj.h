@@ -1,6 +1,7 @@
 // Wavefront OBJ import through tinyobjloader, with every index and number checked first.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,13 @@ namespace shadelab {
 
 struct ObjMaterial {
   std::string name;
-  glm::vec3 diffuse{0.8f};  // Kd, linear
-  std::string texturePath;  // map_Kd resolved against the .mtl's folder; "" when none
-  Image8 texture;           // loaded map_Kd, empty when none
+  glm::vec3 diffuse{0.8f};            // Kd, linear
+  std::string texturePath;            // map_Kd resolved against the .mtl's folder; "" when none
+  Image8 texture;                     // loaded map_Kd, empty when none
+  std::optional<glm::vec3> specular;  // Ks, when the file gives a non-zero one
+  float shininess = 32.0f;            // Ns, with Ks
+  std::string normalMapPath;          // `norm`: a tangent-space normal map (green up)
+  Image8 normalMap;                   // loaded `norm`, empty when none
 };
 
 // One shape's faces that share a material.

@@ -1,0 +1,688 @@
+// glTF import: our own checks of the container, the JSON's depth and every file's size first;
+// tinygltf parses; then every index, accessor and number is checked again as it is used.
+#include "scene/gltf.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <fmt/format.h>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/quaternion.hpp>
+
+#include "base/file.h"
+#include "base/image_io.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr uint32_t kChunkJson = 0x4E4F534A;
+constexpr uint32_t kChunkBin = 0x004E4942;
+constexpr int kMaxNodeDepth = 256;  // our scene graph is walked recursively
+
+uint32_t readU32(const uint8_t* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;  // glTF is little-endian, as is every machine we build for
+}
+
+// The JSON's nesting, counted outside strings: a deep file must not reach a recursive parser.
+Result<void> checkJsonDepth(std::string_view json, int maxDepth) {
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    char c = json[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > maxDepth)
+        return makeError("JSON nests deeper than {} levels (at byte {})", maxDepth, i);
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return {};
+}
+
+// The GLB container: header, a JSON chunk, an optional BIN chunk, every length inside the file.
+Result<std::string_view> glbJson(std::span<const uint8_t> bytes) {
+  if (bytes.size() < 20) return makeError("GLB: {} bytes, shorter than its header", bytes.size());
+  if (readU32(bytes.data()) != kGlbMagic) return makeError("GLB: not a glTF binary file");
+  uint32_t version = readU32(bytes.data() + 4), length = readU32(bytes.data() + 8);
+  if (version != 2) return makeError("GLB: version {}, expected 2", version);
+  if (length > bytes.size())
+    return makeError("GLB: header says {} bytes, the file has {}", length, bytes.size());
+  uint64_t jsonLength = readU32(bytes.data() + 12);
+  if (readU32(bytes.data() + 16) != kChunkJson)
+    return makeError("GLB: the first chunk is not JSON");
+  if (20 + jsonLength > length)
+    return makeError("GLB: JSON chunk of {} bytes runs past the file's {}", jsonLength, length);
+  uint64_t next = 20 + ((jsonLength + 3) & ~uint64_t(3));
+  if (next + 8 <= length) {
+    uint64_t binLength = readU32(bytes.data() + next);
+    if (readU32(bytes.data() + next + 4) == kChunkBin && next + 8 + binLength > length)
+      return makeError("GLB: BIN chunk of {} bytes runs past the file's {}", binLength, length);
+  }
+  return std::string_view(reinterpret_cast<const char*>(bytes.data() + 20), jsonLength);
+}
+
+// tinygltf's file access, through us: sizes capped, never a write, the failure remembered.
+struct LoadContext {
+  const GltfLimits* limits;
+  std::string failedFile, failure;
+  tinygltf::Model* model;
+};
+
+bool fileExists(const std::string& path, void*) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+std::string expandFilePath(const std::string& path, void*) {
+  return path;
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* user) {
+  auto* ctx = static_cast<LoadContext*>(user);
+  std::error_code ec;
+  uint64_t size = fs::file_size(path, ec);
+  std::string why;
+  if (ec)
+    why = ec.message();
+  else if (size > ctx->limits->maxFileBytes)
+    why = fmt::format("{} bytes, more than the {} allowed", size, ctx->limits->maxFileBytes);
+  if (why.empty()) {
+    auto bytes = readFile(path);
+    if (bytes) {
+      out->assign(bytes->begin(), bytes->end());
+      return true;
+    }
+    why = bytes.error().message;
+  }
+  if (ctx->failedFile.empty()) ctx->failedFile = path, ctx->failure = why;
+  if (err) *err = why;
+  return false;
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                    void*) {
+  if (err) *err = "writing is not allowed";
+  return false;
+}
+
+// Keeps an image's encoded bytes; we decode the ones materials use, with our size limits.
+// tinygltf hands over a buffer view's bytes without checking that the view lies inside its
+// buffer, so that is checked here before a byte is read.
+bool keepImageBytes(tinygltf::Image* image, const int index, std::string* err, std::string*, int,
+                    int, const unsigned char* bytes, int size, void* user) {
+  auto* ctx = static_cast<LoadContext*>(user);
+  if (image->bufferView >= 0) {
+    const auto& views = ctx->model->bufferViews;
+    const auto& view = views[size_t(image->bufferView)];            // tinygltf checked the index
+    const auto& buffer = ctx->model->buffers[size_t(view.buffer)];  // and this one
+    if (view.byteOffset > buffer.data.size() ||
+        view.byteLength > buffer.data.size() - view.byteOffset) {
+      if (err)
+        *err += fmt::format("image {}: buffer view {} ({} bytes at {}) runs past its buffer's {}\n",
+                            index, image->bufferView, view.byteLength, view.byteOffset,
+                            buffer.data.size());
+      return false;
+    }
+  }
+  if (size < 0) {
+    if (err) *err += fmt::format("image {}: {} bytes\n", index, size);
+    return false;
+  }
+  image->image.assign(bytes, bytes + size);
+  image->width = image->height = 0;  // still encoded
+  image->component = 0;
+  return true;
+}
+
+std::string firstLine(const std::string& text) {
+  size_t a = text.find_first_not_of(" \n\r\t");
+  if (a == std::string::npos) return "";
+  size_t b = text.find_first_of("\r\n", a);
+  return text.substr(a, b == std::string::npos ? std::string::npos : b - a);
+}
+
+// Finite as the floats we keep: 1e300 is a finite double but an infinite float.
+bool finiteFloat(double x) {
+  return std::isfinite(x) && std::abs(x) <= double(FLT_MAX);
+}
+bool finite(std::span<const double> v) {
+  return std::all_of(v.begin(), v.end(), finiteFloat);
+}
+
+int componentBytes(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+const char* componentName(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_INT:
+      return "INT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return "FLOAT";
+    default:
+      return "an unknown component type";
+  }
+}
+
+int typeComponents(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
+  }
+}
+
+class Converter {
+ public:
+  Converter(const tinygltf::Model& m, std::string name, const GltfLimits& limits)
+      : m_(m), name_(std::move(name)), limits_(limits) {}
+
+  Result<GltfModel> run() {
+    if (m_.scenes.empty()) return fail("the file has no scene, expected at least one");
+    int sceneIndex = m_.defaultScene < 0 ? 0 : m_.defaultScene;
+    if (size_t(sceneIndex) >= m_.scenes.size())
+      return fail("scene {} is the default, but there are {} scenes", sceneIndex, m_.scenes.size());
+    if (m_.nodes.size() > size_t(limits_.maxNodes))
+      return fail("{} nodes, more than the {} allowed", m_.nodes.size(), limits_.maxNodes);
+    out_.imageNames.resize(m_.images.size());
+    out_.images.resize(m_.images.size());
+    for (size_t i = 0; i < m_.images.size(); ++i)
+      out_.imageNames[i] =
+          fmt::format("{}: image {}{}", name_, i,
+                      m_.images[i].uri.empty() || m_.images[i].uri.starts_with("data:")
+                          ? ""
+                          : fmt::format(" ({})", m_.images[i].uri));
+    for (size_t i = 0; i < m_.materials.size(); ++i)
+      if (auto r = material(int(i)); !r) return r.error();
+    state_.assign(m_.nodes.size(), 0);
+    out_.root.name = fs::path(name_).stem().string();
+    for (int n : m_.scenes[size_t(sceneIndex)].nodes) {
+      auto child = node(n, 0);
+      if (!child) return child.error();
+      out_.root.add(std::move(*child));
+    }
+    if (out_.meshes.empty())
+      return fail("scene {} has no triangles to draw (no mesh with a triangle primitive)",
+                  sceneIndex);
+    return std::move(out_);
+  }
+
+ private:
+  template <class... A>
+  Error fail(fmt::format_string<A...> f, A&&... a) {
+    return Error{fmt::format("{}: {}", name_, fmt::format(f, std::forward<A>(a)...))};
+  }
+
+  // The texture `index` refers to, as an image index; checks both indices.
+  Result<int> textureImage(int index, const std::string& where) {
+    if (index < 0) return -1;
+    if (size_t(index) >= m_.textures.size())
+      return fail("{}: texture {} does not exist (the file has {})", where, index,
+                  m_.textures.size());
+    int source = m_.textures[size_t(index)].source;
+    if (source < 0 || size_t(source) >= m_.images.size())
+      return fail("{}: texture {} uses image {}, but the file has {} images", where, index, source,
+                  m_.images.size());
+    if (out_.images[size_t(source)].empty()) {
+      const tinygltf::Image& image = m_.images[size_t(source)];
+      if (image.image.empty())
+        return fail("{}: image {}{} has no data (a missing or unreadable file?)", where, source,
+                    image.uri.empty() ? "" : fmt::format(" ('{}')", image.uri));
+      auto decoded = decodeImage8(image.image, out_.imageNames[size_t(source)]);
+      if (!decoded) return Error{decoded.error().message};
+      out_.images[size_t(source)] = std::move(*decoded);
+    }
+    return source;
+  }
+
+  Result<void> material(int index) {
+    const tinygltf::Material& src = m_.materials[size_t(index)];
+    std::string where = fmt::format("material {}", index);
+    const auto& pbr = src.pbrMetallicRoughness;
+    GltfMaterial mat{.name = src.name};
+    if (pbr.baseColorFactor.size() != 4 || !finite(pbr.baseColorFactor))
+      return fail("{}: baseColorFactor must be 4 finite numbers", where);
+    if (!finiteFloat(pbr.metallicFactor) || !finiteFloat(pbr.roughnessFactor) ||
+        !finiteFloat(src.normalTexture.scale))
+      return fail("{}: metallicFactor, roughnessFactor and normalTexture.scale must be finite",
+                  where);
+    mat.baseColor = glm::clamp(glm::vec4(glm::make_vec4(pbr.baseColorFactor.data())), 0.0f, 1.0f);
+    mat.metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+    mat.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
+    mat.normalScale = float(src.normalTexture.scale);
+    auto base = textureImage(pbr.baseColorTexture.index, where + " baseColorTexture");
+    if (!base) return base.error();
+    mat.baseColorImage = *base;
+    auto normal = textureImage(src.normalTexture.index, where + " normalTexture");
+    if (!normal) return normal.error();
+    mat.normalImage = *normal;
+    for (auto [texCoord, what] : {std::pair{pbr.baseColorTexture.texCoord, "baseColorTexture"},
+                                  std::pair{src.normalTexture.texCoord, "normalTexture"}})
+      if (texCoord != 0)
+        out_.warnings.push_back(fmt::format("{}: {} {} uses TEXCOORD_{}; TEXCOORD_0 is used", name_,
+                                            where, what, texCoord));
+    // The metallic-roughness map: its mean scales the factors (our material has no such map).
+    auto mr = textureImage(pbr.metallicRoughnessTexture.index, where + " metallicRoughnessTexture");
+    if (!mr) return mr.error();
+    if (*mr >= 0) {
+      const Image8& map = out_.images[size_t(*mr)];
+      double g = 0, b = 0;
+      size_t n = size_t(map.width) * size_t(map.height);
+      int gc = std::min(1, map.channels - 1), bc = std::min(2, map.channels - 1);
+      for (size_t i = 0; i < n; ++i) {
+        g += map.pixels[i * size_t(map.channels) + size_t(gc)];
+        b += map.pixels[i * size_t(map.channels) + size_t(bc)];
+      }
+      mat.roughness *= float(g / (255.0 * double(n)));
+      mat.metallic *= float(b / (255.0 * double(n)));
+    }
+    out_.materials.push_back(mat);
+    return {};
+  }
+
+  // An accessor's elements, checked: type, component type, inside its view and its buffer.
+  struct Elements {
+    const uint8_t* data = nullptr;
+    size_t count = 0, stride = 0;
+    int components = 0, componentType = 0;
+    bool normalized = false;
+  };
+  Result<Elements> accessor(int index, const std::string& what, int type,
+                            std::initializer_list<int> componentTypes) {
+    if (index < 0 || size_t(index) >= m_.accessors.size())
+      return fail("{}: accessor {} does not exist (the file has {})", what, index,
+                  m_.accessors.size());
+    const tinygltf::Accessor& a = m_.accessors[size_t(index)];
+    std::string where = fmt::format("accessor {} ({})", index, what);
+    if (a.sparse.isSparse) return fail("{}: sparse accessors are not supported", where);
+    if (a.type != type)
+      return fail(
+          "{}: type {}, expected {}", where, typeComponents(a.type) ? a.type : -1,
+          typeComponents(type) == 1 ? "SCALAR" : fmt::format("VEC{}", typeComponents(type)));
+    if (std::find(componentTypes.begin(), componentTypes.end(), a.componentType) ==
+        componentTypes.end()) {
+      std::string expected;
+      for (int c : componentTypes)
+        expected += (expected.empty() ? "" : " or ") + std::string(componentName(c));
+      return fail("{}: component type {}, expected {}", where, componentName(a.componentType),
+                  expected);
+    }
+    if (a.bufferView < 0 || size_t(a.bufferView) >= m_.bufferViews.size())
+      return fail("{}: buffer view {} does not exist (the file has {})", where, a.bufferView,
+                  m_.bufferViews.size());
+    const tinygltf::BufferView& v = m_.bufferViews[size_t(a.bufferView)];
+    if (v.buffer < 0 || size_t(v.buffer) >= m_.buffers.size())
+      return fail("{}: buffer view {} uses buffer {}, but the file has {}", where, a.bufferView,
+                  v.buffer, m_.buffers.size());
+    const std::vector<unsigned char>& buffer = m_.buffers[size_t(v.buffer)].data;
+    if (v.byteOffset > buffer.size() || v.byteLength > buffer.size() - v.byteOffset)
+      return fail("{}: buffer view {} ({} bytes at {}) runs past buffer {} ({} bytes)", where,
+                  a.bufferView, v.byteLength, v.byteOffset, v.buffer, buffer.size());
+    Elements e{.count = a.count,
+               .components = typeComponents(type),
+               .componentType = a.componentType,
+               .normalized = a.normalized};
+    size_t elementBytes = size_t(e.components) * size_t(componentBytes(a.componentType));
+    e.stride = v.byteStride ? v.byteStride : elementBytes;
+    if (e.stride < elementBytes)
+      return fail("{}: byteStride {} is less than an element's {} bytes", where, e.stride,
+                  elementBytes);
+    if (a.count > limits_.maxIndices)
+      return fail("{}: count {}, more than the {} allowed", where, a.count, limits_.maxIndices);
+    if (a.count > 0) {
+      uint64_t end = uint64_t(a.byteOffset) + uint64_t(e.stride) * (a.count - 1) + elementBytes;
+      if (a.byteOffset > v.byteLength || end > v.byteLength)
+        return fail("{}: {} elements at byte {} need {} bytes; buffer view {} has {}", where,
+                    a.count, a.byteOffset, end, a.bufferView, v.byteLength);
+    }
+    e.data = buffer.data() + v.byteOffset + a.byteOffset;
+    return e;
+  }
+
+  // Element i's component c as a float (normalized integers mapped to 0..1 or -1..1).
+  static float component(const Elements& e, size_t i, int c) {
+    const uint8_t* p = e.data + i * e.stride;
+    switch (e.componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p + 4 * c, 4);
+        return f;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return float(p[c]) / 255.0f;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t u;
+        std::memcpy(&u, p + 2 * c, 2);
+        return float(u) / 65535.0f;
+      }
+      default:
+        return 0.0f;
+    }
+  }
+
+  template <int N>
+  Result<std::vector<glm::vec<N, float>>> floats(int index, const std::string& what,
+                                                 std::initializer_list<int> componentTypes) {
+    static constexpr int kTypes[] = {0, TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC2,
+                                     TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4};
+    auto e = accessor(index, what, kTypes[N], componentTypes);
+    if (!e) return e.error();
+    if (e->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !e->normalized)
+      return fail("accessor {} ({}): integer components must be normalized", index, what);
+    if (e->count > limits_.maxVertices - totalVertices_)
+      return fail("accessor {} ({}): {} vertices, more than the {} allowed in all", index, what,
+                  e->count, limits_.maxVertices);
+    std::vector<glm::vec<N, float>> out(e->count);
+    for (size_t i = 0; i < e->count; ++i)
+      for (int c = 0; c < N; ++c) {
+        float f = component(*e, i, c);
+        if (!std::isfinite(f))
+          return fail("accessor {} ({}): element {} is not a finite number", index, what, i);
+        out[i][c] = f;
+      }
+    return out;
+  }
+
+  Result<void> primitive(const tinygltf::Primitive& p, const std::string& what, Node& parent,
+                         int meshIndex, int primIndex) {
+    if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) {
+      out_.warnings.push_back(
+          fmt::format("{}: {}: mode {} skipped (only triangles are drawn)", name_, what, p.mode));
+      return {};
+    }
+    auto attribute = [&](const char* name) {
+      auto it = p.attributes.find(name);
+      return it == p.attributes.end() ? -2 : it->second;
+    };
+    int position = attribute("POSITION");
+    if (position == -2) return fail("{}: no POSITION attribute", what);
+    Mesh mesh;
+    auto positions = floats<3>(position, what + " POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT});
+    if (!positions) return positions.error();
+    mesh.positions = std::move(*positions);
+    size_t n = mesh.positions.size();
+    if (int a = attribute("NORMAL"); a != -2) {
+      auto normals = floats<3>(a, what + " NORMAL", {TINYGLTF_COMPONENT_TYPE_FLOAT});
+      if (!normals) return normals.error();
+      mesh.normals = std::move(*normals);
+    }
+    if (int a = attribute("TEXCOORD_0"); a != -2) {
+      auto uvs = floats<2>(a, what + " TEXCOORD_0",
+                           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      if (!uvs) return uvs.error();
+      mesh.uvs = std::move(*uvs);  // glTF's v runs down the image, as ours does
+    }
+    if (int a = attribute("TANGENT"); a != -2) {
+      auto tangents = floats<4>(a, what + " TANGENT", {TINYGLTF_COMPONENT_TYPE_FLOAT});
+      if (!tangents) return tangents.error();
+      mesh.tangents = std::move(*tangents);
+    }
+    for (auto [size, name] :
+         {std::pair{mesh.normals.size(), "NORMAL"}, std::pair{mesh.uvs.size(), "TEXCOORD_0"},
+          std::pair{mesh.tangents.size(), "TANGENT"}})
+      if (size != 0 && size != n)
+        return fail("{}: {} has {} elements, POSITION {}", what, name, size, n);
+    totalVertices_ += n;
+
+    if (p.indices >= 0) {
+      auto e =
+          accessor(p.indices, what + " indices", TINYGLTF_TYPE_SCALAR,
+                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+      if (!e) return e.error();
+      if (e->count > limits_.maxIndices - totalIndices_)
+        return fail("{}: {} indices, more than the {} allowed in all", what, e->count,
+                    limits_.maxIndices);
+      mesh.indices.resize(e->count);
+      for (size_t i = 0; i < e->count; ++i) {
+        const uint8_t* q = e->data + i * e->stride;
+        uint32_t v = 0;
+        if (e->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+          v = q[0];
+        } else if (e->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+          uint16_t s;
+          std::memcpy(&s, q, 2);
+          v = s;
+        } else {
+          std::memcpy(&v, q, 4);
+        }
+        if (v >= n)
+          return fail("accessor {} ({} indices): index {} is {}, past the {} vertices", p.indices,
+                      what, i, v, n);
+        mesh.indices[i] = v;
+      }
+    } else {
+      mesh.indices.resize(n);
+      for (size_t i = 0; i < n; ++i) mesh.indices[i] = uint32_t(i);
+    }
+    if (mesh.indices.size() % 3 != 0)
+      return fail("{}: {} indices, not a whole number of triangles", what, mesh.indices.size());
+    totalIndices_ += mesh.indices.size();
+    if (mesh.indices.empty()) {
+      out_.warnings.push_back(fmt::format("{}: {}: no triangles, skipped", name_, what));
+      return {};
+    }
+    if (p.material >= 0 && size_t(p.material) >= m_.materials.size())
+      return fail("{}: material {} does not exist (the file has {})", what, p.material,
+                  m_.materials.size());
+
+    if (mesh.normals.empty()) computeNormals(mesh);
+    for (glm::vec3& v : mesh.normals) {
+      float len = glm::length(v);
+      v = len > 1e-20f ? v / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    }
+    if (mesh.uvs.empty()) mesh.uvs.assign(n, glm::vec2(0.0f));
+    if (mesh.tangents.empty()) {
+      computeTangents(mesh);
+    } else {
+      for (glm::vec4& t : mesh.tangents) {
+        glm::vec3 xyz(t);
+        float len = glm::length(xyz);
+        t = glm::vec4(len > 1e-20f ? xyz / len : glm::vec3(1.0f, 0.0f, 0.0f),
+                      t.w < 0.0f ? -1.0f : 1.0f);
+      }
+    }
+    out_.meshes.push_back(std::move(mesh));
+    out_.meshMaterial.push_back(p.material);
+    parent.add({.name = fmt::format("{}/{}", parent.name, primIndex),
+                .mesh = int(out_.meshes.size()) - 1,
+                .material = p.material});
+    (void)meshIndex;
+    return {};
+  }
+
+  Result<glm::mat4> localTransform(const tinygltf::Node& n, const std::string& where) {
+    if (!n.matrix.empty()) {
+      if (n.matrix.size() != 16 || !finite(n.matrix))
+        return fail("{}: matrix must be 16 finite numbers", where);
+      return glm::mat4(glm::make_mat4(n.matrix.data()));  // column-major, as glm
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (!n.translation.empty()) {
+      if (n.translation.size() != 3 || !finite(n.translation))
+        return fail("{}: translation must be 3 finite numbers", where);
+      t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(n.translation.data())));
+    }
+    if (!n.rotation.empty()) {
+      if (n.rotation.size() != 4 || !finite(n.rotation))
+        return fail("{}: rotation must be 4 finite numbers (a quaternion)", where);
+      glm::quat q(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
+                  float(n.rotation[2]));
+      float len = glm::length(q);
+      if (!(len > 1e-6f)) return fail("{}: rotation is a zero quaternion", where);
+      r = glm::toMat4(q / len);
+    }
+    if (!n.scale.empty()) {
+      if (n.scale.size() != 3 || !finite(n.scale))
+        return fail("{}: scale must be 3 finite numbers", where);
+      s = glm::scale(glm::mat4(1.0f), glm::vec3(glm::make_vec3(n.scale.data())));
+    }
+    return t * r * s;
+  }
+
+  Result<Node> node(int index, int depth) {
+    if (index < 0 || size_t(index) >= m_.nodes.size())
+      return fail("node {} does not exist (the file has {})", index, m_.nodes.size());
+    if (state_[size_t(index)] == 1) return fail("node {} is its own ancestor", index);
+    if (state_[size_t(index)] == 2) return fail("node {} has two parents", index);
+    if (depth > kMaxNodeDepth) return fail("nodes nest deeper than {} levels", kMaxNodeDepth);
+    state_[size_t(index)] = 1;
+    const tinygltf::Node& n = m_.nodes[size_t(index)];
+    std::string where = fmt::format("node {}", index);
+    auto local = localTransform(n, where);
+    if (!local) return local.error();
+    Node out{.name = n.name.empty() ? where : n.name, .local = *local};
+    if (n.mesh >= 0) {
+      if (size_t(n.mesh) >= m_.meshes.size())
+        return fail("{}: mesh {} does not exist (the file has {})", where, n.mesh,
+                    m_.meshes.size());
+      const tinygltf::Mesh& mesh = m_.meshes[size_t(n.mesh)];
+      for (size_t p = 0; p < mesh.primitives.size(); ++p)
+        if (auto r = primitive(mesh.primitives[p], fmt::format("mesh {} primitive {}", n.mesh, p),
+                               out, n.mesh, int(p));
+            !r)
+          return r.error();
+    }
+    for (int child : n.children) {
+      auto c = node(child, depth + 1);
+      if (!c) return c.error();
+      out.add(std::move(*c));
+    }
+    state_[size_t(index)] = 2;
+    return out;
+  }
+
+  const tinygltf::Model& m_;
+  std::string name_;
+  const GltfLimits& limits_;
+  GltfModel out_;
+  std::vector<int> state_;  // per node: 0 unseen, 1 on the current path, 2 done
+  uint64_t totalVertices_ = 0, totalIndices_ = 0;
+};
+
+}  // namespace
+
+Result<GltfModel> parseGltf(std::span<const uint8_t> bytes, const std::string& name,
+                            const std::string& baseDir, const GltfLimits& limits) {
+  if (bytes.size() > limits.maxFileBytes)
+    return makeError("{}: {} bytes, more than the {} allowed", name, bytes.size(),
+                     limits.maxFileBytes);
+  bool binary = bytes.size() >= 4 && readU32(bytes.data()) == kGlbMagic;
+  std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (binary) {
+    auto j = glbJson(bytes);
+    if (!j) return makeError("{}: {}", name, j.error().message);
+    json = *j;
+  }
+  if (auto r = checkJsonDepth(json, limits.maxJsonDepth); !r)
+    return makeError("{}: {}", name, r.error().message);
+
+  tinygltf::Model model;
+  LoadContext ctx{.limits = &limits, .model = &model};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, writeWholeFile, &ctx});
+  loader.SetImageLoader(keepImageBytes, &ctx);
+  loader.SetPreserveImageChannels(true);
+  std::string err, warn;
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                              unsigned(bytes.size()), baseDir)
+                : loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
+                                             unsigned(json.size()), baseDir);
+  } catch (const std::exception& e) {  // the JSON library throws on some malformed input
+    return makeError("{}: malformed glTF: {}", name, firstLine(e.what()));
+  }
+  if (!ok) {
+    if (!ctx.failedFile.empty())
+      return makeError("{}: cannot read '{}': {}", name, ctx.failedFile, ctx.failure);
+    std::string line = firstLine(err.empty() ? warn : err);
+    return makeError("{}: {}", name, line.empty() ? "tinygltf could not parse it" : line);
+  }
+  auto converted = Converter(model, name, limits).run();
+  if (!converted) return converted.error();
+  if (!warn.empty()) converted->warnings.push_back(fmt::format("{}: {}", name, firstLine(warn)));
+  return converted;
+}
+
+Result<GltfModel> loadGltf(const std::string& path, const GltfLimits& limits) {
+  std::error_code ec;
+  uint64_t size = fs::file_size(path, ec);
+  if (!ec && size > limits.maxFileBytes)
+    return makeError("{}: {} bytes, more than the {} allowed", path, size, limits.maxFileBytes);
+  auto bytes = readFile(path);
+  if (!bytes) return bytes.error();
+  std::string dir = fs::path(path).parent_path().string();
+  return parseGltf(*bytes, path, dir.empty() ? "." : dir, limits);
+}
+
+PhongTerms phongFromMetallicRoughness(glm::vec3 baseColor, float metallic, float roughness,
+                                      bool blinnPhong) {
+  metallic = std::clamp(metallic, 0.0f, 1.0f);
+  float alpha = std::max(roughness * roughness, 1e-3f);  // the usual perceptual mapping
+  float blinn = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 2048.0f);
+  return {.color = baseColor * (1.0f - metallic),
+          .specular = glm::mix(glm::vec3(0.04f), baseColor, metallic),
+          .shininess = blinnPhong ? blinn : std::max(1.0f, blinn / 4.0f)};
+}
+
+}  // namespace shadelab

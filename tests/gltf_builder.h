@@ -1,0 +1,125 @@
+// Writes small glTF files for the tests: a mesh's buffers and accessors, with the JSON's other
+// parts (materials, nodes, scenes...) given as text so a test can break any of them.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "scene/mesh.h"
+
+namespace shadelab::test {
+
+struct GltfParts {
+  Mesh mesh;  // positions required; normals, uvs and indices written when present
+  bool tangents = false;
+  std::string bufferUri = "model.bin";  // "" for a GLB's BIN chunk
+  std::string materials = R"([{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1]}}])";
+  std::string textures = "[]", images = "[]";
+  std::string nodes = R"([{"mesh": 0}])";
+  std::string scenes = R"([{"nodes": [0]}])";
+  int material = 0;  // the primitive's; -1 for none
+};
+
+struct GltfFile {
+  std::string json;
+  std::vector<uint8_t> bin;
+};
+
+inline GltfFile buildGltf(const GltfParts& p) {
+  GltfFile f;
+  std::string views, accessors, attributes;
+  int index = 0;
+  auto add = [&](const void* data, size_t bytes, size_t count, const char* type, int component,
+                 const std::string& extra, int target) {
+    size_t offset = f.bin.size();
+    const auto* b = static_cast<const uint8_t*>(data);
+    f.bin.insert(f.bin.end(), b, b + bytes);
+    while (f.bin.size() % 4) f.bin.push_back(0);
+    views +=
+        fmt::format("{}{{\"buffer\": 0, \"byteOffset\": {}, \"byteLength\": {}, \"target\": {}}}",
+                    index ? ", " : "", offset, bytes, target);
+    accessors += fmt::format(
+        "{}{{\"bufferView\": {}, \"componentType\": {}, \"count\": {}, \"type\": \"{}\"{}}}",
+        index ? ", " : "", index, component, count, type, extra);
+    return index++;
+  };
+  const Mesh& m = p.mesh;
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
+  int pos = add(m.positions.data(), m.positions.size() * 12, m.positions.size(), "VEC3", 5126,
+                fmt::format(", \"min\": [{}, {}, {}], \"max\": [{}, {}, {}]", lo.x, lo.y, lo.z,
+                            hi.x, hi.y, hi.z),
+                34962);
+  attributes = fmt::format("\"POSITION\": {}", pos);
+  if (!m.normals.empty())
+    attributes += fmt::format(", \"NORMAL\": {}", add(m.normals.data(), m.normals.size() * 12,
+                                                      m.normals.size(), "VEC3", 5126, "", 34962));
+  if (!m.uvs.empty())
+    attributes += fmt::format(", \"TEXCOORD_0\": {}", add(m.uvs.data(), m.uvs.size() * 8,
+                                                          m.uvs.size(), "VEC2", 5126, "", 34962));
+  if (p.tangents && !m.tangents.empty())
+    attributes += fmt::format(", \"TANGENT\": {}", add(m.tangents.data(), m.tangents.size() * 16,
+                                                       m.tangents.size(), "VEC4", 5126, "", 34962));
+  std::string indices;
+  if (!m.indices.empty()) {
+    std::vector<uint16_t> shorts(m.indices.begin(), m.indices.end());
+    indices = fmt::format(", \"indices\": {}", add(shorts.data(), shorts.size() * 2, shorts.size(),
+                                                   "SCALAR", 5123, "", 34963));
+  }
+  std::string uri = p.bufferUri.empty() ? "" : fmt::format(", \"uri\": \"{}\"", p.bufferUri);
+  std::string material = p.material >= 0 ? fmt::format(", \"material\": {}", p.material) : "";
+  f.json = fmt::format(
+      R"({{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": {}, "nodes": {},
+"meshes": [{{"primitives": [{{"attributes": {{{}}}{}{}}}]}}],
+"materials": {}, "textures": {}, "images": {},
+"buffers": [{{"byteLength": {}{}}}],
+"bufferViews": [{}],
+"accessors": [{}]}})",
+      p.scenes, p.nodes, attributes, indices, material, p.materials, p.textures, p.images,
+      f.bin.size(), uri, views, accessors);
+  return f;
+}
+
+// The GLB container: header, JSON chunk (space-padded), BIN chunk (zero-padded).
+inline std::vector<uint8_t> glbBytes(const std::string& json, const std::vector<uint8_t>& bin) {
+  std::string j = json;
+  while (j.size() % 4) j += ' ';
+  std::vector<uint8_t> b = bin;
+  while (b.size() % 4) b.push_back(0);
+  std::vector<uint8_t> out;
+  auto u32 = [&](uint32_t v) {
+    uint8_t bytes[4];
+    std::memcpy(bytes, &v, 4);
+    out.insert(out.end(), bytes, bytes + 4);
+  };
+  uint32_t total = 12 + 8 + uint32_t(j.size()) + (b.empty() ? 0 : 8 + uint32_t(b.size()));
+  u32(0x46546C67), u32(2), u32(total);
+  u32(uint32_t(j.size())), u32(0x4E4F534A);
+  out.insert(out.end(), j.begin(), j.end());
+  if (!b.empty()) {
+    u32(uint32_t(b.size())), u32(0x004E4942);
+    out.insert(out.end(), b.begin(), b.end());
+  }
+  return out;
+}
+
+inline void writeBytes(const std::string& path, const void* data, size_t size) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(static_cast<const char*>(data), std::streamsize(size));
+}
+
+// `dir/name.gltf` and its `model.bin` (or whatever bufferUri says).
+inline std::string writeGltf(const std::string& dir, const std::string& name, const GltfFile& f,
+                             const std::string& binName = "model.bin") {
+  std::string path = dir + "/" + name + ".gltf";
+  writeBytes(path, f.json.data(), f.json.size());
+  writeBytes(dir + "/" + binName, f.bin.data(), f.bin.size());
+  return path;
+}
+
+}  // namespace shadelab::test

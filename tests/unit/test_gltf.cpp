@@ -1,0 +1,334 @@
+// glTF import: good files keep hierarchy, meshes and materials; each bad file is one clear line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
+
+#include "base/image_io.h"
+#include "gltf_builder.h"
+#include "scene/gltf.h"
+#include "scene/shapes.h"
+#include "test_support.h"
+#include "unit/mesh_checks.h"
+
+namespace shadelab {
+namespace {
+
+using test::buildGltf;
+using test::GltfParts;
+
+GltfParts texturedQuad() {
+  GltfParts p{.mesh = createPlane({.halfSize = 1.0f})};
+  p.materials = R"([{"name": "paint", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1],
+    "baseColorTexture": {"index": 0}, "metallicFactor": 0, "roughnessFactor": 0.5},
+    "normalTexture": {"index": 1, "scale": 0.7}}])";
+  p.textures = R"([{"source": 0}, {"source": 1}])";
+  p.images = R"([{"uri": "color.png"}, {"uri": "normals.png"}])";
+  return p;
+}
+
+void writeImages(const test::TempDir& dir) {
+  Image8 color = Image8::create(4, 2, 3, 200), normals = Image8::create(2, 2, 3, 128);
+  color.pixels[0] = 10;
+  ASSERT_TRUE(savePng(color, dir.path("color.png")));
+  ASSERT_TRUE(savePng(normals, dir.path("normals.png")));
+}
+
+// Loads `json` (with the quad's buffer next to it) and returns the error.
+std::string errorOf(const test::TempDir& dir, const GltfParts& parts,
+                    const std::function<void(std::string&)>& edit = {}) {
+  test::GltfFile f = buildGltf(parts);
+  if (edit) edit(f.json);
+  std::string path = test::writeGltf(dir.path(), "bad", f);
+  auto model = loadGltf(path);
+  if (model) return "(loaded)";
+  EXPECT_EQ(model.error().message.find('\n'), std::string::npos) << model.error().message;
+  EXPECT_NE(model.error().message.find(path), std::string::npos) << model.error().message;
+  return model.error().message;
+}
+
+void replaceOnce(std::string& s, const std::string& from, const std::string& to) {
+  size_t at = s.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+}
+
+TEST(Gltf, LoadsMeshMaterialAndTextures) {
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts parts = texturedQuad();
+  auto model = loadGltf(test::writeGltf(dir.path(), "quad", buildGltf(parts)));
+  ASSERT_TRUE(model) << model.error().message;
+  ASSERT_EQ(model->meshes.size(), 1u);
+  const Mesh& mesh = model->meshes[0];
+  test::expectWellFormed(mesh, "quad");
+  EXPECT_EQ(mesh.positions, parts.mesh.positions);
+  EXPECT_EQ(mesh.uvs, parts.mesh.uvs);  // glTF's v runs down the image, as ours
+  EXPECT_EQ(mesh.indices, parts.mesh.indices);
+  EXPECT_EQ(mesh.tangents.size(), mesh.positions.size()) << "tangents are generated";
+  ASSERT_EQ(model->materials.size(), 1u);
+  const GltfMaterial& m = model->materials[0];
+  EXPECT_EQ(m.name, "paint");
+  EXPECT_EQ(m.baseColor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
+  EXPECT_EQ(m.metallic, 0.0f);
+  EXPECT_EQ(m.roughness, 0.5f);
+  EXPECT_FLOAT_EQ(m.normalScale, 0.7f);
+  ASSERT_EQ(m.baseColorImage, 0);
+  ASSERT_EQ(m.normalImage, 1);
+  EXPECT_EQ(model->images[0].width, 4);
+  EXPECT_EQ(model->images[0].pixels[0], 10);
+  EXPECT_EQ(model->images[1].pixels[0], 128);
+  ASSERT_EQ(model->root.children.size(), 1u);
+  ASSERT_EQ(model->root.children[0].children.size(), 1u);
+  EXPECT_EQ(model->root.children[0].children[0].mesh, 0);
+  EXPECT_EQ(model->root.children[0].children[0].material, 0);
+}
+
+TEST(Gltf, GlbAndEmbeddedDataMatchTheGltf) {
+  test::TempDir dir;
+  GltfParts parts{.mesh = createSphere({.slices = 8, .stacks = 4})};
+  auto gltf = loadGltf(test::writeGltf(dir.path(), "ball", buildGltf(parts)));
+  ASSERT_TRUE(gltf) << gltf.error().message;
+
+  parts.bufferUri = "";
+  test::GltfFile f = buildGltf(parts);
+  std::vector<uint8_t> glb = test::glbBytes(f.json, f.bin);
+  auto binary = parseGltf(glb, "ball.glb", dir.path());
+  ASSERT_TRUE(binary) << binary.error().message;
+  EXPECT_EQ(binary->meshes, gltf->meshes);
+
+  // The same buffer as a base64 data: URI.
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string b64;
+  for (size_t i = 0; i < f.bin.size(); i += 3) {
+    uint32_t v = uint32_t(f.bin[i]) << 16 | (i + 1 < f.bin.size() ? f.bin[i + 1] << 8 : 0) |
+                 (i + 2 < f.bin.size() ? f.bin[i + 2] : 0);
+    for (int k = 0; k < 4; ++k)
+      b64 += i * 4 / 3 + size_t(k) <= (f.bin.size() * 4 + 2) / 3
+                 ? kAlphabet[(v >> (18 - 6 * k)) & 63]
+                 : '=';
+  }
+  parts.bufferUri = "data:application/octet-stream;base64," + b64;
+  test::GltfFile embedded = buildGltf(parts);
+  auto fromUri = parseGltf(
+      std::span(reinterpret_cast<const uint8_t*>(embedded.json.data()), embedded.json.size()),
+      "ball.gltf", dir.path());
+  ASSERT_TRUE(fromUri) << fromUri.error().message;
+  EXPECT_EQ(fromUri->meshes, gltf->meshes);
+}
+
+// The node hierarchy round trip: world transforms as the file's TRS and matrices compose them.
+TEST(Gltf, HierarchyTransformsMatch) {
+  test::TempDir dir;
+  GltfParts parts{.mesh = createCube({})};
+  parts.nodes = R"([
+    {"name": "base", "translation": [1, 2, 3], "children": [1]},
+    {"name": "arm", "rotation": [0, 0.38268343, 0, 0.92387953], "scale": [2, 2, 2],
+     "children": [2], "mesh": 0},
+    {"name": "hand", "matrix": [1,0,0,0, 0,0,1,0, 0,-1,0,0, 0,5,0,1], "mesh": 0},
+    {"name": "other", "translation": [-4, 0, 0]}])";
+  parts.scenes = R"([{"nodes": [0, 3]}])";
+  auto model = loadGltf(test::writeGltf(dir.path(), "robot", buildGltf(parts)));
+  ASSERT_TRUE(model) << model.error().message;
+
+  glm::mat4 base = glm::translate(glm::mat4(1.0f), {1, 2, 3});
+  glm::mat4 arm = base * glm::toMat4(glm::angleAxis(glm::radians(45.0f), glm::vec3(0, 1, 0))) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+  glm::mat4 hand = arm * glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, 1, 0),
+                                   glm::vec4(0, -1, 0, 0), glm::vec4(0, 5, 0, 1));
+  for (auto [name, expected] :
+       {std::pair{"base", base}, std::pair{"arm", arm}, std::pair{"hand", hand},
+        std::pair{"other", glm::translate(glm::mat4(1.0f), {-4, 0, 0})}}) {
+    glm::mat4 world;
+    ASSERT_TRUE(worldTransform(model->root, name, world)) << name;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(world[c][r], expected[c][r], 1e-5f) << name;
+  }
+  // The primitives hang under the nodes that own the mesh, at the node's transform.
+  glm::mat4 world;
+  ASSERT_TRUE(worldTransform(model->root, "hand/0", world));
+  EXPECT_NEAR(world[3][1], hand[3][1], 1e-5f);
+  EXPECT_EQ(model->meshes.size(), 2u);  // one per use: arm and hand
+}
+
+TEST(Gltf, MissingNormalsAndUvsAreMade) {
+  test::TempDir dir;
+  GltfParts parts{.mesh = createSphere({.slices = 8, .stacks = 4})};
+  parts.mesh.normals.clear();
+  parts.mesh.uvs.clear();
+  auto model = loadGltf(test::writeGltf(dir.path(), "bare", buildGltf(parts)));
+  ASSERT_TRUE(model) << model.error().message;
+  test::expectWellFormed(model->meshes[0], "bare");
+}
+
+TEST(Gltf, MetallicRoughnessRule) {
+  PhongTerms dielectric = phongFromMetallicRoughness({0.8f, 0.2f, 0.1f}, 0.0f, 0.5f, true);
+  EXPECT_EQ(dielectric.color, glm::vec3(0.8f, 0.2f, 0.1f));
+  EXPECT_NEAR(dielectric.specular.x, 0.04f, 1e-6f);
+  EXPECT_NEAR(dielectric.shininess, 2.0f / 0.0625f - 2.0f, 1e-3f);  // alpha = 0.25
+  PhongTerms phong = phongFromMetallicRoughness({0.8f, 0.2f, 0.1f}, 0.0f, 0.5f, false);
+  EXPECT_NEAR(phong.shininess, dielectric.shininess / 4.0f, 1e-3f);
+  PhongTerms metal = phongFromMetallicRoughness({0.9f, 0.6f, 0.2f}, 1.0f, 0.2f, true);
+  EXPECT_EQ(metal.color, glm::vec3(0.0f));
+  EXPECT_NEAR(metal.specular.y, 0.6f, 1e-6f);
+  EXPECT_GT(metal.shininess, dielectric.shininess);
+  EXPECT_EQ(phongFromMetallicRoughness(glm::vec3(1.0f), 0.0f, 0.0f, true).shininess, 2048.0f);
+  EXPECT_EQ(phongFromMetallicRoughness(glm::vec3(1.0f), 0.0f, 1.0f, true).shininess, 1.0f);
+}
+
+TEST(Gltf, BadFilesAreOneClearLine) {
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts quad = texturedQuad();
+  auto expectError = [&](const GltfParts& parts, const std::function<void(std::string&)>& edit,
+                         const std::string& expected) {
+    std::string error = errorOf(dir, parts, edit);
+    EXPECT_NE(error.find(expected), std::string::npos) << error;
+  };
+  // An index past the vertices (the quad's first index, 0, becomes 9).
+  {
+    GltfParts p = quad;
+    p.mesh.indices[2] = 9;
+    expectError(p, {}, "index 2 is 9, past the 4 vertices");
+  }
+  // An accessor that reads past its buffer view, a view past its buffer.
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "\"count\": 4", "\"count\": 400"); },
+      "400 elements at byte 0 need");
+  expectError(
+      quad,
+      [](std::string& j) {
+        replaceOnce(j, "\"byteOffset\": 0, \"byteLength\": 48",
+                    "\"byteOffset\": 0, \"byteLength\": 4800");
+      },
+      "runs past buffer 0");
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "\"POSITION\": 0", "\"POSITION\": 17"); },
+      "accessor 17 does not exist");
+  // The .bin is missing.
+  {
+    GltfParts p = quad;
+    p.bufferUri = "missing.bin";
+    expectError(p, {}, "missing.bin");
+  }
+  // Non-finite numbers, in the JSON and in the buffer.
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "[0.5, 0.25, 1, 1]", "[1e300, 0, 0, 1]"); },
+      "baseColorFactor must be 4 finite numbers");
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "[0.5, 0.25, 1, 1]", "[1e999, 0, 0, 1]"); },
+      "number overflow");
+  {
+    GltfParts p = quad;
+    p.mesh.positions[1].y = std::numeric_limits<float>::quiet_NaN();
+    expectError(p, {}, "element 1 is not a finite number");
+  }
+  {
+    GltfParts p = quad;
+    p.nodes = R"([{"mesh": 0, "translation": [1e200, 0, 0]}])";
+    expectError(p, {}, "translation must be 3 finite numbers");
+  }
+  // Nodes that recurse, or share a child.
+  {
+    GltfParts p = quad;
+    p.nodes = R"([{"children": [1]}, {"children": [0], "mesh": 0}])";
+    expectError(p, {}, "node 0 is its own ancestor");
+    p.nodes = R"([{"children": [2]}, {"children": [2]}, {"mesh": 0}])";
+    p.scenes = R"([{"nodes": [0, 1]}])";
+    expectError(p, {}, "node 2 has two parents");
+    p.nodes = R"([{"children": [5]}])";
+    p.scenes = R"([{"nodes": [0]}])";
+    expectError(p, {}, "node 5 does not exist");
+  }
+  // No scene, a bad default scene, nothing to draw.
+  {
+    GltfParts p = quad;
+    p.scenes = "[]";
+    expectError(p, {}, "no scene");
+    p.scenes = R"([{"nodes": []}])";
+    expectError(p, {}, "no triangles");
+  }
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "\"scene\": 0", "\"scene\": 3"); },
+      "scene 3 is the default");
+  // Textures and images that are not there.
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "{\"source\": 1}", "{\"source\": 8}"); },
+      "texture 1 uses image 8");
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "normals.png", "gone.png"); }, "gone.png");
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "\"material\": 0", "\"material\": 4"); },
+      "material 4 does not exist");
+  // Broken JSON, and JSON nested too deep for any parser's stack.
+  expectError(
+      quad, [](std::string& j) { j.resize(j.size() / 2); }, "bad.gltf");
+  expectError(
+      quad,
+      [](std::string& j) {
+        replaceOnce(
+            j, "\"scene\": 0",
+            "\"x\": " + std::string(100000, '[') + std::string(100000, ']') + ", \"scene\": 0");
+      },
+      "JSON nests deeper than 64 levels");
+  // Wrong types for an attribute.
+  expectError(
+      quad, [](std::string& j) { replaceOnce(j, "\"type\": \"VEC3\"", "\"type\": \"VEC2\""); },
+      "(mesh 0 primitive 0 POSITION): type");
+}
+
+TEST(Gltf, BadGlbContainers) {
+  GltfParts parts{.mesh = createPlane({}), .bufferUri = ""};
+  test::GltfFile f = buildGltf(parts);
+  std::vector<uint8_t> glb = test::glbBytes(f.json, f.bin);
+  auto error = [](std::vector<uint8_t> bytes) {
+    auto model = parseGltf(bytes, "x.glb", ".");
+    return model ? std::string("(loaded)") : model.error().message;
+  };
+  ASSERT_EQ(error(glb), "(loaded)");
+  std::vector<uint8_t> truncated(glb.begin(), glb.begin() + 40);
+  EXPECT_NE(error(truncated).find("header says"), std::string::npos) << error(truncated);
+  std::vector<uint8_t> longJson = glb;
+  longJson[12] = 0xff, longJson[13] = 0xff;
+  EXPECT_NE(error(longJson).find("JSON chunk"), std::string::npos) << error(longJson);
+  std::vector<uint8_t> shortBin(glb.begin(), glb.end() - 8);
+  shortBin[8] = uint8_t(shortBin.size()), shortBin[9] = uint8_t(shortBin.size() >> 8);
+  EXPECT_NE(error(shortBin).find("BIN chunk"), std::string::npos) << error(shortBin);
+  EXPECT_NE(error(std::vector<uint8_t>(glb.begin(), glb.begin() + 10)).find("shorter"),
+            std::string::npos);
+}
+
+// An embedded image whose buffer view lies outside its buffer: tinygltf 2.7 would read past
+// the buffer; our image callback checks first.
+TEST(Gltf, ImageViewPastItsBufferIsRefused) {
+  GltfParts parts{.mesh = createPlane({}), .bufferUri = ""};
+  parts.materials = R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}])";
+  parts.textures = R"([{"source": 0}])";
+  parts.images = R"([{"bufferView": 0, "mimeType": "image/png"}])";
+  test::GltfFile f = buildGltf(parts);
+  replaceOnce(f.json, "\"byteOffset\": 0, \"byteLength\": 48",
+              "\"byteOffset\": 0, \"byteLength\": 100000");
+  auto model = parseGltf(test::glbBytes(f.json, f.bin), "x.glb", ".");
+  ASSERT_FALSE(model);
+  EXPECT_NE(model.error().message.find("runs past its buffer"), std::string::npos)
+      << model.error().message;
+}
+
+TEST(Gltf, CapsAreCheckedBeforeAllocating) {
+  test::TempDir dir;
+  GltfParts parts{.mesh = createSphere({.slices = 8, .stacks = 4})};
+  std::string path = test::writeGltf(dir.path(), "ball", buildGltf(parts));
+  auto model = loadGltf(path, {.maxVertices = 10});
+  ASSERT_FALSE(model);
+  EXPECT_NE(model.error().message.find("more than the 10 allowed"), std::string::npos)
+      << model.error().message;
+  auto small = loadGltf(path, {.maxFileBytes = 100});
+  ASSERT_FALSE(small);
+  EXPECT_NE(small.error().message.find("more than the 100 allowed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadelab
