@@ -155,7 +155,7 @@ Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defa
     mat.texture = texture(m.baseColorImage, true);
     if (m.normalImage >= 0) {
       mat.normalMap = texture(m.normalImage, false);
-      mat.normalStrength = m.normalScale;
+      mat.normalStrength = material.normalStrength * m.normalScale;
       mat.normalDecode = NormalDecode::Exact;
       mat.normalGreenDown = false;  // glTF maps are green-up
       if (mat.shader == "phong") mat.shader = "normalmap";

@@ -656,6 +656,8 @@ Result<GltfModel> parseGltf(std::span<const uint8_t> bytes, const std::string& n
     if (!ctx.failedFile.empty())
       return makeError("{}: cannot read '{}': {}", name, ctx.failedFile, ctx.failure);
     std::string line = firstLine(err.empty() ? warn : err);
+    if (line.starts_with("File not found : "))
+      return makeError("{}: cannot find '{}' (looked in {})", name, line.substr(17), baseDir);
     return makeError("{}: {}", name, line.empty() ? "tinygltf could not parse it" : line);
   }
   auto converted = Converter(model, name, limits).run();

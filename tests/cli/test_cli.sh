@@ -61,6 +61,22 @@ expect_error "list of an unknown scene" "unknown scene 'nope'" list nope
 if [ -f "$tmp/d.png" ] && is_png "$tmp/d.png"; then ok; else bad "render diffuse: $(cat "$tmp/err")"; fi
 expect_success "ppm output" render diffuse -o "$tmp/d.ppm" --size 32x18 --msaa 1
 if [ "$(head -c 2 "$tmp/d.ppm")" = "P6" ]; then ok; else bad "ppm header"; fi
+for model in box.gltf box.glb; do
+  expect_success "render with $model" render normalmap -o "$tmp/box.png" --size 32x18 \
+    --set "mesh=$root/tests/data/gltf/$model"
+  expect_success "trace with $model" trace phong -o "$tmp/box.png" --size 32x18 --spp 1 \
+    --set "mesh=$root/tests/data/gltf/$model"
+done
+cp "$root"/tests/data/gltf/* "$tmp/"
+sed 's/box.bin/nothere.bin/' "$root/tests/data/gltf/box.gltf" >"$tmp/nobin.gltf"
+expect_error "glTF without its .bin" "cannot find 'nothere.bin'" render diffuse -o "$tmp/x.png" \
+  --set "mesh=$tmp/nobin.gltf"
+sed 's/"count": 24/"count": 2400/' "$root/tests/data/gltf/box.gltf" >"$tmp/long.gltf"
+expect_error "glTF accessor past its view" "2400 elements at byte 0 need" render diffuse \
+  -o "$tmp/x.png" --set "mesh=$tmp/long.gltf"
+head -c 100 "$root/tests/data/gltf/box.glb" >"$tmp/cut.glb"
+expect_error "truncated GLB" "GLB: header says" render diffuse -o "$tmp/x.png" \
+  --set "mesh=$tmp/cut.glb"
 expect_success "render with an OBJ mesh" render diffuse -o "$tmp/cube.png" --size 32x18 --set "mesh=$root/tests/data/obj/cube.obj"
 expect_success "--set before the scene name" render --set exposure=2 --set spin=0 diffuse -o "$tmp/s.png" --size 32x18
 expect_success "render --all" render --all -o "$tmp/all" --size 64x36
