@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SHADELAB_ASSERTS "Keep assert() on in optimized builds" OFF)
 option(SHADELAB_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(SHADELAB_TESTS "Build the tests" ON)
+option(SHADELAB_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -39,7 +40,18 @@ if(SHADELAB_SANITIZE)
   target_link_options(shadelab_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(SHADELAB_FUZZ)
+  # Everything of ours gets coverage and the sanitizers; fuzz/ links libFuzzer's main.
+  target_compile_options(shadelab_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(shadelab_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
+if(SHADELAB_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 if(SHADELAB_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -84,13 +84,12 @@ Result<Image8> loadImage8(const std::string& path, int channels, ImageLimits lim
   return decodeImage8(*bytes, path, channels, limits);
 }
 
-Result<ImageF> loadImageF(const std::string& path, int channels, ImageLimits limits) {
-  auto bytes = readFile(path);
-  if (!bytes) return bytes.error();
-  auto c = checkHeader(*bytes, path, channels, 4, limits);
+Result<ImageF> decodeImageF(std::span<const uint8_t> bytes, const std::string& path, int channels,
+                            ImageLimits limits) {
+  auto c = checkHeader(bytes, path, channels, 4, limits);
   if (!c) return c.error();
-  if (!stbi_is_hdr_from_memory(bytes->data(), int(bytes->size()))) {
-    auto image8 = decodeImage8(*bytes, path, channels, limits);
+  if (!stbi_is_hdr_from_memory(bytes.data(), int(bytes.size()))) {
+    auto image8 = decodeImage8(bytes, path, channels, limits);
     if (!image8) return image8.error();
     ImageF image = ImageF::create(image8->width, image8->height, image8->channels);
     for (size_t i = 0; i < image.pixels.size(); ++i) {
@@ -102,11 +101,17 @@ Result<ImageF> loadImageF(const std::string& path, int channels, ImageLimits lim
   }
   int w = 0, h = 0, n = 0;
   std::unique_ptr<float, StbFree> data(
-      stbi_loadf_from_memory(bytes->data(), int(bytes->size()), &w, &h, &n, channels));
+      stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels));
   if (!data) return makeError("{}: cannot decode HDR image: {}", path, stbi_failure_reason());
   ImageF image = ImageF::create(w, h, *c);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size() * sizeof(float));
   return image;
+}
+
+Result<ImageF> loadImageF(const std::string& path, int channels, ImageLimits limits) {
+  auto bytes = readFile(path);
+  if (!bytes) return bytes.error();
+  return decodeImageF(*bytes, path, channels, limits);
 }
 
 std::vector<uint8_t> encodePnm(const Image8& image) {

@@ -22,6 +22,8 @@ Result<Image8> decodeImage8(std::span<const uint8_t> bytes, const std::string& n
                             int channels = 0, ImageLimits limits = {});
 // Radiance HDR as linear float (8-bit files are decoded and converted from sRGB).
 Result<ImageF> loadImageF(const std::string& path, int channels = 0, ImageLimits limits = {});
+Result<ImageF> decodeImageF(std::span<const uint8_t> bytes, const std::string& name,
+                            int channels = 0, ImageLimits limits = {});
 
 // Encodes by the extension: .png, .ppm (3 channels), .pgm (1 channel; others are converted).
 Result<void> saveImage(const Image8& image, const std::string& path);

@@ -16,8 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kMaxIncludeDepth = 16;
-
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -35,7 +33,8 @@ std::string trimmed(const std::string& s) {
 
 class Assembler {
  public:
-  explicit Assembler(std::string root) : root_(std::move(root)) {}
+  Assembler(std::string root, const ShaderFiles& files)
+      : root_(std::move(root)), files_in_(files) {}
 
   Result<ShaderSource> run(const std::string& file) {
     fs::path path = fs::path(root_) / file;
@@ -46,8 +45,15 @@ class Assembler {
  private:
   Result<void> emitFile(const fs::path& path, int depth, bool top) {
     std::string name = path.lexically_normal().string();
-    auto text = readTextFile(name);
+    auto text = files_in_.read(name);
     if (!text) return text.error();
+    if (text->size() > kMaxShaderFileBytes)
+      return makeError("{}: {} bytes, more than the {} a shader file may have", name, text->size(),
+                       kMaxShaderFileBytes);
+    total_ += text->size();
+    if (total_ > kMaxShaderSourceBytes)
+      return makeError("{}: the shader and its includes exceed {} bytes", name,
+                       kMaxShaderSourceBytes);
     auto lines = splitLines(*text);
     size_t first = 0;
     while (first < lines.size() && trimmed(lines[first]).empty()) ++first;
@@ -86,14 +92,13 @@ class Assembler {
         return makeError("{}:{}: includes nest deeper than {} (a cycle?)", name, i + 1,
                          kMaxIncludeDepth);
       fs::path local = path.parent_path() / include, shared = fs::path(root_) / include;
-      std::error_code ec;
-      fs::path found = fs::is_regular_file(local, ec)    ? local
-                       : fs::is_regular_file(shared, ec) ? shared
-                                                         : fs::path();
+      fs::path found = files_in_.exists(local.string())    ? local
+                       : files_in_.exists(shared.string()) ? shared
+                                                           : fs::path();
       if (found.empty())
         return makeError("{}:{}: cannot find include '{}' (looked in {} and {})", name, i + 1,
                          include, path.parent_path().string(), root_);
-      std::string key = fs::weakly_canonical(found, ec).string();
+      std::string key = files_in_.identity(found.string());
       if (std::find(included_.begin(), included_.end(), key) == included_.end()) {
         included_.push_back(key);
         if (auto r = emitFile(found, depth + 1, false); !r) return r;
@@ -104,6 +109,8 @@ class Assembler {
   }
 
   std::string root_;
+  const ShaderFiles& files_in_;
+  size_t total_ = 0;
   std::ostringstream out_;
   std::vector<std::string> files_;
   std::vector<std::string> included_;
@@ -111,8 +118,32 @@ class Assembler {
 
 }  // namespace
 
-Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file) {
-  return Assembler(dir).run(file);
+const ShaderFiles& diskShaderFiles() {
+  static const ShaderFiles files{.exists =
+                                     [](const std::string& path) {
+                                       std::error_code ec;
+                                       return fs::is_regular_file(path, ec);
+                                     },
+                                 .read = [](const std::string& path) -> Result<std::string> {
+                                   std::error_code ec;
+                                   uintmax_t size = fs::file_size(path, ec);
+                                   if (!ec && size > kMaxShaderFileBytes)
+                                     return makeError(
+                                         "{}: {} bytes, more than the {} a shader file may have",
+                                         path, size, kMaxShaderFileBytes);
+                                   return readTextFile(path);
+                                 },
+                                 .identity =
+                                     [](const std::string& path) {
+                                       std::error_code ec;
+                                       return fs::weakly_canonical(path, ec).string();
+                                     }};
+  return files;
+}
+
+Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
+                                      const ShaderFiles& files) {
+  return Assembler(dir, files).run(file);
 }
 
 namespace {

@@ -1,6 +1,7 @@
 // GLSL source assembly: `#include "file"` with `#line` so errors name the right file and line.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,24 @@ struct ShaderSource {
   std::vector<std::string> files;  // files[i] is source-string number i in #line and in logs
 };
 
+// Where the preprocessor reads files from: the disk, or (for tests and the fuzzer) memory.
+struct ShaderFiles {
+  std::function<bool(const std::string& path)> exists;
+  std::function<Result<std::string>(const std::string& path)> read;
+  std::function<std::string(const std::string& path)> identity;  // one name per file
+};
+const ShaderFiles& diskShaderFiles();
+
+// Limits on what one shader may pull in.
+inline constexpr int kMaxIncludeDepth = 16;
+inline constexpr size_t kMaxShaderFileBytes = size_t(1) << 20;
+inline constexpr size_t kMaxShaderSourceBytes = size_t(4) << 20;  // all files together
+
 // Loads `dir/file`, which must start with `#version 330 core`, and splices in every
-// `#include "name"` (relative to the including file, then to `dir`; each file once).
-Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file);
+// `#include "name"` (relative to the including file, then to `dir`; each file once, at most
+// kMaxIncludeDepth deep, each file and the whole within the byte limits above).
+Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
+                                      const ShaderFiles& files = diskShaderFiles());
 
 // Rewrites a driver's compile log so that each "0:12(5): error: ..." (Mesa), "0(12) : error ..."
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Intel) names the file: "dir/x.frag:12: error: ...".
