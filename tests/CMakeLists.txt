@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(unit_tests
+  unit/test_fuzz_replay.cpp
   unit/test_gltf.cpp
   unit/test_golf.cpp
   unit/test_image_io.cpp
@@ -21,7 +22,7 @@ add_executable(unit_tests
   unit/test_tangents.cpp
   unit/test_teapot.cpp
 )
-target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz)
 # stb (its writers) only to make test files in formats shadelab reads but does not write.
 target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_compare shadelab_demos shadelab_gpu PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,87 @@
+// What each fuzz target does with one input, shared with the replay test (unit_tests), which
+// runs every seed and every crash ever found through the same code. Each returns false when an
+// invariant breaks: an index past its vertices, a multi-line error, a wrong pixel count.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+
+#include "base/image_io.h"
+#include "gpu/shader_source.h"
+#include "scene/gltf.h"
+#include "scene/obj.h"
+
+namespace shadelab::fuzz {
+
+inline constexpr const char* kNowhere = "/nonexistent-shadelab-fuzz";
+
+template <class T>
+bool oneLine(const Result<T>& r) {
+  return r || r.error().message.find('\n') == std::string::npos;
+}
+
+inline bool indicesInRange(const Mesh& mesh) {
+  for (uint32_t i : mesh.indices)
+    if (i >= mesh.positions.size()) return false;
+  return true;
+}
+
+inline bool objInput(std::span<const uint8_t> bytes) {
+  std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  auto model = parseObj(text, "fuzz.obj", kNowhere);
+  if (!oneLine(model)) return false;
+  if (model)
+    for (const ObjPart& part : model->parts)
+      if (!indicesInRange(part.mesh)) return false;
+  return true;
+}
+
+inline bool gltfInput(std::span<const uint8_t> bytes) {
+  auto model = parseGltf(bytes, "fuzz.gltf", kNowhere);
+  if (!oneLine(model)) return false;
+  if (model)
+    for (const Mesh& mesh : model->meshes)
+      if (!indicesInRange(mesh) || mesh.normals.size() != mesh.positions.size()) return false;
+  return true;
+}
+
+// Limits small enough that a lying header cannot exhaust the fuzzer's memory.
+inline bool imageInput(std::span<const uint8_t> bytes) {
+  ImageLimits limits{.maxSide = 4096, .maxDecodedBytes = uint64_t(64) << 20};
+  auto image = decodeImage8(bytes, "fuzz", 0, limits);
+  if (!oneLine(image)) return false;
+  if (image && image->pixels.size() !=
+                   size_t(image->width) * size_t(image->height) * size_t(image->channels))
+    return false;
+  auto hdr = decodeImageF(bytes, "fuzz", 3, limits);
+  return oneLine(hdr) &&
+         (!hdr || hdr->pixels.size() == size_t(hdr->width) * size_t(hdr->height) * 3);
+}
+
+// The input split at NUL bytes: s/main.frag, then s/0.glsl, s/1.glsl... which it may include
+// (also as "../s/0.glsl" and the like), in any nesting or cycle.
+inline bool shaderInput(std::span<const uint8_t> bytes) {
+  std::map<std::string, std::string> files;
+  std::string input(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  size_t start = 0;
+  for (int i = -1; start <= input.size() && i < 16; ++i) {
+    size_t end = input.find('\0', start);
+    if (end == std::string::npos) end = input.size();
+    files[i < 0 ? "s/main.frag" : "s/" + std::to_string(i) + ".glsl"] =
+        input.substr(start, end - start);
+    start = end + 1;
+  }
+  ShaderFiles memory{.exists = [&](const std::string& p) { return files.contains(p); },
+                     .read = [&](const std::string& p) -> Result<std::string> {
+                       auto it = files.find(p);
+                       if (it == files.end()) return makeError("{}: no such file", p);
+                       return it->second;
+                     },
+                     .identity = [](const std::string& p) { return p; }};
+  auto source = loadShaderSource("s", "main.frag", memory);
+  return oneLine(source) && (!source || source->text.size() <= 2 * kMaxShaderSourceBytes);
+}
+
+}  // namespace shadelab::fuzz
