@@ -15,19 +15,29 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 
-Result<std::vector<uint8_t>> readFile(const std::string& path) {
+Result<std::vector<uint8_t>> readFile(const std::string& path, uint64_t maxBytes) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError("{}: is a directory, expected a file", path);
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    return makeError("{}: not a regular file (a device or pipe?), expected a file", path);
+  uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > maxBytes)
+    return makeError("{}: {} bytes, more than the {} MiB a file may have", path, size,
+                     maxBytes >> 20);
   std::ifstream in(path, std::ios::binary);
   if (!in) return makeError("{}: cannot open for reading: {}", path, std::strerror(errno));
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-  if (in.bad()) return makeError("{}: read error", path);
+  std::vector<uint8_t> bytes(ec ? 0 : size_t(size));
+  in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  if (in.bad() || size_t(in.gcount()) != bytes.size()) return makeError("{}: read error", path);
+  // The file may have grown since: whatever is left, within the limit.
+  for (char c; bytes.size() <= maxBytes && in.get(c);) bytes.push_back(uint8_t(c));
+  if (bytes.size() > maxBytes)
+    return makeError("{}: more than the {} MiB a file may have", path, maxBytes >> 20);
   return bytes;
 }
 
-Result<std::string> readTextFile(const std::string& path) {
-  auto bytes = readFile(path);
+Result<std::string> readTextFile(const std::string& path, uint64_t maxBytes) {
+  auto bytes = readFile(path, maxBytes);
   if (!bytes) return bytes.error();
   return std::string(bytes->begin(), bytes->end());
 }

@@ -10,8 +10,11 @@
 
 namespace shadelab {
 
-Result<std::vector<uint8_t>> readFile(const std::string& path);
-Result<std::string> readTextFile(const std::string& path);
+// Whole regular files (not devices or pipes, which might never end), at most maxBytes, checked
+// before reading.
+inline constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30;
+Result<std::vector<uint8_t>> readFile(const std::string& path, uint64_t maxBytes = kMaxFileBytes);
+Result<std::string> readTextFile(const std::string& path, uint64_t maxBytes = kMaxFileBytes);
 
 // Writes to a temporary file next to `path`, then renames it into place.
 Result<void> writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes);

@@ -19,6 +19,25 @@ Image8 noiseImage(int w, int h, int c, uint64_t seed) {
   return image;
 }
 
+// Input files are checked before they are read: a device could stream forever, a huge file
+// would be read whole.
+TEST(File, RefusesDevicesAndFilesOverTheLimit) {
+  auto device = readFile("/dev/zero");
+  ASSERT_FALSE(device);
+  EXPECT_NE(device.error().message.find("/dev/zero: not a regular file"), std::string::npos)
+      << device.error().message;
+  test::TempDir dir;
+  std::string path = dir.path("hundred.bin");
+  ASSERT_TRUE(writeFileAtomic(path, std::string(100, 'x')));
+  auto whole = readFile(path);
+  ASSERT_TRUE(whole);
+  EXPECT_EQ(whole->size(), 100u);
+  auto capped = readFile(path, 10);
+  ASSERT_FALSE(capped);
+  EXPECT_NE(capped.error().message.find("100 bytes, more than"), std::string::npos)
+      << capped.error().message;
+}
+
 TEST(ImageIo, PngRoundTripIsExactForEveryChannelCount) {
   test::TempDir dir;
   for (int c = 1; c <= 4; ++c) {
