@@ -44,12 +44,13 @@ class PreScan {
   Result<void> run(std::string_view text) {
     int lineNumber = 0;
     size_t pos = 0;
+    // Lines end at \n, \r\n or a lone \r (old Mac files), as tinyobjloader reads them.
     while (pos <= text.size()) {
-      size_t end = text.find('\n', pos);
+      size_t end = text.find_first_of("\r\n", pos);
       if (end == std::string_view::npos) end = text.size();
       ++lineNumber;
       if (auto r = line(text.substr(pos, end - pos), lineNumber); !r) return r;
-      pos = end + 1;
+      pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     }
     return {};
   }
@@ -270,8 +271,11 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
   std::string warn, err;
   std::istringstream stream{std::string(*text)};
   tinyobj::MaterialFileReader reader(baseDir.empty() ? std::string("./") : baseDir + "/");
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true))
-    return makeError("{}: {}", name, err.empty() ? std::string("cannot parse OBJ") : err);
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true)) {
+    size_t start = err.find_first_not_of(" \r\n"), end = err.find_first_of("\r\n", start);
+    std::string first = start == std::string::npos ? "" : err.substr(start, end - start);
+    return makeError("{}: {}", name, first.empty() ? std::string("cannot parse OBJ") : first);
+  }
 
   ObjModel model;
   auto mats = convertMaterials(materials, baseDir);

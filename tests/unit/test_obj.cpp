@@ -129,3 +129,22 @@ TEST(ObjBadInput, MissingTextureNamesTheMaterial) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Found by scripts/fuzz obj: a lone \r ends a line for tinyobjloader, so it must for the
+// pre-scan too, or a face line hides from it behind "@\r" (and tinyobjloader's own error
+// ended in a newline: two lines on stderr).
+TEST(Obj, LoneCarriageReturnsEndLines) {
+  auto model = parseObj("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r", "mac.obj", ".");
+  ASSERT_TRUE(model) << model.error().message;
+  ASSERT_EQ(model->parts.size(), 1u);
+  EXPECT_EQ(model->parts[0].mesh.triangleCount(), 1u);
+  auto bad = parseObj("@\rf @", "cr.obj", ".");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "cr.obj:2: '@' is not a vertex index");
+}
+
+}  // namespace
+}  // namespace shadelab
