@@ -73,14 +73,7 @@ inline bool shaderInput(std::span<const uint8_t> bytes) {
         input.substr(start, end - start);
     start = end + 1;
   }
-  ShaderFiles memory{.exists = [&](const std::string& p) { return files.contains(p); },
-                     .read = [&](const std::string& p) -> Result<std::string> {
-                       auto it = files.find(p);
-                       if (it == files.end()) return makeError("{}: no such file", p);
-                       return it->second;
-                     },
-                     .identity = [](const std::string& p) { return p; }};
-  auto source = loadShaderSource("s", "main.frag", memory);
+  auto source = loadShaderSource("s", "main.frag", memoryShaderFiles(files));
   return oneLine(source) && (!source || source->text.size() <= 2 * kMaxShaderSourceBytes);
 }
 

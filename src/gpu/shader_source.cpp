@@ -141,6 +141,16 @@ const ShaderFiles& diskShaderFiles() {
   return files;
 }
 
+ShaderFiles memoryShaderFiles(const std::map<std::string, std::string>& files) {
+  return {.exists = [&files](const std::string& path) { return files.contains(path); },
+          .read = [&files](const std::string& path) -> Result<std::string> {
+            auto it = files.find(path);
+            if (it == files.end()) return makeError("{}: no such file", path);
+            return it->second;
+          },
+          .identity = [](const std::string& path) { return path; }};
+}
+
 Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
                                       const ShaderFiles& files) {
   return Assembler(dir, files).run(file);

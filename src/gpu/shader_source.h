@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct ShaderFiles {
   std::function<std::string(const std::string& path)> identity;  // one name per file
 };
 const ShaderFiles& diskShaderFiles();
+// Files held in memory, by path ("dir/name"); `files` must outlive the result.
+ShaderFiles memoryShaderFiles(const std::map<std::string, std::string>& files);
 
 // Limits on what one shader may pull in.
 inline constexpr int kMaxIncludeDepth = 16;

@@ -98,33 +98,23 @@ TEST_F(ShaderSourceTest, VersionInsideAnIncludeIsAnError) {
 }
 
 // The preprocessor on files held in memory (as the fuzzer feeds it): nesting and sizes bounded.
-ShaderFiles memoryFiles(const std::map<std::string, std::string>& files) {
-  return {.exists = [&files](const std::string& p) { return files.contains(p); },
-          .read = [&files](const std::string& p) -> Result<std::string> {
-            auto it = files.find(p);
-            if (it == files.end()) return makeError("{}: no such file", p);
-            return it->second;
-          },
-          .identity = [](const std::string& p) { return p; }};
-}
-
 TEST(ShaderSourceMemory, DeepChainsAndHugeFilesAreRefused) {
   std::map<std::string, std::string> files{{"m/main.frag", "#version 330 core\n#include \"f0\"\n"}};
   for (int i = 0; i < 40; ++i)
     files[fmt::format("m/f{}", i)] = fmt::format("// {}\n#include \"f{}\"\n", i, i + 1);
   files["m/f40"] = "void f() {}\n";
-  auto deep = loadShaderSource("m", "main.frag", memoryFiles(files));
+  auto deep = loadShaderSource("m", "main.frag", memoryShaderFiles(files));
   ASSERT_FALSE(deep);
   EXPECT_NE(deep.error().message.find("includes nest deeper than 16"), std::string::npos)
       << deep.error().message;
 
   files["m/f3"] = "#include \"f40\"\n";  // now 4 deep: fine
-  auto shallow = loadShaderSource("m", "main.frag", memoryFiles(files));
+  auto shallow = loadShaderSource("m", "main.frag", memoryShaderFiles(files));
   ASSERT_TRUE(shallow) << shallow.error().message;
   EXPECT_NE(shallow->text.find("void f() {}"), std::string::npos);
 
   files["m/f40"] = std::string(kMaxShaderFileBytes + 1, ' ');
-  auto huge = loadShaderSource("m", "main.frag", memoryFiles(files));
+  auto huge = loadShaderSource("m", "main.frag", memoryShaderFiles(files));
   ASSERT_FALSE(huge);
   EXPECT_NE(huge.error().message.find("m/f40: "), std::string::npos) << huge.error().message;
 }
