@@ -1,6 +1,8 @@
 # libFuzzer targets (clang only: cmake -DCMAKE_CXX_COMPILER=clang++-14 -DSHADELAB_FUZZ=ON).
 # scripts/fuzz builds and runs them.
-add_library(shadelab_fuzz_third_party STATIC impl_stb.cpp impl_tinygltf.cpp impl_tinyobj.cpp)
+# An object library: its definitions go into every fuzz binary and win over the packages' shared
+# libraries (a static archive would be searched too early and lose to them).
+add_library(shadelab_fuzz_third_party OBJECT impl_stb.cpp impl_tinygltf.cpp impl_tinyobj.cpp)
 target_link_libraries(shadelab_fuzz_third_party PRIVATE PkgConfig::STB PkgConfig::TINYGLTF
   tinyobjloader::tinyobjloader)
 # AddressSanitizer and coverage inside the packages' code too (UBSan there would stop at their

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -19,6 +20,18 @@ struct Error {
 template <class... Args>
 Error makeError(fmt::format_string<Args...> format, Args&&... args) {
   return Error{fmt::format(format, std::forward<Args>(args)...)};
+}
+
+// Text from a file or a library, made safe for a one-line message: control characters (a
+// newline in a chunk name, an escape sequence in a file name) become \xNN.
+inline std::string printable(std::string_view text) {
+  std::string out;
+  for (unsigned char c : text)
+    if (c < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += char(c);
+  return out;
 }
 
 // Either a value or an Error; never a half-built value.

@@ -52,7 +52,7 @@ Result<int> checkHeader(std::span<const uint8_t> bytes, const std::string& name,
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
     return makeError("{}: not a readable image ({}); expected PNG, JPG, BMP, TGA or HDR", name,
-                     stbi_failure_reason());
+                     printable(stbi_failure_reason()));
   if (auto r = checkSize(uint64_t(std::max(w, 0)), uint64_t(std::max(h, 0)), name, limits); !r)
     return r.error();
   int c = channels ? channels : n;
@@ -72,7 +72,8 @@ Result<Image8> decodeImage8(std::span<const uint8_t> bytes, const std::string& n
   int w = 0, h = 0, n = 0;
   std::unique_ptr<uint8_t, StbFree> data(
       stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels));
-  if (!data) return makeError("{}: cannot decode image: {}", name, stbi_failure_reason());
+  if (!data)
+    return makeError("{}: cannot decode image: {}", name, printable(stbi_failure_reason()));
   Image8 image = Image8::create(w, h, *c);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size());
   return image;
@@ -102,7 +103,8 @@ Result<ImageF> decodeImageF(std::span<const uint8_t> bytes, const std::string& p
   int w = 0, h = 0, n = 0;
   std::unique_ptr<float, StbFree> data(
       stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels));
-  if (!data) return makeError("{}: cannot decode HDR image: {}", path, stbi_failure_reason());
+  if (!data)
+    return makeError("{}: cannot decode HDR image: {}", path, printable(stbi_failure_reason()));
   ImageF image = ImageF::create(w, h, *c);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size() * sizeof(float));
   return image;

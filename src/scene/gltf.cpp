@@ -160,7 +160,7 @@ std::string firstLine(const std::string& text) {
   size_t a = text.find_first_not_of(" \n\r\t");
   if (a == std::string::npos) return "";
   size_t b = text.find_first_of("\r\n", a);
-  return text.substr(a, b == std::string::npos ? std::string::npos : b - a);
+  return printable(text.substr(a, b == std::string::npos ? std::string::npos : b - a));
 }
 
 // Finite as the floats we keep: 1e300 is a finite double but an infinite float.
@@ -249,7 +249,7 @@ class Converter {
           fmt::format("{}: image {}{}", name_, i,
                       m_.images[i].uri.empty() || m_.images[i].uri.starts_with("data:")
                           ? ""
-                          : fmt::format(" ({})", m_.images[i].uri));
+                          : fmt::format(" ({})", printable(m_.images[i].uri)));
     for (size_t i = 0; i < m_.materials.size(); ++i)
       if (auto r = material(int(i)); !r) return r.error();
     state_.assign(m_.nodes.size(), 0);
@@ -285,7 +285,7 @@ class Converter {
       const tinygltf::Image& image = m_.images[size_t(source)];
       if (image.image.empty())
         return fail("{}: image {}{} has no data (a missing or unreadable file?)", where, source,
-                    image.uri.empty() ? "" : fmt::format(" ('{}')", image.uri));
+                    image.uri.empty() ? "" : fmt::format(" ('{}')", printable(image.uri)));
       auto decoded = decodeImage8(image.image, out_.imageNames[size_t(source)]);
       if (!decoded) return Error{decoded.error().message};
       out_.images[size_t(source)] = std::move(*decoded);
@@ -654,7 +654,8 @@ Result<GltfModel> parseGltf(std::span<const uint8_t> bytes, const std::string& n
   }
   if (!ok) {
     if (!ctx.failedFile.empty())
-      return makeError("{}: cannot read '{}': {}", name, ctx.failedFile, ctx.failure);
+      return makeError("{}: cannot read '{}': {}", name, printable(ctx.failedFile),
+                       printable(ctx.failure));
     std::string line = firstLine(err.empty() ? warn : err);
     if (line.starts_with("File not found : "))
       return makeError("{}: cannot find '{}' (looked in {})", name, line.substr(17), baseDir);

@@ -63,7 +63,7 @@ class PreScan {
     if (key == "v" || key == "vt" || key == "vn") {
       size_t need = key == "vt" ? 1 : 3;
       if (words.size() < need + 1)
-        return makeError("{}:{}: '{}' needs {} numbers, found {}", name_, n, key, need,
+        return makeError("{}:{}: '{}' needs {} numbers, found {}", name_, n, printable(key), need,
                          words.size() - 1);
       for (size_t i = 1; i < words.size(); ++i)
         if (auto r = finite(words[i], n); !r) return r;
@@ -77,7 +77,7 @@ class PreScan {
         std::error_code ec;
         if (!fs::is_regular_file(p, ec))
           return makeError("{}:{}: material library '{}' not found (looked for {})", name_, n,
-                           words[i], p.string());
+                           printable(words[i]), printable(p.string()));
       }
     }
     return {};
@@ -89,9 +89,9 @@ class PreScan {
     errno = 0;
     double v = std::strtod(s.c_str(), &end);
     if (end == s.c_str() || *end != '\0')
-      return makeError("{}:{}: '{}' is not a number", name_, n, word);
+      return makeError("{}:{}: '{}' is not a number", name_, n, printable(word));
     if (!std::isfinite(v) || errno == ERANGE || std::abs(v) > 3.4e38)
-      return makeError("{}:{}: '{}' is not a finite 32-bit number", name_, n, word);
+      return makeError("{}:{}: '{}' is not a finite 32-bit number", name_, n, printable(word));
     return {};
   }
 
@@ -111,7 +111,7 @@ class PreScan {
         return makeError("{}:{}: {} index {} overflows a 32-bit integer", name_, n, what[slot],
                          part);
       if (ec != std::errc() || ptr != part.data() + part.size())
-        return makeError("{}:{}: '{}' is not a {} index", name_, n, part, what[slot]);
+        return makeError("{}:{}: '{}' is not a {} index", name_, n, printable(part), what[slot]);
       if (idx == 0)
         return makeError("{}:{}: {} index 0 is invalid (OBJ indices start at 1)", name_, n,
                          what[slot]);
@@ -190,7 +190,7 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
     glm::vec3 ks(m.specular[0], m.specular[1], m.specular[2]);
     for (float v : {mat.diffuse.x, mat.diffuse.y, mat.diffuse.z, ks.x, ks.y, ks.z, m.shininess})
       if (!std::isfinite(v))
-        return makeError("material '{}': Kd, Ks and Ns must be finite numbers", m.name);
+        return makeError("material '{}': Kd, Ks and Ns must be finite numbers", printable(m.name));
     if (ks != glm::vec3(0.0f)) {  // tinyobjloader reads a missing Ks as 0: keep the scene's
       mat.specular = ks;
       mat.shininess = std::max(m.shininess, 1.0f);
@@ -198,13 +198,15 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
     if (!m.diffuse_texname.empty()) {
       mat.texturePath = (fs::path(baseDir) / m.diffuse_texname).string();
       auto image = loadImage8(mat.texturePath);
-      if (!image) return makeError("material '{}': map_Kd: {}", m.name, image.error().message);
+      if (!image)
+        return makeError("material '{}': map_Kd: {}", printable(m.name), image.error().message);
       mat.texture = std::move(*image);
     }
     if (!m.normal_texname.empty()) {
       mat.normalMapPath = (fs::path(baseDir) / m.normal_texname).string();
       auto image = loadImage8(mat.normalMapPath);
-      if (!image) return makeError("material '{}': norm: {}", m.name, image.error().message);
+      if (!image)
+        return makeError("material '{}': norm: {}", printable(m.name), image.error().message);
       mat.normalMap = std::move(*image);
     }
     out.push_back(std::move(mat));
@@ -274,7 +276,8 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true)) {
     size_t start = err.find_first_not_of(" \r\n"), end = err.find_first_of("\r\n", start);
     std::string first = start == std::string::npos ? "" : err.substr(start, end - start);
-    return makeError("{}: {}", name, first.empty() ? std::string("cannot parse OBJ") : first);
+    return makeError("{}: {}", name,
+                     first.empty() ? std::string("cannot parse OBJ") : printable(first));
   }
 
   ObjModel model;

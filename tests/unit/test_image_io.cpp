@@ -38,6 +38,19 @@ TEST(File, RefusesDevicesAndFilesOverTheLimit) {
       << capped.error().message;
 }
 
+// Found by scripts/fuzz image: stb_image names an unknown PNG chunk by its four bytes, here
+// "\n1 1": the message must stay one line.
+TEST(ImageIo, LibraryMessagesStayOneLine) {
+  auto bytes = readFile(test::dataPath("fuzz/image/png-chunk-name-with-newline.png"));
+  ASSERT_TRUE(bytes);
+  auto image = decodeImage8(*bytes, "chunk.png");
+  ASSERT_FALSE(image);
+  EXPECT_EQ(image.error().message.find('\n'), std::string::npos) << image.error().message;
+  EXPECT_NE(image.error().message.find("\\x0a1 1 PNG chunk not known"), std::string::npos)
+      << image.error().message;
+  EXPECT_EQ(printable("a\x1b[31mb\x7f"), "a\\x1b[31mb\\x7f");
+}
+
 TEST(ImageIo, PngRoundTripIsExactForEveryChannelCount) {
   test::TempDir dir;
   for (int c = 1; c <= 4; ++c) {
