@@ -3,6 +3,7 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstring>
 #include <memory>
@@ -56,7 +57,10 @@ Result<int> checkHeader(std::span<const uint8_t> bytes, const std::string& name,
   if (auto r = checkSize(uint64_t(std::max(w, 0)), uint64_t(std::max(h, 0)), name, limits); !r)
     return r.error();
   int c = channels ? channels : n;
-  uint64_t decoded = uint64_t(w) * uint64_t(h) * uint64_t(c) * uint64_t(bytesPerChannel);
+  // stb decodes 16-bit files at 16 bits first, in the file's channel count.
+  int wide = stbi_is_16_bit_from_memory(bytes.data(), int(bytes.size())) ? 2 : 1;
+  uint64_t decoded = uint64_t(w) * uint64_t(h) * uint64_t(std::max({c, n, 1})) *
+                     uint64_t(std::max(bytesPerChannel, wide));
   if (decoded > limits.maxDecodedBytes)
     return makeError("{}: image would decode to {} MiB, more than the {} MiB limit", name,
                      decoded >> 20, limits.maxDecodedBytes >> 20);
@@ -69,14 +73,17 @@ Result<Image8> decodeImage8(std::span<const uint8_t> bytes, const std::string& n
                             ImageLimits limits) {
   auto c = checkHeader(bytes, name, channels, 1, limits);
   if (!c) return c.error();
+  // stb decodes in the file's own channel count (0) and we convert: stb's own conversion inside
+  // its loaders overflowed the heap on a 16-bit PNM (found by scripts/fuzz image).
   int w = 0, h = 0, n = 0;
   std::unique_ptr<uint8_t, StbFree> data(
-      stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels));
+      stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 0));
   if (!data)
     return makeError("{}: cannot decode image: {}", name, printable(stbi_failure_reason()));
-  Image8 image = Image8::create(w, h, *c);
+  if (n < 1 || n > 4) return makeError("{}: {} channels, expected 1 to 4", name, n);
+  Image8 image = Image8::create(w, h, n);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size());
-  return image;
+  return channels ? convertChannels(image, channels) : image;
 }
 
 Result<Image8> loadImage8(const std::string& path, int channels, ImageLimits limits) {
@@ -102,11 +109,29 @@ Result<ImageF> decodeImageF(std::span<const uint8_t> bytes, const std::string& p
   }
   int w = 0, h = 0, n = 0;
   std::unique_ptr<float, StbFree> data(
-      stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels));
+      stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 0));
   if (!data)
     return makeError("{}: cannot decode HDR image: {}", path, printable(stbi_failure_reason()));
+  if (n < 1 || n > 4) return makeError("{}: {} channels, expected 1 to 4", path, n);
+  ImageF file = ImageF::create(w, h, n);
+  std::memcpy(file.pixels.data(), data.get(), file.pixels.size() * sizeof(float));
+  if (!channels || channels == n) return file;
+  // As convertChannels does for 8-bit images: luma, repeated gray, opaque alpha.
   ImageF image = ImageF::create(w, h, *c);
-  std::memcpy(image.pixels.data(), data.get(), image.pixels.size() * sizeof(float));
+  bool color = n >= 3, alpha = n == 2 || n == 4;
+  for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
+    const float* s = &file.pixels[i * size_t(n)];
+    float* d = &image.pixels[i * size_t(*c)];
+    float gray = color ? 0.2126f * s[0] + 0.7152f * s[1] + 0.0722f * s[2] : s[0];
+    float a = alpha ? s[n - 1] : 1.0f;
+    if (*c <= 2) {
+      d[0] = gray;
+      if (*c == 2) d[1] = a;
+    } else {
+      for (int k = 0; k < 3; ++k) d[k] = color ? s[k] : s[0];
+      if (*c == 4) d[3] = a;
+    }
+  }
   return image;
 }
 
