@@ -51,6 +51,18 @@ TEST(ImageIo, LibraryMessagesStayOneLine) {
   EXPECT_EQ(printable("a\x1b[31mb\x7f"), "a\\x1b[31mb\\x7f");
 }
 
+// Found by scripts/fuzz image: stb_image's own channel conversion of a 16-bit PNM read past
+// its buffer; we decode in the file's channels and convert ourselves.
+TEST(ImageIo, SixteenBitPnmConvertsChannels) {
+  std::string pgm = "P5\n2 1\n65535\n";
+  pgm += std::string("\xff\xff\x00\x00", 4);
+  auto image = decodeImage8(std::span(reinterpret_cast<const uint8_t*>(pgm.data()), pgm.size()),
+                            "wide.pgm", 3);
+  ASSERT_TRUE(image) << image.error().message;
+  EXPECT_EQ(image->channels, 3);
+  EXPECT_EQ(image->pixels, (std::vector<uint8_t>{255, 255, 255, 0, 0, 0}));
+}
+
 TEST(ImageIo, PngRoundTripIsExactForEveryChannelCount) {
   test::TempDir dir;
   for (int c = 1; c <= 4; ++c) {
