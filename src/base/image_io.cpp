@@ -34,6 +34,25 @@ bool peekPngSize(std::span<const uint8_t> b, uint32_t& w, uint32_t& h) {
   return true;
 }
 
+// Every PNG chunk must lie inside the file: stb_image grows its buffer to what an IDAT chunk
+// claims before reading it (a 100-byte file asked for 2 GiB; found by scripts/fuzz image).
+Result<void> checkPngChunks(std::span<const uint8_t> b, const std::string& name) {
+  auto be32 = [&](size_t i) {
+    return uint32_t(b[i]) << 24 | uint32_t(b[i + 1]) << 16 | uint32_t(b[i + 2]) << 8 | b[i + 3];
+  };
+  size_t at = 8;
+  while (at + 8 <= b.size()) {
+    uint64_t length = be32(at);
+    std::string type = printable(std::string_view(reinterpret_cast<const char*>(&b[at + 4]), 4));
+    if (at + 12 + length > b.size())
+      return makeError("{}: PNG chunk '{}' at byte {} claims {} bytes, past the end of the file",
+                       name, type, at, length);
+    if (type == "IEND") break;
+    at += 12 + length;
+  }
+  return {};
+}
+
 Result<void> checkSize(uint64_t w, uint64_t h, const std::string& name, const ImageLimits& limits) {
   if (w == 0 || h == 0) return makeError("{}: image has zero size ({}x{})", name, w, h);
   if (w > uint64_t(limits.maxSide) || h > uint64_t(limits.maxSide))
@@ -48,8 +67,10 @@ Result<int> checkHeader(std::span<const uint8_t> bytes, const std::string& name,
   if (bytes.empty()) return makeError("{}: file is empty, expected an image", name);
   if (bytes.size() > size_t(INT_MAX)) return makeError("{}: file is too large", name);
   uint32_t pw = 0, ph = 0;
-  if (peekPngSize(bytes, pw, ph))
+  if (peekPngSize(bytes, pw, ph)) {
     if (auto r = checkSize(pw, ph, name, limits); !r) return r.error();
+    if (auto r = checkPngChunks(bytes, name); !r) return r.error();
+  }
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
     return makeError("{}: not a readable image ({}); expected PNG, JPG, BMP, TGA or HDR", name,

@@ -41,9 +41,10 @@ TEST(File, RefusesDevicesAndFilesOverTheLimit) {
 // Found by scripts/fuzz image: stb_image names an unknown PNG chunk by its four bytes, here
 // "\n1 1": the message must stay one line.
 TEST(ImageIo, LibraryMessagesStayOneLine) {
-  auto bytes = readFile(test::dataPath("fuzz/image/png-chunk-name-with-newline.png"));
-  ASSERT_TRUE(bytes);
-  auto image = decodeImage8(*bytes, "chunk.png");
+  std::vector<uint8_t> bytes = encodePng(Image8::create(1, 1, 3, 9));
+  const uint8_t chunk[12] = {0, 0, 0, 0, '\n', '1', ' ', '1', 0, 0, 0, 0};  // empty, any CRC
+  bytes.insert(bytes.begin() + 33, chunk, chunk + 12);                      // after IHDR
+  auto image = decodeImage8(bytes, "chunk.png");
   ASSERT_FALSE(image);
   EXPECT_EQ(image.error().message.find('\n'), std::string::npos) << image.error().message;
   EXPECT_NE(image.error().message.find("\\x0a1 1 PNG chunk not known"), std::string::npos)
@@ -61,6 +62,18 @@ TEST(ImageIo, SixteenBitPnmConvertsChannels) {
   ASSERT_TRUE(image) << image.error().message;
   EXPECT_EQ(image->channels, 3);
   EXPECT_EQ(image->pixels, (std::vector<uint8_t>{255, 255, 255, 0, 0, 0}));
+}
+
+// Found by scripts/fuzz image: stb_image sized its buffer by what an IDAT chunk claims, 2 GiB
+// for a 100-byte file. Chunks must lie inside the file.
+TEST(ImageIo, PngChunksMustFitTheFile) {
+  auto bytes = readFile(test::dataPath("fuzz/image/png-idat-longer-than-the-file.png"));
+  ASSERT_TRUE(bytes);
+  auto image = decodeImage8(*bytes, "long.png");
+  ASSERT_FALSE(image);
+  EXPECT_NE(image.error().message.find("PNG chunk 'IDAT' at byte 152 claims 1417150957 bytes"),
+            std::string::npos)
+      << image.error().message;
 }
 
 TEST(ImageIo, PngRoundTripIsExactForEveryChannelCount) {
