@@ -3,23 +3,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "base/color.h"
 
 namespace shadelab {
 
-Image8 convertChannels(const Image8& image, int channels) {
+namespace {
+
+// Gray = Rec. 709 luma of the encoded values (as video does); a missing alpha is opaque.
+template <class T>
+ImageT<T> convertChannelsT(const ImageT<T>& image, int channels, T opaque) {
   if (image.channels == channels) return image;
-  Image8 out = Image8::create(image.width, image.height, channels);
+  ImageT<T> out = ImageT<T>::create(image.width, image.height, channels);
+  bool srcColor = image.channels >= 3, srcAlpha = image.channels == 2 || image.channels == 4;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const uint8_t* s = image.at(x, y);
-      uint8_t* d = out.at(x, y);
-      bool srcColor = image.channels >= 3, srcAlpha = image.channels == 2 || image.channels == 4;
-      // Color to gray by Rec. 709 luma weights, on the encoded values as video does.
-      uint8_t gray =
-          srcColor ? uint8_t(std::lround(0.2126f * s[0] + 0.7152f * s[1] + 0.0722f * s[2])) : s[0];
-      uint8_t alpha = srcAlpha ? s[image.channels - 1] : 255;
+      const T* s = image.at(x, y);
+      T* d = out.at(x, y);
+      float luma = 0.2126f * float(s[0]) + 0.7152f * float(s[1 % image.channels]) +
+                   0.0722f * float(s[2 % image.channels]);
+      T gray = !srcColor ? s[0] : std::is_integral_v<T> ? T(std::lround(luma)) : T(luma);
+      T alpha = srcAlpha ? s[image.channels - 1] : opaque;
       switch (channels) {
         case 1:
           d[0] = gray;
@@ -34,6 +39,16 @@ Image8 convertChannels(const Image8& image, int channels) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+Image8 convertChannels(const Image8& image, int channels) {
+  return convertChannelsT<uint8_t>(image, channels, 255);
+}
+
+ImageF convertChannels(const ImageF& image, int channels) {
+  return convertChannelsT<float>(image, channels, 1.0f);
 }
 
 void blit(const Image8& src, Image8& dst, int x0, int y0) {

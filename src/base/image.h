@@ -49,6 +49,7 @@ void flipVertical(ImageT<T>& image) {
 // Converts between gray (1), gray + alpha (2), RGB (3) and RGBA (4): color to gray by luma,
 // gray to color by repeating it, a missing alpha becomes opaque.
 Image8 convertChannels(const Image8& image, int channels);
+ImageF convertChannels(const ImageF& image, int channels);  // alpha 1 where there was none
 
 // Copies a rectangle of `src` into `dst` at (x, y); both must have the same channel count.
 void blit(const Image8& src, Image8& dst, int x, int y);

@@ -136,24 +136,7 @@ Result<ImageF> decodeImageF(std::span<const uint8_t> bytes, const std::string& p
   if (n < 1 || n > 4) return makeError("{}: {} channels, expected 1 to 4", path, n);
   ImageF file = ImageF::create(w, h, n);
   std::memcpy(file.pixels.data(), data.get(), file.pixels.size() * sizeof(float));
-  if (!channels || channels == n) return file;
-  // As convertChannels does for 8-bit images: luma, repeated gray, opaque alpha.
-  ImageF image = ImageF::create(w, h, *c);
-  bool color = n >= 3, alpha = n == 2 || n == 4;
-  for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
-    const float* s = &file.pixels[i * size_t(n)];
-    float* d = &image.pixels[i * size_t(*c)];
-    float gray = color ? 0.2126f * s[0] + 0.7152f * s[1] + 0.0722f * s[2] : s[0];
-    float a = alpha ? s[n - 1] : 1.0f;
-    if (*c <= 2) {
-      d[0] = gray;
-      if (*c == 2) d[1] = a;
-    } else {
-      for (int k = 0; k < 3; ++k) d[k] = color ? s[k] : s[0];
-      if (*c == 4) d[3] = a;
-    }
-  }
-  return image;
+  return channels ? convertChannels(file, channels) : file;
 }
 
 Result<ImageF> loadImageF(const std::string& path, int channels, ImageLimits limits) {

@@ -442,7 +442,7 @@ class Converter {
   }
 
   Result<void> primitive(const tinygltf::Primitive& p, const std::string& what, Node& parent,
-                         int meshIndex, int primIndex) {
+                         int primIndex) {
     if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) {
       out_.warnings.push_back(
           fmt::format("{}: {}: mode {} skipped (only triangles are drawn)", name_, what, p.mode));
@@ -546,7 +546,6 @@ class Converter {
     parent.add({.name = fmt::format("{}/{}", parent.name, primIndex),
                 .mesh = int(out_.meshes.size()) - 1,
                 .material = p.material});
-    (void)meshIndex;
     return {};
   }
 
@@ -598,7 +597,7 @@ class Converter {
       const tinygltf::Mesh& mesh = m_.meshes[size_t(n.mesh)];
       for (size_t p = 0; p < mesh.primitives.size(); ++p)
         if (auto r = primitive(mesh.primitives[p], fmt::format("mesh {} primitive {}", n.mesh, p),
-                               out, n.mesh, int(p));
+                               out, int(p));
             !r)
           return r.error();
     }
