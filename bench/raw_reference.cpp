@@ -2,8 +2,7 @@
 // frame time against (`shadelab bench --vs-raw`).
 #include "raw_reference.h"
 
-#include <time.h>
-
+#include "app/bench_stats.h"
 #include "base/image.h"
 
 #include <algorithm>
@@ -113,12 +112,6 @@ GLuint texture(const Image8& image, bool srgb, float anisotropy, bool mipmaps) {
   if (mipmaps && anisotropy > 1.0f)
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
   return id;
-}
-
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 // The uniforms a lit program reads, looked up once.

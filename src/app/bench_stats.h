@@ -1,6 +1,8 @@
 // Summaries of timing samples: median and spread, robust to the odd slow frame.
 #pragma once
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -21,6 +23,14 @@ inline Spread summarize(std::vector<double> v) {
     return v[lo] + (v[hi] - v[lo]) * (i - double(lo));
   };
   return {at(0.5), at(0.1), at(0.9), v.front(), v.back()};
+}
+
+// This thread's CPU time in ms: our code and whatever the driver does on the calling thread
+// (llvmpipe shades vertices and bins there, and rasterizes on its own threads).
+inline double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 }  // namespace shadelab

@@ -29,14 +29,6 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// This thread's CPU time: our code and the driver's work on the calling thread (llvmpipe runs
-// vertex shading and binning there, rasterization on its own threads).
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-}
-
 double peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -119,25 +119,18 @@ class Assembler {
 }  // namespace
 
 const ShaderFiles& diskShaderFiles() {
-  static const ShaderFiles files{.exists =
-                                     [](const std::string& path) {
-                                       std::error_code ec;
-                                       return fs::is_regular_file(path, ec);
-                                     },
-                                 .read = [](const std::string& path) -> Result<std::string> {
-                                   std::error_code ec;
-                                   uintmax_t size = fs::file_size(path, ec);
-                                   if (!ec && size > kMaxShaderFileBytes)
-                                     return makeError(
-                                         "{}: {} bytes, more than the {} a shader file may have",
-                                         path, size, kMaxShaderFileBytes);
-                                   return readTextFile(path);
-                                 },
-                                 .identity =
-                                     [](const std::string& path) {
-                                       std::error_code ec;
-                                       return fs::weakly_canonical(path, ec).string();
-                                     }};
+  static const ShaderFiles files{
+      .exists =
+          [](const std::string& path) {
+            std::error_code ec;
+            return fs::is_regular_file(path, ec);
+          },
+      .read = [](const std::string& path) { return readTextFile(path, kMaxShaderFileBytes); },
+      .identity =
+          [](const std::string& path) {
+            std::error_code ec;
+            return fs::weakly_canonical(path, ec).string();
+          }};
   return files;
 }
 

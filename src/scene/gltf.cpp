@@ -85,7 +85,7 @@ Result<std::string_view> glbJson(std::span<const uint8_t> bytes) {
 // tinygltf's file access, through us: sizes capped, never a write, the failure remembered.
 struct LoadContext {
   const GltfLimits* limits;
-  std::string failedFile, failure;
+  std::string failure;  // the first file that could not be read, and why
   tinygltf::Model* model;
 };
 
@@ -101,23 +101,13 @@ std::string expandFilePath(const std::string& path, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
   auto* ctx = static_cast<LoadContext*>(user);
-  std::error_code ec;
-  uint64_t size = fs::file_size(path, ec);
-  std::string why;
-  if (ec)
-    why = ec.message();
-  else if (size > ctx->limits->maxFileBytes)
-    why = fmt::format("{} bytes, more than the {} allowed", size, ctx->limits->maxFileBytes);
-  if (why.empty()) {
-    auto bytes = readFile(path);
-    if (bytes) {
-      out->assign(bytes->begin(), bytes->end());
-      return true;
-    }
-    why = bytes.error().message;
+  auto bytes = readFile(path, ctx->limits->maxFileBytes);  // regular files only, size capped
+  if (bytes) {
+    out->assign(bytes->begin(), bytes->end());
+    return true;
   }
-  if (ctx->failedFile.empty()) ctx->failedFile = path, ctx->failure = why;
-  if (err) *err = why;
+  if (ctx->failure.empty()) ctx->failure = bytes.error().message;  // names the file
+  if (err) *err = bytes.error().message;
   return false;
 }
 
@@ -652,9 +642,7 @@ Result<GltfModel> parseGltf(std::span<const uint8_t> bytes, const std::string& n
     return makeError("{}: malformed glTF: {}", name, firstLine(e.what()));
   }
   if (!ok) {
-    if (!ctx.failedFile.empty())
-      return makeError("{}: cannot read '{}': {}", name, printable(ctx.failedFile),
-                       printable(ctx.failure));
+    if (!ctx.failure.empty()) return makeError("{}: {}", name, printable(ctx.failure));
     std::string line = firstLine(err.empty() ? warn : err);
     if (line.starts_with("File not found : "))
       return makeError("{}: cannot find '{}' (looked in {})", name, line.substr(17), baseDir);
