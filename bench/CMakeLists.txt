@@ -1,3 +1,8 @@
+# The raw-GL twin of our pipeline, a library of its own below app/ (`bench --vs-raw`).
+add_library(shadelab_bench STATIC raw_reference.cpp)
+target_include_directories(shadelab_bench PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(shadelab_bench PUBLIC shadelab_raster)
+
 # Benchmarks (Google Benchmark). Built with the rest; run by hand or by scripts/bench.
 find_package(benchmark REQUIRED)
 add_executable(bench_cpu bench_cpu.cpp)

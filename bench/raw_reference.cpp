@@ -1,13 +1,15 @@
 // Raw GL for the lit scenes: what a hand-written program would do, to hold the framework's
 // frame time against (`shadelab bench --vs-raw`).
-#include "raw_reference.h"
+#include "bench/raw_reference.h"
 
-#include "app/bench_stats.h"
 #include "base/image.h"
+#include "base/timing.h"
+#include "raster/blocks.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -114,27 +116,25 @@ GLuint texture(const Image8& image, bool srgb, float anisotropy, bool mipmaps) {
   return id;
 }
 
-// The uniforms a lit program reads, looked up once.
+// The per-draw uniforms a lit program reads, looked up once; the rest are uniform blocks.
 struct Uniforms {
-  GLint transform, toWorld, normalToWorld, clipPlane, pixels, normalMap, materialColor, lightPos,
-      lightColor, lightCount, ambient, cameraPos, specularColor, shininess, blinnPhong,
-      hasNormalMap, normalMapChannels, normalDecode, normalGreenDown, normalStrength, debugView;
-  std::array<std::array<GLint, 3>, 8> lights;
+  GLint transform, toWorld, normalToWorld;
   explicit Uniforms(GLuint p) {
-    auto at = [p](const std::string& name) { return glGetUniformLocation(p, name.c_str()); };
-    transform = at("transform"), toWorld = at("toWorld"), normalToWorld = at("normalToWorld");
-    clipPlane = at("clipPlane"), pixels = at("pixels"), normalMap = at("normalMap");
-    materialColor = at("materialColor"), lightPos = at("lightPos"), lightColor = at("lightColor");
-    lightCount = at("lightCount"), ambient = at("ambient"), cameraPos = at("cameraPos");
-    specularColor = at("specularColor"), shininess = at("shininess");
-    blinnPhong = at("blinnPhong"), hasNormalMap = at("hasNormalMap");
-    normalMapChannels = at("normalMapChannels"), normalDecode = at("normalDecode");
-    normalGreenDown = at("normalGreenDown"), normalStrength = at("normalStrength");
-    debugView = at("debugView");
-    for (int i = 0; i < 8; ++i)
-      lights[size_t(i)] = {at(fmt::format("lights[{}].position", i)),
-                           at(fmt::format("lights[{}].diffuse", i)),
-                           at(fmt::format("lights[{}].specular", i))};
+    transform = glGetUniformLocation(p, "transform");
+    toWorld = glGetUniformLocation(p, "toWorld");
+    normalToWorld = glGetUniformLocation(p, "normalToWorld");
+    // Blocks to binding points and samplers to units, as the framework's programs have them.
+    const std::pair<const char*, BlockBinding> blocks[] = {
+        {"ViewBlock", BlockBinding::View},
+        {"LightsBlock", BlockBinding::Lights},
+        {"MaterialBlock", BlockBinding::Material}};
+    for (auto [name, binding] : blocks)
+      if (GLuint i = glGetUniformBlockIndex(p, name); i != GL_INVALID_INDEX)
+        glUniformBlockBinding(p, i, GLuint(binding));
+    glUseProgram(p);
+    glUniform1i(glGetUniformLocation(p, "pixels"), 0);
+    glUniform1i(glGetUniformLocation(p, "normalMap"), 3);
+    glUseProgram(0);
   }
 };
 
@@ -143,16 +143,18 @@ struct Uniforms {
 std::string rawUnsupported(const Scene& scene) {
   if (!scene.environment.empty()) return "it has a sky";
   for (const Material& m : scene.materials) {
-    if (m.shader != "diffuse" && m.shader != "phong" && m.shader != "normalmap")
-      return fmt::format("a material uses the '{}' shader", m.shader);
-    if (m.planarMirror) return "it has a planar mirror";
-    if (m.fur.shells > 0) return "it has fur";
+    Technique t = m.technique;
+    if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
+        t != Technique::NormalMap)
+      return fmt::format("a material uses the '{}' technique", techniqueName(t));
   }
   return "";
 }
 
 struct RawReference::State {
-  std::map<std::string, std::pair<GLuint, Uniforms>> programs;
+  std::map<Technique, std::pair<GLuint, Uniforms>> programs;
+  GLuint blocks[2] = {};  // view + lights; every material's block, `stride` apart
+  size_t align = 256, stride = 0;
   GLuint post = 0, white = 0, fbo[3] = {}, rb[2] = {}, tex[2] = {}, quadVao = 0, quadVbo = 0;
   GLint postPixels = -1;
   std::vector<GLuint> textures;
@@ -160,6 +162,7 @@ struct RawReference::State {
     RawMesh mesh;
     glm::mat4 world;
     const Material* material;
+    size_t materialIndex;
   };
   std::vector<Draw> draws;
   glm::ivec2 size;
@@ -173,13 +176,29 @@ struct RawReference::State {
 Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
                                         const std::string& shaderDir) {
   for (const Material& m : scene.materials)
-    if (!programs.contains(m.shader)) {
-      GLuint p = program(shaderDir, m.shader);
+    if (!programs.contains(m.technique)) {
+      std::string name =
+          m.technique == Technique::BlinnPhong ? "phong" : std::string(techniqueName(m.technique));
+      GLuint p = program(shaderDir, name);
       GLint linked = 0;
       glGetProgramiv(p, GL_LINK_STATUS, &linked);
-      if (!linked) return makeError("raw reference: {} shaders do not link", m.shader);
-      programs.emplace(m.shader, std::pair{p, Uniforms(p)});
+      if (!linked) return makeError("raw reference: {} shaders do not link", name);
+      programs.emplace(m.technique, std::pair{p, Uniforms(p)});
     }
+  GLint alignment = 256;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+  align = size_t(alignment);
+  stride = (sizeof(MaterialBlock) + align - 1) / align * align;
+  glGenBuffers(2, blocks);
+  std::vector<std::byte> materials(stride * scene.materials.size());
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    MaterialBlock b =
+        materialBlock(m, m.normalMap >= 0 ? scene.textures[size_t(m.normalMap)].image.channels : 3);
+    std::memcpy(materials.data() + i * stride, &b, sizeof b);
+  }
+  glBindBuffer(GL_UNIFORM_BUFFER, blocks[1]);
+  glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(materials.size()), materials.data(), GL_STATIC_DRAW);
   post = program(shaderDir, "post");
   postPixels = glGetUniformLocation(post, "pixels");
 
@@ -189,8 +208,8 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
 
   traverse(scene.root, [&](const Node& n, const glm::mat4& world) {
     if (n.mesh < 0) return;
-    draws.push_back(
-        {upload(scene.meshes[size_t(n.mesh)]), world, &scene.materials[size_t(n.material)]});
+    draws.push_back({upload(scene.meshes[size_t(n.mesh)]), world,
+                     &scene.materials[size_t(n.material)], size_t(n.material)});
   });
 
   // Targets: multisampled HDR color + depth, a resolved HDR texture, the 8-bit output.
@@ -228,13 +247,28 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
 
 // One frame as a hand-written program draws it: clear, lit surfaces, resolve, post.
 void RawReference::State::frame() {
-  glm::mat4 viewProj =
-      scene->camera.projection(float(size.x) / float(size.y)) * scene->camera.view();
-  std::vector<PointLight> lights;
-  for (const PointLight& l : scene->lights)
-    if (l.enabled && lights.size() < 8) lights.push_back(l);
-  PointLight first = lights.empty() ? PointLight{.color = glm::vec3(0.0f)} : lights[0];
-  glm::vec3 eye = scene->camera.eye;
+  glm::mat4 projection = scene->camera.projection(float(size.x) / float(size.y));
+  glm::mat4 view = scene->camera.view();
+  glm::mat4 viewProj = projection * view;
+  // The view and lights blocks, as a hand-written program with these shaders fills them.
+  ViewBlock v{.viewMatrix = view,
+              .projection = projection,
+              .viewProj = viewProj,
+              .cameraPos = scene->camera.eye,
+              .time = scene->time,
+              .viewportSize = glm::vec2(size),
+              .debugView = int32_t(scene->debugView)};
+  LightsBlock l =
+      lightsBlock(exposedLights(scene->lights, scene->exposure), scene->ambient, glm::mat4(1.0f));
+  size_t lightsAt = (sizeof v + align - 1) / align * align;
+  std::vector<std::byte> perView(lightsAt + sizeof l);
+  std::memcpy(perView.data(), &v, sizeof v);
+  std::memcpy(perView.data() + lightsAt, &l, sizeof l);
+  glBindBuffer(GL_UNIFORM_BUFFER, blocks[0]);
+  glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(perView.size()), perView.data(), GL_STREAM_DRAW);
+  glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::View), blocks[0], 0, sizeof v);
+  glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Lights), blocks[0], GLintptr(lightsAt),
+                    sizeof l);
   glDisable(GL_BLEND);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
@@ -246,44 +280,18 @@ void RawReference::State::frame() {
   glClearColor(scene->background.x, scene->background.y, scene->background.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  for (auto& [name, entry] : programs) {
-    auto& [p, u] = entry;
-    glUseProgram(p);
-    glUniform3fv(u.lightPos, 1, glm::value_ptr(first.position));
-    glUniform3fv(u.lightColor, 1, glm::value_ptr(first.color));
-    glUniform1i(u.lightCount, int(lights.size()));
-    for (size_t i = 0; i < lights.size(); ++i) {
-      glUniform3fv(u.lights[i][0], 1, glm::value_ptr(lights[i].position));
-      glUniform3fv(u.lights[i][1], 1, glm::value_ptr(lights[i].color));
-      glUniform3fv(u.lights[i][2], 1, glm::value_ptr(lights[i].specular));
-    }
-    glUniform3fv(u.ambient, 1, glm::value_ptr(scene->ambient));
-    glUniform3fv(u.cameraPos, 1, glm::value_ptr(eye));
-    glUniform4f(u.clipPlane, 0, 0, 0, 1);
-    glUniform1i(u.pixels, 0);
-    glUniform1i(u.normalMap, 3);
-    glUniform1i(u.debugView, int(scene->debugView));
-  }
   for (const Draw& d : draws) {
     const Material& m = *d.material;
-    auto& [p, u] = programs.at(m.shader);
+    auto& [p, u] = programs.at(m.technique);
     glUseProgram(p);
     glm::mat4 transform = viewProj * d.world;
     glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(d.world)));
     glUniformMatrix4fv(u.transform, 1, GL_FALSE, glm::value_ptr(transform));
     glUniformMatrix4fv(u.toWorld, 1, GL_FALSE, glm::value_ptr(d.world));
     glUniformMatrix3fv(u.normalToWorld, 1, GL_FALSE, glm::value_ptr(normalToWorld));
-    glUniform3fv(u.materialColor, 1, glm::value_ptr(m.color));
-    glUniform3fv(u.specularColor, 1, glm::value_ptr(m.specular));
-    glUniform1f(u.shininess, m.shininess);
-    glUniform1i(u.blinnPhong, int(m.blinnPhong));
+    glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Material), blocks[1],
+                      GLintptr(d.materialIndex * stride), sizeof(MaterialBlock));
     bool mapped = m.normalMap >= 0;
-    glUniform1i(u.hasNormalMap, int(mapped));
-    glUniform1i(u.normalMapChannels,
-                mapped ? scene->textures[size_t(m.normalMap)].image.channels : 3);
-    glUniform1i(u.normalDecode, int(m.normalDecode));
-    glUniform1i(u.normalGreenDown, int(m.normalGreenDown));
-    glUniform1f(u.normalStrength, m.normalStrength);
     glActiveTexture(GL_TEXTURE3);
     glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
     glActiveTexture(GL_TEXTURE0);
@@ -317,6 +325,7 @@ RawReference::State::~State() {
   glDeleteFramebuffers(3, fbo);
   glDeleteRenderbuffers(2, rb);
   glDeleteTextures(2, tex);
+  glDeleteBuffers(2, blocks);
   for (auto& [name, entry] : programs) glDeleteProgram(entry.first);
   glDeleteProgram(post);
 }

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "base/image_io.h"
-#include "gpu/shader_source.h"
+#include "base/shader_source.h"
 #include "scene/gltf.h"
 #include "scene/obj.h"
 

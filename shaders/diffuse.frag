@@ -1,13 +1,16 @@
 #version 330 core
 // Diffuse: slide 27, as it is meant — a world-space point light with 1/d^2 attenuation.
+#include "common/blocks.glsl"
+
+// Slide 27's names for the one light it uses: the first light of the lights block.
+#define lightPos lights[0].position  // light position in world space
+#define lightColor lights[0].color   // slide 27: vec3(10, 10, 8), here times the scene's exposure
+
 in vec2 uv;         // interpolated texture coordinates
 in vec4 normal;     // interpolated normal, world space
 in vec4 worldPos;   // world space position of fragment
 
-uniform sampler2D pixels;    // texture sampler (sRGB: decoded to linear on sampling)
-uniform vec3 materialColor;  // multiplies the texture
-uniform vec3 lightPos;       // light position in world space
-uniform vec3 lightColor;     // slide 27: vec3(10, 10, 8), here times the scene's exposure
+uniform sampler2D pixels;  // texture sampler (sRGB: decoded to linear on sampling)
 
 out vec4 outputColor;
 

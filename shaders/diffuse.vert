@@ -1,5 +1,7 @@
 #version 330 core
 // Diffuse: slide 25 — two matrices, one to the screen and one to world space.
+#include "common/blocks.glsl"
+
 layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUV;
@@ -7,7 +9,6 @@ layout(location = 2) in vec2 vUV;
 uniform mat4 transform;      // full transform: model space to screen space
 uniform mat4 toWorld;        // model space to world space
 uniform mat3 normalToWorld;  // inverse transpose of toWorld: right under non-uniform scale too
-uniform vec4 clipPlane;      // world space; the mirror pass cuts what lies in front of the mirror
 
 out vec4 worldPos;
 out vec4 normal;

@@ -11,14 +11,7 @@ in vec4 normal;
 in vec4 worldPos;
 
 uniform sampler2D pixels;
-uniform vec3 materialColor;
-uniform vec3 cameraPos;
 uniform samplerCube environment;  // the sky, linear HDR
-uniform float environmentIntensity;
-uniform float transmission;  // 0: opaque, 1: all the unreflected light is refracted sky
-uniform float ior;           // index of refraction
-uniform float glossiness;    // 0: sharp; else the exponent of the reflection's lobe
-uniform float environmentSize;  // texels a cube face side
 
 out vec4 outputColor;
 

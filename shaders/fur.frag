@@ -10,12 +10,7 @@ in vec4 worldPos;
 flat in int shell;
 
 uniform sampler2D pixels;   // fur color
-uniform vec3 materialColor;
-uniform vec3 cameraPos;
 uniform sampler2D strands;  // strand length per texel, 0: none
-uniform float strandScale;  // strand texture repeats per UV unit
-uniform float rootShade;    // brightness at the roots
-uniform int shellCount;
 
 out vec4 outputColor;
 

@@ -3,18 +3,14 @@
 // by shellOffset (i * 0.02 for shell i there). Here all shells are one instanced draw
 // (shell = shellBase + gl_InstanceID), and shell i takes the object's pose from i / lagShells
 // steps ago: the lecture's ring, prevMat[19 - i / 4].
+#include "common/blocks.glsl"
+
 layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUV;
 
-uniform mat4 viewProj;         // world to clip space
 uniform mat4 pastToWorld[20];  // [k]: model to world space k steps ago ([0]: now)
-uniform float shellOffset;     // model-space distance between shells
 uniform int shellBase;         // 0 for the instanced draw; the shell, drawing one at a time
-uniform int shellCount;
-uniform int lagShells;
-uniform vec3 furGravity;       // world-space bend at the tips (h = 1), growing as h^2
-uniform vec4 clipPlane;
 
 out vec4 worldPos;
 out vec4 normal;

@@ -9,12 +9,9 @@ in vec4 normal;
 in vec4 worldPos;
 
 uniform sampler2D pixels;
-uniform vec3 materialColor;
-uniform vec3 cameraPos;
 uniform int mirrorMode;        // 0: blended over the stencil reflection, 1: mixed with the
                                // reflection texture, 2: the surface alone (seen from behind)
 uniform sampler2D reflection;  // mode 1: the mirrored scene, screen-aligned
-uniform vec2 viewportSize;
 
 out vec4 outputColor;
 

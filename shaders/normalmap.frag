@@ -10,15 +10,7 @@ in vec4 worldPos;
 in vec4 tangent;
 
 uniform sampler2D pixels;
-uniform vec3 materialColor;
-uniform vec3 cameraPos;
-uniform sampler2D normalMap;   // linear RGB8, or RG8 with z rebuilt (slide 48)
-uniform bool hasNormalMap;
-uniform int normalMapChannels;
-uniform int normalDecode;      // 0: x/127.5 - 1 (exact), 1: x/128 - 1 (slide 47)
-uniform bool normalGreenDown;  // DirectX maps: green points down the image
-uniform float normalStrength;  // scales x and y
-uniform int debugView;         // 0 shaded, 1 normals, 2 tangents, 3 handedness, 4 UVs
+uniform sampler2D normalMap;  // linear RGB8, or RG8 with z rebuilt (slide 48)
 
 out vec4 outputColor;
 
@@ -26,7 +18,7 @@ vec3 tangentSpaceNormal() {
   vec3 bytes = texture(normalMap, uv).rgb * 255.0;
   vec3 n = normalDecode == 1 ? bytes / 128.0 - 1.0 : bytes / 127.5 - 1.0;
   if (normalMapChannels == 2) n.z = sqrt(max(0.0, 1.0 - dot(n.xy, n.xy)));  // x²+y²+z² = 1
-  if (normalGreenDown) n.y = -n.y;
+  if (normalGreenDown != 0) n.y = -n.y;
   n.xy *= normalStrength;
   return normalize(n);
 }
@@ -39,7 +31,7 @@ void main() {
   T = length_T > 1e-6 ? T / length_T : vec3(0.0);
   vec3 B = (tangent.w < 0.0 ? -1.0 : 1.0) * cross(N, T);
   vec3 mapped = N;
-  if (hasNormalMap && length_T > 1e-6) {
+  if (hasNormalMap != 0 && length_T > 1e-6) {
     vec3 n = tangentSpaceNormal();
     mapped = normalize(n.x * T + n.y * B + n.z * N);
   }

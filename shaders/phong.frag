@@ -7,9 +7,7 @@ in vec2 uv;
 in vec4 normal;    // interpolated normal, world space
 in vec4 worldPos;  // world space position of fragment
 
-uniform sampler2D pixels;    // diffuse texture (sRGB: decoded to linear on sampling)
-uniform vec3 materialColor;  // the material's diffuse color; multiplies the texture
-uniform vec3 cameraPos;      // the eye, world space
+uniform sampler2D pixels;  // diffuse texture (sRGB: decoded to linear on sampling)
 
 out vec4 outputColor;
 

@@ -1,9 +1,9 @@
 #version 330 core
 // The skybox: each pixel looks up its own view direction in the environment.
+#include "common/blocks.glsl"
+
 in vec2 ndc;
-uniform mat4 skyTransform;  // clip space -> world: inverse(projection * the view's rotation)
 uniform samplerCube environment;
-uniform float environmentIntensity;
 out vec4 outputColor;
 
 void main() {

@@ -7,6 +7,7 @@ add_library(shadelab_base STATIC
   base/image_io.cpp
   base/params.cpp
   base/png_encode.cpp
+  base/shader_source.cpp
 )
 target_include_directories(shadelab_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
@@ -16,6 +17,7 @@ add_library(shadelab_scene STATIC
   scene/camera.cpp
   scene/environment.cpp
   scene/gltf.cpp
+  scene/material.cpp
   scene/mesh.cpp
   scene/node.cpp
   scene/obj.cpp
@@ -39,13 +41,16 @@ add_library(shadelab_gpu STATIC
   gpu/debug.cpp
   gpu/framebuffer.cpp
   gpu/program.cpp
-  gpu/shader_source.cpp
+  base/shader_source.cpp
   gpu/texture.cpp
 )
 target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE glfw)
 
 add_library(shadelab_raster STATIC
+  raster/blocks.cpp
   raster/renderer.cpp
+  raster/renderer_fur.cpp
+  raster/techniques.cpp
   raster/renderer_mirror.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
@@ -62,7 +67,9 @@ find_package(embree 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(shadelab_trace STATIC
   trace/golf.cpp
+  trace/shading.cpp
   trace/tracer.cpp
+  trace/world.cpp
 )
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
 
@@ -92,10 +99,8 @@ add_library(shadelab_app STATIC
   app/param_panel.cpp
   app/shader_dir.cpp
   app/viewer.cpp
-  ${CMAKE_SOURCE_DIR}/bench/raw_reference.cpp
 )
-target_include_directories(shadelab_app PRIVATE ${CMAKE_SOURCE_DIR}/bench)
-target_link_libraries(shadelab_app PUBLIC shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
 
 add_executable(shadelab app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)

@@ -24,12 +24,13 @@ add_executable(unit_tests
 )
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz)
 # stb (its writers) only to make test files in formats shadelab reads but does not write.
-target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_compare shadelab_demos shadelab_gpu PkgConfig::STB GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_compare shadelab_demos PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
 add_executable(gl_tests
   gl/gl_environment.cpp
+  gl/test_gl_blocks.cpp
   gl/test_gl_diffuse.cpp
   gl/test_gl_envmap.cpp
   gl/test_gl_fur.cpp
@@ -41,10 +42,9 @@ add_executable(gl_tests
   gl/test_gl_program.cpp
   gl/test_gl_raw.cpp
   gl/test_gl_trace.cpp
-  ${CMAKE_SOURCE_DIR}/bench/raw_reference.cpp
 )
-target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/bench)
-target_link_libraries(gl_tests PRIVATE shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
+target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 
 add_executable(window_tests gl/test_window.cpp gl/test_viewer.cpp)

@@ -1,23 +1,11 @@
 // Point lights and the Phong model (slide 34), in world space, each light attenuated by 1/d^2.
-#define MAX_LIGHTS 8
-
-struct PointLight {
-  vec3 position;  // world space
-  vec3 diffuse;   // the light's diffuse color (intensity)
-  vec3 specular;  // the light's specular color
-};
-uniform PointLight lights[MAX_LIGHTS];
-uniform int lightCount;
-uniform vec3 ambient;  // the ambient light; the surface reflects it with its diffuse color
-
-uniform vec3 specularColor;  // the material's specular color
-uniform float shininess;     // alpha
-uniform bool blinnPhong;     // (N.H)^alpha instead of (L.R)^alpha
+// The lights, ambient, specularColor, shininess and blinnPhong come from the blocks.
+#include "common/blocks.glsl"
 
 // Slide 32: R is V reflected in the plane with normal N; light arriving along R reflects
 // straight into the eye, and (L.R)^alpha says how much arrives from nearby directions.
 float specularTerm(vec3 N, vec3 L, vec3 V) {
-  if (blinnPhong) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
+  if (blinnPhong != 0) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
   vec3 R = reflect(-V, N);
   return pow(max(0.0, dot(L, R)), shininess);
 }
@@ -32,7 +20,7 @@ vec3 phong(vec3 P, vec3 N, vec3 V, vec3 albedo) {
     L /= dist;
     float NdotL = dot(N, L);
     if (NdotL <= 0.0) continue;  // the light is behind the surface: no diffuse, no highlight
-    vec3 diffuse = albedo * NdotL * lights[i].diffuse;
+    vec3 diffuse = albedo * NdotL * lights[i].color;
     vec3 specular = specularColor * specularTerm(N, L, V) * lights[i].specular;
     color += (diffuse + specular) / (dist * dist);
   }

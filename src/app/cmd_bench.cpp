@@ -12,12 +12,12 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
-#include "app/bench_stats.h"
+#include "base/timing.h"
+#include "bench/raw_reference.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
-#include "raw_reference.h"
 
 namespace shadelab {
 

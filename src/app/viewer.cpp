@@ -170,7 +170,7 @@ void Viewer::State::pose(double clock) {
   if (sample) lastRingSample = clock;
   traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
     if (node.mesh < 0 || node.material < 0) return;
-    if (scene.materials[size_t(node.material)].fur.shells <= 0) return;
+    if (scene.materials[size_t(node.material)].technique != Technique::Fur) return;
     std::deque<glm::mat4>& ring = furRing[node.name];
     if (sample || ring.empty()) ring.push_front(world);
     while (ring.size() > size_t(kFurHistory - 1)) ring.pop_back();

@@ -45,17 +45,16 @@ void applyCommonParams(Scene& scene, const Params& p) {
   scene.camera.target = p.getVec3("camera.target");
   scene.camera.up = p.getVec3("camera.up");
   scene.camera.fovY = p.getFloat("camera.fov");
-  float exposure = p.getFloat("exposure");
+  scene.exposure = p.getFloat("exposure");
   scene.shadows = p.getBool("shadows");
   scene.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
     std::string n = fmt::format("light{}.", i);
     if (!p.has(n + "pos")) break;
-    PointLight& l = scene.lights.emplace_back();
+    Light& l = scene.lights.emplace_back();
     l.position = p.getVec3(n + "pos");
-    l.color = p.getVec3(n + "color") * exposure;
-    l.specular =
-        (p.has(n + "specular") ? p.getVec3(n + "specular") : p.getVec3(n + "color")) * exposure;
+    l.color = p.getVec3(n + "color");
+    l.specular = p.has(n + "specular") ? p.getVec3(n + "specular") : l.color;
     l.enabled = p.getBool(n + "on");
   }
 }
@@ -74,7 +73,7 @@ void animateSpinner(Scene& scene, const Params& p, float t) {
 void animateOrbitingLights(Scene& scene, const Params& p, float t) {
   applyCommonParams(scene, p);
   glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.getFloat("orbit") * t, {0.0f, 1.0f, 0.0f});
-  for (PointLight& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+  for (Light& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
 }
 
 void declareSkyParams(Params& p) {
@@ -119,7 +118,7 @@ Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaul
     if (!m.normalMap.empty()) {
       mat.normalMap =
           scene.addTexture({.name = m.normalMapPath, .image = m.normalMap, .srgb = false});
-      if (mat.shader == "phong") mat.shader = "normalmap";
+      mat.technique = withNormalMap(mat.technique);
     }
     materials.push_back(scene.addMaterial(mat));
   }
@@ -132,8 +131,8 @@ Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaul
 }
 
 // A glTF's node hierarchy as it is; its materials give color, texture, normal map and, by
-// phongFromMetallicRoughness, specular and shininess. The scene keeps its own shader (its
-// technique), except that a Phong surface with a normal map becomes `normalmap`.
+// phongFromMetallicRoughness, specular and shininess. The scene keeps its own technique,
+// except that a Phong or Blinn-Phong surface with a normal map becomes NormalMap (withNormalMap).
 Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defaultMaterial) {
   std::vector<int> textures(model.images.size(), -1);
   auto texture = [&](int image, bool srgb) {
@@ -147,8 +146,9 @@ Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defa
   std::vector<int> materials;
   for (const GltfMaterial& m : model.materials) {
     Material mat = material;
+    if (m.normalImage >= 0) mat.technique = withNormalMap(mat.technique);
     PhongTerms phong = phongFromMetallicRoughness(glm::vec3(m.baseColor), m.metallic, m.roughness,
-                                                  material.blinnPhong);
+                                                  mat.technique == Technique::BlinnPhong);
     mat.color = phong.color;
     mat.specular = phong.specular;
     mat.shininess = phong.shininess;
@@ -158,7 +158,6 @@ Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defa
       mat.normalStrength = material.normalStrength * m.normalScale;
       mat.normalDecode = NormalDecode::Exact;
       mat.normalGreenDown = false;  // glTF maps are green-up
-      if (mat.shader == "phong") mat.shader = "normalmap";
     }
     materials.push_back(scene.addMaterial(mat));
   }

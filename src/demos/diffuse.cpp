@@ -25,12 +25,12 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   auto wood = addTextureParam(scene, p, "floor.texture", [] { return createWoodTexture(); });
   if (!wood) return wood.error();
   float size = p.getFloat("floor.size");
-  int floorMaterial = scene.addMaterial({.shader = "diffuse", .texture = *wood});
+  int floorMaterial = scene.addMaterial({.technique = Technique::Diffuse, .texture = *wood});
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = size, .uvRepeat = size / 5.0f})),
                   .material = floorMaterial});
   if (p.getBool("teapot.show")) {
-    Material teapot{.shader = "diffuse", .color = p.getVec3("teapot.color")};
+    Material teapot{.technique = Technique::Diffuse, .color = p.getVec3("teapot.color")};
     if (!p.getString("teapot.texture").empty()) {
       auto texture = addTextureParam(scene, p, "teapot.texture", [] { return Image8(); });
       if (!texture) return texture.error();

@@ -25,7 +25,7 @@ void declareFinish(Params& p, const std::string& object, const std::string& fini
 }
 
 Material finishMaterial(const Params& p, const std::string& object) {
-  Material m{.shader = "envmap",
+  Material m{.technique = Technique::EnvironmentMap,
              .color = p.getVec3(object + ".color"),
              .specular = glm::vec3(0.5f),
              .shininess = 200.0f,

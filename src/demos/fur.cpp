@@ -44,7 +44,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
     int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
     scene.root.add({.name = "floor",
                     .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
-                    .material = scene.addMaterial({.shader = "phong",
+                    .material = scene.addMaterial({.technique = Technique::Phong,
                                                    .texture = wood,
                                                    .specular = glm::vec3(0.06f),
                                                    .shininess = 24.0f})});
@@ -57,7 +57,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   // Strands per UV unit: the teapot's UVs span one of its 32 patches, the sphere's all of it.
   bool sphere = p.getString("shape") == "sphere";
   float strandScale = sphere ? 8.0f : 1.5f;
-  Material fur{.shader = "fur",
+  Material fur{.technique = Technique::Fur,
                .color = p.getVec3("fur.color"),
                .specular = glm::vec3(0.08f),
                .shininess = 12.0f,

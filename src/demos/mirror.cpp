@@ -52,18 +52,17 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   scene.root.add({.name = "floor",
                   .local = translate({0.0f, wall ? 0.0f : -0.02f, 0.0f}),
                   .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
-                  .material = scene.addMaterial({.shader = "phong",
+                  .material = scene.addMaterial({.technique = Technique::Phong,
                                                  .texture = wood,
                                                  .specular = glm::vec3(0.08f),
                                                  .shininess = 24.0f})});
 
-  Material glass{.shader = "mirror",
+  Material glass{.technique = Technique::PlanarMirror,
                  .color = p.getVec3("mirror.color"),
                  .specular = glm::vec3(0.3f),
                  .shininess = 300.0f,
                  .reflectivity = p.getFloat("mirror.reflectivity"),
-                 .fresnel = p.getBool("mirror.fresnel"),
-                 .planarMirror = true};
+                 .fresnel = p.getBool("mirror.fresnel")};
   // A wall mirror stands on the floor at z = -2, facing +z: the plane turned up about x.
   float height = 0.65f * size;
   glm::mat4 place =
@@ -84,13 +83,13 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   scene.root.add({.name = "frame",
                   .local = frame,
                   .mesh = scene.addMesh(createCube()),
-                  .material = scene.addMaterial({.shader = "phong",
+                  .material = scene.addMaterial({.technique = Technique::Phong,
                                                  .color = glm::vec3(0.02f),
                                                  .specular = glm::vec3(0.2f),
                                                  .shininess = 40.0f})});
 
   auto hero = createHeroNode(scene, p, "teapot", 0.4f,
-                             {.shader = "phong",
+                             {.technique = Technique::Phong,
                               .color = p.getVec3("teapot.color"),
                               .specular = glm::vec3(0.5f),
                               .shininess = 60.0f},
@@ -101,7 +100,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
       {.name = "ball",
        .local = translate({1.5f, 0.45f, 0.9f}) * glm::scale(glm::mat4(1.0f), glm::vec3(0.45f)),
        .mesh = scene.addMesh(createSphere()),
-       .material = scene.addMaterial({.shader = "phong",
+       .material = scene.addMaterial({.technique = Technique::Phong,
                                       .color = {0.08f, 0.2f, 0.6f},
                                       .specular = glm::vec3(0.6f),
                                       .shininess = 120.0f})});

@@ -72,7 +72,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                     : debug == "uvs"        ? DebugView::UVs
                                             : DebugView::Shaded;
   int channels = p.getString("normalmap.channels") == "2" ? 2 : 3;
-  Material mapped{.shader = "normalmap",
+  Material mapped{.technique = Technique::NormalMap,
                   .normalDecode = p.getString("normalmap.decode") == "slide47"
                                       ? NormalDecode::Slide47
                                       : NormalDecode::Exact,

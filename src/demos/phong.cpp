@@ -61,14 +61,15 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   if (!wood) return wood.error();
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = 10.0f, .uvRepeat = 2.0f})),
-                  .material = scene.addMaterial({.shader = "phong",
+                  .material = scene.addMaterial({.technique = Technique::Phong,
                                                  .color = glm::vec3(0.6f),
                                                  .texture = *wood,
                                                  .specular = glm::vec3(0.06f),
                                                  .shininess = 24.0f})});
 
   bool blinn = p.getString("specular.model") == "blinn-phong";
-  Material base{.shader = "phong", .specular = p.getVec3("specular.color"), .blinnPhong = blinn};
+  Material base{.technique = blinn ? Technique::BlinnPhong : Technique::Phong,
+                .specular = p.getVec3("specular.color")};
   Node object;
   if (p.getString("shape") == "sphere") {
     object = {.name = "sphere",

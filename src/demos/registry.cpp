@@ -41,8 +41,9 @@ void recordFurHistory(const Demo& demo, Scene& scene, const Params& params, floa
   int steps = 0;
   traverse(scene.root, [&](const Node& node, const glm::mat4&) {
     if (node.mesh < 0 || node.material < 0) return;
-    const Fur& fur = scene.materials[size_t(node.material)].fur;
-    if (fur.shells <= 0) return;
+    const Material& m = scene.materials[size_t(node.material)];
+    if (m.technique != Technique::Fur) return;
+    const Fur& fur = m.fur;
     names.push_back(node.name);
     steps =
         std::max(steps, std::min(kFurHistory - 1, (fur.shells - 1) / std::max(1, fur.lagShells)));
@@ -61,6 +62,7 @@ void recordFurHistory(const Demo& demo, Scene& scene, const Params& params, floa
 
 void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t) {
   demo.animate(scene, params, t);
+  scene.time = t;
   scene.pastWorlds.clear();
   if (scene.lagStep > 0.0f) recordFurHistory(demo, scene, params, t);
 }

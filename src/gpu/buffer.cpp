@@ -1,6 +1,8 @@
 // Buffers and vertex arrays.
 #include "gpu/buffer.h"
 
+#include <algorithm>
+
 namespace shadelab {
 
 Buffer Buffer::create(const BufferDesc& desc) {
@@ -20,6 +22,20 @@ void Buffer::update(std::span<const std::byte> data, GLenum usage) {
                usage);
   glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
   size_ = data.size();
+}
+
+void Buffer::bindUniform(GLuint binding) const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding, name_.id());
+}
+
+void Buffer::bindUniform(GLuint binding, size_t offset, size_t size) const {
+  glBindBufferRange(GL_UNIFORM_BUFFER, binding, name_.id(), GLintptr(offset), GLsizeiptr(size));
+}
+
+size_t uniformOffsetAlignment() {
+  GLint alignment = 256;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+  return size_t(std::max(alignment, 1));
 }
 
 VertexArray VertexArray::create() {

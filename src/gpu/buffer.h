@@ -26,6 +26,10 @@ class Buffer {
   static Buffer create(const BufferDesc& desc);
   // Replaces the contents (and size).
   void update(std::span<const std::byte> data, GLenum usage = GL_STATIC_DRAW);
+  // Uniform buffers: the whole buffer, or `size` bytes from `offset` (a multiple of
+  // uniformOffsetAlignment()), at a uniform block binding point.
+  void bindUniform(GLuint binding) const;
+  void bindUniform(GLuint binding, size_t offset, size_t size) const;
 
   GLuint id() const { return name_.id(); }
   GLenum target() const { return target_; }
@@ -36,6 +40,15 @@ class Buffer {
   GLenum target_ = GL_ARRAY_BUFFER;
   size_t size_ = 0;
 };
+
+// GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT: where a bound range of a uniform buffer may start.
+size_t uniformOffsetAlignment();
+
+// The bytes of one plain struct (a uniform block's contents).
+template <class T>
+std::span<const std::byte> bytesOfValue(const T& value) {
+  return std::as_bytes(std::span(&value, 1));
+}
 
 class VertexArray {
  public:

@@ -3,7 +3,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "gpu/shader_source.h"
+#include "base/shader_source.h"
 
 namespace shadelab {
 
@@ -59,6 +59,13 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   if (!ok)
     return makeError("{} + {}: do not link:\n{}", vsSource->files.front(), fsSource->files.front(),
                      translateShaderLog(infoLog(id, true), vsSource->files));
+  for (const auto& [block, binding] : desc.blockBindings) {
+    GLuint index = glGetUniformBlockIndex(id, block.c_str());
+    if (index != GL_INVALID_INDEX) glUniformBlockBinding(id, index, binding);
+  }
+  glUseProgram(id);
+  for (const auto& [sampler, unit] : desc.samplerUnits) program.set(sampler, unit);
+  glUseProgram(0);
   program.files_ = vsSource->files;
   program.files_.insert(program.files_.end(), fsSource->files.begin(), fsSource->files.end());
   return program;

@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -20,8 +21,12 @@ namespace shadelab {
 
 struct ProgramDesc {
   std::string shaderDir;  // root of the shader tree (shaders/, or --shader-dir)
-  std::string vertex;     // file names inside shaderDir: "diffuse.vert"
+  std::string vertex;     // file names inside shaderDir: "diffuse.vert" (or absolute paths)
   std::string fragment;
+  // Set once after linking, where the program has them: uniform block -> binding point
+  // (GLSL 330 and ES 3.00 have no binding qualifier) and sampler -> texture unit.
+  std::vector<std::pair<std::string, GLuint>> blockBindings;
+  std::vector<std::pair<std::string, int>> samplerUnits;
 };
 
 class Program {

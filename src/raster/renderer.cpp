@@ -1,9 +1,9 @@
-// Renderer: scene upload, per-view uniforms, and the opaque, sky and post passes.
+// Renderer: scene upload, the uniform blocks, and the opaque, sky and post passes.
 #include "raster/renderer.h"
 
 #include <algorithm>
 #include <array>
-#include <span>
+#include <cstring>
 
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
@@ -14,18 +14,18 @@ namespace {
 
 const Material kDefaultMaterial{};
 
-struct LightUniformNames {
-  std::string position, diffuse, specular;
-};
-const std::array<LightUniformNames, kMaxLights>& lightUniformNames() {
-  static const auto names = [] {
-    std::array<LightUniformNames, kMaxLights> n;
-    for (int i = 0; i < kMaxLights; ++i)
-      n[size_t(i)] = {fmt::format("lights[{}].position", i), fmt::format("lights[{}].diffuse", i),
-                      fmt::format("lights[{}].specular", i)};
-    return n;
-  }();
-  return names;
+// Every program gets the same block bindings and sampler units (one sampler type per unit).
+ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files) {
+  auto binding = [](BlockBinding b) { return GLuint(b); };
+  return {
+      .shaderDir = shaderDir,
+      .vertex = files.vertex,
+      .fragment = files.fragment,
+      .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
+                        {"LightsBlock", binding(BlockBinding::Lights)},
+                        {"MaterialBlock", binding(BlockBinding::Material)}},
+      .samplerUnits = {
+          {"pixels", 0}, {"environment", 1}, {"reflection", 2}, {"normalMap", 3}, {"strands", 4}}};
 }
 
 }  // namespace
@@ -78,10 +78,17 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
       {.width = desc.width, .height = desc.height, .colorFormat = GL_RGBA8, .depthStencil = false});
   if (!output) return output.error();
   r.output_ = std::move(*output);
-  auto programs = r.loadPrograms({"post", "sky"});
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
+  auto programs = r.loadPrograms({post, sky});
   if (!programs) return programs.error();
-  r.post_ = std::move(programs->at("post"));
-  r.sky_ = std::move(programs->at("sky"));
+  r.post_ = std::move(programs->at(post));
+  r.sky_ = std::move(programs->at(sky));
+  r.viewBlock_ = Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ViewBlock{})});
+  r.lightsBlock_ =
+      Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(LightsBlock{})});
+  r.materialBlocks_ = Buffer::create({.target = GL_UNIFORM_BUFFER});
+  size_t align = uniformOffsetAlignment();
+  r.materialStride_ = (sizeof(MaterialBlock) + align - 1) / align * align;
   r.quad_ = ScreenQuad::create();
   Image8 white = Image8::create(1, 1, 3, 255);
   r.white_ = Texture2D::create({.image = &white, .mipmaps = false});
@@ -92,21 +99,26 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   return r;
 }
 
-Result<Program> Renderer::loadProgram(const std::string& shader) const {
-  return Program::create(
-      {.shaderDir = desc_.shaderDir, .vertex = shader + ".vert", .fragment = shader + ".frag"});
+Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
+  return Program::create(programDesc(desc_.shaderDir, files));
 }
 
-Result<std::map<std::string, Program>> Renderer::loadPrograms(
-    const std::vector<std::string>& shaders) const {
-  std::map<std::string, Program> programs;
-  for (const std::string& shader : shaders) {
-    if (programs.count(shader)) continue;
-    auto program = loadProgram(shader);
+Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(
+    const std::vector<ProgramFiles>& files) const {
+  std::map<ProgramFiles, Program> programs;
+  for (const ProgramFiles& f : files) {
+    if (programs.count(f)) continue;
+    auto program = loadProgram(f);
     if (!program) return program.error();
-    programs.emplace(shader, std::move(*program));
+    programs.emplace(f, std::move(*program));
   }
   return programs;
+}
+
+Program& Renderer::programFor(const Material& material) {
+  auto it = programs_.find(programFiles(material));
+  assert(it != programs_.end() && "upload() the scene after changing its materials' techniques");
+  return it->second;
 }
 
 Result<void> Renderer::upload(const Scene& scene) {
@@ -119,7 +131,7 @@ Result<void> Renderer::upload(const Scene& scene) {
   std::string failure;
   traverse(scene.root, [&](const Node& node, const glm::mat4&) {
     if (node.mesh < 0 || node.material < 0 || !failure.empty()) return;
-    if (!scene.materials[size_t(node.material)].planarMirror) return;
+    if (scene.materials[size_t(node.material)].technique != Technique::PlanarMirror) return;
     ++mirrors;
     auto plane = meshPlane(scene.meshes[size_t(node.mesh)]);
     if (!plane)
@@ -134,10 +146,17 @@ Result<void> Renderer::upload(const Scene& scene) {
   if (mirrors > 0 && scene.mirrorMethod == MirrorMethod::Texture)
     if (auto r = ensureReflectionTarget(); !r) return r.error();
 
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    if (m.technique == Technique::Fur && m.fur.shells < 1)
+      return makeError("material {}: fur needs at least 1 shell, not {}", i, m.fur.shells);
+    if (m.technique == Technique::Custom && (m.vertexShader.empty() || m.fragmentShader.empty()))
+      return makeError("material {}: a custom technique names a vertex and a fragment shader", i);
+  }
   // Nodes without a material draw with the default one.
-  std::vector<std::string> shaders = {kDefaultMaterial.shader};
-  for (const Material& m : scene.materials) shaders.push_back(m.shader);
-  auto programs = loadPrograms(shaders);
+  std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial)};
+  for (const Material& m : scene.materials) files.push_back(programFiles(m));
+  auto programs = loadPrograms(files);
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
   meshes_.clear();
@@ -173,14 +192,15 @@ Result<void> Renderer::ensureReflectionTarget() {
 }
 
 Result<void> Renderer::reloadShaders() {
-  std::vector<std::string> shaders = {"post", "sky"};
-  for (const auto& [shader, program] : programs_) shaders.push_back(shader);
-  auto programs = loadPrograms(shaders);
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
+  std::vector<ProgramFiles> files = {post, sky};
+  for (const auto& [f, program] : programs_) files.push_back(f);
+  auto programs = loadPrograms(files);
   if (!programs) return programs.error();
-  post_ = std::move(programs->at("post"));
-  sky_ = std::move(programs->at("sky"));
-  programs->erase("post");
-  programs->erase("sky");
+  post_ = std::move(programs->at(post));
+  sky_ = std::move(programs->at(sky));
+  programs->erase(post);
+  programs->erase(sky);
   programs_ = std::move(*programs);
   return {};
 }
@@ -202,14 +222,15 @@ std::vector<Renderer::Drawable> Renderer::collect(const Scene& scene) const {
   traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
     if (node.mesh < 0) return;
     assert(size_t(node.mesh) < meshes_.size() && "upload() the scene before render()");
-    const Material* m =
-        node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefaultMaterial;
+    bool own = node.material >= 0;
+    const Material* m = own ? &scene.materials[size_t(node.material)] : &kDefaultMaterial;
     Drawable d{.node = &node,
                .world = world,
                .material = m,
-               .mirror = m->planarMirror,
-               .fur = m->fur.shells > 0};
-    if (d.mirror) d.plane = transformPlane(meshPlanes_[size_t(node.mesh)], world);
+               .materialSlot = own ? node.material : int(scene.materials.size()),
+               .pass = rasterPass(m->technique)};
+    if (d.pass == RasterPass::Mirror)
+      d.plane = transformPlane(meshPlanes_[size_t(node.mesh)], world);
     drawables.push_back(d);
   });
   return drawables;
@@ -230,54 +251,55 @@ void Renderer::render(const Scene& scene) {
   glEnable(GL_DEPTH_TEST);
   (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
   white_.bind(kUnitReflection);
+  uploadMaterials(scene);
   passMirrors(scene, direct, drawables);
-  setViewUniforms(scene, direct);
+  setView(scene, direct);
   drawWorld(scene, direct, drawables);
   glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
   passPost();
 }
 
-// Per view: lights (the enabled ones, mirrored with the world), camera, clip plane, samplers.
-void Renderer::setViewUniforms(const Scene& scene, const RenderView& view) {
-  std::vector<PointLight> lights;
-  for (const PointLight& l : scene.lights)
-    if (l.enabled && lights.size() < size_t(kMaxLights)) {
-      lights.push_back(l);
-      lights.back().position = glm::vec3(view.mirror * glm::vec4(l.position, 1.0f));
-    }
-  // Slide 27's single light: the first one that is on (or a black one).
-  PointLight first = lights.empty() ? PointLight{.color = glm::vec3(0.0f)} : lights[0];
-  const auto& names = lightUniformNames();
-  for (auto& [name, program] : programs_) {
-    program.bind();
-    program.set("lightPos", first.position);
-    program.set("lightColor", first.color);
-    program.set("lightCount", int(lights.size()));
-    for (size_t i = 0; i < lights.size(); ++i) {
-      program.set(names[i].position, lights[i].position);
-      program.set(names[i].diffuse, lights[i].color);
-      program.set(names[i].specular, lights[i].specular);
-    }
-    program.set("ambient", scene.ambient);
-    program.set("cameraPos", view.eye);
-    program.set("clipPlane", view.clipPlane);
-    program.set("viewportSize", glm::vec2(desc_.width, desc_.height));
-    program.set("environmentIntensity", hasEnvironment_ ? scene.environment.intensity : 0.0f);
-    program.set("environmentSize", float(hasEnvironment_ ? environment_.size() : 1));
-    program.set("pixels", kUnitTexture);
-    program.set("environment", kUnitEnvironment);
-    program.set("reflection", kUnitReflection);
-    program.set("normalMap", kUnitNormalMap);
-    program.set("strands", kUnitStrands);
-    program.set("debugView", int(scene.debugView));
-  }
+// Per view: the view block (camera, clip plane, sky) and the lights block (the lights that are
+// on, exposed, mirrored with the world), bound for every program.
+void Renderer::setView(const Scene& scene, const RenderView& view) {
+  ViewBlock v{
+      .viewMatrix = view.view,
+      .projection = view.projection,
+      .viewProj = view.projection * view.view,
+      .skyTransform = glm::inverse(view.projection * glm::mat4(glm::mat3(view.view * view.mirror))),
+      .clipPlane = view.clipPlane,
+      .cameraPos = view.eye,
+      .time = scene.time,
+      .viewportSize = glm::vec2(desc_.width, desc_.height),
+      .environmentIntensity = hasEnvironment_ ? scene.environment.intensity : 0.0f,
+      .environmentSize = float(hasEnvironment_ ? environment_.size() : 1),
+      .debugView = int32_t(scene.debugView)};
+  viewBlock_.update(bytesOfValue(v), GL_DYNAMIC_DRAW);
+  viewBlock_.bindUniform(GLuint(BlockBinding::View));
+  LightsBlock lights =
+      lightsBlock(exposedLights(scene.lights, scene.exposure), scene.ambient, view.mirror);
+  lightsBlock_.update(bytesOfValue(lights), GL_DYNAMIC_DRAW);
+  lightsBlock_.bindUniform(GLuint(BlockBinding::Lights));
+}
+
+void Renderer::uploadMaterials(const Scene& scene) {
+  std::vector<std::byte> bytes(materialStride_ * (scene.materials.size() + 1));
+  auto put = [&](size_t slot, const Material& m) {
+    assert(m.normalMap < int(textures_.size()));
+    int channels = m.normalMap >= 0 ? textures_[size_t(m.normalMap)].channels() : white_.channels();
+    MaterialBlock block = materialBlock(m, channels);
+    std::memcpy(bytes.data() + slot * materialStride_, &block, sizeof block);
+  };
+  for (size_t i = 0; i < scene.materials.size(); ++i) put(i, scene.materials[i]);
+  put(scene.materials.size(), kDefaultMaterial);
+  materialBlocks_.update(bytes, GL_DYNAMIC_DRAW);
 }
 
 void Renderer::drawWorld(const Scene& scene, const RenderView& view,
                          const std::vector<Drawable>& drawables) {
   passOpaque(view, drawables);
-  passSky(scene, view);
+  passSky();
   passFur(scene, view, drawables);
 }
 
@@ -286,7 +308,9 @@ void Renderer::drawWorld(const Scene& scene, const RenderView& view,
 void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& drawables) {
   bool reflected = view.skipNode >= 0;
   for (size_t i = 0; i < drawables.size(); ++i) {
-    if (int(i) == view.skipNode || (drawables[i].mirror && !reflected) || drawables[i].fur)
+    RasterPass pass = drawables[i].pass;
+    if (int(i) == view.skipNode || (pass == RasterPass::Mirror && !reflected) ||
+        pass == RasterPass::Fur)
       continue;
     draw(drawables[i], view, 2);
   }
@@ -295,17 +319,14 @@ void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& d
 // mirrorMode (shaders/mirror.frag): 0 = surface over the stencil reflection, 1 = surface mixed
 // with the reflection texture, 2 = the surface alone.
 void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
-  const Material& material = *d.material;
-  auto it = programs_.find(material.shader);
-  assert(it != programs_.end() && "upload() the scene after changing its materials");
-  Program& program = it->second;
+  Program& program = programFor(*d.material);
   program.bind();
   glm::mat4 world = view.mirror * d.world;
   program.set("transform", view.projection * view.view * world);
   program.set("toWorld", world);
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
   program.set("mirrorMode", mirrorMode);
-  setMaterialUniforms(program, material);
+  bindMaterial(d);
   meshes_[size_t(d.node->mesh)].draw();
   count(meshes_[size_t(d.node->mesh)]);
 }
@@ -315,98 +336,24 @@ void Renderer::count(const GpuMesh& mesh, int instances) {
   stats_.triangles += uint64_t(mesh.indexCount / 3) * uint64_t(instances);
 }
 
-void Renderer::setMaterialUniforms(Program& program, const Material& material) {
-  program.set("materialColor", material.color);
-  program.set("specularColor", material.specular);
-  program.set("shininess", material.shininess);
-  program.set("blinnPhong", int(material.blinnPhong));
-  program.set("reflectivity", material.reflectivity);
-  program.set("fresnel", int(material.fresnel));
-  program.set("transmission", material.transmission);
-  program.set("ior", material.ior);
-  program.set("glossiness", material.glossiness);
-  assert(material.texture < int(textures_.size()));
-  (material.texture >= 0 ? textures_[size_t(material.texture)] : white_).bind(kUnitTexture);
-  assert(material.normalMap < int(textures_.size()));
-  bool mapped = material.normalMap >= 0;
-  const Texture2D& normalMap = mapped ? textures_[size_t(material.normalMap)] : white_;
-  normalMap.bind(kUnitNormalMap);
-  program.set("hasNormalMap", int(mapped));
-  program.set("normalMapChannels", normalMap.channels());
-  program.set("normalDecode", int(material.normalDecode));
-  program.set("normalGreenDown", int(material.normalGreenDown));
-  program.set("normalStrength", material.normalStrength);
-}
-
-// Shell fur (slides 54-60), after the sky so the strands blend over it: each fur node's shells,
-// inner to outer, blended, shell i drawn with the node's pose i / lagShells steps ago.
-void Renderer::passFur(const Scene& scene, const RenderView& view,
-                       const std::vector<Drawable>& drawables) {
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  for (size_t i = 0; i < drawables.size(); ++i) {
-    const Drawable& d = drawables[i];
-    if (!d.fur || int(i) == view.skipNode) continue;
-    const Material& material = *d.material;
-    const Fur& fur = material.fur;
-    Program& program = programs_.find(material.shader)->second;
-    program.bind();
-    // The lecture's ring of previous matrices; steps it does not hold repeat the oldest it has.
-    std::array<glm::mat4, kFurHistory> past;
-    auto it = scene.pastWorlds.find(d.node->name);
-    for (size_t k = 0; k < past.size(); ++k) {
-      bool known = it != scene.pastWorlds.end() && !it->second.empty();
-      glm::mat4 world = !known ? d.world : it->second[std::min(k, it->second.size() - 1)];
-      past[k] = view.mirror * world;
-    }
-    program.set("viewProj", view.projection * view.view);
-    program.set("pastToWorld", std::span<const glm::mat4>(past));
-    program.set("shellOffset", fur.length / float(fur.shells));
-    program.set("shellCount", fur.shells);
-    program.set("lagShells", std::max(1, fur.lagShells));
-    program.set("furGravity", fur.gravity);
-    program.set("strandScale", fur.strandScale);
-    program.set("rootShade", fur.rootShade);
-    setMaterialUniforms(program, material);
-    (fur.strands >= 0 ? textures_[size_t(fur.strands)] : white_).bind(kUnitStrands);
-    const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
-    auto drawShells = [&](int first, int n) {
-      if (n <= 0) return;
-      if (desc_.furInstancing) {
-        program.set("shellBase", first);
-        mesh.drawInstanced(n);
-        count(mesh, n);
-        return;
-      }
-      for (int shell = first; shell < first + n; ++shell) {
-        program.set("shellBase", shell);
-        mesh.draw();
-        count(mesh);
-      }
-    };
-    if (desc_.furCullBackShells) {
-      drawShells(0, 1);  // the skin, both sides (the teapot is open)
-      glEnable(GL_CULL_FACE);
-      drawShells(1, fur.shells - 1);
-      glDisable(GL_CULL_FACE);
-    } else {
-      drawShells(0, fur.shells);
-    }
-  }
-  glDisable(GL_BLEND);
+void Renderer::bindMaterial(const Drawable& d) {
+  const Material& m = *d.material;
+  materialBlocks_.bindUniform(GLuint(BlockBinding::Material),
+                              size_t(d.materialSlot) * materialStride_, sizeof(MaterialBlock));
+  assert(m.texture < int(textures_.size()) && m.normalMap < int(textures_.size()));
+  (m.texture >= 0 ? textures_[size_t(m.texture)] : white_).bind(kUnitTexture);
+  (m.normalMap >= 0 ? textures_[size_t(m.normalMap)] : white_).bind(kUnitNormalMap);
+  if (m.technique == Technique::Fur)
+    (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(kUnitStrands);
 }
 
 // The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its
 // view direction (mirrored in a mirror's view).
-void Renderer::passSky(const Scene& scene, const RenderView& view) {
+void Renderer::passSky() {
   if (!hasEnvironment_) return;
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  sky_.bind();
-  glm::mat4 rotation = glm::mat4(glm::mat3(view.view * view.mirror));
-  sky_.set("skyTransform", glm::inverse(view.projection * rotation));
-  sky_.set("environmentIntensity", scene.environment.intensity);
-  sky_.set("environment", kUnitEnvironment);
+  sky_.bind();  // the view block holds its transform and intensity
   quad_.draw();
   stats_.drawCalls += 1;
   stats_.triangles += 2;
@@ -418,8 +365,7 @@ void Renderer::passSky(const Scene& scene, const RenderView& view) {
 void Renderer::passPost() {
   output_.bind();
   post_.bind();
-  (desc_.msaa > 1 ? resolved_ : hdr_).colorTexture().bind(0);
-  post_.set("pixels", 0);
+  (desc_.msaa > 1 ? resolved_ : hdr_).colorTexture().bind(kUnitTexture);
   quad_.draw();
   stats_.drawCalls += 1;
   stats_.triangles += 2;

@@ -13,6 +13,8 @@
 #include "gpu/framebuffer.h"
 #include "gpu/program.h"
 #include "gpu/texture.h"
+#include "raster/blocks.h"
+#include "raster/techniques.h"
 #include "scene/plane.h"
 #include "scene/scene.h"
 
@@ -62,10 +64,10 @@ class Renderer {
   // Needs a current GL context; fails on bad sizes, sample counts or post/sky shaders.
   static Result<Renderer> create(const RendererDesc& desc);
 
-  // Uploads meshes, textures and the environment and builds every program the materials name.
-  // Call again when the scene's meshes, textures, materials or environment change; transforms,
-  // lights and camera may change freely. Fails on more than kMaxLights lights, or a planar
-  // mirror whose mesh is not flat.
+  // Uploads meshes, textures and the environment and builds every program the materials'
+  // techniques need. Call again when the scene's meshes, textures, techniques or environment
+  // change; transforms, lights, camera and material parameters may change freely. Fails on more
+  // than kMaxLights lights, a planar mirror whose mesh is not flat, or fur without shells.
   Result<void> upload(const Scene& scene);
   // Rebuilds every program from its files; on failure the old programs stay in use.
   Result<void> reloadShaders();
@@ -90,8 +92,8 @@ class Renderer {
     const Node* node;
     glm::mat4 world;
     const Material* material;
-    bool mirror;  // a planar mirror: drawn by passMirrors, not passOpaque
-    bool fur;     // shells: drawn by passFur, not passOpaque
+    int materialSlot;  // its MaterialBlock in materialBlocks_
+    RasterPass pass;
     Plane plane;  // world space, mirrors only
   };
 
@@ -99,10 +101,11 @@ class Renderer {
   static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
                        kUnitNormalMap = 3, kUnitStrands = 4;
 
-  Result<Program> loadProgram(const std::string& shader) const;
-  // Every named program, or the first error (then nothing changes).
-  Result<std::map<std::string, Program>> loadPrograms(
-      const std::vector<std::string>& shaders) const;
+  Result<Program> loadProgram(const ProgramFiles& files) const;
+  // Every program, or the first error (then nothing changes).
+  Result<std::map<ProgramFiles, Program>> loadPrograms(
+      const std::vector<ProgramFiles>& files) const;
+  Program& programFor(const Material& material);
   Result<void> ensureReflectionTarget();
   std::vector<Drawable> collect(const Scene& scene) const;
 
@@ -111,17 +114,21 @@ class Renderer {
   void drawReflection(const Scene& scene, const RenderView& direct,
                       const std::vector<Drawable>& drawables, int mirror);
   void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
-  void passSky(const Scene& scene, const RenderView& view);
+  void passSky();  // the view block holds its transform
   void passFur(const Scene& scene, const RenderView& view, const std::vector<Drawable>& drawables);
   // Everything but the mirrors' own surfaces: opaque, sky, fur.
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
   void passPost();
 
-  void setViewUniforms(const Scene& scene, const RenderView& view);
+  // Fills and binds the view and lights blocks for `view`.
+  void setView(const Scene& scene, const RenderView& view);
+  // One MaterialBlock per material (and the default one, last), bound per draw.
+  void uploadMaterials(const Scene& scene);
   void draw(const Drawable& d, const RenderView& view, int mirrorMode);
   void count(const GpuMesh& mesh, int instances = 1);
-  void setMaterialUniforms(Program& program, const Material& material);
+  // Binds the drawable's material block range and its textures.
+  void bindMaterial(const Drawable& d);
 
   RendererDesc desc_;
   Framebuffer hdr_;             // multisampled when msaa > 1
@@ -139,7 +146,9 @@ class Renderer {
   std::vector<GpuMesh> meshes_;
   std::vector<Plane> meshPlanes_;  // by mesh: its plane where a planar mirror uses it
   std::vector<Texture2D> textures_;
-  std::map<std::string, Program> programs_;  // by Material::shader
+  std::map<ProgramFiles, Program> programs_;  // by the files of each technique's program
+  Buffer viewBlock_, lightsBlock_, materialBlocks_;
+  size_t materialStride_ = 0;  // bytes between MaterialBlocks, as the driver aligns ranges
   RenderStats stats_;
 };
 

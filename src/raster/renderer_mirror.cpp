@@ -23,7 +23,7 @@ void Renderer::drawReflection(const Scene& scene, const RenderView& direct,
   view.mirror = reflectionMatrix(plane);
   view.clipPlane = -plane.asVec4();  // keeps the mirrored world behind the mirror
   view.skipNode = mirror;
-  setViewUniforms(scene, view);
+  setView(scene, view);
   glEnable(GL_CLIP_DISTANCE0);
   glFrontFace(GL_CW);
   drawWorld(scene, view, drawables);  // the sky needs no clipping, and has no winding
@@ -35,7 +35,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
                            const std::vector<Drawable>& drawables) {
   std::vector<int> mirrors;
   for (size_t i = 0; i < drawables.size(); ++i)
-    if (drawables[i].mirror) mirrors.push_back(int(i));
+    if (drawables[i].pass == RasterPass::Mirror) mirrors.push_back(int(i));
   if (mirrors.empty()) return;
 
   if (scene.mirrorMethod == MirrorMethod::Texture && reflection_.id()) {
@@ -52,7 +52,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
         hdr_.bind();
         reflection_.colorTexture().bind(kUnitReflection);
       }
-      setViewUniforms(scene, direct);
+      setView(scene, direct);
       draw(drawables[size_t(m)], direct, front ? 1 : 2);
     }
     white_.bind(kUnitReflection);
@@ -64,7 +64,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   glStencilMask(0xFF);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  setViewUniforms(scene, direct);
+  setView(scene, direct);
   for (size_t n = 0; n < mirrors.size(); ++n) {
     glStencilFunc(GL_ALWAYS, GLint(n + 1), 0xFF);
     draw(drawables[size_t(mirrors[n])], direct, 2);
@@ -83,7 +83,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   glClear(GL_DEPTH_BUFFER_BIT);
 
   // 3. The mirrors' surfaces on top: out = surface (1 - F) + reflection F (alpha = 1 - F).
-  setViewUniforms(scene, direct);
+  setView(scene, direct);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (int m : mirrors)

@@ -79,7 +79,8 @@ class EnvmapTest : public test::GlTest {
 };
 
 TEST_F(EnvmapTest, MirrorSphereShowsTheFaceTheReflectionVectorPointsAt) {
-  Scene scene = cubeScene({.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = 1.0f});
+  Scene scene = cubeScene(
+      {.technique = Technique::EnvironmentMap, .color = glm::vec3(0.0f), .reflectivity = 1.0f});
   ImageF image = render(scene);
   ASSERT_FALSE(image.empty());
   std::array<int, 6> seen{};
@@ -98,7 +99,7 @@ TEST_F(EnvmapTest, MirrorSphereShowsTheFaceTheReflectionVectorPointsAt) {
 }
 
 TEST_F(EnvmapTest, SkyShowsTheFaceOfTheViewRay) {
-  Scene scene = cubeScene({.shader = "envmap", .reflectivity = 1.0f});
+  Scene scene = cubeScene({.technique = Technique::EnvironmentMap, .reflectivity = 1.0f});
   ImageF image = render(scene);
   ASSERT_FALSE(image.empty());
   int checked = 0;
@@ -118,8 +119,10 @@ TEST_F(EnvmapTest, SkyShowsTheFaceOfTheViewRay) {
 
 TEST_F(EnvmapTest, RefractionLooksUpTheRefractedRay) {
   const float ior = 1.5f;
-  Scene scene =
-      cubeScene({.shader = "envmap", .color = glm::vec3(0.0f), .transmission = 1.0f, .ior = ior});
+  Scene scene = cubeScene({.technique = Technique::EnvironmentMap,
+                           .color = glm::vec3(0.0f),
+                           .transmission = 1.0f,
+                           .ior = ior});
   ImageF image = render(scene);
   ASSERT_FALSE(image.empty());
   int checked = checkSphere(image, scene.camera, 0.02f,
@@ -134,8 +137,10 @@ TEST_F(EnvmapTest, RefractionLooksUpTheRefractedRay) {
 // Schlick: F = F0 + (1 - F0)(1 - N.V)^5 of the reflected face's color, the rest black.
 TEST_F(EnvmapTest, FresnelFollowsSchlick) {
   const float f0 = 0.04f;
-  Scene scene = cubeScene(
-      {.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = f0, .fresnel = true});
+  Scene scene = cubeScene({.technique = Technique::EnvironmentMap,
+                           .color = glm::vec3(0.0f),
+                           .reflectivity = f0,
+                           .fresnel = true});
   ImageF image = render(scene);
   ASSERT_FALSE(image.empty());
   float darkest = 1.0f, brightest = 0.0f;

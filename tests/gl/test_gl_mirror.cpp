@@ -118,10 +118,11 @@ TEST(MirrorTest, NothingBehindTheMirrorShowsInIt) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene plain = mirrorScene({});
   Scene buried = plain;
-  buried.root.add({.name = "buried",
-                   .local = glm::translate(glm::mat4(1.0f), {-1.4f, -0.6f, 1.2f}),
-                   .mesh = buried.addMesh(createSphere({.radius = 0.5f})),
-                   .material = buried.addMaterial({.shader = "phong", .color = {1, 1, 0}})});
+  buried.root.add(
+      {.name = "buried",
+       .local = glm::translate(glm::mat4(1.0f), {-1.4f, -0.6f, 1.2f}),
+       .mesh = buried.addMesh(createSphere({.radius = 0.5f})),
+       .material = buried.addMaterial({.technique = Technique::Phong, .color = {1, 1, 0}})});
   EXPECT_EQ(render(plain, 1), render(buried, 1));
 
   test::TempDir dir;
@@ -161,7 +162,7 @@ TEST(MirrorTest, AMirrorMustBeFlat) {
   Scene scene;
   scene.root.add({.name = "ball",
                   .mesh = scene.addMesh(createSphere()),
-                  .material = scene.addMaterial({.shader = "mirror", .planarMirror = true})});
+                  .material = scene.addMaterial({.technique = Technique::PlanarMirror})});
   auto renderer = Renderer::create({.shaderDir = test::shaderDir(), .width = 16, .height = 16});
   ASSERT_TRUE(renderer);
   auto r = renderer->upload(scene);

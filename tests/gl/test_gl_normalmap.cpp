@@ -34,7 +34,7 @@ Image8 constantMap(glm::vec3 n, int channels) {
 Scene floorScene(const Image8* map, const Material& base = {}) {
   Scene s;
   Material m = base;
-  m.shader = "normalmap";
+  m.technique = Technique::NormalMap;
   m.color = glm::vec3(kAlbedo);
   if (map) m.normalMap = s.addTexture({.name = "test", .image = *map, .srgb = false});
   s.root.add({.name = "floor",
@@ -128,7 +128,7 @@ TEST_F(NormalMapTest, TiltedMapLightsTheFloorAsTheFrameSays) {
 TEST_F(NormalMapTest, FlippedGreenFailsTheCheck) {
   test::TempDir dir;
   std::string shaders = test::mutateShaders(dir.path(), "normalmap.frag",
-                                            "if (normalGreenDown) n.y = -n.y;", "n.y = -n.y;");
+                                            "if (normalGreenDown != 0) n.y = -n.y;", "n.y = -n.y;");
   Image8 map = constantMap({0.0f, 0.45f, 1.0f}, 3);
   Scene scene = floorScene(&map);
   Check c =

@@ -21,13 +21,13 @@ const float kSpecularIntensity = 30.0f;
 // A unit sphere at the origin, specular only (no diffuse, no ambient), one light.
 Scene sphereScene(float shininess, bool blinn) {
   Scene s;
-  s.root.add({.name = "sphere",
-              .mesh = s.addMesh(createSphere({.slices = 256, .stacks = 128})),
-              .material = s.addMaterial({.shader = "phong",
-                                         .color = glm::vec3(0.0f),
-                                         .specular = glm::vec3(1.0f),
-                                         .shininess = shininess,
-                                         .blinnPhong = blinn})});
+  s.root.add(
+      {.name = "sphere",
+       .mesh = s.addMesh(createSphere({.slices = 256, .stacks = 128})),
+       .material = s.addMaterial({.technique = blinn ? Technique::BlinnPhong : Technique::Phong,
+                                  .color = glm::vec3(0.0f),
+                                  .specular = glm::vec3(1.0f),
+                                  .shininess = shininess})});
   s.lights = {
       {.position = kLight, .color = glm::vec3(0.0f), .specular = glm::vec3(kSpecularIntensity)}};
   s.camera = {.eye = {0.0f, 0.0f, 4.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovY = 0.7f};

@@ -1,8 +1,8 @@
 // The raw-GL reference of `shadelab bench --vs-raw` must draw the framework's picture, or its
 // timing says nothing.
+#include "bench/raw_reference.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
-#include "raw_reference.h"
 
 namespace shadelab {
 namespace {

@@ -68,8 +68,9 @@ TEST_F(TraceTest, SkyReflectionMatchesTheEnvironmentMap) {
   s.environment = createSky({.size = 128});
   s.root.add({.name = "ball",
               .mesh = s.addMesh(createSphere({.slices = 128, .stacks = 64})),
-              .material = s.addMaterial(
-                  {.shader = "envmap", .color = glm::vec3(0.0f), .reflectivity = 1.0f})});
+              .material = s.addMaterial({.technique = Technique::EnvironmentMap,
+                                         .color = glm::vec3(0.0f),
+                                         .reflectivity = 1.0f})});
   s.camera = {.eye = {0.0f, 0.4f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovY = 0.9f};
   Pair p = renderBoth(s, s);
   EXPECT_LT(p.flip, kThreshold);
@@ -81,7 +82,7 @@ TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
   EXPECT_LT(p.flip, kThreshold);
   Scene dull = scene;
   for (Material& m : dull.materials)
-    if (m.planarMirror) m.reflectivity = 0.0f;
+    if (m.technique == Technique::PlanarMirror) m.reflectivity = 0.0f;
   Pair q = renderBoth(scene, dull);
   EXPECT_GT(q.flip, kThreshold) << "no reflection in the tracer: FLIP " << q.flip;
 }
@@ -132,7 +133,7 @@ TEST(Tracer, GlossyReflectionBlendsNeighbouringDirections) {
                                     glm::vec3(1, 1, 0), glm::vec3(1, 0, 1), glm::vec3(0, 1, 1)});
     s.root.add({.name = "ball",
                 .mesh = s.addMesh(createSphere({.slices = 96, .stacks = 48})),
-                .material = s.addMaterial({.shader = "envmap",
+                .material = s.addMaterial({.technique = Technique::EnvironmentMap,
                                            .color = glm::vec3(0.0f),
                                            .reflectivity = 1.0f,
                                            .glossiness = glossiness})});

@@ -6,9 +6,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/bench_stats.h"
 #include "base/file.h"
 #include "base/file_watch.h"
+#include "base/timing.h"
 #include "scene/orbit.h"
 #include "test_support.h"
 

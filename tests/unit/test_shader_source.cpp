@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "gpu/shader_source.h"
+#include "base/shader_source.h"
 #include "test_support.h"
 
 namespace shadelab {

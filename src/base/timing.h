@@ -1,4 +1,5 @@
-// Summaries of timing samples: median and spread, robust to the odd slow frame.
+// Timing: summaries of samples (median and spread, robust to the odd slow frame) and the
+// calling thread's CPU time.
 #pragma once
 
 #include <time.h>

@@ -1,5 +1,5 @@
 // The #include preprocessor and the compile-log translator.
-#include "gpu/shader_source.h"
+#include "base/shader_source.h"
 
 #include <algorithm>
 #include <charconv>

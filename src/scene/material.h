@@ -1,0 +1,107 @@
+// What a surface is made of and what lights it: the technique (shading model), its parameters,
+// textures, fur settings and lights. Both renderers read these; each maps a Technique to its
+// own implementation in one table (raster/techniques.cpp, trace/shading.cpp).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "base/image.h"
+
+namespace shadelab {
+
+// The shading models of the lecture, and `Custom`: the user's own vertex and fragment shaders.
+enum class Technique {
+  Diffuse,         // slide 27: one world-space point light, 1/d^2
+  Phong,           // slide 34: ambient + diffuse + (R.L)^alpha specular
+  BlinnPhong,      // Phong with Blinn's (N.H)^alpha
+  EnvironmentMap,  // slide 43: the sky reflected (and refracted) by R
+  PlanarMirror,    // slides 38-42: a flat mesh that reflects the scene
+  NormalMap,       // slides 45-52: Phong with a tangent-space normal map
+  Fur,             // slides 54-60: shells
+  Custom,          // Material::vertexShader / fragmentShader
+};
+inline constexpr int kTechniqueCount = int(Technique::Custom) + 1;
+
+// The technique's name in files and messages ("blinn-phong"), and back.
+std::string_view techniqueName(Technique technique);
+std::optional<Technique> parseTechnique(std::string_view name);
+// Every technique's name, in enum order (for messages and choices).
+std::vector<std::string> techniqueNames();
+
+// The rasterizer draws with up to this many lights (a uniform block); the rest are an error.
+inline constexpr int kMaxLights = 8;
+
+// One light model for Params, rasterizer and tracer. Colors are as the user gives them; the
+// scene's exposure multiplies them once, in exposedLights().
+struct Light {
+  glm::vec3 position{0.0f, 10.0f, 0.0f};   // world space
+  glm::vec3 color{10.0f, 10.0f, 8.0f};     // diffuse intensity; irradiance falls off as 1/d^2
+  glm::vec3 specular{10.0f, 10.0f, 8.0f};  // specular intensity (Phong, slide 34)
+  bool enabled = true;
+  bool operator==(const Light&) const = default;
+};
+
+// What both renderers light with: the enabled lights in order, colors times `exposure`.
+std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposure);
+
+struct Texture {
+  std::string name;  // for messages: a file path or "procedural:wood"
+  Image8 image;
+  bool srgb = true;  // color data: decoded to linear when sampled
+  // Most samples along a grazing footprint; 1: off. The fur's strands turn it off: seen edge-on
+  // in every shell, they make llvmpipe's (software) anisotropic filtering over 100x slower
+  // under MSAA, and alpha-tested strands should not be smeared along the view anyway.
+  float anisotropy = 8.0f;
+  bool operator==(const Texture&) const = default;
+};
+
+// Slide 47 decodes a normal map byte x as x/128 - 1; the exact inverse of the encoding
+// round((n + 1) * 127.5) is x/127.5 - 1.
+enum class NormalDecode { Exact, Slide47 };
+
+// Shell fur (slides 54-60) on a node's mesh: `shells` copies pushed out along the normal.
+struct Fur {
+  int shells = 30;           // at least 1; shell i sits i * length / shells out (i = 0: skin)
+  float length = 0.6f;       // model units (slide 59: 30 shells of 0.02)
+  int strands = -1;          // Scene::textures: strand length per texel (1 channel, linear)
+  float strandScale = 8.0f;  // strand texture repeats per UV unit: more, thinner strands
+  float rootShade = 0.35f;   // brightness at the roots (they are shadowed), 1 at the tips
+  glm::vec3 gravity{0.0f};   // world-space bend of the tips
+  int lagShells = 4;         // slide 59's prevMat[19 - i/4]: shell i lags i/lagShells steps
+  bool operator==(const Fur&) const = default;
+};
+
+// One material model for every technique; each reads the fields it uses.
+struct Material {
+  Technique technique = Technique::Diffuse;
+  glm::vec3 color{1.0f};      // diffuse color; multiplies the texture (linear)
+  int texture = -1;           // index into Scene::textures; -1: white
+  glm::vec3 specular{0.0f};   // Phong's specular color (slide 34)
+  float shininess = 32.0f;    // Phong's exponent alpha
+  float reflectivity = 0.0f;  // mirror reflectance at normal incidence, 0..1
+  bool fresnel = false;       // Schlick: reflectance rises to 1 at grazing angles
+  float glossiness = 0.0f;    // 0: a sharp mirror; else the exponent of the lobe of
+                              // reflected directions around R (lower: blurrier)
+  float transmission = 0.0f;  // refraction: how much of the unreflected light is seen through
+  float ior = 1.5f;           // index of refraction for `transmission`
+  int normalMap = -1;         // Scene::textures, linear RG8 or RGB8 tangent space; -1: none
+  NormalDecode normalDecode = NormalDecode::Exact;
+  bool normalGreenDown = false;  // DirectX-convention map: green points down the image
+  float normalStrength = 1.0f;   // scales the map's x and y (0: flat)
+  Fur fur;                       // Technique::Fur only
+  std::string vertexShader;      // Technique::Custom only: file paths
+  std::string fragmentShader;
+  bool operator==(const Material&) const = default;
+};
+
+// Techniques that light with Phong's sum over the lights (all but Diffuse and Custom).
+bool isPhongLit(Technique technique);
+// The technique a Phong-lit material takes when a model gives it a normal map.
+Technique withNormalMap(Technique technique);
+
+}  // namespace shadelab

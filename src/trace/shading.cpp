@@ -1,0 +1,181 @@
+// The tracer's shading, term for term as the shaders, one function per technique.
+#include "trace/shading.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace shadelab {
+
+namespace {
+
+// A direction around `axis` with density ~ cos^exponent (the Phong lobe: slide 30's glossy
+// reflection, "multiple rays in directions close to the reflection vector").
+glm::vec3 samplePhongLobe(glm::vec3 axis, float exponent, Pcg32& rng) {
+  float cosTheta = std::pow(rng.nextFloat(), 1.0f / (exponent + 1.0f));
+  float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+  float phi = 2.0f * 3.14159265f * rng.nextFloat();
+  glm::vec3 t = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  glm::vec3 u = glm::normalize(glm::cross(t, axis)), v = glm::cross(axis, u);
+  return glm::normalize(sinTheta * std::cos(phi) * u + sinTheta * std::sin(phi) * v +
+                        cosTheta * axis);
+}
+
+float reflectance(const Material& m, glm::vec3 n, glm::vec3 v) {
+  if (!m.fresnel) return m.reflectivity;
+  float c = std::clamp(glm::dot(n, v), 0.0f, 1.0f);
+  return m.reflectivity + (1.0f - m.reflectivity) * std::pow(1.0f - c, 5.0f);
+}
+
+}  // namespace
+
+struct Shader::Shading {
+  const Ray& ray;
+  const Hit& h;
+  const Material& m;
+  glm::vec3 albedo;  // color times texture
+  glm::vec3 v;       // toward the eye
+};
+
+// One shading function per Technique, in enum order. A custom material's GLSL cannot run here:
+// the tracer shades it as Phong (docs/shading.md).
+const Shader::ShadeFn Shader::kTechniques[] = {
+    &Shader::shadeDiffuse,      &Shader::shadePhong,
+    &Shader::shadePhong,        &Shader::shadeEnvironmentMap,
+    &Shader::shadePlanarMirror, &Shader::shadeNormalMap,
+    &Shader::shadeFur,          &Shader::shadePhong};
+
+Shader::Shader(const Scene& scene, const World& world)
+    : scene_(scene), world_(world), lights_(exposedLights(scene.lights, scene.exposure)) {
+  static_assert(std::size(kTechniques) == size_t(kTechniqueCount));
+  if (lights_.size() > size_t(kMaxLights)) lights_.resize(size_t(kMaxLights));
+}
+
+glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) const {
+  Hit h;
+  ++path.rays;
+  if (!world_.intersect(ray, h)) {
+    if (!scene_.environment.empty()) return sampleEnvironment(scene_.environment, ray.direction);
+    return primary ? scene_.background : glm::vec3(0.0f);
+  }
+  const Material& m = *h.surface->material;
+  glm::vec3 albedo = m.color;
+  if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
+  Shading s{.ray = ray, .h = h, .m = m, .albedo = albedo, .v = -ray.direction};
+  return (this->*kTechniques[size_t(m.technique)])(s, depth, path);
+}
+
+// shaders/common/lights.glsl, term for term.
+glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const {
+  const Hit& h = s.h;
+  bool blinn = s.m.technique == Technique::BlinnPhong;
+  glm::vec3 color = scene_.ambient * albedo;
+  for (const Light& l : lights_) {
+    glm::vec3 toLight = l.position - h.p;
+    float d = glm::length(toLight);
+    glm::vec3 L = toLight / d;
+    float nl = glm::dot(n, L);
+    if (nl <= 0.0f) continue;
+    if (scene_.shadows && (++path.rays, world_.occluded(world_.offset(h, L), l.position))) continue;
+    float sp = blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(L + s.v))), s.m.shininess)
+                     : std::pow(std::max(0.0f, glm::dot(L, glm::reflect(-s.v, n))), s.m.shininess);
+    color += (albedo * nl * l.color + s.m.specular * sp * l.specular) / (d * d);
+  }
+  return color;
+}
+
+// shaders/diffuse.frag: slide 27's single light (the first that is on).
+glm::vec3 Shader::diffuse(const Hit& h, glm::vec3 albedo, Path& path) const {
+  if (lights_.empty()) return glm::vec3(0.0f);
+  const Light& l = lights_[0];
+  glm::vec3 toLight = l.position - h.p;
+  float d = glm::length(toLight);
+  float nl = glm::dot(h.n, toLight / d);
+  if (nl <= 0.0f) return glm::vec3(0.0f);
+  if (scene_.shadows && (++path.rays, world_.occluded(world_.offset(h, toLight / d), l.position)))
+    return glm::vec3(0.0f);
+  return albedo * nl * l.color / (d * d);
+}
+
+// shaders/normalmap.frag's decode and frame.
+glm::vec3 Shader::mappedNormal(const Hit& h, const Material& m) const {
+  if (m.normalMap < 0) return h.n;
+  glm::vec3 t = glm::vec3(h.tangent) - h.n * glm::dot(h.n, glm::vec3(h.tangent));
+  if (!(glm::length(t) > 1e-6f)) return h.n;
+  t = glm::normalize(t);
+  glm::vec3 frontN = h.front ? h.n : -h.n;  // the frame of the front face
+  glm::vec3 b = (h.tangent.w < 0.0f ? -1.0f : 1.0f) * glm::cross(frontN, t);
+  const Texture& map = scene_.textures[size_t(m.normalMap)];
+  glm::vec3 bytes = sampleTexture(map, h.uv, true) * 255.0f;
+  glm::vec3 n =
+      m.normalDecode == NormalDecode::Slide47 ? bytes / 128.0f - 1.0f : bytes / 127.5f - 1.0f;
+  if (map.image.channels == 2) n.z = std::sqrt(std::max(0.0f, 1.0f - n.x * n.x - n.y * n.y));
+  if (m.normalGreenDown) n.y = -n.y;
+  n.x *= m.normalStrength;
+  n.y *= m.normalStrength;
+  n = glm::normalize(n);
+  glm::vec3 mapped = glm::normalize(n.x * t + n.y * b + n.z * frontN);
+  return h.front ? mapped : -mapped;
+}
+
+glm::vec3 Shader::bounce(const Hit& h, glm::vec3 direction, int depth, Path& path) const {
+  if (depth <= 0)
+    return scene_.environment.empty() ? glm::vec3(0.0f)
+                                      : sampleEnvironment(scene_.environment, direction);
+  return radiance({world_.offset(h, direction), direction}, depth - 1, false, path);
+}
+
+// What the rasterizer fakes, for real: the whole scene in the mirror direction (or a sample of
+// the glossy lobe around it), mixed with the lit surface by the reflectance.
+glm::vec3 Shader::reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, int depth,
+                            Path& path) const {
+  float f = reflectance(s.m, n, s.v);
+  if (f <= 0.0f) return surface;
+  glm::vec3 r = glm::reflect(s.ray.direction, n);
+  if (s.m.glossiness > 0.0f) {
+    glm::vec3 g = samplePhongLobe(r, s.m.glossiness, path.rng);
+    if (glm::dot(g, n) > 0.0f) r = g;  // below the surface: keep the mirror direction
+  }
+  return glm::mix(surface, bounce(s.h, r, depth, path), f);
+}
+
+glm::vec3 Shader::shadeDiffuse(const Shading& s, int, Path& path) const {
+  return diffuse(s.h, s.albedo, path);
+}
+
+glm::vec3 Shader::shadePhong(const Shading& s, int, Path& path) const {
+  return phong(s, s.h.n, s.albedo, path);
+}
+
+glm::vec3 Shader::shadeNormalMap(const Shading& s, int, Path& path) const {
+  return phong(s, mappedNormal(s.h, s.m), s.albedo, path);
+}
+
+// fur.frag: darker toward the roots, the skin (shell 0) darkest.
+glm::vec3 Shader::shadeFur(const Shading& s, int, Path& path) const {
+  return phong(s, s.h.n, s.albedo * glm::mix(s.m.fur.rootShade, 1.0f, s.h.surface->height), path);
+}
+
+// envmap.frag, with the whole scene reflected, and refraction in and out of solids.
+glm::vec3 Shader::shadeEnvironmentMap(const Shading& s, int depth, Path& path) const {
+  glm::vec3 n = s.h.n;
+  glm::vec3 surface = phong(s, n, s.albedo, path);
+  if (s.m.transmission > 0.0f) {
+    float eta = s.h.front ? 1.0f / s.m.ior : s.m.ior;  // entering, or leaving the solid
+    glm::vec3 t = glm::refract(s.ray.direction, n, eta);
+    glm::vec3 through = glm::length(t) > 0.0f
+                            ? bounce(s.h, glm::normalize(t), depth, path)
+                            : bounce(s.h, glm::reflect(s.ray.direction, n), depth, path);
+    surface = glm::mix(surface, through, s.m.transmission);
+  }
+  return reflected(s, n, surface, depth, path);
+}
+
+// mirror.frag: a mirror reflects from its front only.
+glm::vec3 Shader::shadePlanarMirror(const Shading& s, int depth, Path& path) const {
+  glm::vec3 surface = phong(s, s.h.n, s.albedo, path);
+  return s.h.front ? reflected(s, s.h.n, surface, depth, path) : surface;
+}
+
+}  // namespace shadelab

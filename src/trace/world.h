@@ -1,0 +1,67 @@
+// The tracer's world: every drawn node's mesh (and every fur shell) in world space, in one
+// Embree scene, with the hit queries shading asks.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "base/error.h"
+#include "scene/scene.h"
+
+namespace shadelab {
+
+// One node's mesh in world space, with what shading needs per vertex; a fur shell too.
+struct Surface {
+  const Material* material = nullptr;
+  Mesh mesh;
+  int shell = 0;        // fur: 0 is the skin
+  float height = 0.0f;  // fur: the shell's height h = shell / shells
+  const Texture* strands = nullptr;
+};
+
+struct Ray {
+  glm::vec3 origin, direction;
+};
+
+struct Hit {
+  const Surface* surface = nullptr;
+  float t = 0.0f;
+  glm::vec3 p, n, geometric;  // n: interpolated, both facing the ray
+  glm::vec2 uv;
+  glm::vec4 tangent{0.0f};
+  bool front = true;
+};
+
+class World {
+ public:
+  World() = default;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  ~World();
+
+  // Fails when Embree cannot take the scene.
+  Result<void> build(const Scene& scene);
+
+  // The nearest hit along the ray, if any.
+  bool intersect(const Ray& ray, Hit& h) const;
+  // Whether anything lies between `from` and `to` (shadow rays).
+  bool occluded(glm::vec3 from, glm::vec3 to) const;
+  // A ray origin just off the surface, on the side `direction` leaves by.
+  glm::vec3 offset(const Hit& h, glm::vec3 direction) const;
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::vector<Surface> surfaces_;  // by Embree geometry ID; not resized once geometry exists
+  float epsilon_ = 1e-4f;          // ray offset, scaled to the scene
+};
+
+// Bilinear, repeating; sRGB textures decoded to linear as the GPU does (raw: the bytes / 255).
+glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw = false);
+
+}  // namespace shadelab
