@@ -41,6 +41,7 @@ add_library(shadelab_gpu STATIC
   gpu/debug.cpp
   gpu/framebuffer.cpp
   gpu/program.cpp
+  gpu/query.cpp
   base/shader_source.cpp
   gpu/texture.cpp
 )

@@ -70,3 +70,5 @@ if(SHADELAB_SANITIZE)
   set_tests_properties(gl_tests window_tests window_no_display cli_tests PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+
+add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)

@@ -17,6 +17,7 @@
 #include "compare/metrics.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
+#include "gpu/query.h"
 #include "raster/renderer.h"
 
 namespace shadelab {
@@ -62,29 +63,24 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   glFinish();
   f.firstFrameMs = msSince(start);
 
-  GLuint queries[2];
-  glGenQueries(2, queries);
+  Query samplesQuery = Query::create(GL_SAMPLES_PASSED), timeQuery = Query::create(GL_TIME_ELAPSED);
   std::vector<double> frame, submit, cpu, gpu;
   for (int i = 0; i < o.frames; ++i) {
     poseDemo(demo, *scene, params, o.time + float(i) / 60.0f);  // an animated frame
     auto t0 = Clock::now();
     double c0 = threadCpuMs();
-    glBeginQuery(GL_SAMPLES_PASSED, queries[0]);
-    glBeginQuery(GL_TIME_ELAPSED, queries[1]);
+    samplesQuery.begin();
+    timeQuery.begin();
     renderer->render(*scene);
-    glEndQuery(GL_TIME_ELAPSED);
-    glEndQuery(GL_SAMPLES_PASSED);
+    timeQuery.end();
+    samplesQuery.end();
     submit.push_back(msSince(t0));  // the render() call returns: what the CPU spent submitting
     glFinish();
     frame.push_back(msSince(t0));
     cpu.push_back(threadCpuMs() - c0);
-    GLuint64 samples = 0, ns = 0;
-    glGetQueryObjectui64v(queries[0], GL_QUERY_RESULT, &samples);
-    glGetQueryObjectui64v(queries[1], GL_QUERY_RESULT, &ns);
-    f.samplesPassed = samples;
-    gpu.push_back(double(ns) * 1e-6);
+    f.samplesPassed = samplesQuery.result();
+    gpu.push_back(double(timeQuery.result()) * 1e-6);
   }
-  glDeleteQueries(2, queries);
   f.frameMs = summarize(frame);
   f.submitMs = summarize(submit);
   f.cpuMs = summarize(cpu);

@@ -163,7 +163,7 @@ void Viewer::State::pose(double clock) {
     poseDemo(*demo, scene, params, time);
     return;
   }
-  demo->animate(scene, params, time);
+  animateDemo(*demo, scene, params, time);
   scene.pastWorlds.clear();
   if (scene.lagStep <= 0.0f) return;
   bool sample = clock - lastRingSample >= scene.lagStep;

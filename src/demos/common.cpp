@@ -18,77 +18,88 @@
 
 namespace shadelab {
 
+const LightKeys& lightKeys(int i) {
+  static const std::vector<LightKeys> keys = [] {
+    std::vector<LightKeys> k;
+    for (int n = 0; n < kMaxLights; ++n) {
+      std::string prefix = fmt::format("light{}.", n);
+      k.push_back({{prefix + "pos"}, {prefix + "color"}, {prefix + "specular"}, {prefix + "on"}});
+    }
+    return k;
+  }();
+  assert(i >= 0 && i < kMaxLights);
+  return keys[size_t(i)];
+}
+
 void declareCommonParams(Params& p, const CommonDefaults& d) {
-  p.addVec3("camera.eye", d.eye, -1000.0f, 1000.0f, "camera position, world space");
-  p.addVec3("camera.target", d.target, -1000.0f, 1000.0f, "point the camera looks at");
-  p.addVec3("camera.up", {0.0f, 1.0f, 0.0f}, -1.0f, 1.0f, "camera up direction (need not be unit)");
-  p.addFloat("camera.fov", d.fov, 0.05f, 3.0f, "vertical field of view, radians");
+  p.addVec3(kCameraEye, d.eye, -1000.0f, 1000.0f, "camera position, world space");
+  p.addVec3(kCameraTarget, d.target, -1000.0f, 1000.0f, "point the camera looks at");
+  p.addVec3(kCameraUp, {0.0f, 1.0f, 0.0f}, -1.0f, 1.0f, "camera up direction (need not be unit)");
+  p.addFloat(kCameraFov, d.fov, 0.05f, 3.0f, "vertical field of view, radians");
   assert(d.lights.size() <= size_t(kMaxLights));
   for (size_t i = 0; i < d.lights.size(); ++i) {
     const LightDefaults& l = d.lights[i];
-    std::string n = fmt::format("light{}.", i);
-    p.addVec3(n + "pos", l.position, -1000.0f, 1000.0f, "point light position, world space");
-    p.addColor(n + "color", l.color, 1000.0f,
+    const LightKeys& k = lightKeys(int(i));
+    p.addVec3(k.pos, l.position, -1000.0f, 1000.0f, "point light position, world space");
+    p.addColor(k.color, l.color, 1000.0f,
                d.specular ? "point light diffuse intensity (linear RGB)"
                           : "point light intensity (linear RGB)");
     if (d.specular)
-      p.addColor(n + "specular", l.color, 1000.0f, "point light specular intensity (linear RGB)");
-    p.addBool(n + "on", l.on, "point light on/off");
+      p.addColor(k.specular, l.color, 1000.0f, "point light specular intensity (linear RGB)");
+    p.addBool(k.on, l.on, "point light on/off");
   }
-  p.addFloat("exposure", d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
-  p.addBool("shadows", false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
-  p.addPath("mesh", "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
+  p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
+  p.addBool(kShadows, false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
+  p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
 
 void applyCommonParams(Scene& scene, const Params& p) {
-  scene.camera.eye = p.getVec3("camera.eye");
-  scene.camera.target = p.getVec3("camera.target");
-  scene.camera.up = p.getVec3("camera.up");
-  scene.camera.fovY = p.getFloat("camera.fov");
-  scene.exposure = p.getFloat("exposure");
-  scene.shadows = p.getBool("shadows");
+  scene.camera.eye = p.get(kCameraEye);
+  scene.camera.target = p.get(kCameraTarget);
+  scene.camera.up = p.get(kCameraUp);
+  scene.camera.fovY = p.get(kCameraFov);
+  scene.exposure = p.get(kExposure);
+  scene.shadows = p.get(kShadows);
   scene.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
-    std::string n = fmt::format("light{}.", i);
-    if (!p.has(n + "pos")) break;
+    const LightKeys& k = lightKeys(i);
+    if (!p.has(k.pos)) break;
     Light& l = scene.lights.emplace_back();
-    l.position = p.getVec3(n + "pos");
-    l.color = p.getVec3(n + "color");
-    l.specular = p.has(n + "specular") ? p.getVec3(n + "specular") : l.color;
-    l.enabled = p.getBool(n + "on");
+    l.position = p.get(k.pos);
+    l.color = p.get(k.color);
+    l.specular = p.has(k.specular) ? p.get(k.specular) : l.color;
+    l.enabled = p.get(k.on);
   }
 }
 
 void spinSpinner(Scene& scene, const Params& p, float t, glm::vec3 offset) {
   if (Node* spinner = findNode(scene.root, "spinner"))
     spinner->local = glm::translate(glm::mat4(1.0f), offset) *
-                     glm::rotate(glm::mat4(1.0f), p.getFloat("spin") * t, {0.0f, 1.0f, 0.0f});
+                     glm::rotate(glm::mat4(1.0f), p.get(kSpin) * t, {0.0f, 1.0f, 0.0f});
 }
 
 void animateSpinner(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
   spinSpinner(scene, p, t);
 }
 
 void animateOrbitingLights(Scene& scene, const Params& p, float t) {
-  applyCommonParams(scene, p);
-  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.getFloat("orbit") * t, {0.0f, 1.0f, 0.0f});
+  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.get(kOrbit) * t, {0.0f, 1.0f, 0.0f});
   for (Light& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
 }
 
 void declareSkyParams(Params& p) {
-  p.addPath("sky.file",
+  p.addPath(kSkyFile,
             "sky: a 2:1 equirectangular .hdr/.png, or six faces as a pattern with '*' for "
             "px nx py ny pz nz (empty: procedural)");
-  p.addVec3("sky.sun", SkyDesc{}.sunDirection, -1.0f, 1.0f,
+  p.addVec3(kSkySun, SkyDesc{}.sunDirection, -1.0f, 1.0f,
             "direction toward the procedural sky's sun");
-  p.addFloat("sky.intensity", 1.0f, 0.0f, 100.0f, "multiplies the sky's radiance");
+  p.addFloat(kSkyIntensity, 1.0f, 0.0f, 100.0f, "multiplies the sky's radiance");
 }
 
 Result<void> applySkyParams(Scene& scene, const Params& p) {
-  const std::string& file = p.getString("sky.file");
+  const std::string& file = p.get(kSkyFile);
   if (file.empty()) {
-    glm::vec3 sun = p.getVec3("sky.sun");
+    glm::vec3 sun = p.get(kSkySun);
     if (!(glm::length(sun) > 0.0f)) return makeError("sky.sun: must not be the zero vector");
     scene.environment = createSky({.sunDirection = sun});
   } else {
@@ -96,7 +107,7 @@ Result<void> applySkyParams(Scene& scene, const Params& p) {
     if (!env) return makeError("sky.file: {}", env.error().message);
     scene.environment = std::move(*env);
   }
-  scene.environment.intensity = p.getFloat("sky.intensity");
+  scene.environment.intensity = p.get(kSkyIntensity);
   return {};
 }
 
@@ -181,7 +192,7 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
                             float scale, const Material& material,
                             std::vector<std::string>& warnings) {
   Node node{.name = name, .local = glm::scale(glm::mat4(1.0f), glm::vec3(scale))};
-  const std::string& path = params.getString("mesh");
+  const std::string& path = params.get(kMesh);
   int defaultMaterial = scene.addMaterial(material);
   if (path.empty()) {
     node.mesh = scene.addMesh(createTeapot());
@@ -242,12 +253,13 @@ Node withMaterials(Scene& scene, const Node& node, const std::function<void(Mate
   return copy;
 }
 
-Result<int> addTextureParam(Scene& scene, const Params& params, const std::string& param,
+Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,
                             const std::function<Image8()>& fallback) {
-  const std::string& path = params.getString(param);
-  if (path.empty()) return scene.addTexture({.name = "procedural:" + param, .image = fallback()});
+  const std::string& path = params.get(param);
+  if (path.empty())
+    return scene.addTexture({.name = "procedural:" + param.name, .image = fallback()});
   auto image = loadImage8(path);
-  if (!image) return makeError("{}: {}", param, image.error().message);
+  if (!image) return makeError("{}: {}", param.name, image.error().message);
   return scene.addTexture({.name = path, .image = std::move(*image)});
 }
 

@@ -11,11 +11,33 @@
 
 namespace shadelab {
 
+// The Params every demo shares (declareCommonParams) and those the shared helpers read.
+inline const Vec3Key kCameraEye{"camera.eye"};
+inline const FloatKey kCameraFov{"camera.fov"};
+inline const Vec3Key kCameraTarget{"camera.target"};
+inline const Vec3Key kCameraUp{"camera.up"};
+inline const FloatKey kExposure{"exposure"};
+inline const StringKey kFloorTexture{"floor.texture"};
+inline const StringKey kMesh{"mesh"};
+inline const FloatKey kOrbit{"orbit"};
+inline const BoolKey kShadows{"shadows"};
+inline const StringKey kSkyFile{"sky.file"};
+inline const FloatKey kSkyIntensity{"sky.intensity"};
+inline const Vec3Key kSkySun{"sky.sun"};
+inline const FloatKey kSpin{"spin"};
+
 struct LightDefaults {
   glm::vec3 position{0.0f, 10.0f, 0.0f};
   glm::vec3 color{10.0f, 10.0f, 8.0f};  // slide 27
   bool on = true;
 };
+
+// lightN.pos, lightN.color, lightN.specular, lightN.on for light N < kMaxLights.
+struct LightKeys {
+  Vec3Key pos, color, specular;
+  BoolKey on;
+};
+const LightKeys& lightKeys(int i);
 
 // Defaults a demo gives the common Params.
 struct CommonDefaults {
@@ -30,15 +52,16 @@ struct CommonDefaults {
 // camera.eye, camera.target, camera.up, camera.fov; for each light N: lightN.pos, lightN.color,
 // lightN.on (and lightN.specular with `specular`); exposure; mesh.
 void declareCommonParams(Params& params, const CommonDefaults& defaults = {});
-// Camera and lights from the Params (light colors times exposure).
+// Camera, lights, exposure and shadows from the Params. The registry calls both, once: a demo
+// declares and reads only its own Params.
 void applyCommonParams(Scene& scene, const Params& params);
 
 // The node named "spinner", if any, turned about y by the `spin` Param (radians per second)
 // times t, after `offset`: the teapot that spins in most scenes.
 void spinSpinner(Scene& scene, const Params& params, float t, glm::vec3 offset = glm::vec3(0.0f));
 
-// Whole animate() functions several scenes share: the common Params, then the spinner turned
-// by `spin` (diffuse, mirror, fur), or every light turned about y by `orbit` (phong, normalmap).
+// Whole animate() functions several scenes share: the spinner turned by `spin` (diffuse, mirror,
+// fur), or every light turned about y by `orbit` (phong, normalmap).
 void animateSpinner(Scene& scene, const Params& params, float t);
 void animateOrbitingLights(Scene& scene, const Params& params, float t);
 
@@ -58,7 +81,7 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
 Node withMaterials(Scene& scene, const Node& node, const std::function<void(Material&)>& edit);
 
 // Texture from the path Param `param`, or `fallback()` when it is empty. Returns its index.
-Result<int> addTextureParam(Scene& scene, const Params& params, const std::string& param,
+Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,
                             const std::function<Image8()>& fallback);
 
 }  // namespace shadelab

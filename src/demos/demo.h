@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "base/params.h"
+#include "demos/common.h"
 #include "scene/scene.h"
 
 namespace shadelab {
@@ -14,11 +15,15 @@ namespace shadelab {
 struct Demo {
   std::string name;
   std::string description;
-  // Declares the demo's Params, the common ones (declareCommonParams) included.
+  // The defaults of the common Params (camera, lights, exposure, shadows, mesh), which the
+  // registry declares before `declare` and applies before every `animate`.
+  CommonDefaults common;
+  // Declares the demo's own Params.
   std::function<void(Params&)> declare;
   // Builds the scene from the Params; may load files (mesh, textures). Warnings are appended.
   std::function<Result<Scene>(const Params&, std::vector<std::string>& warnings)> build;
-  // Sets transforms, lights and camera for time t (seconds); a pure function of (params, t).
+  // Sets transforms (and what else moves) for time t (seconds), after the registry applied the
+  // common Params; a pure function of (params, t).
   std::function<void(Scene&, const Params&, float t)> animate;
 };
 
@@ -28,6 +33,8 @@ const Demo* findDemo(const std::string& name);
 
 // A fresh set of the demo's Params at their defaults.
 Params demoParams(const Demo& demo);
+// The common Params, then the demo's animate at time t.
+void animateDemo(const Demo& demo, Scene& scene, const Params& params, float t);
 // Poses a built scene at time t: animate, and for fur with lag, the ring of past poses from
 // animate at t - k * lagStep (reproducible: a function of params and t only).
 void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t);

@@ -10,29 +10,33 @@ namespace shadelab {
 
 namespace {
 
+const FloatKey kFloorSize{"floor.size"};
+const Vec3Key kTeapotColor{"teapot.color"};
+const StringKey kTeapotTexture{"teapot.texture"};
+const BoolKey kTeapotShow{"teapot.show"};
+
 void declare(Params& p) {
-  declareCommonParams(p);
-  p.addFloat("spin", 1.0f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
-  p.addPath("floor.texture", "image for the floor (empty: procedural wood)");
-  p.addFloat("floor.size", 10.0f, 0.5f, 500.0f, "half the floor's side length");
-  p.addColor("teapot.color", {0.8f, 0.8f, 0.8f}, 1.0f, "teapot diffuse color (linear)");
-  p.addPath("teapot.texture", "image for the teapot (empty: plain color)");
-  p.addBool("teapot.show", true, "draw the teapot (off: the floor alone)");
+  p.addFloat(kSpin, 1.0f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
+  p.addPath(kFloorTexture, "image for the floor (empty: procedural wood)");
+  p.addFloat(kFloorSize, 10.0f, 0.5f, 500.0f, "half the floor's side length");
+  p.addColor(kTeapotColor, {0.8f, 0.8f, 0.8f}, 1.0f, "teapot diffuse color (linear)");
+  p.addPath(kTeapotTexture, "image for the teapot (empty: plain color)");
+  p.addBool(kTeapotShow, true, "draw the teapot (off: the floor alone)");
 }
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
-  auto wood = addTextureParam(scene, p, "floor.texture", [] { return createWoodTexture(); });
+  auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
   if (!wood) return wood.error();
-  float size = p.getFloat("floor.size");
+  float size = p.get(kFloorSize);
   int floorMaterial = scene.addMaterial({.technique = Technique::Diffuse, .texture = *wood});
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = size, .uvRepeat = size / 5.0f})),
                   .material = floorMaterial});
-  if (p.getBool("teapot.show")) {
-    Material teapot{.technique = Technique::Diffuse, .color = p.getVec3("teapot.color")};
-    if (!p.getString("teapot.texture").empty()) {
-      auto texture = addTextureParam(scene, p, "teapot.texture", [] { return Image8(); });
+  if (p.get(kTeapotShow)) {
+    Material teapot{.technique = Technique::Diffuse, .color = p.get(kTeapotColor)};
+    if (!p.get(kTeapotTexture).empty()) {
+      auto texture = addTextureParam(scene, p, kTeapotTexture, [] { return Image8(); });
       if (!texture) return texture.error();
       teapot.texture = *texture;
     }
@@ -42,7 +46,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
     if (!hero) return hero.error();
     scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
   }
-  applyCommonParams(scene, p);
   return scene;
 }
 

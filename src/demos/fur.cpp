@@ -12,35 +12,40 @@ namespace shadelab {
 
 namespace {
 
+const StringKey kShape{"shape"};
+const IntKey kFurShells{"fur.shells"};
+const FloatKey kFurLength{"fur.length"};
+const FloatKey kFurDensity{"fur.density"};
+const FloatKey kFurThickness{"fur.thickness"};
+const FloatKey kFurLag{"fur.lag"};
+const FloatKey kFurGravity{"fur.gravity"};
+const Vec3Key kFurColor{"fur.color"};
+const IntKey kFurSeed{"fur.seed"};
+const BoolKey kFloorShow{"floor.show"};
+
 void declare(Params& p) {
-  declareCommonParams(p, {.eye = {0.0f, 2.0f, 4.3f},
-                          .target = {0.0f, 0.7f, 0.0f},
-                          .fov = 0.9f,
-                          .lights = {{.position = {3.0f, 5.0f, 4.0f}, .color = {10, 9, 8}}},
-                          .specular = true,
-                          .exposure = 4.0f});
   declareSkyParams(p);
-  p.addChoice("shape", "teapot", {"teapot", "sphere"}, "what wears the fur");
-  p.addFloat("spin", 1.5f, -20.0f, 20.0f, "rotation speed about y, radians per second");
-  p.addInt("fur.shells", 30, 1, 64, "shells, skin included (slide 59: 30)");
-  p.addFloat("fur.length", 0.6f, 0.0f, 5.0f,
+  p.addChoice(kShape, "teapot", {"teapot", "sphere"}, "what wears the fur");
+  p.addFloat(kSpin, 1.5f, -20.0f, 20.0f, "rotation speed about y, radians per second");
+  p.addInt(kFurShells, 30, 1, 64, "shells, skin included (slide 59: 30)");
+  p.addFloat(kFurLength, 0.6f, 0.0f, 5.0f,
              "fur length in model units (slide 59: 30 shells of 0.02)");
-  p.addFloat("fur.density", 0.6f, 0.0f, 1.0f, "fraction of texels that grow a strand");
-  p.addFloat("fur.thickness", 1.5f, 0.1f, 10.0f, "strand width (larger: fewer, thicker strands)");
-  p.addFloat("fur.lag", 1.0f / 30.0f, 0.0f, 1.0f,
+  p.addFloat(kFurDensity, 0.6f, 0.0f, 1.0f, "fraction of texels that grow a strand");
+  p.addFloat(kFurThickness, 1.5f, 0.1f, 10.0f, "strand width (larger: fewer, thicker strands)");
+  p.addFloat(kFurLag, 1.0f / 30.0f, 0.0f, 1.0f,
              "seconds per step of the ring of past poses (shell i is i/4 steps behind); 0: off");
-  p.addFloat("fur.gravity", 0.08f, 0.0f, 2.0f, "how far the tips droop, world units");
-  p.addColor("fur.color", {0.8f, 0.77f, 0.72f}, 1.0f, "fur color at the tips (linear)");
-  p.addInt("fur.seed", 1, 0, 1000000, "seeds the strand texture");
-  p.addBool("floor.show", true, "draw the floor");
+  p.addFloat(kFurGravity, 0.08f, 0.0f, 2.0f, "how far the tips droop, world units");
+  p.addColor(kFurColor, {0.8f, 0.77f, 0.72f}, 1.0f, "fur color at the tips (linear)");
+  p.addInt(kFurSeed, 1, 0, 1000000, "seeds the strand texture");
+  p.addBool(kFloorShow, true, "draw the floor");
 }
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
   if (auto r = applySkyParams(scene, p); !r) return r.error();
   scene.ambient = glm::vec3(0.04f);
-  scene.lagStep = p.getFloat("fur.lag");
-  if (p.getBool("floor.show")) {
+  scene.lagStep = p.get(kFurLag);
+  if (p.get(kFloorShow)) {
     int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
     scene.root.add({.name = "floor",
                     .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
@@ -51,21 +56,21 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   }
   int strands = scene.addTexture(
       {.name = "procedural:strands",
-       .image = createStrandTexture(128, p.getFloat("fur.density"), uint64_t(p.getInt("fur.seed"))),
+       .image = createStrandTexture(128, p.get(kFurDensity), uint64_t(p.get(kFurSeed))),
        .srgb = false,
        .anisotropy = 1.0f});
   // Strands per UV unit: the teapot's UVs span one of its 32 patches, the sphere's all of it.
-  bool sphere = p.getString("shape") == "sphere";
+  bool sphere = p.get(kShape) == "sphere";
   float strandScale = sphere ? 8.0f : 1.5f;
   Material fur{.technique = Technique::Fur,
-               .color = p.getVec3("fur.color"),
+               .color = p.get(kFurColor),
                .specular = glm::vec3(0.08f),
                .shininess = 12.0f,
-               .fur = {.shells = p.getInt("fur.shells"),
-                       .length = p.getFloat("fur.length"),
+               .fur = {.shells = p.get(kFurShells),
+                       .length = p.get(kFurLength),
                        .strands = strands,
-                       .strandScale = strandScale / p.getFloat("fur.thickness"),
-                       .gravity = {0.0f, -p.getFloat("fur.gravity"), 0.0f}}};
+                       .strandScale = strandScale / p.get(kFurThickness),
+                       .gravity = {0.0f, -p.get(kFurGravity), 0.0f}}};
   Node furry;
   if (sphere) {
     furry = {.name = "ball",
@@ -78,7 +83,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
     furry = std::move(*hero);
   }
   scene.root.add({.name = "spinner", .children = {std::move(furry)}});
-  applyCommonParams(scene, p);
   return scene;
 }
 
@@ -89,6 +93,12 @@ Demo furDemo() {
           .description =
               "slides 54-60: shell fur on a spinning teapot, one instanced draw, the "
               "outer shells lagging behind",
+          .common = {.eye = {0.0f, 2.0f, 4.3f},
+                     .target = {0.0f, 0.7f, 0.0f},
+                     .fov = 0.9f,
+                     .lights = {{.position = {3.0f, 5.0f, 4.0f}, .color = {10, 9, 8}}},
+                     .specular = true,
+                     .exposure = 4.0f},
           .declare = declare,
           .build = build,
           .animate = animateSpinner};

@@ -12,39 +12,41 @@ namespace shadelab {
 
 namespace {
 
+const StringKey kMirrorMethod{"mirror.method"};
+const StringKey kMirrorPlacement{"mirror.placement"};
+const FloatKey kMirrorSize{"mirror.size"};
+const FloatKey kMirrorReflectivity{"mirror.reflectivity"};
+const BoolKey kMirrorFresnel{"mirror.fresnel"};
+const Vec3Key kMirrorColor{"mirror.color"};
+const Vec3Key kTeapotColor{"teapot.color"};
+
 glm::mat4 translate(glm::vec3 v) {
   return glm::translate(glm::mat4(1.0f), v);
 }
 
 void declare(Params& p) {
-  declareCommonParams(p, {.eye = {0.0f, 2.3f, 5.6f},
-                          .target = {0.0f, 0.5f, 0.0f},
-                          .fov = 0.9f,
-                          .lights = {{.position = {3.0f, 6.0f, 4.0f}}},
-                          .specular = true,
-                          .exposure = 4.0f});
   declareSkyParams(p);
-  p.addChoice("mirror.method", "stencil", {"stencil", "texture"},
+  p.addChoice(kMirrorMethod, "stencil", {"stencil", "texture"},
               "stencil: mark the mirror, draw the mirrored scene there; texture: render the "
               "mirrored scene to a texture the mirror samples");
-  p.addChoice("mirror.placement", "floor", {"floor", "wall"},
+  p.addChoice(kMirrorPlacement, "floor", {"floor", "wall"},
               "a mirror floor under the teapot, or a wall mirror behind it");
-  p.addFloat("mirror.size", 2.5f, 0.2f, 100.0f, "half the mirror's width");
-  p.addFloat("mirror.reflectivity", 0.85f, 0.0f, 1.0f, "reflectance facing the eye");
-  p.addBool("mirror.fresnel", false, "Schlick: the mirror reflects more at grazing angles");
-  p.addColor("mirror.color", {0.02f, 0.02f, 0.025f}, 1.0f, "the mirror surface's own color");
-  p.addColor("teapot.color", {0.55f, 0.12f, 0.08f}, 1.0f, "teapot diffuse color (linear)");
-  p.addFloat("spin", 0.6f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
+  p.addFloat(kMirrorSize, 2.5f, 0.2f, 100.0f, "half the mirror's width");
+  p.addFloat(kMirrorReflectivity, 0.85f, 0.0f, 1.0f, "reflectance facing the eye");
+  p.addBool(kMirrorFresnel, false, "Schlick: the mirror reflects more at grazing angles");
+  p.addColor(kMirrorColor, {0.02f, 0.02f, 0.025f}, 1.0f, "the mirror surface's own color");
+  p.addColor(kTeapotColor, {0.55f, 0.12f, 0.08f}, 1.0f, "teapot diffuse color (linear)");
+  p.addFloat(kSpin, 0.6f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
 }
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
   if (auto r = applySkyParams(scene, p); !r) return r.error();
   scene.mirrorMethod =
-      p.getString("mirror.method") == "texture" ? MirrorMethod::Texture : MirrorMethod::Stencil;
+      p.get(kMirrorMethod) == "texture" ? MirrorMethod::Texture : MirrorMethod::Stencil;
   scene.ambient = glm::vec3(0.03f);
-  bool wall = p.getString("mirror.placement") == "wall";
-  float size = p.getFloat("mirror.size");
+  bool wall = p.get(kMirrorPlacement) == "wall";
+  float size = p.get(kMirrorSize);
 
   // The wooden floor: under the wall mirror at y = 0, or just below the floor mirror (which it
   // must not show in: it lies behind the mirror's plane).
@@ -58,11 +60,11 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                                                  .shininess = 24.0f})});
 
   Material glass{.technique = Technique::PlanarMirror,
-                 .color = p.getVec3("mirror.color"),
+                 .color = p.get(kMirrorColor),
                  .specular = glm::vec3(0.3f),
                  .shininess = 300.0f,
-                 .reflectivity = p.getFloat("mirror.reflectivity"),
-                 .fresnel = p.getBool("mirror.fresnel")};
+                 .reflectivity = p.get(kMirrorReflectivity),
+                 .fresnel = p.get(kMirrorFresnel)};
   // A wall mirror stands on the floor at z = -2, facing +z: the plane turned up about x.
   float height = 0.65f * size;
   glm::mat4 place =
@@ -90,7 +92,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
   auto hero = createHeroNode(scene, p, "teapot", 0.4f,
                              {.technique = Technique::Phong,
-                              .color = p.getVec3("teapot.color"),
+                              .color = p.get(kTeapotColor),
                               .specular = glm::vec3(0.5f),
                               .shininess = 60.0f},
                              warnings);
@@ -104,7 +106,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                                       .color = {0.08f, 0.2f, 0.6f},
                                       .specular = glm::vec3(0.6f),
                                       .shininess = 120.0f})});
-  applyCommonParams(scene, p);
   return scene;
 }
 
@@ -115,6 +116,12 @@ Demo mirrorDemo() {
           .description =
               "slides 38-42: a planar mirror by the stencil buffer (or a texture), "
               "the teapot on a mirror floor or before a wall mirror",
+          .common = {.eye = {0.0f, 2.3f, 5.6f},
+                     .target = {0.0f, 0.5f, 0.0f},
+                     .fov = 0.9f,
+                     .lights = {{.position = {3.0f, 6.0f, 4.0f}}},
+                     .specular = true,
+                     .exposure = 4.0f},
           .declare = declare,
           .build = build,
           .animate = animateSpinner};

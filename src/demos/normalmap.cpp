@@ -12,26 +12,28 @@ namespace shadelab {
 
 namespace {
 
+const StringKey kNormalmapChannels{"normalmap.channels"};
+const StringKey kNormalmapDecode{"normalmap.decode"};
+const StringKey kNormalmapGreen{"normalmap.green"};
+const StringKey kNormalmapFile{"normalmap.file"};
+const FloatKey kNormalmapStrength{"normalmap.strength"};
+const StringKey kTeapotPattern{"teapot.pattern"};
+const StringKey kDebug{"debug"};
+
 void declare(Params& p) {
-  declareCommonParams(p, {.eye = {0.0f, 2.4f, 5.4f},
-                          .target = {0.0f, 0.6f, 0.0f},
-                          .fov = 0.9f,
-                          .lights = {{.position = {3.0f, 2.5f, 2.0f}, .color = {8, 8, 7}}},
-                          .specular = true,
-                          .exposure = 2.0f});
-  p.addChoice("normalmap.channels", "3", {"3", "2"},
+  p.addChoice(kNormalmapChannels, "3", {"3", "2"},
               "3: x, y, z stored (RGB8); 2: x, y stored (RG8), z = sqrt(1 - x^2 - y^2)");
-  p.addChoice("normalmap.decode", "exact", {"exact", "slide47"},
+  p.addChoice(kNormalmapDecode, "exact", {"exact", "slide47"},
               "byte to [-1, 1]: x/127.5 - 1 (exact), or slide 47's x/128 - 1");
-  p.addChoice("normalmap.green", "opengl", {"opengl", "directx"},
+  p.addChoice(kNormalmapGreen, "opengl", {"opengl", "directx"},
               "the map's green channel points up the image (OpenGL) or down (DirectX)");
-  p.addPath("normalmap.file", "normal map image for the teapot (empty: procedural)");
-  p.addFloat("normalmap.strength", 1.0f, 0.0f, 8.0f, "scales the maps' tilt (0: flat)");
-  p.addChoice("teapot.pattern", "rivets", {"rivets", "noise"}, "the teapot's procedural bumps");
-  p.addChoice("debug", "shaded", {"shaded", "normals", "tangents", "handedness", "uvs"},
+  p.addPath(kNormalmapFile, "normal map image for the teapot (empty: procedural)");
+  p.addFloat(kNormalmapStrength, 1.0f, 0.0f, 8.0f, "scales the maps' tilt (0: flat)");
+  p.addChoice(kTeapotPattern, "rivets", {"rivets", "noise"}, "the teapot's procedural bumps");
+  p.addChoice(kDebug, "shaded", {"shaded", "normals", "tangents", "handedness", "uvs"},
               "show the shading, or the mapped normals, tangents, handedness (green +1, red -1) "
               "or UVs");
-  p.addFloat("orbit", 0.8f, -10.0f, 10.0f, "the light circles the y axis, radians per second");
+  p.addFloat(kOrbit, 0.8f, -10.0f, 10.0f, "the light circles the y axis, radians per second");
 }
 
 // The map as the Params ask: 3 channels, or x and y only.
@@ -47,9 +49,9 @@ Image8 withChannels(const Image8& rgb, int channels) {
 }
 
 Result<Image8> teapotMap(const Params& p) {
-  const std::string& file = p.getString("normalmap.file");
+  const std::string& file = p.get(kNormalmapFile);
   if (file.empty()) {
-    bool rivets = p.getString("teapot.pattern") == "rivets";
+    bool rivets = p.get(kTeapotPattern) == "rivets";
     return heightToNormalMap(rivets ? createRivetHeight() : createNoiseHeight(),
                              rivets ? 6.0f : 10.0f, 3);
   }
@@ -65,19 +67,18 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
   scene.ambient = glm::vec3(0.02f);
   scene.background = {0.01f, 0.01f, 0.015f};
-  const std::string& debug = p.getString("debug");
+  const std::string& debug = p.get(kDebug);
   scene.debugView = debug == "normals"      ? DebugView::Normals
                     : debug == "tangents"   ? DebugView::Tangents
                     : debug == "handedness" ? DebugView::Handedness
                     : debug == "uvs"        ? DebugView::UVs
                                             : DebugView::Shaded;
-  int channels = p.getString("normalmap.channels") == "2" ? 2 : 3;
+  int channels = p.get(kNormalmapChannels) == "2" ? 2 : 3;
   Material mapped{.technique = Technique::NormalMap,
-                  .normalDecode = p.getString("normalmap.decode") == "slide47"
-                                      ? NormalDecode::Slide47
-                                      : NormalDecode::Exact,
-                  .normalGreenDown = p.getString("normalmap.green") == "directx",
-                  .normalStrength = p.getFloat("normalmap.strength")};
+                  .normalDecode = p.get(kNormalmapDecode) == "slide47" ? NormalDecode::Slide47
+                                                                       : NormalDecode::Exact,
+                  .normalGreenDown = p.get(kNormalmapGreen) == "directx",
+                  .normalStrength = p.get(kNormalmapStrength)};
 
   BrickMaps bricks = createBricks();
   Material floor = mapped;
@@ -98,15 +99,13 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   teapot.color = {0.45f, 0.42f, 0.38f};
   teapot.specular = glm::vec3(0.6f);
   teapot.shininess = 50.0f;
-  teapot.normalMap = scene.addTexture({.name = p.getString("normalmap.file").empty()
-                                                   ? "procedural:teapot-normals"
-                                                   : p.getString("normalmap.file"),
-                                       .image = withChannels(*map, channels),
-                                       .srgb = false});
+  teapot.normalMap = scene.addTexture(
+      {.name = p.get(kNormalmapFile).empty() ? "procedural:teapot-normals" : p.get(kNormalmapFile),
+       .image = withChannels(*map, channels),
+       .srgb = false});
   auto hero = createHeroNode(scene, p, "teapot", 0.4f, teapot, warnings);
   if (!hero) return hero.error();
   scene.root.add(std::move(*hero));
-  applyCommonParams(scene, p);
   return scene;
 }
 
@@ -117,6 +116,12 @@ Demo normalmapDemo() {
           .description =
               "slides 45-52: a brick floor and a riveted teapot, tangent-space normal "
               "maps (3 or 2 channels) under a circling light",
+          .common = {.eye = {0.0f, 2.4f, 5.4f},
+                     .target = {0.0f, 0.6f, 0.0f},
+                     .fov = 0.9f,
+                     .lights = {{.position = {3.0f, 2.5f, 2.0f}, .color = {8, 8, 7}}},
+                     .specular = true,
+                     .exposure = 2.0f},
           .declare = declare,
           .build = build,
           .animate = animateOrbitingLights};

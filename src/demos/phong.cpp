@@ -13,6 +13,14 @@ namespace shadelab {
 
 namespace {
 
+const StringKey kShape{"shape"};
+const IntKey kCount{"count"};
+const FloatKey kShininessMin{"shininess.min"};
+const FloatKey kShininessMax{"shininess.max"};
+const StringKey kSpecularModel{"specular.model"};
+const Vec3Key kSpecularColor{"specular.color"};
+const Vec3Key kAmbient{"ambient"};
+
 // Diffuse colors along the row (linear), so each highlight shows on its own hue.
 const glm::vec3 kPalette[] = {{0.60f, 0.08f, 0.06f}, {0.70f, 0.45f, 0.05f}, {0.10f, 0.40f, 0.10f},
                               {0.06f, 0.20f, 0.60f}, {0.35f, 0.10f, 0.50f}, {0.60f, 0.60f, 0.60f},
@@ -34,30 +42,24 @@ std::vector<LightDefaults> lightDefaults() {
 }
 
 void declare(Params& p) {
-  declareCommonParams(p, {.eye = {0.0f, 2.6f, 6.4f},
-                          .target = {0.0f, 0.55f, 0.0f},
-                          .fov = 0.9f,
-                          .lights = lightDefaults(),
-                          .specular = true,
-                          .exposure = 4.0f});
-  p.addChoice("shape", "teapot", {"teapot", "sphere"}, "the objects in the row");
-  p.addInt("count", 4, 1, 8, "objects in the row");
-  p.addFloat("shininess.min", 4.0f, 1.0f, 10000.0f, "specular exponent of the first object");
-  p.addFloat("shininess.max", 256.0f, 1.0f, 10000.0f,
+  p.addChoice(kShape, "teapot", {"teapot", "sphere"}, "the objects in the row");
+  p.addInt(kCount, 4, 1, 8, "objects in the row");
+  p.addFloat(kShininessMin, 4.0f, 1.0f, 10000.0f, "specular exponent of the first object");
+  p.addFloat(kShininessMax, 256.0f, 1.0f, 10000.0f,
              "specular exponent of the last (the row is spaced evenly in log(exponent))");
-  p.addChoice("specular.model", "phong", {"phong", "blinn-phong"},
+  p.addChoice(kSpecularModel, "phong", {"phong", "blinn-phong"},
               "(R.L)^alpha as slide 34, or Blinn's (N.H)^alpha (a wider highlight)");
-  p.addColor("specular.color", {0.8f, 0.8f, 0.8f}, 1.0f, "the objects' specular color");
-  p.addColor("ambient", {0.03f, 0.03f, 0.035f}, 1.0f, "ambient light");
-  p.addPath("floor.texture", "image for the floor (empty: procedural wood)");
-  p.addFloat("orbit", 0.0f, -10.0f, 10.0f, "lights turn about the y axis, radians per second");
+  p.addColor(kSpecularColor, {0.8f, 0.8f, 0.8f}, 1.0f, "the objects' specular color");
+  p.addColor(kAmbient, {0.03f, 0.03f, 0.035f}, 1.0f, "ambient light");
+  p.addPath(kFloorTexture, "image for the floor (empty: procedural wood)");
+  p.addFloat(kOrbit, 0.0f, -10.0f, 10.0f, "lights turn about the y axis, radians per second");
 }
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
-  scene.ambient = p.getVec3("ambient");
+  scene.ambient = p.get(kAmbient);
   scene.background = {0.015f, 0.015f, 0.02f};
-  auto wood = addTextureParam(scene, p, "floor.texture", [] { return createWoodTexture(); });
+  auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
   if (!wood) return wood.error();
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = 10.0f, .uvRepeat = 2.0f})),
@@ -67,11 +69,11 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                                                  .specular = glm::vec3(0.06f),
                                                  .shininess = 24.0f})});
 
-  bool blinn = p.getString("specular.model") == "blinn-phong";
+  bool blinn = p.get(kSpecularModel) == "blinn-phong";
   Material base{.technique = blinn ? Technique::BlinnPhong : Technique::Phong,
-                .specular = p.getVec3("specular.color")};
+                .specular = p.get(kSpecularColor)};
   Node object;
-  if (p.getString("shape") == "sphere") {
+  if (p.get(kShape) == "sphere") {
     object = {.name = "sphere",
               .local = glm::translate(glm::mat4(1.0f), {0.0f, 0.8f, 0.0f}) *
                        glm::scale(glm::mat4(1.0f), glm::vec3(0.8f)),
@@ -83,13 +85,13 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
     object = std::move(*hero);
   }
 
-  int count = p.getInt("count");
-  float lo = std::log(p.getFloat("shininess.min")), hi = std::log(p.getFloat("shininess.max"));
+  int count = p.get(kCount);
+  float lo = std::log(p.get(kShininessMin)), hi = std::log(p.get(kShininessMax));
   const float spacing = 2.5f;
   for (int i = 0; i < count; ++i) {
     float f = count > 1 ? float(i) / float(count - 1) : 0.0f;
     float shininess = std::exp(lo + (hi - lo) * f);
-    bool tint = p.getString("mesh").empty();  // an OBJ keeps its own colors
+    bool tint = p.get(kMesh).empty();  // an OBJ keeps its own colors
     Node n = withMaterials(scene, object, [&](Material& m) {
       m.shininess = shininess;
       if (tint) m.color = kPalette[i];
@@ -100,7 +102,6 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                     .local = glm::translate(glm::mat4(1.0f), {x, 0.0f, 0.0f}),
                     .children = {std::move(n)}});
   }
-  applyCommonParams(scene, p);
   return scene;
 }
 
@@ -111,6 +112,12 @@ Demo phongDemo() {
           .description =
               "slides 30-35: ambient + diffuse + specular, exponents rising along a "
               "row, under colored point lights",
+          .common = {.eye = {0.0f, 2.6f, 6.4f},
+                     .target = {0.0f, 0.55f, 0.0f},
+                     .fov = 0.9f,
+                     .lights = lightDefaults(),
+                     .specular = true,
+                     .exposure = 4.0f},
           .declare = declare,
           .build = build,
           .animate = animateOrbitingLights};

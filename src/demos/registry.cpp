@@ -28,6 +28,7 @@ const Demo* findDemo(const std::string& name) {
 
 Params demoParams(const Demo& demo) {
   Params params;
+  declareCommonParams(params, demo.common);
   demo.declare(params);
   return params;
 }
@@ -52,7 +53,7 @@ void recordFurHistory(const Demo& demo, Scene& scene, const Params& params, floa
   for (const std::string& name : names)
     scene.pastWorlds[name].assign(size_t(steps) + 1, glm::mat4(1.0f));
   for (int k = steps; k >= 0; --k) {  // ends posed at t
-    demo.animate(scene, params, t - float(k) * scene.lagStep);
+    animateDemo(demo, scene, params, t - float(k) * scene.lagStep);
     for (const std::string& name : names)
       worldTransform(scene.root, name, scene.pastWorlds[name][size_t(k)]);
   }
@@ -60,9 +61,14 @@ void recordFurHistory(const Demo& demo, Scene& scene, const Params& params, floa
 
 }  // namespace
 
-void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t) {
+void animateDemo(const Demo& demo, Scene& scene, const Params& params, float t) {
+  applyCommonParams(scene, params);
   demo.animate(scene, params, t);
   scene.time = t;
+}
+
+void poseDemo(const Demo& demo, Scene& scene, const Params& params, float t) {
+  animateDemo(demo, scene, params, t);
   scene.pastWorlds.clear();
   if (scene.lagStep > 0.0f) recordFurHistory(demo, scene, params, t);
 }

@@ -15,6 +15,9 @@ namespace shadelab {
 
 namespace {
 
+const FloatKey kSpeed{"speed"};
+const FloatKey kTargetRadius{"target.radius"};
+
 const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);       // the head's pivot, in body space
 const float kHeadRadius = 0.35f;               // the head sits this far above its pivot
 const glm::vec3 kShoulder(0.62f, 1.9f, 0.0f);  // joints, each in its parent's space
@@ -31,12 +34,8 @@ glm::mat4 rotate(float angle, glm::vec3 axis) {
 }
 
 void declare(Params& p) {
-  declareCommonParams(p, {.eye = {0.5f, 2.9f, 6.0f},
-                          .target = {0.0f, 1.3f, 0.0f},
-                          .lights = {{.position = {4.0f, 9.0f, 6.0f}}},
-                          .exposure = 8.0f});
-  p.addFloat("speed", 1.0f, 0.0f, 10.0f, "animation speed");
-  p.addFloat("target.radius", 3.0f, 0.5f, 20.0f, "radius of the target's orbit");
+  p.addFloat(kSpeed, 1.0f, 0.0f, 10.0f, "animation speed");
+  p.addFloat(kTargetRadius, 3.0f, 0.5f, 20.0f, "radius of the target's orbit");
 }
 
 // root -> body -> shoulder -> elbow -> hand -> teapot, and body -> head (faces "target").
@@ -102,18 +101,16 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   scene.root.add(std::move(body));
 
   scene.root.add({.name = "target", .mesh = sphere, .material = glow});
-  applyCommonParams(scene, p);
   return scene;  // the joints are posed by animate()
 }
 
 glm::vec3 targetPosition(const Params& p, float t) {
-  float r = p.getFloat("target.radius");
+  float r = p.get(kTargetRadius);
   return {r * std::cos(0.7f * t), 1.8f + 0.8f * std::sin(1.3f * t), r * std::sin(0.7f * t)};
 }
 
 void animate(Scene& scene, const Params& p, float time) {
-  applyCommonParams(scene, p);
-  float t = time * p.getFloat("speed");
+  float t = time * p.get(kSpeed);
   glm::vec3 target = targetPosition(p, t);
   Node& body = *findNode(scene.root, "body");
   body.local = rotate(0.4f * std::sin(0.5f * t), {0, 1, 0});
@@ -139,6 +136,10 @@ Demo scenegraphDemo() {
       .name = "scenegraph",
       .description =
           "a hierarchy body > arm > hand > teapot, and a head that keeps facing a moving target",
+      .common = {.eye = {0.5f, 2.9f, 6.0f},
+                 .target = {0.0f, 1.3f, 0.0f},
+                 .lights = {{.position = {4.0f, 9.0f, 6.0f}}},
+                 .exposure = 8.0f},
       .declare = declare,
       .build = build,
       .animate = animate};

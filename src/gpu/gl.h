@@ -60,6 +60,9 @@ inline void program(GLuint id) {
 inline void shader(GLuint id) {
   glDeleteShader(id);
 }
+inline void query(GLuint id) {
+  glDeleteQueries(1, &id);
+}
 }  // namespace gl_delete
 
 using BufferName = GlHandle<gl_delete::buffer>;
@@ -69,5 +72,6 @@ using FramebufferName = GlHandle<gl_delete::framebuffer>;
 using RenderbufferName = GlHandle<gl_delete::renderbuffer>;
 using ProgramName = GlHandle<gl_delete::program>;
 using ShaderName = GlHandle<gl_delete::shader>;
+using QueryName = GlHandle<gl_delete::query>;
 
 }  // namespace shadelab

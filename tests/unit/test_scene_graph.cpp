@@ -119,7 +119,7 @@ TEST(ScenegraphDemo, HeadFacesTheMovingTargetAndTheTeapotIsDeep) {
   EXPECT_GE(depthOf(scene->root, "teapot"), 4);  // root > body > shoulder > elbow > hand > teapot
   glm::vec3 previousTarget(0.0f);
   for (float t : {0.0f, 0.9f, 2.3f, 4.1f, 7.7f}) {
-    demo->animate(*scene, params, t);
+    animateDemo(*demo, *scene, params, t);
     glm::mat4 head, target, body;
     ASSERT_TRUE(worldTransform(scene->root, "head", head));
     ASSERT_TRUE(worldTransform(scene->root, "target", target));
