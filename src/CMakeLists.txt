@@ -19,6 +19,7 @@ add_library(shadelab_scene STATIC
   scene/gltf.cpp
   scene/material.cpp
   scene/mesh.cpp
+  scene/model.cpp
   scene/node.cpp
   scene/obj.cpp
   scene/orbit.cpp

@@ -12,9 +12,11 @@
 
 #include "base/file.h"
 #include "base/image_io.h"
-#include "scene/gltf.h"
-#include "scene/obj.h"
+#include "scene/model.h"
+#include "scene/procedural.h"
+#include "scene/shapes.h"
 #include "scene/teapot.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -74,8 +76,7 @@ void applyCommonParams(Scene& scene, const Params& p) {
 
 void spinSpinner(Scene& scene, const Params& p, float t, glm::vec3 offset) {
   if (Node* spinner = findNode(scene.root, "spinner"))
-    spinner->local = glm::translate(glm::mat4(1.0f), offset) *
-                     glm::rotate(glm::mat4(1.0f), p.get(kSpin) * t, {0.0f, 1.0f, 0.0f});
+    spinner->local = translate(offset) * rotate(p.get(kSpin) * t, {0.0f, 1.0f, 0.0f});
 }
 
 void animateSpinner(Scene& scene, const Params& p, float t) {
@@ -83,7 +84,7 @@ void animateSpinner(Scene& scene, const Params& p, float t) {
 }
 
 void animateOrbitingLights(Scene& scene, const Params& p, float t) {
-  glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), p.get(kOrbit) * t, {0.0f, 1.0f, 0.0f});
+  glm::mat4 orbit = rotate(p.get(kOrbit) * t, {0.0f, 1.0f, 0.0f});
   for (Light& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
 }
 
@@ -111,87 +112,10 @@ Result<void> applySkyParams(Scene& scene, const Params& p) {
   return {};
 }
 
-namespace {
-
-// An OBJ's parts as children of one node; its materials give color and texture, and where the
-// .mtl has them, specular (Ks, Ns) and a normal map (`norm`).
-Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaultMaterial) {
-  std::vector<int> materials;
-  for (const ObjMaterial& m : model.materials) {
-    Material mat = material;
-    mat.color = m.diffuse;
-    if (!m.texture.empty())
-      mat.texture = scene.addTexture({.name = m.texturePath, .image = m.texture});
-    if (m.specular) {
-      mat.specular = *m.specular;
-      mat.shininess = m.shininess;
-    }
-    if (!m.normalMap.empty()) {
-      mat.normalMap =
-          scene.addTexture({.name = m.normalMapPath, .image = m.normalMap, .srgb = false});
-      mat.technique = withNormalMap(mat.technique);
-    }
-    materials.push_back(scene.addMaterial(mat));
-  }
-  Node root{.name = "model"};
-  for (ObjPart& part : model.parts) {
-    int mat = part.material >= 0 ? materials[size_t(part.material)] : defaultMaterial;
-    root.add({.name = part.name, .mesh = scene.addMesh(std::move(part.mesh)), .material = mat});
-  }
-  return root;
-}
-
-// A glTF's node hierarchy as it is; its materials give color, texture, normal map and, by
-// phongFromMetallicRoughness, specular and shininess. The scene keeps its own technique,
-// except that a Phong or Blinn-Phong surface with a normal map becomes NormalMap (withNormalMap).
-Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defaultMaterial) {
-  std::vector<int> textures(model.images.size(), -1);
-  auto texture = [&](int image, bool srgb) {
-    if (image < 0) return -1;
-    if (textures[size_t(image)] < 0)
-      textures[size_t(image)] = scene.addTexture({.name = model.imageNames[size_t(image)],
-                                                  .image = model.images[size_t(image)],
-                                                  .srgb = srgb});
-    return textures[size_t(image)];
-  };
-  std::vector<int> materials;
-  for (const GltfMaterial& m : model.materials) {
-    Material mat = material;
-    if (m.normalImage >= 0) mat.technique = withNormalMap(mat.technique);
-    PhongTerms phong = phongFromMetallicRoughness(glm::vec3(m.baseColor), m.metallic, m.roughness,
-                                                  mat.technique == Technique::BlinnPhong);
-    mat.color = phong.color;
-    mat.specular = phong.specular;
-    mat.shininess = phong.shininess;
-    mat.texture = texture(m.baseColorImage, true);
-    if (m.normalImage >= 0) {
-      mat.normalMap = texture(m.normalImage, false);
-      mat.normalStrength = material.normalStrength * m.normalScale;
-      mat.normalDecode = NormalDecode::Exact;
-      mat.normalGreenDown = false;  // glTF maps are green-up
-    }
-    materials.push_back(scene.addMaterial(mat));
-  }
-  std::vector<int> meshes;
-  for (Mesh& mesh : model.meshes) meshes.push_back(scene.addMesh(std::move(mesh)));
-  std::function<void(Node&)> remap = [&](Node& n) {
-    if (n.mesh >= 0) {
-      n.mesh = meshes[size_t(n.mesh)];
-      n.material = n.material >= 0 ? materials[size_t(n.material)] : defaultMaterial;
-    }
-    for (Node& child : n.children) remap(child);
-  };
-  Node root = std::move(model.root);
-  remap(root);
-  return root;
-}
-
-}  // namespace
-
 Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
                             float scale, const Material& material,
                             std::vector<std::string>& warnings) {
-  Node node{.name = name, .local = glm::scale(glm::mat4(1.0f), glm::vec3(scale))};
+  Node node{.name = name, .local = shadelab::scale(glm::vec3(scale))};
   const std::string& path = params.get(kMesh);
   int defaultMaterial = scene.addMaterial(material);
   if (path.empty()) {
@@ -199,38 +123,12 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
     node.material = defaultMaterial;
     return node;
   }
-  std::string ext = fileExtension(path);
-  Node model;
-  if (ext == "gltf" || ext == "glb") {
-    auto gltf = loadGltf(path);
-    if (!gltf) return makeError("mesh: {}", gltf.error().message);
-    warnings.insert(warnings.end(), gltf->warnings.begin(), gltf->warnings.end());
-    model = gltfNode(scene, *gltf, material, defaultMaterial);
-  } else {
-    auto obj = loadObj(path);
-    if (!obj) return makeError("mesh: {}", obj.error().message);
-    warnings.insert(warnings.end(), obj->warnings.begin(), obj->warnings.end());
-    model = objNode(scene, *obj, material, defaultMaterial);
-  }
-
-  // Fit: the largest extent matches the teapot's (6.43 wide), centered, resting on y = 0.
-  Bounds b{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-  traverse(model, [&](const Node& n, const glm::mat4& world) {
-    if (n.mesh < 0) return;
-    for (const glm::vec3& p : scene.meshes[size_t(n.mesh)].positions) {
-      glm::vec3 w(world * glm::vec4(p, 1.0f));
-      b.min = glm::min(b.min, w);
-      b.max = glm::max(b.max, w);
-    }
-  });
-  float extent = std::max({b.size().x, b.size().y, b.size().z});
-  if (!std::isfinite(extent) || !(extent > 0.0f))
-    return makeError("mesh: {}: the model's extent ({}) cannot be fitted to the scene", path,
-                     extent);
-  float fit = 6.43f / extent;
-  glm::vec3 offset(-b.center().x, -b.min.y, -b.center().z);
-  model.local = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(fit)), offset) * model.local;
-  node.add(std::move(model));
+  auto model = importModel(scene, path, material, defaultMaterial, warnings);
+  if (!model) return makeError("mesh: {}", model.error().message);
+  // The largest extent matches the teapot's (6.43 wide).
+  if (auto r = fitModel(scene, *model, 6.43f); !r)
+    return makeError("mesh: {}: {}", path, r.error().message);
+  node.add(std::move(*model));
   return node;
 }
 
@@ -251,6 +149,23 @@ Node withMaterials(Scene& scene, const Node& node, const std::function<void(Mate
   };
   visit(copy);
   return copy;
+}
+
+Result<void> addWoodFloor(Scene& scene, const Params& p, const WoodFloorDesc& desc) {
+  Material material = desc.material;
+  if (p.has(kFloorTexture)) {
+    auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
+    if (!wood) return wood.error();
+    material.texture = *wood;
+  } else {
+    material.texture = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
+  }
+  scene.root.add(
+      {.name = "floor",
+       .local = translate(desc.offset),
+       .mesh = scene.addMesh(createPlane({.halfSize = desc.halfSize, .uvRepeat = desc.uvRepeat})),
+       .material = scene.addMaterial(material)});
+  return {};
 }
 
 Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,

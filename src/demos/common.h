@@ -80,6 +80,18 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
 // other materials (a row of teapots of different exponents).
 Node withMaterials(Scene& scene, const Node& node, const std::function<void(Material&)>& edit);
 
+// The wooden floor most scenes stand on: a plane at y = 0 (moved by `offset`) named "floor",
+// textured with procedural wood, or with the floor.texture Param's image where the demo
+// declares that Param. `material` gives the rest (its texture is replaced).
+struct WoodFloorDesc {
+  float halfSize = 8.0f;
+  float uvRepeat = 1.6f;  // wood texture repeats across the floor
+  glm::vec3 offset{0.0f};
+  Material material{
+      .technique = Technique::Phong, .specular = glm::vec3(0.06f), .shininess = 24.0f};
+};
+Result<void> addWoodFloor(Scene& scene, const Params& params, const WoodFloorDesc& desc);
+
 // Texture from the path Param `param`, or `fallback()` when it is empty. Returns its index.
 Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,
                             const std::function<Image8()>& fallback);

@@ -26,13 +26,13 @@ void declare(Params& p) {
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
-  auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
-  if (!wood) return wood.error();
   float size = p.get(kFloorSize);
-  int floorMaterial = scene.addMaterial({.technique = Technique::Diffuse, .texture = *wood});
-  scene.root.add({.name = "floor",
-                  .mesh = scene.addMesh(createPlane({.halfSize = size, .uvRepeat = size / 5.0f})),
-                  .material = floorMaterial});
+  if (auto r = addWoodFloor(scene, p,
+                            {.halfSize = size,
+                             .uvRepeat = size / 5.0f,
+                             .material = {.technique = Technique::Diffuse}});
+      !r)
+    return r.error();
   if (p.get(kTeapotShow)) {
     Material teapot{.technique = Technique::Diffuse, .color = p.get(kTeapotColor)};
     if (!p.get(kTeapotTexture).empty()) {

@@ -5,6 +5,7 @@
 #include "demos/common.h"
 #include "demos/demo.h"
 #include "scene/shapes.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -70,8 +71,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   // An OBJ's own materials keep their colors and textures and take the finish.
   scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
   scene.root.add({.name = "sphere",
-                  .local = glm::translate(glm::mat4(1.0f), {1.9f, 0.9f, 0.3f}) *
-                           glm::scale(glm::mat4(1.0f), glm::vec3(0.9f)),
+                  .local = translate({1.9f, 0.9f, 0.3f}) * scale(glm::vec3(0.9f)),
                   .mesh = scene.addMesh(createSphere({.slices = 96, .stacks = 48})),
                   .material = scene.addMaterial(finishMaterial(p, kSphereFinish))});
   return scene;

@@ -7,6 +7,7 @@
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/surface_maps.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -46,13 +47,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   scene.ambient = glm::vec3(0.04f);
   scene.lagStep = p.get(kFurLag);
   if (p.get(kFloorShow)) {
-    int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
-    scene.root.add({.name = "floor",
-                    .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
-                    .material = scene.addMaterial({.technique = Technique::Phong,
-                                                   .texture = wood,
-                                                   .specular = glm::vec3(0.06f),
-                                                   .shininess = 24.0f})});
+    if (auto r = addWoodFloor(scene, p, {}); !r) return r.error();
   }
   int strands = scene.addTexture(
       {.name = "procedural:strands",
@@ -74,7 +69,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Node furry;
   if (sphere) {
     furry = {.name = "ball",
-             .local = glm::translate(glm::mat4(1.0f), {0.0f, 1.1f, 0.0f}),
+             .local = translate({0.0f, 1.1f, 0.0f}),
              .mesh = scene.addMesh(createSphere({.radius = 1.0f, .slices = 64, .stacks = 32})),
              .material = scene.addMaterial(fur)};
   } else {

@@ -7,6 +7,7 @@
 #include "demos/demo.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -19,10 +20,6 @@ const FloatKey kMirrorReflectivity{"mirror.reflectivity"};
 const BoolKey kMirrorFresnel{"mirror.fresnel"};
 const Vec3Key kMirrorColor{"mirror.color"};
 const Vec3Key kTeapotColor{"teapot.color"};
-
-glm::mat4 translate(glm::vec3 v) {
-  return glm::translate(glm::mat4(1.0f), v);
-}
 
 void declare(Params& p) {
   declareSkyParams(p);
@@ -50,14 +47,13 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
   // The wooden floor: under the wall mirror at y = 0, or just below the floor mirror (which it
   // must not show in: it lies behind the mirror's plane).
-  int wood = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
-  scene.root.add({.name = "floor",
-                  .local = translate({0.0f, wall ? 0.0f : -0.02f, 0.0f}),
-                  .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
-                  .material = scene.addMaterial({.technique = Technique::Phong,
-                                                 .texture = wood,
-                                                 .specular = glm::vec3(0.08f),
-                                                 .shininess = 24.0f})});
+  if (auto r = addWoodFloor(scene, p,
+                            {.offset = {0.0f, wall ? 0.0f : -0.02f, 0.0f},
+                             .material = {.technique = Technique::Phong,
+                                          .specular = glm::vec3(0.08f),
+                                          .shininess = 24.0f}});
+      !r)
+    return r.error();
 
   Material glass{.technique = Technique::PlanarMirror,
                  .color = p.get(kMirrorColor),
@@ -67,21 +63,20 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                  .fresnel = p.get(kMirrorFresnel)};
   // A wall mirror stands on the floor at z = -2, facing +z: the plane turned up about x.
   float height = 0.65f * size;
-  glm::mat4 place =
-      wall ? translate({0.0f, height + 0.05f, -2.0f}) *
-                 glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), {1.0f, 0.0f, 0.0f}) *
-                 glm::scale(glm::mat4(1.0f), {size, 1.0f, height})
-           : glm::scale(glm::mat4(1.0f), {size, 1.0f, size});
+  glm::mat4 place = wall ? translate({0.0f, height + 0.05f, -2.0f}) *
+                               rotate(glm::radians(90.0f), {1.0f, 0.0f, 0.0f}) *
+                               scale({size, 1.0f, height})
+                         : scale({size, 1.0f, size});
   scene.root.add({.name = "mirror",
                   .local = place,
                   .mesh = scene.addMesh(createPlane()),
                   .material = scene.addMaterial(glass)});
 
   // A dark frame just behind the glass (so the mirror never shows it), a little larger.
-  glm::mat4 frame = wall ? translate({0.0f, height + 0.05f, -2.03f}) *
-                               glm::scale(glm::mat4(1.0f), {size + 0.06f, height + 0.06f, 0.025f})
-                         : translate({0.0f, -0.012f, 0.0f}) *
-                               glm::scale(glm::mat4(1.0f), {size + 0.06f, 0.01f, size + 0.06f});
+  glm::mat4 frame =
+      wall ? translate({0.0f, height + 0.05f, -2.03f}) *
+                 scale({size + 0.06f, height + 0.06f, 0.025f})
+           : translate({0.0f, -0.012f, 0.0f}) * scale({size + 0.06f, 0.01f, size + 0.06f});
   scene.root.add({.name = "frame",
                   .local = frame,
                   .mesh = scene.addMesh(createCube()),
@@ -98,14 +93,13 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                              warnings);
   if (!hero) return hero.error();
   scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
-  scene.root.add(
-      {.name = "ball",
-       .local = translate({1.5f, 0.45f, 0.9f}) * glm::scale(glm::mat4(1.0f), glm::vec3(0.45f)),
-       .mesh = scene.addMesh(createSphere()),
-       .material = scene.addMaterial({.technique = Technique::Phong,
-                                      .color = {0.08f, 0.2f, 0.6f},
-                                      .specular = glm::vec3(0.6f),
-                                      .shininess = 120.0f})});
+  scene.root.add({.name = "ball",
+                  .local = translate({1.5f, 0.45f, 0.9f}) * scale(glm::vec3(0.45f)),
+                  .mesh = scene.addMesh(createSphere()),
+                  .material = scene.addMaterial({.technique = Technique::Phong,
+                                                 .color = {0.08f, 0.2f, 0.6f},
+                                                 .specular = glm::vec3(0.6f),
+                                                 .shininess = 120.0f})});
   return scene;
 }
 

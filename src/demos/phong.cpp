@@ -8,6 +8,7 @@
 #include "demos/demo.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -59,15 +60,15 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
   scene.ambient = p.get(kAmbient);
   scene.background = {0.015f, 0.015f, 0.02f};
-  auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
-  if (!wood) return wood.error();
-  scene.root.add({.name = "floor",
-                  .mesh = scene.addMesh(createPlane({.halfSize = 10.0f, .uvRepeat = 2.0f})),
-                  .material = scene.addMaterial({.technique = Technique::Phong,
-                                                 .color = glm::vec3(0.6f),
-                                                 .texture = *wood,
-                                                 .specular = glm::vec3(0.06f),
-                                                 .shininess = 24.0f})});
+  if (auto r = addWoodFloor(scene, p,
+                            {.halfSize = 10.0f,
+                             .uvRepeat = 2.0f,
+                             .material = {.technique = Technique::Phong,
+                                          .color = glm::vec3(0.6f),
+                                          .specular = glm::vec3(0.06f),
+                                          .shininess = 24.0f}});
+      !r)
+    return r.error();
 
   bool blinn = p.get(kSpecularModel) == "blinn-phong";
   Material base{.technique = blinn ? Technique::BlinnPhong : Technique::Phong,
@@ -75,8 +76,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Node object;
   if (p.get(kShape) == "sphere") {
     object = {.name = "sphere",
-              .local = glm::translate(glm::mat4(1.0f), {0.0f, 0.8f, 0.0f}) *
-                       glm::scale(glm::mat4(1.0f), glm::vec3(0.8f)),
+              .local = translate({0.0f, 0.8f, 0.0f}) * scale(glm::vec3(0.8f)),
               .mesh = scene.addMesh(createSphere({.slices = 96, .stacks = 48})),
               .material = scene.addMaterial(base)};
   } else {
@@ -99,7 +99,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
     n.name = object.name + std::to_string(i);
     float x = (float(i) - float(count - 1) * 0.5f) * spacing;
     scene.root.add({.name = "slot" + std::to_string(i),
-                    .local = glm::translate(glm::mat4(1.0f), {x, 0.0f, 0.0f}),
+                    .local = translate({x, 0.0f, 0.0f}),
                     .children = {std::move(n)}});
   }
   return scene;

@@ -10,6 +10,7 @@
 #include "demos/demo.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
+#include "scene/transform.h"
 
 namespace shadelab {
 
@@ -22,16 +23,6 @@ const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);       // the head's pivot, in body spac
 const float kHeadRadius = 0.35f;               // the head sits this far above its pivot
 const glm::vec3 kShoulder(0.62f, 1.9f, 0.0f);  // joints, each in its parent's space
 const glm::vec3 kElbow(0.0f, -0.8f, 0.0f);
-
-glm::mat4 translate(glm::vec3 v) {
-  return glm::translate(glm::mat4(1.0f), v);
-}
-glm::mat4 scale(glm::vec3 v) {
-  return glm::scale(glm::mat4(1.0f), v);
-}
-glm::mat4 rotate(float angle, glm::vec3 axis) {
-  return glm::rotate(glm::mat4(1.0f), angle, axis);
-}
 
 void declare(Params& p) {
   p.addFloat(kSpeed, 1.0f, 0.0f, 10.0f, "animation speed");
