@@ -17,6 +17,7 @@ add_library(shadelab_scene STATIC
   scene/camera.cpp
   scene/environment.cpp
   scene/gltf.cpp
+  scene/gltf_container.cpp
   scene/material.cpp
   scene/mesh.cpp
   scene/model.cpp
@@ -101,6 +102,8 @@ add_library(shadelab_app STATIC
   app/param_panel.cpp
   app/shader_dir.cpp
   app/viewer.cpp
+  app/viewer_input.cpp
+  app/viewer_panel.cpp
 )
 target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
 

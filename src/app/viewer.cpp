@@ -1,5 +1,5 @@
-// The viewer: window, frame loop, input, panel, live shader reload.
-#include "app/viewer.h"
+// The viewer: window, frame loop, scene rebuilds, fur ring, live shader reload, screenshots.
+#include "app/viewer_state.h"
 
 #include "gpu/gl.h"  // epoxy before GLFW, which would otherwise pull in GL/gl.h
 
@@ -26,59 +26,6 @@
 #include "scene/orbit.h"
 
 namespace shadelab {
-
-struct Viewer::State {
-  ViewOptions options;
-  std::string shaderDir;
-  std::unique_ptr<Context> context;
-  GLFWwindow* window = nullptr;
-  bool imgui = false;
-  std::optional<Renderer> renderer;
-  glm::ivec2 renderSize{0};
-
-  const Demo* demo = nullptr;
-  Params params;
-  Scene scene;
-  std::string sceneError;  // the last failed rebuild (the previous scene stays)
-  bool dirty = false;
-  double lastRebuild = 0.0;
-
-  float time = 0.0f, speed = 1.0f;
-  bool paused = false;
-  bool fly = false;
-  std::map<std::string, std::deque<glm::mat4>> furRing;  // newest first
-  double lastRingSample = -1e9;
-
-  FileWatch watch;
-  double lastWatch = 0.0;
-  std::string shaderError;
-
-  std::array<float, 240> frameMs{};
-  int frameCount = 0;
-  int screenshots = 0;
-  bool f12 = false;
-
-  Result<void> openWindow();
-  Result<void> selectScene(const Demo* demo, bool applySets);
-  Result<void> rebuild();
-  Result<void> resize(glm::ivec2 size);
-  void pose(double now);
-  void handleInput(float dt);
-  void drawPanel(float dt);
-  void checkShaders(double now);
-  void present();
-  Result<void> saveScreenshot(const std::string& path);
-  Image8 windowPixels() const;
-  Image8 lastWindow;  // withPanel: the last frame's window, read before the swap
-};
-
-namespace {
-
-float now() {
-  return float(glfwGetTime());
-}
-
-}  // namespace
 
 Result<void> Viewer::State::openWindow() {
   auto size = parseSize(options.size);
@@ -142,7 +89,7 @@ Result<void> Viewer::State::selectScene(const Demo* d, bool applySets) {
 // After a Param changed: the scene again from the Params. On failure the last good scene stays.
 Result<void> Viewer::State::rebuild() {
   dirty = false;
-  lastRebuild = now();
+  lastRebuild = viewerClock();
   std::vector<std::string> warnings;
   auto built = buildDemo(*demo, params, time, warnings);
   if (!built) return built.error();
@@ -180,60 +127,6 @@ void Viewer::State::pose(double clock) {
   });
 }
 
-void Viewer::State::handleInput(float dt) {
-  ImGuiIO& io = ImGui::GetIO();
-  Camera camera = scene.camera;
-  Orbit orbit = Orbit::fromCamera(camera);
-  bool moved = false;
-  if (!io.WantCaptureMouse) {
-    glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && (delta.x != 0 || delta.y != 0)) {
-      if (fly) {  // look around: turn about the eye
-        glm::vec3 eye = orbit.eye();
-        orbit.rotate(-delta);
-        orbit.target = eye + (orbit.target - orbit.eye());
-      } else {
-        orbit.rotate(delta);
-      }
-      moved = true;
-    }
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) && (delta.x != 0 || delta.y != 0)) {
-      orbit.pan(delta, float(renderSize.y), camera.fovY);
-      moved = true;
-    }
-    if (io.MouseWheel != 0.0f) {
-      orbit.zoom(io.MouseWheel);
-      moved = true;
-    }
-  }
-  if (!io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      glfwSetWindowShouldClose(window, GLFW_TRUE);
-    if (fly) {
-      glm::vec3 move(0.0f);
-      auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
-      move.x = key(GLFW_KEY_D) - key(GLFW_KEY_A);
-      move.y = key(GLFW_KEY_E) - key(GLFW_KEY_Q);
-      move.z = key(GLFW_KEY_W) - key(GLFW_KEY_S);
-      if (move != glm::vec3(0.0f)) {
-        float speed = orbit.distance * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) ? 2.0f : 0.6f);
-        orbit.fly(move * speed * dt);
-        moved = true;
-      }
-    }
-  }
-  bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
-  if (f12Now && !f12)
-    if (auto r = saveScreenshot(fmt::format("shadelab-{}-{:03}.png", demo->name, ++screenshots));
-        !r)
-      fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
-  f12 = f12Now;
-  if (!moved) return;
-  // The camera lives in the Params, so the panel shows it and a rebuild keeps it.
-  (void)params.setValue("camera.eye", orbit.eye());
-  (void)params.setValue("camera.target", orbit.target);
-}
-
 Image8 Viewer::State::windowPixels() const {
   glm::ivec2 fb = context->framebufferSize();
   Image8 image = Image8::create(fb.x, fb.y, 4);
@@ -253,81 +146,6 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
   return {};
 }
 
-void Viewer::State::drawPanel(float dt) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
-                           ImGuiCond_FirstUseEver);
-  ImGui::Begin("shadelab");
-  if (ImGui::BeginCombo("scene", demo->name.c_str())) {
-    for (const Demo& d : demos())
-      if (ImGui::Selectable(d.name.c_str(), &d == demo) && &d != demo)
-        if (auto r = selectScene(&d, false); !r) sceneError = r.error().message;
-    ImGui::EndCombo();
-  }
-  ImGui::TextWrapped("%s", demo->description.c_str());
-
-  ImGui::Checkbox("pause", &paused);
-  ImGui::SameLine();
-  if (ImGui::Button("step")) time += 1.0f / 60.0f;
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(120);
-  ImGui::SliderFloat("speed", &speed, 0.0f, 4.0f, "%.2fx");
-  ImGui::DragFloat("time", &time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
-  ImGui::Checkbox("fly (WASD, QE, drag to look)", &fly);
-
-  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
-  float sum = 0.0f;
-  for (float v : frameMs) sum += v;
-  int n = std::min(frameCount + 1, int(frameMs.size()));
-  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
-                                    1000.0f * float(n) / std::max(sum, 1e-3f));
-  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
-                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
-                   ImVec2(0, 50));
-  ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
-              renderSize.x, renderSize.y, options.msaa);
-  if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
-  ImGui::Separator();
-  ParamPanelResult changed = drawParamPanel(params);
-  if (changed.changed) dirty = true;
-  if (dirty && (changed.finished || now() - lastRebuild > 0.25)) {
-    auto r = rebuild();
-    sceneError = r ? std::string() : r.error().message;
-  }
-  ImGui::End();
-
-  if (!shaderError.empty()) {
-    ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10),
-                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
-    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
-    ImGui::Begin("shader error", nullptr,
-                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
-    ImGui::TextWrapped("%s", shaderError.c_str());
-    ImGui::End();
-  }
-}
-
-// Live editing: on any change to a shader file, rebuild every program; on failure keep the last
-// good ones and show the error until a save fixes it.
-void Viewer::State::checkShaders(double clock) {
-  if (options.frames == 0 && clock - lastWatch < 0.25) return;
-  lastWatch = clock;
-  if (!watch.changed()) return;
-  auto r = renderer->reloadShaders();
-  std::string error = r ? std::string() : r.error().message;
-  if (error != shaderError) {
-    if (!error.empty())
-      fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
-    else
-      fmt::print(stderr, "shadelab: shaders reloaded\n");
-  }
-  shaderError = error;
-  watch.watch(renderer->shaderFiles());  // an #include may have been added or removed
-}
-
-// The renderer's output, scaled to the window; the panel goes on top.
 void Viewer::State::present() {
   glm::ivec2 fb = context->framebufferSize();
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -375,11 +193,11 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
 
 Result<void> Viewer::run() {
   State& s = *s_;
-  double last = now();
+  double last = viewerClock();
   for (int frame = 0; !glfwWindowShouldClose(s.window); ++frame) {
     if (s.options.frames > 0 && frame >= s.options.frames) break;
     glfwPollEvents();
-    double clock = now();
+    double clock = viewerClock();
     float dt = float(clock - last);
     last = clock;
     ImGui_ImplOpenGL3_NewFrame();

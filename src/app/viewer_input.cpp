@@ -1,0 +1,64 @@
+// The viewer's input: orbit, pan and zoom with the mouse, fly with the keys, F12 screenshots.
+#include <imgui.h>
+
+#include "app/viewer_state.h"
+#include "demos/common.h"
+#include "scene/orbit.h"
+
+namespace shadelab {
+
+void Viewer::State::handleInput(float dt) {
+  ImGuiIO& io = ImGui::GetIO();
+  Camera camera = scene.camera;
+  Orbit orbit = Orbit::fromCamera(camera);
+  bool moved = false;
+  if (!io.WantCaptureMouse) {
+    glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && (delta.x != 0 || delta.y != 0)) {
+      if (fly) {  // look around: turn about the eye
+        glm::vec3 eye = orbit.eye();
+        orbit.rotate(-delta);
+        orbit.target = eye + (orbit.target - orbit.eye());
+      } else {
+        orbit.rotate(delta);
+      }
+      moved = true;
+    }
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) && (delta.x != 0 || delta.y != 0)) {
+      orbit.pan(delta, float(renderSize.y), camera.fovY);
+      moved = true;
+    }
+    if (io.MouseWheel != 0.0f) {
+      orbit.zoom(io.MouseWheel);
+      moved = true;
+    }
+  }
+  if (!io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (fly) {
+      glm::vec3 move(0.0f);
+      auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+      move.x = key(GLFW_KEY_D) - key(GLFW_KEY_A);
+      move.y = key(GLFW_KEY_E) - key(GLFW_KEY_Q);
+      move.z = key(GLFW_KEY_W) - key(GLFW_KEY_S);
+      if (move != glm::vec3(0.0f)) {
+        float speed = orbit.distance * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) ? 2.0f : 0.6f);
+        orbit.fly(move * speed * dt);
+        moved = true;
+      }
+    }
+  }
+  bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
+  if (f12Now && !f12)
+    if (auto r = saveScreenshot(fmt::format("shadelab-{}-{:03}.png", demo->name, ++screenshots));
+        !r)
+      fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
+  f12 = f12Now;
+  if (!moved) return;
+  // The camera lives in the Params, so the panel shows it and a rebuild keeps it.
+  (void)params.setValue(kCameraEye.name, orbit.eye());
+  (void)params.setValue(kCameraTarget.name, orbit.target);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,87 @@
+// The viewer's panel: scene picker, time, frame times, the Params as widgets, shader errors.
+#include <imgui.h>
+
+#include <fmt/format.h>
+
+#include "app/param_panel.h"
+#include "app/viewer_state.h"
+
+namespace shadelab {
+
+void Viewer::State::drawPanel(float dt) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
+                           ImGuiCond_FirstUseEver);
+  ImGui::Begin("shadelab");
+  if (ImGui::BeginCombo("scene", demo->name.c_str())) {
+    for (const Demo& d : demos())
+      if (ImGui::Selectable(d.name.c_str(), &d == demo) && &d != demo)
+        if (auto r = selectScene(&d, false); !r) sceneError = r.error().message;
+    ImGui::EndCombo();
+  }
+  ImGui::TextWrapped("%s", demo->description.c_str());
+
+  ImGui::Checkbox("pause", &paused);
+  ImGui::SameLine();
+  if (ImGui::Button("step")) time += 1.0f / 60.0f;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("speed", &speed, 0.0f, 4.0f, "%.2fx");
+  ImGui::DragFloat("time", &time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
+  ImGui::Checkbox("fly (WASD, QE, drag to look)", &fly);
+
+  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
+  float sum = 0.0f;
+  for (float v : frameMs) sum += v;
+  int n = std::min(frameCount + 1, int(frameMs.size()));
+  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
+                                    1000.0f * float(n) / std::max(sum, 1e-3f));
+  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
+                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
+                   ImVec2(0, 50));
+  ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
+              renderSize.x, renderSize.y, options.msaa);
+  if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
+  ImGui::Separator();
+  ParamPanelResult changed = drawParamPanel(params);
+  if (changed.changed) dirty = true;
+  if (dirty && (changed.finished || viewerClock() - lastRebuild > 0.25)) {
+    auto r = rebuild();
+    sceneError = r ? std::string() : r.error().message;
+  }
+  ImGui::End();
+
+  if (!shaderError.empty()) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
+    ImGui::Begin("shader error", nullptr,
+                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
+    ImGui::TextWrapped("%s", shaderError.c_str());
+    ImGui::End();
+  }
+}
+
+// Live editing: on any change to a shader file, rebuild every program; on failure keep the last
+// good ones and show the error until a save fixes it.
+void Viewer::State::checkShaders(double clock) {
+  if (options.frames == 0 && clock - lastWatch < 0.25) return;
+  lastWatch = clock;
+  if (!watch.changed()) return;
+  auto r = renderer->reloadShaders();
+  std::string error = r ? std::string() : r.error().message;
+  if (error != shaderError) {
+    if (!error.empty())
+      fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
+    else
+      fmt::print(stderr, "shadelab: shaders reloaded\n");
+  }
+  shaderError = error;
+  watch.watch(renderer->shaderFiles());  // an #include may have been added or removed
+}
+
+// The renderer's output, scaled to the window; the panel goes on top.
+
+}  // namespace shadelab

@@ -1,0 +1,75 @@
+// The viewer's state, shared by its frame loop (viewer.cpp), input (viewer_input.cpp) and
+// panel (viewer_panel.cpp). Internal to app/.
+#pragma once
+
+#include "gpu/gl.h"  // epoxy before GLFW, which would otherwise pull in GL/gl.h
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <array>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/viewer.h"
+#include "base/file_watch.h"
+#include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+struct Viewer::State {
+  ViewOptions options;
+  std::string shaderDir;
+  std::unique_ptr<Context> context;
+  GLFWwindow* window = nullptr;
+  bool imgui = false;
+  std::optional<Renderer> renderer;
+  glm::ivec2 renderSize{0};
+
+  const Demo* demo = nullptr;
+  Params params;
+  Scene scene;
+  std::string sceneError;  // the last failed rebuild (the previous scene stays)
+  bool dirty = false;
+  double lastRebuild = 0.0;
+
+  float time = 0.0f, speed = 1.0f;
+  bool paused = false;
+  bool fly = false;
+  std::map<std::string, std::deque<glm::mat4>> furRing;  // newest first
+  double lastRingSample = -1e9;
+
+  FileWatch watch;
+  double lastWatch = 0.0;
+  std::string shaderError;
+
+  std::array<float, 240> frameMs{};
+  int frameCount = 0;
+  int screenshots = 0;
+  bool f12 = false;
+
+  Result<void> openWindow();
+  Result<void> selectScene(const Demo* demo, bool applySets);
+  Result<void> rebuild();
+  Result<void> resize(glm::ivec2 size);
+  void pose(double now);
+  void handleInput(float dt);
+  void drawPanel(float dt);
+  void checkShaders(double now);
+  void present();
+  Result<void> saveScreenshot(const std::string& path);
+  Image8 windowPixels() const;
+  Image8 lastWindow;  // withPanel: the last frame's window, read before the swap
+};
+
+// Seconds since the window system started (GLFW's clock).
+inline float viewerClock() {
+  return float(glfwGetTime());
+}
+
+}  // namespace shadelab
