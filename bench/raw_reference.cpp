@@ -169,6 +169,7 @@ struct RawReference::State {
   const Scene* scene = nullptr;
 
   Result<void> setUp(const Scene& scene, int msaa, const std::string& shaderDir);
+  void createTargets(int msaa);
   void frame();
   ~State();
 };
@@ -212,7 +213,12 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
                      &scene.materials[size_t(n.material)], size_t(n.material)});
   });
 
-  // Targets: multisampled HDR color + depth, a resolved HDR texture, the 8-bit output.
+  createTargets(msaa);
+  return {};
+}
+
+// Multisampled HDR color + depth, a resolved HDR texture, the 8-bit output, the screen quad.
+void RawReference::State::createTargets(int msaa) {
   glGenFramebuffers(3, fbo);
   glGenRenderbuffers(2, rb);
   glGenTextures(2, tex);
@@ -241,8 +247,6 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(8));
-
-  return {};
 }
 
 // One frame as a hand-written program draws it: clear, lit surfaces, resolve, post.

@@ -247,19 +247,55 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
   return out + "\n}\n";
 }
 
-Result<void> bench(const BenchOptions& o) {
-  if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
-  if (o.frames < 1 || o.frames > 100000)
-    return makeError("--frames {}: expected 1 to 100000", o.frames);
-  auto size = parseSize(o.size);
+// The scenes named, or all of them.
+Result<std::vector<const Demo*>> chooseScenes(const std::vector<std::string>& names) {
   std::vector<const Demo*> chosen;
-  for (const std::string& name : o.scenes) {
+  for (const std::string& name : names) {
     const Demo* d = findDemo(name);
     if (!d) return makeError("unknown scene '{}' (see `shadelab list`)", name);
     chosen.push_back(d);
   }
   if (chosen.empty())
     for (const Demo& d : demos()) chosen.push_back(&d);
+  return chosen;
+}
+
+void printSceneRow(const SceneFigures& f) {
+  fmt::print("{:<11} {:>9.1f} {:>22} {:>10.2f} {:>7.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n",
+             f.name, f.firstFrameMs,
+             fmt::format("{:.2f} ({:.1f}-{:.1f})", f.frameMs.median, f.frameMs.p10, f.frameMs.p90),
+             f.submitMs.median, f.cpuMs.median, f.gpuMs.median, f.stats.drawCalls,
+             f.stats.triangles, f.samplesPassed, f.peakMb);
+}
+
+void printVsRaw(const VsRaw& r) {
+  fmt::print(
+      "{}, static frame against raw GL: {:.2f} ms against {:.2f}: {:.3f}x; CPU on this "
+      "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",
+      r.scene, r.framework, r.raw, r.framework / r.raw, r.frameworkCpu, r.rawCpu,
+      r.frameworkCpu - r.rawCpu);
+}
+
+void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
+  fmt::print("fur sweep, ms per frame, culled / plain (speedup):\n{:>10}", "shells");
+  for (int i = 0; i < 4; ++i) fmt::print(" {:>22}", sweep[size_t(i)].shells);
+  for (size_t i = 0; i < sweep.size(); ++i) {
+    const FurSweepPoint& p = sweep[i];
+    if (i % 4 == 0) fmt::print("\n{:>10}", fmt::format("{}x{}", p.size.x, p.size.y));
+    fmt::print(" {:>22}", fmt::format("{:.0f} / {:.0f} ({:.2f}x)", p.m.culled, p.m.plain,
+                                      p.m.plain / p.m.culled));
+  }
+  fmt::print("\n");
+}
+
+Result<void> bench(const BenchOptions& o) {
+  if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
+  if (o.frames < 1 || o.frames > 100000)
+    return makeError("--frames {}: expected 1 to 100000", o.frames);
+  auto size = parseSize(o.size);
+  auto scenes = chooseScenes(o.scenes);
+  if (!scenes) return scenes.error();
+  const std::vector<const Demo*>& chosen = *scenes;
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
   // glibc would hand llvmpipe's per-frame memory back and fault it in again (2x slower frames).
@@ -282,13 +318,7 @@ Result<void> bench(const BenchOptions& o) {
   for (const Demo* d : chosen) {
     auto f = benchScene(*d, o, *size, *shaderDir);
     if (!f) return f.error();
-    if (!o.json)
-      fmt::print(
-          "{:<11} {:>9.1f} {:>22} {:>10.2f} {:>7.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n",
-          f->name, f->firstFrameMs,
-          fmt::format("{:.2f} ({:.1f}-{:.1f})", f->frameMs.median, f->frameMs.p10, f->frameMs.p90),
-          f->submitMs.median, f->cpuMs.median, f->gpuMs.median, f->stats.drawCalls,
-          f->stats.triangles, f->samplesPassed, f->peakMb);
+    if (!o.json) printSceneRow(*f);
     all.push_back(std::move(*f));
   }
   std::vector<VsRaw> raw;
@@ -298,13 +328,7 @@ Result<void> bench(const BenchOptions& o) {
       if (!r) return r.error();
       if (!*r) continue;
       raw.push_back(**r);
-      if (!o.json)
-        fmt::print(
-            "{}, static frame against raw GL: {:.2f} ms against {:.2f}: {:.3f}x; CPU on this "
-            "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",
-            raw.back().scene, raw.back().framework, raw.back().raw,
-            raw.back().framework / raw.back().raw, raw.back().frameworkCpu, raw.back().rawCpu,
-            raw.back().frameworkCpu - raw.back().rawCpu);
+      if (!o.json) printVsRaw(raw.back());
     }
   std::optional<FurMethods> fur;
   if (std::any_of(chosen.begin(), chosen.end(), [](const Demo* d) { return d->name == "fur"; })) {
@@ -322,17 +346,7 @@ Result<void> bench(const BenchOptions& o) {
     auto r = furSweep(o, *size, *shaderDir);
     if (!r) return r.error();
     sweep = std::move(*r);
-    if (!o.json) {
-      fmt::print("fur sweep, ms per frame, culled / plain (speedup):\n{:>10}", "shells");
-      for (int i = 0; i < 4; ++i) fmt::print(" {:>22}", sweep[size_t(i)].shells);
-      for (size_t i = 0; i < sweep.size(); ++i) {
-        const FurSweepPoint& p = sweep[i];
-        if (i % 4 == 0) fmt::print("\n{:>10}", fmt::format("{}x{}", p.size.x, p.size.y));
-        fmt::print(" {:>22}", fmt::format("{:.0f} / {:.0f} ({:.2f}x)", p.m.culled, p.m.plain,
-                                          p.m.plain / p.m.culled));
-      }
-      fmt::print("\n");
-    }
+    if (!o.json) printFurSweep(sweep);
   }
   if (o.json)
     fmt::print("{}", json(info, *size, o, contextMs, all, raw, fur ? &*fur : nullptr, sweep));

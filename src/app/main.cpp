@@ -28,6 +28,125 @@ void relaunchWithHugePages(char** argv) {
   unsetenv("GLIBC_TUNABLES");  // exec failed: go on as we are
 }
 
+using namespace shadelab;
+
+// --set name=value, repeatable; one value each, so `render --set k=v diffuse` leaves the scene
+// name alone.
+void addSetOption(CLI::App* c, std::vector<std::string>& sets, const std::string& description) {
+  c->add_option("--set", sets, description)
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+CLI::App* addRender(CLI::App& app, RenderOptions& render) {
+  CLI::App* cmd =
+      app.add_subcommand("render", "render a scene (or --all) to image files, headless");
+  cmd->add_option("scene", render.scene, "scene name (see `shadelab list`)");
+  cmd->add_flag("--all", render.all,
+                "render every scene into the folder -o, plus contact-sheet.png");
+  cmd->add_option("-o,--output", render.output,
+                  "output .png/.ppm/.pgm file (a folder with --all); default <scene>.png");
+  cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
+  cmd->add_option("--msaa", render.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  addSetOption(cmd, render.sets, "set a parameter: --set name=value (repeatable)");
+  cmd->add_option("--shader-dir", render.shaderDir,
+                  "shader folder (default: found next to the binary)");
+  cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
+  cmd->add_flag("--timings", render.timings, "print where the wall time goes, phase by phase");
+  return cmd;
+}
+
+CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option** timeOption) {
+  CLI::App* viewCmd = app.add_subcommand(
+      "view",
+      "open a scene in a window: orbit/fly camera, every parameter as a widget, live "
+      "shader editing (needs a display)");
+  viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")
+      ->capture_default_str();
+  viewCmd->add_option("--size", view.size, "window size WIDTHxHEIGHT")->capture_default_str();
+  viewCmd->add_option("--msaa", view.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  addSetOption(viewCmd, view.sets, "set a parameter: --set name=value (repeatable)");
+  *timeOption = viewCmd->add_option("--time", viewTime, "fix the animation time, in seconds");
+  viewCmd->add_option("--frames", view.frames,
+                      "scripted: draw this many frames, then exit (0: until closed)");
+  viewCmd->add_option("--screenshot", view.screenshot,
+                      "scripted: write the last frame (without the panel) to this .png/.ppm");
+  viewCmd->add_flag("--with-panel", view.withPanel,
+                    "scripted: the screenshot shows the whole window, panel included");
+  viewCmd->add_option("--shader-dir", view.shaderDir,
+                      "shader folder (default: found next to the binary)");
+  viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");
+
+  return viewCmd;
+}
+
+// trace and compare <scene> share these.
+void addTraceFlags(CLI::App* c, TraceOptions& traceOptions) {
+  c->add_option("--size", traceOptions.size, "image size WIDTHxHEIGHT")->capture_default_str();
+  c->add_option("--time", traceOptions.time, "animation time in seconds")->capture_default_str();
+  c->add_option("--spp", traceOptions.spp, "samples per pixel")->capture_default_str();
+  c->add_option("--threads", traceOptions.threads, "threads (0: every core)");
+  addSetOption(c, traceOptions.sets, "set a parameter: --set name=value (repeatable)");
+  c->add_flag("--quiet", traceOptions.quiet, "no progress bar");
+}
+
+CLI::App* addTrace(CLI::App& app, TraceOptions& traceOptions) {
+  CLI::App* traceCmd = app.add_subcommand(
+      "trace",
+      "render a scene with the CPU reference ray tracer (true reflections, refraction, "
+      "optional shadows)");
+  traceCmd->add_option("scene", traceOptions.scene, "scene name")->required();
+  traceCmd->add_option("-o,--output", traceOptions.output,
+                       "output image (default <scene>-trace.png)");
+  addTraceFlags(traceCmd, traceOptions);
+
+  return traceCmd;
+}
+
+CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
+  CLI::App* benchCmd = app.add_subcommand(
+      "bench",
+      "frame times (median, spread), first frame, CPU time, draws, triangles, samples, "
+      "memory, per scene");
+  benchCmd->add_option("scenes", benchOptions.scenes, "scenes (default: all)");
+  benchCmd->add_option("--size", benchOptions.size, "WIDTHxHEIGHT")->capture_default_str();
+  benchCmd->add_option("--frames", benchOptions.frames, "frames timed per scene")
+      ->capture_default_str();
+  benchCmd->add_option("--msaa", benchOptions.msaa, "samples per pixel")->capture_default_str();
+  benchCmd->add_option("--time", benchOptions.time, "animation time of the first frame")
+      ->capture_default_str();
+  addSetOption(benchCmd, benchOptions.sets, "set a parameter where a scene has it");
+  benchCmd->add_option("--shader-dir", benchOptions.shaderDir, "shader folder");
+  benchCmd->add_flag("--json", benchOptions.json, "machine-readable output");
+  benchCmd->add_flag(
+      "--vs-raw", benchOptions.vsRaw,
+      "also time raw GL (bench/raw_reference.cpp) on the scenes it covers "
+      "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
+  benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
+                     "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");
+
+  return benchCmd;
+}
+
+CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
+                     TraceOptions& traceOptions) {
+  CLI::App* compare =
+      app.add_subcommand("compare",
+                         "compare A.png B.png: FLIP (mean, max), PSNR, SSIM and a FLIP heat map; "
+                         "compare <scene>: raster | trace | FLIP side by side");
+  compare->add_option("inputs", compareInputs, "two images, or one scene name")
+      ->expected(1, 2)
+      ->required();
+  compare->add_option("-o,--output", traceOptions.output,
+                      "heat map (two images) or side-by-side sheet (a scene)");
+  compare->add_option("--shader-dir", traceOptions.shaderDir, "the rasterizer's shader folder");
+  addTraceFlags(compare, traceOptions);
+
+  return compare;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,51 +163,12 @@ int main(int argc, char** argv) {
   list->add_flag("!--brief", verbose, "names and descriptions only");
 
   RenderOptions render;
-  CLI::App* cmd =
-      app.add_subcommand("render", "render a scene (or --all) to image files, headless");
-  cmd->add_option("scene", render.scene, "scene name (see `shadelab list`)");
-  cmd->add_flag("--all", render.all,
-                "render every scene into the folder -o, plus contact-sheet.png");
-  cmd->add_option("-o,--output", render.output,
-                  "output .png/.ppm/.pgm file (a folder with --all); default <scene>.png");
-  cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
-  cmd->add_option("--msaa", render.msaa, "samples per pixel (1 = off)")->capture_default_str();
-  // One value per --set, so `render --set k=v diffuse` leaves the scene name alone.
-  cmd->add_option("--set", render.sets, "set a parameter: --set name=value (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--shader-dir", render.shaderDir,
-                  "shader folder (default: found next to the binary)");
-  cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
-  cmd->add_flag("--timings", render.timings, "print where the wall time goes, phase by phase");
+  CLI::App* cmd = addRender(app, render);
 
   ViewOptions view;
   float viewTime = 0.0f;
-  CLI::App* viewCmd = app.add_subcommand(
-      "view",
-      "open a scene in a window: orbit/fly camera, every parameter as a widget, live "
-      "shader editing (needs a display)");
-  viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")
-      ->capture_default_str();
-  viewCmd->add_option("--size", view.size, "window size WIDTHxHEIGHT")->capture_default_str();
-  viewCmd->add_option("--msaa", view.msaa, "samples per pixel (1 = off)")->capture_default_str();
-  viewCmd->add_option("--set", view.sets, "set a parameter: --set name=value (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  CLI::Option* timeOption =
-      viewCmd->add_option("--time", viewTime, "fix the animation time, in seconds");
-  viewCmd->add_option("--frames", view.frames,
-                      "scripted: draw this many frames, then exit (0: until closed)");
-  viewCmd->add_option("--screenshot", view.screenshot,
-                      "scripted: write the last frame (without the panel) to this .png/.ppm");
-  viewCmd->add_flag("--with-panel", view.withPanel,
-                    "scripted: the screenshot shows the whole window, panel included");
-  viewCmd->add_option("--shader-dir", view.shaderDir,
-                      "shader folder (default: found next to the binary)");
-  viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");
+  CLI::Option* timeOption = nullptr;
+  CLI::App* viewCmd = addView(app, view, viewTime, &timeOption);
 
   std::string golfOutput;
   int golfSize = 80;
@@ -98,63 +178,13 @@ int main(int argc, char** argv) {
   golf->add_option("--size", golfSize, "pixels a side (the slide: 80)")->capture_default_str();
 
   TraceOptions traceOptions;
-  auto traceFlags = [&](CLI::App* c) {
-    c->add_option("--size", traceOptions.size, "image size WIDTHxHEIGHT")->capture_default_str();
-    c->add_option("--time", traceOptions.time, "animation time in seconds")->capture_default_str();
-    c->add_option("--spp", traceOptions.spp, "samples per pixel")->capture_default_str();
-    c->add_option("--threads", traceOptions.threads, "threads (0: every core)");
-    c->add_option("--set", traceOptions.sets, "set a parameter: --set name=value (repeatable)")
-        ->expected(1)
-        ->allow_extra_args(false)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    c->add_flag("--quiet", traceOptions.quiet, "no progress bar");
-  };
-  CLI::App* traceCmd = app.add_subcommand(
-      "trace",
-      "render a scene with the CPU reference ray tracer (true reflections, refraction, "
-      "optional shadows)");
-  traceCmd->add_option("scene", traceOptions.scene, "scene name")->required();
-  traceCmd->add_option("-o,--output", traceOptions.output,
-                       "output image (default <scene>-trace.png)");
-  traceFlags(traceCmd);
+  CLI::App* traceCmd = addTrace(app, traceOptions);
 
   BenchOptions benchOptions;
-  CLI::App* benchCmd = app.add_subcommand(
-      "bench",
-      "frame times (median, spread), first frame, CPU time, draws, triangles, samples, "
-      "memory, per scene");
-  benchCmd->add_option("scenes", benchOptions.scenes, "scenes (default: all)");
-  benchCmd->add_option("--size", benchOptions.size, "WIDTHxHEIGHT")->capture_default_str();
-  benchCmd->add_option("--frames", benchOptions.frames, "frames timed per scene")
-      ->capture_default_str();
-  benchCmd->add_option("--msaa", benchOptions.msaa, "samples per pixel")->capture_default_str();
-  benchCmd->add_option("--time", benchOptions.time, "animation time of the first frame")
-      ->capture_default_str();
-  benchCmd->add_option("--set", benchOptions.sets, "set a parameter where a scene has it")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  benchCmd->add_option("--shader-dir", benchOptions.shaderDir, "shader folder");
-  benchCmd->add_flag("--json", benchOptions.json, "machine-readable output");
-  benchCmd->add_flag(
-      "--vs-raw", benchOptions.vsRaw,
-      "also time raw GL (bench/raw_reference.cpp) on the scenes it covers "
-      "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
-  benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
-                     "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");
+  CLI::App* benchCmd = addBench(app, benchOptions);
 
   std::vector<std::string> compareInputs;
-  CLI::App* compare =
-      app.add_subcommand("compare",
-                         "compare A.png B.png: FLIP (mean, max), PSNR, SSIM and a FLIP heat map; "
-                         "compare <scene>: raster | trace | FLIP side by side");
-  compare->add_option("inputs", compareInputs, "two images, or one scene name")
-      ->expected(1, 2)
-      ->required();
-  compare->add_option("-o,--output", traceOptions.output,
-                      "heat map (two images) or side-by-side sheet (a scene)");
-  compare->add_option("--shader-dir", traceOptions.shaderDir, "the rasterizer's shader folder");
-  traceFlags(compare);
+  CLI::App* compare = addCompare(app, compareInputs, traceOptions);
 
   try {
     app.parse(argc, argv);

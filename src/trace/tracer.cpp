@@ -16,6 +16,33 @@
 
 namespace shadelab {
 
+namespace {
+
+// One pixel's samples: stratified where spp is a square, jittered within each cell, one PCG
+// stream per pixel (the same image for any thread count). `rays` counts what it cast.
+glm::vec3 tracePixel(const Shader& shader, const TraceDesc& desc, const glm::mat4& inverse, int x,
+                     int y, uint64_t& rays) {
+  const int w = desc.width, h = desc.height;
+  int strata = std::max(1, int(std::sqrt(float(desc.spp))));
+  Pcg32 rng(uint64_t(y) * uint64_t(w) + uint64_t(x));
+  glm::vec3 sum(0.0f);
+  for (int s = 0; s < desc.spp; ++s) {
+    float jx = (float(s % strata) + rng.nextFloat()) / float(strata);
+    float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);
+    glm::vec2 ndc((float(x) + jx) / float(w) * 2.0f - 1.0f,
+                  1.0f - (float(y) + jy) / float(h) * 2.0f);
+    glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+    glm::vec3 origin = glm::vec3(a) / a.w;
+    glm::vec3 dir = glm::normalize(glm::vec3(b) / b.w - origin);
+    Path path{rng};
+    sum += shader.radiance({origin, dir}, desc.maxDepth, true, path);
+    rays += path.rays;
+  }
+  return sum / float(desc.spp);
+}
+
+}  // namespace
+
 Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
   if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
     return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
@@ -33,30 +60,13 @@ Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
   TraceResult result{.linear = ImageF::create(w, h, 3)};
   std::atomic<int> next{0}, done{0};
   std::atomic<uint64_t> rays{0};
-  int strata = std::max(1, int(std::sqrt(float(desc.spp))));
   auto work = [&] {
     uint64_t local = 0;
     for (int t; (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
       int tx = t % tilesX, ty = t / tilesX;
       for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); ++y)
         for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); ++x) {
-          Pcg32 rng(uint64_t(y) * uint64_t(w) + uint64_t(x));  // one stream per pixel
-          glm::vec3 sum(0.0f);
-          for (int s = 0; s < desc.spp; ++s) {
-            // Stratified where spp is a square, jittered within each cell.
-            float jx = (float(s % strata) + rng.nextFloat()) / float(strata);
-            float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);
-            glm::vec2 ndc((float(x) + jx) / float(w) * 2.0f - 1.0f,
-                          1.0f - (float(y) + jy) / float(h) * 2.0f);
-            glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f),
-                      b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-            glm::vec3 origin = glm::vec3(a) / a.w;
-            glm::vec3 dir = glm::normalize(glm::vec3(b) / b.w - origin);
-            Path path{rng};
-            sum += shader.radiance({origin, dir}, desc.maxDepth, true, path);
-            local += path.rays;
-          }
-          glm::vec3 c = sum / float(desc.spp);
+          glm::vec3 c = tracePixel(shader, desc, inverse, x, y, local);
           for (int k = 0; k < 3; ++k) result.linear.at(x, y)[k] = c[k];
         }
     }
