@@ -1,6 +1,6 @@
 # shadelab: a real-time shading lab (OpenGL 3.3 core, headless EGL or GLFW window).
 cmake_minimum_required(VERSION 3.25)
-project(shadelab CXX)
+project(shadelab VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,8 +28,7 @@ add_library(shadelab_flags INTERFACE)
 # Designated initializers that leave defaulted fields out are the style (Desc structs), so GCC's
 # -Wmissing-field-initializers (part of -Wextra) is turned off.
 target_compile_options(shadelab_flags INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
-target_compile_definitions(shadelab_flags INTERFACE GLM_FORCE_XYZW_ONLY
-  SHADELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(shadelab_flags INTERFACE SHADELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(SHADELAB_ASSERTS)
   target_compile_options(shadelab_flags INTERFACE -UNDEBUG)
 endif()
@@ -48,6 +47,7 @@ if(SHADELAB_FUZZ)
 endif()
 
 add_subdirectory(src)
+include(cmake/package.cmake)
 if(SHADELAB_FUZZ)
   add_subdirectory(fuzz)
   return()

@@ -9,9 +9,14 @@ add_library(shadelab_base STATIC
   base/png_encode.cpp
   base/shader_source.cpp
 )
-target_include_directories(shadelab_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed, the headers sit in include/shadelab/<layer>/: users include <shadelab/raster/...>,
+# our headers include each other as "base/...".
+target_include_directories(shadelab_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/shadelab> $<INSTALL_INTERFACE:include>)
+# glm's names every user of our headers must see the same way.
+target_compile_definitions(shadelab_base PUBLIC GLM_FORCE_XYZW_ONLY)
 find_package(ZLIB REQUIRED)
-target_link_libraries(shadelab_base PUBLIC shadelab_flags glm::glm fmt::fmt PRIVATE PkgConfig::STB ZLIB::ZLIB)
+target_link_libraries(shadelab_base PUBLIC $<BUILD_INTERFACE:shadelab_flags> glm::glm fmt::fmt PRIVATE PkgConfig::STB ZLIB::ZLIB)
 
 add_library(shadelab_scene STATIC
   scene/camera.cpp
@@ -110,6 +115,7 @@ target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadela
 add_executable(shadelab app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)
 
-# `cmake --install`: the binary finds ../share/shadelab/shaders next to itself.
+# `cmake --install`: the binary finds ../share/shadelab/shaders next to itself; the framework's
+# libraries, headers and CMake package: cmake/package.cmake.
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION share/shadelab/shaders)

@@ -72,3 +72,10 @@ if(SHADELAB_SANITIZE)
 endif()
 
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
+
+# The installed package and examples/my-app against it; the .deb. Not under the sanitizers (the
+# installed static libraries would carry them into an app built without).
+if(NOT SHADELAB_SANITIZE)
+  add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install.sh
+    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+endif()

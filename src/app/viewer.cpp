@@ -147,15 +147,7 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
 }
 
 void Viewer::State::present() {
-  glm::ivec2 fb = context->framebufferSize();
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glViewport(0, 0, fb.x, fb.y);
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer->output().id());
-  glBlitFramebuffer(0, 0, renderSize.x, renderSize.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT,
-                    GL_LINEAR);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  renderer->output().blitToWindow(context->framebufferSize());
 }
 
 Viewer::~Viewer() {

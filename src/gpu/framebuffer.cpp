@@ -91,6 +91,17 @@ ImageT<T> readColor(GLuint framebuffer, int width, int height, int channels, GLe
 
 }  // namespace
 
+void Framebuffer::blitToWindow(glm::ivec2 windowSize) const {
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glViewport(0, 0, windowSize.x, windowSize.y);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, windowSize.x, windowSize.y, GL_COLOR_BUFFER_BIT,
+                    GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 Image8 Framebuffer::readPixels() const {
   return readColor<uint8_t>(name_.id(), width_, height_, 4, GL_RGBA, GL_UNSIGNED_BYTE);
 }

@@ -3,6 +3,8 @@
 
 #include <cassert>
 
+#include <glm/vec2.hpp>
+
 #include "base/error.h"
 #include "base/image.h"
 #include "gpu/buffer.h"
@@ -35,6 +37,8 @@ class Framebuffer {
   Image8 readPixels() const;
   // RGB as floats (linear HDR targets), top row first; single-sampled targets only.
   ImageF readPixelsLinear() const;
+  // Clears the window's framebuffer (0) and scales this target's color onto all of it.
+  void blitToWindow(glm::ivec2 windowSize) const;
 
   GLuint id() const { return name_.id(); }
   int width() const { return width_; }

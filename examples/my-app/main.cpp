@@ -1,0 +1,101 @@
+// my-app: the course template's MyApplication on the installed shadelab framework. A teapot on a
+// wooden floor under a world-space point light, a two-level scene graph animated in code, drawn
+// with my own shader pair (shaders/lambert.*); drag to orbit. `--headless out.png [--time T]`
+// renders one frame to a file instead; `--builtin` draws with shadelab's diffuse technique.
+#include <shadelab/gpu/gl.h>  // epoxy before GLFW
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <string>
+
+#include <shadelab/base/image_io.h>
+#include <shadelab/gpu/context.h>
+#include <shadelab/raster/renderer.h>
+#include <shadelab/scene/orbit.h>
+#include <shadelab/scene/procedural.h>
+#include <shadelab/scene/shapes.h>
+#include <shadelab/scene/teapot.h>
+#include <shadelab/scene/transform.h>
+
+using namespace shadelab;
+
+Scene createScene(bool builtin) {
+  Scene scene;
+  Material mine{.technique = builtin ? Technique::Diffuse : Technique::Custom,
+                .vertexShader = MY_SHADER_DIR "/lambert.vert",
+                .fragmentShader = MY_SHADER_DIR "/lambert.frag"};
+  Material wood = mine;
+  wood.texture = scene.addTexture({.name = "wood", .image = createWoodTexture()});
+  scene.root.add({.name = "floor",
+                  .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
+                  .material = scene.addMaterial(wood)});
+  Material clay = mine;
+  clay.color = {0.8f, 0.45f, 0.3f};
+  // Two levels: a turntable carries the teapot, which turns on its own as well.
+  Node turntable{.name = "turntable"};
+  turntable.add({.name = "teapot", .mesh = scene.addMesh(createTeapot()),
+                 .material = scene.addMaterial(clay)});
+  scene.root.add(std::move(turntable));
+  scene.lights = {{.position = {0.0f, 10.0f, 0.0f}, .color = {10.0f, 10.0f, 8.0f}}};
+  scene.exposure = 5.0f;
+  scene.camera = {.eye = {0.0f, 2.6f, 4.2f}, .target = {0.0f, 0.7f, 0.0f}};
+  return scene;
+}
+
+void animate(Scene& scene, float t) {
+  findNode(scene.root, "turntable")->local = rotate(0.5f * t, {0, 1, 0});
+  findNode(scene.root, "teapot")->local =
+      translate({1.2f, 0.0f, 0.0f}) * rotate(-2.0f * t, {0, 1, 0}) * scale(glm::vec3(0.3f));
+}
+
+int fail(const Error& e) {
+  std::fprintf(stderr, "my-app: %s\n", e.message.c_str());
+  return 2;
+}
+
+int main(int argc, char** argv) {
+  std::string headless;
+  float time = 0.0f;
+  bool builtin = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--headless" && i + 1 < argc) headless = argv[++i];
+    else if (a == "--time" && i + 1 < argc) time = std::stof(argv[++i]);
+    else if (a == "--builtin") builtin = true;
+    else return fail({"usage: my-app [--headless out.png] [--time T] [--builtin]"});
+  }
+  auto context = headless.empty() ? createWindowContext({.title = "my-app"})
+                                  : createHeadlessContext();
+  if (!context) return fail(context.error());
+  glm::ivec2 size = headless.empty() ? (*context)->framebufferSize() : glm::ivec2(640, 360);
+  auto renderer = Renderer::create({.shaderDir = SHADELAB_SHADER_DIR, .width = size.x,
+                                    .height = size.y});
+  if (!renderer) return fail(renderer.error());
+  Scene scene = createScene(builtin);
+  if (auto r = renderer->upload(scene); !r) return fail(r.error());
+
+  if (!headless.empty()) {
+    animate(scene, time);
+    renderer->render(scene);
+    if (auto r = saveImage(renderer->readback(), headless); !r) return fail(r.error());
+    return 0;
+  }
+  auto* window = static_cast<GLFWwindow*>((*context)->nativeWindow());
+  Orbit orbit = Orbit::fromCamera(scene.camera);
+  glm::dvec2 last(0.0);
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    glm::dvec2 cursor;
+    glfwGetCursorPos(window, &cursor.x, &cursor.y);
+    if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS)
+      orbit.rotate(glm::vec2(cursor - last));
+    last = cursor;
+    orbit.applyTo(scene.camera);
+    animate(scene, float(glfwGetTime()));
+    renderer->render(scene);
+    renderer->output().blitToWindow((*context)->framebufferSize());
+    (*context)->swapBuffers();
+  }
+  return 0;
+}
