@@ -7,6 +7,7 @@ add_library(shadelab_base STATIC
   base/image_io.cpp
   base/params.cpp
   base/png_encode.cpp
+  base/shader_params.cpp
   base/shader_source.cpp
 )
 # Installed, the headers sit in include/shadelab/<layer>/: users include <shadelab/raster/...>,
@@ -49,6 +50,7 @@ add_library(shadelab_gpu STATIC
   gpu/framebuffer.cpp
   gpu/program.cpp
   gpu/query.cpp
+  base/shader_params.cpp
   base/shader_source.cpp
   gpu/texture.cpp
 )
@@ -83,6 +85,10 @@ target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Thread
 
 add_library(shadelab_demos STATIC
   demos/common.cpp
+  demos/scene_animate.cpp
+  demos/scene_build.cpp
+  demos/scene_file.cpp
+  demos/scene_values.cpp
   demos/diffuse.cpp
   demos/envmap.cpp
   demos/fur.cpp
@@ -92,7 +98,8 @@ add_library(shadelab_demos STATIC
   demos/registry.cpp
   demos/scenegraph.cpp
 )
-target_link_libraries(shadelab_demos PUBLIC shadelab_scene)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(shadelab_demos PUBLIC shadelab_scene nlohmann_json::nlohmann_json)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC

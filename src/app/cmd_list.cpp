@@ -6,18 +6,16 @@
 
 #include "app/app.h"
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 
 namespace shadelab {
 
-int runList(const std::string& scene, bool verbose) {
-  if (!scene.empty() && !findDemo(scene)) {
-    fmt::print(stderr, "shadelab: unknown scene '{}' (see `shadelab list`)\n", scene);
-    return kExitUsage;
-  }
-  for (const Demo& demo : demos()) {
-    if (!scene.empty() && demo.name != scene) continue;
-    fmt::print("{:<12} {}\n", demo.name, demo.description);
-    if (!verbose) continue;
+namespace {
+
+void listScene(const Demo& demo, bool verbose) {
+  fmt::print("{:<12} {}\n", demo.name, demo.description);
+  if (!verbose) return;
+  {
     Params params = demoParams(demo);
     for (const Param& p : params.list()) {
       std::string range;
@@ -32,6 +30,21 @@ int runList(const std::string& scene, bool verbose) {
                  value.empty() ? "\"\"" : value, range, p.description);
     }
   }
+}
+
+}  // namespace
+
+int runList(const std::string& scene, bool verbose) {
+  if (scene.empty()) {
+    for (const Demo& demo : demos()) listScene(demo, verbose);
+    return 0;
+  }
+  auto demo = resolveScene(scene);
+  if (!demo) {
+    fmt::print(stderr, "shadelab: {}\n", demo.error().message);
+    return kExitUsage;
+  }
+  listScene(**demo, verbose);
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 
@@ -38,33 +39,35 @@ class PhaseTimer {
 };
 
 struct Job {
-  const Demo* demo;
+  std::shared_ptr<const Demo> demo;
   Scene scene;
   std::string output;
 };
 
 // Everything that can be checked without GL: scenes, params, meshes, textures, outputs.
 Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
-  std::vector<const Demo*> chosen;
+  std::vector<std::shared_ptr<const Demo>> chosen;
   if (o.all) {
     if (o.output.empty()) return makeError("render --all: pass -o DIR for the images");
     std::error_code ec;
     if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
       return makeError("-o {}: is a file, expected a folder for --all", o.output);
-    for (const Demo& d : demos()) chosen.push_back(&d);
+    for (const Demo& d : demos())
+      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
   } else {
     if (o.scene.empty())
       return makeError("render: name a scene (see `shadelab list`) or pass --all");
-    const Demo* d = findDemo(o.scene);
-    if (!d) return makeError("unknown scene '{}' (see `shadelab list`)", o.scene);
-    chosen.push_back(d);
+    auto d = resolveScene(o.scene);
+    if (!d) return d.error();
+    chosen.push_back(*d);
   }
   std::vector<Job> jobs;
-  for (const Demo* demo : chosen) {
+  for (const auto& demo : chosen) {
     auto built = buildDemoWithSets(*demo, o.sets, time);
     if (!built) return built.error();
-    std::string output = o.all ? (fs::path(o.output) / (demo->name + ".png")).string()
-                               : (o.output.empty() ? demo->name + ".png" : o.output);
+    std::string stem = sceneStem(*demo);
+    std::string output = o.all ? (fs::path(o.output) / (stem + ".png")).string()
+                               : (o.output.empty() ? stem + ".png" : o.output);
     jobs.push_back({demo, std::move(built->scene), output});
   }
   if (o.all) {

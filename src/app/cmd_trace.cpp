@@ -8,6 +8,7 @@
 #include "app/app.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "trace/tracer.h"
@@ -17,9 +18,9 @@ namespace shadelab {
 namespace {
 
 Result<Scene> sceneFor(const TraceOptions& o) {
-  const Demo* demo = findDemo(o.scene);
-  if (!demo) return makeError("unknown scene '{}' (see `shadelab list`)", o.scene);
-  auto built = buildDemoWithSets(*demo, o.sets, o.time);
+  auto demo = resolveScene(o.scene);
+  if (!demo) return demo.error();
+  auto built = buildDemoWithSets(**demo, o.sets, o.time);
   if (!built) return built.error();
   return std::move(built->scene);
 }

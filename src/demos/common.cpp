@@ -36,7 +36,7 @@ const LightKeys& lightKeys(int i) {
 void declareCommonParams(Params& p, const CommonDefaults& d) {
   p.addVec3(kCameraEye, d.eye, -1000.0f, 1000.0f, "camera position, world space");
   p.addVec3(kCameraTarget, d.target, -1000.0f, 1000.0f, "point the camera looks at");
-  p.addVec3(kCameraUp, {0.0f, 1.0f, 0.0f}, -1.0f, 1.0f, "camera up direction (need not be unit)");
+  p.addVec3(kCameraUp, d.up, -1.0f, 1.0f, "camera up direction (need not be unit)");
   p.addFloat(kCameraFov, d.fov, 0.05f, 3.0f, "vertical field of view, radians");
   assert(d.lights.size() <= size_t(kMaxLights));
   for (size_t i = 0; i < d.lights.size(); ++i) {
@@ -47,12 +47,14 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
                d.specular ? "point light diffuse intensity (linear RGB)"
                           : "point light intensity (linear RGB)");
     if (d.specular)
-      p.addColor(k.specular, l.color, 1000.0f, "point light specular intensity (linear RGB)");
+      p.addColor(k.specular, l.specular.value_or(l.color), 1000.0f,
+                 "point light specular intensity (linear RGB)");
     p.addBool(k.on, l.on, "point light on/off");
   }
   p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
   p.addBool(kShadows, false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
-  p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
+  if (d.mesh)
+    p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
 
 void applyCommonParams(Scene& scene, const Params& p) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct LightDefaults {
   glm::vec3 position{0.0f, 10.0f, 0.0f};
   glm::vec3 color{10.0f, 10.0f, 8.0f};  // slide 27
   bool on = true;
+  std::optional<glm::vec3> specular;  // with CommonDefaults::specular; default: the color
 };
 
 // lightN.pos, lightN.color, lightN.specular, lightN.on for light N < kMaxLights.
@@ -43,10 +45,12 @@ const LightKeys& lightKeys(int i);
 struct CommonDefaults {
   glm::vec3 eye{0.0f, 2.6f, 4.2f};
   glm::vec3 target{0.0f, 0.7f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov = 1.2f;                                       // radians, the course template's
   std::vector<LightDefaults> lights = {LightDefaults{}};  // light0, light1, ...
   bool specular = false;  // the lights get a separate specular color (Phong scenes)
   float exposure = 5.0f;
+  bool mesh = true;  // the `mesh` Param (createHeroNode's model); scene files have none
 };
 
 // camera.eye, camera.target, camera.up, camera.fov; for each light N: lightN.pos, lightN.color,

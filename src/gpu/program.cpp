@@ -79,6 +79,17 @@ GLint Program::uniform(std::string_view name) {
   return location;
 }
 
+GLenum Program::uniformType(std::string_view name) const {
+  std::string n(name);
+  const char* names[] = {n.c_str()};
+  GLuint index = GL_INVALID_INDEX;
+  glGetUniformIndices(name_.id(), 1, names, &index);
+  if (index == GL_INVALID_INDEX) return 0;
+  GLint type = 0;
+  glGetActiveUniformsiv(name_.id(), 1, &index, GL_UNIFORM_TYPE, &type);
+  return GLenum(type);
+}
+
 void Program::set(std::string_view name, int v) {
   glUniform1i(uniform(name), v);
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -26,6 +27,32 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                         {"MaterialBlock", binding(BlockBinding::Material)}},
       .samplerUnits = {
           {"pixels", 0}, {"environment", 1}, {"reflection", 2}, {"normalMap", 3}, {"strands", 4}}};
+}
+
+// A custom shader's own uniform, converted to the type the shader declares it with (a scene
+// file's 4 may be an int or a float); a uniform the program lacks is ignored, as GL does.
+void setCustomUniform(Program& program, const std::string& name, const UniformValue& value) {
+  GLenum type = program.uniformType(name);
+  auto scalar = [](const UniformValue& v) {
+    return std::visit(
+        [](auto x) -> float {
+          if constexpr (std::is_same_v<decltype(x), glm::vec3>)
+            return x.x;
+          else
+            return float(x);
+        },
+        v);
+  };
+  if (type == GL_FLOAT_VEC3) {
+    if (auto* v = std::get_if<glm::vec3>(&value))
+      program.set(name, *v);
+    else
+      program.set(name, glm::vec3(scalar(value)));
+  } else if (type == GL_INT || type == GL_BOOL) {
+    program.set(name, int(std::lround(scalar(value))));
+  } else if (type == GL_FLOAT) {
+    program.set(name, scalar(value));
+  }
 }
 
 }  // namespace
@@ -327,6 +354,7 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
   program.set("mirrorMode", mirrorMode);
   bindMaterial(d);
+  for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
   meshes_[size_t(d.node->mesh)].draw();
   count(meshes_[size_t(d.node->mesh)]);
 }

@@ -3,9 +3,11 @@
 // own implementation in one table (raster/techniques.cpp, trace/shading.cpp).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -76,6 +78,9 @@ struct Fur {
   bool operator==(const Fur&) const = default;
 };
 
+// A value for one of a custom shader's own uniforms.
+using UniformValue = std::variant<bool, int, float, glm::vec3>;
+
 // One material model for every technique; each reads the fields it uses.
 struct Material {
   Technique technique = Technique::Diffuse;
@@ -96,6 +101,9 @@ struct Material {
   Fur fur;                       // Technique::Fur only
   std::string vertexShader;      // Technique::Custom only: file paths
   std::string fragmentShader;
+  std::map<std::string, UniformValue> uniforms;  // Custom: the shaders' own uniforms, by name
+  Technique traceAs = Technique::Custom;         // Custom: what the tracer shades it as (Custom:
+                                                 // it cannot, and refuses the scene)
   bool operator==(const Material&) const = default;
 };
 

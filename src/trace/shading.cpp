@@ -36,10 +36,12 @@ struct Shader::Shading {
   const Material& m;
   glm::vec3 albedo;  // color times texture
   glm::vec3 v;       // toward the eye
+  Technique technique;  // the material's, or for a custom shader the one it is traced as
 };
 
 // One shading function per Technique, in enum order. A custom material's GLSL cannot run here:
-// the tracer shades it as Phong (docs/shading.md).
+// it is shaded as its `traceAs` technique (traceScene refuses one without); the last entry
+// is never reached.
 const Shader::ShadeFn Shader::kTechniques[] = {
     &Shader::shadeDiffuse,      &Shader::shadePhong,
     &Shader::shadePhong,        &Shader::shadeEnvironmentMap,
@@ -62,14 +64,15 @@ glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) 
   const Material& m = *h.surface->material;
   glm::vec3 albedo = m.color;
   if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
-  Shading s{.ray = ray, .h = h, .m = m, .albedo = albedo, .v = -ray.direction};
-  return (this->*kTechniques[size_t(m.technique)])(s, depth, path);
+  Technique t = m.technique == Technique::Custom ? m.traceAs : m.technique;
+  Shading s{.ray = ray, .h = h, .m = m, .albedo = albedo, .v = -ray.direction, .technique = t};
+  return (this->*kTechniques[size_t(t)])(s, depth, path);
 }
 
 // shaders/common/lights.glsl, term for term.
 glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const {
   const Hit& h = s.h;
-  bool blinn = s.m.technique == Technique::BlinnPhong;
+  bool blinn = s.technique == Technique::BlinnPhong;
   glm::vec3 color = scene_.ambient * albedo;
   for (const Light& l : lights_) {
     glm::vec3 toLight = l.position - h.p;

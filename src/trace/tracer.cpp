@@ -48,6 +48,14 @@ Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
     return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
                      desc.height);
   if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    if (m.technique == Technique::Custom && m.traceAs == Technique::Custom)
+      return makeError(
+          "material {} ({}): the tracer cannot run a custom shader; name the built-in model it "
+          "stands for (\"trace_as\": \"phong\", ...)",
+          i, m.fragmentShader);
+  }
   auto start = std::chrono::steady_clock::now();
   World world;
   if (auto r = world.build(scene); !r) return r.error();

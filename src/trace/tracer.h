@@ -30,7 +30,8 @@ struct TraceResult {
   uint64_t rays = 0;  // every ray cast: camera, bounce and shadow
 };
 
-// Fails on bad sizes or a scene Embree cannot take.
+// Fails on bad sizes, a custom material without a technique to trace it as, or a scene Embree
+// cannot take.
 Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc);
 
 }  // namespace shadelab

@@ -1,0 +1,273 @@
+// Scene files: the document checked at load, its Params (declared, and annotated in its
+// shaders), the common Params' defaults from its camera and lights, and the Demo that builds it.
+#include "demos/scene_file.h"
+
+#include <filesystem>
+#include <set>
+
+#include "base/file.h"
+#include "demos/scene_doc.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+using scene_file::Doc;
+
+constexpr uint64_t kMaxSceneFileBytes = 16u << 20;
+
+Result<Param> declaredParam(const JsonValue& v, const Params& common) {
+  if (auto r = v.checkObject({"name", "type", "default", "min", "max", "description", "choices"});
+      !r)
+    return r.error();
+  for (const char* key : {"name", "type", "default"})
+    if (!v.has(key)) return v.fail("a Param has a \"{}\"", key);
+  auto name = v.at("name").string();
+  if (!name) return name.error();
+  if (name->empty() || name->size() > 64 ||
+      name->find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._") != std::string::npos)
+    return v.at("name").fail("\"{}\": a Param name is lower case letters, digits, '.' and '_'",
+                             printable(*name));
+  if (common.has(*name))
+    return v.at("name").fail(
+        "\"{}\" is a common Param already (set it from the file's camera, "
+        "lights or exposure)",
+        *name);
+  auto type = v.at("type").choice({"bool", "int", "float", "vec3", "color", "choice", "path"});
+  if (!type) return type.error();
+  Param p{.name = *name};
+  if (v.has("description")) {
+    auto d = v.at("description").string();
+    if (!d) return d.error();
+    p.description = *d;
+  }
+  JsonValue def = v.at("default");
+  if (def.paramReference()) return def.fail("a Param's default is a value, not a reference");
+  float lo = -1e30f, hi = 1e30f;
+  if (*type == "int" || *type == "float" || *type == "vec3" || *type == "color") {
+    if (!v.has("min") || !v.has("max")) return v.fail("a {} Param has \"min\" and \"max\"", *type);
+    auto mn = v.at("min").number(), mx = v.at("max").number();
+    if (!mn || !mx) return (!mn ? mn : mx).error();
+    if (!(*mn <= *mx)) return v.fail("min {} is above max {}", *mn, *mx);
+    lo = *mn, hi = *mx;
+  }
+  p.min = lo, p.max = hi;
+  if (*type == "bool") {
+    auto b = def.boolean();
+    if (!b) return b.error();
+    p.type = ParamType::Bool, p.value = *b;
+  } else if (*type == "int") {
+    auto i = def.integer(int(std::max(lo, -2e9f)), int(std::min(hi, 2e9f)));
+    if (!i) return i.error();
+    p.type = ParamType::Int, p.value = *i;
+  } else if (*type == "float") {
+    auto f = def.number(lo, hi);
+    if (!f) return f.error();
+    p.type = ParamType::Float, p.value = *f;
+  } else if (*type == "vec3" || *type == "color") {
+    if (*type == "color" && lo < 0.0f) return v.at("min").fail("a color's min is 0");
+    auto c = def.vec3(lo, hi);
+    if (!c) return c.error();
+    p.type = *type == "vec3" ? ParamType::Vec3 : ParamType::Color, p.value = *c;
+  } else if (*type == "choice") {
+    if (!v.has("choices") || !v.at("choices").isArray() || v.at("choices").size() == 0)
+      return v.fail("a choice Param lists its \"choices\"");
+    for (size_t i = 0; i < v.at("choices").size(); ++i) {
+      auto c = v.at("choices").at(i).string();
+      if (!c) return c.error();
+      p.choices.push_back(*c);
+    }
+    auto d = def.string();
+    if (!d) return d.error();
+    if (std::find(p.choices.begin(), p.choices.end(), *d) == p.choices.end())
+      return def.fail("\"{}\" is not one of its choices", printable(*d));
+    p.type = ParamType::Choice, p.value = *d;
+  } else {
+    auto d = def.string();
+    if (!d) return d.error();
+    p.type = ParamType::Path, p.value = *d;
+  }
+  p.defaultValue = p.value;
+  return p;
+}
+
+Result<CommonDefaults> commonDefaults(const JsonValue& root) {
+  CommonDefaults d{.lights = {}, .specular = true, .exposure = 1.0f, .mesh = false};
+  if (root.has("camera")) {
+    JsonValue c = root.at("camera");
+    if (auto r = c.checkObject({"eye", "target", "up", "fov"}); !r) return r.error();
+    for (auto [key, out] :
+         {std::pair{"eye", &d.eye}, std::pair{"target", &d.target}, std::pair{"up", &d.up}})
+      if (c.has(key)) {
+        auto v = c.at(key).vec3(-1000.0f, 1000.0f);
+        if (!v) return v.error();
+        *out = *v;
+      }
+    if (c.has("fov")) {
+      auto f = c.at("fov").number(0.05f, 3.0f);
+      if (!f) return f.error();
+      d.fov = *f;
+    }
+  }
+  if (root.has("exposure")) {
+    auto e = root.at("exposure").number(0.0f, 1000.0f);
+    if (!e) return e.error();
+    d.exposure = *e;
+  }
+  if (!root.has("lights")) return d;
+  JsonValue lights = root.at("lights");
+  if (!lights.isArray()) return lights.fail("expected an array of lights");
+  if (lights.size() > size_t(kMaxLights))
+    return lights.fail("{} lights; the rasterizer draws at most {}", lights.size(), kMaxLights);
+  for (size_t i = 0; i < lights.size(); ++i) {
+    JsonValue l = lights.at(i);
+    if (auto r = l.checkObject({"position", "color", "specular", "on"}); !r) return r.error();
+    LightDefaults ld;
+    if (l.has("position")) {
+      auto p = l.at("position").vec3(-1000.0f, 1000.0f);
+      if (!p) return p.error();
+      ld.position = *p;
+    }
+    for (const char* key : {"color", "specular"})
+      if (l.has(key)) {
+        auto c = l.at(key).vec3(0.0f, 1000.0f);
+        if (!c) return c.error();
+        (std::string(key) == "color" ? ld.color : ld.specular.emplace()) = *c;
+      }
+    if (l.has("on")) {
+      auto on = l.at("on").boolean();
+      if (!on) return on.error();
+      ld.on = *on;
+    }
+    d.lights.push_back(ld);
+  }
+  return d;
+}
+
+// The custom materials' annotated uniforms, each a Param unless the file declares one of the
+// same name.
+Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& params) {
+  if (!root.has("materials") || !root.at("materials").isObject()) return {};
+  JsonValue materials = root.at("materials");
+  for (const auto& [name, m] : materials.json().items()) {
+    if (!m.is_object() || m.value("technique", "") != "custom") continue;
+    for (const char* stage : {"vertex", "fragment"}) {
+      if (!m.contains(stage) || !m[stage].is_string()) continue;
+      std::string path = scene_file::resolvePath(doc, m[stage].get<std::string>());
+      auto bytes = readFile(path, 1u << 20);
+      if (!bytes) return materials.at(name.c_str()).at(stage).fail("{}", bytes.error().message);
+      auto found = annotatedUniforms(
+          std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
+      if (!found) return found.error();
+      for (ShaderParam& p : *found) {
+        auto same = std::find_if(params.begin(), params.end(),
+                                 [&](const Param& q) { return q.name == p.param.name; });
+        if (same == params.end())
+          params.push_back(p.param);
+        else if (same->type != p.param.type)
+          return makeError("{}: uniform {} is a {} here and a {} Param elsewhere", path,
+                           p.param.name, paramTypeName(p.param.type), paramTypeName(same->type));
+        doc.annotated[name].push_back(std::move(p));
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
+  auto doc = std::make_shared<Doc>();
+  doc->path = path;
+  doc->dir = fs::path(path).parent_path().string();
+  auto json = parseJson(text, path);
+  if (!json) return json.error();
+  doc->json = std::move(*json);
+  JsonValue root(doc->json, path, nullptr);
+  if (auto r =
+          root.checkObject({"shadelab", "description", "params", "camera", "exposure", "ambient",
+                            "background", "lights", "environment", "textures", "materials",
+                            "meshes", "nodes", "animation", "mirror_method", "fur_lag"});
+      !r)
+    return r.error();
+  if (root.has("shadelab")) {
+    auto version = root.at("shadelab").integer(1, 1);
+    if (!version) return root.at("shadelab").fail("this shadelab reads scene files of version 1");
+  }
+  auto common = commonDefaults(root);
+  if (!common) return common.error();
+  Params commonParams;
+  declareCommonParams(commonParams, *common);
+  std::vector<Param> params;
+  if (root.has("params")) {
+    JsonValue list = root.at("params");
+    if (!list.isArray()) return list.fail("expected an array of Params");
+    for (size_t i = 0; i < list.size(); ++i) {
+      auto p = declaredParam(list.at(i), commonParams);
+      if (!p) return p.error();
+      for (const Param& q : params)
+        if (q.name == p->name) return list.at(i).fail("a second Param named \"{}\"", q.name);
+      params.push_back(std::move(*p));
+    }
+  }
+  if (auto r = annotations(*doc, root, params); !r) return r.error();
+  std::string description = "scene file " + path;
+  if (root.has("description")) {
+    auto d = root.at("description").string();
+    if (!d) return d.error();
+    description = *d;
+  }
+  Demo demo{.name = path,
+            .description = description,
+            .common = *common,
+            .declare =
+                [params](Params& p) {
+                  for (const Param& q : params) declareParam(p, q);
+                },
+            .build = [doc](const Params& p, std::vector<std::string>& warnings) -> Result<Scene> {
+              auto scene = scene_file::build(*doc, p, warnings);
+              if (!scene) return scene.error();
+              // The animation checked once per build, so that animate() cannot fail later.
+              Scene posed = *scene;
+              applyCommonParams(posed, p);
+              if (auto r = scene_file::animate(*doc, posed, p, 0.0f); !r) return r.error();
+              return scene;
+            },
+            .animate = [doc](Scene& scene, const Params& p,
+                             float t) { (void)scene_file::animate(*doc, scene, p, t); }};
+  // Everything the file names is read and checked now, at its defaults.
+  std::vector<std::string> warnings;
+  if (auto scene = demo.build(demoParams(demo), warnings); !scene) return scene.error();
+  return demo;
+}
+
+Result<Demo> loadSceneFile(const std::string& path) {
+  auto bytes = readFile(path, kMaxSceneFileBytes);
+  if (!bytes) return bytes.error();
+  return parseSceneFile(
+      std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
+}
+
+bool isSceneFile(const std::string& nameOrPath) {
+  return nameOrPath.size() > 5 && nameOrPath.ends_with(".json");
+}
+
+std::string sceneStem(const Demo& demo) {
+  return isSceneFile(demo.name) ? fs::path(demo.name).stem().string() : demo.name;
+}
+
+Result<std::shared_ptr<const Demo>> resolveScene(const std::string& nameOrPath) {
+  if (isSceneFile(nameOrPath)) {
+    auto demo = loadSceneFile(nameOrPath);
+    if (!demo) return demo.error();
+    return std::make_shared<const Demo>(std::move(*demo));
+  }
+  const Demo* d = findDemo(nameOrPath);
+  if (!d)
+    return makeError("unknown scene '{}' (see `shadelab list`, or give a scene file: *.json)",
+                     nameOrPath);
+  return std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), d);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,28 @@
+// Scene files (docs/scene-format.md): a JSON document that loads as a Demo — its Params declared
+// from the file and from its shaders' annotated uniforms, its scene built and animated from the
+// document — so every command takes a file where it takes a built-in scene's name.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "base/error.h"
+#include "demos/demo.h"
+
+namespace shadelab {
+
+// Reads and checks the whole file (and the files it names), building it once at its Params'
+// defaults so that every error is found at load: one line naming the file, the place and what
+// was expected.
+Result<Demo> loadSceneFile(const std::string& path);
+// The same from text (tests, fuzzing): `path` names it and paths in it are relative to its folder.
+Result<Demo> parseSceneFile(std::string_view text, const std::string& path);
+
+// A built-in scene by name, or a scene file by path (anything ending in .json).
+Result<std::shared_ptr<const Demo>> resolveScene(const std::string& nameOrPath);
+bool isSceneFile(const std::string& nameOrPath);
+// What output files are named after: the scene's name, or a scene file's name without .json.
+std::string sceneStem(const Demo& demo);
+
+}  // namespace shadelab
