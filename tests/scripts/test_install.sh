@@ -69,7 +69,8 @@ deb="$(ls "$tmp"/deb/shadelab_*.deb)"
 contents="$(dpkg-deb --contents "$deb")"
 for f in usr/bin/shadelab usr/lib/libshadelab_raster.a usr/include/shadelab/raster/renderer.h \
   usr/share/shadelab/shaders/common/blocks.glsl usr/lib/cmake/shadelab/shadelabConfig.cmake; do
-  echo "$contents" | grep -q "\./$f\$" || fail "the .deb lacks $f"
+  grep -q "\./$f\$" <<<"$contents" || fail "the .deb lacks $f"
 done
-dpkg-deb --info "$deb" | grep -q "Depends:.*libembree-dev" || fail "the .deb names no dependencies"
+info="$(dpkg-deb --info "$deb")"  # whole, not piped into grep -q: pipefail and SIGPIPE
+grep -q "Depends:.*libembree-dev" <<<"$info" || fail "the .deb names no dependencies"
 echo "install: the package builds my-app, whose picture is right; the .deb holds all of it"
