@@ -59,8 +59,11 @@ struct TraceOptions {
   int spp = 16;
   int threads = 0;
   std::vector<std::string> sets;
-  std::string shaderDir;  // compare: the rasterizer's shaders
-  bool quiet = false;     // no progress bar
+  std::string shaderDir;      // compare: the rasterizer's shaders
+  bool quiet = false;         // no progress bar
+  bool json = false;          // compare: the numbers as JSON
+  float failAbove = -1.0f;    // compare: exit 1 when FLIP's mean is above it (< 0: never)
+  bool againstTrace = false;  // compare --trace: one scene, raster against the tracer
 };
 int runTrace(const TraceOptions& options);
 // `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.
@@ -87,8 +90,14 @@ struct ImageComparison {
 };
 Result<ImageComparison> compareImages(const Image8& reference, const Image8& test);
 std::string formatComparison(const ImageComparison& c);
-// `compare A B [-o heat]`: the numbers on stdout, the heat map to `heat` when given.
-int runCompareFiles(const std::string& a, const std::string& b, const std::string& heat);
+// `compare A B [-o heat]`: two images, or two scene files rendered alike (size, time, --set); the
+// numbers on stdout (text or --json), the heat map to -o; exit 1 above --fail-above.
+int runCompareFiles(const std::string& a, const std::string& b, const TraceOptions& options);
+// Prints a comparison as text or JSON; the exit code: 1 when FLIP's mean is above --fail-above.
+int reportComparison(const ImageComparison& c, const std::string& reference,
+                     const std::string& test, const std::string& heat, const TraceOptions& o);
+// One headless frame of a built scene.
+Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
 
 // The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
 int runGolf(const std::string& output, int size);

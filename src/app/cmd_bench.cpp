@@ -16,6 +16,7 @@
 #include "bench/raw_reference.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 #include "gpu/context.h"
 #include "gpu/query.h"
 #include "raster/renderer.h"
@@ -248,15 +249,17 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
 }
 
 // The scenes named, or all of them.
-Result<std::vector<const Demo*>> chooseScenes(const std::vector<std::string>& names) {
-  std::vector<const Demo*> chosen;
+Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
+    const std::vector<std::string>& names) {
+  std::vector<std::shared_ptr<const Demo>> chosen;
   for (const std::string& name : names) {
-    const Demo* d = findDemo(name);
-    if (!d) return makeError("unknown scene '{}' (see `shadelab list`)", name);
-    chosen.push_back(d);
+    auto d = resolveScene(name);
+    if (!d) return d.error();
+    chosen.push_back(*d);
   }
   if (chosen.empty())
-    for (const Demo& d : demos()) chosen.push_back(&d);
+    for (const Demo& d : demos())
+      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
   return chosen;
 }
 
@@ -295,7 +298,7 @@ Result<void> bench(const BenchOptions& o) {
   auto size = parseSize(o.size);
   auto scenes = chooseScenes(o.scenes);
   if (!scenes) return scenes.error();
-  const std::vector<const Demo*>& chosen = *scenes;
+  const std::vector<std::shared_ptr<const Demo>>& chosen = *scenes;
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
   // glibc would hand llvmpipe's per-frame memory back and fault it in again (2x slower frames).
@@ -315,7 +318,7 @@ Result<void> bench(const BenchOptions& o) {
     fmt::print("{:<11} {:>9} {:>22} {:>10} {:>7} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene",
                "first ms", "frame ms (p10-p90)", "submit ms", "cpu ms", "gpu ms", "draws",
                "triangles", "samples", "peak MB");
-  for (const Demo* d : chosen) {
+  for (const auto& d : chosen) {
     auto f = benchScene(*d, o, *size, *shaderDir);
     if (!f) return f.error();
     if (!o.json) printSceneRow(*f);
@@ -323,7 +326,7 @@ Result<void> bench(const BenchOptions& o) {
   }
   std::vector<VsRaw> raw;
   if (o.vsRaw)
-    for (const Demo* d : chosen) {
+    for (const auto& d : chosen) {
       auto r = vsRaw(*d, o, *size, *shaderDir);
       if (!r) return r.error();
       if (!*r) continue;
@@ -331,7 +334,7 @@ Result<void> bench(const BenchOptions& o) {
       if (!o.json) printVsRaw(raw.back());
     }
   std::optional<FurMethods> fur;
-  if (std::any_of(chosen.begin(), chosen.end(), [](const Demo* d) { return d->name == "fur"; })) {
+  if (std::any_of(chosen.begin(), chosen.end(), [](const auto& d) { return d->name == "fur"; })) {
     auto r = furMethods(o, *size, *shaderDir, std::min(o.frames, 10));
     if (!r) return r.error();
     fur = *r;

@@ -1,6 +1,7 @@
 // `shadelab trace`: the reference ray tracer; `shadelab compare <scene>`: raster | trace | FLIP.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 
 #include <fmt/format.h>
@@ -16,6 +17,8 @@
 namespace shadelab {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 Result<Scene> sceneFor(const TraceOptions& o) {
   auto demo = resolveScene(o.scene);
@@ -50,7 +53,8 @@ Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ive
 Result<void> trace(const TraceOptions& o) {
   if (auto r = checkRenderSettings(o.size, o.time, 1); !r) return r.error();
   auto size = parseSize(o.size);
-  std::string output = o.output.empty() ? o.scene + "-trace.png" : o.output;
+  std::string output =
+      o.output.empty() ? fs::path(o.scene).stem().string() + "-trace.png" : o.output;
   if (auto r = checkOutputFile(output); !r) return r.error();
   auto scene = sceneFor(o);
   if (!scene) return scene.error();
@@ -67,39 +71,29 @@ Result<void> trace(const TraceOptions& o) {
   return {};
 }
 
-Result<void> compareScene(const TraceOptions& o) {
+Result<int> compareScene(const TraceOptions& o) {
   if (auto r = checkRenderSettings(o.size, o.time, 4); !r) return r.error();
   auto size = parseSize(o.size);
-  std::string output = o.output.empty() ? o.scene + "-compare.png" : o.output;
+  std::string output =
+      o.output.empty() ? fs::path(o.scene).stem().string() + "-compare.png" : o.output;
   if (auto r = checkOutputFile(output); !r) return r.error();
   auto scene = sceneFor(o);
   if (!scene) return scene.error();
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
-  Image8 raster;
-  {
-    auto context = createHeadlessContext({});
-    if (!context) return context.error();
-    auto renderer =
-        Renderer::create({.shaderDir = *shaderDir, .width = size->x, .height = size->y});
-    if (!renderer) return renderer.error();
-    if (auto r = renderer->upload(*scene); !r) return r.error();
-    renderer->render(*scene);
-    raster = renderer->readback();
-  }
+  auto raster = rasterize(*scene, *size, *shaderDir);
+  if (!raster) return raster.error();
   auto traced = traceFor(o, *scene, *size);
   if (!traced) return traced.error();
-  auto c = compareImages(traced->image, raster);
+  auto c = compareImages(traced->image, *raster);
   if (!c) return c.error();
-  std::string numbers = formatComparison(*c);
   Image8 sheet = createContactSheet(
-      {{"raster", raster},
+      {{"raster", *raster},
        {"trace (reference)", traced->image},
        {fmt::format("FLIP {:.3f} (max {:.2f})", c->flipMean, c->flipMax), c->heat}},
       size->x);
   if (auto r = saveImage(sheet, output); !r) return r.error();
-  fmt::print("{}: {}\n{}\n", o.scene, numbers, output);
-  return {};
+  return reportComparison(*c, o.scene + " (trace)", o.scene + " (raster)", output, o);
 }
 
 }  // namespace
@@ -113,11 +107,22 @@ int runTrace(const TraceOptions& options) {
 }
 
 int runCompareScene(const TraceOptions& options) {
-  if (auto r = compareScene(options); !r) {
+  auto r = compareScene(options);
+  if (!r) {
     fmt::print(stderr, "shadelab: {}\n", r.error().message);
     return kExitUsage;
   }
-  return 0;
+  return *r;
+}
+
+Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir) {
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  auto renderer = Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(scene); !r) return r.error();
+  renderer->render(scene);
+  return renderer->readback();
 }
 
 }  // namespace shadelab

@@ -134,14 +134,21 @@ CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
                      TraceOptions& traceOptions) {
   CLI::App* compare =
       app.add_subcommand("compare",
-                         "compare A.png B.png: FLIP (mean, max), PSNR, SSIM and a FLIP heat map; "
-                         "compare <scene>: raster | trace | FLIP side by side");
-  compare->add_option("inputs", compareInputs, "two images, or one scene name")
+                         "compare A.png B.png (or A.json B.json, rendered alike): FLIP (mean, "
+                         "max), PSNR, SSIM and a FLIP heat map; compare <scene>: raster | trace | "
+                         "FLIP side by side");
+  compare->add_option("inputs", compareInputs, "two images, two scene files, or one scene")
       ->expected(1, 2)
       ->required();
   compare->add_option("-o,--output", traceOptions.output,
                       "heat map (two images) or side-by-side sheet (a scene)");
   compare->add_option("--shader-dir", traceOptions.shaderDir, "the rasterizer's shader folder");
+  compare->add_flag("--json", traceOptions.json, "the numbers as one JSON object");
+  compare->add_option("--fail-above", traceOptions.failAbove,
+                      "exit 1 when FLIP's mean is above this (for grading scripts)");
+  compare->add_flag("--trace", traceOptions.againstTrace,
+                    "with one scene (name or file): the rasterizer against the tracer (the "
+                    "default for one scene)");
   addTraceFlags(compare, traceOptions);
 
   return compare;
@@ -202,8 +209,12 @@ int main(int argc, char** argv) {
   if (*traceCmd) return runTrace(traceOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) {
+    if (compareInputs.size() == 2 && traceOptions.againstTrace) {
+      std::fprintf(stderr, "shadelab: compare --trace takes one scene (raster against trace)\n");
+      return kExitUsage;
+    }
     if (compareInputs.size() == 2)
-      return runCompareFiles(compareInputs[0], compareInputs[1], traceOptions.output);
+      return runCompareFiles(compareInputs[0], compareInputs[1], traceOptions);
     traceOptions.scene = compareInputs[0];
     return runCompareScene(traceOptions);
   }

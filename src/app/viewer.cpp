@@ -21,6 +21,7 @@
 #include "base/file_watch.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
@@ -70,13 +71,15 @@ Result<void> Viewer::State::resize(glm::ivec2 size) {
   return {};
 }
 
-Result<void> Viewer::State::selectScene(const Demo* d, bool applySets) {
+Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool applySets) {
   auto built = buildDemoWithSets(*d, applySets ? options.sets : std::vector<std::string>{},
                                  options.time.value_or(time));
   if (!built) return built.error();
   if (auto u = renderer->upload(built->scene); !u)
     return makeError("{}: {}", d->name, u.error().message);
   demo = d;
+  sceneWatch.watch(isSceneFile(d->name) ? std::vector<std::string>{d->name}
+                                        : std::vector<std::string>{});
   params = std::move(built->params);
   scene = std::move(built->scene);
   furRing.clear();
@@ -84,6 +87,33 @@ Result<void> Viewer::State::selectScene(const Demo* d, bool applySets) {
   watch.watch(renderer->shaderFiles());
   glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
   return {};
+}
+
+// A scene file saved: load it again, keep the values of the Params it still declares, rebuild.
+// On an error the last good scene stays, and the panel shows the error until a save fixes it.
+void Viewer::State::checkSceneFile() {
+  if (!sceneWatch.changed()) return;
+  auto loaded = loadSceneFile(demo->name);
+  if (!loaded) {
+    sceneError = loaded.error().message;
+    fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
+    return;
+  }
+  auto next = std::make_shared<const Demo>(std::move(*loaded));
+  Params kept = demoParams(*next);
+  for (const Param& p : params.list())
+    if (const Param* q = kept.find(p.name); q && q->type == p.type)
+      (void)kept.setValue(p.name, p.value);
+  std::swap(kept, params);
+  std::swap(next, demo);
+  if (auto r = rebuild(); !r) {
+    std::swap(kept, params);  // back to the scene on screen
+    std::swap(next, demo);
+    sceneError = r.error().message;
+    return;
+  }
+  sceneError.clear();
+  fmt::print(stderr, "shadelab: scene reloaded\n");
 }
 
 // After a Param changed: the scene again from the Params. On failure the last good scene stays.
@@ -167,8 +197,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
     if (options.frames == 0) return makeError("--screenshot needs --frames N (a scripted run)");
     if (auto r = checkOutputFile(options.screenshot); !r) return r.error();
   }
-  const Demo* demo = findDemo(options.scene);
-  if (!demo) return makeError("unknown scene '{}' (see `shadelab list`)", options.scene);
+  auto demo = resolveScene(options.scene);
+  if (!demo) return demo.error();
   auto shaderDir = findShaderDir(options.shaderDir);
   if (!shaderDir) return shaderDir.error();
 
@@ -179,7 +209,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   s.shaderDir = *shaderDir;
   s.time = options.time.value_or(0.0f);
   if (auto r = s.openWindow(); !r) return r.error();
-  if (auto r = s.selectScene(demo, true); !r) return r.error();
+  if (auto r = s.selectScene(*demo, true); !r) return r.error();
   return viewer;
 }
 

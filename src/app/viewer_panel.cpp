@@ -15,8 +15,11 @@ void Viewer::State::drawPanel(float dt) {
   ImGui::Begin("shadelab");
   if (ImGui::BeginCombo("scene", demo->name.c_str())) {
     for (const Demo& d : demos())
-      if (ImGui::Selectable(d.name.c_str(), &d == demo) && &d != demo)
-        if (auto r = selectScene(&d, false); !r) sceneError = r.error().message;
+      if (ImGui::Selectable(d.name.c_str(), &d == demo.get()) && &d != demo.get())
+        if (auto r =
+                selectScene(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d), false);
+            !r)
+          sceneError = r.error().message;
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", demo->description.c_str());
@@ -69,6 +72,7 @@ void Viewer::State::drawPanel(float dt) {
 void Viewer::State::checkShaders(double clock) {
   if (options.frames == 0 && clock - lastWatch < 0.25) return;
   lastWatch = clock;
+  checkSceneFile();
   if (!watch.changed()) return;
   auto r = renderer->reloadShaders();
   std::string error = r ? std::string() : r.error().message;

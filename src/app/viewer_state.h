@@ -31,7 +31,8 @@ struct Viewer::State {
   std::optional<Renderer> renderer;
   glm::ivec2 renderSize{0};
 
-  const Demo* demo = nullptr;
+  std::shared_ptr<const Demo> demo;  // a built-in scene, or a loaded scene file
+  FileWatch sceneWatch;              // the scene file, when it is one
   Params params;
   Scene scene;
   std::string sceneError;  // the last failed rebuild (the previous scene stays)
@@ -54,7 +55,8 @@ struct Viewer::State {
   bool f12 = false;
 
   Result<void> openWindow();
-  Result<void> selectScene(const Demo* demo, bool applySets);
+  Result<void> selectScene(std::shared_ptr<const Demo> demo, bool applySets);
+  void checkSceneFile();
   Result<void> rebuild();
   Result<void> resize(glm::ivec2 size);
   void pose(double now);

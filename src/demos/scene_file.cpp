@@ -180,7 +180,9 @@ Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& pa
 Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   auto doc = std::make_shared<Doc>();
   doc->path = path;
-  doc->dir = fs::path(path).parent_path().string();
+  std::error_code ec;
+  fs::path absolute = fs::absolute(fs::path(path), ec);
+  doc->dir = (ec ? fs::path(path) : absolute).parent_path().string();
   auto json = parseJson(text, path);
   if (!json) return json.error();
   doc->json = std::move(*json);
