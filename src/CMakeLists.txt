@@ -107,6 +107,7 @@ add_library(shadelab_app STATIC
   app/cmd_compare.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp
+  app/cmd_new_shader.cpp
   app/cmd_render.cpp
   app/cmd_trace.cpp
   app/contact_sheet.cpp

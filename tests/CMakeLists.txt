@@ -29,6 +29,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
 add_executable(gl_tests
+  gl/floor_physics.cpp
   gl/gl_environment.cpp
   gl/test_gl_blocks.cpp
   gl/test_gl_diffuse.cpp
@@ -41,6 +42,7 @@ add_executable(gl_tests
   gl/test_gl_objects.cpp
   gl/test_gl_program.cpp
   gl/test_gl_raw.cpp
+  gl/test_gl_scene_file.cpp
   gl/test_gl_trace.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,19 +5,20 @@
 #include <vector>
 
 #include "demos/demo.h"
+#include "demos/scene_file.h"
 #include "raster/renderer.h"
 
 namespace shadelab::test {
 
 inline Result<Scene> demoScene(const std::string& name, const std::vector<std::string>& sets,
                                float t) {
-  const Demo* demo = findDemo(name);
-  if (!demo) return makeError("no demo {}", name);
-  Params params = demoParams(*demo);
+  auto demo = resolveScene(name);  // a built-in scene, or a scene file
+  if (!demo) return demo.error();
+  Params params = demoParams(**demo);
   for (const std::string& s : sets)
     if (auto r = params.assign(s); !r) return r.error();
   std::vector<std::string> warnings;
-  return buildDemo(*demo, params, t, warnings);
+  return buildDemo(**demo, params, t, warnings);
 }
 
 // Needs a current context.

@@ -99,6 +99,9 @@ int reportComparison(const ImageComparison& c, const std::string& reference,
 // One headless frame of a built scene.
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
 
+// `new-shader PATH`: PATH.vert, PATH.frag and PATH.json, a starter that compiles and lights.
+int runNewShader(const std::string& path);
+
 // The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
 int runGolf(const std::string& output, int size);
 

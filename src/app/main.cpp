@@ -190,6 +190,12 @@ int main(int argc, char** argv) {
   BenchOptions benchOptions;
   CLI::App* benchCmd = addBench(app, benchOptions);
 
+  std::string newShaderPath;
+  CLI::App* newShader = app.add_subcommand(
+      "new-shader",
+      "write NAME.vert, NAME.frag and NAME.json: a commented starter for your shader");
+  newShader->add_option("name", newShaderPath, "the files' path without extension")->required();
+
   std::vector<std::string> compareInputs;
   CLI::App* compare = addCompare(app, compareInputs, traceOptions);
 
@@ -206,6 +212,7 @@ int main(int argc, char** argv) {
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
+  if (*newShader) return runNewShader(newShaderPath);
   if (*traceCmd) return runTrace(traceOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) {

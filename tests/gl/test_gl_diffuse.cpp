@@ -12,6 +12,7 @@
 #include "base/image_io.h"
 #include "demo_support.h"
 #include "demos/demo.h"
+#include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
 #include "raster/renderer.h"
 #include "test_support.h"
@@ -29,6 +30,8 @@ Result<Image8> renderDemo(const std::string& name, const std::vector<std::string
       *scene, {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = msaa});
 }
 
+using test::PhysicsCheck;
+
 class DiffuseTest : public test::GlTest {};
 
 TEST_F(DiffuseTest, MatchesGolden) {
@@ -43,66 +46,16 @@ TEST_F(DiffuseTest, ScenegraphMatchesGolden) {
   test::expectMatchesGolden(*image, "scenegraph");
 }
 
-// The floor alone, plain gray (sRGB 200), under the scene's light: at each chosen floor point,
-// find its pixel, cast the ray through that pixel's center to the floor (y = 0) and compute
-// E = I * max(0, N.L) / d^2 times the albedo. Tolerance: one 8-bit sRGB code value per channel
-// (the HDR target is half float and the output is rounded to 8 bits).
-struct PhysicsCheck {
-  int checked = 0;
-  std::vector<std::string> failures;
-};
-
 PhysicsCheck checkFloorIrradiance(const std::string& shaderDir) {
-  PhysicsCheck result;
   test::TempDir dir;
   Image8 gray = Image8::create(4, 4, 3, 200);
-  if (!savePng(gray, dir.path("gray.png"))) return result;
-  const float exposure = 2.0f;
-  const glm::vec3 intensity = glm::vec3(10, 10, 8) * exposure, lightPos(0, 10, 0);
-  auto image = renderDemo(
-      "diffuse",
-      {"teapot.show=false", "floor.texture=" + dir.path("gray.png"),
-       "exposure=" + std::to_string(exposure), "camera.eye=0,7,9", "camera.target=0,0,0"},
-      0.0f, shaderDir, 1);
-  if (!image) {
-    result.failures.push_back(image.error().message);
-    return result;
-  }
-  Camera camera{.eye = {0, 7, 9}, .target = {0, 0, 0}};
-  glm::mat4 viewProj = camera.projection(float(kWidth) / kHeight) * camera.view();
-  glm::mat4 inverse = glm::inverse(viewProj);
-  const float albedo = srgb8ToLinear(200);
-  const glm::vec3 points[] = {{0, 0, 0},   {3, 0, 0},  {-3, 0, 1}, {0, 0, 4}, {5, 0, -3},
-                              {-6, 0, -6}, {2, 0, -8}, {-8, 0, 2}, {7, 0, 5}, {0, 0, -9}};
-  for (glm::vec3 p : points) {
-    glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
-    glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    int px = int(std::floor((ndc.x * 0.5f + 0.5f) * kWidth));
-    int py = int(std::floor((0.5f - ndc.y * 0.5f) * kHeight));  // top row first
-    if (px < 0 || py < 0 || px >= kWidth || py >= kHeight) continue;
-    // The floor point this pixel's center actually sees.
-    glm::vec2 center((px + 0.5f) / kWidth * 2.0f - 1.0f, 1.0f - (py + 0.5f) / kHeight * 2.0f);
-    glm::vec4 a = inverse * glm::vec4(center, -1.0f, 1.0f),
-              b = inverse * glm::vec4(center, 1.0f, 1.0f);
-    glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
-    glm::vec3 hit = origin + dir * (-origin.y / dir.y);
-    glm::vec3 L = lightPos - hit;
-    float d = glm::length(L);
-    float cosTheta = std::max(0.0f, L.y / d);  // N = (0, 1, 0)
-    glm::vec3 expected = albedo * intensity * cosTheta / (d * d);
-    const uint8_t* got = image->at(px, py);
-    ++result.checked;
-    for (int c = 0; c < 3; ++c) {
-      int want = linearToSrgb8(expected[c]);
-      if (std::abs(int(got[c]) - want) > 1) {
-        std::ostringstream s;
-        s << "floor (" << hit.x << ", " << hit.z << ") pixel (" << px << ", " << py << ") channel "
-          << c << ": got " << int(got[c]) << ", I cos(theta)/d^2 gives " << want;
-        result.failures.push_back(s.str());
-      }
-    }
-  }
-  return result;
+  if (!savePng(gray, dir.path("gray.png"))) return {.failures = {"cannot write gray.png"}};
+  auto image = renderDemo("diffuse",
+                          {"teapot.show=false", "floor.texture=" + dir.path("gray.png"),
+                           "exposure=" + std::to_string(test::kFloorExposure), "camera.eye=0,7,9",
+                           "camera.target=0,0,0"},
+                          0.0f, shaderDir, 1);
+  return test::checkFloorIrradiance(image, kWidth, kHeight);
 }
 
 TEST_F(DiffuseTest, FloorShowsInverseSquareIrradiance) {

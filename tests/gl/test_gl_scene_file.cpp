@@ -1,0 +1,120 @@
+// Scene files on a real driver: a student's copy of the diffuse shader in a file passes the
+// diffuse physics (and a broken copy fails it), the toon example's Param changes its picture, a
+// hand-written file draws its built-in twin's picture, and every example renders.
+#include <cstring>
+#include <filesystem>
+
+#include "base/file.h"
+#include "base/image_io.h"
+#include "demo_support.h"
+#include "gl/floor_physics.h"
+#include "gl/gl_environment.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneFileTest : public test::GlTest {
+ protected:
+  Result<Image8> render(const std::string& file, const std::vector<std::string>& sets, float t,
+                        int width, int height, int msaa = 1) {
+    auto scene = test::demoScene(file, sets, t);
+    if (!scene) return scene.error();
+    return test::renderScene(
+        *scene, {.shaderDir = test::shaderDir(), .width = width, .height = height, .msaa = msaa});
+  }
+  static double meanDifference(const Image8& a, const Image8& b) {
+    double sum = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+      sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+    return sum / double(a.pixels.size());
+  }
+  test::TempDir dir;
+};
+
+// The built-in diffuse test's floor (floor_physics.h), as a user writes it: a gray floor whose
+// material is a custom technique with `fragment` = a copy of shaders/diffuse.frag.
+std::string floorScene(const std::string& fragment) {
+  return R"({
+    "camera": {"eye": [0, 7, 9], "target": [0, 0, 0]},
+    "exposure": 2,
+    "lights": [{"position": [0, 10, 0], "color": [10, 10, 8]}],
+    "textures": {"gray": {"file": "gray.png"}},
+    "materials": {"mine": {"technique": "custom", "fragment": ")" +
+         fragment + R"(", "trace_as": "diffuse", "texture": "gray"}},
+    "meshes": {"floor": {"shape": "plane", "half_size": 10, "uv_repeat": 2}},
+    "nodes": [{"name": "floor", "mesh": "floor", "material": "mine"}]
+  })";
+}
+
+TEST_F(SceneFileTest, CustomCopyOfDiffusePassesTheFloorPhysics) {
+  ASSERT_TRUE(savePng(Image8::create(4, 4, 3, 200), dir.path("gray.png")));
+  auto diffuse = readTextFile(test::shaderDir() + "/diffuse.frag");
+  ASSERT_TRUE(diffuse);
+  ASSERT_TRUE(writeFileAtomic(dir.path("mine.frag"), *diffuse));
+  ASSERT_TRUE(writeFileAtomic(dir.path("floor.json"), floorScene("mine.frag")));
+  test::PhysicsCheck check =
+      test::checkFloorIrradiance(render(dir.path("floor.json"), {}, 0.0f, 320, 180), 320, 180);
+  EXPECT_GE(check.checked, 8);
+  for (const std::string& f : check.failures) ADD_FAILURE() << f;
+
+  // The student who forgets 1/d^2 fails the same check.
+  std::string broken = *diffuse;
+  size_t at = broken.find("1.0 / (dist * dist)");
+  ASSERT_NE(at, std::string::npos);
+  broken.replace(at, 19, "1.0");
+  ASSERT_TRUE(writeFileAtomic(dir.path("broken.frag"), broken));
+  ASSERT_TRUE(writeFileAtomic(dir.path("broken.json"), floorScene("broken.frag")));
+  test::PhysicsCheck bad =
+      test::checkFloorIrradiance(render(dir.path("broken.json"), {}, 0.0f, 320, 180), 320, 180);
+  EXPECT_GE(bad.failures.size(), size_t(bad.checked)) << "every point should be off";
+}
+
+TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
+  std::string toon = test::sourcePath("examples/toon.json");
+  auto demo = resolveScene(toon);
+  ASSERT_TRUE(demo) << demo.error().message;
+  Params params = demoParams(**demo);
+  ASSERT_TRUE(params.has("bands")) << "the annotation on toon.frag's uniform declares it";
+  EXPECT_EQ(params.getInt("bands"), 4);
+  auto two = render(toon, {"bands=2"}, 1.0f, 160, 90);
+  auto five = render(toon, {"bands=5"}, 1.0f, 160, 90);
+  auto fiveAgain = render(toon, {"bands=5"}, 1.0f, 160, 90);
+  ASSERT_TRUE(two && five && fiveAgain) << (two ? "" : two.error().message);
+  EXPECT_GT(meanDifference(*two, *five), 0.5) << "the bands must show";
+  EXPECT_EQ(meanDifference(*five, *fiveAgain), 0.0);
+  EXPECT_FALSE(test::demoScene(toon, {"bands=9"}, 0.0f)) << "out of the annotation's range";
+}
+
+TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
+  auto file = render(test::sourcePath("examples/slide23.json"), {}, 0.7f, 320, 180, 4);
+  auto scene = test::demoScene(
+      "diffuse", {"camera.eye=0,14.5,0", "camera.target=0,0,0", "camera.up=0,0,-1"}, 0.7f);
+  ASSERT_TRUE(file && scene) << (file ? scene.error().message : file.error().message);
+  auto builtIn = test::renderScene(
+      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 4});
+  ASSERT_TRUE(builtIn);
+  EXPECT_EQ(meanDifference(*file, *builtIn), 0.0) << "the same programs on the same data";
+}
+
+TEST_F(SceneFileTest, EveryExampleRenders) {
+  int examples = 0;
+  for (const auto& entry : fs::directory_iterator(test::sourcePath("examples"))) {
+    if (entry.path().extension() != ".json") continue;
+    ++examples;
+    auto image = render(entry.path().string(), {}, 1.0f, 160, 90);
+    ASSERT_TRUE(image) << entry.path() << ": " << image.error().message;
+    const uint8_t* first = image->at(0, 0);
+    bool varied = false;
+    for (int y = 0; y < 90 && !varied; y += 3)
+      for (int x = 0; x < 160 && !varied; x += 3)
+        varied = std::memcmp(image->at(x, y), first, 3) != 0;
+    EXPECT_TRUE(varied) << entry.path() << " drew one flat color";
+  }
+  EXPECT_GE(examples, 3);
+}
+
+}  // namespace
+}  // namespace shadelab
