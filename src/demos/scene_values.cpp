@@ -1,6 +1,8 @@
 // JSON values of a scene file, typed and checked, with Param references.
 #include "demos/scene_values.h"
 
+#include "base/json_depth.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -157,6 +159,7 @@ Result<std::string> JsonValue::choice(std::initializer_list<const char*> choices
 }
 
 Result<Json> parseJson(std::string_view text, const std::string& name) {
+  if (auto r = checkJsonDepth(text, 600); !r) return makeError("{}: {}", name, r.error().message);
   try {
     return Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {

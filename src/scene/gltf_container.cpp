@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "base/file.h"
+#include "base/json_depth.h"
 
 namespace shadelab::gltf_detail {
 
@@ -27,28 +28,6 @@ uint32_t readU32(const uint8_t* p) {
   return v;  // glTF is little-endian, as is every machine we build for
 }
 
-// The JSON's nesting, counted outside strings: a deep file must not reach a recursive parser.
-Result<void> checkJsonDepth(std::string_view json, int maxDepth) {
-  int depth = 0;
-  bool inString = false;
-  for (size_t i = 0; i < json.size(); ++i) {
-    char c = json[i];
-    if (inString) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '{' || c == '[') {
-      if (++depth > maxDepth)
-        return makeError("JSON nests deeper than {} levels (at byte {})", maxDepth, i);
-    } else if (c == '}' || c == ']') {
-      --depth;
-    }
-  }
-  return {};
-}
 
 // The GLB container: header, a JSON chunk, an optional BIN chunk, every length inside the file.
 Result<std::string_view> glbJson(std::span<const uint8_t> bytes) {
