@@ -208,6 +208,34 @@ else
   ok
 fi
 
+# Scene files: every command takes FILE.json; --set reaches its Params; bad files are one line.
+ex="$root/examples"
+expect_success "render a scene file" render "$ex/toon.json" -o "$tmp/toon.png" --size 64x36 --set bands=2
+is_png "$tmp/toon.png" && ok || bad "render toon.json wrote no PNG"
+expect_success "list a scene file" list "$ex/toon.json"
+grep -q "^    bands  *int  *= 4" "$tmp/out" && ok || bad "list toon.json lacks the annotated Param 'bands': $(cat "$tmp/out")"
+expect_success "trace a scene file" trace "$ex/toon.json" -o "$tmp/toon-t.png" --size 32x18 --spp 1 --quiet
+expect_success "bench a scene file" bench "$ex/slide23.json" --size 32x18 --frames 2
+expect_success "compare two scene files" compare "$ex/toon.json" "$ex/toon.json" --size 64x36 -o "$tmp/same.png"
+grep -q "FLIP mean 0.0000" "$tmp/out" && ok || bad "a file against itself: $(cat "$tmp/out")"
+"$bin" compare "$ex/toon.json" "$ex/slide23.json" --size 64x36 -o "$tmp/diff.png" --fail-above 0.01 \
+  --json >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q '"failed":true' "$tmp/out" && ok || bad "--fail-above: exit $rc, $(cat "$tmp/out")"
+expect_success "compare --trace a scene file" compare --trace "$ex/toon.json" --size 32x18 --spp 1 \
+  --quiet -o "$tmp/vs-trace.png"
+printf '{"nodes": [], "camra": {}}' >"$tmp/typo.json"
+expect_error "unknown key in a scene file" 'unknown key "camra" (did you mean "camera"?)' \
+  render "$tmp/typo.json" -o "$tmp/never.png"
+printf '{"nodes": [\n  {"name": "a",}\n]}' >"$tmp/syntax.json"
+expect_error "syntax error in a scene file" "syntax.json:2:16: malformed JSON" render "$tmp/syntax.json" -o "$tmp/never.png"
+expect_error "missing scene file" "missing.json" render "$tmp/missing.json" -o "$tmp/never.png"
+expect_error "scene file Param out of range" "bands" render "$ex/toon.json" -o "$tmp/never.png" --set bands=99
+[ ! -e "$tmp/never.png" ] && ok || bad "a failed scene-file render left an image"
+(cd "$tmp" && "$bin" new-shader starter >"$tmp/out" 2>"$tmp/err") && ok || bad "new-shader: $(cat "$tmp/err")"
+expect_success "the starter renders" render "$tmp/starter.json" -o "$tmp/starter.png" --size 64x36
+expect_error "new-shader keeps what exists" "exists" new-shader "$tmp/starter"
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then
