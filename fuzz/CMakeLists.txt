@@ -15,3 +15,9 @@ foreach(target obj gltf image shader)
     shadelab_scene shadelab_base)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The scene-file parser: the demos layer, with nlohmann's JSON.
+add_executable(fuzz_scene fuzz_scene.cpp)
+target_link_libraries(fuzz_scene PRIVATE shadelab_flags shadelab_fuzz_third_party shadelab_demos
+  shadelab_scene shadelab_base)
+target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)

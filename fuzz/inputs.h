@@ -10,6 +10,7 @@
 
 #include "base/image_io.h"
 #include "base/shader_source.h"
+#include "demos/scene_file.h"
 #include "scene/gltf.h"
 #include "scene/obj.h"
 
@@ -75,6 +76,21 @@ inline bool shaderInput(std::span<const uint8_t> bytes) {
   }
   auto source = loadShaderSource("s", "main.frag", memoryShaderFiles(files));
   return oneLine(source) && (!source || source->text.size() <= 2 * kMaxShaderSourceBytes);
+}
+
+// A scene file's text; the files it names are looked for where none exist.
+inline bool sceneInput(std::span<const uint8_t> bytes) {
+  std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  auto demo = parseSceneFile(text, std::string(kNowhere) + "/fuzz.json");
+  if (!oneLine(demo)) return false;
+  if (!demo) return true;
+  // Loaded: it builds and poses at its defaults, as every command will.
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(*demo, demoParams(*demo), 0.5f, warnings);
+  if (!scene) return false;
+  for (const Mesh& mesh : scene->meshes)
+    if (!indicesInRange(mesh)) return false;
+  return true;
 }
 
 }  // namespace shadelab::fuzz

@@ -23,6 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMaxDepth = 256;  // the scene graph is walked recursively
+// What a file's built-in shapes and procedural textures may add up to (models have their own
+// loaders' limits): enough for any scene a person writes, not enough to exhaust the memory.
+constexpr uint64_t kMaxShapeVertices = uint64_t(1) << 23;
+constexpr uint64_t kMaxTexturePixels = uint64_t(1) << 26;
 
 // Indices of what the document names, by name.
 struct Names {
@@ -344,6 +348,7 @@ struct Builder {
   Scene& scene;
   Names names;
   std::set<std::string> nodeNames;
+  uint64_t vertices = 0, pixels = 0;
 
   Result<Node> node(const JsonValue& v, int depth) {
     if (depth > kMaxDepth) return v.fail("nodes nested deeper than {}", kMaxDepth);
@@ -428,6 +433,10 @@ struct Builder {
                        [&](const JsonValue& v, const std::string& name) -> Result<int> {
                          auto t = texture(doc, v, name);
                          if (!t) return t.error();
+                         pixels += uint64_t(t->image.width) * uint64_t(t->image.height);
+                         if (pixels > kMaxTexturePixels)
+                           return v.fail("the textures add up to more than {} pixels",
+                                         kMaxTexturePixels);
                          return scene.addTexture(std::move(*t));
                        });
         !r)
@@ -444,6 +453,10 @@ struct Builder {
                        [&](const JsonValue& v, const std::string&) -> Result<int> {
                          auto m = mesh(v);
                          if (!m) return m.error();
+                         vertices += m->vertexCount();
+                         if (vertices > kMaxShapeVertices)
+                           return v.fail("the meshes add up to more than {} vertices",
+                                         kMaxShapeVertices);
                          return scene.addMesh(std::move(*m));
                        });
         !r)

@@ -45,6 +45,10 @@ TEST(FuzzReplay, Shader) {
   EXPECT_GE(replay("shader", fuzz::shaderInput), 5);
 }
 
+TEST(FuzzReplay, Scene) {
+  EXPECT_GE(replay("scene", fuzz::sceneInput), 5);
+}
+
 // The invariants themselves: a broken mesh and a multi-line error are caught.
 TEST(FuzzReplay, InvariantsCanFail) {
   Mesh mesh{.positions = {glm::vec3(0.0f)}, .indices = {0, 0, 1}};
