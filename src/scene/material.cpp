@@ -22,10 +22,6 @@ std::optional<Technique> parseTechnique(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> techniqueNames() {
-  return {kNames.begin(), kNames.end()};
-}
-
 std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposure) {
   std::vector<Light> out;
   for (const Light& l : lights)
@@ -35,10 +31,6 @@ std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposur
       out.back().specular = l.specular * exposure;
     }
   return out;
-}
-
-bool isPhongLit(Technique technique) {
-  return technique != Technique::Diffuse && technique != Technique::Custom;
 }
 
 Technique withNormalMap(Technique technique) {

@@ -32,8 +32,6 @@ inline constexpr int kTechniqueCount = int(Technique::Custom) + 1;
 // The technique's name in files and messages ("blinn-phong"), and back.
 std::string_view techniqueName(Technique technique);
 std::optional<Technique> parseTechnique(std::string_view name);
-// Every technique's name, in enum order (for messages and choices).
-std::vector<std::string> techniqueNames();
 
 // The rasterizer draws with up to this many lights (a uniform block); the rest are an error.
 inline constexpr int kMaxLights = 8;
@@ -107,8 +105,6 @@ struct Material {
   bool operator==(const Material&) const = default;
 };
 
-// Techniques that light with Phong's sum over the lights (all but Diffuse and Custom).
-bool isPhongLit(Technique technique);
 // The technique a Phong-lit material takes when a model gives it a normal map.
 Technique withNormalMap(Technique technique);
 
