@@ -47,11 +47,13 @@ std::string nearestKey(std::string_view key, std::initializer_list<const char*> 
 
 Result<void> JsonValue::checkObject(std::initializer_list<const char*> keys) const {
   if (!json_->is_object()) return fail("expected an object, found {}", kind(*json_));
-  for (const auto& [key, value] : json_->items())
+  for (const auto& item : json_->items()) {
+    const std::string& key = item.key();
     if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) ==
         keys.end())
       return fail("unknown key \"{}\" (did you mean \"{}\"?)", printable(key),
                   nearestKey(key, keys));
+  }
   return {};
 }
 
