@@ -250,6 +250,10 @@ Result<void> Viewer::run() {
   return {};
 }
 
+const std::string& Viewer::sceneError() const {
+  return s_->sceneError;
+}
+
 const std::string& Viewer::shaderError() const {
   return s_->shaderError;
 }

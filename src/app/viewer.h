@@ -41,6 +41,8 @@ class Viewer {
 
   // The last compile or link error of a shader edit ("" when the shaders are good).
   const std::string& shaderError() const;
+  // The last failed rebuild or scene-file reload ("" when the scene on screen is current).
+  const std::string& sceneError() const;
   // The scene as last drawn (without the panel), RGB8 top row first.
   Image8 readback() const;
 

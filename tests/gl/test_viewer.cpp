@@ -114,6 +114,40 @@ TEST(Viewer, LiveShaderEditingKeepsTheLastGoodProgramAndRecovers) {
 TEST(Viewer, EverySceneOpens) {
   if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
   for (const Demo& d : demos()) EXPECT_EQ(runView(scripted(d.name, 2)), 0) << d.name;
+  for (const char* file : {"examples/toon.json", "examples/models.json"})
+    EXPECT_EQ(runView(scripted(test::sourcePath(file), 2)), 0) << file;
+}
+
+// A scene file saved while the window is open: a broken save keeps the last good scene and says
+// why; the next good save shows.
+TEST(Viewer, SavingTheSceneFileReloadsItAndKeepsTheLastGoodScene) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  test::TempDir dir;
+  auto original = readTextFile(test::sourcePath("examples/slide23.json"));
+  ASSERT_TRUE(original);
+  std::string file = dir.path("scene.json");
+  ASSERT_TRUE(writeFileAtomic(file, *original));
+  std::string red = *original;
+  size_t at = red.find("\"color\": [0.8, 0.8, 0.8]");
+  ASSERT_NE(at, std::string::npos);
+  red.replace(at, 24, "\"color\": [0.9, 0.05, 0.05]");
+  Image8 first;
+  ViewOptions o = scripted(file, 5);
+  o.afterFrame = [&](Viewer& v, int frame) {
+    Image8 image = v.readback();
+    if (frame == 0) {
+      first = image;
+      ASSERT_TRUE(writeFileAtomic(file, std::string("{\"nodes\": [\n  {\"name\": }\n]}")));
+    } else if (frame == 1) {
+      EXPECT_NE(v.sceneError().find("scene.json:2:"), std::string::npos) << v.sceneError();
+      EXPECT_TRUE(image == first) << "a broken save leaves the last good scene";
+      ASSERT_TRUE(writeFileAtomic(file, red));
+    } else if (frame == 2) {
+      EXPECT_EQ(v.sceneError(), "") << "fixed: the error goes away";
+      EXPECT_FALSE(image == first) << "and the red teapot shows";
+    }
+  };
+  EXPECT_EQ(runView(o), 0);
 }
 
 TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
