@@ -34,7 +34,8 @@ Scene createScene(bool builtin) {
   clay.color = {0.8f, 0.45f, 0.3f};
   // Two levels: a turntable carries the teapot, which turns on its own as well.
   Node turntable{.name = "turntable"};
-  turntable.add({.name = "teapot", .mesh = scene.addMesh(createTeapot()),
+  turntable.add({.name = "teapot",
+                 .mesh = scene.addMesh(createTeapot()),
                  .material = scene.addMaterial(clay)});
   scene.root.add(std::move(turntable));
   scene.lights = {{.position = {0.0f, 10.0f, 0.0f}, .color = {10.0f, 10.0f, 8.0f}}};
@@ -60,17 +61,21 @@ int main(int argc, char** argv) {
   bool builtin = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--headless" && i + 1 < argc) headless = argv[++i];
-    else if (a == "--time" && i + 1 < argc) time = std::stof(argv[++i]);
-    else if (a == "--builtin") builtin = true;
-    else return fail({"usage: my-app [--headless out.png] [--time T] [--builtin]"});
+    if (a == "--headless" && i + 1 < argc)
+      headless = argv[++i];
+    else if (a == "--time" && i + 1 < argc)
+      time = std::stof(argv[++i]);
+    else if (a == "--builtin")
+      builtin = true;
+    else
+      return fail({"usage: my-app [--headless out.png] [--time T] [--builtin]"});
   }
-  auto context = headless.empty() ? createWindowContext({.title = "my-app"})
-                                  : createHeadlessContext();
+  auto context =
+      headless.empty() ? createWindowContext({.title = "my-app"}) : createHeadlessContext();
   if (!context) return fail(context.error());
   glm::ivec2 size = headless.empty() ? (*context)->framebufferSize() : glm::ivec2(640, 360);
-  auto renderer = Renderer::create({.shaderDir = SHADELAB_SHADER_DIR, .width = size.x,
-                                    .height = size.y});
+  auto renderer =
+      Renderer::create({.shaderDir = SHADELAB_SHADER_DIR, .width = size.x, .height = size.y});
   if (!renderer) return fail(renderer.error());
   Scene scene = createScene(builtin);
   if (auto r = renderer->upload(scene); !r) return fail(r.error());

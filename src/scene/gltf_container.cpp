@@ -28,7 +28,6 @@ uint32_t readU32(const uint8_t* p) {
   return v;  // glTF is little-endian, as is every machine we build for
 }
 
-
 // The GLB container: header, a JSON chunk, an optional BIN chunk, every length inside the file.
 Result<std::string_view> glbJson(std::span<const uint8_t> bytes) {
   if (bytes.size() < 20) return makeError("GLB: {} bytes, shorter than its header", bytes.size());

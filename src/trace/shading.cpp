@@ -34,8 +34,8 @@ struct Shader::Shading {
   const Ray& ray;
   const Hit& h;
   const Material& m;
-  glm::vec3 albedo;  // color times texture
-  glm::vec3 v;       // toward the eye
+  glm::vec3 albedo;     // color times texture
+  glm::vec3 v;          // toward the eye
   Technique technique;  // the material's, or for a custom shader the one it is traced as
 };
 
