@@ -79,14 +79,16 @@ GLint Program::uniform(std::string_view name) {
   return location;
 }
 
-GLenum Program::uniformType(std::string_view name) const {
+GLenum Program::uniformType(std::string_view name) {
+  if (auto it = uniformTypes_.find(name); it != uniformTypes_.end()) return it->second;
   std::string n(name);
   const char* names[] = {n.c_str()};
   GLuint index = GL_INVALID_INDEX;
   glGetUniformIndices(name_.id(), 1, names, &index);
-  if (index == GL_INVALID_INDEX) return 0;
   GLint type = 0;
-  glGetActiveUniformsiv(name_.id(), 1, &index, GL_UNIFORM_TYPE, &type);
+  if (index != GL_INVALID_INDEX)
+    glGetActiveUniformsiv(name_.id(), 1, &index, GL_UNIFORM_TYPE, &type);
+  uniformTypes_.emplace(std::move(n), GLenum(type));
   return GLenum(type);
 }
 

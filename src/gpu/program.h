@@ -42,8 +42,8 @@ class Program {
 
   // Location of a uniform, cached; -1 when the program has no such active uniform.
   GLint uniform(std::string_view name);
-  // Its GLSL type (GL_FLOAT, GL_INT, GL_BOOL, GL_FLOAT_VEC3, ...); 0 when there is none.
-  GLenum uniformType(std::string_view name) const;
+  // Its GLSL type (GL_FLOAT, GL_INT, GL_BOOL, GL_FLOAT_VEC3, ...), cached; 0 when there is none.
+  GLenum uniformType(std::string_view name);
   // Set on the bound program; a name the shader does not use is ignored, as GL does.
   void set(std::string_view name, int v);
   void set(std::string_view name, float v);
@@ -58,6 +58,7 @@ class Program {
   ProgramName name_;
   std::vector<std::string> files_;
   std::map<std::string, GLint, std::less<>> uniforms_;
+  std::map<std::string, GLenum, std::less<>> uniformTypes_;
 };
 
 }  // namespace shadelab
