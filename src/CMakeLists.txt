@@ -58,6 +58,7 @@ target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE
 
 add_library(shadelab_raster STATIC
   raster/blocks.cpp
+  raster/gpu_mesh.cpp
   raster/renderer.cpp
   raster/renderer_fur.cpp
   raster/techniques.cpp
@@ -88,6 +89,7 @@ add_library(shadelab_demos STATIC
   demos/scene_animate.cpp
   demos/scene_build.cpp
   demos/scene_file.cpp
+  demos/scene_parts.cpp
   demos/scene_values.cpp
   demos/diffuse.cpp
   demos/envmap.cpp

@@ -93,6 +93,8 @@ std::string formatComparison(const ImageComparison& c);
 // `compare A B [-o heat]`: two images, or two scene files rendered alike (size, time, --set); the
 // numbers on stdout (text or --json), the heat map to -o; exit 1 above --fail-above.
 int runCompareFiles(const std::string& a, const std::string& b, const TraceOptions& options);
+// `compare`: two inputs as runCompareFiles, one scene as runCompareScene (raster vs trace).
+int runCompare(const std::vector<std::string>& inputs, TraceOptions options);
 // Prints a comparison as text or JSON; the exit code: 1 when FLIP's mean is above --fail-above.
 int reportComparison(const ImageComparison& c, const std::string& reference,
                      const std::string& test, const std::string& heat, const TraceOptions& o);

@@ -110,4 +110,14 @@ int runCompareFiles(const std::string& a, const std::string& b, const TraceOptio
   return reportComparison(*c, a, b, heat, o);
 }
 
+int runCompare(const std::vector<std::string>& inputs, TraceOptions options) {
+  if (inputs.size() == 2 && options.againstTrace) {
+    fmt::print(stderr, "shadelab: compare --trace takes one scene (raster against trace)\n");
+    return kExitUsage;
+  }
+  if (inputs.size() == 2) return runCompareFiles(inputs[0], inputs[1], options);
+  options.scene = inputs[0];
+  return runCompareScene(options);
+}
+
 }  // namespace shadelab

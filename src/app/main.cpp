@@ -130,6 +130,14 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
   return benchCmd;
 }
 
+CLI::App* addGolf(CLI::App& app, std::string& output, int& size) {
+  CLI::App* golf = app.add_subcommand(
+      "golf", "the title slide's 229-byte 2D ray tracer: its exact output (ASCII PGM)");
+  golf->add_option("-o,--output", output, "output .pgm (default: standard output)");
+  golf->add_option("--size", size, "pixels a side (the slide: 80)")->capture_default_str();
+  return golf;
+}
+
 CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
                      TraceOptions& traceOptions) {
   CLI::App* compare =
@@ -179,10 +187,7 @@ int main(int argc, char** argv) {
 
   std::string golfOutput;
   int golfSize = 80;
-  CLI::App* golf = app.add_subcommand(
-      "golf", "the title slide's 229-byte 2D ray tracer: its exact output (ASCII PGM)");
-  golf->add_option("-o,--output", golfOutput, "output .pgm (default: standard output)");
-  golf->add_option("--size", golfSize, "pixels a side (the slide: 80)")->capture_default_str();
+  CLI::App* golf = addGolf(app, golfOutput, golfSize);
 
   TraceOptions traceOptions;
   CLI::App* traceCmd = addTrace(app, traceOptions);
@@ -192,8 +197,7 @@ int main(int argc, char** argv) {
 
   std::string newShaderPath;
   CLI::App* newShader = app.add_subcommand(
-      "new-shader",
-      "write NAME.vert, NAME.frag and NAME.json: a commented starter for your shader");
+      "new-shader", "write NAME.vert, NAME.frag and NAME.json: a commented starter for a shader");
   newShader->add_option("name", newShaderPath, "the files' path without extension")->required();
 
   std::vector<std::string> compareInputs;
@@ -215,16 +219,7 @@ int main(int argc, char** argv) {
   if (*newShader) return runNewShader(newShaderPath);
   if (*traceCmd) return runTrace(traceOptions);
   if (*benchCmd) return runBench(benchOptions);
-  if (*compare) {
-    if (compareInputs.size() == 2 && traceOptions.againstTrace) {
-      std::fprintf(stderr, "shadelab: compare --trace takes one scene (raster against trace)\n");
-      return kExitUsage;
-    }
-    if (compareInputs.size() == 2)
-      return runCompareFiles(compareInputs[0], compareInputs[1], traceOptions);
-    traceOptions.scene = compareInputs[0];
-    return runCompareScene(traceOptions);
-  }
+  if (*compare) return runCompare(compareInputs, traceOptions);
   if (*viewCmd) {
     if (*timeOption) view.time = viewTime;
     return runView(view);

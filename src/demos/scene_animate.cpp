@@ -12,8 +12,6 @@
 
 namespace shadelab::scene_file {
 
-Result<glm::mat4> nodeTransform(const JsonValue& v);
-
 namespace {
 
 // The file's node named `name` and its parent's name ("" at the top).

@@ -19,6 +19,24 @@ struct Doc {
   std::map<std::string, std::vector<ShaderParam>> annotated;
 };
 
+// Indices of what the document names (textures, materials, meshes), by name.
+struct Names {
+  std::map<std::string, int> textures, materials, meshes;
+};
+
+// The index `v` names in `table` (what: "texture", "mesh", ...), or an error listing the names.
+Result<int> lookup(const std::map<std::string, int>& table, const JsonValue& v, const char* what);
+// A field of an object into `out` when the key is there (typed and range-checked).
+Result<void> field(const JsonValue& v, const char* key, float& out, float lo, float hi);
+Result<void> field(const JsonValue& v, const char* key, bool& out);
+Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo, float hi);
+Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& name);
+Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
+                          const Names& names, const Params& params);
+Result<Mesh> mesh(const JsonValue& v);
+// A node's translate * rotate (degrees about x, then y, then z) * scale.
+Result<glm::mat4> nodeTransform(const JsonValue& v);
+
 // The file's path for a path written in it.
 std::string resolvePath(const Doc& doc, const std::string& path);
 

@@ -17,6 +17,48 @@ using scene_file::Doc;
 
 constexpr uint64_t kMaxSceneFileBytes = 16u << 20;
 
+// A declared Param's default (and choices), by its type.
+Result<void> paramValue(const JsonValue& v, const std::string& type, Param& p) {
+  JsonValue def = v.at("default");
+  float lo = p.min, hi = p.max;
+  if (type == "bool") {
+    auto b = def.boolean();
+    if (!b) return b.error();
+    p.type = ParamType::Bool, p.value = *b;
+  } else if (type == "int") {
+    auto i = def.integer(int(std::max(lo, -2e9f)), int(std::min(hi, 2e9f)));
+    if (!i) return i.error();
+    p.type = ParamType::Int, p.value = *i;
+  } else if (type == "float") {
+    auto f = def.number(lo, hi);
+    if (!f) return f.error();
+    p.type = ParamType::Float, p.value = *f;
+  } else if (type == "vec3" || type == "color") {
+    if (type == "color" && lo < 0.0f) return v.at("min").fail("a color's min is 0");
+    auto c = def.vec3(lo, hi);
+    if (!c) return c.error();
+    p.type = type == "vec3" ? ParamType::Vec3 : ParamType::Color, p.value = *c;
+  } else if (type == "choice") {
+    if (!v.has("choices") || !v.at("choices").isArray() || v.at("choices").size() == 0)
+      return v.fail("a choice Param lists its \"choices\"");
+    for (size_t i = 0; i < v.at("choices").size(); ++i) {
+      auto c = v.at("choices").at(i).string();
+      if (!c) return c.error();
+      p.choices.push_back(*c);
+    }
+    auto d = def.string();
+    if (!d) return d.error();
+    if (std::find(p.choices.begin(), p.choices.end(), *d) == p.choices.end())
+      return def.fail("\"{}\" is not one of its choices", printable(*d));
+    p.type = ParamType::Choice, p.value = *d;
+  } else {
+    auto d = def.string();
+    if (!d) return d.error();
+    p.type = ParamType::Path, p.value = *d;
+  }
+  return {};
+}
+
 Result<Param> declaredParam(const JsonValue& v, const Params& common) {
   if (auto r = v.checkObject({"name", "type", "default", "min", "max", "description", "choices"});
       !r)
@@ -53,41 +95,7 @@ Result<Param> declaredParam(const JsonValue& v, const Params& common) {
     lo = *mn, hi = *mx;
   }
   p.min = lo, p.max = hi;
-  if (*type == "bool") {
-    auto b = def.boolean();
-    if (!b) return b.error();
-    p.type = ParamType::Bool, p.value = *b;
-  } else if (*type == "int") {
-    auto i = def.integer(int(std::max(lo, -2e9f)), int(std::min(hi, 2e9f)));
-    if (!i) return i.error();
-    p.type = ParamType::Int, p.value = *i;
-  } else if (*type == "float") {
-    auto f = def.number(lo, hi);
-    if (!f) return f.error();
-    p.type = ParamType::Float, p.value = *f;
-  } else if (*type == "vec3" || *type == "color") {
-    if (*type == "color" && lo < 0.0f) return v.at("min").fail("a color's min is 0");
-    auto c = def.vec3(lo, hi);
-    if (!c) return c.error();
-    p.type = *type == "vec3" ? ParamType::Vec3 : ParamType::Color, p.value = *c;
-  } else if (*type == "choice") {
-    if (!v.has("choices") || !v.at("choices").isArray() || v.at("choices").size() == 0)
-      return v.fail("a choice Param lists its \"choices\"");
-    for (size_t i = 0; i < v.at("choices").size(); ++i) {
-      auto c = v.at("choices").at(i).string();
-      if (!c) return c.error();
-      p.choices.push_back(*c);
-    }
-    auto d = def.string();
-    if (!d) return d.error();
-    if (std::find(p.choices.begin(), p.choices.end(), *d) == p.choices.end())
-      return def.fail("\"{}\" is not one of its choices", printable(*d));
-    p.type = ParamType::Choice, p.value = *d;
-  } else {
-    auto d = def.string();
-    if (!d) return d.error();
-    p.type = ParamType::Path, p.value = *d;
-  }
+  if (auto r = paramValue(v, *type, p); !r) return r.error();
   p.defaultValue = p.value;
   return p;
 }
@@ -175,6 +183,24 @@ Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& pa
   return {};
 }
 
+// The file's own Params, then those its custom shaders annotate.
+Result<std::vector<Param>> fileParams(Doc& doc, const JsonValue& root, const Params& common) {
+  std::vector<Param> params;
+  if (root.has("params")) {
+    JsonValue list = root.at("params");
+    if (!list.isArray()) return list.fail("expected an array of Params");
+    for (size_t i = 0; i < list.size(); ++i) {
+      auto p = declaredParam(list.at(i), common);
+      if (!p) return p.error();
+      for (const Param& q : params)
+        if (q.name == p->name) return list.at(i).fail("a second Param named \"{}\"", q.name);
+      params.push_back(std::move(*p));
+    }
+  }
+  if (auto r = annotations(doc, root, params); !r) return r.error();
+  return params;
+}
+
 }  // namespace
 
 Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
@@ -201,19 +227,8 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   if (!common) return common.error();
   Params commonParams;
   declareCommonParams(commonParams, *common);
-  std::vector<Param> params;
-  if (root.has("params")) {
-    JsonValue list = root.at("params");
-    if (!list.isArray()) return list.fail("expected an array of Params");
-    for (size_t i = 0; i < list.size(); ++i) {
-      auto p = declaredParam(list.at(i), commonParams);
-      if (!p) return p.error();
-      for (const Param& q : params)
-        if (q.name == p->name) return list.at(i).fail("a second Param named \"{}\"", q.name);
-      params.push_back(std::move(*p));
-    }
-  }
-  if (auto r = annotations(*doc, root, params); !r) return r.error();
+  auto params = fileParams(*doc, root, commonParams);
+  if (!params) return params.error();
   std::string description = "scene file " + path;
   if (root.has("description")) {
     auto d = root.at("description").string();
@@ -224,7 +239,7 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
             .description = description,
             .common = *common,
             .declare =
-                [params](Params& p) {
+                [params = *params](Params& p) {
                   for (const Param& q : params) declareParam(p, q);
                 },
             .build = [doc](const Params& p, std::vector<std::string>& warnings) -> Result<Scene> {

@@ -1,0 +1,305 @@
+// A scene file's parts: textures, materials (built-in and custom), meshes, and the typed field
+// readers the builder shares.
+#include <cctype>
+
+#include "base/image_io.h"
+#include "demos/scene_doc.h"
+#include "scene/procedural.h"
+#include "scene/shapes.h"
+#include "scene/surface_maps.h"
+#include "scene/teapot.h"
+
+namespace shadelab::scene_file {
+
+Result<int> lookup(const std::map<std::string, int>& table, const JsonValue& v, const char* what) {
+  auto name = v.string();
+  if (!name) return name.error();
+  auto it = table.find(*name);
+  if (it != table.end()) return it->second;
+  std::string known;
+  for (const auto& [k, i] : table) known += (known.empty() ? "" : ", ") + k;
+  return v.fail("no {} named \"{}\" (the file has: {})", what, printable(*name),
+                known.empty() ? "none" : known);
+}
+
+Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& name) {
+  if (auto r = v.checkObject({"file", "srgb", "anisotropy", "procedural", "size", "seed", "planks",
+                              "squares", "a", "b", "density"});
+      !r)
+    return r.error();
+  Texture t{.name = name};
+  if (v.has("srgb")) {
+    auto s = v.at("srgb").boolean();
+    if (!s) return s.error();
+    t.srgb = *s;
+  }
+  if (v.has("anisotropy")) {
+    auto a = v.at("anisotropy").number(1.0f, 16.0f);
+    if (!a) return a.error();
+    t.anisotropy = *a;
+  }
+  if (v.has("file") == v.has("procedural"))
+    return v.fail("a texture is a \"file\" or a \"procedural\" one, exactly one of them");
+  auto intOr = [&](const char* key, int fallback, int lo, int hi) -> Result<int> {
+    return v.has(key) ? v.at(key).integer(lo, hi) : Result<int>(fallback);
+  };
+  if (v.has("file")) {
+    auto path = v.at("file").string();
+    if (!path) return path.error();
+    auto image = loadImage8(resolvePath(doc, *path));
+    if (!image) return v.at("file").fail("{}", image.error().message);
+    t.image = std::move(*image);
+    return t;
+  }
+  auto kind = v.at("procedural").choice({"wood", "checker", "strands"});
+  if (!kind) return kind.error();
+  auto seed = intOr("seed", 1, 0, 1000000);
+  if (!seed) return seed.error();
+  if (*kind == "wood") {
+    WoodDesc d;
+    auto size = intOr("size", d.size, 4, 4096), planks = intOr("planks", d.planks, 1, 256);
+    if (!size || !planks) return (!size ? size : planks).error();
+    t.image = createWoodTexture({.size = *size, .planks = *planks, .seed = uint64_t(*seed)});
+  } else if (*kind == "checker") {
+    CheckerDesc d;
+    auto size = intOr("size", d.size, 2, 4096), squares = intOr("squares", d.squares, 1, 1024);
+    if (!size || !squares) return (!size ? size : squares).error();
+    d.size = *size;
+    d.squares = *squares;
+    for (auto [key, color] : {std::pair{"a", &d.a}, std::pair{"b", &d.b}})
+      if (v.has(key)) {
+        auto c = v.at(key).vec3(0.0f, 1.0f);
+        if (!c) return c.error();
+        *color = *c;
+      }
+    t.image = createCheckerTexture(d);
+  } else {
+    auto size = intOr("size", 128, 4, 4096);
+    if (!size) return size.error();
+    float density = 0.6f;
+    if (v.has("density")) {
+      auto d = v.at("density").number(0.0f, 1.0f);
+      if (!d) return d.error();
+      density = *d;
+    }
+    t.image = createStrandTexture(*size, density, uint64_t(*seed));
+    t.srgb = false;
+    t.anisotropy = 1.0f;  // see Texture::anisotropy
+  }
+  return t;
+}
+
+// A number, bool or vec3 field of the material into `out`, when the key is there.
+Result<void> field(const JsonValue& v, const char* key, float& out, float lo, float hi) {
+  if (!v.has(key)) return {};
+  auto r = v.at(key).number(lo, hi);
+  if (!r) return r.error();
+  out = *r;
+  return {};
+}
+
+Result<void> field(const JsonValue& v, const char* key, bool& out) {
+  if (!v.has(key)) return {};
+  auto r = v.at(key).boolean();
+  if (!r) return r.error();
+  out = *r;
+  return {};
+}
+
+Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo, float hi) {
+  if (!v.has(key)) return {};
+  auto r = v.at(key).vec3(lo, hi);
+  if (!r) return r.error();
+  out = *r;
+  return {};
+}
+
+namespace {
+
+Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
+  if (auto r = v.checkObject(
+          {"shells", "length", "strands", "strand_scale", "root_shade", "gravity", "lag_shells"});
+      !r)
+    return r.error();
+  if (v.has("shells")) {
+    auto s = v.at("shells").integer(1, 256);
+    if (!s) return s.error();
+    fur.shells = *s;
+  }
+  if (v.has("lag_shells")) {
+    auto s = v.at("lag_shells").integer(1, 256);
+    if (!s) return s.error();
+    fur.lagShells = *s;
+  }
+  if (v.has("strands")) {
+    auto t = lookup(names.textures, v.at("strands"), "texture");
+    if (!t) return t.error();
+    fur.strands = *t;
+  }
+  for (auto r : {field(v, "length", fur.length, 0.0f, 100.0f),
+                 field(v, "strand_scale", fur.strandScale, 0.001f, 1000.0f),
+                 field(v, "root_shade", fur.rootShade, 0.0f, 1.0f),
+                 field(v, "gravity", fur.gravity, -100.0f, 100.0f)})
+    if (!r) return r.error();
+  return {};
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || s.size() > 64 || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string& name,
+                           const Params& params, Material& m) {
+  if (!v.has("fragment")) return v.fail("a custom material names its \"fragment\" shader");
+  auto fragment = v.at("fragment").string();
+  if (!fragment) return fragment.error();
+  m.fragmentShader = resolvePath(doc, *fragment);
+  m.vertexShader = "phong.vert";  // the built-in surface vertex stage, in the shader folder
+  if (v.has("vertex")) {
+    auto vertex = v.at("vertex").string();
+    if (!vertex) return vertex.error();
+    m.vertexShader = resolvePath(doc, *vertex);
+  }
+  if (v.has("trace_as")) {
+    auto t = v.at("trace_as").choice({"diffuse", "phong", "blinn-phong", "envmap", "normalmap"});
+    if (!t) return t.error();
+    m.traceAs = *parseTechnique(*t);
+  }
+  auto it = doc.annotated.find(name);
+  if (it != doc.annotated.end())
+    for (const ShaderParam& p : it->second) {
+      const Param* value = params.find(p.param.name);
+      if (!value) continue;
+      std::visit(
+          [&](const auto& x) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (!std::is_same_v<T, std::string>) m.uniforms[p.param.name] = x;
+          },
+          value->value);
+    }
+  if (!v.has("uniforms")) return {};
+  JsonValue u = v.at("uniforms");
+  if (!u.isObject()) return u.fail("expected an object of uniform: value");
+  for (const auto& [key, value] : u.json().items()) {
+    if (!isIdentifier(key)) return u.fail("\"{}\" is not a GLSL uniform name", printable(key));
+    JsonValue ref = u.at(key.c_str());
+    if (value.is_boolean() || (ref.paramReference() && params.find(*ref.paramReference()) &&
+                               params.find(*ref.paramReference())->type == ParamType::Bool)) {
+      auto b = ref.boolean();
+      if (!b) return b.error();
+      m.uniforms[key] = *b;
+    } else if (value.is_array() ||
+               (ref.paramReference() && params.find(*ref.paramReference()) &&
+                (params.find(*ref.paramReference())->type == ParamType::Vec3 ||
+                 params.find(*ref.paramReference())->type == ParamType::Color))) {
+      auto c = ref.vec3();
+      if (!c) return c.error();
+      m.uniforms[key] = *c;
+    } else {
+      auto f = ref.number();
+      if (!f) return f.error();
+      m.uniforms[key] = *f;  // the renderer converts to the uniform's declared type
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
+                          const Names& names, const Params& params) {
+  if (auto r = v.checkObject({"technique", "color", "texture", "specular", "shininess",
+                              "reflectivity", "fresnel", "glossiness", "transmission", "ior",
+                              "normal_map", "normal_decode", "normal_green", "normal_strength",
+                              "fur", "vertex", "fragment", "trace_as", "uniforms"});
+      !r)
+    return r.error();
+  Material m;
+  if (v.has("technique")) {
+    auto t = v.at("technique")
+                 .choice({"diffuse", "phong", "blinn-phong", "envmap", "mirror", "normalmap", "fur",
+                          "custom"});
+    if (!t) return t.error();
+    m.technique = *parseTechnique(*t);
+  }
+  for (auto r :
+       {field(v, "color", m.color, 0.0f, 1000.0f), field(v, "specular", m.specular, 0.0f, 1000.0f),
+        field(v, "shininess", m.shininess, 0.0f, 100000.0f),
+        field(v, "reflectivity", m.reflectivity, 0.0f, 1.0f), field(v, "fresnel", m.fresnel),
+        field(v, "glossiness", m.glossiness, 0.0f, 100000.0f),
+        field(v, "transmission", m.transmission, 0.0f, 1.0f), field(v, "ior", m.ior, 1.0f, 4.0f),
+        field(v, "normal_strength", m.normalStrength, 0.0f, 100.0f)})
+    if (!r) return r.error();
+  for (auto [key, slot] : {std::pair{"texture", &m.texture}, std::pair{"normal_map", &m.normalMap}})
+    if (v.has(key)) {
+      auto t = lookup(names.textures, v.at(key), "texture");
+      if (!t) return t.error();
+      *slot = *t;
+    }
+  if (v.has("normal_decode")) {
+    auto d = v.at("normal_decode").choice({"exact", "slide47"});
+    if (!d) return d.error();
+    m.normalDecode = *d == "exact" ? NormalDecode::Exact : NormalDecode::Slide47;
+  }
+  if (v.has("normal_green")) {
+    auto g = v.at("normal_green").choice({"opengl", "directx"});
+    if (!g) return g.error();
+    m.normalGreenDown = *g == "directx";
+  }
+  if (v.has("fur")) {
+    if (m.technique != Technique::Fur) return v.at("fur").fail("only a fur material has fur");
+    if (auto r = furSettings(v.at("fur"), names, m.fur); !r) return r.error();
+  }
+  bool custom = m.technique == Technique::Custom;
+  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms"})
+    if (v.has(key) && !custom) return v.at(key).fail("only a custom material has \"{}\"", key);
+  if (custom)
+    if (auto r = customShaders(doc, v, name, params, m); !r) return r.error();
+  return m;
+}
+
+Result<Mesh> mesh(const JsonValue& v) {
+  if (auto r = v.checkObject({"shape", "half_size", "uv_repeat", "subdivisions", "radius", "slices",
+                              "stacks", "major_radius", "minor_radius"});
+      !r)
+    return r.error();
+  if (!v.has("shape")) return v.fail("a mesh names its \"shape\"");
+  auto shape = v.at("shape").choice({"teapot", "plane", "sphere", "cube", "torus"});
+  if (!shape) return shape.error();
+  auto num = [&](const char* key, float fallback, float lo, float hi) -> Result<float> {
+    return v.has(key) ? v.at(key).number(lo, hi) : Result<float>(fallback);
+  };
+  auto whole = [&](const char* key, int fallback, int lo, int hi) -> Result<int> {
+    return v.has(key) ? v.at(key).integer(lo, hi) : Result<int>(fallback);
+  };
+  if (*shape == "teapot") {
+    auto s = whole("subdivisions", TeapotDesc{}.subdivisions, 1, 64);
+    if (!s) return s.error();
+    return createTeapot({.subdivisions = *s});
+  }
+  if (*shape == "plane") {
+    auto h = num("half_size", 1.0f, 1e-4f, 1e5f), u = num("uv_repeat", 1.0f, 1e-4f, 1e5f);
+    auto s = whole("subdivisions", 1, 1, 1024);
+    if (!h || !u || !s) return (!h ? h.error() : !u ? u.error() : s.error());
+    return createPlane({.halfSize = *h, .uvRepeat = *u, .subdivisions = *s});
+  }
+  if (*shape == "sphere") {
+    auto r = num("radius", 1.0f, 1e-4f, 1e5f);
+    auto sl = whole("slices", 48, 3, 1024), st = whole("stacks", 24, 2, 1024);
+    if (!r || !sl || !st) return (!r ? r.error() : !sl ? sl.error() : st.error());
+    return createSphere({.radius = *r, .slices = *sl, .stacks = *st});
+  }
+  if (*shape == "cube") {
+    auto h = num("half_size", 1.0f, 1e-4f, 1e5f);
+    if (!h) return h.error();
+    return createCube({.halfSize = *h});
+  }
+  auto R = num("major_radius", 1.0f, 1e-4f, 1e5f), r = num("minor_radius", 0.35f, 1e-4f, 1e5f);
+  if (!R || !r) return (!R ? R : r).error();
+  return createTorus({.majorRadius = *R, .minorRadius = *r});
+}
+
+}  // namespace shadelab::scene_file

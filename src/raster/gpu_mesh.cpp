@@ -1,0 +1,37 @@
+// A Mesh in GPU buffers, drawn once or instanced.
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+GpuMesh GpuMesh::create(const Mesh& mesh) {
+  GpuMesh g;
+  g.vao = VertexArray::create();
+  g.positions = Buffer::create({.data = bytesOf(mesh.positions)});
+  g.vao.setAttribute(0, g.positions, 3);
+  g.normals = Buffer::create({.data = bytesOf(mesh.normals)});
+  g.vao.setAttribute(1, g.normals, 3);
+  g.uvs = Buffer::create({.data = bytesOf(mesh.uvs)});
+  g.vao.setAttribute(2, g.uvs, 2);
+  if (!mesh.tangents.empty()) {
+    g.tangents = Buffer::create({.data = bytesOf(mesh.tangents)});
+    g.vao.setAttribute(3, g.tangents, 4);
+  }
+  g.indices = Buffer::create({.target = GL_ELEMENT_ARRAY_BUFFER, .data = bytesOf(mesh.indices)});
+  g.vao.setIndices(g.indices);
+  g.indexCount = GLsizei(mesh.indices.size());
+  return g;
+}
+
+void GpuMesh::draw() const {
+  vao.bind();
+  glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+void GpuMesh::drawInstanced(int instances) const {
+  vao.bind();
+  glDrawElementsInstanced(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr, instances);
+  glBindVertexArray(0);
+}
+
+}  // namespace shadelab
