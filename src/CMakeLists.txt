@@ -32,6 +32,7 @@ add_library(shadelab_scene STATIC
   scene/orbit.cpp
   scene/plane.cpp
   scene/procedural.cpp
+  scene/recipes.cpp
   scene/shapes.cpp
   scene/surface_maps.cpp
   scene/tangents.cpp
@@ -88,8 +89,10 @@ add_library(shadelab_demos STATIC
   demos/common.cpp
   demos/scene_animate.cpp
   demos/scene_build.cpp
+  demos/scene_export.cpp
   demos/scene_file.cpp
   demos/scene_parts.cpp
+  demos/scene_recipes.cpp
   demos/scene_values.cpp
   demos/diffuse.cpp
   demos/envmap.cpp
@@ -109,6 +112,7 @@ add_library(shadelab_app STATIC
   app/cmd_compare.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp
+  app/cmd_export.cpp
   app/cmd_new_shader.cpp
   app/cmd_render.cpp
   app/cmd_trace.cpp

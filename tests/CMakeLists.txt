@@ -16,6 +16,7 @@ add_executable(unit_tests
   unit/test_plane.cpp
   unit/test_pcg.cpp
   unit/test_procedural.cpp
+  unit/test_scene_export.cpp
   unit/test_scene_file.cpp
   unit/test_scene_graph.cpp
   unit/test_shader_source.cpp

@@ -101,6 +101,15 @@ int reportComparison(const ImageComparison& c, const std::string& reference,
 // One headless frame of a built scene.
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
 
+struct ExportOptions {
+  std::string scene;
+  std::string output;  // FILE.json
+  float time = 0.0f;   // the pose, for a scene whose motion a file cannot say
+  std::vector<std::string> sets;
+};
+// `export SCENE -o FILE.json`: the scene as a scene file that renders the same image.
+int runExport(const ExportOptions& options);
+
 // `new-shader PATH`: PATH.vert, PATH.frag and PATH.json, a starter that compiles and lights.
 int runNewShader(const std::string& path);
 

@@ -203,6 +203,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> compareInputs;
   CLI::App* compare = addCompare(app, compareInputs, traceOptions);
 
+  ExportOptions exportOptions;
+  CLI::App* exportCmd = app.add_subcommand(
+      "export", "write a scene (built-in or a file) as a scene file that renders the same image");
+  exportCmd->add_option("scene", exportOptions.scene, "a scene's name or a scene file")->required();
+  exportCmd->add_option("-o,--output", exportOptions.output, "the scene file to write (.json)")
+      ->required();
+  addSetOption(exportCmd, exportOptions.sets, "a Param's value to write: --set name=value");
+  exportCmd->add_option("--time", exportOptions.time,
+                        "seconds: the pose, for a scene whose motion a file cannot say");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -217,6 +227,7 @@ int main(int argc, char** argv) {
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
   if (*newShader) return runNewShader(newShaderPath);
+  if (*exportCmd) return runExport(exportOptions);
   if (*traceCmd) return runTrace(traceOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) return runCompare(compareInputs, traceOptions);

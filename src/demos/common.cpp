@@ -52,7 +52,7 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
     p.addBool(k.on, l.on, "point light on/off");
   }
   p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
-  p.addBool(kShadows, false, "hard shadows in `shadelab trace` (the rasterizer casts none)");
+  p.addBool(kShadows, d.shadows, "hard shadows in `shadelab trace` (the rasterizer casts none)");
   if (d.mesh)
     p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
@@ -156,11 +156,11 @@ Node withMaterials(Scene& scene, const Node& node, const std::function<void(Mate
 Result<void> addWoodFloor(Scene& scene, const Params& p, const WoodFloorDesc& desc) {
   Material material = desc.material;
   if (p.has(kFloorTexture)) {
-    auto wood = addTextureParam(scene, p, kFloorTexture, [] { return createWoodTexture(); });
+    auto wood = addTextureParam(scene, p, kFloorTexture, WoodDesc{});
     if (!wood) return wood.error();
     material.texture = *wood;
   } else {
-    material.texture = scene.addTexture({.name = "procedural:wood", .image = createWoodTexture()});
+    material.texture = addProceduralTexture(scene, WoodDesc{});
   }
   scene.root.add(
       {.name = "floor",
@@ -170,14 +170,20 @@ Result<void> addWoodFloor(Scene& scene, const Params& p, const WoodFloorDesc& de
   return {};
 }
 
+int addProceduralTexture(Scene& scene, const TextureRecipe& recipe) {
+  assert(!std::holds_alternative<ImageFileDesc>(recipe));
+  auto texture = createTexture(recipe);
+  assert(texture);
+  return scene.addTexture(std::move(*texture));
+}
+
 Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,
-                            const std::function<Image8()>& fallback) {
+                            const TextureRecipe& fallback) {
   const std::string& path = params.get(param);
-  if (path.empty())
-    return scene.addTexture({.name = "procedural:" + param.name, .image = fallback()});
-  auto image = loadImage8(path);
-  if (!image) return makeError("{}: {}", param.name, image.error().message);
-  return scene.addTexture({.name = path, .image = std::move(*image)});
+  if (path.empty()) return addProceduralTexture(scene, fallback);
+  auto texture = createTexture(ImageFileDesc{.path = path});
+  if (!texture) return makeError("{}: {}", param.name, texture.error().message);
+  return scene.addTexture(std::move(*texture));
 }
 
 }  // namespace shadelab

@@ -50,6 +50,7 @@ struct CommonDefaults {
   std::vector<LightDefaults> lights = {LightDefaults{}};  // light0, light1, ...
   bool specular = false;  // the lights get a separate specular color (Phong scenes)
   float exposure = 5.0f;
+  bool shadows = false;
   bool mesh = true;  // the `mesh` Param (createHeroNode's model); scene files have none
 };
 
@@ -68,6 +69,11 @@ void spinSpinner(Scene& scene, const Params& params, float t, glm::vec3 offset =
 // fur), or every light turned about y by `orbit` (phong, normalmap).
 void animateSpinner(Scene& scene, const Params& params, float t);
 void animateOrbitingLights(Scene& scene, const Params& params, float t);
+// The same as Demo::motion, for export.
+inline constexpr const char* kSpinnerMotion =
+    R"([{"node": "spinner", "spin": {"axis": [0, 1, 0], "speed": "$spin"}}])";
+inline constexpr const char* kOrbitingLightsMotion =
+    R"([{"lights": "all", "orbit": {"axis": [0, 1, 0], "speed": "$orbit"}}])";
 
 // sky.file, sky.sun, sky.intensity: the environment, procedural unless a file is named.
 void declareSkyParams(Params& params);
@@ -96,8 +102,11 @@ struct WoodFloorDesc {
 };
 Result<void> addWoodFloor(Scene& scene, const Params& params, const WoodFloorDesc& desc);
 
-// Texture from the path Param `param`, or `fallback()` when it is empty. Returns its index.
+// Texture from the path Param `param`, or the `fallback` recipe's when it is empty. Returns its
+// index.
 Result<int> addTextureParam(Scene& scene, const Params& params, const StringKey& param,
-                            const std::function<Image8()>& fallback);
+                            const TextureRecipe& fallback);
+// The texture a procedural recipe makes (not a file: that can fail). Returns its index.
+int addProceduralTexture(Scene& scene, const TextureRecipe& recipe);
 
 }  // namespace shadelab

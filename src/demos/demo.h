@@ -25,6 +25,11 @@ struct Demo {
   // Sets transforms (and what else moves) for time t (seconds), after the registry applied the
   // common Params; a pure function of (params, t).
   std::function<void(Scene&, const Params&, float t)> animate;
+  // `animate` in the scene-file format (docs/scene-format.md: an "animation" array, which may
+  // name the demo's own Params as "$name"), for `shadelab export`: it must move the scene from
+  // its pose as built as `animate` does. Empty where the format cannot say it: export writes
+  // the pose at one time.
+  std::string motion;
 };
 
 // Every demo, in presentation order.

@@ -36,7 +36,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   if (p.get(kTeapotShow)) {
     Material teapot{.technique = Technique::Diffuse, .color = p.get(kTeapotColor)};
     if (!p.get(kTeapotTexture).empty()) {
-      auto texture = addTextureParam(scene, p, kTeapotTexture, [] { return Image8(); });
+      auto texture = addTextureParam(scene, p, kTeapotTexture, CheckerDesc{});
       if (!texture) return texture.error();
       teapot.texture = *texture;
     }
@@ -57,7 +57,8 @@ Demo diffuseDemo() {
               "slides 20-28: a spinning teapot on a wooden floor, world-space point light, 1/d^2",
           .declare = declare,
           .build = build,
-          .animate = animateSpinner};
+          .animate = animateSpinner,
+          .motion = kSpinnerMotion};
 }
 
 }  // namespace shadelab

@@ -24,6 +24,7 @@ struct FinishKeys {
   Vec3Key color;
 };
 const FinishKeys kTeapotFinish{"teapot"}, kSphereFinish{"sphere"};
+const glm::vec3 kSpinnerOffset{-1.3f, 0.0f, 0.0f};  // the teapot spins about its own axis there
 
 void declareFinish(Params& p, const FinishKeys& k, const std::string& finish, glm::vec3 color) {
   p.addChoice(k.finish, finish, {"mirror", "fresnel", "glass"},
@@ -69,7 +70,8 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   auto hero = createHeroNode(scene, p, "teapot", 0.4f, finishMaterial(p, kTeapotFinish), warnings);
   if (!hero) return hero.error();
   // An OBJ's own materials keep their colors and textures and take the finish.
-  scene.root.add({.name = "spinner", .children = {std::move(*hero)}});
+  scene.root.add(
+      {.name = "spinner", .local = translate(kSpinnerOffset), .children = {std::move(*hero)}});
   scene.root.add({.name = "sphere",
                   .local = translate({1.9f, 0.9f, 0.3f}) * scale(glm::vec3(0.9f)),
                   .mesh = scene.addMesh(createSphere({.slices = 96, .stacks = 48})),
@@ -78,7 +80,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 }
 
 void animate(Scene& scene, const Params& p, float t) {
-  spinSpinner(scene, p, t, {-1.3f, 0.0f, 0.0f});
+  spinSpinner(scene, p, t, kSpinnerOffset);
 }
 
 }  // namespace
@@ -96,7 +98,8 @@ Demo envmapDemo() {
                      .exposure = 3.0f},
           .declare = declare,
           .build = build,
-          .animate = animate};
+          .animate = animate,
+          .motion = kSpinnerMotion};
 }
 
 }  // namespace shadelab

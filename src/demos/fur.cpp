@@ -49,11 +49,9 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   if (p.get(kFloorShow)) {
     if (auto r = addWoodFloor(scene, p, {}); !r) return r.error();
   }
-  int strands = scene.addTexture(
-      {.name = "procedural:strands",
-       .image = createStrandTexture(128, p.get(kFurDensity), uint64_t(p.get(kFurSeed))),
-       .srgb = false,
-       .anisotropy = 1.0f});
+  int strands = addProceduralTexture(
+      scene,
+      StrandDesc{.size = 128, .density = p.get(kFurDensity), .seed = uint64_t(p.get(kFurSeed))});
   // Strands per UV unit: the teapot's UVs span one of its 32 patches, the sphere's all of it.
   bool sphere = p.get(kShape) == "sphere";
   float strandScale = sphere ? 8.0f : 1.5f;
@@ -96,7 +94,8 @@ Demo furDemo() {
                      .exposure = 4.0f},
           .declare = declare,
           .build = build,
-          .animate = animateSpinner};
+          .animate = animateSpinner,
+          .motion = kSpinnerMotion};
 }
 
 }  // namespace shadelab

@@ -118,7 +118,8 @@ Demo mirrorDemo() {
                      .exposure = 4.0f},
           .declare = declare,
           .build = build,
-          .animate = animateSpinner};
+          .animate = animateSpinner,
+          .motion = kSpinnerMotion};
 }
 
 }  // namespace shadelab

@@ -2,7 +2,6 @@
 // light that circles them: normals from tangent-space maps, Phong-shaded, with debug views.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "base/image_io.h"
 #include "demos/common.h"
 #include "demos/demo.h"
 #include "scene/shapes.h"
@@ -36,43 +35,20 @@ void declare(Params& p) {
   p.addFloat(kOrbit, 0.8f, -10.0f, 10.0f, "the light circles the y axis, radians per second");
 }
 
-// The map as the Params ask: 3 channels, or x and y only.
-Image8 withChannels(const Image8& rgb, int channels) {
-  if (channels == 3) return rgb;
-  Image8 rg = Image8::create(rgb.width, rgb.height, 2);
-  for (int y = 0; y < rgb.height; ++y)
-    for (int x = 0; x < rgb.width; ++x) {
-      rg.at(x, y)[0] = rgb.at(x, y)[0];
-      rg.at(x, y)[1] = rgb.at(x, y)[1];
-    }
-  return rg;
-}
-
-Result<Image8> teapotMap(const Params& p) {
+// The teapot's map as the Params ask: a file, or a procedural one, in 3 channels or 2.
+TextureRecipe teapotMap(const Params& p, int channels) {
   const std::string& file = p.get(kNormalmapFile);
-  if (file.empty()) {
-    bool rivets = p.get(kTeapotPattern) == "rivets";
-    return heightToNormalMap(rivets ? createRivetHeight() : createNoiseHeight(),
-                             rivets ? 6.0f : 10.0f, 3);
-  }
-  auto image = loadImage8(file);
-  if (!image) return makeError("normalmap.file: {}", image.error().message);
-  if (image->channels < 3)
-    return makeError("normalmap.file: {}: has {} channel(s); expected a normal map in RGB", file,
-                     image->channels);
-  return convertChannels(*image, 3);
+  if (!file.empty()) return ImageFileDesc{.path = file, .channels = channels};
+  if (p.get(kTeapotPattern) == "rivets")
+    return NormalMapDesc{.height = RivetDesc{}, .depth = 6.0f, .channels = channels};
+  return NormalMapDesc{.height = NoiseDesc{}, .depth = 10.0f, .channels = channels};
 }
 
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
   scene.ambient = glm::vec3(0.02f);
   scene.background = {0.01f, 0.01f, 0.015f};
-  const std::string& debug = p.get(kDebug);
-  scene.debugView = debug == "normals"      ? DebugView::Normals
-                    : debug == "tangents"   ? DebugView::Tangents
-                    : debug == "handedness" ? DebugView::Handedness
-                    : debug == "uvs"        ? DebugView::UVs
-                                            : DebugView::Shaded;
+  scene.debugView = parseDebugView(p.get(kDebug));
   int channels = p.get(kNormalmapChannels) == "2" ? 2 : 3;
   Material mapped{.technique = Technique::NormalMap,
                   .normalDecode = p.get(kNormalmapDecode) == "slide47" ? NormalDecode::Slide47
@@ -80,29 +56,25 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                   .normalGreenDown = p.get(kNormalmapGreen) == "directx",
                   .normalStrength = p.get(kNormalmapStrength)};
 
-  BrickMaps bricks = createBricks();
   Material floor = mapped;
-  floor.texture = scene.addTexture({.name = "procedural:bricks", .image = bricks.color});
-  floor.normalMap =
-      scene.addTexture({.name = "procedural:bricks-normals",
-                        .image = withChannels(heightToNormalMap(bricks.height, 5.0f, 3), channels),
-                        .srgb = false});
+  floor.texture = addProceduralTexture(scene, BrickDesc{});
+  floor.normalMap = addProceduralTexture(
+      scene, NormalMapDesc{.height = BrickDesc{}, .depth = 5.0f, .channels = channels});
   floor.specular = glm::vec3(0.15f);
   floor.shininess = 20.0f;
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = 6.0f, .uvRepeat = 3.0f})),
                   .material = scene.addMaterial(floor)});
 
-  auto map = teapotMap(p);
-  if (!map) return map.error();
+  auto map = createTexture(teapotMap(p, channels));
+  if (!map) return makeError("normalmap.file: {}", map.error().message);
+  if (p.get(kNormalmapFile).empty()) map->name = "procedural:teapot-normals";
+  map->srgb = false;
   Material teapot = mapped;
   teapot.color = {0.45f, 0.42f, 0.38f};
   teapot.specular = glm::vec3(0.6f);
   teapot.shininess = 50.0f;
-  teapot.normalMap = scene.addTexture(
-      {.name = p.get(kNormalmapFile).empty() ? "procedural:teapot-normals" : p.get(kNormalmapFile),
-       .image = withChannels(*map, channels),
-       .srgb = false});
+  teapot.normalMap = scene.addTexture(std::move(*map));
   auto hero = createHeroNode(scene, p, "teapot", 0.4f, teapot, warnings);
   if (!hero) return hero.error();
   scene.root.add(std::move(*hero));
@@ -124,7 +96,8 @@ Demo normalmapDemo() {
                      .exposure = 2.0f},
           .declare = declare,
           .build = build,
-          .animate = animateOrbitingLights};
+          .animate = animateOrbitingLights,
+          .motion = kOrbitingLightsMotion};
 }
 
 }  // namespace shadelab

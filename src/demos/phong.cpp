@@ -120,7 +120,8 @@ Demo phongDemo() {
                      .exposure = 4.0f},
           .declare = declare,
           .build = build,
-          .animate = animateOrbitingLights};
+          .animate = animateOrbitingLights,
+          .motion = kOrbitingLightsMotion};
 }
 
 }  // namespace shadelab

@@ -67,6 +67,8 @@ Result<Pose> keyPose(const JsonValue& k, const Json& node) {
        {std::tuple{"translate", &p.t, glm::vec3(0.0f)}, std::tuple{"rotate", &p.r, glm::vec3(0.0f)},
         std::tuple{"scale", &p.s, glm::vec3(1.0f)}}) {
     bool own = k.has(key);
+    if (!own && node.contains("matrix"))
+      return k.fail("the node has a \"matrix\": each of its keyframes gives \"{}\"", key);
     if (!own && !node.contains(key)) {
       *out = fallback;
       continue;
@@ -110,9 +112,7 @@ Result<glm::mat4> keyframes(const JsonValue& v, const Json& node, bool loop, flo
   const auto& [t1, b] = keys[std::min(i + 1, keys.size() - 1)];
   float f = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0f;
   Pose p{glm::mix(a.t, b.t, f), glm::mix(a.r, b.r, f), glm::mix(a.s, b.s, f)};
-  glm::vec3 rad = glm::radians(p.r);
-  return translate(p.t) * rotate(rad.z, {0, 0, 1}) * rotate(rad.y, {0, 1, 0}) *
-         rotate(rad.x, {1, 0, 0}) * scale(p.s);
+  return composeTransform(p.t, p.r, p.s);
 }
 
 glm::mat4 about(const Spin& s, float t) {

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "demos/scene_doc.h"
+#include "demos/scene_recipes.h"
 #include "scene/model.h"
 #include "scene/transform.h"
 
@@ -25,8 +26,28 @@ constexpr uint64_t kMaxTexturePixels = uint64_t(1) << 26;
 
 }  // namespace
 
-// translate * rotate (degrees about x, then y, then z) * scale.
+namespace {
+
+// "matrix": 16 numbers, column by column.
+Result<glm::mat4> nodeMatrix(const JsonValue& v) {
+  for (const char* key : {"translate", "rotate", "scale"})
+    if (v.has(key)) return v.at(key).fail("a node has a \"matrix\" or \"{}\", not both", key);
+  JsonValue m = v.at("matrix");
+  if (!m.isArray() || m.size() != 16) return m.fail("expected 16 numbers, column by column");
+  glm::mat4 out;
+  for (size_t i = 0; i < 16; ++i) {
+    auto x = m.at(i).number(-1e6f, 1e6f);
+    if (!x) return x.error();
+    out[int(i / 4)][int(i % 4)] = *x;
+  }
+  return out;
+}
+
+}  // namespace
+
+// translate * rotate (degrees about x, then y, then z) * scale, or "matrix".
 Result<glm::mat4> nodeTransform(const JsonValue& v) {
+  if (v.has("matrix")) return nodeMatrix(v);
   glm::vec3 t(0.0f), r(0.0f), s(1.0f);
   if (auto e = field(v, "translate", t, -1e6f, 1e6f); !e) return e.error();
   if (auto e = field(v, "rotate", r, -1e6f, 1e6f); !e) return e.error();
@@ -39,7 +60,11 @@ Result<glm::mat4> nodeTransform(const JsonValue& v) {
       return e.error();
     }
   }
-  glm::vec3 rad = glm::radians(r);
+  return composeTransform(t, r, s);
+}
+
+glm::mat4 composeTransform(glm::vec3 t, glm::vec3 degrees, glm::vec3 s) {
+  glm::vec3 rad = glm::radians(degrees);
   return translate(t) * rotate(rad.z, {0, 0, 1}) * rotate(rad.y, {0, 1, 0}) *
          rotate(rad.x, {1, 0, 0}) * scale(s);
 }
@@ -58,7 +83,7 @@ struct Builder {
   Result<Node> node(const JsonValue& v, int depth) {
     if (depth > kMaxDepth) return v.fail("nodes nested deeper than {}", kMaxDepth);
     if (auto r = v.checkObject({"name", "mesh", "material", "model", "fit", "translate", "rotate",
-                                "scale", "children", "show"});
+                                "scale", "matrix", "children", "show"});
         !r)
       return r.error();
     if (!v.has("name")) return v.fail("every node has a \"name\"");
@@ -185,6 +210,11 @@ struct Builder {
       if (!lag) return lag.error();
       scene.lagStep = *lag;
     }
+    if (root.has("debug_view")) {
+      auto d = root.at("debug_view").choice({"shaded", "normals", "tangents", "handedness", "uvs"});
+      if (!d) return d.error();
+      scene.debugView = parseDebugView(*d);
+    }
     if (root.has("mirror_method")) {
       auto m = root.at("mirror_method").choice({"stencil", "texture"});
       if (!m) return m.error();
@@ -192,18 +222,18 @@ struct Builder {
     }
     if (!root.has("environment")) return {};
     JsonValue e = root.at("environment");
-    if (auto r = e.checkObject({"sun", "file", "intensity"}); !r) return r;
     if (e.has("file")) {
+      if (auto r = e.checkObject({"file", "intensity"}); !r) return r;
       auto path = e.at("file").string();
       if (!path) return path.error();
       auto env = loadEnvironment(resolvePath(doc, *path));
       if (!env) return e.at("file").fail("{}", env.error().message);
       scene.environment = std::move(*env);
     } else {
-      SkyDesc sky;
-      if (auto r = field(e, "sun", sky.sunDirection, -1.0f, 1.0f); !r) return r;
-      if (!(glm::length(sky.sunDirection) > 0.0f)) return e.at("sun").fail("the zero vector");
-      scene.environment = createSky(sky);
+      static const char* const kKeys[] = {"intensity"};
+      auto sky = skyRecipe(e, kKeys);
+      if (!sky) return sky.error();
+      scene.environment = createSky(*sky);
     }
     float intensity = 1.0f;
     if (auto r = field(e, "intensity", intensity, 0.0f, 1000.0f); !r) return r;

@@ -34,8 +34,11 @@ Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& n
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
                           const Names& names, const Params& params);
 Result<Mesh> mesh(const JsonValue& v);
-// A node's translate * rotate (degrees about x, then y, then z) * scale.
+// A node's translate * rotate (degrees about x, then y, then z) * scale, or its "matrix".
 Result<glm::mat4> nodeTransform(const JsonValue& v);
+// translate(t) * rotate(z) * rotate(y) * rotate(x) * scale(s), rotations in degrees: how a
+// node's and a keyframe's transforms are composed.
+glm::mat4 composeTransform(glm::vec3 t, glm::vec3 degrees, glm::vec3 s);
 
 // The file's path for a path written in it.
 std::string resolvePath(const Doc& doc, const std::string& path);

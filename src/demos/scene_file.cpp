@@ -68,8 +68,9 @@ Result<Param> declaredParam(const JsonValue& v, const Params& common) {
   auto name = v.at("name").string();
   if (!name) return name.error();
   if (name->empty() || name->size() > 64 ||
-      name->find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._") != std::string::npos)
-    return v.at("name").fail("\"{}\": a Param name is lower case letters, digits, '.' and '_'",
+      name->find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._") !=
+          std::string::npos)
+    return v.at("name").fail("\"{}\": a Param name is letters, digits, '.' and '_'",
                              printable(*name));
   if (common.has(*name))
     return v.at("name").fail(
@@ -117,6 +118,11 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
       if (!f) return f.error();
       d.fov = *f;
     }
+  }
+  if (root.has("shadows")) {
+    auto s = root.at("shadows").boolean();
+    if (!s) return s.error();
+    d.shadows = *s;
   }
   if (root.has("exposure")) {
     auto e = root.at("exposure").number(0.0f, 1000.0f);
@@ -213,10 +219,10 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   if (!json) return json.error();
   doc->json = std::move(*json);
   JsonValue root(doc->json, path, nullptr);
-  if (auto r =
-          root.checkObject({"shadelab", "description", "params", "camera", "exposure", "ambient",
-                            "background", "lights", "environment", "textures", "materials",
-                            "meshes", "nodes", "animation", "mirror_method", "fur_lag"});
+  if (auto r = root.checkObject({"shadelab", "description", "params", "camera", "exposure",
+                                 "ambient", "background", "lights", "environment", "textures",
+                                 "materials", "meshes", "nodes", "animation", "mirror_method",
+                                 "fur_lag", "debug_view", "shadows"});
       !r)
     return r.error();
   if (root.has("shadelab")) {
@@ -252,7 +258,8 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
               return scene;
             },
             .animate = [doc](Scene& scene, const Params& p,
-                             float t) { (void)scene_file::animate(*doc, scene, p, t); }};
+                             float t) { (void)scene_file::animate(*doc, scene, p, t); },
+            .motion = doc->json.contains("animation") ? doc->json["animation"].dump() : ""};
   // Everything the file names is read and checked now, at its defaults.
   std::vector<std::string> warnings;
   if (auto scene = demo.build(demoParams(demo), warnings); !scene) return scene.error();

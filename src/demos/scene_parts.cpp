@@ -2,12 +2,9 @@
 // readers the builder shares.
 #include <cctype>
 
-#include "base/image_io.h"
 #include "demos/scene_doc.h"
-#include "scene/procedural.h"
-#include "scene/shapes.h"
-#include "scene/surface_maps.h"
-#include "scene/teapot.h"
+#include "demos/scene_recipes.h"
+#include "scene/mesh.h"
 
 namespace shadelab::scene_file {
 
@@ -23,68 +20,22 @@ Result<int> lookup(const std::map<std::string, int>& table, const JsonValue& v, 
 }
 
 Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& name) {
-  if (auto r = v.checkObject({"file", "srgb", "anisotropy", "procedural", "size", "seed", "planks",
-                              "squares", "a", "b", "density"});
-      !r)
-    return r.error();
-  Texture t{.name = name};
+  static const char* const kTextureKeys[] = {"srgb", "anisotropy"};
+  auto recipe = textureRecipe(v, kTextureKeys);
+  if (!recipe) return recipe.error();
+  if (auto* file = std::get_if<ImageFileDesc>(&*recipe)) file->path = resolvePath(doc, file->path);
+  auto t = createTexture(*recipe);
+  if (!t) return v.at("file").fail("{}", t.error().message);
+  t->name = name;
   if (v.has("srgb")) {
     auto s = v.at("srgb").boolean();
     if (!s) return s.error();
-    t.srgb = *s;
+    t->srgb = *s;
   }
   if (v.has("anisotropy")) {
     auto a = v.at("anisotropy").number(1.0f, 16.0f);
     if (!a) return a.error();
-    t.anisotropy = *a;
-  }
-  if (v.has("file") == v.has("procedural"))
-    return v.fail("a texture is a \"file\" or a \"procedural\" one, exactly one of them");
-  auto intOr = [&](const char* key, int fallback, int lo, int hi) -> Result<int> {
-    return v.has(key) ? v.at(key).integer(lo, hi) : Result<int>(fallback);
-  };
-  if (v.has("file")) {
-    auto path = v.at("file").string();
-    if (!path) return path.error();
-    auto image = loadImage8(resolvePath(doc, *path));
-    if (!image) return v.at("file").fail("{}", image.error().message);
-    t.image = std::move(*image);
-    return t;
-  }
-  auto kind = v.at("procedural").choice({"wood", "checker", "strands"});
-  if (!kind) return kind.error();
-  auto seed = intOr("seed", 1, 0, 1000000);
-  if (!seed) return seed.error();
-  if (*kind == "wood") {
-    WoodDesc d;
-    auto size = intOr("size", d.size, 4, 4096), planks = intOr("planks", d.planks, 1, 256);
-    if (!size || !planks) return (!size ? size : planks).error();
-    t.image = createWoodTexture({.size = *size, .planks = *planks, .seed = uint64_t(*seed)});
-  } else if (*kind == "checker") {
-    CheckerDesc d;
-    auto size = intOr("size", d.size, 2, 4096), squares = intOr("squares", d.squares, 1, 1024);
-    if (!size || !squares) return (!size ? size : squares).error();
-    d.size = *size;
-    d.squares = *squares;
-    for (auto [key, color] : {std::pair{"a", &d.a}, std::pair{"b", &d.b}})
-      if (v.has(key)) {
-        auto c = v.at(key).vec3(0.0f, 1.0f);
-        if (!c) return c.error();
-        *color = *c;
-      }
-    t.image = createCheckerTexture(d);
-  } else {
-    auto size = intOr("size", 128, 4, 4096);
-    if (!size) return size.error();
-    float density = 0.6f;
-    if (v.has("density")) {
-      auto d = v.at("density").number(0.0f, 1.0f);
-      if (!d) return d.error();
-      density = *d;
-    }
-    t.image = createStrandTexture(*size, density, uint64_t(*seed));
-    t.srgb = false;
-    t.anisotropy = 1.0f;  // see Texture::anisotropy
+    t->anisotropy = *a;
   }
   return t;
 }
@@ -198,6 +149,11 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
       auto c = ref.vec3();
       if (!c) return c.error();
       m.uniforms[key] = *c;
+    } else if (ref.paramReference() && params.find(*ref.paramReference()) &&
+               params.find(*ref.paramReference())->type == ParamType::Int) {
+      auto i = ref.integer(INT32_MIN, INT32_MAX);
+      if (!i) return i.error();
+      m.uniforms[key] = *i;
     } else {
       auto f = ref.number();
       if (!f) return f.error();
@@ -262,44 +218,9 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
 }
 
 Result<Mesh> mesh(const JsonValue& v) {
-  if (auto r = v.checkObject({"shape", "half_size", "uv_repeat", "subdivisions", "radius", "slices",
-                              "stacks", "major_radius", "minor_radius"});
-      !r)
-    return r.error();
-  if (!v.has("shape")) return v.fail("a mesh names its \"shape\"");
-  auto shape = v.at("shape").choice({"teapot", "plane", "sphere", "cube", "torus"});
-  if (!shape) return shape.error();
-  auto num = [&](const char* key, float fallback, float lo, float hi) -> Result<float> {
-    return v.has(key) ? v.at(key).number(lo, hi) : Result<float>(fallback);
-  };
-  auto whole = [&](const char* key, int fallback, int lo, int hi) -> Result<int> {
-    return v.has(key) ? v.at(key).integer(lo, hi) : Result<int>(fallback);
-  };
-  if (*shape == "teapot") {
-    auto s = whole("subdivisions", TeapotDesc{}.subdivisions, 1, 64);
-    if (!s) return s.error();
-    return createTeapot({.subdivisions = *s});
-  }
-  if (*shape == "plane") {
-    auto h = num("half_size", 1.0f, 1e-4f, 1e5f), u = num("uv_repeat", 1.0f, 1e-4f, 1e5f);
-    auto s = whole("subdivisions", 1, 1, 1024);
-    if (!h || !u || !s) return (!h ? h.error() : !u ? u.error() : s.error());
-    return createPlane({.halfSize = *h, .uvRepeat = *u, .subdivisions = *s});
-  }
-  if (*shape == "sphere") {
-    auto r = num("radius", 1.0f, 1e-4f, 1e5f);
-    auto sl = whole("slices", 48, 3, 1024), st = whole("stacks", 24, 2, 1024);
-    if (!r || !sl || !st) return (!r ? r.error() : !sl ? sl.error() : st.error());
-    return createSphere({.radius = *r, .slices = *sl, .stacks = *st});
-  }
-  if (*shape == "cube") {
-    auto h = num("half_size", 1.0f, 1e-4f, 1e5f);
-    if (!h) return h.error();
-    return createCube({.halfSize = *h});
-  }
-  auto R = num("major_radius", 1.0f, 1e-4f, 1e5f), r = num("minor_radius", 0.35f, 1e-4f, 1e5f);
-  if (!R || !r) return (!R ? R : r).error();
-  return createTorus({.majorRadius = *R, .minorRadius = *r});
+  auto recipe = meshRecipe(v);
+  if (!recipe) return recipe.error();
+  return createMesh(*recipe);
 }
 
 }  // namespace shadelab::scene_file

@@ -37,7 +37,7 @@ std::string kind(const Json& j) {
 
 }  // namespace
 
-std::string nearestKey(std::string_view key, std::initializer_list<const char*> keys) {
+std::string nearestKey(std::string_view key, std::span<const char* const> keys) {
   std::string best;
   size_t bestDistance = SIZE_MAX;
   for (const char* k : keys)
@@ -45,7 +45,7 @@ std::string nearestKey(std::string_view key, std::initializer_list<const char*> 
   return best;
 }
 
-Result<void> JsonValue::checkObject(std::initializer_list<const char*> keys) const {
+Result<void> JsonValue::checkObject(std::span<const char* const> keys) const {
   if (!json_->is_object()) return fail("expected an object, found {}", kind(*json_));
   for (const auto& item : json_->items()) {
     const std::string& key = item.key();
@@ -157,7 +157,7 @@ Result<std::string> JsonValue::choice(std::initializer_list<const char*> choices
   for (const char* c : choices)
     if (*s == c) return s;
   return fail("\"{}\" is not one of the choices (did you mean \"{}\"?)", printable(*s),
-              nearestKey(*s, choices));
+              nearestKey(*s, std::span(choices.begin(), choices.size())));
 }
 
 Result<Json> parseJson(std::string_view text, const std::string& name) {
@@ -174,6 +174,58 @@ Result<Json> parseJson(std::string_view text, const std::string& name) {
     return makeError("{}:{}:{}: malformed JSON: {}", name, line, column,
                      printable(colon == std::string::npos ? what : what.substr(colon + 2)));
   }
+}
+
+namespace {
+
+// One line: {"a": 1, "b": [1, 2]}.
+std::string compactJson(const OrderedJson& j) {
+  if (j.is_object()) {
+    std::string s = "{";
+    for (auto it = j.begin(); it != j.end(); ++it)
+      s += (it == j.begin() ? "" : ", ") + OrderedJson(it.key()).dump() + ": " +
+           compactJson(it.value());
+    return s + "}";
+  }
+  if (j.is_array()) {
+    std::string s = "[";
+    for (size_t i = 0; i < j.size(); ++i) s += (i ? ", " : "") + compactJson(j[i]);
+    return s + "]";
+  }
+  return j.dump();
+}
+
+// `indent`: the line's indentation; `column`: where the value starts on it.
+void prettyJson(const OrderedJson& j, int indent, int column, int width, std::string& out) {
+  std::string line = compactJson(j);
+  if (!j.is_structured() || j.empty() || column + int(line.size()) <= width) {
+    out += line;
+    return;
+  }
+  std::string pad(size_t(indent + 2), ' ');
+  bool object = j.is_object();
+  out += object ? "{\n" : "[\n";
+  size_t i = 0;
+  for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+    out += pad;
+    int column = indent + 2;
+    if (object) {
+      std::string key = OrderedJson(it.key()).dump() + ": ";
+      out += key;
+      column += int(key.size());
+    }
+    prettyJson(it.value(), indent + 2, column, width, out);
+    out += i + 1 < j.size() ? ",\n" : "\n";
+  }
+  out += std::string(size_t(indent), ' ') + (object ? "}" : "]");
+}
+
+}  // namespace
+
+std::string prettyJson(const OrderedJson& json, int width) {
+  std::string out;
+  prettyJson(json, 0, 0, width, out);
+  return out;
 }
 
 }  // namespace shadelab

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -15,9 +16,10 @@
 namespace shadelab {
 
 using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;  // what export writes: keys in the order given
 
 // The valid key nearest to `key` (edit distance), for "did you mean".
-std::string nearestKey(std::string_view key, std::initializer_list<const char*> keys);
+std::string nearestKey(std::string_view key, std::span<const char* const> keys);
 
 // A JSON value with where it is ("scene.json: materials.floor.color") and the Params its "$name"
 // references read.
@@ -28,7 +30,10 @@ class JsonValue {
       : json_(&json), where_(std::move(where)), params_(params) {}
 
   // Fails unless this is an object whose every key is one of `keys`.
-  Result<void> checkObject(std::initializer_list<const char*> keys) const;
+  Result<void> checkObject(std::span<const char* const> keys) const;
+  Result<void> checkObject(std::initializer_list<const char*> keys) const {
+    return checkObject(std::span(keys.begin(), keys.size()));
+  }
   bool has(const char* key) const { return json_->is_object() && json_->contains(key); }
   JsonValue at(const char* key) const;
   JsonValue at(size_t index) const;
@@ -63,6 +68,10 @@ class JsonValue {
   std::string where_;
   const Params* params_;
 };
+
+// JSON text for people: containers on one line where they fit in `width` columns, else one
+// item a line, indented by two.
+std::string prettyJson(const OrderedJson& json, int width = 100);
 
 // Parses JSON text; a syntax error names the line and column.
 Result<Json> parseJson(std::string_view text, const std::string& name);

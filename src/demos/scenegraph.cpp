@@ -32,7 +32,7 @@ void declare(Params& p) {
 // root -> body -> shoulder -> elbow -> hand -> teapot, and body -> head (faces "target").
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
-  int checker = scene.addTexture({.name = "procedural:checker", .image = createCheckerTexture()});
+  int checker = addProceduralTexture(scene, CheckerDesc{});
   int floor = scene.addMaterial({.texture = checker});
   int skin = scene.addMaterial({.color = {0.75f, 0.45f, 0.3f}});
   int cloth = scene.addMaterial({.color = {0.2f, 0.35f, 0.7f}});

@@ -122,7 +122,7 @@ Environment createSky(const SkyDesc& d) {
   float texelAngle = 2.0f / float(d.size);  // about one texel, at the face's center
   float inner = std::cos(std::max(d.sunRadius - texelAngle, 0.0f));
   float outer = std::cos(d.sunRadius + texelAngle);
-  return fillCube(d.size, "procedural:sky", [&](glm::vec3 dir) {
+  Environment env = fillCube(d.size, "procedural:sky", [&](glm::vec3 dir) {
     float y = dir.y;
     glm::vec3 sky = glm::mix(d.horizon, d.zenith, std::pow(std::max(y, 0.0f), 0.6f));
     // The ground: a plane one unit below the eye, checkered, fading into haze toward the horizon.
@@ -141,6 +141,8 @@ Environment createSky(const SkyDesc& d) {
         std::pow(std::max(c, 0.0f), 400.0f) * 0.02f + std::pow(std::max(c, 0.0f), 8.0f) * 0.002f;
     return color + d.sunColor * (disc + glow * above);
   });
+  env.recipe = d;
+  return env;
 }
 
 Environment createFlatCube(const std::array<glm::vec3, 6>& colors, int size) {
@@ -174,7 +176,9 @@ Result<Environment> loadEnvironment(const std::string& spec) {
           "a pattern with '*')",
           spec, panorama->width, panorama->height);
     int size = std::clamp(panorama->height / 2, 8, 1024);
-    return cubeFromEquirect(*panorama, size, spec);
+    Environment env = cubeFromEquirect(*panorama, size, spec);
+    env.recipe = SkyFileDesc{spec};
+    return env;
   }
   Environment env{.name = spec};
   for (int f = 0; f < 6; ++f) {
@@ -189,6 +193,7 @@ Result<Environment> loadEnvironment(const std::string& spec) {
                        kCubeFaceNames[0], env.size());
     env.faces[size_t(f)] = std::move(*face);
   }
+  env.recipe = SkyFileDesc{spec};
   return env;
 }
 

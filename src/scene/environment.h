@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "base/image.h"
+#include "scene/recipes.h"
 
 namespace shadelab {
 
@@ -20,6 +21,7 @@ struct Environment {
   std::string name;             // for messages: "procedural:sky" or the file(s)
   std::array<ImageF, 6> faces;  // by CubeFace; all empty: no environment
   float intensity = 1.0f;       // multiplies every texel
+  EnvironmentRecipe recipe;     // what made the faces
   bool empty() const { return faces[0].empty(); }
   int size() const { return faces[0].width; }
   bool operator==(const Environment&) const = default;
@@ -36,17 +38,6 @@ glm::vec3 cubeDirection(int face, float s, float t);
 // Bilinear within the face (edges clamped), times the intensity: what the tracer sees.
 glm::vec3 sampleEnvironment(const Environment& env, glm::vec3 direction);
 
-// A clear day: zenith to horizon gradient, a checkered ground plane fading into haze, a soft
-// horizon line and a sun disc with a glow. Colors are linear radiance.
-struct SkyDesc {
-  int size = 256;  // texels per face side
-  glm::vec3 zenith{0.10f, 0.25f, 0.62f};
-  glm::vec3 horizon{0.72f, 0.80f, 0.90f};
-  glm::vec3 ground{0.16f, 0.14f, 0.12f};
-  glm::vec3 sunDirection{0.45f, 0.55f, -0.70f};  // toward the sun; need not be unit
-  glm::vec3 sunColor{60.0f, 54.0f, 44.0f};
-  float sunRadius = 0.035f;  // angular radius, radians
-};
 Environment createSky(const SkyDesc& desc = {});
 // Six faces of one flat color each (by CubeFace): what the environment tests look into.
 Environment createFlatCube(const std::array<glm::vec3, 6>& colors, int size = 8);

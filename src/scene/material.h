@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "base/image.h"
+#include "scene/recipes.h"
 
 namespace shadelab {
 
@@ -57,6 +58,7 @@ struct Texture {
   // in every shell, they make llvmpipe's (software) anisotropic filtering over 100x slower
   // under MSAA, and alpha-tested strands should not be smeared along the view anyway.
   float anisotropy = 8.0f;
+  TextureRecipe recipe;  // what made the image (scene/recipes.h)
   bool operator==(const Texture&) const = default;
 };
 

@@ -41,6 +41,7 @@ void computeNormals(Mesh& mesh) {
 }
 
 void transformMesh(Mesh& mesh, const glm::mat4& transform) {
+  mesh.recipe = {};
   glm::mat3 linear(transform);
   glm::mat3 normalMatrix = glm::transpose(glm::inverse(linear));
   for (glm::vec3& p : mesh.positions) p = glm::vec3(transform * glm::vec4(p, 1.0f));

@@ -9,6 +9,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "scene/recipes.h"
+
 namespace shadelab {
 
 struct Mesh {
@@ -17,6 +19,7 @@ struct Mesh {
   std::vector<glm::vec2> uvs;       // one per position
   std::vector<glm::vec4> tangents;  // xyz unit tangent, w = handedness (+-1); may be empty
   std::vector<uint32_t> indices;    // three per triangle, counter-clockwise seen from outside
+  MeshRecipe recipe;                // the built-in shape it was made as, if it was
 
   size_t vertexCount() const { return positions.size(); }
   size_t triangleCount() const { return indices.size() / 3; }
@@ -38,7 +41,8 @@ void computeNormals(Mesh& mesh);
 // image (the convention normal maps are baked in; our UVs run down it). Vertices shared by
 // triangles of opposite UV orientation (mirrored UVs) are split, so the mesh may grow.
 void computeTangents(Mesh& mesh);
-// Applies a transform to positions, normals and tangents (normals by the inverse transpose).
+// Applies a transform to positions, normals and tangents (normals by the inverse transpose); the
+// mesh is no longer its recipe's.
 void transformMesh(Mesh& mesh, const glm::mat4& transform);
 
 }  // namespace shadelab

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -24,6 +25,17 @@ enum class MirrorMethod {
 
 // What the normal-mapping shader shows instead of shading (debug views).
 enum class DebugView { Shaded, Normals, Tangents, Handedness, UVs };
+inline constexpr const char* kDebugViewNames[] = {"shaded", "normals", "tangents", "handedness",
+                                                  "uvs"};
+// By name; an unknown name is Shaded.
+inline DebugView parseDebugView(std::string_view name) {
+  for (int i = 0; i < 5; ++i)
+    if (name == kDebugViewNames[i]) return DebugView(i);
+  return DebugView::Shaded;
+}
+inline const char* debugViewName(DebugView view) {
+  return kDebugViewNames[int(view)];
+}
 
 // How many past poses a fur node keeps: the lecture's ring of 20 matrices.
 inline constexpr int kFurHistory = 20;

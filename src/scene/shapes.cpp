@@ -50,6 +50,7 @@ Mesh createPlane(const PlaneDesc& d) {
   });
   for (glm::vec2& uv : m.uvs) uv *= d.uvRepeat;
   computeTangents(m);
+  m.recipe = d;
   return m;
 }
 
@@ -74,6 +75,7 @@ Mesh createSphere(const SphereDesc& d) {
   }
   m.indices = std::move(kept);
   computeTangents(m);
+  m.recipe = d;
   return m;
 }
 
@@ -97,6 +99,7 @@ Mesh createCube(const CubeDesc& d) {
     m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
   }
   computeTangents(m);
+  m.recipe = d;
   return m;
 }
 
@@ -114,6 +117,7 @@ Mesh createTorus(const TorusDesc& d) {
         p = d.majorRadius * radial + d.minorRadius * n;
       });
   computeTangents(m);
+  m.recipe = d;
   return m;
 }
 

@@ -2,33 +2,9 @@
 #pragma once
 
 #include "scene/mesh.h"
+#include "scene/recipes.h"
 
 namespace shadelab {
-
-// A square in the xz plane facing +y, centered at the origin.
-struct PlaneDesc {
-  float halfSize = 1.0f;
-  float uvRepeat = 1.0f;  // UVs run 0..uvRepeat across the plane
-  int subdivisions = 1;   // quads per side
-};
-
-struct SphereDesc {
-  float radius = 1.0f;
-  int slices = 48;  // around y
-  int stacks = 24;  // pole to pole
-};
-
-struct CubeDesc {
-  float halfSize = 1.0f;
-};
-
-// A ring around the y axis.
-struct TorusDesc {
-  float majorRadius = 1.0f;
-  float minorRadius = 0.35f;
-  int majorSegments = 48;
-  int minorSegments = 24;
-};
 
 Mesh createPlane(const PlaneDesc& desc = {});
 Mesh createSphere(const SphereDesc& desc = {});

@@ -75,9 +75,10 @@ ImageF createRivetHeight(const RivetDesc& d) {
   return h;
 }
 
-ImageF createNoiseHeight(int size, int cells, uint64_t seed) {
+ImageF createNoiseHeight(const NoiseDesc& d) {
+  const int size = d.size, cells = d.cells;
   ImageF h = ImageF::create(size, size, 1);
-  ValueNoise noise(seed, cells, cells, 5);
+  ValueNoise noise(d.seed, cells, cells, 5);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
       *h.at(x, y) = noise.fractal(float(x) / float(size) * float(cells),
@@ -99,9 +100,10 @@ Image8 heightToNormalMap(const ImageF& height, float depth, int channels) {
   return map;
 }
 
-Image8 createStrandTexture(int size, float density, uint64_t seed) {
-  Image8 strands = Image8::create(size, size, 1);
-  Pcg32 rng(seed);
+Image8 createStrandTexture(const StrandDesc& d) {
+  const float density = d.density;
+  Image8 strands = Image8::create(d.size, d.size, 1);
+  Pcg32 rng(d.seed);
   for (uint8_t& v : strands.pixels) {
     float present = rng.nextFloat(), length = rng.nextFloat();
     v = present < density ? toByte(0.5f + 0.5f * length) : 0;

@@ -99,6 +99,7 @@ Mesh createTeapot(const TeapotDesc& desc) {
     }
   }
   computeTangents(mesh);
+  mesh.recipe = desc;
   return mesh;
 }
 

@@ -2,12 +2,9 @@
 #pragma once
 
 #include "scene/mesh.h"
+#include "scene/recipes.h"
 
 namespace shadelab {
-
-struct TeapotDesc {
-  int subdivisions = 12;  // quads per patch side
-};
 
 // y up, sitting on y = 0, spout toward +x, about 6.4 wide and 3.15 tall (Newell's units).
 // Normals come from the patch derivatives; the poles (lid knob, bottom) use the limit normal.

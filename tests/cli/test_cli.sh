@@ -34,7 +34,7 @@ expect_success() {
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 
 # Help on every command.
-for cmd in "" "list" "render" "view"; do
+for cmd in "" "list" "render" "view" "export"; do
   # shellcheck disable=SC2086
   if "$bin" $cmd --help >"$tmp/out" 2>&1 && grep -q "Usage" "$tmp/out"; then ok; else bad "--help for '$cmd'"; fi
 done
@@ -104,7 +104,7 @@ expect_success "normal map from a file, 2 channels, DirectX green, debug view" r
   --size 64x36 --set "normalmap.file=$tmp/face_px.png" --set normalmap.channels=2 --set normalmap.green=directx \
   --set debug=tangents
 "$bin" render diffuse -o "$tmp/gray.pgm" --size 16x16 --msaa 1 >/dev/null 2>&1
-expect_error "gray normal map" "expected a normal map in RGB" render normalmap -o "$tmp/x.png" --set "normalmap.file=$tmp/gray.pgm"
+expect_error "gray normal map" "has 1 channel(s); expected RGB" render normalmap -o "$tmp/x.png" --set "normalmap.file=$tmp/gray.pgm"
 expect_error "missing normal map" "normalmap.file: $tmp/none.png" render normalmap -o "$tmp/x.png" --set "normalmap.file=$tmp/none.png"
 expect_success "fur: sphere, 12 shells, no lag, separate params" render fur -o "$tmp/f.png" --size 64x36 --set shape=sphere \
   --set fur.shells=12 --set fur.lag=0 --set fur.gravity=0.3 --set fur.density=0.9 --set fur.thickness=2
@@ -235,6 +235,19 @@ expect_error "scene file Param out of range" "bands" render "$ex/toon.json" -o "
 (cd "$tmp" && "$bin" new-shader starter >"$tmp/out" 2>"$tmp/err") && ok || bad "new-shader: $(cat "$tmp/err")"
 expect_success "the starter renders" render "$tmp/starter.json" -o "$tmp/starter.png" --size 64x36
 expect_error "new-shader keeps what exists" "exists" new-shader "$tmp/starter"
+
+# export: a built-in scene as a file that renders the same bytes; bad input is one line, no file.
+mkdir -p "$tmp/exported"
+expect_success "export phong" export phong -o "$tmp/exported/phong.json" --set count=2 --set orbit=0.4
+expect_success "render the built-in" render phong -o "$tmp/exported/a.png" --size 96x54 --time 1.5 --set count=2 --set orbit=0.4
+expect_success "render its export" render "$tmp/exported/phong.json" -o "$tmp/exported/b.png" --size 96x54 --time 1.5
+cmp -s "$tmp/exported/a.png" "$tmp/exported/b.png" && ok || bad "the exported phong draws another picture"
+expect_success "export --set on the file's declared Param" render "$tmp/exported/phong.json" -o "$tmp/exported/c.png" --size 96x54 --set orbit=2
+expect_error "export an unknown scene" "unknown scene" export nosuch -o "$tmp/exported/x.json"
+expect_error "export to a non-json name" "expected a .json file name" export phong -o "$tmp/exported/x.png"
+expect_error "export into a missing folder" "does not exist" export phong -o "$tmp/nowhere/x.json"
+expect_error "export a model's mesh" "mesh comes from a model file" export diffuse -o "$tmp/exported/m.json" --set "mesh=$root/tests/data/obj/cube.obj"
+[ ! -e "$tmp/exported/m.json" ] && [ ! -e "$tmp/exported/x.json" ] && ok || bad "a failed export left a file"
 
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&

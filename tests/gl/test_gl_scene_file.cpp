@@ -7,6 +7,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demo_support.h"
+#include "demos/scene_export.h"
 #include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
 #include "test_support.h"
@@ -97,6 +98,23 @@ TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
       *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 4});
   ASSERT_TRUE(builtIn);
   EXPECT_EQ(meanDifference(*file, *builtIn), 0.0) << "the same programs on the same data";
+}
+
+// `shadelab export`: each built-in scene's file draws the built-in scene's picture, pixel for
+// pixel, at a time where its motion has moved it (the scene-level check is SceneExport).
+TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
+  for (const Demo& demo : demos()) {
+    SCOPED_TRACE(demo.name);
+    const std::string path = dir.path(demo.name + ".json");
+    std::vector<std::string> warnings;
+    auto text = exportScene(demo, demoParams(demo), 0.7f, path, warnings);
+    ASSERT_TRUE(text) << text.error().message;
+    ASSERT_TRUE(writeFileAtomic(path, *text));
+    auto file = render(path, {}, 0.7f, 160, 90, 4);
+    auto builtIn = render(demo.name, {}, 0.7f, 160, 90, 4);
+    ASSERT_TRUE(file && builtIn) << (file ? builtIn.error().message : file.error().message);
+    EXPECT_EQ(meanDifference(*file, *builtIn), 0.0);
+  }
 }
 
 TEST_F(SceneFileTest, EveryExampleRenders) {

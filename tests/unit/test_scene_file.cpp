@@ -137,7 +137,7 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
       {R"({"animation": [{"node": "ghost", "spin": {}}], "nodes": []})", "no node named \"ghost\""},
       {R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}], "nodes": []})", "at most 8"},
       {R"({"params": [{"name": "Bad Name", "type": "float", "default": 1}], "nodes": []})",
-       "lower case letters"},
+       "a Param name is letters, digits"},
       {R"({"params": [{"name": "exposure", "type": "float", "default": 1, "min": 0, "max": 2}],
            "nodes": []})",
        "is a common Param already"},

@@ -1,0 +1,48 @@
+// `shadelab export SCENE -o FILE.json`: a built-in scene (or a scene file) written as a scene
+// file that renders the same image (docs/scene-format.md, "Export").
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "app/app.h"
+#include "base/file.h"
+#include "demos/scene_export.h"
+#include "demos/scene_file.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Result<void> exportTo(const ExportOptions& o) {
+  if (!o.output.ends_with(".json"))
+    return makeError("-o {}: expected a .json file name", printable(o.output));
+  std::error_code ec;
+  fs::path folder = fs::path(o.output).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, ec))
+    return makeError("-o {}: folder '{}' does not exist", printable(o.output), folder.string());
+  if (!std::isfinite(o.time)) return makeError("--time: expected a finite number of seconds");
+  auto demo = resolveScene(o.scene);
+  if (!demo) return demo.error();
+  Params params = demoParams(**demo);
+  for (const std::string& s : o.sets)
+    if (auto r = params.assign(s); !r) return makeError("{}: {}", o.scene, r.error().message);
+  std::vector<std::string> warnings;
+  auto text = exportScene(**demo, params, o.time, o.output, warnings);
+  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
+  if (!text) return makeError("export {}: {}", o.scene, text.error().message);
+  return writeFileAtomic(o.output, *text);
+}
+
+}  // namespace
+
+int runExport(const ExportOptions& options) {
+  if (auto r = exportTo(options); !r) {
+    fmt::print(stderr, "shadelab: {}\n", r.error().message);
+    return kExitUsage;
+  }
+  return 0;
+}
+
+}  // namespace shadelab
