@@ -61,7 +61,8 @@ TEST_F(GltfRenderTest, NormalMappedModelDrawsLikeItsObjTwin) {
   Mesh sphere = createSphere({.slices = 48, .stacks = 24});
   ASSERT_TRUE(savePng(createCheckerTexture({}), dir.path("color.png")));
   ASSERT_TRUE(
-      savePng(heightToNormalMap(createNoiseHeight({.size = 128, .cells = 6, .seed = 11}), 16.0f, 3), dir.path("normals.png")));
+      savePng(heightToNormalMap(createNoiseHeight({.size = 128, .cells = 6, .seed = 11}), 16.0f, 3),
+              dir.path("normals.png")));
   glm::vec3 base(0.8f, 0.7f, 0.6f);
   const float roughness = 0.45f;
   // The normalmap scene's teapot material uses the Phong model (not Blinn-Phong).
