@@ -35,6 +35,13 @@ struct RenderOptions {
 Result<glm::ivec2> parseSize(const std::string& text);
 // -o: a .png/.ppm/.pgm file name in an existing folder.
 Result<void> checkOutputFile(const std::string& path);
+// A command's exit code for its result: 0, or the error as one line on stderr and kExitUsage.
+int exitCode(const Result<void>& result);
+
+// A demo's Params with `sets` ("name=value") applied; with `onlyKnown`, names the demo does not
+// have are skipped.
+Result<Params> paramsWithSets(const Demo& demo, const std::vector<std::string>& sets,
+                              bool onlyKnown = false);
 // A demo's Params with `sets` ("name=value") applied, and its scene posed at time t; warnings
 // go to stderr. With `onlyKnown`, names the demo does not have are skipped (they are another
 // scene's: bench over many scenes).

@@ -366,11 +366,7 @@ Result<void> bench(const BenchOptions& o) {
 }  // namespace
 
 int runBench(const BenchOptions& options) {
-  if (auto r = bench(options); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode(bench(options));
 }
 
 }  // namespace shadelab

@@ -25,11 +25,10 @@ Result<void> exportTo(const ExportOptions& o) {
   if (!std::isfinite(o.time)) return makeError("--time: expected a finite number of seconds");
   auto demo = resolveScene(o.scene);
   if (!demo) return demo.error();
-  Params params = demoParams(**demo);
-  for (const std::string& s : o.sets)
-    if (auto r = params.assign(s); !r) return makeError("{}: {}", o.scene, r.error().message);
+  auto params = paramsWithSets(**demo, o.sets);
+  if (!params) return params.error();
   std::vector<std::string> warnings;
-  auto text = exportScene(**demo, params, o.time, o.output, warnings);
+  auto text = exportScene(**demo, *params, o.time, o.output, warnings);
   for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
   if (!text) return makeError("export {}: {}", o.scene, text.error().message);
   return writeFileAtomic(o.output, *text);
@@ -38,11 +37,7 @@ Result<void> exportTo(const ExportOptions& o) {
 }  // namespace
 
 int runExport(const ExportOptions& options) {
-  if (auto r = exportTo(options); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode(exportTo(options));
 }
 
 }  // namespace shadelab

@@ -119,11 +119,7 @@ Result<void> newShader(const std::string& path) {
 }  // namespace
 
 int runNewShader(const std::string& path) {
-  if (auto r = newShader(path); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode(newShader(path));
 }
 
 }  // namespace shadelab

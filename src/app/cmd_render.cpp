@@ -127,11 +127,7 @@ Result<void> render(const RenderOptions& o) {
 }  // namespace
 
 int runRender(const RenderOptions& options) {
-  if (auto r = render(options); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode(render(options));
 }
 
 }  // namespace shadelab

@@ -99,11 +99,7 @@ Result<int> compareScene(const TraceOptions& o) {
 }  // namespace
 
 int runTrace(const TraceOptions& options) {
-  if (auto r = trace(options); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode(trace(options));
 }
 
 int runCompareScene(const TraceOptions& options) {

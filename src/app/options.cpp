@@ -41,13 +41,27 @@ Result<void> checkOutputFile(const std::string& path) {
   return {};
 }
 
+int exitCode(const Result<void>& result) {
+  if (result) return 0;
+  fmt::print(stderr, "shadelab: {}\n", result.error().message);
+  return kExitUsage;
+}
+
+Result<Params> paramsWithSets(const Demo& demo, const std::vector<std::string>& sets,
+                              bool onlyKnown) {
+  Params params = demoParams(demo);
+  for (const std::string& s : sets) {
+    if (onlyKnown && !params.has(s.substr(0, s.find('=')))) continue;
+    if (auto r = params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
+  }
+  return params;
+}
+
 Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::string>& sets,
                                     float time, bool onlyKnown) {
-  BuiltDemo b{demoParams(demo), {}};
-  for (const std::string& s : sets) {
-    if (onlyKnown && !b.params.has(s.substr(0, s.find('=')))) continue;
-    if (auto r = b.params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
-  }
+  auto params = paramsWithSets(demo, sets, onlyKnown);
+  if (!params) return params.error();
+  BuiltDemo b{std::move(*params), {}};
   std::vector<std::string> warnings;
   auto scene = buildDemo(demo, b.params, time, warnings);
   for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);

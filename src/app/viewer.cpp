@@ -268,11 +268,7 @@ int runView(const ViewOptions& options) {
     fmt::print(stderr, "shadelab: {}\n", viewer.error().message);
     return kExitUsage;
   }
-  if (auto r = (*viewer)->run(); !r) {
-    fmt::print(stderr, "shadelab: {}\n", r.error().message);
-    return kExitUsage;
-  }
-  return 0;
+  return exitCode((*viewer)->run());
 }
 
 }  // namespace shadelab

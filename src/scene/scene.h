@@ -2,6 +2,7 @@
 // textures, lights, camera, environment.
 #pragma once
 
+#include <iterator>
 #include <map>
 #include <string>
 #include <string_view>
@@ -29,7 +30,7 @@ inline constexpr const char* kDebugViewNames[] = {"shaded", "normals", "tangents
                                                   "uvs"};
 // By name; an unknown name is Shaded.
 inline DebugView parseDebugView(std::string_view name) {
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < int(std::size(kDebugViewNames)); ++i)
     if (name == kDebugViewNames[i]) return DebugView(i);
   return DebugView::Shaded;
 }
