@@ -113,6 +113,7 @@ add_library(shadelab_app STATIC
   app/cmd_golf.cpp
   app/cmd_list.cpp
   app/cmd_export.cpp
+  app/cmd_info.cpp
   app/cmd_new_shader.cpp
   app/cmd_render.cpp
   app/cmd_trace.cpp

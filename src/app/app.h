@@ -123,6 +123,10 @@ int runNewShader(const std::string& path);
 // The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
 int runGolf(const std::string& output, int size);
 
+// `info MODEL`: an OBJ or glTF file's nodes, meshes, triangles, materials, textures (missing ones
+// among the warnings), extensions, bounds and warnings, on stdout.
+int runInfo(const std::string& path);
+
 // A grid of labelled thumbnails, one per (name, image).
 Image8 createContactSheet(const std::vector<std::pair<std::string, Image8>>& images,
                           int thumbWidth);

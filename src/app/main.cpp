@@ -203,6 +203,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> compareInputs;
   CLI::App* compare = addCompare(app, compareInputs, traceOptions);
 
+  std::string infoPath;
+  CLI::App* infoCmd = app.add_subcommand(
+      "info", "what a model file (OBJ, glTF, GLB) holds, and its warnings, without rendering");
+  infoCmd->add_option("model", infoPath, "the model file")->required();
+
   ExportOptions exportOptions;
   CLI::App* exportCmd = app.add_subcommand(
       "export", "write a scene (built-in or a file) as a scene file that renders the same image");
@@ -228,6 +233,7 @@ int main(int argc, char** argv) {
   if (*golf) return runGolf(golfOutput, golfSize);
   if (*newShader) return runNewShader(newShaderPath);
   if (*exportCmd) return runExport(exportOptions);
+  if (*infoCmd) return runInfo(infoPath);
   if (*traceCmd) return runTrace(traceOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) return runCompare(compareInputs, traceOptions);

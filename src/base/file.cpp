@@ -67,6 +67,22 @@ Result<void> writeFileAtomic(const std::string& path, const std::string& text) {
                          std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
+std::optional<std::string> findReferencedFile(const std::string& dir, const std::string& written) {
+  namespace fs = std::filesystem;
+  if (written.empty()) return std::nullopt;
+  std::string forward = written;
+  std::replace(forward.begin(), forward.end(), '\\', '/');
+  std::vector<fs::path> tries;
+  for (const std::string& w : {written, forward})
+    tries.push_back(fs::path(w).is_absolute() || dir.empty() ? fs::path(w) : fs::path(dir) / w);
+  tries.push_back(fs::path(dir.empty() ? "." : dir) / fs::path(forward).filename());
+  for (const fs::path& p : tries) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  return std::nullopt;
+}
+
 std::string fileExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   if (!ext.empty()) ext.erase(0, 1);

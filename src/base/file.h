@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,12 @@ Result<std::string> readTextFile(const std::string& path, uint64_t maxBytes = kM
 // Writes to a temporary file next to `path`, then renames it into place.
 Result<void> writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes);
 Result<void> writeFileAtomic(const std::string& path, const std::string& text);
+
+// A file that a model names (a texture, a material library): the path as written (relative to
+// `dir` unless absolute), else with '\\' read as '/', else its file name alone in `dir` — as
+// Blender and three.js look for a path written on another machine. nullopt when none is a
+// regular file.
+std::optional<std::string> findReferencedFile(const std::string& dir, const std::string& written);
 
 // Lower-cased extension without the dot ("png"), or "" when there is none.
 std::string fileExtension(const std::string& path);

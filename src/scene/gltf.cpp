@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <glm/gtc/quaternion.hpp>
@@ -46,6 +48,19 @@ void completeMesh(Mesh& mesh) {
   }
 }
 
+// A strip's or fan's triangles as a list (glTF 2.0, 3.7.2.1: strip triangle i is v[i],
+// v[i + 1 + i % 2], v[i + 2 - i % 2]; fan triangle i is v[i + 1], v[i + 2], v[0]). Triangles with
+// a repeated vertex (a strip's restarts) are left out.
+std::vector<uint32_t> triangleList(const std::vector<uint32_t>& v, bool strip) {
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i + 2 < v.size(); ++i) {
+    uint32_t a = strip ? v[i] : v[i + 1], b = strip ? v[i + 1 + i % 2] : v[i + 2],
+             c = strip ? v[i + 2 - i % 2] : v[0];
+    if (a != b && b != c && a != c) out.insert(out.end(), {a, b, c});
+  }
+  return out;
+}
+
 class Converter {
  public:
   Converter(const tinygltf::Model& m, std::string name, const GltfLimits& limits)
@@ -70,6 +85,7 @@ class Converter {
       if (auto r = material(int(i)); !r) return r.error();
     state_.assign(m_.nodes.size(), 0);
     out_.root.name = fs::path(name_).stem().string();
+    out_.extensions = m_.extensionsUsed;
     for (int n : m_.scenes[size_t(sceneIndex)].nodes) {
       auto child = node(n, 0);
       if (!child) return child.error();
@@ -97,14 +113,26 @@ class Converter {
     if (source < 0 || size_t(source) >= m_.images.size())
       return fail("{}: texture {} uses image {}, but the file has {} images", where, index, source,
                   m_.images.size());
+    if (unusable_.count(source)) return -1;
     if (out_.images[size_t(source)].empty()) {
+      // A missing or undecodable image is a warning: the material keeps its factors.
       const tinygltf::Image& image = m_.images[size_t(source)];
-      if (image.image.empty())
-        return fail("{}: image {}{} has no data (a missing or unreadable file?)", where, source,
-                    image.uri.empty() ? "" : fmt::format(" ('{}')", printable(image.uri)));
-      auto decoded = decodeImage8(image.image, out_.imageNames[size_t(source)]);
-      if (!decoded) return Error{decoded.error().message};
-      out_.images[size_t(source)] = std::move(*decoded);
+      std::string problem = "has no data (a missing or unreadable file)";
+      if (!image.image.empty()) {
+        auto decoded = decodeImage8(image.image, out_.imageNames[size_t(source)]);
+        if (decoded) {
+          out_.images[size_t(source)] = std::move(*decoded);
+          return source;
+        }
+        problem = decoded.error().message;
+      }
+      unusable_.insert(source);
+      out_.warnings.push_back(fmt::format("{}: image {}{} {}; drawn without it", name_, source,
+                                          image.uri.empty() || image.uri.starts_with("data:")
+                                              ? ""
+                                              : fmt::format(" ('{}')", printable(image.uri)),
+                                          problem));
+      return -1;
     }
     return source;
   }
@@ -270,9 +298,11 @@ class Converter {
 
   Result<void> primitive(const tinygltf::Primitive& p, const std::string& what, Node& parent,
                          int primIndex) {
-    if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) {
-      out_.warnings.push_back(
-          fmt::format("{}: {}: mode {} skipped (only triangles are drawn)", name_, what, p.mode));
+    bool strip = p.mode == TINYGLTF_MODE_TRIANGLE_STRIP, fan = p.mode == TINYGLTF_MODE_TRIANGLE_FAN;
+    if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && !strip && !fan) {
+      out_.warnings.push_back(fmt::format(
+          "{}: {}: mode {} (points or lines) skipped; triangles, strips and fans are drawn", name_,
+          what, p.mode));
       return {};
     }
     auto attribute = [&](const char* name) {
@@ -312,7 +342,7 @@ class Converter {
 
     auto indices = readIndices(p, what, n);
     if (!indices) return indices.error();
-    mesh.indices = std::move(*indices);
+    mesh.indices = strip || fan ? triangleList(*indices, strip) : std::move(*indices);
     if (mesh.indices.size() % 3 != 0)
       return fail("{}: {} indices, not a whole number of triangles", what, mesh.indices.size());
     totalIndices_ += mesh.indices.size();
@@ -399,6 +429,7 @@ class Converter {
   const GltfLimits& limits_;
   GltfModel out_;
   std::vector<int> state_;  // per node: 0 unseen, 1 on the current path, 2 done
+  std::set<int> unusable_;  // images warned of: missing or undecodable
   uint64_t totalVertices_ = 0, totalIndices_ = 0;
 };
 
@@ -411,7 +442,14 @@ Result<GltfModel> parseGltf(std::span<const uint8_t> bytes, const std::string& n
   if (!model) return model.error();
   auto converted = Converter(*model, name, limits).run();
   if (!converted) return converted.error();
-  if (!warn.empty()) converted->warnings.push_back(fmt::format("{}: {}", name, firstLine(warn)));
+  // tinygltf's first warning that is not of a missing image (which the converter named).
+  std::istringstream lines(warn);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && !line.starts_with("File not found") &&
+        !line.starts_with("Failed to load external")) {
+      converted->warnings.push_back(fmt::format("{}: {}", name, printable(line)));
+      break;
+    }
   return converted;
 }
 

@@ -38,7 +38,8 @@ struct GltfModel {
   // The scene's node hierarchy: each glTF node a Node with its local transform; its mesh's
   // primitives are children with `mesh` = GltfModel::meshes, `material` = GltfModel::materials.
   Node root;
-  std::vector<std::string> warnings;  // e.g. point or line primitives skipped
+  std::vector<std::string> warnings;    // e.g. point or line primitives skipped
+  std::vector<std::string> extensions;  // extensionsUsed, as the file lists them
 };
 
 // Caps checked before anything is allocated.

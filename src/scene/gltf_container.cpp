@@ -55,11 +55,22 @@ struct LoadContext {
   const GltfLimits* limits;
   std::string failure;  // the first file that could not be read, and why
   tinygltf::Model* model;
+  std::string baseDir;
 };
 
-bool fileExists(const std::string& path, void*) {
+// tinygltf asks for baseDir/uri; a uri written with '\\' or on another machine is looked for
+// as findReferencedFile looks (next to the model).
+std::string located(const std::string& path, const LoadContext& ctx) {
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  if (fs::is_regular_file(path, ec)) return path;
+  std::string prefix = ctx.baseDir + "/";
+  std::string written = path.starts_with(prefix) ? path.substr(prefix.size()) : path;
+  return findReferencedFile(ctx.baseDir, written).value_or(path);
+}
+
+bool fileExists(const std::string& path, void* user) {
+  std::error_code ec;
+  return fs::is_regular_file(located(path, *static_cast<LoadContext*>(user)), ec);
 }
 
 std::string expandFilePath(const std::string& path, void*) {
@@ -69,7 +80,7 @@ std::string expandFilePath(const std::string& path, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
   auto* ctx = static_cast<LoadContext*>(user);
-  auto bytes = readFile(path, ctx->limits->maxFileBytes);  // regular files only, size capped
+  auto bytes = readFile(located(path, *ctx), ctx->limits->maxFileBytes);  // regular, capped
   if (bytes) {
     out->assign(bytes->begin(), bytes->end());
     return true;
@@ -227,7 +238,7 @@ Result<tinygltf::Model> readGltfModel(std::span<const uint8_t> bytes, const std:
     return makeError("{}: {}", name, r.error().message);
 
   tinygltf::Model model;
-  LoadContext ctx{.limits = &limits, .model = &model};
+  LoadContext ctx{.limits = &limits, .model = &model, .baseDir = baseDir};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, writeWholeFile, &ctx});
   loader.SetImageLoader(keepImageBytes, &ctx);
@@ -249,6 +260,11 @@ Result<tinygltf::Model> readGltfModel(std::span<const uint8_t> bytes, const std:
       return makeError("{}: cannot find '{}' (looked in {})", name, line.substr(17), baseDir);
     return makeError("{}: {}", name, line.empty() ? "tinygltf could not parse it" : line);
   }
+  // No required extension is decoded here (Draco, meshopt, quantized or transformed data...):
+  // refused by name, before their data reads as plain accessors.
+  if (!model.extensionsRequired.empty())
+    return makeError("{}: requires {}, which shadelab does not decode", name,
+                     printable(model.extensionsRequired.front()));
   return model;
 }
 

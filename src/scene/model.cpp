@@ -92,12 +92,14 @@ Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defa
 }  // namespace
 
 Result<Node> importModel(Scene& scene, const std::string& path, const Material& material,
-                         int defaultMaterial, std::vector<std::string>& warnings) {
+                         int defaultMaterial, std::vector<std::string>& warnings,
+                         std::vector<std::string>* extensions) {
   std::string ext = fileExtension(path);
   if (ext == "gltf" || ext == "glb") {
     auto gltf = loadGltf(path);
     if (!gltf) return gltf.error();
     warnings.insert(warnings.end(), gltf->warnings.begin(), gltf->warnings.end());
+    if (extensions) *extensions = gltf->extensions;
     return gltfNode(scene, *gltf, material, defaultMaterial);
   }
   auto obj = loadObj(path);
@@ -106,7 +108,7 @@ Result<Node> importModel(Scene& scene, const std::string& path, const Material& 
   return objNode(scene, *obj, material, defaultMaterial);
 }
 
-Result<void> fitModel(const Scene& scene, Node& model, float size) {
+Bounds modelBounds(const Scene& scene, const Node& model) {
   Bounds b{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
   traverse(model, [&](const Node& n, const glm::mat4& world) {
     if (n.mesh < 0) return;
@@ -116,6 +118,11 @@ Result<void> fitModel(const Scene& scene, Node& model, float size) {
       b.max = glm::max(b.max, w);
     }
   });
+  return b;
+}
+
+Result<void> fitModel(const Scene& scene, Node& model, float size) {
+  Bounds b = modelBounds(scene, model);
   float extent = std::max({b.size().x, b.size().y, b.size().z});
   if (!std::isfinite(extent) || !(extent > 0.0f))
     return makeError("the model's extent ({}) cannot be fitted to the scene", extent);

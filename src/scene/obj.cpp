@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -36,10 +38,11 @@ std::vector<std::string_view> splitWords(std::string_view line) {
 }
 
 // Checks what tinyobjloader accepts silently: numbers that are not finite, indices of 0, past
-// the end, before the start or beyond int, and missing material libraries.
+// the end, before the start or beyond int; and warns of missing material libraries.
 class PreScan {
  public:
-  PreScan(const std::string& name, const std::string& baseDir) : name_(name), baseDir_(baseDir) {}
+  PreScan(const std::string& name, const std::string& baseDir, std::vector<std::string>& warnings)
+      : name_(name), baseDir_(baseDir), warnings_(warnings) {}
 
   Result<void> run(std::string_view text) {
     int lineNumber = 0;
@@ -72,13 +75,12 @@ class PreScan {
       for (size_t i = 1; i < words.size(); ++i)
         if (auto r = faceVertex(words[i], n); !r) return r;
     } else if (key == "mtllib") {
-      for (size_t i = 1; i < words.size(); ++i) {
-        fs::path p = fs::path(baseDir_) / std::string(words[i]);
-        std::error_code ec;
-        if (!fs::is_regular_file(p, ec))
-          return makeError("{}:{}: material library '{}' not found (looked for {})", name_, n,
-                           printable(words[i]), printable(p.string()));
-      }
+      for (size_t i = 1; i < words.size(); ++i)
+        if (!findReferencedFile(baseDir_, std::string(words[i])))
+          warnings_.push_back(fmt::format(
+              "{}:{}: material library '{}' not found (looked in {}); its materials are drawn "
+              "in the base material",
+              name_, n, printable(words[i]), printable(baseDir_.empty() ? "." : baseDir_)));
     }
     return {};
   }
@@ -127,6 +129,7 @@ class PreScan {
 
   const std::string& name_;
   const std::string& baseDir_;
+  std::vector<std::string>& warnings_;
   long positions_ = 0, uvs_ = 0, normals_ = 0;
 };
 
@@ -182,8 +185,30 @@ bool indexInRange(const tinyobj::index_t& i, const tinyobj::attrib_t& a) {
          ok(i.texcoord_index, a.texcoords.size() / 2, true);
 }
 
+// A material's map (`key`: map_Kd, norm) named `written`: found as findReferencedFile finds it
+// and loaded, else empty with a warning — the material keeps its color.
+Image8 loadMap(const std::string& material, const char* key, const std::string& written,
+               const std::string& baseDir, std::string& path, std::vector<std::string>& warnings) {
+  auto found = findReferencedFile(baseDir, written);
+  if (!found) {
+    warnings.push_back(fmt::format(
+        "material '{}': {} '{}' not found (looked in {}); drawn without it", printable(material),
+        key, printable(written), printable(baseDir.empty() ? "." : baseDir)));
+    return {};
+  }
+  auto image = loadImage8(*found);
+  if (!image) {
+    warnings.push_back(fmt::format("material '{}': {}: {}; drawn without it", printable(material),
+                                   key, image.error().message));
+    return {};
+  }
+  path = *found;
+  return std::move(*image);
+}
+
 Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::material_t>& in,
-                                                  const std::string& baseDir) {
+                                                  const std::string& baseDir,
+                                                  std::vector<std::string>& warnings) {
   std::vector<ObjMaterial> out;
   for (const tinyobj::material_t& m : in) {
     ObjMaterial mat{.name = m.name, .diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2]}};
@@ -195,24 +220,51 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
       mat.specular = ks;
       mat.shininess = std::max(m.shininess, 1.0f);
     }
-    if (!m.diffuse_texname.empty()) {
-      mat.texturePath = (fs::path(baseDir) / m.diffuse_texname).string();
-      auto image = loadImage8(mat.texturePath);
-      if (!image)
-        return makeError("material '{}': map_Kd: {}", printable(m.name), image.error().message);
-      mat.texture = std::move(*image);
-    }
-    if (!m.normal_texname.empty()) {
-      mat.normalMapPath = (fs::path(baseDir) / m.normal_texname).string();
-      auto image = loadImage8(mat.normalMapPath);
-      if (!image)
-        return makeError("material '{}': norm: {}", printable(m.name), image.error().message);
-      mat.normalMap = std::move(*image);
-    }
+    if (!m.diffuse_texname.empty())
+      mat.texture =
+          loadMap(m.name, "map_Kd", m.diffuse_texname, baseDir, mat.texturePath, warnings);
+    if (!m.normal_texname.empty())
+      mat.normalMap =
+          loadMap(m.name, "norm", m.normal_texname, baseDir, mat.normalMapPath, warnings);
     out.push_back(std::move(mat));
   }
   return out;
 }
+
+// tinyobjloader reads '\\' in an mtllib line as an escape ("\\ " is a space in a name), so a
+// Windows path's separators would vanish: they become '/' first.
+std::string forwardSlashesInMtllib(std::string_view text) {
+  std::string out(text);
+  for (size_t line = 0; line < out.size();) {
+    size_t end = out.find_first_of("\r\n", line);
+    if (end == std::string::npos) end = out.size();
+    size_t start = out.find_first_not_of(" \t", line);
+    if (start < end && out.compare(start, 7, "mtllib ") == 0)
+      for (size_t i = start; i + 1 < end; ++i)
+        if (out[i] == '\\' && out[i + 1] != ' ') out[i] = '/';
+    line = end + 1;
+  }
+  return out;
+}
+
+// Material libraries found as findReferencedFile finds them (a path from another machine too); one
+// that is not found is left to the pre-scan's warning.
+class LibraryReader : public tinyobj::MaterialReader {
+ public:
+  explicit LibraryReader(std::string dir) : dir_(std::move(dir)) {}
+  bool operator()(const std::string& id, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+    auto path = findReferencedFile(dir_, id);
+    if (!path) return false;
+    std::ifstream in(*path);
+    if (!in) return false;
+    tinyobj::LoadMtl(names, materials, &in, warn, err);
+    return true;
+  }
+
+ private:
+  std::string dir_;
+};
 
 // One part per material used by the shape; degenerate faces are counted, not kept.
 Result<void> addShapeParts(const tinyobj::shape_t& shape, const tinyobj::attrib_t& attrib,
@@ -265,14 +317,15 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
                           const std::string& baseDir) {
   auto text = checkText(rawText, name);
   if (!text) return text.error();
-  if (auto r = PreScan(name, baseDir).run(*text); !r) return r.error();
+  ObjModel model;
+  if (auto r = PreScan(name, baseDir, model.warnings).run(*text); !r) return r.error();
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream stream{std::string(*text)};
-  tinyobj::MaterialFileReader reader(baseDir.empty() ? std::string("./") : baseDir + "/");
+  std::istringstream stream{forwardSlashesInMtllib(*text)};
+  LibraryReader reader(baseDir);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true)) {
     size_t start = err.find_first_not_of(" \r\n"), end = err.find_first_of("\r\n", start);
     std::string first = start == std::string::npos ? "" : err.substr(start, end - start);
@@ -280,13 +333,18 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
                      first.empty() ? std::string("cannot parse OBJ") : printable(first));
   }
 
-  ObjModel model;
-  auto mats = convertMaterials(materials, baseDir);
+  std::vector<std::string> materialWarnings;
+  auto mats = convertMaterials(materials, baseDir, materialWarnings);
   if (!mats) return makeError("{}: {}", name, mats.error().message);
   model.materials = std::move(*mats);
+  for (const std::string& w : materialWarnings) model.warnings.push_back(name + ": " + w);
+  // tinyobjloader's own, once each; a missing library was named by the pre-scan.
   std::istringstream warnings(warn);
+  std::set<std::string> seen;
   for (std::string line; std::getline(warnings, line);)
-    if (!line.empty()) model.warnings.push_back(fmt::format("{}: {}", name, line));
+    if (!line.empty() && !line.starts_with("Failed to load material file") &&
+        seen.insert(line).second)
+      model.warnings.push_back(fmt::format("{}: {}", name, printable(line)));
 
   size_t degenerate = 0, linesOrPoints = 0;
   for (const tinyobj::shape_t& shape : shapes) {

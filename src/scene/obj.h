@@ -39,8 +39,10 @@ struct ObjModel {
 
 // Fails with "file:line: what, expected what" on: an index past the end, before the start or
 // overflowing int; a nan/inf/overflowing number; no faces at all (only points or lines, or an
-// empty file); UTF-16 or binary input; a missing .mtl or texture. Normals are generated when
-// missing; v is flipped so that v = 0 is the top row of an image, as everywhere in shadelab.
+// empty file); UTF-16 or binary input. A missing or unreadable .mtl or texture is a warning (the
+// materials keep their colors); files are looked for as findReferencedFile does, so paths with
+// '\' or from another machine are found next to the model. Normals are generated when missing;
+// v is flipped so that v = 0 is the top row of an image, as everywhere in shadelab.
 Result<ObjModel> loadObj(const std::string& path);
 Result<ObjModel> parseObj(const std::string& text, const std::string& name,
                           const std::string& baseDir);

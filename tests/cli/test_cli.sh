@@ -34,7 +34,7 @@ expect_success() {
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 
 # Help on every command.
-for cmd in "" "list" "render" "view" "export"; do
+for cmd in "" "list" "render" "view" "export" "info"; do
   # shellcheck disable=SC2086
   if "$bin" $cmd --help >"$tmp/out" 2>&1 && grep -q "Usage" "$tmp/out"; then ok; else bad "--help for '$cmd'"; fi
 done
@@ -235,6 +235,26 @@ expect_error "scene file Param out of range" "bands" render "$ex/toon.json" -o "
 (cd "$tmp" && "$bin" new-shader starter >"$tmp/out" 2>"$tmp/err") && ok || bad "new-shader: $(cat "$tmp/err")"
 expect_success "the starter renders" render "$tmp/starter.json" -o "$tmp/starter.png" --size 64x36
 expect_error "new-shader keeps what exists" "exists" new-shader "$tmp/starter"
+
+# A model with a missing material library renders, with one warning naming it.
+if "$bin" render diffuse -o "$tmp/nomtl.png" --size 64x36 --set "mesh=$root/tests/data/obj/missing-mtl.obj" 2>"$tmp/err" >/dev/null &&
+  grep -qF "material library 'does-not-exist.mtl' not found" "$tmp/err" && [ "$(wc -l <"$tmp/err")" -eq 1 ] && is_png "$tmp/nomtl.png"; then
+  ok
+else
+  bad "missing .mtl: $(cat "$tmp/err")"
+fi
+
+# info: what a model holds, without rendering; its warnings listed; a bad file is one line.
+if "$bin" info "$root/tests/data/gltf/box.gltf" >"$tmp/out" 2>"$tmp/err" &&
+  grep -qF "1 (12 triangles, 24 vertices)" "$tmp/out" && grep -qF "image 1 (normals.png)" "$tmp/out" &&
+  grep -qF "warnings    0" "$tmp/out"; then ok; else bad "info box.gltf: $(cat "$tmp/out" "$tmp/err")"; fi
+if "$bin" info "$root/tests/data/obj/missing-mtl.obj" >"$tmp/out" 2>"$tmp/err" &&
+  grep -qF "warnings    1" "$tmp/out" && grep -qF "does-not-exist.mtl' not found" "$tmp/out"; then
+  ok
+else
+  bad "info missing-mtl.obj: $(cat "$tmp/out" "$tmp/err")"
+fi
+expect_error "info on a bad model" "index-past-end.obj:4: vertex index 4 is past the end" info "$root/tests/data/obj/index-past-end.obj"
 
 # export: a built-in scene as a file that renders the same bytes; bad input is one line, no file.
 mkdir -p "$tmp/exported"

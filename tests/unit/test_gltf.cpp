@@ -1,12 +1,15 @@
 // glTF import: good files keep hierarchy, meshes and materials; each bad file is one clear line.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
+#include "base/file.h"
 #include "base/image_io.h"
 #include "gltf_builder.h"
 #include "scene/gltf.h"
@@ -179,6 +182,80 @@ TEST(Gltf, MetallicRoughnessRule) {
   EXPECT_EQ(phongFromMetallicRoughness(glm::vec3(1.0f), 0.0f, 1.0f, true).shininess, 1.0f);
 }
 
+// What people's files have: a texture that is missing, one that does not decode, a uri written
+// with '\\' or on another machine. The model loads, with one warning per image; the material
+// keeps its factors.
+TEST(GltfTolerant, MissingAndForeignImagesAreWarnings) {
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts quad = texturedQuad();
+  auto load = [&](const std::function<void(std::string&)>& edit) {
+    test::GltfFile f = buildGltf(quad);
+    edit(f.json);
+    return loadGltf(test::writeGltf(dir.path(), "quad", f));
+  };
+  auto gone = load([](std::string& j) { replaceOnce(j, "normals.png", "gone.png"); });
+  ASSERT_TRUE(gone) << gone.error().message;
+  ASSERT_EQ(gone->warnings.size(), 1u) << gone->warnings.back();
+  EXPECT_NE(gone->warnings[0].find("image 1 ('gone.png') has no data"), std::string::npos)
+      << gone->warnings[0];
+  EXPECT_EQ(gone->materials[0].normalImage, -1);
+  EXPECT_EQ(gone->materials[0].baseColorImage, 0);
+  EXPECT_FLOAT_EQ(gone->materials[0].normalScale, 0.7f);
+
+  ASSERT_TRUE(writeFileAtomic(dir.path("junk.png"), std::string("not an image")));
+  auto junk = load([](std::string& j) { replaceOnce(j, "color.png", "junk.png"); });
+  ASSERT_TRUE(junk) << junk.error().message;
+  ASSERT_EQ(junk->warnings.size(), 1u);
+  EXPECT_NE(junk->warnings[0].find("junk.png"), std::string::npos) << junk->warnings[0];
+  EXPECT_EQ(junk->materials[0].baseColorImage, -1);
+  EXPECT_EQ(junk->materials[0].baseColor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
+
+  for (const char* uri : {"C:\\\\art\\\\color.png", "/home/else/where/color.png"}) {
+    auto foreign =
+        load([&](std::string& j) { replaceOnce(j, "\"color.png\"", fmt::format("\"{}\"", uri)); });
+    ASSERT_TRUE(foreign) << foreign.error().message;
+    EXPECT_TRUE(foreign->warnings.empty()) << uri << ": " << foreign->warnings.front();
+    ASSERT_EQ(foreign->materials[0].baseColorImage, 0) << uri;
+    EXPECT_EQ(foreign->images[0].pixels[0], 10) << uri;
+  }
+}
+
+// Strips and fans come out as the triangle list the spec defines (3.7.2.1), wound as their
+// triangle-list twin; points and lines are still skipped with a warning.
+TEST(GltfTolerant, StripsAndFansBecomeTheirTriangleLists) {
+  test::TempDir dir;
+  GltfParts quad{.mesh = createPlane({.halfSize = 1.0f})};  // 4 vertices, 2 triangles
+  quad.mesh.normals.clear();                                // made from the winding on load
+  auto list = loadGltf(test::writeGltf(dir.path(), "list", buildGltf(quad)));
+  ASSERT_TRUE(list) << list.error().message;
+  const std::vector<uint32_t> listed = list->meshes[0].indices;
+  ASSERT_EQ(listed.size(), 6u);
+  // The same two triangles as a strip (a, c, b, d: triangles a-c-b and, swapped, b-c-d) and as a
+  // fan around a (a, c, d, b).
+  uint32_t a = listed[0], c = listed[1], b = listed[2], d = listed[5];
+  ASSERT_EQ(std::vector<uint32_t>({b, c, d}),
+            std::vector<uint32_t>(listed.begin() + 3, listed.end()));
+  auto withMode = [&](const char* name, std::vector<uint32_t> indices, int mode) {
+    GltfParts p = quad;
+    p.mesh.indices = std::move(indices);
+    test::GltfFile f = buildGltf(p);
+    replaceOnce(f.json, "\"indices\":", fmt::format("\"mode\": {}, \"indices\":", mode));
+    return loadGltf(test::writeGltf(dir.path(), name, f));
+  };
+  auto strip = withMode("strip", {a, c, b, d}, 5);
+  ASSERT_TRUE(strip) << strip.error().message;
+  EXPECT_EQ(strip->meshes[0].indices, std::vector<uint32_t>({a, c, b, c, d, b}));
+  auto fan = withMode("fan", {b, a, c, d}, 6);
+  ASSERT_TRUE(fan) << fan.error().message;
+  EXPECT_EQ(fan->meshes[0].indices, std::vector<uint32_t>({a, c, b, c, d, b}));
+  // Every triangle faces the way its list twin's does: the same normals, made from the winding.
+  EXPECT_EQ(strip->meshes[0].normals, list->meshes[0].normals);
+  EXPECT_EQ(fan->meshes[0].normals, list->meshes[0].normals);
+  auto lines = withMode("lines", {a, b, c, d}, 1);
+  EXPECT_FALSE(lines) << "a file of lines alone has no triangles";
+}
+
 TEST(Gltf, BadFilesAreOneClearLine) {
   test::TempDir dir;
   writeImages(dir);
@@ -259,7 +336,12 @@ TEST(Gltf, BadFilesAreOneClearLine) {
       quad, [](std::string& j) { replaceOnce(j, "{\"source\": 1}", "{\"source\": 8}"); },
       "texture 1 uses image 8");
   expectError(
-      quad, [](std::string& j) { replaceOnce(j, "normals.png", "gone.png"); }, "gone.png");
+      quad,
+      [](std::string& j) {
+        replaceOnce(j, "\"asset\"",
+                    "\"extensionsRequired\": [\"KHR_draco_mesh_compression\"], \"asset\"");
+      },
+      "requires KHR_draco_mesh_compression, which shadelab does not decode");
   expectError(
       quad, [](std::string& j) { replaceOnce(j, "\"material\": 0", "\"material\": 4"); },
       "material 4 does not exist");

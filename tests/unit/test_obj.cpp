@@ -1,6 +1,9 @@
 // OBJ import: good files keep shapes, materials and textures; each bad input is one clear error.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "base/image_io.h"
 #include "scene/obj.h"
 #include "test_support.h"
 #include "unit/mesh_checks.h"
@@ -103,28 +106,88 @@ TEST(ObjBadInput, CommentsOnly) {
 TEST(ObjBadInput, Utf16File) {
   expectError("utf16.obj", "UTF-16");
 }
-TEST(ObjBadInput, MissingMtl) {
-  expectError("missing-mtl.obj", "material library 'does-not-exist.mtl' not found");
-}
 TEST(ObjBadInput, MissingFile) {
   expectError("no-such-file.obj", "cannot open");
 }
 
-TEST(ObjBadInput, MissingTextureNamesTheMaterial) {
-  test::TempDir dir;
-  std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
-  auto write = [&](const std::string& name, const std::string& text) {
+bool hasWarning(const ObjModel& m, const std::string& fragment) {
+  for (const std::string& w : m.warnings)
+    if (w.find(fragment) != std::string::npos && w.find('\n') == std::string::npos) return true;
+  return false;
+}
+
+// A missing library: one warning naming it and the line, and the faces drawn in the base material.
+TEST(ObjTolerant, MissingMtlIsAWarning) {
+  auto model = loadObj(test::dataPath("obj/missing-mtl.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(
+      hasWarning(*model, "missing-mtl.obj:1: material library 'does-not-exist.mtl' not found"));
+  EXPECT_EQ(model->warnings.size(), 1u) << model->warnings.back();
+  ASSERT_EQ(model->parts.size(), 1u);
+  EXPECT_EQ(model->parts[0].material, -1);
+}
+
+class ObjFiles : public ::testing::Test {
+ protected:
+  void write(const std::string& name, const std::string& text) {
+    std::filesystem::create_directories(std::filesystem::path(dir.path(name)).parent_path());
     FILE* f = std::fopen(dir.path(name).c_str(), "w");
     std::fputs(text.c_str(), f);
     std::fclose(f);
-  };
-  write("t.obj", obj);
-  write("m.mtl", "newmtl a\nmap_Kd gone.png\n");
-  auto model = loadObj(dir.path("t.obj"));
-  ASSERT_FALSE(model);
-  EXPECT_NE(model.error().message.find("material 'a': map_Kd"), std::string::npos)
-      << model.error().message;
-  EXPECT_NE(model.error().message.find("gone.png"), std::string::npos) << model.error().message;
+  }
+  Result<ObjModel> load(const std::string& mtl) {
+    write("t.obj",
+          "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+          "usemtl a\nf 1/1 2/2 3/3\n");
+    write("m.mtl", mtl);
+    return loadObj(dir.path("t.obj"));
+  }
+  test::TempDir dir;
+};
+
+TEST_F(ObjFiles, MissingTextureIsAWarningAndTheColorStays) {
+  auto model = load("newmtl a\nKd 0.5 0.25 0.125\nmap_Kd gone.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(hasWarning(*model, "material 'a': map_Kd 'gone.png' not found"));
+  ASSERT_EQ(model->materials.size(), 1u);
+  EXPECT_TRUE(model->materials[0].texture.empty());
+  EXPECT_EQ(model->materials[0].diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
+}
+
+TEST_F(ObjFiles, UnreadableTextureIsAWarning) {
+  write("bad.png", "not a png at all");
+  auto model = load("newmtl a\nmap_Kd bad.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(hasWarning(*model, "material 'a': map_Kd:"));
+  EXPECT_TRUE(model->materials[0].texture.empty());
+}
+
+// Written on Windows or another machine: found next to the model, silently (it is the file).
+TEST_F(ObjFiles, BackslashAndForeignAbsolutePathsAreFoundNextToTheModel) {
+  write("tex/readme.txt", "");
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 90), dir.path("tex/wood.png")));
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 160), dir.path("norm.png")));
+  auto model = load("newmtl a\nmap_Kd tex\\wood.png\nnorm C:\\Users\\x\\norm.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
+  EXPECT_EQ(model->materials[0].texture, Image8::create(2, 2, 3, 90));
+  EXPECT_EQ(model->materials[0].normalMap, Image8::create(2, 2, 3, 160));
+  auto absolute = load("newmtl a\nmap_Kd /home/someone/else/wood.png\n");
+  EXPECT_TRUE(hasWarning(*absolute, "not found")) << "wood.png is in tex/, not next to the model";
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 33), dir.path("wood.png")));
+  auto beside = load("newmtl a\nmap_Kd /home/someone/else/wood.png\n");
+  ASSERT_TRUE(beside);
+  EXPECT_EQ(beside->materials[0].texture, Image8::create(2, 2, 3, 33));
+}
+
+TEST_F(ObjFiles, MtllibWithBackslashesIsFound) {
+  write("sub/m2.mtl", "newmtl a\nKd 0.1 0.2 0.3\n");
+  write("t2.obj", "mtllib sub\\m2.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n");
+  auto model = loadObj(dir.path("t2.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
+  ASSERT_EQ(model->materials.size(), 1u);
+  EXPECT_EQ(model->materials[0].diffuse, glm::vec3(0.1f, 0.2f, 0.3f));
 }
 
 }  // namespace
