@@ -134,6 +134,7 @@ struct Uniforms {
     glUseProgram(p);
     glUniform1i(glGetUniformLocation(p, "pixels"), 0);
     glUniform1i(glGetUniformLocation(p, "normalMap"), 3);
+    glUniform1i(glGetUniformLocation(p, "emissiveMap"), 5);
     glUseProgram(0);
   }
 };
@@ -298,8 +299,11 @@ void RawReference::State::frame() {
     bool mapped = m.normalMap >= 0;
     glActiveTexture(GL_TEXTURE3);
     glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_2D, m.emissiveMap >= 0 ? textures[size_t(m.emissiveMap)] : white);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glVertexAttrib4f(4, 1.0f, 1.0f, 1.0f, 1.0f);  // vertex colors: the built-in scenes have none
     glBindVertexArray(d.mesh.vao);
     glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
   }

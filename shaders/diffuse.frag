@@ -1,6 +1,7 @@
 #version 330 core
 // Diffuse: slide 27, as it is meant — a world-space point light with 1/d^2 attenuation.
 #include "common/blocks.glsl"
+#include "common/surface.glsl"
 
 // Slide 27's names for the one light it uses: the first light of the lights block.
 #define lightPos lights[0].position  // light position in world space
@@ -20,7 +21,7 @@ void main() {
   L = normalize(L);
   // Interpolation shortens normals; a back face (the teapot is open) is lit from its own side.
   vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
-  vec3 color = texture(pixels, uv).rgb * materialColor;
+  vec3 color = texture(pixels, uv).rgb * materialColor * vertexColor.rgb;
   float attenuation = 1.0 / (dist * dist);
-  outputColor = vec4(color * max(0.0, dot(L, N)) * attenuation * lightColor, 1.0);
+  outputColor = vec4(color * max(0.0, dot(L, N)) * attenuation * lightColor + emission(uv), 1.0);
 }

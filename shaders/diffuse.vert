@@ -5,6 +5,7 @@
 layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUV;
+layout(location = 4) in vec4 vColor;  // a model's vertex color; (1, 1, 1, 1) where it has none
 
 uniform mat4 transform;      // full transform: model space to screen space
 uniform mat4 toWorld;        // model space to world space
@@ -13,6 +14,7 @@ uniform mat3 normalToWorld;  // inverse transpose of toWorld: right under non-un
 out vec4 worldPos;
 out vec4 normal;
 out vec2 uv;
+out vec4 vertexColor;
 
 void main() {
   gl_Position = transform * vec4(vPosition, 1.0);
@@ -20,5 +22,6 @@ void main() {
   // Slide 25 writes toWorld * vec4(vNormal, 0), which holds for rotation and uniform scale only.
   normal = vec4(normalToWorld * vNormal, 0.0);
   uv = vUV;
+  vertexColor = vColor;
   gl_ClipDistance[0] = dot(clipPlane, worldPos);
 }

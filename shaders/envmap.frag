@@ -5,6 +5,7 @@
 // surface (one interface, as for a thin shell: the ray does not exit again).
 #include "common/lights.glsl"
 #include "common/reflectance.glsl"
+#include "common/surface.glsl"
 
 in vec2 uv;
 in vec4 normal;
@@ -32,7 +33,7 @@ void main() {
   vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
   vec3 V = normalize(cameraPos - worldPos.xyz);  // toward the eye
   vec3 R = reflect(-V, N);
-  vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor);
+  vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor * vertexColor.rgb);
   if (transmission > 0.0) surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
-  outputColor = vec4(mix(surface, glossySky(R), reflectance(N, V)), 1.0);
+  outputColor = vec4(mix(surface, glossySky(R), reflectance(N, V)) + emission(uv), 1.0);
 }

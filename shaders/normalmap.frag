@@ -3,6 +3,7 @@
 // taken to world space by the interpolated frame: N' = x T + y B + z N (slide 50), Phong-lit.
 #include "common/color.glsl"
 #include "common/lights.glsl"
+#include "common/surface.glsl"
 
 in vec2 uv;
 in vec4 normal;
@@ -47,6 +48,6 @@ void main() {
     return;
   }
   vec3 V = normalize(cameraPos - worldPos.xyz);
-  vec3 albedo = texture(pixels, uv).rgb * materialColor;
-  outputColor = vec4(phong(worldPos.xyz, mapped, V, albedo), 1.0);
+  vec3 albedo = texture(pixels, uv).rgb * materialColor * vertexColor.rgb;
+  outputColor = vec4(phong(worldPos.xyz, mapped, V, albedo) + emission(uv), 1.0);
 }

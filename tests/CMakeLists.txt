@@ -38,6 +38,7 @@ add_executable(gl_tests
   gl/test_gl_envmap.cpp
   gl/test_gl_fur.cpp
   gl/test_gl_gltf.cpp
+  gl/test_gl_model_materials.cpp
   gl/test_gl_mirror.cpp
   gl/test_gl_normalmap.cpp
   gl/test_gl_phong.cpp

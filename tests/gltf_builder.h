@@ -2,6 +2,7 @@
 // parts (materials, nodes, scenes...) given as text so a test can break any of them.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -22,7 +23,13 @@ struct GltfParts {
   std::string textures = "[]", images = "[]";
   std::string nodes = R"([{"mesh": 0}])";
   std::string scenes = R"([{"nodes": [0]}])";
-  int material = 0;  // the primitive's; -1 for none
+  int material = 0;               // the primitive's; -1 for none
+  std::vector<glm::vec4> colors;  // COLOR_0 (VEC4 float) when present
+  std::vector<glm::vec2> uvs1;    // TEXCOORD_1 when present
+  // KHR_mesh_quantization: positions as SHORT integers (the mesh's must be whole numbers),
+  // normals as normalized BYTE (padded to 4 bytes), UVs as normalized UNSIGNED_SHORT.
+  bool quantized = false;
+  std::string extensionsUsed = "[]", extensionsRequired = "[]";
 };
 
 struct GltfFile {
@@ -35,14 +42,15 @@ inline GltfFile buildGltf(const GltfParts& p) {
   std::string views, accessors, attributes;
   int index = 0;
   auto add = [&](const void* data, size_t bytes, size_t count, const char* type, int component,
-                 const std::string& extra, int target) {
+                 const std::string& extra, int target, size_t stride = 0) {
     size_t offset = f.bin.size();
     const auto* b = static_cast<const uint8_t*>(data);
     f.bin.insert(f.bin.end(), b, b + bytes);
     while (f.bin.size() % 4) f.bin.push_back(0);
+    std::string byteStride = stride ? fmt::format(", \"byteStride\": {}", stride) : "";
     views +=
-        fmt::format("{}{{\"buffer\": 0, \"byteOffset\": {}, \"byteLength\": {}, \"target\": {}}}",
-                    index ? ", " : "", offset, bytes, target);
+        fmt::format("{}{{\"buffer\": 0, \"byteOffset\": {}, \"byteLength\": {}, \"target\": {}{}}}",
+                    index ? ", " : "", offset, bytes, target, byteStride);
     accessors += fmt::format(
         "{}{{\"bufferView\": {}, \"componentType\": {}, \"count\": {}, \"type\": \"{}\"{}}}",
         index ? ", " : "", index, component, count, type, extra);
@@ -51,17 +59,48 @@ inline GltfFile buildGltf(const GltfParts& p) {
   const Mesh& m = p.mesh;
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
-  int pos = add(m.positions.data(), m.positions.size() * 12, m.positions.size(), "VEC3", 5126,
-                fmt::format(", \"min\": [{}, {}, {}], \"max\": [{}, {}, {}]", lo.x, lo.y, lo.z,
-                            hi.x, hi.y, hi.z),
-                34962);
-  attributes = fmt::format("\"POSITION\": {}", pos);
-  if (!m.normals.empty())
-    attributes += fmt::format(", \"NORMAL\": {}", add(m.normals.data(), m.normals.size() * 12,
-                                                      m.normals.size(), "VEC3", 5126, "", 34962));
-  if (!m.uvs.empty())
-    attributes += fmt::format(", \"TEXCOORD_0\": {}", add(m.uvs.data(), m.uvs.size() * 8,
-                                                          m.uvs.size(), "VEC2", 5126, "", 34962));
+  std::string bounds = fmt::format(", \"min\": [{}, {}, {}], \"max\": [{}, {}, {}]", lo.x, lo.y,
+                                   lo.z, hi.x, hi.y, hi.z);
+  if (p.quantized) {
+    std::vector<int16_t> q;  // 4 shorts a vertex: 8-byte aligned elements
+    for (const glm::vec3& v : m.positions)
+      q.insert(q.end(), {int16_t(v.x), int16_t(v.y), int16_t(v.z), 0});
+    attributes = fmt::format("\"POSITION\": {}", add(q.data(), q.size() * 2, m.positions.size(),
+                                                     "VEC3", 5122, bounds, 34962, 8));
+    if (!m.normals.empty()) {
+      std::vector<int8_t> n;
+      for (const glm::vec3& v : m.normals)
+        n.insert(n.end(), {int8_t(std::lround(v.x * 127)), int8_t(std::lround(v.y * 127)),
+                           int8_t(std::lround(v.z * 127)), 0});
+      attributes +=
+          fmt::format(", \"NORMAL\": {}", add(n.data(), n.size(), m.normals.size(), "VEC3", 5120,
+                                              ", \"normalized\": true", 34962, 4));
+    }
+    if (!m.uvs.empty()) {
+      std::vector<uint16_t> t;
+      for (const glm::vec2& v : m.uvs)
+        t.insert(t.end(), {uint16_t(std::lround(v.x * 65535)), uint16_t(std::lround(v.y * 65535))});
+      attributes += fmt::format(
+          ", \"TEXCOORD_0\": {}",
+          add(t.data(), t.size() * 2, m.uvs.size(), "VEC2", 5123, ", \"normalized\": true", 34962));
+    }
+  } else {
+    int pos = add(m.positions.data(), m.positions.size() * 12, m.positions.size(), "VEC3", 5126,
+                  bounds, 34962);
+    attributes = fmt::format("\"POSITION\": {}", pos);
+    if (!m.normals.empty())
+      attributes += fmt::format(", \"NORMAL\": {}", add(m.normals.data(), m.normals.size() * 12,
+                                                        m.normals.size(), "VEC3", 5126, "", 34962));
+    if (!m.uvs.empty())
+      attributes += fmt::format(", \"TEXCOORD_0\": {}", add(m.uvs.data(), m.uvs.size() * 8,
+                                                            m.uvs.size(), "VEC2", 5126, "", 34962));
+  }
+  if (!p.uvs1.empty())
+    attributes += fmt::format(", \"TEXCOORD_1\": {}", add(p.uvs1.data(), p.uvs1.size() * 8,
+                                                          p.uvs1.size(), "VEC2", 5126, "", 34962));
+  if (!p.colors.empty())
+    attributes += fmt::format(", \"COLOR_0\": {}", add(p.colors.data(), p.colors.size() * 16,
+                                                       p.colors.size(), "VEC4", 5126, "", 34962));
   if (p.tangents && !m.tangents.empty())
     attributes += fmt::format(", \"TANGENT\": {}", add(m.tangents.data(), m.tangents.size() * 16,
                                                        m.tangents.size(), "VEC4", 5126, "", 34962));
@@ -74,14 +113,15 @@ inline GltfFile buildGltf(const GltfParts& p) {
   std::string uri = p.bufferUri.empty() ? "" : fmt::format(", \"uri\": \"{}\"", p.bufferUri);
   std::string material = p.material >= 0 ? fmt::format(", \"material\": {}", p.material) : "";
   f.json = fmt::format(
-      R"({{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": {}, "nodes": {},
+      R"({{"asset": {{"version": "2.0"}}, "extensionsUsed": {}, "extensionsRequired": {},
+"scene": 0, "scenes": {}, "nodes": {},
 "meshes": [{{"primitives": [{{"attributes": {{{}}}{}{}}}]}}],
 "materials": {}, "textures": {}, "images": {},
 "buffers": [{{"byteLength": {}{}}}],
 "bufferViews": [{}],
 "accessors": [{}]}})",
-      p.scenes, p.nodes, attributes, indices, material, p.materials, p.textures, p.images,
-      f.bin.size(), uri, views, accessors);
+      p.extensionsUsed, p.extensionsRequired, p.scenes, p.nodes, attributes, indices, material,
+      p.materials, p.textures, p.images, f.bin.size(), uri, views, accessors);
   return f;
 }
 

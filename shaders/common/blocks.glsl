@@ -51,4 +51,6 @@ layout(std140) uniform MaterialBlock {  // binding 2: the drawn node's material
   int lagShells;          // fur: shell i takes the pose i / lagShells steps ago
   float strandScale;      // fur: strand texture repeats per UV unit
   float rootShade;        // fur: brightness at the roots
+  vec3 emissiveColor;     // light given off (diffuse, phong, normalmap, envmap); times the map
+  int hasEmissiveMap;     // 1: emissiveMap is bound
 };

@@ -133,6 +133,8 @@ Result<OrderedJson> Exporter::material(const Material& m) {
   if (m.normalDecode != d.normalDecode) out["normal_decode"] = "slide47";
   if (m.normalGreenDown != d.normalGreenDown) out["normal_green"] = "directx";
   num("normal_strength", m.normalStrength, d.normalStrength);
+  vec("emissive", m.emissive, d.emissive);
+  if (auto r = tex("emissive_map", m.emissiveMap); !r) return r.error();
   if (m.technique == Technique::Fur) {
     const Fur& f = m.fur;
     OrderedJson fur;

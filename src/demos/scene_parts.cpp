@@ -167,10 +167,12 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
 
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
                           const Names& names, const Params& params) {
-  if (auto r = v.checkObject({"technique", "color", "texture", "specular", "shininess",
-                              "reflectivity", "fresnel", "glossiness", "transmission", "ior",
-                              "normal_map", "normal_decode", "normal_green", "normal_strength",
-                              "fur", "vertex", "fragment", "trace_as", "uniforms"});
+  if (auto r = v.checkObject(
+          {"technique",    "color",         "texture",      "specular",        "shininess",
+           "reflectivity", "fresnel",       "glossiness",   "transmission",    "ior",
+           "normal_map",   "normal_decode", "normal_green", "normal_strength", "emissive",
+           "emissive_map", "fur",           "vertex",       "fragment",        "trace_as",
+           "uniforms"});
       !r)
     return r.error();
   Material m;
@@ -187,9 +189,11 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
         field(v, "reflectivity", m.reflectivity, 0.0f, 1.0f), field(v, "fresnel", m.fresnel),
         field(v, "glossiness", m.glossiness, 0.0f, 100000.0f),
         field(v, "transmission", m.transmission, 0.0f, 1.0f), field(v, "ior", m.ior, 1.0f, 4.0f),
-        field(v, "normal_strength", m.normalStrength, 0.0f, 100.0f)})
+        field(v, "normal_strength", m.normalStrength, 0.0f, 100.0f),
+        field(v, "emissive", m.emissive, 0.0f, 1000.0f)})
     if (!r) return r.error();
-  for (auto [key, slot] : {std::pair{"texture", &m.texture}, std::pair{"normal_map", &m.normalMap}})
+  for (auto [key, slot] : {std::pair{"texture", &m.texture}, std::pair{"normal_map", &m.normalMap},
+                           std::pair{"emissive_map", &m.emissiveMap}})
     if (v.has(key)) {
       auto t = lookup(names.textures, v.at(key), "texture");
       if (!t) return t.error();

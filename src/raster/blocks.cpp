@@ -48,7 +48,9 @@ const std::vector<BlockLayout>& blockLayouts() {
           SHADELAB_MEMBER(MaterialBlock, shellCount),
           SHADELAB_MEMBER(MaterialBlock, lagShells),
           SHADELAB_MEMBER(MaterialBlock, strandScale),
-          SHADELAB_MEMBER(MaterialBlock, rootShade)}}};
+          SHADELAB_MEMBER(MaterialBlock, rootShade),
+          SHADELAB_MEMBER(MaterialBlock, emissiveColor),
+          SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}}};
     // The light array's members, each element named as GL names them.
     static std::vector<std::string> names;
     names.reserve(3 * kMaxLights);
@@ -90,7 +92,9 @@ MaterialBlock materialBlock(const Material& m, int normalMapChannels) {
           .shellCount = std::max(1, fur.shells),
           .lagShells = std::max(1, fur.lagShells),
           .strandScale = fur.strandScale,
-          .rootShade = fur.rootShade};
+          .rootShade = fur.rootShade,
+          .emissiveColor = m.emissive,
+          .hasEmissiveMap = m.emissiveMap >= 0};
 }
 
 LightsBlock lightsBlock(const std::vector<Light>& exposed, glm::vec3 ambient,

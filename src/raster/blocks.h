@@ -75,6 +75,8 @@ struct MaterialBlock {
   float strandScale = 8.0f;
   float rootShade = 0.35f;
   int32_t pad[2] = {};
+  glm::vec3 emissiveColor{0.0f};
+  int32_t hasEmissiveMap = 0;
 };
 
 // std140: vec3 and vec4 on 16 bytes, mat4 columns on 16, arrays of structs on 16.
@@ -91,7 +93,9 @@ static_assert(offsetof(MaterialBlock, specularColor) == 16 &&
               offsetof(MaterialBlock, furGravity) == 32 &&
               offsetof(MaterialBlock, shellOffset) == 44 &&
               offsetof(MaterialBlock, transmission) == 48 &&
-              offsetof(MaterialBlock, rootShade) == 100 && sizeof(MaterialBlock) == 112);
+              offsetof(MaterialBlock, rootShade) == 100 &&
+              offsetof(MaterialBlock, emissiveColor) == 112 &&
+              offsetof(MaterialBlock, hasEmissiveMap) == 124 && sizeof(MaterialBlock) == 128);
 
 // A member's name and offset, for the test against the linked program.
 struct BlockMember {

@@ -16,19 +16,35 @@ GpuMesh GpuMesh::create(const Mesh& mesh) {
     g.tangents = Buffer::create({.data = bytesOf(mesh.tangents)});
     g.vao.setAttribute(3, g.tangents, 4);
   }
+  if (!mesh.colors.empty()) {
+    g.colors = Buffer::create({.data = bytesOf(mesh.colors)});
+    g.vao.setAttribute(kColorAttribute, g.colors, 4);
+  }
   g.indices = Buffer::create({.target = GL_ELEMENT_ARRAY_BUFFER, .data = bytesOf(mesh.indices)});
   g.vao.setIndices(g.indices);
   g.indexCount = GLsizei(mesh.indices.size());
   return g;
 }
 
+namespace {
+
+// Without a color array, the attribute reads the context's current value, which GL starts at
+// (0, 0, 0, 1): black. Set per draw, as anything may have changed it.
+void whiteWithoutColors(const GpuMesh& mesh) {
+  if (!mesh.colors.id()) glVertexAttrib4f(kColorAttribute, 1.0f, 1.0f, 1.0f, 1.0f);
+}
+
+}  // namespace
+
 void GpuMesh::draw() const {
+  whiteWithoutColors(*this);
   vao.bind();
   glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 
 void GpuMesh::drawInstanced(int instances) const {
+  whiteWithoutColors(*this);
   vao.bind();
   glDrawElementsInstanced(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr, instances);
   glBindVertexArray(0);

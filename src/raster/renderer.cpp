@@ -18,15 +18,18 @@ const Material kDefaultMaterial{};
 // Every program gets the same block bindings and sampler units (one sampler type per unit).
 ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files) {
   auto binding = [](BlockBinding b) { return GLuint(b); };
-  return {
-      .shaderDir = shaderDir,
-      .vertex = files.vertex,
-      .fragment = files.fragment,
-      .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
-                        {"LightsBlock", binding(BlockBinding::Lights)},
-                        {"MaterialBlock", binding(BlockBinding::Material)}},
-      .samplerUnits = {
-          {"pixels", 0}, {"environment", 1}, {"reflection", 2}, {"normalMap", 3}, {"strands", 4}}};
+  return {.shaderDir = shaderDir,
+          .vertex = files.vertex,
+          .fragment = files.fragment,
+          .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
+                            {"LightsBlock", binding(BlockBinding::Lights)},
+                            {"MaterialBlock", binding(BlockBinding::Material)}},
+          .samplerUnits = {{"pixels", 0},
+                           {"environment", 1},
+                           {"reflection", 2},
+                           {"normalMap", 3},
+                           {"strands", 4},
+                           {"emissiveMap", 5}}};
 }
 
 // A custom shader's own uniform, converted to the type the shader declares it with (a scene
@@ -340,6 +343,8 @@ void Renderer::bindMaterial(const Drawable& d) {
   assert(m.texture < int(textures_.size()) && m.normalMap < int(textures_.size()));
   (m.texture >= 0 ? textures_[size_t(m.texture)] : white_).bind(kUnitTexture);
   (m.normalMap >= 0 ? textures_[size_t(m.normalMap)] : white_).bind(kUnitNormalMap);
+  assert(m.emissiveMap < int(textures_.size()));
+  if (m.emissiveMap >= 0) textures_[size_t(m.emissiveMap)].bind(kUnitEmissive);
   if (m.technique == Technique::Fur)
     (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(kUnitStrands);
 }

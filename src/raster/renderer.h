@@ -33,9 +33,12 @@ struct RendererDesc {
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
+// The vertex attribute locations of shaders/common/vertex.glsl.
+inline constexpr GLuint kColorAttribute = 4;
+
 struct GpuMesh {
   VertexArray vao;
-  Buffer positions, normals, uvs, tangents, indices;
+  Buffer positions, normals, uvs, tangents, colors, indices;
   GLsizei indexCount = 0;
   static GpuMesh create(const Mesh& mesh);
   void draw() const;
@@ -99,7 +102,7 @@ class Renderer {
 
   // Texture units every program's samplers use: one sampler type per unit.
   static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
-                       kUnitNormalMap = 3, kUnitStrands = 4;
+                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5;
 
   Result<Program> loadProgram(const ProgramFiles& files) const;
   // Every program, or the first error (then nothing changes).

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -73,6 +74,8 @@ class Converter {
       return fail("scene {} is the default, but there are {} scenes", sceneIndex, m_.scenes.size());
     if (m_.nodes.size() > size_t(limits_.maxNodes))
       return fail("{} nodes, more than the {} allowed", m_.nodes.size(), limits_.maxNodes);
+    quantized_ = std::find(m_.extensionsUsed.begin(), m_.extensionsUsed.end(),
+                           "KHR_mesh_quantization") != m_.extensionsUsed.end();
     out_.imageNames.resize(m_.images.size());
     out_.images.resize(m_.images.size());
     for (size_t i = 0; i < m_.images.size(); ++i)
@@ -137,6 +140,105 @@ class Converter {
     return source;
   }
 
+  // emissiveFactor times KHR_materials_emissive_strength, and the emissive texture.
+  Result<void> emission(const tinygltf::Material& src, const std::string& where,
+                        GltfMaterial& mat) {
+    if (src.emissiveFactor.size() != 3 || !finite(src.emissiveFactor))
+      return fail("{}: emissiveFactor must be 3 finite numbers", where);
+    float strength = 1.0f;
+    if (auto it = src.extensions.find("KHR_materials_emissive_strength");
+        it != src.extensions.end() && it->second.Has("emissiveStrength")) {
+      const tinygltf::Value& s = it->second.Get("emissiveStrength");
+      double d = s.IsNumber() ? s.GetNumberAsDouble() : -1.0;
+      if (!finiteFloat(d) || d < 0.0)
+        return fail(
+            "{}: KHR_materials_emissive_strength: emissiveStrength must be a finite "
+            "number >= 0",
+            where);
+      strength = float(d);
+    }
+    mat.emissive =
+        glm::clamp(glm::vec3(glm::make_vec3(src.emissiveFactor.data())), 0.0f, 1.0f) * strength;
+    auto image = textureImage(src.emissiveTexture.index, where + " emissiveTexture");
+    if (!image) return image.error();
+    mat.emissiveImage = *image;
+    return {};
+  }
+
+  // A textureInfo's UV set and KHR_texture_transform.
+  Result<UvTransform> uvTransform(const tinygltf::ExtensionMap& extensions, int texCoord,
+                                  const std::string& where) {
+    UvTransform uv{.set = texCoord};
+    glm::vec2 offset(0.0f), scale(1.0f);
+    float rotation = 0.0f;
+    if (auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
+      const tinygltf::Value& t = it->second;
+      auto pair = [&](const char* key, glm::vec2& out) -> Result<void> {
+        if (!t.Has(key)) return {};
+        const tinygltf::Value& v = t.Get(key);
+        if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber() ||
+            !finiteFloat(v.Get(0).GetNumberAsDouble()) ||
+            !finiteFloat(v.Get(1).GetNumberAsDouble()))
+          return fail("{}: KHR_texture_transform {} must be 2 finite numbers", where, key);
+        out = {float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble())};
+        return {};
+      };
+      if (auto r = pair("offset", offset); !r) return r.error();
+      if (auto r = pair("scale", scale); !r) return r.error();
+      if (t.Has("rotation")) {
+        const tinygltf::Value& r = t.Get("rotation");
+        if (!r.IsNumber() || !finiteFloat(r.GetNumberAsDouble()))
+          return fail("{}: KHR_texture_transform rotation must be a finite number", where);
+        rotation = float(r.GetNumberAsDouble());
+      }
+      if (t.Has("texCoord")) {
+        const tinygltf::Value& c = t.Get("texCoord");
+        if (!c.IsInt()) return fail("{}: KHR_texture_transform texCoord must be an integer", where);
+        uv.set = c.GetNumberAsInt();
+      }
+    }
+    if (uv.set < 0 || uv.set > kMaxTexCoord)
+      return fail("{}: texCoord {}, expected 0 to {}", where, uv.set, kMaxTexCoord);
+    uv.matrix = textureTransform(offset, rotation, scale);
+    return uv;
+  }
+
+  // The UVs the material's meshes get: those of its first texture (base color, normal,
+  // emissive); a texture that reads others is drawn with them too, with a warning.
+  Result<void> uvChoice(const tinygltf::Material& src, const std::string& where,
+                        GltfMaterial& mat) {
+    const auto& base = src.pbrMetallicRoughness.baseColorTexture;
+    const auto& normal = src.normalTexture;
+    const auto& emissive = src.emissiveTexture;
+    struct Used {
+      const char* what;
+      int index;
+      const tinygltf::ExtensionMap* extensions;
+      int texCoord;
+    };
+    std::optional<UvTransform> chosen;
+    const char* chosenBy = "";
+    for (const Used& u :
+         {Used{"baseColorTexture", base.index, &base.extensions, base.texCoord},
+          Used{"normalTexture", normal.index, &normal.extensions, normal.texCoord},
+          Used{"emissiveTexture", emissive.index, &emissive.extensions, emissive.texCoord}}) {
+      if (u.index < 0) continue;
+      auto uv = uvTransform(*u.extensions, u.texCoord, fmt::format("{} {}", where, u.what));
+      if (!uv) return uv.error();
+      if (!chosen) {
+        chosen = *uv;
+        chosenBy = u.what;
+      } else if (*uv != *chosen) {
+        out_.warnings.push_back(fmt::format(
+            "{}: {} {} reads other UVs (set or KHR_texture_transform) than its {}; drawn "
+            "with the {}'s",
+            name_, where, u.what, chosenBy, chosenBy));
+      }
+    }
+    mat.uv = chosen.value_or(UvTransform{});
+    return {};
+  }
+
   Result<void> material(int index) {
     const tinygltf::Material& src = m_.materials[size_t(index)];
     std::string where = fmt::format("material {}", index);
@@ -158,11 +260,8 @@ class Converter {
     auto normal = textureImage(src.normalTexture.index, where + " normalTexture");
     if (!normal) return normal.error();
     mat.normalImage = *normal;
-    for (auto [texCoord, what] : {std::pair{pbr.baseColorTexture.texCoord, "baseColorTexture"},
-                                  std::pair{src.normalTexture.texCoord, "normalTexture"}})
-      if (texCoord != 0)
-        out_.warnings.push_back(fmt::format("{}: {} {} uses TEXCOORD_{}; TEXCOORD_0 is used", name_,
-                                            where, what, texCoord));
+    if (auto r = emission(src, where, mat); !r) return r.error();
+    if (auto r = uvChoice(src, where, mat); !r) return r.error();
     // The metallic-roughness map: its mean scales the factors (our material has no such map).
     auto mr = textureImage(pbr.metallicRoughnessTexture.index, where + " metallicRoughnessTexture");
     if (!mr) return mr.error();
@@ -184,7 +283,7 @@ class Converter {
 
   // An accessor's elements, checked: type, component type, inside its view and its buffer.
   Result<Elements> accessor(int index, const std::string& what, int type,
-                            std::initializer_list<int> componentTypes) {
+                            const std::vector<int>& componentTypes) {
     if (index < 0 || size_t(index) >= m_.accessors.size())
       return fail("{}: accessor {} does not exist (the file has {})", what, index,
                   m_.accessors.size());
@@ -235,14 +334,17 @@ class Converter {
     return e;
   }
 
+  // `rawIntegers`: integer components may be unnormalized (KHR_mesh_quantization's positions and
+  // UVs), read as the numbers they are.
   template <int N>
   Result<std::vector<glm::vec<N, float>>> floats(int index, const std::string& what,
-                                                 std::initializer_list<int> componentTypes) {
+                                                 const std::vector<int>& componentTypes,
+                                                 bool rawIntegers = false) {
     static constexpr int kTypes[] = {0, TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC2,
                                      TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4};
     auto e = accessor(index, what, kTypes[N], componentTypes);
     if (!e) return e.error();
-    if (e->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !e->normalized)
+    if (e->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !e->normalized && !rawIntegers)
       return fail("accessor {} ({}): integer components must be normalized", index, what);
     if (e->count > limits_.maxVertices - totalVertices_)
       return fail("accessor {} ({}): {} vertices, more than the {} allowed in all", index, what,
@@ -296,6 +398,82 @@ class Converter {
     return indices;
   }
 
+  // The component types an attribute may have: the core's (glTF 3.7.2.1), and with
+  // KHR_mesh_quantization the integer forms it adds.
+  std::vector<int> componentTypes(std::string_view attribute) const {
+    using V = std::vector<int>;
+    const int f = TINYGLTF_COMPONENT_TYPE_FLOAT, b = TINYGLTF_COMPONENT_TYPE_BYTE,
+              ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, s = TINYGLTF_COMPONENT_TYPE_SHORT,
+              us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    if (attribute == "COLOR_0") return V{f, ub, us};
+    if (!quantized_) return attribute.starts_with("TEXCOORD") ? V{f, ub, us} : V{f};
+    if (attribute == "NORMAL" || attribute == "TANGENT") return V{f, b, s};
+    return V{f, b, ub, s, us};  // POSITION, TEXCOORD_n
+  }
+
+  template <int N>
+  Result<std::vector<glm::vec<N, float>>> attribute(int index, const std::string& what,
+                                                    std::string_view name) {
+    return floats<N>(index, fmt::format("{} {}", what, name), componentTypes(name),
+                     quantized_ && (name == "POSITION" || name.starts_with("TEXCOORD")));
+  }
+
+  // POSITION, NORMAL, the material's UV set through its transform, TANGENT and COLOR_0.
+  Result<void> attributes(const tinygltf::Primitive& p, const std::string& what, Mesh& mesh) {
+    auto find = [&](const std::string& name) {
+      auto it = p.attributes.find(name);
+      return it == p.attributes.end() ? -2 : it->second;
+    };
+    auto positions = attribute<3>(find("POSITION"), what, "POSITION");
+    if (!positions) return positions.error();
+    mesh.positions = std::move(*positions);
+    size_t n = mesh.positions.size();
+    if (int a = find("NORMAL"); a != -2) {
+      auto normals = attribute<3>(a, what, "NORMAL");
+      if (!normals) return normals.error();
+      mesh.normals = std::move(*normals);
+    }
+    UvTransform uv = p.material >= 0 ? out_.materials[size_t(p.material)].uv : UvTransform{};
+    std::string uvName = fmt::format("TEXCOORD_{}", uv.set);
+    if (int a = find(uvName); a != -2) {
+      auto uvs = attribute<2>(a, what, uvName);
+      if (!uvs) return uvs.error();
+      mesh.uvs = std::move(*uvs);  // glTF's v runs down the image, as ours does
+      if (uv.matrix != glm::mat3(1.0f))
+        for (glm::vec2& t : mesh.uvs) t = glm::vec2(uv.matrix * glm::vec3(t, 1.0f));
+    } else if (uv.set != 0) {
+      return fail("{}: material {}'s textures read {}, which the primitive does not have", what,
+                  p.material, uvName);
+    }
+    // The file's tangents follow TEXCOORD_0 as it is; other UVs get their own (completeMesh).
+    bool ownTangents = uv.set == 0 && uv.matrix == glm::mat3(1.0f);
+    if (int a = find("TANGENT"); a != -2 && ownTangents) {
+      auto tangents = attribute<4>(a, what, "TANGENT");
+      if (!tangents) return tangents.error();
+      mesh.tangents = std::move(*tangents);
+    }
+    if (int a = find("COLOR_0"); a != -2) {
+      bool rgba =
+          size_t(a) < m_.accessors.size() && m_.accessors[size_t(a)].type == TINYGLTF_TYPE_VEC4;
+      if (rgba) {
+        auto colors = attribute<4>(a, what, "COLOR_0");
+        if (!colors) return colors.error();
+        mesh.colors = std::move(*colors);
+      } else {
+        auto colors = attribute<3>(a, what, "COLOR_0");
+        if (!colors) return colors.error();
+        for (glm::vec3 c : *colors) mesh.colors.emplace_back(c, 1.0f);
+      }
+      for (glm::vec4& c : mesh.colors) c = glm::clamp(c, 0.0f, 1.0f);  // linear, 0..1
+    }
+    for (auto [size, name] :
+         {std::pair{mesh.normals.size(), "NORMAL"}, std::pair{mesh.uvs.size(), uvName.c_str()},
+          std::pair{mesh.tangents.size(), "TANGENT"}, std::pair{mesh.colors.size(), "COLOR_0"}})
+      if (size != 0 && size != n)
+        return fail("{}: {} has {} elements, POSITION {}", what, name, size, n);
+    return {};
+  }
+
   Result<void> primitive(const tinygltf::Primitive& p, const std::string& what, Node& parent,
                          int primIndex) {
     bool strip = p.mode == TINYGLTF_MODE_TRIANGLE_STRIP, fan = p.mode == TINYGLTF_MODE_TRIANGLE_FAN;
@@ -305,39 +483,13 @@ class Converter {
           what, p.mode));
       return {};
     }
-    auto attribute = [&](const char* name) {
-      auto it = p.attributes.find(name);
-      return it == p.attributes.end() ? -2 : it->second;
-    };
-    int position = attribute("POSITION");
-    if (position == -2) return fail("{}: no POSITION attribute", what);
+    if (!p.attributes.count("POSITION")) return fail("{}: no POSITION attribute", what);
+    if (p.material >= 0 && size_t(p.material) >= m_.materials.size())
+      return fail("{}: material {} does not exist (the file has {})", what, p.material,
+                  m_.materials.size());
     Mesh mesh;
-    auto positions = floats<3>(position, what + " POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT});
-    if (!positions) return positions.error();
-    mesh.positions = std::move(*positions);
+    if (auto r = attributes(p, what, mesh); !r) return r.error();
     size_t n = mesh.positions.size();
-    if (int a = attribute("NORMAL"); a != -2) {
-      auto normals = floats<3>(a, what + " NORMAL", {TINYGLTF_COMPONENT_TYPE_FLOAT});
-      if (!normals) return normals.error();
-      mesh.normals = std::move(*normals);
-    }
-    if (int a = attribute("TEXCOORD_0"); a != -2) {
-      auto uvs = floats<2>(a, what + " TEXCOORD_0",
-                           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
-      if (!uvs) return uvs.error();
-      mesh.uvs = std::move(*uvs);  // glTF's v runs down the image, as ours does
-    }
-    if (int a = attribute("TANGENT"); a != -2) {
-      auto tangents = floats<4>(a, what + " TANGENT", {TINYGLTF_COMPONENT_TYPE_FLOAT});
-      if (!tangents) return tangents.error();
-      mesh.tangents = std::move(*tangents);
-    }
-    for (auto [size, name] :
-         {std::pair{mesh.normals.size(), "NORMAL"}, std::pair{mesh.uvs.size(), "TEXCOORD_0"},
-          std::pair{mesh.tangents.size(), "TANGENT"}})
-      if (size != 0 && size != n)
-        return fail("{}: {} has {} elements, POSITION {}", what, name, size, n);
     totalVertices_ += n;
 
     auto indices = readIndices(p, what, n);
@@ -350,9 +502,6 @@ class Converter {
       out_.warnings.push_back(fmt::format("{}: {}: no triangles, skipped", name_, what));
       return {};
     }
-    if (p.material >= 0 && size_t(p.material) >= m_.materials.size())
-      return fail("{}: material {} does not exist (the file has {})", what, p.material,
-                  m_.materials.size());
 
     completeMesh(mesh);
     out_.meshes.push_back(std::move(mesh));
@@ -431,6 +580,7 @@ class Converter {
   std::vector<int> state_;  // per node: 0 unseen, 1 on the current path, 2 done
   std::set<int> unusable_;  // images warned of: missing or undecodable
   uint64_t totalVertices_ = 0, totalIndices_ = 0;
+  bool quantized_ = false;  // the file uses KHR_mesh_quantization
 };
 
 }  // namespace
@@ -462,6 +612,13 @@ Result<GltfModel> loadGltf(const std::string& path, const GltfLimits& limits) {
   if (!bytes) return bytes.error();
   std::string dir = fs::path(path).parent_path().string();
   return parseGltf(*bytes, path, dir.empty() ? "." : dir, limits);
+}
+
+glm::mat3 textureTransform(glm::vec2 offset, float rotation, glm::vec2 scale) {
+  float c = std::cos(rotation), s = std::sin(rotation);
+  // Columns: u' = c sx u + s sy v + ox, v' = -s sx u + c sy v + oy.
+  return glm::mat3(glm::vec3(c * scale.x, -s * scale.x, 0.0f),
+                   glm::vec3(s * scale.y, c * scale.y, 0.0f), glm::vec3(offset, 1.0f));
 }
 
 PhongTerms phongFromMetallicRoughness(glm::vec3 baseColor, float metallic, float roughness,

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -18,6 +20,17 @@
 
 namespace shadelab {
 
+// The UV set a texture reads (TEXCOORD_n) and KHR_texture_transform's matrix on it.
+struct UvTransform {
+  int set = 0;
+  glm::mat3 matrix{1.0f};  // uv' = (matrix * vec3(uv, 1)).xy
+  bool operator==(const UvTransform&) const = default;
+};
+// KHR_texture_transform: translation * rotation * scale, the rotation as its implementations
+// (three.js, Babylon.js, the sample viewer) and its README's example define it: u' = cos r u +
+// sin r v, v' = -sin r u + cos r v (counter-clockwise with v running down the image).
+glm::mat3 textureTransform(glm::vec2 offset, float rotation, glm::vec2 scale);
+
 // What a glTF material says, with its textures decoded.
 struct GltfMaterial {
   std::string name;
@@ -27,10 +40,17 @@ struct GltfMaterial {
   int baseColorImage = -1;    // GltfModel::images (sRGB color); -1: none
   int normalImage = -1;       // GltfModel::images (linear, tangent space, green up); -1: none
   float normalScale = 1.0f;   // normalTexture.scale
+  glm::vec3 emissive{0.0f};   // emissiveFactor times KHR_materials_emissive_strength (linear)
+  int emissiveImage = -1;     // GltfModel::images (sRGB color); -1: none
+  // The UVs the material's textures read, baked into its meshes' UVs: the base color
+  // texture's, else the normal map's, else the emissive one's (a warning where they differ).
+  UvTransform uv;
 };
 
 struct GltfModel {
-  std::vector<Mesh> meshes;       // one per triangle primitive, with normals, UVs and tangents
+  // One per triangle primitive, with normals, UVs (the material's UvTransform applied) and
+  // tangents; COLOR_0 as `colors`.
+  std::vector<Mesh> meshes;
   std::vector<int> meshMaterial;  // per mesh: GltfModel::materials, -1 for the default
   std::vector<GltfMaterial> materials;
   std::vector<Image8> images;           // decoded; those no material uses stay empty

@@ -200,9 +200,15 @@ int typeComponents(int type) {
   }
 }
 
-// Element i's component c as a float (normalized integers mapped to 0..1 or -1..1).
+// Element i's component c as a float: normalized integers mapped to 0..1 or -1..1 (glTF 3.11),
+// others as they are.
 float component(const Elements& e, size_t i, int c) {
   const uint8_t* p = e.data + i * e.stride;
+  auto as = [&]<class T>(T, float scale) {
+    T v;
+    std::memcpy(&v, p + sizeof(T) * size_t(c), sizeof(T));
+    return e.normalized ? std::max(float(v) / scale, -1.0f) : float(v);
+  };
   switch (e.componentType) {
     case TINYGLTF_COMPONENT_TYPE_FLOAT: {
       float f;
@@ -210,12 +216,13 @@ float component(const Elements& e, size_t i, int c) {
       return f;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return float(p[c]) / 255.0f;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t u;
-      std::memcpy(&u, p + 2 * c, 2);
-      return float(u) / 65535.0f;
-    }
+      return as(uint8_t{}, 255.0f);
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return as(int8_t{}, 127.0f);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return as(uint16_t{}, 65535.0f);
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return as(int16_t{}, 32767.0f);
     default:
       return 0.0f;
   }
@@ -260,11 +267,13 @@ Result<tinygltf::Model> readGltfModel(std::span<const uint8_t> bytes, const std:
       return makeError("{}: cannot find '{}' (looked in {})", name, line.substr(17), baseDir);
     return makeError("{}: {}", name, line.empty() ? "tinygltf could not parse it" : line);
   }
-  // No required extension is decoded here (Draco, meshopt, quantized or transformed data...):
-  // refused by name, before their data reads as plain accessors.
-  if (!model.extensionsRequired.empty())
-    return makeError("{}: requires {}, which shadelab does not decode", name,
-                     printable(model.extensionsRequired.front()));
+  // A required extension we do not decode (Draco, meshopt, ...) is refused by name, before its
+  // data reads as plain accessors.
+  for (const std::string& required : model.extensionsRequired)
+    if (std::find(std::begin(kDecodedExtensions), std::end(kDecodedExtensions), required) ==
+        std::end(kDecodedExtensions))
+      return makeError("{}: requires {}, which shadelab does not decode", name,
+                       printable(required));
   return model;
 }
 

@@ -14,6 +14,10 @@
 namespace shadelab::gltf_detail {
 
 inline constexpr int kMaxNodeDepth = 256;  // our scene graph is walked recursively
+inline constexpr int kMaxTexCoord = 7;     // TEXCOORD_0 to TEXCOORD_7
+// The extensions whose data this importer decodes: a file may require them.
+inline constexpr const char* kDecodedExtensions[] = {
+    "KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_emissive_strength"};
 
 // tinygltf's model of the file, after our container and size checks; `warn`: its warnings.
 Result<tinygltf::Model> readGltfModel(std::span<const uint8_t> bytes, const std::string& name,
@@ -35,7 +39,8 @@ struct Elements {
   int components = 0, componentType = 0;
   bool normalized = false;
 };
-// Element i's component c as a float (normalized integers mapped to 0..1 or -1..1).
+// Element i's component c as a float: normalized integers mapped to 0..1 or -1..1 (glTF 3.11),
+// others as they are.
 float component(const Elements& e, size_t i, int c);
 
 }  // namespace shadelab::gltf_detail

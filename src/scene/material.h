@@ -98,6 +98,9 @@ struct Material {
   NormalDecode normalDecode = NormalDecode::Exact;
   bool normalGreenDown = false;  // DirectX-convention map: green points down the image
   float normalStrength = 1.0f;   // scales the map's x and y (0: flat)
+  glm::vec3 emissive{0.0f};      // light the surface gives off itself (linear, unlit, not
+                                 // scaled by exposure); multiplies `emissiveMap`
+  int emissiveMap = -1;          // Scene::textures (sRGB color); -1: white
   Fur fur;                       // Technique::Fur only
   std::string vertexShader;      // Technique::Custom only: file paths
   std::string fragmentShader;

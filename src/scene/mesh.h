@@ -18,6 +18,8 @@ struct Mesh {
   std::vector<glm::vec3> normals;   // unit length, one per position
   std::vector<glm::vec2> uvs;       // one per position
   std::vector<glm::vec4> tangents;  // xyz unit tangent, w = handedness (+-1); may be empty
+  std::vector<glm::vec4> colors;    // linear RGBA per position, multiplying the material's
+                                    // color (a model's vertex colors); may be empty: white
   std::vector<uint32_t> indices;    // three per triangle, counter-clockwise seen from outside
   MeshRecipe recipe;                // the built-in shape it was made as, if it was
 

@@ -17,7 +17,8 @@ namespace shadelab {
 namespace {
 
 // An OBJ's parts as children of one node; its materials give color and texture, and where the
-// .mtl has them, specular (Ks, Ns) and a normal map (`norm`).
+// .mtl has them, specular (Ks, Ns), emission (Ke, map_Ke) and a normal map (`norm`, or a
+// `bump` that is one) with its -bm.
 Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaultMaterial) {
   std::vector<int> materials;
   for (const ObjMaterial& m : model.materials) {
@@ -33,7 +34,11 @@ Node objNode(Scene& scene, ObjModel& model, const Material& material, int defaul
       mat.normalMap =
           scene.addTexture({.name = m.normalMapPath, .image = m.normalMap, .srgb = false});
       mat.technique = withNormalMap(mat.technique);
+      mat.normalStrength = material.normalStrength * m.normalScale;
     }
+    mat.emissive = m.emissive;
+    if (!m.emissiveMap.empty())
+      mat.emissiveMap = scene.addTexture({.name = m.emissiveMapPath, .image = m.emissiveMap});
     materials.push_back(scene.addMaterial(mat));
   }
   Node root{.name = "model"};
@@ -67,6 +72,8 @@ Node gltfNode(Scene& scene, GltfModel& model, const Material& material, int defa
     mat.specular = phong.specular;
     mat.shininess = phong.shininess;
     mat.texture = texture(m.baseColorImage, true);
+    mat.emissive = m.emissive;
+    mat.emissiveMap = texture(m.emissiveImage, true);
     if (m.normalImage >= 0) {
       mat.normalMap = texture(m.normalImage, false);
       mat.normalStrength = material.normalStrength * m.normalScale;

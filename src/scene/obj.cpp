@@ -55,6 +55,10 @@ class PreScan {
       if (auto r = line(text.substr(pos, end - pos), lineNumber); !r) return r;
       pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     }
+    if (colored_ > 0 && colored_ < positions_)
+      warnings_.push_back(fmt::format(
+          "{}: {} of the {} vertices have colors (v x y z r g b); drawn without vertex colors",
+          name_, colored_, positions_));
     return {};
   }
 
@@ -71,6 +75,7 @@ class PreScan {
       for (size_t i = 1; i < words.size(); ++i)
         if (auto r = finite(words[i], n); !r) return r;
       (key == "v" ? positions_ : key == "vt" ? uvs_ : normals_)++;
+      if (key == "v" && words.size() >= 7) ++colored_;
     } else if (key == "f" || key == "l" || key == "p") {
       for (size_t i = 1; i < words.size(); ++i)
         if (auto r = faceVertex(words[i], n); !r) return r;
@@ -94,6 +99,11 @@ class PreScan {
       return makeError("{}:{}: '{}' is not a number", name_, n, printable(word));
     if (!std::isfinite(v) || errno == ERANGE || std::abs(v) > 3.4e38)
       return makeError("{}:{}: '{}' is not a finite 32-bit number", name_, n, printable(word));
+    // tinyobjloader reads decimal forms only (1, -1.5, .5, 5., 1e+2, 1E-3): a hexadecimal
+    // float, which strtod takes, would be read as its leading 0.
+    if (word.find_first_not_of("0123456789+-.eE") != std::string_view::npos)
+      return makeError("{}:{}: '{}' is not a decimal number (hexadecimal numbers are not read)",
+                       name_, n, printable(word));
     return {};
   }
 
@@ -130,7 +140,7 @@ class PreScan {
   const std::string& name_;
   const std::string& baseDir_;
   std::vector<std::string>& warnings_;
-  long positions_ = 0, uvs_ = 0, normals_ = 0;
+  long positions_ = 0, uvs_ = 0, normals_ = 0, colored_ = 0;
 };
 
 struct VertexKey {
@@ -165,6 +175,10 @@ struct PartBuilder {
     } else {
       missingNormals = true;
       mesh.normals.emplace_back(0.0f);
+    }
+    if (!a.colors.empty()) {  // every `v` gave r g b (else tinyobjloader keeps none)
+      const float* c = &a.colors[3 * size_t(i.vertex_index)];
+      mesh.colors.emplace_back(c[0], c[1], c[2], 1.0f);
     }
     if (i.texcoord_index >= 0) {
       const float* t = &a.texcoords[2 * size_t(i.texcoord_index)];
@@ -206,6 +220,82 @@ Image8 loadMap(const std::string& material, const char* key, const std::string& 
   return std::move(*image);
 }
 
+// A tangent-space normal map's texels average about (0.5, 0.5, 1): mostly straight up. A
+// grayscale height map (what `bump` classically is) does not.
+bool looksLikeNormalMap(const Image8& image) {
+  if (image.channels < 3) return false;
+  double sum[3] = {0, 0, 0};
+  size_t n = size_t(image.width) * size_t(image.height);
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) sum[c] += image.pixels[i * size_t(image.channels) + size_t(c)];
+  auto mean = [&](int c) { return sum[c] / (255.0 * double(std::max<size_t>(n, 1))); };
+  return std::abs(mean(0) - 0.5) < 0.15 && std::abs(mean(1) - 0.5) < 0.15 && mean(2) > 0.7;
+}
+
+// The normal map: `norm`, else a `bump`/`map_Bump` that is one (Blender writes normal maps
+// there), with its -bm.
+void normalMapOf(const tinyobj::material_t& m, const std::string& baseDir, ObjMaterial& mat,
+                 std::vector<std::string>& warnings) {
+  if (!m.normal_texname.empty()) {
+    mat.normalMap = loadMap(m.name, "norm", m.normal_texname, baseDir, mat.normalMapPath, warnings);
+    mat.normalScale = m.normal_texopt.bump_multiplier;
+    return;
+  }
+  if (m.bump_texname.empty()) return;
+  std::string path;
+  Image8 bump = loadMap(m.name, "bump", m.bump_texname, baseDir, path, warnings);
+  if (bump.empty()) return;
+  if (!looksLikeNormalMap(bump)) {
+    warnings.push_back(fmt::format(
+        "material '{}': bump '{}' looks like a height map, not a tangent-space normal map "
+        "(shadelab reads only those); drawn without it",
+        printable(m.name), printable(m.bump_texname)));
+    return;
+  }
+  mat.normalMap = std::move(bump);
+  mat.normalMapPath = path;
+  mat.normalScale = m.bump_texopt.bump_multiplier;
+}
+
+// The UV transform (-s, -o) of the material's first map; the other maps read the same UVs.
+void uvOptions(const tinyobj::material_t& m, ObjMaterial& mat, std::vector<std::string>& warnings) {
+  struct Map {
+    const char* key;
+    const std::string& name;
+    const tinyobj::texture_option_t& option;
+  };
+  const Map maps[] = {{"map_Kd", m.diffuse_texname, m.diffuse_texopt},
+                      {"norm", m.normal_texname, m.normal_texopt},
+                      {"bump", m.bump_texname, m.bump_texopt},
+                      {"map_Ke", m.emissive_texname, m.emissive_texopt}};
+  const char* first = nullptr;
+  for (const Map& map : maps) {
+    if (map.name.empty()) continue;
+    glm::vec2 scale(map.option.scale[0], map.option.scale[1]);
+    glm::vec2 offset(map.option.origin_offset[0], map.option.origin_offset[1]);
+    if (!first) {
+      first = map.key;
+      mat.uvScale = scale;
+      mat.uvOffset = offset;
+    } else if (scale != mat.uvScale || offset != mat.uvOffset) {
+      warnings.push_back(fmt::format("material '{}': {}'s -s/-o differ from {}'s; drawn with {}'s",
+                                     printable(m.name), map.key, first, first));
+    }
+  }
+}
+
+bool finiteMaterial(const tinyobj::material_t& m) {
+  const tinyobj::texture_option_t* options[] = {&m.diffuse_texopt, &m.normal_texopt, &m.bump_texopt,
+                                                &m.emissive_texopt};
+  std::vector<float> values = {m.shininess};
+  for (int c = 0; c < 3; ++c)
+    values.insert(values.end(), {m.diffuse[c], m.specular[c], m.emission[c]});
+  for (const tinyobj::texture_option_t* o : options)
+    values.insert(values.end(), {o->scale[0], o->scale[1], o->origin_offset[0], o->origin_offset[1],
+                                 o->bump_multiplier});
+  return std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); });
+}
+
 Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::material_t>& in,
                                                   const std::string& baseDir,
                                                   std::vector<std::string>& warnings) {
@@ -213,36 +303,100 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
   for (const tinyobj::material_t& m : in) {
     ObjMaterial mat{.name = m.name, .diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2]}};
     glm::vec3 ks(m.specular[0], m.specular[1], m.specular[2]);
-    for (float v : {mat.diffuse.x, mat.diffuse.y, mat.diffuse.z, ks.x, ks.y, ks.z, m.shininess})
-      if (!std::isfinite(v))
-        return makeError("material '{}': Kd, Ks and Ns must be finite numbers", printable(m.name));
+    if (!finiteMaterial(m))
+      return makeError(
+          "material '{}': Kd, Ks, Ke, Ns and the maps' -s, -o and -bm must be finite "
+          "numbers",
+          printable(m.name));
     if (ks != glm::vec3(0.0f)) {  // tinyobjloader reads a missing Ks as 0: keep the scene's
       mat.specular = ks;
       mat.shininess = std::max(m.shininess, 1.0f);
     }
+    mat.emissive = glm::max(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), 0.0f);
     if (!m.diffuse_texname.empty())
       mat.texture =
           loadMap(m.name, "map_Kd", m.diffuse_texname, baseDir, mat.texturePath, warnings);
-    if (!m.normal_texname.empty())
-      mat.normalMap =
-          loadMap(m.name, "norm", m.normal_texname, baseDir, mat.normalMapPath, warnings);
+    normalMapOf(m, baseDir, mat, warnings);
+    if (!m.emissive_texname.empty())
+      mat.emissiveMap =
+          loadMap(m.name, "map_Ke", m.emissive_texname, baseDir, mat.emissiveMapPath, warnings);
+    uvOptions(m, mat, warnings);
     out.push_back(std::move(mat));
   }
   return out;
 }
 
-// tinyobjloader reads '\\' in an mtllib line as an escape ("\\ " is a space in a name), so a
-// Windows path's separators would vanish: they become '/' first.
-std::string forwardSlashesInMtllib(std::string_view text) {
+// The text as tinyobjloader should read it. It reads '\\' in an mtllib line as an escape ("\\ "
+// is a space in a name), so a Windows path's separators would vanish: they become '/'. It
+// loads a library where the line stands, so a `usemtl` above it would find no material: then
+// every library is named on a first line and the lines themselves become comments (line
+// numbers in tinyobjloader's own messages are then one more; ours come from the pre-scan).
+std::string textForTinyobj(std::string_view text) {
   std::string out(text);
+  std::vector<size_t> libraryLines;  // where each mtllib line's keyword starts
+  bool usedBeforeLoaded = false, sawUse = false;
   for (size_t line = 0; line < out.size();) {
     size_t end = out.find_first_of("\r\n", line);
     if (end == std::string::npos) end = out.size();
     size_t start = out.find_first_not_of(" \t", line);
-    if (start < end && out.compare(start, 7, "mtllib ") == 0)
+    if (start < end && out.compare(start, 7, "usemtl ") == 0) sawUse = true;
+    if (start < end && out.compare(start, 7, "mtllib ") == 0) {
       for (size_t i = start; i + 1 < end; ++i)
         if (out[i] == '\\' && out[i + 1] != ' ') out[i] = '/';
+      usedBeforeLoaded |= sawUse;
+      libraryLines.push_back(start);
+    }
     line = end + 1;
+  }
+  if (!usedBeforeLoaded) return out;
+  std::string first = "mtllib";
+  for (size_t start : libraryLines) {
+    size_t end = std::min(out.find_first_of("\r\n", start), out.size());
+    first += " " + out.substr(start + 7, end - start - 7);
+    out[start] = '#';
+  }
+  return first + "\n" + out;
+}
+
+bool isNumber(std::string_view word) {
+  std::string s(word);
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size();
+}
+
+// The .mtl as tinyobjloader should read it: a map's -s, -o and -t take one to three numbers
+// ("-s u [v [w]]"), but it always reads three, so "-s 2 2 tex.png" would lose the file name.
+// Each is completed with its defaults (1 for -s, 0 for the others).
+std::string completeMapOptions(std::string_view mtl) {
+  std::string out;
+  size_t pos = 0;
+  while (pos < mtl.size()) {
+    size_t end = mtl.find('\n', pos);
+    std::string_view line =
+        mtl.substr(pos, end == std::string_view::npos ? mtl.size() - pos : end - pos);
+    pos = end == std::string_view::npos ? mtl.size() : end + 1;
+    auto words = splitWords(line);
+    bool map = !words.empty() &&
+               (words[0].starts_with("map_") || words[0] == "norm" || words[0] == "bump" ||
+                words[0] == "disp" || words[0] == "decal" || words[0] == "refl");
+    if (!map) {
+      out.append(line).append("\n");
+      continue;
+    }
+    std::string rebuilt(words[0]);
+    for (size_t i = 1; i < words.size(); ++i) {
+      rebuilt.append(" ").append(words[i]);
+      if (words[i] != "-s" && words[i] != "-o" && words[i] != "-t") continue;
+      std::string_view option = words[i];
+      int given = 0;
+      while (given < 3 && i + 1 < words.size() && isNumber(words[i + 1])) {
+        rebuilt.append(" ").append(words[++i]);
+        ++given;
+      }
+      for (; given < 3; ++given) rebuilt.append(option == "-s" ? " 1" : " 0");
+    }
+    out.append(rebuilt).append("\n");
   }
   return out;
 }
@@ -256,8 +410,9 @@ class LibraryReader : public tinyobj::MaterialReader {
                   std::map<std::string, int>* names, std::string* warn, std::string* err) override {
     auto path = findReferencedFile(dir_, id);
     if (!path) return false;
-    std::ifstream in(*path);
-    if (!in) return false;
+    auto text = readTextFile(*path);
+    if (!text) return false;
+    std::istringstream in(completeMapOptions(*text));
     tinyobj::LoadMtl(names, materials, &in, warn, err);
     return true;
   }
@@ -292,6 +447,13 @@ Result<void> addShapeParts(const tinyobj::shape_t& shape, const tinyobj::attrib_
   }
   for (auto& [material, part] : parts) {
     if (part.mesh.indices.empty()) continue;
+    const ObjMaterial* m = material >= 0 ? &model.materials[size_t(material)] : nullptr;
+    if (m && (m->uvScale != glm::vec2(1.0f) || m->uvOffset != glm::vec2(0.0f))) {
+      // -s and -o act in OBJ's UV space, whose v runs up: ours is 1 - v.
+      for (glm::vec2& uv : part.mesh.uvs)
+        uv = {uv.x * m->uvScale.x + m->uvOffset.x,
+              1.0f - ((1.0f - uv.y) * m->uvScale.y + m->uvOffset.y)};
+    }
     if (part.missingNormals) computeNormals(part.mesh);
     computeTangents(part.mesh);
     model.parts.push_back({shape.name, std::move(part.mesh), material});
@@ -324,9 +486,10 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream stream{forwardSlashesInMtllib(*text)};
+  std::istringstream stream{textForTinyobj(*text)};
   LibraryReader reader(baseDir);
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader, true)) {
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader,
+                        /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
     size_t start = err.find_first_not_of(" \r\n"), end = err.find_first_of("\r\n", start);
     std::string first = start == std::string::npos ? "" : err.substr(start, end - start);
     return makeError("{}: {}", name,

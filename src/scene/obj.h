@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "base/error.h"
@@ -20,8 +21,15 @@ struct ObjMaterial {
   Image8 texture;                     // loaded map_Kd, empty when none
   std::optional<glm::vec3> specular;  // Ks, when the file gives a non-zero one
   float shininess = 32.0f;            // Ns, with Ks
-  std::string normalMapPath;          // `norm`: a tangent-space normal map (green up)
+  std::string normalMapPath;          // `norm` (or a `bump` that is one): tangent space, green up
   Image8 normalMap;                   // loaded `norm`, empty when none
+  float normalScale = 1.0f;           // the normal map's -bm
+  glm::vec3 emissive{0.0f};           // Ke, linear
+  std::string emissiveMapPath;        // map_Ke
+  Image8 emissiveMap;                 // loaded map_Ke, empty when none
+  // map_Kd's -s and -o (u, v), in OBJ's UV space (v up), baked into the parts' UVs; the other
+  // maps are drawn with them too (a warning where theirs differ).
+  glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
 };
 
 // One shape's faces that share a material.

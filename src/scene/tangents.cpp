@@ -75,6 +75,7 @@ void splitMirroredVertices(Mesh& mesh, const std::vector<Corner>& corners) {
     mesh.positions.push_back(mesh.positions[v]);
     mesh.normals.push_back(mesh.normals[v]);
     mesh.uvs.push_back(mesh.uvs[v]);
+    if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[v]);
   }
   for (size_t c = 0; c < corners.size(); ++c) {
     uint32_t v = mesh.indices[c];

@@ -65,8 +65,16 @@ glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) 
   glm::vec3 albedo = m.color;
   if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
   Technique t = m.technique == Technique::Custom ? m.traceAs : m.technique;
+  // shaders/common/surface.glsl: vertex colors and emission belong to the surface techniques;
+  // the mirror and the fur's shells have neither.
+  bool surface = t != Technique::PlanarMirror && t != Technique::Fur;
+  if (surface) albedo *= glm::vec3(h.color);
   Shading s{.ray = ray, .h = h, .m = m, .albedo = albedo, .v = -ray.direction, .technique = t};
-  return (this->*kTechniques[size_t(t)])(s, depth, path);
+  glm::vec3 shaded = (this->*kTechniques[size_t(t)])(s, depth, path);
+  if (!surface) return shaded;
+  glm::vec3 emitted = m.emissive;
+  if (m.emissiveMap >= 0) emitted *= sampleTexture(scene_.textures[size_t(m.emissiveMap)], h.uv);
+  return shaded + emitted;
 }
 
 // shaders/common/lights.glsl, term for term.

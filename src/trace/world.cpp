@@ -136,6 +136,8 @@ bool World::intersect(const Ray& ray, Hit& h) const {
   h.uv = w * s.mesh.uvs[i[0]] + u * s.mesh.uvs[i[1]] + v * s.mesh.uvs[i[2]];
   if (!s.mesh.tangents.empty())
     h.tangent = w * s.mesh.tangents[i[0]] + u * s.mesh.tangents[i[1]] + v * s.mesh.tangents[i[2]];
+  if (!s.mesh.colors.empty())
+    h.color = w * s.mesh.colors[i[0]] + u * s.mesh.colors[i[1]] + v * s.mesh.colors[i[2]];
   h.geometric = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
   h.front = glm::dot(h.geometric, ray.direction) < 0.0f;  // as gl_FrontFacing
   if (!h.front) {

@@ -34,6 +34,7 @@ struct Hit {
   glm::vec3 p, n, geometric;  // n: interpolated, both facing the ray
   glm::vec2 uv;
   glm::vec4 tangent{0.0f};
+  glm::vec4 color{1.0f};  // the mesh's vertex color; white where it has none
   bool front = true;
 };
 

@@ -256,6 +256,139 @@ TEST(GltfTolerant, StripsAndFansBecomeTheirTriangleLists) {
   EXPECT_FALSE(lines) << "a file of lines alone has no triangles";
 }
 
+TEST(Gltf, EmissionWithItsStrength) {
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts p = texturedQuad();
+  p.extensionsUsed = R"(["KHR_materials_emissive_strength"])";
+  p.extensionsRequired = p.extensionsUsed;  // decoded here: required is fine
+  p.materials = R"([{"emissiveFactor": [1, 0.5, 0.25], "emissiveTexture": {"index": 0},
+      "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}},
+      {"emissiveFactor": [0.5, 2, 0]}])";
+  auto model = loadGltf(test::writeGltf(dir.path(), "glow", buildGltf(p)));
+  ASSERT_TRUE(model) << model.error().message;
+  ASSERT_EQ(model->materials.size(), 2u);
+  EXPECT_EQ(model->materials[0].emissive, glm::vec3(4.0f, 2.0f, 1.0f));
+  EXPECT_EQ(model->materials[0].emissiveImage, 0);
+  EXPECT_EQ(model->materials[1].emissive, glm::vec3(0.5f, 1.0f, 0.0f)) << "factors are 0..1";
+  EXPECT_EQ(model->materials[1].emissiveImage, -1);
+  for (const char* bad : {"-1", "\"bright\"", "1e300"}) {
+    GltfParts q = p;
+    q.materials = fmt::format(R"([{{"emissiveFactor": [1, 1, 1], "extensions":
+        {{"KHR_materials_emissive_strength": {{"emissiveStrength": {}}}}}}}])",
+                              bad);
+    std::string error = errorOf(dir, q);
+    EXPECT_NE(error.find("material 0: KHR_materials_emissive_strength: emissiveStrength must be"),
+              std::string::npos)
+        << bad << ": " << error;
+  }
+}
+
+// KHR_texture_transform's README example: offset (0, 1), a quarter turn, scale 0.5 maps the
+// unit square onto the lower left quarter of the image (v runs down it).
+TEST(Gltf, TextureTransformIsBakedIntoTheUvs) {
+  glm::mat3 m = textureTransform({0.0f, 1.0f}, 1.57079632679f, {0.5f, 0.5f});
+  auto at = [&](float u, float v) { return glm::vec2(m * glm::vec3(u, v, 1.0f)); };
+  auto near = [](glm::vec2 a, glm::vec2 b) { return glm::length(a - b) < 1e-6f; };
+  EXPECT_TRUE(near(at(0, 0), {0.0f, 1.0f}));
+  EXPECT_TRUE(near(at(1, 0), {0.0f, 0.5f}));
+  EXPECT_TRUE(near(at(1, 1), {0.5f, 0.5f}));
+  EXPECT_TRUE(near(at(0, 1), {0.5f, 1.0f}));
+  EXPECT_EQ(textureTransform({0, 0}, 0, {1, 1}), glm::mat3(1.0f));
+
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts p = texturedQuad();
+  p.extensionsUsed = R"(["KHR_texture_transform"])";
+  const std::string transform =
+      R"("extensions": {"KHR_texture_transform": {"offset": [0, 1], "rotation": 1.57079632679,
+      "scale": [0.5, 0.5]}})";
+  p.materials =
+      fmt::format(R"([{{"pbrMetallicRoughness": {{"baseColorTexture": {{"index": 0, {}}}}},
+      "normalTexture": {{"index": 1, {}}}}}])",
+                  transform, transform);
+  p.mesh.tangents.clear();
+  auto model = loadGltf(test::writeGltf(dir.path(), "atlas", buildGltf(p)));
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
+  const Mesh& mesh = model->meshes[0];
+  ASSERT_EQ(mesh.uvs.size(), p.mesh.uvs.size());
+  for (size_t i = 0; i < mesh.uvs.size(); ++i)
+    EXPECT_TRUE(near(mesh.uvs[i], at(p.mesh.uvs[i].x, p.mesh.uvs[i].y))) << i;
+  // The tangents follow the transformed UVs: dp/du of the turned map is the quad's old -v.
+  test::expectWellFormed(mesh, "atlas");
+
+  // A normal map read through other UVs than the base color's: drawn with the base color's.
+  p.materials =
+      fmt::format(R"([{{"pbrMetallicRoughness": {{"baseColorTexture": {{"index": 0, {}}}}},
+      "normalTexture": {{"index": 1}}}}])",
+                  transform);
+  auto mixed = loadGltf(test::writeGltf(dir.path(), "mixed", buildGltf(p)));
+  ASSERT_TRUE(mixed) << mixed.error().message;
+  ASSERT_EQ(mixed->warnings.size(), 1u);
+  EXPECT_NE(mixed->warnings[0].find("material 0 normalTexture reads other UVs"), std::string::npos)
+      << mixed->warnings[0];
+  EXPECT_EQ(mixed->meshes[0].uvs, mesh.uvs);
+}
+
+TEST(Gltf, ASecondUvSetWhereATextureNamesIt) {
+  test::TempDir dir;
+  writeImages(dir);
+  GltfParts p = texturedQuad();
+  for (const glm::vec2& uv : p.mesh.uvs) p.uvs1.push_back(uv * 3.0f + glm::vec2(0.25f));
+  p.materials = R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}}}])";
+  auto model = loadGltf(test::writeGltf(dir.path(), "two", buildGltf(p)));
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_EQ(model->meshes[0].uvs, p.uvs1);
+  // KHR_texture_transform's texCoord overrides the textureInfo's.
+  p.extensionsUsed = R"(["KHR_texture_transform"])";
+  p.materials = R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1,
+      "extensions": {"KHR_texture_transform": {"texCoord": 0}}}}}])";
+  auto overridden = loadGltf(test::writeGltf(dir.path(), "override", buildGltf(p)));
+  ASSERT_TRUE(overridden) << overridden.error().message;
+  EXPECT_EQ(overridden->meshes[0].uvs, p.mesh.uvs);
+  // A set the primitive lacks is an error naming it.
+  p.uvs1.clear();
+  p.materials = R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}}}])";
+  std::string error = errorOf(dir, p);
+  EXPECT_NE(error.find("mesh 0 primitive 0: material 0's textures read TEXCOORD_1, which the "
+                       "primitive does not have"),
+            std::string::npos)
+      << error;
+}
+
+TEST(Gltf, VertexColorsAreKept) {
+  test::TempDir dir;
+  GltfParts p{.mesh = createPlane({.halfSize = 1.0f})};
+  p.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0.5f}, {2, -1, 0.5f, 1}};
+  auto model = loadGltf(test::writeGltf(dir.path(), "colors", buildGltf(p)));
+  ASSERT_TRUE(model) << model.error().message;
+  const std::vector<glm::vec4> want = {
+      {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0.5f}, {1, 0, 0.5f, 1}};
+  EXPECT_EQ(model->meshes[0].colors, want) << "linear, clamped to 0..1";
+  p.colors.pop_back();
+  std::string error = errorOf(dir, p);
+  EXPECT_NE(error.find("COLOR_0 has 3 elements, POSITION 4"), std::string::npos) << error;
+}
+
+// KHR_mesh_quantization: SHORT positions, normalized BYTE normals and UNSIGNED_SHORT UVs read
+// as the floats they stand for; without the extension declared they are refused.
+TEST(Gltf, QuantizedMeshesReadAsTheirFloats) {
+  test::TempDir dir;
+  GltfParts p{.mesh = createPlane({.halfSize = 1.0f})};  // whole-number positions, unit normals
+  auto plain = loadGltf(test::writeGltf(dir.path(), "plain", buildGltf(p)));
+  ASSERT_TRUE(plain) << plain.error().message;
+  p.quantized = true;
+  p.extensionsUsed = R"(["KHR_mesh_quantization"])";
+  p.extensionsRequired = p.extensionsUsed;
+  auto quantized = loadGltf(test::writeGltf(dir.path(), "quantized", buildGltf(p)));
+  ASSERT_TRUE(quantized) << quantized.error().message;
+  EXPECT_EQ(quantized->meshes[0], plain->meshes[0]);
+  p.extensionsUsed = p.extensionsRequired = "[]";
+  std::string error = errorOf(dir, p);
+  EXPECT_NE(error.find("component type SHORT, expected FLOAT"), std::string::npos) << error;
+}
+
 TEST(Gltf, BadFilesAreOneClearLine) {
   test::TempDir dir;
   writeImages(dir);
@@ -338,8 +471,9 @@ TEST(Gltf, BadFilesAreOneClearLine) {
   expectError(
       quad,
       [](std::string& j) {
-        replaceOnce(j, "\"asset\"",
-                    "\"extensionsRequired\": [\"KHR_draco_mesh_compression\"], \"asset\"");
+        replaceOnce(j, "\"extensionsRequired\": []",
+                    "\"extensionsRequired\": [\"KHR_texture_transform\", "
+                    "\"KHR_draco_mesh_compression\"]");
       },
       "requires KHR_draco_mesh_compression, which shadelab does not decode");
   expectError(

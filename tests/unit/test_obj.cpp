@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "base/image_io.h"
 #include "scene/obj.h"
 #include "test_support.h"
@@ -178,6 +180,94 @@ TEST_F(ObjFiles, BackslashAndForeignAbsolutePathsAreFoundNextToTheModel) {
   auto beside = load("newmtl a\nmap_Kd /home/someone/else/wood.png\n");
   ASSERT_TRUE(beside);
   EXPECT_EQ(beside->materials[0].texture, Image8::create(2, 2, 3, 33));
+}
+
+TEST_F(ObjFiles, EmissionAndTheNormalMapsMultiplier) {
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 70), dir.path("glow.png")));
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 128), dir.path("n.png")));
+  auto model =
+      load("newmtl a\nKd 0.5 0.5 0.5\nKe 0.1 0.2 0.3\nmap_Ke glow.png\nnorm -bm 0.5 n.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
+  const ObjMaterial& m = model->materials[0];
+  EXPECT_EQ(m.emissive, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(m.emissiveMap, Image8::create(2, 2, 3, 70));
+  EXPECT_EQ(m.normalMap, Image8::create(2, 2, 3, 128));
+  EXPECT_EQ(m.normalScale, 0.5f);
+}
+
+// Blender writes normal maps as map_Bump: taken when the image is one, else a warning.
+TEST_F(ObjFiles, ABumpMapIsTakenWhenItIsANormalMap) {
+  Image8 normals = Image8::create(2, 2, 3, 128);
+  for (size_t i = 2; i < normals.pixels.size(); i += 3) normals.pixels[i] = 250;
+  ASSERT_TRUE(savePng(normals, dir.path("n.png")));
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 1, 90), dir.path("h.png")));
+  auto model = load("newmtl a\nmap_Bump -bm 2 n.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_EQ(model->materials[0].normalMap, normals);
+  EXPECT_EQ(model->materials[0].normalScale, 2.0f);
+  auto height = load("newmtl a\nbump h.png\n");
+  ASSERT_TRUE(height) << height.error().message;
+  EXPECT_TRUE(height->materials[0].normalMap.empty());
+  EXPECT_TRUE(hasWarning(*height, "bump 'h.png' looks like a height map")) << height->warnings[0];
+}
+
+// map_Kd -s and -o act on OBJ's UVs (v up); ours run down the image: v = 1 - v_obj.
+TEST_F(ObjFiles, MapScaleAndOffsetAreBakedIntoTheUvs) {
+  ASSERT_TRUE(savePng(Image8::create(2, 2, 3, 90), dir.path("tex.png")));
+  auto model = load("newmtl a\nmap_Kd -s 2 3 -o 0.25 0.5 tex.png\n");
+  ASSERT_TRUE(model) << model.error().message;
+  ASSERT_EQ(model->parts.size(), 1u);
+  const Mesh& mesh = model->parts[0].mesh;
+  // vt (0,0), (1,0), (0,1) -> (u * 2 + 0.25, 1 - (v * 3 + 0.5))
+  const std::vector<glm::vec2> want = {{0.25f, 0.5f}, {2.25f, 0.5f}, {0.25f, -2.5f}};
+  EXPECT_EQ(mesh.uvs, want);
+  auto differing = load("newmtl a\nmap_Kd -s 2 2 tex.png\nmap_Ke tex.png\n");
+  ASSERT_TRUE(differing) << differing.error().message;
+  EXPECT_TRUE(hasWarning(*differing, "map_Ke's -s/-o differ from map_Kd's"));
+}
+
+TEST_F(ObjFiles, UsemtlBeforeMtllibStillFindsItsMaterial) {
+  write("m.mtl", "newmtl a\nKd 0.1 0.2 0.3\n");
+  write("late.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nmtllib m.mtl\nf 1 2 3\n");
+  auto model = loadObj(dir.path("late.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
+  ASSERT_EQ(model->materials.size(), 1u);
+  ASSERT_EQ(model->parts.size(), 1u);
+  EXPECT_EQ(model->parts[0].material, 0);
+}
+
+TEST_F(ObjFiles, VertexColorsOnEveryVertexOrNone) {
+  write("c.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+  auto model = loadObj(dir.path("c.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  const std::vector<glm::vec4> want = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+  EXPECT_EQ(model->parts[0].mesh.colors, want);
+  write("some.obj", "v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  auto some = loadObj(dir.path("some.obj"));
+  ASSERT_TRUE(some) << some.error().message;
+  EXPECT_TRUE(some->parts[0].mesh.colors.empty());
+  EXPECT_TRUE(hasWarning(*some, "1 of the 3 vertices have colors"));
+}
+
+// Decimal forms as tinyobjloader reads them; what it would misread is refused.
+TEST_F(ObjFiles, NumberForms) {
+  write("n.obj", "v 1e+2 .5 5.\nv -.25 +2 1E-1\nv 0 1 0\nf 1 2 3\n");
+  auto model = loadObj(dir.path("n.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  const std::vector<glm::vec3> want = {{100, 0.5f, 5}, {-0.25f, 2, 0.1f}, {0, 1, 0}};
+  EXPECT_EQ(model->parts[0].mesh.positions, want);
+  for (auto [number, expected] :
+       {std::pair{"0x1p3", "is not a decimal number"}, std::pair{"1,5", "is not a number"},
+        std::pair{"1e", "is not a number"}}) {
+    write("bad.obj", fmt::format("v {} 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", number));
+    auto bad = loadObj(dir.path("bad.obj"));
+    ASSERT_FALSE(bad) << number;
+    EXPECT_NE(bad.error().message.find(fmt::format("bad.obj:1: '{}' {}", number, expected)),
+              std::string::npos)
+        << bad.error().message;
+  }
 }
 
 TEST_F(ObjFiles, MtllibWithBackslashesIsFound) {
