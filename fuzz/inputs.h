@@ -29,9 +29,15 @@ inline bool indicesInRange(const Mesh& mesh) {
   return true;
 }
 
+// An OBJ, and after a line "#mtl" the text of its one material library, fuzz.mtl.
 inline bool objInput(std::span<const uint8_t> bytes) {
   std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  auto model = parseObj(text, "fuzz.obj", kNowhere);
+  ObjLibraries libraries;
+  if (size_t at = text.find("\n#mtl\n"); at != std::string::npos) {
+    libraries["fuzz.mtl"] = text.substr(at + 6);
+    text.resize(at + 1);
+  }
+  auto model = parseObj(text, "fuzz.obj", kNowhere, &libraries);
   if (!oneLine(model)) return false;
   if (model)
     for (const ObjPart& part : model->parts)

@@ -1,4 +1,5 @@
 // `shadelab info MODEL`: what an OBJ or glTF file holds, and its warnings, without rendering.
+#include <algorithm>
 #include <set>
 
 #include <fmt/format.h>
@@ -32,7 +33,16 @@ Result<void> info(const std::string& path) {
   fmt::print("  nodes       {}\n", nodes);
   fmt::print("  meshes      {} ({} triangles, {} vertices)\n", scene.meshes.size(), triangles,
              vertices);
-  fmt::print("  materials   {}\n", materials.size());
+  int emissive = 0, normalMapped = 0;
+  for (int m : materials) {
+    emissive += scene.materials[size_t(m)].emissive != glm::vec3(0.0f);
+    normalMapped += scene.materials[size_t(m)].normalMap >= 0;
+  }
+  size_t colored = size_t(std::count_if(scene.meshes.begin(), scene.meshes.end(),
+                                        [](const Mesh& m) { return !m.colors.empty(); }));
+  fmt::print("  materials   {} ({} emissive, {} normal-mapped)\n", materials.size(), emissive,
+             normalMapped);
+  if (colored) fmt::print("  colors      {} of the meshes have vertex colors\n", colored);
   fmt::print("  textures    {} loaded\n", scene.textures.size());
   for (const Texture& t : scene.textures)
     fmt::print("    {} ({}x{}, {} channel{})\n", printable(t.name), t.image.width, t.image.height,

@@ -165,6 +165,27 @@ class Converter {
     return {};
   }
 
+  // alphaMode: shadelab does not blend. MASK tests baseColorFactor's alpha against alphaCutoff
+  // for the whole material; BLEND is tested at 0.5; texture alpha is not read.
+  Result<void> alphaTest(const tinygltf::Material& src, const std::string& where,
+                         GltfMaterial& mat) {
+    if (src.alphaMode.empty() || src.alphaMode == "OPAQUE") return {};
+    if (src.alphaMode != "MASK" && src.alphaMode != "BLEND")
+      return fail("{}: alphaMode \"{}\", expected OPAQUE, MASK or BLEND", where,
+                  printable(src.alphaMode));
+    bool mask = src.alphaMode == "MASK";
+    if (!finiteFloat(src.alphaCutoff) || src.alphaCutoff < 0.0)
+      return fail("{}: alphaCutoff must be a finite number >= 0", where);
+    float cutoff = mask ? float(src.alphaCutoff) : 0.5f;
+    mat.cutOut = mat.baseColor.w < cutoff;
+    out_.warnings.push_back(fmt::format(
+        "{}: {} alphaMode {}: shadelab {}alpha-tests the whole material (alpha {} against {}, "
+        "texture alpha not read): {}",
+        name_, where, src.alphaMode, mask ? "" : "does not blend; it ", mat.baseColor.w, cutoff,
+        mat.cutOut ? "left out" : "drawn opaque"));
+    return {};
+  }
+
   // A textureInfo's UV set and KHR_texture_transform.
   Result<UvTransform> uvTransform(const tinygltf::ExtensionMap& extensions, int texCoord,
                                   const std::string& where) {
@@ -262,6 +283,7 @@ class Converter {
     mat.normalImage = *normal;
     if (auto r = emission(src, where, mat); !r) return r.error();
     if (auto r = uvChoice(src, where, mat); !r) return r.error();
+    if (auto r = alphaTest(src, where, mat); !r) return r.error();
     // The metallic-roughness map: its mean scales the factors (our material has no such map).
     auto mr = textureImage(pbr.metallicRoughnessTexture.index, where + " metallicRoughnessTexture");
     if (!mr) return mr.error();
@@ -487,6 +509,7 @@ class Converter {
     if (p.material >= 0 && size_t(p.material) >= m_.materials.size())
       return fail("{}: material {} does not exist (the file has {})", what, p.material,
                   m_.materials.size());
+    if (p.material >= 0 && out_.materials[size_t(p.material)].cutOut) return {};
     Mesh mesh;
     if (auto r = attributes(p, what, mesh); !r) return r.error();
     size_t n = mesh.positions.size();

@@ -45,6 +45,9 @@ struct GltfMaterial {
   // The UVs the material's textures read, baked into its meshes' UVs: the base color
   // texture's, else the normal map's, else the emissive one's (a warning where they differ).
   UvTransform uv;
+  // alphaMode MASK (and BLEND, which shadelab does not do: alpha-tested at 0.5) with a
+  // baseColorFactor alpha below the cutoff: its primitives are left out (a warning says so).
+  bool cutOut = false;
 };
 
 struct GltfModel {

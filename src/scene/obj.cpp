@@ -41,8 +41,9 @@ std::vector<std::string_view> splitWords(std::string_view line) {
 // the end, before the start or beyond int; and warns of missing material libraries.
 class PreScan {
  public:
-  PreScan(const std::string& name, const std::string& baseDir, std::vector<std::string>& warnings)
-      : name_(name), baseDir_(baseDir), warnings_(warnings) {}
+  PreScan(const std::string& name, const std::string& baseDir, const ObjLibraries* libraries,
+          std::vector<std::string>& warnings)
+      : name_(name), baseDir_(baseDir), libraries_(libraries), warnings_(warnings) {}
 
   Result<void> run(std::string_view text) {
     int lineNumber = 0;
@@ -81,7 +82,8 @@ class PreScan {
         if (auto r = faceVertex(words[i], n); !r) return r;
     } else if (key == "mtllib") {
       for (size_t i = 1; i < words.size(); ++i)
-        if (!findReferencedFile(baseDir_, std::string(words[i])))
+        if (libraries_ ? !libraries_->count(std::string(words[i]))
+                       : !findReferencedFile(baseDir_, std::string(words[i])))
           warnings_.push_back(fmt::format(
               "{}:{}: material library '{}' not found (looked in {}); its materials are drawn "
               "in the base material",
@@ -139,6 +141,7 @@ class PreScan {
 
   const std::string& name_;
   const std::string& baseDir_;
+  const ObjLibraries* libraries_;
   std::vector<std::string>& warnings_;
   long positions_ = 0, uvs_ = 0, normals_ = 0, colored_ = 0;
 };
@@ -284,10 +287,24 @@ void uvOptions(const tinyobj::material_t& m, ObjMaterial& mat, std::vector<std::
   }
 }
 
+// d / Tr, alpha-tested at 0.5 for the whole material; map_d is not read.
+void opacity(const tinyobj::material_t& m, ObjMaterial& mat, std::vector<std::string>& warnings) {
+  mat.opacity = std::clamp(m.dissolve, 0.0f, 1.0f);
+  if (mat.opacity < 1.0f)
+    warnings.push_back(fmt::format(
+        "material '{}': d {} (or Tr {}): shadelab does not blend, it alpha-tests at 0.5; its "
+        "faces are {}",
+        printable(m.name), mat.opacity, 1.0f - mat.opacity,
+        mat.opacity < kObjAlphaCutoff ? "left out" : "drawn opaque"));
+  if (!m.alpha_texname.empty())
+    warnings.push_back(fmt::format("material '{}': map_d '{}' is not read (only d is)",
+                                   printable(m.name), printable(m.alpha_texname)));
+}
+
 bool finiteMaterial(const tinyobj::material_t& m) {
   const tinyobj::texture_option_t* options[] = {&m.diffuse_texopt, &m.normal_texopt, &m.bump_texopt,
                                                 &m.emissive_texopt};
-  std::vector<float> values = {m.shininess};
+  std::vector<float> values = {m.shininess, m.dissolve};
   for (int c = 0; c < 3; ++c)
     values.insert(values.end(), {m.diffuse[c], m.specular[c], m.emission[c]});
   for (const tinyobj::texture_option_t* o : options)
@@ -321,6 +338,7 @@ Result<std::vector<ObjMaterial>> convertMaterials(const std::vector<tinyobj::mat
       mat.emissiveMap =
           loadMap(m.name, "map_Ke", m.emissive_texname, baseDir, mat.emissiveMapPath, warnings);
     uvOptions(m, mat, warnings);
+    opacity(m, mat, warnings);
     out.push_back(std::move(mat));
   }
   return out;
@@ -405,25 +423,36 @@ std::string completeMapOptions(std::string_view mtl) {
 // that is not found is left to the pre-scan's warning.
 class LibraryReader : public tinyobj::MaterialReader {
  public:
-  explicit LibraryReader(std::string dir) : dir_(std::move(dir)) {}
+  LibraryReader(std::string dir, const ObjLibraries* libraries)
+      : dir_(std::move(dir)), libraries_(libraries) {}
   bool operator()(const std::string& id, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* names, std::string* warn, std::string* err) override {
-    auto path = findReferencedFile(dir_, id);
-    if (!path) return false;
-    auto text = readTextFile(*path);
-    if (!text) return false;
-    std::istringstream in(completeMapOptions(*text));
+    std::string text;
+    if (libraries_) {
+      auto it = libraries_->find(id);
+      if (it == libraries_->end()) return false;
+      text = it->second;
+    } else {
+      auto path = findReferencedFile(dir_, id);
+      if (!path) return false;
+      auto read = readTextFile(*path);
+      if (!read) return false;
+      text = std::move(*read);
+    }
+    std::istringstream in(completeMapOptions(text));
     tinyobj::LoadMtl(names, materials, &in, warn, err);
     return true;
   }
 
  private:
   std::string dir_;
+  const ObjLibraries* libraries_;
 };
 
 // One part per material used by the shape; degenerate faces are counted, not kept.
 Result<void> addShapeParts(const tinyobj::shape_t& shape, const tinyobj::attrib_t& attrib,
-                           const std::string& name, ObjModel& model, size_t& degenerate) {
+                           const std::string& name, ObjModel& model, size_t& degenerate,
+                           size_t& cutOut) {
   std::map<int, PartBuilder> parts;  // by material id, in a stable order
   size_t offset = 0;
   for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
@@ -433,6 +462,10 @@ Result<void> addShapeParts(const tinyobj::shape_t& shape, const tinyobj::attrib_
     const tinyobj::index_t* idx = &shape.mesh.indices[offset];
     offset += count;
     if (count != 3) continue;  // tinyobj triangulates; anything else is not a face
+    if (material >= 0 && model.materials[size_t(material)].opacity < kObjAlphaCutoff) {
+      ++cutOut;
+      continue;
+    }
     for (int k = 0; k < 3; ++k)
       if (!indexInRange(idx[k], attrib)) return makeError("{}: face index out of range", name);
     PartBuilder& part = parts[material];
@@ -476,18 +509,18 @@ Result<std::string_view> checkText(const std::string& raw, const std::string& na
 }  // namespace
 
 Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
-                          const std::string& baseDir) {
+                          const std::string& baseDir, const ObjLibraries* libraries) {
   auto text = checkText(rawText, name);
   if (!text) return text.error();
   ObjModel model;
-  if (auto r = PreScan(name, baseDir, model.warnings).run(*text); !r) return r.error();
+  if (auto r = PreScan(name, baseDir, libraries, model.warnings).run(*text); !r) return r.error();
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
   std::istringstream stream{textForTinyobj(*text)};
-  LibraryReader reader(baseDir);
+  LibraryReader reader(baseDir, libraries);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &reader,
                         /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
     size_t start = err.find_first_not_of(" \r\n"), end = err.find_first_of("\r\n", start);
@@ -509,15 +542,19 @@ Result<ObjModel> parseObj(const std::string& rawText, const std::string& name,
         seen.insert(line).second)
       model.warnings.push_back(fmt::format("{}: {}", name, printable(line)));
 
-  size_t degenerate = 0, linesOrPoints = 0;
+  size_t degenerate = 0, linesOrPoints = 0, cutOut = 0;
   for (const tinyobj::shape_t& shape : shapes) {
     linesOrPoints += shape.lines.indices.size() + shape.points.indices.size();
-    if (auto r = addShapeParts(shape, attrib, name, model, degenerate); !r) return r.error();
+    if (auto r = addShapeParts(shape, attrib, name, model, degenerate, cutOut); !r)
+      return r.error();
   }
   if (degenerate)
     model.warnings.push_back(
         fmt::format("{}: dropped {} degenerate face(s) of zero area", name, degenerate));
   if (model.parts.empty()) {
+    if (cutOut)
+      return makeError("{}: every face's material has d < {} (alpha-tested out); nothing to draw",
+                       name, kObjAlphaCutoff);
     if (linesOrPoints)
       return makeError("{}: has only points or lines, no faces; expected a triangle mesh", name);
     return makeError("{}: has no faces; expected a triangle mesh", name);

@@ -1,6 +1,7 @@
 // Wavefront OBJ import through tinyobjloader, with every index and number checked first.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "scene/mesh.h"
 
 namespace shadelab {
+
+inline constexpr float kObjAlphaCutoff = 0.5f;
 
 struct ObjMaterial {
   std::string name;
@@ -30,6 +33,9 @@ struct ObjMaterial {
   // map_Kd's -s and -o (u, v), in OBJ's UV space (v up), baked into the parts' UVs; the other
   // maps are drawn with them too (a warning where theirs differ).
   glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
+  // d (or 1 - Tr). shadelab does not blend: a material is alpha-tested at 0.5 as a whole, its
+  // faces left out below it and opaque above it (a warning either way).
+  float opacity = 1.0f;
 };
 
 // One shape's faces that share a material.
@@ -52,7 +58,9 @@ struct ObjModel {
 // '\' or from another machine are found next to the model. Normals are generated when missing;
 // v is flipped so that v = 0 is the top row of an image, as everywhere in shadelab.
 Result<ObjModel> loadObj(const std::string& path);
+// Material libraries' texts by the name `mtllib` gives: in place of files (the fuzzer's).
+using ObjLibraries = std::map<std::string, std::string>;
 Result<ObjModel> parseObj(const std::string& text, const std::string& name,
-                          const std::string& baseDir);
+                          const std::string& baseDir, const ObjLibraries* libraries = nullptr);
 
 }  // namespace shadelab

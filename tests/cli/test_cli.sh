@@ -254,6 +254,27 @@ if "$bin" info "$root/tests/data/obj/missing-mtl.obj" >"$tmp/out" 2>"$tmp/err" &
 else
   bad "info missing-mtl.obj: $(cat "$tmp/out" "$tmp/err")"
 fi
+# Models with what people's files have: vertex colors, emission, map options, transforms, alpha.
+if "$bin" info "$root/tests/data/obj/features.obj" >"$tmp/out" 2>"$tmp/err" &&
+  grep -qF "materials   1 (1 emissive, 1 normal-mapped)" "$tmp/out" &&
+  grep -qF "colors      1 of the meshes have vertex colors" "$tmp/out" &&
+  grep -qF "warnings    1" "$tmp/out" && grep -qF "d 0.75 (or Tr 0.25)" "$tmp/out" &&
+  "$bin" render phong -o "$tmp/features-obj.png" --size 64x36 --set "mesh=$root/tests/data/obj/features.obj" 2>"$tmp/err" >/dev/null &&
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] && is_png "$tmp/features-obj.png"; then
+  ok
+else
+  bad "features.obj: $(cat "$tmp/out" "$tmp/err")"
+fi
+if "$bin" info "$root/tests/data/gltf/features.gltf" >"$tmp/out" 2>"$tmp/err" &&
+  grep -qF "materials   1 (1 emissive, 1 normal-mapped)" "$tmp/out" &&
+  grep -qF "extensions  KHR_texture_transform, KHR_materials_emissive_strength" "$tmp/out" &&
+  grep -qF "alphaMode MASK" "$tmp/out" && grep -qF "normalTexture reads other UVs" "$tmp/out" &&
+  "$bin" trace phong -o "$tmp/features-gltf.png" --size 32x18 --spp 1 --set "mesh=$root/tests/data/gltf/features.gltf" 2>"$tmp/err" >/dev/null &&
+  is_png "$tmp/features-gltf.png"; then
+  ok
+else
+  bad "features.gltf: $(cat "$tmp/out" "$tmp/err")"
+fi
 expect_error "info on a bad model" "index-past-end.obj:4: vertex index 4 is past the end" info "$root/tests/data/obj/index-past-end.obj"
 
 # export: a built-in scene as a file that renders the same bytes; bad input is one line, no file.

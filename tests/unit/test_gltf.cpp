@@ -389,6 +389,34 @@ TEST(Gltf, QuantizedMeshesReadAsTheirFloats) {
   EXPECT_NE(error.find("component type SHORT, expected FLOAT"), std::string::npos) << error;
 }
 
+// alphaMode: no blending; MASK tests the factor's alpha against alphaCutoff, BLEND at 0.5.
+TEST(Gltf, AlphaModesAreAlphaTestedPerMaterial) {
+  test::TempDir dir;
+  GltfParts p{.mesh = createPlane({.halfSize = 1.0f})};
+  auto load = [&](const std::string& material) {
+    p.materials = "[" + material + "]";
+    return loadGltf(test::writeGltf(dir.path(), "alpha", buildGltf(p)));
+  };
+  auto kept = load(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 0.3]},
+      "alphaMode": "MASK", "alphaCutoff": 0.25})");
+  ASSERT_TRUE(kept) << kept.error().message;
+  ASSERT_EQ(kept->warnings.size(), 1u);
+  EXPECT_NE(kept->warnings[0].find("material 0 alphaMode MASK: shadelab alpha-tests the whole "
+                                   "material (alpha 0.3 against 0.25, texture alpha not read): "
+                                   "drawn opaque"),
+            std::string::npos)
+      << kept->warnings[0];
+  auto blended = load(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 0.3]},
+      "alphaMode": "BLEND"})");
+  ASSERT_FALSE(blended) << "the only primitive is left out: nothing to draw";
+  EXPECT_NE(blended.error().message.find("no triangles to draw"), std::string::npos);
+  auto bad = load(R"({"alphaMode": "GLASS"})");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("alphaMode \"GLASS\", expected OPAQUE, MASK or BLEND"),
+            std::string::npos)
+      << bad.error().message;
+}
+
 TEST(Gltf, BadFilesAreOneClearLine) {
   test::TempDir dir;
   writeImages(dir);

@@ -270,6 +270,30 @@ TEST_F(ObjFiles, NumberForms) {
   }
 }
 
+// d and Tr: no blending; the whole material is alpha-tested at 0.5, with a warning.
+TEST_F(ObjFiles, DissolveIsAlphaTestedPerMaterial) {
+  write("m.mtl", "newmtl glass\nd 0.3\nnewmtl tinted\nTr 0.25\nnewmtl solid\nKd 1 1 1\n");
+  write("three.obj",
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl glass\nf 1 2 3\nusemtl tinted\nf 1 2 3\n"
+        "usemtl solid\nf 1 2 3\n");
+  auto model = loadObj(dir.path("three.obj"));
+  ASSERT_TRUE(model) << model.error().message;
+  ASSERT_EQ(model->materials.size(), 3u);
+  EXPECT_FLOAT_EQ(model->materials[1].opacity, 0.75f) << "Tr is 1 - d";
+  ASSERT_EQ(model->parts.size(), 2u) << "glass (d 0.3) is left out";
+  EXPECT_EQ(model->parts[0].material, 1);
+  EXPECT_EQ(model->parts[1].material, 2);
+  EXPECT_TRUE(hasWarning(*model,
+                         "material 'glass': d 0.3 (or Tr 0.7): shadelab does not blend, "
+                         "it alpha-tests at 0.5; its faces are left out"));
+  EXPECT_TRUE(hasWarning(*model, "material 'tinted': d 0.75 (or Tr 0.25)"));
+  write("clear.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl glass\nf 1 2 3\n");
+  auto clear = loadObj(dir.path("clear.obj"));
+  ASSERT_FALSE(clear);
+  EXPECT_NE(clear.error().message.find("every face's material has d < 0.5"), std::string::npos)
+      << clear.error().message;
+}
+
 TEST_F(ObjFiles, MtllibWithBackslashesIsFound) {
   write("sub/m2.mtl", "newmtl a\nKd 0.1 0.2 0.3\n");
   write("t2.obj", "mtllib sub\\m2.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n");
