@@ -39,6 +39,7 @@ add_executable(gl_tests
   gl/test_gl_fur.cpp
   gl/test_gl_gltf.cpp
   gl/test_gl_model_materials.cpp
+  gl/test_gl_lights.cpp
   gl/test_gl_mirror.cpp
   gl/test_gl_normalmap.cpp
   gl/test_gl_phong.cpp

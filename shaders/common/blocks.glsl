@@ -19,9 +19,13 @@ layout(std140) uniform ViewBlock {  // binding 0: the direct view, or a mirror's
 };
 
 struct Light {
-  vec3 position;  // world space (mirrored in a mirror's view)
-  vec3 color;     // diffuse intensity, the scene's exposure included
-  vec3 specular;  // specular intensity (slide 34), exposure included
+  vec3 position;   // world space (mirrored in a mirror's view); point and spot lights
+  int type;        // 0 point, 1 spot, 2 directional (common/lights.glsl: lightIncidence)
+  vec3 color;      // diffuse intensity, the scene's exposure included
+  float cosOuter;  // spot: cos of the cone's outer half-angle
+  vec3 specular;   // specular intensity (slide 34), exposure included
+  float cosInner;  // spot: cos of the angle within which the cone is whole
+  vec3 direction;  // unit, world space: a spot's axis, or where a directional light travels
 };
 
 layout(std140) uniform LightsBlock {  // binding 1

@@ -1,6 +1,32 @@
-// Point lights and the Phong model (slide 34), in world space, each light attenuated by 1/d^2.
+// Lights and the Phong model (slide 34), in world space: point lights attenuated by 1/d^2,
+// spots a point light times a cone, directional lights without falloff (docs/shading.md).
 // The lights, ambient, specularColor, shininess and blinnPhong come from the blocks.
 #include "common/blocks.glsl"
+
+// A spot's cone: 1 within its inner angle, 0 beyond its outer one, smoothstep in cos between.
+// `fromLight`: the unit vector from the light to the point.
+float spotCone(int i, vec3 fromLight) {
+  float c = dot(fromLight, lights[i].direction);
+  float outer = lights[i].cosOuter, inner = lights[i].cosInner;
+  if (inner - outer < 1e-6) return c >= outer ? 1.0 : 0.0;
+  return smoothstep(outer, inner, c);
+}
+
+// Light i at world position P: L, the unit vector toward the light; d2, what its intensity is
+// divided by there (the squared distance; 1 for a directional light); and the returned factor
+// it is multiplied by (a spot's cone, else 1).
+float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
+  if (lights[i].type == 2) {
+    L = -lights[i].direction;
+    d2 = 1.0;
+    return 1.0;
+  }
+  L = lights[i].position - P;
+  float dist = length(L);  // not L.length(): in GLSL that is the component count, 3
+  L /= dist;
+  d2 = dist * dist;
+  return lights[i].type == 1 ? spotCone(i, -L) : 1.0;
+}
 
 // Slide 32: R is V reflected in the plane with normal N; light arriving along R reflects
 // straight into the eye, and (L.R)^alpha says how much arrives from nearby directions.
@@ -10,19 +36,20 @@ float specularTerm(vec3 N, vec3 L, vec3 V) {
   return pow(max(0.0, dot(L, R)), shininess);
 }
 
-// M = ambient + sum over lights of (c_diff max(0, N.L) L_diff + c_spec (L.R)^alpha L_spec) / d^2.
+// M = ambient + sum over lights of (c_diff max(0, N.L) L_diff + c_spec (L.R)^alpha L_spec) / d^2
+// (for a spot times its cone; for a directional light without the 1/d^2).
 // P is the fragment's world position, N the unit normal, V the unit vector toward the eye.
 vec3 phong(vec3 P, vec3 N, vec3 V, vec3 albedo) {
   vec3 color = ambient * albedo;
   for (int i = 0; i < lightCount; ++i) {
-    vec3 L = lights[i].position - P;
-    float dist = length(L);
-    L /= dist;
+    vec3 L;
+    float d2;
+    float cone = lightIncidence(i, P, L, d2);
     float NdotL = dot(N, L);
     if (NdotL <= 0.0) continue;  // the light is behind the surface: no diffuse, no highlight
     vec3 diffuse = albedo * NdotL * lights[i].color;
     vec3 specular = specularColor * specularTerm(N, L, V) * lights[i].specular;
-    color += (diffuse + specular) / (dist * dist);
+    color += (diffuse + specular) / d2 * cone;
   }
   return color;
 }

@@ -25,7 +25,14 @@ const LightKeys& lightKeys(int i) {
     std::vector<LightKeys> k;
     for (int n = 0; n < kMaxLights; ++n) {
       std::string prefix = fmt::format("light{}.", n);
-      k.push_back({{prefix + "pos"}, {prefix + "color"}, {prefix + "specular"}, {prefix + "on"}});
+      k.push_back({{prefix + "pos"},
+                   {prefix + "color"},
+                   {prefix + "specular"},
+                   {prefix + "on"},
+                   {prefix + "type"},
+                   {prefix + "direction"},
+                   {prefix + "angle"},
+                   {prefix + "softness"}});
     }
     return k;
   }();
@@ -49,7 +56,15 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
     if (d.specular)
       p.addColor(k.specular, l.specular.value_or(l.color), 1000.0f,
                  "point light specular intensity (linear RGB)");
-    p.addBool(k.on, l.on, "point light on/off");
+    p.addBool(k.on, l.on, "light on/off");
+    p.addChoice(k.type, kLightTypeNames[int(l.type)],
+                {std::begin(kLightTypeNames), std::end(kLightTypeNames)},
+                "point (1/d^2), spot (a point light in a cone) or directional (no falloff)");
+    p.addVec3(k.direction, l.direction, -1.0f, 1.0f,
+              "spot: the cone's axis; directional: where the light travels (world space)");
+    p.addFloat(k.angle, l.angle, 0.01f, 1.5f, "spot: the cone's outer half-angle, radians");
+    p.addFloat(k.softness, l.softness, 0.0f, 1.0f,
+               "spot: the fraction of the angle over which the cone fades out");
   }
   p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
   p.addBool(kShadows, d.shadows, "hard shadows in `shadelab trace` (the rasterizer casts none)");
@@ -73,6 +88,12 @@ void applyCommonParams(Scene& scene, const Params& p) {
     l.color = p.get(k.color);
     l.specular = p.has(k.specular) ? p.get(k.specular) : l.color;
     l.enabled = p.get(k.on);
+    const std::string& type = p.get(k.type);
+    for (int t = 0; t < int(std::size(kLightTypeNames)); ++t)
+      if (type == kLightTypeNames[t]) l.type = LightType(t);
+    l.direction = p.get(k.direction);
+    l.angle = p.get(k.angle);
+    l.softness = p.get(k.softness);
   }
 }
 
@@ -87,7 +108,10 @@ void animateSpinner(Scene& scene, const Params& p, float t) {
 
 void animateOrbitingLights(Scene& scene, const Params& p, float t) {
   glm::mat4 orbit = rotate(p.get(kOrbit) * t, {0.0f, 1.0f, 0.0f});
-  for (Light& l : scene.lights) l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+  for (Light& l : scene.lights) {
+    l.position = glm::vec3(orbit * glm::vec4(l.position, 1.0f));
+    l.direction = glm::mat3(orbit) * l.direction;
+  }
 }
 
 void declareSkyParams(Params& p) {

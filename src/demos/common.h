@@ -32,12 +32,20 @@ struct LightDefaults {
   glm::vec3 color{10.0f, 10.0f, 8.0f};  // slide 27
   bool on = true;
   std::optional<glm::vec3> specular;  // with CommonDefaults::specular; default: the color
+  LightType type = LightType::Point;
+  glm::vec3 direction = Light{}.direction;
+  float angle = Light{}.angle;
+  float softness = Light{}.softness;
 };
 
-// lightN.pos, lightN.color, lightN.specular, lightN.on for light N < kMaxLights.
+// lightN.pos, lightN.color, lightN.specular, lightN.on, lightN.type, lightN.direction,
+// lightN.angle, lightN.softness for light N < kMaxLights.
 struct LightKeys {
   Vec3Key pos, color, specular;
   BoolKey on;
+  StringKey type;
+  Vec3Key direction;
+  FloatKey angle, softness;
 };
 const LightKeys& lightKeys(int i);
 

@@ -152,8 +152,10 @@ Result<void> lightsOrbit(const JsonValue& e, Scene& scene, float t) {
     chosen.push_back(size_t(*i));
   }
   glm::mat4 m = about(*s, t);
-  for (size_t i : chosen)
+  for (size_t i : chosen) {  // an orbit about a point turns a light's direction too
     scene.lights[i].position = glm::vec3(m * glm::vec4(scene.lights[i].position, 1.0f));
+    scene.lights[i].direction = glm::mat3(m) * scene.lights[i].direction;
+  }
   return {};
 }
 

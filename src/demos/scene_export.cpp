@@ -286,6 +286,11 @@ void cameraAndLights(const Params& p, OrderedJson& doc) {
     if (p.has(k.specular) && p.get(k.specular) != p.get(k.color))
       l["specular"] = vec3Json(p.get(k.specular));
     if (!p.get(k.on)) l["on"] = false;
+    const Light d;
+    if (p.get(k.type) != kLightTypeNames[int(d.type)]) l["type"] = p.get(k.type);
+    if (p.get(k.direction) != d.direction) l["direction"] = vec3Json(p.get(k.direction));
+    if (p.get(k.angle) != d.angle) l["angle"] = floatJson(p.get(k.angle));
+    if (p.get(k.softness) != d.softness) l["softness"] = floatJson(p.get(k.softness));
     lights.push_back(l);
   }
   doc["lights"] = lights;

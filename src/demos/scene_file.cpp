@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <set>
+#include <tuple>
+
+#include <glm/geometric.hpp>
 
 #include "base/file.h"
 #include "demos/scene_doc.h"
@@ -101,6 +104,30 @@ Result<Param> declaredParam(const JsonValue& v, const Params& common) {
   return p;
 }
 
+// A light's type, direction, angle and softness.
+Result<void> lightShape(const JsonValue& l, LightDefaults& ld) {
+  if (l.has("type")) {
+    auto t = l.at("type").choice({kLightTypeNames[0], kLightTypeNames[1], kLightTypeNames[2]});
+    if (!t) return t.error();
+    for (int i = 0; i < 3; ++i)
+      if (*t == kLightTypeNames[i]) ld.type = LightType(i);
+  }
+  if (l.has("direction")) {
+    auto v = l.at("direction").vec3(-1.0f, 1.0f);
+    if (!v) return v.error();
+    if (!(glm::length(*v) > 1e-6f)) return l.at("direction").fail("a direction cannot be zero");
+    ld.direction = *v;
+  }
+  for (auto [key, out, lo, hi] : {std::tuple{"angle", &ld.angle, 0.01f, 1.5f},
+                                  std::tuple{"softness", &ld.softness, 0.0f, 1.0f}})
+    if (l.has(key)) {
+      auto f = l.at(key).number(lo, hi);
+      if (!f) return f.error();
+      *out = *f;
+    }
+  return {};
+}
+
 Result<CommonDefaults> commonDefaults(const JsonValue& root) {
   CommonDefaults d{.lights = {}, .specular = true, .exposure = 1.0f, .mesh = false};
   if (root.has("camera")) {
@@ -136,7 +163,10 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
     return lights.fail("{} lights; the rasterizer draws at most {}", lights.size(), kMaxLights);
   for (size_t i = 0; i < lights.size(); ++i) {
     JsonValue l = lights.at(i);
-    if (auto r = l.checkObject({"position", "color", "specular", "on"}); !r) return r.error();
+    if (auto r = l.checkObject(
+            {"position", "color", "specular", "on", "type", "direction", "angle", "softness"});
+        !r)
+      return r.error();
     LightDefaults ld;
     if (l.has("position")) {
       auto p = l.at("position").vec3(-1000.0f, 1000.0f);
@@ -154,6 +184,7 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
       if (!on) return on.error();
       ld.on = *on;
     }
+    if (auto r = lightShape(l, ld); !r) return r.error();
     d.lights.push_back(ld);
   }
   return d;

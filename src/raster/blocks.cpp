@@ -1,7 +1,12 @@
 // Filling the uniform blocks from the scene, and their layouts for the test.
 #include "raster/blocks.h"
 
+#include <cmath>
+#include <iterator>
 #include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 
 namespace shadelab {
 
@@ -52,14 +57,20 @@ const std::vector<BlockLayout>& blockLayouts() {
           SHADELAB_MEMBER(MaterialBlock, emissiveColor),
           SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}}};
     // The light array's members, each element named as GL names them.
+    const std::pair<const char*, size_t> members[] = {
+        {"position", offsetof(LightStd140, position)},
+        {"type", offsetof(LightStd140, type)},
+        {"color", offsetof(LightStd140, color)},
+        {"cosOuter", offsetof(LightStd140, cosOuter)},
+        {"specular", offsetof(LightStd140, specular)},
+        {"cosInner", offsetof(LightStd140, cosInner)},
+        {"direction", offsetof(LightStd140, direction)}};
     static std::vector<std::string> names;
-    names.reserve(3 * kMaxLights);
+    names.reserve(std::size(members) * kMaxLights);  // no reallocation: the c_str()s are kept
     for (int i = 0; i < kMaxLights; ++i) {
       size_t base = offsetof(LightsBlock, lights) + size_t(i) * sizeof(LightStd140);
       std::string prefix = "lights[" + std::to_string(i) + "].";
-      for (auto [member, offset] : {std::pair{"position", offsetof(LightStd140, position)},
-                                    std::pair{"color", offsetof(LightStd140, color)},
-                                    std::pair{"specular", offsetof(LightStd140, specular)}}) {
+      for (auto [member, offset] : members) {
         names.push_back(prefix + member);
         all[1].members.push_back({names.back().c_str(), base + offset});
       }
@@ -102,9 +113,15 @@ LightsBlock lightsBlock(const std::vector<Light>& exposed, glm::vec3 ambient,
   LightsBlock b{.ambient = ambient};
   for (const Light& l : exposed) {
     if (b.lightCount == kMaxLights) break;
+    float length = glm::length(l.direction);
+    glm::vec3 direction = length > 1e-20f ? l.direction / length : glm::vec3(0.0f, -1.0f, 0.0f);
     b.lights[b.lightCount++] = {.position = glm::vec3(mirror * glm::vec4(l.position, 1.0f)),
+                                .type = int32_t(l.type),
                                 .color = l.color,
-                                .specular = l.specular};
+                                .cosOuter = std::cos(l.angle),
+                                .specular = l.specular,
+                                .cosInner = std::cos(l.angle * (1.0f - l.softness)),
+                                .direction = glm::normalize(glm::mat3(mirror) * direction)};
   }
   // Slide 27's single light is lights[0]: black when no light is on (its position as a default
   // light's, so the diffuse shader's arithmetic stays finite).

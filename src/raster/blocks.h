@@ -36,14 +36,16 @@ struct ViewBlock {
   int32_t pad[3] = {};
 };
 
-// A light as std140 lays out a struct of three vec3s: each on a 16-byte boundary.
+// A light as std140 lays out its struct: each vec3 on a 16-byte boundary, a scalar after it.
 struct LightStd140 {
   glm::vec3 position{0.0f};
-  float pad0 = 0.0f;
+  int32_t type = 0;  // LightType
   glm::vec3 color{0.0f};
-  float pad1 = 0.0f;
+  float cosOuter = 0.0f;  // spot: cos(angle)
   glm::vec3 specular{0.0f};
-  float pad2 = 0.0f;
+  float cosInner = 1.0f;                   // spot: cos(angle * (1 - softness))
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, world space (mirrored in a mirror's view)
+  float pad = 0.0f;
 };
 
 struct LightsBlock {
@@ -84,11 +86,13 @@ static_assert(offsetof(ViewBlock, skyTransform) == 192 && offsetof(ViewBlock, cl
               offsetof(ViewBlock, cameraPos) == 272 && offsetof(ViewBlock, time) == 284 &&
               offsetof(ViewBlock, viewportSize) == 288 && offsetof(ViewBlock, debugView) == 304 &&
               sizeof(ViewBlock) == 320);
-static_assert(sizeof(LightStd140) == 48 && offsetof(LightStd140, color) == 16 &&
-              offsetof(LightStd140, specular) == 32);
-static_assert(offsetof(LightsBlock, ambient) == 48 * kMaxLights &&
-              offsetof(LightsBlock, lightCount) == 48 * kMaxLights + 12 &&
-              sizeof(LightsBlock) == 48 * kMaxLights + 16);
+static_assert(sizeof(LightStd140) == 64 && offsetof(LightStd140, type) == 12 &&
+              offsetof(LightStd140, color) == 16 && offsetof(LightStd140, cosOuter) == 28 &&
+              offsetof(LightStd140, specular) == 32 && offsetof(LightStd140, cosInner) == 44 &&
+              offsetof(LightStd140, direction) == 48);
+static_assert(offsetof(LightsBlock, ambient) == 64 * kMaxLights &&
+              offsetof(LightsBlock, lightCount) == 64 * kMaxLights + 12 &&
+              sizeof(LightsBlock) == 64 * kMaxLights + 16);
 static_assert(offsetof(MaterialBlock, specularColor) == 16 &&
               offsetof(MaterialBlock, furGravity) == 32 &&
               offsetof(MaterialBlock, shellOffset) == 44 &&

@@ -1,7 +1,11 @@
 // Technique names and the lights both renderers draw with.
 #include "scene/material.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
 
 namespace shadelab {
 
@@ -31,6 +35,35 @@ std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposur
       out.back().specular = l.specular * exposure;
     }
   return out;
+}
+
+namespace {
+
+glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
+  float len = glm::length(v);
+  return len > 1e-20f ? v / len : fallback;
+}
+
+}  // namespace
+
+float spotCone(const Light& light, glm::vec3 fromLight) {
+  float c = glm::dot(fromLight, unitOr(light.direction, {0.0f, -1.0f, 0.0f}));
+  float outer = std::cos(light.angle), inner = std::cos(light.angle * (1.0f - light.softness));
+  if (inner - outer < 1e-6f) return c >= outer ? 1.0f : 0.0f;
+  float x = std::clamp((c - outer) / (inner - outer), 0.0f, 1.0f);
+  return x * x * (3.0f - 2.0f * x);  // GLSL's smoothstep
+}
+
+LightIncidence lightIncidence(const Light& light, glm::vec3 p) {
+  if (light.type == LightType::Directional)
+    return {.toLight = -unitOr(light.direction, {0.0f, -1.0f, 0.0f}),
+            .falloff = 1.0f,
+            .distance = INFINITY};
+  glm::vec3 toLight = light.position - p;
+  float d = glm::length(toLight);
+  LightIncidence in{.toLight = toLight / d, .falloff = 1.0f / (d * d), .distance = d};
+  if (light.type == LightType::Spot) in.falloff *= spotCone(light, -in.toLight);
+  return in;
 }
 
 Technique withNormalMap(Technique technique) {

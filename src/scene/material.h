@@ -37,15 +37,39 @@ std::optional<Technique> parseTechnique(std::string_view name);
 // The rasterizer draws with up to this many lights (a uniform block); the rest are an error.
 inline constexpr int kMaxLights = 8;
 
+// A point light shines every way and falls off as 1/d^2; a spot is a point light times a cone
+// around its direction; a directional light (the sun) arrives along its direction everywhere,
+// without falloff (docs/shading.md, "Lights").
+enum class LightType { Point, Spot, Directional };
+inline constexpr const char* kLightTypeNames[] = {"point", "spot", "directional"};
+
 // One light model for Params, rasterizer and tracer. Colors are as the user gives them; the
 // scene's exposure multiplies them once, in exposedLights().
 struct Light {
-  glm::vec3 position{0.0f, 10.0f, 0.0f};   // world space
+  glm::vec3 position{0.0f, 10.0f, 0.0f};   // world space (point and spot)
   glm::vec3 color{10.0f, 10.0f, 8.0f};     // diffuse intensity; irradiance falls off as 1/d^2
   glm::vec3 specular{10.0f, 10.0f, 8.0f};  // specular intensity (Phong, slide 34)
   bool enabled = true;
+  LightType type = LightType::Point;
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // spot: the cone's axis; directional: where the light
+                                           // travels (world space; need not be unit)
+  float angle = 0.5f;                      // spot: the cone's outer half-angle, radians
+  float softness = 0.2f;  // spot: the fraction of the angle over which the cone fades out
   bool operator==(const Light&) const = default;
 };
+
+// What one light gives a point P: the unit vector toward it, and the factor its intensity is
+// multiplied by there — 1/d^2 (point), 1/d^2 times the cone (spot), 1 (directional) — with the
+// distance a shadow ray must clear (infinite for a directional light).
+struct LightIncidence {
+  glm::vec3 toLight{0.0f, 1.0f, 0.0f};
+  float falloff = 0.0f;
+  float distance = 0.0f;
+};
+LightIncidence lightIncidence(const Light& light, glm::vec3 p);
+// The spot's cone: 1 within angle * (1 - softness) of the axis, 0 beyond `angle`, smoothstep
+// in cos between; `fromLight` is the unit vector from the light to the point.
+float spotCone(const Light& light, glm::vec3 fromLight);
 
 // What both renderers light with: the enabled lights in order, colors times `exposure`.
 std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposure);

@@ -83,30 +83,36 @@ glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& p
   bool blinn = s.technique == Technique::BlinnPhong;
   glm::vec3 color = scene_.ambient * albedo;
   for (const Light& l : lights_) {
-    glm::vec3 toLight = l.position - h.p;
-    float d = glm::length(toLight);
-    glm::vec3 L = toLight / d;
+    LightIncidence in = lightIncidence(l, h.p);
+    glm::vec3 L = in.toLight;
     float nl = glm::dot(n, L);
-    if (nl <= 0.0f) continue;
-    if (scene_.shadows && (++path.rays, world_.occluded(world_.offset(h, L), l.position))) continue;
+    if (nl <= 0.0f || in.falloff <= 0.0f) continue;
+    if (shadowed(h, in, path)) continue;
     float sp = blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(L + s.v))), s.m.shininess)
                      : std::pow(std::max(0.0f, glm::dot(L, glm::reflect(-s.v, n))), s.m.shininess);
-    color += (albedo * nl * l.color + s.m.specular * sp * l.specular) / (d * d);
+    color += (albedo * nl * l.color + s.m.specular * sp * l.specular) * in.falloff;
   }
   return color;
+}
+
+bool Shader::shadowed(const Hit& h, const LightIncidence& in, Path& path) const {
+  if (!scene_.shadows) return false;
+  ++path.rays;
+  glm::vec3 from = world_.offset(h, in.toLight);
+  // A directional light's shadow ray reaches past the scene (its size: the world's bounds).
+  float reach = std::isinf(in.distance) ? world_.extent() * 4.0f + 1.0f : in.distance;
+  return world_.occluded(from, h.p + in.toLight * reach);
 }
 
 // shaders/diffuse.frag: slide 27's single light (the first that is on).
 glm::vec3 Shader::diffuse(const Hit& h, glm::vec3 albedo, Path& path) const {
   if (lights_.empty()) return glm::vec3(0.0f);
   const Light& l = lights_[0];
-  glm::vec3 toLight = l.position - h.p;
-  float d = glm::length(toLight);
-  float nl = glm::dot(h.n, toLight / d);
-  if (nl <= 0.0f) return glm::vec3(0.0f);
-  if (scene_.shadows && (++path.rays, world_.occluded(world_.offset(h, toLight / d), l.position)))
-    return glm::vec3(0.0f);
-  return albedo * nl * l.color / (d * d);
+  LightIncidence in = lightIncidence(l, h.p);
+  float nl = glm::dot(h.n, in.toLight);
+  if (nl <= 0.0f || in.falloff <= 0.0f) return glm::vec3(0.0f);
+  if (shadowed(h, in, path)) return glm::vec3(0.0f);
+  return albedo * nl * l.color * in.falloff;
 }
 
 // shaders/normalmap.frag's decode and frame.

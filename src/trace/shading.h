@@ -37,6 +37,8 @@ class Shader {
 
   glm::vec3 phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const;
   glm::vec3 diffuse(const Hit& h, glm::vec3 albedo, Path& path) const;
+  // With the scene's shadows on: whether something lies between the hit and the light.
+  bool shadowed(const Hit& h, const LightIncidence& in, Path& path) const;
   glm::vec3 mappedNormal(const Hit& h, const Material& m) const;
   glm::vec3 reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, int depth,
                       Path& path) const;

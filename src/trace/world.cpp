@@ -105,7 +105,10 @@ Result<void> World::build(const Scene& scene) {
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
     return makeError("Embree: the scene could not be built (error {})",
                      int(rtcGetDeviceError(device_)));
-  if (all.max.x >= all.min.x) epsilon_ = 1e-5f * std::max(glm::length(all.size()), 1.0f);
+  if (all.max.x >= all.min.x) {
+    extent_ = std::max(glm::length(all.size()), 1.0f);
+    epsilon_ = 1e-5f * extent_;
+  }
   return {};
 }
 

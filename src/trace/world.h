@@ -54,12 +54,15 @@ class World {
   bool occluded(glm::vec3 from, glm::vec3 to) const;
   // A ray origin just off the surface, on the side `direction` leaves by.
   glm::vec3 offset(const Hit& h, glm::vec3 direction) const;
+  // The diagonal of the world's bounds.
+  float extent() const { return extent_; }
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;  // by Embree geometry ID; not resized once geometry exists
   float epsilon_ = 1e-4f;          // ray offset, scaled to the scene
+  float extent_ = 1.0f;
 };
 
 // Bilinear, repeating; sRGB textures decoded to linear as the GPU does (raw: the bytes / 255).

@@ -229,13 +229,14 @@ TEST_F(ObjFiles, MapScaleAndOffsetAreBakedIntoTheUvs) {
 
 TEST_F(ObjFiles, UsemtlBeforeMtllibStillFindsItsMaterial) {
   write("m.mtl", "newmtl a\nKd 0.1 0.2 0.3\n");
-  write("late.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nmtllib m.mtl\nf 1 2 3\n");
+  write("late.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\ng lid\nusemtl a\nmtllib m.mtl\nf 1 2 3\n");
   auto model = loadObj(dir.path("late.obj"));
   ASSERT_TRUE(model) << model.error().message;
   EXPECT_TRUE(model->warnings.empty()) << model->warnings.front();
   ASSERT_EQ(model->materials.size(), 1u);
   ASSERT_EQ(model->parts.size(), 1u);
   EXPECT_EQ(model->parts[0].material, 0);
+  EXPECT_EQ(model->parts[0].name, "lid") << "a material after its group";
 }
 
 TEST_F(ObjFiles, VertexColorsOnEveryVertexOrNone) {
