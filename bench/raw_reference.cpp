@@ -127,7 +127,8 @@ struct Uniforms {
     const std::pair<const char*, BlockBinding> blocks[] = {
         {"ViewBlock", BlockBinding::View},
         {"LightsBlock", BlockBinding::Lights},
-        {"MaterialBlock", BlockBinding::Material}};
+        {"MaterialBlock", BlockBinding::Material},
+        {"ShadowBlock", BlockBinding::Shadow}};
     for (auto [name, binding] : blocks)
       if (GLuint i = glGetUniformBlockIndex(p, name); i != GL_INVALID_INDEX)
         glUniformBlockBinding(p, i, GLuint(binding));
@@ -135,6 +136,7 @@ struct Uniforms {
     glUniform1i(glGetUniformLocation(p, "pixels"), 0);
     glUniform1i(glGetUniformLocation(p, "normalMap"), 3);
     glUniform1i(glGetUniformLocation(p, "emissiveMap"), 5);
+    glUniform1i(glGetUniformLocation(p, "shadowMaps"), 6);
     glUseProgram(0);
   }
 };
@@ -143,6 +145,7 @@ struct Uniforms {
 
 std::string rawUnsupported(const Scene& scene) {
   if (!scene.environment.empty()) return "it has a sky";
+  if (scene.shadows) return "it has shadows";
   for (const Material& m : scene.materials) {
     Technique t = m.technique;
     if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
@@ -154,7 +157,8 @@ std::string rawUnsupported(const Scene& scene) {
 
 struct RawReference::State {
   std::map<Technique, std::pair<GLuint, Uniforms>> programs;
-  GLuint blocks[2] = {};  // view + lights; every material's block, `stride` apart
+  GLuint blocks[2] = {};                  // view + lights; every material's block, `stride` apart
+  GLuint shadowBlock = 0, shadowMap = 0;  // shadows off: a block saying so, a 1-texel map
   size_t align = 256, stride = 0;
   GLuint post = 0, white = 0, fbo[3] = {}, rb[2] = {}, tex[2] = {}, quadVao = 0, quadVbo = 0;
   GLint postPixels = -1;
@@ -192,6 +196,16 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
   align = size_t(alignment);
   stride = (sizeof(MaterialBlock) + align - 1) / align * align;
   glGenBuffers(2, blocks);
+  ShadowBlock none;
+  glGenBuffers(1, &shadowBlock);
+  glBindBuffer(GL_UNIFORM_BUFFER, shadowBlock);
+  glBufferData(GL_UNIFORM_BUFFER, sizeof none, &none, GL_STATIC_DRAW);
+  glGenTextures(1, &shadowMap);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMap);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT24, 1, 1, 1, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   std::vector<std::byte> materials(stride * scene.materials.size());
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
@@ -274,6 +288,10 @@ void RawReference::State::frame() {
   glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::View), blocks[0], 0, sizeof v);
   glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Lights), blocks[0], GLintptr(lightsAt),
                     sizeof l);
+  glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Shadow), shadowBlock);
+  glActiveTexture(GL_TEXTURE6);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMap);
+  glActiveTexture(GL_TEXTURE0);
   glDisable(GL_BLEND);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
@@ -328,6 +346,8 @@ RawReference::State::~State() {
   }
   glDeleteTextures(GLsizei(textures.size()), textures.data());
   glDeleteTextures(1, &white);
+  glDeleteTextures(1, &shadowMap);
+  glDeleteBuffers(1, &shadowBlock);
   glDeleteVertexArrays(1, &quadVao);
   glDeleteBuffers(1, &quadVbo);
   glDeleteFramebuffers(3, fbo);

@@ -30,6 +30,7 @@ void main() {
   }
   // Interpolation shortens normals; a back face (the teapot is open) is lit from its own side.
   vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
+  attenuation *= shadowVisibility(0, worldPos.xyz, N, L);  // 1 without shadows
   vec3 color = texture(pixels, uv).rgb * materialColor * vertexColor.rgb;
   outputColor = vec4(color * max(0.0, dot(L, N)) * attenuation * lightColor + emission(uv), 1.0);
 }

@@ -51,6 +51,7 @@ add_library(shadelab_gpu STATIC
   gpu/framebuffer.cpp
   gpu/program.cpp
   gpu/query.cpp
+  gpu/shadow_maps.cpp
   base/shader_params.cpp
   base/shader_source.cpp
   gpu/texture.cpp
@@ -64,6 +65,7 @@ add_library(shadelab_raster STATIC
   raster/renderer_fur.cpp
   raster/techniques.cpp
   raster/renderer_mirror.cpp
+  raster/renderer_shadows.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 

@@ -2,6 +2,7 @@
 // spots a point light times a cone, directional lights without falloff (docs/shading.md).
 // The lights, ambient, specularColor, shininess and blinnPhong come from the blocks.
 #include "common/blocks.glsl"
+#include "common/shadows.glsl"
 
 // A spot's cone: 1 within its inner angle, 0 beyond its outer one, smoothstep in cos between.
 // `fromLight`: the unit vector from the light to the point.
@@ -49,7 +50,7 @@ vec3 phong(vec3 P, vec3 N, vec3 V, vec3 albedo) {
     if (NdotL <= 0.0) continue;  // the light is behind the surface: no diffuse, no highlight
     vec3 diffuse = albedo * NdotL * lights[i].color;
     vec3 specular = specularColor * specularTerm(N, L, V) * lights[i].specular;
-    color += (diffuse + specular) / d2 * cone;
+    color += (diffuse + specular) / d2 * cone * shadowVisibility(i, P, N, L);
   }
   return color;
 }

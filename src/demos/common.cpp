@@ -67,7 +67,15 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
                "spot: the fraction of the angle over which the cone fades out");
   }
   p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
-  p.addBool(kShadows, d.shadows, "hard shadows in `shadelab trace` (the rasterizer casts none)");
+  p.addBool(kShadows, d.shadows, "shadows: the tracer's shadow rays, the rasterizer's shadow maps");
+  p.addInt(kShadowSize, d.shadowMap.mapSize, 16, 8192,
+           "rasterizer: texels a side of each shadow map (a point light has six)");
+  p.addFloat(kShadowBias, d.shadowMap.bias, 0.0f, 50.0f,
+             "rasterizer: shadow lookups move this many map texels toward the light");
+  p.addFloat(kShadowNormalOffset, d.shadowMap.normalOffset, 0.0f, 50.0f,
+             "rasterizer: ... and this many along the surface normal (against acne)");
+  p.addInt(kShadowPcf, d.shadowMap.pcf, 1, 15,
+           "rasterizer: shadow filter kernel side (odd; 1: one 2x2 comparison)");
   if (d.mesh)
     p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
@@ -79,6 +87,10 @@ void applyCommonParams(Scene& scene, const Params& p) {
   scene.camera.fovY = p.get(kCameraFov);
   scene.exposure = p.get(kExposure);
   scene.shadows = p.get(kShadows);
+  scene.shadowSettings = {.mapSize = p.get(kShadowSize),
+                          .bias = p.get(kShadowBias),
+                          .normalOffset = p.get(kShadowNormalOffset),
+                          .pcf = p.get(kShadowPcf)};
   scene.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
     const LightKeys& k = lightKeys(i);

@@ -22,6 +22,10 @@ inline const StringKey kFloorTexture{"floor.texture"};
 inline const StringKey kMesh{"mesh"};
 inline const FloatKey kOrbit{"orbit"};
 inline const BoolKey kShadows{"shadows"};
+inline const IntKey kShadowSize{"shadow.size"};
+inline const FloatKey kShadowBias{"shadow.bias"};
+inline const FloatKey kShadowNormalOffset{"shadow.normal_offset"};
+inline const IntKey kShadowPcf{"shadow.pcf"};
 inline const StringKey kSkyFile{"sky.file"};
 inline const FloatKey kSkyIntensity{"sky.intensity"};
 inline const Vec3Key kSkySun{"sky.sun"};
@@ -59,7 +63,8 @@ struct CommonDefaults {
   bool specular = false;  // the lights get a separate specular color (Phong scenes)
   float exposure = 5.0f;
   bool shadows = false;
-  bool mesh = true;  // the `mesh` Param (createHeroNode's model); scene files have none
+  ShadowSettings shadowMap;  // shadow.size, shadow.bias, shadow.normal_offset, shadow.pcf
+  bool mesh = true;          // the `mesh` Param (createHeroNode's model); scene files have none
 };
 
 // camera.eye, camera.target, camera.up, camera.fov; for each light N: lightN.pos, lightN.color,

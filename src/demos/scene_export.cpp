@@ -276,6 +276,14 @@ void cameraAndLights(const Params& p, OrderedJson& doc) {
   doc["camera"] = camera;
   doc["exposure"] = floatJson(p.get(kExposure));
   if (p.get(kShadows)) doc["shadows"] = true;
+  const ShadowSettings d;
+  OrderedJson map = OrderedJson::object();
+  if (p.get(kShadowSize) != d.mapSize) map["size"] = p.get(kShadowSize);
+  if (p.get(kShadowBias) != d.bias) map["bias"] = floatJson(p.get(kShadowBias));
+  if (p.get(kShadowNormalOffset) != d.normalOffset)
+    map["normal_offset"] = floatJson(p.get(kShadowNormalOffset));
+  if (p.get(kShadowPcf) != d.pcf) map["pcf"] = p.get(kShadowPcf);
+  if (!map.empty()) doc["shadow_map"] = map;
   OrderedJson lights = OrderedJson::array();
   for (int i = 0; i < kMaxLights && p.has(lightKeys(i).pos); ++i) {
     const LightKeys& k = lightKeys(i);

@@ -151,6 +151,24 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
     if (!s) return s.error();
     d.shadows = *s;
   }
+  if (root.has("shadow_map")) {
+    JsonValue s = root.at("shadow_map");
+    if (auto r = s.checkObject({"size", "bias", "normal_offset", "pcf"}); !r) return r.error();
+    for (auto [key, out, lo, hi] : {std::tuple{"size", &d.shadowMap.mapSize, 16, 8192},
+                                    std::tuple{"pcf", &d.shadowMap.pcf, 1, 15}})
+      if (s.has(key)) {
+        auto v = s.at(key).integer(lo, hi);
+        if (!v) return v.error();
+        *out = *v;
+      }
+    for (auto [key, out] : {std::pair{"bias", &d.shadowMap.bias},
+                            std::pair{"normal_offset", &d.shadowMap.normalOffset}})
+      if (s.has(key)) {
+        auto v = s.at(key).number(0.0f, 50.0f);
+        if (!v) return v.error();
+        *out = *v;
+      }
+  }
   if (root.has("exposure")) {
     auto e = root.at("exposure").number(0.0f, 1000.0f);
     if (!e) return e.error();
@@ -252,8 +270,8 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   JsonValue root(doc->json, path, nullptr);
   if (auto r = root.checkObject({"shadelab", "description", "params", "camera", "exposure",
                                  "ambient", "background", "lights", "environment", "textures",
-                                 "materials", "meshes", "nodes", "animation", "mirror_method",
-                                 "fur_lag", "debug_view", "shadows"});
+                                 "shadow_map", "materials", "meshes", "nodes", "animation",
+                                 "mirror_method", "fur_lag", "debug_view", "shadows"});
       !r)
     return r.error();
   if (root.has("shadelab")) {

@@ -55,7 +55,18 @@ const std::vector<BlockLayout>& blockLayouts() {
           SHADELAB_MEMBER(MaterialBlock, strandScale),
           SHADELAB_MEMBER(MaterialBlock, rootShade),
           SHADELAB_MEMBER(MaterialBlock, emissiveColor),
-          SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}}};
+          SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}},
+        {"ShadowBlock",
+         BlockBinding::Shadow,
+         sizeof(ShadowBlock),
+         {{"shadowMatrix[0]", offsetof(ShadowBlock, shadowMatrix)},
+          SHADELAB_MEMBER(ShadowBlock, shadowToLightWorld),
+          {"shadowLight[0]", offsetof(ShadowBlock, shadowLight)},
+          {"shadowTexel[0]", offsetof(ShadowBlock, shadowTexel)},
+          SHADELAB_MEMBER(ShadowBlock, shadowsOn),
+          SHADELAB_MEMBER(ShadowBlock, shadowBias),
+          SHADELAB_MEMBER(ShadowBlock, shadowNormalOffset),
+          SHADELAB_MEMBER(ShadowBlock, shadowPcfRadius)}}};
     // The light array's members, each element named as GL names them.
     const std::pair<const char*, size_t> members[] = {
         {"position", offsetof(LightStd140, position)},

@@ -18,7 +18,7 @@ namespace shadelab {
 
 // Binding points, the same for every program (bound by name after linking: GLSL 330 and
 // GLSL ES 3.00 have no binding qualifier).
-enum class BlockBinding : unsigned { View = 0, Lights = 1, Material = 2 };
+enum class BlockBinding : unsigned { View = 0, Lights = 1, Material = 2, Shadow = 3 };
 
 // Per view: the direct one, or a mirror's reflected one.
 struct ViewBlock {
@@ -81,6 +81,23 @@ struct MaterialBlock {
   int32_t hasEmissiveMap = 0;
 };
 
+// The shadow maps' layers: one per spot or directional light, six per point light.
+inline constexpr int kMaxShadowLayers = 6 * kMaxLights;
+
+// Per view: where the shadow maps are and how to look them up (shaders/common/shadows.glsl).
+struct ShadowBlock {
+  glm::mat4 shadowMatrix[kMaxShadowLayers];  // the maps' world to each layer's clip space
+  glm::mat4 shadowToLightWorld{1.0f};  // the view's world to the maps' (a mirror's reflection)
+  glm::vec4 shadowLight[kMaxLights];   // xyz: the light's position in the maps' world; w: its first
+                                       // layer, -1 without a map
+  glm::vec4 shadowTexel[kMaxLights];   // x: a texel's world size (at distance 1 for perspective
+                                       // maps); y: 1 for an orthographic map
+  int32_t shadowsOn = 0;
+  float shadowBias = 1.0f;          // texels, toward the light
+  float shadowNormalOffset = 1.0f;  // texels, along the normal
+  int32_t shadowPcfRadius = 1;      // (2r + 1)^2 taps, each a 2x2 comparison
+};
+
 // std140: vec3 and vec4 on 16 bytes, mat4 columns on 16, arrays of structs on 16.
 static_assert(offsetof(ViewBlock, skyTransform) == 192 && offsetof(ViewBlock, clipPlane) == 256 &&
               offsetof(ViewBlock, cameraPos) == 272 && offsetof(ViewBlock, time) == 284 &&
@@ -100,6 +117,10 @@ static_assert(offsetof(MaterialBlock, specularColor) == 16 &&
               offsetof(MaterialBlock, rootShade) == 100 &&
               offsetof(MaterialBlock, emissiveColor) == 112 &&
               offsetof(MaterialBlock, hasEmissiveMap) == 124 && sizeof(MaterialBlock) == 128);
+static_assert(offsetof(ShadowBlock, shadowToLightWorld) == 64 * kMaxShadowLayers &&
+              offsetof(ShadowBlock, shadowLight) == 64 * kMaxShadowLayers + 64 &&
+              offsetof(ShadowBlock, shadowsOn) == 64 * kMaxShadowLayers + 64 + 32 * kMaxLights &&
+              sizeof(ShadowBlock) == 64 * kMaxShadowLayers + 64 + 32 * kMaxLights + 16);
 
 // A member's name and offset, for the test against the linked program.
 struct BlockMember {

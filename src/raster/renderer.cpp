@@ -23,13 +23,15 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
           .fragment = files.fragment,
           .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
                             {"LightsBlock", binding(BlockBinding::Lights)},
-                            {"MaterialBlock", binding(BlockBinding::Material)}},
+                            {"MaterialBlock", binding(BlockBinding::Material)},
+                            {"ShadowBlock", binding(BlockBinding::Shadow)}},
           .samplerUnits = {{"pixels", 0},
                            {"environment", 1},
                            {"reflection", 2},
                            {"normalMap", 3},
                            {"strands", 4},
-                           {"emissiveMap", 5}}};
+                           {"emissiveMap", 5},
+                           {"shadowMaps", 6}}};
 }
 
 // A custom shader's own uniform, converted to the type the shader declares it with (a scene
@@ -77,11 +79,18 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
       {.width = desc.width, .height = desc.height, .colorFormat = GL_RGBA8, .depthStencil = false});
   if (!output) return output.error();
   r.output_ = std::move(*output);
-  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
-  auto programs = r.loadPrograms({post, sky});
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"},
+      shadow{"shadow.vert", "shadow.frag"};
+  auto programs = r.loadPrograms({post, sky, shadow});
   if (!programs) return programs.error();
   r.post_ = std::move(programs->at(post));
   r.sky_ = std::move(programs->at(sky));
+  r.shadowProgram_ = std::move(programs->at(shadow));
+  r.shadowBlock_ =
+      Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ShadowBlock{})});
+  auto none = ShadowMaps::create(1, 1);
+  if (!none) return none.error();
+  r.noShadowMaps_ = std::move(*none);
   r.viewBlock_ = Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ViewBlock{})});
   r.lightsBlock_ =
       Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(LightsBlock{})});
@@ -158,8 +167,17 @@ Result<void> Renderer::upload(const Scene& scene) {
   auto programs = loadPrograms(files);
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if (scene.shadowSettings.mapSize < 16 || scene.shadowSettings.mapSize > maxSize)
+    return makeError("shadow maps of {} px: expected 16 to {} (the driver's largest texture)",
+                     scene.shadowSettings.mapSize, maxSize);
   meshes_.clear();
-  for (const Mesh& mesh : scene.meshes) meshes_.push_back(GpuMesh::create(mesh));
+  meshBounds_.clear();
+  for (const Mesh& mesh : scene.meshes) {
+    meshes_.push_back(GpuMesh::create(mesh));
+    meshBounds_.push_back(computeBounds(mesh));
+  }
   meshPlanes_ = std::move(planes);
   textures_.clear();
   for (const Texture& t : scene.textures)
@@ -191,15 +209,18 @@ Result<void> Renderer::ensureReflectionTarget() {
 }
 
 Result<void> Renderer::reloadShaders() {
-  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
-  std::vector<ProgramFiles> files = {post, sky};
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"},
+      shadow{"shadow.vert", "shadow.frag"};
+  std::vector<ProgramFiles> files = {post, sky, shadow};
   for (const auto& [f, program] : programs_) files.push_back(f);
   auto programs = loadPrograms(files);
   if (!programs) return programs.error();
   post_ = std::move(programs->at(post));
   sky_ = std::move(programs->at(sky));
+  shadowProgram_ = std::move(programs->at(shadow));
   programs->erase(post);
   programs->erase(sky);
+  programs->erase(shadow);
   programs_ = std::move(*programs);
   return {};
 }
@@ -241,6 +262,7 @@ void Renderer::render(const Scene& scene) {
                     .eye = scene.camera.eye};
   std::vector<Drawable> drawables = collect(scene);
   stats_ = {};
+  passShadows(scene, drawables);
   hdr_.bind();
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -280,6 +302,7 @@ void Renderer::setView(const Scene& scene, const RenderView& view) {
       lightsBlock(exposedLights(scene.lights, scene.exposure), scene.ambient, view.mirror);
   lightsBlock_.update(bytesOfValue(lights), GL_DYNAMIC_DRAW);
   lightsBlock_.bindUniform(GLuint(BlockBinding::Lights));
+  setShadowView(view);
 }
 
 void Renderer::uploadMaterials(const Scene& scene) {

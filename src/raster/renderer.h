@@ -12,6 +12,7 @@
 #include "gpu/cubemap.h"
 #include "gpu/framebuffer.h"
 #include "gpu/program.h"
+#include "gpu/shadow_maps.h"
 #include "gpu/texture.h"
 #include "raster/blocks.h"
 #include "raster/techniques.h"
@@ -102,7 +103,7 @@ class Renderer {
 
   // Texture units every program's samplers use: one sampler type per unit.
   static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
-                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5;
+                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5, kUnitShadowMaps = 6;
 
   Result<Program> loadProgram(const ProgramFiles& files) const;
   // Every program, or the first error (then nothing changes).
@@ -123,6 +124,11 @@ class Renderer {
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
   void passPost();
+  // The shadow maps of the lights that are on, when the scene has shadows (renderer_shadows.cpp).
+  void passShadows(const Scene& scene, const std::vector<Drawable>& drawables);
+  // Fills and binds the shadow block for `view` and binds the maps.
+  void setShadowView(const RenderView& view);
+  Bounds worldBounds(const std::vector<Drawable>& drawables) const;
 
   // Fills and binds the view and lights blocks for `view`.
   void setView(const Scene& scene, const RenderView& view);
@@ -150,7 +156,12 @@ class Renderer {
   std::vector<Plane> meshPlanes_;  // by mesh: its plane where a planar mirror uses it
   std::vector<Texture2D> textures_;
   std::map<ProgramFiles, Program> programs_;  // by the files of each technique's program
-  Buffer viewBlock_, lightsBlock_, materialBlocks_;
+  Buffer viewBlock_, lightsBlock_, materialBlocks_, shadowBlock_;
+  Program shadowProgram_;
+  ShadowMaps shadowMaps_;
+  ShadowMaps noShadowMaps_;  // 1 texel, bound when there are none (the sampler wants a texture)
+  ShadowBlock shadows_;
+  std::vector<Bounds> meshBounds_;
   size_t materialStride_ = 0;  // bytes between MaterialBlocks, as the driver aligns ranges
   RenderStats stats_;
 };

@@ -41,6 +41,15 @@ inline const char* debugViewName(DebugView view) {
 // How many past poses a fur node keeps: the lecture's ring of 20 matrices.
 inline constexpr int kFurHistory = 20;
 
+// The rasterizer's shadow maps (docs/shading.md, "Shadows").
+struct ShadowSettings {
+  int mapSize = 1024;         // texels a side of each map (a point light has six)
+  float bias = 1.0f;          // texels: the looked-up point moves toward the light
+  float normalOffset = 1.0f;  // texels: ... and along the surface normal
+  int pcf = 3;                // filter kernel side: pcf x pcf taps, each a 2x2 comparison
+  bool operator==(const ShadowSettings&) const = default;
+};
+
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;
@@ -55,7 +64,8 @@ struct Scene {
   Environment environment;     // the sky; empty: the background color, and black reflections
   glm::vec3 background{0.0f};  // linear clear color when there is no environment
   MirrorMethod mirrorMethod = MirrorMethod::Stencil;
-  bool shadows = false;  // hard shadows where a renderer casts them (the tracer; not the raster)
+  bool shadows = false;  // shadows: the tracer's shadow rays, the rasterizer's shadow maps
+  ShadowSettings shadowSettings;
   DebugView debugView = DebugView::Shaded;
   // Fur lag: pastWorlds[node][k] is the node's world transform k steps ago (k = 0: now), at most
   // kFurHistory of them. Filled by whoever animates the scene: buildDemo from animate at

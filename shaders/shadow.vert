@@ -1,0 +1,9 @@
+#version 330 core
+// Shadow maps: depth alone, from a light (src/raster/renderer_shadows.cpp).
+layout(location = 0) in vec3 vPosition;
+
+uniform mat4 transform;  // model space to the light's clip space
+
+void main() {
+  gl_Position = transform * vec4(vPosition, 1.0);
+}

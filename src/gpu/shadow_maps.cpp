@@ -1,0 +1,54 @@
+// Shadow maps: a DEPTH_COMPONENT24 texture array compared on sampling, with linear filtering
+// (each lookup is a 2x2 percentage-closer filter where the driver does it).
+#include "gpu/shadow_maps.h"
+
+namespace shadelab {
+
+Result<ShadowMaps> ShadowMaps::create(int size, int layers) {
+  GLint maxSize = 0, maxLayers = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  if (size < 1 || size > maxSize || layers < 1 || layers > maxLayers)
+    return makeError("shadow maps of {} px x {} layers: the driver allows {} px and {} layers",
+                     size, layers, maxSize, maxLayers);
+  ShadowMaps maps;
+  maps.size_ = size;
+  maps.layers_ = layers;
+  GLuint texture = 0, framebuffer = 0;
+  glGenTextures(1, &texture);
+  maps.texture_ = TextureName(texture);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT24, size, size, layers, 0,
+               GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  glGenFramebuffers(1, &framebuffer);
+  maps.framebuffer_ = FramebufferName(framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    return makeError("the shadow-map framebuffer is incomplete (status 0x{:x})", status);
+  return maps;
+}
+
+void ShadowMaps::bindLayer(int layer) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, layer);
+  glViewport(0, 0, size_, size_);
+}
+
+void ShadowMaps::bindTexture(int unit) const {
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
+}
+
+}  // namespace shadelab

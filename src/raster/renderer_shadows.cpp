@@ -1,0 +1,125 @@
+// Shadow maps (shaders/common/shadows.glsl): before the views are drawn, each light that is on
+// renders the scene's depth — a spot once (a perspective map over its cone), a directional
+// light once (an orthographic map fitted around the scene's bounding sphere), a point light six
+// times (a cube's faces, each a little over 90 degrees so a filter's taps stay on the face).
+// Fur shells do not cast (their skin does); everything else does, mirrors included.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+namespace {
+
+// An up vector not parallel to `forward`.
+glm::vec3 upFor(glm::vec3 forward) {
+  return std::abs(forward.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+glm::vec3 unit(glm::vec3 v) {
+  float len = glm::length(v);
+  return len > 1e-20f ? v / len : glm::vec3(0.0f, -1.0f, 0.0f);
+}
+
+// The half-angle tangent of a point light's cube faces: a little over 45 degrees.
+constexpr float kCubeFaceTan = 1.1f;
+
+}  // namespace
+
+int shadowLayers(LightType type) {
+  return type == LightType::Point ? 6 : 1;
+}
+
+Bounds Renderer::worldBounds(const std::vector<Drawable>& drawables) const {
+  Bounds all{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (const Drawable& d : drawables) {
+    const Bounds& b = meshBounds_[size_t(d.node->mesh)];
+    for (int c = 0; c < 8; ++c) {
+      glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                       (c & 4) ? b.max.z : b.min.z);
+      glm::vec3 w(d.world * glm::vec4(corner, 1.0f));
+      all.min = glm::min(all.min, w);
+      all.max = glm::max(all.max, w);
+    }
+  }
+  if (!(all.max.x >= all.min.x)) all = {glm::vec3(-1.0f), glm::vec3(1.0f)};
+  return all;
+}
+
+void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& drawables) {
+  shadows_ = ShadowBlock{};
+  for (glm::vec4& info : shadows_.shadowLight) info.w = -1.0f;
+  std::vector<Light> lights = exposedLights(scene.lights, scene.exposure);
+  if (lights.size() > size_t(kMaxLights)) lights.resize(size_t(kMaxLights));
+  if (!scene.shadows || lights.empty()) return;
+  const ShadowSettings& settings = scene.shadowSettings;
+  int layers = 0;
+  for (const Light& l : lights) layers += shadowLayers(l.type);
+  if (shadowMaps_.size() != settings.mapSize || shadowMaps_.layers() < layers) {
+    // Within the driver's limits (upload() checked the size): drawn without shadows otherwise.
+    auto maps = ShadowMaps::create(settings.mapSize, layers);
+    if (!maps) return;
+    shadowMaps_ = std::move(*maps);
+  }
+  Bounds bounds = worldBounds(drawables);
+  glm::vec3 center = bounds.center();
+  float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  float size = float(settings.mapSize);
+  int layer = 0;
+  shadowProgram_.bind();
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    glm::vec3 d = unit(l.direction);
+    // Near and far around the scene, seen from the light.
+    float far = glm::length(l.position - center) + radius * 1.01f;
+    float near = std::max(far * 1e-3f, 0.01f);
+    std::vector<glm::mat4> matrices;
+    if (l.type == LightType::Directional) {
+      glm::mat4 view = glm::lookAt(center - d * radius * 2.0f, center, upFor(d));
+      matrices.push_back(glm::ortho(-radius, radius, -radius, radius, radius, radius * 3.0f) *
+                         view);
+      shadows_.shadowTexel[i] = glm::vec4(2.0f * radius / size, 1.0f, 0.0f, 0.0f);
+    } else if (l.type == LightType::Spot) {
+      float half = std::min(l.angle * 1.05f + 0.02f, 1.52f);
+      matrices.push_back(glm::perspective(2.0f * half, 1.0f, near, far) *
+                         glm::lookAt(l.position, l.position + d, upFor(d)));
+      shadows_.shadowTexel[i] = glm::vec4(2.0f * std::tan(half) / size, 0.0f, 0.0f, 0.0f);
+    } else {
+      const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+      glm::mat4 projection = glm::perspective(2.0f * std::atan(kCubeFaceTan), 1.0f, near, far);
+      for (const glm::vec3& axis : axes)
+        matrices.push_back(projection * glm::lookAt(l.position, l.position + axis, upFor(axis)));
+      shadows_.shadowTexel[i] = glm::vec4(2.0f * kCubeFaceTan / size, 0.0f, 0.0f, 0.0f);
+    }
+    shadows_.shadowLight[i] = glm::vec4(l.position, float(layer));
+    for (const glm::mat4& m : matrices) {
+      shadows_.shadowMatrix[layer] = m;
+      shadowMaps_.bindLayer(layer++);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      for (const Drawable& dr : drawables) {
+        shadowProgram_.set("transform", m * dr.world);
+        meshes_[size_t(dr.node->mesh)].draw();
+        count(meshes_[size_t(dr.node->mesh)]);
+      }
+    }
+  }
+  shadows_.shadowsOn = 1;
+  shadows_.shadowBias = settings.bias;
+  shadows_.shadowNormalOffset = settings.normalOffset;
+  shadows_.shadowPcfRadius = std::max(0, (settings.pcf - 1) / 2);
+}
+
+void Renderer::setShadowView(const RenderView& view) {
+  shadows_.shadowToLightWorld = glm::inverse(view.mirror);
+  shadowBlock_.update(bytesOfValue(shadows_), GL_DYNAMIC_DRAW);
+  shadowBlock_.bindUniform(GLuint(BlockBinding::Shadow));
+  (shadowMaps_.empty() ? noShadowMaps_ : shadowMaps_).bindTexture(kUnitShadowMaps);
+}
+
+}  // namespace shadelab
