@@ -30,8 +30,9 @@ int cubeFace(vec3 v) {
 // 1 where light i reaches P (world position, this view), 0 in its shadow, between at edges. N is
 // the unit normal, L the unit vector toward the light. The point looked up is moved toward the
 // light by shadowBias texels of the map there and along the normal by shadowNormalOffset times
-// (the filter's radius + 1.5) texels — as far as the filter reaches — so that a lit surface
-// does not shadow itself (acne), even under grazing light.
+// (the filter's radius + 1.5) times sin(theta) texels — the depth the surface spans under the
+// filter's reach at incidence theta — so that a lit surface does not shadow itself (acne), even
+// under grazing light, while one lit head-on moves hardly at all (no gap at contact).
 float shadowVisibility(int i, vec3 P, vec3 N, vec3 L) {
   if (shadowsOn == 0 || shadowLight[i].w < 0.0) return 1.0;
   vec3 world = (shadowToLightWorld * vec4(P, 1.0)).xyz;
@@ -44,7 +45,9 @@ float shadowVisibility(int i, vec3 P, vec3 N, vec3 L) {
     texel *= max(a.x, max(a.y, a.z));
     if (lights[i].type == 0) layer += cubeFace(v);
   }
-  float normalTexels = shadowNormalOffset * (float(shadowPcfRadius) + 1.5);
+  float cosTheta = clamp(dot(N, L), 0.0, 1.0);
+  float normalTexels =
+      shadowNormalOffset * (float(shadowPcfRadius) + 1.5) * sqrt(1.0 - cosTheta * cosTheta);
   vec3 moved = world + (normalize(toMaps * L) * shadowBias + normalize(toMaps * N) *
                         normalTexels) * texel;
   vec4 clip = shadowMatrix[layer] * vec4(moved, 1.0);

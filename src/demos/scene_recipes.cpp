@@ -135,7 +135,9 @@ std::vector<const char*> keysOf(std::span<const char* const> extra) {
 // writeFields: every D's variant has that alternative, though no field of it holds one.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Warray-bounds"
+#if !defined(__clang__)  // GCC's alone; clang (the fuzz build) has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class D>
 Result<void> readFields(const JsonValue& v, D& d) {
   for (const Field<D>& f : Recipe<D>::fields) {

@@ -54,6 +54,29 @@ TEST_F(TraceTest, DirectLightingAgreesWithTheRasterizer) {
   }
 }
 
+// Shadows on in both: the rasterizer's shadow maps against the tracer's shadow rays. Measured
+// (llvmpipe, 320x180, 4x MSAA against 16 spp): diffuse 0.018, phong 0.022, scenegraph 0.017,
+// mirror 0.019 (its reflected pass looks its points up in the maps too). Without the maps the
+// raster alone lacks them and every difference grows (phong's to 0.052, past the bound).
+constexpr float kShadowThreshold = 0.03f;
+
+TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
+  for (const char* name : {"diffuse", "phong", "scenegraph", "mirror"}) {
+    Scene scene = demo(name, {"shadows=true"});
+    Pair p = renderBoth(scene, scene);
+    EXPECT_LT(p.flip, kShadowThreshold) << name;
+    Scene unshadowed = scene;
+    unshadowed.shadows = false;
+    Pair q = renderBoth(unshadowed, scene);
+    EXPECT_GT(q.flip, p.flip) << name << ": the raster without its shadows";
+    if (std::string(name) == "phong") {
+      EXPECT_GT(q.flip, kShadowThreshold) << "and it fails";
+    }
+    std::printf("%s with shadows: FLIP %.4f; the raster without them: %.4f\n", name, p.flip,
+                q.flip);
+  }
+}
+
 TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
   Scene scene = demo("phong");
   Scene dropped = scene;
