@@ -173,6 +173,19 @@ Result<Json> parseJson(std::string_view text, const std::string& name) {
     size_t colon = what.rfind(": ");
     return makeError("{}:{}:{}: malformed JSON: {}", name, line, column,
                      printable(colon == std::string::npos ? what : what.substr(colon + 2)));
+  } catch (const Json::out_of_range& e) {
+    // A number beyond a double ("1e999"): the library names the number, not where it is.
+    std::string what = e.what();
+    size_t open = what.find('\''), close = what.rfind('\'');
+    std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    size_t at = number.empty() ? std::string_view::npos : text.find(number);
+    if (at == std::string_view::npos)
+      return makeError("{}: malformed JSON: a number too large for a double", name);
+    size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(at), '\n'));
+    size_t lineStart = at == 0 ? std::string_view::npos : text.rfind('\n', at - 1);
+    size_t column = at - (lineStart == std::string_view::npos ? 0 : lineStart + 1) + 1;
+    return makeError("{}:{}:{}: malformed JSON: {} is too large for a double", name, line, column,
+                     printable(number));
   }
 }
 

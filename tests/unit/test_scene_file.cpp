@@ -144,6 +144,12 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
       {R"({"shadelab": 2, "nodes": []})", "version 1"},
       {R"({"nodes": {}})", "expected an array of nodes"},
       {"[1, 2", "malformed JSON"},
+      // Found by scripts/fuzz scene: the JSON library throws another exception for these.
+      {"{\n  \"exposure\": 66E666}", "test.json:2:15: malformed JSON: 66E666 is too large"},
+      {R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "nodes": []})",
+       "a direction cannot be zero"},
+      {R"({"lights": [{"type": "lamp"}], "nodes": []})", "\"lamp\" is not one of the choices"},
+      {R"({"shadow_map": {"size": 8}, "nodes": []})", "shadow_map.size: 8 is out of range"},
   };
   for (const Case& c : cases) {
     std::string e = error(c.text);
