@@ -370,7 +370,7 @@ std::string textForTinyobj(std::string_view text) {
   std::string first = "mtllib";
   for (size_t start : libraryLines) {
     size_t end = std::min(out.find_first_of("\r\n", start), out.size());
-    first += " " + out.substr(start + 7, end - start - 7);
+    first.append(" ").append(out, start + 7, end - start - 7);  // (GCC 12 -O3 misreads " " + s)
     out[start] = '#';
   }
   return first + "\n" + out;
