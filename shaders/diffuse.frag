@@ -23,11 +23,13 @@ void main() {
   L = normalize(L);
   float attenuation = 1.0 / (dist * dist);
   // The other light types (common/lights.glsl): a spot's cone, a directional light's direction.
+#ifdef SHADELAB_LIGHT_TYPES  // the renderer's define where a spot or directional light is on
   if (lights[0].type == 1) attenuation *= spotCone(0, -L);
   if (lights[0].type == 2) {
     L = -lights[0].direction;
     attenuation = 1.0;
   }
+#endif
   // Interpolation shortens normals; a back face (the teapot is open) is lit from its own side.
   vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
   attenuation *= shadowVisibility(0, worldPos.xyz, N, L);  // 1 without shadows

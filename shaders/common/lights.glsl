@@ -16,17 +16,25 @@ float spotCone(int i, vec3 fromLight) {
 // Light i at world position P: L, the unit vector toward the light; d2, what its intensity is
 // divided by there (the squared distance; 1 for a directional light); and the returned factor
 // it is multiplied by (a spot's cone, else 1).
+// Spots and directional lights are compiled in where a light that is on is one
+// (SHADELAB_LIGHT_TYPES, set by the renderer): a software rasterizer runs every branch.
 float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
+#ifdef SHADELAB_LIGHT_TYPES
   if (lights[i].type == 2) {
     L = -lights[i].direction;
     d2 = 1.0;
     return 1.0;
   }
+#endif
   L = lights[i].position - P;
   float dist = length(L);  // not L.length(): in GLSL that is the component count, 3
   L /= dist;
   d2 = dist * dist;
+#ifdef SHADELAB_LIGHT_TYPES
   return lights[i].type == 1 ? spotCone(i, -L) : 1.0;
+#else
+  return 1.0;
+#endif
 }
 
 // Slide 32: R is V reflected in the plane with normal N; light arriving along R reflects

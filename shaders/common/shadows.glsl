@@ -34,6 +34,9 @@ int cubeFace(vec3 v) {
 // filter's reach at incidence theta — so that a lit surface does not shadow itself (acne), even
 // under grazing light, while one lit head-on moves hardly at all (no gap at contact).
 float shadowVisibility(int i, vec3 P, vec3 N, vec3 L) {
+#ifndef SHADELAB_SHADOWS  // the renderer's program without shadows: nothing to look up
+  return 1.0;
+#else
   if (shadowsOn == 0 || shadowLight[i].w < 0.0) return 1.0;
   vec3 world = (shadowToLightWorld * vec4(P, 1.0)).xyz;
   mat3 toMaps = mat3(shadowToLightWorld);
@@ -60,4 +63,5 @@ float shadowVisibility(int i, vec3 P, vec3 N, vec3 L) {
       sum += texture(shadowMaps, vec4(s.xy + vec2(x, y) * texelStep, float(layer), s.z));
   float taps = float(2 * shadowPcfRadius + 1);
   return sum / (taps * taps);
+#endif
 }

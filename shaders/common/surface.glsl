@@ -6,6 +6,12 @@
 in vec4 vertexColor;            // linear RGBA; white where the mesh has none
 uniform sampler2D emissiveMap;  // sRGB color: decoded to linear on sampling
 
+// Compiled in only for a material that emits (SHADELAB_EMISSION, set by the renderer): on a
+// software rasterizer every branch costs, taken or not.
 vec3 emission(vec2 uv) {
+#ifdef SHADELAB_EMISSION
   return hasEmissiveMap != 0 ? emissiveColor * texture(emissiveMap, uv).rgb : emissiveColor;
+#else
+  return vec3(0.0);
+#endif
 }

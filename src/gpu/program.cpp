@@ -20,9 +20,16 @@ std::string infoLog(GLuint object, bool program) {
   return log;
 }
 
-Result<ShaderName> compile(GLenum stage, const ShaderSource& source) {
+// The defines go after the #version line; the #line that follows keeps the files' numbering.
+Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
+                           const std::vector<std::string>& defines) {
   ShaderName shader(glCreateShader(stage));
-  const char* text = source.text.c_str();
+  std::string withDefines = source.text;
+  size_t afterVersion = withDefines.find('\n') + 1;
+  std::string lines;
+  for (const std::string& d : defines) lines += "#define " + d + " 1\n";
+  withDefines.insert(afterVersion, lines);
+  const char* text = withDefines.c_str();
   glShaderSource(shader.id(), 1, &text, nullptr);
   glCompileShader(shader.id());
   GLint ok = GL_FALSE;
@@ -41,9 +48,9 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   if (!vsSource) return vsSource.error();
   auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment);
   if (!fsSource) return fsSource.error();
-  auto vs = compile(GL_VERTEX_SHADER, *vsSource);
+  auto vs = compile(GL_VERTEX_SHADER, *vsSource, desc.defines);
   if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource);
+  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines);
   if (!fs) return fs.error();
 
   Program program;

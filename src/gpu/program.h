@@ -27,6 +27,7 @@ struct ProgramDesc {
   // (GLSL 330 and ES 3.00 have no binding qualifier) and sampler -> texture unit.
   std::vector<std::pair<std::string, GLuint>> blockBindings;
   std::vector<std::pair<std::string, int>> samplerUnits;
+  std::vector<std::string> defines;  // "#define NAME 1" in both stages, after #version
 };
 
 class Program {

@@ -31,7 +31,8 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                            {"normalMap", 3},
                            {"strands", 4},
                            {"emissiveMap", 5},
-                           {"shadowMaps", 6}}};
+                           {"shadowMaps", 6}},
+          .defines = files.defines};
 }
 
 // A custom shader's own uniform, converted to the type the shader declares it with (a scene
@@ -79,13 +80,11 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
       {.width = desc.width, .height = desc.height, .colorFormat = GL_RGBA8, .depthStencil = false});
   if (!output) return output.error();
   r.output_ = std::move(*output);
-  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"},
-      shadow{"shadow.vert", "shadow.frag"};
-  auto programs = r.loadPrograms({post, sky, shadow});
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
+  auto programs = r.loadPrograms({post, sky});
   if (!programs) return programs.error();
   r.post_ = std::move(programs->at(post));
   r.sky_ = std::move(programs->at(sky));
-  r.shadowProgram_ = std::move(programs->at(shadow));
   r.shadowBlock_ =
       Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ShadowBlock{})});
   auto none = ShadowMaps::create(1, 1);
@@ -124,9 +123,37 @@ Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(
 }
 
 Program& Renderer::programFor(const Material& material) {
-  auto it = programs_.find(programFiles(material));
+  auto it = programs_.find(programFiles(material, features_));
   assert(it != programs_.end() && "upload() the scene after changing its materials' techniques");
   return it->second;
+}
+
+static FrameFeatures frameFeatures(const Scene& scene) {
+  FrameFeatures f{.shadows = scene.shadows};
+  for (const Light& l : scene.lights) f.lightTypes |= l.enabled && l.type != LightType::Point;
+  return f;
+}
+
+std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
+                                                      FrameFeatures features) const {
+  std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial, features)};
+  for (const Material& m : scene.materials) files.push_back(programFiles(m, features));
+  return files;
+}
+
+// Lights changed after upload() (shadows turned on, a spot): the programs for them are made on
+// first use. They are the same files with other defines, which upload() compiled with its own;
+// should one still fail, the frame is drawn with upload()'s.
+FrameFeatures Renderer::ensurePrograms(const Scene& scene) {
+  FrameFeatures wanted = frameFeatures(scene);
+  std::vector<ProgramFiles> missing;
+  for (const ProgramFiles& f : sceneProgramFiles(scene, wanted))
+    if (!programs_.count(f)) missing.push_back(f);
+  if (missing.empty()) return wanted;
+  auto programs = loadPrograms(missing);
+  if (!programs) return uploadFeatures_;
+  programs_.merge(*programs);
+  return wanted;
 }
 
 Result<void> Renderer::upload(const Scene& scene) {
@@ -162,9 +189,8 @@ Result<void> Renderer::upload(const Scene& scene) {
       return makeError("material {}: a custom technique names a vertex and a fragment shader", i);
   }
   // Nodes without a material draw with the default one.
-  std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial)};
-  for (const Material& m : scene.materials) files.push_back(programFiles(m));
-  auto programs = loadPrograms(files);
+  uploadFeatures_ = frameFeatures(scene);
+  auto programs = loadPrograms(sceneProgramFiles(scene, uploadFeatures_));
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
   GLint maxSize = 0;
@@ -209,18 +235,17 @@ Result<void> Renderer::ensureReflectionTarget() {
 }
 
 Result<void> Renderer::reloadShaders() {
-  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"},
-      shadow{"shadow.vert", "shadow.frag"};
-  std::vector<ProgramFiles> files = {post, sky, shadow};
+  const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
+  std::vector<ProgramFiles> files = {post, sky, kShadowProgram};
   for (const auto& [f, program] : programs_) files.push_back(f);
   auto programs = loadPrograms(files);
   if (!programs) return programs.error();
   post_ = std::move(programs->at(post));
   sky_ = std::move(programs->at(sky));
-  shadowProgram_ = std::move(programs->at(shadow));
+  shadowProgram_ = std::move(programs->at(kShadowProgram));
   programs->erase(post);
   programs->erase(sky);
-  programs->erase(shadow);
+  programs->erase(kShadowProgram);
   programs_ = std::move(*programs);
   return {};
 }
@@ -262,6 +287,7 @@ void Renderer::render(const Scene& scene) {
                     .eye = scene.camera.eye};
   std::vector<Drawable> drawables = collect(scene);
   stats_ = {};
+  features_ = ensurePrograms(scene);
   passShadows(scene, drawables);
   hdr_.bind();
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);

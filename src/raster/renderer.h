@@ -109,7 +109,9 @@ class Renderer {
   // Every program, or the first error (then nothing changes).
   Result<std::map<ProgramFiles, Program>> loadPrograms(
       const std::vector<ProgramFiles>& files) const;
-  Program& programFor(const Material& material);
+  Program& programFor(const Material& material);  // in the frame's shadow variant
+  std::vector<ProgramFiles> sceneProgramFiles(const Scene& scene, FrameFeatures features) const;
+  FrameFeatures ensurePrograms(const Scene& scene);
   Result<void> ensureReflectionTarget();
   std::vector<Drawable> collect(const Scene& scene) const;
 
@@ -157,10 +159,13 @@ class Renderer {
   std::vector<Texture2D> textures_;
   std::map<ProgramFiles, Program> programs_;  // by the files of each technique's program
   Buffer viewBlock_, lightsBlock_, materialBlocks_, shadowBlock_;
-  Program shadowProgram_;
+  Program shadowProgram_;  // made on the first frame with shadows
+  static inline const ProgramFiles kShadowProgram{"shadow.vert", "shadow.frag"};
   ShadowMaps shadowMaps_;
   ShadowMaps noShadowMaps_;  // 1 texel, bound when there are none (the sampler wants a texture)
   ShadowBlock shadows_;
+  FrameFeatures features_;        // what this frame's programs compile in (shadows, light types)
+  FrameFeatures uploadFeatures_;  // what upload() compiled
   std::vector<Bounds> meshBounds_;
   size_t materialStride_ = 0;  // bytes between MaterialBlocks, as the driver aligns ranges
   RenderStats stats_;

@@ -54,7 +54,12 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
   for (glm::vec4& info : shadows_.shadowLight) info.w = -1.0f;
   std::vector<Light> lights = exposedLights(scene.lights, scene.exposure);
   if (lights.size() > size_t(kMaxLights)) lights.resize(size_t(kMaxLights));
-  if (!scene.shadows || lights.empty()) return;
+  if (!features_.shadows || lights.empty()) return;
+  if (!shadowProgram_.id()) {  // made on first use: a frame without shadows never compiles it
+    auto program = loadProgram(kShadowProgram);
+    if (!program) return;  // our own two-line shaders; drawn without shadows should they fail
+    shadowProgram_ = std::move(*program);
+  }
   const ShadowSettings& settings = scene.shadowSettings;
   int layers = 0;
   for (const Light& l : lights) layers += shadowLayers(l.type);

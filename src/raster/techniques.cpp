@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include <glm/vec3.hpp>
+
 namespace shadelab {
 
 namespace {
@@ -25,10 +27,16 @@ constexpr std::array<Entry, kTechniqueCount> kTable = {{
 
 }  // namespace
 
-ProgramFiles programFiles(const Material& material) {
+ProgramFiles programFiles(const Material& material, FrameFeatures features) {
   const Entry& e = kTable[size_t(material.technique)];
-  if (!e.program) return {material.vertexShader, material.fragmentShader};
-  return {std::string(e.program) + ".vert", std::string(e.program) + ".frag"};
+  ProgramFiles files =
+      e.program ? ProgramFiles{std::string(e.program) + ".vert", std::string(e.program) + ".frag"}
+                : ProgramFiles{material.vertexShader, material.fragmentShader};
+  if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
+  if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
+  if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
+    files.defines.push_back("SHADELAB_EMISSION");
+  return files;
 }
 
 RasterPass rasterPass(Technique technique) {

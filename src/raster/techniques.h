@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scene/material.h"
 
@@ -15,11 +16,22 @@ enum class RasterPass {
 
 // The files of the program that draws `material`: shaders/<name>.vert + .frag for the built-in
 // techniques, the material's own files for Technique::Custom.
+// A program: its two files and the features compiled in. On llvmpipe every branch of a shader
+// runs (masked), so a feature a draw does not use costs its full price unless it is left out
+// at compile time: SHADELAB_SHADOWS (shadow-map lookups), SHADELAB_LIGHT_TYPES (spot cones and
+// directional lights), SHADELAB_EMISSION (the emission term).
 struct ProgramFiles {
   std::string vertex, fragment;
+  std::vector<std::string> defines;  // each becomes "#define NAME 1" after #version
   auto operator<=>(const ProgramFiles&) const = default;
 };
-ProgramFiles programFiles(const Material& material);
+// What a frame's lights ask of every program.
+struct FrameFeatures {
+  bool shadows = false;     // the scene's shadows are on
+  bool lightTypes = false;  // a light that is on is a spot or directional
+  auto operator<=>(const FrameFeatures&) const = default;
+};
+ProgramFiles programFiles(const Material& material, FrameFeatures features = {});
 RasterPass rasterPass(Technique technique);
 
 }  // namespace shadelab
