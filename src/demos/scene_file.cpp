@@ -214,7 +214,9 @@ Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& pa
   if (!root.has("materials") || !root.at("materials").isObject()) return {};
   JsonValue materials = root.at("materials");
   for (const auto& [name, m] : materials.json().items()) {
-    if (!m.is_object() || m.value("technique", "") != "custom") continue;
+    // (Read before the materials are checked: a technique that is not a string is theirs to
+    // name, not an exception here — found by scripts/fuzz scene.)
+    if (!m.is_object() || !m.contains("technique") || m["technique"] != "custom") continue;
     for (const char* stage : {"vertex", "fragment"}) {
       if (!m.contains(stage) || !m[stage].is_string()) continue;
       std::string path = scene_file::resolvePath(doc, m[stage].get<std::string>());

@@ -150,6 +150,7 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
        "a direction cannot be zero"},
       {R"({"lights": [{"type": "lamp"}], "nodes": []})", "\"lamp\" is not one of the choices"},
       {R"({"shadow_map": {"size": 8}, "nodes": []})", "shadow_map.size: 8 is out of range"},
+      {R"({"materials": {"m": {"technique": 3}}, "nodes": []})", "materials.m.technique"},
   };
   for (const Case& c : cases) {
     std::string e = error(c.text);
