@@ -66,6 +66,7 @@ add_library(shadelab_raster STATIC
   raster/techniques.cpp
   raster/renderer_mirror.cpp
   raster/renderer_shadows.cpp
+  raster/renderer_debug.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 

@@ -32,7 +32,8 @@ const LightKeys& lightKeys(int i) {
                    {prefix + "type"},
                    {prefix + "direction"},
                    {prefix + "angle"},
-                   {prefix + "softness"}});
+                   {prefix + "softness"},
+                   {prefix + "radius"}});
     }
     return k;
   }();
@@ -65,6 +66,9 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
     p.addFloat(k.angle, l.angle, 0.01f, 1.5f, "spot: the cone's outer half-angle, radians");
     p.addFloat(k.softness, l.softness, 0.0f, 1.0f,
                "spot: the fraction of the angle over which the cone fades out");
+    p.addFloat(k.radius, l.radius, 0.0f, 100.0f,
+               "soft shadows: a sphere's radius (point, spot) or the sun disc's angular "
+               "radius in radians (directional); 0: hard");
   }
   p.addFloat(kExposure, d.exposure, 0.0f, 1000.0f, "multiplies every light's color");
   p.addBool(kShadows, d.shadows, "shadows: the tracer's shadow rays, the rasterizer's shadow maps");
@@ -76,6 +80,13 @@ void declareCommonParams(Params& p, const CommonDefaults& d) {
              "rasterizer: ... and this many along the surface normal (against acne)");
   p.addInt(kShadowPcf, d.shadowMap.pcf, 1, 15,
            "rasterizer: shadow filter kernel side (odd; 1: one 2x2 comparison)");
+  p.addInt(kShadowSamples, d.shadowMap.areaSamples, 1, 1024,
+           "tracer: shadow rays per area light (radius > 0) at each hit");
+  p.addChoice(kShadowDebug, kShadowDebugNames[int(d.shadowMap.debug)],
+              {std::begin(kShadowDebugNames), std::end(kShadowDebugNames)},
+              "rasterizer: show a light's shadow map, its map's frusta or its lit mask");
+  p.addInt(kShadowDebugLight, d.shadowMap.debugLight, 0, kMaxLights - 1,
+           "rasterizer: the light (among those on) the shadow debug view shows");
   if (d.mesh)
     p.addPath(kMesh, "OBJ, glTF or GLB file shown instead of the teapot (empty: Newell's teapot)");
 }
@@ -90,7 +101,11 @@ void applyCommonParams(Scene& scene, const Params& p) {
   scene.shadowSettings = {.mapSize = p.get(kShadowSize),
                           .bias = p.get(kShadowBias),
                           .normalOffset = p.get(kShadowNormalOffset),
-                          .pcf = p.get(kShadowPcf)};
+                          .pcf = p.get(kShadowPcf),
+                          .areaSamples = p.get(kShadowSamples),
+                          .debugLight = p.get(kShadowDebugLight)};
+  for (int v = 0; v < int(std::size(kShadowDebugNames)); ++v)
+    if (p.get(kShadowDebug) == kShadowDebugNames[v]) scene.shadowSettings.debug = ShadowDebug(v);
   scene.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
     const LightKeys& k = lightKeys(i);
@@ -106,6 +121,7 @@ void applyCommonParams(Scene& scene, const Params& p) {
     l.direction = p.get(k.direction);
     l.angle = p.get(k.angle);
     l.softness = p.get(k.softness);
+    l.radius = p.get(k.radius);
   }
 }
 

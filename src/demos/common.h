@@ -26,6 +26,9 @@ inline const IntKey kShadowSize{"shadow.size"};
 inline const FloatKey kShadowBias{"shadow.bias"};
 inline const FloatKey kShadowNormalOffset{"shadow.normal_offset"};
 inline const IntKey kShadowPcf{"shadow.pcf"};
+inline const IntKey kShadowSamples{"shadow.samples"};
+inline const StringKey kShadowDebug{"shadow.debug"};
+inline const IntKey kShadowDebugLight{"shadow.debug_light"};
 inline const StringKey kSkyFile{"sky.file"};
 inline const FloatKey kSkyIntensity{"sky.intensity"};
 inline const Vec3Key kSkySun{"sky.sun"};
@@ -40,16 +43,17 @@ struct LightDefaults {
   glm::vec3 direction = Light{}.direction;
   float angle = Light{}.angle;
   float softness = Light{}.softness;
+  float radius = Light{}.radius;
 };
 
 // lightN.pos, lightN.color, lightN.specular, lightN.on, lightN.type, lightN.direction,
-// lightN.angle, lightN.softness for light N < kMaxLights.
+// lightN.angle, lightN.softness, lightN.radius for light N < kMaxLights.
 struct LightKeys {
   Vec3Key pos, color, specular;
   BoolKey on;
   StringKey type;
   Vec3Key direction;
-  FloatKey angle, softness;
+  FloatKey angle, softness, radius;
 };
 const LightKeys& lightKeys(int i);
 

@@ -283,6 +283,7 @@ void cameraAndLights(const Params& p, OrderedJson& doc) {
   if (p.get(kShadowNormalOffset) != d.normalOffset)
     map["normal_offset"] = floatJson(p.get(kShadowNormalOffset));
   if (p.get(kShadowPcf) != d.pcf) map["pcf"] = p.get(kShadowPcf);
+  if (p.get(kShadowSamples) != d.areaSamples) map["samples"] = p.get(kShadowSamples);
   if (!map.empty()) doc["shadow_map"] = map;
   OrderedJson lights = OrderedJson::array();
   for (int i = 0; i < kMaxLights && p.has(lightKeys(i).pos); ++i) {
@@ -299,6 +300,7 @@ void cameraAndLights(const Params& p, OrderedJson& doc) {
     if (p.get(k.direction) != d.direction) l["direction"] = vec3Json(p.get(k.direction));
     if (p.get(k.angle) != d.angle) l["angle"] = floatJson(p.get(k.angle));
     if (p.get(k.softness) != d.softness) l["softness"] = floatJson(p.get(k.softness));
+    if (p.get(k.radius) != d.radius) l["radius"] = floatJson(p.get(k.radius));
     lights.push_back(l);
   }
   doc["lights"] = lights;

@@ -104,7 +104,7 @@ Result<Param> declaredParam(const JsonValue& v, const Params& common) {
   return p;
 }
 
-// A light's type, direction, angle and softness.
+// A light's type, direction, angle, softness and radius.
 Result<void> lightShape(const JsonValue& l, LightDefaults& ld) {
   if (l.has("type")) {
     auto t = l.at("type").choice({kLightTypeNames[0], kLightTypeNames[1], kLightTypeNames[2]});
@@ -119,7 +119,8 @@ Result<void> lightShape(const JsonValue& l, LightDefaults& ld) {
     ld.direction = *v;
   }
   for (auto [key, out, lo, hi] : {std::tuple{"angle", &ld.angle, 0.01f, 1.5f},
-                                  std::tuple{"softness", &ld.softness, 0.0f, 1.0f}})
+                                  std::tuple{"softness", &ld.softness, 0.0f, 1.0f},
+                                  std::tuple{"radius", &ld.radius, 0.0f, 100.0f}})
     if (l.has(key)) {
       auto f = l.at(key).number(lo, hi);
       if (!f) return f.error();
@@ -153,9 +154,11 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
   }
   if (root.has("shadow_map")) {
     JsonValue s = root.at("shadow_map");
-    if (auto r = s.checkObject({"size", "bias", "normal_offset", "pcf"}); !r) return r.error();
+    if (auto r = s.checkObject({"size", "bias", "normal_offset", "pcf", "samples"}); !r)
+      return r.error();
     for (auto [key, out, lo, hi] : {std::tuple{"size", &d.shadowMap.mapSize, 16, 8192},
-                                    std::tuple{"pcf", &d.shadowMap.pcf, 1, 15}})
+                                    std::tuple{"pcf", &d.shadowMap.pcf, 1, 15},
+                                    std::tuple{"samples", &d.shadowMap.areaSamples, 1, 1024}})
       if (s.has(key)) {
         auto v = s.at(key).integer(lo, hi);
         if (!v) return v.error();
@@ -181,8 +184,8 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
     return lights.fail("{} lights; the rasterizer draws at most {}", lights.size(), kMaxLights);
   for (size_t i = 0; i < lights.size(); ++i) {
     JsonValue l = lights.at(i);
-    if (auto r = l.checkObject(
-            {"position", "color", "specular", "on", "type", "direction", "angle", "softness"});
+    if (auto r = l.checkObject({"position", "color", "specular", "on", "type", "direction", "angle",
+                                "softness", "radius"});
         !r)
       return r.error();
     LightDefaults ld;

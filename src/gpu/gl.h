@@ -63,6 +63,9 @@ inline void shader(GLuint id) {
 inline void query(GLuint id) {
   glDeleteQueries(1, &id);
 }
+inline void sampler(GLuint id) {
+  glDeleteSamplers(1, &id);
+}
 }  // namespace gl_delete
 
 using BufferName = GlHandle<gl_delete::buffer>;
@@ -73,5 +76,6 @@ using RenderbufferName = GlHandle<gl_delete::renderbuffer>;
 using ProgramName = GlHandle<gl_delete::program>;
 using ShaderName = GlHandle<gl_delete::shader>;
 using QueryName = GlHandle<gl_delete::query>;
+using SamplerName = GlHandle<gl_delete::sampler>;
 
 }  // namespace shadelab

@@ -27,6 +27,14 @@ Result<ShadowMaps> ShadowMaps::create(int size, int layers) {
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  GLuint sampler = 0;
+  glGenSamplers(1, &sampler);
+  maps.depths_ = SamplerName(sampler);
+  glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
   glGenFramebuffers(1, &framebuffer);
   maps.framebuffer_ = FramebufferName(framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -49,6 +57,11 @@ void ShadowMaps::bindLayer(int layer) const {
 void ShadowMaps::bindTexture(int unit) const {
   glActiveTexture(GLenum(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
+}
+
+void ShadowMaps::bindDepths(int unit) const {
+  bindTexture(unit);
+  glBindSampler(GLuint(unit), depths_.id());
 }
 
 }  // namespace shadelab

@@ -63,6 +63,7 @@ const std::vector<BlockLayout>& blockLayouts() {
           SHADELAB_MEMBER(ShadowBlock, shadowToLightWorld),
           {"shadowLight[0]", offsetof(ShadowBlock, shadowLight)},
           {"shadowTexel[0]", offsetof(ShadowBlock, shadowTexel)},
+          {"shadowArea[0]", offsetof(ShadowBlock, shadowArea)},
           SHADELAB_MEMBER(ShadowBlock, shadowsOn),
           SHADELAB_MEMBER(ShadowBlock, shadowBias),
           SHADELAB_MEMBER(ShadowBlock, shadowNormalOffset),

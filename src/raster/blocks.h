@@ -92,6 +92,10 @@ struct ShadowBlock {
                                        // layer, -1 without a map
   glm::vec4 shadowTexel[kMaxLights];   // x: a texel's world size (at distance 1 for perspective
                                        // maps); y: 1 for an orthographic map
+  glm::vec4 shadowArea[kMaxLights];    // soft shadows: x, the light's size K in the penumbra's
+                                       // radius in texels, K (zr - zb) / (zb zr) perspective,
+                                       // K (zr - zb) orthographic (0: a point light); y, z: the
+                                       // map's near and far; w: the nearest caster's depth
   int32_t shadowsOn = 0;
   float shadowBias = 1.0f;          // texels, toward the light
   float shadowNormalOffset = 1.0f;  // texels, along the normal
@@ -119,8 +123,9 @@ static_assert(offsetof(MaterialBlock, specularColor) == 16 &&
               offsetof(MaterialBlock, hasEmissiveMap) == 124 && sizeof(MaterialBlock) == 128);
 static_assert(offsetof(ShadowBlock, shadowToLightWorld) == 64 * kMaxShadowLayers &&
               offsetof(ShadowBlock, shadowLight) == 64 * kMaxShadowLayers + 64 &&
-              offsetof(ShadowBlock, shadowsOn) == 64 * kMaxShadowLayers + 64 + 32 * kMaxLights &&
-              sizeof(ShadowBlock) == 64 * kMaxShadowLayers + 64 + 32 * kMaxLights + 16);
+              offsetof(ShadowBlock, shadowArea) == 64 * kMaxShadowLayers + 64 + 32 * kMaxLights &&
+              offsetof(ShadowBlock, shadowsOn) == 64 * kMaxShadowLayers + 64 + 48 * kMaxLights &&
+              sizeof(ShadowBlock) == 64 * kMaxShadowLayers + 64 + 48 * kMaxLights + 16);
 
 // A member's name and offset, for the test against the linked program.
 struct BlockMember {

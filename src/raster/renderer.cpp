@@ -31,7 +31,8 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                            {"normalMap", 3},
                            {"strands", 4},
                            {"emissiveMap", 5},
-                           {"shadowMaps", 6}},
+                           {"shadowMaps", 6},
+                           {"shadowDepths", 7}},
           .defines = files.defines};
 }
 
@@ -130,7 +131,10 @@ Program& Renderer::programFor(const Material& material) {
 
 static FrameFeatures frameFeatures(const Scene& scene) {
   FrameFeatures f{.shadows = scene.shadows};
-  for (const Light& l : scene.lights) f.lightTypes |= l.enabled && l.type != LightType::Point;
+  for (const Light& l : scene.lights) {
+    f.lightTypes |= l.enabled && l.type != LightType::Point;
+    f.softShadows |= l.enabled && l.radius > 0.0f;
+  }
   return f;
 }
 
@@ -246,6 +250,7 @@ Result<void> Renderer::reloadShaders() {
   programs->erase(post);
   programs->erase(sky);
   programs->erase(kShadowProgram);
+  debugPrograms_.clear();  // made again on first use
   programs_ = std::move(*programs);
   return {};
 }
@@ -299,9 +304,16 @@ void Renderer::render(const Scene& scene) {
   (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
   white_.bind(kUnitReflection);
   uploadMaterials(scene);
-  passMirrors(scene, direct, drawables);
-  setView(scene, direct);
-  drawWorld(scene, direct, drawables);
+  ShadowDebug debug = scene.shadowSettings.debug;
+  if (debug == ShadowDebug::Map || debug == ShadowDebug::Mask) {
+    setView(scene, direct);
+    passShadowDebug(scene, drawables);
+  } else {
+    passMirrors(scene, direct, drawables);
+    setView(scene, direct);
+    drawWorld(scene, direct, drawables);
+    passShadowDebug(scene, drawables);
+  }
   glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
   passPost();

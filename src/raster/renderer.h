@@ -2,6 +2,7 @@
 // (mirrors -> opaque -> sky -> fur -> post).
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct RenderView {
   int skipNode = -1;                // a mirror does not reflect itself (index in drawables)
 };
 
+// The shadow map layers a light of this type needs: a point light's six cube faces, else one.
+int shadowLayers(LightType type);
+
 // What the last render() submitted.
 struct RenderStats {
   int drawCalls = 0;
@@ -103,7 +107,8 @@ class Renderer {
 
   // Texture units every program's samplers use: one sampler type per unit.
   static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
-                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5, kUnitShadowMaps = 6;
+                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5, kUnitShadowMaps = 6,
+                       kUnitShadowDepths = 7;
 
   Result<Program> loadProgram(const ProgramFiles& files) const;
   // Every program, or the first error (then nothing changes).
@@ -131,6 +136,12 @@ class Renderer {
   // Fills and binds the shadow block for `view` and binds the maps.
   void setShadowView(const RenderView& view);
   Bounds worldBounds(const std::vector<Drawable>& drawables) const;
+  // The shadow debug views (renderer_debug.cpp): map and mask replace the picture, the frusta
+  // are drawn over it.
+  void passShadowDebug(const Scene& scene, const std::vector<Drawable>& drawables);
+  Program* debugProgram(const ProgramFiles& files);  // made on first use; null should it fail
+  std::vector<std::string> debugDefines() const;
+  int debugLight(const Scene& scene) const;  // the shown light, among those with maps
 
   // Fills and binds the view and lights blocks for `view`.
   void setView(const Scene& scene, const RenderView& view);
@@ -164,6 +175,11 @@ class Renderer {
   ShadowMaps shadowMaps_;
   ShadowMaps noShadowMaps_;  // 1 texel, bound when there are none (the sampler wants a texture)
   ShadowBlock shadows_;
+  int shadowLights_ = 0;                             // lights with maps this frame
+  std::array<LightType, kMaxLights> shadowTypes_{};  // ... and their types
+  std::map<ProgramFiles, Program> debugPrograms_;    // the shadow debug views', on first use
+  Buffer frustumLines_;                              // shadow.debug=frustum: the edges
+  VertexArray frustumArray_;
   FrameFeatures features_;        // what this frame's programs compile in (shadows, light types)
   FrameFeatures uploadFeatures_;  // what upload() compiled
   std::vector<Bounds> meshBounds_;

@@ -24,8 +24,15 @@ glm::vec3 unit(glm::vec3 v) {
   return len > 1e-20f ? v / len : glm::vec3(0.0f, -1.0f, 0.0f);
 }
 
-// The half-angle tangent of a point light's cube faces: a little over 45 degrees.
-constexpr float kCubeFaceTan = 1.1f;
+// The half-angle tangent of a point light's cube faces: a little over 45 degrees, so that a
+// filter's taps stay on the face (3 x 3 taps: 46 texels of 1024 to spare) — more for an area
+// light, whose blocker search and filter reach 64 texels (118 to spare).
+constexpr float kCubeFaceTan = 1.1f, kSoftCubeFaceTan = 1.3f;
+
+// The distance from p to the box (0 inside).
+float distanceTo(const Bounds& b, glm::vec3 p) {
+  return glm::length(glm::max(glm::max(b.min - p, p - b.max), glm::vec3(0.0f)));
+}
 
 }  // namespace
 
@@ -54,7 +61,10 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
   for (glm::vec4& info : shadows_.shadowLight) info.w = -1.0f;
   std::vector<Light> lights = exposedLights(scene.lights, scene.exposure);
   if (lights.size() > size_t(kMaxLights)) lights.resize(size_t(kMaxLights));
-  if (!features_.shadows || lights.empty()) return;
+  shadowLights_ = 0;
+  // The debug views show the maps even where the picture has no shadows.
+  if ((!features_.shadows && scene.shadowSettings.debug == ShadowDebug::Off) || lights.empty())
+    return;
   if (!shadowProgram_.id()) {  // made on first use: a frame without shadows never compiles it
     auto program = loadProgram(kShadowProgram);
     if (!program) return;  // our own two-line shaders; drawn without shadows should they fail
@@ -70,6 +80,8 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
     shadowMaps_ = std::move(*maps);
   }
   Bounds bounds = worldBounds(drawables);
+  std::vector<Bounds> casters;  // each drawable's box in world space: the nearest caster
+  for (const Drawable& dr : drawables) casters.push_back(worldBounds({dr}));
   glm::vec3 center = bounds.center();
   float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
   float size = float(settings.mapSize);
@@ -89,6 +101,16 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
       matrices.push_back(glm::ortho(-radius, radius, -radius, radius, radius, radius * 3.0f) *
                          view);
       shadows_.shadowTexel[i] = glm::vec4(2.0f * radius / size, 1.0f, 0.0f, 0.0f);
+      float nearest = radius * 3.0f;
+      for (const Bounds& b : casters)
+        for (int c = 0; c < 8; ++c) {
+          glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                           (c & 4) ? b.max.z : b.min.z);
+          nearest = std::min(nearest, glm::dot(corner - (center - d * radius * 2.0f), d));
+        }
+      shadows_.shadowArea[i] =
+          glm::vec4(std::tan(std::min(l.radius, 1.0f)) / (2.0f * radius / size), radius,
+                    radius * 3.0f, std::max(nearest, radius));
     } else if (l.type == LightType::Spot) {
       float half = std::min(l.angle * 1.05f + 0.02f, 1.52f);
       matrices.push_back(glm::perspective(2.0f * half, 1.0f, near, far) *
@@ -97,12 +119,23 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
     } else {
       const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                  {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-      glm::mat4 projection = glm::perspective(2.0f * std::atan(kCubeFaceTan), 1.0f, near, far);
+      float faceTan = l.radius > 0.0f ? kSoftCubeFaceTan : kCubeFaceTan;
+      glm::mat4 projection = glm::perspective(2.0f * std::atan(faceTan), 1.0f, near, far);
       for (const glm::vec3& axis : axes)
         matrices.push_back(projection * glm::lookAt(l.position, l.position + axis, upFor(axis)));
-      shadows_.shadowTexel[i] = glm::vec4(2.0f * kCubeFaceTan / size, 0.0f, 0.0f, 0.0f);
+      shadows_.shadowTexel[i] = glm::vec4(2.0f * faceTan / size, 0.0f, 0.0f, 0.0f);
     }
+    if (l.type != LightType::Directional) {
+      // The nearest caster's distance stands for the nearest blocker's depth along the map's
+      // axis (a little beyond it toward a cube face's corners).
+      float nearest = far;
+      for (const Bounds& b : casters) nearest = std::min(nearest, distanceTo(b, l.position));
+      shadows_.shadowArea[i] =
+          glm::vec4(l.radius / shadows_.shadowTexel[i].x, near, far, std::max(nearest, near));
+    }
+    if (!(l.radius > 0.0f)) shadows_.shadowArea[i].x = 0.0f;
     shadows_.shadowLight[i] = glm::vec4(l.position, float(layer));
+    shadowTypes_[i] = l.type;
     for (const glm::mat4& m : matrices) {
       shadows_.shadowMatrix[layer] = m;
       shadowMaps_.bindLayer(layer++);
@@ -114,6 +147,7 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
       }
     }
   }
+  shadowLights_ = int(lights.size());
   shadows_.shadowsOn = 1;
   shadows_.shadowBias = settings.bias;
   shadows_.shadowNormalOffset = settings.normalOffset;
@@ -124,7 +158,9 @@ void Renderer::setShadowView(const RenderView& view) {
   shadows_.shadowToLightWorld = glm::inverse(view.mirror);
   shadowBlock_.update(bytesOfValue(shadows_), GL_DYNAMIC_DRAW);
   shadowBlock_.bindUniform(GLuint(BlockBinding::Shadow));
-  (shadowMaps_.empty() ? noShadowMaps_ : shadowMaps_).bindTexture(kUnitShadowMaps);
+  const ShadowMaps& maps = shadowMaps_.empty() ? noShadowMaps_ : shadowMaps_;
+  maps.bindTexture(kUnitShadowMaps);
+  maps.bindDepths(kUnitShadowDepths);
 }
 
 }  // namespace shadelab

@@ -34,6 +34,7 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features) {
                 : ProgramFiles{material.vertexShader, material.fragmentShader};
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
+  if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
     files.defines.push_back("SHADELAB_EMISSION");
   return files;

@@ -19,7 +19,8 @@ enum class RasterPass {
 // A program: its two files and the features compiled in. On llvmpipe every branch of a shader
 // runs (masked), so a feature a draw does not use costs its full price unless it is left out
 // at compile time: SHADELAB_SHADOWS (shadow-map lookups), SHADELAB_LIGHT_TYPES (spot cones and
-// directional lights), SHADELAB_EMISSION (the emission term).
+// directional lights), SHADELAB_SOFT_SHADOWS (area lights' blocker search and wide filter),
+// SHADELAB_EMISSION (the emission term).
 struct ProgramFiles {
   std::string vertex, fragment;
   std::vector<std::string> defines;  // each becomes "#define NAME 1" after #version
@@ -27,8 +28,9 @@ struct ProgramFiles {
 };
 // What a frame's lights ask of every program.
 struct FrameFeatures {
-  bool shadows = false;     // the scene's shadows are on
-  bool lightTypes = false;  // a light that is on is a spot or directional
+  bool shadows = false;      // the scene's shadows are on
+  bool lightTypes = false;   // a light that is on is a spot or directional
+  bool softShadows = false;  // with shadows, a light that is on has a radius (an area light)
   auto operator<=>(const FrameFeatures&) const = default;
 };
 ProgramFiles programFiles(const Material& material, FrameFeatures features = {});

@@ -55,6 +55,11 @@ struct Light {
                                            // travels (world space; need not be unit)
   float angle = 0.5f;                      // spot: the cone's outer half-angle, radians
   float softness = 0.2f;  // spot: the fraction of the angle over which the cone fades out
+  // An area light for shadows (soft shadows; the shading stays a point's, which a uniformly
+  // bright sphere's is while all of it is above the horizon): point and spot, the radius of a
+  // sphere about `position`, world units; directional, the angular radius of the sun's disc,
+  // radians. 0: a point (hard shadows).
+  float radius = 0.0f;
   bool operator==(const Light&) const = default;
 };
 

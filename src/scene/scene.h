@@ -41,12 +41,22 @@ inline const char* debugViewName(DebugView view) {
 // How many past poses a fur node keeps: the lecture's ring of 20 matrices.
 inline constexpr int kFurHistory = 20;
 
+// What the rasterizer shows instead of the shaded picture (docs/shading.md, "Shadows"): one
+// light's shadow map (depth, near dark; a point light's six faces in a 3 x 2 grid), the
+// picture with that light's map frusta drawn over it, or its lit mask (white where it reaches,
+// black in its shadow, blue where a surface faces away from it).
+enum class ShadowDebug { Off, Map, Frustum, Mask };
+inline constexpr const char* kShadowDebugNames[] = {"off", "map", "frustum", "mask"};
+
 // The rasterizer's shadow maps (docs/shading.md, "Shadows").
 struct ShadowSettings {
   int mapSize = 1024;         // texels a side of each map (a point light has six)
   float bias = 1.0f;          // texels: the looked-up point moves toward the light
   float normalOffset = 1.0f;  // texels: ... and along the surface normal
   int pcf = 3;                // filter kernel side: pcf x pcf taps, each a 2x2 comparison
+  int areaSamples = 16;       // the tracer's shadow rays per area light (radius > 0) per hit
+  ShadowDebug debug = ShadowDebug::Off;  // the rasterizer's debug views of the shadow maps
+  int debugLight = 0;                    // ... of this light (among those that are on)
   bool operator==(const ShadowSettings&) const = default;
 };
 

@@ -87,21 +87,57 @@ glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& p
     glm::vec3 L = in.toLight;
     float nl = glm::dot(n, L);
     if (nl <= 0.0f || in.falloff <= 0.0f) continue;
-    if (shadowed(h, in, path)) continue;
+    float visible = visibility(h, l, in, path);
+    if (visible <= 0.0f) continue;
     float sp = blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(L + s.v))), s.m.shininess)
                      : std::pow(std::max(0.0f, glm::dot(L, glm::reflect(-s.v, n))), s.m.shininess);
-    color += (albedo * nl * l.color + s.m.specular * sp * l.specular) * in.falloff;
+    color += (albedo * nl * l.color + s.m.specular * sp * l.specular) * in.falloff * visible;
   }
   return color;
 }
 
-bool Shader::shadowed(const Hit& h, const LightIncidence& in, Path& path) const {
-  if (!scene_.shadows) return false;
+bool Shader::occluded(const Hit& h, glm::vec3 toLight, float distance, Path& path) const {
   ++path.rays;
-  glm::vec3 from = world_.offset(h, in.toLight);
+  glm::vec3 from = world_.offset(h, toLight);
   // A directional light's shadow ray reaches past the scene (its size: the world's bounds).
-  float reach = std::isinf(in.distance) ? world_.extent() * 4.0f + 1.0f : in.distance;
-  return world_.occluded(from, h.p + in.toLight * reach);
+  float reach = std::isinf(distance) ? world_.extent() * 4.0f + 1.0f : distance;
+  return world_.occluded(from, h.p + toLight * reach);
+}
+
+// An area light (radius > 0): the fraction of shadow rays that reach it, toward points spread
+// evenly (stratified, jittered) over the disc it shows the hit — a sphere's cross-section
+// through its centre, or the sun's disc of angular radius `radius`.
+float Shader::visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const {
+  if (!scene_.shadows) return 1.0f;
+  if (!(l.radius > 0.0f)) return occluded(h, in.toLight, in.distance, path) ? 0.0f : 1.0f;
+  glm::vec3 axis = in.toLight;
+  glm::vec3 t = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  glm::vec3 u = glm::normalize(glm::cross(t, axis)), v = glm::cross(axis, u);
+  int n = std::max(1, scene_.shadowSettings.areaSamples);
+  int strata = std::max(1, int(std::sqrt(float(n))));
+  bool sun = std::isinf(in.distance);
+  float size = sun ? std::tan(std::min(l.radius, 1.0f)) : l.radius;
+  int reached = 0;
+  for (int k = 0; k < n; ++k) {
+    // Shirley and Chiu's concentric map of the jittered cell onto the unit disc.
+    float a = 2.0f * (float(k % strata) + path.rng.nextFloat()) / float(strata) - 1.0f;
+    float b = 2.0f * (float((k / strata) % strata) + path.rng.nextFloat()) / float(strata) - 1.0f;
+    float r, phi;
+    if (a * a > b * b) {
+      r = a, phi = 0.785398163f * (b / a);
+    } else {
+      r = b, phi = b == 0.0f ? 0.0f : 1.570796327f - 0.785398163f * (a / b);
+    }
+    glm::vec3 offset = (u * std::cos(phi) + v * std::sin(phi)) * (r * size);
+    if (sun) {
+      reached += !occluded(h, glm::normalize(axis + offset), in.distance, path);
+    } else {
+      glm::vec3 to = l.position + offset - h.p;
+      float distance = glm::length(to);
+      reached += !occluded(h, to / distance, distance, path);
+    }
+  }
+  return float(reached) / float(n);
 }
 
 // shaders/diffuse.frag: slide 27's single light (the first that is on).
@@ -111,8 +147,9 @@ glm::vec3 Shader::diffuse(const Hit& h, glm::vec3 albedo, Path& path) const {
   LightIncidence in = lightIncidence(l, h.p);
   float nl = glm::dot(h.n, in.toLight);
   if (nl <= 0.0f || in.falloff <= 0.0f) return glm::vec3(0.0f);
-  if (shadowed(h, in, path)) return glm::vec3(0.0f);
-  return albedo * nl * l.color * in.falloff;
+  float visible = visibility(h, l, in, path);
+  if (visible <= 0.0f) return glm::vec3(0.0f);
+  return albedo * nl * l.color * in.falloff * visible;
 }
 
 // shaders/normalmap.frag's decode and frame.

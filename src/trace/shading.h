@@ -37,8 +37,11 @@ class Shader {
 
   glm::vec3 phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const;
   glm::vec3 diffuse(const Hit& h, glm::vec3 albedo, Path& path) const;
-  // With the scene's shadows on: whether something lies between the hit and the light.
-  bool shadowed(const Hit& h, const LightIncidence& in, Path& path) const;
+  // With the scene's shadows on, how much of light l reaches the hit: 0 or 1 for a point (one
+  // shadow ray), the fraction of its samples for an area light (Light::radius).
+  float visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const;
+  // Whether something lies between the hit and `distance` along `toLight` (unit).
+  bool occluded(const Hit& h, glm::vec3 toLight, float distance, Path& path) const;
   glm::vec3 mappedNormal(const Hit& h, const Material& m) const;
   glm::vec3 reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, int depth,
                       Path& path) const;

@@ -1,6 +1,7 @@
 // Programs on a real driver: compile errors name the right file and line, includes included.
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "gl/gl_environment.h"
 #include "gpu/program.h"
@@ -103,12 +104,18 @@ TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
 
 // Every .vert/.frag pair in shaders/, found on disk so a new technique cannot be forgotten.
 TEST_F(ProgramTest, TheShippedShadersBuild) {
+  // The shadow debug views' fragment shaders are drawn with another program's vertex shader
+  // (src/raster/renderer_debug.cpp).
+  const std::map<std::string, std::string> sharedVertex = {{"shadow_map_view", "post.vert"},
+                                                           {"shadow_mask", "diffuse.vert"}};
   int built = 0;
   for (const auto& entry : std::filesystem::directory_iterator(test::shaderDir())) {
     if (entry.path().extension() != ".frag") continue;
     std::string name = entry.path().stem().string();
+    auto shared = sharedVertex.find(name);
+    std::string vertex = shared != sharedVertex.end() ? shared->second : name + ".vert";
     auto p = Program::create(
-        {.shaderDir = test::shaderDir(), .vertex = name + ".vert", .fragment = name + ".frag"});
+        {.shaderDir = test::shaderDir(), .vertex = vertex, .fragment = name + ".frag"});
     EXPECT_TRUE(p) << p.error().message;
     ++built;
   }

@@ -98,7 +98,7 @@ std::vector<Case> cases() {
       {"phong", {"count=7", "light4.on=true", "shadows=true", "camera.fov=0.5"}},
       {"phong",
        {"light0.type=spot", "light0.direction=0.2,-1,0", "light0.angle=0.3", "light0.softness=0.5",
-        "light1.type=directional"}},
+        "light1.type=directional", "light1.radius=0.05", "light2.radius=0.5", "shadow.samples=9"}},
       {"normalmap",
        {"normalmap.channels=2", "teapot.pattern=noise", "debug=tangents",
         "normalmap.decode=slide47", "normalmap.green=directx", "normalmap.strength=2.5"}},

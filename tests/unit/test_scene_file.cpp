@@ -150,6 +150,8 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
        "a direction cannot be zero"},
       {R"({"lights": [{"type": "lamp"}], "nodes": []})", "\"lamp\" is not one of the choices"},
       {R"({"shadow_map": {"size": 8}, "nodes": []})", "shadow_map.size: 8 is out of range"},
+      {R"({"shadow_map": {"samples": 0}, "nodes": []})", "shadow_map.samples: 0 is out of range"},
+      {R"({"lights": [{"radius": -0.5}], "nodes": []})", "lights[0].radius: -0.5 is out of range"},
       {R"({"materials": {"m": {"technique": 3}}, "nodes": []})", "materials.m.technique"},
   };
   for (const Case& c : cases) {
