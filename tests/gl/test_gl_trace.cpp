@@ -77,6 +77,41 @@ TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
   }
 }
 
+// The other scenes with shadows on, and soft shadows, each with its own bound: where the
+// rasterizer fakes (envmap's reflections, fur's blended shells) the pictures differ without
+// shadows too. Measured (llvmpipe, as above): envmap 0.027, normalmap 0.027, fur 0.073; soft
+// shadows — a spot of radius 0.3 over diffuse's teapot 0.015, phong's three lights of radius
+// 0.25 0.022, scenegraph's sun of 0.05 rad 0.010. (Over the whole picture a penumbra weighs
+// little — the raster's hard shadows score within 0.001 of its soft ones — so the penumbra
+// itself is held to the geometry by SoftShadowTest in test_gl_shadows.cpp.)
+TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+    float bound;
+  };
+  const std::vector<Case> cases = {
+      {"envmap", {}, 0.035f},
+      {"normalmap", {}, 0.035f},
+      {"fur", {}, 0.09f},
+      {"diffuse",
+       {"light0.type=spot", "light0.pos=3,6,2", "light0.direction=-0.42,-0.85,-0.3",
+        "light0.angle=0.6", "light0.radius=0.3"},
+       0.03f},
+      {"phong", {"light0.radius=0.25", "light1.radius=0.25", "light2.radius=0.25"}, 0.035f},
+      {"scenegraph", {"light0.type=directional", "light0.radius=0.05"}, 0.03f},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> sets = c.sets;
+    sets.push_back("shadows=true");
+    Scene scene = demo(c.name, sets);
+    Pair p = renderBoth(scene, scene);
+    EXPECT_LT(p.flip, c.bound) << c.name;
+    std::printf("%s %s with shadows: FLIP %.4f (bound %.3f)\n", c.name,
+                c.sets.empty() ? "" : c.sets.back().c_str(), p.flip, c.bound);
+  }
+}
+
 TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
   Scene scene = demo("phong");
   Scene dropped = scene;
