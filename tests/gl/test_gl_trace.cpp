@@ -81,7 +81,7 @@ TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
 // rasterizer fakes (envmap's reflections, fur's blended shells) the pictures differ without
 // shadows too. Measured (llvmpipe, as above): envmap 0.027, normalmap 0.027, fur 0.073; soft
 // shadows — a spot of radius 0.3 over diffuse's teapot 0.015, phong's three lights of radius
-// 0.25 0.022, scenegraph's sun of 0.05 rad 0.010. (Over the whole picture a penumbra weighs
+// 0.25 0.022, scenegraph's sun of 0.05 rad 0.021. (Over the whole picture a penumbra weighs
 // little — the raster's hard shadows score within 0.001 of its soft ones — so the penumbra
 // itself is held to the geometry by SoftShadowTest in test_gl_shadows.cpp.)
 TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
@@ -99,7 +99,10 @@ TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
         "light0.angle=0.6", "light0.radius=0.3"},
        0.03f},
       {"phong", {"light0.radius=0.25", "light1.radius=0.25", "light2.radius=0.25"}, 0.035f},
-      {"scenegraph", {"light0.type=directional", "light0.radius=0.05"}, 0.03f},
+      {"scenegraph",
+       {"light0.type=directional", "light0.color=0.15,0.15,0.12", "light0.direction=0.9,-0.6,-0.25",
+        "light0.radius=0.05"},
+       0.03f},
   };
   for (const Case& c : cases) {
     std::vector<std::string> sets = c.sets;
