@@ -125,8 +125,7 @@ LightsBlock lightsBlock(const std::vector<Light>& exposed, glm::vec3 ambient,
   LightsBlock b{.ambient = ambient};
   for (const Light& l : exposed) {
     if (b.lightCount == kMaxLights) break;
-    float length = glm::length(l.direction);
-    glm::vec3 direction = length > 1e-20f ? l.direction / length : glm::vec3(0.0f, -1.0f, 0.0f);
+    glm::vec3 direction = lightDirection(l);
     b.lights[b.lightCount++] = {.position = glm::vec3(mirror * glm::vec4(l.position, 1.0f)),
                                 .type = int32_t(l.type),
                                 .color = l.color,

@@ -19,11 +19,6 @@ glm::vec3 upFor(glm::vec3 forward) {
   return std::abs(forward.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
 }
 
-glm::vec3 unit(glm::vec3 v) {
-  float len = glm::length(v);
-  return len > 1e-20f ? v / len : glm::vec3(0.0f, -1.0f, 0.0f);
-}
-
 // The half-angle tangent of a point light's cube faces: a little over 45 degrees, so that a
 // filter's taps stay on the face (3 x 3 taps: 46 texels of 1024 to spare) — more for an area
 // light, whose blocker search and filter reach 64 texels (118 to spare).
@@ -91,7 +86,7 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
   glDepthMask(GL_TRUE);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    glm::vec3 d = unit(l.direction);
+    glm::vec3 d = lightDirection(l);
     // Near and far around the scene, seen from the light.
     float far = glm::length(l.position - center) + radius * 1.01f;
     float near = std::max(far * 1e-3f, 0.01f);

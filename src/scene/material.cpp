@@ -37,17 +37,13 @@ std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposur
   return out;
 }
 
-namespace {
-
-glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
-  float len = glm::length(v);
-  return len > 1e-20f ? v / len : fallback;
+glm::vec3 lightDirection(const Light& light) {
+  float len = glm::length(light.direction);
+  return len > 1e-20f ? light.direction / len : glm::vec3(0.0f, -1.0f, 0.0f);
 }
 
-}  // namespace
-
 float spotCone(const Light& light, glm::vec3 fromLight) {
-  float c = glm::dot(fromLight, unitOr(light.direction, {0.0f, -1.0f, 0.0f}));
+  float c = glm::dot(fromLight, lightDirection(light));
   float outer = std::cos(light.angle), inner = std::cos(light.angle * (1.0f - light.softness));
   if (inner - outer < 1e-6f) return c >= outer ? 1.0f : 0.0f;
   float x = std::clamp((c - outer) / (inner - outer), 0.0f, 1.0f);
@@ -56,9 +52,7 @@ float spotCone(const Light& light, glm::vec3 fromLight) {
 
 LightIncidence lightIncidence(const Light& light, glm::vec3 p) {
   if (light.type == LightType::Directional)
-    return {.toLight = -unitOr(light.direction, {0.0f, -1.0f, 0.0f}),
-            .falloff = 1.0f,
-            .distance = INFINITY};
+    return {.toLight = -lightDirection(light), .falloff = 1.0f, .distance = INFINITY};
   glm::vec3 toLight = light.position - p;
   float d = glm::length(toLight);
   LightIncidence in{.toLight = toLight / d, .falloff = 1.0f / (d * d), .distance = d};

@@ -72,6 +72,8 @@ struct LightIncidence {
   float distance = 0.0f;
 };
 LightIncidence lightIncidence(const Light& light, glm::vec3 p);
+// The light's direction, unit; straight down where it is zero (a scene file refuses that).
+glm::vec3 lightDirection(const Light& light);
 // The spot's cone: 1 within angle * (1 - softness) of the axis, 0 beyond `angle`, smoothstep
 // in cos between; `fromLight` is the unit vector from the light to the point.
 float spotCone(const Light& light, glm::vec3 fromLight);
