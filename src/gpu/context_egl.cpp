@@ -56,16 +56,22 @@ class EglContext final : public Context {
     EGLint count = 0;
     if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count < 1)
       return eglFailure("eglChooseConfig (no config renders desktop OpenGL)");
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                     3,
-                                     EGL_CONTEXT_MINOR_VERSION,
-                                     3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                     EGL_CONTEXT_OPENGL_DEBUG,
-                                     desc.debug ? EGL_TRUE : EGL_FALSE,
-                                     EGL_NONE};
-    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
+    std::vector<EGLint> contextAttribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
+                                          3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    // EGL_CONTEXT_OPENGL_DEBUG is EGL 1.5's: an EGL 1.4 display (Mesa's softpipe is one)
+    // refuses it with EGL_BAD_ATTRIBUTE, even as EGL_FALSE. There, EGL_KHR_create_context's
+    // flag asks for the same; without debug nothing is asked.
+    if (desc.debug) {
+      if (eglVersion_ >= 15) {
+        contextAttribs.insert(contextAttribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
+      } else if (epoxy_has_egl_extension(display_, "EGL_KHR_create_context")) {
+        contextAttribs.insert(contextAttribs.end(),
+                              {EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR});
+      }
+    }
+    contextAttribs.push_back(EGL_NONE);
+    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs.data());
     if (context_ == EGL_NO_CONTEXT) return eglFailure("eglCreateContext (OpenGL 3.3 core)");
     makeCurrent();
     if (eglGetCurrentContext() != context_)
@@ -88,7 +94,10 @@ class EglContext final : public Context {
     EGLint major = 0, minor = 0;
     auto tryDisplay = [&](EGLDisplay d) {
       if (d == EGL_NO_DISPLAY) return false;
-      if (eglInitialize(d, &major, &minor)) return display_ = d, true;
+      if (!eglInitialize(d, &major, &minor)) return false;
+      display_ = d;
+      eglVersion_ = major * 10 + minor;
+      return true;
       return false;
     };
     // Mesa (llvmpipe or a GPU) without any window system.
@@ -113,6 +122,7 @@ class EglContext final : public Context {
   }
 
   EGLDisplay display_ = EGL_NO_DISPLAY;
+  int eglVersion_ = 0;  // 14 for EGL 1.4
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 
