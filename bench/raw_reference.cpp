@@ -4,6 +4,7 @@
 
 #include "base/image.h"
 #include "base/timing.h"
+#include "gpu/framebuffer.h"
 #include "raster/blocks.h"
 
 #include <algorithm>
@@ -366,7 +367,7 @@ Result<std::unique_ptr<RawReference>> RawReference::create(const Scene& scene, g
   r->state_ = std::make_unique<State>();
   r->state_->size = size;
   r->state_->scene = &scene;
-  if (auto ok = r->state_->setUp(scene, msaa, shaderDir); !ok) return ok.error();
+  if (auto ok = r->state_->setUp(scene, resolveMsaa(msaa), shaderDir); !ok) return ok.error();
   return r;
 }
 

@@ -28,7 +28,8 @@ std::string rawUnsupported(const Scene& scene);
 // context; the scene must outlive it.
 class RawReference {
  public:
-  static Result<std::unique_ptr<RawReference>> create(const Scene& scene, glm::ivec2 size, int msaa,
+  static Result<std::unique_ptr<RawReference>> create(const Scene& scene, glm::ivec2 size,
+                                                      int msaa,  // 0: resolveMsaa
                                                       const std::string& shaderDir);
   ~RawReference();
   void frame();             // draws one frame of the scene as it is now (no glFinish)

@@ -24,7 +24,7 @@ struct RenderOptions {
   std::string output;  // a file; a folder with --all
   std::string size = "1280x720";
   float time = 0.0f;
-  int msaa = 4;
+  int msaa = 0;                   // 0: 4, or the driver's most samples where it has fewer
   std::vector<std::string> sets;  // "name=value"
   std::string shaderDir;
   bool glDebug = false;
@@ -80,7 +80,7 @@ struct BenchOptions {
   std::vector<std::string> scenes;  // empty: every scene
   std::string size = "1280x720";
   int frames = 30;
-  int msaa = 4;
+  int msaa = 0;  // 0: 4, or the driver's most samples where it has fewer
   float time = 0.5f;
   std::vector<std::string> sets;  // applied to the scenes that have the parameter
   std::string shaderDir;

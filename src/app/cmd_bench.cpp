@@ -291,7 +291,7 @@ void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
   fmt::print("\n");
 }
 
-Result<void> bench(const BenchOptions& o) {
+Result<void> bench(BenchOptions o) {
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
   if (o.frames < 1 || o.frames > 100000)
     return makeError("--frames {}: expected 1 to 100000", o.frames);
@@ -310,6 +310,7 @@ Result<void> bench(const BenchOptions& o) {
   if (!context) return context.error();
   double contextMs = msSince(start);
   const GlInfo& info = (*context)->info();
+  o.msaa = resolveMsaa(o.msaa);  // what every figure below is taken at
   std::vector<SceneFigures> all;
   if (!o.json)
     fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",

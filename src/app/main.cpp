@@ -13,6 +13,9 @@
 
 namespace {
 
+constexpr const char* kMsaaHelp = "samples per pixel (1 = off)";
+constexpr const char* kMsaaDefault = "4, or the driver's most where it has fewer";
+
 // A software GL driver zero-fills every render target it allocates: 55 MB for a 1280x720 4x
 // MSAA frame, and on a VM each fresh 4 KiB page costs a fault (~70 ms of a 0.5 s render). With
 // transparent huge pages in `madvise` mode, glibc asks for them only when the tunable
@@ -49,7 +52,7 @@ CLI::App* addRender(CLI::App& app, RenderOptions& render) {
                   "output .png/.ppm/.pgm file (a folder with --all); default <scene>.png");
   cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
-  cmd->add_option("--msaa", render.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  cmd->add_option("--msaa", render.msaa, kMsaaHelp)->default_str(kMsaaDefault);
   addSetOption(cmd, render.sets, "set a parameter: --set name=value (repeatable)");
   cmd->add_option("--shader-dir", render.shaderDir,
                   "shader folder (default: found next to the binary)");
@@ -66,7 +69,7 @@ CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option
   viewCmd->add_option("scene", view.scene, "scene name (see `shadelab list`)")
       ->capture_default_str();
   viewCmd->add_option("--size", view.size, "window size WIDTHxHEIGHT")->capture_default_str();
-  viewCmd->add_option("--msaa", view.msaa, "samples per pixel (1 = off)")->capture_default_str();
+  viewCmd->add_option("--msaa", view.msaa, kMsaaHelp)->default_str(kMsaaDefault);
   addSetOption(viewCmd, view.sets, "set a parameter: --set name=value (repeatable)");
   *timeOption = viewCmd->add_option("--time", viewTime, "fix the animation time, in seconds");
   viewCmd->add_option("--frames", view.frames,
@@ -114,7 +117,7 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
   benchCmd->add_option("--size", benchOptions.size, "WIDTHxHEIGHT")->capture_default_str();
   benchCmd->add_option("--frames", benchOptions.frames, "frames timed per scene")
       ->capture_default_str();
-  benchCmd->add_option("--msaa", benchOptions.msaa, "samples per pixel")->capture_default_str();
+  benchCmd->add_option("--msaa", benchOptions.msaa, kMsaaHelp)->default_str(kMsaaDefault);
   benchCmd->add_option("--time", benchOptions.time, "animation time of the first frame")
       ->capture_default_str();
   addSetOption(benchCmd, benchOptions.sets, "set a parameter where a scene has it");

@@ -73,7 +73,7 @@ Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::str
 Result<void> checkRenderSettings(const std::string& size, float time, int msaa) {
   if (auto r = parseSize(size); !r) return r.error();
   if (!std::isfinite(time)) return makeError("--time: expected a finite number of seconds");
-  if (msaa < 1 || msaa > 16 || (msaa & (msaa - 1)))
+  if (msaa != 0 && (msaa < 1 || msaa > 16 || (msaa & (msaa - 1))))
     return makeError("--msaa {}: expected 1, 2, 4, 8 or 16 samples per pixel", msaa);
   return {};
 }

@@ -43,7 +43,7 @@ void Viewer::State::drawPanel(float dt) {
                    (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
                    ImVec2(0, 50));
   ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
-              renderSize.x, renderSize.y, options.msaa);
+              renderSize.x, renderSize.y, renderer ? renderer->msaa() : options.msaa);
   if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
   ImGui::Separator();
   ParamPanelResult changed = drawParamPanel(params);

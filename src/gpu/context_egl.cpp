@@ -56,9 +56,10 @@ class EglContext final : public Context {
     EGLint count = 0;
     if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count < 1)
       return eglFailure("eglChooseConfig (no config renders desktop OpenGL)");
-    std::vector<EGLint> contextAttribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
-                                          3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    std::vector<EGLint> contextAttribs = {
+        EGL_CONTEXT_MAJOR_VERSION,       3,
+        EGL_CONTEXT_MINOR_VERSION,       3,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
     // EGL_CONTEXT_OPENGL_DEBUG is EGL 1.5's: an EGL 1.4 display (Mesa's softpipe is one)
     // refuses it with EGL_BAD_ATTRIBUTE, even as EGL_FALSE. There, EGL_KHR_create_context's
     // flag asks for the same; without debug nothing is asked.

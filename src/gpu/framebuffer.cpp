@@ -1,9 +1,17 @@
 // Framebuffers and the screen quad.
 #include "gpu/framebuffer.h"
 
+#include <algorithm>
 #include <array>
 
 namespace shadelab {
+
+int resolveMsaa(int requested) {
+  if (requested != 0) return requested;
+  GLint maxSamples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  return std::max(1, std::min(kDefaultMsaa, int(maxSamples)));
+}
 
 Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   GLint maxSize = 0, maxSamples = 0;

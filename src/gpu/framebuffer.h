@@ -13,6 +13,11 @@
 
 namespace shadelab {
 
+// Samples per pixel: `requested`, or for 0 the default — 4, or the driver's most where it has
+// fewer (Mesa's softpipe has 1). Needs a current context.
+inline constexpr int kDefaultMsaa = 4;
+int resolveMsaa(int requested);
+
 struct FramebufferDesc {
   int width = 0;
   int height = 0;

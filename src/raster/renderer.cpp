@@ -67,11 +67,12 @@ void setCustomUniform(Program& program, const std::string& name, const UniformVa
 Result<Renderer> Renderer::create(const RendererDesc& desc) {
   Renderer r;
   r.desc_ = desc;
+  r.desc_.msaa = resolveMsaa(desc.msaa);
   auto hdr =
-      Framebuffer::create({.width = desc.width, .height = desc.height, .samples = desc.msaa});
+      Framebuffer::create({.width = desc.width, .height = desc.height, .samples = r.desc_.msaa});
   if (!hdr) return hdr.error();
   r.hdr_ = std::move(*hdr);
-  if (desc.msaa > 1) {
+  if (r.desc_.msaa > 1) {
     auto resolved =
         Framebuffer::create({.width = desc.width, .height = desc.height, .depthStencil = false});
     if (!resolved) return resolved.error();

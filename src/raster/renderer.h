@@ -26,7 +26,7 @@ struct RendererDesc {
   std::string shaderDir;  // required: where <shader>.vert/.frag live
   int width = 1280;
   int height = 720;
-  int msaa = 4;               // samples per pixel; 1 turns multisampling off
+  int msaa = 0;  // samples per pixel; 1 turns multisampling off; 0: resolveMsaa's default
   bool furInstancing = true;  // all of a fur's shells in one instanced draw; off: one draw each
   // Shells facing away are culled: they lie behind the skin, which hides them anyway, but with
   // the shader's discard the depth test comes too late to save their shading. Off: the plain
@@ -91,6 +91,7 @@ class Renderer {
 
   const RenderStats& stats() const { return stats_; }
   int width() const { return desc_.width; }
+  int msaa() const { return desc_.msaa; }  // the samples per pixel drawn (0 resolved)
   int height() const { return desc_.height; }
   const Framebuffer& output() const { return output_; }
 

@@ -17,7 +17,8 @@ TEST_F(Blocks, EveryProgramLaysOutEveryBlockAsTheCppStruct) {
   // Each program as drawn without and with every feature compiled in (the shadow block is
   // only read with SHADELAB_SHADOWS).
   const std::vector<std::string> featureSets[] = {
-      {}, {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES", "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"}};
+      {},
+      {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES", "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"}};
   for (const std::vector<std::string>& defines : featureSets)
     for (const char* name :
          {"diffuse", "phong", "envmap", "mirror", "normalmap", "fur", "sky", "post"}) {

@@ -35,13 +35,13 @@ using test::PhysicsCheck;
 class DiffuseTest : public test::GlTest {};
 
 TEST_F(DiffuseTest, MatchesGolden) {
-  auto image = renderDemo("diffuse", {}, 0.5f, test::shaderDir(), 4);
+  auto image = renderDemo("diffuse", {}, 0.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "diffuse");
 }
 
 TEST_F(DiffuseTest, ScenegraphMatchesGolden) {
-  auto image = renderDemo("scenegraph", {}, 1.5f, test::shaderDir(), 4);
+  auto image = renderDemo("scenegraph", {}, 1.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "scenegraph");
 }

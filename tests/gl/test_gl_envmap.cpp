@@ -163,7 +163,7 @@ TEST_F(EnvmapTest, FresnelFollowsSchlick) {
 
 Result<Image8> renderEnvmapScene(const std::string& shaderDir) {
   return test::renderDemo("envmap", {}, 0.5f,
-                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 4});
+                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
 TEST_F(EnvmapTest, MatchesGolden) {

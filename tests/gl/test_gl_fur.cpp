@@ -14,7 +14,7 @@ namespace {
 constexpr int kWidth = 320, kHeight = 180;
 
 Image8 renderFur(const std::vector<std::string>& sets, float t, bool instanced = true,
-                 const std::string& shaderDir = test::shaderDir(), int msaa = 4) {
+                 const std::string& shaderDir = test::shaderDir(), int msaa = 0) {
   auto image = test::renderDemo("fur", sets, t,
                                 {.shaderDir = shaderDir,
                                  .width = kWidth,

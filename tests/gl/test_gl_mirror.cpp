@@ -142,8 +142,8 @@ TEST(MirrorTest, StencilAndTextureMethodsAgree) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   for (const char* placement : {"floor", "wall"}) {
     std::string where = std::string("mirror.placement=") + placement;
-    Image8 stencil = render(mirrorScene({where}), 4);
-    Image8 texture = render(mirrorScene({where, "mirror.method=texture"}), 4);
+    Image8 stencil = render(mirrorScene({where}), 0);
+    Image8 texture = render(mirrorScene({where, "mirror.method=texture"}), 0);
     ASSERT_EQ(stencil.pixels.size(), texture.pixels.size());
     long total = 0;
     int off = 0;
@@ -175,11 +175,11 @@ TEST(MirrorTest, AMirrorMustBeFlat) {
 class MirrorGoldenTest : public test::GlTest {};
 
 TEST_F(MirrorGoldenTest, FloorMatchesGolden) {
-  test::expectMatchesGolden(render(mirrorScene({}), 4), "mirror");
+  test::expectMatchesGolden(render(mirrorScene({}), 0), "mirror");
 }
 
 TEST_F(MirrorGoldenTest, WallMatchesGolden) {
-  test::expectMatchesGolden(render(mirrorScene({"mirror.placement=wall"}), 4), "mirror_wall");
+  test::expectMatchesGolden(render(mirrorScene({"mirror.placement=wall"}), 0), "mirror_wall");
 }
 
 TEST_F(MirrorGoldenTest, GoldenFailsWithoutTheClipPlane) {

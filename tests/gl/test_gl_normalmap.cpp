@@ -144,7 +144,7 @@ TEST_F(NormalMapTest, FlatMapChangesNothing) {
   Image8 flat = Image8::create(4, 4, 3, 128);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) flat.at(x, y)[2] = 255;
-  RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 4};
+  RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 0};
   Scene none = *scene, slide47 = *scene, exact = *scene;
   int texture = slide47.addTexture({.name = "flat", .image = flat, .srgb = false});
   exact.addTexture({.name = "flat", .image = flat, .srgb = false});
@@ -174,7 +174,7 @@ TEST_F(NormalMapTest, FlatMapChangesNothing) {
 // One height field stored with z, and with z left out (slide 48): the pictures agree within a
 // stated tolerance (mean 0.25 of 255, at most 0.5% of the values off by more than 4).
 TEST_F(NormalMapTest, TwoAndThreeChannelMapsAgree) {
-  RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 4};
+  RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 0};
   auto three = test::renderDemo("normalmap", {}, 0.5f, desc);
   auto two = test::renderDemo("normalmap", {"normalmap.channels=2"}, 0.5f, desc);
   ASSERT_TRUE(three && two);
@@ -221,7 +221,7 @@ TEST_F(NormalMapTest, DebugViewsShowTheFrame) {
 
 Result<Image8> renderNormalmapScene(const std::string& shaderDir) {
   return test::renderDemo("normalmap", {}, 0.5f,
-                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 4});
+                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
 TEST_F(NormalMapTest, MatchesGolden) {

@@ -31,7 +31,9 @@ TEST_F(GpuObjectTest, WrappersOwnTheirNamesAndMove) {
 }
 
 TEST_F(GpuObjectTest, MultisampledTargetResolvesAndReadsBack) {
-  auto msaa = Framebuffer::create({.width = 8, .height = 4, .samples = 4, .colorFormat = GL_RGBA8});
+  // 4 samples, or the most the driver has (softpipe: 1, a resolve that is a copy).
+  auto msaa = Framebuffer::create(
+      {.width = 8, .height = 4, .samples = resolveMsaa(0), .colorFormat = GL_RGBA8});
   auto single = Framebuffer::create(
       {.width = 8, .height = 4, .colorFormat = GL_RGBA8, .depthStencil = false});
   ASSERT_TRUE(msaa && single);

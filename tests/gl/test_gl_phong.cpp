@@ -186,7 +186,7 @@ constexpr int kGoldenWidth = 320, kGoldenHeight = 180;
 Result<Image8> renderPhongScene(const std::string& shaderDir) {
   return test::renderDemo(
       "phong", {}, 0.5f,
-      {.shaderDir = shaderDir, .width = kGoldenWidth, .height = kGoldenHeight, .msaa = 4});
+      {.shaderDir = shaderDir, .width = kGoldenWidth, .height = kGoldenHeight, .msaa = 0});
 }
 
 TEST_F(PhongTest, MatchesGolden) {

@@ -16,7 +16,7 @@ TEST_P(RawReferenceScenes, DrawsTheFrameworksPicture) {
   ASSERT_TRUE(scene);
   auto framework =
       test::renderScene(*scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180});
-  auto raw = rawFrames(*scene, {320, 180}, 4, 1, test::shaderDir());
+  auto raw = rawFrames(*scene, {320, 180}, 0, 1, test::shaderDir());
   ASSERT_TRUE(framework && raw) << (raw ? "" : raw.error().message);
   ASSERT_EQ(raw->image.pixels.size(), framework->pixels.size());
   long total = 0;

@@ -90,12 +90,12 @@ TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
 }
 
 TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
-  auto file = render(test::sourcePath("examples/slide23.json"), {}, 0.7f, 320, 180, 4);
+  auto file = render(test::sourcePath("examples/slide23.json"), {}, 0.7f, 320, 180, 0);
   auto scene = test::demoScene(
       "diffuse", {"camera.eye=0,14.5,0", "camera.target=0,0,0", "camera.up=0,0,-1"}, 0.7f);
   ASSERT_TRUE(file && scene) << (file ? scene.error().message : file.error().message);
   auto builtIn = test::renderScene(
-      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 4});
+      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 0});
   ASSERT_TRUE(builtIn);
   EXPECT_EQ(meanDifference(*file, *builtIn), 0.0) << "the same programs on the same data";
 }
@@ -110,8 +110,8 @@ TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
     auto text = exportScene(demo, demoParams(demo), 0.7f, path, warnings);
     ASSERT_TRUE(text) << text.error().message;
     ASSERT_TRUE(writeFileAtomic(path, *text));
-    auto file = render(path, {}, 0.7f, 160, 90, 4);
-    auto builtIn = render(demo.name, {}, 0.7f, 160, 90, 4);
+    auto file = render(path, {}, 0.7f, 160, 90, 0);
+    auto builtIn = render(demo.name, {}, 0.7f, 160, 90, 0);
     ASSERT_TRUE(file && builtIn) << (file ? builtIn.error().message : file.error().message);
     EXPECT_EQ(meanDifference(*file, *builtIn), 0.0);
   }
