@@ -8,6 +8,9 @@ out vec4 outputColor;
 
 void main() {
   vec4 far = skyTransform * vec4(ndc, 1.0, 1.0);
-  vec3 direction = far.xyz / far.w;
+  // Unit length: GL takes a cube map's level of detail from the face coordinates, whatever the
+  // vector's length, but softpipe takes it from the vector itself — this one, at the far plane,
+  // hundreds long, made it read the smallest level (an even gray sky).
+  vec3 direction = normalize(far.xyz / far.w);
   outputColor = vec4(texture(environment, direction).rgb * environmentIntensity, 1.0);
 }

@@ -53,6 +53,14 @@ add_executable(gl_tests
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
+# The GL suite again on a second driver, Mesa's softpipe (another rasterizer and texture unit, no
+# MSAA): the goldens by the calibrated FLIP rule (tests/gl/gl_environment.cpp), every physics and
+# behaviour test as on llvmpipe. Not under the sanitizers: it is the same code, 4x slower.
+if(NOT SHADELAB_SANITIZE)
+  add_test(NAME gl_tests_softpipe COMMAND gl_tests)
+  set_tests_properties(gl_tests_softpipe PROPERTIES
+    ENVIRONMENT "GALLIUM_DRIVER=softpipe;SHADELAB_EXPECT_RENDERER=softpipe")
+endif()
 
 add_executable(window_tests gl/test_window.cpp gl/test_viewer.cpp)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

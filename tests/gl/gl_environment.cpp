@@ -9,6 +9,7 @@
 
 #include "base/file.h"
 #include "base/image_io.h"
+#include "compare/metrics.h"
 #include "test_support.h"
 
 namespace shadelab::test {
@@ -55,6 +56,12 @@ std::string shaderDir() {
 
 void GlTest::SetUp() {
   if (!glContext()) GTEST_SKIP() << glSkipReason();
+  // The second driver's run (tests/CMakeLists.txt) must not pass on the first one unnoticed.
+  if (const char* want = std::getenv("SHADELAB_EXPECT_RENDERER")) {
+    ASSERT_NE(glContext()->info().renderer.find(want), std::string::npos)
+        << "SHADELAB_EXPECT_RENDERER=" << want << " but the driver is "
+        << glContext()->info().renderer;
+  }
   glContext()->debugLog().clear();
 }
 
@@ -79,6 +86,16 @@ std::string mutateShaders(const std::string& dir, const std::string& file, const
   EXPECT_TRUE(writeFileAtomic(path, *text));
   return root;
 }
+
+// Off the pinned renderer a golden is matched by FLIP, the perceptual difference, calibrated on
+// a second driver: against llvmpipe's goldens Mesa's softpipe (no MSAA: aliased edges where
+// the goldens are 4x antialiased) draws every golden scene within 0.0224 (mirror; the others
+// 0.004-0.014), while every golden's mutant (expectFailsGolden) is 0.0305 or more away on
+// either driver (phong without its specular term; envmap with R negated 0.0325, normalmap
+// without its map 0.0435, fur unpushed 0.056, mirror unclipped 0.19). The bound lies between.
+// (The rule it replaces — mean <= 2 and <= 1 % of values off by > 24 — failed softpipe's
+// mirror, 1.6 % off, on its edges alone.)
+constexpr float kOffPinnedFlip = 0.026f;
 
 GoldenComparison compareWithGolden(const Image8& image, const std::string& name) {
   GoldenComparison c;
@@ -105,9 +122,13 @@ GoldenComparison compareWithGolden(const Image8& image, const std::string& name)
   }
   double mean = double(total) / double(image.pixels.size());
   c.exact = total == 0;
-  c.tolerable = mean <= 2.0 && bigDiffs <= int(image.pixels.size() / 100);
-  c.summary =
-      fmt::format("mean {:.3f}, max {}, {} values off by more than 24", mean, maxDiff, bigDiffs);
+  auto flip = computeFlip(*golden, image);
+  c.flip = flip ? flip->mean : 1.0f;
+  c.tolerable = c.flip <= kOffPinnedFlip;
+  c.summary = fmt::format(
+      "FLIP {:.4f} (off the pinned renderer at most {}); mean {:.3f}, max {}, {} values off by "
+      "more than 24",
+      c.flip, kOffPinnedFlip, mean, maxDiff, bigDiffs);
   return c;
 }
 
@@ -116,6 +137,7 @@ void expectFailsGolden(const Result<Image8>& image, const std::string& name,
   ASSERT_TRUE(image) << image.error().message;
   GoldenComparison c = compareWithGolden(*image, name);
   ASSERT_TRUE(c.loaded) << c.summary;
+  std::printf("golden %s with %s: %s\n", name.c_str(), why.c_str(), c.summary.c_str());
   EXPECT_FALSE(c.tolerable) << name << " with " << why
                             << " should fail even the loose tolerance: " << c.summary;
 }
@@ -131,6 +153,7 @@ void expectMatchesGolden(const Image8& image, const std::string& name) {
   }
   GoldenComparison c = compareWithGolden(image, name);
   ASSERT_TRUE(c.loaded) << name << ": " << c.summary;
+  std::printf("golden %s: %s\n", name.c_str(), c.summary.c_str());
   if (!c.ok()) {
     std::string actual = (std::filesystem::current_path() / (name + ".actual.png")).string();
     (void)savePng(image, actual);

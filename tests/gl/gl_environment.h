@@ -29,6 +29,7 @@ struct GoldenComparison {
   bool exact = false;      // no value differs
   bool tolerable = false;  // within the tolerance used off the pinned renderer
   bool pinned = false;     // this renderer made the golden: the comparison is exact
+  float flip = 1.0f;       // FLIP mean against the golden
   std::string summary;     // "mean 0.3, max 40, 12 values off by more than 24"
   bool ok() const { return loaded && (pinned ? exact : tolerable); }
 };

@@ -188,7 +188,7 @@ TEST_F(MirrorGoldenTest, GoldenFailsWithoutTheClipPlane) {
                                            "gl_ClipDistance[0] = dot(clipPlane, worldPos);",
                                            "gl_ClipDistance[0] = 1.0;");
   // The wooden floor below the mirror then covers its reflection.
-  test::expectFailsGolden(render(mirrorScene({}), 4, noClip), "mirror", "no clip plane");
+  test::expectFailsGolden(render(mirrorScene({}), 0, noClip), "mirror", "no clip plane");
 }
 
 }  // namespace
