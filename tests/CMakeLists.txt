@@ -41,6 +41,7 @@ add_executable(gl_tests
   gl/test_gl_model_materials.cpp
   gl/test_gl_lights.cpp
   gl/test_gl_shadows.cpp
+  gl/test_gl_transformed.cpp
   gl/test_gl_mirror.cpp
   gl/test_gl_normalmap.cpp
   gl/test_gl_phong.cpp

@@ -1,0 +1,210 @@
+// Physics on a transformed object, the bugs students make with spaces: an ellipsoid — a unit
+// sphere scaled (1.5, 0.6, 0.9), turned about a tilted axis and moved off the origin — under one
+// point light, in diffuse.frag, in phong with ambient, diffuse and specular all on, and in the
+// tracer. Every pixel it covers is held to the formula evaluated here at the surface point the
+// pixel's ray hits, with the normal the geometry has there (the inverse transpose of the model
+// matrix applied to the sphere's normal): one code value plus how much the formula changes
+// across the pixel. Identity transforms and flat floors cannot tell model space from world space;
+// this can — a position or normal left in model space, the normal transformed by the model
+// matrix itself (slide 25's line, right only without non-uniform scale), the normal not
+// renormalized, the eye assumed at the origin all fail it (mutants below).
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+#include "base/color.h"
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+#include "gl/pixel_rays.h"
+#include "scene/shapes.h"
+#include "test_support.h"
+#include "trace/tracer.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kWidth = 240, kHeight = 180;
+const glm::vec3 kLight(2.5f, 3.0f, 3.5f), kLightColor(16.0f), kAmbient(0.05f);
+const glm::vec3 kAlbedo(0.7f, 0.5f, 0.3f), kSpecular(0.4f);
+constexpr float kShininess = 24.0f;
+
+glm::mat4 modelMatrix() {
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), {0.4f, 0.3f, -0.5f});
+  m = glm::rotate(m, 0.9f, glm::normalize(glm::vec3(0.3f, 1.0f, 0.5f)));
+  return glm::scale(m, {1.5f, 0.6f, 0.9f});
+}
+
+Scene ellipsoidScene(Technique technique) {
+  Scene s;
+  s.root.add({.name = "ellipsoid",
+              .local = modelMatrix(),
+              .mesh = s.addMesh(createSphere({.slices = 256, .stacks = 128})),
+              .material = s.addMaterial({.technique = technique,
+                                         .color = kAlbedo,
+                                         .specular = kSpecular,
+                                         .shininess = kShininess})});
+  s.lights = {{.position = kLight, .color = kLightColor, .specular = kLightColor}};
+  s.ambient = kAmbient;
+  s.camera = {.eye = {-1.0f, 1.5f, 4.5f}, .target = {0.3f, 0.2f, -0.4f}, .fovY = 0.75f};
+  return s;
+}
+
+// The formula at the surface point a ray hits: linear RGB, or nothing off the ellipsoid or
+// where the ray grazes it (the tessellation's silhouette differs from the true one there).
+std::optional<glm::vec3> expected(const test::Ray& ray, Technique technique) {
+  glm::mat4 m = modelMatrix(), inverse = glm::inverse(m);
+  glm::vec3 o(inverse * glm::vec4(ray.origin, 1.0f)), d(inverse * glm::vec4(ray.direction, 0.0f));
+  float a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - 1.0f;
+  float disc = b * b - a * c;
+  if (disc < 0.0f) return std::nullopt;
+  float t = (-b - std::sqrt(disc)) / a;
+  if (t <= 0.0f) return std::nullopt;
+  glm::vec3 p = ray.origin + ray.direction * t;
+  glm::vec3 n = glm::normalize(glm::transpose(glm::mat3(inverse)) * (o + d * t));
+  glm::vec3 v = -ray.direction;
+  if (glm::dot(n, v) < 0.25f) return std::nullopt;
+  glm::vec3 toLight = kLight - p;
+  float d2 = glm::dot(toLight, toLight);
+  glm::vec3 l = toLight / std::sqrt(d2);
+  float nl = std::max(0.0f, glm::dot(n, l));
+  glm::vec3 color = kAlbedo * kLightColor * nl / d2;
+  if (technique == Technique::Diffuse) return color;
+  color += kAmbient * kAlbedo;
+  if (nl > 0.0f)
+    color += kSpecular * kLightColor *
+             std::pow(std::max(0.0f, glm::dot(glm::reflect(-v, n), l)), kShininess) / d2;
+  return color;
+}
+
+struct Check {
+  int checked = 0;
+  std::vector<std::string> failures;
+};
+
+Check check(const Image8& image, const Scene& scene, Technique technique) {
+  Check result;
+  for (int py = 0; py < kHeight; ++py)
+    for (int px = 0; px < kWidth; ++px) {
+      auto centre = expected(test::pixelRay(scene.camera, kWidth, kHeight, px, py), technique);
+      if (!centre) continue;
+      // The formula's spread over the pixel: at its corners (rays through them).
+      glm::vec3 lo = *centre, hi = *centre;
+      bool inside = true;
+      glm::mat4 inverse = glm::inverse(scene.camera.projection(float(kWidth) / float(kHeight)) *
+                                       scene.camera.view());
+      for (float cy : {0.0f, 1.0f})
+        for (float cx : {0.0f, 1.0f}) {
+          glm::vec2 ndc((float(px) + cx) / kWidth * 2.0f - 1.0f,
+                        1.0f - (float(py) + cy) / kHeight * 2.0f);
+          glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f),
+                    b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+          glm::vec3 origin = glm::vec3(a) / a.w;
+          auto corner = expected({origin, glm::normalize(glm::vec3(b) / b.w - origin)}, technique);
+          if (!corner) {
+            inside = false;
+            continue;
+          }
+          lo = glm::min(lo, *corner);
+          hi = glm::max(hi, *corner);
+        }
+      if (!inside) continue;  // a pixel on the silhouette
+      ++result.checked;
+      for (int ch = 0; ch < 3; ++ch) {
+        int got = image.at(px, py)[ch];
+        int low = linearToSrgb8(lo[ch]) - 1, high = linearToSrgb8(hi[ch]) + 1;
+        if (!(got >= low && got <= high)) {
+          std::ostringstream s;
+          s << "pixel (" << px << ", " << py << ") channel " << ch << ": got " << got
+            << ", the formula gives " << low + 1 << " to " << high - 1;
+          result.failures.push_back(s.str());
+          break;
+        }
+      }
+    }
+  return result;
+}
+
+Result<Image8> raster(const Scene& scene, const std::string& shaderDir = test::shaderDir()) {
+  return test::renderScene(scene,
+                           {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = 1});
+}
+
+class TransformedTest : public test::GlTest {};
+
+TEST_F(TransformedTest, EllipsoidFollowsTheFormulaInEveryRenderer) {
+  for (Technique technique : {Technique::Diffuse, Technique::Phong}) {
+    Scene scene = ellipsoidScene(technique);
+    auto image = raster(scene);
+    ASSERT_TRUE(image) << image.error().message;
+    auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
+    ASSERT_TRUE(traced) << traced.error().message;
+    for (auto [name, picture] :
+         {std::pair{"raster", &*image}, std::pair{"tracer", &traced->image}}) {
+      Check c = check(*picture, scene, technique);
+      const char* what = technique == Technique::Diffuse ? "diffuse" : "phong";
+      std::printf("%s %s: %d pixels checked, %zu off\n", what, name, c.checked, c.failures.size());
+      EXPECT_GT(c.checked, 4000) << what << " " << name;
+      for (size_t i = 0; i < std::min<size_t>(c.failures.size(), 3); ++i)
+        ADD_FAILURE() << what << " " << name << ": " << c.failures[i];
+      EXPECT_TRUE(c.failures.empty()) << what << " " << name << ": " << c.failures.size();
+    }
+  }
+}
+
+// One line broken the way a student breaks it; each must fail the check above.
+size_t failures(Technique technique, const std::string& file, const std::string& from,
+                const std::string& to) {
+  test::TempDir dir;
+  Scene scene = ellipsoidScene(technique);
+  auto image = raster(scene, test::mutateShaders(dir.path(), file, from, to));
+  if (!image) return 0;
+  return check(*image, scene, technique).failures.size();
+}
+
+class TransformedMutantTest : public test::GlTest {};
+
+TEST_F(TransformedMutantTest, TheNormalByTheModelMatrixFails) {  // slide 25's line
+  EXPECT_GT(failures(Technique::Diffuse, "diffuse.vert", "vec4(normalToWorld * vNormal, 0.0)",
+                     "toWorld * vec4(vNormal, 0.0)"),
+            500u);
+  EXPECT_GT(failures(Technique::Phong, "common/vertex.glsl", "vec4(normalToWorld * n, 0.0)",
+                     "toWorld * vec4(n, 0.0)"),
+            500u);
+}
+
+TEST_F(TransformedMutantTest, TheNormalLeftInModelSpaceFails) {
+  EXPECT_GT(failures(Technique::Diffuse, "diffuse.vert", "vec4(normalToWorld * vNormal, 0.0)",
+                     "vec4(vNormal, 0.0)"),
+            500u);
+}
+
+TEST_F(TransformedMutantTest, ThePositionLeftInModelSpaceFails) {
+  EXPECT_GT(
+      failures(Technique::Phong, "common/vertex.glsl", "worldPos = toWorld * vec4(position, 1.0);",
+               "worldPos = vec4(position, 1.0);"),
+      500u);
+}
+
+TEST_F(TransformedMutantTest, TheNormalNotRenormalizedFails) {
+  EXPECT_GT(failures(Technique::Diffuse, "diffuse.frag", "vec3 N = normalize(normal.xyz)",
+                     "vec3 N = normal.xyz"),
+            500u);
+}
+
+TEST_F(TransformedMutantTest, TheEyeAtTheOriginFails) {  // V as if world space were eye space
+  EXPECT_GT(failures(Technique::Phong, "phong.frag", "normalize(cameraPos - worldPos.xyz)",
+                     "normalize(-worldPos.xyz)"),
+            200u);  // the highlight moves (468 pixels on llvmpipe)
+}
+
+TEST_F(TransformedMutantTest, TheReflectionTheWrongWayFails) {
+  EXPECT_GT(failures(Technique::Phong, "common/lights.glsl", "vec3 R = reflect(-V, N);",
+                     "vec3 R = reflect(V, N);"),
+            200u);
+}
+
+}  // namespace
+}  // namespace shadelab
