@@ -69,7 +69,7 @@ class EnvmapTest : public test::GlTest {
         if (!want) continue;
         ++checked;
         glm::vec3 got = test::pixelOf(image, x, y);
-        if (glm::distance(got, *want) > tolerance && bad++ < 5)
+        if (!(glm::distance(got, *want) <= tolerance) && bad++ < 5)  // a NaN fails too
           ADD_FAILURE() << "pixel (" << x << ", " << y << "): got " << got.x << " " << got.y << " "
                         << got.z << ", expected " << want->x << " " << want->y << " " << want->z;
       }

@@ -66,7 +66,10 @@ int sumAbsDiff(const uint8_t* a, const uint8_t* b) {
 // Slide 40: the mirror is a hole onto a mirrored copy of the world. So inside the mirror, the
 // picture is what a camera mirrored in the plane sees of the real scene (left and right swapped).
 // Compared: pixels whose ray meets the mirror (2 px from its edges) with no object in front.
-TEST(MirrorTest, ReflectionIsTheMirroredCamerasView) {
+// Every test that draws fails on a GL error (test::GlTest).
+class MirrorTest : public test::GlTest {};
+
+TEST_F(MirrorTest, ReflectionIsTheMirroredCamerasView) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene scene = mirrorScene({"mirror.reflectivity=1"});
   Image8 a = render(scene, 1);
@@ -114,7 +117,7 @@ TEST(MirrorTest, ReflectionIsTheMirroredCamerasView) {
 // A bright ball under the floor mirror: without the clip plane its reflection would float above
 // the mirror; with it, nothing changes. The same check against a shader that never clips shows
 // that the check can see it.
-TEST(MirrorTest, NothingBehindTheMirrorShowsInIt) {
+TEST_F(MirrorTest, NothingBehindTheMirrorShowsInIt) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene plain = mirrorScene({});
   Scene buried = plain;
@@ -138,7 +141,7 @@ TEST(MirrorTest, NothingBehindTheMirrorShowsInIt) {
 
 // The two methods draw the same picture: render-to-texture samples one resolved value per pixel
 // where the stencil method keeps every sample, so only antialiased edges may differ.
-TEST(MirrorTest, StencilAndTextureMethodsAgree) {
+TEST_F(MirrorTest, StencilAndTextureMethodsAgree) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   for (const char* placement : {"floor", "wall"}) {
     std::string where = std::string("mirror.placement=") + placement;
@@ -157,7 +160,7 @@ TEST(MirrorTest, StencilAndTextureMethodsAgree) {
   }
 }
 
-TEST(MirrorTest, AMirrorMustBeFlat) {
+TEST_F(MirrorTest, AMirrorMustBeFlat) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene scene;
   scene.root.add({.name = "ball",

@@ -89,7 +89,7 @@ Check checkFloor(const ImageF& image, const Camera& camera, glm::vec3 normal) {
           kAlbedo * std::max(0.0f, glm::dot(normal, toLight / std::sqrt(d2))) * kIntensity / d2;
       float got = image.at(x, y)[0];
       ++c.checked;
-      if (std::abs(got - want) > 0.01f * want + 1e-3f && c.wrong++ == 0)
+      if (!(std::abs(got - want) <= 0.01f * want + 1e-3f) && c.wrong++ == 0)  // NaN fails too
         c.first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): got " +
                   std::to_string(got) + ", N'.L / d^2 gives " + std::to_string(want);
     }

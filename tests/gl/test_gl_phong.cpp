@@ -135,7 +135,7 @@ TEST_F(PhongTest, EveryPixelFollowsTheFormula) {
         if (!e.onSphere) continue;
         ++checked;
         float got = image.at(x, y)[0];
-        if (std::abs(got - e.value) > 0.03f * e.value + 0.002f && bad++ < 5)
+        if (!(std::abs(got - e.value) <= 0.03f * e.value + 0.002f) && bad++ < 5)  // NaN fails
           ADD_FAILURE() << (blinn ? "Blinn-Phong" : "Phong") << " pixel (" << x << ", " << y
                         << "): got " << got << ", the formula gives " << e.value;
       }
