@@ -315,6 +315,7 @@ void Renderer::render(const Scene& scene) {
     drawWorld(scene, direct, drawables);
     passShadowDebug(scene, drawables);
   }
+  glFrontFace(GL_CCW);
   glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
   passPost();
@@ -383,6 +384,7 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   Program& program = programFor(*d.material);
   program.bind();
   glm::mat4 world = view.mirror * d.world;
+  setFrontFace(world);
   program.set("transform", view.projection * view.view * world);
   program.set("toWorld", world);
   program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
@@ -391,6 +393,13 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
   meshes_[size_t(d.node->mesh)].draw();
   count(meshes_[size_t(d.node->mesh)]);
+}
+
+// A mirroring transform — the mirror pass's reflection, or a node's own negative scale —
+// reverses its triangles' winding: the front face follows it, so that gl_FrontFacing (which the
+// shaders light an open mesh's inside by) and the fur's culling stay right.
+void Renderer::setFrontFace(const glm::mat4& world) {
+  glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
 }
 
 void Renderer::count(const GpuMesh& mesh, int instances) {

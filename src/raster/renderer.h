@@ -150,6 +150,7 @@ class Renderer {
   void uploadMaterials(const Scene& scene);
   void draw(const Drawable& d, const RenderView& view, int mirrorMode);
   void count(const GpuMesh& mesh, int instances = 1);
+  static void setFrontFace(const glm::mat4& world);  // clockwise where `world` mirrors
   // Binds the drawable's material block range and its textures.
   void bindMaterial(const Drawable& d);
 

@@ -28,6 +28,7 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
       past[k] = view.mirror * world;
     }
     program.set("pastToWorld", std::span<const glm::mat4>(past));
+    setFrontFace(past[0]);
     bindMaterial(d);  // shell spacing, count, lag, gravity, strands: the material block
     const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
     auto drawShells = [&](int first, int n) {

@@ -14,8 +14,8 @@ bool facesCamera(const Plane& plane, glm::vec3 eye) {
 }  // namespace
 
 // The scene mirrored about mirror `mirror`'s plane: the mirrored world with the real camera,
-// mirrored lights, flipped winding (so gl_FrontFacing stays right) and a clip plane through
-// the mirror, so nothing in front of it (which mirrors to behind it) shows.
+// mirrored lights (each draw's winding flips with its mirrored matrix: setFrontFace) and a clip
+// plane through the mirror, so nothing in front of it (which mirrors to behind it) shows.
 void Renderer::drawReflection(const Scene& scene, const RenderView& direct,
                               const std::vector<Drawable>& drawables, int mirror) {
   const Plane& plane = drawables[size_t(mirror)].plane;
@@ -25,7 +25,6 @@ void Renderer::drawReflection(const Scene& scene, const RenderView& direct,
   view.skipNode = mirror;
   setView(scene, view);
   glEnable(GL_CLIP_DISTANCE0);
-  glFrontFace(GL_CW);
   drawWorld(scene, view, drawables);  // the sky needs no clipping, and has no winding
   glFrontFace(GL_CCW);
   glDisable(GL_CLIP_DISTANCE0);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "demo_support.h"
 #include "gl/gl_environment.h"
@@ -118,6 +119,45 @@ TEST_F(NormalMapTest, TiltedMapLightsTheFloorAsTheFrameSays) {
     Scene scene = floorScene(&map, m);
     Check c =
         checkFloor(renderLinear(scene), scene.camera, expectedNormal(map, k.slide47, k.greenDown));
+    EXPECT_GT(c.checked, 300) << k.what;
+    EXPECT_EQ(c.wrong, 0) << k.what << ": " << c.wrong << " of " << c.checked << " off; "
+                          << c.first;
+  }
+}
+
+// Both tangent handednesses (UVs mirrored in u: w = -1), a mirroring transform on the node (its
+// winding flips too) and a strength other than 1: the floor is still lit as N' = x T + y B + z N
+// says on the frame the geometry has — T along increasing u, B along decreasing v (up the
+// image), N up — with (x, y) scaled by the strength before normalizing.
+TEST_F(NormalMapTest, BothHandednessesAMirroringTransformAndStrength) {
+  struct Case {
+    const char* what;
+    bool mirrorUvs, mirrorNode;
+    float strength;
+    glm::vec3 T;  // where u increases, in world space
+  };
+  const Case cases[] = {{"UVs mirrored in u (w = -1)", true, false, 1.0f, {-1, 0, 0}},
+                        {"the node scaled by -1 in x", false, true, 1.0f, {-1, 0, 0}},
+                        {"both: the mirrors cancel", true, true, 1.0f, {1, 0, 0}},
+                        {"normalmap.strength 2.5", false, false, 2.5f, {1, 0, 0}},
+                        {"mirrored UVs at strength 0.4", true, false, 0.4f, {-1, 0, 0}}};
+  const glm::vec3 tilt = glm::normalize(glm::vec3(0.3f, 0.35f, 1.0f));
+  Image8 map = constantMap(tilt, 3);
+  for (const Case& k : cases) {
+    Scene scene = floorScene(&map, {.normalStrength = k.strength});
+    Mesh& plane = scene.meshes[0];
+    if (k.mirrorUvs) {
+      for (glm::vec2& uv : plane.uvs) uv.x = 1.0f - uv.x;
+      computeTangents(plane);
+    }
+    if (k.mirrorNode) scene.root.children[0].local = glm::scale(glm::mat4(1.0f), {-1, 1, 1});
+    // The formula: the map's bytes decoded, (x, y) times the strength, on (T, B, N).
+    const uint8_t* b = map.at(0, 0);
+    glm::vec3 n(b[0] / 127.5f - 1.0f, b[1] / 127.5f - 1.0f, b[2] / 127.5f - 1.0f);
+    n = glm::normalize(glm::vec3(n.x * k.strength, n.y * k.strength, n.z));
+    const glm::vec3 B(0, 0, -1), N(0, 1, 0);
+    glm::vec3 want = glm::normalize(n.x * k.T + n.y * B + n.z * N);
+    Check c = checkFloor(renderLinear(scene), scene.camera, want);
     EXPECT_GT(c.checked, 300) << k.what;
     EXPECT_EQ(c.wrong, 0) << k.what << ": " << c.wrong << " of " << c.checked << " off; "
                           << c.first;
