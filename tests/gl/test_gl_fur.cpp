@@ -2,10 +2,14 @@
 // shells trail a spin (and without it they do not); gravity pulls the tips down; the golden.
 #include <cmath>
 
+#include <sstream>
+
 #include "compare/metrics.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
+#include "gl/pixel_rays.h"
 #include "raster/renderer.h"
+#include "scene/shapes.h"
 #include "test_support.h"
 
 namespace shadelab {
@@ -134,6 +138,125 @@ TEST_F(FurTest, CullingHiddenShellsKeepsThePicture) {
   ASSERT_TRUE(flip);
   EXPECT_LT(flip->mean, 0.01f);
   EXPECT_FALSE(*plain == *culled) << "the culled shells were not all hidden";
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Gravity against shell height: shell i, at h = i / shells, is pulled by gravity * h^2 (slide
+// 60: the tips bend most, the roots not at all). A furred square seen from straight above,
+// gravity along +x, and a strand texture whose strands grow with v (as long as v), so that at
+// each depth z the outermost shell drawn is the one at h = v: the fur's right edge there must
+// sit h^2 * gravity beyond the skin's. A bend linear in h (or none, or the wrong sign) puts the
+// edge elsewhere — at h = 0.5 half the gravity instead of a quarter.
+constexpr int kGravitySize = 320;
+constexpr int kGravityShells = 30;
+constexpr float kGravity = 0.8f, kFurLengthUnits = 0.6f;
+
+Scene gravityScene() {
+  Scene s;
+  Image8 strands = Image8::create(4, 64, 1);
+  for (int y = 0; y < 64; ++y)  // texel row y holds v = (y + 0.5) / 64 (rows are uploaded as is)
+    for (int x = 0; x < 4; ++x)
+      strands.at(x, y)[0] = uint8_t(std::lround(255.0f * (y + 0.5f) / 64));
+  int texture =
+      s.addTexture({.name = "strands", .image = strands, .srgb = false, .anisotropy = 1.0f});
+  s.root.add({.name = "square",
+              .mesh = s.addMesh(createPlane({.halfSize = 1.0f})),
+              .material = s.addMaterial({.technique = Technique::Fur,
+                                         .color = glm::vec3(1.0f),
+                                         .fur = {.shells = kGravityShells,
+                                                 .length = kFurLengthUnits,
+                                                 .strands = texture,
+                                                 .strandScale = 1.0f,
+                                                 .rootShade = 1.0f,
+                                                 .gravity = {kGravity, 0.0f, 0.0f}}})});
+  s.lights = {{.position = {0.4f, 10.0f, 0.0f}, .color = glm::vec3(150.0f)}};
+  s.camera = {.eye = {0.4f, 12.0f, 0.0f},
+              .target = {0.4f, 0.0f, 0.0f},
+              .up = {0.0f, 0.0f, -1.0f},
+              .fovY = 0.38f};
+  return s;
+}
+
+struct GravityCheck {
+  int rows = 0;
+  std::vector<std::string> failures;
+};
+
+GravityCheck checkGravity(const Image8& image, const Camera& camera) {
+  GravityCheck c;
+  const int n = kGravitySize;
+  for (int py = 0; py < n; ++py) {
+    // The row's depth z on the plane of its outermost shell (found in two steps: the height
+    // depends on z through v).
+    float h = 0.0f, z = 0.0f;
+    for (int step = 0; step < 3; ++step) {
+      test::Ray ray = test::pixelRay(camera, n, n, n / 2, py);
+      float y = h * kFurLengthUnits;
+      z = (ray.origin + ray.direction * ((y - ray.origin.y) / ray.direction.y)).z;
+      float v = (z + 1.0f) * 0.5f;
+      h = (std::ceil(v * kGravityShells) - 1.0f) / kGravityShells;  // the last shell below v
+    }
+    if (z < -0.9f || z > 0.9f) continue;
+    int right = -1;
+    for (int px = n - 1; px >= 0 && right < 0; --px)
+      if (image.at(px, py)[0] > 8) right = px;
+    if (right < 0) continue;
+    ++c.rows;
+    auto xAt = [&](int px, float height) {  // where pixel px's centre ray meets a shell's plane
+      test::Ray a = test::pixelRay(camera, n, n, px, py);
+      return (a.origin + a.direction * ((height - a.origin.y) / a.direction.y)).x;
+    };
+    // The outermost shell's tip, or (its soft tip being faint) one of the two below it.
+    float lo = std::max(h - 2.0f / kGravityShells, 0.0f);
+    // A strand's 8-bit length is v to within 1/255, an eighth of a shell's step at 30 shells:
+    // near a shell's height the next one may show too.
+    float v = (z + 1.0f) * 0.5f;
+    float hi = (std::ceil(v * kGravityShells + 0.15f) - 1.0f) / kGravityShells;
+    float want = 1.0f + kGravity * hi * hi, wantLow = 1.0f + kGravity * lo * lo;
+    float height = h * kFurLengthUnits;
+    float pixel = xAt(right + 1, height) - xAt(right, height);
+    float got = xAt(right, height) + 0.5f * pixel;  // the pixel's right edge
+    if (!(got >= wantLow - 1.5f * pixel && got <= want + 1.5f * pixel)) {
+      std::ostringstream s;
+      s << "row " << py << " (z " << z << ", h " << h << "): the fur ends at x " << got
+        << ", gravity * h^2 puts it at " << wantLow << " to " << want;
+      c.failures.push_back(s.str());
+    }
+  }
+  return c;
+}
+
+class FurGravityTest : public test::GlTest {
+ protected:
+  GravityCheck run(const std::string& shaderDir = test::shaderDir()) {
+    Scene scene = gravityScene();
+    auto image = test::renderScene(
+        scene, {.shaderDir = shaderDir, .width = kGravitySize, .height = kGravitySize, .msaa = 1});
+    EXPECT_TRUE(image) << image.error().message;
+    return image ? checkGravity(*image, scene.camera) : GravityCheck{};
+  }
+};
+
+TEST_F(FurGravityTest, TipsBendAsTheSquareOfTheirHeight) {
+  GravityCheck c = run();
+  EXPECT_GT(c.rows, 100);
+  std::printf("%d rows checked, %zu off\n", c.rows, c.failures.size());
+  for (size_t i = 0; i < std::min<size_t>(c.failures.size(), 4); ++i)
+    ADD_FAILURE() << c.failures[i];
+  EXPECT_TRUE(c.failures.empty()) << c.failures.size() << " of " << c.rows << " rows";
+}
+
+TEST_F(FurGravityTest, ABendLinearInHeightFails) {
+  test::TempDir dir;
+  GravityCheck c =
+      run(test::mutateShaders(dir.path(), "fur.vert", "furGravity * h * h", "furGravity * h"));
+  std::printf("gravity * h: %zu of %d rows off\n", c.failures.size(), c.rows);
+  EXPECT_GT(c.failures.size(), size_t(c.rows / 2)) << "gravity * h must fail the check";
 }
 
 }  // namespace
