@@ -206,5 +206,72 @@ TEST_F(TransformedMutantTest, TheReflectionTheWrongWayFails) {
             200u);
 }
 
+// The camera's orientation, on the screen: an emissive red cube one unit along `up` from the
+// target, a green one along forward x up (the right), a blue one at the target. In every
+// renderer, from each eye and with each up (a rolled camera, one looking straight down), red
+// must show above blue and green to its right — where the definition puts them, not where the
+// camera's own matrices put them. Broken by hand in src/scene/camera.cpp: x = up x z (the
+// picture mirrored) fails 16 checks, y = z x x (upside down) 8.
+struct Marker {
+  float x = 0.0f, y = 0.0f;
+  int pixels = 0;
+};
+
+Marker find(const Image8& image, int channel) {
+  Marker m;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.at(x, y);
+      bool mine = p[channel] > 200;
+      for (int c = 0; c < 3; ++c) mine = mine && (c == channel || p[c] < 60);
+      if (!mine) continue;
+      m.x += float(x);
+      m.y += float(y);
+      ++m.pixels;
+    }
+  if (m.pixels) m.x /= float(m.pixels), m.y /= float(m.pixels);
+  return m;
+}
+
+TEST_F(TransformedTest, UpStaysUpAndRightStaysRight) {
+  struct View {
+    glm::vec3 eye, target, up;
+  };
+  const View views[] = {{{0.0f, 0.0f, 6.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}},
+                        {{4.0f, 2.5f, 3.0f}, {0.5f, 0.2f, -0.3f}, {0.0f, 1.0f, 0.0f}},
+                        {{1.0f, 0.5f, 5.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 0.0f}},    // rolled
+                        {{0.0f, 6.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}}};  // down
+  for (const View& v : views) {
+    glm::vec3 forward = glm::normalize(v.target - v.eye);
+    glm::vec3 right = glm::normalize(glm::cross(forward, v.up));
+    glm::vec3 up = glm::cross(right, forward);
+    Scene scene;
+    scene.camera = {.eye = v.eye, .target = v.target, .up = v.up, .fovY = 0.9f};
+    int cube = scene.addMesh(createCube({.halfSize = 0.2f}));
+    for (auto [place, color] :
+         {std::pair{v.target + up, glm::vec3(1, 0, 0)},
+          std::pair{v.target + right, glm::vec3(0, 1, 0)}, std::pair{v.target, glm::vec3(0, 0, 1)}})
+      scene.root.add(
+          {.local = glm::translate(glm::mat4(1.0f), place),
+           .mesh = cube,
+           .material = scene.addMaterial(
+               {.technique = Technique::Phong, .color = glm::vec3(0.0f), .emissive = color})});
+    auto image = raster(scene);
+    ASSERT_TRUE(image) << image.error().message;
+    auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
+    ASSERT_TRUE(traced) << traced.error().message;
+    for (auto [name, picture] :
+         {std::pair{"raster", &*image}, std::pair{"tracer", &traced->image}}) {
+      Marker red = find(*picture, 0), green = find(*picture, 1), blue = find(*picture, 2);
+      ASSERT_GT(red.pixels * green.pixels * blue.pixels, 0) << name << ": every marker in view";
+      EXPECT_LT(red.y, blue.y - 10.0f) << name << " up " << v.up.x << "," << v.up.y << "," << v.up.z
+                                       << ": the cube along up shows above (rows down)";
+      EXPECT_NEAR(red.x, blue.x, 3.0f) << name << ": and straight above";
+      EXPECT_GT(green.x, blue.x + 10.0f) << name << ": the cube along forward x up shows right";
+      EXPECT_NEAR(green.y, blue.y, 3.0f) << name << ": and level with it";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shadelab
