@@ -129,6 +129,29 @@ TEST_F(NormalMapTest, TiltedMapLightsTheFloorAsTheFrameSays) {
 // winding flips too) and a strength other than 1: the floor is still lit as N' = x T + y B + z N
 // says on the frame the geometry has — T along increasing u, B along decreasing v (up the
 // image), N up — with (x, y) scaled by the strength before normalizing.
+Check checkHandedness(const Image8& map, bool mirrorUvs, bool mirrorNode, float strength,
+                      glm::vec3 T, const std::string& shaderDir = test::shaderDir()) {
+  Scene scene = floorScene(&map, {.normalStrength = strength});
+  Mesh& plane = scene.meshes[0];
+  if (mirrorUvs) {
+    for (glm::vec2& uv : plane.uvs) uv.x = 1.0f - uv.x;
+    computeTangents(plane);
+  }
+  if (mirrorNode) scene.root.children[0].local = glm::scale(glm::mat4(1.0f), {-1, 1, 1});
+  // The formula: the map's bytes decoded, (x, y) times the strength, on (T, B, N).
+  const uint8_t* b = map.at(0, 0);
+  glm::vec3 n(b[0] / 127.5f - 1.0f, b[1] / 127.5f - 1.0f, b[2] / 127.5f - 1.0f);
+  n = glm::normalize(glm::vec3(n.x * strength, n.y * strength, n.z));
+  const glm::vec3 B(0, 0, -1), N(0, 1, 0);
+  return checkFloor(renderLinear(scene, shaderDir), scene.camera,
+                    glm::normalize(n.x * T + n.y * B + n.z * N));
+}
+
+const Image8& tiltedMap() {
+  static const Image8 map = constantMap(glm::normalize(glm::vec3(0.3f, 0.35f, 1.0f)), 3);
+  return map;
+}
+
 TEST_F(NormalMapTest, BothHandednessesAMirroringTransformAndStrength) {
   struct Case {
     const char* what;
@@ -141,26 +164,55 @@ TEST_F(NormalMapTest, BothHandednessesAMirroringTransformAndStrength) {
                         {"both: the mirrors cancel", true, true, 1.0f, {1, 0, 0}},
                         {"normalmap.strength 2.5", false, false, 2.5f, {1, 0, 0}},
                         {"mirrored UVs at strength 0.4", true, false, 0.4f, {-1, 0, 0}}};
-  const glm::vec3 tilt = glm::normalize(glm::vec3(0.3f, 0.35f, 1.0f));
-  Image8 map = constantMap(tilt, 3);
   for (const Case& k : cases) {
-    Scene scene = floorScene(&map, {.normalStrength = k.strength});
-    Mesh& plane = scene.meshes[0];
-    if (k.mirrorUvs) {
-      for (glm::vec2& uv : plane.uvs) uv.x = 1.0f - uv.x;
-      computeTangents(plane);
-    }
-    if (k.mirrorNode) scene.root.children[0].local = glm::scale(glm::mat4(1.0f), {-1, 1, 1});
-    // The formula: the map's bytes decoded, (x, y) times the strength, on (T, B, N).
-    const uint8_t* b = map.at(0, 0);
-    glm::vec3 n(b[0] / 127.5f - 1.0f, b[1] / 127.5f - 1.0f, b[2] / 127.5f - 1.0f);
-    n = glm::normalize(glm::vec3(n.x * k.strength, n.y * k.strength, n.z));
-    const glm::vec3 B(0, 0, -1), N(0, 1, 0);
-    glm::vec3 want = glm::normalize(n.x * k.T + n.y * B + n.z * N);
-    Check c = checkFloor(renderLinear(scene), scene.camera, want);
+    Check c = checkHandedness(tiltedMap(), k.mirrorUvs, k.mirrorNode, k.strength, k.T);
     EXPECT_GT(c.checked, 300) << k.what;
     EXPECT_EQ(c.wrong, 0) << k.what << ": " << c.wrong << " of " << c.checked << " off; "
                           << c.first;
+  }
+}
+
+// The frame's handedness forgotten, or the strength on one component, as a student does it:
+// each fails the check above.
+TEST_F(NormalMapTest, AForgottenHandednessOrAHalfAppliedStrengthFails) {
+  struct Mutant {
+    const char* what;
+    const char* file;
+    const char* from;
+    const char* to;
+    bool mirrorUvs, mirrorNode;
+    float strength;
+    glm::vec3 T;
+  };
+  const Mutant mutants[] = {{"B without w",
+                             "normalmap.frag",
+                             "(tangent.w < 0.0 ? -1.0 : 1.0) * cross(N, T)",
+                             "cross(N, T)",
+                             true,
+                             false,
+                             1.0f,
+                             {-1, 0, 0}},
+                            {"w not flipped by a mirroring node",
+                             "normalmap.vert",
+                             "determinant(m) < 0.0 ? -vTangent.w : vTangent.w",
+                             "vTangent.w",
+                             false,
+                             true,
+                             1.0f,
+                             {-1, 0, 0}},
+                            {"strength on x alone",
+                             "normalmap.frag",
+                             "n.xy *= normalStrength;",
+                             "n.x *= normalStrength;",
+                             false,
+                             false,
+                             2.5f,
+                             {1, 0, 0}}};
+  for (const Mutant& m : mutants) {
+    test::TempDir dir;
+    std::string shaders = test::mutateShaders(dir.path(), m.file, m.from, m.to);
+    Check c = checkHandedness(tiltedMap(), m.mirrorUvs, m.mirrorNode, m.strength, m.T, shaders);
+    EXPECT_GT(c.wrong, c.checked / 2) << m.what << ": " << c.wrong << " of " << c.checked;
   }
 }
 
