@@ -239,11 +239,19 @@ void RawReference::State::createTargets(int msaa) {
   glGenRenderbuffers(2, rb);
   glGenTextures(2, tex);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  // One sample is plain storage: "multisampled" storage of 1 sample took llvmpipe 2.3x as long
+  // to draw into (phong, 640x360), which made the framework look twice as fast at --msaa 1.
+  auto storage = [&](GLenum format) {
+    if (msaa > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, format, size.x, size.y);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, format, size.x, size.y);
+  };
   glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, GL_RGBA16F, size.x, size.y);
+  storage(GL_RGBA16F);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, GL_DEPTH24_STENCIL8, size.x, size.y);
+  storage(GL_DEPTH24_STENCIL8);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
   for (int i = 0; i < 2; ++i) {
     glBindTexture(GL_TEXTURE_2D, tex[i]);

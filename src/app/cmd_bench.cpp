@@ -94,9 +94,15 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
 // The framework and the raw-GL reference on the same static frame of a scene, frame by frame
 // in turn (which goes first alternates), so drift in the machine's speed hits both alike.
 // CPU: this thread's time per frame, so framework - raw is what our code costs the CPU.
+// The two must draw the same picture, or the ratio compares different work: beyond this FLIP
+// (the reference follows the scene's lights, materials and meshes, but not every Param's
+// effect) the scene is reported and not compared.
+constexpr float kVsRawFlip = 0.01f;
 struct VsRaw {
   std::string scene;
   double framework = 0, raw = 0, frameworkCpu = 0, rawCpu = 0;
+  float flip = 0.0f;  // the two pictures' difference
+  bool compared() const { return flip <= kVsRawFlip; }
 };
 Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
                                    const std::string& shaderDir) {
@@ -122,6 +128,8 @@ Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm:
     return std::pair{msSince(t0), threadCpuMs() - c0};
   };
   timed(0), timed(1);  // shader compilation
+  auto flip = computeFlip(renderer->readback(), (*raw)->readback());
+  if (!flip) return flip.error();
   for (int f = 0; f < 2 * o.frames; ++f)
     for (int k = 0; k < 2; ++k) {
       int which = (f + k) % 2;
@@ -133,7 +141,8 @@ Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm:
                                     .framework = summarize(times[0]).median,
                                     .raw = summarize(times[1]).median,
                                     .frameworkCpu = summarize(cpu[0]).median,
-                                    .rawCpu = summarize(cpu[1]).median});
+                                    .rawCpu = summarize(cpu[1]).median,
+                                    .flip = flip->mean});
 }
 
 // Fur with the optimisation (back-facing shells culled) against the plain method: time and FLIP.
@@ -225,9 +234,11 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
     for (size_t i = 0; i < raw.size(); ++i)
       out += fmt::format(
           "{}\n    {{\"scene\": \"{}\", \"framework_ms\": {:.3f}, \"raw_ms\": {:.3f}, "
-          "\"ratio\": {:.3f}, \"framework_cpu_ms\": {:.3f}, \"raw_cpu_ms\": {:.3f}}}",
-          i ? "," : "", raw[i].scene, raw[i].framework, raw[i].raw, raw[i].framework / raw[i].raw,
-          raw[i].frameworkCpu, raw[i].rawCpu);
+          "\"ratio\": {}, \"framework_cpu_ms\": {:.3f}, \"raw_cpu_ms\": {:.3f}, \"flip\": "
+          "{:.4f}, \"compared\": {}}}",
+          i ? "," : "", raw[i].scene, raw[i].framework, raw[i].raw,
+          raw[i].compared() ? fmt::format("{:.3f}", raw[i].framework / raw[i].raw) : "null",
+          raw[i].frameworkCpu, raw[i].rawCpu, raw[i].flip, raw[i].compared());
     out += "\n  ]";
   }
   if (fur)
@@ -272,6 +283,13 @@ void printSceneRow(const SceneFigures& f) {
 }
 
 void printVsRaw(const VsRaw& r) {
+  if (!r.compared()) {
+    fmt::print(
+        "{}: the raw-GL reference draws another picture with these settings (FLIP {:.3f} > "
+        "{}): not compared\n",
+        r.scene, r.flip, kVsRawFlip);
+    return;
+  }
   fmt::print(
       "{}, static frame against raw GL: {:.2f} ms against {:.2f}: {:.3f}x; CPU on this "
       "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",

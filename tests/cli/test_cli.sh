@@ -135,6 +135,7 @@ b = json.load(open(sys.argv[1]))
 raw = b["vs_raw"]
 assert [r["scene"] for r in raw] == ["phong"], raw  # the raw reference covers phong, not envmap or fur
 assert raw[0]["raw_ms"] > 0 and raw[0]["framework_ms"] > 0 and raw[0]["raw_cpu_ms"] > 0
+assert raw[0]["compared"] and raw[0]["flip"] <= 0.01 and raw[0]["ratio"] > 0
 assert all(s["thread_cpu_ms"]["median"] > 0 for s in b["scenes"])
 sweep = b["fur_sweep"]
 assert [(p["size"], p["shells"]) for p in sweep[:5]] == [([32, 18], n) for n in (8, 16, 30, 60)] + [([64, 36], 8)]
@@ -144,6 +145,13 @@ assert all(p["culled_ms"] > 0 and p["plain_ms"] > 0 and 0 <= p["flip"] < 0.05 fo
   ok
 else
   bad "bench --vs-raw --fur-sweep --json: $(cat "$tmp/r.json")"
+fi
+# A Param the raw reference does not follow (a spot light) makes another picture: not compared.
+if "$bin" bench phong --frames 1 --size 64x36 --msaa 1 --vs-raw --set light0.type=spot \
+  >"$tmp/spot.txt" 2>&1 && grep -q "draws another picture with these settings (FLIP .*): not compared" "$tmp/spot.txt"; then
+  ok
+else
+  bad "bench --vs-raw with a spot: $(cat "$tmp/spot.txt")"
 fi
 expect_error "bench an unknown scene" "unknown scene 'nope'" bench nope
 expect_error "bench zero frames" "--frames 0" bench diffuse --frames 0
