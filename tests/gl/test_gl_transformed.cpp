@@ -8,6 +8,7 @@
 // this can — a position or normal left in model space, the normal transformed by the model
 // matrix itself (slide 25's line, right only without non-uniform scale), the normal not
 // renormalized, the eye assumed at the origin all fail it (mutants below).
+#include <array>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -132,17 +133,29 @@ Result<Image8> raster(const Scene& scene, const std::string& shaderDir = test::s
                            {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = 1});
 }
 
+// The scene in the rasterizer (no MSAA) and in the tracer (1 sample a pixel).
+struct Both {
+  Image8 raster, traced;
+  std::array<std::pair<const char*, const Image8*>, 2> named() const {
+    return {{{"raster", &raster}, {"tracer", &traced}}};
+  }
+};
+Result<Both> renderBoth(const Scene& scene) {
+  auto image = raster(scene);
+  if (!image) return image.error();
+  auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
+  if (!traced) return traced.error();
+  return Both{std::move(*image), std::move(traced->image)};
+}
+
 class TransformedTest : public test::GlTest {};
 
 TEST_F(TransformedTest, EllipsoidFollowsTheFormulaInEveryRenderer) {
   for (Technique technique : {Technique::Diffuse, Technique::Phong}) {
     Scene scene = ellipsoidScene(technique);
-    auto image = raster(scene);
-    ASSERT_TRUE(image) << image.error().message;
-    auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
-    ASSERT_TRUE(traced) << traced.error().message;
-    for (auto [name, picture] :
-         {std::pair{"raster", &*image}, std::pair{"tracer", &traced->image}}) {
+    auto both = renderBoth(scene);
+    ASSERT_TRUE(both) << both.error().message;
+    for (auto [name, picture] : both->named()) {
       Check c = check(*picture, scene, technique);
       const char* what = technique == Technique::Diffuse ? "diffuse" : "phong";
       std::printf("%s %s: %d pixels checked, %zu off\n", what, name, c.checked, c.failures.size());
@@ -256,12 +269,9 @@ TEST_F(TransformedTest, UpStaysUpAndRightStaysRight) {
            .mesh = cube,
            .material = scene.addMaterial(
                {.technique = Technique::Phong, .color = glm::vec3(0.0f), .emissive = color})});
-    auto image = raster(scene);
-    ASSERT_TRUE(image) << image.error().message;
-    auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
-    ASSERT_TRUE(traced) << traced.error().message;
-    for (auto [name, picture] :
-         {std::pair{"raster", &*image}, std::pair{"tracer", &traced->image}}) {
+    auto both = renderBoth(scene);
+    ASSERT_TRUE(both) << both.error().message;
+    for (auto [name, picture] : both->named()) {
       Marker red = find(*picture, 0), green = find(*picture, 1), blue = find(*picture, 2);
       ASSERT_GT(red.pixels * green.pixels * blue.pixels, 0) << name << ": every marker in view";
       EXPECT_LT(red.y, blue.y - 10.0f) << name << " up " << v.up.x << "," << v.up.y << "," << v.up.z
