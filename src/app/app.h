@@ -87,6 +87,7 @@ struct BenchOptions {
   bool json = false;
   bool vsRaw = false;     // also time bench/raw_reference.cpp's raw GL where it covers a scene
   bool furSweep = false;  // fur: both methods against shell count and resolution
+  bool passes = false;    // also time each pass of render() (Renderer::setPassObserver)
 };
 int runBench(const BenchOptions& options);
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -44,7 +45,45 @@ struct SceneFigures {
   RenderStats stats;
   uint64_t samplesPassed = 0;
   double peakMb = 0;
+  // --passes: each pass's median ms, in the order render() runs them, and the frame they sum to.
+  std::vector<std::pair<std::string, double>> passes;
+  double passFrameMs = 0;
 };
+
+// Frames of their own with a glFinish as each pass ends, so that on any driver a pass's time is
+// its own work (a GPU would otherwise overlap them; the sum is a little over a plain frame's).
+void timePasses(Renderer& renderer, const Demo& demo, Scene& scene, Params& params,
+                const BenchOptions& o, SceneFigures& f) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> times;
+  std::vector<double> frames;
+  Clock::time_point last;
+  renderer.setPassObserver([&](const char* pass) {
+    glFinish();
+    if (!times.count(pass)) order.push_back(pass);
+    times[pass].push_back(msSince(last));
+    last = Clock::now();
+  });
+  for (int i = 0; i < o.frames; ++i) {
+    poseDemo(demo, scene, params, o.time + float(i) / 60.0f);
+    auto t0 = Clock::now();
+    last = t0;
+    renderer.render(scene);
+    frames.push_back(msSince(t0));
+  }
+  renderer.setPassObserver({});
+  for (const std::string& pass : order) f.passes.emplace_back(pass, summarize(times[pass]).median);
+  f.passFrameMs = summarize(frames).median;
+}
+
+// ", "passes_ms": {"shadows": 0.012, ...}, "passes_frame_ms": 25.1" with --passes.
+std::string passesJson(const SceneFigures& f) {
+  if (f.passes.empty()) return "";
+  std::string out = ", \"passes_ms\": {";
+  for (size_t i = 0; i < f.passes.size(); ++i)
+    out += fmt::format("{}\"{}\": {:.3f}", i ? ", " : "", f.passes[i].first, f.passes[i].second);
+  return out + fmt::format("}}, \"passes_frame_ms\": {:.3f}", f.passFrameMs);
+}
 
 Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
                                 const std::string& shaderDir) {
@@ -87,6 +126,7 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   f.cpuMs = summarize(cpu);
   f.gpuMs = summarize(gpu);
   f.stats = renderer->stats();
+  if (o.passes) timePasses(*renderer, demo, *scene, params, o, f);
   f.peakMb = peakRssMb();
   return f;
 }
@@ -223,10 +263,10 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
         "    {{\"name\": \"{}\", \"first_frame_ms\": {:.3f}, \"frame_ms\": {}, \"submit_ms\": {}, "
         "\"thread_cpu_ms\": {}, \"gpu_timer_ms\": {}, \"draw_calls\": {}, \"triangles\": {}, "
         "\"samples_passed\": {}, "
-        "\"peak_rss_mb\": {:.1f}}}{}\n",
+        "\"peak_rss_mb\": {:.1f}{}}}{}\n",
         f.name, f.firstFrameMs, spread(f.frameMs), spread(f.submitMs), spread(f.cpuMs),
         spread(f.gpuMs), f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
-        i + 1 < all.size() ? "," : "");
+        passesJson(f), i + 1 < all.size() ? "," : "");
   }
   out += "  ]";
   if (!raw.empty()) {
@@ -272,6 +312,13 @@ Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
     for (const Demo& d : demos())
       chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
   return chosen;
+}
+
+void printPasses(const SceneFigures& f) {
+  if (f.passes.empty()) return;
+  std::string row;
+  for (const auto& [pass, ms] : f.passes) row += fmt::format(" {} {:.2f}", pass, ms);
+  fmt::print("  passes (ms, each ended by glFinish):{} | frame {:.2f}\n", row, f.passFrameMs);
 }
 
 void printSceneRow(const SceneFigures& f) {
@@ -340,7 +387,7 @@ Result<void> bench(BenchOptions o) {
   for (const auto& d : chosen) {
     auto f = benchScene(*d, o, *size, *shaderDir);
     if (!f) return f.error();
-    if (!o.json) printSceneRow(*f);
+    if (!o.json) printSceneRow(*f), printPasses(*f);
     all.push_back(std::move(*f));
   }
   std::vector<VsRaw> raw;

@@ -129,6 +129,9 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
       "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
   benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
                      "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");
+  benchCmd->add_flag("--passes", benchOptions.passes,
+                     "also the time of each pass (shadows, clear, mirrors, opaque, sky, fur, "
+                     "debug, resolve, post), each ended by glFinish, in frames of their own");
 
   return benchCmd;
 }

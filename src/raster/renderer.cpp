@@ -295,6 +295,7 @@ void Renderer::render(const Scene& scene) {
   stats_ = {};
   features_ = ensurePrograms(scene);
   passShadows(scene, drawables);
+  passDone("shadows");
   hdr_.bind();
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -305,20 +306,35 @@ void Renderer::render(const Scene& scene) {
   (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
   white_.bind(kUnitReflection);
   uploadMaterials(scene);
+  passDone("clear");  // the targets cleared, the materials uploaded
   ShadowDebug debug = scene.shadowSettings.debug;
   if (debug == ShadowDebug::Map || debug == ShadowDebug::Mask) {
     setView(scene, direct);
     passShadowDebug(scene, drawables);
+    passDone("debug");
   } else {
     passMirrors(scene, direct, drawables);
+    passDone("mirrors");
     setView(scene, direct);
-    drawWorld(scene, direct, drawables);
+    passOpaque(direct, drawables);  // drawWorld's passes, each timed
+    passDone("opaque");
+    passSky();
+    passDone("sky");
+    passFur(scene, direct, drawables);
+    passDone("fur");
     passShadowDebug(scene, drawables);
+    passDone("debug");
   }
   glFrontFace(GL_CCW);
   glDisable(GL_DEPTH_TEST);
   if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
+  passDone("resolve");
   passPost();
+  passDone("post");
+}
+
+void Renderer::passDone(const char* pass) {
+  if (passObserver_) passObserver_(pass);
 }
 
 // Per view: the view block (camera, clip plane, sky) and the lights block (the lights that are

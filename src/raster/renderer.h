@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -90,6 +91,12 @@ class Renderer {
   ImageF readbackLinear() const;
 
   const RenderStats& stats() const { return stats_; }
+  // Called as each pass of render() ends — "shadows", "clear", "mirrors", "opaque", "sky",
+  // "fur", "debug", "resolve", "post" — for `bench --passes`, which finishes the GL work there and
+  // reads the clock. Empty (the default): nothing is called.
+  void setPassObserver(std::function<void(const char* pass)> observer) {
+    passObserver_ = std::move(observer);
+  }
   int width() const { return desc_.width; }
   int msaa() const { return desc_.msaa; }  // the samples per pixel drawn (0 resolved)
   int height() const { return desc_.height; }
@@ -187,6 +194,8 @@ class Renderer {
   std::vector<Bounds> meshBounds_;
   size_t materialStride_ = 0;  // bytes between MaterialBlocks, as the driver aligns ranges
   RenderStats stats_;
+  std::function<void(const char*)> passObserver_;
+  void passDone(const char* pass);
 };
 
 }  // namespace shadelab

@@ -146,6 +146,26 @@ assert all(p["culled_ms"] > 0 and p["plain_ms"] > 0 and 0 <= p["flip"] < 0.05 fo
 else
   bad "bench --vs-raw --fur-sweep --json: $(cat "$tmp/r.json")"
 fi
+# --passes: each pass's time, in render()'s order, summing to about the frame (each pass ends with
+# a glFinish); the mirror scene's mirrors pass is real work, the diffuse scene's has none.
+if "$bin" bench diffuse mirror --frames 2 --size 64x36 --passes --json >"$tmp/p.json" 2>&1 &&
+  python3 -c '
+import json, sys
+b = json.load(open(sys.argv[1]))
+order = ["shadows", "clear", "mirrors", "opaque", "sky", "fur", "debug", "resolve", "post"]
+for s in b["scenes"]:
+    p = s["passes_ms"]
+    assert list(p) == order, (s["name"], list(p))
+    assert all(v >= 0 for v in p.values()) and p["opaque"] > 0 and p["post"] > 0, p
+    assert 0.5 * s["passes_frame_ms"] <= sum(p.values()) <= 1.05 * s["passes_frame_ms"], s
+mirror = [s for s in b["scenes"] if s["name"] == "mirror"][0]["passes_ms"]
+diffuse = [s for s in b["scenes"] if s["name"] == "diffuse"][0]["passes_ms"]
+assert mirror["mirrors"] > 2 * diffuse["mirrors"], (mirror, diffuse)
+' "$tmp/p.json"; then
+  ok
+else
+  bad "bench --passes --json: $(cat "$tmp/p.json")"
+fi
 # A Param the raw reference does not follow (a spot light) makes another picture: not compared.
 if "$bin" bench phong --frames 1 --size 64x36 --msaa 1 --vs-raw --set light0.type=spot \
   >"$tmp/spot.txt" 2>&1 && grep -q "draws another picture with these settings (FLIP .*): not compared" "$tmp/spot.txt"; then
