@@ -399,16 +399,20 @@ void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& d
 void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   Program& program = programFor(*d.material);
   program.bind();
-  glm::mat4 world = view.mirror * d.world;
-  setFrontFace(world);
-  program.set("transform", view.projection * view.view * world);
-  program.set("toWorld", world);
-  program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
+  setTransforms(program, view.projection * view.view, view.mirror * d.world);
   program.set("mirrorMode", mirrorMode);
   bindMaterial(d);
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
   meshes_[size_t(d.node->mesh)].draw();
   count(meshes_[size_t(d.node->mesh)]);
+}
+
+// The per-draw matrices (slide 25's two and the normals'), and the winding that goes with them.
+void Renderer::setTransforms(Program& program, const glm::mat4& viewProj, const glm::mat4& world) {
+  setFrontFace(world);
+  program.set("transform", viewProj * world);
+  program.set("toWorld", world);
+  program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
 }
 
 // A mirroring transform — the mirror pass's reflection, or a node's own negative scale —

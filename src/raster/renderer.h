@@ -158,6 +158,7 @@ class Renderer {
   void draw(const Drawable& d, const RenderView& view, int mirrorMode);
   void count(const GpuMesh& mesh, int instances = 1);
   static void setFrontFace(const glm::mat4& world);  // clockwise where `world` mirrors
+  static void setTransforms(Program& program, const glm::mat4& viewProj, const glm::mat4& world);
   // Binds the drawable's material block range and its textures.
   void bindMaterial(const Drawable& d);
 

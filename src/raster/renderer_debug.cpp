@@ -55,10 +55,7 @@ void Renderer::passShadowDebug(const Scene& scene, const std::vector<Drawable>& 
     glm::mat4 viewProj =
         scene.camera.projection(float(desc_.width) / float(desc_.height)) * scene.camera.view();
     for (const Drawable& d : drawables) {
-      setFrontFace(d.world);
-      mask->set("transform", viewProj * d.world);
-      mask->set("toWorld", d.world);
-      mask->set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(d.world))));
+      setTransforms(*mask, viewProj, d.world);
       meshes_[size_t(d.node->mesh)].draw();
       count(meshes_[size_t(d.node->mesh)]);
     }

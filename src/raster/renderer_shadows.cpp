@@ -40,9 +40,7 @@ Bounds Renderer::worldBounds(const std::vector<Drawable>& drawables) const {
   for (const Drawable& d : drawables) {
     const Bounds& b = meshBounds_[size_t(d.node->mesh)];
     for (int c = 0; c < 8; ++c) {
-      glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
-                       (c & 4) ? b.max.z : b.min.z);
-      glm::vec3 w(d.world * glm::vec4(corner, 1.0f));
+      glm::vec3 w(d.world * glm::vec4(b.corner(c), 1.0f));
       all.min = glm::min(all.min, w);
       all.max = glm::max(all.max, w);
     }
@@ -75,8 +73,11 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
     shadowMaps_ = std::move(*maps);
   }
   Bounds bounds = worldBounds(drawables);
-  std::vector<Bounds> casters;  // each drawable's box in world space: the nearest caster
-  for (const Drawable& dr : drawables) casters.push_back(worldBounds({dr}));
+  // Each drawable's box in world space, for the nearest caster that soft shadows and the map
+  // view read (shadowArea.w); a frame with neither does without.
+  std::vector<Bounds> casters;
+  if (features_.softShadows || scene.shadowSettings.debug == ShadowDebug::Map)
+    for (const Drawable& dr : drawables) casters.push_back(worldBounds({dr}));
   glm::vec3 center = bounds.center();
   float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
   float size = float(settings.mapSize);
@@ -98,11 +99,8 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
       shadows_.shadowTexel[i] = glm::vec4(2.0f * radius / size, 1.0f, 0.0f, 0.0f);
       float nearest = radius * 3.0f;
       for (const Bounds& b : casters)
-        for (int c = 0; c < 8; ++c) {
-          glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
-                           (c & 4) ? b.max.z : b.min.z);
-          nearest = std::min(nearest, glm::dot(corner - (center - d * radius * 2.0f), d));
-        }
+        for (int c = 0; c < 8; ++c)
+          nearest = std::min(nearest, glm::dot(b.corner(c) - (center - d * radius * 2.0f), d));
       shadows_.shadowArea[i] =
           glm::vec4(std::tan(std::min(l.radius, 1.0f)) / (2.0f * radius / size), radius,
                     radius * 3.0f, std::max(nearest, radius));

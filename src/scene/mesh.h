@@ -33,6 +33,9 @@ struct Bounds {
   glm::vec3 max{0.0f};
   glm::vec3 size() const { return max - min; }
   glm::vec3 center() const { return 0.5f * (min + max); }
+  glm::vec3 corner(int i) const {  // i = 0..7: bit 0 picks max.x, bit 1 max.y, bit 2 max.z
+    return {(i & 1) ? max.x : min.x, (i & 2) ? max.y : min.y, (i & 4) ? max.z : min.z};
+  }
 };
 
 Bounds computeBounds(const Mesh& mesh);
