@@ -51,8 +51,19 @@ const std::string& glSkipReason() {
   return state().skipReason;
 }
 std::string shaderDir() {
+  // scripts/mutants points the suite at a broken copy of the shaders, one bug at a time.
+  if (const char* dir = std::getenv("SHADELAB_TEST_SHADER_DIR"); dir && *dir) return dir;
   return sourcePath("shaders");
 }
+
+namespace {
+// SHADELAB_GOLDENS=report (scripts/mutants): a golden that differs is printed, not failed, so
+// that a bug is seen caught — or not — by the physics and behaviour tests alone.
+bool goldensOnlyReported() {
+  const char* mode = std::getenv("SHADELAB_GOLDENS");
+  return mode && std::string(mode) == "report";
+}
+}  // namespace
 
 void GlTest::SetUp() {
   if (!glContext()) GTEST_SKIP() << glSkipReason();
@@ -75,7 +86,8 @@ std::string mutateShaders(const std::string& dir, const std::string& file, const
                           const std::string& to) {
   std::string root = dir + "/shaders";
   std::filesystem::remove_all(root);
-  std::filesystem::copy(shaderDir(), root, std::filesystem::copy_options::recursive);
+  // Always the shipped shaders: an in-test mutant is its own bug, not added to scripts/mutants'.
+  std::filesystem::copy(sourcePath("shaders"), root, std::filesystem::copy_options::recursive);
   std::string path = root + "/" + file;
   auto text = readTextFile(path);
   EXPECT_TRUE(text) << path;
@@ -154,7 +166,9 @@ void expectMatchesGolden(const Image8& image, const std::string& name) {
   GoldenComparison c = compareWithGolden(image, name);
   ASSERT_TRUE(c.loaded) << name << ": " << c.summary;
   std::printf("golden %s: %s\n", name.c_str(), c.summary.c_str());
-  if (!c.ok()) {
+  if (!c.ok() && goldensOnlyReported()) {
+    std::printf("golden %s differs (SHADELAB_GOLDENS=report: not failed)\n", name.c_str());
+  } else if (!c.ok()) {
     std::string actual = (std::filesystem::current_path() / (name + ".actual.png")).string();
     (void)savePng(image, actual);
     ADD_FAILURE() << name << " differs from its golden ("

@@ -14,6 +14,7 @@ namespace shadelab::test {
 // The process's one headless context; nullptr when none could be made (see glSkipReason()).
 Context* glContext();
 const std::string& glSkipReason();
+// The shaders the tests draw with: the shipped ones, or SHADELAB_TEST_SHADER_DIR's.
 std::string shaderDir();
 
 // Skips when there is no context; fails the test if GL reported an error while it ran.
@@ -45,7 +46,7 @@ void expectMatchesGolden(const Image8& image, const std::string& name);
 void expectFailsGolden(const Result<Image8>& image, const std::string& name,
                        const std::string& why);
 
-// A copy of the shipped shaders in `dir` with the first `from` in `file` replaced by `to`: a
+// A copy of the shipped shaders (never SHADELAB_TEST_SHADER_DIR's) in `dir` with the first `from` in `file` replaced by `to`: a
 // deliberately broken variant for a test to fail. Fails the test when `from` is not there.
 std::string mutateShaders(const std::string& dir, const std::string& file, const std::string& from,
                           const std::string& to);

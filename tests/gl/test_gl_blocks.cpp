@@ -12,6 +12,8 @@ namespace {
 
 class Blocks : public test::GlTest {};
 
+// Catches a block member added, moved or retyped on one side only (GLSL or src/raster/blocks.h), in
+// any program and with any feature define; not what a shader computes.
 TEST_F(Blocks, EveryProgramLaysOutEveryBlockAsTheCppStruct) {
   int seen = 0, shadowBlocks = 0;
   // Each program as drawn without and with every feature compiled in (the shadow block is

@@ -34,12 +34,16 @@ using test::PhysicsCheck;
 
 class DiffuseTest : public test::GlTest {};
 
+// Catches any change of the diffuse picture, exactly, on the pinned llvmpipe only (FLIP elsewhere);
+// the physics below is what holds on other drivers.
 TEST_F(DiffuseTest, MatchesGolden) {
   auto image = renderDemo("diffuse", {}, 0.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "diffuse");
 }
 
+// Catches any change of the scenegraph picture (slide 23's hierarchy), exactly on the pinned
+// llvmpipe only.
 TEST_F(DiffuseTest, ScenegraphMatchesGolden) {
   auto image = renderDemo("scenegraph", {}, 1.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
@@ -58,6 +62,8 @@ PhysicsCheck checkFloorIrradiance(const std::string& shaderDir) {
   return test::checkFloorIrradiance(image, kWidth, kHeight);
 }
 
+// Catches a wrong falloff, a missing cosine, a light or floor point in the wrong space, a flipped
+// L: each floor pixel against I cos(theta) / d^2.
 TEST_F(DiffuseTest, FloorShowsInverseSquareIrradiance) {
   PhysicsCheck check = checkFloorIrradiance(test::shaderDir());
   EXPECT_GE(check.checked, 8) << "too few of the chosen floor points are in view";
@@ -73,17 +79,20 @@ class MutantShaderTest : public test::GlTest {
   test::TempDir dir;
 };
 
+// Shows the floor check sees a missing 1/d^2.
 TEST_F(MutantShaderTest, NoAttenuationFailsThePhysicsCheck) {
   PhysicsCheck check = checkFloorIrradiance(mutate("1.0 / (dist * dist)", "1.0"));
   EXPECT_GE(check.checked, 8);
   EXPECT_GE(check.failures.size(), size_t(check.checked)) << "every point should be off";
 }
 
+// Shows the floor check sees 1/d in place of 1/d^2.
 TEST_F(MutantShaderTest, LinearFalloffFailsThePhysicsCheck) {
   PhysicsCheck check = checkFloorIrradiance(mutate("1.0 / (dist * dist)", "10.0 / (dist * 100.0)"));
   EXPECT_GE(check.failures.size(), size_t(check.checked / 2));
 }
 
+// Shows the floor check sees a missing cos(theta).
 TEST_F(MutantShaderTest, NoCosineFailsThePhysicsCheck) {
   PhysicsCheck check = checkFloorIrradiance(mutate("max(0.0, dot(L, N))", "1.0"));
   EXPECT_GE(check.failures.size(), size_t(check.checked / 2));
@@ -102,6 +111,8 @@ class ReloadTest : public test::GlTest {
   test::TempDir dir;
 };
 
+// Catches hot reload losing the last good programs on a broken or empty file, or not taking a good
+// edit; not a shader's math.
 TEST_F(ReloadTest, KeepsTheLastGoodProgramsUntilTheFileIsFixed) {
   std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
                         std::filesystem::copy_options::recursive);

@@ -78,6 +78,8 @@ class EnvmapTest : public test::GlTest {
   }
 };
 
+// Catches R reflected the wrong way, the eye or the normal in the wrong space, an unnormalized N:
+// every sphere pixel shows the cube face glm::reflect(d, n) points at.
 TEST_F(EnvmapTest, MirrorSphereShowsTheFaceTheReflectionVectorPointsAt) {
   Scene scene = cubeScene(
       {.technique = Technique::EnvironmentMap, .color = glm::vec3(0.0f), .reflectivity = 1.0f});
@@ -98,6 +100,7 @@ TEST_F(EnvmapTest, MirrorSphereShowsTheFaceTheReflectionVectorPointsAt) {
   }
 }
 
+// Catches a sky looked up along a wrong or mirrored view ray (skyTransform, sky.frag).
 TEST_F(EnvmapTest, SkyShowsTheFaceOfTheViewRay) {
   Scene scene = cubeScene({.technique = Technique::EnvironmentMap, .reflectivity = 1.0f});
   ImageF image = render(scene);
@@ -117,6 +120,7 @@ TEST_F(EnvmapTest, SkyShowsTheFaceOfTheViewRay) {
   EXPECT_GT(checked, 1000);
 }
 
+// Catches refraction with the wrong ratio of indices (ior instead of 1/ior) or the wrong sign.
 TEST_F(EnvmapTest, RefractionLooksUpTheRefractedRay) {
   const float ior = 1.5f;
   Scene scene = cubeScene({.technique = Technique::EnvironmentMap,
@@ -135,6 +139,7 @@ TEST_F(EnvmapTest, RefractionLooksUpTheRefractedRay) {
 }
 
 // Schlick: F = F0 + (1 - F0)(1 - N.V)^5 of the reflected face's color, the rest black.
+// Catches Schlick's term with the wrong cosine or exponent, or reflectivity ignored.
 TEST_F(EnvmapTest, FresnelFollowsSchlick) {
   const float f0 = 0.04f;
   Scene scene = cubeScene({.technique = Technique::EnvironmentMap,
@@ -166,12 +171,14 @@ Result<Image8> renderEnvmapScene(const std::string& shaderDir) {
                           {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
+// Catches any change of the envmap picture, exactly on the pinned llvmpipe only.
 TEST_F(EnvmapTest, MatchesGolden) {
   auto image = renderEnvmapScene(test::shaderDir());
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "envmap");
 }
 
+// Shows the golden, even by the loose off-pinned rule, sees R negated.
 TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
   test::TempDir dir;
   std::string shaders = test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-V, N);",

@@ -31,6 +31,8 @@ Image8 renderFur(const std::vector<std::string>& sets, float t, bool instanced =
 
 class FurTest : public test::GlTest {};
 
+// Catches the instanced path (gl_InstanceID, shellBase) drawing other shells than the one-by-one
+// path. Both sides run the same shaders: it cannot catch a bug in them.
 TEST_F(FurTest, OneInstancedDrawEqualsADrawPerShell) {
   Image8 instanced = renderFur({}, 0.5f, true), separate = renderFur({}, 0.5f, false);
   ASSERT_FALSE(instanced.empty());
@@ -80,6 +82,8 @@ std::vector<std::string> with(std::vector<std::string> sets, const std::string& 
 // Slide 59's lag: shell i is drawn with the pose of i/4 steps ago. Spinning at 1.5 rad/s with
 // 0.05 s a step, the outermost shells are 7 steps (0.5 rad) behind; the whole fur's long axis
 // turns back toward where the teapot was, partway. Without lag it stays with the skin.
+// Catches shells not taking past poses (no lag), lag with no lag asked for, fur left in model
+// space.
 TEST_F(FurTest, OuterShellsTrailTheSpinOnlyWithLag) {
   const float t = 1.0f;
   Shape skin = shapeOf(renderFur(with(kFromAbove, "fur.shells=1"), t, true, test::shaderDir(), 1));
@@ -99,6 +103,7 @@ TEST_F(FurTest, OuterShellsTrailTheSpinOnlyWithLag) {
   EXPECT_GT(lagging.pixels, skin.pixels) << "the fur covers more than the skin";
 }
 
+// Catches gravity ignored or pulling the wrong way.
 TEST_F(FurTest, GravityPullsTheTipsDown) {
   const std::vector<std::string> side = {"floor.show=false", "sky.intensity=0", "fur.density=1",
                                          "fur.length=1.2", "spin=0"};
@@ -107,10 +112,12 @@ TEST_F(FurTest, GravityPullsTheTipsDown) {
   EXPECT_GT(down.centroid.y - up.centroid.y, 1.0f) << "rows grow downward";
 }
 
+// Catches any change of the fur picture, exactly on the pinned llvmpipe only.
 TEST_F(FurTest, MatchesGolden) {
   test::expectMatchesGolden(renderFur({}, 0.5f), "fur");
 }
 
+// Shows the golden, even by the loose off-pinned rule, sees shells that are not pushed out.
 TEST_F(FurTest, GoldenFailsWithoutTheShellOffset) {
   test::TempDir dir;
   std::string shaders = test::mutateShaders(
@@ -126,6 +133,7 @@ namespace {
 
 // The optimisation (back-facing shells culled: they lie behind the skin) against the plain
 // method: within FLIP 0.01 of it (measured: 0.003 at 1920x1080).
+// Catches the culling optimisation removing visible shells. Both sides run the same shaders.
 TEST_F(FurTest, CullingHiddenShellsKeepsThePicture) {
   auto scene = test::demoScene("fur", {}, 0.5f);
   ASSERT_TRUE(scene);
@@ -242,6 +250,8 @@ class FurGravityTest : public test::GlTest {
   }
 };
 
+// Catches gravity linear in height, on one component, or scaled wrongly: each shell row's drop
+// against g h^2.
 TEST_F(FurGravityTest, TipsBendAsTheSquareOfTheirHeight) {
   GravityCheck c = run();
   EXPECT_GT(c.rows, 100);
@@ -251,6 +261,7 @@ TEST_F(FurGravityTest, TipsBendAsTheSquareOfTheirHeight) {
   EXPECT_TRUE(c.failures.empty()) << c.failures.size() << " of " << c.rows << " rows";
 }
 
+// Shows the h^2 check sees a bend linear in height.
 TEST_F(FurGravityTest, ABendLinearInHeightFails) {
   test::TempDir dir;
   GravityCheck c =

@@ -56,6 +56,8 @@ void writeObjTwin(const std::string& dir, const Mesh& m, glm::vec3 kd, const Pho
       kd.x, kd.y, kd.z, phong.specular.x, phong.specular.y, phong.specular.z, phong.shininess);
 }
 
+// Catches the glTF importer's tangents, UVs or normal map differing from the OBJ path's. Both draw
+// with the same shaders.
 TEST_F(GltfRenderTest, NormalMappedModelDrawsLikeItsObjTwin) {
   test::TempDir dir;
   Mesh sphere = createSphere({.slices = 48, .stacks = 24});
@@ -105,6 +107,7 @@ TEST_F(GltfRenderTest, NormalMappedModelDrawsLikeItsObjTwin) {
 }
 
 // Every scene takes a glTF model in place of the teapot.
+// Catches a scene that cannot take a glTF model in place of the teapot.
 TEST_F(GltfRenderTest, EveryScenesTakesAGltfModel) {
   test::TempDir dir;
   test::GltfParts parts{.mesh = createTorus({})};

@@ -124,6 +124,9 @@ void expectPasses(const Check& check, const std::string& what) {
 
 class LightsTest : public test::GlTest {};
 
+// Catches a spot cone inverted, taken of the angle instead of its cosine, looked up with -L
+// reversed, a wrong falloff: the floor against the cone's formula, in diffuse, phong and the
+// tracer.
 TEST_F(LightsTest, SpotConeOnTheFloorInBothShadersAndTheTracer) {
   for (Technique t : {Technique::Diffuse, Technique::Phong}) {
     Check check = rasterCheck(spot(), t, test::shaderDir());
@@ -137,6 +140,7 @@ TEST_F(LightsTest, SpotConeOnTheFloorInBothShadersAndTheTracer) {
   expectPasses(checkFloor(traced->image, scene), "traced spot");
 }
 
+// Catches a sun attenuated by 1/d^2 or pointing the wrong way.
 TEST_F(LightsTest, DirectionalLightHasNoFalloff) {
   for (Technique t : {Technique::Diffuse, Technique::Phong})
     expectPasses(rasterCheck(sun(), t, test::shaderDir()),
@@ -149,6 +153,7 @@ TEST_F(LightsTest, DirectionalLightHasNoFalloff) {
 
 // A hard-edged spot (softness 0) is a step at the outer angle (smoothstep cannot take equal
 // edges: the shader steps itself).
+// Catches a hard spot (inner = outer) that is not a step at the outer angle.
 TEST_F(LightsTest, HardSpotIsAStep) {
   Light hard = spot();
   hard.softness = 0.0f;
@@ -169,12 +174,14 @@ class LightMutantTest : public test::GlTest {
   }
 };
 
+// Shows the cone check sees an inverted cone.
 TEST_F(LightMutantTest, InvertedConeFails) {
   EXPECT_GE(failures("common/lights.glsl", "smoothstep(outer, inner, c)",
                      "1.0 - smoothstep(outer, inner, c)", spot(), Technique::Phong),
             300);
 }
 
+// Shows the cone check sees the angle compared with cosines.
 TEST_F(LightMutantTest, ConeOfTheAngleNotItsCosineFails) {
   EXPECT_GE(
       failures("common/lights.glsl", "float c = dot(fromLight, lights[i].direction);",
@@ -182,12 +189,14 @@ TEST_F(LightMutantTest, ConeOfTheAngleNotItsCosineFails) {
       300);
 }
 
+// Shows the sun check sees L = +direction.
 TEST_F(LightMutantTest, SunPointingTheWrongWayFails) {
   EXPECT_GE(failures("common/lights.glsl", "L = -lights[i].direction;", "L = lights[i].direction;",
                      sun(), Technique::Phong),
             1000);
 }
 
+// Shows the sun check sees a 1/d^2 falloff.
 TEST_F(LightMutantTest, SunWithInverseSquareFalloffFails) {
   EXPECT_GE(failures("diffuse.frag", "attenuation = 1.0;\n", "attenuation /= 1.0 + dist * dist;\n",
                      sun(), Technique::Diffuse),

@@ -69,6 +69,8 @@ int sumAbsDiff(const uint8_t* a, const uint8_t* b) {
 // Every test that draws fails on a GL error (test::GlTest).
 class MirrorTest : public test::GlTest {};
 
+// Catches a wrong reflection matrix, winding or clip plane: each mirror pixel against the mirrored
+// camera's own render.
 TEST_F(MirrorTest, ReflectionIsTheMirroredCamerasView) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene scene = mirrorScene({"mirror.reflectivity=1"});
@@ -117,6 +119,7 @@ TEST_F(MirrorTest, ReflectionIsTheMirroredCamerasView) {
 // A bright ball under the floor mirror: without the clip plane its reflection would float above
 // the mirror; with it, nothing changes. The same check against a shader that never clips shows
 // that the check can see it.
+// Catches a clip plane not set, set in the wrong space or with the wrong sign.
 TEST_F(MirrorTest, NothingBehindTheMirrorShowsInIt) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene plain = mirrorScene({});
@@ -141,6 +144,7 @@ TEST_F(MirrorTest, NothingBehindTheMirrorShowsInIt) {
 
 // The two methods draw the same picture: render-to-texture samples one resolved value per pixel
 // where the stencil method keeps every sample, so only antialiased edges may differ.
+// Catches one mirror method drawing another picture than the other. Both run the same shaders.
 TEST_F(MirrorTest, StencilAndTextureMethodsAgree) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   for (const char* placement : {"floor", "wall"}) {
@@ -160,6 +164,7 @@ TEST_F(MirrorTest, StencilAndTextureMethodsAgree) {
   }
 }
 
+// Catches a curved mesh accepted as a planar mirror.
 TEST_F(MirrorTest, AMirrorMustBeFlat) {
   if (!test::glContext()) GTEST_SKIP() << test::glSkipReason();
   Scene scene;
@@ -177,14 +182,17 @@ TEST_F(MirrorTest, AMirrorMustBeFlat) {
 
 class MirrorGoldenTest : public test::GlTest {};
 
+// Catches any change of the mirror picture, exactly on the pinned llvmpipe only.
 TEST_F(MirrorGoldenTest, FloorMatchesGolden) {
   test::expectMatchesGolden(render(mirrorScene({}), 0), "mirror");
 }
 
+// Catches any change of the wall-mirror picture, exactly on the pinned llvmpipe only.
 TEST_F(MirrorGoldenTest, WallMatchesGolden) {
   test::expectMatchesGolden(render(mirrorScene({"mirror.placement=wall"}), 0), "mirror_wall");
 }
 
+// Shows the golden, even by the loose off-pinned rule, sees a mirror pass that does not clip.
 TEST_F(MirrorGoldenTest, GoldenFailsWithoutTheClipPlane) {
   test::TempDir dir;
   std::string noClip = test::mutateShaders(dir.path(), "common/vertex.glsl",

@@ -55,6 +55,8 @@ void expectCentre(const Scene& scene, glm::vec3 linear, const std::string& what)
   }
 }
 
+// Catches vertex colors or emission dropped, scaled by exposure or lit, in either renderer: the
+// centre pixel against the formula.
 TEST_F(ModelMaterialTest, GltfVertexColorsAndEmissionInBothRenderers) {
   test::TempDir dir;
   test::GltfParts quad{.mesh = createPlane({.halfSize = 1.0f})};
@@ -69,6 +71,7 @@ TEST_F(ModelMaterialTest, GltfVertexColorsAndEmissionInBothRenderers) {
   expectCentre(*scene, {0.5f, 0.4f, 0.15f}, "glTF");
 }
 
+// Catches OBJ vertex colors or Ke dropped or lit, in either renderer.
 TEST_F(ModelMaterialTest, ObjVertexColorsAndKeInBothRenderers) {
   test::TempDir dir;
   std::ofstream(dir.path("q.mtl")) << "newmtl lit\nKd 0.5 0.5 0.5\nKe 0.1 0.2 0.05\n";
@@ -82,6 +85,7 @@ TEST_F(ModelMaterialTest, ObjVertexColorsAndKeInBothRenderers) {
 }
 
 // The same quad as a list, a strip and a fan: the same picture, bit for bit.
+// Catches strips and fans triangulated wrongly. Loader only: the same shaders draw all three.
 TEST_F(ModelMaterialTest, StripsAndFansDrawLikeTheirLists) {
   test::TempDir dir;
   test::GltfParts quad{.mesh = createPlane({.halfSize = 1.0f})};

@@ -99,6 +99,8 @@ Check checkFloor(const ImageF& image, const Camera& camera, glm::vec3 normal) {
 
 class NormalMapTest : public test::GlTest {};
 
+// Catches a wrong decode (not remapped to -1..1), z not rebuilt for 2 channels, T or B swapped or
+// negated, the frame in model space: the floor against N' = xT + yB + zN in every encoding.
 TEST_F(NormalMapTest, TiltedMapLightsTheFloorAsTheFrameSays) {
   struct Case {
     const char* what;
@@ -152,6 +154,8 @@ const Image8& tiltedMap() {
   return map;
 }
 
+// Catches a forgotten handedness (w), w not flipped under a mirroring node, strength on one
+// component or not renormalized.
 TEST_F(NormalMapTest, BothHandednessesAMirroringTransformAndStrength) {
   struct Case {
     const char* what;
@@ -216,6 +220,37 @@ TEST_F(NormalMapTest, AForgottenHandednessOrAHalfAppliedStrengthFails) {
   }
 }
 
+// Catches a tangent used without being made perpendicular to the normal (Gram-Schmidt skipped):
+// a file's tangents are often a little off the surface (averaged, or quantized), and the frame
+// must still be T, N x T, N. Here every vertex tangent leans 35 degrees into the normal; the
+// floor must light as with exact tangents.
+Check leaningTangents(const std::string& shaderDir = test::shaderDir()) {
+  Image8 map = constantMap({0.45f, -0.3f, 1.0f}, 3);
+  Scene scene = floorScene(&map);
+  Mesh& floor = scene.meshes[0];
+  EXPECT_EQ(floor.tangents.size(), floor.normals.size());
+  for (size_t i = 0; i < floor.tangents.size(); ++i) {
+    glm::vec3 t = glm::normalize(glm::vec3(floor.tangents[i]) + 0.7f * floor.normals[i]);
+    floor.tangents[i] = glm::vec4(t, floor.tangents[i].w);
+  }
+  return checkFloor(renderLinear(scene, shaderDir), scene.camera,
+                    expectedNormal(map, false, false));
+}
+
+TEST_F(NormalMapTest, ATangentOffTheSurfaceIsMadePerpendicular) {
+  Check c = leaningTangents();
+  EXPECT_GT(c.checked, 300);
+  EXPECT_EQ(c.wrong, 0) << c.wrong << " of " << c.checked << " off; " << c.first;
+}
+
+TEST_F(NormalMapTest, ATangentNotMadePerpendicularFails) {
+  test::TempDir dir;
+  Check c = leaningTangents(test::mutateShaders(dir.path(), "normalmap.frag",
+                                                "vec3 T = tangent.xyz - N * dot(N, tangent.xyz);",
+                                                "vec3 T = tangent.xyz;"));
+  EXPECT_GT(c.wrong, c.checked / 2) << c.wrong << " of " << c.checked;
+}
+
 // The same check against a shader that always flips green: the OpenGL-convention map is wrong.
 TEST_F(NormalMapTest, FlippedGreenFailsTheCheck) {
   test::TempDir dir;
@@ -230,6 +265,8 @@ TEST_F(NormalMapTest, FlippedGreenFailsTheCheck) {
 
 // (128, 128, 255) with slide 47's decode is exactly (0, 0, 1): the same picture as no map. The
 // exact decode reads 128 as +0.004, a tilt of 0.3 degrees: a mean difference under 0.25 of 255.
+// Catches a flat map that tilts the normal (decode off by more than a rounding), or a mapped normal
+// left in tangent space.
 TEST_F(NormalMapTest, FlatMapChangesNothing) {
   auto scene = test::demoScene("normalmap", {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
@@ -265,6 +302,7 @@ TEST_F(NormalMapTest, FlatMapChangesNothing) {
 
 // One height field stored with z, and with z left out (slide 48): the pictures agree within a
 // stated tolerance (mean 0.25 of 255, at most 0.5% of the values off by more than 4).
+// Catches z rebuilt wrongly from two channels (without the square root, or not at all).
 TEST_F(NormalMapTest, TwoAndThreeChannelMapsAgree) {
   RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 0};
   auto three = test::renderDemo("normalmap", {}, 0.5f, desc);
@@ -288,6 +326,7 @@ TEST_F(NormalMapTest, TwoAndThreeChannelMapsAgree) {
 }
 
 // Debug views show the vectors as a normal map stores them: (n + 1) / 2 in bytes.
+// Catches the debug views showing another vector than the frame's.
 TEST_F(NormalMapTest, DebugViewsShowTheFrame) {
   Image8 flat = constantMap({0, 0, 1}, 3);
   Scene scene = floorScene(&flat);
@@ -316,12 +355,14 @@ Result<Image8> renderNormalmapScene(const std::string& shaderDir) {
                           {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
+// Catches any change of the normalmap picture, exactly on the pinned llvmpipe only.
 TEST_F(NormalMapTest, MatchesGolden) {
   auto image = renderNormalmapScene(test::shaderDir());
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "normalmap");
 }
 
+// Shows the golden, even by the loose off-pinned rule, sees the map ignored.
 TEST_F(NormalMapTest, GoldenFailsWithoutTheMap) {
   test::TempDir dir;
   std::string shaders =

@@ -9,6 +9,7 @@ namespace {
 
 class GpuObjectTest : public test::GlTest {};
 
+// Catches a GL name leaked or deleted twice by the RAII wrappers.
 TEST_F(GpuObjectTest, WrappersOwnTheirNamesAndMove) {
   std::vector<float> data = {1, 2, 3};
   Buffer a = Buffer::create({.data = bytesOf(data)});
@@ -30,6 +31,7 @@ TEST_F(GpuObjectTest, WrappersOwnTheirNamesAndMove) {
   EXPECT_FALSE(glIsTexture(tid));
 }
 
+// Catches a resolve or read-back that loses or shifts values.
 TEST_F(GpuObjectTest, MultisampledTargetResolvesAndReadsBack) {
   // 4 samples, or the most the driver has (softpipe: 1, a resolve that is a copy).
   auto msaa = Framebuffer::create(
@@ -54,6 +56,7 @@ TEST_F(GpuObjectTest, MultisampledTargetResolvesAndReadsBack) {
   EXPECT_NEAR(image.at(7, 3)[1], 128, 1);
 }
 
+// Catches an impossible target accepted or crashing instead of an error naming the driver's range.
 TEST_F(GpuObjectTest, ImpossibleTargetsAreErrorsNotCrashes) {
   auto tooMany = Framebuffer::create({.width = 8, .height = 8, .samples = 64});
   ASSERT_FALSE(tooMany);
@@ -64,6 +67,7 @@ TEST_F(GpuObjectTest, ImpossibleTargetsAreErrorsNotCrashes) {
   EXPECT_NE(tooBig.error().message.find("outside what the driver supports"), std::string::npos);
 }
 
+// Catches debug output that would let a GL error pass every GlTest unseen.
 TEST_F(GpuObjectTest, DebugOutputCatchesGlErrors) {
   if (!test::glContext()->debugOutput()) GTEST_SKIP() << "this driver has no KHR_debug";
   DebugLog& log = test::glContext()->debugLog();

@@ -101,6 +101,8 @@ int highlightArea(const ImageF& image) {
   return n;
 }
 
+// Catches R reflected the wrong way, the eye in the wrong place, V unnormalized: the highlight's
+// pixel against where R.L peaks.
 TEST_F(PhongTest, BrightestPixelIsWhereRDotLPeaks) {
   ImageF image = render(64.0f, false);
   ASSERT_FALSE(image.empty());
@@ -124,6 +126,8 @@ TEST_F(PhongTest, BrightestPixelIsWhereRDotLPeaks) {
 }
 
 // Every pixel of the sphere, for both models: within 3% (+0.002) of the formula.
+// Catches any term of the Phong and Blinn-Phong models wrong: a dropped or misweighted term,
+// H or V unnormalized, light from behind lighting the highlight.
 TEST_F(PhongTest, EveryPixelFollowsTheFormula) {
   for (bool blinn : {false, true}) {
     ImageF image = render(16.0f, blinn);
@@ -146,6 +150,7 @@ TEST_F(PhongTest, EveryPixelFollowsTheFormula) {
 
 // Half-max area ~ 1/alpha for a small highlight: eight times the exponent, about an eighth of
 // the area. The rendered ratio must match the formula's own ratio within 15%.
+// Catches the exponent ignored or applied to the wrong quantity.
 TEST_F(PhongTest, HigherExponentGivesANarrowerHighlight) {
   auto predictedArea = [&](float shininess) {
     float peak = 0.0f;
@@ -168,6 +173,8 @@ TEST_F(PhongTest, HigherExponentGivesANarrowerHighlight) {
 }
 
 // A pixel off the peak, where the two cosines differ: each model's value is its own formula's.
+// Catches Blinn-Phong drawn as Phong or the reverse (the blinnPhong switch not reaching the
+// shader).
 TEST_F(PhongTest, PhongAndBlinnPhongDifferAsTheirFormulasPredict) {
   ImageF phong = render(32.0f, false), blinn = render(32.0f, true);
   ASSERT_FALSE(phong.empty());
@@ -189,12 +196,14 @@ Result<Image8> renderPhongScene(const std::string& shaderDir) {
       {.shaderDir = shaderDir, .width = kGoldenWidth, .height = kGoldenHeight, .msaa = 0});
 }
 
+// Catches any change of the phong picture, exactly on the pinned llvmpipe only.
 TEST_F(PhongTest, MatchesGolden) {
   auto image = renderPhongScene(test::shaderDir());
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "phong");
 }
 
+// Shows the golden, even by the loose off-pinned rule, sees the specular term dropped.
 TEST_F(PhongTest, GoldenFailsWithoutTheSpecularTerm) {
   test::TempDir dir;
   std::string shaders =

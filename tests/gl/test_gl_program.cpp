@@ -33,6 +33,7 @@ class ProgramTest : public test::GlTest {
   test::TempDir dir;
 };
 
+// Catches uniform locations looked up wrongly or not cached.
 TEST_F(ProgramTest, BuildsAndCachesUniformLocations) {
   auto p = Program::create({.shaderDir = dir.path(), .vertex = "ok.vert", .fragment = "ok.frag"});
   ASSERT_TRUE(p) << p.error().message;
@@ -47,6 +48,7 @@ TEST_F(ProgramTest, BuildsAndCachesUniformLocations) {
   p->set("notThere", 1.0f);  // ignored, as GL does
 }
 
+// Catches a compile error reported without its file and line.
 TEST_F(ProgramTest, SyntaxErrorNamesTheFileAndLine) {
   write("bad.frag",
         "#version 330 core\nout vec4 outputColor;\n\nvoid main() { outputColor = vec4(1.0) }\n");
@@ -55,6 +57,7 @@ TEST_F(ProgramTest, SyntaxErrorNamesTheFileAndLine) {
   EXPECT_NE(e.find("bad.frag:4: "), std::string::npos) << e;
 }
 
+// Catches an error in an include reported against the including file.
 TEST_F(ProgramTest, SyntaxErrorInAnIncludeNamesTheIncludedFile) {
   write("lib.glsl", "// helpers\nfloat half(float x) { return x * 0.5 }\n");
   write("uses.frag",
@@ -64,6 +67,7 @@ TEST_F(ProgramTest, SyntaxErrorInAnIncludeNamesTheIncludedFile) {
   EXPECT_NE(e.find("lib.glsl:2: "), std::string::npos) << e;
 }
 
+// Catches line numbers shifted by an include.
 TEST_F(ProgramTest, ErrorAfterAnIncludeKeepsTheMainFilesLineNumbers) {
   write("lib.glsl", "float one() { return 1.0; }\nfloat two() { return 2.0; }\n");
   write("after.frag",
@@ -73,12 +77,14 @@ TEST_F(ProgramTest, ErrorAfterAnIncludeKeepsTheMainFilesLineNumbers) {
   EXPECT_NE(e.find("after.frag:4: "), std::string::npos) << e;
 }
 
+// Catches a missing include that is not named.
 TEST_F(ProgramTest, MissingIncludeIsReported) {
   write("m.frag", "#version 330 core\n#include \"missing.glsl\"\nvoid main() {}\n");
   std::string e = error("ok.vert", "m.frag");
   EXPECT_NE(e.find("m.frag:2: cannot find include 'missing.glsl'"), std::string::npos) << e;
 }
 
+// Catches missing, empty or wrong-#version files accepted.
 TEST_F(ProgramTest, MissingEmptyAndWrongVersionFiles) {
   EXPECT_NE(error("ok.vert", "none.frag").find("none.frag: cannot open"), std::string::npos);
   write("empty.frag", "");
@@ -89,6 +95,7 @@ TEST_F(ProgramTest, MissingEmptyAndWrongVersionFiles) {
             std::string::npos);
 }
 
+// Catches a link error reported without both files named.
 TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
   // One uniform name with two types: each stage compiles, the program cannot link.
   write(
@@ -103,6 +110,8 @@ TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
 }
 
 // Every .vert/.frag pair in shaders/, found on disk so a new technique cannot be forgotten.
+// Catches a shipped shader that does not compile or link on this driver (scripts/mutants takes this
+// test's failure as a bug that does not compile).
 TEST_F(ProgramTest, TheShippedShadersBuild) {
   // The shadow debug views' fragment shaders are drawn with another program's vertex shader
   // (src/raster/renderer_debug.cpp).

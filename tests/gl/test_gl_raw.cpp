@@ -11,6 +11,9 @@ class RawReferenceTest : public test::GlTest {};
 
 class RawReferenceScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
 
+// Catches the framework's state (blocks, uniforms, textures, passes) differing from a hand-written
+// GL program's. Both load the same shader files: it cannot catch a bug in them, only make the
+// timing of --vs-raw mean something.
 TEST_P(RawReferenceScenes, DrawsTheFrameworksPicture) {
   auto scene = test::demoScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
@@ -30,6 +33,7 @@ TEST_P(RawReferenceScenes, DrawsTheFrameworksPicture) {
 INSTANTIATE_TEST_SUITE_P(LitScenes, RawReferenceScenes,
                          testing::Values("diffuse", "scenegraph", "phong", "normalmap"));
 
+// Catches the raw reference timing a scene it cannot draw.
 TEST_F(RawReferenceTest, RefusesWhatItDoesNotDraw) {
   for (const char* name : {"envmap", "mirror", "fur"}) {
     auto scene = test::demoScene(name, {}, 0.5f);

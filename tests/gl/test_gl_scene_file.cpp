@@ -50,6 +50,8 @@ std::string floorScene(const std::string& fragment) {
   })";
 }
 
+// Catches a scene file's own shader not being used, or used without the framework's blocks: the
+// floor physics through a user's copy of diffuse.frag, and its mutant fails.
 TEST_F(SceneFileTest, CustomCopyOfDiffusePassesTheFloorPhysics) {
   ASSERT_TRUE(savePng(Image8::create(4, 4, 3, 200), dir.path("gray.png")));
   auto diffuse = readTextFile(test::shaderDir() + "/diffuse.frag");
@@ -73,6 +75,7 @@ TEST_F(SceneFileTest, CustomCopyOfDiffusePassesTheFloorPhysics) {
   EXPECT_GE(bad.failures.size(), size_t(bad.checked)) << "every point should be off";
 }
 
+// Catches a custom shader's annotated uniform not becoming a Param, or not reaching the shader.
 TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
   std::string toon = test::sourcePath("examples/toon.json");
   auto demo = resolveScene(toon);
@@ -89,6 +92,8 @@ TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
   EXPECT_FALSE(test::demoScene(toon, {"bands=9"}, 0.0f)) << "out of the annotation's range";
 }
 
+// Catches the scene-file reader building another scene than the built-in one. The same shaders draw
+// both.
 TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
   auto file = render(test::sourcePath("examples/slide23.json"), {}, 0.7f, 320, 180, 0);
   auto scene = test::demoScene(
@@ -102,6 +107,7 @@ TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
 
 // `shadelab export`: each built-in scene's file draws the built-in scene's picture, pixel for
 // pixel, at a time where its motion has moved it (the scene-level check is SceneExport).
+// Catches export losing a setting. The same shaders draw both.
 TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
   for (const Demo& demo : demos()) {
     SCOPED_TRACE(demo.name);
@@ -117,6 +123,7 @@ TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
   }
 }
 
+// Catches an example file that no longer loads or draws.
 TEST_F(SceneFileTest, EveryExampleRenders) {
   int examples = 0;
   for (const auto& entry : fs::directory_iterator(test::sourcePath("examples"))) {

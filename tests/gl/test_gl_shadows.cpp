@@ -165,12 +165,16 @@ void expectShadowWhereTheGeometryPutsIt(const Light& light, const std::string& w
 
 class ShadowTest : public test::GlTest {};
 
+// Catches a shadow map with the wrong matrix, comparison or bias: each floor pixel lit or dark as a
+// ray to the light says, for a sun.
 TEST_F(ShadowTest, DirectionalShadowWhereTheGeometryPutsIt) {
   expectShadowWhereTheGeometryPutsIt(sun(), "directional");
 }
+// The same for a spot.
 TEST_F(ShadowTest, SpotShadowWhereTheGeometryPutsIt) {
   expectShadowWhereTheGeometryPutsIt(spotLight(), "spot");
 }
+// The same for a point light (wrong or missing cube face).
 TEST_F(ShadowTest, PointShadowWhereTheGeometryPutsIt) {
   expectShadowWhereTheGeometryPutsIt(pointLight(), "point");
 }
@@ -188,6 +192,7 @@ int acnePixels(const ShadowSettings& settings, const Light& light) {
   return differ;
 }
 
+// Catches acne: a bias toward the wrong side, or none, under grazing light.
 TEST_F(ShadowTest, NoAcneUnderGrazingLight) {
   Light grazing = sun();
   grazing.direction = {1.0f, -0.15f, 0.2f};
@@ -206,6 +211,7 @@ Result<Image8> rasterDebug(Scene scene, ShadowDebug view) {
   return raster(scene);
 }
 
+// Catches the mask view disagreeing with the geometry.
 TEST_F(ShadowTest, MaskViewIsWhereTheLightReaches) {
   Scene scene = boxScene(spotLight());
   scene.shadows = false;  // the views need no shadows in the picture
@@ -233,6 +239,7 @@ TEST_F(ShadowTest, MaskViewIsWhereTheLightReaches) {
   EXPECT_EQ(wrong, 0);
 }
 
+// Catches the map view's faces in the wrong cells or depths shown wrongly.
 TEST_F(ShadowTest, MapViewShowsEachCubeFaceInItsCell) {
   // A point light just above the box: its -y face sees the box's top (the nearest caster,
   // black) amid the floor (gray), its +y face nothing (white); the 3 x 2 grid is centred.
@@ -254,6 +261,8 @@ TEST_F(ShadowTest, MapViewShowsEachCubeFaceInItsCell) {
   EXPECT_LT(image->at(kSize / 2, 2)[0], 20);
 }
 
+// Catches the frustum view drawn elsewhere than the light's frusta, or changing the picture
+// beneath.
 TEST_F(ShadowTest, FrustumViewMeetsAtTheSpot) {
   Scene scene = boxScene(spotLight());
   auto plain = raster(scene), lines = rasterDebug(scene, ShadowDebug::Frustum);
@@ -369,6 +378,8 @@ Penumbra measurePenumbra(const Image8& image, const Scene& scene) {
 
 class SoftShadowTest : public test::GlTest {};
 
+// Catches a penumbra of the wrong width (PCSS's blocker depth, the disc sampled partly) in either
+// renderer: against the fraction of the light's disc each floor point sees.
 TEST_F(SoftShadowTest, PenumbraAsWideAsTheGeometrysInBothRenderers) {
   for (const Light& light : areaLights()) {
     Scene scene = boxScene(light);
@@ -431,16 +442,19 @@ TEST_F(ShadowMutantTest, ABlockerSearchThatIgnoresTheReceiversPlaneFails) {
   EXPECT_GT(std::abs(ratio - 1.0), 0.25) << ratio;
 }
 
+// Shows the geometry check sees the camera's matrix used for the map.
 TEST_F(ShadowMutantTest, TheCamerasMatrixInsteadOfTheLightsFails) {
   EXPECT_GT(
       failures(sun(), "shadowMatrix[layer] * vec4(moved, 1.0)", "viewProj * vec4(moved, 1.0)"),
       50u);
 }
 
+// Shows the geometry check sees the opposite cube face.
 TEST_F(ShadowMutantTest, TheOppositeCubeFaceFails) {
   EXPECT_GT(failures(pointLight(), "layer += cubeFace(v);", "layer += cubeFace(-v);"), 50u);
 }
 
+// Shows the geometry check sees a reversed depth comparison.
 TEST_F(ShadowMutantTest, ComparingTheWrongWayFails) {
   EXPECT_GT(failures(spotLight(), "vec4(s.xy + vec2(x, y) * texelStep, float(layer), s.z)",
                      "vec4(s.xy + vec2(x, y) * texelStep, float(layer), 1.0 - s.z)"),

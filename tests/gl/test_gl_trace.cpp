@@ -46,6 +46,8 @@ constexpr float kThreshold = 0.03f;
 
 class TraceTest : public test::GlTest {};
 
+// Catches any shading bug that makes diffuse or phong differ from the independent CPU tracer (FLIP
+// < 0.03), on any driver: a term dropped, a wrong falloff, a vector in the wrong space.
 TEST_F(TraceTest, DirectLightingAgreesWithTheRasterizer) {
   for (const char* name : {"diffuse", "phong"}) {
     Scene scene = demo(name);
@@ -60,6 +62,8 @@ TEST_F(TraceTest, DirectLightingAgreesWithTheRasterizer) {
 // raster alone lacks them and every difference grows (phong's to 0.052, past the bound).
 constexpr float kShadowThreshold = 0.03f;
 
+// Catches shadows, or any shading, differing from the tracer's in diffuse, phong, scenegraph and
+// mirror.
 TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
   for (const char* name : {"diffuse", "phong", "scenegraph", "mirror"}) {
     Scene scene = demo(name, {"shadows=true"});
@@ -84,6 +88,7 @@ TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
 // 0.25 0.022, scenegraph's sun of 0.05 rad 0.021. (Over the whole picture a penumbra weighs
 // little — the raster's hard shadows score within 0.001 of its soft ones — so the penumbra
 // itself is held to the geometry by SoftShadowTest in test_gl_shadows.cpp.)
+// Catches any scene's shading or shadows differing from the tracer's, each within its bound.
 TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
   struct Case {
     const char* name;
@@ -115,6 +120,7 @@ TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
   }
 }
 
+// Shows the FLIP bound sees a specular term missing (here in the tracer).
 TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
   Scene scene = demo("phong");
   Scene dropped = scene;
@@ -124,6 +130,8 @@ TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
 }
 
 // A mirror sphere alone in the sky: the environment map is exact here (nothing else to reflect).
+// Catches envmap's R, its cube-map lookup or its Fresnel differing from the tracer's reflected
+// rays.
 TEST_F(TraceTest, SkyReflectionMatchesTheEnvironmentMap) {
   Scene s;
   s.environment = createSky({.size = 128});
@@ -137,6 +145,8 @@ TEST_F(TraceTest, SkyReflectionMatchesTheEnvironmentMap) {
   EXPECT_LT(p.flip, kThreshold);
 }
 
+// Catches the mirror's reflection or blending (F vs 1 - F) differing from the tracer's, and shows
+// the bound sees a missing reflection.
 TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
   Scene scene = demo("mirror");
   Pair p = renderBoth(scene, scene);
@@ -148,6 +158,7 @@ TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
   EXPECT_GT(q.flip, kThreshold) << "no reflection in the tracer: FLIP " << q.flip;
 }
 
+// Catches a scene the tracer cannot trace. CPU only.
 TEST(Tracer, TracesEveryScene) {
   for (const Demo& d : demos()) {
     auto t = traceScene(demo(d.name), {.width = 32, .height = 18, .spp = 1});
@@ -156,6 +167,7 @@ TEST(Tracer, TracesEveryScene) {
   }
 }
 
+// Catches a race or thread-dependent sampling in the tracer.
 TEST(Tracer, SameImageForAnyThreadCount) {
   Scene scene = demo("envmap");
   auto one = traceScene(scene, {.width = 64, .height = 36, .spp = 4, .threads = 1});
@@ -167,6 +179,7 @@ TEST(Tracer, SameImageForAnyThreadCount) {
 }
 
 // Fur is traced as the shells' geometry: each shell passes rays where no strand reaches it.
+// Catches the tracer ignoring the fur's shells.
 TEST(Tracer, FurShellsWidenTheSilhouette) {
   const std::vector<std::string> plain = {"floor.show=false", "sky.intensity=0", "fur.length=1.5"};
   auto covered = [&](std::vector<std::string> sets) {
@@ -187,6 +200,7 @@ TEST(Tracer, FurShellsWidenTheSilhouette) {
 
 // Glossy reflection by rays around R: in a cube of six flat colors, a sharp mirror sphere shows
 // nearly only the faces' colors; a glossy one blends them where faces meet.
+// Catches the tracer's glossy lobe collapsing to a mirror.
 TEST(Tracer, GlossyReflectionBlendsNeighbouringDirections) {
   auto mixed = [](float glossiness) {
     Scene s;
@@ -212,6 +226,7 @@ TEST(Tracer, GlossyReflectionBlendsNeighbouringDirections) {
   EXPECT_GT(glossy, 3 * sharp + 100) << sharp << " vs " << glossy;
 }
 
+// Catches the tracer's shadow rays not occluding.
 TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
   Scene lit = demo("diffuse"), shadowed = lit;
   shadowed.shadows = true;

@@ -1,13 +1,13 @@
 // Physics on a transformed object, the bugs students make with spaces: an ellipsoid — a unit
 // sphere scaled (1.5, 0.6, 0.9), turned about a tilted axis and moved off the origin — under one
-// point light, in diffuse.frag, in phong with ambient, diffuse and specular all on, and in the
-// tracer. Every pixel it covers is held to the formula evaluated here at the surface point the
-// pixel's ray hits, with the normal the geometry has there (the inverse transpose of the model
-// matrix applied to the sphere's normal): one code value plus how much the formula changes
-// across the pixel. Identity transforms and flat floors cannot tell model space from world space;
-// this can — a position or normal left in model space, the normal transformed by the model
-// matrix itself (slide 25's line, right only without non-uniform scale), the normal not
-// renormalized, the eye assumed at the origin all fail it (mutants below).
+// point light, in diffuse.frag, in phong with ambient, diffuse and specular all on, in fur's skin
+// (fur.vert transforms on its own), and in the tracer. Every pixel it covers is held to the formula
+// evaluated here at the surface point the pixel's ray hits, with the normal the geometry has there
+// (the inverse transpose of the model matrix applied to the sphere's normal): one code value plus
+// how much the formula changes across the pixel. Identity transforms and flat floors cannot tell
+// model space from world space; this can — a position or normal left in model space, the normal
+// transformed by the model matrix itself (slide 25's line, right only without non-uniform scale),
+// the normal not renormalized, the eye assumed at the origin all fail it (mutants below).
 #include <array>
 #include <cmath>
 #include <optional>
@@ -28,9 +28,15 @@ namespace shadelab {
 namespace {
 
 constexpr int kWidth = 240, kHeight = 180;
-const glm::vec3 kLight(2.5f, 3.0f, 3.5f), kLightColor(16.0f), kAmbient(0.05f);
-const glm::vec3 kAlbedo(0.7f, 0.5f, 0.3f), kSpecular(0.4f);
+// Colored ambient and specular colors: a term applied to one channel (ambient.r) shows.
+const glm::vec3 kLight(2.5f, 3.0f, 3.5f), kLightColor(16.0f), kAmbient(0.08f, 0.04f, 0.12f);
+const glm::vec3 kAlbedo(0.7f, 0.5f, 0.3f), kSpecular(0.5f, 0.3f, 0.4f);
+// Seen from inside (every pixel a back face, lit from its own side, as the open teapot's
+// inside is): the light and the eye within the ellipsoid, in model space.
+const glm::vec3 kInsideLight(0.3f, 0.2f, 0.1f), kInsideLightColor(1.5f);
+const glm::vec3 kInsideEye(-0.6f, 0.05f, 0.1f), kInsideTarget(1.0f, -0.1f, -0.2f);
 constexpr float kShininess = 24.0f;
+constexpr float kRootShade = 0.6f;  // fur: the skin (shell 0) is Phong-lit at albedo * rootShade
 
 glm::mat4 modelMatrix() {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), {0.4f, 0.3f, -0.5f});
@@ -38,7 +44,11 @@ glm::mat4 modelMatrix() {
   return glm::scale(m, {1.5f, 0.6f, 0.9f});
 }
 
-Scene ellipsoidScene(Technique technique) {
+glm::vec3 toWorld(glm::vec3 p) {
+  return glm::vec3(modelMatrix() * glm::vec4(p, 1.0f));
+}
+
+Scene ellipsoidScene(Technique technique, bool inside = false) {
   Scene s;
   s.root.add({.name = "ellipsoid",
               .local = modelMatrix(),
@@ -46,36 +56,50 @@ Scene ellipsoidScene(Technique technique) {
               .material = s.addMaterial({.technique = technique,
                                          .color = kAlbedo,
                                          .specular = kSpecular,
-                                         .shininess = kShininess})});
+                                         .shininess = kShininess,
+                                         // Fur: the skin alone (one shell), whose vertex stage
+                                         // is fur.vert's own, not the shared one.
+                                         .fur = {.shells = 1, .rootShade = kRootShade}})});
   s.lights = {{.position = kLight, .color = kLightColor, .specular = kLightColor}};
   s.ambient = kAmbient;
   s.camera = {.eye = {-1.0f, 1.5f, 4.5f}, .target = {0.3f, 0.2f, -0.4f}, .fovY = 0.75f};
+  if (inside) {
+    s.lights = {{.position = toWorld(kInsideLight),
+                 .color = kInsideLightColor,
+                 .specular = kInsideLightColor}};
+    s.camera = {.eye = toWorld(kInsideEye), .target = toWorld(kInsideTarget), .fovY = 1.2f};
+  }
   return s;
 }
 
 // The formula at the surface point a ray hits: linear RGB, or nothing off the ellipsoid or
 // where the ray grazes it (the tessellation's silhouette differs from the true one there).
-std::optional<glm::vec3> expected(const test::Ray& ray, Technique technique) {
+std::optional<glm::vec3> expected(const test::Ray& ray, Technique technique, bool inside) {
   glm::mat4 m = modelMatrix(), inverse = glm::inverse(m);
   glm::vec3 o(inverse * glm::vec4(ray.origin, 1.0f)), d(inverse * glm::vec4(ray.direction, 0.0f));
   float a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - 1.0f;
   float disc = b * b - a * c;
   if (disc < 0.0f) return std::nullopt;
-  float t = (-b - std::sqrt(disc)) / a;
+  // From inside, the far root, and the surface's normal turned toward the eye.
+  float t = (-b + (inside ? 1.0f : -1.0f) * std::sqrt(disc)) / a;
   if (t <= 0.0f) return std::nullopt;
   glm::vec3 p = ray.origin + ray.direction * t;
   glm::vec3 n = glm::normalize(glm::transpose(glm::mat3(inverse)) * (o + d * t));
+  if (inside) n = -n;
   glm::vec3 v = -ray.direction;
   if (glm::dot(n, v) < 0.25f) return std::nullopt;
-  glm::vec3 toLight = kLight - p;
+  glm::vec3 light = inside ? toWorld(kInsideLight) : kLight;
+  glm::vec3 lightColor = inside ? kInsideLightColor : kLightColor;
+  glm::vec3 toLight = light - p;
   float d2 = glm::dot(toLight, toLight);
   glm::vec3 l = toLight / std::sqrt(d2);
   float nl = std::max(0.0f, glm::dot(n, l));
-  glm::vec3 color = kAlbedo * kLightColor * nl / d2;
+  glm::vec3 albedo = technique == Technique::Fur ? kAlbedo * kRootShade : kAlbedo;
+  glm::vec3 color = albedo * lightColor * nl / d2;
   if (technique == Technique::Diffuse) return color;
-  color += kAmbient * kAlbedo;
+  color += kAmbient * albedo;
   if (nl > 0.0f)
-    color += kSpecular * kLightColor *
+    color += kSpecular * lightColor *
              std::pow(std::max(0.0f, glm::dot(glm::reflect(-v, n), l)), kShininess) / d2;
   return color;
 }
@@ -85,11 +109,12 @@ struct Check {
   std::vector<std::string> failures;
 };
 
-Check check(const Image8& image, const Scene& scene, Technique technique) {
+Check check(const Image8& image, const Scene& scene, Technique technique, bool fromInside = false) {
   Check result;
   for (int py = 0; py < kHeight; ++py)
     for (int px = 0; px < kWidth; ++px) {
-      auto centre = expected(test::pixelRay(scene.camera, kWidth, kHeight, px, py), technique);
+      auto centre =
+          expected(test::pixelRay(scene.camera, kWidth, kHeight, px, py), technique, fromInside);
       if (!centre) continue;
       // The formula's spread over the pixel: at its corners (rays through them).
       glm::vec3 lo = *centre, hi = *centre;
@@ -103,7 +128,8 @@ Check check(const Image8& image, const Scene& scene, Technique technique) {
           glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f),
                     b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
           glm::vec3 origin = glm::vec3(a) / a.w;
-          auto corner = expected({origin, glm::normalize(glm::vec3(b) / b.w - origin)}, technique);
+          auto corner = expected({origin, glm::normalize(glm::vec3(b) / b.w - origin)}, technique,
+                                 fromInside);
           if (!corner) {
             inside = false;
             continue;
@@ -150,14 +176,19 @@ Result<Both> renderBoth(const Scene& scene) {
 
 class TransformedTest : public test::GlTest {};
 
+// Catches what identity transforms hide: a normal by the model matrix or left in model space, a
+// position left in model space, a normal not renormalized, the eye at the origin, R reversed —
+// every pixel of a transformed ellipsoid against the formula, in diffuse, phong and the tracer.
 TEST_F(TransformedTest, EllipsoidFollowsTheFormulaInEveryRenderer) {
-  for (Technique technique : {Technique::Diffuse, Technique::Phong}) {
+  for (Technique technique : {Technique::Diffuse, Technique::Phong, Technique::Fur}) {
     Scene scene = ellipsoidScene(technique);
     auto both = renderBoth(scene);
     ASSERT_TRUE(both) << both.error().message;
     for (auto [name, picture] : both->named()) {
       Check c = check(*picture, scene, technique);
-      const char* what = technique == Technique::Diffuse ? "diffuse" : "phong";
+      const char* what = technique == Technique::Diffuse ? "diffuse"
+                         : technique == Technique::Phong ? "phong"
+                                                         : "fur's skin";
       std::printf("%s %s: %d pixels checked, %zu off\n", what, name, c.checked, c.failures.size());
       EXPECT_GT(c.checked, 4000) << what << " " << name;
       for (size_t i = 0; i < std::min<size_t>(c.failures.size(), 3); ++i)
@@ -167,14 +198,37 @@ TEST_F(TransformedTest, EllipsoidFollowsTheFormulaInEveryRenderer) {
   }
 }
 
+// Catches a back face lit as if it faced the other way (the flip by gl_FrontFacing forgotten):
+// the ellipsoid from inside, where every pixel is a back face lit from its own side, in diffuse,
+// phong and normalmap (no map: Phong-lit through normalmap.frag's own flip) and the tracer.
+TEST_F(TransformedTest, BackFacesAreLitFromTheirOwnSide) {
+  for (Technique technique : {Technique::Diffuse, Technique::Phong, Technique::NormalMap}) {
+    Scene scene = ellipsoidScene(technique, true);
+    auto both = renderBoth(scene);
+    ASSERT_TRUE(both) << both.error().message;
+    Technique formula = technique == Technique::NormalMap ? Technique::Phong : technique;
+    for (auto [name, picture] : both->named()) {
+      Check c = check(*picture, scene, formula, true);
+      std::printf("inside, %s %s: %d pixels checked, %zu off\n",
+                  std::string(techniqueName(technique)).c_str(), name, c.checked,
+                  c.failures.size());
+      EXPECT_GT(c.checked, 10000) << techniqueName(technique) << " " << name;
+      for (size_t i = 0; i < std::min<size_t>(c.failures.size(), 3); ++i)
+        ADD_FAILURE() << techniqueName(technique) << " " << name << ": " << c.failures[i];
+      EXPECT_TRUE(c.failures.empty()) << techniqueName(technique) << " " << name;
+    }
+  }
+}
+
 // One line broken the way a student breaks it; each must fail the check above.
 size_t failures(Technique technique, const std::string& file, const std::string& from,
-                const std::string& to) {
+                const std::string& to, bool inside = false) {
   test::TempDir dir;
-  Scene scene = ellipsoidScene(technique);
+  Scene scene = ellipsoidScene(technique, inside);
   auto image = raster(scene, test::mutateShaders(dir.path(), file, from, to));
   if (!image) return 0;
-  return check(*image, scene, technique).failures.size();
+  Technique formula = technique == Technique::NormalMap ? Technique::Phong : technique;
+  return check(*image, scene, formula, inside).failures.size();
 }
 
 class TransformedMutantTest : public test::GlTest {};
@@ -192,6 +246,11 @@ TEST_F(TransformedMutantTest, TheNormalLeftInModelSpaceFails) {
   EXPECT_GT(failures(Technique::Diffuse, "diffuse.vert", "vec4(normalToWorld * vNormal, 0.0)",
                      "vec4(vNormal, 0.0)"),
             500u);
+  // fur.vert has its own vertex stage (the shells' past poses): the same bug there.
+  EXPECT_GT(
+      failures(Technique::Fur, "fur.vert", "vec4(transpose(inverse(mat3(toWorld))) * vNormal, 0.0)",
+               "vec4(vNormal, 0.0)"),
+      500u);
 }
 
 TEST_F(TransformedMutantTest, ThePositionLeftInModelSpaceFails) {
@@ -217,6 +276,25 @@ TEST_F(TransformedMutantTest, TheReflectionTheWrongWayFails) {
   EXPECT_GT(failures(Technique::Phong, "common/lights.glsl", "vec3 R = reflect(-V, N);",
                      "vec3 R = reflect(V, N);"),
             200u);
+}
+
+TEST_F(TransformedMutantTest, ABackFaceNotTurnedFails) {
+  EXPECT_GT(
+      failures(Technique::Diffuse, "diffuse.frag", " * (gl_FrontFacing ? 1.0 : -1.0)", "", true),
+      500u);
+  EXPECT_GT(failures(Technique::NormalMap, "normalmap.frag",
+                     "if (!gl_FrontFacing) mapped = -mapped;", "", true),
+            500u);
+}
+
+TEST_F(TransformedMutantTest, AColorAppliedToOneChannelFails) {
+  EXPECT_GT(failures(Technique::Phong, "common/lights.glsl", "vec3 color = ambient * albedo;",
+                     "vec3 color = ambient.r * albedo;"),
+            500u);
+  EXPECT_GT(
+      failures(Technique::Phong, "common/lights.glsl", "specularColor * specularTerm(N, L, V)",
+               "specularColor.r * specularTerm(N, L, V)"),
+      100u);
 }
 
 // The camera's orientation, on the screen: an emissive red cube one unit along `up` from the
@@ -246,6 +324,7 @@ Marker find(const Image8& image, int channel) {
   return m;
 }
 
+// Catches a camera whose up or right is flipped or swapped (look-at, projection, read-back order).
 TEST_F(TransformedTest, UpStaysUpAndRightStaysRight) {
   struct View {
     glm::vec3 eye, target, up;
