@@ -5,6 +5,7 @@ add_library(shadelab_base STATIC
   base/file_watch.cpp
   base/image.cpp
   base/image_io.cpp
+  base/number.cpp
   base/params.cpp
   base/png_encode.cpp
   base/shader_params.cpp
@@ -16,7 +17,6 @@ target_include_directories(shadelab_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
   $<INSTALL_INTERFACE:include/shadelab> $<INSTALL_INTERFACE:include>)
 # glm's names every user of our headers must see the same way.
 target_compile_definitions(shadelab_base PUBLIC GLM_FORCE_XYZW_ONLY)
-find_package(ZLIB REQUIRED)
 target_link_libraries(shadelab_base PUBLIC $<BUILD_INTERFACE:shadelab_flags> glm::glm fmt::fmt PRIVATE PkgConfig::STB ZLIB::ZLIB)
 
 add_library(shadelab_scene STATIC
@@ -45,18 +45,20 @@ add_library(shadelab_gpu STATIC
   gpu/buffer.cpp
   gpu/context.cpp
   gpu/cubemap.cpp
-  gpu/context_egl.cpp
-  gpu/context_glfw.cpp
   gpu/debug.cpp
   gpu/framebuffer.cpp
   gpu/program.cpp
   gpu/query.cpp
   gpu/shadow_maps.cpp
-  base/shader_params.cpp
-  base/shader_source.cpp
   gpu/texture.cpp
 )
-target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE glfw)
+if(EMSCRIPTEN)
+  target_sources(shadelab_gpu PRIVATE gpu/context_web.cpp)
+  target_link_libraries(shadelab_gpu PUBLIC shadelab_base)
+else()
+  target_sources(shadelab_gpu PRIVATE gpu/context_egl.cpp gpu/context_glfw.cpp)
+  target_link_libraries(shadelab_gpu PUBLIC shadelab_base PkgConfig::EPOXY PRIVATE glfw)
+endif()
 
 add_library(shadelab_raster STATIC
   raster/blocks.cpp
@@ -69,24 +71,6 @@ add_library(shadelab_raster STATIC
   raster/renderer_debug.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
-
-# Image metrics; no OpenGL.
-add_library(shadelab_compare STATIC
-  compare/flip.cpp
-  compare/psnr_ssim.cpp
-)
-target_link_libraries(shadelab_compare PUBLIC shadelab_base)
-
-# The CPU side of the contrast: no OpenGL here.
-find_package(embree 3 REQUIRED)
-find_package(Threads REQUIRED)
-add_library(shadelab_trace STATIC
-  trace/golf.cpp
-  trace/shading.cpp
-  trace/tracer.cpp
-  trace/world.cpp
-)
-target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
 
 add_library(shadelab_demos STATIC
   demos/common.cpp
@@ -106,8 +90,34 @@ add_library(shadelab_demos STATIC
   demos/registry.cpp
   demos/scenegraph.cpp
 )
-find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(shadelab_demos PUBLIC shadelab_scene nlohmann_json::nlohmann_json)
+
+if(EMSCRIPTEN)
+  # The page's program (web/): the rasterizer, the scenes and scene files; no tracer, no CLI.
+  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
+  target_link_libraries(shadelab_web PRIVATE shadelab_raster shadelab_demos)
+  shadelab_web_link_options(shadelab_web)
+  return()
+endif()
+
+# Image metrics; no OpenGL.
+add_library(shadelab_compare STATIC
+  compare/flip.cpp
+  compare/psnr_ssim.cpp
+)
+target_link_libraries(shadelab_compare PUBLIC shadelab_base)
+
+# The CPU side of the contrast: no OpenGL here.
+find_package(embree 3 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(shadelab_trace STATIC
+  trace/golf.cpp
+  trace/shading.cpp
+  trace/tracer.cpp
+  trace/world.cpp
+)
+target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
+
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC

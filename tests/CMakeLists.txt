@@ -87,6 +87,15 @@ if(SHADELAB_SANITIZE)
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
+# The web build (scripts/web, which scripts/test runs first) in headless Chromium against this
+# build's `shadelab render`: web/test/browser.mjs. Not under the sanitizers (the browser is the
+# same either way).
+if(NOT SHADELAB_SANITIZE)
+  find_program(NODE node)
+  add_test(NAME web_tests COMMAND ${NODE} ${CMAKE_SOURCE_DIR}/web/test/browser.mjs
+    ${CMAKE_SOURCE_DIR}/build/web $<TARGET_FILE:shadelab>)
+endif()
+
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
 
 # The installed package and examples/my-app against it; the .deb. Not under the sanitizers (the

@@ -7,6 +7,8 @@
 
 #include <fmt/ranges.h>
 
+#include "base/number.h"
+
 namespace shadelab {
 
 namespace {
@@ -20,8 +22,7 @@ std::string_view trim(std::string_view s) {
 bool parseFloat(std::string_view s, float& out) {
   s = trim(s);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
+  return parseFloatExact(s, out);
 }
 
 bool parseInt(std::string_view s, int& out) {

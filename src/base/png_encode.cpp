@@ -1,8 +1,10 @@
 // PNG encoding: stb_image_write's PNG writer (Debian's header) with zlib doing the deflate.
 // zlib at its fastest level: rendered frames are large and written often; size matters less.
-#include <zlib.h>
-
+// (The web build has no zlib: stb's own deflate writes its PNGs.)
 #include <cstdlib>
+
+#ifndef __EMSCRIPTEN__
+#include <zlib.h>
 
 namespace {
 
@@ -18,6 +20,8 @@ unsigned char* zlibCompress(unsigned char* data, int length, int* outLength, int
 }
 
 }  // namespace
+#define STBIW_ZLIB_COMPRESS zlibCompress
+#endif
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -26,7 +30,6 @@ unsigned char* zlibCompress(unsigned char* data, int length, int* outLength, int
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO
-#define STBIW_ZLIB_COMPRESS zlibCompress
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 

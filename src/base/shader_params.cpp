@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "base/number.h"
+
 namespace shadelab {
 
 namespace {
@@ -13,8 +15,7 @@ namespace {
 bool parseFloat(std::string_view s, float& out) {
   while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
   while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
+  return parseFloatExact(s, out);
 }
 
 // One annotated uniform: its GLSL type and name, the keyword ("param" or "color") and what

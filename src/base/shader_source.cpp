@@ -151,6 +151,54 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
 
 namespace {
 
+bool identifierChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// Replaces every whole-word `from` (not part of a longer identifier) with `to`.
+std::string replaceWord(const std::string& text, const std::string& from, const std::string& to) {
+  std::string out;
+  size_t pos = 0;
+  for (size_t at; (at = text.find(from, pos)) != std::string::npos; pos = at + from.size()) {
+    bool before = at > 0 && identifierChar(text[at - 1]);
+    bool after = at + from.size() < text.size() && identifierChar(text[at + from.size()]);
+    out.append(text, pos, at - pos);
+    out += before || after ? from : to;
+  }
+  out.append(text, pos, std::string::npos);
+  return out;
+}
+
+}  // namespace
+
+std::string toDialect(const std::string& source, ShaderStage stage, const GlslDialect& dialect) {
+  if (!dialect.es) return source;
+  size_t firstLine = source.find('\n');
+  std::string body = firstLine == std::string::npos ? std::string() : source.substr(firstLine + 1);
+  std::string prelude = "#version 300 es\n";
+  if (dialect.clipDistanceExtension)
+    prelude += "#extension GL_ANGLE_clip_cull_distance : require\n";
+  // ES gives float and int no default in the fragment stage, nor these samplers in any.
+  prelude +=
+      "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+      "precision highp samplerCube;\nprecision highp sampler2DArray;\n"
+      "precision highp sampler2DShadow;\nprecision highp sampler2DArrayShadow;\n"
+      "precision highp sampler3D;\n#define SHADELAB_GLSL_ES 1\n";
+  if (dialect.clipDistanceExtension) return prelude + body;
+  // gl_ClipDistance[0] by hand: an output written before main's own code runs, and a discard.
+  bool vertex = stage == ShaderStage::Vertex;
+  prelude += vertex ? "out float shadelab_clipDistance;\n" : "in float shadelab_clipDistance;\n";
+  body = replaceWord(body, "gl_ClipDistance[0]", "shadelab_clipDistance");
+  body = replaceWord(body, "main", "shadelab_main");
+  body +=
+      vertex
+          ? "void main() {\n  shadelab_clipDistance = 1.0;\n  shadelab_main();\n}\n"
+          : "void main() {\n  if (shadelab_clipDistance < 0.0) discard;\n  shadelab_main();\n}\n";
+  return prelude + body;
+}
+
+namespace {
+
 // Reads digits at `pos`; false when there are none.
 bool readNumber(const std::string& s, size_t& pos, std::string& out) {
   size_t start = pos;

@@ -38,6 +38,19 @@ inline constexpr size_t kMaxShaderSourceBytes = size_t(4) << 20;  // all files t
 Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
                                       const ShaderFiles& files = diskShaderFiles());
 
+// The GLSL a driver takes. Shader files are desktop GLSL 3.30 core; for GLSL ES 3.00 (WebGL2,
+// OpenGL ES 3.0) toDialect rewrites an assembled source: `#version 300 es`, precision for every
+// type ES leaves without a default, SHADELAB_GLSL_ES defined. ES has no gl_ClipDistance: with
+// `clipDistanceExtension` (WEBGL_clip_cull_distance) it is enabled by its #extension; without,
+// the vertex stage's gl_ClipDistance[0] becomes an output and the fragment stage discards where
+// it is negative (main is wrapped in both stages so that any pair of shaders still links).
+enum class ShaderStage { Vertex, Fragment };
+struct GlslDialect {
+  bool es = false;
+  bool clipDistanceExtension = false;
+};
+std::string toDialect(const std::string& source, ShaderStage stage, const GlslDialect& dialect);
+
 // Rewrites a driver's compile log so that each "0:12(5): error: ..." (Mesa), "0(12) : error ..."
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Intel) names the file: "dir/x.frag:12: error: ...".
 std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files);

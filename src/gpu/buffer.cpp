@@ -16,12 +16,24 @@ Buffer Buffer::create(const BufferDesc& desc) {
 }
 
 void Buffer::update(std::span<const std::byte> data, GLenum usage) {
-  // Element buffers bind through a VAO; use the copy target so no VAO state is touched.
-  glBindBuffer(GL_COPY_WRITE_BUFFER, name_.id());
-  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(data.size()), data.empty() ? nullptr : data.data(),
-               usage);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  const void* bytes = data.empty() ? nullptr : data.data();
   size_ = data.size();
+  if (target_ == GL_ELEMENT_ARRAY_BUFFER) {
+    // WebGL types a buffer by its first binding, and an index buffer must be first bound as one;
+    // that binding is a VAO's state, so it is made with no VAO bound, and the VAO put back.
+    GLint vao = 0;
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, name_.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.size()), bytes, usage);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glBindVertexArray(GLuint(vao));
+    return;
+  }
+  // Through the copy target: no other binding is touched.
+  glBindBuffer(GL_COPY_WRITE_BUFFER, name_.id());
+  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(data.size()), bytes, usage);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
 }
 
 void Buffer::bindUniform(GLuint binding) const {

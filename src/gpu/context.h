@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -57,6 +58,14 @@ class Context {
   DebugLog debugLog_;
   bool debugOutput_ = false;
 };
+
+#ifdef __EMSCRIPTEN__
+// The web build's context: WebGL2 on the page's <canvas> matched by `selector` ("#canvas"),
+// with EXT_color_buffer_float, EXT_texture_filter_anisotropic and WEBGL_clip_cull_distance
+// enabled where the browser has them, but those named in `without` (the tests' fallbacks).
+Result<std::unique_ptr<Context>> createWebContext(const std::string& selector, bool antialias,
+                                                  const std::vector<std::string>& without = {});
+#endif
 
 // OpenGL 3.3 core without a display: EGL's surfaceless platform (Mesa), else an EGL device
 // (NVIDIA and others), else the default EGL display.

@@ -9,6 +9,15 @@
 
 namespace shadelab {
 
+#ifdef __EMSCRIPTEN__
+// WebGL has no debug output: the page drains glGetError instead (src/web/main.cpp).
+bool DebugLog::install() {
+  return false;
+}
+void DebugLog::receive(unsigned, unsigned, unsigned, const char* message) {
+  messages_.push_back({false, message});
+}
+#else
 namespace {
 
 const char* sourceName(GLenum s) {
@@ -90,5 +99,7 @@ void DebugLog::receive(unsigned source, unsigned type, unsigned severity, const 
   messages_.push_back({error, std::move(text)});
   if (messages_.size() > 1000) messages_.erase(messages_.begin());
 }
+
+#endif
 
 }  // namespace shadelab

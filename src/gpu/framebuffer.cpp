@@ -24,6 +24,16 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
     return makeError("{} samples per pixel requested; the driver supports 1 to {}", desc.samples,
                      maxSamples);
 
+  // WebGL2 renders into float targets only with EXT_color_buffer_float (or _half_float): without
+  // either, the linear target is RGBA8 — clamped to 0..1 and 8-bit before the post pass (darker
+  // gradients band, lights above 1 clip).
+  GLenum colorFormat = desc.colorFormat;
+  bool floatFormat = colorFormat == GL_RGBA16F || colorFormat == GL_RGBA32F ||
+                     colorFormat == GL_RG16F || colorFormat == GL_R16F || colorFormat == GL_R32F;
+  if (kGlEs && floatFormat && !hasGlExtension("GL_EXT_color_buffer_float") &&
+      !hasGlExtension("GL_EXT_color_buffer_half_float"))
+    colorFormat = GL_RGBA8;
+
   Framebuffer fb;
   fb.width_ = desc.width;
   fb.height_ = desc.height;
@@ -45,13 +55,13 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
     return RenderbufferName(rb);
   };
   if (desc.samples > 1) {
-    fb.colorMsaa_ = renderbuffer(desc.colorFormat);
+    fb.colorMsaa_ = renderbuffer(colorFormat);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                               fb.colorMsaa_.id());
   } else {
     fb.color_ = Texture2D::create({.width = desc.width,
                                    .height = desc.height,
-                                   .format = desc.colorFormat,
+                                   .format = colorFormat,
                                    .mipmaps = false,
                                    .anisotropy = 1.0f,
                                    .wrap = GL_CLAMP_TO_EDGE});
@@ -115,7 +125,12 @@ Image8 Framebuffer::readPixels() const {
 }
 
 ImageF Framebuffer::readPixelsLinear() const {
-  return readColor<float>(name_.id(), width_, height_, 3, GL_RGB, GL_FLOAT);
+  // RGBA, the one float format ES 3.0 (with EXT_color_buffer_float) is sure to read.
+  ImageF rgba = readColor<float>(name_.id(), width_, height_, 4, GL_RGBA, GL_FLOAT);
+  ImageF rgb = ImageF::create(width_, height_, 3);
+  for (size_t i = 0, n = size_t(width_) * size_t(height_); i < n; ++i)
+    for (size_t c = 0; c < 3; ++c) rgb.pixels[i * 3 + c] = rgba.pixels[i * 4 + c];
+  return rgb;
 }
 
 ScreenQuad ScreenQuad::create() {

@@ -22,7 +22,8 @@ struct FramebufferDesc {
   int width = 0;
   int height = 0;
   int samples = 1;                  // 1: color is a texture; more: renderbuffers, resolve to read
-  GLenum colorFormat = GL_RGBA16F;  // linear HDR by default
+  GLenum colorFormat = GL_RGBA16F;  // linear HDR by default (RGBA8 on WebGL2 without
+                                    // EXT_color_buffer_float or _half_float)
   bool depthStencil = true;
 };
 

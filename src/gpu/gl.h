@@ -1,12 +1,35 @@
-// The one place that includes the GL API (through libepoxy), plus the RAII handle every GL name
-// lives in.
+// The one place that includes the GL API — OpenGL 3.3 core through libepoxy, or OpenGL ES 3.0 as
+// WebGL2 in the web build (emscripten) — plus the RAII handle every GL name lives in.
 #pragma once
 
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+// (After gl3.h, which it needs:) the extensions' enums, anisotropy among them.
+#include <GLES2/gl2ext.h>
+#else
 #include <epoxy/gl.h>
+#endif
 
 #include <utility>
 
 namespace shadelab {
+
+// The web build's GL is OpenGL ES 3.0 (WebGL2): the few places that differ test this.
+#ifdef __EMSCRIPTEN__
+inline constexpr bool kGlEs = true;
+#else
+inline constexpr bool kGlEs = false;
+#endif
+
+// Whether the current context has the GL extension `name` ("GL_EXT_texture_filter_anisotropic";
+// on the web, the WebGL extensions the context enabled, as GL_ names).
+bool hasGlExtension(const char* name);
+
+// GL_CLIP_DISTANCE0, which is also WEBGL_clip_cull_distance's (ES headers name it otherwise).
+inline constexpr GLenum kGlClipDistance0 = 0x3000;
+// Whether clip distances work: always in GL 3.3; in WebGL2 with WEBGL_clip_cull_distance (without
+// it the shaders clip by discarding: base/shader_source.h's toDialect).
+bool hasClipDistances();
 
 // A move-only owner of one GL name: copy deleted, noexcept move, deletes on destruction,
 // default-constructed means empty.

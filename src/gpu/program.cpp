@@ -21,6 +21,7 @@ std::string infoLog(GLuint object, bool program) {
 }
 
 // The defines go after the #version line; the #line that follows keeps the files' numbering.
+// Then the source becomes the context's dialect (GLSL ES 3.00 on the web).
 Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
                            const std::vector<std::string>& defines) {
   ShaderName shader(glCreateShader(stage));
@@ -29,7 +30,10 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   std::string lines;
   for (const std::string& d : defines) lines += "#define " + d + " 1\n";
   withDefines.insert(afterVersion, lines);
-  const char* text = withDefines.c_str();
+  std::string dialectSource = toDialect(
+      withDefines, stage == GL_VERTEX_SHADER ? ShaderStage::Vertex : ShaderStage::Fragment,
+      {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});
+  const char* text = dialectSource.c_str();
   glShaderSource(shader.id(), 1, &text, nullptr);
   glCompileShader(shader.id());
   GLint ok = GL_FALSE;

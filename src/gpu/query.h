@@ -21,7 +21,7 @@ class Query {
 
  private:
   QueryName name_;
-  GLenum target_ = GL_SAMPLES_PASSED;
+  GLenum target_ = 0;
 };
 
 }  // namespace shadelab

@@ -39,7 +39,8 @@ Result<ShadowMaps> ShadowMaps::create(int size, int layers) {
   maps.framebuffer_ = FramebufferName(framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, 0);
-  glDrawBuffer(GL_NONE);
+  const GLenum none = GL_NONE;  // glDrawBuffers: ES 3.0 has no glDrawBuffer
+  glDrawBuffers(1, &none);
   glReadBuffer(GL_NONE);
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -59,9 +59,8 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                   mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-  bool anisotropic = epoxy_gl_version() >= 46 ||
-                     epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
-                     epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+  bool anisotropic = hasGlExtension("GL_EXT_texture_filter_anisotropic") ||
+                     hasGlExtension("GL_ARB_texture_filter_anisotropic");
   if (mipmaps && anisotropic && desc.anisotropy > 1.0f) {
     GLfloat maxAnisotropy = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);

@@ -104,7 +104,9 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   ImageF black = ImageF::create(1, 1, 3, 0.0f);
   r.black_ = Cubemap::create({.faces = {&black, &black, &black, &black, &black, &black}});
   // Reflections cross cube faces at every angle: filter across their edges.
+#ifndef __EMSCRIPTEN__  // ES 3.0's cube maps are always seamless
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+#endif
   return r;
 }
 

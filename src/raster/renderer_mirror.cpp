@@ -24,10 +24,10 @@ void Renderer::drawReflection(const Scene& scene, const RenderView& direct,
   view.clipPlane = -plane.asVec4();  // keeps the mirrored world behind the mirror
   view.skipNode = mirror;
   setView(scene, view);
-  glEnable(GL_CLIP_DISTANCE0);
+  if (hasClipDistances()) glEnable(kGlClipDistance0);
   drawWorld(scene, view, drawables);  // the sky needs no clipping, and has no winding
   glFrontFace(GL_CCW);
-  glDisable(GL_CLIP_DISTANCE0);
+  if (hasClipDistances()) glDisable(kGlClipDistance0);
 }
 
 void Renderer::passMirrors(const Scene& scene, const RenderView& direct,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "scene/material.h"
@@ -24,7 +25,11 @@ enum class RasterPass {
 struct ProgramFiles {
   std::string vertex, fragment;
   std::vector<std::string> defines;  // each becomes "#define NAME 1" after #version
-  auto operator<=>(const ProgramFiles&) const = default;
+  bool operator==(const ProgramFiles&) const = default;
+  // (Not a defaulted <=>: the web build's libc++ 13 has no <=> for std::string.)
+  bool operator<(const ProgramFiles& o) const {
+    return std::tie(vertex, fragment, defines) < std::tie(o.vertex, o.fragment, o.defines);
+  }
 };
 // What a frame's lights ask of every program.
 struct FrameFeatures {

@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
+#include "base/file.h"
 #include "base/shader_source.h"
 #include "test_support.h"
 
@@ -129,6 +131,91 @@ TEST(ShaderLog, NamesTheFileForEachDriversFormat) {
             "shaders/common/c.glsl:3: ERROR: 'x' : undeclared identifier");
   EXPECT_EQ(translateShaderLog("7:1(1): error: bad", files), "<source 7>:1: error: bad");
   EXPECT_EQ(translateShaderLog("some other text", files), "some other text");
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// The ES rewrite (WebGL2) of every shipped shader, with and without every feature, validated as
+// GLSL ES 3.00 by Khronos' reference compiler (glslangValidator, Debian's glslang-tools:
+// scripts/bootstrap installs it) and linked with the stage it is drawn with; the desktop source
+// validated as GLSL 3.30 the same way. (glslang does not know GL_ANGLE_clip_cull_distance: the
+// rewrite for a browser that has it is checked by the browser, in the web tests.)
+TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
+  ASSERT_EQ(std::system("glslangValidator --version >/dev/null 2>&1"), 0)
+      << "glslangValidator is missing (scripts/bootstrap installs glslang-tools)";
+  test::TempDir dir;
+  const std::string shaders = test::sourcePath("shaders");
+  // The debug views' fragment shaders are drawn with another program's vertex shader.
+  const std::map<std::string, std::string> sharedVertex = {{"shadow_map_view", "post"},
+                                                           {"shadow_mask", "diffuse"}};
+  const std::vector<std::string> allFeatures = {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES",
+                                                "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"};
+  auto write = [&](const std::string& file, const std::string& name, ShaderStage stage,
+                   const GlslDialect& dialect, const std::vector<std::string>& defines) {
+    auto src = loadShaderSource(shaders, file);
+    EXPECT_TRUE(src) << src.error().message;
+    if (!src) return std::string();
+    std::string text = src->text;
+    std::string lines;
+    for (const std::string& d : defines) lines += "#define " + d + " 1\n";
+    text.insert(text.find('\n') + 1, lines);
+    std::string path = dir.path(name);
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(toDialect(text, stage, dialect).c_str(), f);
+    std::fclose(f);
+    return path;
+  };
+  int pairs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(shaders)) {
+    if (entry.path().extension() != ".frag") continue;
+    std::string name = entry.path().stem().string();
+    auto shared = sharedVertex.find(name);
+    std::string vertex = (shared != sharedVertex.end() ? shared->second : name) + ".vert";
+    for (bool es : {false, true})
+      for (bool features : {false, true}) {
+        GlslDialect dialect{.es = es};
+        std::vector<std::string> defines = features ? allFeatures : std::vector<std::string>{};
+        std::string tag = fmt::format("{}{}", es ? "es" : "gl", features ? "f" : "");
+        std::string vs =
+            write(vertex, name + "." + tag + ".vert", ShaderStage::Vertex, dialect, defines);
+        std::string fs = write(name + ".frag", name + "." + tag + ".frag", ShaderStage::Fragment,
+                               dialect, defines);
+        if (vs.empty() || fs.empty()) continue;
+        std::string log = dir.path(name + "." + tag + ".log");
+        // -l links the two stages: outputs and inputs must match.
+        int rc = std::system(
+            fmt::format("glslangValidator -l '{}' '{}' >'{}' 2>&1", vs, fs, log).c_str());
+        auto out = readTextFile(log);
+        EXPECT_EQ(rc, 0) << vertex << " + " << name << ".frag as " << tag << ":\n"
+                         << (out ? *out : "");
+        ++pairs;
+      }
+  }
+  EXPECT_GE(pairs, 12 * 4);
+}
+
+// What the rewrite does to a source, line by line: the version, the clip distance, main.
+TEST(GlslDialect, RewritesTheVersionAndTheClipDistance) {
+  const std::string vs =
+      "#version 330 core\n#line 2 0\nvoid main() { gl_ClipDistance[0] = 2.0; }\n";
+  EXPECT_EQ(toDialect(vs, ShaderStage::Vertex, {}), vs) << "desktop: unchanged";
+  std::string es = toDialect(vs, ShaderStage::Vertex, {.es = true});
+  EXPECT_TRUE(es.starts_with("#version 300 es\n")) << es;
+  EXPECT_NE(es.find("out float shadelab_clipDistance;"), std::string::npos) << es;
+  EXPECT_NE(es.find("void shadelab_main() { shadelab_clipDistance = 2.0; }"), std::string::npos)
+      << es;
+  EXPECT_NE(es.find("#line 2 0\n"), std::string::npos) << "file lines kept: " << es;
+  std::string ext = toDialect(vs, ShaderStage::Vertex, {.es = true, .clipDistanceExtension = true});
+  EXPECT_NE(ext.find("#extension GL_ANGLE_clip_cull_distance : require"), std::string::npos);
+  EXPECT_NE(ext.find("gl_ClipDistance[0] = 2.0"), std::string::npos) << ext;
+  std::string fs =
+      toDialect("#version 330 core\nvoid main() {}\n", ShaderStage::Fragment, {.es = true});
+  EXPECT_NE(fs.find("if (shadelab_clipDistance < 0.0) discard;"), std::string::npos) << fs;
+  EXPECT_NE(fs.find("precision highp float;"), std::string::npos) << fs;
 }
 
 }  // namespace

@@ -1,0 +1,362 @@
+// shadelab in the browser: the wasm module (src/web/main.cpp) draws into the canvas; this is the
+// page around it — the Params panel (lil-gui), the shader editor (CodeMirror 6), the orbit
+// camera, drag-and-drop, the URL of the view, PNG download and the deterministic test mode.
+// URL: ?scene=phong&set=light0.pos:2,6,1&set=exposure:1.5&time=0.5&size=640x360&msaa=4
+//      &frames=N (draw N frames at `time`, then document.title = "shadelab:done") &panel=0
+//      &without=WEBGL_clip_cull_distance,EXT_color_buffer_float (the fallbacks)
+import GUI from 'lil-gui';
+import { createEditor } from './editor.js';
+
+const url = new URLSearchParams(location.search);
+const canvas = document.getElementById('canvas');
+const errorsBox = document.getElementById('errors');
+
+function parseSize(text) {
+  const m = /^(\d+)x(\d+)$/.exec(text || '');
+  if (!m) return null;
+  const w = Number(m[1]), h = Number(m[2]);
+  return w >= 1 && h >= 1 && w <= 8192 && h <= 8192 ? [w, h] : null;
+}
+
+function fatal(message) {
+  console.error('shadelab: ' + message);
+  errorsBox.textContent = message;
+  document.title = 'shadelab:error';
+}
+
+const state = {
+  module: null,
+  scene: url.get('scene') || 'diffuse',
+  time: url.has('time') ? Number(url.get('time')) : 0,
+  playing: !url.has('time') && !url.has('frames'),
+  params: [],
+  gui: null,
+  editor: null,
+  file: null,
+};
+
+function call(name, returns, types, args) {
+  return state.module.ccall(name, returns, types, args);
+}
+const api = {
+  init: (w, h, msaa, without) =>
+    call('shadelab_init', 'number', ['number', 'number', 'number', 'string'], [w, h, msaa, without]),
+  error: () => call('shadelab_error', 'string', [], []),
+  info: () => JSON.parse(call('shadelab_info', 'string', [], [])),
+  scenes: () => JSON.parse(call('shadelab_scenes', 'string', [], [])),
+  load: (scene, t) => call('shadelab_load', 'number', ['string', 'number'], [scene, t]),
+  set: (assignment, t, rebuild) =>
+    call('shadelab_set', 'number', ['string', 'number', 'number'], [assignment, t, rebuild ? 1 : 0]),
+  params: () => JSON.parse(call('shadelab_params', 'string', [], [])),
+  frame: (t) => call('shadelab_frame', null, ['number'], [t]),
+  resize: (w, h) => call('shadelab_resize', 'number', ['number', 'number'], [w, h]),
+  shaderFiles: () => JSON.parse(call('shadelab_shader_files', 'string', [], [])),
+  editShader: (path, text) => call('shadelab_edit_shader', 'string', ['string', 'string'], [path, text]),
+  glErrors: () => call('shadelab_gl_errors', 'string', [], []),
+};
+
+// A Param's value as `--set` writes it.
+function formatValue(p, v) {
+  if (Array.isArray(v)) return v.map((x) => +x.toFixed(6)).join(',');
+  if (typeof v === 'number') return String(p.type === 'int' ? Math.round(v) : +v.toFixed(6));
+  return String(v);
+}
+
+function showError(message) {
+  errorsBox.textContent = message || '';
+}
+
+// Sets one Param; camera Params only move the view (the scene is posed from them every frame),
+// the others rebuild the scene. On failure the control goes back to the value in effect.
+function setParam(name, value) {
+  const p = state.params.find((q) => q.name === name);
+  const ok = api.set(`${name}=${formatValue(p, value)}`, state.time, !name.startsWith('camera.'));
+  if (!ok) showError(api.error());
+  else showError('');
+  state.params = api.params();
+  if (!ok) refreshPanel();
+  return ok;
+}
+
+// --- the Params panel -------------------------------------------------------------------------
+function buildPanel() {
+  if (state.gui) state.gui.destroy();
+  const gui = new GUI({ container: document.getElementById('panel'), title: state.scene });
+  state.gui = gui;
+  const folders = new Map();
+  const folderOf = (name) => {
+    const dot = name.indexOf('.');
+    if (dot < 0) return gui;
+    const group = name.slice(0, dot);
+    if (!folders.has(group)) folders.set(group, gui.addFolder(group).close());
+    return folders.get(group);
+  };
+  state.bindings = {};
+  for (const p of state.params) {
+    const parent = folderOf(p.name);
+    const label = p.name.includes('.') ? p.name.slice(p.name.indexOf('.') + 1) : p.name;
+    const holder = {};
+    let controller;
+    if (p.type === 'vec3' || (p.type === 'color' && p.max > 1)) {
+      const sub = parent.addFolder(label).close();
+      ['x', 'y', 'z'].forEach((axis, i) => {
+        holder[axis] = p.value[i];
+        sub.add(holder, axis, p.min, p.max).onFinishChange(() =>
+          setParam(p.name, [holder.x, holder.y, holder.z]));
+      });
+      sub.domElement.title = p.description;
+      state.bindings[p.name] = { holder, controllers: sub.controllers, vec: true };
+      continue;
+    }
+    if (p.type === 'color') {
+      holder.v = { r: p.value[0], g: p.value[1], b: p.value[2] };
+      controller = parent.addColor(holder, 'v').onFinishChange((c) => setParam(p.name, [c.r, c.g, c.b]));
+    } else if (p.type === 'choice') {
+      holder.v = p.value;
+      controller = parent.add(holder, 'v', p.choices).onChange((v) => setParam(p.name, v));
+    } else if (p.type === 'int' || p.type === 'float') {
+      holder.v = p.value;
+      controller = parent.add(holder, 'v', p.min, p.max, p.type === 'int' ? 1 : (p.max - p.min) / 1000)
+        .onFinishChange((v) => setParam(p.name, v));
+    } else {  // bool, path
+      holder.v = p.value;
+      controller = parent.add(holder, 'v').onFinishChange((v) => setParam(p.name, v));
+    }
+    controller.name(label);
+    controller.domElement.title = p.description;
+    state.bindings[p.name] = { holder, controllers: [controller] };
+  }
+}
+
+// The panel's controls from the Params in effect (after a refused value, or the orbit camera).
+function refreshPanel() {
+  for (const p of state.params) {
+    const b = state.bindings && state.bindings[p.name];
+    if (!b) continue;
+    if (b.vec) ['x', 'y', 'z'].forEach((axis, i) => { b.holder[axis] = p.value[i]; });
+    else if (p.type === 'color') b.holder.v = { r: p.value[0], g: p.value[1], b: p.value[2] };
+    else b.holder.v = p.value;
+    b.controllers.forEach((c) => c.updateDisplay());
+  }
+}
+
+// --- the shader editor ------------------------------------------------------------------------
+function readFile(path) {
+  return new TextDecoder().decode(state.module.FS.readFile(path));
+}
+
+function buildEditor() {
+  const files = api.shaderFiles();
+  const select = document.getElementById('file');
+  select.replaceChildren(...files.map((f) => new Option(f.replace('/shadelab/', ''), f)));
+  if (!files.includes(state.file)) state.file = files.find((f) => /\.frag$/.test(f)) || files[0];
+  select.value = state.file;
+  select.onchange = () => { state.file = select.value; state.editor.setText(readFile(state.file)); };
+  if (!state.editor) {
+    state.editor = createEditor(document.getElementById('editor'), readFile(state.file), applyEdit);
+    document.getElementById('apply').onclick = () => applyEdit(state.editor.text());
+  } else {
+    state.editor.setText(readFile(state.file));
+  }
+}
+
+// "path:line: message" lines (src/base/shader_source.h's translated logs) as diagnostics.
+function diagnostics(message, path) {
+  const found = [];
+  for (const line of message.split('\n')) {
+    const m = /^(.*?):(\d+): (.*)$/.exec(line);
+    if (m && m[1] === path) found.push({ line: Number(m[2]), message: m[3] });
+  }
+  return found;
+}
+
+function applyEdit(text) {
+  const error = api.editShader(state.file, text);
+  showError(error);
+  state.editor.setDiagnostics(error ? diagnostics(error, state.file) : []);
+  if (error) console.warn('shadelab: shader edit refused; the last good program keeps drawing:\n' + error);
+  return error;
+}
+
+// --- the orbit camera -------------------------------------------------------------------------
+function orbit() {
+  const get = (name) => state.params.find((p) => p.name === name);
+  let drag = null;
+  const pointers = new Map();
+  const start = () => {
+    const eye = get('camera.eye'), target = get('camera.target');
+    if (!eye || !target) return null;
+    const d = eye.value.map((v, i) => v - target.value[i]);
+    const r = Math.hypot(...d);
+    return { target: target.value, r, yaw: Math.atan2(d[0], d[2]), pitch: Math.asin(d[1] / r) };
+  };
+  const apply = (o) => {
+    const c = Math.cos(o.pitch);
+    const eye = [o.target[0] + o.r * c * Math.sin(o.yaw), o.target[1] + o.r * Math.sin(o.pitch),
+      o.target[2] + o.r * c * Math.cos(o.yaw)];
+    if (setParam('camera.eye', eye)) refreshPanel();
+  };
+  canvas.addEventListener('pointerdown', (e) => {
+    pointers.set(e.pointerId, [e.clientX, e.clientY]);
+    canvas.setPointerCapture(e.pointerId);
+    drag = start();
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    if (!drag || !pointers.has(e.pointerId)) return;
+    const [px, py] = pointers.get(e.pointerId);
+    if (pointers.size === 2) {  // pinch: the distance between the two fingers zooms
+      const other = [...pointers.entries()].find(([id]) => id !== e.pointerId)[1];
+      const before = Math.hypot(px - other[0], py - other[1]);
+      const after = Math.hypot(e.clientX - other[0], e.clientY - other[1]);
+      if (before > 0 && after > 0) drag.r = Math.max(0.2, drag.r * before / after);
+    } else {
+      drag.yaw -= (e.clientX - px) * 0.01;
+      drag.pitch = Math.max(-1.5, Math.min(1.5, drag.pitch + (e.clientY - py) * 0.01));
+    }
+    pointers.set(e.pointerId, [e.clientX, e.clientY]);
+    apply(drag);
+  });
+  const end = (e) => { pointers.delete(e.pointerId); if (!pointers.size) drag = null; };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const o = start();
+    if (!o) return;
+    o.r = Math.max(0.2, o.r * Math.exp(e.deltaY * 0.001));
+    apply(o);
+  }, { passive: false });
+}
+
+// --- files dropped on the view ----------------------------------------------------------------
+// All files of one drop go to /uploads (an OBJ with its .mtl and textures); then a scene file
+// is loaded, a model replaces the scene's mesh, an image becomes its first texture Param.
+function dropping() {
+  const view = document.getElementById('view');
+  view.addEventListener('dragover', (e) => { e.preventDefault(); view.classList.add('dragging'); });
+  view.addEventListener('dragleave', () => view.classList.remove('dragging'));
+  view.addEventListener('drop', async (e) => {
+    e.preventDefault();
+    view.classList.remove('dragging');
+    const FS = state.module.FS;
+    try { FS.mkdir('/uploads'); } catch (_) { /* there already */ }
+    const names = [];
+    for (const file of e.dataTransfer.files) {
+      FS.writeFile('/uploads/' + file.name, new Uint8Array(await file.arrayBuffer()));
+      names.push('/uploads/' + file.name);
+    }
+    const scene = names.find((n) => /\.json$/i.test(n));
+    const model = names.find((n) => /\.(obj|gltf|glb)$/i.test(n));
+    const image = names.find((n) => /\.(png|jpe?g|hdr|bmp|tga)$/i.test(n));
+    if (scene) return selectScene(scene);
+    if (model) return setParam('mesh', model) && buildPanel();
+    const texture = state.params.find((p) => p.type === 'path' && /texture/.test(p.name));
+    if (image && texture) return setParam(texture.name, image) && buildPanel();
+    showError('drop an OBJ, glTF/GLB, scene file (.json) or image');
+  });
+}
+
+// --- the view's URL and the picture -----------------------------------------------------------
+function viewUrl() {
+  const q = new URLSearchParams();
+  q.set('scene', state.scene);
+  for (const p of state.params)
+    if (JSON.stringify(p.value) !== JSON.stringify(p.default))
+      q.append('set', `${p.name}:${formatValue(p, p.value)}`);
+  q.set('time', state.time.toFixed(2));
+  q.set('size', `${canvas.width}x${canvas.height}`);
+  return `${location.origin}${location.pathname}?${q.toString()}`;
+}
+
+function selectScene(name) {
+  if (!api.load(name, state.time)) { showError(api.error()); return false; }
+  state.scene = name;
+  state.params = api.params();
+  buildPanel();
+  buildEditor();
+  showError('');
+  return true;
+}
+
+function controls() {
+  const select = document.getElementById('scene');
+  const examples = state.module.FS.readdir('/shadelab/examples').filter((f) => /\.json$/.test(f))
+    .map((f) => '/shadelab/examples/' + f);
+  select.replaceChildren(...api.scenes().map((s) => new Option(s.name, s.name)),
+    ...examples.map((f) => new Option(f.replace('/shadelab/examples/', 'examples/'), f)));
+  select.value = state.scene;
+  select.onchange = () => selectScene(select.value);
+  const play = document.getElementById('play'), slider = document.getElementById('time');
+  play.textContent = state.playing ? 'pause' : 'play';
+  play.onclick = () => { state.playing = !state.playing; play.textContent = state.playing ? 'pause' : 'play'; };
+  slider.oninput = () => { state.playing = false; play.textContent = 'play'; state.time = Number(slider.value); };
+  document.getElementById('png').onclick = () => canvas.toBlob((blob) => {
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `${state.scene.replace(/.*\//, '').replace(/\.json$/, '')}.png`;
+    a.click();
+  }, 'image/png');
+  document.getElementById('link').onclick = () => {
+    const link = viewUrl();
+    history.replaceState(null, '', link);
+    navigator.clipboard?.writeText(link).catch(() => {});
+  };
+}
+
+async function main() {
+  const size = url.has('size') ? parseSize(url.get('size')) : [640, 360];
+  if (!size) return fatal(`size=${url.get('size')}: expected WIDTHxHEIGHT, each 1 to 8192`);
+  [canvas.width, canvas.height] = size;
+  if (url.get('panel') === '0') document.body.classList.add('no-panel');
+  state.module = await createShadelab({
+    canvas,
+    print: (text) => console.log(text),
+    printErr: (text) => (/^shadelab: warning/.test(text) ? console.warn(text) : console.error(text)),
+  });
+  // without=WEBGL_clip_cull_distance,EXT_color_buffer_float: the fallbacks, as on a browser
+  // without those extensions.
+  if (!api.init(size[0], size[1], Number(url.get('msaa') || 0), url.get('without') || ''))
+    return fatal(api.error());
+  if (!api.load(state.scene, state.time)) return fatal(api.error());
+  for (const s of url.getAll('set')) {
+    const assignment = s.replace(':', '=');
+    if (!api.set(assignment, state.time, true)) return fatal(`set=${s}: ${api.error()}`);
+  }
+  state.params = api.params();
+  const info = api.info();
+  console.log(`shadelab: ${info.renderer} | ${info.version} | ${info.msaa} samples | float targets ` +
+    `${info.float_targets} | clip distances ${info.clip_distances ? 'extension' : 'by discard'}`);
+
+  const frames = url.has('frames') ? Number(url.get('frames')) : 0;
+  if (frames > 0) {  // deterministic: N frames at the fixed time, then done
+    if (url.get('panel') !== '0') { buildPanel(); buildEditor(); }
+    for (let i = 0; i < frames; ++i) api.frame(state.time);
+    const errors = api.glErrors();
+    if (errors) console.error(`shadelab: GL errors: ${errors}`);
+    window.shadelab = { api, state, applyEdit };
+    document.title = 'shadelab:done';
+    console.log('shadelab:done');
+    return;
+  }
+  buildPanel();
+  buildEditor();
+  controls();
+  orbit();
+  dropping();
+  window.shadelab = { api, state, applyEdit };
+  const slider = document.getElementById('time'), clock = document.getElementById('clock');
+  let last = performance.now();
+  const tick = (now) => {
+    if (state.playing) state.time += (now - last) / 1000;
+    last = now;
+    slider.value = String(state.time % 10);
+    clock.textContent = `${state.time.toFixed(2)} s`;
+    api.frame(state.time);
+    const errors = api.glErrors();
+    if (errors) console.error(`shadelab: GL errors: ${errors}`);
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+}
+
+main().catch((e) => fatal(String(e && e.stack || e)));

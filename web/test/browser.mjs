@@ -1,0 +1,193 @@
+// The web build in headless Chromium (Debian's, on SwiftShader), against the desktop renderer:
+// every raster scene and the example scene files load with no console or GL error, and the
+// canvas is within a calibrated FLIP of `shadelab render` at the same size and time; the URL's
+// Params reach the picture; a broken shader edit shows its error at its line and keeps the
+// picture, a good one changes it; the panel lists the scene's Params; both fallbacks (clip
+// distances by discard, an 8-bit target) still draw the scene.
+//   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
+// Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const [webDir, shadelab] = process.argv.slice(2);
+if (!webDir || !shadelab || !fs.existsSync(path.join(webDir, 'shadelab.wasm'))) {
+  console.error(`usage: browser.mjs BUILD_WEB_DIR SHADELAB_BINARY (${webDir || '?'}/shadelab.wasm ` +
+    'is missing: scripts/web builds it)');
+  process.exit(2);
+}
+const chromium = '/usr/bin/chromium';
+if (!fs.existsSync(chromium)) {
+  console.error(`${chromium} is missing (scripts/bootstrap installs Debian's chromium)`);
+  process.exit(2);
+}
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-web-'));
+const size = '320x180', time = '0.5';
+
+// FLIP against the desktop's llvmpipe, measured on SwiftShader (Chromium 156): diffuse 0.0162,
+// scenegraph 0.0156, phong 0.0160, envmap 0.0065, mirror 0.0166, normalmap 0.0157, fur 0.0163 —
+// the two rasterizers' texture filtering, mostly on the wooden floor. A bound of 0.025 leaves
+// room for another GPU's filtering and still fails what a broken shader does (the good edit
+// below measures how far a small one moves the picture).
+const kFlipBound = 0.025;
+const scenes = ['diffuse', 'scenegraph', 'phong', 'envmap', 'mirror', 'normalmap', 'fur'];
+const sceneFiles = ['examples/toon.json', 'examples/slide23.json'];
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+}
+
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
+  '.css': 'text/css', '.data': 'application/octet-stream' };
+const server = http.createServer((req, res) => {
+  const file = path.join(webDir, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
+  fs.readFile(file, (err, data) => {
+    if (err) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+    res.end(data);
+  });
+}).listen(0, '127.0.0.1');
+await new Promise((resolve) => server.on('listening', resolve));
+const base = `http://127.0.0.1:${server.address().port}/index.html`;
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: 'new',
+  userDataDir: path.join(tmp, 'profile'),
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--no-first-run'],
+});
+
+// Opens the page with `query`, waits for shadelab:done; what the console said, and the page.
+async function open(query) {
+  const page = await browser.newPage();
+  const problems = [];
+  page.on('console', (m) => {
+    const text = m.text();
+    // WebGL reports its errors as warnings ("WebGL: INVALID_OPERATION", "GL_INVALID_...").
+    if (m.type() === 'error' || (m.type() === 'warn' && /WebGL: |GL_INVALID|GL ERROR/.test(text)))
+      problems.push(text);
+  });
+  page.on('pageerror', (e) => problems.push(String(e)));
+  await page.goto(`${base}?${query}`);
+  await page.waitForFunction(() => document.title.startsWith('shadelab:'), { timeout: 90000 });
+  const title = await page.title();
+  if (title !== 'shadelab:done') problems.push(`title ${title}`);
+  return { page, problems };
+}
+
+async function canvasPng(page, file) {
+  const data = await page.evaluate(() => document.getElementById('canvas').toDataURL('image/png'));
+  fs.writeFileSync(file, Buffer.from(data.split(',')[1], 'base64'));
+  return file;
+}
+
+function desktop(scene, sets, file) {
+  const args = ['render', scene, '--size', size, '--time', time, '-o', file];
+  for (const s of sets) args.push('--set', s);
+  execFileSync(shadelab, args, { stdio: ['ignore', 'ignore', 'inherit'] });
+  return file;
+}
+
+function flip(a, b) {
+  const out = execFileSync(shadelab, ['compare', a, b, '--json'], { encoding: 'utf8' });
+  return JSON.parse(out).flip_mean;
+}
+
+const source = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
+const stem = (s) => s.replace(/.*\//, '').replace(/\.json$/, '');
+
+// Every raster scene and the example scene files, against the desktop.
+for (const scene of [...scenes, ...sceneFiles]) {
+  const pageScene = scene.startsWith('examples/') ? `/shadelab/${scene}` : scene;
+  const { page, problems } = await open(`scene=${pageScene}&frames=2&time=${time}&panel=0&size=${size}`);
+  check(problems.length === 0, `${scene}: no console or GL error${problems.length ? ': ' + problems.join(' | ') : ''}`);
+  const web = await canvasPng(page, path.join(tmp, `${stem(scene)}.web.png`));
+  await page.close();
+  const desk = desktop(scene.startsWith('examples/') ? path.join(source, scene) : scene, [],
+    path.join(tmp, `${stem(scene)}.desktop.png`));
+  const f = flip(desk, web);
+  check(f <= kFlipBound, `${scene}: FLIP ${f.toFixed(4)} against the desktop (bound ${kFlipBound})`);
+}
+
+// The URL's Params reach the picture: the same Params on the desktop agree, the defaults do not.
+{
+  const sets = ['light0.pos=-2,5,1', 'exposure=1.6'];
+  const query = sets.map((s) => `set=${encodeURIComponent(s.replace('=', ':'))}`).join('&');
+  const { page, problems } = await open(`scene=phong&${query}&frames=2&time=${time}&panel=0&size=${size}`);
+  check(problems.length === 0, `phong with set=: no console or GL error ${problems.join(' | ')}`);
+  const web = await canvasPng(page, path.join(tmp, 'phong-set.web.png'));
+  await page.close();
+  const same = flip(desktop('phong', sets, path.join(tmp, 'phong-set.desktop.png')), web);
+  const other = flip(path.join(tmp, 'phong.desktop.png'), web);
+  check(same <= kFlipBound, `phong with set=: FLIP ${same.toFixed(4)} against the desktop with --set`);
+  check(other > kFlipBound, `phong with set=: FLIP ${other.toFixed(4)} against the defaults (above the bound)`);
+}
+
+// The fallbacks: without WEBGL_clip_cull_distance the shaders discard behind the mirror; without
+// float color buffers the linear target is RGBA8 (clamped before the post pass).
+for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
+  ['EXT_color_buffer_float,EXT_color_buffer_half_float', 0.04]]) {
+  const { page, problems } = await open(
+    `scene=mirror&without=${without}&frames=2&time=${time}&panel=0&size=${size}`);
+  check(problems.length === 0, `mirror without ${without}: no console or GL error ${problems.join(' | ')}`);
+  const f = flip(path.join(tmp, 'mirror.desktop.png'),
+    await canvasPng(page, path.join(tmp, `mirror-${without.slice(0, 8)}.web.png`)));
+  await page.close();
+  check(f <= bound, `mirror without ${without}: FLIP ${f.toFixed(4)} against the desktop (bound ${bound})`);
+}
+
+// The panel and the editor: a broken edit is refused with its line and the picture stays; a
+// good edit changes it; the panel shows the scene's Params.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&time=${time}&size=${size}`);
+  check(problems.length === 0, `diffuse with the panel: no console error ${problems.join(' | ')}`);
+  const labels = await page.$$eval('#panel .lil-gui .name', (nodes) => nodes.map((n) => n.textContent));
+  check(labels.includes('exposure') && labels.includes('fov'),
+    `the panel lists the Params (${labels.length} controls: exposure, camera's fov, ...)`);
+  const before = await canvasPng(page, path.join(tmp, 'edit-before.png'));
+  const file = '/shadelab/shaders/diffuse.frag';
+  const result = await page.evaluate((f) => {
+    const s = window.shadelab;
+    s.state.file = f;
+    const text = new TextDecoder().decode(s.state.module.FS.readFile(f));
+    const lines = text.split('\n');
+    const at = lines.findIndex((l) => l.includes('float attenuation'));
+    lines[at] = '  float attenuation = 1.0 / (dst * dist);  // a misspelt name';
+    const error = s.applyEdit(lines.join('\n'));
+    s.api.frame(0.5);
+    return { error, line: at + 1, shown: document.getElementById('errors').textContent, original: text };
+  }, file);
+  const lines = result.error.split('\n');
+  check(lines.some((l) => l.startsWith(`${file}:${result.line}:`) && l.includes('dst')),
+    `a broken edit is refused at its line (${result.line}): ${lines.slice(0, 2).join(' / ')}`);
+  check(result.shown === result.error, 'the error is shown on the page');
+  const kept = flip(before, await canvasPng(page, path.join(tmp, 'edit-broken.png')));
+  check(kept === 0, `the last good program keeps drawing (FLIP ${kept})`);
+  const good = await page.evaluate((original) => {
+    const s = window.shadelab;
+    const error = s.applyEdit(original.replace('float attenuation = 1.0 / (dist * dist);',
+      'float attenuation = 0.5 / (dist * dist);'));
+    s.api.frame(0.5);
+    return { error, shown: document.getElementById('errors').textContent };
+  }, result.original);
+  check(good.error === '' && good.shown === '', 'a good edit builds and clears the error');
+  const changed = flip(before, await canvasPng(page, path.join(tmp, 'edit-good.png')));
+  check(changed > kFlipBound, `the good edit (half the light) changes the picture: FLIP ${changed.toFixed(4)}`);
+  await page.close();
+}
+
+await browser.close();
+server.close();
+fs.rmSync(tmp, { recursive: true, force: true });
+if (failures) {
+  console.error(`web tests: ${failures} failed`);
+  process.exit(1);
+}
+console.log('web tests: all passed');
