@@ -149,7 +149,10 @@ function buildEditor() {
   const files = api.shaderFiles();
   const select = document.getElementById('file');
   select.replaceChildren(...files.map((f) => new Option(f.replace('/shadelab/', ''), f)));
-  if (!files.includes(state.file)) state.file = files.find((f) => /\.frag$/.test(f)) || files[0];
+  // The scene's own technique first (phong.frag), not the passes every scene has.
+  const own = (f) => /\.frag$/.test(f) && !/\/(post|sky|shadow[a-z_]*)\.frag$/.test(f);
+  if (!files.includes(state.file))
+    state.file = files.find((f) => f.endsWith(`/${state.scene}.frag`)) || files.find(own) || files[0];
   select.value = state.file;
   select.onchange = () => { state.file = select.value; state.editor.setText(readFile(state.file)); };
   if (!state.editor) {
@@ -328,8 +331,14 @@ async function main() {
     `${info.float_targets} | clip distances ${info.clip_distances ? 'extension' : 'by discard'}`);
 
   const frames = url.has('frames') ? Number(url.get('frames')) : 0;
-  if (frames > 0) {  // deterministic: N frames at the fixed time, then done
-    if (url.get('panel') !== '0') { buildPanel(); buildEditor(); }
+  if (url.get('panel') !== '0') {
+    buildPanel();
+    buildEditor();
+    controls();
+    orbit();
+    dropping();
+  }
+  if (frames > 0) {  // deterministic: N frames at the fixed time, then done (no animation loop)
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
@@ -338,11 +347,6 @@ async function main() {
     console.log('shadelab:done');
     return;
   }
-  buildPanel();
-  buildEditor();
-  controls();
-  orbit();
-  dropping();
   window.shadelab = { api, state, applyEdit };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();

@@ -3,15 +3,15 @@
 // canvas is within a calibrated FLIP of `shadelab render` at the same size and time; the URL's
 // Params reach the picture; a broken shader edit shows its error at its line and keeps the
 // picture, a good one changes it; the panel lists the scene's Params; both fallbacks (clip
-// distances by discard, an 8-bit target) still draw the scene.
+// distances by discard, an 8-bit target) still draw the scene; a drag orbits the camera; an OBJ
+// and a scene file dropped on the view are taken.
 //   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
 // Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
-import puppeteer from 'puppeteer-core';
+import { chromium, launch, serve } from './harness.mjs';
 
 const [webDir, shadelab] = process.argv.slice(2);
 if (!webDir || !shadelab || !fs.existsSync(path.join(webDir, 'shadelab.wasm'))) {
@@ -19,7 +19,6 @@ if (!webDir || !shadelab || !fs.existsSync(path.join(webDir, 'shadelab.wasm'))) 
     'is missing: scripts/web builds it)');
   process.exit(2);
 }
-const chromium = '/usr/bin/chromium';
 if (!fs.existsSync(chromium)) {
   console.error(`${chromium} is missing (scripts/bootstrap installs Debian's chromium)`);
   process.exit(2);
@@ -42,27 +41,8 @@ function check(ok, what) {
   if (!ok) failures += 1;
 }
 
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
-  '.css': 'text/css', '.data': 'application/octet-stream' };
-const server = http.createServer((req, res) => {
-  const file = path.join(webDir, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
-  fs.readFile(file, (err, data) => {
-    if (err) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
-    res.end(data);
-  });
-}).listen(0, '127.0.0.1');
-await new Promise((resolve) => server.on('listening', resolve));
-const base = `http://127.0.0.1:${server.address().port}/index.html`;
-
-const browser = await puppeteer.launch({
-  executablePath: chromium,
-  headless: 'new',
-  userDataDir: path.join(tmp, 'profile'),
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    '--no-first-run'],
-});
+const { server, base } = await serve(webDir);
+const browser = await launch(path.join(tmp, 'profile'));
 
 // Opens the page with `query`, waits for shadelab:done; what the console said, and the page.
 async function open(query) {
@@ -180,6 +160,48 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   check(good.error === '' && good.shown === '', 'a good edit builds and clears the error');
   const changed = flip(before, await canvasPng(page, path.join(tmp, 'edit-good.png')));
   check(changed > kFlipBound, `the good edit (half the light) changes the picture: FLIP ${changed.toFixed(4)}`);
+  await page.close();
+}
+
+// Drag-and-drop and the orbit camera, as a user does them (the page's own event handlers): an
+// OBJ dropped replaces the scene's mesh, a scene file dropped is loaded, a drag turns the camera.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&time=${time}&size=${size}`);
+  const before = await canvasPng(page, path.join(tmp, 'drop-before.png'));
+  const drop = (name, text) => page.evaluate(async (n, t) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([t], n));
+    document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true }));
+    await new Promise((r) => setTimeout(r, 300));
+    window.shadelab.api.frame(0.5);
+    return { mesh: (window.shadelab.api.params().find((p) => p.name === 'mesh') || {}).value,
+      error: document.getElementById('errors').textContent, scene: window.shadelab.state.scene };
+  }, name, text);
+  const eye = () => page.evaluate(() => window.shadelab.api.params().find((p) => p.name === 'camera.eye').value);
+  const eyeBefore = await eye();
+  const box = await (await page.$('#canvas')).boundingBox();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.4, { steps: 4 });
+  await page.mouse.up();
+  const eyeAfter = await eye();
+  const radius = (e, t) => Math.hypot(...e.map((v, i) => v - t[i]));
+  const target = await page.evaluate(() => window.shadelab.api.params().find((p) => p.name === 'camera.target').value);
+  check(JSON.stringify(eyeAfter) !== JSON.stringify(eyeBefore) &&
+    Math.abs(radius(eyeAfter, target) - radius(eyeBefore, target)) < 1e-3,
+    `a drag orbits the camera about its target (eye ${eyeBefore.map((v) => v.toFixed(2))} -> ` +
+    `${eyeAfter.map((v) => v.toFixed(2))}, same distance)`);
+  const obj = 'v -2 0 -2\nv 2 0 -2\nv 0 3 0\nvn 0 0 1\nf 1//1 2//1 3//1\n';
+  const dropped = await drop('tri.obj', obj);
+  check(dropped.mesh === '/uploads/tri.obj' && dropped.error === '',
+    `an OBJ dropped becomes the mesh (${dropped.mesh}${dropped.error ? ': ' + dropped.error : ''})`);
+  const triangle = flip(before, await canvasPng(page, path.join(tmp, 'drop-obj.png')));
+  check(triangle > kFlipBound, `the dropped triangle replaces the teapot: FLIP ${triangle.toFixed(4)}`);
+  const sceneFile = fs.readFileSync(path.join(source, 'examples/slide23.json'), 'utf8');
+  const loaded = await drop('mine.json', sceneFile);
+  check(loaded.scene === '/uploads/mine.json' && loaded.error === '',
+    `a scene file dropped is loaded (${loaded.scene}${loaded.error ? ': ' + loaded.error : ''})`);
+  check(problems.length === 0, `drop and orbit: no console error ${problems.join(' | ')}`);
   await page.close();
 }
 
