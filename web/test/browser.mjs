@@ -26,14 +26,23 @@ if (!fs.existsSync(chromium)) {
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-web-'));
 const size = '320x180', time = '0.5';
 
-// FLIP against the desktop's llvmpipe, measured on SwiftShader (Chromium 156): diffuse 0.0162,
-// scenegraph 0.0156, phong 0.0160, envmap 0.0065, mirror 0.0166, normalmap 0.0157, fur 0.0163 —
-// the two rasterizers' texture filtering, mostly on the wooden floor. A bound of 0.025 leaves
-// room for another GPU's filtering and still fails what a broken shader does (the good edit
-// below measures how far a small one moves the picture).
-const kFlipBound = 0.025;
-const scenes = ['diffuse', 'scenegraph', 'phong', 'envmap', 'mirror', 'normalmap', 'fur'];
-const sceneFiles = ['examples/toon.json', 'examples/slide23.json'];
+// FLIP against the desktop's llvmpipe, measured on SwiftShader (Chromium 156), and each scene's
+// bound: about 1.5 times that — room for another GPU's filtering — and still far below what a
+// broken shader does (the good edit below, half the light, moves diffuse by 0.28; a Param set in
+// the URL moves phong by 0.32). The differences are the two rasterizers' texture filtering, most
+// of it on the wooden floor; envmap shows the least floor.
+const kFlipBound = 0.025;  // for the checks that compare pictures other than a scene's own
+const scenes = {
+  diffuse: 0.025,      // measured 0.0162
+  scenegraph: 0.025,   // 0.0156
+  phong: 0.025,        // 0.0160
+  envmap: 0.012,       // 0.0065
+  mirror: 0.025,       // 0.0166
+  normalmap: 0.025,    // 0.0157
+  fur: 0.025,          // 0.0163
+  'examples/toon.json': 0.025,     // 0.0161
+  'examples/slide23.json': 0.02,   // 0.0128
+};
 
 let failures = 0;
 function check(ok, what) {
@@ -84,7 +93,7 @@ const source = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..
 const stem = (s) => s.replace(/.*\//, '').replace(/\.json$/, '');
 
 // Every raster scene and the example scene files, against the desktop.
-for (const scene of [...scenes, ...sceneFiles]) {
+for (const [scene, bound] of Object.entries(scenes)) {
   const pageScene = scene.startsWith('examples/') ? `/shadelab/${scene}` : scene;
   const { page, problems } = await open(`scene=${pageScene}&frames=2&time=${time}&panel=0&size=${size}`);
   check(problems.length === 0, `${scene}: no console or GL error${problems.length ? ': ' + problems.join(' | ') : ''}`);
@@ -93,7 +102,7 @@ for (const scene of [...scenes, ...sceneFiles]) {
   const desk = desktop(scene.startsWith('examples/') ? path.join(source, scene) : scene, [],
     path.join(tmp, `${stem(scene)}.desktop.png`));
   const f = flip(desk, web);
-  check(f <= kFlipBound, `${scene}: FLIP ${f.toFixed(4)} against the desktop (bound ${kFlipBound})`);
+  check(f <= bound, `${scene}: FLIP ${f.toFixed(4)} against the desktop (bound ${bound})`);
 }
 
 // The URL's Params reach the picture: the same Params on the desktop agree, the defaults do not.
