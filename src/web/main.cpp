@@ -84,6 +84,21 @@ using namespace shadelab;
 
 extern "C" {
 
+// A renderer of another size (the canvas is resized by the page).
+EMSCRIPTEN_KEEPALIVE int shadelab_resize(int width, int height) {
+  App& a = app();
+  auto r =
+      Renderer::create({.shaderDir = kShaderDir, .width = width, .height = height, .msaa = a.msaa});
+  if (!r) return fail(r.error().message);
+  if (a.demo)
+    if (auto u = r->upload(a.scene); !u) return fail(u.error().message);
+  a.renderer = std::move(*r);
+  a.width = width;
+  a.height = height;
+  a.error.clear();
+  return 1;
+}
+
 // The context on #canvas and a renderer of width x height (msaa 0: the default samples), with
 // the WebGL extensions named in `without` (comma-separated) left off: the fallbacks' tests.
 EMSCRIPTEN_KEEPALIVE int shadelab_init(int width, int height, int msaa, const char* without) {
@@ -98,14 +113,7 @@ EMSCRIPTEN_KEEPALIVE int shadelab_init(int width, int height, int msaa, const ch
   if (!context) return fail(context.error().message);
   a.context = std::move(*context);
   a.msaa = msaa;
-  auto r =
-      Renderer::create({.shaderDir = kShaderDir, .width = width, .height = height, .msaa = msaa});
-  if (!r) return fail(r.error().message);
-  a.renderer = std::move(*r);
-  a.width = width;
-  a.height = height;
-  a.error.clear();
-  return 1;
+  return shadelab_resize(width, height);
 }
 
 EMSCRIPTEN_KEEPALIVE const char* shadelab_error() {
@@ -196,21 +204,6 @@ EMSCRIPTEN_KEEPALIVE void shadelab_frame(float t) {
   poseDemo(*a.demo, a.scene, a.params, t);
   a.renderer->render(a.scene);
   a.renderer->output().blitToWindow(a.context->framebufferSize());
-}
-
-// A renderer of another size (the canvas is resized by the page).
-EMSCRIPTEN_KEEPALIVE int shadelab_resize(int width, int height) {
-  App& a = app();
-  auto r =
-      Renderer::create({.shaderDir = kShaderDir, .width = width, .height = height, .msaa = a.msaa});
-  if (!r) return fail(r.error().message);
-  if (a.demo)
-    if (auto u = r->upload(a.scene); !u) return fail(u.error().message);
-  a.renderer = std::move(*r);
-  a.width = width;
-  a.height = height;
-  a.error.clear();
-  return 1;
 }
 
 // The files the scene's programs are built from (includes too): what the editor offers.
