@@ -28,9 +28,7 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   // either, the linear target is RGBA8 — clamped to 0..1 and 8-bit before the post pass (darker
   // gradients band, lights above 1 clip).
   GLenum colorFormat = desc.colorFormat;
-  bool floatFormat = colorFormat == GL_RGBA16F || colorFormat == GL_RGBA32F ||
-                     colorFormat == GL_RG16F || colorFormat == GL_R16F || colorFormat == GL_R32F;
-  if (kGlEs && floatFormat && !hasGlExtension("GL_EXT_color_buffer_float") &&
+  if (kGlEs && isFloatFormat(colorFormat) && !hasGlExtension("GL_EXT_color_buffer_float") &&
       !hasGlExtension("GL_EXT_color_buffer_half_float"))
     colorFormat = GL_RGBA8;
 

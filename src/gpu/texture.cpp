@@ -5,12 +5,12 @@
 
 namespace shadelab {
 
-namespace {
-
 bool isFloatFormat(GLenum f) {
   return f == GL_RGBA16F || f == GL_RGBA32F || f == GL_RGB16F || f == GL_RGB32F || f == GL_R32F ||
          f == GL_RG16F || f == GL_R16F;
 }
+
+namespace {
 
 // GL 3.3 core has no one- or two-channel sRGB formats: such images are widened to RGB(A).
 // Mipmaps are made here, not by glGenerateMipmap: sRGB-correct on every driver, the same bits

@@ -6,6 +6,9 @@
 
 namespace shadelab {
 
+// Whether `format` is a floating-point internal format (RGBA16F, R32F, ...).
+bool isFloatFormat(GLenum format);
+
 struct Texture2DDesc {
   const Image8* image = nullptr;  // 1-4 channels; null: an empty texture of width x height
   int width = 0;                  // used when image is null
