@@ -44,12 +44,15 @@ std::string source(const std::string& dir, const std::string& file, std::set<std
   return text;
 }
 
-GLuint program(const std::string& dir, const std::string& name) {
+// `defines`: lines put after the #version line, as the framework puts its program variants'.
+GLuint program(const std::string& dir, const std::string& name, const std::string& defines = "") {
   GLuint p = glCreateProgram();
   for (auto [type, ext] :
        {std::pair{GL_VERTEX_SHADER, ".vert"}, std::pair{GL_FRAGMENT_SHADER, ".frag"}}) {
     std::set<std::string> seen;
     std::string text = source(dir, name + ext, seen);
+    size_t line = text.find('\n') + 1;
+    text.insert(line, defines + "#line 2\n");
     const char* c = text.c_str();
     GLuint s = glCreateShader(type);
     glShaderSource(s, 1, &c, nullptr);
@@ -161,8 +164,8 @@ struct RawReference::State {
   GLuint blocks[2] = {};                  // view + lights; every material's block, `stride` apart
   GLuint shadowBlock = 0, shadowMap = 0;  // shadows off: a block saying so, a 1-texel map
   size_t align = 256, stride = 0;
-  GLuint post = 0, white = 0, fbo[3] = {}, rb[2] = {}, tex[2] = {}, quadVao = 0, quadVbo = 0;
-  GLint postPixels = -1;
+  GLuint white = 0, fbo[2] = {}, rb[2] = {}, resolved = 0;
+  int samples = 1;
   std::vector<GLuint> textures;
   struct Draw {
     RawMesh mesh;
@@ -186,7 +189,13 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
     if (!programs.contains(m.technique)) {
       std::string name =
           m.technique == Technique::BlinnPhong ? "phong" : std::string(techniqueName(m.technique));
-      GLuint p = program(shaderDir, name);
+      // The variant the framework compiles: the light loop's length and the specular model.
+      int lights = 0;
+      for (const Light& l : scene.lights) lights += l.enabled;
+      std::string defines =
+          fmt::format("#define SHADELAB_LIGHT_COUNT {}\n#define SHADELAB_SPECULAR {}\n", lights,
+                      m.technique == Technique::BlinnPhong ? 1 : 0);
+      GLuint p = program(shaderDir, name, defines);
       GLint linked = 0;
       glGetProgramiv(p, GL_LINK_STATUS, &linked);
       if (!linked) return makeError("raw reference: {} shaders do not link", name);
@@ -216,8 +225,6 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
   }
   glBindBuffer(GL_UNIFORM_BUFFER, blocks[1]);
   glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(materials.size()), materials.data(), GL_STATIC_DRAW);
-  post = program(shaderDir, "post");
-  postPixels = glGetUniformLocation(post, "pixels");
 
   for (const Texture& t : scene.textures)
     textures.push_back(texture(t.image, t.srgb, t.anisotropy, true));
@@ -233,47 +240,39 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
   return {};
 }
 
-// Multisampled HDR color + depth, a resolved HDR texture, the 8-bit output, the screen quad.
+// The framework's targets for these scenes: sRGB8 color that GL encodes on write (multisampled
+// and a texture it resolves into, or the one texture at 1 sample) and depth-stencil.
 void RawReference::State::createTargets(int msaa) {
-  glGenFramebuffers(3, fbo);
+  samples = msaa;
+  glGenFramebuffers(2, fbo);
   glGenRenderbuffers(2, rb);
-  glGenTextures(2, tex);
+  glGenTextures(1, &resolved);
+  glBindTexture(GL_TEXTURE_2D, resolved);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  if (msaa > 1) {
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, GL_SRGB8_ALPHA8, size.x, size.y);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  } else {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
+  }
   // One sample is plain storage: "multisampled" storage of 1 sample took llvmpipe 2.3x as long
   // to draw into (phong, 640x360), which made the framework look twice as fast at --msaa 1.
-  auto storage = [&](GLenum format) {
-    if (msaa > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, format, size.x, size.y);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, format, size.x, size.y);
-  };
-  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  storage(GL_RGBA16F);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  storage(GL_DEPTH24_STENCIL8);
+  if (msaa > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, GL_DEPTH24_STENCIL8, size.x, size.y);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, size.x, size.y);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
-  for (int i = 0; i < 2; ++i) {
-    glBindTexture(GL_TEXTURE_2D, tex[i]);
-    glTexImage2D(GL_TEXTURE_2D, 0, i == 0 ? GL_RGBA16F : GL_RGBA8, size.x, size.y, 0, GL_RGBA,
-                 i == 0 ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo[1 + i]);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex[i], 0);
-  }
-  const float quad[] = {-1, -1, 0, 0, 1, -1, 1, 0, -1, 1, 0, 1, 1, 1, 1, 1};
-  glGenVertexArrays(1, &quadVao);
-  glBindVertexArray(quadVao);
-  glGenBuffers(1, &quadVbo);
-  glBindBuffer(GL_ARRAY_BUFFER, quadVbo);
-  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(8));
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-// One frame as a hand-written program draws it: clear, lit surfaces, resolve, post.
+// One frame as a hand-written program draws it: clear, lit surfaces, resolve.
 void RawReference::State::frame() {
   glm::mat4 projection = scene->camera.projection(float(size.x) / float(size.y));
   glm::mat4 view = scene->camera.view();
@@ -308,6 +307,7 @@ void RawReference::State::frame() {
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glEnable(GL_FRAMEBUFFER_SRGB);
   glViewport(0, 0, size.x, size.y);
   glClearColor(scene->background.x, scene->background.y, scene->background.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -335,15 +335,13 @@ void RawReference::State::frame() {
     glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
   }
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-  glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[2]);
-  glUseProgram(post);
-  glBindTexture(GL_TEXTURE_2D, tex[0]);
-  glUniform1i(postPixels, 0);
-  glBindVertexArray(quadVao);
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  if (samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 RawReference::State::~State() {
@@ -357,14 +355,11 @@ RawReference::State::~State() {
   glDeleteTextures(1, &white);
   glDeleteTextures(1, &shadowMap);
   glDeleteBuffers(1, &shadowBlock);
-  glDeleteVertexArrays(1, &quadVao);
-  glDeleteBuffers(1, &quadVbo);
-  glDeleteFramebuffers(3, fbo);
+  glDeleteFramebuffers(2, fbo);
   glDeleteRenderbuffers(2, rb);
-  glDeleteTextures(2, tex);
+  glDeleteTextures(1, &resolved);
   glDeleteBuffers(2, blocks);
   for (auto& [name, entry] : programs) glDeleteProgram(entry.first);
-  glDeleteProgram(post);
 }
 
 Result<std::unique_ptr<RawReference>> RawReference::create(const Scene& scene, glm::ivec2 size,
@@ -388,7 +383,7 @@ void RawReference::frame() {
 Image8 RawReference::readback() const {
   glm::ivec2 size = state_->size;
   Image8 rgba = Image8::create(size.x, size.y, 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->fbo[2]);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->fbo[1]);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels.data());
   flipVertical(rgba);

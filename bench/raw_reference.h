@@ -1,7 +1,7 @@
 // The framework's yardstick: a scene drawn with raw OpenGL calls — the same meshes, textures and
-// shaders, the same passes (MSAA HDR, resolve, sRGB post), no framework. It covers the scenes
-// whose materials are lit surfaces (diffuse, phong, normalmap shaders) without sky, mirror or
-// fur: `diffuse`, `scenegraph`, `phong` and `normalmap`.
+// shaders, the same passes (an sRGB8 target encoded on write, MSAA resolved), no framework. It
+// covers the scenes whose materials are lit surfaces (diffuse, phong, normalmap shaders) without
+// sky, mirror or fur: `diffuse`, `scenegraph`, `phong` and `normalmap`.
 #pragma once
 
 #include <memory>

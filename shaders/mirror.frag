@@ -21,7 +21,10 @@ void main() {
   vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor);
   float F = reflectance(N, V);
   if (mirrorMode == 0) {
-    outputColor = vec4(surface, 1.0 - F);  // blending: surface (1 - F) + reflection F
+    // Blending: surface (1 - F) + reflection F, the surface's part premultiplied here: an 8-bit
+    // target clamps what the shader writes before blending, which would clamp a highlight
+    // brighter than 1 before the (1 - F) dims it.
+    outputColor = vec4(surface * (1.0 - F), 1.0 - F);
   } else if (mirrorMode == 1) {
     vec3 mirrored = texture(reflection, gl_FragCoord.xy / viewportSize).rgb;
     outputColor = vec4(mix(surface, mirrored, F), 1.0);

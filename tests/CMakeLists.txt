@@ -36,6 +36,7 @@ add_executable(gl_tests
   gl/test_gl_blocks.cpp
   gl/test_gl_diffuse.cpp
   gl/test_gl_envmap.cpp
+  gl/test_gl_floor.cpp
   gl/test_gl_fur.cpp
   gl/test_gl_gltf.cpp
   gl/test_gl_model_materials.cpp

@@ -39,8 +39,15 @@ float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
 
 // Slide 32: R is V reflected in the plane with normal N; light arriving along R reflects
 // straight into the eye, and (L.R)^alpha says how much arrives from nearby directions.
+// The renderer compiles the model in (SHADELAB_SPECULAR 0: Phong, 1: Blinn-Phong, by the
+// material's technique): a software rasterizer runs both sides of a branch; a shader compiled
+// without it asks the material block.
 float specularTerm(vec3 N, vec3 L, vec3 V) {
+#ifdef SHADELAB_SPECULAR
+  if (SHADELAB_SPECULAR == 1) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
+#else
   if (blinnPhong != 0) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
+#endif
   vec3 R = reflect(-V, N);
   return pow(max(0.0, dot(L, R)), shininess);
 }
@@ -48,9 +55,17 @@ float specularTerm(vec3 N, vec3 L, vec3 V) {
 // M = ambient + sum over lights of (c_diff max(0, N.L) L_diff + c_spec (L.R)^alpha L_spec) / d^2
 // (for a spot times its cone; for a directional light without the 1/d^2).
 // P is the fragment's world position, N the unit normal, V the unit vector toward the eye.
+// The loop's length: the renderer writes the number of lights that are on into its programs
+// (SHADELAB_LIGHT_COUNT, a program per count), so that the compiler knows it; a shader compiled
+// without it reads the lights block's lightCount.
+#ifdef SHADELAB_LIGHT_COUNT
+#define SHADELAB_LIGHTS SHADELAB_LIGHT_COUNT
+#else
+#define SHADELAB_LIGHTS lightCount
+#endif
 vec3 phong(vec3 P, vec3 N, vec3 V, vec3 albedo) {
   vec3 color = ambient * albedo;
-  for (int i = 0; i < lightCount; ++i) {
+  for (int i = 0; i < SHADELAB_LIGHTS; ++i) {
     vec3 L;
     float d2;
     float cone = lightIncidence(i, P, L, d2);

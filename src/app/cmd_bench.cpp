@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -14,6 +15,7 @@
 
 #include "app/app.h"
 #include "base/timing.h"
+#include "bench/floor.h"
 #include "bench/raw_reference.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
@@ -131,31 +133,63 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   return f;
 }
 
-// The framework and the raw-GL reference on the same static frame of a scene, frame by frame
-// in turn (which goes first alternates), so drift in the machine's speed hits both alike.
-// CPU: this thread's time per frame, so framework - raw is what our code costs the CPU.
-// The two must draw the same picture, or the ratio compares different work: beyond this FLIP
-// (the reference follows the scene's lights, materials and meshes, but not every Param's
-// effect) the scene is reported and not compared.
-constexpr float kVsRawFlip = 0.01f;
-struct VsRaw {
+// The framework and another program — the raw-GL reference (our pipeline without the
+// framework) or the floor (the cheapest program we could write for the picture) — on the same
+// static frame of a scene, frame by frame in turn (which goes first alternates), so drift in the
+// machine's speed hits both alike. CPU: this thread's time per frame, so framework - other is
+// what our code costs the CPU. The two must draw the same picture, or the ratio compares
+// different work: beyond this FLIP the scene is reported and not compared.
+constexpr float kVsOtherFlip = 0.01f;
+enum class Other { Raw, Floor };
+struct VsOther {
   std::string scene;
-  double framework = 0, raw = 0, frameworkCpu = 0, rawCpu = 0;
-  float flip = 0.0f;  // the two pictures' difference
-  bool compared() const { return flip <= kVsRawFlip; }
+  double framework = 0, other = 0, frameworkCpu = 0, otherCpu = 0;
+  float flip = 0.0f;    // the two pictures' difference
+  std::string skipped;  // why the other program cannot draw the scene (then nothing was timed)
+  bool compared() const { return skipped.empty() && flip <= kVsOtherFlip; }
 };
-Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
-                                   const std::string& shaderDir) {
+
+// The other program for a scene, as two calls: draw a frame, read it back.
+struct OtherProgram {
+  std::function<void()> frame;
+  std::function<Image8()> readback;
+  std::shared_ptr<void> keep;  // owns the program
+};
+Result<std::optional<OtherProgram>> makeOther(Other kind, const Scene& scene, glm::ivec2 size,
+                                              int msaa, const std::string& shaderDir) {
+  auto wrap = [](auto program) {
+    auto* p = program.get();
+    std::shared_ptr<void> keep(std::move(program));
+    return std::optional<OtherProgram>(OtherProgram{
+        .frame = [p] { p->frame(); }, .readback = [p] { return p->readback(); }, .keep = keep});
+  };
+  if (kind == Other::Raw) {
+    if (!rawUnsupported(scene).empty()) return std::optional<OtherProgram>();
+    auto raw = RawReference::create(scene, size, msaa, shaderDir);
+    if (!raw) return raw.error();
+    return wrap(std::move(*raw));
+  }
+  if (!floorUnsupported(scene).empty()) return std::optional<OtherProgram>();
+  auto floor = FloorProgram::create(scene, size, msaa);
+  if (!floor) return floor.error();
+  return wrap(std::move(*floor));
+}
+
+Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const BenchOptions& o,
+                                       glm::ivec2 size, const std::string& shaderDir) {
   auto built = buildDemoWithSets(demo, o.sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
-  if (!rawUnsupported(*scene).empty()) return std::optional<VsRaw>();
+  auto other = makeOther(kind, *scene, size, o.msaa, shaderDir);
+  if (!other) return other.error();
+  if (!*other) {
+    std::string why = kind == Other::Raw ? rawUnsupported(*scene) : floorUnsupported(*scene);
+    return std::optional<VsOther>(VsOther{.scene = demo.name, .skipped = why});
+  }
   auto renderer =
       Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
   if (!renderer) return renderer.error();
   if (auto r = renderer->upload(*scene); !r) return r.error();
-  auto raw = RawReference::create(*scene, size, o.msaa, shaderDir);
-  if (!raw) return raw.error();
   std::vector<double> times[2], cpu[2];
   auto timed = [&](int which) {
     auto t0 = Clock::now();
@@ -163,12 +197,12 @@ Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm:
     if (which == 0)
       renderer->render(*scene);
     else
-      (*raw)->frame();
+      (*other)->frame();
     glFinish();
     return std::pair{msSince(t0), threadCpuMs() - c0};
   };
   timed(0), timed(1);  // shader compilation
-  auto flip = computeFlip(renderer->readback(), (*raw)->readback());
+  auto flip = computeFlip(renderer->readback(), (*other)->readback());
   if (!flip) return flip.error();
   for (int f = 0; f < 2 * o.frames; ++f)
     for (int k = 0; k < 2; ++k) {
@@ -177,12 +211,12 @@ Result<std::optional<VsRaw>> vsRaw(const Demo& demo, const BenchOptions& o, glm:
       times[which].push_back(ms);
       cpu[which].push_back(cpuMs);
     }
-  return std::optional<VsRaw>(VsRaw{.scene = demo.name,
-                                    .framework = summarize(times[0]).median,
-                                    .raw = summarize(times[1]).median,
-                                    .frameworkCpu = summarize(cpu[0]).median,
-                                    .rawCpu = summarize(cpu[1]).median,
-                                    .flip = flip->mean});
+  return std::optional<VsOther>(VsOther{.scene = demo.name,
+                                        .framework = summarize(times[0]).median,
+                                        .other = summarize(times[1]).median,
+                                        .frameworkCpu = summarize(cpu[0]).median,
+                                        .otherCpu = summarize(cpu[1]).median,
+                                        .flip = flip->mean});
 }
 
 // Fur with the optimisation (back-facing shells culled) against the plain method: time and FLIP.
@@ -244,8 +278,9 @@ Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 ba
 }
 
 std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
-                 const std::vector<SceneFigures>& all, const std::vector<VsRaw>& raw,
-                 const FurMethods* fur, const std::vector<FurSweepPoint>& sweep) {
+                 const std::vector<SceneFigures>& all, const std::vector<VsOther>& raw,
+                 const std::vector<VsOther>& floor, const FurMethods* fur,
+                 const std::vector<FurSweepPoint>& sweep) {
   auto spread = [](const Spread& s) {
     return fmt::format(
         "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
@@ -269,16 +304,20 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
         passesJson(f), i + 1 < all.size() ? "," : "");
   }
   out += "  ]";
-  if (!raw.empty()) {
-    out += ",\n  \"vs_raw\": [";
-    for (size_t i = 0; i < raw.size(); ++i)
+  for (auto [key, other, list] :
+       {std::tuple{"vs_raw", "raw", &raw}, {"vs_floor", "floor", &floor}}) {
+    if (list->empty()) continue;
+    out += fmt::format(",\n  \"{}\": [", key);
+    for (size_t i = 0; i < list->size(); ++i) {
+      const VsOther& r = (*list)[i];
       out += fmt::format(
-          "{}\n    {{\"scene\": \"{}\", \"framework_ms\": {:.3f}, \"raw_ms\": {:.3f}, "
-          "\"ratio\": {}, \"framework_cpu_ms\": {:.3f}, \"raw_cpu_ms\": {:.3f}, \"flip\": "
+          "{}\n    {{\"scene\": \"{}\", \"framework_ms\": {:.3f}, \"{}_ms\": {:.3f}, "
+          "\"ratio\": {}, \"framework_cpu_ms\": {:.3f}, \"{}_cpu_ms\": {:.3f}, \"flip\": "
           "{:.4f}, \"compared\": {}}}",
-          i ? "," : "", raw[i].scene, raw[i].framework, raw[i].raw,
-          raw[i].compared() ? fmt::format("{:.3f}", raw[i].framework / raw[i].raw) : "null",
-          raw[i].frameworkCpu, raw[i].rawCpu, raw[i].flip, raw[i].compared());
+          i ? "," : "", r.scene, r.framework, other, r.other,
+          r.compared() ? fmt::format("{:.3f}", r.framework / r.other) : "null", r.frameworkCpu,
+          other, r.otherCpu, r.flip, r.compared());
+    }
     out += "\n  ]";
   }
   if (fur)
@@ -329,19 +368,19 @@ void printSceneRow(const SceneFigures& f) {
              f.stats.triangles, f.samplesPassed, f.peakMb);
 }
 
-void printVsRaw(const VsRaw& r) {
+void printVsOther(Other kind, const VsOther& r) {
+  const char* other = kind == Other::Raw ? "the raw-GL reference" : "the floor program";
   if (!r.compared()) {
     fmt::print(
-        "{}: the raw-GL reference draws another picture with these settings (FLIP {:.3f} > "
-        "{}): not compared\n",
-        r.scene, r.flip, kVsRawFlip);
+        "{}: {} draws another picture with these settings (FLIP {:.3f} > {}): not compared\n",
+        r.scene, other, r.flip, kVsOtherFlip);
     return;
   }
   fmt::print(
-      "{}, static frame against raw GL: {:.2f} ms against {:.2f}: {:.3f}x; CPU on this "
+      "{}, static frame against {}: {:.2f} ms against {:.2f}: {:.3f}x (FLIP {:.4f}); CPU on this "
       "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",
-      r.scene, r.framework, r.raw, r.framework / r.raw, r.frameworkCpu, r.rawCpu,
-      r.frameworkCpu - r.rawCpu);
+      r.scene, kind == Other::Raw ? "raw GL" : "its floor", r.framework, r.other,
+      r.framework / r.other, r.flip, r.frameworkCpu, r.otherCpu, r.frameworkCpu - r.otherCpu);
 }
 
 void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
@@ -390,15 +429,23 @@ Result<void> bench(BenchOptions o) {
     if (!o.json) printSceneRow(*f), printPasses(*f);
     all.push_back(std::move(*f));
   }
-  std::vector<VsRaw> raw;
-  if (o.vsRaw)
+  std::vector<VsOther> compared[2];
+  for (Other kind : {Other::Raw, Other::Floor}) {
+    if (!(kind == Other::Raw ? o.vsRaw : o.vsFloor)) continue;
+    if (kind == Other::Floor && !o.json)
+      fmt::print("floor programs: {}\n", FloorProgram::describe());
     for (const auto& d : chosen) {
-      auto r = vsRaw(*d, o, *size, *shaderDir);
+      auto r = vsOther(kind, *d, o, *size, *shaderDir);
       if (!r) return r.error();
-      if (!*r) continue;
-      raw.push_back(**r);
-      if (!o.json) printVsRaw(raw.back());
+      if (!(*r)->skipped.empty()) {
+        if (kind == Other::Floor && !o.json)
+          fmt::print("{}: no floor program ({})\n", d->name, (*r)->skipped);
+        continue;
+      }
+      compared[int(kind)].push_back(**r);
+      if (!o.json) printVsOther(kind, compared[int(kind)].back());
     }
+  }
   std::optional<FurMethods> fur;
   if (std::any_of(chosen.begin(), chosen.end(), [](const auto& d) { return d->name == "fur"; })) {
     auto r = furMethods(o, *size, *shaderDir, std::min(o.frames, 10));
@@ -418,7 +465,8 @@ Result<void> bench(BenchOptions o) {
     if (!o.json) printFurSweep(sweep);
   }
   if (o.json)
-    fmt::print("{}", json(info, *size, o, contextMs, all, raw, fur ? &*fur : nullptr, sweep));
+    fmt::print("{}", json(info, *size, o, contextMs, all, compared[0], compared[1],
+                          fur ? &*fur : nullptr, sweep));
   else
     fmt::print(
         "context creation {:.1f} ms. submit: the render() call itself (a software driver "

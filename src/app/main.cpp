@@ -127,6 +127,10 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
       "--vs-raw", benchOptions.vsRaw,
       "also time raw GL (bench/raw_reference.cpp) on the scenes it covers "
       "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
+  benchCmd->add_flag(
+      "--vs-floor", benchOptions.vsFloor,
+      "also time the floor program (bench/floor.cpp: the cheapest plain GL program we could "
+      "write for the same picture) on the scenes it covers: what the pipeline costs as a ratio");
   benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
                      "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");
   benchCmd->add_flag("--passes", benchOptions.passes,

@@ -28,7 +28,9 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   std::string withDefines = source.text;
   size_t afterVersion = withDefines.find('\n') + 1;
   std::string lines;
-  for (const std::string& d : defines) lines += "#define " + d + " 1\n";
+  // "NAME" is defined as 1, "NAME VALUE" as VALUE.
+  for (const std::string& d : defines)
+    lines += "#define " + d + (d.find(' ') == std::string::npos ? " 1\n" : "\n");
   withDefines.insert(afterVersion, lines);
   std::string dialectSource = toDialect(
       withDefines, stage == GL_VERTEX_SHADER ? ShaderStage::Vertex : ShaderStage::Fragment,

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
 
+#include "base/color.h"
+
 namespace shadelab {
 
 namespace {
@@ -68,20 +70,8 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   Renderer r;
   r.desc_ = desc;
   r.desc_.msaa = resolveMsaa(desc.msaa);
-  auto hdr =
-      Framebuffer::create({.width = desc.width, .height = desc.height, .samples = r.desc_.msaa});
-  if (!hdr) return hdr.error();
-  r.hdr_ = std::move(*hdr);
-  if (r.desc_.msaa > 1) {
-    auto resolved =
-        Framebuffer::create({.width = desc.width, .height = desc.height, .depthStencil = false});
-    if (!resolved) return resolved.error();
-    r.resolved_ = std::move(*resolved);
-  }
-  auto output = Framebuffer::create(
-      {.width = desc.width, .height = desc.height, .colorFormat = GL_RGBA8, .depthStencil = false});
-  if (!output) return output.error();
-  r.output_ = std::move(*output);
+  if (kGlEs) r.desc_.linearTarget = true;  // see RendererDesc::linearTarget
+  if (auto ok = r.ensureTargets(r.desc_.linearTarget); !ok) return ok.error();
   const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
   auto programs = r.loadPrograms({post, sky});
   if (!programs) return programs.error();
@@ -110,6 +100,36 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   return r;
 }
 
+// The scene's target and the output: linear RGBA16F, a resolve of it and an RGBA8 output for
+// the post pass; or (direct) an sRGB8 target that is the output itself, or resolves into it.
+Result<void> Renderer::ensureTargets(bool linear) {
+  if (hdr_.id() && linear == linear_) return {};
+  linear_ = linear;
+  hdr_ = Framebuffer();
+  resolved_ = Framebuffer();
+  output_ = Framebuffer();
+  int w = desc_.width, h = desc_.height, msaa = desc_.msaa;
+  GLenum sceneFormat = linear ? GLenum(GL_RGBA16F) : GLenum(GL_SRGB8_ALPHA8);
+  auto hdr =
+      Framebuffer::create({.width = w, .height = h, .samples = msaa, .colorFormat = sceneFormat});
+  if (!hdr) return hdr.error();
+  hdr_ = std::move(*hdr);
+  if (msaa > 1 && linear) {
+    auto resolved = Framebuffer::create({.width = w, .height = h, .depthStencil = false});
+    if (!resolved) return resolved.error();
+    resolved_ = std::move(*resolved);
+  }
+  if (linear || msaa > 1) {
+    auto output = Framebuffer::create({.width = w,
+                                       .height = h,
+                                       .colorFormat = linear ? GLenum(GL_RGBA8) : sceneFormat,
+                                       .depthStencil = false});
+    if (!output) return output.error();
+    output_ = std::move(*output);
+  }
+  return {};
+}
+
 Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
   return Program::create(programDesc(desc_.shaderDir, files));
 }
@@ -133,8 +153,9 @@ Program& Renderer::programFor(const Material& material) {
 }
 
 static FrameFeatures frameFeatures(const Scene& scene) {
-  FrameFeatures f{.shadows = scene.shadows};
+  FrameFeatures f{.shadows = scene.shadows, .lightCount = 0};
   for (const Light& l : scene.lights) {
+    f.lightCount += l.enabled;
     f.lightTypes |= l.enabled && l.type != LightType::Point;
     f.softShadows |= l.enabled && l.radius > 0.0f;
   }
@@ -187,6 +208,10 @@ Result<void> Renderer::upload(const Scene& scene) {
                      mirrors);
   if (mirrors > 0 && scene.mirrorMethod == MirrorMethod::Texture)
     if (auto r = ensureReflectionTarget(); !r) return r.error();
+  // A stencil mirror blends the mirrored scene as the target holds it: a reflection brighter
+  // than 1 (a lamp, the sun in the sky) must stay so until it is dimmed by the mirror's F.
+  bool stencilMirrors = mirrors > 0 && scene.mirrorMethod == MirrorMethod::Stencil;
+  if (auto r = ensureTargets(desc_.linearTarget || stencilMirrors); !r) return r.error();
 
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
@@ -298,6 +323,11 @@ void Renderer::render(const Scene& scene) {
   features_ = ensurePrograms(scene);
   passShadows(scene, drawables);
   passDone("shadows");
+#ifndef __EMSCRIPTEN__  // ES has no switch: always linear_ there
+  // Every write to the sRGB target (the clear color too) is encoded, every blend and the
+  // resolve are done in linear light.
+  if (!linear_) glEnable(GL_FRAMEBUFFER_SRGB);
+#endif
   hdr_.bind();
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -329,8 +359,15 @@ void Renderer::render(const Scene& scene) {
   }
   glFrontFace(GL_CCW);
   glDisable(GL_DEPTH_TEST);
-  if (desc_.msaa > 1) hdr_.resolveTo(resolved_);
+  if (desc_.msaa > 1) hdr_.resolveTo(!linear_ ? output_ : resolved_);
   passDone("resolve");
+  if (!linear_) {
+#ifndef __EMSCRIPTEN__
+    // Off again: the window's blit copies the output's bytes as they are.
+    glDisable(GL_FRAMEBUFFER_SRGB);
+#endif
+    return;
+  }
   passPost();
   passDone("post");
 }
@@ -468,10 +505,17 @@ void Renderer::passPost() {
 }
 
 Image8 Renderer::readback() const {
-  return convertChannels(output_.readPixels(), 3);
+  return convertChannels(output().readPixels(), 3);
 }
 
 ImageF Renderer::readbackLinear() const {
+  if (!linear_) {
+    Image8 srgb = readback();
+    ImageF linear = ImageF::create(srgb.width, srgb.height, 3);
+    for (size_t i = 0; i < srgb.pixels.size(); ++i)
+      linear.pixels[i] = srgb8ToLinear(srgb.pixels[i]);
+    return linear;
+  }
   return (desc_.msaa > 1 ? resolved_ : hdr_).readPixelsLinear();
 }
 

@@ -33,6 +33,13 @@ struct RendererDesc {
   // the shader's discard the depth test comes too late to save their shading. Off: the plain
   // method, every shell triangle shaded.
   bool furCullBackShells = true;
+  // Keep the linear RGBA16F target and the post pass that clamps and sRGB-encodes it into the
+  // output: readbackLinear() then reads more than 8 bits. Off (the default): the scene is drawn
+  // straight into an sRGB8 target, encoded on every write by GL_FRAMEBUFFER_SRGB (blending and
+  // the MSAA resolve in linear light), with no full-screen pass — the same picture for about
+  // 6 ms less at 1280x720 on llvmpipe (docs/architecture.md). WebGL2 always takes the linear
+  // target: it cannot copy an sRGB target's bytes to the canvas unconverted.
+  bool linearTarget = false;
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
@@ -87,7 +94,8 @@ class Renderer {
   void render(const Scene& scene);
   // The last render, RGB8 sRGB, top row first.
   Image8 readback() const;
-  // The last render before the post pass: linear RGB, unclamped, top row first.
+  // The last render in linear RGB, top row first: before the post pass, unclamped, with
+  // `linearTarget`; else the output's 8-bit sRGB decoded.
   ImageF readbackLinear() const;
 
   const RenderStats& stats() const { return stats_; }
@@ -100,7 +108,8 @@ class Renderer {
   int width() const { return desc_.width; }
   int msaa() const { return desc_.msaa; }  // the samples per pixel drawn (0 resolved)
   int height() const { return desc_.height; }
-  const Framebuffer& output() const { return output_; }
+  // The picture, sRGB bytes (the window and readback() read it).
+  const Framebuffer& output() const { return !linear_ && desc_.msaa == 1 ? hdr_ : output_; }
 
  private:
   // A node to draw this frame, with its world transform (flattened from the scene graph).
@@ -162,10 +171,18 @@ class Renderer {
   // Binds the drawable's material block range and its textures.
   void bindMaterial(const Drawable& d);
 
+  // Makes the scene's target and the output for a linear or a direct frame (no-op when made).
+  Result<void> ensureTargets(bool linear);
+
   RendererDesc desc_;
-  Framebuffer hdr_;             // multisampled when msaa > 1
-  Framebuffer resolved_;        // single-sampled copy of hdr_; only made when msaa > 1
-  Framebuffer output_;          // RGBA8, sRGB-encoded by the post pass
+  // The frame is drawn into a linear RGBA16F target and encoded by the post pass: with
+  // RendererDesc::linearTarget, on WebGL2, or for a scene with stencil mirrors. Else direct: an
+  // sRGB8 target, no post pass.
+  bool linear_ = true;
+  Framebuffer hdr_;       // the scene's: multisampled when msaa > 1; RGBA16F, or sRGB8 when direct
+  Framebuffer resolved_;  // linear_ and msaa > 1: hdr_ resolved, for the post pass
+  Framebuffer output_;    // RGBA8 from the post pass; direct: hdr_'s resolve (none at 1 sample:
+                          // hdr_ is the output)
   Framebuffer reflectionMsaa_;  // MirrorMethod::Texture: the mirrored scene, made on first use
   Framebuffer reflection_;      // ... resolved into a texture the mirror samples
   ScreenQuad quad_;

@@ -81,10 +81,11 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   glDisable(GL_STENCIL_TEST);
   glClear(GL_DEPTH_BUFFER_BIT);
 
-  // 3. The mirrors' surfaces on top: out = surface (1 - F) + reflection F (alpha = 1 - F).
+  // 3. The mirrors' surfaces on top: out = surface (1 - F) + reflection F (alpha = 1 - F, the
+  // surface premultiplied by the shader).
   setView(scene, direct);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   for (int m : mirrors)
     draw(drawables[size_t(m)], direct, facesCamera(drawables[size_t(m)].plane, direct.eye) ? 0 : 2);
   glDisable(GL_BLEND);

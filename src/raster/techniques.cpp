@@ -2,6 +2,7 @@
 #include "raster/techniques.h"
 
 #include <array>
+#include <string>
 
 #include <glm/vec3.hpp>
 
@@ -35,6 +36,11 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features) {
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
+  if (material.technique != Technique::Custom)
+    files.defines.push_back(material.technique == Technique::BlinnPhong ? "SHADELAB_SPECULAR 1"
+                                                                        : "SHADELAB_SPECULAR 0");
+  if (features.lightCount >= 0)
+    files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
     files.defines.push_back("SHADELAB_EMISSION");
   return files;

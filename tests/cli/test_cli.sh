@@ -122,7 +122,7 @@ fi
 expect_success "bench" bench diffuse fur --frames 2 --size 64x36 --set fur.shells=4
 if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 &&
   grep -q '"renderer": "' "$tmp/b.json" && grep -q '"first_frame_ms"' "$tmp/b.json" &&
-  grep -q '"frame_ms": {"median"' "$tmp/b.json" && grep -q '"draw_calls": 6' "$tmp/b.json" &&
+  grep -q '"frame_ms": {"median"' "$tmp/b.json" && grep -q '"draw_calls": 5' "$tmp/b.json" &&
   grep -q '"samples_passed"' "$tmp/b.json" && grep -q '"peak_rss_mb"' "$tmp/b.json"; then
   ok
 else
@@ -155,8 +155,11 @@ b = json.load(open(sys.argv[1]))
 order = ["shadows", "clear", "mirrors", "opaque", "sky", "fur", "debug", "resolve", "post"]
 for s in b["scenes"]:
     p = s["passes_ms"]
-    assert list(p) == order, (s["name"], list(p))
-    assert all(v >= 0 for v in p.values()) and p["opaque"] > 0 and p["post"] > 0, p
+    # diffuse draws straight into the sRGB8 output: no post pass; a stencil mirror needs the
+    # linear target and the post pass
+    assert list(p) == (order if s["name"] == "mirror" else order[:-1]), (s["name"], list(p))
+    assert all(v >= 0 for v in p.values()) and p["opaque"] > 0, p
+    assert s["name"] != "mirror" or p["post"] > 0, p
     assert 0.5 * s["passes_frame_ms"] <= sum(p.values()) <= 1.05 * s["passes_frame_ms"], s
 mirror = [s for s in b["scenes"] if s["name"] == "mirror"][0]["passes_ms"]
 diffuse = [s for s in b["scenes"] if s["name"] == "diffuse"][0]["passes_ms"]
@@ -165,6 +168,20 @@ assert mirror["mirrors"] > 2 * diffuse["mirrors"], (mirror, diffuse)
   ok
 else
   bad "bench --passes --json: $(cat "$tmp/p.json")"
+fi
+# --vs-floor: the floor program times the scenes it draws, and says why it skips the others.
+if "$bin" bench phong fur --frames 2 --size 64x36 --vs-floor --json >"$tmp/f.json" 2>&1 &&
+  python3 -c '
+import json, sys
+b = json.load(open(sys.argv[1]))
+floor = b["vs_floor"]
+assert [r["scene"] for r in floor] == ["phong"], floor
+assert floor[0]["floor_ms"] > 0 and floor[0]["compared"] and floor[0]["flip"] <= 0.01
+' "$tmp/f.json" &&
+  "$bin" bench fur --frames 1 --size 64x36 --vs-floor 2>&1 | grep -q "fur: no floor program (a material uses the .fur. technique)"; then
+  ok
+else
+  bad "bench --vs-floor: $(cat "$tmp/f.json")"
 fi
 # A Param the raw reference does not follow (a spot light) makes another picture: not compared.
 if "$bin" bench phong --frames 1 --size 64x36 --msaa 1 --vs-raw --set light0.type=spot \

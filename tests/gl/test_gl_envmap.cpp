@@ -44,8 +44,12 @@ int clearFace(glm::vec3 d) {
 class EnvmapTest : public test::GlTest {
  protected:
   ImageF render(const Scene& scene) {
-    auto renderer = Renderer::create(
-        {.shaderDir = test::shaderDir(), .width = kSize, .height = kSize, .msaa = 1});
+    auto renderer =
+        Renderer::create({.shaderDir = test::shaderDir(),
+                          .width = kSize,
+                          .height = kSize,
+                          .msaa = 1,
+                          .linearTarget = true});  // readbackLinear: unclamped, more than 8 bits
     EXPECT_TRUE(renderer) << renderer.error().message;
     if (!renderer) return {};
     EXPECT_TRUE(renderer->upload(scene));

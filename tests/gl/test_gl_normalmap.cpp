@@ -48,7 +48,11 @@ Scene floorScene(const Image8* map, const Material& base = {}) {
 
 ImageF renderLinear(const Scene& scene, const std::string& shaderDir = test::shaderDir()) {
   auto renderer =
-      Renderer::create({.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = 1});
+      Renderer::create({.shaderDir = shaderDir,
+                        .width = kWidth,
+                        .height = kHeight,
+                        .msaa = 1,
+                        .linearTarget = true});  // readbackLinear: unclamped, more than 8 bits
   EXPECT_TRUE(renderer) << renderer.error().message;
   if (!renderer) return {};
   EXPECT_TRUE(renderer->upload(scene));

@@ -62,8 +62,12 @@ Expected expectedAt(const Camera& camera, int px, int py, float shininess, bool 
 class PhongTest : public test::GlTest {
  protected:
   ImageF render(float shininess, bool blinn) {
-    auto renderer = Renderer::create(
-        {.shaderDir = test::shaderDir(), .width = kSize, .height = kSize, .msaa = 1});
+    auto renderer =
+        Renderer::create({.shaderDir = test::shaderDir(),
+                          .width = kSize,
+                          .height = kSize,
+                          .msaa = 1,
+                          .linearTarget = true});  // readbackLinear: unclamped, more than 8 bits
     EXPECT_TRUE(renderer) << renderer.error().message;
     if (!renderer) return {};
     Scene scene = sphereScene(shininess, blinn);

@@ -1,0 +1,507 @@
+// The floor programs (bench/floor.h): what the cheapest hand-written GL 3.3 program does to draw
+// the scene's picture. Choices, each measured on llvmpipe (docs/architecture.md, "The floor"):
+// - one sRGB8 target that GL encodes on write (GL_FRAMEBUFFER_SRGB): no float target, no
+//   full-screen pass; with MSAA a multisampled one resolved by a blit;
+// - a shader per material, generated with the material's constants and the number of lights
+//   written in as literals (no uniform blocks, no branches on features, the light loop's length
+//   known to the compiler), plain uniforms for what moves (matrices, lights, eye);
+// - 24-bit depth without stencil; the sky a single triangle at the far plane after the opaques;
+// - the scene's own textures as it asks for them (sRGB, mipmaps, anisotropy): without
+//   anisotropy the wood floor alone is FLIP 0.011 from the picture.
+#include "bench/floor.h"
+
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include "scene/material.h"
+
+namespace shadelab {
+
+namespace {
+
+const Material kNoMaterial{};
+
+std::string vec3Literal(glm::vec3 v) {
+  return fmt::format("vec3({:.9g}, {:.9g}, {:.9g})", v.x, v.y, v.z);
+}
+
+const char* const kVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 texcoord;
+layout(location = 3) in vec4 tangent;
+uniform mat4 clip, world;
+uniform mat3 normalWorld;
+out vec3 P, N;
+out vec2 uv;
+out vec4 T;
+void main() {
+  P = (world * vec4(position, 1.0)).xyz;
+  N = normalWorld * normal;
+  uv = texcoord;
+  mat3 m = mat3(world);
+  T = vec4(m * tangent.xyz, determinant(m) < 0.0 ? -tangent.w : tangent.w);
+  gl_Position = clip * vec4(position, 1.0);
+}
+)";
+
+const char* const kSkyVertex = R"(#version 330 core
+out vec2 ndc;
+void main() {
+  ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  gl_Position = vec4(ndc, 1.0, 1.0);
+}
+)";
+
+const char* const kSkyFragment = R"(#version 330 core
+in vec2 ndc;
+uniform mat4 skyFromClip;
+uniform samplerCube sky;
+uniform float skyIntensity;
+out vec4 color;
+void main() {
+  vec4 far = skyFromClip * vec4(ndc, 1.0, 1.0);
+  color = vec4(texture(sky, normalize(far.xyz / far.w)).rgb * skyIntensity, 1.0);
+}
+)";
+
+// The fragment shader for one material: the same equations as the framework's (docs/shading.md),
+// its constants written in.
+std::string fragmentSource(const Material& m, int lights, int mapChannels, float skySize) {
+  Technique t = m.technique;
+  bool phongFamily = t != Technique::Diffuse;
+  std::string s = "#version 330 core\n";
+  s += fmt::format("#define LIGHTS {}\n", std::max(lights, 1));
+  s += R"(in vec3 P, N;
+in vec2 uv;
+in vec4 T;
+uniform sampler2D albedoMap, normalMap;
+uniform samplerCube sky;
+uniform float skyIntensity;
+uniform vec3 eye, ambient;
+uniform vec3 lightPos[LIGHTS], lightColor[LIGHTS], lightSpecular[LIGHTS];
+out vec4 color;
+void main() {
+  vec3 n = normalize(N);
+)";
+  if (t == Technique::NormalMap && m.normalMap >= 0) {
+    s += "  vec3 t = T.xyz - n * dot(n, T.xyz);\n  float lt = length(t);\n";
+    s += "  if (lt > 1e-6) {\n    t /= lt;\n    vec3 b = (T.w < 0.0 ? -1.0 : 1.0) * cross(n, t);\n";
+    s += "    vec3 bytes = texture(normalMap, uv).rgb * 255.0;\n";
+    s += m.normalDecode == NormalDecode::Slide47 ? "    vec3 d = bytes / 128.0 - 1.0;\n"
+                                                 : "    vec3 d = bytes / 127.5 - 1.0;\n";
+    if (mapChannels == 2) s += "    d.z = sqrt(max(0.0, 1.0 - dot(d.xy, d.xy)));\n";
+    if (m.normalGreenDown) s += "    d.y = -d.y;\n";
+    s += fmt::format("    d.xy *= {:.9g};\n    d = normalize(d);\n", m.normalStrength);
+    s += "    n = normalize(d.x * t + d.y * b + d.z * n);\n  }\n";
+  }
+  s += "  if (!gl_FrontFacing) n = -n;\n";
+  s += fmt::format("  vec3 albedo = texture(albedoMap, uv).rgb * {};\n", vec3Literal(m.color));
+  if (!phongFamily) {  // slide 27: the first light, 1/d^2, no ambient, no highlight
+    s += "  vec3 L = lightPos[0] - P;\n  float d2 = dot(L, L);\n  L *= inversesqrt(d2);\n";
+    s += "  color = vec4(albedo * max(0.0, dot(L, n)) / d2 * lightColor[0], 1.0);\n}\n";
+    return s;
+  }
+  s += "  vec3 V = normalize(eye - P);\n  vec3 c = ambient * albedo;\n";
+  if (lights > 0) {
+    s += "  for (int i = 0; i < LIGHTS; ++i) {\n";
+    s += "    vec3 L = lightPos[i] - P;\n    float d = length(L);\n    L /= d;\n";
+    s += "    float nl = dot(n, L);\n    if (nl <= 0.0) continue;\n";
+    std::string shininess = fmt::format("{:.9g}", m.shininess);
+    s += t == Technique::BlinnPhong
+             ? "    float spec = pow(max(0.0, dot(n, normalize(L + V))), " + shininess + ");\n"
+             : "    float spec = pow(max(0.0, dot(L, reflect(-V, n))), " + shininess + ");\n";
+    s += fmt::format(
+        "    c += (albedo * nl * lightColor[i] + {} * spec * lightSpecular[i]) / (d * d);\n  }}\n",
+        vec3Literal(m.specular));
+  }
+  if (t == Technique::EnvironmentMap) {
+    std::string F = m.fresnel ? fmt::format(
+                                    "{0:.9g} + (1.0 - {0:.9g}) * pow(1.0 - clamp(dot(n, V), 0.0, "
+                                    "1.0), 5.0)",
+                                    m.reflectivity)
+                              : fmt::format("{:.9g}", m.reflectivity);
+    if (m.transmission > 0.0f)
+      s += fmt::format(
+          "  c = mix(c, texture(sky, refract(-V, n, {:.9g})).rgb * skyIntensity, {:.9g});\n",
+          1.0f / m.ior, m.transmission);
+    std::string lookup = "texture(sky, reflect(-V, n))";
+    if (m.glossiness > 0.0f) {
+      float width = 1.18f / std::sqrt(m.glossiness);
+      float lod = std::max(0.0f, std::log2(width * skySize * 2.0f / 3.14159265f));
+      lookup = fmt::format("textureLod(sky, reflect(-V, n), {:.9g})", lod);
+    }
+    s += fmt::format("  c = mix(c, {}.rgb * skyIntensity, {});\n", lookup, F);
+  }
+  s += "  color = vec4(c, 1.0);\n}\n";
+  return s;
+}
+
+GLuint compile(const std::string& vertex, const std::string& fragment, std::string& log) {
+  GLuint p = glCreateProgram();
+  for (auto [type, text] :
+       {std::pair{GL_VERTEX_SHADER, &vertex}, {GL_FRAGMENT_SHADER, &fragment}}) {
+    const char* c = text->c_str();
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &c, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char buffer[2048] = {};
+      glGetShaderInfoLog(s, sizeof buffer, nullptr, buffer);
+      log += buffer;
+    }
+    glAttachShader(p, s);
+    glDeleteShader(s);
+  }
+  glLinkProgram(p);
+  GLint linked = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &linked);
+  if (!linked) log += "link failed";
+  return p;
+}
+
+GLuint uploadTexture(const Texture& t) {
+  GLuint id;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  Image8 level = t.srgb && t.image.channels < 3
+                     ? convertChannels(t.image, t.image.channels == 2 ? 4 : 3)
+                     : t.image;
+  const GLenum layout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+  const GLenum srgb[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
+  int c = level.channels - 1, levels = 0;
+  for (;; ++levels) {  // mipmaps in linear light (glGenerateMipmap would average sRGB bytes)
+    glTexImage2D(GL_TEXTURE_2D, levels, GLint(t.srgb ? srgb[c] : linear[c]), level.width,
+                 level.height, 0, layout[c], GL_UNSIGNED_BYTE, level.pixels.data());
+    if (level.width == 1 && level.height == 1) break;
+    level = halve(level, t.srgb);
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  if (t.anisotropy > 1.0f)
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, t.anisotropy);
+  return id;
+}
+
+GLuint uploadSky(const Environment& env) {
+  GLuint id;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  int levels = 0;
+  for (int f = 0; f < 6; ++f) {
+    ImageF level = env.faces[size_t(f)];
+    for (int i = 0;; ++i) {
+      for (float& v : level.pixels) v = std::clamp(v, 0.0f, 65504.0f);
+      glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), i, GL_RGB16F, level.width,
+                   level.height, 0, GL_RGB, GL_FLOAT, level.pixels.data());
+      levels = i;
+      if (level.width == 1) break;
+      level = halve(level);
+    }
+  }
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, levels);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+  return id;
+}
+
+}  // namespace
+
+std::string floorUnsupported(const Scene& scene) {
+  if (scene.shadows) return "it has shadows";
+  if (scene.debugView != DebugView::Shaded) return "it shows a debug view";
+  for (const Light& l : scene.lights)
+    if (l.enabled && l.type != LightType::Point) return "a light is not a point light";
+  std::string why;
+  traverse(scene.root, [&](const Node& n, const glm::mat4&) {
+    if (n.mesh < 0 || !why.empty()) return;
+    const Material& m = n.material >= 0 ? scene.materials[size_t(n.material)] : kNoMaterial;
+    Technique t = m.technique;
+    if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
+        t != Technique::NormalMap && t != Technique::EnvironmentMap)
+      why = fmt::format("a material uses the '{}' technique", techniqueName(t));
+    else if (m.emissive != glm::vec3(0.0f) || m.emissiveMap >= 0)
+      why = "a material emits light";
+    else if (!scene.meshes[size_t(n.mesh)].colors.empty())
+      why = "a mesh has vertex colors";
+    else if (t == Technique::EnvironmentMap && scene.environment.empty())
+      why = "an environment-mapped material has no sky";
+  });
+  return why;
+}
+
+struct FloorProgram::State {
+  struct Program {
+    GLuint id = 0;
+    GLint clip, world, normalWorld, eye, ambient, lightPos, lightColor, lightSpecular;
+  };
+  struct Draw {
+    GLuint vao = 0, buffers[5] = {};
+    GLsizei count = 0;
+    const Node* node;
+    const Material* material;
+    size_t program;
+  };
+  const Scene* scene = nullptr;
+  glm::ivec2 size;
+  int msaa = 1;
+  std::vector<Program> programs;
+  std::map<const Material*, size_t> programOf;
+  std::vector<Draw> draws;
+  std::vector<GLuint> textures;
+  GLuint white = 0, sky = 0, skyProgram = 0, emptyVao = 0;
+  GLint skyFromClip = -1;
+  GLuint fbo[2] = {}, rb[2] = {}, resolved = 0;
+  int lights = 0;
+
+  Result<void> setUp();
+  void frame();
+  ~State();
+};
+
+Result<void> FloorProgram::State::setUp() {
+  for (const Light& l : scene->lights) lights += l.enabled;
+  for (const Texture& t : scene->textures) textures.push_back(uploadTexture(t));
+  // Without anisotropy: on a 1x1 texture (untextured materials) llvmpipe's anisotropic path
+  // took the diffuse floor from 20 to 85 ms at 1280x720.
+  Texture whiteTexture{.image = Image8::create(1, 1, 3, 255), .anisotropy = 1.0f};
+  white = uploadTexture(whiteTexture);
+  float skySize = 1.0f;
+  if (!scene->environment.empty()) {
+    sky = uploadSky(scene->environment);
+    skySize = float(scene->environment.faces[0].width);
+    std::string log;
+    skyProgram = compile(kSkyVertex, kSkyFragment, log);
+    if (!log.empty()) return makeError("floor: the sky's shaders: {}", log);
+    skyFromClip = glGetUniformLocation(skyProgram, "skyFromClip");
+    glUseProgram(skyProgram);
+    glUniform1i(glGetUniformLocation(skyProgram, "sky"), 1);
+    glUniform1f(glGetUniformLocation(skyProgram, "skyIntensity"), scene->environment.intensity);
+    glGenVertexArrays(1, &emptyVao);
+  }
+  std::string failure;
+  traverse(scene->root, [&](const Node& n, const glm::mat4&) {
+    if (n.mesh < 0) return;
+    const Material* m = n.material >= 0 ? &scene->materials[size_t(n.material)] : &kNoMaterial;
+    if (!programOf.contains(m)) {
+      int channels = m->normalMap >= 0 ? scene->textures[size_t(m->normalMap)].image.channels : 3;
+      std::string log;
+      Program p{.id = compile(kVertex, fragmentSource(*m, lights, channels, skySize), log)};
+      if (!log.empty()) failure = log;
+      for (auto [location, name] : {std::pair{&p.clip, "clip"},
+                                    {&p.world, "world"},
+                                    {&p.normalWorld, "normalWorld"},
+                                    {&p.eye, "eye"},
+                                    {&p.ambient, "ambient"},
+                                    {&p.lightPos, "lightPos"},
+                                    {&p.lightColor, "lightColor"},
+                                    {&p.lightSpecular, "lightSpecular"}})
+        *location = glGetUniformLocation(p.id, name);
+      glUseProgram(p.id);
+      glUniform1i(glGetUniformLocation(p.id, "albedoMap"), 0);
+      glUniform1i(glGetUniformLocation(p.id, "normalMap"), 2);
+      glUniform1i(glGetUniformLocation(p.id, "sky"), 1);
+      glUniform1f(glGetUniformLocation(p.id, "skyIntensity"), scene->environment.intensity);
+      programOf[m] = programs.size();
+      programs.push_back(p);
+    }
+    const Mesh& mesh = scene->meshes[size_t(n.mesh)];
+    Draw d{.node = &n, .material = m, .program = programOf[m]};
+    glGenVertexArrays(1, &d.vao);
+    glBindVertexArray(d.vao);
+    glGenBuffers(5, d.buffers);
+    auto attribute = [&](int i, const void* data, size_t bytes, int components) {
+      glBindBuffer(GL_ARRAY_BUFFER, d.buffers[i]);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+      glEnableVertexAttribArray(GLuint(i));
+      glVertexAttribPointer(GLuint(i), components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    attribute(0, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3), 3);
+    attribute(1, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3), 3);
+    attribute(2, mesh.uvs.data(), mesh.uvs.size() * sizeof(glm::vec2), 2);
+    if (m->technique == Technique::NormalMap && !mesh.tangents.empty())
+      attribute(3, mesh.tangents.data(), mesh.tangents.size() * sizeof(glm::vec4), 4);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.buffers[4]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4), mesh.indices.data(),
+                 GL_STATIC_DRAW);
+    d.count = GLsizei(mesh.indices.size());
+    glBindVertexArray(0);
+    draws.push_back(d);
+  });
+  if (!failure.empty()) return makeError("floor: a generated shader fails: {}", failure);
+
+  // The target: sRGB8 color (multisampled, and then a single-sampled one to resolve into) and
+  // 24-bit depth.
+  glGenFramebuffers(2, fbo);
+  glGenRenderbuffers(2, rb);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  auto storage = [&](GLenum format) {
+    if (msaa > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, format, size.x, size.y);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, format, size.x, size.y);
+  };
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  storage(GL_SRGB8_ALPHA8);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  storage(GL_DEPTH_COMPONENT24);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    return makeError("floor: the {}x{} target ({} samples) is incomplete", size.x, size.y, msaa);
+  if (msaa > 1) {
+    glGenTextures(1, &resolved);
+    glBindTexture(GL_TEXTURE_2D, resolved);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return {};
+}
+
+void FloorProgram::State::frame() {
+  const Camera& camera = scene->camera;
+  glm::mat4 projection = camera.projection(float(size.x) / float(size.y));
+  glm::mat4 viewProj = projection * camera.view();
+  std::vector<glm::vec3> pos, color, specular;
+  for (const Light& l : exposedLights(scene->lights, scene->exposure)) {
+    pos.push_back(l.position);
+    color.push_back(l.color);
+    specular.push_back(l.specular);
+  }
+  if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glViewport(0, 0, size.x, size.y);
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  glDisable(GL_CULL_FACE);  // the teapot is open: both sides are drawn and lit
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glClearColor(scene->background.x, scene->background.y, scene->background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (sky) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, sky);
+  }
+  size_t bound = programs.size();
+  traverse(scene->root, [&](const Node& n, const glm::mat4& world) {
+    if (n.mesh < 0) return;
+    const Draw* d = nullptr;
+    for (const Draw& candidate : draws)
+      if (candidate.node == &n) d = &candidate;
+    const Program& p = programs[d->program];
+    if (bound != d->program) {
+      bound = d->program;
+      glUseProgram(p.id);
+      glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
+      glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
+      glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
+      glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
+      glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+    }
+    glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+    glm::mat4 clip = viewProj * world;
+    glm::mat3 normalWorld = glm::transpose(glm::inverse(glm::mat3(world)));
+    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(clip));
+    glUniformMatrix4fv(p.world, 1, GL_FALSE, glm::value_ptr(world));
+    glUniformMatrix3fv(p.normalWorld, 1, GL_FALSE, glm::value_ptr(normalWorld));
+    const Material& m = *d->material;
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, m.normalMap >= 0 ? textures[size_t(m.normalMap)] : white);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glBindVertexArray(d->vao);
+    glDrawElements(GL_TRIANGLES, d->count, GL_UNSIGNED_INT, nullptr);
+  });
+  glFrontFace(GL_CCW);
+  if (sky) {  // where nothing was drawn
+    glm::mat4 rotation = glm::mat4(glm::mat3(camera.view()));
+    glm::mat4 skyFromClipMatrix = glm::inverse(projection * rotation);
+    glUseProgram(skyProgram);
+    glUniformMatrix4fv(skyFromClip, 1, GL_FALSE, glm::value_ptr(skyFromClipMatrix));
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(emptyVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  }
+  if (msaa > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+FloorProgram::State::~State() {
+  glBindVertexArray(0);
+  for (Draw& d : draws) {
+    glDeleteVertexArrays(1, &d.vao);
+    glDeleteBuffers(5, d.buffers);
+  }
+  for (const Program& p : programs) glDeleteProgram(p.id);
+  glDeleteTextures(GLsizei(textures.size()), textures.data());
+  glDeleteTextures(1, &white);
+  if (sky) glDeleteTextures(1, &sky);
+  if (skyProgram) glDeleteProgram(skyProgram);
+  if (emptyVao) glDeleteVertexArrays(1, &emptyVao);
+  glDeleteFramebuffers(2, fbo);
+  glDeleteRenderbuffers(2, rb);
+  if (resolved) glDeleteTextures(1, &resolved);
+}
+
+Result<std::unique_ptr<FloorProgram>> FloorProgram::create(const Scene& scene, glm::ivec2 size,
+                                                           int msaa) {
+  if (std::string why = floorUnsupported(scene); !why.empty())
+    return makeError("the floor program cannot draw this scene: {}", why);
+  std::unique_ptr<FloorProgram> f(new FloorProgram);
+  f->state_ = std::make_unique<State>();
+  f->state_->scene = &scene;
+  f->state_->size = size;
+  f->state_->msaa = std::max(1, msaa);
+  if (auto ok = f->state_->setUp(); !ok) return ok.error();
+  return f;
+}
+
+FloorProgram::~FloorProgram() = default;
+
+void FloorProgram::frame() {
+  state_->frame();
+}
+
+Image8 FloorProgram::readback() const {
+  glm::ivec2 size = state_->size;
+  Image8 rgba = Image8::create(size.x, size.y, 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->fbo[state_->msaa > 1 ? 1 : 0]);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  flipVertical(rgba);
+  return convertChannels(rgba, 3);
+}
+
+std::string FloorProgram::describe() {
+  return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit), 24-bit depth, a shader "
+         "per material with its constants and light count as literals, sky last";
+}
+
+}  // namespace shadelab

@@ -1,0 +1,80 @@
+// The floor programs of `shadelab bench --vs-floor` (bench/floor.cpp) and the two ways the
+// renderer writes its output (an sRGB8 target encoded on write, or the linear target and the
+// post pass): each must draw the framework's picture, or its timing says nothing.
+#include "bench/floor.h"
+#include "compare/metrics.h"
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+
+namespace shadelab {
+namespace {
+
+class FloorScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
+
+// Catches the floor's own shaders drawing another picture than the framework's (a term left
+// out, another falloff, a light missing, the sRGB encoding forgotten): FLIP <= 0.01, the bound
+// under which --vs-floor compares the two, with and without MSAA. The floor's equations are
+// written again in bench/floor.cpp, so this also holds the framework's shaders to a second
+// writing of them.
+TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
+  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  ASSERT_TRUE(scene);
+  for (int msaa : {1, 4}) {
+    if (msaa > resolveMsaa(0)) continue;  // softpipe has no MSAA
+    auto framework = test::renderScene(
+        *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = msaa});
+    auto floor = FloorProgram::create(*scene, {320, 180}, msaa);
+    ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
+    (*floor)->frame();
+    auto flip = computeFlip(*framework, (*floor)->readback());
+    ASSERT_TRUE(flip);
+    EXPECT_LE(flip->mean, 0.01f) << GetParam() << " at " << msaa << " samples";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
+                         testing::Values("diffuse", "scenegraph", "phong", "envmap", "normalmap"));
+
+// Catches the floor timing a scene it cannot draw (its ratio would compare other work).
+TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {
+  for (const char* name : {"mirror", "fur"}) {
+    auto scene = test::demoScene(name, {}, 0.5f);
+    ASSERT_TRUE(scene);
+    EXPECT_NE(floorUnsupported(*scene), "") << name;
+  }
+  auto shadows = test::demoScene("diffuse", {"shadows=true"}, 0.5f);
+  ASSERT_TRUE(shadows);
+  EXPECT_EQ(floorUnsupported(*shadows), "it has shadows");
+  auto spot = test::demoScene("diffuse", {"light0.type=spot"}, 0.5f);
+  ASSERT_TRUE(spot);
+  EXPECT_EQ(floorUnsupported(*spot), "a light is not a point light");
+}
+
+class OutputPaths : public test::GlTest, public testing::WithParamInterface<const char*> {};
+
+// Catches the direct output (the default: the scene drawn into an sRGB8 target that GL encodes
+// on every write) differing from the linear target and post pass it replaced: the encoding not
+// switched on (every pixel darker), blending or the MSAA resolve done on encoded values, a
+// highlight clamped before a mirror dims it. Every scene, 1 and 4 samples.
+TEST_P(OutputPaths, DirectSrgbDrawsTheLinearTargetsPicture) {
+  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  ASSERT_TRUE(scene);
+  for (int msaa : {1, 4}) {
+    if (msaa > resolveMsaa(0)) continue;
+    RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = msaa};
+    auto direct = test::renderScene(*scene, desc);
+    desc.linearTarget = true;
+    auto linear = test::renderScene(*scene, desc);
+    ASSERT_TRUE(direct && linear);
+    auto flip = computeFlip(*linear, *direct);
+    ASSERT_TRUE(flip);
+    EXPECT_LE(flip->mean, 0.01f) << GetParam() << " at " << msaa << " samples";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScene, OutputPaths,
+                         testing::Values("diffuse", "scenegraph", "phong", "envmap", "mirror",
+                                         "normalmap", "fur"));
+
+}  // namespace
+}  // namespace shadelab
