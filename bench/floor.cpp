@@ -12,6 +12,8 @@
 
 #include <cstring>
 #include <map>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -19,6 +21,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "base/color.h"
 #include "scene/material.h"
 
 namespace shadelab {
@@ -220,6 +223,56 @@ GLuint uploadSky(const Environment& env) {
   return id;
 }
 
+// Scene W's material (examples/scene-w.frag): its floor is written from ../shared/perf/scene-w.md.
+bool isSceneW(const Material& m) {
+  const std::string& f = m.fragmentShader;
+  return m.technique == Technique::Custom && f.size() >= 12 && f.ends_with("scene-w.frag");
+}
+
+float uniformValue(const Material& m, const std::string& name, float fallback) {
+  auto it = m.uniforms.find(name);
+  if (it == m.uniforms.end()) return fallback;
+  return std::visit(
+      [](auto v) -> float {
+        if constexpr (std::is_same_v<decltype(v), glm::vec3>)
+          return v.x;
+        else
+          return float(v);
+      },
+      it->second);
+}
+
+// Scene W as its page has it: the shading in one light, gamma 2.2 written by the shader into an
+// RGBA8 target (no sRGB encoding on write).
+std::string sceneWFragment(const Material& m) {
+  return fmt::format(R"(#version 330 core
+in vec3 P, N;
+in vec2 uv;
+in vec4 T;
+uniform sampler2D albedoMap;
+uniform vec3 eye, lightPos[1], lightColor[1];
+out vec4 color;
+void main() {{
+  vec3 n = normalize(N);
+  if (!gl_FrontFacing) n = -n;
+  vec3 L = lightPos[0] - P;
+  float d2 = dot(L, L);
+  L *= inversesqrt(d2);
+  vec3 V = normalize(eye - P);
+  vec3 H = normalize(L + V);
+  vec3 E = lightColor[0] / max(d2, 0.01) * max(dot(n, L), 0.0);
+  vec3 albedo = texture(albedoMap, uv * {:.9g}).rgb;
+  float F = {:.9g} + {:.9g} * pow(1.0 - max(dot(V, H), 0.0), 5.0);
+  vec3 c = E * (albedo + F * {:.9g} * pow(max(dot(n, H), 0.0), {:.9g})) * 0.318309886;
+  color = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+}}
+)",
+                     uniformValue(m, "uvScale", 1.0f), uniformValue(m, "F0", 0.0f),
+                     1.0f - uniformValue(m, "F0", 0.0f),
+                     uniformValue(m, "exponent", 1.0f) / 8.0f + 0.25f,
+                     uniformValue(m, "exponent", 1.0f));
+}
+
 }  // namespace
 
 std::string floorUnsupported(const Scene& scene) {
@@ -228,10 +281,16 @@ std::string floorUnsupported(const Scene& scene) {
   for (const Light& l : scene.lights)
     if (l.enabled && l.type != LightType::Point) return "a light is not a point light";
   std::string why;
+  bool sceneW = false, plain = false;
   traverse(scene.root, [&](const Node& n, const glm::mat4&) {
     if (n.mesh < 0 || !why.empty()) return;
     const Material& m = n.material >= 0 ? scene.materials[size_t(n.material)] : kNoMaterial;
     Technique t = m.technique;
+    if (isSceneW(m)) {
+      sceneW = true;
+      return;
+    }
+    plain = true;
     if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
         t != Technique::NormalMap && t != Technique::EnvironmentMap)
       why = fmt::format("a material uses the '{}' technique", techniqueName(t));
@@ -242,6 +301,7 @@ std::string floorUnsupported(const Scene& scene) {
     else if (t == Technique::EnvironmentMap && scene.environment.empty())
       why = "an environment-mapped material has no sky";
   });
+  if (why.empty() && sceneW && plain) return "Scene W's shader beside other materials";
   return why;
 }
 
@@ -268,6 +328,7 @@ struct FloorProgram::State {
   GLint skyFromClip = -1;
   GLuint fbo[2] = {}, rb[2] = {}, resolved = 0;
   int lights = 0;
+  bool sceneW = false;  // Scene W: RGBA8, gamma in the shader, back faces culled
 
   Result<void> setUp();
   void frame();
@@ -301,7 +362,10 @@ Result<void> FloorProgram::State::setUp() {
     if (!programOf.contains(m)) {
       int channels = m->normalMap >= 0 ? scene->textures[size_t(m->normalMap)].image.channels : 3;
       std::string log;
-      Program p{.id = compile(kVertex, fragmentSource(*m, lights, channels, skySize), log)};
+      sceneW = isSceneW(*m);
+      std::string fragment =
+          sceneW ? sceneWFragment(*m) : fragmentSource(*m, lights, channels, skySize);
+      Program p{.id = compile(kVertex, fragment, log)};
       if (!log.empty()) failure = log;
       for (auto [location, name] : {std::pair{&p.clip, "clip"},
                                     {&p.world, "world"},
@@ -357,7 +421,8 @@ Result<void> FloorProgram::State::setUp() {
       glRenderbufferStorage(GL_RENDERBUFFER, format, size.x, size.y);
   };
   glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  storage(GL_SRGB8_ALPHA8);
+  GLenum colorFormat = sceneW ? GLenum(GL_RGBA8) : GLenum(GL_SRGB8_ALPHA8);
+  storage(colorFormat);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
   storage(GL_DEPTH_COMPONENT24);
@@ -367,7 +432,7 @@ Result<void> FloorProgram::State::setUp() {
   if (msaa > 1) {
     glGenTextures(1, &resolved);
     glBindTexture(GL_TEXTURE_2D, resolved);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(colorFormat), size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  nullptr);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
@@ -389,11 +454,17 @@ void FloorProgram::State::frame() {
   if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
   glViewport(0, 0, size.x, size.y);
-  glEnable(GL_FRAMEBUFFER_SRGB);
-  glDisable(GL_CULL_FACE);  // the teapot is open: both sides are drawn and lit
+  if (sceneW) {  // its page: a closed teapot, back faces culled, gamma in the shader
+    glEnable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_CULL_FACE);  // the teapot is open: both sides are drawn and lit
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glClearColor(scene->background.x, scene->background.y, scene->background.z, 1.0f);
+  glm::vec3 clear = scene->background;  // linear; Scene W's RGBA8 target takes it encoded
+  if (sceneW) clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
+  glClearColor(clear.x, clear.y, clear.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (sky) {
     glActiveTexture(GL_TEXTURE1);
@@ -430,7 +501,7 @@ void FloorProgram::State::frame() {
     glDrawElements(GL_TRIANGLES, d->count, GL_UNSIGNED_INT, nullptr);
   });
   glFrontFace(GL_CCW);
-  if (sky) {  // where nothing was drawn
+  if (sky) {  // where nothing was drawn (Scene W has no sky)
     glm::mat4 rotation = glm::mat4(glm::mat3(camera.view()));
     glm::mat4 skyFromClipMatrix = glm::inverse(projection * rotation);
     glUseProgram(skyProgram);
@@ -448,6 +519,7 @@ void FloorProgram::State::frame() {
     glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glDisable(GL_FRAMEBUFFER_SRGB);
+  glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -23,7 +23,11 @@ vec3 sky(vec3 direction) {
 // A glossy reflection, approximated: the sky's mipmap level whose texels are as wide as the
 // lobe (cos^n falls to half at about 1.18 / sqrt(n) radians). The tracer samples the lobe.
 vec3 glossySky(vec3 direction) {
+#ifdef SHADELAB_GLOSSY  // the material's choices compiled in by the renderer (techniques.cpp)
+  if (SHADELAB_GLOSSY == 0) return sky(direction);
+#else
   if (glossiness <= 0.0) return sky(direction);
+#endif
   float width = 1.18 / sqrt(glossiness);
   float lod = max(0.0, log2(width * environmentSize * 2.0 / 3.14159265));
   return textureLod(environment, direction, lod).rgb * environmentIntensity;
@@ -34,6 +38,11 @@ void main() {
   vec3 V = normalize(cameraPos - worldPos.xyz);  // toward the eye
   vec3 R = reflect(-V, N);
   vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor * vertexColor.rgb);
-  if (transmission > 0.0) surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
+#ifdef SHADELAB_TRANSMISSION
+  if (SHADELAB_TRANSMISSION != 0)
+#else
+  if (transmission > 0.0)
+#endif
+    surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
   outputColor = vec4(mix(surface, glossySky(R), reflectance(N, V)) + emission(uv), 1.0);
 }

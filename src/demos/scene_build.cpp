@@ -220,6 +220,27 @@ struct Builder {
       if (!m) return m.error();
       scene.mirrorMethod = *m == "stencil" ? MirrorMethod::Stencil : MirrorMethod::Texture;
     }
+    if (root.has("output")) {
+      JsonValue o = root.at("output");
+      auto choice = o.choice({"linear", "display"});
+      if (!choice) return choice.error();
+      scene.output = *choice == "display" ? Output::Display : Output::Linear;
+      // The sky and the built-in techniques write linear light: shown unencoded, too dark.
+      if (scene.output == Output::Display) {
+        if (root.has("environment")) return o.fail("a scene with a sky writes linear light");
+        std::string builtIn;
+        traverse(scene.root, [&](const Node& n, const glm::mat4&) {
+          if (n.mesh < 0 || !builtIn.empty()) return;
+          if (n.material < 0 || scene.materials[size_t(n.material)].technique != Technique::Custom)
+            builtIn = n.name;
+        });
+        if (!builtIn.empty())
+          return o.fail(
+              "node '{}' draws with a built-in technique, which writes linear light: "
+              "\"display\" is for scenes whose every shader encodes its own output",
+              builtIn);
+      }
+    }
     if (!root.has("environment")) return {};
     JsonValue e = root.at("environment");
     if (e.has("file")) {

@@ -126,6 +126,7 @@ Result<OrderedJson> Exporter::material(const Material& m) {
   num("shininess", m.shininess, d.shininess);
   num("reflectivity", m.reflectivity, d.reflectivity);
   if (m.fresnel != d.fresnel) out["fresnel"] = m.fresnel;
+  if (m.cullBackFaces != d.cullBackFaces) out["cull_back_faces"] = m.cullBackFaces;
   num("glossiness", m.glossiness, d.glossiness);
   num("transmission", m.transmission, d.transmission);
   num("ior", m.ior, d.ior);
@@ -323,6 +324,7 @@ Result<void> settings(const Scene& scene, const Exporter& e, OrderedJson& doc) {
   }
   if (scene.debugView != DebugView::Shaded) doc["debug_view"] = debugViewName(scene.debugView);
   if (scene.mirrorMethod != MirrorMethod::Stencil) doc["mirror_method"] = "texture";
+  if (scene.output == Output::Display) doc["output"] = "display";
   if (scene.lagStep != 0.0f) doc["fur_lag"] = floatJson(scene.lagStep);
   return {};
 }

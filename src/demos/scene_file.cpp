@@ -276,7 +276,7 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   if (auto r = root.checkObject({"shadelab", "description", "params", "camera", "exposure",
                                  "ambient", "background", "lights", "environment", "textures",
                                  "shadow_map", "materials", "meshes", "nodes", "animation",
-                                 "mirror_method", "fur_lag", "debug_view", "shadows"});
+                                 "mirror_method", "fur_lag", "debug_view", "shadows", "output"});
       !r)
     return r.error();
   if (root.has("shadelab")) {

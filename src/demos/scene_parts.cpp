@@ -172,7 +172,7 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
            "reflectivity", "fresnel",       "glossiness",   "transmission",    "ior",
            "normal_map",   "normal_decode", "normal_green", "normal_strength", "emissive",
            "emissive_map", "fur",           "vertex",       "fragment",        "trace_as",
-           "uniforms"});
+           "uniforms",     "cull_back_faces"});
       !r)
     return r.error();
   Material m;
@@ -187,6 +187,7 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
        {field(v, "color", m.color, 0.0f, 1000.0f), field(v, "specular", m.specular, 0.0f, 1000.0f),
         field(v, "shininess", m.shininess, 0.0f, 100000.0f),
         field(v, "reflectivity", m.reflectivity, 0.0f, 1.0f), field(v, "fresnel", m.fresnel),
+        field(v, "cull_back_faces", m.cullBackFaces),
         field(v, "glossiness", m.glossiness, 0.0f, 100000.0f),
         field(v, "transmission", m.transmission, 0.0f, 1.0f), field(v, "ior", m.ior, 1.0f, 4.0f),
         field(v, "normal_strength", m.normalStrength, 0.0f, 100.0f),
@@ -209,6 +210,8 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
     if (!g) return g.error();
     m.normalGreenDown = *g == "directx";
   }
+  if (m.technique == Technique::Fur && m.cullBackFaces)
+    return v.at("cull_back_faces").fail("a fur material culls its own shells");
   if (v.has("fur")) {
     if (m.technique != Technique::Fur) return v.at("fur").fail("only a fur material has fur");
     if (auto r = furSettings(v.at("fur"), names, m.fur); !r) return r.error();

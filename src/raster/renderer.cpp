@@ -70,8 +70,7 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   Renderer r;
   r.desc_ = desc;
   r.desc_.msaa = resolveMsaa(desc.msaa);
-  if (kGlEs) r.desc_.linearTarget = true;  // see RendererDesc::linearTarget
-  if (auto ok = r.ensureTargets(r.desc_.linearTarget); !ok) return ok.error();
+  if (auto ok = r.ensureTargets(r.targetFor(Scene{}, false)); !ok) return ok.error();
   const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
   auto programs = r.loadPrograms({post, sky});
   if (!programs) return programs.error();
@@ -100,16 +99,20 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   return r;
 }
 
-// The scene's target and the output: linear RGBA16F, a resolve of it and an RGBA8 output for
-// the post pass; or (direct) an sRGB8 target that is the output itself, or resolves into it.
-Result<void> Renderer::ensureTargets(bool linear) {
-  if (hdr_.id() && linear == linear_) return {};
-  linear_ = linear;
+// The scene's target and the output. Linear: RGBA16F, a resolve of it and an RGBA8 output for
+// the post pass. Srgb: an sRGB8 target that GL encodes on write, the output itself or resolved
+// into it. Display: the same in RGBA8, stored as the shaders write it.
+Result<void> Renderer::ensureTargets(Target target) {
+  if (hdr_.id() && target == target_) return {};
+  target_ = target;
   hdr_ = Framebuffer();
   resolved_ = Framebuffer();
   output_ = Framebuffer();
   int w = desc_.width, h = desc_.height, msaa = desc_.msaa;
-  GLenum sceneFormat = linear ? GLenum(GL_RGBA16F) : GLenum(GL_SRGB8_ALPHA8);
+  bool linear = target == Target::Linear;
+  GLenum sceneFormat = linear                   ? GLenum(GL_RGBA16F)
+                       : target == Target::Srgb ? GLenum(GL_SRGB8_ALPHA8)
+                                                : GLenum(GL_RGBA8);
   auto hdr =
       Framebuffer::create({.width = w, .height = h, .samples = msaa, .colorFormat = sceneFormat});
   if (!hdr) return hdr.error();
@@ -128,6 +131,14 @@ Result<void> Renderer::ensureTargets(bool linear) {
     output_ = std::move(*output);
   }
   return {};
+}
+
+// The target a scene is drawn into (docs/architecture.md, "The frame").
+Renderer::Target Renderer::targetFor(const Scene& scene, bool stencilMirrors) const {
+  if (scene.output == Output::Display) return Target::Display;
+  // ES has no switch for the encoding, and a blit from an sRGB target to the canvas decodes it.
+  if (desc_.linearTarget || kGlEs || stencilMirrors) return Target::Linear;
+  return Target::Srgb;
 }
 
 Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
@@ -211,7 +222,7 @@ Result<void> Renderer::upload(const Scene& scene) {
   // A stencil mirror blends the mirrored scene as the target holds it: a reflection brighter
   // than 1 (a lamp, the sun in the sky) must stay so until it is dimmed by the mirror's F.
   bool stencilMirrors = mirrors > 0 && scene.mirrorMethod == MirrorMethod::Stencil;
-  if (auto r = ensureTargets(desc_.linearTarget || stencilMirrors); !r) return r.error();
+  if (auto r = ensureTargets(targetFor(scene, stencilMirrors)); !r) return r.error();
 
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
@@ -323,13 +334,16 @@ void Renderer::render(const Scene& scene) {
   features_ = ensurePrograms(scene);
   passShadows(scene, drawables);
   passDone("shadows");
-#ifndef __EMSCRIPTEN__  // ES has no switch: always linear_ there
+#ifndef __EMSCRIPTEN__  // ES has no switch: never Target::Srgb there
   // Every write to the sRGB target (the clear color too) is encoded, every blend and the
   // resolve are done in linear light.
-  if (!linear_) glEnable(GL_FRAMEBUFFER_SRGB);
+  if (target_ == Target::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
 #endif
   hdr_.bind();
-  glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+  glm::vec3 clear = scene.background;  // linear; a display target takes it encoded
+  if (target_ == Target::Display)
+    clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
+  glClearColor(clear.x, clear.y, clear.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   // Newell's teapot is open (lid gap, spout), so nothing is culled: the shaders light back faces
   // with the flipped normal.
@@ -359,9 +373,10 @@ void Renderer::render(const Scene& scene) {
   }
   glFrontFace(GL_CCW);
   glDisable(GL_DEPTH_TEST);
-  if (desc_.msaa > 1) hdr_.resolveTo(!linear_ ? output_ : resolved_);
+  bool linear = target_ == Target::Linear;
+  if (desc_.msaa > 1) hdr_.resolveTo(linear ? resolved_ : output_);
   passDone("resolve");
-  if (!linear_) {
+  if (!linear) {
 #ifndef __EMSCRIPTEN__
     // Off again: the window's blit copies the output's bytes as they are.
     glDisable(GL_FRAMEBUFFER_SRGB);
@@ -442,7 +457,9 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   program.set("mirrorMode", mirrorMode);
   bindMaterial(d);
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
+  if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace
   meshes_[size_t(d.node->mesh)].draw();
+  if (d.material->cullBackFaces) glDisable(GL_CULL_FACE);
   count(meshes_[size_t(d.node->mesh)]);
 }
 
@@ -509,7 +526,7 @@ Image8 Renderer::readback() const {
 }
 
 ImageF Renderer::readbackLinear() const {
-  if (!linear_) {
+  if (target_ != Target::Linear) {
     Image8 srgb = readback();
     ImageF linear = ImageF::create(srgb.width, srgb.height, 3);
     for (size_t i = 0; i < srgb.pixels.size(); ++i)

@@ -109,7 +109,9 @@ class Renderer {
   int msaa() const { return desc_.msaa; }  // the samples per pixel drawn (0 resolved)
   int height() const { return desc_.height; }
   // The picture, sRGB bytes (the window and readback() read it).
-  const Framebuffer& output() const { return !linear_ && desc_.msaa == 1 ? hdr_ : output_; }
+  const Framebuffer& output() const {
+    return target_ != Target::Linear && desc_.msaa == 1 ? hdr_ : output_;
+  }
 
  private:
   // A node to draw this frame, with its world transform (flattened from the scene graph).
@@ -171,18 +173,21 @@ class Renderer {
   // Binds the drawable's material block range and its textures.
   void bindMaterial(const Drawable& d);
 
-  // Makes the scene's target and the output for a linear or a direct frame (no-op when made).
-  Result<void> ensureTargets(bool linear);
+  // The frame's target: Linear (RGBA16F, resolve, post pass), Srgb (an sRGB8 target encoded on
+  // write, no post pass), Display (RGBA8, stored as the shaders write: Scene::output).
+  enum class Target { Linear, Srgb, Display };
+  Target targetFor(const Scene& scene, bool stencilMirrors) const;
+  // Makes the scene's target and the output for `target` (no-op when made).
+  Result<void> ensureTargets(Target target);
 
   RendererDesc desc_;
-  // The frame is drawn into a linear RGBA16F target and encoded by the post pass: with
-  // RendererDesc::linearTarget, on WebGL2, or for a scene with stencil mirrors. Else direct: an
-  // sRGB8 target, no post pass.
-  bool linear_ = true;
-  Framebuffer hdr_;       // the scene's: multisampled when msaa > 1; RGBA16F, or sRGB8 when direct
-  Framebuffer resolved_;  // linear_ and msaa > 1: hdr_ resolved, for the post pass
-  Framebuffer output_;    // RGBA8 from the post pass; direct: hdr_'s resolve (none at 1 sample:
-                          // hdr_ is the output)
+  // Linear with RendererDesc::linearTarget, on WebGL2, or for a scene with stencil mirrors;
+  // Display for a scene whose shaders encode their output; else Srgb.
+  Target target_ = Target::Linear;
+  Framebuffer hdr_;             // the scene's: multisampled when msaa > 1; RGBA16F, sRGB8 or RGBA8
+  Framebuffer resolved_;        // Linear and msaa > 1: hdr_ resolved, for the post pass
+  Framebuffer output_;          // RGBA8 from the post pass; else hdr_'s resolve (none at 1 sample:
+                                // hdr_ is the output)
   Framebuffer reflectionMsaa_;  // MirrorMethod::Texture: the mirrored scene, made on first use
   Framebuffer reflection_;      // ... resolved into a texture the mirror samples
   ScreenQuad quad_;

@@ -36,9 +36,20 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features) {
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
-  if (material.technique != Technique::Custom)
-    files.defines.push_back(material.technique == Technique::BlinnPhong ? "SHADELAB_SPECULAR 1"
-                                                                        : "SHADELAB_SPECULAR 0");
+  // The material's choices that the shaders would branch on, compiled in: a software
+  // rasterizer runs both sides of a branch, even on a uniform (phong: 40.8 -> 34.3 ms at
+  // 1280x720 on llvmpipe for the specular model). A program per combination a scene uses.
+  if (material.technique != Technique::Custom) {
+    auto flag = [&](const char* name, bool on) {
+      files.defines.push_back(std::string(name) + (on ? " 1" : " 0"));
+    };
+    flag("SHADELAB_SPECULAR", material.technique == Technique::BlinnPhong);
+    flag("SHADELAB_FRESNEL", material.fresnel);
+    if (material.technique == Technique::EnvironmentMap) {
+      flag("SHADELAB_GLOSSY", material.glossiness > 0.0f);
+      flag("SHADELAB_TRANSMISSION", material.transmission > 0.0f);
+    }
+  }
   if (features.lightCount >= 0)
     files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)

@@ -37,8 +37,8 @@ struct FrameFeatures {
   bool lightTypes = false;   // a light that is on is a spot or directional
   bool softShadows = false;  // with shadows, a light that is on has a radius (an area light)
   // The lights that are on, written into the lit programs as SHADELAB_LIGHT_COUNT so that the
-  // compiler knows the light loop's length (phong: 45 -> 39 ms at 1280x720 on llvmpipe);
-  // -1: not written, the shaders loop to the lights block's lightCount.
+  // compiler knows the light loop's length (within noise on llvmpipe; a GPU's compiler can
+  // unroll it); -1: not written, the shaders loop to the lights block's lightCount.
   int lightCount = -1;
   auto operator<=>(const FrameFeatures&) const = default;
 };

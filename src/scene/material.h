@@ -132,6 +132,11 @@ struct Material {
   glm::vec3 emissive{0.0f};      // light the surface gives off itself (linear, unlit, not
                                  // scaled by exposure); multiplies `emissiveMap`
   int emissiveMap = -1;          // Scene::textures (sRGB color); -1: white
+  // The rasterizer skips the triangles facing away (GL_CULL_FACE): for a closed mesh, whose
+  // back faces are always hidden behind its front ones, they are then not shaded at all. Off
+  // (the default): both sides are drawn and lit, as an open mesh (Newell's teapot) needs. The
+  // tracer draws a closed mesh alike either way. Not for fur (its shells cull themselves).
+  bool cullBackFaces = false;
   Fur fur;                       // Technique::Fur only
   std::string vertexShader;      // Technique::Custom only: file paths
   std::string fragmentShader;

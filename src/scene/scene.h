@@ -60,6 +60,11 @@ struct ShadowSettings {
   bool operator==(const ShadowSettings&) const = default;
 };
 
+// What the rasterizer's shaders write. Linear: linear light, which the renderer sRGB-encodes for
+// the display (every built-in technique). Display: the values the display shows, encoded by the
+// shaders themselves (a custom shader's pow(c, 1 / 2.2)), stored as they are in an RGBA8 target.
+enum class Output { Linear, Display };
+
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;
@@ -74,6 +79,7 @@ struct Scene {
   Environment environment;     // the sky; empty: the background color, and black reflections
   glm::vec3 background{0.0f};  // linear clear color when there is no environment
   MirrorMethod mirrorMethod = MirrorMethod::Stencil;
+  Output output = Output::Linear;  // Display: custom shaders only, no sky (the scene file checks)
   bool shadows = false;  // shadows: the tracer's shadow rays, the rasterizer's shadow maps
   ShadowSettings shadowSettings;
   DebugView debugView = DebugView::Shaded;

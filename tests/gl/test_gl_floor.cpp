@@ -5,10 +5,12 @@
 #include "compare/metrics.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
+#include "test_support.h"
 
 namespace shadelab {
 namespace {
 
+class FloorTest : public test::GlTest {};
 class FloorScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
 
 // Catches the floor's own shaders drawing another picture than the framework's (a term left
@@ -34,6 +36,27 @@ TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
 
 INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
                          testing::Values("diffuse", "scenegraph", "phong", "envmap", "normalmap"));
+
+// Catches Scene W's two writings drifting apart: examples/scene-w.frag through the framework
+// (sRGB-encoded on write) and the floor's from ../shared/perf/scene-w.md (gamma 2.2 into RGBA8,
+// back faces culled), FLIP <= 0.01.
+TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
+  auto scene = test::demoScene(test::sourcePath("examples/scene-w.json"), {}, 0.5f);
+  ASSERT_TRUE(scene) << scene.error().message;
+  EXPECT_EQ(floorUnsupported(*scene), "");
+  auto framework = test::renderScene(
+      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 1});
+  auto floor = FloorProgram::create(*scene, {320, 180}, 1);
+  ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
+  (*floor)->frame();
+  auto flip = computeFlip(*framework, (*floor)->readback());
+  ASSERT_TRUE(flip);
+  EXPECT_LE(flip->mean, 0.01f);
+  // "output": "display": the clear color is the page's #202830 byte for byte (a display target
+  // that encoded again would show (99, 110, 119)).
+  const uint8_t* corner = framework->at(0, 0);
+  EXPECT_EQ(std::vector<int>(corner, corner + 3), (std::vector<int>{32, 40, 48}));
+}
 
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
 TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {

@@ -12,6 +12,8 @@
 #include "gl/gl_environment.h"
 #include "test_support.h"
 
+#include <fmt/format.h>
+
 namespace shadelab {
 namespace {
 
@@ -48,6 +50,44 @@ std::string floorScene(const std::string& fragment) {
     "meshes": {"floor": {"shape": "plane", "half_size": 10, "uv_repeat": 2}},
     "nodes": [{"name": "floor", "mesh": "floor", "material": "mine"}]
   })";
+}
+
+// A closed sphere, seen from inside or from outside, its material culling back faces or not.
+std::string sphereScene(bool inside, bool cull) {
+  return fmt::format(R"({{
+    "camera": {{"eye": [0, 0, {}], "target": [0, 0, -10], "fov": 1.0}},
+    "lights": [{{"position": [0, 0, 0.5], "color": [1, 1, 1]}}],
+    "background": [0, 0, 1],
+    "materials": {{"m": {{"technique": "phong", "specular": [0.3, 0.3, 0.3],
+                         "cull_back_faces": {}}}}},
+    "meshes": {{"ball": {{"shape": "sphere"}}}},
+    "nodes": [{{"name": "ball", "mesh": "ball", "material": "m", "scale": 1.5}}]
+  }})",
+                     inside ? 0 : 6, cull ? "true" : "false");
+}
+
+// Catches `cull_back_faces` not reaching the rasterizer (inside the sphere, every pixel is a
+// back face: culled, only the background shows) and culling the wrong side (from outside the
+// picture must not change: the back faces are all hidden).
+TEST_F(SceneFileTest, CullBackFacesDropsOnlyHiddenTriangles) {
+  auto frame = [&](bool inside, bool cull) -> Image8 {
+    std::string path = dir.path(fmt::format("ball-{}-{}.json", inside, cull));
+    EXPECT_TRUE(writeFileAtomic(path, sphereScene(inside, cull)));
+    auto image = render(path, {}, 0.0f, 64, 64);
+    EXPECT_TRUE(image) << (image ? "" : image.error().message);
+    return image ? *image : Image8::create(64, 64, 3);
+  };
+  Image8 culled = frame(true, true), drawn = frame(true, false);
+  int background = 0, lit = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const uint8_t* c = culled.at(x, y);
+      background += c[0] == 0 && c[1] == 0 && c[2] == 255;
+      lit += drawn.at(x, y)[0] > 0;
+    }
+  EXPECT_EQ(background, 64 * 64) << "inside, culled: only the background";
+  EXPECT_EQ(lit, 64 * 64) << "inside, drawn: the inner side, lit from within";
+  EXPECT_EQ(meanDifference(frame(false, true), frame(false, false)), 0.0) << "outside";
 }
 
 // Catches a scene file's own shader not being used, or used without the framework's blocks: the

@@ -20,7 +20,9 @@ out="$("$root/scripts/check-layers" "$tmp" 2>&1)"
 rc=$?
 set -e
 [ "$rc" -eq 1 ] || fail "a planted upward include: exit $rc, expected 1"
-echo "$out" | grep -q 'src/scene/scene.h:[0-9]*: scene/ includes raster/' ||
+# A here-string, not `echo | grep -q`: grep -q exits at the first match, and under pipefail the
+# echo that then writes into the closed pipe fails the test now and then (seen once under load).
+grep -q 'src/scene/scene.h:[0-9]*: scene/ includes raster/' <<<"$out" ||
   fail "the message does not name the file, line and layers: $out"
 
 # bench/'s library reaching into app/.

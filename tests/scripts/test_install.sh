@@ -61,7 +61,7 @@ set +e
 err="$("$app" --headless "$tmp/bad.png" 2>&1)"
 rc=$?
 set -e
-[ "$rc" -eq 2 ] && echo "$err" | grep -q "lambert.frag:" || fail "a broken shader: exit $rc, '$err'"
+[ "$rc" -eq 2 ] && grep -q "lambert.frag:" <<<"$err" || fail "a broken shader: exit $rc, '$err'"
 
 # The .deb: the tool and the framework, depending on Debian's packages.
 (cd "$build" && cpack -G DEB -B "$tmp/deb" >/dev/null)

@@ -173,7 +173,8 @@ TEST(SceneExport, TheMotionsParamsAreTheFilesToSet) {
 
 TEST(SceneExport, SceneFilesExportToo) {
   test::TempDir dir;
-  for (const char* example : {"examples/toon.json", "examples/slide23.json"}) {
+  for (const char* example :
+       {"examples/toon.json", "examples/slide23.json", "examples/scene-w.json"}) {
     SCOPED_TRACE(example);
     auto demo = loadSceneFile(test::sourcePath(example));
     ASSERT_TRUE(demo) << demo.error().message;

@@ -153,6 +153,16 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
       {R"({"shadow_map": {"samples": 0}, "nodes": []})", "shadow_map.samples: 0 is out of range"},
       {R"({"lights": [{"radius": -0.5}], "nodes": []})", "lights[0].radius: -0.5 is out of range"},
       {R"({"materials": {"m": {"technique": 3}}, "nodes": []})", "materials.m.technique"},
+      {R"({"materials": {"m": {"technique": "fur", "cull_back_faces": true}}, "nodes": []})",
+       "materials.m.cull_back_faces: a fur material culls its own shells"},
+      {R"({"materials": {"m": {"cull_back_faces": 1}}, "nodes": []})",
+       "materials.m.cull_back_faces"},
+      {R"({"output": "display", "meshes": {"b": {"shape": "sphere"}},
+           "nodes": [{"name": "ball", "mesh": "b"}]})",
+       "output: node 'ball' draws with a built-in technique, which writes linear light"},
+      {R"({"output": "display", "environment": {"intensity": 1}, "nodes": []})",
+       "output: a scene with a sky writes linear light"},
+      {R"({"output": "srgb", "nodes": []})", "\"srgb\" is not one of the choices"},
   };
   for (const Case& c : cases) {
     std::string e = error(c.text);
