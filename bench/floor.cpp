@@ -7,7 +7,11 @@
 //   known to the compiler), plain uniforms for what moves (matrices, lights, eye);
 // - 24-bit depth without stencil; the sky a single triangle at the far plane after the opaques;
 // - the scene's own textures as it asks for them (sRGB, mipmaps, anisotropy): without
-//   anisotropy the wood floor alone is FLIP 0.011 from the picture.
+//   anisotropy the wood floor alone is FLIP 0.011 from the picture;
+// - a mirror without a float target: its pixels marked in the stencil, the mirrored world drawn
+//   there times the mirror's reflectance F (written into each reflected shader), then the
+//   mirror's surface times 1 - F added — the framework blends in a linear RGBA16F target, so that
+//   a reflection brighter than 1 is not clipped before F dims it; here F is applied first.
 #include "bench/floor.h"
 
 #include <cstring>
@@ -23,6 +27,7 @@
 
 #include "base/color.h"
 #include "scene/material.h"
+#include "scene/plane.h"
 
 namespace shadelab {
 
@@ -36,6 +41,9 @@ std::string vec3Literal(glm::vec3 v) {
 
 const char* const kVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
+#ifdef CLIP
+uniform vec4 clipPlane;  // the mirror's plane: what lies in front of it is not reflected
+#endif
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 texcoord;
 layout(location = 3) in vec4 tangent;
@@ -51,6 +59,9 @@ void main() {
   mat3 m = mat3(world);
   T = vec4(m * tangent.xyz, determinant(m) < 0.0 ? -tangent.w : tangent.w);
   gl_Position = clip * vec4(position, 1.0);
+#ifdef CLIP
+  gl_ClipDistance[0] = dot(clipPlane, vec4(P, 1.0));
+#endif
 }
 )";
 
@@ -62,32 +73,54 @@ void main() {
 }
 )";
 
-const char* const kSkyFragment = R"(#version 330 core
-in vec2 ndc;
+const char* const kSkyFragment = R"(in vec2 ndc;
 uniform mat4 skyFromClip;
 uniform samplerCube sky;
 uniform float skyIntensity;
+uniform vec3 mirrorNormal;
 out vec4 color;
 void main() {
   vec4 far = skyFromClip * vec4(ndc, 1.0, 1.0);
-  color = vec4(texture(sky, normalize(far.xyz / far.w)).rgb * skyIntensity, 1.0);
+  vec3 d = normalize(far.xyz / far.w);
+  color = vec4(texture(sky, d).rgb * skyIntensity, 1.0);
+#ifdef REFLECTED  // seen in the mirror: times its reflectance, d.N being V.N at the mirror
+  color.rgb *= MIRROR_F(dot(mirrorNormal, d));
+#endif
 }
 )";
 
+// What a program draws: a surface in the direct view; the same seen in the mirror (times the
+// mirror's reflectance there, so that the 8-bit target holds reflection x F, not a reflection
+// clipped at 1 before F dims it); the mirror's own surface over its reflection (times 1 - F,
+// added) or alone (seen from behind).
+enum class Variant { Direct, Reflected, MirrorOver, MirrorAlone };
+
+// A mirror material's reflectance as a GLSL function of cos = N.V (common/reflectance.glsl's).
+std::string reflectanceMacro(const Material& mirror) {
+  return mirror.fresnel ? fmt::format(
+                              "#define MIRROR_F(c) ({0:.9g} + (1.0 - {0:.9g}) * "
+                              "pow(1.0 - clamp((c), 0.0, 1.0), 5.0))\n",
+                              mirror.reflectivity)
+                        : fmt::format("#define MIRROR_F(c) {:.9g}\n", mirror.reflectivity);
+}
+
 // The fragment shader for one material: the same equations as the framework's (docs/shading.md),
 // its constants written in.
-std::string fragmentSource(const Material& m, int lights, int mapChannels, float skySize) {
+std::string fragmentSource(const Material& m, int lights, int mapChannels, float skySize,
+                           Variant variant, const Material* mirror) {
   Technique t = m.technique;
   bool phongFamily = t != Technique::Diffuse;
   std::string s = "#version 330 core\n";
   s += fmt::format("#define LIGHTS {}\n", std::max(lights, 1));
+  if (variant == Variant::Reflected) s += reflectanceMacro(*mirror);
+  if (t == Technique::PlanarMirror) s += reflectanceMacro(m);
   s += R"(in vec3 P, N;
 in vec2 uv;
 in vec4 T;
 uniform sampler2D albedoMap, normalMap;
 uniform samplerCube sky;
 uniform float skyIntensity;
-uniform vec3 eye, ambient;
+uniform vec3 eye, ambient, mirrorNormal;
 uniform vec3 lightPos[LIGHTS], lightColor[LIGHTS], lightSpecular[LIGHTS];
 out vec4 color;
 void main() {
@@ -108,7 +141,10 @@ void main() {
   s += fmt::format("  vec3 albedo = texture(albedoMap, uv).rgb * {};\n", vec3Literal(m.color));
   if (!phongFamily) {  // slide 27: the first light, 1/d^2, no ambient, no highlight
     s += "  vec3 L = lightPos[0] - P;\n  float d2 = dot(L, L);\n  L *= inversesqrt(d2);\n";
-    s += "  color = vec4(albedo * max(0.0, dot(L, n)) / d2 * lightColor[0], 1.0);\n}\n";
+    s += "  vec3 c = albedo * max(0.0, dot(L, n)) / d2 * lightColor[0];\n";
+    if (variant == Variant::Reflected)
+      s += "  c *= MIRROR_F(dot(mirrorNormal, normalize(eye - P)));\n";
+    s += "  color = vec4(c, 1.0);\n}\n";
     return s;
   }
   s += "  vec3 V = normalize(eye - P);\n  vec3 c = ambient * albedo;\n";
@@ -142,6 +178,8 @@ void main() {
     }
     s += fmt::format("  c = mix(c, {}.rgb * skyIntensity, {});\n", lookup, F);
   }
+  if (variant == Variant::Reflected) s += "  c *= MIRROR_F(dot(mirrorNormal, V));\n";
+  if (variant == Variant::MirrorOver) s += "  c *= 1.0 - MIRROR_F(dot(n, V));\n";
   s += "  color = vec4(c, 1.0);\n}\n";
   return s;
 }
@@ -282,6 +320,7 @@ std::string floorUnsupported(const Scene& scene) {
     if (l.enabled && l.type != LightType::Point) return "a light is not a point light";
   std::string why;
   bool sceneW = false, plain = false;
+  int mirrors = 0;
   traverse(scene.root, [&](const Node& n, const glm::mat4&) {
     if (n.mesh < 0 || !why.empty()) return;
     const Material& m = n.material >= 0 ? scene.materials[size_t(n.material)] : kNoMaterial;
@@ -291,8 +330,9 @@ std::string floorUnsupported(const Scene& scene) {
       return;
     }
     plain = true;
+    mirrors += t == Technique::PlanarMirror;
     if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
-        t != Technique::NormalMap && t != Technique::EnvironmentMap)
+        t != Technique::NormalMap && t != Technique::EnvironmentMap && t != Technique::PlanarMirror)
       why = fmt::format("a material uses the '{}' technique", techniqueName(t));
     else if (m.emissive != glm::vec3(0.0f) || m.emissiveMap >= 0)
       why = "a material emits light";
@@ -302,26 +342,36 @@ std::string floorUnsupported(const Scene& scene) {
       why = "an environment-mapped material has no sky";
   });
   if (why.empty() && sceneW && plain) return "Scene W's shader beside other materials";
+  if (why.empty() && mirrors > 1) return "it has more than one mirror";
+  if (why.empty() && mirrors == 1 && scene.mirrorMethod != MirrorMethod::Stencil)
+    return "its mirror is drawn by the texture method";
   return why;
 }
 
 struct FloorProgram::State {
   struct Program {
     GLuint id = 0;
-    GLint clip, world, normalWorld, eye, ambient, lightPos, lightColor, lightSpecular;
+    GLint clip, world, normalWorld, eye, ambient, lightPos, lightColor, lightSpecular, clipPlane,
+        mirrorNormal;
   };
   struct Draw {
     GLuint vao = 0, buffers[5] = {};
     GLsizei count = 0;
     const Node* node;
     const Material* material;
-    size_t program;
+    size_t program, reflected;  // programs[]: in the direct view, in the mirror
+    bool mirror = false;        // the mirror itself: `program` over its reflection, `reflected`
+                                // alone
+    Plane plane;                // the mirror's, in its model space
   };
   const Scene* scene = nullptr;
   glm::ivec2 size;
   int msaa = 1;
   std::vector<Program> programs;
-  std::map<const Material*, size_t> programOf;
+  std::map<std::pair<const Material*, Variant>, size_t> programOf;
+  const Material* mirrorMaterial = nullptr;
+  GLuint skyReflected = 0;
+  GLint skyReflectedFromClip = -1, skyMirrorNormal = -1;
   std::vector<Draw> draws;
   std::vector<GLuint> textures;
   GLuint white = 0, sky = 0, skyProgram = 0, emptyVao = 0;
@@ -342,30 +392,52 @@ Result<void> FloorProgram::State::setUp() {
   // took the diffuse floor from 20 to 85 ms at 1280x720.
   Texture whiteTexture{.image = Image8::create(1, 1, 3, 255), .anisotropy = 1.0f};
   white = uploadTexture(whiteTexture);
+  traverse(scene->root, [&](const Node& n, const glm::mat4&) {
+    if (n.mesh >= 0 && n.material >= 0 &&
+        scene->materials[size_t(n.material)].technique == Technique::PlanarMirror)
+      mirrorMaterial = &scene->materials[size_t(n.material)];
+  });
   float skySize = 1.0f;
   if (!scene->environment.empty()) {
     sky = uploadSky(scene->environment);
     skySize = float(scene->environment.faces[0].width);
     std::string log;
-    skyProgram = compile(kSkyVertex, kSkyFragment, log);
-    if (!log.empty()) return makeError("floor: the sky's shaders: {}", log);
+    auto skyFor = [&](bool reflected) {
+      std::string head = "#version 330 core\n";
+      if (reflected) head += "#define REFLECTED\n" + reflectanceMacro(*mirrorMaterial);
+      GLuint p = compile(kSkyVertex, head + kSkyFragment, log);
+      glUseProgram(p);
+      glUniform1i(glGetUniformLocation(p, "sky"), 1);
+      glUniform1f(glGetUniformLocation(p, "skyIntensity"), scene->environment.intensity);
+      return p;
+    };
+    skyProgram = skyFor(false);
     skyFromClip = glGetUniformLocation(skyProgram, "skyFromClip");
-    glUseProgram(skyProgram);
-    glUniform1i(glGetUniformLocation(skyProgram, "sky"), 1);
-    glUniform1f(glGetUniformLocation(skyProgram, "skyIntensity"), scene->environment.intensity);
+    if (mirrorMaterial) {
+      skyReflected = skyFor(true);
+      skyReflectedFromClip = glGetUniformLocation(skyReflected, "skyFromClip");
+      skyMirrorNormal = glGetUniformLocation(skyReflected, "mirrorNormal");
+    }
+    if (!log.empty()) return makeError("floor: the sky's shaders: {}", log);
     glGenVertexArrays(1, &emptyVao);
   }
   std::string failure;
   traverse(scene->root, [&](const Node& n, const glm::mat4&) {
     if (n.mesh < 0) return;
     const Material* m = n.material >= 0 ? &scene->materials[size_t(n.material)] : &kNoMaterial;
-    if (!programOf.contains(m)) {
+    bool isMirror = m->technique == Technique::PlanarMirror;
+    auto programFor = [&](Variant variant) {
+      auto key = std::pair{m, variant};
+      if (auto it = programOf.find(key); it != programOf.end()) return it->second;
       int channels = m->normalMap >= 0 ? scene->textures[size_t(m->normalMap)].image.channels : 3;
       std::string log;
       sceneW = isSceneW(*m);
       std::string fragment =
-          sceneW ? sceneWFragment(*m) : fragmentSource(*m, lights, channels, skySize);
-      Program p{.id = compile(kVertex, fragment, log)};
+          sceneW ? sceneWFragment(*m)
+                 : fragmentSource(*m, lights, channels, skySize, variant, mirrorMaterial);
+      std::string vertex = kVertex;
+      if (variant == Variant::Reflected) vertex.insert(vertex.find('\n') + 1, "#define CLIP\n");
+      Program p{.id = compile(vertex, fragment, log)};
       if (!log.empty()) failure = log;
       for (auto [location, name] : {std::pair{&p.clip, "clip"},
                                     {&p.world, "world"},
@@ -374,18 +446,31 @@ Result<void> FloorProgram::State::setUp() {
                                     {&p.ambient, "ambient"},
                                     {&p.lightPos, "lightPos"},
                                     {&p.lightColor, "lightColor"},
-                                    {&p.lightSpecular, "lightSpecular"}})
+                                    {&p.lightSpecular, "lightSpecular"},
+                                    {&p.clipPlane, "clipPlane"},
+                                    {&p.mirrorNormal, "mirrorNormal"}})
         *location = glGetUniformLocation(p.id, name);
       glUseProgram(p.id);
       glUniform1i(glGetUniformLocation(p.id, "albedoMap"), 0);
       glUniform1i(glGetUniformLocation(p.id, "normalMap"), 2);
       glUniform1i(glGetUniformLocation(p.id, "sky"), 1);
       glUniform1f(glGetUniformLocation(p.id, "skyIntensity"), scene->environment.intensity);
-      programOf[m] = programs.size();
+      programOf[key] = programs.size();
       programs.push_back(p);
-    }
+      return programs.size() - 1;
+    };
+    size_t direct = programFor(isMirror ? Variant::MirrorOver : Variant::Direct);
+    size_t reflected = isMirror         ? programFor(Variant::MirrorAlone)
+                       : mirrorMaterial ? programFor(Variant::Reflected)
+                                        : direct;
     const Mesh& mesh = scene->meshes[size_t(n.mesh)];
-    Draw d{.node = &n, .material = m, .program = programOf[m]};
+    Draw d{
+        .node = &n, .material = m, .program = direct, .reflected = reflected, .mirror = isMirror};
+    if (isMirror) {
+      auto plane = meshPlane(mesh);
+      if (!plane) failure = plane.error().message;
+      if (plane) d.plane = *plane;
+    }
     glGenVertexArrays(1, &d.vao);
     glBindVertexArray(d.vao);
     glGenBuffers(5, d.buffers);
@@ -425,8 +510,11 @@ Result<void> FloorProgram::State::setUp() {
   storage(colorFormat);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  storage(GL_DEPTH_COMPONENT24);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  // Stencil only for a mirror (marking its pixels).
+  storage(mirrorMaterial ? GLenum(GL_DEPTH24_STENCIL8) : GLenum(GL_DEPTH_COMPONENT24));
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER,
+                            mirrorMaterial ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                            GL_RENDERBUFFER, rb[1]);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return makeError("floor: the {}x{} target ({} samples) is incomplete", size.x, size.y, msaa);
   if (msaa > 1) {
@@ -444,14 +532,9 @@ Result<void> FloorProgram::State::setUp() {
 void FloorProgram::State::frame() {
   const Camera& camera = scene->camera;
   glm::mat4 projection = camera.projection(float(size.x) / float(size.y));
-  glm::mat4 viewProj = projection * camera.view();
-  std::vector<glm::vec3> pos, color, specular;
-  for (const Light& l : exposedLights(scene->lights, scene->exposure)) {
-    pos.push_back(l.position);
-    color.push_back(l.color);
-    specular.push_back(l.specular);
-  }
-  if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+  glm::mat4 view = camera.view();
+  glm::mat4 viewProj = projection * view;
+  std::vector<Light> exposed = exposedLights(scene->lights, scene->exposure);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
   glViewport(0, 0, size.x, size.y);
   if (sceneW) {  // its page: a closed teapot, back faces culled, gamma in the shader
@@ -465,54 +548,119 @@ void FloorProgram::State::frame() {
   glm::vec3 clear = scene->background;  // linear; Scene W's RGBA8 target takes it encoded
   if (sceneW) clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
   glClearColor(clear.x, clear.y, clear.z, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (mirrorMaterial ? GL_STENCIL_BUFFER_BIT : 0));
   if (sky) {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_CUBE_MAP, sky);
   }
-  size_t bound = programs.size();
-  traverse(scene->root, [&](const Node& n, const glm::mat4& world) {
-    if (n.mesh < 0) return;
-    const Draw* d = nullptr;
-    for (const Draw& candidate : draws)
-      if (candidate.node == &n) d = &candidate;
-    const Program& p = programs[d->program];
-    if (bound != d->program) {
-      bound = d->program;
-      glUseProgram(p.id);
-      glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
-      glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
-      glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
-      glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
-      glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+  // The nodes' world matrices this frame, and the mirror's world plane.
+  std::vector<glm::mat4> worlds(draws.size());
+  const Draw* mirror = nullptr;
+  Plane plane;
+  {
+    std::map<const Node*, glm::mat4> at;
+    traverse(scene->root, [&](const Node& n, const glm::mat4& world) { at[&n] = world; });
+    for (size_t i = 0; i < draws.size(); ++i) {
+      worlds[i] = at[draws[i].node];
+      if (draws[i].mirror) {
+        mirror = &draws[i];
+        plane = transformPlane(draws[i].plane, worlds[i]);
+      }
     }
-    glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
-    glm::mat4 clip = viewProj * world;
-    glm::mat3 normalWorld = glm::transpose(glm::inverse(glm::mat3(world)));
-    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(clip));
-    glUniformMatrix4fv(p.world, 1, GL_FALSE, glm::value_ptr(world));
-    glUniformMatrix3fv(p.normalWorld, 1, GL_FALSE, glm::value_ptr(normalWorld));
-    const Material& m = *d->material;
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, m.normalMap >= 0 ? textures[size_t(m.normalMap)] : white);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-    glBindVertexArray(d->vao);
-    glDrawElements(GL_TRIANGLES, d->count, GL_UNSIGNED_INT, nullptr);
-  });
-  glFrontFace(GL_CCW);
-  if (sky) {  // where nothing was drawn (Scene W has no sky)
-    glm::mat4 rotation = glm::mat4(glm::mat3(camera.view()));
+  }
+  bool facing = mirror && plane.signedDistance(camera.eye) > 0.0f;
+  // Draws `which` of the nodes with world transform `reflect` * world (identity: direct).
+  auto drawNodes = [&](const glm::mat4& reflect, bool reflected, auto&& which) {
+    std::vector<glm::vec3> pos, color, specular;
+    for (const Light& l : exposed) {
+      pos.push_back(glm::vec3(reflect * glm::vec4(l.position, 1.0f)));
+      color.push_back(l.color);
+      specular.push_back(l.specular);
+    }
+    if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+    size_t bound = programs.size();
+    for (size_t i = 0; i < draws.size(); ++i) {
+      const Draw& d = draws[i];
+      if (!which(d)) continue;
+      size_t index = reflected ? d.reflected : d.program;
+      const Program& p = programs[index];
+      if (bound != index) {
+        bound = index;
+        glUseProgram(p.id);
+        glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
+        glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
+        glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
+        glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
+        glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+        if (mirror) {
+          glm::vec4 clipPlane = -plane.asVec4();  // keeps the mirrored world behind the mirror
+          glUniform4fv(p.clipPlane, 1, glm::value_ptr(clipPlane));
+          glUniform3fv(p.mirrorNormal, 1, glm::value_ptr(plane.normal));
+        }
+      }
+      glm::mat4 world = reflect * worlds[i];
+      glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+      glm::mat4 clip = viewProj * world;
+      glm::mat3 normalWorld = glm::transpose(glm::inverse(glm::mat3(world)));
+      glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(clip));
+      glUniformMatrix4fv(p.world, 1, GL_FALSE, glm::value_ptr(world));
+      glUniformMatrix3fv(p.normalWorld, 1, GL_FALSE, glm::value_ptr(normalWorld));
+      const Material& m = *d.material;
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, m.normalMap >= 0 ? textures[size_t(m.normalMap)] : white);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+      glBindVertexArray(d.vao);
+      glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glFrontFace(GL_CCW);
+  };
+  auto drawSky = [&](GLuint program, GLint fromClip, const glm::mat4& reflect) {
+    glm::mat4 rotation = glm::mat4(glm::mat3(view * reflect));
     glm::mat4 skyFromClipMatrix = glm::inverse(projection * rotation);
-    glUseProgram(skyProgram);
-    glUniformMatrix4fv(skyFromClip, 1, GL_FALSE, glm::value_ptr(skyFromClipMatrix));
+    glUseProgram(program);
+    glUniformMatrix4fv(fromClip, 1, GL_FALSE, glm::value_ptr(skyFromClipMatrix));
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glBindVertexArray(emptyVao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
+  };
+  auto isMirror = [](const Draw& d) { return d.mirror; };
+  auto notMirror = [](const Draw& d) { return !d.mirror; };
+  if (facing) {
+    // The mirror's pixels marked, the mirrored world drawn in them times the mirror's F, then
+    // the mirror's surface times 1 - F added over it.
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    drawNodes(glm::mat4(1.0f), false, isMirror);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glm::mat4 reflect = reflectionMatrix(plane);
+    glEnable(GL_CLIP_DISTANCE0);
+    drawNodes(reflect, true, notMirror);
+    glDisable(GL_CLIP_DISTANCE0);
+    if (sky) {
+      glUseProgram(skyReflected);
+      glUniform3fv(skyMirrorNormal, 1, glm::value_ptr(plane.normal));
+      drawSky(skyReflected, skyReflectedFromClip, reflect);
+    }
+    glDisable(GL_STENCIL_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    drawNodes(glm::mat4(1.0f), false, isMirror);
+    glDisable(GL_BLEND);
+  } else if (mirror) {
+    drawNodes(glm::mat4(1.0f), true, isMirror);  // seen from behind: its surface alone
   }
+  drawNodes(glm::mat4(1.0f), false, notMirror);
+  if (sky) drawSky(skyProgram, skyFromClip, glm::mat4(1.0f));  // where nothing was drawn
   if (msaa > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
@@ -535,6 +683,7 @@ FloorProgram::State::~State() {
   glDeleteTextures(1, &white);
   if (sky) glDeleteTextures(1, &sky);
   if (skyProgram) glDeleteProgram(skyProgram);
+  if (skyReflected) glDeleteProgram(skyReflected);
   if (emptyVao) glDeleteVertexArrays(1, &emptyVao);
   glDeleteFramebuffers(2, fbo);
   glDeleteRenderbuffers(2, rb);
@@ -573,7 +722,8 @@ Image8 FloorProgram::readback() const {
 
 std::string FloorProgram::describe() {
   return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit), 24-bit depth, a shader "
-         "per material with its constants and light count as literals, sky last";
+         "per material with its constants and light count as literals, sky last, a mirror's "
+         "reflection times F in its shaders";
 }
 
 }  // namespace shadelab

@@ -58,13 +58,32 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
   EXPECT_EQ(std::vector<int>(corner, corner + 3), (std::vector<int>{32, 40, 48}));
 }
 
+// Catches the mirror's floor losing a part of the picture (the reflection's F, the clip plane,
+// the mirrored lights, the surface's 1 - F). Its picture is FLIP 0.011 from the framework's at
+// 1280x720 — the framework keeps the linear target for a stencil mirror and encodes exactly,
+// the floor writes sRGB8, reflection x F first — so --vs-floor does not compare the two; this
+// holds the floor to 0.012 at 320x180.
+TEST_F(FloorTest, MirrorsFloorDrawsNearlyTheScenesPicture) {
+  auto scene = test::demoScene("mirror", {}, 0.5f);
+  ASSERT_TRUE(scene);
+  auto framework = test::renderScene(
+      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 1});
+  auto floor = FloorProgram::create(*scene, {320, 180}, 1);
+  ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
+  (*floor)->frame();
+  auto flip = computeFlip(*framework, (*floor)->readback());
+  ASSERT_TRUE(flip);
+  EXPECT_LE(flip->mean, 0.012f);  // measured 0.0097 here; without the reflection's F, 0.0142
+}
+
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
 TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {
-  for (const char* name : {"mirror", "fur"}) {
-    auto scene = test::demoScene(name, {}, 0.5f);
-    ASSERT_TRUE(scene);
-    EXPECT_NE(floorUnsupported(*scene), "") << name;
-  }
+  auto fur = test::demoScene("fur", {}, 0.5f);
+  ASSERT_TRUE(fur);
+  EXPECT_EQ(floorUnsupported(*fur), "a material uses the 'fur' technique");
+  auto texture = test::demoScene("mirror", {"mirror.method=texture"}, 0.5f);
+  ASSERT_TRUE(texture);
+  EXPECT_EQ(floorUnsupported(*texture), "its mirror is drawn by the texture method");
   auto shadows = test::demoScene("diffuse", {"shadows=true"}, 0.5f);
   ASSERT_TRUE(shadows);
   EXPECT_EQ(floorUnsupported(*shadows), "it has shadows");

@@ -42,6 +42,7 @@ const scenes = {
   fur: 0.025,          // 0.0163
   'examples/toon.json': 0.025,     // 0.0161
   'examples/slide23.json': 0.02,   // 0.0128
+  'examples/scene-w.json': 0.013,  // 0.0083; "output": "display" on WebGL2
 };
 
 let failures = 0;
