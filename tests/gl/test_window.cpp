@@ -46,6 +46,37 @@ TEST(Window, RendersTheDiffuseSceneLikeTheHeadlessPath) {
       << "mean difference per channel value";
 }
 
+// Catches the window showing other bytes than the picture readback() returns: an sRGB output
+// decoded or encoded again by the blit (as a driver may where GL_FRAMEBUFFER_SRGB is left on —
+// llvmpipe copies either way, so leaving it on does not fail here), or a blit that filters.
+// The viewer's present() is this blit.
+TEST(Window, TheBlitShowsTheOutputsBytes) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  auto context = createWindowContext({.width = 64, .height = 36, .visible = false});
+  ASSERT_TRUE(context) << context.error().message;
+  glm::ivec2 size = (*context)->framebufferSize();
+  auto scene = test::demoScene("phong", {}, 0.5f);
+  ASSERT_TRUE(scene) << scene.error().message;
+  for (int msaa : {1, 4}) {
+    auto renderer = Renderer::create({.shaderDir = test::sourcePath("shaders"),
+                                      .width = size.x,
+                                      .height = size.y,
+                                      .msaa = std::min(msaa, resolveMsaa(0))});
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    ASSERT_TRUE(renderer->upload(*scene));
+    renderer->render(*scene);
+    Image8 picture = renderer->readback();
+    renderer->output().blitToWindow(size);
+    Image8 window = Image8::create(size.x, size.y, 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size.x, size.y, GL_RGB, GL_UNSIGNED_BYTE, window.pixels.data());
+    flipVertical(window);
+    EXPECT_EQ(window.pixels, picture.pixels) << msaa << " samples";
+  }
+}
+
 TEST(NoDisplay, SaysSoInOneClearLine) {
   if (haveDisplay()) GTEST_SKIP() << "a display is present";
   auto context = createWindowContext({.visible = false});
