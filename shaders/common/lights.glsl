@@ -44,10 +44,11 @@ float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
 // without it asks the material block.
 float specularTerm(vec3 N, vec3 L, vec3 V) {
 #ifdef SHADELAB_SPECULAR
-  if (SHADELAB_SPECULAR == 1) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
+  const bool blinn = SHADELAB_SPECULAR == 1;
 #else
-  if (blinnPhong != 0) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
+  bool blinn = blinnPhong != 0;
 #endif
+  if (blinn) return pow(max(0.0, dot(N, normalize(L + V))), shininess);
   vec3 R = reflect(-V, N);
   return pow(max(0.0, dot(L, R)), shininess);
 }
