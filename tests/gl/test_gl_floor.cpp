@@ -11,6 +11,21 @@ namespace shadelab {
 namespace {
 
 class FloorTest : public test::GlTest {};
+
+// FLIP between the framework's picture of `scene` and its floor program's, at 320x180; fails the
+// test (and gives 1) where either cannot draw it.
+float floorFlip(const Scene& scene, int msaa, Image8* frameworkImage = nullptr) {
+  auto framework = test::renderScene(
+      scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = msaa});
+  auto floor = FloorProgram::create(scene, {320, 180}, msaa);
+  EXPECT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
+  if (!framework || !floor) return 1.0f;
+  (*floor)->frame();
+  auto flip = computeFlip(*framework, (*floor)->readback());
+  EXPECT_TRUE(flip);
+  if (frameworkImage) *frameworkImage = *framework;
+  return flip ? flip->mean : 1.0f;
+}
 class FloorScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
 
 // Catches the floor's own shaders drawing another picture than the framework's (a term left
@@ -23,14 +38,7 @@ TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
   ASSERT_TRUE(scene);
   for (int msaa : {1, 4}) {
     if (msaa > resolveMsaa(0)) continue;  // softpipe has no MSAA
-    auto framework = test::renderScene(
-        *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = msaa});
-    auto floor = FloorProgram::create(*scene, {320, 180}, msaa);
-    ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
-    (*floor)->frame();
-    auto flip = computeFlip(*framework, (*floor)->readback());
-    ASSERT_TRUE(flip);
-    EXPECT_LE(flip->mean, 0.01f) << GetParam() << " at " << msaa << " samples";
+    EXPECT_LE(floorFlip(*scene, msaa), 0.01f) << GetParam() << " at " << msaa << " samples";
   }
 }
 
@@ -44,17 +52,12 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
   auto scene = test::demoScene(test::sourcePath("examples/scene-w.json"), {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
   EXPECT_EQ(floorUnsupported(*scene), "");
-  auto framework = test::renderScene(
-      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 1});
-  auto floor = FloorProgram::create(*scene, {320, 180}, 1);
-  ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
-  (*floor)->frame();
-  auto flip = computeFlip(*framework, (*floor)->readback());
-  ASSERT_TRUE(flip);
-  EXPECT_LE(flip->mean, 0.01f);
+  Image8 framework;
+  EXPECT_LE(floorFlip(*scene, 1, &framework), 0.01f);
   // "output": "display": the clear color is the page's #202830 byte for byte (a display target
   // that encoded again would show (99, 110, 119)).
-  const uint8_t* corner = framework->at(0, 0);
+  ASSERT_EQ(framework.width, 320);
+  const uint8_t* corner = framework.at(0, 0);
   EXPECT_EQ(std::vector<int>(corner, corner + 3), (std::vector<int>{32, 40, 48}));
 }
 
@@ -66,14 +69,7 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
 TEST_F(FloorTest, MirrorsFloorDrawsNearlyTheScenesPicture) {
   auto scene = test::demoScene("mirror", {}, 0.5f);
   ASSERT_TRUE(scene);
-  auto framework = test::renderScene(
-      *scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 1});
-  auto floor = FloorProgram::create(*scene, {320, 180}, 1);
-  ASSERT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
-  (*floor)->frame();
-  auto flip = computeFlip(*framework, (*floor)->readback());
-  ASSERT_TRUE(flip);
-  EXPECT_LE(flip->mean, 0.012f);  // measured 0.0097 here; without the reflection's F, 0.0142
+  EXPECT_LE(floorFlip(*scene, 1), 0.012f);  // measured 0.0097; without the reflection's F, 0.0142
 }
 
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
