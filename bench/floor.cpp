@@ -14,6 +14,7 @@
 //   a reflection brighter than 1 is not clipped before F dims it; here F is applied first.
 #include "bench/floor.h"
 
+#include <array>
 #include <cstring>
 #include <map>
 #include <type_traits>
@@ -261,6 +262,75 @@ GLuint uploadSky(const Environment& env) {
   return id;
 }
 
+// Shell fur (slides 54-60) with the material's constants written in: shell i of the instanced
+// draw pushed i * spacing out along the normal, with pose i / lagShells steps ago and the tips
+// bent by gravity h^2; strands where the strand texture is longer than h, soft at the tips.
+std::string furVertex(const Material& m) {
+  const Fur& f = m.fur;
+  return fmt::format(R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 texcoord;
+uniform mat4 clip, pastToWorld[{}];
+uniform int shellBase;
+out vec3 P, N;
+out vec2 uv;
+flat out int shell;
+void main() {{
+  shell = shellBase + gl_InstanceID;
+  mat4 world = pastToWorld[min(shell / {}, {})];
+  float h = float(shell) / {:.9g};
+  P = (world * vec4(position + float(shell) * {:.9g} * normal, 1.0)).xyz + {} * (h * h);
+  N = transpose(inverse(mat3(world))) * normal;
+  uv = texcoord;
+  gl_Position = clip * vec4(P, 1.0);
+}}
+)",
+                     kFurHistory, std::max(1, f.lagShells), kFurHistory - 1,
+                     float(std::max(1, f.shells)), f.length / float(std::max(1, f.shells)),
+                     vec3Literal(f.gravity));
+}
+
+std::string furFragment(const Material& m, int lights) {
+  const Fur& f = m.fur;
+  return fmt::format(R"(#version 330 core
+#define LIGHTS {}
+in vec3 P, N;
+in vec2 uv;
+flat in int shell;
+uniform sampler2D albedoMap, strands;
+uniform vec3 eye, ambient;
+uniform vec3 lightPos[LIGHTS], lightColor[LIGHTS], lightSpecular[LIGHTS];
+out vec4 color;
+void main() {{
+  float h = float(shell) / {:.9g};
+  float alpha = 1.0;
+  if (shell > 0) {{
+    float strand = texture(strands, uv * {:.9g}).r;
+    if (strand <= h) discard;
+    alpha = clamp((strand - h) * 12.0, 0.0, 1.0);
+  }}
+  vec3 n = normalize(N);
+  if (!gl_FrontFacing) n = -n;
+  vec3 V = normalize(eye - P);
+  vec3 albedo = texture(albedoMap, uv).rgb * {} * mix({:.9g}, 1.0, h);
+  vec3 c = ambient * albedo;
+  for (int i = 0; i < LIGHTS; ++i) {{
+    vec3 L = lightPos[i] - P;
+    float d = length(L);
+    L /= d;
+    float nl = dot(n, L);
+    if (nl <= 0.0) continue;
+    float spec = pow(max(0.0, dot(L, reflect(-V, n))), {:.9g});
+    c += (albedo * nl * lightColor[i] + {} * spec * lightSpecular[i]) / (d * d);
+  }}
+  color = vec4(c, alpha);
+}}
+)",
+                     std::max(lights, 1), float(std::max(1, f.shells)), f.strandScale,
+                     vec3Literal(m.color), f.rootShade, m.shininess, vec3Literal(m.specular));
+}
+
 // Scene W's material (examples/scene-w.frag): its floor is written from ../shared/perf/scene-w.md.
 bool isSceneW(const Material& m) {
   const std::string& f = m.fragmentShader;
@@ -320,7 +390,7 @@ std::string floorUnsupported(const Scene& scene) {
     if (l.enabled && l.type != LightType::Point) return "a light is not a point light";
   std::string why;
   bool sceneW = false, plain = false;
-  int mirrors = 0;
+  int mirrors = 0, furs = 0;
   traverse(scene.root, [&](const Node& n, const glm::mat4&) {
     if (n.mesh < 0 || !why.empty()) return;
     const Material& m = n.material >= 0 ? scene.materials[size_t(n.material)] : kNoMaterial;
@@ -331,8 +401,10 @@ std::string floorUnsupported(const Scene& scene) {
     }
     plain = true;
     mirrors += t == Technique::PlanarMirror;
+    furs += t == Technique::Fur;
     if (t != Technique::Diffuse && t != Technique::Phong && t != Technique::BlinnPhong &&
-        t != Technique::NormalMap && t != Technique::EnvironmentMap && t != Technique::PlanarMirror)
+        t != Technique::NormalMap && t != Technique::EnvironmentMap &&
+        t != Technique::PlanarMirror && t != Technique::Fur)
       why = fmt::format("a material uses the '{}' technique", techniqueName(t));
     else if (m.emissive != glm::vec3(0.0f) || m.emissiveMap >= 0)
       why = "a material emits light";
@@ -343,6 +415,7 @@ std::string floorUnsupported(const Scene& scene) {
   });
   if (why.empty() && sceneW && plain) return "Scene W's shader beside other materials";
   if (why.empty() && mirrors > 1) return "it has more than one mirror";
+  if (why.empty() && mirrors > 0 && furs > 0) return "it has fur and a mirror";
   if (why.empty() && mirrors == 1 && scene.mirrorMethod != MirrorMethod::Stencil)
     return "its mirror is drawn by the texture method";
   return why;
@@ -352,7 +425,7 @@ struct FloorProgram::State {
   struct Program {
     GLuint id = 0;
     GLint clip, world, normalWorld, eye, ambient, lightPos, lightColor, lightSpecular, clipPlane,
-        mirrorNormal;
+        mirrorNormal, pastToWorld, shellBase;
   };
   struct Draw {
     GLuint vao = 0, buffers[5] = {};
@@ -360,9 +433,11 @@ struct FloorProgram::State {
     const Node* node;
     const Material* material;
     size_t program, reflected;  // programs[]: in the direct view, in the mirror
-    bool mirror = false;        // the mirror itself: `program` over its reflection, `reflected`
-                                // alone
-    Plane plane;                // the mirror's, in its model space
+    bool fur = false;           // drawn after the sky, blended, its shells instanced
+    int shells = 1;
+    bool mirror = false;  // the mirror itself: `program` over its reflection, `reflected`
+                          // alone
+    Plane plane;          // the mirror's, in its model space
   };
   const Scene* scene = nullptr;
   glm::ivec2 size;
@@ -432,10 +507,12 @@ Result<void> FloorProgram::State::setUp() {
       int channels = m->normalMap >= 0 ? scene->textures[size_t(m->normalMap)].image.channels : 3;
       std::string log;
       sceneW = isSceneW(*m);
+      bool fur = m->technique == Technique::Fur;
       std::string fragment =
           sceneW ? sceneWFragment(*m)
+          : fur  ? furFragment(*m, lights)
                  : fragmentSource(*m, lights, channels, skySize, variant, mirrorMaterial);
-      std::string vertex = kVertex;
+      std::string vertex = fur ? furVertex(*m) : kVertex;
       if (variant == Variant::Reflected) vertex.insert(vertex.find('\n') + 1, "#define CLIP\n");
       Program p{.id = compile(vertex, fragment, log)};
       if (!log.empty()) failure = log;
@@ -448,11 +525,14 @@ Result<void> FloorProgram::State::setUp() {
                                     {&p.lightColor, "lightColor"},
                                     {&p.lightSpecular, "lightSpecular"},
                                     {&p.clipPlane, "clipPlane"},
-                                    {&p.mirrorNormal, "mirrorNormal"}})
+                                    {&p.mirrorNormal, "mirrorNormal"},
+                                    {&p.pastToWorld, "pastToWorld"},
+                                    {&p.shellBase, "shellBase"}})
         *location = glGetUniformLocation(p.id, name);
       glUseProgram(p.id);
       glUniform1i(glGetUniformLocation(p.id, "albedoMap"), 0);
       glUniform1i(glGetUniformLocation(p.id, "normalMap"), 2);
+      glUniform1i(glGetUniformLocation(p.id, "strands"), 3);
       glUniform1i(glGetUniformLocation(p.id, "sky"), 1);
       glUniform1f(glGetUniformLocation(p.id, "skyIntensity"), scene->environment.intensity);
       programOf[key] = programs.size();
@@ -464,8 +544,13 @@ Result<void> FloorProgram::State::setUp() {
                        : mirrorMaterial ? programFor(Variant::Reflected)
                                         : direct;
     const Mesh& mesh = scene->meshes[size_t(n.mesh)];
-    Draw d{
-        .node = &n, .material = m, .program = direct, .reflected = reflected, .mirror = isMirror};
+    Draw d{.node = &n,
+           .material = m,
+           .program = direct,
+           .reflected = reflected,
+           .fur = m->technique == Technique::Fur,
+           .shells = std::max(1, m->fur.shells),
+           .mirror = isMirror};
     if (isMirror) {
       auto plane = meshPlane(mesh);
       if (!plane) failure = plane.error().message;
@@ -628,7 +713,7 @@ void FloorProgram::State::frame() {
     glDepthFunc(GL_LESS);
   };
   auto isMirror = [](const Draw& d) { return d.mirror; };
-  auto notMirror = [](const Draw& d) { return !d.mirror; };
+  auto notMirror = [](const Draw& d) { return !d.mirror && !d.fur; };
   if (facing) {
     // The mirror's pixels marked, the mirrored world drawn in them times the mirror's F, then
     // the mirror's surface times 1 - F added over it.
@@ -661,6 +746,51 @@ void FloorProgram::State::frame() {
   }
   drawNodes(glm::mat4(1.0f), false, notMirror);
   if (sky) drawSky(skyProgram, skyFromClip, glm::mat4(1.0f));  // where nothing was drawn
+  // Fur last, over the sky: the skin both sides, then the shells facing the eye, blended.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (size_t i = 0; i < draws.size(); ++i) {
+    const Draw& d = draws[i];
+    if (!d.fur) continue;
+    const Program& p = programs[d.program];
+    glUseProgram(p.id);
+    std::vector<glm::vec3> pos, color, specular;
+    for (const Light& l : exposed) {
+      pos.push_back(l.position);
+      color.push_back(l.color);
+      specular.push_back(l.specular);
+    }
+    if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+    glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
+    glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
+    glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
+    glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
+    glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(viewProj));
+    std::array<glm::mat4, kFurHistory> past;
+    auto it = scene->pastWorlds.find(d.node->name);
+    bool known = it != scene->pastWorlds.end() && !it->second.empty();
+    for (size_t k = 0; k < past.size(); ++k)
+      past[k] = known ? it->second[std::min(k, it->second.size() - 1)] : worlds[i];
+    glUniformMatrix4fv(p.pastToWorld, kFurHistory, GL_FALSE, glm::value_ptr(past[0]));
+    glFrontFace(glm::determinant(glm::mat3(past[0])) < 0.0f ? GL_CW : GL_CCW);
+    const Material& m = *d.material;
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, m.fur.strands >= 0 ? textures[size_t(m.fur.strands)] : white);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glBindVertexArray(d.vao);
+    glUniform1i(p.shellBase, 0);
+    glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, 1);
+    if (d.shells > 1) {
+      glEnable(GL_CULL_FACE);
+      glUniform1i(p.shellBase, 1);
+      glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, d.shells - 1);
+      if (!sceneW) glDisable(GL_CULL_FACE);
+    }
+    glFrontFace(GL_CCW);
+  }
+  glDisable(GL_BLEND);
   if (msaa > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);

@@ -18,8 +18,8 @@
 namespace shadelab {
 
 // Why the floor cannot draw `scene` (empty when it can): it covers lit surfaces (the diffuse,
-// phong, Blinn-Phong and normal-map techniques), environment-mapped ones under a sky and one
-// planar mirror drawn by the stencil method, with point lights, without shadows, fur, custom
+// phong, Blinn-Phong and normal-map techniques), environment-mapped ones under a sky, one planar
+// mirror drawn by the stencil method, and shell fur, with point lights, without shadows, custom
 // shaders, emission or vertex colors; and
 // Scene W (examples/scene-w.json), whose floor is written from its page
 // (../shared/perf/scene-w.md: RGBA8, gamma 2.2 in the shader, back faces culled).

@@ -170,7 +170,8 @@ else
   bad "bench --passes --json: $(cat "$tmp/p.json")"
 fi
 # --vs-floor: the floor program times the scenes it draws, and says why it skips the others.
-if "$bin" bench phong fur --frames 2 --size 64x36 --vs-floor --json >"$tmp/f.json" 2>&1 &&
+if "$bin" bench phong mirror --frames 2 --size 64x36 --vs-floor --set mirror.method=texture \
+  --json >"$tmp/f.json" 2>&1 &&
   python3 -c '
 import json, sys
 b = json.load(open(sys.argv[1]))
@@ -178,7 +179,8 @@ floor = b["vs_floor"]
 assert [r["scene"] for r in floor] == ["phong"], floor
 assert floor[0]["floor_ms"] > 0 and floor[0]["compared"] and floor[0]["flip"] <= 0.01
 ' "$tmp/f.json" &&
-  "$bin" bench fur --frames 1 --size 64x36 --vs-floor 2>&1 | grep -q "fur: no floor program (a material uses the .fur. technique)"; then
+  "$bin" bench mirror --frames 1 --size 64x36 --vs-floor --set mirror.method=texture 2>&1 |
+  grep -q "mirror: no floor program (its mirror is drawn by the texture method)"; then
   ok
 else
   bad "bench --vs-floor: $(cat "$tmp/f.json")"

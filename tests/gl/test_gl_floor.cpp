@@ -43,7 +43,8 @@ TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
-                         testing::Values("diffuse", "scenegraph", "phong", "envmap", "normalmap"));
+                         testing::Values("diffuse", "scenegraph", "phong", "envmap", "normalmap",
+                                         "fur"));
 
 // Catches Scene W's two writings drifting apart: examples/scene-w.frag through the framework
 // (sRGB-encoded on write) and the floor's from ../shared/perf/scene-w.md (gamma 2.2 into RGBA8,
@@ -74,9 +75,6 @@ TEST_F(FloorTest, MirrorsFloorDrawsNearlyTheScenesPicture) {
 
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
 TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {
-  auto fur = test::demoScene("fur", {}, 0.5f);
-  ASSERT_TRUE(fur);
-  EXPECT_EQ(floorUnsupported(*fur), "a material uses the 'fur' technique");
   auto texture = test::demoScene("mirror", {"mirror.method=texture"}, 0.5f);
   ASSERT_TRUE(texture);
   EXPECT_EQ(floorUnsupported(*texture), "its mirror is drawn by the texture method");
