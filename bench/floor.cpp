@@ -654,8 +654,8 @@ void FloorProgram::State::frame() {
     }
   }
   bool facing = mirror && plane.signedDistance(camera.eye) > 0.0f;
-  // Draws `which` of the nodes with world transform `reflect` * world (identity: direct).
-  auto drawNodes = [&](const glm::mat4& reflect, bool reflected, auto&& which) {
+  // The eye, the ambient light and the lights (moved by `reflect`) into program p.
+  auto setLights = [&](const Program& p, const glm::mat4& reflect) {
     std::vector<glm::vec3> pos, color, specular;
     for (const Light& l : exposed) {
       pos.push_back(glm::vec3(reflect * glm::vec4(l.position, 1.0f)));
@@ -663,6 +663,14 @@ void FloorProgram::State::frame() {
       specular.push_back(l.specular);
     }
     if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+    glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
+    glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
+    glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
+    glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
+    glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+  };
+  // Draws `which` of the nodes with world transform `reflect` * world (identity: direct).
+  auto drawNodes = [&](const glm::mat4& reflect, bool reflected, auto&& which) {
     size_t bound = programs.size();
     for (size_t i = 0; i < draws.size(); ++i) {
       const Draw& d = draws[i];
@@ -672,11 +680,7 @@ void FloorProgram::State::frame() {
       if (bound != index) {
         bound = index;
         glUseProgram(p.id);
-        glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
-        glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
-        glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
-        glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
-        glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+        setLights(p, reflect);
         if (mirror) {
           glm::vec4 clipPlane = -plane.asVec4();  // keeps the mirrored world behind the mirror
           glUniform4fv(p.clipPlane, 1, glm::value_ptr(clipPlane));
@@ -754,18 +758,7 @@ void FloorProgram::State::frame() {
     if (!d.fur) continue;
     const Program& p = programs[d.program];
     glUseProgram(p.id);
-    std::vector<glm::vec3> pos, color, specular;
-    for (const Light& l : exposed) {
-      pos.push_back(l.position);
-      color.push_back(l.color);
-      specular.push_back(l.specular);
-    }
-    if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
-    glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
-    glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
-    glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
-    glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
-    glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+    setLights(p, glm::mat4(1.0f));
     glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(viewProj));
     std::array<glm::mat4, kFurHistory> past;
     auto it = scene->pastWorlds.find(d.node->name);
