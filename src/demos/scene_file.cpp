@@ -273,10 +273,11 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   if (!json) return json.error();
   doc->json = std::move(*json);
   JsonValue root(doc->json, path, nullptr);
-  if (auto r = root.checkObject({"shadelab", "description", "params", "camera", "exposure",
-                                 "ambient", "background", "lights", "environment", "textures",
-                                 "shadow_map", "materials", "meshes", "nodes", "animation",
-                                 "mirror_method", "fur_lag", "debug_view", "shadows", "output"});
+  if (auto r = root.checkObject({"shadelab",    "description", "params",     "camera",
+                                 "exposure",    "ambient",     "background", "lights",
+                                 "environment", "textures",    "shadow_map", "materials",
+                                 "meshes",      "nodes",       "animation",  "mirror_method",
+                                 "fur_lag",     "debug_view",  "shadows",    "output"});
       !r)
     return r.error();
   if (root.has("shadelab")) {

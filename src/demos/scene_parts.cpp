@@ -167,12 +167,17 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
 
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
                           const Names& names, const Params& params) {
-  if (auto r = v.checkObject(
-          {"technique",    "color",         "texture",      "specular",        "shininess",
-           "reflectivity", "fresnel",       "glossiness",   "transmission",    "ior",
-           "normal_map",   "normal_decode", "normal_green", "normal_strength", "emissive",
-           "emissive_map", "fur",           "vertex",       "fragment",        "trace_as",
-           "uniforms",     "cull_back_faces"});
+  if (auto r = v.checkObject({"technique",    "color",
+                              "texture",      "specular",
+                              "shininess",    "reflectivity",
+                              "fresnel",      "glossiness",
+                              "transmission", "ior",
+                              "normal_map",   "normal_decode",
+                              "normal_green", "normal_strength",
+                              "emissive",     "emissive_map",
+                              "fur",          "vertex",
+                              "fragment",     "trace_as",
+                              "uniforms",     "cull_back_faces"});
       !r)
     return r.error();
   Material m;

@@ -137,8 +137,8 @@ struct Material {
   // (the default): both sides are drawn and lit, as an open mesh (Newell's teapot) needs. The
   // tracer draws a closed mesh alike either way. Not for fur (its shells cull themselves).
   bool cullBackFaces = false;
-  Fur fur;                       // Technique::Fur only
-  std::string vertexShader;      // Technique::Custom only: file paths
+  Fur fur;                   // Technique::Fur only
+  std::string vertexShader;  // Technique::Custom only: file paths
   std::string fragmentShader;
   std::map<std::string, UniformValue> uniforms;  // Custom: the shaders' own uniforms, by name
   Technique traceAs = Technique::Custom;         // Custom: what the tracer shades it as (Custom:
