@@ -8,12 +8,15 @@
 // - 24-bit depth without stencil; the sky a single triangle at the far plane after the opaques;
 // - the scene's own textures as it asks for them (sRGB, mipmaps, anisotropy): without
 //   anisotropy the wood floor alone is FLIP 0.011 from the picture;
+// - fur's shells (not its skin), with MSAA, after the resolve into the one-sample target with
+//   the resolved depth, as the framework draws them (RendererDesc::furShellsAfterResolve);
 // - a mirror without a float target: its pixels marked in the stencil, the mirrored world drawn
 //   there times the mirror's reflectance F (written into each reflected shader), then the
 //   mirror's surface times 1 - F added — the framework blends in a linear RGBA16F target, so that
 //   a reflection brighter than 1 is not clipped before F dims it; here F is applied first.
 #include "bench/floor.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <map>
@@ -451,7 +454,8 @@ struct FloorProgram::State {
   std::vector<GLuint> textures;
   GLuint white = 0, sky = 0, skyProgram = 0, emptyVao = 0;
   GLint skyFromClip = -1;
-  GLuint fbo[2] = {}, rb[2] = {}, resolved = 0;
+  GLuint fbo[2] = {}, rb[3] = {}, resolved = 0;  // rb[2]: the resolve's depth, with fur
+  bool furLate = false;  // msaa > 1 and fur: its shells drawn after the resolve
   int lights = 0;
   bool sceneW = false;  // Scene W: RGBA8, gamma in the shader, back faces culled
 
@@ -582,7 +586,9 @@ Result<void> FloorProgram::State::setUp() {
   // The target: sRGB8 color (multisampled, and then a single-sampled one to resolve into) and
   // 24-bit depth.
   glGenFramebuffers(2, fbo);
-  glGenRenderbuffers(2, rb);
+  glGenRenderbuffers(3, rb);
+  furLate =
+      msaa > 1 && std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.fur; });
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
   auto storage = [&](GLenum format) {
     if (msaa > 1)
@@ -609,6 +615,13 @@ Result<void> FloorProgram::State::setUp() {
                  nullptr);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
+    if (furLate) {  // the shells are depth-tested against the resolved depth
+      glBindRenderbuffer(GL_RENDERBUFFER, rb[2]);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[2]);
+    }
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      return makeError("floor: the {}x{} resolve target is incomplete", size.x, size.y);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return {};
@@ -750,44 +763,55 @@ void FloorProgram::State::frame() {
   }
   drawNodes(glm::mat4(1.0f), false, notMirror);
   if (sky) drawSky(skyProgram, skyFromClip, glm::mat4(1.0f));  // where nothing was drawn
-  // Fur last, over the sky: the skin both sides, then the shells facing the eye, blended.
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  for (size_t i = 0; i < draws.size(); ++i) {
-    const Draw& d = draws[i];
-    if (!d.fur) continue;
-    const Program& p = programs[d.program];
-    glUseProgram(p.id);
-    setLights(p, glm::mat4(1.0f));
-    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(viewProj));
-    std::array<glm::mat4, kFurHistory> past;
-    auto it = scene->pastWorlds.find(d.node->name);
-    bool known = it != scene->pastWorlds.end() && !it->second.empty();
-    for (size_t k = 0; k < past.size(); ++k)
-      past[k] = known ? it->second[std::min(k, it->second.size() - 1)] : worlds[i];
-    glUniformMatrix4fv(p.pastToWorld, kFurHistory, GL_FALSE, glm::value_ptr(past[0]));
-    glFrontFace(glm::determinant(glm::mat3(past[0])) < 0.0f ? GL_CW : GL_CCW);
-    const Material& m = *d.material;
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, m.fur.strands >= 0 ? textures[size_t(m.fur.strands)] : white);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-    glBindVertexArray(d.vao);
-    glUniform1i(p.shellBase, 0);
-    glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, 1);
-    if (d.shells > 1) {
-      glEnable(GL_CULL_FACE);
-      glUniform1i(p.shellBase, 1);
-      glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, d.shells - 1);
-      if (!sceneW) glDisable(GL_CULL_FACE);
+  // Fur last, over the sky: the skin both sides, then the shells facing the eye, blended; with
+  // MSAA the shells after the resolve, at one sample per pixel.
+  auto drawFur = [&](bool skin, bool shells) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (size_t i = 0; i < draws.size(); ++i) {
+      const Draw& d = draws[i];
+      if (!d.fur) continue;
+      const Program& p = programs[d.program];
+      glUseProgram(p.id);
+      setLights(p, glm::mat4(1.0f));
+      glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(viewProj));
+      std::array<glm::mat4, kFurHistory> past;
+      auto it = scene->pastWorlds.find(d.node->name);
+      bool known = it != scene->pastWorlds.end() && !it->second.empty();
+      for (size_t k = 0; k < past.size(); ++k)
+        past[k] = known ? it->second[std::min(k, it->second.size() - 1)] : worlds[i];
+      glUniformMatrix4fv(p.pastToWorld, kFurHistory, GL_FALSE, glm::value_ptr(past[0]));
+      glFrontFace(glm::determinant(glm::mat3(past[0])) < 0.0f ? GL_CW : GL_CCW);
+      const Material& m = *d.material;
+      glActiveTexture(GL_TEXTURE3);
+      glBindTexture(GL_TEXTURE_2D, m.fur.strands >= 0 ? textures[size_t(m.fur.strands)] : white);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+      glBindVertexArray(d.vao);
+      if (skin) {
+        glUniform1i(p.shellBase, 0);
+        glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, 1);
+      }
+      if (shells && d.shells > 1) {
+        glEnable(GL_CULL_FACE);
+        glUniform1i(p.shellBase, 1);
+        glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, d.shells - 1);
+        if (!sceneW) glDisable(GL_CULL_FACE);
+      }
+      glFrontFace(GL_CCW);
     }
-    glFrontFace(GL_CCW);
-  }
-  glDisable(GL_BLEND);
+    glDisable(GL_BLEND);
+  };
+  drawFur(true, !furLate);
   if (msaa > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y,
+                      GL_COLOR_BUFFER_BIT | (furLate ? GL_DEPTH_BUFFER_BIT : 0u), GL_NEAREST);
+  }
+  if (furLate) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+    drawFur(false, true);
   }
   glDisable(GL_FRAMEBUFFER_SRGB);
   glDisable(GL_CULL_FACE);
@@ -809,7 +833,7 @@ FloorProgram::State::~State() {
   if (skyReflected) glDeleteProgram(skyReflected);
   if (emptyVao) glDeleteVertexArrays(1, &emptyVao);
   glDeleteFramebuffers(2, fbo);
-  glDeleteRenderbuffers(2, rb);
+  glDeleteRenderbuffers(3, rb);
   if (resolved) glDeleteTextures(1, &resolved);
 }
 
@@ -845,8 +869,8 @@ Image8 FloorProgram::readback() const {
 
 std::string FloorProgram::describe() {
   return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit), 24-bit depth, a shader "
-         "per material with its constants and light count as literals, sky last, a mirror's "
-         "reflection times F in its shaders";
+         "per material with its constants and light count as literals, sky last, fur's shells "
+         "after the resolve, a mirror's reflection times F in its shaders";
 }
 
 }  // namespace shadelab

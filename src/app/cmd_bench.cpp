@@ -219,10 +219,13 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
                                         .flip = flip->mean});
 }
 
-// Fur with the optimisation (back-facing shells culled) against the plain method: time and FLIP.
+// Fur as drawn (back-facing shells culled, the shells drawn after the MSAA resolve) against
+// the shells multisampled (culled, before the resolve) and the plain method (every shell
+// triangle shaded into the multisampled target): times, and each picture's FLIP from the plain
+// method's.
 struct FurMethods {
-  double culled = 0, plain = 0;
-  float flip = 0;
+  double now = 0, multisampled = 0, plain = 0;
+  float flipNow = 0, flipMultisampled = 0;
 };
 Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir,
                               int frames, std::optional<int> shells = {}) {
@@ -233,13 +236,15 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std:
   if (!built) return built.error();
   Scene* scene = &built->scene;
   FurMethods m;
-  Image8 images[2];
-  for (int plain = 0; plain < 2; ++plain) {
+  double* ms[3] = {&m.now, &m.multisampled, &m.plain};
+  Image8 images[3];
+  for (int method = 0; method < 3; ++method) {
     auto renderer = Renderer::create({.shaderDir = shaderDir,
                                       .width = size.x,
                                       .height = size.y,
                                       .msaa = o.msaa,
-                                      .furCullBackShells = plain == 0});
+                                      .furCullBackShells = method < 2,
+                                      .furShellsAfterResolve = method == 0});
     if (!renderer) return renderer.error();
     if (auto r = renderer->upload(*scene); !r) return r.error();
     std::vector<double> times;
@@ -249,12 +254,15 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std:
       glFinish();
       if (f > 0) times.push_back(msSince(t0));
     }
-    (plain ? m.plain : m.culled) = summarize(times).median;
-    images[plain] = renderer->readback();
+    *ms[method] = summarize(times).median;
+    images[method] = renderer->readback();
   }
-  auto flip = computeFlip(images[1], images[0]);
-  if (!flip) return flip.error();
-  m.flip = flip->mean;
+  auto flipNow = computeFlip(images[2], images[0]);
+  if (!flipNow) return flipNow.error();
+  auto flipMultisampled = computeFlip(images[2], images[1]);
+  if (!flipMultisampled) return flipMultisampled.error();
+  m.flipNow = flipNow->mean;
+  m.flipMultisampled = flipMultisampled->mean;
   return m;
 }
 
@@ -322,17 +330,19 @@ std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, dou
   }
   if (fur)
     out += fmt::format(
-        ",\n  \"fur_methods\": {{\"culled_ms\": {:.3f}, \"plain_ms\": {:.3f}, "
-        "\"speedup\": {:.3f}, \"flip\": {:.4f}}}",
-        fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
+        ",\n  \"fur_methods\": {{\"ms\": {:.3f}, \"shells_multisampled_ms\": {:.3f}, "
+        "\"plain_ms\": {:.3f}, \"speedup\": {:.3f}, \"flip\": {:.4f}, "
+        "\"shells_multisampled_flip\": {:.4f}}}",
+        fur->now, fur->multisampled, fur->plain, fur->plain / fur->now, fur->flipNow,
+        fur->flipMultisampled);
   if (!sweep.empty()) {
     out += ",\n  \"fur_sweep\": [";
     for (size_t i = 0; i < sweep.size(); ++i)
       out += fmt::format(
-          "{}\n    {{\"size\": [{}, {}], \"shells\": {}, \"culled_ms\": {:.3f}, "
-          "\"plain_ms\": {:.3f}, \"flip\": {:.4f}}}",
-          i ? "," : "", sweep[i].size.x, sweep[i].size.y, sweep[i].shells, sweep[i].m.culled,
-          sweep[i].m.plain, sweep[i].m.flip);
+          "{}\n    {{\"size\": [{}, {}], \"shells\": {}, \"ms\": {:.3f}, "
+          "\"shells_multisampled_ms\": {:.3f}, \"plain_ms\": {:.3f}, \"flip\": {:.4f}}}",
+          i ? "," : "", sweep[i].size.x, sweep[i].size.y, sweep[i].shells, sweep[i].m.now,
+          sweep[i].m.multisampled, sweep[i].m.plain, sweep[i].m.flipNow);
     out += "\n  ]";
   }
   return out + "\n}\n";
@@ -384,13 +394,16 @@ void printVsOther(Other kind, const VsOther& r) {
 }
 
 void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
-  fmt::print("fur sweep, ms per frame, culled / plain (speedup):\n{:>10}", "shells");
-  for (int i = 0; i < 4; ++i) fmt::print(" {:>22}", sweep[size_t(i)].shells);
+  fmt::print(
+      "fur sweep, ms per frame, as drawn / shells multisampled / plain (speedup over "
+      "plain):\n{:>10}",
+      "shells");
+  for (int i = 0; i < 4; ++i) fmt::print(" {:>24}", sweep[size_t(i)].shells);
   for (size_t i = 0; i < sweep.size(); ++i) {
     const FurSweepPoint& p = sweep[i];
     if (i % 4 == 0) fmt::print("\n{:>10}", fmt::format("{}x{}", p.size.x, p.size.y));
-    fmt::print(" {:>22}", fmt::format("{:.0f} / {:.0f} ({:.2f}x)", p.m.culled, p.m.plain,
-                                      p.m.plain / p.m.culled));
+    fmt::print(" {:>24}", fmt::format("{:.0f} / {:.0f} / {:.0f} ({:.2f}x)", p.m.now,
+                                      p.m.multisampled, p.m.plain, p.m.plain / p.m.now));
   }
   fmt::print("\n");
 }
@@ -453,9 +466,11 @@ Result<void> bench(BenchOptions o) {
     fur = *r;
     if (!o.json)
       fmt::print(
-          "fur: back-facing shells culled {:.1f} ms, plain {:.1f} ms: {:.2f}x faster, "
-          "FLIP {:.4f} between them\n",
-          fur->culled, fur->plain, fur->plain / fur->culled, fur->flip);
+          "fur: as drawn (back-facing shells culled, shells after the resolve) {:.1f} ms, FLIP "
+          "{:.4f} from the plain method; the shells multisampled {:.1f} ms, FLIP {:.4f}; plain "
+          "(every shell shaded, multisampled) {:.1f} ms: {:.2f}x faster than plain\n",
+          fur->now, fur->flipNow, fur->multisampled, fur->flipMultisampled, fur->plain,
+          fur->plain / fur->now);
   }
   std::vector<FurSweepPoint> sweep;
   if (o.furSweep) {

@@ -83,11 +83,12 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-void Framebuffer::resolveTo(const Framebuffer& target) const {
+void Framebuffer::resolveTo(const Framebuffer& target, bool depthToo) const {
+  assert(!depthToo || (depthStencil_.id() && target.depthStencil_.id()));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, target.width_, target.height_, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  GLbitfield mask = GL_COLOR_BUFFER_BIT | (depthToo ? GL_DEPTH_BUFFER_BIT : 0u);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, target.width_, target.height_, mask, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

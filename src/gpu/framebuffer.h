@@ -35,8 +35,10 @@ class Framebuffer {
 
   // Binds for drawing and sets the viewport to the whole target.
   void bind() const;
-  // Copies (and resolves) color into `target`, which must be single-sampled and the same size.
-  void resolveTo(const Framebuffer& target) const;
+  // Copies (and resolves) color into `target`, which must be single-sampled and the same size;
+  // `depthToo`: depth as well (both have depth buffers; each pixel takes one sample's depth,
+  // which one the driver chooses).
+  void resolveTo(const Framebuffer& target, bool depthToo = false) const;
   // Single-sampled targets only.
   const Texture2D& colorTexture() const { return assert(samples_ == 1), color_; }
   // RGBA8 contents, top row first; single-sampled targets only (GL cannot read MSAA directly).

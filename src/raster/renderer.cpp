@@ -70,7 +70,7 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   Renderer r;
   r.desc_ = desc;
   r.desc_.msaa = resolveMsaa(desc.msaa);
-  if (auto ok = r.ensureTargets(r.targetFor(Scene{}, false)); !ok) return ok.error();
+  if (auto ok = r.ensureTargets(r.targetFor(Scene{}, false), false); !ok) return ok.error();
   const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
   auto programs = r.loadPrograms({post, sky});
   if (!programs) return programs.error();
@@ -102,9 +102,11 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
 // The scene's target and the output. Linear: RGBA16F, a resolve of it and an RGBA8 output for
 // the post pass. Srgb: an sRGB8 target that GL encodes on write, the output itself or resolved
 // into it. Display: the same in RGBA8, stored as the shaders write it.
-Result<void> Renderer::ensureTargets(Target target) {
-  if (hdr_.id() && target == target_) return {};
+Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
+  resolveDepth = resolveDepth && desc_.msaa > 1;
+  if (hdr_.id() && target == target_ && resolveDepth == resolveDepth_) return {};
   target_ = target;
+  resolveDepth_ = resolveDepth;
   hdr_ = Framebuffer();
   resolved_ = Framebuffer();
   output_ = Framebuffer();
@@ -118,7 +120,7 @@ Result<void> Renderer::ensureTargets(Target target) {
   if (!hdr) return hdr.error();
   hdr_ = std::move(*hdr);
   if (msaa > 1 && linear) {
-    auto resolved = Framebuffer::create({.width = w, .height = h, .depthStencil = false});
+    auto resolved = Framebuffer::create({.width = w, .height = h, .depthStencil = resolveDepth});
     if (!resolved) return resolved.error();
     resolved_ = std::move(*resolved);
   }
@@ -126,7 +128,7 @@ Result<void> Renderer::ensureTargets(Target target) {
     auto output = Framebuffer::create({.width = w,
                                        .height = h,
                                        .colorFormat = linear ? GLenum(GL_RGBA8) : sceneFormat,
-                                       .depthStencil = false});
+                                       .depthStencil = resolveDepth && !linear});
     if (!output) return output.error();
     output_ = std::move(*output);
   }
@@ -222,7 +224,11 @@ Result<void> Renderer::upload(const Scene& scene) {
   // A stencil mirror blends the mirrored scene as the target holds it: a reflection brighter
   // than 1 (a lamp, the sun in the sky) must stay so until it is dimmed by the mirror's F.
   bool stencilMirrors = mirrors > 0 && scene.mirrorMethod == MirrorMethod::Stencil;
-  if (auto r = ensureTargets(targetFor(scene, stencilMirrors)); !r) return r.error();
+  bool fur = std::any_of(scene.materials.begin(), scene.materials.end(),
+                         [](const Material& m) { return m.technique == Technique::Fur; });
+  if (auto r = ensureTargets(targetFor(scene, stencilMirrors), fur && desc_.furShellsAfterResolve);
+      !r)
+    return r.error();
 
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
@@ -366,16 +372,28 @@ void Renderer::render(const Scene& scene) {
     passDone("opaque");
     passSky();
     passDone("sky");
-    passFur(scene, direct, drawables);
+    passFur(scene, direct, drawables, resolveDepth_ ? FurLayers::Skin : FurLayers::All);
     passDone("fur");
-    passShadowDebug(scene, drawables);
-    passDone("debug");
+    if (!resolveDepth_) {
+      passShadowDebug(scene, drawables);
+      passDone("debug");
+    }
   }
   glFrontFace(GL_CCW);
-  glDisable(GL_DEPTH_TEST);
   bool linear = target_ == Target::Linear;
-  if (desc_.msaa > 1) hdr_.resolveTo(linear ? resolved_ : output_);
+  const Framebuffer& resolved = linear ? resolved_ : output_;
+  if (desc_.msaa > 1) hdr_.resolveTo(resolved, resolveDepth_);
   passDone("resolve");
+  if (resolveDepth_ && debug != ShadowDebug::Map && debug != ShadowDebug::Mask) {
+    // The shells blend over the resolved picture, depth-tested against the resolved depth.
+    resolved.bind();
+    passFur(scene, direct, drawables, FurLayers::Shells);
+    passDone("fur shells");
+    passShadowDebug(scene, drawables);
+    passDone("debug");
+    glFrontFace(GL_CCW);
+  }
+  glDisable(GL_DEPTH_TEST);
   if (!linear) {
 #ifndef __EMSCRIPTEN__
     // Off again: the window's blit copies the output's bytes as they are.

@@ -40,6 +40,12 @@ struct RendererDesc {
   // 6 ms less at 1280x720 on llvmpipe (docs/architecture.md). WebGL2 always takes the linear
   // target: it cannot copy an sRGB target's bytes to the canvas unconverted.
   bool linearTarget = false;
+  // With msaa > 1, a fur's shells (all but its skin) are drawn after the resolve, into the
+  // one-sample target with the resolved depth: a shell's strands come from its texture, not its
+  // edges, so multisampling them changed the picture by FLIP 0.0017 at 1920x1080 and cost half
+  // the frame (every shell fragment blended per sample). The skin stays multisampled. Off: the
+  // shells are drawn into the multisampled target before the resolve.
+  bool furShellsAfterResolve = true;
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
@@ -145,7 +151,10 @@ class Renderer {
                       const std::vector<Drawable>& drawables, int mirror);
   void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
   void passSky();  // the view block holds its transform
-  void passFur(const Scene& scene, const RenderView& view, const std::vector<Drawable>& drawables);
+  // Which of a fur's layers passFur draws: all of them, its skin (shell 0) or its shells.
+  enum class FurLayers { All, Skin, Shells };
+  void passFur(const Scene& scene, const RenderView& view, const std::vector<Drawable>& drawables,
+               FurLayers layers = FurLayers::All);
   // Everything but the mirrors' own surfaces: opaque, sky, fur.
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
@@ -177,13 +186,15 @@ class Renderer {
   // write, no post pass), Display (RGBA8, stored as the shaders write: Scene::output).
   enum class Target { Linear, Srgb, Display };
   Target targetFor(const Scene& scene, bool stencilMirrors) const;
-  // Makes the scene's target and the output for `target` (no-op when made).
-  Result<void> ensureTargets(Target target);
+  // Makes the scene's target and the output for `target` (no-op when made); `resolveDepth`: the
+  // resolve's target has a depth buffer too (fur's shells are drawn there after the resolve).
+  Result<void> ensureTargets(Target target, bool resolveDepth);
 
   RendererDesc desc_;
   // Linear with RendererDesc::linearTarget, on WebGL2, or for a scene with stencil mirrors;
   // Display for a scene whose shaders encode their output; else Srgb.
   Target target_ = Target::Linear;
+  bool resolveDepth_ = false;   // the scene has fur, drawn after an MSAA resolve
   Framebuffer hdr_;             // the scene's: multisampled when msaa > 1; RGBA16F, sRGB8 or RGBA8
   Framebuffer resolved_;        // Linear and msaa > 1: hdr_ resolved, for the post pass
   Framebuffer output_;          // RGBA8 from the post pass; else hdr_'s resolve (none at 1 sample:

@@ -9,8 +9,9 @@ namespace shadelab {
 
 // Shell fur (slides 54-60), after the sky so the strands blend over it: each fur node's shells,
 // inner to outer, blended, shell i drawn with the node's pose i / lagShells steps ago.
+// `layers`: the skin alone, the shells alone (drawn after an MSAA resolve), or both.
 void Renderer::passFur(const Scene& scene, const RenderView& view,
-                       const std::vector<Drawable>& drawables) {
+                       const std::vector<Drawable>& drawables, FurLayers layers) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (size_t i = 0; i < drawables.size(); ++i) {
@@ -45,14 +46,15 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
         count(mesh);
       }
     };
-    if (desc_.furCullBackShells) {
-      drawShells(0, 1);  // the skin, both sides (the teapot is open)
-      glEnable(GL_CULL_FACE);
-      drawShells(1, fur.shells - 1);
-      glDisable(GL_CULL_FACE);
-    } else {
+    if (layers == FurLayers::All && !desc_.furCullBackShells) {
       drawShells(0, fur.shells);
+      continue;
     }
+    if (layers != FurLayers::Shells) drawShells(0, 1);  // the skin, both sides (teapots are open)
+    if (layers == FurLayers::Skin) continue;
+    if (desc_.furCullBackShells) glEnable(GL_CULL_FACE);
+    drawShells(1, fur.shells - 1);
+    glDisable(GL_CULL_FACE);
   }
   glDisable(GL_BLEND);
 }

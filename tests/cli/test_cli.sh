@@ -140,24 +140,29 @@ assert all(s["thread_cpu_ms"]["median"] > 0 for s in b["scenes"])
 sweep = b["fur_sweep"]
 assert [(p["size"], p["shells"]) for p in sweep[:5]] == [([32, 18], n) for n in (8, 16, 30, 60)] + [([64, 36], 8)]
 assert len(sweep) == 12 and sweep[-1]["size"] == [96, 54]
-assert all(p["culled_ms"] > 0 and p["plain_ms"] > 0 and 0 <= p["flip"] < 0.05 for p in sweep)
+assert all(p["ms"] > 0 and p["shells_multisampled_ms"] > 0 and p["plain_ms"] > 0 and 0 <= p["flip"] < 0.05 for p in sweep)
+fur = b["fur_methods"]
+assert fur["ms"] > 0 and 0 <= fur["flip"] < 0.05 and 0 <= fur["shells_multisampled_flip"] < 0.05, fur
 ' "$tmp/r.json"; then
   ok
 else
   bad "bench --vs-raw --fur-sweep --json: $(cat "$tmp/r.json")"
 fi
 # --passes: each pass's time, in render()'s order, summing to about the frame (each pass ends with
-# a glFinish); the mirror scene's mirrors pass is real work, the diffuse scene's has none.
-if "$bin" bench diffuse mirror --frames 2 --size 64x36 --passes --json >"$tmp/p.json" 2>&1 &&
+# a glFinish); the mirror scene's mirrors pass is real work, the diffuse scene's has none; fur's
+# shells are drawn after the resolve.
+if "$bin" bench diffuse mirror fur --frames 2 --size 64x36 --passes --json >"$tmp/p.json" 2>&1 &&
   python3 -c '
 import json, sys
 b = json.load(open(sys.argv[1]))
 order = ["shadows", "clear", "mirrors", "opaque", "sky", "fur", "debug", "resolve", "post"]
+fur_order = ["shadows", "clear", "mirrors", "opaque", "sky", "fur", "resolve", "fur shells", "debug"]
 for s in b["scenes"]:
     p = s["passes_ms"]
     # diffuse draws straight into the sRGB8 output: no post pass; a stencil mirror needs the
     # linear target and the post pass
-    assert list(p) == (order if s["name"] == "mirror" else order[:-1]), (s["name"], list(p))
+    expected = {"mirror": order, "diffuse": order[:-1], "fur": fur_order}[s["name"]]
+    assert list(p) == expected, (s["name"], list(p))
     assert all(v >= 0 for v in p.values()) and p["opaque"] > 0, p
     assert s["name"] != "mirror" or p["post"] > 0, p
     assert 0.5 * s["passes_frame_ms"] <= sum(p.values()) <= 1.05 * s["passes_frame_ms"], s

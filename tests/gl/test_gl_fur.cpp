@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "compare/metrics.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
@@ -146,6 +148,39 @@ TEST_F(FurTest, CullingHiddenShellsKeepsThePicture) {
   ASSERT_TRUE(flip);
   EXPECT_LT(flip->mean, 0.01f);
   EXPECT_FALSE(*plain == *culled) << "the culled shells were not all hidden";
+}
+
+// With MSAA the shells are drawn after the resolve, at one sample per pixel, depth-tested
+// against the resolved depth (RendererDesc::furShellsAfterResolve): within FLIP 0.01 of the
+// shells multisampled (measured: 0.0012 at 1920x1080), in the sRGB8 target and the linear one.
+// Catches the resolve's depth missing or stale (shells hidden by the skin, the handle or the
+// floor show through), the shells drawn twice or not at all, and the skin leaving the
+// multisampled pass: with one shell (the skin alone) both methods draw the same bytes.
+TEST_F(FurTest, ShellsAfterTheResolveKeepThePicture) {
+  for (bool linear : {false, true}) {
+    SCOPED_TRACE(linear ? "linear target" : "sRGB8 target");
+    for (int shells : {30, 1}) {
+      auto scene = test::demoScene("fur", {fmt::format("fur.shells={}", shells)}, 0.5f);
+      ASSERT_TRUE(scene);
+      RendererDesc desc{.shaderDir = test::shaderDir(),
+                        .width = kWidth,
+                        .height = kHeight,
+                        .msaa = 4,
+                        .linearTarget = linear};
+      auto late = test::renderScene(*scene, desc);
+      desc.furShellsAfterResolve = false;
+      auto multisampled = test::renderScene(*scene, desc);
+      ASSERT_TRUE(late && multisampled);
+      if (shells == 1) {
+        EXPECT_TRUE(*late == *multisampled) << "the skin alone must stay multisampled";
+        continue;
+      }
+      auto flip = computeFlip(*multisampled, *late);
+      ASSERT_TRUE(flip);
+      EXPECT_LT(flip->mean, 0.01f);
+      EXPECT_FALSE(*late == *multisampled) << "the shells were not drawn after the resolve";
+    }
+  }
 }
 
 }  // namespace
