@@ -10,10 +10,13 @@
 //   anisotropy the wood floor alone is FLIP 0.011 from the picture;
 // - fur's shells (not its skin), with MSAA, after the resolve into the one-sample target with
 //   the resolved depth, as the framework draws them (RendererDesc::furShellsAfterResolve);
-// - a mirror without a float target: its pixels marked in the stencil, the mirrored world drawn
-//   there times the mirror's reflectance F (written into each reflected shader), then the
-//   mirror's surface times 1 - F added — the framework blends in a linear RGBA16F target, so that
-//   a reflection brighter than 1 is not clipped before F dims it; here F is applied first.
+// - a mirror: its pixels marked in the stencil, the mirrored world drawn there times the
+//   mirror's reflectance F (written into each reflected shader), then the mirror's surface times
+//   1 - F added, in an RGBA16F target that the blit resolving it encodes into sRGB8. In an sRGB8
+//   target the picture was FLIP 0.0108 from the framework's (which keeps its linear target for a
+//   stencil mirror and encodes in the post pass): llvmpipe's encode on write and the half-float
+//   target round 11 % of the values one step apart, and FLIP counts that; the float target is
+//   0.0092 from it at 1280x720, one blit dearer than sRGB8 (1.13x against 1.30x).
 #include "bench/floor.h"
 
 #include <algorithm>
@@ -455,7 +458,9 @@ struct FloorProgram::State {
   GLuint white = 0, sky = 0, skyProgram = 0, emptyVao = 0;
   GLint skyFromClip = -1;
   GLuint fbo[2] = {}, rb[3] = {}, resolved = 0;  // rb[2]: the resolve's depth, with fur
-  bool furLate = false;  // msaa > 1 and fur: its shells drawn after the resolve
+  bool furLate = false;
+  bool floatTarget = false;  // a mirror: RGBA16F, encoded into sRGB8 by the resolving blit  // msaa
+                             // > 1 and fur: its shells drawn after the resolve
   int lights = 0;
   bool sceneW = false;  // Scene W: RGBA8, gamma in the shader, back faces culled
 
@@ -598,7 +603,8 @@ Result<void> FloorProgram::State::setUp() {
   };
   glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
   GLenum colorFormat = sceneW ? GLenum(GL_RGBA8) : GLenum(GL_SRGB8_ALPHA8);
-  storage(colorFormat);
+  floatTarget = mirrorMaterial != nullptr;
+  storage(floatTarget ? GLenum(GL_RGBA16F) : colorFormat);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
   // Stencil only for a mirror (marking its pixels).
@@ -608,7 +614,7 @@ Result<void> FloorProgram::State::setUp() {
                             GL_RENDERBUFFER, rb[1]);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return makeError("floor: the {}x{} target ({} samples) is incomplete", size.x, size.y, msaa);
-  if (msaa > 1) {
+  if (msaa > 1 || floatTarget) {
     glGenTextures(1, &resolved);
     glBindTexture(GL_TEXTURE_2D, resolved);
     glTexImage2D(GL_TEXTURE_2D, 0, GLint(colorFormat), size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -803,7 +809,7 @@ void FloorProgram::State::frame() {
     glDisable(GL_BLEND);
   };
   drawFur(true, !furLate);
-  if (msaa > 1) {
+  if (msaa > 1 || floatTarget) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
     glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y,
@@ -859,7 +865,8 @@ void FloorProgram::frame() {
 Image8 FloorProgram::readback() const {
   glm::ivec2 size = state_->size;
   Image8 rgba = Image8::create(size.x, size.y, 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->fbo[state_->msaa > 1 ? 1 : 0]);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER,
+                    state_->fbo[state_->msaa > 1 || state_->floatTarget ? 1 : 0]);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -868,9 +875,10 @@ Image8 FloorProgram::readback() const {
 }
 
 std::string FloorProgram::describe() {
-  return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit), 24-bit depth, a shader "
-         "per material with its constants and light count as literals, sky last, fur's shells "
-         "after the resolve, a mirror's reflection times F in its shaders";
+  return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit; with a mirror RGBA16F "
+         "encoded by that blit), 24-bit depth, a shader per material with its constants and "
+         "light count as literals, sky last, fur's shells after the resolve, a mirror's "
+         "reflection times F in its shaders";
 }
 
 }  // namespace shadelab

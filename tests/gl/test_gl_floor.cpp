@@ -29,8 +29,10 @@ float floorFlip(const Scene& scene, int msaa, Image8* frameworkImage = nullptr) 
 class FloorScenes : public test::GlTest, public testing::WithParamInterface<const char*> {};
 
 // Catches the floor's own shaders drawing another picture than the framework's (a term left
-// out, another falloff, a light missing, the sRGB encoding forgotten): FLIP <= 0.01, the bound
-// under which --vs-floor compares the two, with and without MSAA. The floor's equations are
+// out, another falloff, a light missing, the sRGB encoding forgotten; for the mirror its
+// reflection's F, the clip plane, the mirrored lights, the surface's 1 - F — without the
+// reflection's F: 0.054): FLIP <= 0.01, the bound under which --vs-floor compares the two, with
+// and without MSAA. The floor's equations are
 // written again in bench/floor.cpp, so this also holds the framework's shaders to a second
 // writing of them.
 TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
@@ -44,7 +46,7 @@ TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
 
 INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
                          testing::Values("diffuse", "scenegraph", "phong", "envmap", "normalmap",
-                                         "fur"));
+                                         "mirror", "fur"));
 
 // Catches Scene W's two writings drifting apart: examples/scene-w.frag through the framework
 // (sRGB-encoded on write) and the floor's from ../shared/perf/scene-w.md (gamma 2.2 into RGBA8,
@@ -60,17 +62,6 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
   ASSERT_EQ(framework.width, 320);
   const uint8_t* corner = framework.at(0, 0);
   EXPECT_EQ(std::vector<int>(corner, corner + 3), (std::vector<int>{32, 40, 48}));
-}
-
-// Catches the mirror's floor losing a part of the picture (the reflection's F, the clip plane,
-// the mirrored lights, the surface's 1 - F). Its picture is FLIP 0.011 from the framework's at
-// 1280x720 — the framework keeps the linear target for a stencil mirror and encodes exactly,
-// the floor writes sRGB8, reflection x F first — so --vs-floor does not compare the two; this
-// holds the floor to 0.012 at 320x180.
-TEST_F(FloorTest, MirrorsFloorDrawsNearlyTheScenesPicture) {
-  auto scene = test::demoScene("mirror", {}, 0.5f);
-  ASSERT_TRUE(scene);
-  EXPECT_LE(floorFlip(*scene, 1), 0.012f);  // measured 0.0097; without the reflection's F, 0.0142
 }
 
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
