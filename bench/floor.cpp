@@ -18,6 +18,7 @@
 //   target round 11 % of the values one step apart, and FLIP counts that; the float target is
 //   0.0092 from it at 1280x720, one blit dearer than sRGB8 (1.13x against 1.30x).
 #include "bench/floor.h"
+#include "bench/gl_texture.h"
 
 #include <algorithm>
 #include <array>
@@ -217,29 +218,7 @@ GLuint compile(const std::string& vertex, const std::string& fragment, std::stri
 }
 
 GLuint uploadTexture(const Texture& t) {
-  GLuint id;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_2D, id);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  Image8 level = t.srgb && t.image.channels < 3
-                     ? convertChannels(t.image, t.image.channels == 2 ? 4 : 3)
-                     : t.image;
-  const GLenum layout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
-  const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
-  const GLenum srgb[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
-  int c = level.channels - 1, levels = 0;
-  for (;; ++levels) {  // mipmaps in linear light (glGenerateMipmap would average sRGB bytes)
-    glTexImage2D(GL_TEXTURE_2D, levels, GLint(t.srgb ? srgb[c] : linear[c]), level.width,
-                 level.height, 0, layout[c], GL_UNSIGNED_BYTE, level.pixels.data());
-    if (level.width == 1 && level.height == 1) break;
-    level = halve(level, t.srgb);
-  }
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (t.anisotropy > 1.0f)
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, t.anisotropy);
-  return id;
+  return uploadTexture2D(t.image, t.srgb, t.anisotropy, true);
 }
 
 GLuint uploadSky(const Environment& env) {

@@ -1,6 +1,7 @@
 // Raw GL for the lit scenes: what a hand-written program would do, to hold the framework's
 // frame time against (`shadelab bench --vs-raw`).
 #include "bench/raw_reference.h"
+#include "bench/gl_texture.h"
 
 #include "base/image.h"
 #include "base/timing.h"
@@ -91,33 +92,6 @@ RawMesh upload(const Mesh& m) {
   r.count = GLsizei(m.indices.size());
   glBindVertexArray(0);
   return r;
-}
-
-// As the framework uploads a texture: CPU mipmaps, sRGB for color, anisotropy as asked.
-GLuint texture(const Image8& image, bool srgb, float anisotropy, bool mipmaps) {
-  GLuint id;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_2D, id);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  Image8 level =
-      srgb && image.channels < 3 ? convertChannels(image, image.channels == 2 ? 4 : 3) : image;
-  const GLenum layout[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
-  const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
-  const GLenum color[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
-  int c = level.channels - 1, levels = 0;
-  for (;; ++levels) {
-    glTexImage2D(GL_TEXTURE_2D, levels, GLint(srgb ? color[c] : linear[c]), level.width,
-                 level.height, 0, layout[c], GL_UNSIGNED_BYTE, level.pixels.data());
-    if (!mipmaps || (level.width == 1 && level.height == 1)) break;
-    level = halve(level, srgb);
-  }
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                  mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (mipmaps && anisotropy > 1.0f)
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
-  return id;
 }
 
 // The per-draw uniforms a lit program reads, looked up once; the rest are uniform blocks.
@@ -227,8 +201,8 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
   glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(materials.size()), materials.data(), GL_STATIC_DRAW);
 
   for (const Texture& t : scene.textures)
-    textures.push_back(texture(t.image, t.srgb, t.anisotropy, true));
-  white = texture(Image8::create(1, 1, 3, 255), true, 1.0f, false);
+    textures.push_back(uploadTexture2D(t.image, t.srgb, t.anisotropy, true));
+  white = uploadTexture2D(Image8::create(1, 1, 3, 255), true, 1.0f, false);
 
   traverse(scene.root, [&](const Node& n, const glm::mat4& world) {
     if (n.mesh < 0) return;
