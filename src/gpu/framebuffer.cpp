@@ -65,10 +65,12 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
                                    .wrap = GL_CLAMP_TO_EDGE});
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, fb.color_.id(), 0);
   }
-  if (desc.depthStencil) {
-    fb.depthStencil_ = renderbuffer(GL_DEPTH24_STENCIL8);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              fb.depthStencil_.id());
+  if (desc.depth != FramebufferDesc::Depth::None) {
+    bool stencil = desc.depth == FramebufferDesc::Depth::Depth24Stencil8;
+    fb.depth_ = renderbuffer(stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER,
+                              stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                              GL_RENDERBUFFER, fb.depth_.id());
   }
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -84,7 +86,7 @@ void Framebuffer::bind() const {
 }
 
 void Framebuffer::resolveTo(const Framebuffer& target, bool depthToo) const {
-  assert(!depthToo || (depthStencil_.id() && target.depthStencil_.id()));
+  assert(!depthToo || (depth_.id() && target.depth_.id()));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
   GLbitfield mask = GL_COLOR_BUFFER_BIT | (depthToo ? GL_DEPTH_BUFFER_BIT : 0u);

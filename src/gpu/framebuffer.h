@@ -24,7 +24,11 @@ struct FramebufferDesc {
   int samples = 1;                  // 1: color is a texture; more: renderbuffers, resolve to read
   GLenum colorFormat = GL_RGBA16F;  // linear HDR by default (RGBA8 on WebGL2 without
                                     // EXT_color_buffer_float or _half_float)
-  bool depthStencil = true;
+  // The depth buffer: none, 24 bits, or 24 bits and 8 of stencil (where planar mirrors mark
+  // their pixels). Without stencil a depth write need not keep the stencil bits: on llvmpipe
+  // Scene W at 4 samples went from 1.045x to 1.02x its floor.
+  enum class Depth { None, Depth24, Depth24Stencil8 };
+  Depth depth = Depth::Depth24Stencil8;
 };
 
 class Framebuffer {
@@ -57,7 +61,7 @@ class Framebuffer {
   FramebufferName name_;
   Texture2D color_;
   RenderbufferName colorMsaa_;
-  RenderbufferName depthStencil_;
+  RenderbufferName depth_;
   int width_ = 0, height_ = 0, samples_ = 1;
 };
 

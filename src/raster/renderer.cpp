@@ -115,12 +115,17 @@ Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
   GLenum sceneFormat = linear                   ? GLenum(GL_RGBA16F)
                        : target == Target::Srgb ? GLenum(GL_SRGB8_ALPHA8)
                                                 : GLenum(GL_RGBA8);
-  auto hdr =
-      Framebuffer::create({.width = w, .height = h, .samples = msaa, .colorFormat = sceneFormat});
+  // Stencil only in the linear target, where stencil mirrors are drawn; the resolve's depth (for
+  // fur's shells) in the scene's depth format, as the blit copying it requires.
+  using Depth = FramebufferDesc::Depth;
+  Depth depth = linear ? Depth::Depth24Stencil8 : Depth::Depth24;
+  auto hdr = Framebuffer::create(
+      {.width = w, .height = h, .samples = msaa, .colorFormat = sceneFormat, .depth = depth});
   if (!hdr) return hdr.error();
   hdr_ = std::move(*hdr);
   if (msaa > 1 && linear) {
-    auto resolved = Framebuffer::create({.width = w, .height = h, .depthStencil = resolveDepth});
+    auto resolved =
+        Framebuffer::create({.width = w, .height = h, .depth = resolveDepth ? depth : Depth::None});
     if (!resolved) return resolved.error();
     resolved_ = std::move(*resolved);
   }
@@ -128,7 +133,7 @@ Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
     auto output = Framebuffer::create({.width = w,
                                        .height = h,
                                        .colorFormat = linear ? GLenum(GL_RGBA8) : sceneFormat,
-                                       .depthStencil = resolveDepth && !linear});
+                                       .depth = resolveDepth && !linear ? depth : Depth::None});
     if (!output) return output.error();
     output_ = std::move(*output);
   }
@@ -276,8 +281,11 @@ Result<void> Renderer::ensureReflectionTarget() {
     if (!msaa) return msaa.error();
     reflectionMsaa_ = std::move(*msaa);
   }
-  auto target = Framebuffer::create(
-      {.width = desc_.width, .height = desc_.height, .depthStencil = desc_.msaa == 1});
+  auto target =
+      Framebuffer::create({.width = desc_.width,
+                           .height = desc_.height,
+                           .depth = desc_.msaa == 1 ? FramebufferDesc::Depth::Depth24Stencil8
+                                                    : FramebufferDesc::Depth::None});
   if (!target) return target.error();
   reflection_ = std::move(*target);
   return {};

@@ -37,7 +37,7 @@ TEST_F(GpuObjectTest, MultisampledTargetResolvesAndReadsBack) {
   auto msaa = Framebuffer::create(
       {.width = 8, .height = 4, .samples = resolveMsaa(0), .colorFormat = GL_RGBA8});
   auto single = Framebuffer::create(
-      {.width = 8, .height = 4, .colorFormat = GL_RGBA8, .depthStencil = false});
+      {.width = 8, .height = 4, .colorFormat = GL_RGBA8, .depth = FramebufferDesc::Depth::None});
   ASSERT_TRUE(msaa && single);
   msaa->bind();
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
