@@ -102,6 +102,12 @@ Result<void> render(const RenderOptions& o) {
   if (!renderer) return renderer.error();
   timer.phase("renderer (targets, shaders read)");
 
+  // --timings: the first frame's passes too, each finished (glFinish) as it ends.
+  if (o.timings)
+    renderer->setPassObserver([&timer](const char* pass) {
+      glFinish();
+      timer.phase(fmt::format("  pass {}", pass));
+    });
   std::vector<std::pair<std::string, Image8>> rendered;
   for (Job& job : *jobs) {
     if (auto r = renderer->upload(job.scene); !r)

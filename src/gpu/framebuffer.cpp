@@ -52,7 +52,20 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     return RenderbufferName(rb);
   };
-  if (desc.samples > 1) {
+  if (desc.samples > 1 && desc.sampledMsaa && !kGlEs) {
+#ifndef __EMSCRIPTEN__
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    fb.colorMsaaTexture_ = TextureName(texture);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+    // Fixed sample locations: the depth renderbuffer beside it has them.
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, desc.samples, colorFormat, desc.width,
+                            desc.height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, texture,
+                           0);
+#endif
+  } else if (desc.samples > 1) {
     fb.colorMsaa_ = renderbuffer(colorFormat);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                               fb.colorMsaa_.id());
@@ -85,11 +98,13 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-void Framebuffer::resolveTo(const Framebuffer& target, bool depthToo) const {
-  assert(!depthToo || (depth_.id() && target.depth_.id()));
+void Framebuffer::resolveTo(const Framebuffer& target, Resolve what) const {
+  bool depth = what != Resolve::Color;
+  assert(!depth || (depth_.id() && target.depth_.id()));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
-  GLbitfield mask = GL_COLOR_BUFFER_BIT | (depthToo ? GL_DEPTH_BUFFER_BIT : 0u);
+  GLbitfield mask =
+      (what != Resolve::DepthOnly ? GL_COLOR_BUFFER_BIT : 0u) | (depth ? GL_DEPTH_BUFFER_BIT : 0u);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, target.width_, target.height_, mask, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -29,6 +29,9 @@ struct FramebufferDesc {
   // Scene W at 4 samples went from 1.045x to 1.02x its floor.
   enum class Depth { None, Depth24, Depth24Stencil8 };
   Depth depth = Depth::Depth24Stencil8;
+  // With samples > 1: color a multisample texture (a shader can fetch its samples, as the
+  // renderer's resolve pass does) instead of a renderbuffer. Not on ES 3.0 (WebGL2).
+  bool sampledMsaa = false;
 };
 
 class Framebuffer {
@@ -39,10 +42,11 @@ class Framebuffer {
 
   // Binds for drawing and sets the viewport to the whole target.
   void bind() const;
-  // Copies (and resolves) color into `target`, which must be single-sampled and the same size;
-  // `depthToo`: depth as well (both have depth buffers; each pixel takes one sample's depth,
-  // which one the driver chooses).
-  void resolveTo(const Framebuffer& target, bool depthToo = false) const;
+  // Copies (and resolves) color, depth or both into `target`, which must be single-sampled and
+  // the same size (depth: both have depth buffers of one format; each pixel takes one sample's
+  // depth, which one the driver chooses).
+  enum class Resolve { Color, ColorAndDepth, DepthOnly };
+  void resolveTo(const Framebuffer& target, Resolve what = Resolve::Color) const;
   // Single-sampled targets only.
   const Texture2D& colorTexture() const { return assert(samples_ == 1), color_; }
   // RGBA8 contents, top row first; single-sampled targets only (GL cannot read MSAA directly).
@@ -56,11 +60,14 @@ class Framebuffer {
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
+  // The multisample color texture of a target made with `sampledMsaa` (0 otherwise).
+  GLuint msaaColorTexture() const { return colorMsaaTexture_.id(); }
 
  private:
   FramebufferName name_;
   Texture2D color_;
   RenderbufferName colorMsaa_;
+  TextureName colorMsaaTexture_;  // sampledMsaa
   RenderbufferName depth_;
   int width_ = 0, height_ = 0, samples_ = 1;
 };

@@ -34,7 +34,8 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                            {"strands", 4},
                            {"emissiveMap", 5},
                            {"shadowMaps", 6},
-                           {"shadowDepths", 7}},
+                           {"shadowDepths", 7},
+                           {"sceneSamples", 8}},
           .defines = files.defines};
 }
 
@@ -70,12 +71,22 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   Renderer r;
   r.desc_ = desc;
   r.desc_.msaa = resolveMsaa(desc.msaa);
+  // The resolve pass needs the target as a multisample texture with that many samples (GL 3.3
+  // asks drivers for one at least; ES 3.0 has none).
+  GLint textureSamples = 0;
+#ifndef __EMSCRIPTEN__
+  glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &textureSamples);
+#endif
+  r.resolvePass_ = desc.resolvePass && r.desc_.msaa > 1 && textureSamples >= r.desc_.msaa;
   if (auto ok = r.ensureTargets(r.targetFor(Scene{}, false), false); !ok) return ok.error();
   const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
-  auto programs = r.loadPrograms({post, sky});
+  std::vector<ProgramFiles> files = {post, sky};
+  if (r.resolvePass_) files.push_back(r.resolveFiles());
+  auto programs = r.loadPrograms(files);
   if (!programs) return programs.error();
   r.post_ = std::move(programs->at(post));
   r.sky_ = std::move(programs->at(sky));
+  if (r.resolvePass_) r.resolve_ = std::move(programs->at(r.resolveFiles()));
   r.shadowBlock_ =
       Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ShadowBlock{})});
   auto none = ShadowMaps::create(1, 1);
@@ -119,8 +130,12 @@ Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
   // fur's shells) in the scene's depth format, as the blit copying it requires.
   using Depth = FramebufferDesc::Depth;
   Depth depth = linear ? Depth::Depth24Stencil8 : Depth::Depth24;
-  auto hdr = Framebuffer::create(
-      {.width = w, .height = h, .samples = msaa, .colorFormat = sceneFormat, .depth = depth});
+  auto hdr = Framebuffer::create({.width = w,
+                                  .height = h,
+                                  .samples = msaa,
+                                  .colorFormat = sceneFormat,
+                                  .depth = depth,
+                                  .sampledMsaa = resolvePass_});
   if (!hdr) return hdr.error();
   hdr_ = std::move(*hdr);
   if (msaa > 1 && linear) {
@@ -294,12 +309,17 @@ Result<void> Renderer::ensureReflectionTarget() {
 Result<void> Renderer::reloadShaders() {
   const ProgramFiles post{"post.vert", "post.frag"}, sky{"sky.vert", "sky.frag"};
   std::vector<ProgramFiles> files = {post, sky, kShadowProgram};
+  if (resolvePass_) files.push_back(resolveFiles());
   for (const auto& [f, program] : programs_) files.push_back(f);
   auto programs = loadPrograms(files);
   if (!programs) return programs.error();
   post_ = std::move(programs->at(post));
   sky_ = std::move(programs->at(sky));
   shadowProgram_ = std::move(programs->at(kShadowProgram));
+  if (resolvePass_) {
+    resolve_ = std::move(programs->at(resolveFiles()));
+    programs->erase(resolveFiles());
+  }
   programs->erase(post);
   programs->erase(sky);
   programs->erase(kShadowProgram);
@@ -316,6 +336,7 @@ std::vector<std::string> Renderer::shaderFiles() const {
   };
   add(post_);
   add(sky_);
+  if (resolvePass_) add(resolve_);
   for (const auto& [name, program] : programs_) add(program);
   return files;
 }
@@ -390,7 +411,7 @@ void Renderer::render(const Scene& scene) {
   glFrontFace(GL_CCW);
   bool linear = target_ == Target::Linear;
   const Framebuffer& resolved = linear ? resolved_ : output_;
-  if (desc_.msaa > 1) hdr_.resolveTo(resolved, resolveDepth_);
+  if (desc_.msaa > 1) resolveScene(resolved, resolveDepth_);
   passDone("resolve");
   if (resolveDepth_ && debug != ShadowDebug::Map && debug != ShadowDebug::Mask) {
     // The shells blend over the resolved picture, depth-tested against the resolved depth.
@@ -534,6 +555,35 @@ void Renderer::passSky() {
   stats_.triangles += 2;
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+}
+
+ProgramFiles Renderer::resolveFiles() const {
+  return {"post.vert", "resolve.frag", {fmt::format("SHADELAB_SAMPLES {}", desc_.msaa)}};
+}
+
+// The resolve as a pass of our own (shaders/resolve.frag: the mean of each pixel's samples,
+// in linear light) where there is one: on llvmpipe the driver's blit is compiled at its first
+// use in every process, 40 ms of `render diffuse`'s 0.38 s, and this shader comes from the
+// driver's shader cache. Depth, for fur's shells, is still copied by a blit.
+void Renderer::resolveScene(const Framebuffer& target, bool depthToo) {
+  using Resolve = Framebuffer::Resolve;
+  if (!resolvePass_) {
+    hdr_.resolveTo(target, depthToo ? Resolve::ColorAndDepth : Resolve::Color);
+    return;
+  }
+#ifndef __EMSCRIPTEN__  // ES 3.0 has no multisample textures: never a resolve pass there
+  target.bind();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  resolve_.bind();
+  glActiveTexture(GL_TEXTURE0 + kUnitSceneSamples);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, hdr_.msaaColorTexture());
+  glActiveTexture(GL_TEXTURE0);
+  quad_.draw();
+  if (depthToo) hdr_.resolveTo(target, Resolve::DepthOnly);
+  glEnable(GL_DEPTH_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+#endif
 }
 
 // Resolved linear HDR -> output: clamp and sRGB-encode (shaders/post.frag).

@@ -46,6 +46,12 @@ struct RendererDesc {
   // the frame (every shell fragment blended per sample). The skin stays multisampled. Off: the
   // shells are drawn into the multisampled target before the resolve.
   bool furShellsAfterResolve = true;
+  // With msaa > 1, the resolve is a pass of our own (shaders/resolve.frag, the mean of each
+  // pixel's samples in linear light), where the driver has multisample textures of that many
+  // samples (not on WebGL2). llvmpipe compiles the driver's blit at its first use in every
+  // process (~40 ms at 1280x720); its shader cache holds ours. The same bytes on llvmpipe.
+  // Off: the driver's blit.
+  bool resolvePass = true;
 };
 
 // A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
@@ -133,7 +139,7 @@ class Renderer {
   // Texture units every program's samplers use: one sampler type per unit.
   static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
                        kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5, kUnitShadowMaps = 6,
-                       kUnitShadowDepths = 7;
+                       kUnitShadowDepths = 7, kUnitSceneSamples = 8;
 
   Result<Program> loadProgram(const ProgramFiles& files) const;
   // Every program, or the first error (then nothing changes).
@@ -159,6 +165,10 @@ class Renderer {
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
   void passPost();
+  // hdr_ resolved into `target` (and its depth with `depthToo`): by the resolve pass where
+  // there is one, else by a blit.
+  void resolveScene(const Framebuffer& target, bool depthToo);
+  ProgramFiles resolveFiles() const;
   // The shadow maps of the lights that are on, when the scene has shadows (renderer_shadows.cpp).
   void passShadows(const Scene& scene, const std::vector<Drawable>& drawables);
   // Fills and binds the shadow block for `view` and binds the maps.
@@ -203,6 +213,8 @@ class Renderer {
   Framebuffer reflection_;      // ... resolved into a texture the mirror samples
   ScreenQuad quad_;
   Program post_;
+  bool resolvePass_ = false;  // RendererDesc::resolvePass, where the driver can
+  Program resolve_;           // ... shaders/resolve.frag
   Program sky_;
   Texture2D white_;
   Cubemap black_;  // bound when the scene has no environment

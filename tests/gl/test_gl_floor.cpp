@@ -1,6 +1,9 @@
 // The floor programs of `shadelab bench --vs-floor` (bench/floor.cpp) and the two ways the
 // renderer writes its output (an sRGB8 target encoded on write, or the linear target and the
 // post pass): each must draw the framework's picture, or its timing says nothing.
+#include <algorithm>
+#include <cstdlib>
+
 #include "bench/floor.h"
 #include "compare/metrics.h"
 #include "demo_support.h"
@@ -96,6 +99,32 @@ TEST_P(OutputPaths, DirectSrgbDrawsTheLinearTargetsPicture) {
     auto flip = computeFlip(*linear, *direct);
     ASSERT_TRUE(flip);
     EXPECT_LE(flip->mean, 0.01f) << GetParam() << " at " << msaa << " samples";
+  }
+}
+
+// Catches the resolve pass (shaders/resolve.frag, RendererDesc::resolvePass) drawing another
+// picture than the driver's blit: a sample left out, the sum not divided by the count, the mean
+// taken of encoded values. Every scene at 4 samples, in the sRGB8 target and the linear one; on
+// llvmpipe the bytes are the same, elsewhere a driver may round one step apart.
+TEST_P(OutputPaths, TheResolvePassDrawsTheBlitsPicture) {
+  if (resolveMsaa(0) < 4) GTEST_SKIP() << "the driver has no 4x MSAA";
+  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  ASSERT_TRUE(scene);
+  for (bool linear : {false, true}) {
+    RendererDesc desc{.shaderDir = test::shaderDir(),
+                      .width = 320,
+                      .height = 180,
+                      .msaa = 4,
+                      .linearTarget = linear};
+    auto pass = test::renderScene(*scene, desc);
+    desc.resolvePass = false;
+    auto blit = test::renderScene(*scene, desc);
+    ASSERT_TRUE(pass && blit);
+    ASSERT_EQ(pass->pixels.size(), blit->pixels.size());
+    int worst = 0;
+    for (size_t i = 0; i < pass->pixels.size(); ++i)
+      worst = std::max(worst, std::abs(int(pass->pixels[i]) - int(blit->pixels[i])));
+    EXPECT_LE(worst, 1) << GetParam() << (linear ? ", linear target" : ", sRGB8 target");
   }
 }
 

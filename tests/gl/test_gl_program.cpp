@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "gl/gl_environment.h"
 #include "gpu/program.h"
@@ -115,16 +116,23 @@ TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
 TEST_F(ProgramTest, TheShippedShadersBuild) {
   // The shadow debug views' fragment shaders are drawn with another program's vertex shader
   // (src/raster/renderer_debug.cpp).
-  const std::map<std::string, std::string> sharedVertex = {{"shadow_map_view", "post.vert"},
-                                                           {"shadow_mask", "diffuse.vert"}};
+  const std::map<std::string, std::string> sharedVertex = {
+      {"shadow_map_view", "post.vert"}, {"shadow_mask", "diffuse.vert"}, {"resolve", "post.vert"}};
+  // The renderer compiles the resolve pass for its sample count.
+  const std::map<std::string, std::vector<std::string>> required = {
+      {"resolve", {"SHADELAB_SAMPLES 4"}}};
   int built = 0;
   for (const auto& entry : std::filesystem::directory_iterator(test::shaderDir())) {
     if (entry.path().extension() != ".frag") continue;
     std::string name = entry.path().stem().string();
     auto shared = sharedVertex.find(name);
     std::string vertex = shared != sharedVertex.end() ? shared->second : name + ".vert";
+    auto defines = required.find(name);
     auto p = Program::create(
-        {.shaderDir = test::shaderDir(), .vertex = vertex, .fragment = name + ".frag"});
+        {.shaderDir = test::shaderDir(),
+         .vertex = vertex,
+         .fragment = name + ".frag",
+         .defines = defines != required.end() ? defines->second : std::vector<std::string>{}});
     EXPECT_TRUE(p) << p.error().message;
     ++built;
   }

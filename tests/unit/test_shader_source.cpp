@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -150,8 +151,12 @@ TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
   test::TempDir dir;
   const std::string shaders = test::sourcePath("shaders");
   // The debug views' fragment shaders are drawn with another program's vertex shader.
-  const std::map<std::string, std::string> sharedVertex = {{"shadow_map_view", "post"},
-                                                           {"shadow_mask", "diffuse"}};
+  const std::map<std::string, std::string> sharedVertex = {
+      {"shadow_map_view", "post"}, {"shadow_mask", "diffuse"}, {"resolve", "post"}};
+  // The resolve pass is desktop GL only (ES 3.0 has no multisample textures: WebGL2 resolves by
+  // a blit) and is compiled for a sample count.
+  const std::set<std::string> desktopOnly = {"resolve"};
+  const std::map<std::string, std::string> required = {{"resolve", "SHADELAB_SAMPLES"}};
   const std::vector<std::string> allFeatures = {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES",
                                                 "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"};
   auto write = [&](const std::string& file, const std::string& name, ShaderStage stage,
@@ -177,8 +182,10 @@ TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
     std::string vertex = (shared != sharedVertex.end() ? shared->second : name) + ".vert";
     for (bool es : {false, true})
       for (bool features : {false, true}) {
+        if (es && desktopOnly.count(name)) continue;
         GlslDialect dialect{.es = es};
         std::vector<std::string> defines = features ? allFeatures : std::vector<std::string>{};
+        if (auto r = required.find(name); r != required.end()) defines.push_back(r->second);
         std::string tag = fmt::format("{}{}", es ? "es" : "gl", features ? "f" : "");
         std::string vs =
             write(vertex, name + "." + tag + ".vert", ShaderStage::Vertex, dialect, defines);
