@@ -157,6 +157,7 @@ TEST_F(FurTest, CullingHiddenShellsKeepsThePicture) {
 // floor show through), the shells drawn twice or not at all, and the skin leaving the
 // multisampled pass: with one shell (the skin alone) both methods draw the same bytes.
 TEST_F(FurTest, ShellsAfterTheResolveKeepThePicture) {
+  if (resolveMsaa(0) < 4) GTEST_SKIP() << "the driver has no 4x MSAA";
   for (bool linear : {false, true}) {
     SCOPED_TRACE(linear ? "linear target" : "sRGB8 target");
     for (int shells : {30, 1}) {
