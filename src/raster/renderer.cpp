@@ -389,7 +389,11 @@ void Renderer::render(const Scene& scene) {
   uploadMaterials(scene);
   passDone("clear");  // the targets cleared, the materials uploaded
   ShadowDebug debug = scene.shadowSettings.debug;
-  if (debug == ShadowDebug::Map || debug == ShadowDebug::Mask) {
+  bool debugView = debug == ShadowDebug::Map || debug == ShadowDebug::Mask;
+  // Fur's shells after the resolve (RendererDesc::furShellsAfterResolve): the resolve copies
+  // depth too. A debug view replaces the picture: no fur drawn, no depth needed.
+  bool furLate = resolveDepth_ && !debugView;
+  if (debugView) {
     setView(scene, direct);
     passShadowDebug(scene, drawables);
     passDone("debug");
@@ -401,9 +405,9 @@ void Renderer::render(const Scene& scene) {
     passDone("opaque");
     passSky();
     passDone("sky");
-    passFur(scene, direct, drawables, resolveDepth_ ? FurLayers::Skin : FurLayers::All);
+    passFur(scene, direct, drawables, furLate ? FurLayers::Skin : FurLayers::All);
     passDone("fur");
-    if (!resolveDepth_) {
+    if (!furLate) {
       passShadowDebug(scene, drawables);
       passDone("debug");
     }
@@ -411,9 +415,9 @@ void Renderer::render(const Scene& scene) {
   glFrontFace(GL_CCW);
   bool linear = target_ == Target::Linear;
   const Framebuffer& resolved = linear ? resolved_ : output_;
-  if (desc_.msaa > 1) resolveScene(resolved, resolveDepth_);
+  if (desc_.msaa > 1) resolveScene(resolved, furLate);
   passDone("resolve");
-  if (resolveDepth_ && debug != ShadowDebug::Map && debug != ShadowDebug::Mask) {
+  if (furLate) {
     // The shells blend over the resolved picture, depth-tested against the resolved depth.
     resolved.bind();
     passFur(scene, direct, drawables, FurLayers::Shells);

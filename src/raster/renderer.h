@@ -42,7 +42,7 @@ struct RendererDesc {
   bool linearTarget = false;
   // With msaa > 1, a fur's shells (all but its skin) are drawn after the resolve, into the
   // one-sample target with the resolved depth: a shell's strands come from its texture, not its
-  // edges, so multisampling them changed the picture by FLIP 0.0017 at 1920x1080 and cost half
+  // edges, so multisampling them changed the picture by FLIP 0.0012 at 1920x1080 and cost half
   // the frame (every shell fragment blended per sample). The skin stays multisampled. Off: the
   // shells are drawn into the multisampled target before the resolve.
   bool furShellsAfterResolve = true;
