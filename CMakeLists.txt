@@ -35,7 +35,10 @@ add_library(shadelab_flags INTERFACE)
 # Designated initializers that leave defaulted fields out are the style (Desc structs), so GCC's
 # -Wmissing-field-initializers (part of -Wextra) is turned off.
 target_compile_options(shadelab_flags INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
-target_compile_definitions(shadelab_flags INTERFACE SHADELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The source folder is compiled into the two files that need it (the shader folder's last
+# fallback, the tests' data paths) and nowhere else: a compile command that carries an absolute
+# path misses ccache from a clone in another folder (scripts/build).
+set(SHADELAB_SOURCE_DIR_DEFINE SHADELAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(SHADELAB_ASSERTS)
   target_compile_options(shadelab_flags INTERFACE -UNDEBUG)
 endif()

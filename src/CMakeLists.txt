@@ -147,3 +147,5 @@ target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)
 # libraries, headers and CMake package: cmake/package.cmake.
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION share/shadelab/shaders)
+
+set_source_files_properties(app/shader_dir.cpp PROPERTIES COMPILE_DEFINITIONS "${SHADELAB_SOURCE_DIR_DEFINE}")

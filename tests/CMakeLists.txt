@@ -1,8 +1,10 @@
 # Tests: unit (no GL), gl (one headless EGL context per process), window (under xvfb-run), cli.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+set_source_files_properties(test_support.cpp PROPERTIES COMPILE_DEFINITIONS "${SHADELAB_SOURCE_DIR_DEFINE}")
 
 add_executable(unit_tests
+  test_support.cpp
   unit/test_fuzz_replay.cpp
   unit/test_gltf.cpp
   unit/test_golf.cpp
@@ -31,6 +33,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
 add_executable(gl_tests
+  test_support.cpp
   gl/floor_physics.cpp
   gl/gl_environment.cpp
   gl/test_gl_blocks.cpp
@@ -64,7 +67,7 @@ if(NOT SHADELAB_SANITIZE)
     ENVIRONMENT "GALLIUM_DRIVER=softpipe;SHADELAB_EXPECT_RENDERER=softpipe")
 endif()
 
-add_executable(window_tests gl/test_window.cpp gl/test_viewer.cpp)
+add_executable(window_tests test_support.cpp gl/test_window.cpp gl/test_viewer.cpp)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(window_tests PRIVATE shadelab_app GTest::gtest_main)
 find_program(XVFB_RUN xvfb-run)

@@ -8,9 +8,8 @@
 
 namespace shadelab::test {
 
-inline std::string sourcePath(const std::string& relative) {
-  return std::string(SHADELAB_SOURCE_DIR) + "/" + relative;
-}
+// The source folder (tests/test_support.cpp, the one test file compiled with its path).
+std::string sourcePath(const std::string& relative);
 
 inline std::string dataPath(const std::string& relative) {
   return sourcePath("tests/data/" + relative);
