@@ -7,6 +7,7 @@
 #include "base/timing.h"
 #include "gpu/framebuffer.h"
 #include "raster/blocks.h"
+#include "raster/techniques.h"
 
 #include <algorithm>
 #include <array>
@@ -45,13 +46,16 @@ std::string source(const std::string& dir, const std::string& file, std::set<std
   return text;
 }
 
-// `defines`: lines put after the #version line, as the framework puts its program variants'.
-GLuint program(const std::string& dir, const std::string& name, const std::string& defines = "") {
+// The program's defines go after the #version line, as the framework puts its variants'.
+GLuint program(const std::string& dir, const ProgramFiles& files) {
+  std::string defines;
+  for (const std::string& d : files.defines)
+    defines += "#define " + d + (d.find(' ') == std::string::npos ? " 1\n" : "\n");
   GLuint p = glCreateProgram();
-  for (auto [type, ext] :
-       {std::pair{GL_VERTEX_SHADER, ".vert"}, std::pair{GL_FRAGMENT_SHADER, ".frag"}}) {
+  for (auto [type, file] :
+       {std::pair{GL_VERTEX_SHADER, files.vertex}, std::pair{GL_FRAGMENT_SHADER, files.fragment}}) {
     std::set<std::string> seen;
-    std::string text = source(dir, name + ext, seen);
+    std::string text = source(dir, file, seen);
     size_t line = text.find('\n') + 1;
     text.insert(line, defines + "#line 2\n");
     const char* c = text.c_str();
@@ -81,11 +85,13 @@ RawMesh upload(const Mesh& m) {
     glEnableVertexAttribArray(GLuint(i));
     glVertexAttribPointer(GLuint(i), size, GL_FLOAT, GL_FALSE, 0, nullptr);
   };
-  attribute(0, m.positions.data(), m.positions.size() * sizeof(glm::vec3), 3);
-  attribute(1, m.normals.data(), m.normals.size() * sizeof(glm::vec3), 3);
-  attribute(2, m.uvs.data(), m.uvs.size() * sizeof(glm::vec2), 2);
+  attribute(SHADELAB_ATTRIBUTE_POSITION, m.positions.data(), m.positions.size() * sizeof(glm::vec3),
+            3);
+  attribute(SHADELAB_ATTRIBUTE_NORMAL, m.normals.data(), m.normals.size() * sizeof(glm::vec3), 3);
+  attribute(SHADELAB_ATTRIBUTE_UV, m.uvs.data(), m.uvs.size() * sizeof(glm::vec2), 2);
   if (!m.tangents.empty())
-    attribute(3, m.tangents.data(), m.tangents.size() * sizeof(glm::vec4), 4);
+    attribute(SHADELAB_ATTRIBUTE_TANGENT, m.tangents.data(), m.tangents.size() * sizeof(glm::vec4),
+              4);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.buffers[4]);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(),
                GL_STATIC_DRAW);
@@ -111,10 +117,10 @@ struct Uniforms {
       if (GLuint i = glGetUniformBlockIndex(p, name); i != GL_INVALID_INDEX)
         glUniformBlockBinding(p, i, GLuint(binding));
     glUseProgram(p);
-    glUniform1i(glGetUniformLocation(p, "pixels"), 0);
-    glUniform1i(glGetUniformLocation(p, "normalMap"), 3);
-    glUniform1i(glGetUniformLocation(p, "emissiveMap"), 5);
-    glUniform1i(glGetUniformLocation(p, "shadowMaps"), 6);
+    glUniform1i(glGetUniformLocation(p, "pixels"), SHADELAB_UNIT_PIXELS);
+    glUniform1i(glGetUniformLocation(p, "normalMap"), SHADELAB_UNIT_NORMAL_MAP);
+    glUniform1i(glGetUniformLocation(p, "emissiveMap"), SHADELAB_UNIT_EMISSIVE);
+    glUniform1i(glGetUniformLocation(p, "shadowMaps"), SHADELAB_UNIT_SHADOW_MAPS);
     glUseProgram(0);
   }
 };
@@ -161,15 +167,13 @@ Result<void> RawReference::State::setUp(const Scene& scene, int msaa,
                                         const std::string& shaderDir) {
   for (const Material& m : scene.materials)
     if (!programs.contains(m.technique)) {
-      std::string name =
-          m.technique == Technique::BlinnPhong ? "phong" : std::string(techniqueName(m.technique));
-      // The variant the framework compiles: the light loop's length and the specular model.
-      int lights = 0;
-      for (const Light& l : scene.lights) lights += l.enabled;
-      std::string defines =
-          fmt::format("#define SHADELAB_LIGHT_COUNT {}\n#define SHADELAB_SPECULAR {}\n", lights,
-                      m.technique == Technique::BlinnPhong ? 1 : 0);
-      GLuint p = program(shaderDir, name, defines);
+      // The variant the framework compiles (the light loop's length, the material's choices).
+      FrameFeatures features{.lightCount = 0};
+      for (const Light& l : scene.lights) features.lightCount += l.enabled;
+      int channels = m.normalMap >= 0 ? scene.textures[size_t(m.normalMap)].image.channels : 4;
+      ProgramFiles files = programFiles(m, features, {.normalMapChannels = channels});
+      std::string name(techniqueName(m.technique));
+      GLuint p = program(shaderDir, files);
       GLint linked = 0;
       glGetProgramiv(p, GL_LINK_STATUS, &linked);
       if (!linked) return makeError("raw reference: {} shaders do not link", name);
@@ -271,7 +275,7 @@ void RawReference::State::frame() {
   glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Lights), blocks[0], GLintptr(lightsAt),
                     sizeof l);
   glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Shadow), shadowBlock);
-  glActiveTexture(GL_TEXTURE6);
+  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_SHADOW_MAPS);
   glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMap);
   glActiveTexture(GL_TEXTURE0);
   glDisable(GL_BLEND);
@@ -298,13 +302,14 @@ void RawReference::State::frame() {
     glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Material), blocks[1],
                       GLintptr(d.materialIndex * stride), sizeof(MaterialBlock));
     bool mapped = m.normalMap >= 0;
-    glActiveTexture(GL_TEXTURE3);
+    glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_NORMAL_MAP);
     glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
-    glActiveTexture(GL_TEXTURE5);
+    glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_EMISSIVE);
     glBindTexture(GL_TEXTURE_2D, m.emissiveMap >= 0 ? textures[size_t(m.emissiveMap)] : white);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-    glVertexAttrib4f(4, 1.0f, 1.0f, 1.0f, 1.0f);  // vertex colors: the built-in scenes have none
+    glVertexAttrib4f(SHADELAB_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f,
+                     1.0f);  // vertex colors: the built-in scenes have none
     glBindVertexArray(d.mesh.vao);
     glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
   }

@@ -17,6 +17,9 @@ foreach(layer ${shadelab_layers})
   list(TRANSFORM headers PREPEND ${CMAKE_SOURCE_DIR}/src/)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadelab/${layer})
 endforeach()
+# The header C++ and the shaders share (base/shader_abi.h includes it as "common/abi.h").
+install(FILES ${CMAKE_SOURCE_DIR}/shaders/common/abi.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadelab/common)
 list(TRANSFORM shadelab_layers PREPEND shadelab_ OUTPUT_VARIABLE shadelab_targets)
 install(TARGETS ${shadelab_targets} EXPORT shadelabTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

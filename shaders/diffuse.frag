@@ -24,8 +24,8 @@ void main() {
   float attenuation = 1.0 / (dist * dist);
   // The other light types (common/lights.glsl): a spot's cone, a directional light's direction.
 #ifdef SHADELAB_LIGHT_TYPES  // the renderer's define where a spot or directional light is on
-  if (lights[0].type == 1) attenuation *= spotCone(0, -L);
-  if (lights[0].type == 2) {
+  if (lights[0].type == SHADELAB_LIGHT_SPOT) attenuation *= spotCone(0, -L);
+  if (lights[0].type == SHADELAB_LIGHT_DIRECTIONAL) {
     L = -lights[0].direction;
     attenuation = 1.0;
   }

@@ -2,10 +2,11 @@
 // Diffuse: slide 25 — two matrices, one to the screen and one to world space.
 #include "common/blocks.glsl"
 
-layout(location = 0) in vec3 vPosition;
-layout(location = 1) in vec3 vNormal;
-layout(location = 2) in vec2 vUV;
-layout(location = 4) in vec4 vColor;  // a model's vertex color; (1, 1, 1, 1) where it has none
+layout(location = SHADELAB_ATTRIBUTE_POSITION) in vec3 vPosition;
+layout(location = SHADELAB_ATTRIBUTE_NORMAL) in vec3 vNormal;
+layout(location = SHADELAB_ATTRIBUTE_UV) in vec2 vUV;
+layout(location = SHADELAB_ATTRIBUTE_COLOR) in vec4 vColor;  // a model's vertex color; (1, 1, 1,
+                                                             // 1) where it has none
 
 uniform mat4 transform;      // full transform: model space to screen space
 uniform mat4 toWorld;        // model space to world space

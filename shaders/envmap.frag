@@ -2,19 +2,14 @@
 // Environment mapping: slide 43 — at the fragment we have V and N; reflect V about N (slide 37:
 // R = V - 2(V.N)N, V running from the eye) and look R up in the sky. Schlick's Fresnel mixes the
 // reflection with the Phong-lit surface; `transmission` lets a refracted ray look through the
-// surface (one interface, as for a thin shell: the ray does not exit again).
-#include "common/lights.glsl"
+// surface (one interface, as for a thin shell: the ray does not exit again). The surface entry
+// point (common/entry.glsl) lights the surface with Phong's brdf; shade() adds the sky.
+#define SHADELAB_OUTPUT_HOOK
+#include "common/entry.glsl"
+#include "common/phong_brdf.glsl"
 #include "common/reflectance.glsl"
-#include "common/surface.glsl"
 
-in vec2 uv;
-in vec4 normal;
-in vec4 worldPos;
-
-uniform sampler2D pixels;
 uniform samplerCube environment;  // the sky, linear HDR
-
-out vec4 outputColor;
 
 vec3 sky(vec3 direction) {
   return texture(environment, direction).rgb * environmentIntensity;
@@ -33,16 +28,13 @@ vec3 glossySky(vec3 direction) {
   return textureLod(environment, direction, lod).rgb * environmentIntensity;
 }
 
-void main() {
-  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
-  vec3 V = normalize(cameraPos - worldPos.xyz);  // toward the eye
-  vec3 R = reflect(-V, N);
-  vec3 surface = phong(worldPos.xyz, N, V, texture(pixels, uv).rgb * materialColor * vertexColor.rgb);
+vec4 shade(Surface s, vec3 lit) {
+  vec3 R = reflect(-s.view, s.normal);
 #ifdef SHADELAB_TRANSMISSION
   if (SHADELAB_TRANSMISSION != 0)
 #else
   if (transmission > 0.0)
 #endif
-    surface = mix(surface, sky(refract(-V, N, 1.0 / ior)), transmission);
-  outputColor = vec4(mix(surface, glossySky(R), reflectance(N, V)) + emission(uv), 1.0);
+    lit = mix(lit, sky(refract(-s.view, s.normal, 1.0 / ior)), transmission);
+  return vec4(mix(lit, glossySky(R), reflectance(s.normal, s.view)) + emission(s.uv), 1.0);
 }

@@ -1,6 +1,8 @@
 #version 330 core
 // Shadow maps: depth alone, from a light (src/raster/renderer_shadows.cpp).
-layout(location = 0) in vec3 vPosition;
+#include "common/abi.h"
+
+layout(location = SHADELAB_ATTRIBUTE_POSITION) in vec3 vPosition;
 
 uniform mat4 transform;  // model space to the light's clip space
 

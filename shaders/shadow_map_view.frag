@@ -21,7 +21,7 @@ void main() {
   int i = debugLight;
   vec3 shown = vec3(0.02, 0.02, 0.03);
   if (shadowLight[i].w >= 0.0) {
-    vec2 grid = lights[i].type == 0 ? vec2(3.0, 2.0) : vec2(1.0);
+    vec2 grid = lights[i].type == SHADELAB_LIGHT_POINT ? vec2(3.0, 2.0) : vec2(1.0);
     float cell = min(viewportSize.x / grid.x, viewportSize.y / grid.y);
     vec2 p = (gl_FragCoord.xy - 0.5 * (viewportSize - grid * cell)) / cell;  // in cells
     if (all(greaterThanEqual(p, vec2(0.0))) && all(lessThan(p, grid))) {

@@ -13,7 +13,10 @@ add_library(shadelab_base STATIC
 )
 # Installed, the headers sit in include/shadelab/<layer>/: users include <shadelab/raster/...>,
 # our headers include each other as "base/...".
+# The shader folder too: shaders/common/abi.h is the one header C++ and GLSL share (installed
+# as include/shadelab/common/abi.h).
 target_include_directories(shadelab_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
   $<INSTALL_INTERFACE:include/shadelab> $<INSTALL_INTERFACE:include>)
 # glm's names every user of our headers must see the same way.
 target_compile_definitions(shadelab_base PUBLIC GLM_FORCE_XYZW_ONLY)

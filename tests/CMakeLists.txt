@@ -38,6 +38,7 @@ add_executable(gl_tests
   gl/gl_environment.cpp
   gl/test_gl_blocks.cpp
   gl/test_gl_diffuse.cpp
+  gl/test_gl_entry.cpp
   gl/test_gl_envmap.cpp
   gl/test_gl_floor.cpp
   gl/test_gl_fur.cpp
@@ -101,6 +102,7 @@ if(NOT SHADELAB_SANITIZE)
 endif()
 
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
+add_test(NAME check_abi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_abi.sh)
 
 # The installed package and examples/my-app against it; the .deb. Not under the sanitizers (the
 # installed static libraries would carry them into an app built without).

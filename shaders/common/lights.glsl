@@ -20,7 +20,7 @@ float spotCone(int i, vec3 fromLight) {
 // (SHADELAB_LIGHT_TYPES, set by the renderer): a software rasterizer runs every branch.
 float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
 #ifdef SHADELAB_LIGHT_TYPES
-  if (lights[i].type == 2) {
+  if (lights[i].type == SHADELAB_LIGHT_DIRECTIONAL) {
     L = -lights[i].direction;
     d2 = 1.0;
     return 1.0;
@@ -31,7 +31,7 @@ float lightIncidence(int i, vec3 P, out vec3 L, out float d2) {
   L /= dist;
   d2 = dist * dist;
 #ifdef SHADELAB_LIGHT_TYPES
-  return lights[i].type == 1 ? spotCone(i, -L) : 1.0;
+  return lights[i].type == SHADELAB_LIGHT_SPOT ? spotCone(i, -L) : 1.0;
 #else
   return 1.0;
 #endif
@@ -64,17 +64,27 @@ float specularTerm(vec3 N, vec3 L, vec3 V) {
 #else
 #define SHADELAB_LIGHTS lightCount
 #endif
+// One light's c_diff max(0, N.L) L_diff + c_spec (L.R)^alpha L_spec, before the 1/d^2, cone and
+// shadow: 0 where the light is behind the surface (no diffuse, no highlight).
+vec3 phongTerm(vec3 N, vec3 L, vec3 V, vec3 albedo, vec3 lightColor, vec3 lightSpecular) {
+  float NdotL = dot(N, L);
+  if (NdotL <= 0.0) return vec3(0.0);
+  vec3 diffuse = albedo * NdotL * lightColor;
+  vec3 specular = specularColor * specularTerm(N, L, V) * lightSpecular;
+  return diffuse + specular;
+}
+
+// The whole sum, for a shader with its own main() (fur); the surface entry point
+// (common/entry.glsl) loops the lights itself.
 vec3 phong(vec3 P, vec3 N, vec3 V, vec3 albedo) {
   vec3 color = ambient * albedo;
   for (int i = 0; i < SHADELAB_LIGHTS; ++i) {
     vec3 L;
     float d2;
     float cone = lightIncidence(i, P, L, d2);
-    float NdotL = dot(N, L);
-    if (NdotL <= 0.0) continue;  // the light is behind the surface: no diffuse, no highlight
-    vec3 diffuse = albedo * NdotL * lights[i].color;
-    vec3 specular = specularColor * specularTerm(N, L, V) * lights[i].specular;
-    color += (diffuse + specular) / d2 * cone * shadowVisibility(i, P, N, L);
+    if (dot(N, L) <= 0.0) continue;  // the light is behind the surface
+    vec3 term = phongTerm(N, L, V, albedo, lights[i].color, lights[i].specular);
+    color += term / d2 * cone * shadowVisibility(i, P, N, L);
   }
   return color;
 }

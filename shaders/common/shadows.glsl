@@ -1,23 +1,8 @@
 // Shadow maps (src/raster/renderer_shadows.cpp): how much of light i reaches a point, looked up
 // in its map — a layer of one depth texture array per spot or directional light, six per point
-// light (a cube's faces) — with percentage-closer filtering. Mirrored by
-// src/raster/blocks.h's ShadowBlock, binding 3.
+// light (a cube's faces) — with percentage-closer filtering. The maps' matrices and settings:
+// ShadowBlock (common/abi.h).
 #include "common/blocks.glsl"
-
-#define MAX_SHADOW_LAYERS (6 * MAX_LIGHTS)
-
-layout(std140) uniform ShadowBlock {  // binding 3
-  mat4 shadowMatrix[MAX_SHADOW_LAYERS];  // the maps' world to each layer's clip space
-  mat4 shadowToLightWorld;               // this view's world to the maps' (a mirror's reflection)
-  vec4 shadowLight[MAX_LIGHTS];          // xyz: position in the maps' world; w: first layer, -1
-  vec4 shadowTexel[MAX_LIGHTS];          // x: a texel's world size (at distance 1 if y == 0)
-  vec4 shadowArea[MAX_LIGHTS];           // x: area light size K (0: a point); y, z: near, far;
-                                         // w: the nearest caster's depth
-  int shadowsOn;
-  float shadowBias;          // texels, toward the light
-  float shadowNormalOffset;  // texels, along the normal
-  int shadowPcfRadius;       // (2r + 1)^2 taps
-};
 
 uniform sampler2DArrayShadow shadowMaps;
 #ifdef SHADELAB_SOFT_SHADOWS
@@ -117,7 +102,7 @@ float shadowVisibility(int i, vec3 P, vec3 N, vec3 L) {
     vec3 v = world - shadowLight[i].xyz;
     vec3 a = abs(v);
     texel *= max(a.x, max(a.y, a.z));
-    if (lights[i].type == 0) layer += cubeFace(v);
+    if (lights[i].type == SHADELAB_LIGHT_POINT) layer += cubeFace(v);
   }
   float cosTheta = clamp(dot(N, L), 0.0, 1.0);
   float normalTexels =

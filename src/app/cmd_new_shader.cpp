@@ -14,12 +14,15 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kVertex = R"(#version 330 core
-// {name}.vert: the vertex stage. Model space in, world space and screen space out.
-#include "common/blocks.glsl"  // shadelab's uniform blocks: ViewBlock, LightsBlock, MaterialBlock
+// {name}.vert: the vertex stage. Model space in, world space and screen space out, under the
+// names the surface entry point (common/entry.glsl) reads. Without this file the material gets
+// shaders/surface.vert, which writes the same and the tangent frame too.
+#include "common/blocks.glsl"  // shadelab's uniform blocks and named values (common/abi.h)
 
-layout(location = 0) in vec3 vPosition;  // model space
-layout(location = 1) in vec3 vNormal;
-layout(location = 2) in vec2 vUV;
+layout(location = SHADELAB_ATTRIBUTE_POSITION) in vec3 vPosition;  // model space
+layout(location = SHADELAB_ATTRIBUTE_NORMAL) in vec3 vNormal;
+layout(location = SHADELAB_ATTRIBUTE_UV) in vec2 vUV;
+layout(location = SHADELAB_ATTRIBUTE_COLOR) in vec4 vColor;  // white where the mesh has none
 
 uniform mat4 transform;      // model -> screen (clip space), set per draw
 uniform mat4 toWorld;        // model -> world
@@ -28,46 +31,37 @@ uniform mat3 normalToWorld;  // for normals: the inverse transpose of toWorld
 out vec4 worldPos;
 out vec4 normal;
 out vec2 uv;
+out vec4 vertexColor;
 
 void main() {{
   gl_Position = transform * vec4(vPosition, 1.0);
   worldPos = toWorld * vec4(vPosition, 1.0);
   normal = vec4(normalToWorld * vNormal, 0.0);
   uv = vUV;
+  vertexColor = vColor;
   gl_ClipDistance[0] = dot(clipPlane, worldPos);  // keep: the mirror pass clips here
 }}
 )";
 
 constexpr const char* kFragment = R"(#version 330 core
-// {name}.frag: the fragment stage. Everything the renderer knows is in the blocks:
-//   cameraPos, time, viewportSize                     (ViewBlock)
-//   lights[i].position / .color / .specular, lightCount, ambient   (LightsBlock; colors are
-//                                                       already times the scene's exposure)
-//   materialColor, specularColor, shininess, ...      (MaterialBlock: the scene file's material)
-#include "common/blocks.glsl"
+// {name}.frag: a brdf on shadelab's surface entry point (common/entry.glsl). Its main() builds
+// the Surface s (s.position, s.normal facing the viewer, s.view toward the eye, s.uv, s.albedo:
+// the texture times the material's color), starts from the ambient light, and for every light
+// that is on — point, spot or directional, with its cone and shadow — adds
+//   brdf(s, l) / l.d2 * l.cone * l.visibility
+// (l.L: unit, toward the light; l.color, l.specular: its intensities, exposure included).
+// Hooks, each enabled by a #define before the include: SHADELAB_SURFACE_HOOK (surface(inout
+// Surface s)), SHADELAB_AMBIENT_HOOK (ambientLight(s)), SHADELAB_OUTPUT_HOOK (shade(s, lit)).
+// Everything else the renderer knows is in the blocks: cameraPos, time (ViewBlock);
+// materialColor, specularColor, shininess, ... (MaterialBlock: the scene file's material).
+#include "common/entry.glsl"
 
-in vec4 worldPos;  // world space, interpolated
-in vec4 normal;
-in vec2 uv;
-
-uniform sampler2D pixels;  // the material's "texture" (white when it has none)
 // A uniform with an annotation is a Param: a widget in the viewer, a --set key.
-uniform float wrap;        // param 0 [0, 1] light wrapping around the terminator (0: Lambert)
+uniform float wrap;  // param 0 [0, 1] light wrapping around the terminator (0: Lambert)
 
-out vec4 outputColor;
-
-void main() {{
-  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);  // interpolation shortens it
-  vec3 albedo = texture(pixels, uv).rgb * materialColor;
-  vec3 color = ambient * albedo;
-  for (int i = 0; i < lightCount; ++i) {{
-    vec3 L = lights[i].position - worldPos.xyz;
-    float dist = length(L);  // not L.length(): in GLSL that is 3, the component count
-    L /= dist;
-    float lit = max(0.0, (dot(N, L) + wrap) / (1.0 + wrap));
-    color += albedo * lit * lights[i].color / (dist * dist);  // slide 27: 1/d^2
-  }}
-  outputColor = vec4(color, 1.0);  // linear light; the post pass encodes sRGB
+vec3 brdf(Surface s, LightSample l) {{
+  float lit = max(0.0, (dot(s.normal, l.L) + wrap) / (1.0 + wrap));
+  return s.albedo * lit * l.color;  // linear light; the entry point divides by d^2 (slide 27)
 }}
 )";
 

@@ -154,7 +154,7 @@ Result<OrderedJson> Exporter::material(const Material& m) {
   }
   if (m.technique == Technique::Custom) {
     // The built-in surface vertex stage is what a file without "vertex" gets.
-    if (m.vertexShader != "phong.vert") out["vertex"] = path(m.vertexShader);
+    if (m.vertexShader != kSurfaceVertexShader) out["vertex"] = path(m.vertexShader);
     out["fragment"] = path(m.fragmentShader);
     if (m.traceAs != Technique::Custom) out["trace_as"] = std::string(techniqueName(m.traceAs));
     OrderedJson uniforms = OrderedJson::object();

@@ -108,7 +108,7 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
   auto fragment = v.at("fragment").string();
   if (!fragment) return fragment.error();
   m.fragmentShader = resolvePath(doc, *fragment);
-  m.vertexShader = "phong.vert";  // the built-in surface vertex stage, in the shader folder
+  m.vertexShader = kSurfaceVertexShader;  // the built-in vertex stage, in the shader folder
   if (v.has("vertex")) {
     auto vertex = v.at("vertex").string();
     if (!vertex) return vertex.error();

@@ -7,18 +7,18 @@ GpuMesh GpuMesh::create(const Mesh& mesh) {
   GpuMesh g;
   g.vao = VertexArray::create();
   g.positions = Buffer::create({.data = bytesOf(mesh.positions)});
-  g.vao.setAttribute(0, g.positions, 3);
+  g.vao.setAttribute(SHADELAB_ATTRIBUTE_POSITION, g.positions, 3);
   g.normals = Buffer::create({.data = bytesOf(mesh.normals)});
-  g.vao.setAttribute(1, g.normals, 3);
+  g.vao.setAttribute(SHADELAB_ATTRIBUTE_NORMAL, g.normals, 3);
   g.uvs = Buffer::create({.data = bytesOf(mesh.uvs)});
-  g.vao.setAttribute(2, g.uvs, 2);
+  g.vao.setAttribute(SHADELAB_ATTRIBUTE_UV, g.uvs, 2);
   if (!mesh.tangents.empty()) {
     g.tangents = Buffer::create({.data = bytesOf(mesh.tangents)});
-    g.vao.setAttribute(3, g.tangents, 4);
+    g.vao.setAttribute(SHADELAB_ATTRIBUTE_TANGENT, g.tangents, 4);
   }
   if (!mesh.colors.empty()) {
     g.colors = Buffer::create({.data = bytesOf(mesh.colors)});
-    g.vao.setAttribute(kColorAttribute, g.colors, 4);
+    g.vao.setAttribute(SHADELAB_ATTRIBUTE_COLOR, g.colors, 4);
   }
   g.indices = Buffer::create({.target = GL_ELEMENT_ARRAY_BUFFER, .data = bytesOf(mesh.indices)});
   g.vao.setIndices(g.indices);
@@ -31,7 +31,7 @@ namespace {
 // Without a color array, the attribute reads the context's current value, which GL starts at
 // (0, 0, 0, 1): black. Set per draw, as anything may have changed it.
 void whiteWithoutColors(const GpuMesh& mesh) {
-  if (!mesh.colors.id()) glVertexAttrib4f(kColorAttribute, 1.0f, 1.0f, 1.0f, 1.0f);
+  if (!mesh.colors.id()) glVertexAttrib4f(SHADELAB_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f, 1.0f);
 }
 
 }  // namespace

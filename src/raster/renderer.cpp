@@ -27,15 +27,15 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                             {"LightsBlock", binding(BlockBinding::Lights)},
                             {"MaterialBlock", binding(BlockBinding::Material)},
                             {"ShadowBlock", binding(BlockBinding::Shadow)}},
-          .samplerUnits = {{"pixels", 0},
-                           {"environment", 1},
-                           {"reflection", 2},
-                           {"normalMap", 3},
-                           {"strands", 4},
-                           {"emissiveMap", 5},
-                           {"shadowMaps", 6},
-                           {"shadowDepths", 7},
-                           {"sceneSamples", 8}},
+          .samplerUnits = {{"pixels", SHADELAB_UNIT_PIXELS},
+                           {"environment", SHADELAB_UNIT_ENVIRONMENT},
+                           {"reflection", SHADELAB_UNIT_REFLECTION},
+                           {"normalMap", SHADELAB_UNIT_NORMAL_MAP},
+                           {"strands", SHADELAB_UNIT_STRANDS},
+                           {"emissiveMap", SHADELAB_UNIT_EMISSIVE},
+                           {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
+                           {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
+                           {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}},
           .defines = files.defines};
 }
 
@@ -179,14 +179,23 @@ Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(
   return programs;
 }
 
-Program& Renderer::programFor(const Material& material) {
-  auto it = programs_.find(programFiles(material, features_));
+// The normal map's channels a material's draw binds (the white texture without one).
+static int normalMapChannels(const Material& m, const std::vector<Texture>& textures,
+                             int whiteChannels) {
+  return m.normalMap >= 0 ? textures[size_t(m.normalMap)].image.channels : whiteChannels;
+}
+
+Program& Renderer::programFor(const Material& material, int mirrorMode) {
+  int channels = material.normalMap >= 0 ? textures_[size_t(material.normalMap)].channels()
+                                         : white_.channels();
+  auto it = programs_.find(
+      programFiles(material, features_, {.normalMapChannels = channels, .mirrorMode = mirrorMode}));
   assert(it != programs_.end() && "upload() the scene after changing its materials' techniques");
   return it->second;
 }
 
 static FrameFeatures frameFeatures(const Scene& scene) {
-  FrameFeatures f{.shadows = scene.shadows, .lightCount = 0};
+  FrameFeatures f{.shadows = scene.shadows, .lightCount = 0, .debugView = int(scene.debugView)};
   for (const Light& l : scene.lights) {
     f.lightCount += l.enabled;
     f.lightTypes |= l.enabled && l.type != LightType::Point;
@@ -198,7 +207,18 @@ static FrameFeatures frameFeatures(const Scene& scene) {
 std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
                                                       FrameFeatures features) const {
   std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial, features)};
-  for (const Material& m : scene.materials) files.push_back(programFiles(m, features));
+  // A mirror's surface: over its reflection (by the scene's method) from the front, alone from
+  // behind or in another mirror's reflection.
+  int mirrorFront = scene.mirrorMethod == MirrorMethod::Stencil ? SHADELAB_MIRROR_BLENDED
+                                                                : SHADELAB_MIRROR_TEXTURE;
+  for (const Material& m : scene.materials) {
+    DrawFeatures draw{.normalMapChannels = normalMapChannels(m, scene.textures, white_.channels())};
+    files.push_back(programFiles(m, features, draw));
+    if (m.technique == Technique::PlanarMirror) {
+      draw.mirrorMode = mirrorFront;
+      files.push_back(programFiles(m, features, draw));
+    }
+  }
   return files;
 }
 
@@ -495,17 +515,16 @@ void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& d
     if (int(i) == view.skipNode || (pass == RasterPass::Mirror && !reflected) ||
         pass == RasterPass::Fur)
       continue;
-    draw(drawables[i], view, 2);
+    draw(drawables[i], view, SHADELAB_MIRROR_SURFACE);
   }
 }
 
-// mirrorMode (shaders/mirror.frag): 0 = surface over the stencil reflection, 1 = surface mixed
-// with the reflection texture, 2 = the surface alone.
+// mirrorMode: how a planar mirror's surface goes over its reflection (SHADELAB_MIRROR_*,
+// compiled into its program).
 void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
-  Program& program = programFor(*d.material);
+  Program& program = programFor(*d.material, mirrorMode);
   program.bind();
   setTransforms(program, view.projection * view.view, view.mirror * d.world);
-  program.set("mirrorMode", mirrorMode);
   bindMaterial(d);
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
   if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace

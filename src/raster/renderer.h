@@ -54,9 +54,8 @@ struct RendererDesc {
   bool resolvePass = true;
 };
 
-// A Mesh in GPU buffers: positions (0), normals (1), UVs (2), tangents (3), indices.
-// The vertex attribute locations of shaders/common/vertex.glsl.
-inline constexpr GLuint kColorAttribute = 4;
+// A Mesh in GPU buffers: positions, normals, UVs, tangents, colors (at the attribute locations
+// of shaders/common/abi.h: SHADELAB_ATTRIBUTE_*), indices.
 
 struct GpuMesh {
   VertexArray vao;
@@ -137,15 +136,22 @@ class Renderer {
   };
 
   // Texture units every program's samplers use: one sampler type per unit.
-  static constexpr int kUnitTexture = 0, kUnitEnvironment = 1, kUnitReflection = 2,
-                       kUnitNormalMap = 3, kUnitStrands = 4, kUnitEmissive = 5, kUnitShadowMaps = 6,
-                       kUnitShadowDepths = 7, kUnitSceneSamples = 8;
+  // (shaders/common/abi.h: SHADELAB_UNIT_*)
+  static constexpr int kUnitTexture = SHADELAB_UNIT_PIXELS,
+                       kUnitEnvironment = SHADELAB_UNIT_ENVIRONMENT,
+                       kUnitReflection = SHADELAB_UNIT_REFLECTION,
+                       kUnitNormalMap = SHADELAB_UNIT_NORMAL_MAP,
+                       kUnitStrands = SHADELAB_UNIT_STRANDS, kUnitEmissive = SHADELAB_UNIT_EMISSIVE,
+                       kUnitShadowMaps = SHADELAB_UNIT_SHADOW_MAPS,
+                       kUnitShadowDepths = SHADELAB_UNIT_SHADOW_DEPTHS,
+                       kUnitSceneSamples = SHADELAB_UNIT_SCENE_SAMPLES;
 
   Result<Program> loadProgram(const ProgramFiles& files) const;
   // Every program, or the first error (then nothing changes).
   Result<std::map<ProgramFiles, Program>> loadPrograms(
       const std::vector<ProgramFiles>& files) const;
-  Program& programFor(const Material& material);  // in the frame's shadow variant
+  // In the frame's variant (shadows, lights, debug view) and the draw's (SHADELAB_MIRROR_*).
+  Program& programFor(const Material& material, int mirrorMode = SHADELAB_MIRROR_SURFACE);
   std::vector<ProgramFiles> sceneProgramFiles(const Scene& scene, FrameFeatures features) const;
   FrameFeatures ensurePrograms(const Scene& scene);
   Result<void> ensureReflectionTarget();

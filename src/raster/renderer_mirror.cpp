@@ -52,7 +52,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
         reflection_.colorTexture().bind(kUnitReflection);
       }
       setView(scene, direct);
-      draw(drawables[size_t(m)], direct, front ? 1 : 2);
+      draw(drawables[size_t(m)], direct, front ? SHADELAB_MIRROR_TEXTURE : SHADELAB_MIRROR_SURFACE);
     }
     white_.bind(kUnitReflection);
     return;
@@ -66,7 +66,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   setView(scene, direct);
   for (size_t n = 0; n < mirrors.size(); ++n) {
     glStencilFunc(GL_ALWAYS, GLint(n + 1), 0xFF);
-    draw(drawables[size_t(mirrors[n])], direct, 2);
+    draw(drawables[size_t(mirrors[n])], direct, SHADELAB_MIRROR_SURFACE);
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -87,7 +87,9 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   for (int m : mirrors)
-    draw(drawables[size_t(m)], direct, facesCamera(drawables[size_t(m)].plane, direct.eye) ? 0 : 2);
+    draw(drawables[size_t(m)], direct,
+         facesCamera(drawables[size_t(m)].plane, direct.eye) ? SHADELAB_MIRROR_BLENDED
+                                                             : SHADELAB_MIRROR_SURFACE);
   glDisable(GL_BLEND);
 }
 

@@ -1,4 +1,4 @@
-// Technique -> program and pass. Blinn-Phong shares Phong's program (MaterialBlock::blinnPhong).
+// Technique -> program and pass. Blinn-Phong shares Phong's program (SHADELAB_SPECULAR).
 #include "raster/techniques.h"
 
 #include <array>
@@ -11,49 +11,66 @@ namespace shadelab {
 namespace {
 
 struct Entry {
-  const char* program;  // shaders/<program>.vert + .frag; null: the material's own files
+  const char* vertex;  // in the shader folder; null: the material's own files
+  const char* fragment;
   RasterPass pass;
 };
 
+// The lit techniques but diffuse (slide 27 as written) are brdfs on the surface entry point
+// (shaders/common/entry.glsl) over the shared vertex stage.
 constexpr std::array<Entry, kTechniqueCount> kTable = {{
-    {"diffuse", RasterPass::Opaque},    // Diffuse
-    {"phong", RasterPass::Opaque},      // Phong
-    {"phong", RasterPass::Opaque},      // BlinnPhong
-    {"envmap", RasterPass::Opaque},     // EnvironmentMap
-    {"mirror", RasterPass::Mirror},     // PlanarMirror
-    {"normalmap", RasterPass::Opaque},  // NormalMap
-    {"fur", RasterPass::Fur},           // Fur
-    {nullptr, RasterPass::Opaque},      // Custom
+    {"diffuse.vert", "diffuse.frag", RasterPass::Opaque},          // Diffuse
+    {kSurfaceVertexShader, "phong.frag", RasterPass::Opaque},      // Phong
+    {kSurfaceVertexShader, "phong.frag", RasterPass::Opaque},      // BlinnPhong
+    {kSurfaceVertexShader, "envmap.frag", RasterPass::Opaque},     // EnvironmentMap
+    {kSurfaceVertexShader, "mirror.frag", RasterPass::Mirror},     // PlanarMirror
+    {kSurfaceVertexShader, "normalmap.frag", RasterPass::Opaque},  // NormalMap
+    {"fur.vert", "fur.frag", RasterPass::Fur},                     // Fur
+    {nullptr, nullptr, RasterPass::Opaque},                        // Custom
 }};
+
+// The material's choices that the shaders would branch on, compiled in: a software rasterizer
+// runs both sides of a branch, even on a uniform (docs/architecture.md). A program per
+// combination a scene uses.
+void materialDefines(const Material& m, DrawFeatures draw, std::vector<std::string>& defines) {
+  auto flag = [&](const char* name, int value) {
+    defines.push_back(std::string(name) + " " + std::to_string(value));
+  };
+  flag("SHADELAB_SPECULAR", m.technique == Technique::BlinnPhong);
+  flag("SHADELAB_FRESNEL", m.fresnel);
+  if (m.technique == Technique::EnvironmentMap) {
+    flag("SHADELAB_GLOSSY", m.glossiness > 0.0f);
+    flag("SHADELAB_TRANSMISSION", m.transmission > 0.0f);
+  }
+  if (m.technique == Technique::NormalMap) {
+    flag("SHADELAB_NORMAL_MAP", m.normalMap >= 0);
+    flag("SHADELAB_NORMAL_CHANNELS", draw.normalMapChannels);
+    flag("SHADELAB_NORMAL_DECODE", int(m.normalDecode));
+    flag("SHADELAB_NORMAL_GREEN_DOWN", m.normalGreenDown);
+  }
+  if (m.technique == Technique::PlanarMirror) flag("SHADELAB_MIRROR_MODE", draw.mirrorMode);
+}
 
 }  // namespace
 
-ProgramFiles programFiles(const Material& material, FrameFeatures features) {
+ProgramFiles programFiles(const Material& material, FrameFeatures features, DrawFeatures draw) {
   const Entry& e = kTable[size_t(material.technique)];
-  ProgramFiles files =
-      e.program ? ProgramFiles{std::string(e.program) + ".vert", std::string(e.program) + ".frag"}
-                : ProgramFiles{material.vertexShader, material.fragmentShader};
+  ProgramFiles files = e.vertex ? ProgramFiles{e.vertex, e.fragment}
+                                : ProgramFiles{material.vertexShader, material.fragmentShader};
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
-  // The material's choices that the shaders would branch on, compiled in: a software
-  // rasterizer runs both sides of a branch, even on a uniform (phong: 40.8 -> 34.3 ms at
-  // 1280x720 on llvmpipe for the specular model). A program per combination a scene uses.
-  if (material.technique != Technique::Custom) {
-    auto flag = [&](const char* name, bool on) {
-      files.defines.push_back(std::string(name) + (on ? " 1" : " 0"));
-    };
-    flag("SHADELAB_SPECULAR", material.technique == Technique::BlinnPhong);
-    flag("SHADELAB_FRESNEL", material.fresnel);
-    if (material.technique == Technique::EnvironmentMap) {
-      flag("SHADELAB_GLOSSY", material.glossiness > 0.0f);
-      flag("SHADELAB_TRANSMISSION", material.transmission > 0.0f);
-    }
-  }
+  if (material.technique != Technique::Custom) materialDefines(material, draw, files.defines);
   if (features.lightCount >= 0)
     files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
     files.defines.push_back("SHADELAB_EMISSION");
+  // The shared vertex stage writes the tangent frame, which the entry point then reads.
+  if (files.vertex == kSurfaceVertexShader) files.defines.push_back("SHADELAB_VERTEX_TANGENT");
+  bool entryPoint =
+      material.technique != Technique::Diffuse && material.technique != Technique::Fur;
+  if (entryPoint && features.debugView != SHADELAB_DEBUG_SHADED)
+    files.defines.push_back("SHADELAB_DEBUG_VIEW " + std::to_string(features.debugView));
   return files;
 }
 

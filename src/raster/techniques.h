@@ -5,6 +5,7 @@
 #include <tuple>
 #include <vector>
 
+#include "base/shader_abi.h"
 #include "scene/material.h"
 
 namespace shadelab {
@@ -15,16 +16,17 @@ enum class RasterPass {
   Fur,     // passFur: shells, blended, after the sky
 };
 
-// The files of the program that draws `material`: shaders/<name>.vert + .frag for the built-in
-// techniques, the material's own files for Technique::Custom.
 // A program: its two files and the features compiled in. On llvmpipe every branch of a shader
 // runs (masked), so a feature a draw does not use costs its full price unless it is left out
 // at compile time: SHADELAB_SHADOWS (shadow-map lookups), SHADELAB_LIGHT_TYPES (spot cones and
 // directional lights), SHADELAB_SOFT_SHADOWS (area lights' blocker search and wide filter),
-// SHADELAB_EMISSION (the emission term).
+// SHADELAB_EMISSION (the emission term), SHADELAB_DEBUG_VIEW (a debug view instead of shading);
+// and the material's choices (the specular model, Fresnel, the normal map's settings, a
+// mirror's mode).
 struct ProgramFiles {
   std::string vertex, fragment;
-  std::vector<std::string> defines;  // each becomes "#define NAME 1" after #version
+  std::vector<std::string> defines;  // "NAME" becomes "#define NAME 1" after #version,
+                                     // "NAME VALUE" "#define NAME VALUE"
   bool operator==(const ProgramFiles&) const = default;
   // (Not a defaulted <=>: the web build's libc++ 13 has no <=> for std::string.)
   bool operator<(const ProgramFiles& o) const {
@@ -40,9 +42,18 @@ struct FrameFeatures {
   // compiler knows the light loop's length (within noise on llvmpipe; a GPU's compiler can
   // unroll it); -1: not written, the shaders loop to the lights block's lightCount.
   int lightCount = -1;
+  int debugView = SHADELAB_DEBUG_SHADED;  // Scene::debugView
   auto operator<=>(const FrameFeatures&) const = default;
 };
-ProgramFiles programFiles(const Material& material, FrameFeatures features = {});
+// What one draw of a material compiles in besides the frame's features.
+struct DrawFeatures {
+  int normalMapChannels = 3;                 // the bound normal map's (2: z rebuilt)
+  int mirrorMode = SHADELAB_MIRROR_SURFACE;  // a planar mirror's: SHADELAB_MIRROR_*
+};
+// The program that draws `material`: shaders/<name>.vert + .frag for the built-in techniques
+// (kSurfaceVertexShader for the lit ones), the material's own files for Technique::Custom.
+ProgramFiles programFiles(const Material& material, FrameFeatures features = {},
+                          DrawFeatures draw = {});
 RasterPass rasterPass(Technique technique);
 
 }  // namespace shadelab

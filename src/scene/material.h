@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "base/image.h"
+#include "base/shader_abi.h"
 #include "scene/recipes.h"
 
 namespace shadelab {
@@ -34,13 +35,21 @@ inline constexpr int kTechniqueCount = int(Technique::Custom) + 1;
 std::string_view techniqueName(Technique technique);
 std::optional<Technique> parseTechnique(std::string_view name);
 
+// The built-in vertex stage of the lit techniques, in the shader folder; a custom material that
+// names no vertex shader has it.
+inline constexpr const char* kSurfaceVertexShader = "surface.vert";
+
 // The rasterizer draws with up to this many lights (a uniform block); the rest are an error.
-inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxLights = SHADELAB_MAX_LIGHTS;
 
 // A point light shines every way and falls off as 1/d^2; a spot is a point light times a cone
 // around its direction; a directional light (the sun) arrives along its direction everywhere,
 // without falloff (docs/shading.md, "Lights").
-enum class LightType { Point, Spot, Directional };
+enum class LightType {
+  Point = SHADELAB_LIGHT_POINT,
+  Spot = SHADELAB_LIGHT_SPOT,
+  Directional = SHADELAB_LIGHT_DIRECTIONAL,
+};
 inline constexpr const char* kLightTypeNames[] = {"point", "spot", "directional"};
 
 // One light model for Params, rasterizer and tracer. Colors are as the user gives them; the

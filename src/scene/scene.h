@@ -24,8 +24,15 @@ enum class MirrorMethod {
   Texture,  // draw the reflected scene into a texture, which the mirror's surface looks up
 };
 
-// What the normal-mapping shader shows instead of shading (debug views).
-enum class DebugView { Shaded, Normals, Tangents, Handedness, UVs };
+// What the lit shaders show instead of shading (debug views; the surface entry point's,
+// shaders/common/entry.glsl).
+enum class DebugView {
+  Shaded = SHADELAB_DEBUG_SHADED,
+  Normals = SHADELAB_DEBUG_NORMALS,
+  Tangents = SHADELAB_DEBUG_TANGENTS,
+  Handedness = SHADELAB_DEBUG_HANDEDNESS,
+  UVs = SHADELAB_DEBUG_UVS,
+};
 inline constexpr const char* kDebugViewNames[] = {"shaded", "normals", "tangents", "handedness",
                                                   "uvs"};
 // By name; an unknown name is Shaded.
@@ -38,8 +45,8 @@ inline const char* debugViewName(DebugView view) {
   return kDebugViewNames[int(view)];
 }
 
-// How many past poses a fur node keeps: the lecture's ring of 20 matrices.
-inline constexpr int kFurHistory = 20;
+// How many past poses a fur node keeps: the lecture's ring of matrices (slide 59).
+inline constexpr int kFurHistory = SHADELAB_FUR_HISTORY;
 
 // What the rasterizer shows instead of the shaded picture (docs/shading.md, "Shadows"): one
 // light's shadow map (depth, near dark; a point light's six faces in a 3 x 2 grid), the

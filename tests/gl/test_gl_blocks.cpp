@@ -21,13 +21,20 @@ TEST_F(Blocks, EveryProgramLaysOutEveryBlockAsTheCppStruct) {
   const std::vector<std::string> featureSets[] = {
       {},
       {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES", "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"}};
+  // The built-in techniques' programs as the renderer names them, and the sky's and post's.
+  std::vector<ProgramFiles> programs = {{"sky.vert", "sky.frag"}, {"post.vert", "post.frag"}};
+  for (Technique t : {Technique::Diffuse, Technique::Phong, Technique::EnvironmentMap,
+                      Technique::PlanarMirror, Technique::NormalMap, Technique::Fur})
+    programs.push_back(programFiles(Material{.technique = t}));
   for (const std::vector<std::string>& defines : featureSets)
-    for (const char* name :
-         {"diffuse", "phong", "envmap", "mirror", "normalmap", "fur", "sky", "post"}) {
+    for (const ProgramFiles& files : programs) {
+      std::vector<std::string> all = files.defines;
+      all.insert(all.end(), defines.begin(), defines.end());
+      const std::string& name = files.fragment;
       auto program = Program::create({.shaderDir = test::shaderDir(),
-                                      .vertex = std::string(name) + ".vert",
-                                      .fragment = std::string(name) + ".frag",
-                                      .defines = defines});
+                                      .vertex = files.vertex,
+                                      .fragment = files.fragment,
+                                      .defines = all});
       ASSERT_TRUE(program) << program.error().message;
       GLuint id = program->id();
       for (const BlockLayout& layout : blockLayouts()) {

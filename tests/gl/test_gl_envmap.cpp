@@ -185,8 +185,9 @@ TEST_F(EnvmapTest, MatchesGolden) {
 // Shows the golden, even by the loose off-pinned rule, sees R negated.
 TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
   test::TempDir dir;
-  std::string shaders = test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-V, N);",
-                                            "vec3 R = -reflect(-V, N);");
+  std::string shaders =
+      test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-s.view, s.normal);",
+                          "vec3 R = -reflect(-s.view, s.normal);");
   test::expectFailsGolden(renderEnvmapScene(shaders), "envmap", "R negated");
 }
 

@@ -193,17 +193,17 @@ TEST_F(NormalMapTest, AForgottenHandednessOrAHalfAppliedStrengthFails) {
     glm::vec3 T;
   };
   const Mutant mutants[] = {{"B without w",
-                             "normalmap.frag",
-                             "(tangent.w < 0.0 ? -1.0 : 1.0) * cross(N, T)",
-                             "cross(N, T)",
+                             "common/entry.glsl",
+                             "s.bitangent = s.handedness * cross(N, s.tangent);",
+                             "s.bitangent = cross(N, s.tangent);",
                              true,
                              false,
                              1.0f,
                              {-1, 0, 0}},
                             {"w not flipped by a mirroring node",
-                             "normalmap.vert",
-                             "determinant(m) < 0.0 ? -vTangent.w : vTangent.w",
-                             "vTangent.w",
+                             "common/vertex.glsl",
+                             "determinant(m) < 0.0 ? -t.w : t.w",
+                             "t.w",
                              false,
                              true,
                              1.0f,
@@ -249,7 +249,7 @@ TEST_F(NormalMapTest, ATangentOffTheSurfaceIsMadePerpendicular) {
 
 TEST_F(NormalMapTest, ATangentNotMadePerpendicularFails) {
   test::TempDir dir;
-  Check c = leaningTangents(test::mutateShaders(dir.path(), "normalmap.frag",
+  Check c = leaningTangents(test::mutateShaders(dir.path(), "common/entry.glsl",
                                                 "vec3 T = tangent.xyz - N * dot(N, tangent.xyz);",
                                                 "vec3 T = tangent.xyz;"));
   EXPECT_GT(c.wrong, c.checked / 2) << c.wrong << " of " << c.checked;
@@ -259,7 +259,7 @@ TEST_F(NormalMapTest, ATangentNotMadePerpendicularFails) {
 TEST_F(NormalMapTest, FlippedGreenFailsTheCheck) {
   test::TempDir dir;
   std::string shaders = test::mutateShaders(dir.path(), "normalmap.frag",
-                                            "if (normalGreenDown != 0) n.y = -n.y;", "n.y = -n.y;");
+                                            "if (NORMAL_GREEN_DOWN) n.y = -n.y;", "n.y = -n.y;");
   Image8 map = constantMap({0.0f, 0.45f, 1.0f}, 3);
   Scene scene = floorScene(&map);
   Check c =
@@ -371,7 +371,7 @@ TEST_F(NormalMapTest, GoldenFailsWithoutTheMap) {
   test::TempDir dir;
   std::string shaders =
       test::mutateShaders(dir.path(), "normalmap.frag",
-                          "mapped = normalize(n.x * T + n.y * B + n.z * N);", "mapped = N;");
+                          "if (NORMAL_MAP_ON && dot(s.tangent, s.tangent) > 0.0)", "if (false)");
   test::expectFailsGolden(renderNormalmapScene(shaders), "normalmap", "the map ignored");
 }
 

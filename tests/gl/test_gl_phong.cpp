@@ -211,7 +211,7 @@ TEST_F(PhongTest, MatchesGolden) {
 TEST_F(PhongTest, GoldenFailsWithoutTheSpecularTerm) {
   test::TempDir dir;
   std::string shaders =
-      test::mutateShaders(dir.path(), "common/lights.glsl", "(diffuse + specular)", "diffuse");
+      test::mutateShaders(dir.path(), "common/lights.glsl", "return diffuse + specular;", "return diffuse;");
   test::expectFailsGolden(renderPhongScene(shaders), "phong", "the specular term dropped");
 }
 

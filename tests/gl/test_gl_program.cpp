@@ -6,6 +6,7 @@
 
 #include "gl/gl_environment.h"
 #include "gpu/program.h"
+#include "scene/material.h"
 #include "test_support.h"
 
 namespace shadelab {
@@ -126,7 +127,11 @@ TEST_F(ProgramTest, TheShippedShadersBuild) {
     if (entry.path().extension() != ".frag") continue;
     std::string name = entry.path().stem().string();
     auto shared = sharedVertex.find(name);
-    std::string vertex = shared != sharedVertex.end() ? shared->second : name + ".vert";
+    // A fragment shader without a vertex shader of its name is drawn over the shared one.
+    std::string vertex = shared != sharedVertex.end() ? shared->second
+                         : std::filesystem::exists(entry.path().parent_path() / (name + ".vert"))
+                             ? name + ".vert"
+                             : kSurfaceVertexShader;
     auto defines = required.find(name);
     auto p = Program::create(
         {.shaderDir = test::shaderDir(),

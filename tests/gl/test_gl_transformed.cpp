@@ -200,7 +200,7 @@ TEST_F(TransformedTest, EllipsoidFollowsTheFormulaInEveryRenderer) {
 
 // Catches a back face lit as if it faced the other way (the flip by gl_FrontFacing forgotten):
 // the ellipsoid from inside, where every pixel is a back face lit from its own side, in diffuse,
-// phong and normalmap (no map: Phong-lit through normalmap.frag's own flip) and the tracer.
+// phong and normalmap (no map: Phong-lit through the surface entry point's flip) and the tracer.
 TEST_F(TransformedTest, BackFacesAreLitFromTheirOwnSide) {
   for (Technique technique : {Technique::Diffuse, Technique::Phong, Technique::NormalMap}) {
     Scene scene = ellipsoidScene(technique, true);
@@ -267,7 +267,7 @@ TEST_F(TransformedMutantTest, TheNormalNotRenormalizedFails) {
 }
 
 TEST_F(TransformedMutantTest, TheEyeAtTheOriginFails) {  // V as if world space were eye space
-  EXPECT_GT(failures(Technique::Phong, "phong.frag", "normalize(cameraPos - worldPos.xyz)",
+  EXPECT_GT(failures(Technique::Phong, "common/entry.glsl", "normalize(cameraPos - worldPos.xyz)",
                      "normalize(-worldPos.xyz)"),
             200u);  // the highlight moves (468 pixels on llvmpipe)
 }
@@ -282,14 +282,15 @@ TEST_F(TransformedMutantTest, ABackFaceNotTurnedFails) {
   EXPECT_GT(
       failures(Technique::Diffuse, "diffuse.frag", " * (gl_FrontFacing ? 1.0 : -1.0)", "", true),
       500u);
-  EXPECT_GT(failures(Technique::NormalMap, "normalmap.frag",
-                     "if (!gl_FrontFacing) mapped = -mapped;", "", true),
+  // The surface entry point's flip, which phong and normalmap (without a map) light by.
+  EXPECT_GT(failures(Technique::NormalMap, "common/entry.glsl",
+                     "s.normal = N * (gl_FrontFacing ? 1.0 : -1.0);", "s.normal = N;", true),
             500u);
 }
 
 TEST_F(TransformedMutantTest, AColorAppliedToOneChannelFails) {
-  EXPECT_GT(failures(Technique::Phong, "common/lights.glsl", "vec3 color = ambient * albedo;",
-                     "vec3 color = ambient.r * albedo;"),
+  EXPECT_GT(failures(Technique::Phong, "common/entry.glsl", "vec3 lit = ambient * s.albedo;",
+                     "vec3 lit = ambient.r * s.albedo;"),
             500u);
   EXPECT_GT(
       failures(Technique::Phong, "common/lights.glsl", "specularColor * specularTerm(N, L, V)",

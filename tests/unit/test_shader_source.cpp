@@ -12,6 +12,7 @@
 
 #include "base/file.h"
 #include "base/shader_source.h"
+#include "scene/material.h"
 #include "test_support.h"
 
 namespace shadelab {
@@ -158,7 +159,8 @@ TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
   const std::set<std::string> desktopOnly = {"resolve"};
   const std::map<std::string, std::string> required = {{"resolve", "SHADELAB_SAMPLES"}};
   const std::vector<std::string> allFeatures = {"SHADELAB_SHADOWS", "SHADELAB_LIGHT_TYPES",
-                                                "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION"};
+                                                "SHADELAB_SOFT_SHADOWS", "SHADELAB_EMISSION",
+                                                "SHADELAB_VERTEX_TANGENT"};
   auto write = [&](const std::string& file, const std::string& name, ShaderStage stage,
                    const GlslDialect& dialect, const std::vector<std::string>& defines) {
     auto src = loadShaderSource(shaders, file);
@@ -179,7 +181,11 @@ TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
     if (entry.path().extension() != ".frag") continue;
     std::string name = entry.path().stem().string();
     auto shared = sharedVertex.find(name);
-    std::string vertex = (shared != sharedVertex.end() ? shared->second : name) + ".vert";
+    // Without a vertex shader of its name, the shared one (the surface entry point's).
+    std::string vertex = shared != sharedVertex.end() ? shared->second + ".vert"
+                         : std::filesystem::exists(entry.path().parent_path() / (name + ".vert"))
+                             ? name + ".vert"
+                             : std::string(kSurfaceVertexShader);
     for (bool es : {false, true})
       for (bool features : {false, true}) {
         if (es && desktopOnly.count(name)) continue;

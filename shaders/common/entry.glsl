@@ -1,0 +1,163 @@
+// The surface entry point: a fragment shader that includes this file writes only
+//
+//   vec3 brdf(Surface s, LightSample l)   // what one light reflects toward the eye
+//
+// and this file's main() does the rest, the same way for every such shader: it builds the
+// Surface (world position, a unit normal facing the viewer, the view vector, uv, albedo, vertex
+// color, tangent frame), shows a debug view where the scene asks for one, starts from the
+// ambient light, loops the lights that are on — each one's type (point, spot, directional), cone
+// and shadow compiled in by the renderer — adding brdf(s, l) / l.d2 * l.cone * l.visibility, and
+// writes the sum plus the material's emission. The shader may also write, each enabled by
+// defining its name before including this file:
+//
+//   #define SHADELAB_SURFACE_HOOK  void surface(inout Surface s)   change the surface first
+//                                  (a normal map, a procedural albedo; may discard)
+//   #define SHADELAB_AMBIENT_HOOK  vec3 ambientLight(Surface s)     what the sum starts from
+//                                  (default: ambient * s.albedo)
+//   #define SHADELAB_OUTPUT_HOOK   vec4 shade(Surface s, vec3 lit)  the output from the lit sum
+//                                  (default: vec4(lit + emission(s.uv), 1.0))
+//
+// docs/shaders.md has the whole contract; examples/toon.frag is one such shader.
+#include "common/blocks.glsl"
+#include "common/color.glsl"
+#include "common/lights.glsl"
+#include "common/surface.glsl"
+
+in vec2 uv;        // interpolated texture coordinates
+in vec4 normal;    // interpolated normal, world space
+in vec4 worldPos;  // world space position of the fragment
+#ifdef SHADELAB_VERTEX_TANGENT  // the renderer's, where the vertex stage is shaders/surface.vert
+in vec4 tangent;                // world space; w: handedness
+#endif
+
+uniform sampler2D pixels;  // the material's texture (sRGB: decoded to linear on sampling)
+
+out vec4 outputColor;
+
+// The point being shaded, world space.
+struct Surface {
+  vec3 position;
+  vec3 normal;        // unit; flipped on a back face, so that it faces the viewer's side
+  vec3 view;          // unit, toward the eye
+  vec2 uv;
+  vec3 albedo;        // the texture times materialColor times the vertex color
+  vec4 vertexColor;   // linear RGBA; white where the mesh has none
+  vec3 tangent;       // unit, perpendicular to the normal (dp/du); 0 where the mesh has none
+  vec3 bitangent;     // handedness * cross(the front face's normal, tangent)
+  float handedness;   // +1, or -1 where the UVs are mirrored
+  bool frontFacing;
+};
+
+// One light as it reaches the surface (common/lights.glsl: lightIncidence).
+struct LightSample {
+  int index;         // in lights[]
+  int type;          // SHADELAB_LIGHT_POINT, _SPOT or _DIRECTIONAL
+  vec3 L;            // unit, toward the light
+  float d2;          // what the light is divided by here: the squared distance (directional: 1)
+  float cone;        // a spot's cone, else 1
+  float visibility;  // the shadow: 1 lit, 0 in shadow, between at the edges; 1 without shadows
+  vec3 color;        // diffuse intensity (the scene's exposure included)
+  vec3 specular;     // specular intensity
+};
+
+vec3 brdf(Surface s, LightSample l);
+#ifdef SHADELAB_SURFACE_HOOK
+void surface(inout Surface s);
+#endif
+#ifdef SHADELAB_AMBIENT_HOOK
+vec3 ambientLight(Surface s);
+#endif
+#ifdef SHADELAB_OUTPUT_HOOK
+vec4 shade(Surface s, vec3 lit);
+#endif
+
+// The front face's normal: the interpolated one, unit (interpolation shortens it).
+vec3 frontNormal(Surface s) {
+  return s.frontFacing ? s.normal : -s.normal;
+}
+
+// A tangent-space normal n (slide 50: N' = x T + y B + z N) in world space, facing the viewer.
+vec3 tangentToWorld(Surface s, vec3 n) {
+  vec3 mapped = normalize(n.x * s.tangent + n.y * s.bitangent + n.z * frontNormal(s));
+  return s.frontFacing ? mapped : -mapped;
+}
+
+Surface shadelabSurface() {
+  Surface s;
+  s.frontFacing = gl_FrontFacing;
+  vec3 N = normalize(normal.xyz);
+  s.position = worldPos.xyz;
+  s.normal = N * (gl_FrontFacing ? 1.0 : -1.0);  // the teapot is open: its inside is lit too
+  s.view = normalize(cameraPos - worldPos.xyz);
+  s.uv = uv;
+  s.vertexColor = vertexColor;
+  s.albedo = texture(pixels, uv).rgb * materialColor * vertexColor.rgb;
+#ifdef SHADELAB_VERTEX_TANGENT
+  // Interpolation bends the frame: make T perpendicular to N again; B follows from both.
+  vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
+  float lengthT = length(T);
+  s.tangent = lengthT > 1e-6 ? T / lengthT : vec3(0.0);
+  s.handedness = tangent.w < 0.0 ? -1.0 : 1.0;
+  s.bitangent = s.handedness * cross(N, s.tangent);
+#else
+  s.tangent = vec3(0.0);
+  s.bitangent = vec3(0.0);
+  s.handedness = 1.0;
+#endif
+  return s;
+}
+
+LightSample lightSample(int i, Surface s) {
+  LightSample l;
+  l.index = i;
+  l.type = lights[i].type;
+  l.cone = lightIncidence(i, s.position, l.L, l.d2);
+  l.visibility = shadowVisibility(i, s.position, s.normal, l.L);
+  l.color = lights[i].color;
+  l.specular = lights[i].specular;
+  return l;
+}
+
+// The debug views (ViewBlock::debugView, compiled in as SHADELAB_DEBUG_VIEW): vectors as the
+// bytes a normal map would store them.
+#ifdef SHADELAB_DEBUG_VIEW
+vec3 debugColor(Surface s) {
+#if SHADELAB_DEBUG_VIEW == SHADELAB_DEBUG_NORMALS
+  return s.normal * 0.5 + 0.5;
+#elif SHADELAB_DEBUG_VIEW == SHADELAB_DEBUG_TANGENTS
+  return s.tangent * 0.5 + 0.5;
+#elif SHADELAB_DEBUG_VIEW == SHADELAB_DEBUG_HANDEDNESS
+  return s.handedness < 0.0 ? vec3(0.9, 0.1, 0.1) : vec3(0.1, 0.8, 0.1);
+#else
+  return vec3(fract(s.uv), 0.0);
+#endif
+}
+#define SHADELAB_DEBUG_SHOWN (SHADELAB_DEBUG_VIEW != SHADELAB_DEBUG_SHADED)
+#else
+#define SHADELAB_DEBUG_SHOWN 0
+#endif
+
+void main() {
+  Surface s = shadelabSurface();
+#ifdef SHADELAB_SURFACE_HOOK
+  surface(s);
+#endif
+#if SHADELAB_DEBUG_SHOWN
+  outputColor = vec4(srgbToLinear(debugColor(s)), 1.0);
+#else
+#ifdef SHADELAB_AMBIENT_HOOK
+  vec3 lit = ambientLight(s);
+#else
+  vec3 lit = ambient * s.albedo;
+#endif
+  for (int i = 0; i < SHADELAB_LIGHTS; ++i) {
+    LightSample l = lightSample(i, s);
+    lit += brdf(s, l) / l.d2 * l.cone * l.visibility;
+  }
+#ifdef SHADELAB_OUTPUT_HOOK
+  outputColor = shade(s, lit);
+#else
+  outputColor = vec4(lit + emission(s.uv), 1.0);
+#endif
+#endif
+}

@@ -1,7 +1,0 @@
-#version 330 core
-// envmap: the shared surface vertex stage (common/vertex.glsl).
-#include "common/vertex.glsl"
-
-void main() {
-  emitVertex(vPosition, vNormal);
-}
