@@ -30,6 +30,7 @@ add_library(shadelab_scene STATIC
   scene/material.cpp
   scene/mesh.cpp
   scene/model.cpp
+  scene/motion.cpp
   scene/node.cpp
   scene/obj.cpp
   scene/orbit.cpp

@@ -1,4 +1,5 @@
-// A scene file's "animation": spin, orbit (nodes or lights), a node facing another, keyframes.
+// A scene file's "animation": spin, orbit (nodes or lights), a node facing another, keyframes,
+// swinging joints and waves (scene/motion.h, which the built-in scenes move by too).
 // Each entry sets its node from the node's own transform in the file, so a pose is a function of
 // (params, t) only.
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "demos/scene_doc.h"
+#include "scene/motion.h"
 #include "scene/transform.h"
 
 namespace shadelab::scene_file {
@@ -115,25 +117,84 @@ Result<glm::mat4> keyframes(const JsonValue& v, const Json& node, bool loop, flo
   return composeTransform(p.t, p.r, p.s);
 }
 
+// A wave: {"offset", "amplitude", "frequency", "phase", "cos"}, each optional;
+// `axis`: a swing's, which also names its axis.
+Result<Wave> wave(const JsonValue& v, bool axis = false) {
+  static constexpr const char* kKeys[] = {"offset", "amplitude", "frequency", "phase", "cos",
+                                          "axis"};
+  if (auto r = v.checkObject(std::span(kKeys, axis ? 6 : 5)); !r) return r.error();
+  Wave w;
+  for (auto [key, out] : {std::pair{"offset", &w.offset}, std::pair{"amplitude", &w.amplitude},
+                          std::pair{"frequency", &w.frequency}, std::pair{"phase", &w.phase}})
+    if (v.has(key)) {
+      auto x = v.at(key).number(-1e6f, 1e6f);
+      if (!x) return x.error();
+      *out = *x;
+    }
+  if (v.has("cos")) {
+    auto c = v.at("cos").boolean();
+    if (!c) return c.error();
+    w.cosine = *c;
+  }
+  return w;
+}
+
+// "swing": an array of {"axis", and a wave's keys}: the joint turned about each axis in turn.
+Result<std::vector<Swing>> swings(const JsonValue& v) {
+  if (!v.isArray() || v.size() == 0) return v.fail("expected an array of swings");
+  std::vector<Swing> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    JsonValue e = v.at(i);
+    auto w = wave(e, true);
+    if (!w) return w.error();
+    Swing s{.angle = *w};
+    if (e.has("axis")) {
+      auto a = e.at("axis").vec3(-1e6f, 1e6f);
+      if (!a) return a.error();
+      if (!(glm::length(*a) > 0.0f)) return e.at("axis").fail("the zero vector");
+      s.axis = glm::normalize(*a);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+// "wave": {"x", "y", "z"}, each a wave (missing: 0), the translation at t.
+Result<std::array<Wave, 3>> waves(const JsonValue& v) {
+  if (auto r = v.checkObject({"x", "y", "z"}); !r) return r.error();
+  std::array<Wave, 3> out;
+  for (int i = 0; i < 3; ++i) {
+    const char* key = i == 0 ? "x" : i == 1 ? "y" : "z";
+    if (!v.has(key)) continue;
+    auto w = wave(v.at(key));
+    if (!w) return w.error();
+    out[size_t(i)] = *w;
+  }
+  return out;
+}
+
 glm::mat4 about(const Spin& s, float t) {
   return translate(s.center) * rotate(s.speed * t, s.axis) * translate(-s.center);
 }
 
-// The node turned so that its +z points at `target`'s origin, in its parent's space.
-Result<void> face(const JsonValue& v, Scene& scene, Node& node, const Located& where,
+// The node turned so that its +z points at `target`'s origin, in its parent's space, then
+// moved by the entry's "offset" along its turned axes.
+Result<void> face(const JsonValue& e, Scene& scene, Node& node, const Located& where,
                   const glm::mat4& rest) {
+  JsonValue v = e.at("face");
   auto target = v.string();
   if (!target) return target.error();
+  glm::vec3 offset(0.0f);
+  if (e.has("offset")) {
+    auto o = e.at("offset").vec3(-1e6f, 1e6f);
+    if (!o) return o.error();
+    offset = *o;
+  }
   glm::mat4 targetWorld, parentWorld(1.0f);
   if (!worldTransform(scene.root, *target, targetWorld))
     return v.fail("no node named \"{}\" to face", printable(*target));
   if (!where.parent.empty()) worldTransform(scene.root, where.parent, parentWorld);
-  glm::vec3 position(rest[3]);
-  glm::vec3 goal(glm::inverse(parentWorld) * targetWorld[3]);
-  if (!(glm::distance(position, goal) > 1e-6f)) return {};  // on top of it: any direction
-  glm::vec3 s(glm::length(glm::vec3(rest[0])), glm::length(glm::vec3(rest[1])),
-              glm::length(glm::vec3(rest[2])));
-  node.local = translate(position) * glm::mat4(rotateTowards(position, goal)) * scale(s);
+  node.local = faceTransform(rest, glm::vec3(glm::inverse(parentWorld) * targetWorld[3]), offset);
   return {};
 }
 
@@ -161,7 +222,7 @@ Result<void> lightsOrbit(const JsonValue& e, Scene& scene, float t) {
 
 }  // namespace
 
-Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float t) {
+Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float time) {
   JsonValue root(doc.json, doc.path, &params);
   if (!root.has("animation")) return {};
   JsonValue list = root.at("animation");
@@ -170,13 +231,23 @@ Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float t
   if (doc.json.contains("nodes")) locate(doc.json["nodes"], "", nodes);
   for (size_t i = 0; i < list.size(); ++i) {
     JsonValue e = list.at(i);
-    if (auto r = e.checkObject({"node", "lights", "spin", "orbit", "face", "keyframes", "loop"});
+    if (auto r = e.checkObject({"node", "lights", "spin", "orbit", "face", "offset", "keyframes",
+                                "loop", "swing", "wave", "time_scale"});
         !r)
       return r;
-    int kinds =
-        int(e.has("spin")) + int(e.has("orbit")) + int(e.has("face")) + int(e.has("keyframes"));
+    int kinds = int(e.has("spin")) + int(e.has("orbit")) + int(e.has("face")) +
+                int(e.has("keyframes")) + int(e.has("swing")) + int(e.has("wave"));
     if (kinds != 1)
-      return e.fail("an entry is one of \"spin\", \"orbit\", \"face\", \"keyframes\"");
+      return e.fail(
+          "an entry is one of \"spin\", \"orbit\", \"face\", \"keyframes\", \"swing\", "
+          "\"wave\"");
+    if (e.has("offset") && !e.has("face")) return e.fail("only \"face\" takes an \"offset\"");
+    float t = time;  // the entry's own clock: time times its "time_scale"
+    if (e.has("time_scale")) {
+      auto k = e.at("time_scale").number(-1e4f, 1e4f);
+      if (!k) return k.error();
+      t = time * *k;
+    }
     if (e.has("lights")) {
       if (!e.has("orbit")) return e.fail("lights only \"orbit\"");
       if (auto r = lightsOrbit(e, scene, t); !r) return r;
@@ -200,7 +271,15 @@ Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float t
       if (!s) return s.error();
       node->local = about(*s, t) * *rest;
     } else if (e.has("face")) {
-      if (auto r = face(e.at("face"), scene, *node, it->second, *rest); !r) return r;
+      if (auto r = face(e, scene, *node, it->second, *rest); !r) return r;
+    } else if (e.has("swing")) {
+      auto s = swings(e.at("swing"));
+      if (!s) return s.error();
+      node->local = swingTransform(*rest, *s, t);
+    } else if (e.has("wave")) {
+      auto w = waves(e.at("wave"));
+      if (!w) return w.error();
+      node->local = waveTransform(*rest, *w, t);
     } else {
       bool loop = true;
       if (e.has("loop")) {

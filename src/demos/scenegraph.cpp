@@ -8,6 +8,7 @@
 
 #include "demos/common.h"
 #include "demos/demo.h"
+#include "scene/motion.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/transform.h"
@@ -21,6 +22,7 @@ const FloatKey kTargetRadius{"target.radius"};
 
 const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);       // the head's pivot, in body space
 const float kHeadRadius = 0.35f;               // the head sits this far above its pivot
+const float kTargetSize = 0.15f;
 const glm::vec3 kShoulder(0.62f, 1.9f, 0.0f);  // joints, each in its parent's space
 const glm::vec3 kElbow(0.0f, -0.8f, 0.0f);
 
@@ -54,7 +56,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   teapot->local = translate({0.0f, -0.75f, 0.0f}) * rotate(-1.5708f, {0, 1, 0}) * teapot->local;
   hand.add(std::move(*teapot));
 
-  Node elbow{.name = "elbow"};
+  Node elbow{.name = "elbow", .local = translate(kElbow)};
   elbow.add({.name = "forearm.mesh",
              .local = translate({0, -0.4f, 0}) * scale({0.18f, 0.8f, 0.18f}),
              .mesh = cube,
@@ -62,7 +64,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   hand.local = translate({0.0f, -0.85f, 0.0f});
   elbow.add(std::move(hand));
 
-  Node shoulder{.name = "shoulder"};
+  Node shoulder{.name = "shoulder", .local = translate(kShoulder)};
   shoulder.add({.name = "upperarm.mesh",
                 .local = translate({0, -0.4f, 0}) * scale({0.22f, 0.8f, 0.22f}),
                 .mesh = cube,
@@ -78,7 +80,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
             .local = translate({0, 0.25f, 0}) * scale({0.7f, 0.5f, 0.4f}),
             .mesh = cube,
             .material = skin});
-  Node head{.name = "head"};
+  Node head{.name = "head", .local = translate(kNeck)};
   head.add({.name = "head.mesh",
             .local = scale(glm::vec3(kHeadRadius)),
             .mesh = sphere,
@@ -91,34 +93,61 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   body.add(std::move(shoulder));
   scene.root.add(std::move(body));
 
-  scene.root.add({.name = "target", .mesh = sphere, .material = glow});
-  return scene;  // the joints are posed by animate()
+  scene.root.add({.name = "target",
+                  .local = scale(glm::vec3(kTargetSize)),
+                  .mesh = sphere,
+                  .material = glow});
+  return scene;  // the joints at rest; animate() swings them
 }
 
-glm::vec3 targetPosition(const Params& p, float t) {
+// The joints' motion (scene/motion.h), the same data as kMotion below says in the file format.
+const std::vector<Swing> kBodySwing = {
+    {.axis = {0, 1, 0}, .angle = {.amplitude = 0.4f, .frequency = 0.5f}}};
+const std::vector<Swing> kShoulderSwing = {
+    {.axis = {0, 0, 1}, .angle = {.offset = 0.5f, .amplitude = 0.35f, .frequency = 2.0f}},
+    {.axis = {1, 0, 0}, .angle = {.amplitude = 0.3f, .frequency = 1.1f}}};
+const std::vector<Swing> kElbowSwing = {
+    {.axis = {1, 0, 0}, .angle = {.offset = -0.9f, .amplitude = 0.4f, .frequency = 2.0f}}};
+
+std::array<Wave, 3> targetWaves(const Params& p) {
   float r = p.get(kTargetRadius);
-  return {r * std::cos(0.7f * t), 1.8f + 0.8f * std::sin(1.3f * t), r * std::sin(0.7f * t)};
+  return {{{.amplitude = r, .frequency = 0.7f, .cosine = true},
+           {.offset = 1.8f, .amplitude = 0.8f, .frequency = 1.3f},
+           {.amplitude = r, .frequency = 0.7f}}};
 }
 
 void animate(Scene& scene, const Params& p, float time) {
   float t = time * p.get(kSpeed);
-  glm::vec3 target = targetPosition(p, t);
   Node& body = *findNode(scene.root, "body");
-  body.local = rotate(0.4f * std::sin(0.5f * t), {0, 1, 0});
-  findNode(scene.root, "shoulder")->local = translate(kShoulder) *
-                                            rotate(0.5f + 0.35f * std::sin(2.0f * t), {0, 0, 1}) *
-                                            rotate(0.3f * std::sin(1.1f * t), {1, 0, 0});
-  findNode(scene.root, "elbow")->local =
-      translate(kElbow) * rotate(-0.9f + 0.4f * std::sin(2.0f * t), {1, 0, 0});
-  findNode(scene.root, "target")->local = translate(target) * scale(glm::vec3(0.15f));
+  body.local = swingTransform(glm::mat4(1.0f), kBodySwing, t);
+  findNode(scene.root, "shoulder")->local = swingTransform(translate(kShoulder), kShoulderSwing, t);
+  findNode(scene.root, "elbow")->local = swingTransform(translate(kElbow), kElbowSwing, t);
+  Node& target = *findNode(scene.root, "target");
+  target.local = waveTransform(scale(glm::vec3(kTargetSize)), targetWaves(p), t);
 
   // The "Operations" slide, in body space: 1. translate the head down onto its pivot,
   // 2. rotate towards the target, 3. translate up to the neck on the torso.
-  glm::vec3 local = glm::vec3(glm::inverse(body.local) * glm::vec4(target, 1.0f));
-  glm::mat4 towards(rotateTowards(kNeck, local));
+  glm::vec3 goal(glm::inverse(body.local) * target.local[3]);
   findNode(scene.root, "head")->local =
-      translate(kNeck) * towards * translate({0.0f, kHeadRadius, 0.0f});
+      faceTransform(translate(kNeck), goal, {0.0f, kHeadRadius, 0.0f});
 }
+
+// animate() in the scene-file format, for `shadelab export`: the same motions, the same numbers
+// (keys in the order a file is written in, so that exporting the export gives the same text).
+const char* const kMotion = R"([
+  {"node": "body", "swing": [{"amplitude": 0.4, "axis": [0, 1, 0], "frequency": 0.5}],
+   "time_scale": "$speed"},
+  {"node": "shoulder", "swing": [{"amplitude": 0.35, "axis": [0, 0, 1], "frequency": 2, "offset": 0.5},
+                                 {"amplitude": 0.3, "axis": [1, 0, 0], "frequency": 1.1}],
+   "time_scale": "$speed"},
+  {"node": "elbow", "swing": [{"amplitude": 0.4, "axis": [1, 0, 0], "frequency": 2, "offset": -0.9}],
+   "time_scale": "$speed"},
+  {"node": "target", "time_scale": "$speed", "wave": {
+    "x": {"amplitude": "$target.radius", "cos": true, "frequency": 0.7},
+    "y": {"amplitude": 0.8, "frequency": 1.3, "offset": 1.8},
+    "z": {"amplitude": "$target.radius", "frequency": 0.7}}},
+  {"face": "target", "node": "head", "offset": [0, 0.35, 0]}
+])";
 
 }  // namespace
 
@@ -133,7 +162,8 @@ Demo scenegraphDemo() {
                  .exposure = 8.0f},
       .declare = declare,
       .build = build,
-      .animate = animate};
+      .animate = animate,
+      .motion = kMotion};
 }
 
 }  // namespace shadelab

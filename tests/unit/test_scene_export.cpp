@@ -3,6 +3,8 @@
 // motion moves it — and writing the loaded file again gives the same text.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -169,6 +171,29 @@ TEST(SceneExport, TheMotionsParamsAreTheFilesToSet) {
   auto fromFile = buildDemo(*file, paramsOf(*file, {"spin=-1.5"}), 2.0f, warnings);
   ASSERT_TRUE(built && fromFile);
   expectSameScene(*built, *fromFile);
+}
+
+// Catches a built-in motion the file cannot say (then written posed, it stands still) or says
+// with other numbers: the scenegraph's swinging joints, waving target and facing head, exported
+// once, move as the built-in scene does at every time, under --set too, node for node, bit for bit.
+TEST(SceneExport, TheScenegraphsJointsMoveAsTheBuiltInAtEveryTime) {
+  test::TempDir dir;
+  std::vector<std::string> warnings;
+  const Demo& scenegraph = *findDemo("scenegraph");
+  auto text = exportScene(scenegraph, demoParams(scenegraph), 0.0f, dir.path("s.json"), warnings);
+  ASSERT_TRUE(text) << text.error().message;
+  EXPECT_NE(text->find("\"swing\""), std::string::npos) << "written with its motion, not posed";
+  auto file = parseSceneFile(*text, dir.path("s.json"));
+  ASSERT_TRUE(file) << file.error().message;
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{}, std::vector<std::string>{"speed=2.5", "target.radius=4"}})
+    for (float t : {0.0f, 0.7f, 1.3f, 5.1f, 12.4f}) {
+      SCOPED_TRACE(fmt::format("t = {}, {} Params set", t, sets.size()));
+      auto built = buildDemo(scenegraph, paramsOf(scenegraph, sets), t, warnings);
+      auto loaded = buildDemo(*file, paramsOf(*file, sets), t, warnings);
+      ASSERT_TRUE(built && loaded);
+      expectSameScene(*built, *loaded);
+    }
 }
 
 TEST(SceneExport, SceneFilesExportToo) {
