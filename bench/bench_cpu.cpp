@@ -7,7 +7,7 @@
 
 #include "compare/metrics.h"
 #include "demos/demo.h"
-#include "scene/obj.h"
+#include "import/obj.h"
 #include "scene/teapot.h"
 #include "trace/tracer.h"
 

@@ -5,10 +5,11 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(shadelab_layers base scene gpu raster trace compare)
+set(shadelab_layers base scene import gpu raster trace compare demos scenefile)
 # Headers that stay inside: they name third-party internals (tinygltf, Embree) or are data.
 set(shadelab_internal_headers
-  scene/gltf_container.h scene/teapot_data.h trace/shading.h trace/world.h)
+  import/gltf_container.h scene/teapot_data.h trace/shading.h trace/world.h
+  scenefile/document.h scenefile/recipes.h scenefile/values.h)
 
 foreach(layer ${shadelab_layers})
   set_target_properties(shadelab_${layer} PROPERTIES EXPORT_NAME ${layer})

@@ -1,5 +1,5 @@
 #version 330 core
-// Scene W (../shared/perf/scene-w.md): the one picture raw GL, OpenSceneGraph and three.js were
+// Scene W (docs/scene-w.md): the one picture raw GL, OpenSceneGraph and three.js were
 // timed drawing on the project's VM. One point light, E = color intensity / max(d^2, 0.01)
 // max(N.L, 0); diffuse E albedo / pi; normalized Blinn-Phong with Schlick's Fresnel,
 // E F (s/8 + 1/4) max(N.H, 0)^s / pi; the output gamma 2.2.

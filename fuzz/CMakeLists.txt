@@ -12,12 +12,12 @@ target_compile_options(shadelab_fuzz_third_party PRIVATE -w -g -fsanitize=fuzzer
 foreach(target obj gltf image shader)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE shadelab_flags shadelab_fuzz_third_party
-    shadelab_scene shadelab_base)
+    shadelab_import shadelab_scene shadelab_base)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The scene-file parser: the demos layer, with nlohmann's JSON.
+# The scene-file parser: the scenefile layer, with nlohmann's JSON.
 add_executable(fuzz_scene fuzz_scene.cpp)
-target_link_libraries(fuzz_scene PRIVATE shadelab_flags shadelab_fuzz_third_party shadelab_demos
-  shadelab_scene shadelab_base)
+target_link_libraries(fuzz_scene PRIVATE shadelab_flags shadelab_fuzz_third_party
+  shadelab_scenefile nlohmann_json::nlohmann_json shadelab_import shadelab_scene shadelab_base)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)

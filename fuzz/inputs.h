@@ -10,9 +10,9 @@
 
 #include "base/image_io.h"
 #include "base/shader_source.h"
-#include "demos/scene_file.h"
-#include "scene/gltf.h"
-#include "scene/obj.h"
+#include "scenefile/scene_file.h"
+#include "import/gltf.h"
+#include "import/obj.h"
 
 namespace shadelab::fuzz {
 

@@ -25,14 +25,10 @@ target_link_libraries(shadelab_base PUBLIC $<BUILD_INTERFACE:shadelab_flags> glm
 add_library(shadelab_scene STATIC
   scene/camera.cpp
   scene/environment.cpp
-  scene/gltf.cpp
-  scene/gltf_container.cpp
   scene/material.cpp
   scene/mesh.cpp
-  scene/model.cpp
   scene/motion.cpp
   scene/node.cpp
-  scene/obj.cpp
   scene/orbit.cpp
   scene/plane.cpp
   scene/procedural.cpp
@@ -42,7 +38,16 @@ add_library(shadelab_scene STATIC
   scene/tangents.cpp
   scene/teapot.cpp
 )
-target_link_libraries(shadelab_scene PUBLIC shadelab_base PRIVATE tinyobjloader::tinyobjloader
+target_link_libraries(shadelab_scene PUBLIC shadelab_base)
+
+# Model files (OBJ, glTF 2.0) into scenes: the importers, above the scene data they fill.
+add_library(shadelab_import STATIC
+  import/gltf.cpp
+  import/gltf_container.cpp
+  import/model.cpp
+  import/obj.cpp
+)
+target_link_libraries(shadelab_import PUBLIC shadelab_scene PRIVATE tinyobjloader::tinyobjloader
   PkgConfig::TINYGLTF)
 
 add_library(shadelab_gpu STATIC
@@ -76,15 +81,9 @@ add_library(shadelab_raster STATIC
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
+# The built-in scenes.
 add_library(shadelab_demos STATIC
   demos/common.cpp
-  demos/scene_animate.cpp
-  demos/scene_build.cpp
-  demos/scene_export.cpp
-  demos/scene_file.cpp
-  demos/scene_parts.cpp
-  demos/scene_recipes.cpp
-  demos/scene_values.cpp
   demos/diffuse.cpp
   demos/envmap.cpp
   demos/fur.cpp
@@ -94,12 +93,25 @@ add_library(shadelab_demos STATIC
   demos/registry.cpp
   demos/scenegraph.cpp
 )
-target_link_libraries(shadelab_demos PUBLIC shadelab_scene nlohmann_json::nlohmann_json)
+target_link_libraries(shadelab_demos PUBLIC shadelab_import)
+
+# The scene-file format (docs/scene-format.md), above the scenes: a file loads as a Demo, and a
+# Demo exports as a file. nlohmann stays inside (its headers are not installed).
+add_library(shadelab_scenefile STATIC
+  scenefile/animation.cpp
+  scenefile/build.cpp
+  scenefile/export.cpp
+  scenefile/parts.cpp
+  scenefile/recipes.cpp
+  scenefile/scene_file.cpp
+  scenefile/values.cpp
+)
+target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_json::nlohmann_json)
 
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files; no tracer, no CLI.
   add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
-  target_link_libraries(shadelab_web PRIVATE shadelab_raster shadelab_demos)
+  target_link_libraries(shadelab_web PRIVATE shadelab_raster shadelab_scenefile)
   shadelab_web_link_options(shadelab_web)
   return()
 endif()
@@ -125,6 +137,7 @@ target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Thread
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
+  app/bench_json.cpp
   app/cmd_bench.cpp
   app/cmd_compare.cpp
   app/cmd_golf.cpp
@@ -142,7 +155,8 @@ add_library(shadelab_app STATIC
   app/viewer_input.cpp
   app/viewer_panel.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB)
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_scenefile PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
+  nlohmann_json::nlohmann_json)
 
 add_executable(shadelab app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)

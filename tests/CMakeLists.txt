@@ -28,7 +28,8 @@ add_executable(unit_tests
 )
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz)
 # stb (its writers) only to make test files in formats shadelab reads but does not write.
-target_link_libraries(unit_tests PRIVATE shadelab_scene shadelab_trace shadelab_compare shadelab_demos PkgConfig::STB GTest::gtest_main)
+# nlohmann: the scene-file tests read the format's internal headers.
+target_link_libraries(unit_tests PRIVATE shadelab_import shadelab_trace shadelab_compare shadelab_scenefile nlohmann_json::nlohmann_json PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
@@ -40,7 +41,7 @@ add_executable(gl_tests
   gl/test_gl_diffuse.cpp
   gl/test_gl_entry.cpp
   gl/test_gl_envmap.cpp
-  gl/test_gl_floor.cpp
+  gl/test_gl_lower_bound.cpp
   gl/test_gl_fur.cpp
   gl/test_gl_gltf.cpp
   gl/test_gl_model_materials.cpp
@@ -57,7 +58,7 @@ add_executable(gl_tests
   gl/test_gl_trace.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_demos GTest::gtest)
+target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_scenefile GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 # The GL suite again on a second driver, Mesa's softpipe (another rasterizer and texture unit, no
 # MSAA): the goldens by the calibrated FLIP rule (tests/gl/gl_environment.cpp), every physics and

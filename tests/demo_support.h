@@ -5,14 +5,14 @@
 #include <vector>
 
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "raster/renderer.h"
 
 namespace shadelab::test {
 
 inline Result<Scene> demoScene(const std::string& name, const std::vector<std::string>& sets,
                                float t) {
-  auto demo = resolveScene(name);  // a built-in scene, or a scene file
+  auto demo = openScene(name);  // a built-in scene, or a scene file
   if (!demo) return demo.error();
   Params params = demoParams(**demo);
   for (const std::string& s : sets)

@@ -1,12 +1,14 @@
 // my-app: the course template's MyApplication on the installed shadelab framework. A teapot on a
 // wooden floor under a world-space point light, a two-level scene graph animated in code, drawn
 // with my own shader pair (shaders/lambert.*); drag to orbit. `--headless out.png [--time T]`
-// renders one frame to a file instead; `--builtin` draws with shadelab's diffuse technique.
+// renders one frame to a file instead; `--builtin` draws with shadelab's diffuse technique;
+// `--scene FILE.json` draws a scene file instead (docs/scene-format.md), animated as it says.
 #include <shadelab/gpu/gl.h>  // epoxy before GLFW
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include <shadelab/base/image_io.h>
@@ -17,6 +19,7 @@
 #include <shadelab/scene/shapes.h>
 #include <shadelab/scene/teapot.h>
 #include <shadelab/scene/transform.h>
+#include <shadelab/scenefile/scene_file.h>
 
 using namespace shadelab;
 
@@ -55,8 +58,25 @@ int fail(const Error& e) {
   return 2;
 }
 
+// A scene file, loaded and built at its Params' defaults, posed by its own animation.
+struct SceneFile {
+  Demo demo;
+  Params params;
+};
+
+Result<Scene> loadScene(const std::string& path, float time, std::optional<SceneFile>& file) {
+  auto demo = loadSceneFile(path);
+  if (!demo) return demo.error();
+  file = SceneFile{.demo = std::move(*demo)};
+  file->params = demoParams(file->demo);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(file->demo, file->params, time, warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "my-app: %s\n", w.c_str());
+  return scene;
+}
+
 int main(int argc, char** argv) {
-  std::string headless;
+  std::string headless, scenePath;
   float time = 0.0f;
   bool builtin = false;
   for (int i = 1; i < argc; ++i) {
@@ -67,8 +87,10 @@ int main(int argc, char** argv) {
       time = std::stof(argv[++i]);
     else if (a == "--builtin")
       builtin = true;
+    else if (a == "--scene" && i + 1 < argc)
+      scenePath = argv[++i];
     else
-      return fail({"usage: my-app [--headless out.png] [--time T] [--builtin]"});
+      return fail({"usage: my-app [--headless out.png] [--time T] [--builtin] [--scene F.json]"});
   }
   auto context =
       headless.empty() ? createWindowContext({.title = "my-app"}) : createHeadlessContext();
@@ -77,11 +99,25 @@ int main(int argc, char** argv) {
   auto renderer =
       Renderer::create({.shaderDir = SHADELAB_SHADER_DIR, .width = size.x, .height = size.y});
   if (!renderer) return fail(renderer.error());
-  Scene scene = createScene(builtin);
+  std::optional<SceneFile> file;
+  Scene scene;
+  if (scenePath.empty()) {
+    scene = createScene(builtin);
+  } else {
+    auto loaded = loadScene(scenePath, time, file);
+    if (!loaded) return fail(loaded.error());
+    scene = std::move(*loaded);
+  }
+  auto pose = [&](float t) {
+    if (file)
+      poseDemo(file->demo, scene, file->params, t);
+    else
+      animate(scene, t);
+  };
   if (auto r = renderer->upload(scene); !r) return fail(r.error());
 
   if (!headless.empty()) {
-    animate(scene, time);
+    pose(time);
     renderer->render(scene);
     if (auto r = saveImage(renderer->readback(), headless); !r) return fail(r.error());
     return 0;
@@ -96,8 +132,8 @@ int main(int argc, char** argv) {
     if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS)
       orbit.rotate(glm::vec2(cursor - last));
     last = cursor;
+    pose(float(glfwGetTime()));
     orbit.applyTo(scene.camera);
-    animate(scene, float(glfwGetTime()));
     renderer->render(scene);
     renderer->output().blitToWindow((*context)->framebufferSize());
     (*context)->swapBuffers();

@@ -86,7 +86,7 @@ struct BenchOptions {
   std::string shaderDir;
   bool json = false;
   bool vsRaw = false;     // also time bench/raw_reference.cpp's raw GL where it covers a scene
-  bool vsFloor = false;   // also time bench/floor.cpp's floor program where it covers a scene
+  bool vsFloor = false;   // also time bench/lower_bound.cpp's floor program where it covers a scene
   bool furSweep = false;  // fur: both methods against shell count and resolution
   bool passes = false;    // also time each pass of render() (Renderer::setPassObserver)
 };

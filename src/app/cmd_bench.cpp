@@ -14,15 +14,16 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
+#include "app/bench_report.h"
 #include "base/timing.h"
-#include "bench/floor.h"
+#include "bench/lower_bound.h"
 #include "bench/raw_reference.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
 #include "gpu/context.h"
 #include "gpu/query.h"
 #include "raster/renderer.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -39,18 +40,6 @@ double peakRssMb() {
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_maxrss) / 1024.0;
 }
-
-struct SceneFigures {
-  std::string name;
-  double firstFrameMs = 0;
-  Spread frameMs, submitMs, cpuMs, gpuMs;
-  RenderStats stats;
-  uint64_t samplesPassed = 0;
-  double peakMb = 0;
-  // --passes: each pass's median ms, in the order render() runs them, and the frame they sum to.
-  std::vector<std::pair<std::string, double>> passes;
-  double passFrameMs = 0;
-};
 
 // Frames of their own with a glFinish as each pass ends, so that on any driver a pass's time is
 // its own work (a GPU would otherwise overlap them; the sum is a little over a plain frame's).
@@ -76,15 +65,6 @@ void timePasses(Renderer& renderer, const Demo& demo, Scene& scene, Params& para
   renderer.setPassObserver({});
   for (const std::string& pass : order) f.passes.emplace_back(pass, summarize(times[pass]).median);
   f.passFrameMs = summarize(frames).median;
-}
-
-// ", "passes_ms": {"shadows": 0.012, ...}, "passes_frame_ms": 25.1" with --passes.
-std::string passesJson(const SceneFigures& f) {
-  if (f.passes.empty()) return "";
-  std::string out = ", \"passes_ms\": {";
-  for (size_t i = 0; i < f.passes.size(); ++i)
-    out += fmt::format("{}\"{}\": {:.3f}", i ? ", " : "", f.passes[i].first, f.passes[i].second);
-  return out + fmt::format("}}, \"passes_frame_ms\": {:.3f}", f.passFrameMs);
 }
 
 Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
@@ -138,16 +118,8 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
 // static frame of a scene, frame by frame in turn (which goes first alternates), so drift in the
 // machine's speed hits both alike. CPU: this thread's time per frame, so framework - other is
 // what our code costs the CPU. The two must draw the same picture, or the ratio compares
-// different work: beyond this FLIP the scene is reported and not compared.
-constexpr float kVsOtherFlip = 0.01f;
+// different work: beyond kVsOtherFlip the scene is reported and not compared.
 enum class Other { Raw, Floor };
-struct VsOther {
-  std::string scene;
-  double framework = 0, other = 0, frameworkCpu = 0, otherCpu = 0;
-  float flip = 0.0f;    // the two pictures' difference
-  std::string skipped;  // why the other program cannot draw the scene (then nothing was timed)
-  bool compared() const { return skipped.empty() && flip <= kVsOtherFlip; }
-};
 
 // The other program for a scene, as two calls: draw a frame, read it back.
 struct OtherProgram {
@@ -169,8 +141,8 @@ Result<std::optional<OtherProgram>> makeOther(Other kind, const Scene& scene, gl
     if (!raw) return raw.error();
     return wrap(std::move(*raw));
   }
-  if (!floorUnsupported(scene).empty()) return std::optional<OtherProgram>();
-  auto floor = FloorProgram::create(scene, size, msaa);
+  if (!lowerBoundUnsupported(scene).empty()) return std::optional<OtherProgram>();
+  auto floor = LowerBound::create(scene, size, msaa);
   if (!floor) return floor.error();
   return wrap(std::move(*floor));
 }
@@ -183,7 +155,7 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
   auto other = makeOther(kind, *scene, size, o.msaa, shaderDir);
   if (!other) return other.error();
   if (!*other) {
-    std::string why = kind == Other::Raw ? rawUnsupported(*scene) : floorUnsupported(*scene);
+    std::string why = kind == Other::Raw ? rawUnsupported(*scene) : lowerBoundUnsupported(*scene);
     return std::optional<VsOther>(VsOther{.scene = demo.name, .skipped = why});
   }
   auto renderer =
@@ -223,10 +195,6 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
 // the shells multisampled (culled, before the resolve) and the plain method (every shell
 // triangle shaded into the multisampled target): times, and each picture's FLIP from the plain
 // method's.
-struct FurMethods {
-  double now = 0, multisampled = 0, plain = 0;
-  float flipNow = 0, flipMultisampled = 0;
-};
 Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir,
                               int frames, std::optional<int> shells = {}) {
   const Demo* demo = findDemo("fur");
@@ -268,11 +236,6 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std:
 
 // The fur's cost against shell count and resolution (half, once and 1.5 times --size), both
 // methods.
-struct FurSweepPoint {
-  glm::ivec2 size;
-  int shells;
-  FurMethods m;
-};
 Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 base,
                                             const std::string& shaderDir) {
   std::vector<FurSweepPoint> points;
@@ -285,75 +248,12 @@ Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 ba
   return points;
 }
 
-std::string json(const GlInfo& info, glm::ivec2 size, const BenchOptions& o, double contextMs,
-                 const std::vector<SceneFigures>& all, const std::vector<VsOther>& raw,
-                 const std::vector<VsOther>& floor, const FurMethods* fur,
-                 const std::vector<FurSweepPoint>& sweep) {
-  auto spread = [](const Spread& s) {
-    return fmt::format(
-        "{{\"median\": {:.3f}, \"p10\": {:.3f}, \"p90\": {:.3f}, \"min\": {:.3f}, "
-        "\"max\": {:.3f}}}",
-        s.median, s.p10, s.p90, s.min, s.max);
-  };
-  std::string out = fmt::format(
-      "{{\n  \"renderer\": \"{}\",\n  \"version\": \"{}\",\n  \"size\": [{}, {}],\n  \"msaa\": "
-      "{},\n"
-      "  \"frames\": {},\n  \"context_ms\": {:.3f},\n  \"scenes\": [\n",
-      info.renderer, info.version, size.x, size.y, o.msaa, o.frames, contextMs);
-  for (size_t i = 0; i < all.size(); ++i) {
-    const SceneFigures& f = all[i];
-    out += fmt::format(
-        "    {{\"name\": \"{}\", \"first_frame_ms\": {:.3f}, \"frame_ms\": {}, \"submit_ms\": {}, "
-        "\"thread_cpu_ms\": {}, \"gpu_timer_ms\": {}, \"draw_calls\": {}, \"triangles\": {}, "
-        "\"samples_passed\": {}, "
-        "\"peak_rss_mb\": {:.1f}{}}}{}\n",
-        f.name, f.firstFrameMs, spread(f.frameMs), spread(f.submitMs), spread(f.cpuMs),
-        spread(f.gpuMs), f.stats.drawCalls, f.stats.triangles, f.samplesPassed, f.peakMb,
-        passesJson(f), i + 1 < all.size() ? "," : "");
-  }
-  out += "  ]";
-  for (auto [key, other, list] :
-       {std::tuple{"vs_raw", "raw", &raw}, {"vs_floor", "floor", &floor}}) {
-    if (list->empty()) continue;
-    out += fmt::format(",\n  \"{}\": [", key);
-    for (size_t i = 0; i < list->size(); ++i) {
-      const VsOther& r = (*list)[i];
-      out += fmt::format(
-          "{}\n    {{\"scene\": \"{}\", \"framework_ms\": {:.3f}, \"{}_ms\": {:.3f}, "
-          "\"ratio\": {}, \"framework_cpu_ms\": {:.3f}, \"{}_cpu_ms\": {:.3f}, \"flip\": "
-          "{:.4f}, \"compared\": {}}}",
-          i ? "," : "", r.scene, r.framework, other, r.other,
-          r.compared() ? fmt::format("{:.3f}", r.framework / r.other) : "null", r.frameworkCpu,
-          other, r.otherCpu, r.flip, r.compared());
-    }
-    out += "\n  ]";
-  }
-  if (fur)
-    out += fmt::format(
-        ",\n  \"fur_methods\": {{\"ms\": {:.3f}, \"shells_multisampled_ms\": {:.3f}, "
-        "\"plain_ms\": {:.3f}, \"speedup\": {:.3f}, \"flip\": {:.4f}, "
-        "\"shells_multisampled_flip\": {:.4f}}}",
-        fur->now, fur->multisampled, fur->plain, fur->plain / fur->now, fur->flipNow,
-        fur->flipMultisampled);
-  if (!sweep.empty()) {
-    out += ",\n  \"fur_sweep\": [";
-    for (size_t i = 0; i < sweep.size(); ++i)
-      out += fmt::format(
-          "{}\n    {{\"size\": [{}, {}], \"shells\": {}, \"ms\": {:.3f}, "
-          "\"shells_multisampled_ms\": {:.3f}, \"plain_ms\": {:.3f}, \"flip\": {:.4f}}}",
-          i ? "," : "", sweep[i].size.x, sweep[i].size.y, sweep[i].shells, sweep[i].m.now,
-          sweep[i].m.multisampled, sweep[i].m.plain, sweep[i].m.flipNow);
-    out += "\n  ]";
-  }
-  return out + "\n}\n";
-}
-
 // The scenes named, or all of them.
 Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
     const std::vector<std::string>& names) {
   std::vector<std::shared_ptr<const Demo>> chosen;
   for (const std::string& name : names) {
-    auto d = resolveScene(name);
+    auto d = openScene(name);
     if (!d) return d.error();
     chosen.push_back(*d);
   }
@@ -445,8 +345,7 @@ Result<void> bench(BenchOptions o) {
   std::vector<VsOther> compared[2];
   for (Other kind : {Other::Raw, Other::Floor}) {
     if (!(kind == Other::Raw ? o.vsRaw : o.vsFloor)) continue;
-    if (kind == Other::Floor && !o.json)
-      fmt::print("floor programs: {}\n", FloorProgram::describe());
+    if (kind == Other::Floor && !o.json) fmt::print("floor programs: {}\n", LowerBound::describe());
     for (const auto& d : chosen) {
       auto r = vsOther(kind, *d, o, *size, *shaderDir);
       if (!r) return r.error();
@@ -480,8 +379,16 @@ Result<void> bench(BenchOptions o) {
     if (!o.json) printFurSweep(sweep);
   }
   if (o.json)
-    fmt::print("{}", json(info, *size, o, contextMs, all, compared[0], compared[1],
-                          fur ? &*fur : nullptr, sweep));
+    fmt::print("{}", benchJson({.info = info,
+                                .size = *size,
+                                .msaa = o.msaa,
+                                .frames = o.frames,
+                                .contextMs = contextMs,
+                                .scenes = all,
+                                .raw = compared[0],
+                                .floor = compared[1],
+                                .fur = fur ? &*fur : nullptr,
+                                .sweep = sweep}));
   else
     fmt::print(
         "context creation {:.1f} ms. submit: the render() call itself (a software driver "

@@ -10,7 +10,7 @@
 #include "app/app.h"
 #include "base/image_io.h"
 #include "compare/metrics.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -65,7 +65,7 @@ Result<std::pair<Image8, Image8>> renderSceneFiles(const std::string& a, const s
   if (!shaderDir) return shaderDir.error();
   std::vector<Image8> images;
   for (const std::string& file : {a, b}) {
-    auto demo = resolveScene(file);
+    auto demo = openScene(file);
     if (!demo) return demo.error();
     auto built = buildDemoWithSets(**demo, o.sets, o.time, /*onlyKnown=*/true);
     if (!built) return built.error();

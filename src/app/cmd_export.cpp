@@ -6,8 +6,8 @@
 
 #include "app/app.h"
 #include "base/file.h"
-#include "demos/scene_export.h"
-#include "demos/scene_file.h"
+#include "scenefile/export.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -23,7 +23,7 @@ Result<void> exportTo(const ExportOptions& o) {
   if (!folder.empty() && !fs::is_directory(folder, ec))
     return makeError("-o {}: folder '{}' does not exist", printable(o.output), folder.string());
   if (!std::isfinite(o.time)) return makeError("--time: expected a finite number of seconds");
-  auto demo = resolveScene(o.scene);
+  auto demo = openScene(o.scene);
   if (!demo) return demo.error();
   auto params = paramsWithSets(**demo, o.sets);
   if (!params) return params.error();

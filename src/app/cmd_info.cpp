@@ -6,7 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "app/app.h"
-#include "scene/model.h"
+#include "import/model.h"
 
 namespace shadelab {
 

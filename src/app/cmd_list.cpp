@@ -6,7 +6,7 @@
 
 #include "app/app.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -39,7 +39,7 @@ int runList(const std::string& scene, bool verbose) {
     for (const Demo& demo : demos()) listScene(demo, verbose);
     return 0;
   }
-  auto demo = resolveScene(scene);
+  auto demo = openScene(scene);
   if (!demo) {
     fmt::print(stderr, "shadelab: {}\n", demo.error().message);
     return kExitUsage;

@@ -12,7 +12,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 
@@ -58,7 +58,7 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   } else {
     if (o.scene.empty())
       return makeError("render: name a scene (see `shadelab list`) or pass --all");
-    auto d = resolveScene(o.scene);
+    auto d = openScene(o.scene);
     if (!d) return d.error();
     chosen.push_back(*d);
   }

@@ -9,7 +9,7 @@
 #include "app/app.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "trace/tracer.h"
@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Result<Scene> sceneFor(const TraceOptions& o) {
-  auto demo = resolveScene(o.scene);
+  auto demo = openScene(o.scene);
   if (!demo) return demo.error();
   auto built = buildDemoWithSets(**demo, o.sets, o.time);
   if (!built) return built.error();

@@ -129,7 +129,7 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
       "(diffuse, scenegraph, phong, normalmap): the framework's overhead as a ratio");
   benchCmd->add_flag(
       "--vs-floor", benchOptions.vsFloor,
-      "also time the floor program (bench/floor.cpp: the cheapest plain GL program we could "
+      "also time the floor program (bench/lower_bound.cpp: the cheapest plain GL program we could "
       "write for the same picture) on the scenes it covers: what the pipeline costs as a ratio");
   benchCmd->add_flag("--fur-sweep", benchOptions.furSweep,
                      "fur, culled and plain, at 8-60 shells and 0.5-1.5 times --size");

@@ -21,7 +21,7 @@
 #include "base/file_watch.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
@@ -197,7 +197,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
     if (options.frames == 0) return makeError("--screenshot needs --frames N (a scripted run)");
     if (auto r = checkOutputFile(options.screenshot); !r) return r.error();
   }
-  auto demo = resolveScene(options.scene);
+  auto demo = openScene(options.scene);
   if (!demo) return demo.error();
   auto shaderDir = findShaderDir(options.shaderDir);
   if (!shaderDir) return shaderDir.error();

@@ -12,7 +12,7 @@
 
 #include "base/file.h"
 #include "base/image_io.h"
-#include "scene/model.h"
+#include "import/model.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/teapot.h"

@@ -20,8 +20,8 @@ namespace {
 const FloatKey kSpeed{"speed"};
 const FloatKey kTargetRadius{"target.radius"};
 
-const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);       // the head's pivot, in body space
-const float kHeadRadius = 0.35f;               // the head sits this far above its pivot
+const glm::vec3 kNeck(0.0f, 2.1f, 0.0f);  // the head's pivot, in body space
+const float kHeadRadius = 0.35f;          // the head sits this far above its pivot
 const float kTargetSize = 0.15f;
 const glm::vec3 kShoulder(0.62f, 1.9f, 0.0f);  // joints, each in its parent's space
 const glm::vec3 kElbow(0.0f, -0.8f, 0.0f);
@@ -93,10 +93,8 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   body.add(std::move(shoulder));
   scene.root.add(std::move(body));
 
-  scene.root.add({.name = "target",
-                  .local = scale(glm::vec3(kTargetSize)),
-                  .mesh = sphere,
-                  .material = glow});
+  scene.root.add(
+      {.name = "target", .local = scale(glm::vec3(kTargetSize)), .mesh = sphere, .material = glow});
   return scene;  // the joints at rest; animate() swings them
 }
 

@@ -115,10 +115,10 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
 // into it. Display: the same in RGBA8, stored as the shaders write it.
 Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
   resolveDepth = resolveDepth && desc_.msaa > 1;
-  if (hdr_.id() && target == target_ && resolveDepth == resolveDepth_) return {};
+  if (sceneTarget_.id() && target == target_ && resolveDepth == resolveDepth_) return {};
   target_ = target;
   resolveDepth_ = resolveDepth;
-  hdr_ = Framebuffer();
+  sceneTarget_ = Framebuffer();
   resolved_ = Framebuffer();
   output_ = Framebuffer();
   int w = desc_.width, h = desc_.height, msaa = desc_.msaa;
@@ -130,14 +130,14 @@ Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
   // fur's shells) in the scene's depth format, as the blit copying it requires.
   using Depth = FramebufferDesc::Depth;
   Depth depth = linear ? Depth::Depth24Stencil8 : Depth::Depth24;
-  auto hdr = Framebuffer::create({.width = w,
-                                  .height = h,
-                                  .samples = msaa,
-                                  .colorFormat = sceneFormat,
-                                  .depth = depth,
-                                  .sampledMsaa = resolvePass_});
-  if (!hdr) return hdr.error();
-  hdr_ = std::move(*hdr);
+  auto drawn = Framebuffer::create({.width = w,
+                                    .height = h,
+                                    .samples = msaa,
+                                    .colorFormat = sceneFormat,
+                                    .depth = depth,
+                                    .sampledMsaa = resolvePass_});
+  if (!drawn) return drawn.error();
+  sceneTarget_ = std::move(*drawn);
   if (msaa > 1 && linear) {
     auto resolved =
         Framebuffer::create({.width = w, .height = h, .depth = resolveDepth ? depth : Depth::None});
@@ -394,7 +394,7 @@ void Renderer::render(const Scene& scene) {
   // resolve are done in linear light.
   if (target_ == Target::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
 #endif
-  hdr_.bind();
+  sceneTarget_.bind();
   glm::vec3 clear = scene.background;  // linear; a display target takes it encoded
   if (target_ == Target::Display)
     clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
@@ -435,7 +435,7 @@ void Renderer::render(const Scene& scene) {
   glFrontFace(GL_CCW);
   bool linear = target_ == Target::Linear;
   const Framebuffer& resolved = linear ? resolved_ : output_;
-  if (desc_.msaa > 1) resolveScene(resolved, furLate);
+  if (desc_.msaa > 1) resolveSamples(resolved, furLate);
   passDone("resolve");
   if (furLate) {
     // The shells blend over the resolved picture, depth-tested against the resolved depth.
@@ -588,10 +588,10 @@ ProgramFiles Renderer::resolveFiles() const {
 // in linear light) where there is one: on llvmpipe the driver's blit is compiled at its first
 // use in every process, 40 ms of `render diffuse`'s 0.38 s, and this shader comes from the
 // driver's shader cache. Depth, for fur's shells, is still copied by a blit.
-void Renderer::resolveScene(const Framebuffer& target, bool depthToo) {
+void Renderer::resolveSamples(const Framebuffer& target, bool depthToo) {
   using Resolve = Framebuffer::Resolve;
   if (!resolvePass_) {
-    hdr_.resolveTo(target, depthToo ? Resolve::ColorAndDepth : Resolve::Color);
+    sceneTarget_.resolveTo(target, depthToo ? Resolve::ColorAndDepth : Resolve::Color);
     return;
   }
 #ifndef __EMSCRIPTEN__  // ES 3.0 has no multisample textures: never a resolve pass there
@@ -600,10 +600,10 @@ void Renderer::resolveScene(const Framebuffer& target, bool depthToo) {
   glDisable(GL_BLEND);
   resolve_.bind();
   glActiveTexture(GL_TEXTURE0 + kUnitSceneSamples);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, hdr_.msaaColorTexture());
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, sceneTarget_.msaaColorTexture());
   glActiveTexture(GL_TEXTURE0);
   quad_.draw();
-  if (depthToo) hdr_.resolveTo(target, Resolve::DepthOnly);
+  if (depthToo) sceneTarget_.resolveTo(target, Resolve::DepthOnly);
   glEnable(GL_DEPTH_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 #endif
@@ -613,7 +613,7 @@ void Renderer::resolveScene(const Framebuffer& target, bool depthToo) {
 void Renderer::passPost() {
   output_.bind();
   post_.bind();
-  (desc_.msaa > 1 ? resolved_ : hdr_).colorTexture().bind(kUnitTexture);
+  (desc_.msaa > 1 ? resolved_ : sceneTarget_).colorTexture().bind(kUnitTexture);
   quad_.draw();
   stats_.drawCalls += 1;
   stats_.triangles += 2;
@@ -632,7 +632,7 @@ ImageF Renderer::readbackLinear() const {
       linear.pixels[i] = srgb8ToLinear(srgb.pixels[i]);
     return linear;
   }
-  return (desc_.msaa > 1 ? resolved_ : hdr_).readPixelsLinear();
+  return (desc_.msaa > 1 ? resolved_ : sceneTarget_).readPixelsLinear();
 }
 
 }  // namespace shadelab

@@ -121,7 +121,7 @@ class Renderer {
   int height() const { return desc_.height; }
   // The picture, sRGB bytes (the window and readback() read it).
   const Framebuffer& output() const {
-    return target_ != Target::Linear && desc_.msaa == 1 ? hdr_ : output_;
+    return target_ != Target::Linear && desc_.msaa == 1 ? sceneTarget_ : output_;
   }
 
  private:
@@ -171,9 +171,9 @@ class Renderer {
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
   void passPost();
-  // hdr_ resolved into `target` (and its depth with `depthToo`): by the resolve pass where
+  // sceneTarget_ resolved into `target` (and its depth with `depthToo`): by the resolve pass where
   // there is one, else by a blit.
-  void resolveScene(const Framebuffer& target, bool depthToo);
+  void resolveSamples(const Framebuffer& target, bool depthToo);
   ProgramFiles resolveFiles() const;
   // The shadow maps of the lights that are on, when the scene has shadows (renderer_shadows.cpp).
   void passShadows(const Scene& scene, const std::vector<Drawable>& drawables);
@@ -210,11 +210,12 @@ class Renderer {
   // Linear with RendererDesc::linearTarget, on WebGL2, or for a scene with stencil mirrors;
   // Display for a scene whose shaders encode their output; else Srgb.
   Target target_ = Target::Linear;
-  bool resolveDepth_ = false;   // the scene has fur, drawn after an MSAA resolve
-  Framebuffer hdr_;             // the scene's: multisampled when msaa > 1; RGBA16F, sRGB8 or RGBA8
-  Framebuffer resolved_;        // Linear and msaa > 1: hdr_ resolved, for the post pass
-  Framebuffer output_;          // RGBA8 from the post pass; else hdr_'s resolve (none at 1 sample:
-                                // hdr_ is the output)
+  bool resolveDepth_ = false;  // the scene has fur, drawn after an MSAA resolve
+  Framebuffer sceneTarget_;    // what the scene is drawn into: multisampled when msaa > 1; RGBA16F,
+                               // sRGB8 or RGBA8
+  Framebuffer resolved_;       // Linear and msaa > 1: sceneTarget_ resolved, for the post pass
+  Framebuffer output_;  // RGBA8 from the post pass; else sceneTarget_'s resolve (none at 1 sample:
+                        // sceneTarget_ is the output)
   Framebuffer reflectionMsaa_;  // MirrorMethod::Texture: the mirrored scene, made on first use
   Framebuffer reflection_;      // ... resolved into a texture the mirror samples
   ScreenQuad quad_;

@@ -48,7 +48,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         drawReflection(scene, direct, drawables, m);
         if (desc_.msaa > 1) reflectionMsaa_.resolveTo(reflection_);
-        hdr_.bind();
+        sceneTarget_.bind();
         reflection_.colorTexture().bind(kUnitReflection);
       }
       setView(scene, direct);

@@ -1,4 +1,4 @@
-// The 2D ray tracer of the lecture's title slide (shared/seeds/golf-2d-tracer.js), in readable
+// The 2D ray tracer of the lecture's title slide (docs/references.md), in readable
 // code: four point lights, three circles that cast shadows, one value per pixel.
 #pragma once
 

@@ -14,7 +14,7 @@
 
 #include "base/file.h"
 #include "demos/demo.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "gpu/gl.h"
 #include "raster/renderer.h"
@@ -145,7 +145,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scenes() {
 // defaults, posed at time t.
 EMSCRIPTEN_KEEPALIVE int shadelab_load(const char* nameOrPath, float t) {
   App& a = app();
-  auto demo = resolveScene(nameOrPath);
+  auto demo = openScene(nameOrPath);
   if (!demo) return fail(demo.error().message);
   auto kept = std::move(a.demo);
   Params keptParams = std::move(a.params);

@@ -120,13 +120,27 @@ fi
 
 # bench: a table, or JSON with every figure.
 expect_success "bench" bench diffuse fur --frames 2 --size 64x36 --set fur.shells=4
-if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 &&
-  grep -q '"renderer": "' "$tmp/b.json" && grep -q '"first_frame_ms"' "$tmp/b.json" &&
-  grep -q '"frame_ms": {"median"' "$tmp/b.json" && grep -q '"draw_calls": 5' "$tmp/b.json" &&
-  grep -q '"samples_passed"' "$tmp/b.json" && grep -q '"peak_rss_mb"' "$tmp/b.json"; then
+if "$bin" bench phong --frames 2 --size 64x36 --json >"$tmp/b.json" 2>&1 && python3 -c '
+import json, sys
+b = json.load(open(sys.argv[1]))
+s = b["scenes"][0]
+assert b["renderer"] and s["name"] == "phong" and s["first_frame_ms"] > 0, b
+assert s["frame_ms"]["median"] > 0 and s["draw_calls"] == 5 and s["samples_passed"] > 0, s
+assert s["peak_rss_mb"] > 0
+' "$tmp/b.json"; then
   ok
 else
   bad "bench --json: $(cat "$tmp/b.json")"
+fi
+# A scene named with a quote and a backslash: still JSON (the names are escaped).
+cp "$root/examples/slide23.json" "$tmp/we\"i\\rd.json"
+if "$bin" bench "$tmp/we\"i\\rd.json" --frames 1 --size 32x18 --json >"$tmp/q.json" 2>&1 && python3 -c '
+import json, sys
+assert json.load(open(sys.argv[1]))["scenes"][0]["name"].endswith("we\"i\\rd.json")
+' "$tmp/q.json"; then
+  ok
+else
+  bad "bench --json of a scene named with a quote: $(cat "$tmp/q.json")"
 fi
 if "$bin" bench phong envmap fur --frames 2 --size 64x36 --vs-raw --fur-sweep --json \
   --set fur.shells=4 >"$tmp/r.json" 2>&1 && python3 -c '

@@ -9,7 +9,7 @@
 #include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "gltf_builder.h"
-#include "scene/gltf.h"
+#include "import/gltf.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/surface_maps.h"

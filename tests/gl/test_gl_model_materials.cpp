@@ -10,7 +10,7 @@
 #include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "gltf_builder.h"
-#include "scene/model.h"
+#include "import/model.h"
 #include "scene/shapes.h"
 #include "test_support.h"
 #include "trace/tracer.h"

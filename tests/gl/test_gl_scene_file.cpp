@@ -7,7 +7,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demo_support.h"
-#include "demos/scene_export.h"
+#include "scenefile/export.h"
 #include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
 #include "test_support.h"
@@ -118,7 +118,7 @@ TEST_F(SceneFileTest, CustomCopyOfDiffusePassesTheFloorPhysics) {
 // Catches a custom shader's annotated uniform not becoming a Param, or not reaching the shader.
 TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
   std::string toon = test::sourcePath("examples/toon.json");
-  auto demo = resolveScene(toon);
+  auto demo = openScene(toon);
   ASSERT_TRUE(demo) << demo.error().message;
   Params params = demoParams(**demo);
   ASSERT_TRUE(params.has("bands")) << "the annotation on toon.frag's uniform declares it";

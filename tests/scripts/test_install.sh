@@ -18,7 +18,7 @@ for f in bin/shadelab lib/libshadelab_raster.a lib/libshadelab_trace.a \
   lib/pkgconfig/shadelab.pc; do
   [ -e "$tmp/prefix/$f" ] || fail "the install lacks $f"
 done
-for f in scene/gltf_container.h trace/world.h; do
+for f in import/gltf_container.h trace/world.h; do
   [ ! -e "$tmp/prefix/include/shadelab/$f" ] || fail "internal header $f was installed"
 done
 
@@ -39,6 +39,17 @@ f="$(flip "$tmp/builtin.png" "$tmp/mine.png")"
 awk -v f="$f" 'BEGIN { exit !(f <= 0.002) }' || fail "app shader vs built-in diffuse: FLIP $f > 0.002"
 f="$(flip "$src/tests/golden/my-app.png" "$tmp/mine.png")"
 awk -v f="$f" 'BEGIN { exit !(f <= 0.01) }' || fail "app vs tests/golden/my-app.png: FLIP $f > 0.01"
+
+# A scene file through the installed package (shadelab::scenefile): the app draws what
+# `shadelab render` draws for it, posed by the file's own animation.
+"$app" --headless "$tmp/file.png" --time 1.5 --scene "$src/examples/toon.json"
+"$shadelab" render "$src/examples/toon.json" -o "$tmp/file-ref.png" --size 640x360 --time 1.5 >/dev/null
+cmp -s "$tmp/file.png" "$tmp/file-ref.png" || fail "my-app --scene draws another picture than shadelab render"
+for f in include/shadelab/scenefile/scene_file.h include/shadelab/demos/demo.h \
+  include/shadelab/common/abi.h lib/libshadelab_scenefile.a; do
+  [ -e "$tmp/prefix/$f" ] || fail "the install lacks $f"
+done
+[ ! -e "$tmp/prefix/include/shadelab/scenefile/values.h" ] || fail "the format's internals were installed"
 
 # The same app through pkg-config, for builds without CMake.
 export PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig"

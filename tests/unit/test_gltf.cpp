@@ -12,7 +12,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "gltf_builder.h"
-#include "scene/gltf.h"
+#include "import/gltf.h"
 #include "scene/shapes.h"
 #include "test_support.h"
 #include "unit/mesh_checks.h"

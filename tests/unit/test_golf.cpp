@@ -9,8 +9,8 @@ namespace shadelab {
 namespace {
 
 // tests/data/golf/golf-node.pgm was made with Node.js 20.20 from the slide's program as it is
-// in shared/seeds/golf-2d-tracer.js (229 bytes, the PDF's stray spaces removed):
-//   node shared/seeds/golf-2d-tracer.js > tests/data/golf/golf-node.pgm
+// in docs/references.md (229 bytes, the PDF's stray spaces removed):
+//   node golf.js > tests/data/golf/golf-node.pgm
 // md5 bc4e44414a7cba9de7030e5887b7a51a, 6401 lines.
 TEST(Golf, MatchesTheSlidesProgramByteForByte) {
   auto expected = readTextFile(test::dataPath("golf/golf-node.pgm"));

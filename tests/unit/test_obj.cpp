@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/image_io.h"
-#include "scene/obj.h"
+#include "import/obj.h"
 #include "test_support.h"
 #include "unit/mesh_checks.h"
 

@@ -10,9 +10,9 @@
 #include <limits>
 
 #include "base/file.h"
-#include "demos/scene_export.h"
-#include "demos/scene_file.h"
-#include "demos/scene_recipes.h"
+#include "scenefile/export.h"
+#include "scenefile/recipes.h"
+#include "scenefile/scene_file.h"
 #include "test_support.h"
 
 namespace shadelab {

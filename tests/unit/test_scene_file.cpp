@@ -8,7 +8,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "base/shader_params.h"
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 #include "test_support.h"
 
 namespace shadelab {

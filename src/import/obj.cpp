@@ -1,5 +1,5 @@
 // OBJ import: a strict pre-scan (line-numbered errors), then tinyobjloader, then mesh building.
-#include "scene/obj.h"
+#include "import/obj.h"
 
 #include <tiny_obj_loader.h>
 

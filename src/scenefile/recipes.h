@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "demos/scene_values.h"
+#include "scenefile/values.h"
 #include "scene/recipes.h"
 
 namespace shadelab::scene_file {

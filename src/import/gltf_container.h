@@ -9,7 +9,7 @@
 #include <string>
 
 #include "base/error.h"
-#include "scene/gltf.h"
+#include "import/gltf.h"
 
 namespace shadelab::gltf_detail {
 

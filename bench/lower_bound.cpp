@@ -1,24 +1,21 @@
-// The floor programs (bench/floor.h): what the cheapest hand-written GL 3.3 program does to draw
-// the scene's picture. Choices, each measured on llvmpipe (docs/architecture.md, "The floor"):
+// The lower-bound programs (bench/lower_bound.h): what the cheapest hand-written GL 3.3 program
+// does to draw the scene's picture. Choices, each measured on llvmpipe (docs/architecture.md,
+// "The lower bound", has the figures):
 // - one sRGB8 target that GL encodes on write (GL_FRAMEBUFFER_SRGB): no float target, no
 //   full-screen pass; with MSAA a multisampled one resolved by a blit;
 // - a shader per material, generated with the material's constants and the number of lights
-//   written in as literals (no uniform blocks, no branches on features, the light loop's length
-//   known to the compiler), plain uniforms for what moves (matrices, lights, eye);
+//   written in as literals (bench/lower_bound_shaders.cpp), plain uniforms for what moves;
 // - 24-bit depth without stencil; the sky a single triangle at the far plane after the opaques;
-// - the scene's own textures as it asks for them (sRGB, mipmaps, anisotropy): without
-//   anisotropy the wood floor alone is FLIP 0.011 from the picture;
+// - the scene's own textures as it asks for them (sRGB, mipmaps, anisotropy);
 // - fur's shells (not its skin), with MSAA, after the resolve into the one-sample target with
 //   the resolved depth, as the framework draws them (RendererDesc::furShellsAfterResolve);
 // - a mirror: its pixels marked in the stencil, the mirrored world drawn there times the
 //   mirror's reflectance F (written into each reflected shader), then the mirror's surface times
-//   1 - F added, in an RGBA16F target that the blit resolving it encodes into sRGB8. In an sRGB8
-//   target the picture was FLIP 0.0108 from the framework's (which keeps its linear target for a
-//   stencil mirror and encodes in the post pass): llvmpipe's encode on write and the half-float
-//   target round 11 % of the values one step apart, and FLIP counts that; the float target is
-//   0.0092 from it at 1280x720, one blit dearer than sRGB8 (1.13x against 1.30x).
-#include "bench/floor.h"
+//   1 - F added, in an RGBA16F target that the blit resolving it encodes into sRGB8 (an sRGB8
+//   target rounds a tenth of the values one step from the framework's picture).
+#include "bench/lower_bound.h"
 #include "bench/gl_texture.h"
+#include "bench/lower_bound_shaders.h"
 
 #include <algorithm>
 #include <array>
@@ -41,334 +38,13 @@ namespace shadelab {
 
 namespace {
 
+using namespace lower_bound;
+
 const Material kNoMaterial{};
-
-std::string vec3Literal(glm::vec3 v) {
-  return fmt::format("vec3({:.9g}, {:.9g}, {:.9g})", v.x, v.y, v.z);
-}
-
-const char* const kVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-#ifdef CLIP
-uniform vec4 clipPlane;  // the mirror's plane: what lies in front of it is not reflected
-#endif
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec2 texcoord;
-layout(location = 3) in vec4 tangent;
-uniform mat4 clip, world;
-uniform mat3 normalWorld;
-out vec3 P, N;
-out vec2 uv;
-out vec4 T;
-void main() {
-  P = (world * vec4(position, 1.0)).xyz;
-  N = normalWorld * normal;
-  uv = texcoord;
-  mat3 m = mat3(world);
-  T = vec4(m * tangent.xyz, determinant(m) < 0.0 ? -tangent.w : tangent.w);
-  gl_Position = clip * vec4(position, 1.0);
-#ifdef CLIP
-  gl_ClipDistance[0] = dot(clipPlane, vec4(P, 1.0));
-#endif
-}
-)";
-
-const char* const kSkyVertex = R"(#version 330 core
-out vec2 ndc;
-void main() {
-  ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  gl_Position = vec4(ndc, 1.0, 1.0);
-}
-)";
-
-const char* const kSkyFragment = R"(in vec2 ndc;
-uniform mat4 skyFromClip;
-uniform samplerCube sky;
-uniform float skyIntensity;
-uniform vec3 mirrorNormal;
-out vec4 color;
-void main() {
-  vec4 far = skyFromClip * vec4(ndc, 1.0, 1.0);
-  vec3 d = normalize(far.xyz / far.w);
-  color = vec4(texture(sky, d).rgb * skyIntensity, 1.0);
-#ifdef REFLECTED  // seen in the mirror: times its reflectance, d.N being V.N at the mirror
-  color.rgb *= MIRROR_F(dot(mirrorNormal, d));
-#endif
-}
-)";
-
-// What a program draws: a surface in the direct view; the same seen in the mirror (times the
-// mirror's reflectance there, so that the 8-bit target holds reflection x F, not a reflection
-// clipped at 1 before F dims it); the mirror's own surface over its reflection (times 1 - F,
-// added) or alone (seen from behind).
-enum class Variant { Direct, Reflected, MirrorOver, MirrorAlone };
-
-// A mirror material's reflectance as a GLSL function of cos = N.V (common/reflectance.glsl's).
-std::string reflectanceMacro(const Material& mirror) {
-  return mirror.fresnel ? fmt::format(
-                              "#define MIRROR_F(c) ({0:.9g} + (1.0 - {0:.9g}) * "
-                              "pow(1.0 - clamp((c), 0.0, 1.0), 5.0))\n",
-                              mirror.reflectivity)
-                        : fmt::format("#define MIRROR_F(c) {:.9g}\n", mirror.reflectivity);
-}
-
-// The fragment shader for one material: the same equations as the framework's (docs/shading.md),
-// its constants written in.
-std::string fragmentSource(const Material& m, int lights, int mapChannels, float skySize,
-                           Variant variant, const Material* mirror) {
-  Technique t = m.technique;
-  bool phongFamily = t != Technique::Diffuse;
-  std::string s = "#version 330 core\n";
-  s += fmt::format("#define LIGHTS {}\n", std::max(lights, 1));
-  if (variant == Variant::Reflected) s += reflectanceMacro(*mirror);
-  if (t == Technique::PlanarMirror) s += reflectanceMacro(m);
-  s += R"(in vec3 P, N;
-in vec2 uv;
-in vec4 T;
-uniform sampler2D albedoMap, normalMap;
-uniform samplerCube sky;
-uniform float skyIntensity;
-uniform vec3 eye, ambient, mirrorNormal;
-uniform vec3 lightPos[LIGHTS], lightColor[LIGHTS], lightSpecular[LIGHTS];
-out vec4 color;
-void main() {
-  vec3 n = normalize(N);
-)";
-  if (t == Technique::NormalMap && m.normalMap >= 0) {
-    s += "  vec3 t = T.xyz - n * dot(n, T.xyz);\n  float lt = length(t);\n";
-    s += "  if (lt > 1e-6) {\n    t /= lt;\n    vec3 b = (T.w < 0.0 ? -1.0 : 1.0) * cross(n, t);\n";
-    s += "    vec3 bytes = texture(normalMap, uv).rgb * 255.0;\n";
-    s += m.normalDecode == NormalDecode::Slide47 ? "    vec3 d = bytes / 128.0 - 1.0;\n"
-                                                 : "    vec3 d = bytes / 127.5 - 1.0;\n";
-    if (mapChannels == 2) s += "    d.z = sqrt(max(0.0, 1.0 - dot(d.xy, d.xy)));\n";
-    if (m.normalGreenDown) s += "    d.y = -d.y;\n";
-    s += fmt::format("    d.xy *= {:.9g};\n    d = normalize(d);\n", m.normalStrength);
-    s += "    n = normalize(d.x * t + d.y * b + d.z * n);\n  }\n";
-  }
-  s += "  if (!gl_FrontFacing) n = -n;\n";
-  s += fmt::format("  vec3 albedo = texture(albedoMap, uv).rgb * {};\n", vec3Literal(m.color));
-  if (!phongFamily) {  // slide 27: the first light, 1/d^2, no ambient, no highlight
-    s += "  vec3 L = lightPos[0] - P;\n  float d2 = dot(L, L);\n  L *= inversesqrt(d2);\n";
-    s += "  vec3 c = albedo * max(0.0, dot(L, n)) / d2 * lightColor[0];\n";
-    if (variant == Variant::Reflected)
-      s += "  c *= MIRROR_F(dot(mirrorNormal, normalize(eye - P)));\n";
-    s += "  color = vec4(c, 1.0);\n}\n";
-    return s;
-  }
-  s += "  vec3 V = normalize(eye - P);\n  vec3 c = ambient * albedo;\n";
-  if (lights > 0) {
-    s += "  for (int i = 0; i < LIGHTS; ++i) {\n";
-    s += "    vec3 L = lightPos[i] - P;\n    float d = length(L);\n    L /= d;\n";
-    s += "    float nl = dot(n, L);\n    if (nl <= 0.0) continue;\n";
-    std::string shininess = fmt::format("{:.9g}", m.shininess);
-    s += t == Technique::BlinnPhong
-             ? "    float spec = pow(max(0.0, dot(n, normalize(L + V))), " + shininess + ");\n"
-             : "    float spec = pow(max(0.0, dot(L, reflect(-V, n))), " + shininess + ");\n";
-    s += fmt::format(
-        "    c += (albedo * nl * lightColor[i] + {} * spec * lightSpecular[i]) / (d * d);\n  }}\n",
-        vec3Literal(m.specular));
-  }
-  if (t == Technique::EnvironmentMap) {
-    std::string F = m.fresnel ? fmt::format(
-                                    "{0:.9g} + (1.0 - {0:.9g}) * pow(1.0 - clamp(dot(n, V), 0.0, "
-                                    "1.0), 5.0)",
-                                    m.reflectivity)
-                              : fmt::format("{:.9g}", m.reflectivity);
-    if (m.transmission > 0.0f)
-      s += fmt::format(
-          "  c = mix(c, texture(sky, refract(-V, n, {:.9g})).rgb * skyIntensity, {:.9g});\n",
-          1.0f / m.ior, m.transmission);
-    std::string lookup = "texture(sky, reflect(-V, n))";
-    if (m.glossiness > 0.0f) {
-      float width = 1.18f / std::sqrt(m.glossiness);
-      float lod = std::max(0.0f, std::log2(width * skySize * 2.0f / 3.14159265f));
-      lookup = fmt::format("textureLod(sky, reflect(-V, n), {:.9g})", lod);
-    }
-    s += fmt::format("  c = mix(c, {}.rgb * skyIntensity, {});\n", lookup, F);
-  }
-  if (variant == Variant::Reflected) s += "  c *= MIRROR_F(dot(mirrorNormal, V));\n";
-  if (variant == Variant::MirrorOver) s += "  c *= 1.0 - MIRROR_F(dot(n, V));\n";
-  s += "  color = vec4(c, 1.0);\n}\n";
-  return s;
-}
-
-GLuint compile(const std::string& vertex, const std::string& fragment, std::string& log) {
-  GLuint p = glCreateProgram();
-  for (auto [type, text] :
-       {std::pair{GL_VERTEX_SHADER, &vertex}, {GL_FRAGMENT_SHADER, &fragment}}) {
-    const char* c = text->c_str();
-    GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &c, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char buffer[2048] = {};
-      glGetShaderInfoLog(s, sizeof buffer, nullptr, buffer);
-      log += buffer;
-    }
-    glAttachShader(p, s);
-    glDeleteShader(s);
-  }
-  glLinkProgram(p);
-  GLint linked = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &linked);
-  if (!linked) log += "link failed";
-  return p;
-}
-
-GLuint uploadTexture(const Texture& t) {
-  return uploadTexture2D(t.image, t.srgb, t.anisotropy, true);
-}
-
-GLuint uploadSky(const Environment& env) {
-  GLuint id;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, id);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  int levels = 0;
-  for (int f = 0; f < 6; ++f) {
-    ImageF level = env.faces[size_t(f)];
-    for (int i = 0;; ++i) {
-      for (float& v : level.pixels) v = std::clamp(v, 0.0f, 65504.0f);
-      glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), i, GL_RGB16F, level.width,
-                   level.height, 0, GL_RGB, GL_FLOAT, level.pixels.data());
-      levels = i;
-      if (level.width == 1) break;
-      level = halve(level);
-    }
-  }
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, levels);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
-  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-  return id;
-}
-
-// Shell fur (slides 54-60) with the material's constants written in: shell i of the instanced
-// draw pushed i * spacing out along the normal, with pose i / lagShells steps ago and the tips
-// bent by gravity h^2; strands where the strand texture is longer than h, soft at the tips.
-std::string furVertex(const Material& m) {
-  const Fur& f = m.fur;
-  return fmt::format(R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec2 texcoord;
-uniform mat4 clip, pastToWorld[{}];
-uniform int shellBase;
-out vec3 P, N;
-out vec2 uv;
-flat out int shell;
-void main() {{
-  shell = shellBase + gl_InstanceID;
-  mat4 world = pastToWorld[min(shell / {}, {})];
-  float h = float(shell) / {:.9g};
-  P = (world * vec4(position + float(shell) * {:.9g} * normal, 1.0)).xyz + {} * (h * h);
-  N = transpose(inverse(mat3(world))) * normal;
-  uv = texcoord;
-  gl_Position = clip * vec4(P, 1.0);
-}}
-)",
-                     kFurHistory, std::max(1, f.lagShells), kFurHistory - 1,
-                     float(std::max(1, f.shells)), f.length / float(std::max(1, f.shells)),
-                     vec3Literal(f.gravity));
-}
-
-std::string furFragment(const Material& m, int lights) {
-  const Fur& f = m.fur;
-  return fmt::format(R"(#version 330 core
-#define LIGHTS {}
-in vec3 P, N;
-in vec2 uv;
-flat in int shell;
-uniform sampler2D albedoMap, strands;
-uniform vec3 eye, ambient;
-uniform vec3 lightPos[LIGHTS], lightColor[LIGHTS], lightSpecular[LIGHTS];
-out vec4 color;
-void main() {{
-  float h = float(shell) / {:.9g};
-  float alpha = 1.0;
-  if (shell > 0) {{
-    float strand = texture(strands, uv * {:.9g}).r;
-    if (strand <= h) discard;
-    alpha = clamp((strand - h) * 12.0, 0.0, 1.0);
-  }}
-  vec3 n = normalize(N);
-  if (!gl_FrontFacing) n = -n;
-  vec3 V = normalize(eye - P);
-  vec3 albedo = texture(albedoMap, uv).rgb * {} * mix({:.9g}, 1.0, h);
-  vec3 c = ambient * albedo;
-  for (int i = 0; i < LIGHTS; ++i) {{
-    vec3 L = lightPos[i] - P;
-    float d = length(L);
-    L /= d;
-    float nl = dot(n, L);
-    if (nl <= 0.0) continue;
-    float spec = pow(max(0.0, dot(L, reflect(-V, n))), {:.9g});
-    c += (albedo * nl * lightColor[i] + {} * spec * lightSpecular[i]) / (d * d);
-  }}
-  color = vec4(c, alpha);
-}}
-)",
-                     std::max(lights, 1), float(std::max(1, f.shells)), f.strandScale,
-                     vec3Literal(m.color), f.rootShade, m.shininess, vec3Literal(m.specular));
-}
-
-// Scene W's material (examples/scene-w.frag): its floor is written from ../shared/perf/scene-w.md.
-bool isSceneW(const Material& m) {
-  const std::string& f = m.fragmentShader;
-  return m.technique == Technique::Custom && f.size() >= 12 && f.ends_with("scene-w.frag");
-}
-
-float uniformValue(const Material& m, const std::string& name, float fallback) {
-  auto it = m.uniforms.find(name);
-  if (it == m.uniforms.end()) return fallback;
-  return std::visit(
-      [](auto v) -> float {
-        if constexpr (std::is_same_v<decltype(v), glm::vec3>)
-          return v.x;
-        else
-          return float(v);
-      },
-      it->second);
-}
-
-// Scene W as its page has it: the shading in one light, gamma 2.2 written by the shader into an
-// RGBA8 target (no sRGB encoding on write).
-std::string sceneWFragment(const Material& m) {
-  return fmt::format(R"(#version 330 core
-in vec3 P, N;
-in vec2 uv;
-in vec4 T;
-uniform sampler2D albedoMap;
-uniform vec3 eye, lightPos[1], lightColor[1];
-out vec4 color;
-void main() {{
-  vec3 n = normalize(N);
-  if (!gl_FrontFacing) n = -n;
-  vec3 L = lightPos[0] - P;
-  float d2 = dot(L, L);
-  L *= inversesqrt(d2);
-  vec3 V = normalize(eye - P);
-  vec3 H = normalize(L + V);
-  vec3 E = lightColor[0] / max(d2, 0.01) * max(dot(n, L), 0.0);
-  vec3 albedo = texture(albedoMap, uv * {:.9g}).rgb;
-  float F = {:.9g} + {:.9g} * pow(1.0 - max(dot(V, H), 0.0), 5.0);
-  vec3 c = E * (albedo + F * {:.9g} * pow(max(dot(n, H), 0.0), {:.9g})) * 0.318309886;
-  color = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
-}}
-)",
-                     uniformValue(m, "uvScale", 1.0f), uniformValue(m, "F0", 0.0f),
-                     1.0f - uniformValue(m, "F0", 0.0f),
-                     uniformValue(m, "exponent", 1.0f) / 8.0f + 0.25f,
-                     uniformValue(m, "exponent", 1.0f));
-}
 
 }  // namespace
 
-std::string floorUnsupported(const Scene& scene) {
+std::string lowerBoundUnsupported(const Scene& scene) {
   if (scene.shadows) return "it has shadows";
   if (scene.debugView != DebugView::Shaded) return "it shows a debug view";
   for (const Light& l : scene.lights)
@@ -406,7 +82,7 @@ std::string floorUnsupported(const Scene& scene) {
   return why;
 }
 
-struct FloorProgram::State {
+struct LowerBound::State {
   struct Program {
     GLuint id = 0;
     GLint clip, world, normalWorld, eye, ambient, lightPos, lightColor, lightSpecular, clipPlane,
@@ -448,7 +124,7 @@ struct FloorProgram::State {
   ~State();
 };
 
-Result<void> FloorProgram::State::setUp() {
+Result<void> LowerBound::State::setUp() {
   for (const Light& l : scene->lights) lights += l.enabled;
   for (const Texture& t : scene->textures) textures.push_back(uploadTexture(t));
   // Without anisotropy: on a 1x1 texture (untextured materials) llvmpipe's anisotropic path
@@ -612,7 +288,7 @@ Result<void> FloorProgram::State::setUp() {
   return {};
 }
 
-void FloorProgram::State::frame() {
+void LowerBound::State::frame() {
   const Camera& camera = scene->camera;
   glm::mat4 projection = camera.projection(float(size.x) / float(size.y));
   glm::mat4 view = camera.view();
@@ -804,7 +480,7 @@ void FloorProgram::State::frame() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-FloorProgram::State::~State() {
+LowerBound::State::~State() {
   glBindVertexArray(0);
   for (Draw& d : draws) {
     glDeleteVertexArrays(1, &d.vao);
@@ -822,11 +498,11 @@ FloorProgram::State::~State() {
   if (resolved) glDeleteTextures(1, &resolved);
 }
 
-Result<std::unique_ptr<FloorProgram>> FloorProgram::create(const Scene& scene, glm::ivec2 size,
-                                                           int msaa) {
-  if (std::string why = floorUnsupported(scene); !why.empty())
+Result<std::unique_ptr<LowerBound>> LowerBound::create(const Scene& scene, glm::ivec2 size,
+                                                       int msaa) {
+  if (std::string why = lowerBoundUnsupported(scene); !why.empty())
     return makeError("the floor program cannot draw this scene: {}", why);
-  std::unique_ptr<FloorProgram> f(new FloorProgram);
+  std::unique_ptr<LowerBound> f(new LowerBound);
   f->state_ = std::make_unique<State>();
   f->state_->scene = &scene;
   f->state_->size = size;
@@ -835,13 +511,13 @@ Result<std::unique_ptr<FloorProgram>> FloorProgram::create(const Scene& scene, g
   return f;
 }
 
-FloorProgram::~FloorProgram() = default;
+LowerBound::~LowerBound() = default;
 
-void FloorProgram::frame() {
+void LowerBound::frame() {
   state_->frame();
 }
 
-Image8 FloorProgram::readback() const {
+Image8 LowerBound::readback() const {
   glm::ivec2 size = state_->size;
   Image8 rgba = Image8::create(size.x, size.y, 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER,
@@ -853,7 +529,7 @@ Image8 FloorProgram::readback() const {
   return convertChannels(rgba, 3);
 }
 
-std::string FloorProgram::describe() {
+std::string LowerBound::describe() {
   return "sRGB8 target (GL_FRAMEBUFFER_SRGB, MSAA resolved by a blit; with a mirror RGBA16F "
          "encoded by that blit), 24-bit depth, a shader per material with its constants and "
          "light count as literals, sky last, fur's shells after the resolve, a mirror's "

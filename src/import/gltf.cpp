@@ -1,7 +1,7 @@
 // glTF import: our own checks of the container, the JSON's depth and every file's size first;
 // tinygltf parses; then every index, accessor and number is checked again as it is used.
-#include "scene/gltf.h"
-#include "scene/gltf_container.h"
+#include "import/gltf.h"
+#include "import/gltf_container.h"
 
 #include <algorithm>
 #include <cfloat>

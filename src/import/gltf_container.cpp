@@ -1,5 +1,5 @@
 // glTF container checks and tinygltf's parse, through our file callbacks and limits.
-#include "scene/gltf_container.h"
+#include "import/gltf_container.h"
 
 #include <algorithm>
 #include <cfloat>

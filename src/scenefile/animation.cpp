@@ -8,9 +8,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/scene_doc.h"
 #include "scene/motion.h"
 #include "scene/transform.h"
+#include "scenefile/document.h"
 
 namespace shadelab::scene_file {
 
@@ -120,8 +120,8 @@ Result<glm::mat4> keyframes(const JsonValue& v, const Json& node, bool loop, flo
 // A wave: {"offset", "amplitude", "frequency", "phase", "cos"}, each optional;
 // `axis`: a swing's, which also names its axis.
 Result<Wave> wave(const JsonValue& v, bool axis = false) {
-  static constexpr const char* kKeys[] = {"offset", "amplitude", "frequency", "phase", "cos",
-                                          "axis"};
+  static constexpr const char* kKeys[] = {"offset", "amplitude", "frequency",
+                                          "phase",  "cos",       "axis"};
   if (auto r = v.checkObject(std::span(kKeys, axis ? 6 : 5)); !r) return r.error();
   Wave w;
   for (auto [key, out] : {std::pair{"offset", &w.offset}, std::pair{"amplitude", &w.amplitude},

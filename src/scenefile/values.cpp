@@ -1,5 +1,5 @@
 // JSON values of a scene file, typed and checked, with Param references.
-#include "demos/scene_values.h"
+#include "scenefile/values.h"
 
 #include "base/json_depth.h"
 

@@ -1,10 +1,10 @@
-// The floor programs of `shadelab bench --vs-floor` (bench/floor.cpp) and the two ways the
+// The floor programs of `shadelab bench --vs-floor` (bench/lower_bound.cpp) and the two ways the
 // renderer writes its output (an sRGB8 target encoded on write, or the linear target and the
 // post pass): each must draw the framework's picture, or its timing says nothing.
 #include <algorithm>
 #include <cstdlib>
 
-#include "bench/floor.h"
+#include "bench/lower_bound.h"
 #include "compare/metrics.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
@@ -20,7 +20,7 @@ class FloorTest : public test::GlTest {};
 float floorFlip(const Scene& scene, int msaa, Image8* frameworkImage = nullptr) {
   auto framework = test::renderScene(
       scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = msaa});
-  auto floor = FloorProgram::create(scene, {320, 180}, msaa);
+  auto floor = LowerBound::create(scene, {320, 180}, msaa);
   EXPECT_TRUE(framework && floor) << (floor ? "" : floor.error().message);
   if (!framework || !floor) return 1.0f;
   (*floor)->frame();
@@ -36,7 +36,7 @@ class FloorScenes : public test::GlTest, public testing::WithParamInterface<cons
 // reflection's F, the clip plane, the mirrored lights, the surface's 1 - F — without the
 // reflection's F: 0.054): FLIP <= 0.01, the bound under which --vs-floor compares the two, with
 // and without MSAA. The floor's equations are
-// written again in bench/floor.cpp, so this also holds the framework's shaders to a second
+// written again in bench/lower_bound.cpp, so this also holds the framework's shaders to a second
 // writing of them.
 TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
   auto scene = test::demoScene(GetParam(), {}, 0.5f);
@@ -52,12 +52,12 @@ INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
                                          "mirror", "fur"));
 
 // Catches Scene W's two writings drifting apart: examples/scene-w.frag through the framework
-// (sRGB-encoded on write) and the floor's from ../shared/perf/scene-w.md (gamma 2.2 into RGBA8,
+// (sRGB-encoded on write) and the floor's from docs/scene-w.md (gamma 2.2 into RGBA8,
 // back faces culled), FLIP <= 0.01.
 TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
   auto scene = test::demoScene(test::sourcePath("examples/scene-w.json"), {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
-  EXPECT_EQ(floorUnsupported(*scene), "");
+  EXPECT_EQ(lowerBoundUnsupported(*scene), "");
   Image8 framework;
   EXPECT_LE(floorFlip(*scene, 1, &framework), 0.01f);
   // "output": "display": the clear color is the page's #202830 byte for byte (a display target
@@ -71,13 +71,13 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
 TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {
   auto texture = test::demoScene("mirror", {"mirror.method=texture"}, 0.5f);
   ASSERT_TRUE(texture);
-  EXPECT_EQ(floorUnsupported(*texture), "its mirror is drawn by the texture method");
+  EXPECT_EQ(lowerBoundUnsupported(*texture), "its mirror is drawn by the texture method");
   auto shadows = test::demoScene("diffuse", {"shadows=true"}, 0.5f);
   ASSERT_TRUE(shadows);
-  EXPECT_EQ(floorUnsupported(*shadows), "it has shadows");
+  EXPECT_EQ(lowerBoundUnsupported(*shadows), "it has shadows");
   auto spot = test::demoScene("diffuse", {"light0.type=spot"}, 0.5f);
   ASSERT_TRUE(spot);
-  EXPECT_EQ(floorUnsupported(*spot), "a light is not a point light");
+  EXPECT_EQ(lowerBoundUnsupported(*spot), "a light is not a point light");
 }
 
 class OutputPaths : public test::GlTest, public testing::WithParamInterface<const char*> {};

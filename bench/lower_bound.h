@@ -22,22 +22,21 @@ namespace shadelab {
 // mirror drawn by the stencil method, and shell fur, with point lights, without shadows, custom
 // shaders, emission or vertex colors; and
 // Scene W (examples/scene-w.json), whose floor is written from its page
-// (../shared/perf/scene-w.md: RGBA8, gamma 2.2 in the shader, back faces culled).
-std::string floorUnsupported(const Scene& scene);
+// (docs/scene-w.md: RGBA8, gamma 2.2 in the shader, back faces culled).
+std::string lowerBoundUnsupported(const Scene& scene);
 
-class FloorProgram {
+class LowerBound {
  public:
   // Needs a current GL 3.3 context; the scene must outlive the program. msaa: samples (1: off).
-  static Result<std::unique_ptr<FloorProgram>> create(const Scene& scene, glm::ivec2 size,
-                                                      int msaa);
-  ~FloorProgram();
+  static Result<std::unique_ptr<LowerBound>> create(const Scene& scene, glm::ivec2 size, int msaa);
+  ~LowerBound();
   void frame();             // draws one frame of the scene as it is now (no glFinish)
   Image8 readback() const;  // the last frame, RGB8, top row first
   // Its choices, in a line: target, passes, shaders.
   static std::string describe();
 
  private:
-  FloorProgram() = default;
+  LowerBound() = default;
   struct State;
   std::unique_ptr<State> state_;
 };

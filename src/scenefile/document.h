@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "base/shader_params.h"
-#include "demos/scene_values.h"
+#include "scenefile/values.h"
 #include "scene/scene.h"
 
 namespace shadelab::scene_file {

@@ -7,9 +7,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/scene_doc.h"
-#include "demos/scene_recipes.h"
-#include "scene/model.h"
+#include "scenefile/document.h"
+#include "scenefile/recipes.h"
+#include "import/model.h"
 #include "scene/transform.h"
 
 namespace shadelab::scene_file {

@@ -20,7 +20,7 @@ Result<Demo> loadSceneFile(const std::string& path);
 Result<Demo> parseSceneFile(std::string_view text, const std::string& path);
 
 // A built-in scene by name, or a scene file by path (anything ending in .json).
-Result<std::shared_ptr<const Demo>> resolveScene(const std::string& nameOrPath);
+Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath);
 bool isSceneFile(const std::string& nameOrPath);
 // What output files are named after: the scene's name, or a scene file's name without .json.
 std::string sceneStem(const Demo& demo);

@@ -1,6 +1,6 @@
 // Scene-file recipes: a table of (key, member, range) per recipe, read by readFields and written
 // by writeFields, so a field cannot be read under one name and written under another.
-#include "demos/scene_recipes.h"
+#include "scenefile/recipes.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // Scene files: the document checked at load, its Params (declared, and annotated in its
 // shaders), the common Params' defaults from its camera and lights, and the Demo that builds it.
-#include "demos/scene_file.h"
+#include "scenefile/scene_file.h"
 
 #include <filesystem>
 #include <set>
@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "base/file.h"
-#include "demos/scene_doc.h"
+#include "scenefile/document.h"
 
 namespace shadelab {
 
@@ -336,7 +336,7 @@ std::string sceneStem(const Demo& demo) {
   return isSceneFile(demo.name) ? fs::path(demo.name).stem().string() : demo.name;
 }
 
-Result<std::shared_ptr<const Demo>> resolveScene(const std::string& nameOrPath) {
+Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath) {
   if (isSceneFile(nameOrPath)) {
     auto demo = loadSceneFile(nameOrPath);
     if (!demo) return demo.error();

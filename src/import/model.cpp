@@ -1,5 +1,5 @@
 // Model files as scene subtrees: OBJ and glTF parts, materials and textures; fitting.
-#include "scene/model.h"
+#include "import/model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/file.h"
-#include "scene/gltf.h"
-#include "scene/obj.h"
+#include "import/gltf.h"
+#include "import/obj.h"
 #include "scene/transform.h"
 
 namespace shadelab {

@@ -2,8 +2,8 @@
 // readers the builder shares.
 #include <cctype>
 
-#include "demos/scene_doc.h"
-#include "demos/scene_recipes.h"
+#include "scenefile/document.h"
+#include "scenefile/recipes.h"
 #include "scene/mesh.h"
 
 namespace shadelab::scene_file {

@@ -1,6 +1,6 @@
 // Writing a scene as a scene file: names for what the nodes use, every value as the loader reads
 // it (floats as their shortest round-tripping decimals, transforms exact), then a load to check.
-#include "demos/scene_export.h"
+#include "scenefile/export.h"
 
 #include <filesystem>
 #include <functional>
@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 
 #include "demos/common.h"
-#include "demos/scene_doc.h"
-#include "demos/scene_file.h"
-#include "demos/scene_recipes.h"
+#include "scenefile/document.h"
+#include "scenefile/scene_file.h"
+#include "scenefile/recipes.h"
 
 namespace shadelab {
 

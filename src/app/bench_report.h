@@ -1,0 +1,66 @@
+// What `shadelab bench` measures, as plain data (cmd_bench.cpp measures, bench_json.cpp writes
+// it as JSON).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "base/timing.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+struct SceneFigures {
+  std::string name;
+  double firstFrameMs = 0;
+  Spread frameMs, submitMs, cpuMs, gpuMs;
+  RenderStats stats;
+  uint64_t samplesPassed = 0;
+  double peakMb = 0;
+  // --passes: each pass's median ms, in the order render() runs them, and the frame they sum to.
+  std::vector<std::pair<std::string, double>> passes;
+  double passFrameMs = 0;
+};
+
+// --vs-raw and --vs-floor: the frame against another program's, timed in turn on one frame;
+// compared only where the two pictures agree within kVsOtherFlip.
+inline constexpr float kVsOtherFlip = 0.01f;
+struct VsOther {
+  std::string scene;
+  double framework = 0, other = 0, frameworkCpu = 0, otherCpu = 0;
+  float flip = 0.0f;    // the two pictures' difference
+  std::string skipped;  // why the other program cannot draw the scene (then nothing was timed)
+  bool compared() const { return skipped.empty() && flip <= kVsOtherFlip; }
+};
+
+// Fur drawn three ways: as the renderer draws it, with its shells multisampled, the plain way.
+struct FurMethods {
+  double now = 0, multisampled = 0, plain = 0;
+  float flipNow = 0, flipMultisampled = 0;
+};
+struct FurSweepPoint {
+  glm::ivec2 size;
+  int shells;
+  FurMethods m;
+};
+
+// Everything one run measured.
+struct BenchReport {
+  GlInfo info;
+  glm::ivec2 size{0};
+  int msaa = 0, frames = 0;
+  double contextMs = 0;
+  std::vector<SceneFigures> scenes;
+  std::vector<VsOther> raw, floor;
+  const FurMethods* fur = nullptr;
+  std::vector<FurSweepPoint> sweep;
+};
+
+// The report as JSON text (`bench --json`).
+std::string benchJson(const BenchReport& report);
+
+}  // namespace shadelab
