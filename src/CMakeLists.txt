@@ -108,10 +108,15 @@ add_library(shadelab_scenefile STATIC
 )
 target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_json::nlohmann_json)
 
+# A scene on screen while a person edits it (the viewer's and the web page's): the renderer, the
+# scenes and scene files together.
+add_library(shadelab_live STATIC live/live_scene.cpp)
+target_link_libraries(shadelab_live PUBLIC shadelab_raster shadelab_scenefile)
+
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files; no tracer, no CLI.
   add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
-  target_link_libraries(shadelab_web PRIVATE shadelab_raster shadelab_scenefile)
+  target_link_libraries(shadelab_web PRIVATE shadelab_live)
   shadelab_web_link_options(shadelab_web)
   return()
 endif()
@@ -155,7 +160,7 @@ add_library(shadelab_app STATIC
   app/viewer_input.cpp
   app/viewer_panel.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_scenefile PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
   nlohmann_json::nlohmann_json)
 
 add_executable(shadelab app/main.cpp)

@@ -46,6 +46,7 @@ add_executable(gl_tests
   gl/test_gl_gltf.cpp
   gl/test_gl_model_materials.cpp
   gl/test_gl_lights.cpp
+  gl/test_gl_live.cpp
   gl/test_gl_shadows.cpp
   gl/test_gl_transformed.cpp
   gl/test_gl_mirror.cpp
@@ -58,7 +59,7 @@ add_executable(gl_tests
   gl/test_gl_trace.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_raster shadelab_trace shadelab_compare shadelab_scenefile GTest::gtest)
+target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_live shadelab_trace shadelab_compare GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 # The GL suite again on a second driver, Mesa's softpipe (another rasterizer and texture unit, no
 # MSAA): the goldens by the calibrated FLIP rule (tests/gl/gl_environment.cpp), every physics and

@@ -50,8 +50,10 @@ const api = {
   params: () => JSON.parse(call('shadelab_params', 'string', [], [])),
   frame: (t) => call('shadelab_frame', null, ['number'], [t]),
   resize: (w, h) => call('shadelab_resize', 'number', ['number', 'number'], [w, h]),
-  shaderFiles: () => JSON.parse(call('shadelab_shader_files', 'string', [], [])),
-  editShader: (path, text) => call('shadelab_edit_shader', 'string', ['string', 'string'], [path, text]),
+  files: () => JSON.parse(call('shadelab_files', 'string', [], [])),
+  editFile: (path, text, t) =>
+    call('shadelab_edit_file', 'string', ['string', 'string', 'number'], [path, text, t]),
+  orbit: (dx, dy, zoom) => call('shadelab_orbit', null, ['number', 'number', 'number'], [dx, dy, zoom]),
   glErrors: () => call('shadelab_gl_errors', 'string', [], []),
 };
 
@@ -146,7 +148,7 @@ function readFile(path) {
 }
 
 function buildEditor() {
-  const files = api.shaderFiles();
+  const files = api.files();
   const select = document.getElementById('file');
   select.replaceChildren(...files.map((f) => new Option(f.replace('/shadelab/', ''), f)));
   // The scene's own technique first (phong.frag), not the passes every scene has.
@@ -173,61 +175,48 @@ function diagnostics(message, path) {
   return found;
 }
 
+// A shader saved rebuilds the programs; the scene file saved loads the scene again (its Params
+// keep their values), the panel following it.
 function applyEdit(text) {
-  const error = api.editShader(state.file, text);
+  const error = api.editFile(state.file, text, state.time);
   showError(error);
   state.editor.setDiagnostics(error ? diagnostics(error, state.file) : []);
-  if (error) console.warn('shadelab: shader edit refused; the last good program keeps drawing:\n' + error);
+  if (error) console.warn('shadelab: edit refused; the last good scene and programs keep drawing:\n' + error);
+  else if (state.file.endsWith('.json')) { state.params = api.params(); buildPanel(); }
   return error;
 }
 
 // --- the orbit camera -------------------------------------------------------------------------
+// The viewer's orbit camera (scene/orbit.h, through shadelab_orbit): a drag turns it about its
+// target, the wheel and a pinch zoom (each notch 10% closer).
 function orbit() {
-  const get = (name) => state.params.find((p) => p.name === name);
-  let drag = null;
   const pointers = new Map();
-  const start = () => {
-    const eye = get('camera.eye'), target = get('camera.target');
-    if (!eye || !target) return null;
-    const d = eye.value.map((v, i) => v - target.value[i]);
-    const r = Math.hypot(...d);
-    return { target: target.value, r, yaw: Math.atan2(d[0], d[2]), pitch: Math.asin(d[1] / r) };
-  };
-  const apply = (o) => {
-    const c = Math.cos(o.pitch);
-    const eye = [o.target[0] + o.r * c * Math.sin(o.yaw), o.target[1] + o.r * Math.sin(o.pitch),
-      o.target[2] + o.r * c * Math.cos(o.yaw)];
-    if (setParam('camera.eye', eye)) refreshPanel();
-  };
+  const moved = () => { state.params = api.params(); refreshPanel(); };
   canvas.addEventListener('pointerdown', (e) => {
     pointers.set(e.pointerId, [e.clientX, e.clientY]);
     canvas.setPointerCapture(e.pointerId);
-    drag = start();
   });
   canvas.addEventListener('pointermove', (e) => {
-    if (!drag || !pointers.has(e.pointerId)) return;
+    if (!pointers.has(e.pointerId)) return;
     const [px, py] = pointers.get(e.pointerId);
     if (pointers.size === 2) {  // pinch: the distance between the two fingers zooms
       const other = [...pointers.entries()].find(([id]) => id !== e.pointerId)[1];
       const before = Math.hypot(px - other[0], py - other[1]);
       const after = Math.hypot(e.clientX - other[0], e.clientY - other[1]);
-      if (before > 0 && after > 0) drag.r = Math.max(0.2, drag.r * before / after);
+      if (before > 0 && after > 0) api.orbit(0, 0, Math.log(before / after) / Math.log(0.9));
     } else {
-      drag.yaw -= (e.clientX - px) * 0.01;
-      drag.pitch = Math.max(-1.5, Math.min(1.5, drag.pitch + (e.clientY - py) * 0.01));
+      api.orbit(e.clientX - px, e.clientY - py, 0);
     }
     pointers.set(e.pointerId, [e.clientX, e.clientY]);
-    apply(drag);
+    moved();
   });
-  const end = (e) => { pointers.delete(e.pointerId); if (!pointers.size) drag = null; };
+  const end = (e) => pointers.delete(e.pointerId);
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
-    const o = start();
-    if (!o) return;
-    o.r = Math.max(0.2, o.r * Math.exp(e.deltaY * 0.001));
-    apply(o);
+    api.orbit(0, 0, -e.deltaY / 100);  // a notch is 100 pixels of delta in Chromium
+    moved();
   }, { passive: false });
 }
 

@@ -21,10 +21,10 @@
 #include "base/file_watch.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -59,88 +59,53 @@ Result<void> Viewer::State::openWindow() {
 
 Result<void> Viewer::State::resize(glm::ivec2 size) {
   if (size.x < 1 || size.y < 1) return {};  // minimized: keep the old targets
-  auto r = Renderer::create(
-      {.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = options.msaa});
-  if (!r) return r.error();
-  renderer = std::move(*r);
+  if (auto r = live->resize(size); !r) return r.error();
   renderSize = size;
-  if (demo) {
-    if (auto u = renderer->upload(scene); !u) return u.error();
-    watch.watch(renderer->shaderFiles());
-  }
   return {};
 }
 
 Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool applySets) {
-  auto built = buildDemoWithSets(*d, applySets ? options.sets : std::vector<std::string>{},
-                                 options.time.value_or(time));
-  if (!built) return built.error();
-  if (auto u = renderer->upload(built->scene); !u)
-    return makeError("{}: {}", d->name, u.error().message);
-  demo = d;
-  sceneWatch.watch(isSceneFile(d->name) ? std::vector<std::string>{d->name}
-                                        : std::vector<std::string>{});
-  params = std::move(built->params);
-  scene = std::move(built->scene);
+  if (auto r = live->select(d, applySets ? options.sets : std::vector<std::string>{},
+                            options.time.value_or(time));
+      !r)
+    return r.error();
   furRing.clear();
   sceneError.clear();
-  watch.watch(renderer->shaderFiles());
   glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
   return {};
 }
 
-// A scene file saved: load it again, keep the values of the Params it still declares, rebuild.
-// On an error the last good scene stays, and the panel shows the error until a save fixes it.
+// A scene file saved: loaded again (LiveScene::reloadSceneFile: Params set away from their defaults
+// keep their values). On an error the last good scene stays, and the panel shows the error until a
+// save fixes it.
 void Viewer::State::checkSceneFile() {
-  if (!sceneWatch.changed()) return;
-  auto loaded = loadSceneFile(demo->name);
-  if (!loaded) {
-    sceneError = loaded.error().message;
-    fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
-    return;
-  }
-  auto next = std::make_shared<const Demo>(std::move(*loaded));
-  Params kept = demoParams(*next);
-  for (const Param& p : params.list())
-    if (const Param* q = kept.find(p.name); q && q->type == p.type)
-      (void)kept.setValue(p.name, p.value);
-  std::swap(kept, params);
-  std::swap(next, demo);
-  if (auto r = rebuild(); !r) {
-    std::swap(kept, params);  // back to the scene on screen
-    std::swap(next, demo);
+  auto r = live->reloadChangedSceneFile(time);
+  if (!r) {
     sceneError = r.error().message;
-    return;
+    fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
+  } else if (*r) {
+    sceneError.clear();
+    fmt::print(stderr, "shadelab: scene reloaded\n");
   }
-  sceneError.clear();
-  fmt::print(stderr, "shadelab: scene reloaded\n");
 }
 
 // After a Param changed: the scene again from the Params. On failure the last good scene stays.
 Result<void> Viewer::State::rebuild() {
   dirty = false;
   lastRebuild = viewerClock();
-  std::vector<std::string> warnings;
-  auto built = buildDemo(*demo, params, time, warnings);
-  if (!built) return built.error();
-  if (auto u = renderer->upload(*built); !u) {
-    (void)renderer->upload(scene);
-    return u.error();
-  }
-  scene = std::move(*built);
-  watch.watch(renderer->shaderFiles());
-  return {};
+  return live->rebuild(time);
 }
 
 // The pose at the current time. Fur lag: a fixed --time takes the ring from the animation, as
 // headless rendering does; a live window samples what is on screen every lagStep seconds, so the
 // fur trails whatever the user does (spins, scrubbing time, pausing: then it settles).
 void Viewer::State::pose(double clock) {
+  Scene& scene = live->scene();
   if (options.time) {
-    poseDemo(*demo, scene, params, time);
+    live->pose(time);
     return;
   }
-  animateDemo(*demo, scene, params, time);
+  animateDemo(live->demo(), scene, live->params(), time);
   scene.pastWorlds.clear();
   if (scene.lagStep <= 0.0f) return;
   bool sample = clock - lastRingSample >= scene.lagStep;
@@ -169,7 +134,7 @@ Image8 Viewer::State::windowPixels() const {
 
 Result<void> Viewer::State::saveScreenshot(const std::string& path) {
   const Image8& image =
-      options.withPanel && !lastWindow.empty() ? lastWindow : renderer->readback();
+      options.withPanel && !lastWindow.empty() ? lastWindow : live->renderer().readback();
   if (auto r = saveImage(image, path); !r) return r.error();
   fmt::print("{}\n", path);
   std::fflush(stdout);
@@ -177,7 +142,7 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
 }
 
 void Viewer::State::present() {
-  renderer->output().blitToWindow(context->framebufferSize());
+  live->renderer().output().blitToWindow(context->framebufferSize());
 }
 
 Viewer::~Viewer() {
@@ -186,7 +151,7 @@ Viewer::~Viewer() {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
-  if (s_) s_->renderer.reset();  // GL objects go before the context
+  if (s_) s_->live.reset();  // GL objects go before the context
 }
 
 Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
@@ -208,6 +173,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   s.options = options;
   s.shaderDir = *shaderDir;
   s.time = options.time.value_or(0.0f);
+  s.live.emplace(*shaderDir, options.msaa);
   if (auto r = s.openWindow(); !r) return r.error();
   if (auto r = s.selectScene(*demo, true); !r) return r.error();
   return viewer;
@@ -233,7 +199,7 @@ Result<void> Viewer::run() {
     glm::ivec2 fb = s.context->framebufferSize();
     if (s.options.frames == 0 && fb != s.renderSize && fb.x > 0 && fb.y > 0)
       if (auto r = s.resize(fb); !r) return r.error();
-    s.renderer->render(s.scene);
+    s.live->render();
     s.present();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -259,7 +225,7 @@ const std::string& Viewer::shaderError() const {
 }
 
 Image8 Viewer::readback() const {
-  return s_->renderer->readback();
+  return s_->live->renderer().readback();
 }
 
 int runView(const ViewOptions& options) {

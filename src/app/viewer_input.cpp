@@ -9,7 +9,7 @@ namespace shadelab {
 
 void Viewer::State::handleInput(float dt) {
   ImGuiIO& io = ImGui::GetIO();
-  Camera camera = scene.camera;
+  Camera camera = live->scene().camera;
   Orbit orbit = Orbit::fromCamera(camera);
   bool moved = false;
   if (!io.WantCaptureMouse) {
@@ -51,14 +51,15 @@ void Viewer::State::handleInput(float dt) {
   }
   bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
   if (f12Now && !f12)
-    if (auto r = saveScreenshot(fmt::format("shadelab-{}-{:03}.png", demo->name, ++screenshots));
+    if (auto r =
+            saveScreenshot(fmt::format("shadelab-{}-{:03}.png", live->demo().name, ++screenshots));
         !r)
       fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
   f12 = f12Now;
   if (!moved) return;
   // The camera lives in the Params, so the panel shows it and a rebuild keeps it.
-  (void)params.setValue(kCameraEye.name, orbit.eye());
-  (void)params.setValue(kCameraTarget.name, orbit.target);
+  (void)live->params().setValue(kCameraEye.name, orbit.eye());
+  (void)live->params().setValue(kCameraTarget.name, orbit.target);
 }
 
 }  // namespace shadelab

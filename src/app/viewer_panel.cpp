@@ -13,16 +13,17 @@ void Viewer::State::drawPanel(float dt) {
   ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
                            ImGuiCond_FirstUseEver);
   ImGui::Begin("shadelab");
-  if (ImGui::BeginCombo("scene", demo->name.c_str())) {
+  const Demo& demo = live->demo();
+  if (ImGui::BeginCombo("scene", demo.name.c_str())) {
     for (const Demo& d : demos())
-      if (ImGui::Selectable(d.name.c_str(), &d == demo.get()) && &d != demo.get())
+      if (ImGui::Selectable(d.name.c_str(), &d == &demo) && &d != &demo)
         if (auto r =
                 selectScene(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d), false);
             !r)
           sceneError = r.error().message;
     ImGui::EndCombo();
   }
-  ImGui::TextWrapped("%s", demo->description.c_str());
+  ImGui::TextWrapped("%s", live->demo().description.c_str());
 
   ImGui::Checkbox("pause", &paused);
   ImGui::SameLine();
@@ -43,10 +44,11 @@ void Viewer::State::drawPanel(float dt) {
                    (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
                    ImVec2(0, 50));
   ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
-              renderSize.x, renderSize.y, renderer ? renderer->msaa() : options.msaa);
+              renderSize.x, renderSize.y,
+              live->hasRenderer() ? live->renderer().msaa() : options.msaa);
   if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
   ImGui::Separator();
-  ParamPanelResult changed = drawParamPanel(params);
+  ParamPanelResult changed = drawParamPanel(live->params());
   if (changed.changed) dirty = true;
   if (dirty && (changed.finished || viewerClock() - lastRebuild > 0.25)) {
     auto r = rebuild();
@@ -73,8 +75,8 @@ void Viewer::State::checkShaders(double clock) {
   if (options.frames == 0 && clock - lastWatch < 0.25) return;
   lastWatch = clock;
   checkSceneFile();
-  if (!watch.changed()) return;
-  auto r = renderer->reloadShaders();
+  auto r = live->reloadChangedShaders();
+  if (r && !*r) return;  // nothing changed
   std::string error = r ? std::string() : r.error().message;
   if (error != shaderError) {
     if (!error.empty())
@@ -83,7 +85,6 @@ void Viewer::State::checkShaders(double clock) {
       fmt::print(stderr, "shadelab: shaders reloaded\n");
   }
   shaderError = error;
-  watch.watch(renderer->shaderFiles());  // an #include may have been added or removed
 }
 
 // The renderer's output, scaled to the window; the panel goes on top.

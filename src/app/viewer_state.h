@@ -15,10 +15,9 @@
 #include <string>
 
 #include "app/viewer.h"
-#include "base/file_watch.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
-#include "raster/renderer.h"
+#include "live/live_scene.h"
 
 namespace shadelab {
 
@@ -28,13 +27,10 @@ struct Viewer::State {
   std::unique_ptr<Context> context;
   GLFWwindow* window = nullptr;
   bool imgui = false;
-  std::optional<Renderer> renderer;
+  // The scene (a built-in one or a scene file), its Params, the renderer drawing it, and the
+  // files it watches; made once the window's context is.
+  std::optional<LiveScene> live;
   glm::ivec2 renderSize{0};
-
-  std::shared_ptr<const Demo> demo;  // a built-in scene, or a loaded scene file
-  FileWatch sceneWatch;              // the scene file, when it is one
-  Params params;
-  Scene scene;
   std::string sceneError;  // the last failed rebuild (the previous scene stays)
   bool dirty = false;
   double lastRebuild = 0.0;
@@ -45,7 +41,6 @@ struct Viewer::State {
   std::map<std::string, std::deque<glm::mat4>> furRing;  // newest first
   double lastRingSample = -1e9;
 
-  FileWatch watch;
   double lastWatch = 0.0;
   std::string shaderError;
 

@@ -14,10 +14,9 @@
 
 #include "base/file.h"
 #include "demos/demo.h"
-#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "gpu/gl.h"
-#include "raster/renderer.h"
+#include "live/live_scene.h"
 
 namespace shadelab {
 namespace {
@@ -28,13 +27,9 @@ constexpr const char* kShaderDir = "/shadelab/shaders";
 
 struct App {
   std::unique_ptr<Context> context;
-  std::optional<Renderer> renderer;
-  std::shared_ptr<const Demo> demo;
-  Params params;
-  Scene scene;
-  int width = 640, height = 360, msaa = 0;
-  std::string error;     // the last call's failure, "" when it succeeded
-  std::string returned;  // what the last string-returning call returned
+  std::optional<LiveScene> live;  // the scene, its Params and the renderer (as the viewer's)
+  std::string error;              // the last call's failure, "" when it succeeded
+  std::string returned;           // what the last string-returning call returned
 };
 
 App& app() {
@@ -61,19 +56,10 @@ Json valueJson(const ParamValue& v) {
   return std::get<std::string>(v);
 }
 
-// The scene again from the Params at time `t`; on failure the last good scene stays.
-int rebuild(float t) {
-  App& a = app();
-  std::vector<std::string> warnings;
-  auto built = buildDemo(*a.demo, a.params, t, warnings);
-  if (!built) return fail(built.error().message);
-  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
-  if (auto u = a.renderer->upload(*built); !u) {
-    (void)a.renderer->upload(a.scene);
-    return fail(u.error().message);
-  }
-  a.scene = std::move(*built);
-  a.error.clear();
+// 1 where `r` succeeded, else 0 with its message for shadelab_error.
+int done(const Result<void>& r) {
+  if (!r) return fail(r.error().message);
+  app().error.clear();
   return 1;
 }
 
@@ -86,17 +72,7 @@ extern "C" {
 
 // A renderer of another size (the canvas is resized by the page).
 EMSCRIPTEN_KEEPALIVE int shadelab_resize(int width, int height) {
-  App& a = app();
-  auto r =
-      Renderer::create({.shaderDir = kShaderDir, .width = width, .height = height, .msaa = a.msaa});
-  if (!r) return fail(r.error().message);
-  if (a.demo)
-    if (auto u = r->upload(a.scene); !u) return fail(u.error().message);
-  a.renderer = std::move(*r);
-  a.width = width;
-  a.height = height;
-  a.error.clear();
-  return 1;
+  return done(app().live->resize({width, height}));
 }
 
 // The context on #canvas and a renderer of width x height (msaa 0: the default samples), with
@@ -112,7 +88,7 @@ EMSCRIPTEN_KEEPALIVE int shadelab_init(int width, int height, int msaa, const ch
   auto context = createWebContext("#canvas", false, off);
   if (!context) return fail(context.error().message);
   a.context = std::move(*context);
-  a.msaa = msaa;
+  a.live.emplace(kShaderDir, msaa);
   return shadelab_resize(width, height);
 }
 
@@ -127,7 +103,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_info() {
             {"renderer", info.renderer},
             {"version", info.version},
             {"glsl", info.glsl},
-            {"msaa", app().renderer->msaa()},
+            {"msaa", app().live->renderer().msaa()},
             {"float_targets", hasGlExtension("GL_EXT_color_buffer_float")},
             {"anisotropic", hasGlExtension("GL_EXT_texture_filter_anisotropic")},
             {"clip_distances", hasClipDistances()}};
@@ -144,43 +120,25 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scenes() {
 // A built-in scene by name, or a scene file in the page's file system; its Params at their
 // defaults, posed at time t.
 EMSCRIPTEN_KEEPALIVE int shadelab_load(const char* nameOrPath, float t) {
-  App& a = app();
-  auto demo = openScene(nameOrPath);
-  if (!demo) return fail(demo.error().message);
-  auto kept = std::move(a.demo);
-  Params keptParams = std::move(a.params);
-  a.demo = *demo;
-  a.params = demoParams(*a.demo);
-  if (!rebuild(t)) {
-    a.demo = std::move(kept);
-    a.params = std::move(keptParams);
-    return 0;
-  }
-  return 1;
+  return done(app().live->open(nameOrPath, t));
 }
 
 // One Param, as `--set` takes it ("light0.pos=2,6,1"); the scene is rebuilt, unless `rebuild`
 // is 0 for a Param that posing applies every frame (the camera's: the orbit camera).
 EMSCRIPTEN_KEEPALIVE int shadelab_set(const char* assignment, float t, int rebuildScene) {
-  App& a = app();
-  if (!a.demo) return fail("no scene is loaded");
-  Params before = a.params;
-  if (auto r = a.params.assign(assignment); !r) return fail(r.error().message);
-  if (!rebuildScene) {
-    a.error.clear();
-    return 1;
-  }
-  if (!rebuild(t)) {
-    a.params = std::move(before);
-    return 0;
-  }
-  return 1;
+  return done(app().live->set(assignment, t, rebuildScene != 0));
+}
+
+// The orbit camera, the viewer's (scene/orbit.h): the camera Params turned by a drag of
+// (dx, dy) pixels and zoomed by `zoomSteps` notches (positive: closer).
+EMSCRIPTEN_KEEPALIVE void shadelab_orbit(float dx, float dy, float zoomSteps) {
+  if (app().live->hasScene()) app().live->orbit({dx, dy}, zoomSteps);
 }
 
 // The scene's Params: [{name, type, value, default, min, max, choices, description}].
 EMSCRIPTEN_KEEPALIVE const char* shadelab_params() {
   Json j = Json::array();
-  for (const Param& p : app().params.list()) {
+  for (const Param& p : app().live->params().list()) {
     Json e = {{"name", p.name},
               {"type", paramTypeName(p.type)},
               {"value", valueJson(p.value)},
@@ -200,23 +158,25 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_params() {
 // Draws the scene at time t into the canvas.
 EMSCRIPTEN_KEEPALIVE void shadelab_frame(float t) {
   App& a = app();
-  if (!a.demo) return;
-  poseDemo(*a.demo, a.scene, a.params, t);
-  a.renderer->render(a.scene);
-  a.renderer->output().blitToWindow(a.context->framebufferSize());
+  if (!a.live->hasScene()) return;
+  a.live->pose(t);
+  a.live->render();
+  a.live->renderer().output().blitToWindow(a.context->framebufferSize());
 }
 
-// The files the scene's programs are built from (includes too): what the editor offers.
-EMSCRIPTEN_KEEPALIVE const char* shadelab_shader_files() {
-  return give(Json(app().renderer->shaderFiles()).dump());
+// What the editor offers: the scene file when the scene is one, then the files the scene's
+// programs are built from (includes too).
+EMSCRIPTEN_KEEPALIVE const char* shadelab_files() {
+  return give(Json(app().live->editableFiles()).dump());
 }
 
-// A shader file's new text: written, and every program rebuilt from its files. On a compile
-// error the last good programs keep drawing and the error (file:line: message) is returned;
-// "" when it built.
-EMSCRIPTEN_KEEPALIVE const char* shadelab_edit_shader(const char* path, const char* text) {
+// A file's new text, written: the scene file is loaded again (its Params keep their values,
+// posed at t), a shader rebuilds every program. On an error the last good scene or programs keep
+// drawing and the error (file:line: message) is returned; "" when it took.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_edit_file(const char* path, const char* text, float t) {
   if (auto w = writeFileAtomic(path, text); !w) return give(w.error().message);
-  auto r = app().renderer->reloadShaders();
+  LiveScene& live = *app().live;
+  auto r = live.isTheSceneFile(path) ? live.reloadSceneFile(t) : live.renderer().reloadShaders();
   return give(r ? std::string() : r.error().message);
 }
 

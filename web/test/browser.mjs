@@ -211,6 +211,26 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   const loaded = await drop('mine.json', sceneFile);
   check(loaded.scene === '/uploads/mine.json' && loaded.error === '',
     `a scene file dropped is loaded (${loaded.scene}${loaded.error ? ': ' + loaded.error : ''})`);
+  // The scene file edited on the page is loaded again: a good edit moves the picture, a broken
+  // one is refused with its place and the last good scene keeps drawing.
+  const fileBefore = await canvasPng(page, path.join(tmp, 'scenefile-before.png'));
+  const edit = (text) => page.evaluate((t) => {
+    const s = window.shadelab;
+    const files = s.api.files();
+    s.state.file = files[0];
+    const error = s.applyEdit(t);
+    s.api.frame(0.5);
+    return { error, first: files[0] };
+  }, text);
+  const broken = await edit(sceneFile.replace('"lights"', '"lihgts"'));
+  check(broken.first === '/uploads/mine.json' && broken.error.includes('mine.json') &&
+    broken.error.includes('lihgts'), `a broken scene-file edit is refused: ${broken.error.split('\n')[0]}`);
+  const keptScene = flip(fileBefore, await canvasPng(page, path.join(tmp, 'scenefile-broken.png')));
+  check(keptScene === 0, `the last good scene keeps drawing (FLIP ${keptScene})`);
+  const dimmer = await edit(sceneFile.replace('"color": [10, 10, 8]', '"color": [4, 4, 3]'));
+  const reloaded = flip(fileBefore, await canvasPng(page, path.join(tmp, 'scenefile-good.png')));
+  check(dimmer.error === '' && reloaded > kFlipBound,
+    `a good scene-file edit (a dimmer light) is loaded again: FLIP ${reloaded.toFixed(4)}`);
   check(problems.length === 0, `drop and orbit: no console error ${problems.join(' | ')}`);
   await page.close();
 }

@@ -1,0 +1,126 @@
+// LiveScene: each change built aside and swapped in only when the whole of it worked.
+#include "live/live_scene.h"
+
+#include "demos/common.h"
+#include "scenefile/scene_file.h"
+
+namespace shadelab {
+
+Result<void> LiveScene::resize(glm::ivec2 size) {
+  auto r =
+      Renderer::create({.shaderDir = shaderDir_, .width = size.x, .height = size.y, .msaa = msaa_});
+  if (!r) return r.error();
+  if (demo_)
+    if (auto u = r->upload(scene_); !u) return u.error();
+  renderer_ = std::move(*r);
+  watchFiles();
+  return {};
+}
+
+Result<void> LiveScene::show(std::shared_ptr<const Demo> demo, Params params, float t) {
+  std::vector<std::string> warnings;
+  auto built = buildDemo(*demo, params, t, warnings);
+  if (!built) return built.error();
+  if (auto u = renderer_->upload(*built); !u) {
+    if (demo_) (void)renderer_->upload(scene_);  // it uploaded before: the scene on screen again
+    return makeError("{}: {}", demo->name, u.error().message);
+  }
+  demo_ = std::move(demo);
+  params_ = std::move(params);
+  scene_ = std::move(*built);
+  sceneFile_.watch(isSceneFile(demo_->name) ? std::vector<std::string>{demo_->name}
+                                            : std::vector<std::string>{});
+  watchFiles();
+  return {};
+}
+
+Result<void> LiveScene::select(std::shared_ptr<const Demo> demo,
+                               const std::vector<std::string>& sets, float t) {
+  Params params = demoParams(*demo);
+  for (const std::string& s : sets)
+    if (auto r = params.assign(s); !r) return r.error();
+  return show(std::move(demo), std::move(params), t);
+}
+
+Result<void> LiveScene::open(const std::string& nameOrPath, float t) {
+  auto demo = openScene(nameOrPath);
+  if (!demo) return demo.error();
+  return select(*demo, {}, t);
+}
+
+Result<void> LiveScene::rebuild(float t) {
+  return show(demo_, params_, t);
+}
+
+Result<void> LiveScene::set(const std::string& assignment, float t, bool rebuildScene) {
+  if (!demo_) return makeError("no scene is loaded");
+  Params next = params_;
+  if (auto r = next.assign(assignment); !r) return r.error();
+  if (!rebuildScene) {
+    params_ = std::move(next);
+    return {};
+  }
+  return show(demo_, std::move(next), t);
+}
+
+void LiveScene::orbit(glm::vec2 drag, float zoomSteps) {
+  // From the camera Params, not the camera last posed: several moves may come between frames.
+  Camera camera = scene_.camera;
+  camera.eye = params_.get(kCameraEye);
+  camera.target = params_.get(kCameraTarget);
+  Orbit o = Orbit::fromCamera(camera);
+  o.rotate(drag);
+  o.zoom(zoomSteps);
+  // The camera lives in the Params, so a panel shows it and a rebuild keeps it.
+  (void)params_.setValue(kCameraEye.name, o.eye());
+  (void)params_.setValue(kCameraTarget.name, o.target);
+}
+
+Result<bool> LiveScene::reloadChangedSceneFile(float t) {
+  if (!demo_ || !sceneFile_.changed()) return false;
+  if (auto r = reloadSceneFile(t); !r) return r.error();
+  return true;
+}
+
+bool LiveScene::isTheSceneFile(const std::string& path) const {
+  return demo_ && isSceneFile(demo_->name) && path == demo_->name;
+}
+
+Result<void> LiveScene::reloadSceneFile(float t) {
+  if (!demo_ || !isSceneFile(demo_->name)) return makeError("the scene is not a scene file");
+  auto loaded = loadSceneFile(demo_->name);
+  if (!loaded) return loaded.error();
+  auto next = std::make_shared<const Demo>(std::move(*loaded));
+  Params kept = demoParams(*next);
+  // A Param the person set keeps its value; one left at its default takes the file's new
+  // default (the file's light edited is the light drawn). Out of the new range: the default.
+  for (const Param& p : params_.list())
+    if (const Param* q = kept.find(p.name); q && q->type == p.type && p.value != p.defaultValue)
+      (void)kept.setValue(p.name, p.value);
+  return show(std::move(next), std::move(kept), t);
+}
+
+Result<bool> LiveScene::reloadChangedShaders() {
+  if (!renderer_ || !shaderFiles_.changed()) return false;
+  auto r = renderer_->reloadShaders();
+  watchFiles();  // an #include may have been added or removed
+  if (!r) return r.error();
+  return true;
+}
+
+void LiveScene::pose(float t) {
+  poseDemo(*demo_, scene_, params_, t);
+}
+
+std::vector<std::string> LiveScene::editableFiles() const {
+  std::vector<std::string> files = sceneFile_.files();
+  if (renderer_)
+    for (const std::string& f : renderer_->shaderFiles()) files.push_back(f);
+  return files;
+}
+
+void LiveScene::watchFiles() {
+  if (renderer_) shaderFiles_.watch(renderer_->shaderFiles());
+}
+
+}  // namespace shadelab
