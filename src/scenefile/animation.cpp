@@ -1,22 +1,267 @@
 // A scene file's "animation": spin, orbit (nodes or lights), a node facing another, keyframes,
-// swinging joints and waves (scene/motion.h, which the built-in scenes move by too).
-// Each entry sets its node from the node's own transform in the file, so a pose is a function of
-// (params, t) only.
+// swinging joints and waves (scene/motion.h, which the built-in scenes move by too). Parsed once
+// into structs (scenefile/animation.h); each entry sets its node from the node's own transform in
+// the file, so a pose is a function of (params, t) only.
+#include "scenefile/animation.h"
+
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <map>
 
-#include <glm/gtc/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
-#include "scene/motion.h"
+#include "demos/common.h"
 #include "scene/transform.h"
 #include "scenefile/document.h"
 
 namespace shadelab::scene_file {
 
+float Number::at(const Params& p) const {
+  if (param.empty()) return constant;
+  return integer ? float(p.getInt(param)) : p.getFloat(param);
+}
+
+glm::vec3 Vector::at(const Params& p) const {
+  if (!param.empty()) return p.getVec3(param);
+  return {xyz[0].at(p), xyz[1].at(p), xyz[2].at(p)};
+}
+
+glm::mat4 Rest::at(const Params& p) const {
+  if (!isMatrix) return composeTransform(translate.at(p), degrees.at(p), scale.at(p));
+  glm::mat4 m;
+  for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = matrix[size_t(i)].at(p);
+  return m;
+}
+
+Wave WaveEntry::at(const Params& p) const {
+  return {.offset = offset.at(p),
+          .amplitude = amplitude.at(p),
+          .frequency = frequency.at(p),
+          .phase = phase.at(p),
+          .cosine = cosine};
+}
+
 namespace {
 
-// The file's node named `name` and its parent's name ("" at the top).
+// Values are read with the file's Params; a "$name" one must have all its declared range inside
+// the field's, so that no value the Param may take can fail while posing.
+struct Reader {
+  const Params& params;
+
+  Result<Number> number(const JsonValue& v, float lo, float hi) const {
+    auto value = v.number(lo, hi);  // the type, the name, the current value
+    if (!value) return value.error();
+    auto ref = v.paramReference();
+    if (!ref) return Number{.constant = *value};
+    const Param* p = params.find(*ref);
+    if (!(p->min >= lo && p->max <= hi))
+      return v.fail("\"${}\" may be {} to {}, and this value takes {} to {}", *ref, p->min, p->max,
+                    lo, hi);
+    return Number{.param = *ref, .integer = p->type == ParamType::Int};
+  }
+
+  Result<Vector> vector(const JsonValue& v, float lo, float hi) const {
+    if (auto ref = v.paramReference()) {
+      auto value = v.vec3(lo, hi);
+      if (!value) return value.error();
+      const Param* p = params.find(*ref);
+      if (!(p->min >= lo && p->max <= hi))
+        return v.fail("\"${}\" may be {} to {}, and this value takes {} to {}", *ref, p->min,
+                      p->max, lo, hi);
+      return Vector{.param = *ref};
+    }
+    if (!v.isArray() || v.size() != 3)
+      return v.fail("expected [x, y, z], found {}", v.json().dump());
+    Vector out;
+    for (size_t i = 0; i < 3; ++i) {
+      auto n = number(v.at(i), lo, hi);
+      if (!n) return n.error();
+      out.xyz[i] = *n;
+    }
+    return out;
+  }
+
+  static Vector constant(glm::vec3 c) {
+    return {.xyz = {Number{.constant = c.x}, Number{.constant = c.y}, Number{.constant = c.z}}};
+  }
+
+  // A direction: a zero one is an error where it is a constant; from a Param it turns nothing.
+  Result<Vector> axis(const JsonValue& v) const {
+    auto a = vector(v, -1e6f, 1e6f);
+    if (!a) return a.error();
+    if (a->param.empty() && !(glm::length(a->at(params)) > 0.0f)) return v.fail("the zero vector");
+    return a;
+  }
+
+  // "scale": one number or three.
+  Result<Vector> scale(const JsonValue& v) const {
+    if (!v.json().is_number() && !(v.paramReference() && params.find(*v.paramReference()) &&
+                                   params.find(*v.paramReference())->type != ParamType::Vec3 &&
+                                   params.find(*v.paramReference())->type != ParamType::Color))
+      return vector(v, -1e6f, 1e6f);
+    auto n = number(v, -1e6f, 1e6f);
+    if (!n) return n.error();
+    return Vector{.xyz = {*n, *n, *n}};
+  }
+
+  Result<Rest> rest(const JsonValue& node) const {
+    Rest r{.translate = constant(glm::vec3(0.0f)),
+           .degrees = constant(glm::vec3(0.0f)),
+           .scale = constant(glm::vec3(1.0f))};
+    if (node.has("matrix")) {
+      JsonValue m = node.at("matrix");
+      if (!m.isArray() || m.size() != 16) return m.fail("expected 16 numbers, column by column");
+      r.isMatrix = true;
+      for (size_t i = 0; i < 16; ++i) {
+        auto x = number(m.at(i), -1e6f, 1e6f);
+        if (!x) return x.error();
+        r.matrix[i] = *x;
+      }
+      return r;
+    }
+    for (auto [key, out] : {std::pair{"translate", &r.translate}, std::pair{"rotate", &r.degrees}})
+      if (node.has(key)) {
+        auto v = vector(node.at(key), -1e6f, 1e6f);
+        if (!v) return v.error();
+        *out = *v;
+      }
+    if (node.has("scale")) {
+      auto s = scale(node.at("scale"));
+      if (!s) return s.error();
+      r.scale = *s;
+    }
+    return r;
+  }
+
+  // A wave: {"offset", "amplitude", "frequency", "phase", "cos"}, each optional; with `axis` a
+  // swing's, which names its axis too.
+  Result<WaveEntry> wave(const JsonValue& v, bool axis = false) const {
+    static constexpr const char* kKeys[] = {"offset", "amplitude", "frequency",
+                                            "phase",  "cos",       "axis"};
+    if (auto r = v.checkObject(std::span(kKeys, axis ? 6 : 5)); !r) return r.error();
+    WaveEntry w;
+    for (auto [key, out] : {std::pair{"offset", &w.offset}, std::pair{"amplitude", &w.amplitude},
+                            std::pair{"frequency", &w.frequency}, std::pair{"phase", &w.phase}})
+      if (v.has(key)) {
+        auto x = number(v.at(key), -1e6f, 1e6f);
+        if (!x) return x.error();
+        *out = *x;
+      }
+    if (v.has("cos")) {
+      auto c = v.at("cos").boolean();
+      if (!c) return c.error();
+      w.cosine = *c;
+    }
+    return w;
+  }
+
+  // spin and orbit: {"axis", "speed", "center"}.
+  Result<void> turn(const JsonValue& v, Motion& m) const {
+    if (auto r = v.checkObject({"axis", "speed", "center"}); !r) return r.error();
+    m.axis = constant({0.0f, 1.0f, 0.0f});
+    m.center = constant(glm::vec3(0.0f));
+    if (v.has("axis")) {
+      auto a = axis(v.at("axis"));
+      if (!a) return a.error();
+      m.axis = *a;
+    }
+    if (v.has("speed")) {
+      auto s = number(v.at("speed"), -1e4f, 1e4f);
+      if (!s) return s.error();
+      m.speed = *s;
+    }
+    if (v.has("center")) {
+      auto c = vector(v.at("center"), -1e6f, 1e6f);
+      if (!c) return c.error();
+      m.center = *c;
+    }
+    return {};
+  }
+
+  Result<void> swing(const JsonValue& v, Motion& m) const {
+    if (!v.isArray() || v.size() == 0) return v.fail("expected an array of swings");
+    for (size_t i = 0; i < v.size(); ++i) {
+      JsonValue e = v.at(i);
+      auto w = wave(e, true);
+      if (!w) return w.error();
+      Vector a = constant({0.0f, 1.0f, 0.0f});
+      if (e.has("axis")) {
+        auto given = axis(e.at("axis"));
+        if (!given) return given.error();
+        a = *given;
+      }
+      m.swingAxes.push_back(a);
+      m.swingAngles.push_back(*w);
+    }
+    return {};
+  }
+
+  Result<void> waves(const JsonValue& v, Motion& m) const {
+    if (auto r = v.checkObject({"x", "y", "z"}); !r) return r.error();
+    for (size_t i = 0; i < 3; ++i) {
+      const char* key = i == 0 ? "x" : i == 1 ? "y" : "z";
+      if (!v.has(key)) continue;
+      auto w = wave(v.at(key));
+      if (!w) return w.error();
+      m.waves[i] = *w;
+    }
+    return {};
+  }
+
+  // A keyframe's translate, rotate and scale, each its own or the node's (not from a "matrix").
+  Result<void> keyframes(const JsonValue& v, const JsonValue& node, Motion& m) const {
+    if (!v.isArray() || v.size() == 0) return v.fail("expected an array of keyframes");
+    for (size_t i = 0; i < v.size(); ++i) {
+      JsonValue k = v.at(i);
+      if (auto r = k.checkObject({"time", "translate", "rotate", "scale"}); !r) return r.error();
+      if (!k.has("time")) return k.fail("a keyframe has a \"time\"");
+      if (k.at("time").paramReference()) return k.at("time").fail("a keyframe's time is a number");
+      auto time = k.at("time").number(-1e6f, 1e6f);
+      if (!time) return time.error();
+      if (!m.keys.empty() && !(*time > m.keys.back().time))
+        return k.at("time").fail("keyframe times must rise");
+      Keyframe key{.time = *time,
+                   .translate = constant(glm::vec3(0.0f)),
+                   .degrees = constant(glm::vec3(0.0f)),
+                   .scale = constant(glm::vec3(1.0f))};
+      for (auto [name, out] : {std::pair{"translate", &key.translate},
+                               std::pair{"rotate", &key.degrees}, std::pair{"scale", &key.scale}}) {
+        bool own = k.has(name);
+        if (!own && node.has("matrix"))
+          return k.fail("the node has a \"matrix\": each of its keyframes gives \"{}\"", name);
+        if (!own && !node.has(name)) continue;
+        JsonValue value = own ? k.at(name) : node.at(name);
+        auto x = std::string(name) == "scale" ? scale(value) : vector(value, -1e6f, 1e6f);
+        if (!x) return x.error();
+        *out = *x;
+      }
+      m.keys.push_back(key);
+    }
+    return {};
+  }
+
+  Result<void> lights(const JsonValue& e, Motion& m) const {
+    m.kind = Motion::Kind::LightsOrbit;
+    if (!e.has("orbit")) return e.fail("lights only \"orbit\"");
+    if (auto r = turn(e.at("orbit"), m); !r) return r;
+    size_t count = 0;  // the scene's lights: those the common Params declare
+    while (count < size_t(kMaxLights) && params.has(lightKeys(int(count)).pos.name)) ++count;
+    JsonValue which = e.at("lights");
+    if (which.isString() && which.json().get<std::string>() == "all") {
+      for (size_t i = 0; i < count; ++i) m.lights.push_back(i);
+      return {};
+    }
+    auto i = which.integer(0, kMaxLights - 1);
+    if (!i) return i.error();
+    if (size_t(*i) >= count) return which.fail("the scene has {} lights", count);
+    if (which.paramReference()) return which.fail("a light is named by its number");
+    m.lights.push_back(size_t(*i));
+    return {};
+  }
+};
+
+// The file's nodes by name, each with its parent's name ("" at the top).
 struct Located {
   const Json* json = nullptr;
   std::string parent;
@@ -32,267 +277,179 @@ void locate(const Json& nodes, const std::string& parent, std::map<std::string, 
   }
 }
 
-struct Spin {
-  glm::vec3 axis{0, 1, 0}, center{0.0f};
-  float speed = 1.0f;
-};
-
-Result<Spin> spin(const JsonValue& v) {
-  if (auto r = v.checkObject({"axis", "speed", "center"}); !r) return r.error();
-  Spin s;
-  if (v.has("axis")) {
-    auto a = v.at("axis").vec3(-1e6f, 1e6f);
-    if (!a) return a.error();
-    if (!(glm::length(*a) > 0.0f)) return v.at("axis").fail("the zero vector");
-    s.axis = glm::normalize(*a);
+Result<Motion> motion(const JsonValue& e, const Reader& read,
+                      const std::map<std::string, Located>& nodes) {
+  if (auto r = e.checkObject({"node", "lights", "spin", "orbit", "face", "offset", "keyframes",
+                              "loop", "swing", "wave", "time_scale"});
+      !r)
+    return r.error();
+  int kinds = int(e.has("spin")) + int(e.has("orbit")) + int(e.has("face")) +
+              int(e.has("keyframes")) + int(e.has("swing")) + int(e.has("wave"));
+  if (kinds != 1)
+    return e.fail(
+        "an entry is one of \"spin\", \"orbit\", \"face\", \"keyframes\", \"swing\", \"wave\"");
+  if (e.has("offset") && !e.has("face")) return e.fail("only \"face\" takes an \"offset\"");
+  if (e.has("loop") && !e.has("keyframes")) return e.fail("only \"keyframes\" take a \"loop\"");
+  Motion m;
+  if (e.has("time_scale")) {
+    auto k = read.number(e.at("time_scale"), -1e4f, 1e4f);
+    if (!k) return k.error();
+    m.timeScale = *k;
   }
-  if (v.has("speed")) {
-    auto sp = v.at("speed").number(-1e4f, 1e4f);
-    if (!sp) return sp.error();
-    s.speed = *sp;
+  if (e.has("lights")) {
+    if (auto r = read.lights(e, m); !r) return r.error();
+    return m;
   }
-  if (v.has("center")) {
-    auto c = v.at("center").vec3(-1e6f, 1e6f);
-    if (!c) return c.error();
-    s.center = *c;
+  if (!e.has("node")) return e.fail("an entry names its \"node\" (or \"lights\")");
+  auto name = e.at("node").string();
+  if (!name) return name.error();
+  auto it = nodes.find(*name);
+  if (it == nodes.end()) return e.at("node").fail("no node named \"{}\"", printable(*name));
+  m.node = *name;
+  m.parent = it->second.parent;
+  JsonValue node(*it->second.json, e.where(), &read.params);
+  auto rest = read.rest(node);
+  if (!rest) return rest.error();
+  m.rest = *rest;
+  Result<void> r;
+  if (e.has("spin") || e.has("orbit")) {
+    m.kind = e.has("spin") ? Motion::Kind::Spin : Motion::Kind::Orbit;
+    r = read.turn(e.at(e.has("spin") ? "spin" : "orbit"), m);
+  } else if (e.has("face")) {
+    m.kind = Motion::Kind::Face;
+    auto target = e.at("face").string();
+    if (!target) return target.error();
+    if (!nodes.count(*target))
+      return e.at("face").fail("no node named \"{}\" to face", printable(*target));
+    m.target = *target;
+    m.offset = Reader::constant(glm::vec3(0.0f));
+    if (e.has("offset")) {
+      auto o = read.vector(e.at("offset"), -1e6f, 1e6f);
+      if (!o) return o.error();
+      m.offset = *o;
+    }
+  } else if (e.has("swing")) {
+    m.kind = Motion::Kind::Swing;
+    r = read.swing(e.at("swing"), m);
+  } else if (e.has("wave")) {
+    m.kind = Motion::Kind::Wave;
+    r = read.waves(e.at("wave"), m);
+  } else {
+    m.kind = Motion::Kind::Keyframes;
+    if (e.has("loop")) {
+      auto l = e.at("loop").boolean();
+      if (!l) return l.error();
+      m.loop = *l;
+    }
+    r = read.keyframes(e.at("keyframes"), node, m);
   }
-  return s;
+  if (!r) return r.error();
+  return m;
 }
 
-struct Pose {
-  glm::vec3 t{0.0f}, r{0.0f}, s{1.0f};
-};
-
-Result<Pose> keyPose(const JsonValue& k, const Json& node) {
-  Pose p;
-  for (auto [key, out, fallback] :
-       {std::tuple{"translate", &p.t, glm::vec3(0.0f)}, std::tuple{"rotate", &p.r, glm::vec3(0.0f)},
-        std::tuple{"scale", &p.s, glm::vec3(1.0f)}}) {
-    bool own = k.has(key);
-    if (!own && node.contains("matrix"))
-      return k.fail("the node has a \"matrix\": each of its keyframes gives \"{}\"", key);
-    if (!own && !node.contains(key)) {
-      *out = fallback;
-      continue;
-    }
-    JsonValue v = own ? k.at(key) : JsonValue(node[key], k.where() + "." + key, nullptr);
-    if (std::string(key) == "scale" && v.json().is_number()) {
-      auto f = v.number(-1e6f, 1e6f);
-      if (!f) return f.error();
-      *out = glm::vec3(*f);
-      continue;
-    }
-    auto x = v.vec3(-1e6f, 1e6f);
-    if (!x) return x.error();
-    *out = *x;
-  }
-  return p;
+// A rotation about `axis`, or none where a Param made the axis zero.
+glm::mat4 turnAbout(float radians, glm::vec3 axis) {
+  if (!(glm::length(axis) > 0.0f)) return glm::mat4(1.0f);
+  return rotate(radians, glm::normalize(axis));
 }
 
-Result<glm::mat4> keyframes(const JsonValue& v, const Json& node, bool loop, float t) {
-  if (!v.isArray() || v.size() == 0) return v.fail("expected an array of keyframes");
-  std::vector<std::pair<float, Pose>> keys;
-  for (size_t i = 0; i < v.size(); ++i) {
-    JsonValue k = v.at(i);
-    if (auto r = k.checkObject({"time", "translate", "rotate", "scale"}); !r) return r.error();
-    if (!k.has("time")) return k.fail("a keyframe has a \"time\"");
-    auto time = k.at("time").number(-1e6f, 1e6f);
-    if (!time) return time.error();
-    if (!keys.empty() && !(*time > keys.back().first))
-      return k.at("time").fail("keyframe times must rise");
-    auto pose = keyPose(k, node);
-    if (!pose) return pose.error();
-    keys.push_back({*time, *pose});
-  }
-  float first = keys.front().first, last = keys.back().first;
-  if (loop && last > first)
+glm::mat4 about(const Motion& m, const Params& p, float t) {
+  glm::vec3 center = m.center.at(p);
+  return translate(center) * turnAbout(m.speed.at(p) * t, m.axis.at(p)) * translate(-center);
+}
+
+glm::mat4 keyframed(const Motion& m, const Params& p, float t) {
+  float first = m.keys.front().time, last = m.keys.back().time;
+  if (m.loop && last > first)
     t = first + std::fmod(std::fmod(t - first, last - first) + (last - first), last - first);
   t = std::clamp(t, first, last);
   size_t i = 0;
-  while (i + 1 < keys.size() && keys[i + 1].first < t) ++i;
-  const auto& [t0, a] = keys[i];
-  const auto& [t1, b] = keys[std::min(i + 1, keys.size() - 1)];
-  float f = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0f;
-  Pose p{glm::mix(a.t, b.t, f), glm::mix(a.r, b.r, f), glm::mix(a.s, b.s, f)};
-  return composeTransform(p.t, p.r, p.s);
+  while (i + 1 < m.keys.size() && m.keys[i + 1].time < t) ++i;
+  const Keyframe& a = m.keys[i];
+  const Keyframe& b = m.keys[std::min(i + 1, m.keys.size() - 1)];
+  float f = b.time > a.time ? (t - a.time) / (b.time - a.time) : 0.0f;
+  return composeTransform(glm::mix(a.translate.at(p), b.translate.at(p), f),
+                          glm::mix(a.degrees.at(p), b.degrees.at(p), f),
+                          glm::mix(a.scale.at(p), b.scale.at(p), f));
 }
 
-// A wave: {"offset", "amplitude", "frequency", "phase", "cos"}, each optional;
-// `axis`: a swing's, which also names its axis.
-Result<Wave> wave(const JsonValue& v, bool axis = false) {
-  static constexpr const char* kKeys[] = {"offset", "amplitude", "frequency",
-                                          "phase",  "cos",       "axis"};
-  if (auto r = v.checkObject(std::span(kKeys, axis ? 6 : 5)); !r) return r.error();
-  Wave w;
-  for (auto [key, out] : {std::pair{"offset", &w.offset}, std::pair{"amplitude", &w.amplitude},
-                          std::pair{"frequency", &w.frequency}, std::pair{"phase", &w.phase}})
-    if (v.has(key)) {
-      auto x = v.at(key).number(-1e6f, 1e6f);
-      if (!x) return x.error();
-      *out = *x;
-    }
-  if (v.has("cos")) {
-    auto c = v.at("cos").boolean();
-    if (!c) return c.error();
-    w.cosine = *c;
-  }
-  return w;
+// The node turned so that its +z points at the target's origin, in its parent's space.
+glm::mat4 faced(const Motion& m, const Scene& scene, const Params& p, const glm::mat4& rest) {
+  glm::mat4 targetWorld(1.0f), parentWorld(1.0f);
+  worldTransform(scene.root, m.target, targetWorld);
+  if (!m.parent.empty()) worldTransform(scene.root, m.parent, parentWorld);
+  return faceTransform(rest, glm::vec3(glm::inverse(parentWorld) * targetWorld[3]), m.offset.at(p));
 }
 
-// "swing": an array of {"axis", and a wave's keys}: the joint turned about each axis in turn.
-Result<std::vector<Swing>> swings(const JsonValue& v) {
-  if (!v.isArray() || v.size() == 0) return v.fail("expected an array of swings");
-  std::vector<Swing> out;
-  for (size_t i = 0; i < v.size(); ++i) {
-    JsonValue e = v.at(i);
-    auto w = wave(e, true);
-    if (!w) return w.error();
-    Swing s{.angle = *w};
-    if (e.has("axis")) {
-      auto a = e.at("axis").vec3(-1e6f, 1e6f);
-      if (!a) return a.error();
-      if (!(glm::length(*a) > 0.0f)) return e.at("axis").fail("the zero vector");
-      s.axis = glm::normalize(*a);
-    }
-    out.push_back(s);
+glm::mat4 swung(const Motion& m, const Params& p, const glm::mat4& rest, float t) {
+  std::vector<Swing> swings;
+  for (size_t i = 0; i < m.swingAxes.size(); ++i) {
+    glm::vec3 axis = m.swingAxes[i].at(p);
+    if (!(glm::length(axis) > 0.0f)) continue;  // a Param made it zero: no turn
+    swings.push_back({.axis = glm::normalize(axis), .angle = m.swingAngles[i].at(p)});
   }
-  return out;
-}
-
-// "wave": {"x", "y", "z"}, each a wave (missing: 0), the translation at t.
-Result<std::array<Wave, 3>> waves(const JsonValue& v) {
-  if (auto r = v.checkObject({"x", "y", "z"}); !r) return r.error();
-  std::array<Wave, 3> out;
-  for (int i = 0; i < 3; ++i) {
-    const char* key = i == 0 ? "x" : i == 1 ? "y" : "z";
-    if (!v.has(key)) continue;
-    auto w = wave(v.at(key));
-    if (!w) return w.error();
-    out[size_t(i)] = *w;
-  }
-  return out;
-}
-
-glm::mat4 about(const Spin& s, float t) {
-  return translate(s.center) * rotate(s.speed * t, s.axis) * translate(-s.center);
-}
-
-// The node turned so that its +z points at `target`'s origin, in its parent's space, then
-// moved by the entry's "offset" along its turned axes.
-Result<void> face(const JsonValue& e, Scene& scene, Node& node, const Located& where,
-                  const glm::mat4& rest) {
-  JsonValue v = e.at("face");
-  auto target = v.string();
-  if (!target) return target.error();
-  glm::vec3 offset(0.0f);
-  if (e.has("offset")) {
-    auto o = e.at("offset").vec3(-1e6f, 1e6f);
-    if (!o) return o.error();
-    offset = *o;
-  }
-  glm::mat4 targetWorld, parentWorld(1.0f);
-  if (!worldTransform(scene.root, *target, targetWorld))
-    return v.fail("no node named \"{}\" to face", printable(*target));
-  if (!where.parent.empty()) worldTransform(scene.root, where.parent, parentWorld);
-  node.local = faceTransform(rest, glm::vec3(glm::inverse(parentWorld) * targetWorld[3]), offset);
-  return {};
-}
-
-Result<void> lightsOrbit(const JsonValue& e, Scene& scene, float t) {
-  auto s = spin(e.at("orbit"));
-  if (!s) return s.error();
-  JsonValue which = e.at("lights");
-  std::vector<size_t> chosen;
-  if (which.isString() && which.json().get<std::string>() == "all") {
-    for (size_t i = 0; i < scene.lights.size(); ++i) chosen.push_back(i);
-  } else {
-    auto i = which.integer(0, kMaxLights - 1);
-    if (!i) return i.error();
-    if (size_t(*i) >= scene.lights.size())
-      return which.fail("the scene has {} lights", scene.lights.size());
-    chosen.push_back(size_t(*i));
-  }
-  glm::mat4 m = about(*s, t);
-  for (size_t i : chosen) {  // an orbit about a point turns a light's direction too
-    scene.lights[i].position = glm::vec3(m * glm::vec4(scene.lights[i].position, 1.0f));
-    scene.lights[i].direction = glm::mat3(m) * scene.lights[i].direction;
-  }
-  return {};
+  return swingTransform(rest, swings, t);
 }
 
 }  // namespace
 
-Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float time) {
+Result<Animation> parseAnimation(const Doc& doc, const Params& params) {
+  Animation out;
   JsonValue root(doc.json, doc.path, &params);
-  if (!root.has("animation")) return {};
+  if (!root.has("animation")) return out;
   JsonValue list = root.at("animation");
   if (!list.isArray()) return list.fail("expected an array of animation entries");
   std::map<std::string, Located> nodes;
   if (doc.json.contains("nodes")) locate(doc.json["nodes"], "", nodes);
+  Reader read{params};
   for (size_t i = 0; i < list.size(); ++i) {
-    JsonValue e = list.at(i);
-    if (auto r = e.checkObject({"node", "lights", "spin", "orbit", "face", "offset", "keyframes",
-                                "loop", "swing", "wave", "time_scale"});
-        !r)
-      return r;
-    int kinds = int(e.has("spin")) + int(e.has("orbit")) + int(e.has("face")) +
-                int(e.has("keyframes")) + int(e.has("swing")) + int(e.has("wave"));
-    if (kinds != 1)
-      return e.fail(
-          "an entry is one of \"spin\", \"orbit\", \"face\", \"keyframes\", \"swing\", "
-          "\"wave\"");
-    if (e.has("offset") && !e.has("face")) return e.fail("only \"face\" takes an \"offset\"");
-    float t = time;  // the entry's own clock: time times its "time_scale"
-    if (e.has("time_scale")) {
-      auto k = e.at("time_scale").number(-1e4f, 1e4f);
-      if (!k) return k.error();
-      t = time * *k;
-    }
-    if (e.has("lights")) {
-      if (!e.has("orbit")) return e.fail("lights only \"orbit\"");
-      if (auto r = lightsOrbit(e, scene, t); !r) return r;
+    auto m = motion(list.at(i), read, nodes);
+    if (!m) return m.error();
+    out.motions.push_back(std::move(*m));
+  }
+  return out;
+}
+
+void animate(const Animation& animation, Scene& scene, const Params& p, float time) {
+  for (const Motion& m : animation.motions) {
+    float t = time * m.timeScale.at(p);
+    if (m.kind == Motion::Kind::LightsOrbit) {
+      glm::mat4 r = about(m, p, t);
+      for (size_t i : m.lights) {  // an orbit about a point turns a light's direction too
+        if (i >= scene.lights.size()) continue;
+        scene.lights[i].position = glm::vec3(r * glm::vec4(scene.lights[i].position, 1.0f));
+        scene.lights[i].direction = glm::mat3(r) * scene.lights[i].direction;
+      }
       continue;
     }
-    if (!e.has("node")) return e.fail("an entry names its \"node\" (or \"lights\")");
-    auto name = e.at("node").string();
-    if (!name) return name.error();
-    Node* node = findNode(scene.root, *name);
-    auto it = nodes.find(*name);
-    if (!node || it == nodes.end())
-      return e.at("node").fail("no node named \"{}\"", printable(*name));
-    auto rest = nodeTransform(JsonValue(*it->second.json, e.where(), &params));
-    if (!rest) return rest.error();
-    if (e.has("spin")) {
-      auto s = spin(e.at("spin"));
-      if (!s) return s.error();
-      node->local = *rest * rotate(s->speed * t, s->axis);
-    } else if (e.has("orbit")) {
-      auto s = spin(e.at("orbit"));
-      if (!s) return s.error();
-      node->local = about(*s, t) * *rest;
-    } else if (e.has("face")) {
-      if (auto r = face(e, scene, *node, it->second, *rest); !r) return r;
-    } else if (e.has("swing")) {
-      auto s = swings(e.at("swing"));
-      if (!s) return s.error();
-      node->local = swingTransform(*rest, *s, t);
-    } else if (e.has("wave")) {
-      auto w = waves(e.at("wave"));
-      if (!w) return w.error();
-      node->local = waveTransform(*rest, *w, t);
-    } else {
-      bool loop = true;
-      if (e.has("loop")) {
-        auto l = e.at("loop").boolean();
-        if (!l) return l.error();
-        loop = *l;
+    Node* node = findNode(scene.root, m.node);
+    if (!node) continue;  // the file names it: the built scene has it
+    glm::mat4 rest = m.rest.at(p);
+    switch (m.kind) {
+      case Motion::Kind::Spin:
+        node->local = rest * turnAbout(m.speed.at(p) * t, m.axis.at(p));
+        break;
+      case Motion::Kind::Orbit:
+        node->local = about(m, p, t) * rest;
+        break;
+      case Motion::Kind::Face:
+        node->local = faced(m, scene, p, rest);
+        break;
+      case Motion::Kind::Keyframes:
+        node->local = keyframed(m, p, t);
+        break;
+      case Motion::Kind::Swing:
+        node->local = swung(m, p, rest, t);
+        break;
+      case Motion::Kind::Wave: {
+        std::array<Wave, 3> w = {m.waves[0].at(p), m.waves[1].at(p), m.waves[2].at(p)};
+        node->local = waveTransform(rest, w, t);
+        break;
       }
-      auto m = keyframes(e.at("keyframes"), *it->second.json, loop, t);
-      if (!m) return m.error();
-      node->local = *m;
+      case Motion::Kind::LightsOrbit:
+        break;
     }
   }
-  return {};
 }
 
 }  // namespace shadelab::scene_file

@@ -1,4 +1,4 @@
-// A loaded scene file's document and what building and animating it need (internal to demos/).
+// A loaded scene file's document and what building it needs (internal to scenefile/).
 #pragma once
 
 #include <map>
@@ -46,7 +46,6 @@ std::string resolvePath(const Doc& doc, const std::string& path);
 // Builds the scene from the document with these Params (textures, materials, meshes, nodes,
 // environment); the camera, lights and exposure come from the common Params.
 Result<Scene> build(const Doc& doc, const Params& params, std::vector<std::string>& warnings);
-// Poses it at time t: each "animation" entry in order.
-Result<void> animate(const Doc& doc, Scene& scene, const Params& params, float t);
+// (The "animation": scenefile/animation.h, parsed once.)
 
 }  // namespace shadelab::scene_file

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "base/file.h"
+#include "scenefile/animation.h"
 #include "scenefile/document.h"
 
 namespace shadelab {
@@ -303,18 +304,19 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
                 [params = *params](Params& p) {
                   for (const Param& q : params) declareParam(p, q);
                 },
-            .build = [doc](const Params& p, std::vector<std::string>& warnings) -> Result<Scene> {
-              auto scene = scene_file::build(*doc, p, warnings);
-              if (!scene) return scene.error();
-              // The animation checked once per build, so that animate() cannot fail later.
-              Scene posed = *scene;
-              applyCommonParams(posed, p);
-              if (auto r = scene_file::animate(*doc, posed, p, 0.0f); !r) return r.error();
-              return scene;
-            },
-            .animate = [doc](Scene& scene, const Params& p,
-                             float t) { (void)scene_file::animate(*doc, scene, p, t); },
+            .build =
+                [doc](const Params& p, std::vector<std::string>& warnings) {
+                  return scene_file::build(*doc, p, warnings);
+                },
             .motion = doc->json.contains("animation") ? doc->json["animation"].dump() : ""};
+  // The animation parsed once, with the file's Params: every Param it reads checked over its
+  // whole range, so that posing (with any values they take) cannot fail.
+  auto animation = scene_file::parseAnimation(*doc, demoParams(demo));
+  if (!animation) return animation.error();
+  demo.animate = [animation = std::make_shared<const scene_file::Animation>(std::move(*animation))](
+                     Scene& scene, const Params& p, float t) {
+    scene_file::animate(*animation, scene, p, t);
+  };
   // Everything the file names is read and checked now, at its defaults.
   std::vector<std::string> warnings;
   if (auto scene = demo.build(demoParams(demo), warnings); !scene) return scene.error();

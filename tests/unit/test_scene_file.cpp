@@ -172,6 +172,46 @@ TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
   }
 }
 
+// Catches an animation that could fail while posing (its error then dropped every frame): a
+// Param it reads must keep every value it may take within the field's range, a keyframe's time
+// is a number, and a zero axis is refused where it is written; within range, posing with any
+// value the Params allow moves the node.
+TEST(SceneFile, AnAnimationIsCheckedWholeWhenTheFileLoads) {
+  const std::string node = R"("nodes": [{"name": "a"}, {"name": "b"}])";
+  const struct {
+    std::string body, fragment;
+  } refused[] = {
+      {R"("params": [{"name": "s", "type": "float", "default": 1, "min": -1e5, "max": 1e5}],
+          "animation": [{"node": "a", "spin": {"speed": "$s"}}])",
+       "animation[0].spin.speed: \"$s\" may be -100000 to 100000, and this value takes -10000 to "
+       "10000"},
+      {R"("params": [{"name": "k", "type": "float", "default": 1, "min": 0, "max": 2}],
+          "animation": [{"node": "a", "keyframes": [{"time": "$k"}]}])",
+       "a keyframe's time is a number"},
+      {R"("animation": [{"node": "a", "swing": [{"axis": [0, 0, 0]}]}])", "the zero vector"},
+      {R"("animation": [{"node": "a", "face": "nobody"}])", "no node named \"nobody\" to face"},
+      {R"("animation": [{"node": "a", "spin": {}, "loop": false}])", "only \"keyframes\" take"},
+      {R"("animation": [{"node": "a", "wave": {"w": {}}}])", "unknown key \"w\""},
+  };
+  for (const auto& c : refused) {
+    std::string e = error("{" + c.body + ", " + node + "}");
+    EXPECT_NE(e.find(c.fragment), std::string::npos) << "got: " << e;
+  }
+  // In range: the Param's extremes pose the node, through a rest transform that reads a Param too.
+  const std::string fine = R"({"params": [
+      {"name": "s", "type": "float", "default": 1, "min": -3, "max": 3},
+      {"name": "at", "type": "vec3", "default": [1, 2, 3], "min": -5, "max": 5}],
+    "nodes": [{"name": "a", "translate": "$at"}],
+    "animation": [{"node": "a", "spin": {"speed": "$s"}, "time_scale": "$s"}]})";
+  for (const char* set : {"s=-3", "s=3"}) {
+    auto scene = built(fine, {set, "at=4,-5,0"}, 0.5f);
+    ASSERT_TRUE(scene) << scene.error().message;
+    glm::mat4 local = findNode(scene->root, "a")->local;
+    EXPECT_EQ(glm::vec3(local[3]), glm::vec3(4, -5, 0)) << "the rest read from the Param";
+    EXPECT_NEAR(local[0][0], std::cos(9.0f * 0.5f), 1e-5f) << set << ": turned by s * (t * s)";
+  }
+}
+
 TEST(SceneFile, DeepNestingIsRefusedNotRecursedInto) {
   std::string text = R"({"nodes": [)";
   for (int i = 0; i < 270; ++i)
