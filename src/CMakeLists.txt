@@ -78,6 +78,9 @@ add_library(shadelab_raster STATIC
   raster/renderer_mirror.cpp
   raster/renderer_shadows.cpp
   raster/renderer_debug.cpp
+  raster/renderer_draw.cpp
+  raster/renderer_programs.cpp
+  raster/renderer_targets.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 

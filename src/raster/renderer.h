@@ -23,6 +23,9 @@
 
 namespace shadelab {
 
+// What a node without a material draws with.
+inline const Material kDefaultMaterial{};
+
 struct RendererDesc {
   std::string shaderDir;  // required: where <shader>.vert/.frag live
   int width = 1280;

@@ -6,6 +6,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "scene/scene.h"
+
 namespace shadelab {
 
 namespace {
@@ -72,6 +74,16 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   if (entryPoint && features.debugView != SHADELAB_DEBUG_SHADED)
     files.defines.push_back("SHADELAB_DEBUG_VIEW " + std::to_string(features.debugView));
   return files;
+}
+
+FrameFeatures frameFeatures(const Scene& scene) {
+  FrameFeatures f{.shadows = scene.shadows, .lightCount = 0, .debugView = int(scene.debugView)};
+  for (const Light& l : scene.lights) {
+    f.lightCount += l.enabled;
+    f.lightTypes |= l.enabled && l.type != LightType::Point;
+    f.softShadows |= l.enabled && l.radius > 0.0f;
+  }
+  return f;
 }
 
 RasterPass rasterPass(Technique technique) {

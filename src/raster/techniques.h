@@ -45,6 +45,9 @@ struct FrameFeatures {
   int debugView = SHADELAB_DEBUG_SHADED;  // Scene::debugView
   auto operator<=>(const FrameFeatures&) const = default;
 };
+struct Scene;
+// What the scene's lights and settings ask of this frame's programs.
+FrameFeatures frameFeatures(const Scene& scene);
 // What one draw of a material compiles in besides the frame's features.
 struct DrawFeatures {
   int normalMapChannels = 3;                 // the bound normal map's (2: z rebuilt)

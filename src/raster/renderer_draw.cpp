@@ -1,0 +1,116 @@
+// Renderer: drawing a node (its program, matrices, winding, material and textures), the
+// opaque pass, and the sky.
+#include <cmath>
+#include <variant>
+
+#include <glm/matrix.hpp>
+
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+namespace {
+
+// A custom shader's own uniform, converted to the type the shader declares it with (a scene
+// file's 4 may be an int or a float); a uniform the program lacks is ignored, as GL does.
+void setCustomUniform(Program& program, const std::string& name, const UniformValue& value) {
+  GLenum type = program.uniformType(name);
+  auto scalar = [](const UniformValue& v) {
+    return std::visit(
+        [](auto x) -> float {
+          if constexpr (std::is_same_v<decltype(x), glm::vec3>)
+            return x.x;
+          else
+            return float(x);
+        },
+        v);
+  };
+  if (type == GL_FLOAT_VEC3) {
+    if (auto* v = std::get_if<glm::vec3>(&value))
+      program.set(name, *v);
+    else
+      program.set(name, glm::vec3(scalar(value)));
+  } else if (type == GL_INT || type == GL_BOOL) {
+    program.set(name, int(std::lround(scalar(value))));
+  } else if (type == GL_FLOAT) {
+    program.set(name, scalar(value));
+  }
+}
+
+}  // namespace
+
+// Opaque geometry in linear HDR. In the direct view the mirrors are skipped (passMirrors drew
+// them); in a mirror's view every other mirror is an opaque surface.
+void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& drawables) {
+  bool reflected = view.skipNode >= 0;
+  for (size_t i = 0; i < drawables.size(); ++i) {
+    RasterPass pass = drawables[i].pass;
+    if (int(i) == view.skipNode || (pass == RasterPass::Mirror && !reflected) ||
+        pass == RasterPass::Fur)
+      continue;
+    draw(drawables[i], view, SHADELAB_MIRROR_SURFACE);
+  }
+}
+
+// mirrorMode: how a planar mirror's surface goes over its reflection (SHADELAB_MIRROR_*,
+// compiled into its program).
+void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
+  Program& program = programFor(*d.material, mirrorMode);
+  program.bind();
+  setTransforms(program, view.projection * view.view, view.mirror * d.world);
+  bindMaterial(d);
+  for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
+  if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace
+  meshes_[size_t(d.node->mesh)].draw();
+  if (d.material->cullBackFaces) glDisable(GL_CULL_FACE);
+  count(meshes_[size_t(d.node->mesh)]);
+}
+
+// The per-draw matrices (slide 25's two and the normals'), and the winding that goes with them.
+void Renderer::setTransforms(Program& program, const glm::mat4& viewProj, const glm::mat4& world) {
+  setFrontFace(world);
+  program.set("transform", viewProj * world);
+  program.set("toWorld", world);
+  program.set("normalToWorld", glm::transpose(glm::inverse(glm::mat3(world))));
+}
+
+// A mirroring transform — the mirror pass's reflection, or a node's own negative scale —
+// reverses its triangles' winding: the front face follows it, so that gl_FrontFacing (which the
+// shaders light an open mesh's inside by) and the fur's culling stay right.
+void Renderer::setFrontFace(const glm::mat4& world) {
+  glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+}
+
+void Renderer::count(const GpuMesh& mesh, int instances) {
+  ++stats_.drawCalls;
+  stats_.triangles += uint64_t(mesh.indexCount / 3) * uint64_t(instances);
+}
+
+void Renderer::bindMaterial(const Drawable& d) {
+  const Material& m = *d.material;
+  materialBlocks_.bindUniform(GLuint(BlockBinding::Material),
+                              size_t(d.materialSlot) * materialStride_, sizeof(MaterialBlock));
+  assert(m.texture < int(textures_.size()) && m.normalMap < int(textures_.size()));
+  (m.texture >= 0 ? textures_[size_t(m.texture)] : white_).bind(kUnitTexture);
+  (m.normalMap >= 0 ? textures_[size_t(m.normalMap)] : white_).bind(kUnitNormalMap);
+  assert(m.emissiveMap < int(textures_.size()));
+  if (m.emissiveMap >= 0) textures_[size_t(m.emissiveMap)].bind(kUnitEmissive);
+  if (m.technique == Technique::Fur)
+    (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(kUnitStrands);
+}
+
+// The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its
+// view direction (mirrored in a mirror's view).
+void Renderer::passSky() {
+  if (!hasEnvironment_) return;
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  sky_.bind();  // the view block holds its transform and intensity
+  quad_.draw();
+  stats_.drawCalls += 1;
+  stats_.triangles += 2;
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,97 @@
+// Renderer: the programs a scene's materials are drawn with, a variant per set of features
+// compiled in (raster/techniques.h), made at upload and on first use.
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+namespace {
+
+// Every program gets the same block bindings and sampler units (one sampler type per unit).
+ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files) {
+  auto binding = [](BlockBinding b) { return GLuint(b); };
+  return {.shaderDir = shaderDir,
+          .vertex = files.vertex,
+          .fragment = files.fragment,
+          .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
+                            {"LightsBlock", binding(BlockBinding::Lights)},
+                            {"MaterialBlock", binding(BlockBinding::Material)},
+                            {"ShadowBlock", binding(BlockBinding::Shadow)}},
+          .samplerUnits = {{"pixels", SHADELAB_UNIT_PIXELS},
+                           {"environment", SHADELAB_UNIT_ENVIRONMENT},
+                           {"reflection", SHADELAB_UNIT_REFLECTION},
+                           {"normalMap", SHADELAB_UNIT_NORMAL_MAP},
+                           {"strands", SHADELAB_UNIT_STRANDS},
+                           {"emissiveMap", SHADELAB_UNIT_EMISSIVE},
+                           {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
+                           {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
+                           {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}},
+          .defines = files.defines};
+}
+
+}  // namespace
+
+Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
+  return Program::create(programDesc(desc_.shaderDir, files));
+}
+
+Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(
+    const std::vector<ProgramFiles>& files) const {
+  std::map<ProgramFiles, Program> programs;
+  for (const ProgramFiles& f : files) {
+    if (programs.count(f)) continue;
+    auto program = loadProgram(f);
+    if (!program) return program.error();
+    programs.emplace(f, std::move(*program));
+  }
+  return programs;
+}
+
+// The normal map's channels a material's draw binds (the white texture without one).
+static int normalMapChannels(const Material& m, const std::vector<Texture>& textures,
+                             int whiteChannels) {
+  return m.normalMap >= 0 ? textures[size_t(m.normalMap)].image.channels : whiteChannels;
+}
+
+Program& Renderer::programFor(const Material& material, int mirrorMode) {
+  int channels = material.normalMap >= 0 ? textures_[size_t(material.normalMap)].channels()
+                                         : white_.channels();
+  auto it = programs_.find(
+      programFiles(material, features_, {.normalMapChannels = channels, .mirrorMode = mirrorMode}));
+  assert(it != programs_.end() && "upload() the scene after changing its materials' techniques");
+  return it->second;
+}
+
+std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
+                                                      FrameFeatures features) const {
+  std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial, features)};
+  // A mirror's surface: over its reflection (by the scene's method) from the front, alone from
+  // behind or in another mirror's reflection.
+  int mirrorFront = scene.mirrorMethod == MirrorMethod::Stencil ? SHADELAB_MIRROR_BLENDED
+                                                                : SHADELAB_MIRROR_TEXTURE;
+  for (const Material& m : scene.materials) {
+    DrawFeatures draw{.normalMapChannels = normalMapChannels(m, scene.textures, white_.channels())};
+    files.push_back(programFiles(m, features, draw));
+    if (m.technique == Technique::PlanarMirror) {
+      draw.mirrorMode = mirrorFront;
+      files.push_back(programFiles(m, features, draw));
+    }
+  }
+  return files;
+}
+
+// Lights changed after upload() (shadows turned on, a spot): the programs for them are made on
+// first use. They are the same files with other defines, which upload() compiled with its own;
+// should one still fail, the frame is drawn with upload()'s.
+FrameFeatures Renderer::ensurePrograms(const Scene& scene) {
+  FrameFeatures wanted = frameFeatures(scene);
+  std::vector<ProgramFiles> missing;
+  for (const ProgramFiles& f : sceneProgramFiles(scene, wanted))
+    if (!programs_.count(f)) missing.push_back(f);
+  if (missing.empty()) return wanted;
+  auto programs = loadPrograms(missing);
+  if (!programs) return uploadFeatures_;
+  programs_.merge(*programs);
+  return wanted;
+}
+
+}  // namespace shadelab
