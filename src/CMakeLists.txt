@@ -46,6 +46,7 @@ add_library(shadelab_import STATIC
   import/gltf_container.cpp
   import/model.cpp
   import/obj.cpp
+  import/obj_materials.cpp
 )
 target_link_libraries(shadelab_import PUBLIC shadelab_scene PRIVATE tinyobjloader::tinyobjloader
   PkgConfig::TINYGLTF)
@@ -102,6 +103,7 @@ target_link_libraries(shadelab_demos PUBLIC shadelab_import)
 # Demo exports as a file. nlohmann stays inside (its headers are not installed).
 add_library(shadelab_scenefile STATIC
   scenefile/animation.cpp
+  scenefile/animation_parse.cpp
   scenefile/build.cpp
   scenefile/export.cpp
   scenefile/parts.cpp
@@ -145,6 +147,7 @@ target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Thread
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
+  app/bench_fur.cpp
   app/bench_json.cpp
   app/cmd_bench.cpp
   app/cmd_compare.cpp

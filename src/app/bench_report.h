@@ -2,12 +2,14 @@
 // it as JSON).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
 
+#include "base/error.h"
 #include "base/timing.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -59,6 +61,15 @@ struct BenchReport {
   const FurMethods* fur = nullptr;
   std::vector<FurSweepPoint> sweep;
 };
+
+struct BenchOptions;
+// Fur as drawn (back-facing shells culled, the shells drawn after the MSAA resolve) against the
+// shells multisampled and the plain method, `frames` frames each (bench_fur.cpp).
+Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir,
+                              int frames, std::optional<int> shells = {});
+// The fur's cost against shell count and resolution (half, once and 1.5 times `base`).
+Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 base,
+                                            const std::string& shaderDir);
 
 // The report as JSON text (`bench --json`).
 std::string benchJson(const BenchReport& report);
