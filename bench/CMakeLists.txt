@@ -1,7 +1,7 @@
 # The raw-GL twin of our pipeline (`bench --vs-raw`) and the lower-bound programs (`--vs-floor`), a
 # library of its own below app/.
-add_library(shadelab_bench STATIC raw_reference.cpp lower_bound.cpp lower_bound_shaders.cpp
-  gl_texture.cpp)
+add_library(shadelab_bench STATIC raw_reference.cpp lower_bound.cpp lower_bound_setup.cpp
+  lower_bound_shaders.cpp gl_texture.cpp)
 target_include_directories(shadelab_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadelab_bench PUBLIC shadelab_raster)
 
