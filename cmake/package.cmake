@@ -8,7 +8,7 @@ include(CMakePackageConfigHelpers)
 set(shadelab_layers base scene import gpu raster trace compare demos scenefile)
 # Headers that stay inside: they name third-party internals (tinygltf, Embree) or are data.
 set(shadelab_internal_headers
-  import/gltf_container.h import/obj_materials.h scene/teapot_data.h trace/shading.h trace/world.h
+  import/gltf_container.h import/gltf_converter.h import/obj_materials.h scene/teapot_data.h trace/shading.h trace/world.h
   scenefile/document.h scenefile/recipes.h scenefile/values.h)
 
 foreach(layer ${shadelab_layers})

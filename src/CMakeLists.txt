@@ -43,7 +43,9 @@ target_link_libraries(shadelab_scene PUBLIC shadelab_base)
 # Model files (OBJ, glTF 2.0) into scenes: the importers, above the scene data they fill.
 add_library(shadelab_import STATIC
   import/gltf.cpp
+  import/gltf_accessors.cpp
   import/gltf_container.cpp
+  import/gltf_materials.cpp
   import/model.cpp
   import/obj.cpp
   import/obj_materials.cpp
