@@ -21,7 +21,7 @@ Result<void> LowerBound::State::setUp() {
   for (const Light& l : scene->lights) lights += l.enabled;
   for (const Texture& t : scene->textures) textures.push_back(uploadTexture(t));
   // Without anisotropy: on a 1x1 texture (untextured materials) llvmpipe's anisotropic path
-  // took the diffuse floor from 20 to 85 ms at 1280x720.
+  // made the diffuse floor several times slower.
   Texture whiteTexture{.image = Image8::create(1, 1, 3, 255), .anisotropy = 1.0f};
   white = uploadTexture(whiteTexture);
   traverse(scene->root, [&](const Node& n, const glm::mat4&) {

@@ -237,8 +237,8 @@ void RawReference::State::createTargets(int msaa) {
   } else {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved, 0);
   }
-  // One sample is plain storage: "multisampled" storage of 1 sample took llvmpipe 2.3x as long
-  // to draw into (phong, 640x360), which made the framework look twice as fast at --msaa 1.
+  // One sample is plain storage: "multisampled" storage of 1 sample is far slower to draw into
+  // on llvmpipe, which made the framework look twice as fast at --msaa 1.
   glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
   if (msaa > 1)
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa, GL_DEPTH24_STENCIL8, size.x, size.y);

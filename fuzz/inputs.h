@@ -10,9 +10,9 @@
 
 #include "base/image_io.h"
 #include "base/shader_source.h"
-#include "scenefile/scene_file.h"
 #include "import/gltf.h"
 #include "import/obj.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab::fuzz {
 

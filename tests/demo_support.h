@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "demos/demo.h"
-#include "scenefile/scene_file.h"
 #include "raster/renderer.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab::test {
 

@@ -12,9 +12,9 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 

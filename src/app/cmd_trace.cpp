@@ -9,9 +9,9 @@
 #include "app/app.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
-#include "scenefile/scene_file.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "scenefile/scene_file.h"
 #include "trace/tracer.h"
 
 namespace shadelab {

@@ -17,7 +17,7 @@ constexpr const char* kMsaaHelp = "samples per pixel (1 = off)";
 constexpr const char* kMsaaDefault = "4, or the driver's most where it has fewer";
 
 // A software GL driver zero-fills every render target it allocates: 55 MB for a 1280x720 4x
-// MSAA frame, and on a VM each fresh 4 KiB page costs a fault (~70 ms of a 0.5 s render). With
+// MSAA frame, and on a VM each fresh 4 KiB page costs a fault (docs/architecture.md). With
 // transparent huge pages in `madvise` mode, glibc asks for them only when the tunable
 // glibc.malloc.hugetlb=1 is set before the process starts — so we start once more with it.
 // The image is the same; SHADELAB_NO_RELAUNCH=1 (or any GLIBC_TUNABLES) turns this off.

@@ -48,8 +48,8 @@ void appendBytes(void* context, void* data, int size) {
 }  // namespace
 
 std::vector<uint8_t> encodePng(const Image8& image) {
-  // One filter for every row ("sub") instead of stb trying all five per row: a 1280x720 frame
-  // 26 -> 21 ms, and 1.4 % smaller for our renders.
+  // One filter for every row ("sub") instead of stb trying all five per row: faster, and a
+  // little smaller for our renders (docs/architecture.md).
   stbi_write_force_png_filter = 1;
   std::vector<uint8_t> out;
   if (!stbi_write_png_to_func(appendBytes, &out, image.width, image.height, image.channels,

@@ -25,8 +25,8 @@ struct FramebufferDesc {
   GLenum colorFormat = GL_RGBA16F;  // linear HDR by default (RGBA8 on WebGL2 without
                                     // EXT_color_buffer_float or _half_float)
   // The depth buffer: none, 24 bits, or 24 bits and 8 of stencil (where planar mirrors mark
-  // their pixels). Without stencil a depth write need not keep the stencil bits: on llvmpipe
-  // Scene W at 4 samples went from 1.045x to 1.03x its floor.
+  // their pixels). Without stencil a depth write need not keep the stencil bits (cheaper on
+  // llvmpipe: docs/architecture.md).
   enum class Depth { None, Depth24, Depth24Stencil8 };
   Depth depth = Depth::Depth24Stencil8;
   // With samples > 1: color a multisample texture (a shader can fetch its samples, as the

@@ -14,7 +14,7 @@ namespace {
 
 // GL 3.3 core has no one- or two-channel sRGB formats: such images are widened to RGB(A).
 // Mipmaps are made here, not by glGenerateMipmap: sRGB-correct on every driver, the same bits
-// everywhere, and llvmpipe's first glGenerateMipmap costs ~100 ms of shader compilation.
+// everywhere, and llvmpipe's first glGenerateMipmap compiles shaders in every process.
 int upload(const Image8& image, bool srgb, bool mipmaps) {
   Image8 level =
       srgb && image.channels < 3 ? convertChannels(image, image.channels == 2 ? 4 : 3) : image;

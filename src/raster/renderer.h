@@ -1,5 +1,5 @@
-// The rasterizer: uploads a Scene and draws it as a sequence of passes
-// (mirrors -> opaque -> sky -> fur -> post).
+// The rasterizer: uploads a Scene and draws it as a sequence of passes (shadows -> mirrors ->
+// opaque -> sky -> fur -> the MSAA resolve; the post pass only for a linear target).
 #pragma once
 
 #include <array>
@@ -39,20 +39,20 @@ struct RendererDesc {
   // Keep the linear RGBA16F target and the post pass that clamps and sRGB-encodes it into the
   // output: readbackLinear() then reads more than 8 bits. Off (the default): the scene is drawn
   // straight into an sRGB8 target, encoded on every write by GL_FRAMEBUFFER_SRGB (blending and
-  // the MSAA resolve in linear light), with no full-screen pass — the same picture for about
-  // 6 ms less at 1280x720 on llvmpipe (docs/architecture.md). WebGL2 always takes the linear
+  // the MSAA resolve in linear light), with no full-screen pass — the same picture, cheaper
+  // (docs/architecture.md has the cost). WebGL2 always takes the linear
   // target: it cannot copy an sRGB target's bytes to the canvas unconverted.
   bool linearTarget = false;
   // With msaa > 1, a fur's shells (all but its skin) are drawn after the resolve, into the
   // one-sample target with the resolved depth: a shell's strands come from its texture, not its
-  // edges, so multisampling them changed the picture by FLIP 0.0012 at 1920x1080 and cost half
-  // the frame (every shell fragment blended per sample). The skin stays multisampled. Off: the
+  // edges, so multisampling them hardly changed the picture and cost most of the frame (every
+  // shell fragment blended per sample). The skin stays multisampled. Off: the
   // shells are drawn into the multisampled target before the resolve.
   bool furShellsAfterResolve = true;
   // With msaa > 1, the resolve is a pass of our own (shaders/resolve.frag, the mean of each
   // pixel's samples in linear light), where the driver has multisample textures of that many
   // samples (not on WebGL2). llvmpipe compiles the driver's blit at its first use in every
-  // process (~40 ms at 1280x720); its shader cache holds ours. The same bytes on llvmpipe.
+  // process; its shader cache holds ours. The same bytes on llvmpipe.
   // Off: the driver's blit.
   bool resolvePass = true;
 };
@@ -104,7 +104,8 @@ class Renderer {
   // Every file the programs were built from (includes too): what a live editor should watch.
   std::vector<std::string> shaderFiles() const;
 
-  // Draws the scene into the output target (linear HDR -> resolve -> post: sRGB).
+  // Draws the scene into the output target: an sRGB8 target encoded on write (or, for a linear
+  // target, RGBA16F then the post pass), resolved where multisampled.
   void render(const Scene& scene);
   // The last render, RGB8 sRGB, top row first.
   Image8 readback() const;

@@ -7,10 +7,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scenefile/document.h"
-#include "scenefile/recipes.h"
 #include "import/model.h"
 #include "scene/transform.h"
+#include "scenefile/document.h"
+#include "scenefile/recipes.h"
 
 namespace shadelab::scene_file {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "base/shader_params.h"
-#include "scenefile/values.h"
 #include "scene/scene.h"
+#include "scenefile/values.h"
 
 namespace shadelab::scene_file {
 

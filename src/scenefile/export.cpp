@@ -11,8 +11,8 @@
 
 #include "demos/common.h"
 #include "scenefile/document.h"
-#include "scenefile/scene_file.h"
 #include "scenefile/recipes.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 

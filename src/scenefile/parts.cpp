@@ -2,9 +2,9 @@
 // readers the builder shares.
 #include <cctype>
 
+#include "scene/mesh.h"
 #include "scenefile/document.h"
 #include "scenefile/recipes.h"
-#include "scene/mesh.h"
 
 namespace shadelab::scene_file {
 

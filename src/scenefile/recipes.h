@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "scenefile/values.h"
 #include "scene/recipes.h"
+#include "scenefile/values.h"
 
 namespace shadelab::scene_file {
 

@@ -210,8 +210,8 @@ TEST_F(PhongTest, MatchesGolden) {
 // Shows the golden, even by the loose off-pinned rule, sees the specular term dropped.
 TEST_F(PhongTest, GoldenFailsWithoutTheSpecularTerm) {
   test::TempDir dir;
-  std::string shaders =
-      test::mutateShaders(dir.path(), "common/lights.glsl", "return diffuse + specular;", "return diffuse;");
+  std::string shaders = test::mutateShaders(dir.path(), "common/lights.glsl",
+                                            "return diffuse + specular;", "return diffuse;");
   test::expectFailsGolden(renderPhongScene(shaders), "phong", "the specular term dropped");
 }
 

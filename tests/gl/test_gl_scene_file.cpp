@@ -7,9 +7,9 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demo_support.h"
-#include "scenefile/export.h"
 #include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
+#include "scenefile/export.h"
 #include "test_support.h"
 
 #include <fmt/format.h>
