@@ -82,12 +82,165 @@ std::string lowerBoundUnsupported(const Scene& scene) {
   return why;
 }
 
-void LowerBound::State::frame() {
+// The frame's camera, lights and node transforms, and the mirror's world plane.
+LowerBound::State::FrameView LowerBound::State::beginFrame() {
+  FrameView f;
   const Camera& camera = scene->camera;
-  glm::mat4 projection = camera.projection(float(size.x) / float(size.y));
-  glm::mat4 view = camera.view();
-  glm::mat4 viewProj = projection * view;
-  std::vector<Light> exposed = exposedLights(scene->lights, scene->exposure);
+  f.projection = camera.projection(float(size.x) / float(size.y));
+  f.view = camera.view();
+  f.viewProj = f.projection * f.view;
+  f.exposed = exposedLights(scene->lights, scene->exposure);
+  f.worlds.resize(draws.size());
+  std::map<const Node*, glm::mat4> at;
+  traverse(scene->root, [&](const Node& n, const glm::mat4& world) { at[&n] = world; });
+  for (size_t i = 0; i < draws.size(); ++i) {
+    f.worlds[i] = at[draws[i].node];
+    if (draws[i].mirror) {
+      f.mirror = &draws[i];
+      f.plane = transformPlane(draws[i].plane, f.worlds[i]);
+    }
+  }
+  return f;
+}
+
+// The eye, the ambient light and the lights (moved by `reflect`) into program p.
+void LowerBound::State::setLights(const Program& p, const FrameView& f, const glm::mat4& reflect) {
+  std::vector<glm::vec3> pos, color, specular;
+  for (const Light& l : f.exposed) {
+    pos.push_back(glm::vec3(reflect * glm::vec4(l.position, 1.0f)));
+    color.push_back(l.color);
+    specular.push_back(l.specular);
+  }
+  if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
+  glUniform3fv(p.eye, 1, glm::value_ptr(scene->camera.eye));
+  glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
+  glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
+  glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
+  glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
+}
+
+// Draws the mirror (`mirrors`) or the other surfaces but fur with world transform
+// `reflect` * world (identity: direct).
+void LowerBound::State::drawNodes(const FrameView& f, const glm::mat4& reflect, bool reflected,
+                                  bool mirrors) {
+  size_t bound = programs.size();
+  for (size_t i = 0; i < draws.size(); ++i) {
+    const Draw& d = draws[i];
+    if (mirrors ? !d.mirror : (d.mirror || d.fur)) continue;
+    size_t index = reflected ? d.reflected : d.program;
+    const Program& p = programs[index];
+    if (bound != index) {
+      bound = index;
+      glUseProgram(p.id);
+      setLights(p, f, reflect);
+      if (f.mirror) {
+        glm::vec4 clipPlane = -f.plane.asVec4();  // keeps the mirrored world behind the mirror
+        glUniform4fv(p.clipPlane, 1, glm::value_ptr(clipPlane));
+        glUniform3fv(p.mirrorNormal, 1, glm::value_ptr(f.plane.normal));
+      }
+    }
+    glm::mat4 world = reflect * f.worlds[i];
+    glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+    glm::mat4 clip = f.viewProj * world;
+    glm::mat3 normalWorld = glm::transpose(glm::inverse(glm::mat3(world)));
+    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(clip));
+    glUniformMatrix4fv(p.world, 1, GL_FALSE, glm::value_ptr(world));
+    glUniformMatrix3fv(p.normalWorld, 1, GL_FALSE, glm::value_ptr(normalWorld));
+    const Material& m = *d.material;
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, m.normalMap >= 0 ? textures[size_t(m.normalMap)] : white);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glBindVertexArray(d.vao);
+    glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glFrontFace(GL_CCW);
+}
+
+void LowerBound::State::drawSky(const FrameView& f, GLuint program, GLint fromClip,
+                                const glm::mat4& reflect) {
+  glm::mat4 rotation = glm::mat4(glm::mat3(f.view * reflect));
+  glm::mat4 skyFromClipMatrix = glm::inverse(f.projection * rotation);
+  glUseProgram(program);
+  glUniformMatrix4fv(fromClip, 1, GL_FALSE, glm::value_ptr(skyFromClipMatrix));
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(emptyVao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+}
+
+// The mirror's pixels marked, the mirrored world drawn in them times the mirror's F, then the
+// mirror's surface times 1 - F added over it.
+void LowerBound::State::drawMirror(const FrameView& f) {
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  drawNodes(f, glm::mat4(1.0f), false, true);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glStencilFunc(GL_EQUAL, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glm::mat4 reflect = reflectionMatrix(f.plane);
+  glEnable(GL_CLIP_DISTANCE0);
+  drawNodes(f, reflect, true, false);
+  glDisable(GL_CLIP_DISTANCE0);
+  if (sky) {
+    glUseProgram(skyReflected);
+    glUniform3fv(skyMirrorNormal, 1, glm::value_ptr(f.plane.normal));
+    drawSky(f, skyReflected, skyReflectedFromClip, reflect);
+  }
+  glDisable(GL_STENCIL_TEST);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  drawNodes(f, glm::mat4(1.0f), false, true);
+  glDisable(GL_BLEND);
+}
+
+// Fur, over the sky: the skin both sides, then the shells facing the eye, blended.
+void LowerBound::State::drawFur(const FrameView& f, bool skin, bool shells) {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (size_t i = 0; i < draws.size(); ++i) {
+    const Draw& d = draws[i];
+    if (!d.fur) continue;
+    const Program& p = programs[d.program];
+    glUseProgram(p.id);
+    setLights(p, f, glm::mat4(1.0f));
+    glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(f.viewProj));
+    std::array<glm::mat4, kFurHistory> past;
+    auto it = scene->pastWorlds.find(d.node->name);
+    bool known = it != scene->pastWorlds.end() && !it->second.empty();
+    for (size_t k = 0; k < past.size(); ++k)
+      past[k] = known ? it->second[std::min(k, it->second.size() - 1)] : f.worlds[i];
+    glUniformMatrix4fv(p.pastToWorld, kFurHistory, GL_FALSE, glm::value_ptr(past[0]));
+    glFrontFace(glm::determinant(glm::mat3(past[0])) < 0.0f ? GL_CW : GL_CCW);
+    const Material& m = *d.material;
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, m.fur.strands >= 0 ? textures[size_t(m.fur.strands)] : white);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+    glBindVertexArray(d.vao);
+    if (skin) {
+      glUniform1i(p.shellBase, 0);
+      glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, 1);
+    }
+    if (shells && d.shells > 1) {
+      glEnable(GL_CULL_FACE);
+      glUniform1i(p.shellBase, 1);
+      glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, d.shells - 1);
+      if (!sceneW) glDisable(GL_CULL_FACE);
+    }
+    glFrontFace(GL_CCW);
+  }
+  glDisable(GL_BLEND);
+}
+
+void LowerBound::State::frame() {
+  FrameView f = beginFrame();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
   glViewport(0, 0, size.x, size.y);
   if (sceneW) {  // its page: a closed teapot, back faces culled, gamma in the shader
@@ -106,158 +259,14 @@ void LowerBound::State::frame() {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_CUBE_MAP, sky);
   }
-  // The nodes' world matrices this frame, and the mirror's world plane.
-  std::vector<glm::mat4> worlds(draws.size());
-  const Draw* mirror = nullptr;
-  Plane plane;
-  {
-    std::map<const Node*, glm::mat4> at;
-    traverse(scene->root, [&](const Node& n, const glm::mat4& world) { at[&n] = world; });
-    for (size_t i = 0; i < draws.size(); ++i) {
-      worlds[i] = at[draws[i].node];
-      if (draws[i].mirror) {
-        mirror = &draws[i];
-        plane = transformPlane(draws[i].plane, worlds[i]);
-      }
-    }
-  }
-  bool facing = mirror && plane.signedDistance(camera.eye) > 0.0f;
-  // The eye, the ambient light and the lights (moved by `reflect`) into program p.
-  auto setLights = [&](const Program& p, const glm::mat4& reflect) {
-    std::vector<glm::vec3> pos, color, specular;
-    for (const Light& l : exposed) {
-      pos.push_back(glm::vec3(reflect * glm::vec4(l.position, 1.0f)));
-      color.push_back(l.color);
-      specular.push_back(l.specular);
-    }
-    if (pos.empty()) pos = color = specular = {glm::vec3(0.0f)};
-    glUniform3fv(p.eye, 1, glm::value_ptr(camera.eye));
-    glUniform3fv(p.ambient, 1, glm::value_ptr(scene->ambient));
-    glUniform3fv(p.lightPos, GLsizei(pos.size()), glm::value_ptr(pos[0]));
-    glUniform3fv(p.lightColor, GLsizei(pos.size()), glm::value_ptr(color[0]));
-    glUniform3fv(p.lightSpecular, GLsizei(pos.size()), glm::value_ptr(specular[0]));
-  };
-  // Draws `which` of the nodes with world transform `reflect` * world (identity: direct).
-  auto drawNodes = [&](const glm::mat4& reflect, bool reflected, auto&& which) {
-    size_t bound = programs.size();
-    for (size_t i = 0; i < draws.size(); ++i) {
-      const Draw& d = draws[i];
-      if (!which(d)) continue;
-      size_t index = reflected ? d.reflected : d.program;
-      const Program& p = programs[index];
-      if (bound != index) {
-        bound = index;
-        glUseProgram(p.id);
-        setLights(p, reflect);
-        if (mirror) {
-          glm::vec4 clipPlane = -plane.asVec4();  // keeps the mirrored world behind the mirror
-          glUniform4fv(p.clipPlane, 1, glm::value_ptr(clipPlane));
-          glUniform3fv(p.mirrorNormal, 1, glm::value_ptr(plane.normal));
-        }
-      }
-      glm::mat4 world = reflect * worlds[i];
-      glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
-      glm::mat4 clip = viewProj * world;
-      glm::mat3 normalWorld = glm::transpose(glm::inverse(glm::mat3(world)));
-      glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(clip));
-      glUniformMatrix4fv(p.world, 1, GL_FALSE, glm::value_ptr(world));
-      glUniformMatrix3fv(p.normalWorld, 1, GL_FALSE, glm::value_ptr(normalWorld));
-      const Material& m = *d.material;
-      glActiveTexture(GL_TEXTURE2);
-      glBindTexture(GL_TEXTURE_2D, m.normalMap >= 0 ? textures[size_t(m.normalMap)] : white);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-      glBindVertexArray(d.vao);
-      glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
-    }
-    glFrontFace(GL_CCW);
-  };
-  auto drawSky = [&](GLuint program, GLint fromClip, const glm::mat4& reflect) {
-    glm::mat4 rotation = glm::mat4(glm::mat3(view * reflect));
-    glm::mat4 skyFromClipMatrix = glm::inverse(projection * rotation);
-    glUseProgram(program);
-    glUniformMatrix4fv(fromClip, 1, GL_FALSE, glm::value_ptr(skyFromClipMatrix));
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    glBindVertexArray(emptyVao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-  };
-  auto isMirror = [](const Draw& d) { return d.mirror; };
-  auto notMirror = [](const Draw& d) { return !d.mirror && !d.fur; };
-  if (facing) {
-    // The mirror's pixels marked, the mirrored world drawn in them times the mirror's F, then
-    // the mirror's surface times 1 - F added over it.
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    drawNodes(glm::mat4(1.0f), false, isMirror);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glStencilFunc(GL_EQUAL, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glm::mat4 reflect = reflectionMatrix(plane);
-    glEnable(GL_CLIP_DISTANCE0);
-    drawNodes(reflect, true, notMirror);
-    glDisable(GL_CLIP_DISTANCE0);
-    if (sky) {
-      glUseProgram(skyReflected);
-      glUniform3fv(skyMirrorNormal, 1, glm::value_ptr(plane.normal));
-      drawSky(skyReflected, skyReflectedFromClip, reflect);
-    }
-    glDisable(GL_STENCIL_TEST);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    drawNodes(glm::mat4(1.0f), false, isMirror);
-    glDisable(GL_BLEND);
-  } else if (mirror) {
-    drawNodes(glm::mat4(1.0f), true, isMirror);  // seen from behind: its surface alone
-  }
-  drawNodes(glm::mat4(1.0f), false, notMirror);
-  if (sky) drawSky(skyProgram, skyFromClip, glm::mat4(1.0f));  // where nothing was drawn
-  // Fur last, over the sky: the skin both sides, then the shells facing the eye, blended; with
-  // MSAA the shells after the resolve, at one sample per pixel.
-  auto drawFur = [&](bool skin, bool shells) {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    for (size_t i = 0; i < draws.size(); ++i) {
-      const Draw& d = draws[i];
-      if (!d.fur) continue;
-      const Program& p = programs[d.program];
-      glUseProgram(p.id);
-      setLights(p, glm::mat4(1.0f));
-      glUniformMatrix4fv(p.clip, 1, GL_FALSE, glm::value_ptr(viewProj));
-      std::array<glm::mat4, kFurHistory> past;
-      auto it = scene->pastWorlds.find(d.node->name);
-      bool known = it != scene->pastWorlds.end() && !it->second.empty();
-      for (size_t k = 0; k < past.size(); ++k)
-        past[k] = known ? it->second[std::min(k, it->second.size() - 1)] : worlds[i];
-      glUniformMatrix4fv(p.pastToWorld, kFurHistory, GL_FALSE, glm::value_ptr(past[0]));
-      glFrontFace(glm::determinant(glm::mat3(past[0])) < 0.0f ? GL_CW : GL_CCW);
-      const Material& m = *d.material;
-      glActiveTexture(GL_TEXTURE3);
-      glBindTexture(GL_TEXTURE_2D, m.fur.strands >= 0 ? textures[size_t(m.fur.strands)] : white);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-      glBindVertexArray(d.vao);
-      if (skin) {
-        glUniform1i(p.shellBase, 0);
-        glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, 1);
-      }
-      if (shells && d.shells > 1) {
-        glEnable(GL_CULL_FACE);
-        glUniform1i(p.shellBase, 1);
-        glDrawElementsInstanced(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr, d.shells - 1);
-        if (!sceneW) glDisable(GL_CULL_FACE);
-      }
-      glFrontFace(GL_CCW);
-    }
-    glDisable(GL_BLEND);
-  };
-  drawFur(true, !furLate);
+  if (f.mirror && f.plane.signedDistance(scene->camera.eye) > 0.0f)
+    drawMirror(f);
+  else if (f.mirror)
+    drawNodes(f, glm::mat4(1.0f), true, true);  // seen from behind: its surface alone
+  drawNodes(f, glm::mat4(1.0f), false, false);
+  if (sky) drawSky(f, skyProgram, skyFromClip, glm::mat4(1.0f));  // where nothing was drawn
+  // With MSAA the fur's shells after the resolve, at one sample per pixel.
+  drawFur(f, true, !furLate);
   if (msaa > 1 || floatTarget) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
@@ -266,7 +275,7 @@ void LowerBound::State::frame() {
   }
   if (furLate) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
-    drawFur(false, true);
+    drawFur(f, false, true);
   }
   glDisable(GL_FRAMEBUFFER_SRGB);
   glDisable(GL_CULL_FACE);

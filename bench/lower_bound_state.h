@@ -50,7 +50,28 @@ struct LowerBound::State {
   int lights = 0;
   bool sceneW = false;  // Scene W: RGBA8, gamma in the shader, back faces culled
 
+  float skySize = 1.0f;  // the sky's cube face, texels
+
   Result<void> setUp();
+  Result<void> setUpSky();
+  size_t programFor(const Material* m, lower_bound::Variant variant, std::string& failure);
+  void addDraw(const Node& n, std::string& failure);
+  Result<void> createTargets();
+
+  // One frame: the camera, the lights and the nodes' transforms as the scene is now.
+  struct FrameView {
+    glm::mat4 projection{1.0f}, view{1.0f}, viewProj{1.0f};
+    std::vector<Light> exposed;
+    std::vector<glm::mat4> worlds;  // by draw
+    const Draw* mirror = nullptr;
+    Plane plane;  // the mirror's, world space
+  };
+  FrameView beginFrame();
+  void setLights(const Program& p, const FrameView& f, const glm::mat4& reflect);
+  void drawNodes(const FrameView& f, const glm::mat4& reflect, bool reflected, bool mirrors);
+  void drawSky(const FrameView& f, GLuint program, GLint fromClip, const glm::mat4& reflect);
+  void drawMirror(const FrameView& f);
+  void drawFur(const FrameView& f, bool skin, bool shells);
   void frame();
   ~State();
 };
