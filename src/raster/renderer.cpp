@@ -208,49 +208,14 @@ void Renderer::render(const Scene& scene) {
   features_ = ensurePrograms(scene);
   passShadows(scene, drawables);
   passDone("shadows");
-#ifndef __EMSCRIPTEN__  // ES has no switch: never Target::Srgb there
-  // Every write to the sRGB target (the clear color too) is encoded, every blend and the
-  // resolve are done in linear light.
-  if (target_ == Target::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
-#endif
-  sceneTarget_.bind();
-  glm::vec3 clear = scene.background;  // linear; a display target takes it encoded
-  if (target_ == Target::Display)
-    clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
-  glClearColor(clear.x, clear.y, clear.z, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  // Newell's teapot is open (lid gap, spout), so nothing is culled: the shaders light back faces
-  // with the flipped normal.
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_DEPTH_TEST);
-  (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
-  white_.bind(kUnitReflection);
-  uploadMaterials(scene);
+  passClear(scene);
   passDone("clear");  // the targets cleared, the materials uploaded
   ShadowDebug debug = scene.shadowSettings.debug;
   bool debugView = debug == ShadowDebug::Map || debug == ShadowDebug::Mask;
   // Fur's shells after the resolve (RendererDesc::furShellsAfterResolve): the resolve copies
   // depth too. A debug view replaces the picture: no fur drawn, no depth needed.
   bool furLate = resolveDepth_ && !debugView;
-  if (debugView) {
-    setView(scene, direct);
-    passShadowDebug(scene, drawables);
-    passDone("debug");
-  } else {
-    passMirrors(scene, direct, drawables);
-    passDone("mirrors");
-    setView(scene, direct);
-    passOpaque(direct, drawables);  // drawWorld's passes, each timed
-    passDone("opaque");
-    passSky();
-    passDone("sky");
-    passFur(scene, direct, drawables, furLate ? FurLayers::Skin : FurLayers::All);
-    passDone("fur");
-    if (!furLate) {
-      passShadowDebug(scene, drawables);
-      passDone("debug");
-    }
-  }
+  passWorld(scene, direct, drawables, debugView, furLate);
   glFrontFace(GL_CCW);
   bool linear = target_ == Target::Linear;
   const Framebuffer& resolved = linear ? resolved_ : output_;
@@ -275,6 +240,54 @@ void Renderer::render(const Scene& scene) {
   }
   passPost();
   passDone("post");
+}
+
+// The scene's target bound and cleared (the sRGB encoding switched on for an sRGB target), the
+// fixed state set, the environment and the materials bound.
+void Renderer::passClear(const Scene& scene) {
+#ifndef __EMSCRIPTEN__  // ES has no switch: never Target::Srgb there
+  // Every write to the sRGB target (the clear color too) is encoded, every blend and the
+  // resolve are done in linear light.
+  if (target_ == Target::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+#endif
+  sceneTarget_.bind();
+  glm::vec3 clear = scene.background;  // linear; a display target takes it encoded
+  if (target_ == Target::Display)
+    clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
+  glClearColor(clear.x, clear.y, clear.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  // Newell's teapot is open (lid gap, spout), so nothing is culled: the shaders light back faces
+  // with the flipped normal.
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  (hasEnvironment_ ? environment_ : black_).bind(kUnitEnvironment);
+  white_.bind(kUnitReflection);
+  uploadMaterials(scene);
+}
+
+// The picture before the resolve: a shadow debug view, or the mirrors, opaque surfaces, the sky
+// and fur (its skin alone when the shells come after the resolve), each pass timed.
+void Renderer::passWorld(const Scene& scene, const RenderView& direct,
+                         const std::vector<Drawable>& drawables, bool debugView, bool furLate) {
+  if (debugView) {
+    setView(scene, direct);
+    passShadowDebug(scene, drawables);
+    passDone("debug");
+  } else {
+    passMirrors(scene, direct, drawables);
+    passDone("mirrors");
+    setView(scene, direct);
+    passOpaque(direct, drawables);  // drawWorld's passes, each timed
+    passDone("opaque");
+    passSky();
+    passDone("sky");
+    passFur(scene, direct, drawables, furLate ? FurLayers::Skin : FurLayers::All);
+    passDone("fur");
+    if (!furLate) {
+      passShadowDebug(scene, drawables);
+      passDone("debug");
+    }
+  }
 }
 
 void Renderer::passDone(const char* pass) {

@@ -175,6 +175,9 @@ class Renderer {
   void drawWorld(const Scene& scene, const RenderView& view,
                  const std::vector<Drawable>& drawables);
   void passPost();
+  void passClear(const Scene& scene);
+  void passWorld(const Scene& scene, const RenderView& direct,
+                 const std::vector<Drawable>& drawables, bool debugView, bool furLate);
   // sceneTarget_ resolved into `target` (and its depth with `depthToo`): by the resolve pass where
   // there is one, else by a blit.
   void resolveSamples(const Framebuffer& target, bool depthToo);
