@@ -84,6 +84,43 @@ std::string reflectanceMacro(const Material& mirror) {
                         : fmt::format("#define MIRROR_F(c) {:.9g}\n", mirror.reflectivity);
 }
 
+// The normal map's bend of n (tangent space to world), as normalmap.frag decodes it.
+std::string normalMapSource(const Material& m, int mapChannels) {
+  std::string s;
+  s += "  vec3 t = T.xyz - n * dot(n, T.xyz);\n  float lt = length(t);\n";
+  s += "  if (lt > 1e-6) {\n    t /= lt;\n    vec3 b = (T.w < 0.0 ? -1.0 : 1.0) * cross(n, t);\n";
+  s += "    vec3 bytes = texture(normalMap, uv).rgb * 255.0;\n";
+  s += m.normalDecode == NormalDecode::Slide47 ? "    vec3 d = bytes / 128.0 - 1.0;\n"
+                                               : "    vec3 d = bytes / 127.5 - 1.0;\n";
+  if (mapChannels == 2) s += "    d.z = sqrt(max(0.0, 1.0 - dot(d.xy, d.xy)));\n";
+  if (m.normalGreenDown) s += "    d.y = -d.y;\n";
+  s += fmt::format("    d.xy *= {:.9g};\n    d = normalize(d);\n", m.normalStrength);
+  s += "    n = normalize(d.x * t + d.y * b + d.z * n);\n  }\n";
+  return s;
+}
+
+// The sky's reflection (and refraction) mixed into c, as envmap.frag does.
+std::string environmentSource(const Material& m, float skySize) {
+  std::string s;
+  std::string F = m.fresnel ? fmt::format(
+                                  "{0:.9g} + (1.0 - {0:.9g}) * pow(1.0 - clamp(dot(n, V), 0.0, "
+                                  "1.0), 5.0)",
+                                  m.reflectivity)
+                            : fmt::format("{:.9g}", m.reflectivity);
+  if (m.transmission > 0.0f)
+    s += fmt::format(
+        "  c = mix(c, texture(sky, refract(-V, n, {:.9g})).rgb * skyIntensity, {:.9g});\n",
+        1.0f / m.ior, m.transmission);
+  std::string lookup = "texture(sky, reflect(-V, n))";
+  if (m.glossiness > 0.0f) {
+    float width = 1.18f / std::sqrt(m.glossiness);
+    float lod = std::max(0.0f, std::log2(width * skySize * 2.0f / 3.14159265f));
+    lookup = fmt::format("textureLod(sky, reflect(-V, n), {:.9g})", lod);
+  }
+  s += fmt::format("  c = mix(c, {}.rgb * skyIntensity, {});\n", lookup, F);
+  return s;
+}
+
 // The fragment shader for one material: the same equations as the framework's (docs/shading.md),
 // its constants written in.
 std::string fragmentSource(const Material& m, int lights, int mapChannels, float skySize,
@@ -106,17 +143,7 @@ out vec4 color;
 void main() {
   vec3 n = normalize(N);
 )";
-  if (t == Technique::NormalMap && m.normalMap >= 0) {
-    s += "  vec3 t = T.xyz - n * dot(n, T.xyz);\n  float lt = length(t);\n";
-    s += "  if (lt > 1e-6) {\n    t /= lt;\n    vec3 b = (T.w < 0.0 ? -1.0 : 1.0) * cross(n, t);\n";
-    s += "    vec3 bytes = texture(normalMap, uv).rgb * 255.0;\n";
-    s += m.normalDecode == NormalDecode::Slide47 ? "    vec3 d = bytes / 128.0 - 1.0;\n"
-                                                 : "    vec3 d = bytes / 127.5 - 1.0;\n";
-    if (mapChannels == 2) s += "    d.z = sqrt(max(0.0, 1.0 - dot(d.xy, d.xy)));\n";
-    if (m.normalGreenDown) s += "    d.y = -d.y;\n";
-    s += fmt::format("    d.xy *= {:.9g};\n    d = normalize(d);\n", m.normalStrength);
-    s += "    n = normalize(d.x * t + d.y * b + d.z * n);\n  }\n";
-  }
+  if (t == Technique::NormalMap && m.normalMap >= 0) s += normalMapSource(m, mapChannels);
   s += "  if (!gl_FrontFacing) n = -n;\n";
   s += fmt::format("  vec3 albedo = texture(albedoMap, uv).rgb * {};\n", vec3Literal(m.color));
   if (!phongFamily) {  // slide 27: the first light, 1/d^2, no ambient, no highlight
@@ -140,24 +167,7 @@ void main() {
         "    c += (albedo * nl * lightColor[i] + {} * spec * lightSpecular[i]) / (d * d);\n  }}\n",
         vec3Literal(m.specular));
   }
-  if (t == Technique::EnvironmentMap) {
-    std::string F = m.fresnel ? fmt::format(
-                                    "{0:.9g} + (1.0 - {0:.9g}) * pow(1.0 - clamp(dot(n, V), 0.0, "
-                                    "1.0), 5.0)",
-                                    m.reflectivity)
-                              : fmt::format("{:.9g}", m.reflectivity);
-    if (m.transmission > 0.0f)
-      s += fmt::format(
-          "  c = mix(c, texture(sky, refract(-V, n, {:.9g})).rgb * skyIntensity, {:.9g});\n",
-          1.0f / m.ior, m.transmission);
-    std::string lookup = "texture(sky, reflect(-V, n))";
-    if (m.glossiness > 0.0f) {
-      float width = 1.18f / std::sqrt(m.glossiness);
-      float lod = std::max(0.0f, std::log2(width * skySize * 2.0f / 3.14159265f));
-      lookup = fmt::format("textureLod(sky, reflect(-V, n), {:.9g})", lod);
-    }
-    s += fmt::format("  c = mix(c, {}.rgb * skyIntensity, {});\n", lookup, F);
-  }
+  if (t == Technique::EnvironmentMap) s += environmentSource(m, skySize);
   if (variant == Variant::Reflected) s += "  c *= MIRROR_F(dot(mirrorNormal, V));\n";
   if (variant == Variant::MirrorOver) s += "  c *= 1.0 - MIRROR_F(dot(n, V));\n";
   s += "  color = vec4(c, 1.0);\n}\n";

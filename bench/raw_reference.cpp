@@ -10,8 +10,6 @@
 #include "raster/techniques.h"
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -160,6 +158,8 @@ struct RawReference::State {
   Result<void> setUp(const Scene& scene, int msaa, const std::string& shaderDir);
   void createTargets(int msaa);
   void frame();
+  void setBlocks(const glm::mat4& view, const glm::mat4& projection);
+  void drawOne(const Draw& d, const glm::mat4& viewProj);
   ~State();
 };
 
@@ -255,7 +255,33 @@ void RawReference::State::frame() {
   glm::mat4 projection = scene->camera.projection(float(size.x) / float(size.y));
   glm::mat4 view = scene->camera.view();
   glm::mat4 viewProj = projection * view;
-  // The view and lights blocks, as a hand-written program with these shaders fills them.
+  setBlocks(view, projection);
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  glViewport(0, 0, size.x, size.y);
+  glClearColor(scene->background.x, scene->background.y, scene->background.z, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  for (const Draw& d : draws) drawOne(d, viewProj);
+  glDisable(GL_DEPTH_TEST);
+  if (samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// The view and lights blocks, as a hand-written program with these shaders fills them.
+void RawReference::State::setBlocks(const glm::mat4& view, const glm::mat4& projection) {
+  glm::mat4 viewProj = projection * view;
   ViewBlock v{.viewMatrix = view,
               .projection = projection,
               .viewProj = viewProj,
@@ -278,49 +304,30 @@ void RawReference::State::frame() {
   glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_SHADOW_MAPS);
   glBindTexture(GL_TEXTURE_2D_ARRAY, shadowMap);
   glActiveTexture(GL_TEXTURE0);
-  glDisable(GL_BLEND);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_CULL_FACE);
-  glFrontFace(GL_CCW);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-  glEnable(GL_FRAMEBUFFER_SRGB);
-  glViewport(0, 0, size.x, size.y);
-  glClearColor(scene->background.x, scene->background.y, scene->background.z, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  for (const Draw& d : draws) {
-    const Material& m = *d.material;
-    auto& [p, u] = programs.at(m.technique);
-    glUseProgram(p);
-    glm::mat4 transform = viewProj * d.world;
-    glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(d.world)));
-    glUniformMatrix4fv(u.transform, 1, GL_FALSE, glm::value_ptr(transform));
-    glUniformMatrix4fv(u.toWorld, 1, GL_FALSE, glm::value_ptr(d.world));
-    glUniformMatrix3fv(u.normalToWorld, 1, GL_FALSE, glm::value_ptr(normalToWorld));
-    glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Material), blocks[1],
-                      GLintptr(d.materialIndex * stride), sizeof(MaterialBlock));
-    bool mapped = m.normalMap >= 0;
-    glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_NORMAL_MAP);
-    glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
-    glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_EMISSIVE);
-    glBindTexture(GL_TEXTURE_2D, m.emissiveMap >= 0 ? textures[size_t(m.emissiveMap)] : white);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
-    glVertexAttrib4f(SHADELAB_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f,
-                     1.0f);  // vertex colors: the built-in scenes have none
-    glBindVertexArray(d.mesh.vao);
-    glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
-  }
-  glDisable(GL_DEPTH_TEST);
-  if (samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
-  glDisable(GL_FRAMEBUFFER_SRGB);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void RawReference::State::drawOne(const Draw& d, const glm::mat4& viewProj) {
+  const Material& m = *d.material;
+  auto& [p, u] = programs.at(m.technique);
+  glUseProgram(p);
+  glm::mat4 transform = viewProj * d.world;
+  glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(d.world)));
+  glUniformMatrix4fv(u.transform, 1, GL_FALSE, glm::value_ptr(transform));
+  glUniformMatrix4fv(u.toWorld, 1, GL_FALSE, glm::value_ptr(d.world));
+  glUniformMatrix3fv(u.normalToWorld, 1, GL_FALSE, glm::value_ptr(normalToWorld));
+  glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(BlockBinding::Material), blocks[1],
+                    GLintptr(d.materialIndex * stride), sizeof(MaterialBlock));
+  bool mapped = m.normalMap >= 0;
+  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_NORMAL_MAP);
+  glBindTexture(GL_TEXTURE_2D, mapped ? textures[size_t(m.normalMap)] : white);
+  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_EMISSIVE);
+  glBindTexture(GL_TEXTURE_2D, m.emissiveMap >= 0 ? textures[size_t(m.emissiveMap)] : white);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, m.texture >= 0 ? textures[size_t(m.texture)] : white);
+  glVertexAttrib4f(SHADELAB_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f,
+                   1.0f);  // vertex colors: the built-in scenes have none
+  glBindVertexArray(d.mesh.vao);
+  glDrawElements(GL_TRIANGLES, d.mesh.count, GL_UNSIGNED_INT, nullptr);
 }
 
 RawReference::State::~State() {
@@ -375,13 +382,12 @@ Result<RawFrames> rawFrames(const Scene& scene, glm::ivec2 size, int msaa, int f
   if (!raw) return raw.error();
   std::vector<double> times, cpu;
   for (int f = 0; f <= frames; ++f) {  // frame 0 warms up (shader compilation)
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     double c0 = threadCpuMs();
     (*raw)->frame();
     glFinish();
     if (f == 0) continue;
-    times.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(msSince(t0));
     cpu.push_back(threadCpuMs() - c0);
   }
   std::sort(times.begin(), times.end());

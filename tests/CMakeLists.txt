@@ -7,6 +7,7 @@ add_executable(unit_tests
   test_support.cpp
   unit/test_fuzz_replay.cpp
   unit/test_gltf.cpp
+  unit/test_gltf_errors.cpp
   unit/test_golf.cpp
   unit/test_image_io.cpp
   unit/test_environment.cpp
@@ -48,6 +49,7 @@ add_executable(gl_tests
   gl/test_gl_lights.cpp
   gl/test_gl_live.cpp
   gl/test_gl_shadows.cpp
+  gl/test_gl_soft_shadows.cpp
   gl/test_gl_transformed.cpp
   gl/test_gl_mirror.cpp
   gl/test_gl_normalmap.cpp

@@ -37,16 +37,17 @@ struct GltfFile {
   std::vector<uint8_t> bin;
 };
 
-inline GltfFile buildGltf(const GltfParts& p) {
-  GltfFile f;
-  std::string views, accessors, attributes;
+// The buffer being written: each add() appends its data as a buffer view and an accessor.
+struct GltfBuffer {
+  std::vector<uint8_t> bin;
+  std::string views, accessors;
   int index = 0;
-  auto add = [&](const void* data, size_t bytes, size_t count, const char* type, int component,
-                 const std::string& extra, int target, size_t stride = 0) {
-    size_t offset = f.bin.size();
+  int add(const void* data, size_t bytes, size_t count, const char* type, int component,
+          const std::string& extra, int target, size_t stride = 0) {
+    size_t offset = bin.size();
     const auto* b = static_cast<const uint8_t*>(data);
-    f.bin.insert(f.bin.end(), b, b + bytes);
-    while (f.bin.size() % 4) f.bin.push_back(0);
+    bin.insert(bin.end(), b, b + bytes);
+    while (bin.size() % 4) bin.push_back(0);
     std::string byteStride = stride ? fmt::format(", \"byteStride\": {}", stride) : "";
     views +=
         fmt::format("{}{{\"buffer\": 0, \"byteOffset\": {}, \"byteLength\": {}, \"target\": {}{}}}",
@@ -55,35 +56,52 @@ inline GltfFile buildGltf(const GltfParts& p) {
         "{}{{\"bufferView\": {}, \"componentType\": {}, \"count\": {}, \"type\": \"{}\"{}}}",
         index ? ", " : "", index, component, count, type, extra);
     return index++;
+  }
+};
+
+// POSITION, NORMAL and TEXCOORD_0 as shorts, bytes and normalized shorts (KHR_mesh_quantization).
+inline std::string quantizedAttributes(GltfBuffer& buffer, const Mesh& m,
+                                       const std::string& bounds) {
+  std::vector<int16_t> q;  // 4 shorts a vertex: 8-byte aligned elements
+  for (const glm::vec3& v : m.positions)
+    q.insert(q.end(), {int16_t(v.x), int16_t(v.y), int16_t(v.z), 0});
+  std::string attributes = fmt::format(
+      "\"POSITION\": {}",
+      buffer.add(q.data(), q.size() * 2, m.positions.size(), "VEC3", 5122, bounds, 34962, 8));
+  if (!m.normals.empty()) {
+    std::vector<int8_t> n;
+    for (const glm::vec3& v : m.normals)
+      n.insert(n.end(), {int8_t(std::lround(v.x * 127)), int8_t(std::lround(v.y * 127)),
+                         int8_t(std::lround(v.z * 127)), 0});
+    attributes +=
+        fmt::format(", \"NORMAL\": {}", buffer.add(n.data(), n.size(), m.normals.size(), "VEC3",
+                                                   5120, ", \"normalized\": true", 34962, 4));
+  }
+  if (!m.uvs.empty()) {
+    std::vector<uint16_t> t;
+    for (const glm::vec2& v : m.uvs)
+      t.insert(t.end(), {uint16_t(std::lround(v.x * 65535)), uint16_t(std::lround(v.y * 65535))});
+    attributes +=
+        fmt::format(", \"TEXCOORD_0\": {}", buffer.add(t.data(), t.size() * 2, m.uvs.size(), "VEC2",
+                                                       5123, ", \"normalized\": true", 34962));
+  }
+  return attributes;
+}
+
+inline GltfFile buildGltf(const GltfParts& p) {
+  GltfBuffer buffer;
+  auto add = [&](const void* data, size_t bytes, size_t count, const char* type, int component,
+                 const std::string& extra, int target) {
+    return buffer.add(data, bytes, count, type, component, extra, target);
   };
+  std::string attributes;
   const Mesh& m = p.mesh;
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
   std::string bounds = fmt::format(", \"min\": [{}, {}, {}], \"max\": [{}, {}, {}]", lo.x, lo.y,
                                    lo.z, hi.x, hi.y, hi.z);
   if (p.quantized) {
-    std::vector<int16_t> q;  // 4 shorts a vertex: 8-byte aligned elements
-    for (const glm::vec3& v : m.positions)
-      q.insert(q.end(), {int16_t(v.x), int16_t(v.y), int16_t(v.z), 0});
-    attributes = fmt::format("\"POSITION\": {}", add(q.data(), q.size() * 2, m.positions.size(),
-                                                     "VEC3", 5122, bounds, 34962, 8));
-    if (!m.normals.empty()) {
-      std::vector<int8_t> n;
-      for (const glm::vec3& v : m.normals)
-        n.insert(n.end(), {int8_t(std::lround(v.x * 127)), int8_t(std::lround(v.y * 127)),
-                           int8_t(std::lround(v.z * 127)), 0});
-      attributes +=
-          fmt::format(", \"NORMAL\": {}", add(n.data(), n.size(), m.normals.size(), "VEC3", 5120,
-                                              ", \"normalized\": true", 34962, 4));
-    }
-    if (!m.uvs.empty()) {
-      std::vector<uint16_t> t;
-      for (const glm::vec2& v : m.uvs)
-        t.insert(t.end(), {uint16_t(std::lround(v.x * 65535)), uint16_t(std::lround(v.y * 65535))});
-      attributes += fmt::format(
-          ", \"TEXCOORD_0\": {}",
-          add(t.data(), t.size() * 2, m.uvs.size(), "VEC2", 5123, ", \"normalized\": true", 34962));
-    }
+    attributes = quantizedAttributes(buffer, m, bounds);
   } else {
     int pos = add(m.positions.data(), m.positions.size() * 12, m.positions.size(), "VEC3", 5126,
                   bounds, 34962);
@@ -110,6 +128,7 @@ inline GltfFile buildGltf(const GltfParts& p) {
     indices = fmt::format(", \"indices\": {}", add(shorts.data(), shorts.size() * 2, shorts.size(),
                                                    "SCALAR", 5123, "", 34963));
   }
+  GltfFile f{.json = {}, .bin = buffer.bin};
   std::string uri = p.bufferUri.empty() ? "" : fmt::format(", \"uri\": \"{}\"", p.bufferUri);
   std::string material = p.material >= 0 ? fmt::format(", \"material\": {}", p.material) : "";
   f.json = fmt::format(
@@ -121,7 +140,7 @@ inline GltfFile buildGltf(const GltfParts& p) {
 "bufferViews": [{}],
 "accessors": [{}]}})",
       p.extensionsUsed, p.extensionsRequired, p.scenes, p.nodes, attributes, indices, material,
-      p.materials, p.textures, p.images, f.bin.size(), uri, views, accessors);
+      p.materials, p.textures, p.images, buffer.bin.size(), uri, buffer.views, buffer.accessors);
   return f;
 }
 

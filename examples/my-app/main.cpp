@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -75,23 +76,39 @@ Result<Scene> loadScene(const std::string& path, float time, std::optional<Scene
   return scene;
 }
 
-int main(int argc, char** argv) {
+struct Options {
   std::string headless, scenePath;
   float time = 0.0f;
   bool builtin = false;
+};
+
+bool parseOptions(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--headless" && i + 1 < argc)
-      headless = argv[++i];
-    else if (a == "--time" && i + 1 < argc)
-      time = std::stof(argv[++i]);
+      o.headless = argv[++i];
+    else if (a == "--time" && i + 1 < argc) {
+      char* end = nullptr;
+      o.time = std::strtof(argv[++i], &end);
+      if (end == argv[i] || *end != 0) return false;
+    }
     else if (a == "--builtin")
-      builtin = true;
+      o.builtin = true;
     else if (a == "--scene" && i + 1 < argc)
-      scenePath = argv[++i];
+      o.scenePath = argv[++i];
     else
-      return fail({"usage: my-app [--headless out.png] [--time T] [--builtin] [--scene F.json]"});
+      return false;
   }
+  return true;
+}
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parseOptions(argc, argv, o))
+    return fail({"usage: my-app [--headless out.png] [--time T] [--builtin] [--scene F.json]"});
+  const std::string &headless = o.headless, &scenePath = o.scenePath;
+  float time = o.time;
+  bool builtin = o.builtin;
   auto context =
       headless.empty() ? createWindowContext({.title = "my-app"}) : createHeadlessContext();
   if (!context) return fail(context.error());

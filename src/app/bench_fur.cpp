@@ -1,25 +1,14 @@
 // `bench`'s fur methods (bench_report.h): the renderer's way of drawing fur against the two
 // it replaced, and the sweep over shells and sizes.
-#include <chrono>
-
 #include <fmt/format.h>
 
 #include "app/app.h"
 #include "app/bench_report.h"
+#include "base/timing.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
 
 namespace shadelab {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-}  // namespace
 
 // Fur as drawn (back-facing shells culled, the shells drawn after the MSAA resolve) against
 // the shells multisampled (culled, before the resolve) and the plain method (every shell

@@ -29,12 +29,6 @@ namespace shadelab {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
 double peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -251,6 +245,73 @@ void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
   fmt::print("\n");
 }
 
+void printBenchHeader(const GlInfo& info, glm::ivec2 size, const BenchOptions& o) {
+  fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",
+             info.renderer, info.version, size.x, size.y, o.msaa, o.frames);
+  fmt::print("{:<11} {:>9} {:>22} {:>10} {:>7} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene",
+             "first ms", "frame ms (p10-p90)", "submit ms", "cpu ms", "gpu ms", "draws",
+             "triangles", "samples", "peak MB");
+}
+
+void printBenchFooter(double contextMs) {
+  fmt::print(
+      "context creation {:.1f} ms. submit: the render() call itself (a software driver "
+      "rasterizes inside it); cpu: this thread's CPU time per frame (ours and the driver's "
+      "front end); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
+      "samples: passed the depth test in all passes\n",
+      contextMs);
+}
+
+// Each chosen scene's figures, printed as they come unless JSON.
+Result<std::vector<SceneFigures>> benchScenes(
+    const std::vector<std::shared_ptr<const Demo>>& chosen, const BenchOptions& o, glm::ivec2 size,
+    const std::string& shaderDir) {
+  std::vector<SceneFigures> all;
+  for (const auto& d : chosen) {
+    auto f = benchScene(*d, o, size, shaderDir);
+    if (!f) return f.error();
+    if (!o.json) printSceneRow(*f), printPasses(*f);
+    all.push_back(std::move(*f));
+  }
+  return all;
+}
+
+// Each chosen scene against its raw GL or floor program, printed as it comes unless JSON.
+Result<std::vector<VsOther>> vsOthers(Other kind,
+                                      const std::vector<std::shared_ptr<const Demo>>& chosen,
+                                      const BenchOptions& o, glm::ivec2 size,
+                                      const std::string& shaderDir) {
+  std::vector<VsOther> compared;
+  if (kind == Other::Floor && !o.json) fmt::print("floor programs: {}\n", LowerBound::describe());
+  for (const auto& d : chosen) {
+    auto r = vsOther(kind, *d, o, size, shaderDir);
+    if (!r) return r.error();
+    if (!(*r)->skipped.empty()) {
+      if (kind == Other::Floor && !o.json)
+        fmt::print("{}: no floor program ({})\n", d->name, (*r)->skipped);
+      continue;
+    }
+    compared.push_back(**r);
+    if (!o.json) printVsOther(kind, compared.back());
+  }
+  return compared;
+}
+
+// The fur methods against each other, printed unless JSON.
+Result<FurMethods> benchFurMethods(const BenchOptions& o, glm::ivec2 size,
+                                   const std::string& shaderDir) {
+  auto fur = furMethods(o, size, shaderDir, std::min(o.frames, 10));
+  if (!fur) return fur.error();
+  if (!o.json)
+    fmt::print(
+        "fur: as drawn (back-facing shells culled, shells after the resolve) {:.1f} ms, FLIP "
+        "{:.4f} from the plain method; the shells multisampled {:.1f} ms, FLIP {:.4f}; plain "
+        "(every shell shaded, multisampled) {:.1f} ms: {:.2f}x faster than plain\n",
+        fur->now, fur->flipNow, fur->multisampled, fur->flipMultisampled, fur->plain,
+        fur->plain / fur->now);
+  return *fur;
+}
+
 Result<void> bench(BenchOptions o) {
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
   if (o.frames < 1 || o.frames > 100000)
@@ -271,48 +332,21 @@ Result<void> bench(BenchOptions o) {
   double contextMs = msSince(start);
   const GlInfo& info = (*context)->info();
   o.msaa = resolveMsaa(o.msaa);  // what every figure below is taken at
-  std::vector<SceneFigures> all;
-  if (!o.json)
-    fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",
-               info.renderer, info.version, size->x, size->y, o.msaa, o.frames);
-  if (!o.json)
-    fmt::print("{:<11} {:>9} {:>22} {:>10} {:>7} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene",
-               "first ms", "frame ms (p10-p90)", "submit ms", "cpu ms", "gpu ms", "draws",
-               "triangles", "samples", "peak MB");
-  for (const auto& d : chosen) {
-    auto f = benchScene(*d, o, *size, *shaderDir);
-    if (!f) return f.error();
-    if (!o.json) printSceneRow(*f), printPasses(*f);
-    all.push_back(std::move(*f));
-  }
+  if (!o.json) printBenchHeader(info, *size, o);
+  auto all = benchScenes(chosen, o, *size, *shaderDir);
+  if (!all) return all.error();
   std::vector<VsOther> compared[2];
   for (Other kind : {Other::Raw, Other::Floor}) {
     if (!(kind == Other::Raw ? o.vsRaw : o.vsFloor)) continue;
-    if (kind == Other::Floor && !o.json) fmt::print("floor programs: {}\n", LowerBound::describe());
-    for (const auto& d : chosen) {
-      auto r = vsOther(kind, *d, o, *size, *shaderDir);
-      if (!r) return r.error();
-      if (!(*r)->skipped.empty()) {
-        if (kind == Other::Floor && !o.json)
-          fmt::print("{}: no floor program ({})\n", d->name, (*r)->skipped);
-        continue;
-      }
-      compared[int(kind)].push_back(**r);
-      if (!o.json) printVsOther(kind, compared[int(kind)].back());
-    }
+    auto r = vsOthers(kind, chosen, o, *size, *shaderDir);
+    if (!r) return r.error();
+    compared[int(kind)] = std::move(*r);
   }
   std::optional<FurMethods> fur;
   if (std::any_of(chosen.begin(), chosen.end(), [](const auto& d) { return d->name == "fur"; })) {
-    auto r = furMethods(o, *size, *shaderDir, std::min(o.frames, 10));
+    auto r = benchFurMethods(o, *size, *shaderDir);
     if (!r) return r.error();
     fur = *r;
-    if (!o.json)
-      fmt::print(
-          "fur: as drawn (back-facing shells culled, shells after the resolve) {:.1f} ms, FLIP "
-          "{:.4f} from the plain method; the shells multisampled {:.1f} ms, FLIP {:.4f}; plain "
-          "(every shell shaded, multisampled) {:.1f} ms: {:.2f}x faster than plain\n",
-          fur->now, fur->flipNow, fur->multisampled, fur->flipMultisampled, fur->plain,
-          fur->plain / fur->now);
   }
   std::vector<FurSweepPoint> sweep;
   if (o.furSweep) {
@@ -327,18 +361,13 @@ Result<void> bench(BenchOptions o) {
                                 .msaa = o.msaa,
                                 .frames = o.frames,
                                 .contextMs = contextMs,
-                                .scenes = all,
+                                .scenes = *all,
                                 .raw = compared[0],
                                 .floor = compared[1],
                                 .fur = fur ? &*fur : nullptr,
                                 .sweep = sweep}));
   else
-    fmt::print(
-        "context creation {:.1f} ms. submit: the render() call itself (a software driver "
-        "rasterizes inside it); cpu: this thread's CPU time per frame (ours and the driver's "
-        "front end); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
-        "samples: passed the depth test in all passes\n",
-        contextMs);
+    printBenchFooter(contextMs);
   return {};
 }
 

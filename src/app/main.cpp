@@ -1,5 +1,6 @@
 // shadelab: the command line (CLI11). Each command lives in its own cmd_*.cpp.
 #include <CLI/CLI.hpp>
+#include <optional>
 
 #include <unistd.h>
 
@@ -172,6 +173,53 @@ CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
   return compare;
 }
 
+CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose) {
+  CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
+  list->add_option("scene", scene, "only this scene");
+  list->add_flag("!--brief", verbose, "names and descriptions only");
+  return list;
+}
+
+CLI::App* addNewShader(CLI::App& app, std::string& path) {
+  CLI::App* newShader = app.add_subcommand(
+      "new-shader", "write NAME.vert, NAME.frag and NAME.json: a commented starter for a shader");
+  newShader->add_option("name", path, "the files' path without extension")->required();
+  return newShader;
+}
+
+CLI::App* addInfo(CLI::App& app, std::string& path) {
+  CLI::App* info = app.add_subcommand(
+      "info", "what a model file (OBJ, glTF, GLB) holds, and its warnings, without rendering");
+  info->add_option("model", path, "the model file")->required();
+  return info;
+}
+
+CLI::App* addExport(CLI::App& app, ExportOptions& o) {
+  CLI::App* exportCmd = app.add_subcommand(
+      "export", "write a scene (built-in or a file) as a scene file that renders the same image");
+  exportCmd->add_option("scene", o.scene, "a scene's name or a scene file")->required();
+  exportCmd->add_option("-o,--output", o.output, "the scene file to write (.json)")->required();
+  addSetOption(exportCmd, o.sets, "a Param's value to write: --set name=value");
+  exportCmd->add_option("--time", o.time,
+                        "seconds: the pose, for a scene whose motion a file cannot say");
+  return exportCmd;
+}
+
+// Parses the command line: an exit code where it asked for help or is wrong, else nothing.
+std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "shadelab: %s (see --help)\n", e.what());
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,9 +231,7 @@ int main(int argc, char** argv) {
 
   bool verbose = true;
   std::string listScene;
-  CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
-  list->add_option("scene", listScene, "only this scene");
-  list->add_flag("!--brief", verbose, "names and descriptions only");
+  CLI::App* list = addList(app, listScene, verbose);
 
   RenderOptions render;
   CLI::App* cmd = addRender(app, render);
@@ -206,38 +252,18 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = addBench(app, benchOptions);
 
   std::string newShaderPath;
-  CLI::App* newShader = app.add_subcommand(
-      "new-shader", "write NAME.vert, NAME.frag and NAME.json: a commented starter for a shader");
-  newShader->add_option("name", newShaderPath, "the files' path without extension")->required();
+  CLI::App* newShader = addNewShader(app, newShaderPath);
 
   std::vector<std::string> compareInputs;
   CLI::App* compare = addCompare(app, compareInputs, traceOptions);
 
   std::string infoPath;
-  CLI::App* infoCmd = app.add_subcommand(
-      "info", "what a model file (OBJ, glTF, GLB) holds, and its warnings, without rendering");
-  infoCmd->add_option("model", infoPath, "the model file")->required();
+  CLI::App* infoCmd = addInfo(app, infoPath);
 
   ExportOptions exportOptions;
-  CLI::App* exportCmd = app.add_subcommand(
-      "export", "write a scene (built-in or a file) as a scene file that renders the same image");
-  exportCmd->add_option("scene", exportOptions.scene, "a scene's name or a scene file")->required();
-  exportCmd->add_option("-o,--output", exportOptions.output, "the scene file to write (.json)")
-      ->required();
-  addSetOption(exportCmd, exportOptions.sets, "a Param's value to write: --set name=value");
-  exportCmd->add_option("--time", exportOptions.time,
-                        "seconds: the pose, for a scene whose motion a file cannot say");
+  CLI::App* exportCmd = addExport(app, exportOptions);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "shadelab: %s (see --help)\n", e.what());
-    return kExitUsage;
-  }
+  if (auto exit = parse(app, argc, argv)) return *exit;
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);

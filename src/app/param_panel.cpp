@@ -17,9 +17,8 @@ std::string groupOf(const std::string& name) {
   return dot == std::string::npos ? "scene" : name.substr(0, dot);
 }
 
-// One widget; returns whether it changed the value (written back range-checked).
-bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
-  ParamValue v = p.value;
+// The widget of p's type, editing v; returns whether it changed v.
+bool editValue(const Param& p, ParamValue& v) {
   bool changed = false;
   const char* label = p.name.c_str();
   switch (p.type) {
@@ -70,6 +69,13 @@ bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
       break;
     }
   }
+  return changed;
+}
+
+// One widget; returns whether it changed the value (written back range-checked).
+bool drawWidget(Params& params, const Param& p, ParamPanelResult& result) {
+  ParamValue v = p.value;
+  bool changed = editValue(p, v);
   if (ImGui::IsItemHovered() && !p.description.empty())
     ImGui::SetTooltip("%s", p.description.c_str());
   if (ImGui::IsItemDeactivatedAfterEdit() ||

@@ -45,25 +45,17 @@ class Assembler {
  private:
   Result<void> emitFile(const fs::path& path, int depth, bool top) {
     std::string name = path.lexically_normal().string();
-    auto text = files_in_.read(name);
-    if (!text) return text.error();
-    if (text->size() > kMaxShaderFileBytes)
-      return makeError("{}: {} bytes, more than the {} a shader file may have", name, text->size(),
-                       kMaxShaderFileBytes);
-    total_ += text->size();
-    if (total_ > kMaxShaderSourceBytes)
-      return makeError("{}: the shader and its includes exceed {} bytes", name,
-                       kMaxShaderSourceBytes);
-    auto lines = splitLines(*text);
+    auto lines = readLines(name);
+    if (!lines) return lines.error();
     size_t first = 0;
-    while (first < lines.size() && trimmed(lines[first]).empty()) ++first;
-    if (first == lines.size()) return makeError("{}: shader file is empty", name);
+    while (first < lines->size() && trimmed((*lines)[first]).empty()) ++first;
+    if (first == lines->size()) return makeError("{}: shader file is empty", name);
 
     int index = int(files_.size());
     files_.push_back(name);
     size_t start = 0;
     if (top) {
-      std::string version = trimmed(lines[first]);
+      std::string version = trimmed((*lines)[first]);
       // Compact spaces so "#version  330   core" is accepted too.
       version.erase(std::unique(version.begin(), version.end(),
                                 [](char a, char b) { return a == ' ' && b == ' '; }),
@@ -75,37 +67,62 @@ class Assembler {
       start = first + 1;
     }
     out_ << "#line " << start + 1 << " " << index << "\n";
-    for (size_t i = start; i < lines.size(); ++i) {
-      std::string t = trimmed(lines[i]);
+    for (size_t i = start; i < lines->size(); ++i) {
+      const std::string& line = (*lines)[i];
+      std::string t = trimmed(line);
       if (t.starts_with("#version"))
         return makeError("{}:{}: #version is only allowed on the first line of the main file", name,
                          i + 1);
       if (!t.starts_with("#include")) {
-        out_ << lines[i] << "\n";
+        out_ << line << "\n";
         continue;
       }
-      size_t q0 = t.find('"'), q1 = t.rfind('"');
-      if (q0 == std::string::npos || q1 <= q0)
-        return makeError("{}:{}: expected #include \"file\"", name, i + 1);
-      std::string include = t.substr(q0 + 1, q1 - q0 - 1);
-      if (depth + 1 > kMaxIncludeDepth)
-        return makeError("{}:{}: includes nest deeper than {} (a cycle?)", name, i + 1,
-                         kMaxIncludeDepth);
-      fs::path local = path.parent_path() / include, shared = fs::path(root_) / include;
-      fs::path found = files_in_.exists(local.string())    ? local
-                       : files_in_.exists(shared.string()) ? shared
-                                                           : fs::path();
-      if (found.empty())
-        return makeError("{}:{}: cannot find include '{}' (looked in {} and {})", name, i + 1,
-                         include, path.parent_path().string(), root_);
-      std::string key = files_in_.identity(found.string());
-      if (std::find(included_.begin(), included_.end(), key) == included_.end()) {
-        included_.push_back(key);
-        if (auto r = emitFile(found, depth + 1, false); !r) return r;
-      }
+      if (auto r = emitInclude(t, path, {name, i + 1}, depth); !r) return r;
       out_ << "#line " << i + 2 << " " << index << "\n";
     }
     return {};
+  }
+
+  // A file's lines, within the size limits.
+  Result<std::vector<std::string>> readLines(const std::string& name) {
+    auto text = files_in_.read(name);
+    if (!text) return text.error();
+    if (text->size() > kMaxShaderFileBytes)
+      return makeError("{}: {} bytes, more than the {} a shader file may have", name, text->size(),
+                       kMaxShaderFileBytes);
+    total_ += text->size();
+    if (total_ > kMaxShaderSourceBytes)
+      return makeError("{}: the shader and its includes exceed {} bytes", name,
+                       kMaxShaderSourceBytes);
+    return splitLines(*text);
+  }
+
+  struct Where {
+    std::string file;
+    size_t line = 0;
+  };
+
+  // `#include "file"` (trimmed, at `at` in the file `from`): the file beside `from` or under the
+  // root, once per program.
+  Result<void> emitInclude(const std::string& t, const fs::path& from, const Where& at, int depth) {
+    size_t q0 = t.find('"'), q1 = t.rfind('"');
+    if (q0 == std::string::npos || q1 <= q0)
+      return makeError("{}:{}: expected #include \"file\"", at.file, at.line);
+    std::string include = t.substr(q0 + 1, q1 - q0 - 1);
+    if (depth + 1 > kMaxIncludeDepth)
+      return makeError("{}:{}: includes nest deeper than {} (a cycle?)", at.file, at.line,
+                       kMaxIncludeDepth);
+    fs::path local = from.parent_path() / include, shared = fs::path(root_) / include;
+    fs::path found = files_in_.exists(local.string())    ? local
+                     : files_in_.exists(shared.string()) ? shared
+                                                         : fs::path();
+    if (found.empty())
+      return makeError("{}:{}: cannot find include '{}' (looked in {} and {})", at.file, at.line,
+                       include, from.parent_path().string(), root_);
+    std::string key = files_in_.identity(found.string());
+    if (std::find(included_.begin(), included_.end(), key) != included_.end()) return {};
+    included_.push_back(key);
+    return emitFile(found, depth + 1, false);
   }
 
   std::string root_;

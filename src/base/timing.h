@@ -1,14 +1,22 @@
-// Timing: summaries of samples (median and spread, robust to the odd slow frame) and the
+// Timing: a wall clock, summaries of samples (median and spread, robust to the odd slow frame) and the
 // calling thread's CPU time.
 #pragma once
 
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
 namespace shadelab {
+
+using Clock = std::chrono::steady_clock;
+
+// Wall time since t, in ms.
+inline double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 struct Spread {
   double median = 0, p10 = 0, p90 = 0, min = 0, max = 0;

@@ -142,6 +142,20 @@ Kernel transposed(Kernel k) {
   return k;
 }
 
+// An sRGB image in the opponent space YCxCz (per channel), and its achromatic channel in [0, 1].
+void toOpponent(const Image8& image, std::vector<float> (&opponent)[3], std::vector<float>& luma) {
+  Image8 rgb = convertChannels(image, 3);
+  const size_t n = size_t(rgb.width) * size_t(rgb.height);
+  for (auto& c : opponent) c.resize(n);
+  luma.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* p = &rgb.pixels[i * 3];
+    glm::vec3 c = linearToYcxcz({srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])});
+    for (int k = 0; k < 3; ++k) opponent[k][i] = c[k];
+    luma[i] = (c.x + 16.0f) / 116.0f;  // achromatic, in [0, 1]
+  }
+}
+
 }  // namespace
 
 Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, float ppd) {
@@ -150,18 +164,9 @@ Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, floa
                      test.width, test.height);
   const int w = reference.width, h = reference.height;
   const size_t n = size_t(w) * size_t(h);
-  Image8 images[2] = {convertChannels(reference, 3), convertChannels(test, 3)};
   std::vector<float> opponent[2][3], luma[2];
-  for (int m = 0; m < 2; ++m) {
-    for (auto& c : opponent[m]) c.resize(n);
-    luma[m].resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const uint8_t* p = &images[m].pixels[i * 3];
-      glm::vec3 c = linearToYcxcz({srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])});
-      for (int k = 0; k < 3; ++k) opponent[m][k][i] = c[k];
-      luma[m][i] = (c.x + 16.0f) / 116.0f;  // achromatic, in [0, 1]
-    }
-  }
+  toOpponent(reference, opponent[0], luma[0]);
+  toOpponent(test, opponent[1], luma[1]);
   // Color: CSF-filtered, back to linear RGB (clamped), Hunt-adjusted Lab, HyAB, remapped.
   const Kernel csf[3] = {csfKernel(ppd, 1.0f, 0.0047f, 0.0f, 1e-5f),
                          csfKernel(ppd, 1.0f, 0.0053f, 0.0f, 1e-5f),

@@ -36,25 +36,8 @@ void declare(Params& p) {
   p.addFloat(kSpin, 0.6f, -20.0f, 20.0f, "teapot rotation speed about y, radians per second");
 }
 
-Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
-  Scene scene;
-  if (auto r = applySkyParams(scene, p); !r) return r.error();
-  scene.mirrorMethod =
-      p.get(kMirrorMethod) == "texture" ? MirrorMethod::Texture : MirrorMethod::Stencil;
-  scene.ambient = glm::vec3(0.03f);
-  bool wall = p.get(kMirrorPlacement) == "wall";
-  float size = p.get(kMirrorSize);
-
-  // The wooden floor: under the wall mirror at y = 0, or just below the floor mirror (which it
-  // must not show in: it lies behind the mirror's plane).
-  if (auto r = addWoodFloor(scene, p,
-                            {.offset = {0.0f, wall ? 0.0f : -0.02f, 0.0f},
-                             .material = {.technique = Technique::Phong,
-                                          .specular = glm::vec3(0.08f),
-                                          .shininess = 24.0f}});
-      !r)
-    return r.error();
-
+// The mirror (on the floor, or a wall mirror standing on it at z = -2) and its dark frame.
+void addMirror(Scene& scene, const Params& p, bool wall, float size) {
   Material glass{.technique = Technique::PlanarMirror,
                  .color = p.get(kMirrorColor),
                  .specular = glm::vec3(0.3f),
@@ -84,6 +67,28 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
                                                  .color = glm::vec3(0.02f),
                                                  .specular = glm::vec3(0.2f),
                                                  .shininess = 40.0f})});
+}
+
+Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
+  Scene scene;
+  if (auto r = applySkyParams(scene, p); !r) return r.error();
+  scene.mirrorMethod =
+      p.get(kMirrorMethod) == "texture" ? MirrorMethod::Texture : MirrorMethod::Stencil;
+  scene.ambient = glm::vec3(0.03f);
+  bool wall = p.get(kMirrorPlacement) == "wall";
+  float size = p.get(kMirrorSize);
+
+  // The wooden floor: under the wall mirror at y = 0, or just below the floor mirror (which it
+  // must not show in: it lies behind the mirror's plane).
+  if (auto r = addWoodFloor(scene, p,
+                            {.offset = {0.0f, wall ? 0.0f : -0.02f, 0.0f},
+                             .material = {.technique = Technique::Phong,
+                                          .specular = glm::vec3(0.08f),
+                                          .shininess = 24.0f}});
+      !r)
+    return r.error();
+
+  addMirror(scene, p, wall, size);
 
   auto hero = createHeroNode(scene, p, "teapot", 0.4f,
                              {.technique = Technique::Phong,

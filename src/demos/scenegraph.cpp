@@ -31,6 +31,40 @@ void declare(Params& p) {
   p.addFloat(kTargetRadius, 3.0f, 0.5f, 20.0f, "radius of the target's orbit");
 }
 
+// The meshes and materials the figure is made of.
+struct FigureParts {
+  int cube = -1, sphere = -1, skin = -1, cloth = -1;
+};
+
+// shoulder -> elbow -> hand -> the teapot, held by the handle.
+Node arm(Node teapot, const FigureParts& ids) {
+  Node hand{.name = "hand"};
+  hand.add({.name = "hand.mesh",
+            .local = scale(glm::vec3(0.2f)),
+            .mesh = ids.sphere,
+            .material = ids.skin});
+  // Held by the handle: the teapot hangs below the hand, spout forward.
+  teapot.local = translate({0.0f, -0.75f, 0.0f}) * rotate(-1.5708f, {0, 1, 0}) * teapot.local;
+  hand.add(std::move(teapot));
+
+  Node elbow{.name = "elbow", .local = translate(kElbow)};
+  elbow.add({.name = "forearm.mesh",
+             .local = translate({0, -0.4f, 0}) * scale({0.18f, 0.8f, 0.18f}),
+             .mesh = ids.cube,
+             .material = ids.cloth});
+  hand.local = translate({0.0f, -0.85f, 0.0f});
+  elbow.add(std::move(hand));
+
+  Node shoulder{.name = "shoulder", .local = translate(kShoulder)};
+  shoulder.add({.name = "upperarm.mesh",
+                .local = translate({0, -0.4f, 0}) * scale({0.22f, 0.8f, 0.22f}),
+                .mesh = ids.cube,
+                .material = ids.cloth});
+  shoulder.add(std::move(elbow));
+
+  return shoulder;
+}
+
 // root -> body -> shoulder -> elbow -> hand -> teapot, and body -> head (faces "target").
 Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
   Scene scene;
@@ -49,27 +83,8 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
       createHeroNode(scene, p, "teapot", 0.18f, {.color = {0.85f, 0.85f, 0.8f}}, warnings);
   if (!teapot) return teapot.error();
 
-  Node hand{.name = "hand"};
-  hand.add(
-      {.name = "hand.mesh", .local = scale(glm::vec3(0.2f)), .mesh = sphere, .material = skin});
-  // Held by the handle: the teapot hangs below the hand, spout forward.
-  teapot->local = translate({0.0f, -0.75f, 0.0f}) * rotate(-1.5708f, {0, 1, 0}) * teapot->local;
-  hand.add(std::move(*teapot));
-
-  Node elbow{.name = "elbow", .local = translate(kElbow)};
-  elbow.add({.name = "forearm.mesh",
-             .local = translate({0, -0.4f, 0}) * scale({0.18f, 0.8f, 0.18f}),
-             .mesh = cube,
-             .material = cloth});
-  hand.local = translate({0.0f, -0.85f, 0.0f});
-  elbow.add(std::move(hand));
-
-  Node shoulder{.name = "shoulder", .local = translate(kShoulder)};
-  shoulder.add({.name = "upperarm.mesh",
-                .local = translate({0, -0.4f, 0}) * scale({0.22f, 0.8f, 0.22f}),
-                .mesh = cube,
-                .material = cloth});
-  shoulder.add(std::move(elbow));
+  Node shoulder =
+      arm(std::move(*teapot), {.cube = cube, .sphere = sphere, .skin = skin, .cloth = cloth});
 
   Node body{.name = "body"};
   body.add({.name = "torso.mesh",

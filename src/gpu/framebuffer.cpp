@@ -13,6 +13,47 @@ int resolveMsaa(int requested) {
   return std::max(1, std::min(kDefaultMsaa, int(maxSamples)));
 }
 
+namespace {
+
+// WebGL2 renders into float targets only with EXT_color_buffer_float (or _half_float): without
+// either, the linear target is RGBA8 — clamped to 0..1 and 8-bit before the post pass (darker
+// gradients band, lights above 1 clip).
+GLenum drawableColorFormat(GLenum format) {
+  if (kGlEs && isFloatFormat(format) && !hasGlExtension("GL_EXT_color_buffer_float") &&
+      !hasGlExtension("GL_EXT_color_buffer_half_float"))
+    return GL_RGBA8;
+  return format;
+}
+
+RenderbufferName makeRenderbuffer(const FramebufferDesc& desc, GLenum format) {
+  GLuint rb = 0;
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  if (desc.samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, desc.samples, format, desc.width,
+                                     desc.height);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, desc.width, desc.height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  return RenderbufferName(rb);
+}
+
+#ifndef __EMSCRIPTEN__
+// A multisampled color texture, for a resolve pass that reads the samples.
+TextureName multisampleTexture(const FramebufferDesc& desc, GLenum format) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+  // Fixed sample locations: the depth renderbuffer beside it has them.
+  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, desc.samples, format, desc.width, desc.height,
+                          GL_TRUE);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  return TextureName(texture);
+}
+#endif
+
+}  // namespace
+
 Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   GLint maxSize = 0, maxSamples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -24,13 +65,7 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
     return makeError("{} samples per pixel requested; the driver supports 1 to {}", desc.samples,
                      maxSamples);
 
-  // WebGL2 renders into float targets only with EXT_color_buffer_float (or _half_float): without
-  // either, the linear target is RGBA8 — clamped to 0..1 and 8-bit before the post pass (darker
-  // gradients band, lights above 1 clip).
-  GLenum colorFormat = desc.colorFormat;
-  if (kGlEs && isFloatFormat(colorFormat) && !hasGlExtension("GL_EXT_color_buffer_float") &&
-      !hasGlExtension("GL_EXT_color_buffer_half_float"))
-    colorFormat = GL_RGBA8;
+  GLenum colorFormat = drawableColorFormat(desc.colorFormat);
 
   Framebuffer fb;
   fb.width_ = desc.width;
@@ -40,33 +75,14 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   glGenFramebuffers(1, &id);
   fb.name_ = FramebufferName(id);
   glBindFramebuffer(GL_FRAMEBUFFER, id);
-  auto renderbuffer = [&](GLenum format) {
-    GLuint rb = 0;
-    glGenRenderbuffers(1, &rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb);
-    if (desc.samples > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, desc.samples, format, desc.width,
-                                       desc.height);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, format, desc.width, desc.height);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    return RenderbufferName(rb);
-  };
   if (desc.samples > 1 && desc.sampledMsaa && !kGlEs) {
 #ifndef __EMSCRIPTEN__
-    GLuint texture = 0;
-    glGenTextures(1, &texture);
-    fb.colorMsaaTexture_ = TextureName(texture);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
-    // Fixed sample locations: the depth renderbuffer beside it has them.
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, desc.samples, colorFormat, desc.width,
-                            desc.height, GL_TRUE);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, texture,
-                           0);
+    fb.colorMsaaTexture_ = multisampleTexture(desc, colorFormat);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           fb.colorMsaaTexture_.id(), 0);
 #endif
   } else if (desc.samples > 1) {
-    fb.colorMsaa_ = renderbuffer(colorFormat);
+    fb.colorMsaa_ = makeRenderbuffer(desc, colorFormat);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                               fb.colorMsaa_.id());
   } else {
@@ -80,7 +96,7 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   }
   if (desc.depth != FramebufferDesc::Depth::None) {
     bool stencil = desc.depth == FramebufferDesc::Depth::Depth24Stencil8;
-    fb.depth_ = renderbuffer(stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24);
+    fb.depth_ = makeRenderbuffer(desc, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER,
                               stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
                               GL_RENDERBUFFER, fb.depth_.id());

@@ -56,25 +56,42 @@ Result<Renderer> Renderer::create(const RendererDesc& desc) {
   return r;
 }
 
+namespace {
+
+// The plane of each mirror's mesh (indexed by mesh), and how many mirror nodes there are; an
+// error where a mirror's mesh is not flat.
+struct MirrorPlanes {
+  std::vector<Plane> planes;
+  int count = 0;
+};
+
+Result<MirrorPlanes> mirrorPlanes(const Scene& scene) {
+  MirrorPlanes result{std::vector<Plane>(scene.meshes.size()), 0};
+  std::string failure;
+  traverse(scene.root, [&](const Node& node, const glm::mat4&) {
+    if (node.mesh < 0 || node.material < 0 || !failure.empty()) return;
+    if (scene.materials[size_t(node.material)].technique != Technique::PlanarMirror) return;
+    ++result.count;
+    auto plane = meshPlane(scene.meshes[size_t(node.mesh)]);
+    if (!plane)
+      failure = fmt::format("node '{}': {}", node.name, plane.error().message);
+    else
+      result.planes[size_t(node.mesh)] = *plane;
+  });
+  if (!failure.empty()) return makeError("{}", failure);
+  return result;
+}
+
+}  // namespace
+
 Result<void> Renderer::upload(const Scene& scene) {
   if (scene.lights.size() > size_t(kMaxLights))
     return makeError("the scene has {} lights; the rasterizer draws at most {}",
                      scene.lights.size(), kMaxLights);
   // Mirrors need flat meshes; find their planes before anything changes.
-  std::vector<Plane> planes(scene.meshes.size());
-  int mirrors = 0;
-  std::string failure;
-  traverse(scene.root, [&](const Node& node, const glm::mat4&) {
-    if (node.mesh < 0 || node.material < 0 || !failure.empty()) return;
-    if (scene.materials[size_t(node.material)].technique != Technique::PlanarMirror) return;
-    ++mirrors;
-    auto plane = meshPlane(scene.meshes[size_t(node.mesh)]);
-    if (!plane)
-      failure = fmt::format("node '{}': {}", node.name, plane.error().message);
-    else
-      planes[size_t(node.mesh)] = *plane;
-  });
-  if (!failure.empty()) return makeError("{}", failure);
+  auto planes = mirrorPlanes(scene);
+  if (!planes) return planes.error();
+  int mirrors = planes->count;
   if (mirrors > 255)
     return makeError("the scene has {} planar mirrors; the stencil buffer tells 255 apart",
                      mirrors);
@@ -106,13 +123,18 @@ Result<void> Renderer::upload(const Scene& scene) {
   if (scene.shadowSettings.mapSize < 16 || scene.shadowSettings.mapSize > maxSize)
     return makeError("shadow maps of {} px: expected 16 to {} (the driver's largest texture)",
                      scene.shadowSettings.mapSize, maxSize);
+  meshPlanes_ = std::move(planes->planes);
+  uploadData(scene);
+  return {};
+}
+
+void Renderer::uploadData(const Scene& scene) {
   meshes_.clear();
   meshBounds_.clear();
   for (const Mesh& mesh : scene.meshes) {
     meshes_.push_back(GpuMesh::create(mesh));
     meshBounds_.push_back(computeBounds(mesh));
   }
-  meshPlanes_ = std::move(planes);
   textures_.clear();
   for (const Texture& t : scene.textures)
     textures_.push_back(
@@ -124,7 +146,6 @@ Result<void> Renderer::upload(const Scene& scene) {
     for (size_t f = 0; f < 6; ++f) faces[f] = &scene.environment.faces[f];
     environment_ = Cubemap::create({.faces = faces});
   }
-  return {};
 }
 
 Result<void> Renderer::ensureReflectionTarget() {

@@ -159,10 +159,14 @@ class Renderer {
   std::vector<ProgramFiles> sceneProgramFiles(const Scene& scene, FrameFeatures features) const;
   FrameFeatures ensurePrograms(const Scene& scene);
   Result<void> ensureReflectionTarget();
+  // The meshes, their boxes, the textures and the environment onto the GPU.
+  void uploadData(const Scene& scene);
   std::vector<Drawable> collect(const Scene& scene) const;
 
   void passMirrors(const Scene& scene, const RenderView& direct,
                    const std::vector<Drawable>& drawables);
+  void passMirrorTextures(const Scene& scene, const RenderView& direct,
+                          const std::vector<Drawable>& drawables, const std::vector<int>& mirrors);
   void drawReflection(const Scene& scene, const RenderView& direct,
                       const std::vector<Drawable>& drawables, int mirror);
   void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
@@ -184,6 +188,8 @@ class Renderer {
   ProgramFiles resolveFiles() const;
   // The shadow maps of the lights that are on, when the scene has shadows (renderer_shadows.cpp).
   void passShadows(const Scene& scene, const std::vector<Drawable>& drawables);
+  // The shadow program and maps, made or resized for these lights; false where the driver refuses.
+  bool prepareShadowMaps(const ShadowSettings& settings, const std::vector<Light>& lights);
   // Fills and binds the shadow block for `view` and binds the maps.
   void setShadowView(const RenderView& view);
   Bounds worldBounds(const std::vector<Drawable>& drawables) const;

@@ -10,6 +10,31 @@
 
 namespace shadelab {
 
+namespace {
+
+// The twelve edges of each layer's clip-space cube, taken back to world space: a line list.
+std::vector<glm::vec3> frustumEdges(const glm::mat4* matrices, int layers) {
+  std::vector<glm::vec3> points;
+  for (int layer = 0; layer < layers; ++layer) {
+    glm::mat4 toWorld = glm::inverse(matrices[layer]);
+    std::array<glm::vec3, 8> corners;
+    for (int c = 0; c < 8; ++c) {
+      glm::vec4 p = toWorld * glm::vec4((c & 1) ? 1.0f : -1.0f, (c & 2) ? 1.0f : -1.0f,
+                                        (c & 4) ? 1.0f : -1.0f, 1.0f);
+      corners[size_t(c)] = glm::vec3(p) / p.w;
+    }
+    for (int c = 0; c < 8; ++c)
+      for (int bit : {1, 2, 4})
+        if (!(c & bit)) {
+          points.push_back(corners[size_t(c)]);
+          points.push_back(corners[size_t(c | bit)]);
+        }
+  }
+  return points;
+}
+
+}  // namespace
+
 Program* Renderer::debugProgram(const ProgramFiles& files) {
   auto it = debugPrograms_.find(files);
   if (it == debugPrograms_.end()) {
@@ -62,25 +87,9 @@ void Renderer::passShadowDebug(const Scene& scene, const std::vector<Drawable>& 
   } else {
     Program* lines = debugProgram({"shadow_frustum.vert", "shadow_frustum.frag", {}});
     if (!lines) return;
-    // The twelve edges of each layer's clip-space cube, taken back to world space.
-    std::vector<glm::vec3> points;
     int first = int(shadows_.shadowLight[size_t(light)].w);
-    int layers = shadowLayers(shadowTypes_[size_t(light)]);
-    for (int layer = first; layer < first + layers; ++layer) {
-      glm::mat4 toWorld = glm::inverse(shadows_.shadowMatrix[layer]);
-      std::array<glm::vec3, 8> corners;
-      for (int c = 0; c < 8; ++c) {
-        glm::vec4 p = toWorld * glm::vec4((c & 1) ? 1.0f : -1.0f, (c & 2) ? 1.0f : -1.0f,
-                                          (c & 4) ? 1.0f : -1.0f, 1.0f);
-        corners[size_t(c)] = glm::vec3(p) / p.w;
-      }
-      for (int c = 0; c < 8; ++c)
-        for (int bit : {1, 2, 4})
-          if (!(c & bit)) {
-            points.push_back(corners[size_t(c)]);
-            points.push_back(corners[size_t(c | bit)]);
-          }
-    }
+    std::vector<glm::vec3> points =
+        frustumEdges(&shadows_.shadowMatrix[first], shadowLayers(shadowTypes_[size_t(light)]));
     if (!frustumLines_.id()) {
       frustumLines_ = Buffer::create({.data = std::as_bytes(std::span(points))});
       frustumArray_ = VertexArray::create();

@@ -38,23 +38,7 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
   if (mirrors.empty()) return;
 
   if (scene.mirrorMethod == MirrorMethod::Texture && reflection_.id()) {
-    // Render to texture: each mirror's reflection into reflection_, then its surface, which
-    // samples it at its own pixel (gl_FragCoord / viewportSize).
-    for (int m : mirrors) {
-      bool front = facesCamera(drawables[size_t(m)].plane, direct.eye);
-      if (front) {
-        const Framebuffer& target = desc_.msaa > 1 ? reflectionMsaa_ : reflection_;
-        target.bind();
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        drawReflection(scene, direct, drawables, m);
-        if (desc_.msaa > 1) reflectionMsaa_.resolveTo(reflection_);
-        sceneTarget_.bind();
-        reflection_.colorTexture().bind(kUnitReflection);
-      }
-      setView(scene, direct);
-      draw(drawables[size_t(m)], direct, front ? SHADELAB_MIRROR_TEXTURE : SHADELAB_MIRROR_SURFACE);
-    }
-    white_.bind(kUnitReflection);
+    passMirrorTextures(scene, direct, drawables, mirrors);
     return;
   }
 
@@ -91,6 +75,28 @@ void Renderer::passMirrors(const Scene& scene, const RenderView& direct,
          facesCamera(drawables[size_t(m)].plane, direct.eye) ? SHADELAB_MIRROR_BLENDED
                                                              : SHADELAB_MIRROR_SURFACE);
   glDisable(GL_BLEND);
+}
+
+// Render to texture: each mirror's reflection into reflection_, then its surface, which samples
+// it at its own pixel (gl_FragCoord / viewportSize).
+void Renderer::passMirrorTextures(const Scene& scene, const RenderView& direct,
+                                  const std::vector<Drawable>& drawables,
+                                  const std::vector<int>& mirrors) {
+  for (int m : mirrors) {
+    bool front = facesCamera(drawables[size_t(m)].plane, direct.eye);
+    if (front) {
+      const Framebuffer& target = desc_.msaa > 1 ? reflectionMsaa_ : reflection_;
+      target.bind();
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      drawReflection(scene, direct, drawables, m);
+      if (desc_.msaa > 1) reflectionMsaa_.resolveTo(reflection_);
+      sceneTarget_.bind();
+      reflection_.colorTexture().bind(kUnitReflection);
+    }
+    setView(scene, direct);
+    draw(drawables[size_t(m)], direct, front ? SHADELAB_MIRROR_TEXTURE : SHADELAB_MIRROR_SURFACE);
+  }
+  white_.bind(kUnitReflection);
 }
 
 }  // namespace shadelab

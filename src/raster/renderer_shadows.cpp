@@ -29,6 +29,67 @@ float distanceTo(const Bounds& b, glm::vec3 p) {
   return glm::length(glm::max(glm::max(b.min - p, p - b.max), glm::vec3(0.0f)));
 }
 
+// What a light's maps are drawn around: the scene's box, each caster's box (where soft
+// shadows or the map view need them) and the map's size in texels.
+struct ShadowScene {
+  Bounds bounds;
+  std::vector<Bounds> casters;
+  float size = 0.0f;
+};
+
+// One light's view of the scene: the matrices of its layers (one, or six for a point light),
+// and what the shaders read of it (shadowTexel, shadowArea).
+struct ShadowFrame {
+  std::vector<glm::mat4> matrices;
+  glm::vec4 texel{0.0f}, area{0.0f};
+};
+
+ShadowFrame shadowFrame(const Light& l, const ShadowScene& around) {
+  ShadowFrame frame;
+  glm::vec3 center = around.bounds.center();
+  float radius = std::max(0.5f * glm::length(around.bounds.size()), 1e-3f);
+  float size = around.size;
+  glm::vec3 d = lightDirection(l);
+  // Near and far around the scene, seen from the light.
+  float far = glm::length(l.position - center) + radius * 1.01f;
+  float near = std::max(far * 1e-3f, 0.01f);
+  if (l.type == LightType::Directional) {
+    glm::mat4 view = glm::lookAt(center - d * radius * 2.0f, center, upFor(d));
+    frame.matrices.push_back(glm::ortho(-radius, radius, -radius, radius, radius, radius * 3.0f) *
+                             view);
+    frame.texel = glm::vec4(2.0f * radius / size, 1.0f, 0.0f, 0.0f);
+    float nearest = radius * 3.0f;
+    for (const Bounds& b : around.casters)
+      for (int c = 0; c < 8; ++c)
+        nearest = std::min(nearest, glm::dot(b.corner(c) - (center - d * radius * 2.0f), d));
+    frame.area = glm::vec4(std::tan(std::min(l.radius, 1.0f)) / (2.0f * radius / size), radius,
+                           radius * 3.0f, std::max(nearest, radius));
+  } else {
+    if (l.type == LightType::Spot) {
+      float half = std::min(l.angle * 1.05f + 0.02f, 1.52f);
+      frame.matrices.push_back(glm::perspective(2.0f * half, 1.0f, near, far) *
+                               glm::lookAt(l.position, l.position + d, upFor(d)));
+      frame.texel = glm::vec4(2.0f * std::tan(half) / size, 0.0f, 0.0f, 0.0f);
+    } else {
+      const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+      float faceTan = l.radius > 0.0f ? kSoftCubeFaceTan : kCubeFaceTan;
+      glm::mat4 projection = glm::perspective(2.0f * std::atan(faceTan), 1.0f, near, far);
+      for (const glm::vec3& axis : axes)
+        frame.matrices.push_back(projection *
+                                 glm::lookAt(l.position, l.position + axis, upFor(axis)));
+      frame.texel = glm::vec4(2.0f * faceTan / size, 0.0f, 0.0f, 0.0f);
+    }
+    // The nearest caster's distance stands for the nearest blocker's depth along the map's
+    // axis (a little beyond it toward a cube face's corners).
+    float nearest = far;
+    for (const Bounds& b : around.casters) nearest = std::min(nearest, distanceTo(b, l.position));
+    frame.area = glm::vec4(l.radius / frame.texel.x, near, far, std::max(nearest, near));
+  }
+  if (!(l.radius > 0.0f)) frame.area.x = 0.0f;
+  return frame;
+}
+
 }  // namespace
 
 int shadowLayers(LightType type) {
@@ -58,78 +119,25 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
   // The debug views show the maps even where the picture has no shadows.
   if ((!features_.shadows && scene.shadowSettings.debug == ShadowDebug::Off) || lights.empty())
     return;
-  if (!shadowProgram_.id()) {  // made on first use: a frame without shadows never compiles it
-    auto program = loadProgram(kShadowProgram);
-    if (!program) return;  // our own two-line shaders; drawn without shadows should they fail
-    shadowProgram_ = std::move(*program);
-  }
   const ShadowSettings& settings = scene.shadowSettings;
-  int layers = 0;
-  for (const Light& l : lights) layers += shadowLayers(l.type);
-  if (shadowMaps_.size() != settings.mapSize || shadowMaps_.layers() < layers) {
-    // Within the driver's limits (upload() checked the size): drawn without shadows otherwise.
-    auto maps = ShadowMaps::create(settings.mapSize, layers);
-    if (!maps) return;
-    shadowMaps_ = std::move(*maps);
-  }
-  Bounds bounds = worldBounds(drawables);
+  if (!prepareShadowMaps(settings, lights)) return;
+  ShadowScene around{worldBounds(drawables), {}, float(settings.mapSize)};
   // Each drawable's box in world space, for the nearest caster that soft shadows and the map
   // view read (shadowArea.w); a frame with neither does without.
-  std::vector<Bounds> casters;
-  if (features_.softShadows || scene.shadowSettings.debug == ShadowDebug::Map)
-    for (const Drawable& dr : drawables) casters.push_back(worldBounds({dr}));
-  glm::vec3 center = bounds.center();
-  float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
-  float size = float(settings.mapSize);
+  if (features_.softShadows || settings.debug == ShadowDebug::Map)
+    for (const Drawable& dr : drawables) around.casters.push_back(worldBounds({dr}));
   int layer = 0;
   shadowProgram_.bind();
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    glm::vec3 d = lightDirection(l);
-    // Near and far around the scene, seen from the light.
-    float far = glm::length(l.position - center) + radius * 1.01f;
-    float near = std::max(far * 1e-3f, 0.01f);
-    std::vector<glm::mat4> matrices;
-    if (l.type == LightType::Directional) {
-      glm::mat4 view = glm::lookAt(center - d * radius * 2.0f, center, upFor(d));
-      matrices.push_back(glm::ortho(-radius, radius, -radius, radius, radius, radius * 3.0f) *
-                         view);
-      shadows_.shadowTexel[i] = glm::vec4(2.0f * radius / size, 1.0f, 0.0f, 0.0f);
-      float nearest = radius * 3.0f;
-      for (const Bounds& b : casters)
-        for (int c = 0; c < 8; ++c)
-          nearest = std::min(nearest, glm::dot(b.corner(c) - (center - d * radius * 2.0f), d));
-      shadows_.shadowArea[i] =
-          glm::vec4(std::tan(std::min(l.radius, 1.0f)) / (2.0f * radius / size), radius,
-                    radius * 3.0f, std::max(nearest, radius));
-    } else if (l.type == LightType::Spot) {
-      float half = std::min(l.angle * 1.05f + 0.02f, 1.52f);
-      matrices.push_back(glm::perspective(2.0f * half, 1.0f, near, far) *
-                         glm::lookAt(l.position, l.position + d, upFor(d)));
-      shadows_.shadowTexel[i] = glm::vec4(2.0f * std::tan(half) / size, 0.0f, 0.0f, 0.0f);
-    } else {
-      const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-      float faceTan = l.radius > 0.0f ? kSoftCubeFaceTan : kCubeFaceTan;
-      glm::mat4 projection = glm::perspective(2.0f * std::atan(faceTan), 1.0f, near, far);
-      for (const glm::vec3& axis : axes)
-        matrices.push_back(projection * glm::lookAt(l.position, l.position + axis, upFor(axis)));
-      shadows_.shadowTexel[i] = glm::vec4(2.0f * faceTan / size, 0.0f, 0.0f, 0.0f);
-    }
-    if (l.type != LightType::Directional) {
-      // The nearest caster's distance stands for the nearest blocker's depth along the map's
-      // axis (a little beyond it toward a cube face's corners).
-      float nearest = far;
-      for (const Bounds& b : casters) nearest = std::min(nearest, distanceTo(b, l.position));
-      shadows_.shadowArea[i] =
-          glm::vec4(l.radius / shadows_.shadowTexel[i].x, near, far, std::max(nearest, near));
-    }
-    if (!(l.radius > 0.0f)) shadows_.shadowArea[i].x = 0.0f;
+    ShadowFrame frame = shadowFrame(l, around);
+    shadows_.shadowTexel[i] = frame.texel;
+    shadows_.shadowArea[i] = frame.area;
     shadows_.shadowLight[i] = glm::vec4(l.position, float(layer));
     shadowTypes_[i] = l.type;
-    for (const glm::mat4& m : matrices) {
+    for (const glm::mat4& m : frame.matrices) {
       shadows_.shadowMatrix[layer] = m;
       shadowMaps_.bindLayer(layer++);
       glClear(GL_DEPTH_BUFFER_BIT);
@@ -145,6 +153,23 @@ void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& draw
   shadows_.shadowBias = settings.bias;
   shadows_.shadowNormalOffset = settings.normalOffset;
   shadows_.shadowPcfRadius = std::max(0, (settings.pcf - 1) / 2);
+}
+
+bool Renderer::prepareShadowMaps(const ShadowSettings& settings, const std::vector<Light>& lights) {
+  if (!shadowProgram_.id()) {  // made on first use: a frame without shadows never compiles it
+    auto program = loadProgram(kShadowProgram);
+    if (!program) return false;  // our own two-line shaders; drawn without shadows should they fail
+    shadowProgram_ = std::move(*program);
+  }
+  int layers = 0;
+  for (const Light& l : lights) layers += shadowLayers(l.type);
+  if (shadowMaps_.size() != settings.mapSize || shadowMaps_.layers() < layers) {
+    // Within the driver's limits (upload() checked the size): drawn without shadows otherwise.
+    auto maps = ShadowMaps::create(settings.mapSize, layers);
+    if (!maps) return false;
+    shadowMaps_ = std::move(*maps);
+  }
+  return true;
 }
 
 void Renderer::setShadowView(const RenderView& view) {

@@ -65,10 +65,11 @@ struct Reader {
 
   // "scale": one number or three.
   Result<Vector> scale(const JsonValue& v) const {
-    if (!v.json().is_number() && !(v.paramReference() && params.find(*v.paramReference()) &&
-                                   params.find(*v.paramReference())->type != ParamType::Vec3 &&
-                                   params.find(*v.paramReference())->type != ParamType::Color))
-      return vector(v, -1e6f, 1e6f);
+    auto ref = v.paramReference();
+    const Param* p = ref ? params.find(*ref) : nullptr;
+    bool single = v.json().is_number() ||
+                  (p && p->type != ParamType::Vec3 && p->type != ParamType::Color);
+    if (!single) return vector(v, -1e6f, 1e6f);
     auto n = number(v, -1e6f, 1e6f);
     if (!n) return n.error();
     return Vector{.xyz = {*n, *n, *n}};
@@ -246,6 +247,44 @@ void locate(const Json& nodes, const std::string& parent, std::map<std::string, 
   }
 }
 
+// The entry's kind of motion and what it takes, read into m (its node's rest pose read).
+Result<void> motionKind(const JsonValue& e, const Reader& read,
+                        const std::map<std::string, Located>& nodes, const JsonValue& node,
+                        Motion& m) {
+  if (e.has("spin") || e.has("orbit")) {
+    m.kind = e.has("spin") ? Motion::Kind::Spin : Motion::Kind::Orbit;
+    return read.turn(e.at(e.has("spin") ? "spin" : "orbit"), m);
+  } else if (e.has("face")) {
+    m.kind = Motion::Kind::Face;
+    auto target = e.at("face").string();
+    if (!target) return target.error();
+    if (!nodes.count(*target))
+      return e.at("face").fail("no node named \"{}\" to face", printable(*target));
+    m.target = *target;
+    m.offset = Reader::constant(glm::vec3(0.0f));
+    if (e.has("offset")) {
+      auto o = read.vector(e.at("offset"), -1e6f, 1e6f);
+      if (!o) return o.error();
+      m.offset = *o;
+    }
+  } else if (e.has("swing")) {
+    m.kind = Motion::Kind::Swing;
+    return read.swing(e.at("swing"), m);
+  } else if (e.has("wave")) {
+    m.kind = Motion::Kind::Wave;
+    return read.waves(e.at("wave"), m);
+  } else {
+    m.kind = Motion::Kind::Keyframes;
+    if (e.has("loop")) {
+      auto l = e.at("loop").boolean();
+      if (!l) return l.error();
+      m.loop = *l;
+    }
+    return read.keyframes(e.at("keyframes"), node, m);
+  }
+  return {};
+}
+
 Result<Motion> motion(const JsonValue& e, const Reader& read,
                       const std::map<std::string, Located>& nodes) {
   if (auto r = e.checkObject({"node", "lights", "spin", "orbit", "face", "offset", "keyframes",
@@ -280,39 +319,7 @@ Result<Motion> motion(const JsonValue& e, const Reader& read,
   auto rest = read.rest(node);
   if (!rest) return rest.error();
   m.rest = *rest;
-  Result<void> r;
-  if (e.has("spin") || e.has("orbit")) {
-    m.kind = e.has("spin") ? Motion::Kind::Spin : Motion::Kind::Orbit;
-    r = read.turn(e.at(e.has("spin") ? "spin" : "orbit"), m);
-  } else if (e.has("face")) {
-    m.kind = Motion::Kind::Face;
-    auto target = e.at("face").string();
-    if (!target) return target.error();
-    if (!nodes.count(*target))
-      return e.at("face").fail("no node named \"{}\" to face", printable(*target));
-    m.target = *target;
-    m.offset = Reader::constant(glm::vec3(0.0f));
-    if (e.has("offset")) {
-      auto o = read.vector(e.at("offset"), -1e6f, 1e6f);
-      if (!o) return o.error();
-      m.offset = *o;
-    }
-  } else if (e.has("swing")) {
-    m.kind = Motion::Kind::Swing;
-    r = read.swing(e.at("swing"), m);
-  } else if (e.has("wave")) {
-    m.kind = Motion::Kind::Wave;
-    r = read.waves(e.at("wave"), m);
-  } else {
-    m.kind = Motion::Kind::Keyframes;
-    if (e.has("loop")) {
-      auto l = e.at("loop").boolean();
-      if (!l) return l.error();
-      m.loop = *l;
-    }
-    r = read.keyframes(e.at("keyframes"), node, m);
-  }
-  if (!r) return r.error();
+  if (auto r = motionKind(e, read, nodes, node, m); !r) return r.error();
   return m;
 }
 

@@ -163,6 +163,21 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
   return {};
 }
 
+// How a material's normal map is decoded: "normal_decode" and "normal_green".
+Result<void> normalMapSettings(const JsonValue& v, Material& m) {
+  if (v.has("normal_decode")) {
+    auto d = v.at("normal_decode").choice({"exact", "slide47"});
+    if (!d) return d.error();
+    m.normalDecode = *d == "exact" ? NormalDecode::Exact : NormalDecode::Slide47;
+  }
+  if (v.has("normal_green")) {
+    auto g = v.at("normal_green").choice({"opengl", "directx"});
+    if (!g) return g.error();
+    m.normalGreenDown = *g == "directx";
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
@@ -205,16 +220,7 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
       if (!t) return t.error();
       *slot = *t;
     }
-  if (v.has("normal_decode")) {
-    auto d = v.at("normal_decode").choice({"exact", "slide47"});
-    if (!d) return d.error();
-    m.normalDecode = *d == "exact" ? NormalDecode::Exact : NormalDecode::Slide47;
-  }
-  if (v.has("normal_green")) {
-    auto g = v.at("normal_green").choice({"opengl", "directx"});
-    if (!g) return g.error();
-    m.normalGreenDown = *g == "directx";
-  }
+  if (auto r = normalMapSettings(v, m); !r) return r.error();
   if (m.technique == Technique::Fur && m.cullBackFaces)
     return v.at("cull_back_faces").fail("a fur material culls its own shells");
   if (v.has("fur")) {

@@ -130,49 +130,81 @@ Result<void> lightShape(const JsonValue& l, LightDefaults& ld) {
   return {};
 }
 
+Result<void> cameraDefaults(const JsonValue& c, CommonDefaults& d) {
+  if (auto r = c.checkObject({"eye", "target", "up", "fov"}); !r) return r.error();
+  for (auto [key, out] :
+       {std::pair{"eye", &d.eye}, std::pair{"target", &d.target}, std::pair{"up", &d.up}})
+    if (c.has(key)) {
+      auto v = c.at(key).vec3(-1000.0f, 1000.0f);
+      if (!v) return v.error();
+      *out = *v;
+    }
+  if (c.has("fov")) {
+    auto f = c.at("fov").number(0.05f, 3.0f);
+    if (!f) return f.error();
+    d.fov = *f;
+  }
+  return {};
+}
+
+Result<void> shadowMapDefaults(const JsonValue& s, CommonDefaults& d) {
+  if (auto r = s.checkObject({"size", "bias", "normal_offset", "pcf", "samples"}); !r)
+    return r.error();
+  for (auto [key, out, lo, hi] : {std::tuple{"size", &d.shadowMap.mapSize, 16, 8192},
+                                  std::tuple{"pcf", &d.shadowMap.pcf, 1, 15},
+                                  std::tuple{"samples", &d.shadowMap.areaSamples, 1, 1024}})
+    if (s.has(key)) {
+      auto v = s.at(key).integer(lo, hi);
+      if (!v) return v.error();
+      *out = *v;
+    }
+  for (auto [key, out] : {std::pair{"bias", &d.shadowMap.bias},
+                          std::pair{"normal_offset", &d.shadowMap.normalOffset}})
+    if (s.has(key)) {
+      auto v = s.at(key).number(0.0f, 50.0f);
+      if (!v) return v.error();
+      *out = *v;
+    }
+  return {};
+}
+
+Result<LightDefaults> lightDefaults(const JsonValue& l) {
+  if (auto r = l.checkObject({"position", "color", "specular", "on", "type", "direction", "angle",
+                              "softness", "radius"});
+      !r)
+    return r.error();
+  LightDefaults ld;
+  if (l.has("position")) {
+    auto p = l.at("position").vec3(-1000.0f, 1000.0f);
+    if (!p) return p.error();
+    ld.position = *p;
+  }
+  for (const char* key : {"color", "specular"})
+    if (l.has(key)) {
+      auto c = l.at(key).vec3(0.0f, 1000.0f);
+      if (!c) return c.error();
+      (std::string(key) == "color" ? ld.color : ld.specular.emplace()) = *c;
+    }
+  if (l.has("on")) {
+    auto on = l.at("on").boolean();
+    if (!on) return on.error();
+    ld.on = *on;
+  }
+  if (auto r = lightShape(l, ld); !r) return r.error();
+  return ld;
+}
+
 Result<CommonDefaults> commonDefaults(const JsonValue& root) {
   CommonDefaults d{.lights = {}, .specular = true, .exposure = 1.0f, .mesh = false};
-  if (root.has("camera")) {
-    JsonValue c = root.at("camera");
-    if (auto r = c.checkObject({"eye", "target", "up", "fov"}); !r) return r.error();
-    for (auto [key, out] :
-         {std::pair{"eye", &d.eye}, std::pair{"target", &d.target}, std::pair{"up", &d.up}})
-      if (c.has(key)) {
-        auto v = c.at(key).vec3(-1000.0f, 1000.0f);
-        if (!v) return v.error();
-        *out = *v;
-      }
-    if (c.has("fov")) {
-      auto f = c.at("fov").number(0.05f, 3.0f);
-      if (!f) return f.error();
-      d.fov = *f;
-    }
-  }
+  if (root.has("camera"))
+    if (auto r = cameraDefaults(root.at("camera"), d); !r) return r.error();
   if (root.has("shadows")) {
     auto s = root.at("shadows").boolean();
     if (!s) return s.error();
     d.shadows = *s;
   }
-  if (root.has("shadow_map")) {
-    JsonValue s = root.at("shadow_map");
-    if (auto r = s.checkObject({"size", "bias", "normal_offset", "pcf", "samples"}); !r)
-      return r.error();
-    for (auto [key, out, lo, hi] : {std::tuple{"size", &d.shadowMap.mapSize, 16, 8192},
-                                    std::tuple{"pcf", &d.shadowMap.pcf, 1, 15},
-                                    std::tuple{"samples", &d.shadowMap.areaSamples, 1, 1024}})
-      if (s.has(key)) {
-        auto v = s.at(key).integer(lo, hi);
-        if (!v) return v.error();
-        *out = *v;
-      }
-    for (auto [key, out] : {std::pair{"bias", &d.shadowMap.bias},
-                            std::pair{"normal_offset", &d.shadowMap.normalOffset}})
-      if (s.has(key)) {
-        auto v = s.at(key).number(0.0f, 50.0f);
-        if (!v) return v.error();
-        *out = *v;
-      }
-  }
+  if (root.has("shadow_map"))
+    if (auto r = shadowMapDefaults(root.at("shadow_map"), d); !r) return r.error();
   if (root.has("exposure")) {
     auto e = root.at("exposure").number(0.0f, 1000.0f);
     if (!e) return e.error();
@@ -184,30 +216,9 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
   if (lights.size() > size_t(kMaxLights))
     return lights.fail("{} lights; the rasterizer draws at most {}", lights.size(), kMaxLights);
   for (size_t i = 0; i < lights.size(); ++i) {
-    JsonValue l = lights.at(i);
-    if (auto r = l.checkObject({"position", "color", "specular", "on", "type", "direction", "angle",
-                                "softness", "radius"});
-        !r)
-      return r.error();
-    LightDefaults ld;
-    if (l.has("position")) {
-      auto p = l.at("position").vec3(-1000.0f, 1000.0f);
-      if (!p) return p.error();
-      ld.position = *p;
-    }
-    for (const char* key : {"color", "specular"})
-      if (l.has(key)) {
-        auto c = l.at(key).vec3(0.0f, 1000.0f);
-        if (!c) return c.error();
-        (std::string(key) == "color" ? ld.color : ld.specular.emplace()) = *c;
-      }
-    if (l.has("on")) {
-      auto on = l.at("on").boolean();
-      if (!on) return on.error();
-      ld.on = *on;
-    }
-    if (auto r = lightShape(l, ld); !r) return r.error();
-    d.lights.push_back(ld);
+    auto ld = lightDefaults(lights.at(i));
+    if (!ld) return ld.error();
+    d.lights.push_back(*ld);
   }
   return d;
 }

@@ -141,6 +141,24 @@ TEST(ShaderLog, NamesTheFileForEachDriversFormat) {
 namespace shadelab {
 namespace {
 
+// `file` (under `shaders`) with `defines`, rewritten for `dialect`, written to `path`; returns the
+// path, or "" (a failure recorded) where it does not load.
+std::string writeDialect(const std::string& shaders, const std::string& file,
+                         const std::string& path, ShaderStage stage, const GlslDialect& dialect,
+                         const std::vector<std::string>& defines) {
+  auto src = loadShaderSource(shaders, file);
+  EXPECT_TRUE(src) << src.error().message;
+  if (!src) return std::string();
+  std::string text = src->text;
+  std::string lines;
+  for (const std::string& d : defines) lines += "#define " + d + " 1\n";
+  text.insert(text.find('\n') + 1, lines);
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(toDialect(text, stage, dialect).c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
 // The ES rewrite (WebGL2) of every shipped shader, with and without every feature, validated as
 // GLSL ES 3.00 by Khronos' reference compiler (glslangValidator, Debian's glslang-tools:
 // scripts/bootstrap installs it) and linked with the stage it is drawn with; the desktop source
@@ -163,18 +181,7 @@ TEST(GlslDialect, EveryShippedShaderValidatesAsGlslEs300AndLinks) {
                                                 "SHADELAB_VERTEX_TANGENT"};
   auto write = [&](const std::string& file, const std::string& name, ShaderStage stage,
                    const GlslDialect& dialect, const std::vector<std::string>& defines) {
-    auto src = loadShaderSource(shaders, file);
-    EXPECT_TRUE(src) << src.error().message;
-    if (!src) return std::string();
-    std::string text = src->text;
-    std::string lines;
-    for (const std::string& d : defines) lines += "#define " + d + " 1\n";
-    text.insert(text.find('\n') + 1, lines);
-    std::string path = dir.path(name);
-    FILE* f = std::fopen(path.c_str(), "w");
-    std::fputs(toDialect(text, stage, dialect).c_str(), f);
-    std::fclose(f);
-    return path;
+    return writeDialect(shaders, file, dir.path(name), stage, dialect, defines);
   };
   int pairs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(shaders)) {
