@@ -81,7 +81,16 @@ inline bool shaderInput(std::span<const uint8_t> bytes) {
     start = end + 1;
   }
   auto source = loadShaderSource("s", "main.frag", memoryShaderFiles(files));
-  return oneLine(source) && (!source || source->text.size() <= 2 * kMaxShaderSourceBytes);
+  if (!oneLine(source)) return false;
+  if (!source) return true;
+  // Whatever the version line, the driver is given 3.30 core; an older source's prelude is
+  // definitions and one output, each a line of its own.
+  if (!source->text.starts_with("#version 330 core\n")) return false;
+  for (ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment}) {
+    std::string prelude = stagePrelude(*source, stage);
+    if (prelude.size() > 1024 || (!prelude.empty() && prelude.back() != '\n')) return false;
+  }
+  return source->text.size() <= 2 * kMaxShaderSourceBytes;
 }
 
 // A scene file's text; the files it names are looked for where none exist.

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "base/file.h"
 
 namespace shadelab {
@@ -31,6 +33,26 @@ std::string trimmed(const std::string& s) {
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
 }
 
+// "#version N [profile]" (spaces compacted): the versions the lab compiles as GLSL 3.30 core —
+// 330, 300 es, and the older 100 to 150 (through legacyPrelude where they need it).
+Result<int> parseVersion(const std::string& line) {
+  std::istringstream in(line.substr(8));
+  std::string number, profile, extra;
+  in >> number >> profile >> extra;
+  static const std::vector<std::string> older = {"100", "110", "120", "130", "140", "150"};
+  bool ok =
+      extra.empty() && ((number == "330" && (profile.empty() || profile == "core")) ||
+                        (number == "300" && profile == "es") ||
+                        (std::find(older.begin(), older.end(), number) != older.end() &&
+                         (profile.empty() || profile == "core" || profile == "compatibility" ||
+                          (number == "100" && profile == "es"))));
+  if (!ok)
+    return makeError(
+        "'{}': expected '#version 330 core' (or 330, 300 es, 100 to 150, or no version line)",
+        line);
+  return number == "300" ? 300 : std::stoi(number);
+}
+
 class Assembler {
  public:
   Assembler(std::string root, const ShaderFiles& files)
@@ -39,7 +61,7 @@ class Assembler {
   Result<ShaderSource> run(const std::string& file) {
     fs::path path = fs::path(root_) / file;
     if (auto r = emitFile(path, 0, /*top=*/true); !r) return r.error();
-    return ShaderSource{out_.str(), files_};
+    return ShaderSource{.text = out_.str(), .files = files_, .version = version_};
   }
 
  private:
@@ -55,16 +77,14 @@ class Assembler {
     files_.push_back(name);
     size_t start = 0;
     if (top) {
-      std::string version = trimmed((*lines)[first]);
-      // Compact spaces so "#version  330   core" is accepted too.
-      version.erase(std::unique(version.begin(), version.end(),
-                                [](char a, char b) { return a == ' ' && b == ' '; }),
-                    version.end());
-      if (version != kGlslVersion)
-        return makeError("{}:{}: expected '{}' as the first line, found '{}'", name, first + 1,
-                         kGlslVersion, version);
-      out_ << kGlslVersion << "\n";
-      start = first + 1;
+      std::string line = trimmed((*lines)[first]);
+      if (line.starts_with("#version")) {
+        auto version = parseVersion(line);
+        if (!version) return makeError("{}:{}: {}", name, first + 1, version.error().message);
+        version_ = *version;
+        start = first + 1;
+      }
+      out_ << kGlslVersion << "\n";  // what the driver is given, whatever the file says
     }
     out_ << "#line " << start + 1 << " " << index << "\n";
     for (size_t i = start; i < lines->size(); ++i) {
@@ -126,6 +146,7 @@ class Assembler {
   }
 
   std::string root_;
+  int version_ = 0;  // the main file's #version; 0 without one
   const ShaderFiles& files_in_;
   size_t total_ = 0;
   std::ostringstream out_;
@@ -164,6 +185,65 @@ ShaderFiles memoryShaderFiles(const std::map<std::string, std::string>& files) {
 Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
                                       const ShaderFiles& files) {
   return Assembler(dir, files).run(file);
+}
+
+namespace {
+
+// The text without its comments (each replaced by a space), for looking for words in code.
+std::string withoutComments(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "//") == 0) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) break;
+      out += '\n';
+    } else if (text.compare(i, 2, "/*") == 0) {
+      size_t end = text.find("*/", i + 2);
+      i = end == std::string::npos ? text.size() : end + 1;
+      out += ' ';
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+bool hasWord(const std::string& code, const std::string& word) {
+  auto isId = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t at = code.find(word); at != std::string::npos; at = code.find(word, at + 1))
+    if ((at == 0 || !isId(code[at - 1])) &&
+        (at + word.size() >= code.size() || !isId(code[at + word.size()])))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+std::string stagePrelude(const ShaderSource& source, ShaderStage stage) {
+  if (source.version == 330 || source.version == 300) return {};
+  std::string code = withoutComments(source.text);
+  bool vertex = stage == ShaderStage::Vertex;
+  std::string out;
+  if (hasWord(code, "attribute") && vertex) out += "#define attribute in\n";
+  if (hasWord(code, "varying")) out += vertex ? "#define varying out\n" : "#define varying in\n";
+  const std::pair<const char*, const char*> renamed[] = {{"texture2D", "texture"},
+                                                         {"texture2DProj", "textureProj"},
+                                                         {"texture2DLod", "textureLod"},
+                                                         {"texture2DProjLod", "textureProjLod"},
+                                                         {"textureCube", "texture"},
+                                                         {"textureCubeLod", "textureLod"},
+                                                         {"texture2DLodEXT", "textureLod"},
+                                                         {"textureCubeLodEXT", "textureLod"},
+                                                         {"texture2DGradEXT", "textureGrad"},
+                                                         {"gl_FragDepthEXT", "gl_FragDepth"}};
+  for (auto [from, to] : renamed)
+    if (hasWord(code, from)) out += fmt::format("#define {} {}\n", from, to);
+  if (!vertex && hasWord(code, "gl_FragColor"))
+    out += "out vec4 shadelab_FragColor;\n#define gl_FragColor shadelab_FragColor\n";
+  else if (!vertex && hasWord(code, "gl_FragData"))
+    out += "out vec4 shadelab_FragData[1];\n#define gl_FragData shadelab_FragData\n";
+  return out;
 }
 
 namespace {

@@ -12,9 +12,14 @@ namespace shadelab {
 
 inline constexpr const char* kGlslVersion = "#version 330 core";
 
+enum class ShaderStage { Vertex, Fragment };
+
 struct ShaderSource {
   std::string text;                // ready for glShaderSource
   std::vector<std::string> files;  // files[i] is source-string number i in #line and in logs
+  // The main file's own #version (300 for "300 es"), 0 where it has none. The text always starts
+  // "#version 330 core"; an older or unversioned file needs stagePrelude's definitions too.
+  int version = 330;
 };
 
 // Where the preprocessor reads files from: the disk, or (for tests and the fuzzer) memory.
@@ -32,11 +37,19 @@ inline constexpr int kMaxIncludeDepth = 16;
 inline constexpr size_t kMaxShaderFileBytes = size_t(1) << 20;
 inline constexpr size_t kMaxShaderSourceBytes = size_t(4) << 20;  // all files together
 
-// Loads `dir/file`, which must start with `#version 330 core`, and splices in every
+// Loads `dir/file` — which starts with `#version 330 core` (or 330, 300 es, 100 to 150, or has
+// no version line: it becomes 330 core) — and splices in every
 // `#include "name"` (relative to the including file, then to `dir`; each file once, at most
 // kMaxIncludeDepth deep, each file and the whole within the byte limits above).
 Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
                                       const ShaderFiles& files = diskShaderFiles());
+
+// What a source older than GLSL 3.30 (or without a version line) needs to compile as 3.30 core,
+// for `stage`, to go after the #version line: `attribute` and `varying` as `in`/`out`,
+// texture2D/textureCube and their Lod/Proj forms as texture/textureLod/textureProj, and
+// gl_FragColor (or gl_FragData) as an output of the fragment stage where the code writes it.
+// Empty for GLSL 3.30 and 3.00 ES sources.
+std::string stagePrelude(const ShaderSource& source, ShaderStage stage);
 
 // The GLSL a driver takes. Shader files are desktop GLSL 3.30 core; for GLSL ES 3.00 (WebGL2,
 // OpenGL ES 3.0) toDialect rewrites an assembled source: `#version 300 es`, precision for every
@@ -44,7 +57,6 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
 // `clipDistanceExtension` (WEBGL_clip_cull_distance) it is enabled by its #extension; without,
 // the vertex stage's gl_ClipDistance[0] becomes an output and the fragment stage discards where
 // it is negative (main is wrapped in both stages so that any pair of shaders still links).
-enum class ShaderStage { Vertex, Fragment };
 struct GlslDialect {
   bool es = false;
   bool clipDistanceExtension = false;

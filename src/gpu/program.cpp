@@ -31,10 +31,20 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   // "NAME" is defined as 1, "NAME VALUE" as VALUE.
   for (const std::string& d : defines)
     lines += "#define " + d + (d.find(' ') == std::string::npos ? " 1\n" : "\n");
+  ShaderStage shaderStage = stage == GL_VERTEX_SHADER ? ShaderStage::Vertex : ShaderStage::Fragment;
+  // An older GLSL's names as 3.30's (base/shader_source.h); the #line after them keeps the
+  // file's numbering.
+  lines += stagePrelude(source, shaderStage);
+  // v.length() on a vector (the lecture's slide 27) is GLSL 4.20's: its component count. Where
+  // the driver has the extension that brings it to 3.30, the shader compiles as written, and
+  // draws what it says (a "distance" of 3).
+  if (!kGlEs && source.text.find(".length()") != std::string::npos &&
+      hasGlExtension("GL_ARB_shading_language_420pack"))
+    lines = "#extension GL_ARB_shading_language_420pack : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
-  std::string dialectSource = toDialect(
-      withDefines, stage == GL_VERTEX_SHADER ? ShaderStage::Vertex : ShaderStage::Fragment,
-      {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});
+  std::string dialectSource =
+      toDialect(withDefines, shaderStage,
+                {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});
   const char* text = dialectSource.c_str();
   glShaderSource(shader.id(), 1, &text, nullptr);
   glCompileShader(shader.id());

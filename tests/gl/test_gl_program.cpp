@@ -86,6 +86,32 @@ TEST_F(ProgramTest, MissingIncludeIsReported) {
   EXPECT_NE(e.find("m.frag:2: cannot find include 'missing.glsl'"), std::string::npos) << e;
 }
 
+// Catches an older or unversioned shader refused, or its error lines shifted by the names it is
+// given (stagePrelude): GLSL 1.20's attribute/varying/gl_FragColor/texture2D link as 3.30, and
+// the lecture's slide 27 `L.length()` compiles where the driver has ARB_shading_language_420pack.
+TEST_F(ProgramTest, OlderShadersCompileAsWrittenAndKeepTheirLines) {
+  write("old.vert",
+        "#version 120\nattribute vec3 vPosition;\nvarying vec2 uv;\nuniform mat4 transform;\n"
+        "void main() { uv = vPosition.xy; gl_Position = transform * vec4(vPosition, 1.0); }\n");
+  write("old.frag",
+        "varying vec2 uv;\nuniform sampler2D pixels;\n"
+        "void main() { gl_FragColor = texture2D(pixels, uv); }\n");
+  EXPECT_EQ(error("old.vert", "old.frag"), "(no error)");
+  write("slide27.frag",
+        "#version 330\nuniform vec3 lightPos;\nin vec4 worldPos;\nout vec4 outputColor;\n"
+        "void main() { vec3 L = lightPos - worldPos.xyz; float dist = L.length();\n"
+        "  outputColor = vec4(vec3(1.0 / (dist * dist)), 1.0); }\n");
+  write("w.vert",
+        "#version 330\nlayout(location = 0) in vec3 vPosition;\nout vec4 worldPos;\n"
+        "void main() { worldPos = vec4(vPosition, 1.0); gl_Position = worldPos; }\n");
+  if (hasGlExtension("GL_ARB_shading_language_420pack")) {
+    EXPECT_EQ(error("w.vert", "slide27.frag"), "(no error)");
+  }
+  write("oldbad.frag", "varying vec2 uv;\n\nvoid main() { gl_FragColor = vec4(uv, 0.0) }\n");
+  std::string e = error("old.vert", "oldbad.frag");
+  EXPECT_NE(e.find("oldbad.frag:3: "), std::string::npos) << e;
+}
+
 // Catches missing, empty or wrong-#version files accepted.
 TEST_F(ProgramTest, MissingEmptyAndWrongVersionFiles) {
   EXPECT_NE(error("ok.vert", "none.frag").find("none.frag: cannot open"), std::string::npos);
@@ -93,7 +119,7 @@ TEST_F(ProgramTest, MissingEmptyAndWrongVersionFiles) {
   EXPECT_NE(error("ok.vert", "empty.frag").find("empty.frag: shader file is empty"),
             std::string::npos);
   write("v450.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n");
-  EXPECT_NE(error("ok.vert", "v450.frag").find("v450.frag:1: expected '#version 330 core'"),
+  EXPECT_NE(error("ok.vert", "v450.frag").find("v450.frag:1: '#version 450 core': expected '#version 330 core'"),
             std::string::npos);
 }
 

@@ -79,13 +79,57 @@ TEST_F(ShaderSourceTest, EmptyFile) {
 
 TEST_F(ShaderSourceTest, WrongVersion) {
   write("v.frag", "#version 450\nvoid main() {}\n");
-  EXPECT_NE(error("v.frag").find(
-                "v.frag:1: expected '#version 330 core' as the first line, found '#version 450'"),
+  EXPECT_NE(error("v.frag").find("v.frag:1: '#version 450': expected '#version 330 core'"),
             std::string::npos)
       << error("v.frag");
+  write("es.frag", "\n#version 310 es\nvoid main() {}\n");
+  EXPECT_NE(error("es.frag").find("es.frag:2: '#version 310 es'"), std::string::npos)
+      << error("es.frag");
+}
+
+// Catches a version line taken as written (the driver would refuse 330 without core in ES, or
+// an older version's names), or a file's lines renumbered by the rewrite.
+TEST_F(ShaderSourceTest, EveryVersionTheLabTakesBecomes330Core) {
+  for (const char* line : {"#version 330", "#version 330 core", "#version  330   core",
+                           "#version 300 es", "#version 120", "#version 100", "#version 150 core"}) {
+    write("v.frag", std::string(line) + "\nvoid main() {}\n");
+    auto src = loadShaderSource(dir.path(), "v.frag");
+    ASSERT_TRUE(src) << line << ": " << src.error().message;
+    EXPECT_TRUE(src->text.starts_with("#version 330 core\n#line 2 0\n")) << line << src->text;
+  }
   write("none.frag", "void main() {}\n");
-  EXPECT_NE(error("none.frag").find("none.frag:1: expected '#version 330 core'"),
-            std::string::npos);
+  auto none = loadShaderSource(dir.path(), "none.frag");
+  ASSERT_TRUE(none) << none.error().message;
+  EXPECT_EQ(none->text, "#version 330 core\n#line 1 0\nvoid main() {}\n");
+  EXPECT_EQ(none->version, 0);
+}
+
+// What an older (or unversioned) shader needs to compile as 3.30, per stage: only the names the
+// code uses (not those in its comments), and nothing for a 3.30 or 3.00 ES shader.
+TEST_F(ShaderSourceTest, OlderShadersGetTheirNamesAs330s) {
+  write("old.vert", "attribute vec3 p;\nvarying vec2 uv;\nvoid main() { uv = p.xy; }\n");
+  write("old.frag",
+        "varying vec2 uv; // gl_FragData in a comment\nuniform sampler2D t;\n"
+        "void main() { gl_FragColor = texture2D(t, uv); }\n");
+  auto vs = loadShaderSource(dir.path(), "old.vert");
+  auto fs = loadShaderSource(dir.path(), "old.frag");
+  ASSERT_TRUE(vs && fs);
+  EXPECT_EQ(stagePrelude(*vs, ShaderStage::Vertex),
+            "#define attribute in\n#define varying out\n");
+  EXPECT_EQ(stagePrelude(*fs, ShaderStage::Fragment),
+            "#define varying in\n#define texture2D texture\n"
+            "out vec4 shadelab_FragColor;\n#define gl_FragColor shadelab_FragColor\n");
+  write("data.frag", "#version 120\nvoid main() { gl_FragData[0] = vec4(1.0); }\n");
+  auto data = loadShaderSource(dir.path(), "data.frag");
+  ASSERT_TRUE(data);
+  EXPECT_EQ(stagePrelude(*data, ShaderStage::Fragment),
+            "out vec4 shadelab_FragData[1];\n#define gl_FragData shadelab_FragData\n");
+  for (const char* line : {"#version 330", "#version 300 es"}) {
+    write("new.frag", std::string(line) + "\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+    auto src = loadShaderSource(dir.path(), "new.frag");
+    ASSERT_TRUE(src);
+    EXPECT_EQ(stagePrelude(*src, ShaderStage::Fragment), "") << line;
+  }
 }
 
 TEST_F(ShaderSourceTest, MissingIncludeNamesFileAndLine) {
