@@ -34,6 +34,7 @@ add_library(shadelab_scene STATIC
   scene/procedural.cpp
   scene/recipes.cpp
   scene/shapes.cpp
+  scene/system_values.cpp
   scene/surface_maps.cpp
   scene/tangents.cpp
   scene/teapot.cpp
@@ -82,6 +83,7 @@ add_library(shadelab_raster STATIC
   raster/renderer_shadows.cpp
   raster/renderer_debug.cpp
   raster/renderer_draw.cpp
+  raster/feeds.cpp
   raster/renderer_programs.cpp
   raster/renderer_targets.cpp
 )

@@ -34,6 +34,7 @@
 #define SHADELAB_UNIT_SHADOW_MAPS 6     // sampler2DArrayShadow shadowMaps
 #define SHADELAB_UNIT_SHADOW_DEPTHS 7   // sampler2DArray shadowDepths
 #define SHADELAB_UNIT_SCENE_SAMPLES 8   // sampler2DMS sceneSamples: the MSAA resolve's input
+#define SHADELAB_UNIT_WHITE 9           // sampler2D: white, for a custom shader's map the material lacks
 
 // Vertex attribute locations.
 #define SHADELAB_ATTRIBUTE_POSITION 0  // vec3 vPosition, model space
@@ -41,6 +42,7 @@
 #define SHADELAB_ATTRIBUTE_UV 2        // vec2 vUV
 #define SHADELAB_ATTRIBUTE_TANGENT 3   // vec4 vTangent: xyz dp/du, w handedness
 #define SHADELAB_ATTRIBUTE_COLOR 4     // vec4 vColor: linear RGBA, (1, 1, 1, 1) where none
+#define SHADELAB_ATTRIBUTE_BITANGENT 5  // vec3: w cross(N, T), where the mesh has tangents
 
 // Light::type.
 #define SHADELAB_LIGHT_POINT 0

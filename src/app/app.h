@@ -29,6 +29,7 @@ struct RenderOptions {
   std::string shaderDir;
   bool glDebug = false;
   bool timings = false;  // phase times on stderr
+  bool strict = false;   // a custom shader's unfed uniform or attribute is an error, not a warning
 };
 
 // "1280x720" -> (1280, 720); each side 1 to 16384.

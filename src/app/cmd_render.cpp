@@ -97,8 +97,11 @@ Result<void> render(const RenderOptions& o) {
   if (!jobs) return jobs.error();
   if (!context) return context.error();
   timer.phase("GL context (and beside it the scenes built: meshes, textures)");
-  auto renderer = Renderer::create(
-      {.shaderDir = *shaderDir, .width = size->x, .height = size->y, .msaa = o.msaa});
+  auto renderer = Renderer::create({.shaderDir = *shaderDir,
+                                    .strictFeeds = o.strict,
+                                    .width = size->x,
+                                    .height = size->y,
+                                    .msaa = o.msaa});
   if (!renderer) return renderer.error();
   timer.phase("renderer (targets, shaders read)");
 
@@ -112,6 +115,8 @@ Result<void> render(const RenderOptions& o) {
   for (Job& job : *jobs) {
     if (auto r = renderer->upload(job.scene); !r)
       return makeError("{}: {}", job.demo->name, r.error().message);
+    for (const std::string& w : renderer->warnings())
+      std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.demo->name.c_str(), w.c_str());
     timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
     renderer->render(job.scene);
     Image8 image = renderer->readback();

@@ -59,6 +59,8 @@ CLI::App* addRender(CLI::App& app, RenderOptions& render) {
                   "shader folder (default: found next to the binary)");
   cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
   cmd->add_flag("--timings", render.timings, "print where the wall time goes, phase by phase");
+  cmd->add_flag("--strict", render.strict,
+                "a custom shader's uniform or attribute that nothing feeds is an error (exit 2)");
   return cmd;
 }
 

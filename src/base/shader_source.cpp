@@ -220,6 +220,10 @@ bool hasWord(const std::string& code, const std::string& word) {
 
 }  // namespace
 
+bool usesLengthMethod(const ShaderSource& source) {
+  return withoutComments(source.text).find(".length()") != std::string::npos;
+}
+
 std::string stagePrelude(const ShaderSource& source, ShaderStage stage) {
   if (source.version == 330 || source.version == 300) return {};
   std::string code = withoutComments(source.text);

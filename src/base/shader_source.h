@@ -50,6 +50,9 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
 // gl_FragColor (or gl_FragData) as an output of the fragment stage where the code writes it.
 // Empty for GLSL 3.30 and 3.00 ES sources.
 std::string stagePrelude(const ShaderSource& source, ShaderStage stage);
+// Whether the code (not its comments) calls .length(): on a vector that takes GLSL 4.20 (or
+// ARB_shading_language_420pack), where it is the component count.
+bool usesLengthMethod(const ShaderSource& source);
 
 // The GLSL a driver takes. Shader files are desktop GLSL 3.30 core; for GLSL ES 3.00 (WebGL2,
 // OpenGL ES 3.0) toDialect rewrites an assembled source: `#version 300 es`, precision for every

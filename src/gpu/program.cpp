@@ -1,6 +1,8 @@
 // Program compile/link with translated logs.
 #include "gpu/program.h"
 
+#include <regex>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "base/shader_source.h"
@@ -22,10 +24,16 @@ std::string infoLog(GLuint object, bool program) {
 
 // The defines go after the #version line; the #line that follows keeps the files' numbering.
 // Then the source becomes the context's dialect (GLSL ES 3.00 on the web).
+// `layout(location = N) in` becomes `in`: the names are bound instead.
+std::string withoutInputLocations(const std::string& text) {
+  static const std::regex located(R"(layout\s*\(\s*location\s*=\s*[^)]*\)\s*(in\b))");
+  return std::regex_replace(text, located, "$1");
+}
+
 Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
-                           const std::vector<std::string>& defines) {
+                           const std::vector<std::string>& defines, bool namedInputs) {
   ShaderName shader(glCreateShader(stage));
-  std::string withDefines = source.text;
+  std::string withDefines = namedInputs ? withoutInputLocations(source.text) : source.text;
   size_t afterVersion = withDefines.find('\n') + 1;
   std::string lines;
   // "NAME" is defined as 1, "NAME VALUE" as VALUE.
@@ -38,7 +46,7 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   // v.length() on a vector (the lecture's slide 27) is GLSL 4.20's: its component count. Where
   // the driver has the extension that brings it to 3.30, the shader compiles as written, and
   // draws what it says (a "distance" of 3).
-  if (!kGlEs && source.text.find(".length()") != std::string::npos &&
+  if (!kGlEs && usesLengthMethod(source) &&
       hasGlExtension("GL_ARB_shading_language_420pack"))
     lines = "#extension GL_ARB_shading_language_420pack : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
@@ -64,9 +72,10 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   if (!vsSource) return vsSource.error();
   auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment);
   if (!fsSource) return fsSource.error();
-  auto vs = compile(GL_VERTEX_SHADER, *vsSource, desc.defines);
+  bool named = !desc.attributeLocations.empty();
+  auto vs = compile(GL_VERTEX_SHADER, *vsSource, desc.defines, named);
   if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines);
+  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines, false);
   if (!fs) return fs.error();
 
   Program program;
@@ -74,6 +83,8 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   GLuint id = program.name_.id();
   glAttachShader(id, vs->id());
   glAttachShader(id, fs->id());
+  for (const auto& [name, location] : desc.attributeLocations)
+    glBindAttribLocation(id, location, name.c_str());
   glLinkProgram(id);
   glDetachShader(id, vs->id());
   glDetachShader(id, fs->id());
@@ -89,6 +100,7 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   glUseProgram(id);
   for (const auto& [sampler, unit] : desc.samplerUnits) program.set(sampler, unit);
   glUseProgram(0);
+  program.sources_ = {{vsSource->text, fsSource->text}, {vsSource->files, fsSource->files}};
   program.files_ = vsSource->files;
   program.files_.insert(program.files_.end(), fsSource->files.begin(), fsSource->files.end());
   return program;

@@ -19,6 +19,12 @@
 
 namespace shadelab {
 
+// A program's assembled sources (with their #line directives) and the files each numbers.
+struct ProgramSources {
+  std::vector<std::string> texts;
+  std::vector<std::vector<std::string>> files;
+};
+
 struct ProgramDesc {
   std::string shaderDir;  // root of the shader tree (shaders/, or --shader-dir)
   std::string vertex;     // file names inside shaderDir: "diffuse.vert" (or absolute paths)
@@ -28,6 +34,10 @@ struct ProgramDesc {
   std::vector<std::pair<std::string, GLuint>> blockBindings;
   std::vector<std::pair<std::string, int>> samplerUnits;
   std::vector<std::string> defines;  // "#define NAME 1" in both stages, after #version
+  // Vertex attributes bound by name before linking; with any, the vertex stage's own
+  // layout(location = N) on its inputs is dropped, so that the names decide (a foreign shader's
+  // locations need not be the lab's).
+  std::vector<std::pair<std::string, GLuint>> attributeLocations;
 };
 
 class Program {
@@ -40,6 +50,7 @@ class Program {
   GLuint id() const { return name_.id(); }
   // Every file the program was built from, includes too: what a hot reload should watch.
   const std::vector<std::string>& files() const { return files_; }
+  const ProgramSources& sources() const { return sources_; }
 
   // Location of a uniform, cached; -1 when the program has no such active uniform.
   GLint uniform(std::string_view name);
@@ -58,6 +69,7 @@ class Program {
  private:
   ProgramName name_;
   std::vector<std::string> files_;
+  ProgramSources sources_;
   std::map<std::string, GLint, std::less<>> uniforms_;
   std::map<std::string, GLenum, std::less<>> uniformTypes_;
 };

@@ -1,4 +1,6 @@
 // A Mesh in GPU buffers, drawn once or instanced.
+#include <glm/geometric.hpp>
+
 #include "raster/renderer.h"
 
 namespace shadelab {
@@ -15,6 +17,12 @@ GpuMesh GpuMesh::create(const Mesh& mesh) {
   if (!mesh.tangents.empty()) {
     g.tangents = Buffer::create({.data = bytesOf(mesh.tangents)});
     g.vao.setAttribute(SHADELAB_ATTRIBUTE_TANGENT, g.tangents, 4);
+    // For a custom shader that reads the bitangent (LearnOpenGL's aBitangent): B = w N x T.
+    std::vector<glm::vec3> bitangents(mesh.tangents.size());
+    for (size_t i = 0; i < bitangents.size() && i < mesh.normals.size(); ++i)
+      bitangents[i] = mesh.tangents[i].w * glm::cross(mesh.normals[i], glm::vec3(mesh.tangents[i]));
+    g.bitangents = Buffer::create({.data = bytesOf(bitangents)});
+    g.vao.setAttribute(SHADELAB_ATTRIBUTE_BITANGENT, g.bitangents, 3);
   }
   if (!mesh.colors.empty()) {
     g.colors = Buffer::create({.data = bytesOf(mesh.colors)});

@@ -118,6 +118,7 @@ Result<void> Renderer::upload(const Scene& scene) {
   auto programs = loadPrograms(sceneProgramFiles(scene, uploadFeatures_));
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
+  if (auto r = resolveSceneFeeds(scene); !r) return r.error();
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if (scene.shadowSettings.mapSize < 16 || scene.shadowSettings.mapSize > maxSize)
@@ -221,6 +222,8 @@ std::vector<Renderer::Drawable> Renderer::collect(const Scene& scene) const {
 }
 
 void Renderer::render(const Scene& scene) {
+  frameScene_ = &scene;
+  frameLights_ = exposedLights(scene.lights, scene.exposure);
   RenderView direct{.view = scene.camera.view(),
                     .projection = scene.camera.projection(float(desc_.width) / float(desc_.height)),
                     .eye = scene.camera.eye};

@@ -17,6 +17,7 @@
 #include "gpu/shadow_maps.h"
 #include "gpu/texture.h"
 #include "raster/blocks.h"
+#include "raster/feeds.h"
 #include "raster/techniques.h"
 #include "scene/plane.h"
 #include "scene/scene.h"
@@ -28,6 +29,9 @@ inline const Material kDefaultMaterial{};
 
 struct RendererDesc {
   std::string shaderDir;  // required: where <shader>.vert/.frag live
+  // A custom shader's uniform or attribute that nothing feeds (raster/feeds.h) fails upload()
+  // instead of being a warning (for grading).
+  bool strictFeeds = false;
   int width = 1280;
   int height = 720;
   int msaa = 0;  // samples per pixel; 1 turns multisampling off; 0: resolveMsaa's default
@@ -62,7 +66,7 @@ struct RendererDesc {
 
 struct GpuMesh {
   VertexArray vao;
-  Buffer positions, normals, uvs, tangents, colors, indices;
+  Buffer positions, normals, uvs, tangents, bitangents, colors, indices;
   GLsizei indexCount = 0;
   static GpuMesh create(const Mesh& mesh);
   void draw() const;
@@ -114,6 +118,10 @@ class Renderer {
   ImageF readbackLinear() const;
 
   const RenderStats& stats() const { return stats_; }
+  // What upload() found unfed in the custom shaders ("file:line: uniform 'x' is never set: ..."),
+  // and, for each custom program, what feeds each of its uniforms and attributes.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::vector<std::string> feedReport() const;
   // Called as each pass of render() ends — "shadows", "clear", "mirrors", "opaque", "sky",
   // "fur", "debug", "resolve", "post" — for `bench --passes`, which finishes the GL work there and
   // reads the clock. Empty (the default): nothing is called.
@@ -260,6 +268,15 @@ class Renderer {
   std::vector<Bounds> meshBounds_;
   size_t materialStride_ = 0;  // bytes between MaterialBlocks, as the driver aligns ranges
   RenderStats stats_;
+  // Custom programs' feeds, by program and material slot (raster/feeds.h), made at upload and
+  // for a program made later on first use; the frame's lights (on, exposed) and scene for them.
+  std::map<std::pair<GLuint, int>, ProgramFeeds> feeds_;
+  std::vector<std::string> warnings_;
+  std::vector<Light> frameLights_;
+  const Scene* frameScene_ = nullptr;
+  Result<const ProgramFeeds*> feedsFor(Program& program, const Material& material, int slot);
+  Result<void> resolveSceneFeeds(const Scene& scene);
+  void applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view);
   std::function<void(const char*)> passObserver_;
   void passDone(const char* pass);
 };

@@ -1,8 +1,10 @@
 // Renderer: drawing a node (its program, matrices, winding, material and textures), the
 // opaque pass, and the sky.
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
+#include <fmt/format.h>
 #include <glm/matrix.hpp>
 
 #include "raster/renderer.h"
@@ -60,6 +62,7 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   setTransforms(program, view.projection * view.view, view.mirror * d.world);
   bindMaterial(d);
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
+  if (d.material->technique == Technique::Custom) applyCustomFeeds(program, d, view);
   if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace
   meshes_[size_t(d.node->mesh)].draw();
   if (d.material->cullBackFaces) glDisable(GL_CULL_FACE);
@@ -84,6 +87,68 @@ void Renderer::setFrontFace(const glm::mat4& world) {
 void Renderer::count(const GpuMesh& mesh, int instances) {
   ++stats_.drawCalls;
   stats_.triangles += uint64_t(mesh.indexCount / 3) * uint64_t(instances);
+}
+
+// The uniforms the custom shaders name by system value or dialect (raster/feeds.h).
+void Renderer::applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view) {
+  auto feeds = feedsFor(program, *d.material, d.materialSlot);
+  if (!feeds || !frameScene_) return;  // upload() reported it; a later variant's alike
+  white_.bind(SHADELAB_UNIT_WHITE);
+  applyFeeds(program, **feeds,
+             {.world = view.mirror * d.world,
+              .view = view.view,
+              .projection = view.projection,
+              .scene = frameScene_,
+              .lights = &frameLights_,
+              .material = d.material,
+              .resolution = glm::vec2(desc_.width, desc_.height),
+              .units = {kUnitTexture, kUnitNormalMap, kUnitEmissive, SHADELAB_UNIT_WHITE}});
+}
+
+Result<const ProgramFeeds*> Renderer::feedsFor(Program& program, const Material& material,
+                                               int slot) {
+  auto key = std::pair{program.id(), slot};
+  auto it = feeds_.find(key);
+  if (it == feeds_.end()) {
+    std::vector<std::string> lab = {"transform", "toWorld", "normalToWorld"};
+    for (const char* sampler : {"pixels", "environment", "reflection", "normalMap", "strands",
+                                "emissiveMap", "shadowMaps", "shadowDepths", "sceneSamples"})
+      lab.push_back(sampler);
+    auto feeds = resolveFeeds(program, program.sources(), material, lab);
+    if (!feeds) return feeds.error();
+    it = feeds_.emplace(key, std::move(*feeds)).first;
+  }
+  return &it->second;
+}
+
+// Every custom material's program resolved: its errors fail upload(), its warnings are kept
+// (strict: the first fails it too).
+Result<void> Renderer::resolveSceneFeeds(const Scene& scene) {
+  feeds_.clear();
+  warnings_.clear();
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    if (m.technique != Technique::Custom) continue;
+    auto it = programs_.find(programFiles(m, uploadFeatures_));
+    if (it == programs_.end()) continue;
+    auto feeds = feedsFor(it->second, m, int(i));
+    if (!feeds) return makeError("material {}: {}", i, feeds.error().message);
+    for (const std::string& w : (*feeds)->warnings)
+      if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end())
+        warnings_.push_back(w);
+  }
+  if (desc_.strictFeeds && !warnings_.empty())
+    return makeError("{} (strict: nothing may be left unfed)", warnings_.front());
+  return {};
+}
+
+std::vector<std::string> Renderer::feedReport() const {
+  std::vector<std::string> out;
+  for (const auto& [key, feeds] : feeds_) {
+    out.push_back(fmt::format("material {}:", key.second));
+    for (const std::string& line : feeds.described) out.push_back("  " + line);
+  }
+  return out;
 }
 
 void Renderer::bindMaterial(const Drawable& d) {

@@ -6,6 +6,16 @@ namespace shadelab {
 
 namespace {
 
+std::vector<std::pair<std::string, GLuint>> attributeLocations(
+    const std::vector<std::string>& bindings) {
+  std::vector<std::pair<std::string, GLuint>> out;
+  for (const std::string& b : bindings) {
+    size_t eq = b.find('=');
+    out.emplace_back(b.substr(0, eq), GLuint(std::stoul(b.substr(eq + 1))));
+  }
+  return out;
+}
+
 // Every program gets the same block bindings and sampler units (one sampler type per unit).
 ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files) {
   auto binding = [](BlockBinding b) { return GLuint(b); };
@@ -25,7 +35,8 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
                            {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
                            {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
                            {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}},
-          .defines = files.defines};
+          .defines = files.defines,
+          .attributeLocations = attributeLocations(files.attributes)};
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Technique -> program and pass. Blinn-Phong shares Phong's program (SHADELAB_SPECULAR).
 #include "raster/techniques.h"
 
+#include "raster/feeds.h"
+
 #include <array>
 #include <string>
 
@@ -62,7 +64,10 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
-  if (material.technique != Technique::Custom) materialDefines(material, draw, files.defines);
+  if (material.technique != Technique::Custom)
+    materialDefines(material, draw, files.defines);
+  else
+    files.attributes = customAttributeBindings(material.attributes);
   if (features.lightCount >= 0)
     files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)

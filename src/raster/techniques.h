@@ -27,10 +27,13 @@ struct ProgramFiles {
   std::string vertex, fragment;
   std::vector<std::string> defines;  // "NAME" becomes "#define NAME 1" after #version,
                                      // "NAME VALUE" "#define NAME VALUE"
+  // A custom program's attributes bound by name: "name=location" (raster/feeds.h).
+  std::vector<std::string> attributes;
   bool operator==(const ProgramFiles&) const = default;
   // (Not a defaulted <=>: the web build's libc++ 13 has no <=> for std::string.)
   bool operator<(const ProgramFiles& o) const {
-    return std::tie(vertex, fragment, defines) < std::tie(o.vertex, o.fragment, o.defines);
+    return std::tie(vertex, fragment, defines, attributes) <
+           std::tie(o.vertex, o.fragment, o.defines, o.attributes);
   }
 };
 // What a frame's lights ask of every program.

@@ -150,6 +150,10 @@ struct Material {
   std::string vertexShader;  // Technique::Custom only: file paths
   std::string fragmentShader;
   std::map<std::string, UniformValue> uniforms;  // Custom: the shaders' own uniforms, by name
+  // Custom: uniform (or "lights[].Member" for each light) -> what feeds it ("transform",
+  // "lights[].position", "$param": raster/feeds.h), and attribute -> "position", "normal", "uv",
+  // "tangent", "bitangent" or "color". Names a dialect knows need neither.
+  std::map<std::string, std::string> bind, attributes;
   Technique traceAs = Technique::Custom;         // Custom: what the tracer shades it as (Custom:
                                                  // it cannot, and refuses the scene)
   bool operator==(const Material&) const = default;

@@ -72,15 +72,27 @@ struct ShadowSettings {
 // shaders themselves (a custom shader's pow(c, 1 / 2.2)), stored as they are in an RGBA8 target.
 enum class Output { Linear, Display };
 
+// What a frame gives the shaders besides the scene, as the dialects name it (docs/foreign-shaders.md):
+// Shadertoy's iTimeDelta, iFrame, iMouse (pixels, from the bottom left: xy where the button is
+// held, zw where it went down, z negative while up, w negative after the click frame) and iDate
+// (year, month from 0, day, seconds into the day).
+struct FrameInputs {
+  float timeDelta = 0.0f;
+  int frame = 0;
+  glm::vec4 mouse{0.0f};
+  glm::vec4 date{0.0f};
+  bool operator==(const FrameInputs&) const = default;
+};
+
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;
   std::vector<Material> materials;
   Node root{.name = "root"};
   std::vector<Light> lights;
-  float exposure = 1.0f;
-  float time = 0.0f;  // seconds: when the scene was posed (shaders read it)  // multiplies every
-                      // light's colors (exposedLights)
+  float exposure = 1.0f;  // multiplies every light's colors (exposedLights)
+  float time = 0.0f;   // seconds: when the scene was posed (shaders read it)
+  FrameInputs inputs;  // the frame's other inputs (custom shaders read them)
   Camera camera;
   glm::vec3 ambient{0.0f};     // Phong's ambient light (times the diffuse color)
   Environment environment;     // the sky; empty: the background color, and black reflections

@@ -2,6 +2,8 @@
 // it (floats as their shortest round-tripping decimals, transforms exact), then a load to check.
 #include "scenefile/export.h"
 
+#include "base/number.h"
+
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -160,6 +162,17 @@ Result<OrderedJson> Exporter::material(const Material& m) {
     OrderedJson uniforms = OrderedJson::object();
     for (const auto& [name, value] : m.uniforms) uniforms[name] = uniformValue(name, value);
     if (!uniforms.empty()) out["uniforms"] = uniforms;
+    for (auto [key, map] : {std::pair{"bind", &m.bind}, std::pair{"attributes", &m.attributes}}) {
+      OrderedJson o = OrderedJson::object();
+      for (const auto& [name, feed] : *map) {
+        float number = 0.0f;
+        if (parseFloatExact(feed, number))
+          o[name] = number;
+        else
+          o[name] = feed;
+      }
+      if (!o.empty()) out[key] = o;
+    }
   }
   return out;
 }

@@ -1,8 +1,10 @@
 // A scene file's parts: textures, materials (built-in and custom), meshes, and the typed field
 // readers the builder shares.
 #include <cctype>
+#include <regex>
 
 #include "scene/mesh.h"
+#include "scene/system_values.h"
 #include "scenefile/document.h"
 #include "scenefile/recipes.h"
 
@@ -102,6 +104,45 @@ bool isIdentifier(const std::string& s) {
   return true;
 }
 
+// "bind": uniform -> a system value, "$param" or a number; "attributes": attribute -> one of
+// the mesh's (raster/feeds.h). Each value is checked here, where the file says it.
+Result<void> feedBindings(const JsonValue& v, Material& m) {
+  static const std::regex uniformName(R"(^[A-Za-z_]\w*(\[\d*\])?(\.[A-Za-z_]\w*(\[\d*\])?)*$)");
+  if (v.has("bind")) {
+    JsonValue b = v.at("bind");
+    if (!b.isObject()) return b.fail("expected an object of uniform: system value");
+    for (const auto& [key, value] : b.json().items()) {
+      if (!std::regex_match(key, uniformName))
+        return b.fail("\"{}\" is not a uniform's name (name, name[], name.member)", printable(key));
+      JsonValue f = b.at(key.c_str());
+      std::string text;
+      if (value.is_number()) {
+        auto n = f.number();
+        if (!n) return n.error();
+        text = fmt::format("{}", *n);
+      } else {
+        auto t = f.string();
+        if (!t) return t.error();
+        text = *t;
+      }
+      if (auto feed = parseFeed(text); !feed) return f.fail("{}", feed.error().message);
+      m.bind[key] = text;
+    }
+  }
+  if (v.has("attributes")) {
+    JsonValue a = v.at("attributes");
+    if (!a.isObject()) return a.fail("expected an object of attribute: mesh attribute");
+    for (const auto& [key, value] : a.json().items()) {
+      if (!isIdentifier(key)) return a.fail("\"{}\" is not an attribute's name", printable(key));
+      auto what =
+          a.at(key.c_str()).choice({"position", "normal", "uv", "tangent", "bitangent", "color"});
+      if (!what) return what.error();
+      m.attributes[key] = *what;
+    }
+  }
+  return {};
+}
+
 Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string& name,
                            const Params& params, Material& m) {
   if (!v.has("fragment")) return v.fail("a custom material names its \"fragment\" shader");
@@ -131,6 +172,7 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
           },
           value->value);
     }
+  if (auto r = feedBindings(v, m); !r) return r.error();
   if (!v.has("uniforms")) return {};
   JsonValue u = v.at("uniforms");
   if (!u.isObject()) return u.fail("expected an object of uniform: value");
@@ -192,7 +234,8 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
                               "emissive",     "emissive_map",
                               "fur",          "vertex",
                               "fragment",     "trace_as",
-                              "uniforms",     "cull_back_faces"});
+                              "uniforms",     "cull_back_faces",
+                              "bind",         "attributes"});
       !r)
     return r.error();
   Material m;
@@ -228,7 +271,7 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
     if (auto r = furSettings(v.at("fur"), names, m.fur); !r) return r.error();
   }
   bool custom = m.technique == Technique::Custom;
-  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms"})
+  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms", "bind", "attributes"})
     if (v.has(key) && !custom) return v.at(key).fail("only a custom material has \"{}\"", key);
   if (custom)
     if (auto r = customShaders(doc, v, name, params, m); !r) return r.error();

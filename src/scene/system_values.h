@@ -1,0 +1,83 @@
+// The values a custom shader's uniforms may be bound to by name (a material's "bind"), as the
+// scene file writes them: "transform", "camera.eye", "lights[].color", "light0.position",
+// "$param", a number. The rasterizer feeds them (raster/feeds.h).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/error.h"
+
+namespace shadelab {
+
+// A value the lab computes for a draw. Per light: of the lights that are on, in order (zero
+// past the last).
+enum class SystemValue {
+  Transform,
+  ToWorld,
+  NormalToWorld,
+  View,
+  Projection,
+  ViewProjection,
+  ModelView,
+  NormalMatrix,
+  CameraEye,
+  CameraTarget,
+  CameraDirection,
+  CameraDistance,
+  CameraNear,
+  CameraFar,
+  LightsCount,
+  LightPosition,
+  LightColor,
+  LightSpecular,
+  LightDirection,
+  LightType,
+  LightAngle,
+  LightCosInner,
+  LightCosOuter,
+  Ambient,
+  Exposure,
+  Time,
+  TimeDelta,
+  Frame,
+  Resolution,
+  Mouse,
+  Date,
+  MaterialColor,
+  MaterialSpecular,
+  MaterialShininess,
+  Texture,
+  NormalMap,
+  EmissiveMap,
+  WhiteTexture,
+  Param,
+  Constant,
+};
+
+// One feed: a system value (for one light, or each), a Param, or a number.
+struct Feed {
+  SystemValue value = SystemValue::Constant;
+  int light = -1;          // Light*: which light; -1 with eachLight: the uniform's own index
+  bool eachLight = false;  // "lights[].x": the element's index in the uniform's name
+  std::string param;       // Param: its name
+  float constant = 0.0f;
+  std::string text;  // as written ("lights[].position"), for messages and `list`
+};
+
+// "transform", "camera.eye", "lights[].color", "light0.position", "lights.count", "$name", "1";
+// an unknown name is an error that says the nearest.
+Result<Feed> parseFeed(std::string_view text);
+
+// The shape a value has; a uniform of a related shape takes it too.
+enum class FeedShape { Mat4, Mat3, Vec3, Vec4, Vec2, Float, Int, Sampler };
+FeedShape feedShape(const Feed& feed);
+const char* feedShapeName(FeedShape shape);
+
+// The nearest of `names` to `name` where it is near enough to be a slip ("" if none).
+std::string nearestName(const std::string& name, const std::vector<std::string>& names);
+// Every system value's name, for messages ("did you mean").
+const std::vector<std::string>& systemValueNames();
+
+}  // namespace shadelab
