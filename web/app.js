@@ -42,6 +42,7 @@ const api = {
   init: (w, h, msaa, without) =>
     call('shadelab_init', 'number', ['number', 'number', 'number', 'string'], [w, h, msaa, without]),
   error: () => call('shadelab_error', 'string', [], []),
+  warnings: () => JSON.parse(call('shadelab_warnings', 'string', [], [])),
   info: () => JSON.parse(call('shadelab_info', 'string', [], [])),
   scenes: () => JSON.parse(call('shadelab_scenes', 'string', [], [])),
   load: (scene, t) => call('shadelab_load', 'number', ['string', 'number'], [scene, t]),
@@ -64,8 +65,9 @@ function formatValue(p, v) {
   return String(v);
 }
 
+// An error, or else the scene's warnings (a custom shader's unfed uniforms among them).
 function showError(message) {
-  errorsBox.textContent = message || '';
+  errorsBox.textContent = message || api.warnings().map((w) => `warning: ${w}`).join('\n');
 }
 
 // Sets one Param; camera Params only move the view (the scene is posed from them every frame),

@@ -1,4 +1,5 @@
-// `shadelab list`: every scene and its parameters.
+// `shadelab list`: every scene and its parameters; for one scene, its custom shaders' inputs.
+#include <algorithm>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -6,6 +7,8 @@
 
 #include "app/app.h"
 #include "demos/demo.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
 #include "scenefile/scene_file.h"
 
 namespace shadelab {
@@ -32,6 +35,29 @@ void listScene(const Demo& demo, bool verbose) {
   }
 }
 
+// A scene's custom programs: what feeds each uniform and attribute, and what nothing does
+// (uploaded on a small headless target: the driver lists what the shaders use).
+Result<void> listFeeds(const Demo& demo) {
+  Params params = demoParams(demo);
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(demo, params, 0.0f, warnings);
+  if (!scene) return scene.error();
+  bool custom = std::any_of(scene->materials.begin(), scene->materials.end(),
+                            [](const Material& m) { return m.technique == Technique::Custom; });
+  if (!custom) return {};
+  auto shaderDir = findShaderDir("");
+  if (!shaderDir) return shaderDir.error();
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  auto renderer = Renderer::create({.shaderDir = *shaderDir, .width = 16, .height = 16, .msaa = 1});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(*scene); !r) return r.error();
+  fmt::print("  custom shaders' inputs, and what feeds them:\n");
+  for (const std::string& line : renderer->feedReport()) fmt::print("    {}\n", line);
+  for (const std::string& w : renderer->warnings()) fmt::print("    warning: {}\n", w);
+  return {};
+}
+
 }  // namespace
 
 int runList(const std::string& scene, bool verbose) {
@@ -45,6 +71,7 @@ int runList(const std::string& scene, bool verbose) {
     return kExitUsage;
   }
   listScene(**demo, verbose);
+  if (verbose) return exitCode(listFeeds(**demo));
   return 0;
 }
 

@@ -47,6 +47,8 @@ void Viewer::State::drawPanel(float dt) {
               renderSize.x, renderSize.y,
               live->hasRenderer() ? live->renderer().msaa() : options.msaa);
   if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
+  for (const std::string& w : live->warnings())
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());
   ImGui::Separator();
   ParamPanelResult changed = drawParamPanel(live->params());
   if (changed.changed) dirty = true;

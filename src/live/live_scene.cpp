@@ -28,6 +28,8 @@ Result<void> LiveScene::show(std::shared_ptr<const Demo> demo, Params params, fl
   demo_ = std::move(demo);
   params_ = std::move(params);
   scene_ = std::move(*built);
+  warnings_ = std::move(warnings);
+  warnings_.insert(warnings_.end(), renderer_->warnings().begin(), renderer_->warnings().end());
   sceneFile_.watch(isSceneFile(demo_->name) ? std::vector<std::string>{demo_->name}
                                             : std::vector<std::string>{});
   watchFiles();

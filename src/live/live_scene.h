@@ -68,6 +68,9 @@ class LiveScene {
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
   bool hasRenderer() const { return renderer_.has_value(); }
+  // The shown scene's warnings: its build's, and the custom shaders' unfed uniforms and
+  // attributes (Renderer::warnings).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }
   // The files a live editor offers: the scene file (when the scene is one), then every file the
@@ -83,6 +86,7 @@ class LiveScene {
   std::optional<Renderer> renderer_;
   std::shared_ptr<const Demo> demo_;
   Params params_;
+  std::vector<std::string> warnings_;
   Scene scene_;
   FileWatch sceneFile_, shaderFiles_;
 };

@@ -96,6 +96,13 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_error() {
   return app().error.c_str();
 }
 
+// The shown scene's warnings (unfed uniforms and attributes among them), as a JSON array.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_warnings() {
+  Json j = Json::array();
+  for (const std::string& w : app().live->warnings()) j.push_back(w);
+  return give(j.dump());
+}
+
 // The renderer, the driver and the extensions the page enabled, as JSON.
 EMSCRIPTEN_KEEPALIVE const char* shadelab_info() {
   const GlInfo& info = app().context->info();

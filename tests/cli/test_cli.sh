@@ -356,6 +356,23 @@ expect_error "export into a missing folder" "does not exist" export phong -o "$t
 expect_error "export a model's mesh" "mesh comes from a model file" export diffuse -o "$tmp/exported/m.json" --set "mesh=$root/tests/data/obj/cube.obj"
 [ ! -e "$tmp/exported/m.json" ] && [ ! -e "$tmp/exported/x.json" ] && ok || bad "a failed export left a file"
 
+# A custom shader's uniform that nothing feeds: a warning naming file:line, --strict an error; a
+# binding to no system value: one line naming the place.
+mkdir -p "$tmp/unfed"
+printf '#version 330\nin vec4 worldPos;\nuniform vec3 lightPosition;\nout vec4 c;\nvoid main() { c = vec4(lightPosition - worldPos.xyz, 1.0); }\n' >"$tmp/unfed/u.frag"
+cat >"$tmp/unfed/u.json" <<'JSON'
+{"shadelab": 1, "lights": [{"position": [0, 3, 0]}],
+ "materials": {"m": {"technique": "custom", "fragment": "u.frag"}},
+ "meshes": {"floor": {"shape": "plane"}}, "nodes": [{"name": "f", "mesh": "floor", "material": "m"}]}
+JSON
+"$bin" render "$tmp/unfed/u.json" --size 16x16 -o "$tmp/unfed/u.png" >/dev/null 2>"$tmp/err" &&
+  grep -qF "u.frag:3: uniform 'lightPosition' is never set: did you mean lightPos?" "$tmp/err" && ok ||
+  bad "an unfed uniform's warning: $(cat "$tmp/err")"
+expect_error "an unfed uniform under --strict" "u.frag:3: uniform 'lightPosition' is never set" render "$tmp/unfed/u.json" --size 16x16 -o "$tmp/unfed/s.png" --strict
+[ ! -e "$tmp/unfed/s.png" ] && ok || bad "--strict left a picture"
+sed 's/"fragment": "u.frag"/"fragment": "u.frag", "bind": {"lightPosition": "light0.positon"}/' "$tmp/unfed/u.json" >"$tmp/unfed/b.json"
+expect_error "a binding to no system value" "'light0.positon' is not a system value: did you mean light0.position?" render "$tmp/unfed/b.json" --size 16x16 -o "$tmp/unfed/b.png"
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then
