@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <string_view>
 
@@ -220,15 +221,36 @@ bool hasWord(const std::string& code, const std::string& word) {
 
 }  // namespace
 
+bool isShadertoy(const ShaderSource& source) {
+  static const std::regex mainDefined(R"(\bvoid\s+main\s*\()");
+  std::string code = withoutComments(source.text);
+  return hasWord(code, "mainImage") && !std::regex_search(code, mainDefined);
+}
+
+std::string stageEpilogue(const ShaderSource& source, ShaderStage stage) {
+  if (stage != ShaderStage::Fragment || !isShadertoy(source)) return {};
+  return "\nvoid main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+         "  mainImage(color, gl_FragCoord.xy);\n  shadelab_fragColor = color;\n}\n";
+}
+
 bool usesLengthMethod(const ShaderSource& source) {
   return withoutComments(source.text).find(".length()") != std::string::npos;
 }
 
 std::string stagePrelude(const ShaderSource& source, ShaderStage stage) {
-  if (source.version == 330 || source.version == 300) return {};
-  std::string code = withoutComments(source.text);
   bool vertex = stage == ShaderStage::Vertex;
   std::string out;
+  // Shadertoy's inputs, as it declares them for a shader (its "Shader Inputs").
+  if (!vertex && isShadertoy(source))
+    out +=
+        "uniform vec3 iResolution;\nuniform float iTime;\nuniform float iTimeDelta;\n"
+        "uniform float iFrameRate;\nuniform int iFrame;\nuniform float iChannelTime[4];\n"
+        "uniform vec3 iChannelResolution[4];\nuniform vec4 iMouse;\nuniform vec4 iDate;\n"
+        "uniform float iSampleRate;\nuniform sampler2D iChannel0;\nuniform sampler2D iChannel1;\n"
+        "uniform sampler2D iChannel2;\nuniform sampler2D iChannel3;\n"
+        "out vec4 shadelab_fragColor;\n";
+  if (source.version == 330 || source.version == 300) return out;
+  std::string code = withoutComments(source.text);
   if (hasWord(code, "attribute") && vertex) out += "#define attribute in\n";
   if (hasWord(code, "varying")) out += vertex ? "#define varying out\n" : "#define varying in\n";
   const std::pair<const char*, const char*> renamed[] = {{"texture2D", "texture"},

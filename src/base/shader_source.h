@@ -50,6 +50,12 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
 // gl_FragColor (or gl_FragData) as an output of the fragment stage where the code writes it.
 // Empty for GLSL 3.30 and 3.00 ES sources.
 std::string stagePrelude(const ShaderSource& source, ShaderStage stage);
+// A Shadertoy shader: it defines mainImage(out vec4, in vec2) and no main(). stagePrelude then
+// declares Shadertoy's inputs (iResolution, iTime, iTimeDelta, iFrameRate, iFrame, iChannelTime,
+// iChannelResolution, iMouse, iDate, iSampleRate, iChannel0-3) and stageEpilogue (to go after
+// the file) writes the main() that calls mainImage with gl_FragCoord.xy.
+bool isShadertoy(const ShaderSource& source);
+std::string stageEpilogue(const ShaderSource& source, ShaderStage stage);
 // Whether the code (not its comments) calls .length(): on a vector that takes GLSL 4.20 (or
 // ARB_shading_language_420pack), where it is the component count.
 bool usesLengthMethod(const ShaderSource& source);

@@ -50,6 +50,7 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
       hasGlExtension("GL_ARB_shading_language_420pack"))
     lines = "#extension GL_ARB_shading_language_420pack : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
+  withDefines += stageEpilogue(source, shaderStage);
   std::string dialectSource =
       toDialect(withDefines, shaderStage,
                 {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});

@@ -161,6 +161,39 @@ const std::vector<Dialect>& dialects() {
   return d;
 }
 
+// A screen pass's: Shadertoy's inputs, and glslViewer's with its textures as the channels.
+const std::vector<Dialect>& screenDialects() {
+  static const std::vector<Dialect> d = {
+      {"Shadertoy",
+       {{"iResolution", "resolution"},
+        {"iTime", "time"},
+        {"iTimeDelta", "timeDelta"},
+        {"iFrameRate", "frameRate"},
+        {"iFrame", "frame"},
+        {"iMouse", "mouse"},
+        {"iDate", "date"},
+        {"iSampleRate", "sampleRate"},
+        {"iChannel0", "channel0"},
+        {"iChannel1", "channel1"},
+        {"iChannel2", "channel2"},
+        {"iChannel3", "channel3"},
+        {"iChannelResolution[]", "channels[].resolution"},
+        {"iChannelTime[]", "time"}}},
+      {"glslViewer",
+       {{"u_time", "time"},
+        {"u_delta", "timeDelta"},
+        {"u_frame", "frame"},
+        {"u_date", "date"},
+        {"u_resolution", "resolution"},
+        {"u_mouse", "mouse"},
+        {"u_tex0", "channel0"},
+        {"u_tex1", "channel1"},
+        {"u_tex2", "channel2"},
+        {"u_tex3", "channel3"}}},
+  };
+  return d;
+}
+
 // "lights[3].Position" -> "lights[].Position" and 3 (the first index); no index: -1.
 std::pair<std::string, int> pattern(const std::string& name) {
   std::string out;
@@ -275,12 +308,13 @@ std::vector<std::pair<std::string, GLenum>> activeAttributes(GLuint program) {
 
 Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& sources,
                                   const Material& material,
-                                  const std::vector<std::string>& labNames) {
+                                  const std::vector<std::string>& labNames, bool screen) {
+  const std::vector<Dialect>& known_dialects = screen ? screenDialects() : dialects();
   ProgramFeeds out;
   std::vector<ActiveUniform> uniforms = activeUniforms(program.id());
   std::vector<std::string> known;  // every name something could feed, for "did you mean"
   for (const auto& [name, feed] : material.bind) known.push_back(name);
-  for (const Dialect& d : dialects())
+  for (const Dialect& d : known_dialects)
     for (const DialectName& n : d.names) known.push_back(n.uniform);
   known.insert(known.end(), labNames.begin(), labNames.end());
   for (const auto& [name, value] : material.uniforms) known.push_back(name);
@@ -314,8 +348,9 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
   };
 
   // An explicit binding that names no uniform the program declares is a mistake.
-  for (const auto& [name, feed] : material.bind) {
-    auto [pat, index] = pattern(name);
+  for (const auto& entry : material.bind) {
+    const std::string& name = entry.first;
+    const std::string pat = pattern(name).first;
     bool active = std::any_of(uniforms.begin(), uniforms.end(), [&](const ActiveUniform& u) {
       return u.name == name || pattern(u.name).first == pat;
     });
@@ -329,7 +364,9 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
     }
   }
   for (const ActiveUniform& u : uniforms) {
-    auto [pat, index] = pattern(u.name);
+    auto [uniformPattern, uniformIndex] = pattern(u.name);
+    const std::string pat = uniformPattern;
+    const int index = uniformIndex;
     bool fed = false;
     for (const std::string& key : {u.name, pat}) {
       auto it = material.bind.find(key);
@@ -346,7 +383,7 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
                       material.uniforms.count(u.name) ? "its Param" : "the lab"));
       continue;
     }
-    for (const Dialect& d : dialects()) {
+    for (const Dialect& d : known_dialects) {
       for (const DialectName& n : d.names) {
         if (fed || (u.name != n.uniform && pat != n.uniform)) continue;
         auto r = take(u, index, n.feed, d.name);
@@ -364,7 +401,9 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
         fmt::format("uniform {} {}: nothing (it stays 0)", glTypeName(u.type), u.name));
   }
   std::vector<std::string> attributes = customAttributeBindings(material.attributes);
-  for (const auto& [name, type] : activeAttributes(program.id())) {
+  for (const auto& attribute : activeAttributes(program.id())) {
+    const std::string& name = attribute.first;
+    const GLenum type = attribute.second;
     auto bound = std::find_if(attributes.begin(), attributes.end(), [&](const std::string& a) {
       return a.substr(0, a.find('=')) == name;
     });
@@ -489,6 +528,15 @@ Value evaluate(const Feed& f, int index, const FeedContext& c) {
       return number(float(c.units[2]), true);
     case SystemValue::WhiteTexture:
       return number(float(c.units[3]), true);
+    case SystemValue::FrameRate:
+      return number(s.inputs.timeDelta > 0.0f ? 1.0f / s.inputs.timeDelta : 60.0f);
+    case SystemValue::SampleRate:
+      return number(44100.0f);
+    case SystemValue::Channel:
+      return number(float(f.light >= 0 && f.light < 4 ? c.channelUnits[f.light] : 0), true);
+    case SystemValue::ChannelResolution:
+      return {.v = glm::vec4(index >= 0 && index < 4 ? c.channelSizes[index] : glm::vec3(0.0f),
+                             0.0f)};
     case SystemValue::Param: {
       auto it = c.material->uniforms.find(f.param);
       if (it == c.material->uniforms.end()) return {};

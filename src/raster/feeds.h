@@ -56,9 +56,11 @@ struct ProgramFeeds {
 // Resolves a linked program's uniforms and attributes for `material`; `sources` (the program's)
 // give the declarations' lines. An explicit binding that does not fit (an unknown uniform, a
 // type the value cannot take) is an error. `labNames`: the uniforms the renderer sets itself.
+// `screen`: a screen pass's program (Shadertoy's names, glslViewer's u_tex0-3 as its channels)
+// rather than a surface's.
 Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& sources,
                                   const Material& material,
-                                  const std::vector<std::string>& labNames);
+                                  const std::vector<std::string>& labNames, bool screen = false);
 
 // What a draw's feeds read.
 struct FeedContext {
@@ -68,6 +70,9 @@ struct FeedContext {
   const Material* material = nullptr;
   glm::vec2 resolution{1.0f};
   GLint units[4] = {0, 0, 0, 0};  // texture, normal map, emissive map, white
+  // A screen pass's channels: their texture units and sizes (Shadertoy's iChannelResolution).
+  GLint channelUnits[4] = {0, 0, 0, 0};
+  glm::vec3 channelSizes[4] = {};
 };
 void applyFeeds(Program& program, const ProgramFeeds& feeds, const FeedContext& context);
 

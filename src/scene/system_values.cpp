@@ -53,6 +53,13 @@ const SystemName kSystem[] = {
     {"normal_map", SystemValue::NormalMap, Shape::Sampler},
     {"emissive_map", SystemValue::EmissiveMap, Shape::Sampler},
     {"white", SystemValue::WhiteTexture, Shape::Sampler},
+    {"frameRate", SystemValue::FrameRate, Shape::Float},
+    {"sampleRate", SystemValue::SampleRate, Shape::Float},
+    {"channel0", SystemValue::Channel, Shape::Sampler},
+    {"channel1", SystemValue::Channel, Shape::Sampler},
+    {"channel2", SystemValue::Channel, Shape::Sampler},
+    {"channel3", SystemValue::Channel, Shape::Sampler},
+    {"channels[].resolution", SystemValue::ChannelResolution, Shape::Vec3},
 };
 
 // A light's members: "lights[].x", "lightN.x".
@@ -154,6 +161,8 @@ Result<Feed> parseFeed(std::string_view text) {
   for (const SystemName& s : kSystem)
     if (t == s.name) {
       f.value = s.value;
+      if (f.value == SystemValue::Channel) f.light = t.back() - '0';  // which channel
+      if (f.value == SystemValue::ChannelResolution) f.eachLight = true;  // per element
       return f;
     }
   std::string member;

@@ -52,6 +52,8 @@ enum class SystemValue {
   NormalMap,
   EmissiveMap,
   WhiteTexture,
+  // A screen pass's (Shadertoy's iFrameRate, iChannel0-3, iChannelResolution, iSampleRate).
+  FrameRate, Channel, ChannelResolution, SampleRate,
   Param,
   Constant,
 };
@@ -59,7 +61,8 @@ enum class SystemValue {
 // One feed: a system value (for one light, or each), a Param, or a number.
 struct Feed {
   SystemValue value = SystemValue::Constant;
-  int light = -1;          // Light*: which light; -1 with eachLight: the uniform's own index
+  int light = -1;          // Light*: which light (Channel: which channel); -1 with eachLight:
+                           // the uniform's own index
   bool eachLight = false;  // "lights[].x": the element's index in the uniform's name
   std::string param;       // Param: its name
   float constant = 0.0f;
