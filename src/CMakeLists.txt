@@ -84,6 +84,7 @@ add_library(shadelab_raster STATIC
   raster/renderer_debug.cpp
   raster/renderer_draw.cpp
   raster/feeds.cpp
+  raster/renderer_passes.cpp
   raster/renderer_programs.cpp
   raster/renderer_targets.cpp
 )

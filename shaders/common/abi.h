@@ -35,6 +35,7 @@
 #define SHADELAB_UNIT_SHADOW_DEPTHS 7   // sampler2DArray shadowDepths
 #define SHADELAB_UNIT_SCENE_SAMPLES 8   // sampler2DMS sceneSamples: the MSAA resolve's input
 #define SHADELAB_UNIT_WHITE 9           // sampler2D: white, for a custom shader's map the material lacks
+#define SHADELAB_UNIT_CHANNEL0 10       // sampler2D: a screen pass's channels, 10 to 13 (iChannel0-3)
 
 // Vertex attribute locations.
 #define SHADELAB_ATTRIBUTE_POSITION 0  // vec3 vPosition, model space

@@ -30,6 +30,9 @@ struct RenderOptions {
   bool glDebug = false;
   bool timings = false;  // phase times on stderr
   bool strict = false;   // a custom shader's unfed uniform or attribute is an error, not a warning
+  int frames = 1;        // frames drawn in order (feedback accumulates); the last is written, or
+                         // each where the output has a %d (out_%04d.png)
+  float fps = 60.0f;     // frame i is drawn at time + i / fps
 };
 
 // "1280x720" -> (1280, 720); each side 1 to 16384.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
+#include <regex>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -42,8 +43,25 @@ class PhaseTimer {
 struct Job {
   std::shared_ptr<const Demo> demo;
   Scene scene;
+  Params params;
   std::string output;
 };
+
+// The output name of frame `frame`: the pattern's %d (%04d, ...) filled in, if it has one.
+std::string frameOutput(const std::string& pattern, int frame) {
+  size_t at = pattern.find('%');
+  if (at == std::string::npos) return pattern;
+  size_t d = pattern.find('d', at);
+  std::string spec = pattern.substr(at + 1, d - at - 1);
+  int width = spec.empty() ? 0 : std::atoi(spec.c_str());
+  return pattern.substr(0, at) + fmt::format("{:0{}}", frame, width) + pattern.substr(d + 1);
+}
+
+// A pattern is "%d" or "%0Nd", once.
+bool isFramePattern(const std::string& output) {
+  static const std::regex pattern(R"(^[^%]*%(0\d{0,2})?d[^%]*$)");
+  return std::regex_match(output, pattern);
+}
 
 // Everything that can be checked without GL: scenes, params, meshes, textures, outputs.
 Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
@@ -69,7 +87,7 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
     std::string stem = sceneStem(*demo);
     std::string output = o.all ? (fs::path(o.output) / (stem + ".png")).string()
                                : (o.output.empty() ? stem + ".png" : o.output);
-    jobs.push_back({demo, std::move(built->scene), output});
+    jobs.push_back({demo, std::move(built->scene), std::move(built->params), output});
   }
   if (o.all) {
     std::error_code ec, ignored;
@@ -77,14 +95,21 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
     if (!fs::is_directory(o.output, ignored))
       return makeError("-o {}: cannot create folder: {}", o.output, ec.message());
   }
-  for (const Job& job : jobs)
-    if (auto r = checkOutputFile(job.output); !r) return r.error();
+  for (const Job& job : jobs) {
+    if (job.output.find('%') != std::string::npos && !isFramePattern(job.output))
+      return makeError("-o {}: a frame pattern has one %d or %0Nd", job.output);
+    if (auto r = checkOutputFile(frameOutput(job.output, 0)); !r) return r.error();
+  }
   return jobs;
 }
 
 Result<void> render(const RenderOptions& o) {
   PhaseTimer timer(o.timings);
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
+  if (o.frames < 1 || o.frames > 100000)
+    return makeError("--frames {}: expected 1 to 100000", o.frames);
+  if (!(o.fps > 0.0f && o.fps <= 1000.0f))
+    return makeError("--fps {}: expected more than 0, at most 1000", o.fps);
   auto size = parseSize(o.size);
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
@@ -118,13 +143,26 @@ Result<void> render(const RenderOptions& o) {
     for (const std::string& w : renderer->warnings())
       std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.demo->name.c_str(), w.c_str());
     timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
-    renderer->render(job.scene);
-    Image8 image = renderer->readback();
-    timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
-                            job.demo->name));
-    if (auto r = saveImage(image, job.output); !r) return r.error();
-    timer.phase(fmt::format("{}: image written", job.demo->name));
-    fmt::print("{}\n", job.output);
+    Image8 image;
+    bool each = job.output.find('%') != std::string::npos;
+    for (int f = 0; f < o.frames; ++f) {
+      if (f > 0) {  // frame 0 is the scene as built, at --time
+        float t = o.time + float(f) / o.fps;
+        poseDemo(*job.demo, job.scene, job.params, t);
+        job.scene.time = t;
+      }
+      job.scene.inputs.frame = f;
+      job.scene.inputs.timeDelta = 1.0f / o.fps;
+      renderer->render(job.scene);
+      if (!each && f + 1 < o.frames) continue;
+      image = renderer->readback();
+      timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
+                              job.demo->name));
+      std::string output = frameOutput(job.output, f);
+      if (auto r = saveImage(image, output); !r) return r.error();
+      timer.phase(fmt::format("{}: image written", job.demo->name));
+      fmt::print("{}\n", output);
+    }
     if (o.all) rendered.emplace_back(job.demo->name, std::move(image));
   }
   if (o.all) {

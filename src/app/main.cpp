@@ -53,6 +53,11 @@ CLI::App* addRender(CLI::App& app, RenderOptions& render) {
                   "output .png/.ppm/.pgm file (a folder with --all); default <scene>.png");
   cmd->add_option("--size", render.size, "image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--time", render.time, "animation time in seconds")->capture_default_str();
+  cmd->add_option("--frames", render.frames,
+                  "draw this many frames in order (screen passes' feedback accumulates); -o "
+                  "out_%04d.png writes each")
+      ->capture_default_str();
+  cmd->add_option("--fps", render.fps, "frames per second for --frames")->capture_default_str();
   cmd->add_option("--msaa", render.msaa, kMsaaHelp)->default_str(kMsaaDefault);
   addSetOption(cmd, render.sets, "set a parameter: --set name=value (repeatable)");
   cmd->add_option("--shader-dir", render.shaderDir,

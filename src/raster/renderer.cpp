@@ -119,6 +119,9 @@ Result<void> Renderer::upload(const Scene& scene) {
   if (!programs) return programs.error();
   programs_ = std::move(*programs);
   if (auto r = resolveSceneFeeds(scene); !r) return r.error();
+  if (auto r = preparePasses(scene); !r) return r.error();
+  if (desc_.strictFeeds && !warnings_.empty())
+    return makeError("{} (strict: nothing may be left unfed)", warnings_.front());
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if (scene.shadowSettings.mapSize < 16 || scene.shadowSettings.mapSize > maxSize)
@@ -255,6 +258,7 @@ void Renderer::render(const Scene& scene) {
     glFrontFace(GL_CCW);
   }
   glDisable(GL_DEPTH_TEST);
+  passScreen(scene);
   if (!linear) {
 #ifndef __EMSCRIPTEN__
     // Off again: the window's blit copies the output's bytes as they are.

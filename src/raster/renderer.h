@@ -133,6 +133,7 @@ class Renderer {
   int height() const { return desc_.height; }
   // The picture, sRGB bytes (the window and readback() read it).
   const Framebuffer& output() const {
+    if (passesDrawn_) return passOutput_;  // the last screen pass's picture
     return target_ != Target::Linear && desc_.msaa == 1 ? sceneTarget_ : output_;
   }
 
@@ -276,6 +277,17 @@ class Renderer {
   const Scene* frameScene_ = nullptr;
   Result<const ProgramFeeds*> feedsFor(Program& program, const Material& material, int slot);
   Result<void> resolveSceneFeeds(const Scene& scene);
+  // Screen passes (renderer_passes.cpp): their programs, feeds and buffers, and drawing them.
+  static ProgramFiles passFiles(const ScreenPass& pass);
+  static Material passMaterial(const ScreenPass& pass);
+  Result<void> preparePasses(const Scene& scene);
+  const Texture2D& scenePicture() const;
+  void passScreen(const Scene& scene);
+  std::vector<std::array<Framebuffer, 2>> passBuffers_;
+  std::vector<int> passLatest_;  // which of a pass's two buffers holds its latest output
+  std::map<int, Texture2D> channelTextures_;  // texture channels, upright
+  Framebuffer passOutput_;
+  bool passesDrawn_ = false;
   void applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view);
   std::function<void(const char*)> passObserver_;
   void passDone(const char* pass);

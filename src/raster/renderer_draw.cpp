@@ -137,8 +137,6 @@ Result<void> Renderer::resolveSceneFeeds(const Scene& scene) {
       if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end())
         warnings_.push_back(w);
   }
-  if (desc_.strictFeeds && !warnings_.empty())
-    return makeError("{} (strict: nothing may be left unfed)", warnings_.front());
   return {};
 }
 

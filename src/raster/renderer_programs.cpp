@@ -87,6 +87,7 @@ std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
       files.push_back(programFiles(m, features, draw));
     }
   }
+  for (const ScreenPass& pass : scene.passes) files.push_back(passFiles(pass));
   return files;
 }
 

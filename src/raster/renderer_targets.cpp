@@ -104,7 +104,7 @@ Image8 Renderer::readback() const {
 }
 
 ImageF Renderer::readbackLinear() const {
-  if (target_ != Target::Linear) {
+  if (target_ != Target::Linear || passesDrawn_) {
     Image8 srgb = readback();
     ImageF linear = ImageF::create(srgb.width, srgb.height, 3);
     for (size_t i = 0; i < srgb.pixels.size(); ++i)

@@ -84,6 +84,22 @@ struct FrameInputs {
   bool operator==(const FrameInputs&) const = default;
 };
 
+// A screen pass (docs/foreign-shaders.md, "Screen shaders and passes"): a fragment shader over
+// the whole picture — Shadertoy's (mainImage) or a plain one — reading up to four channels, its
+// output kept in a floating-point buffer. The last pass is the picture, display-referred.
+struct PassChannel {
+  enum class Kind { Pass, Texture, Scene };
+  Kind kind = Kind::Scene;
+  int index = -1;  // Pass: which (itself or a later one: its previous frame); Texture: which
+  bool operator==(const PassChannel&) const = default;
+};
+struct ScreenPass {
+  std::string name;
+  std::string fragment;  // a file path
+  std::vector<PassChannel> channels;  // iChannel0 ... iChannel3
+  bool operator==(const ScreenPass&) const = default;
+};
+
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;
@@ -101,6 +117,7 @@ struct Scene {
   Output output = Output::Linear;  // Display: custom shaders only, no sky (the scene file checks)
   bool shadows = false;  // shadows: the tracer's shadow rays, the rasterizer's shadow maps
   ShadowSettings shadowSettings;
+  std::vector<ScreenPass> passes;  // after the 3D picture (its "scene" channel), in order
   DebugView debugView = DebugView::Shaded;
   // Fur lag: pastWorlds[node][k] is the node's world transform k steps ago (k = 0: now), at most
   // kFurHistory of them. Filled by whoever animates the scene: buildDemo from animate at

@@ -191,7 +191,9 @@ struct Builder {
                        });
         !r)
       return r;
-    if (!root.has("nodes")) return root.fail("a scene has \"nodes\"");
+    if (auto r = passes(root); !r) return r;
+    if (!root.has("nodes") && !scene.passes.empty()) return environment(root);
+    if (!root.has("nodes")) return root.fail("a scene has \"nodes\" (or \"passes\")");
     JsonValue nodes = root.at("nodes");
     if (!nodes.isArray()) return nodes.fail("expected an array of nodes");
     for (size_t i = 0; i < nodes.size(); ++i) {
@@ -200,6 +202,54 @@ struct Builder {
       scene.root.add(std::move(*n));
     }
     return environment(root);
+  }
+
+  // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene"]}].
+  Result<void> passes(const JsonValue& root) {
+    if (!root.has("passes")) return {};
+    JsonValue list = root.at("passes");
+    if (!list.isArray() || list.size() == 0 || list.size() > 16)
+      return list.fail("expected an array of 1 to 16 passes");
+    std::map<std::string, int> named;
+    for (size_t i = 0; i < list.size(); ++i) {
+      JsonValue p = list.at(i);
+      if (auto r = p.checkObject({"name", "fragment", "channels"}); !r) return r;
+      auto name =
+          p.has("name") ? p.at("name").string() : Result<std::string>(fmt::format("pass{}", i));
+      if (!name) return name.error();
+      if (!isIdentifier(*name) || *name == "scene" || named.count(*name))
+        return p.fail("pass name \"{}\": expected a new identifier (not \"scene\")",
+                      printable(*name));
+      if (names.textures.count(*name))
+        return p.fail("pass name \"{}\" is a texture's too", printable(*name));
+      named[*name] = int(i);
+      if (!p.has("fragment")) return p.fail("a pass names its \"fragment\" shader");
+      auto fragment = p.at("fragment").string();
+      if (!fragment) return fragment.error();
+      scene.passes.push_back({.name = *name, .fragment = resolvePath(doc, *fragment)});
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      JsonValue p = list.at(i);
+      if (!p.has("channels")) continue;
+      JsonValue c = p.at("channels");
+      if (!c.isArray() || c.size() > 4) return c.fail("expected an array of at most 4 channels");
+      for (size_t k = 0; k < c.size(); ++k) {
+        auto what = c.at(k).string();
+        if (!what) return what.error();
+        PassChannel channel;
+        if (*what == "scene") {
+          channel.kind = PassChannel::Kind::Scene;
+        } else if (named.count(*what)) {
+          channel = {PassChannel::Kind::Pass, named[*what]};
+        } else if (names.textures.count(*what)) {
+          channel = {PassChannel::Kind::Texture, names.textures.at(*what)};
+        } else {
+          return c.at(k).fail("no pass or texture named \"{}\" (or \"scene\")", printable(*what));
+        }
+        scene.passes[i].channels.push_back(channel);
+      }
+    }
+    return {};
   }
 
   Result<void> environment(const JsonValue& root) {

@@ -34,6 +34,8 @@ Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& n
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
                           const Names& names, const Params& params);
 Result<Mesh> mesh(const JsonValue& v);
+// A GLSL-style name: a letter or _, then letters, digits or _ (at most 64).
+bool isIdentifier(const std::string& s);
 // A node's translate * rotate (degrees about x, then y, then z) * scale, or its "matrix".
 Result<glm::mat4> nodeTransform(const JsonValue& v);
 // translate(t) * rotate(z) * rotate(y) * rotate(x) * scale(s), rotations in degrees: how a

@@ -369,8 +369,27 @@ Result<std::string> exportScene(const Demo& demo, const Params& params, float t,
     if (!j) return j.error();
     nodes.push_back(std::move(*j));
   }
+  OrderedJson passes = OrderedJson::array();
+  for (const ScreenPass& pass : scene.passes) {
+    OrderedJson p = {{"name", pass.name}, {"fragment", e.path(pass.fragment)}};
+    OrderedJson channels = OrderedJson::array();
+    for (const PassChannel& c : pass.channels) {
+      if (c.kind == PassChannel::Kind::Scene) {
+        channels.push_back("scene");
+      } else if (c.kind == PassChannel::Kind::Pass) {
+        channels.push_back(scene.passes[size_t(c.index)].name);
+      } else {
+        auto key = e.texture(c.index);
+        if (!key) return key.error();
+        channels.push_back(*key);
+      }
+    }
+    if (!channels.empty()) p["channels"] = channels;
+    passes.push_back(std::move(p));
+  }
   if (auto r = e.tables(doc); !r) return r.error();
-  doc["nodes"] = nodes;
+  if (!nodes.empty() || passes.empty()) doc["nodes"] = nodes;
+  if (!passes.empty()) doc["passes"] = passes;
   if (!motion.is_null()) {
     doc["animation"] = motion;
     collectReferences(motion, e.referenced);

@@ -97,12 +97,6 @@ Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
   return {};
 }
 
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || s.size() > 64 || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  return true;
-}
 
 // "bind": uniform -> a system value, "$param" or a number; "attributes": attribute -> one of
 // the mesh's (raster/feeds.h). Each value is checked here, where the file says it.
@@ -276,6 +270,13 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
   if (custom)
     if (auto r = customShaders(doc, v, name, params, m); !r) return r.error();
   return m;
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || s.size() > 64 || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
 }
 
 Result<Mesh> mesh(const JsonValue& v) {

@@ -285,11 +285,11 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   if (!json) return json.error();
   doc->json = std::move(*json);
   JsonValue root(doc->json, path, nullptr);
-  if (auto r = root.checkObject({"shadelab",    "description", "params",     "camera",
-                                 "exposure",    "ambient",     "background", "lights",
-                                 "environment", "textures",    "shadow_map", "materials",
-                                 "meshes",      "nodes",       "animation",  "mirror_method",
-                                 "fur_lag",     "debug_view",  "shadows",    "output"});
+  if (auto r = root.checkObject(
+          {"shadelab",   "description", "params",      "camera",        "exposure",   "ambient",
+           "background", "lights",      "environment", "textures",      "shadow_map", "materials",
+           "meshes",     "nodes",       "animation",   "mirror_method", "fur_lag",    "debug_view",
+           "shadows",    "output",      "passes"});
       !r)
     return r.error();
   if (root.has("shadelab")) {
@@ -345,11 +345,35 @@ bool isSceneFile(const std::string& nameOrPath) {
   return nameOrPath.size() > 5 && nameOrPath.ends_with(".json");
 }
 
+bool isScreenShaderFile(const std::string& nameOrPath) {
+  for (const char* ext : {".glsl", ".frag", ".fs"})
+    if (nameOrPath.size() > std::string_view(ext).size() && nameOrPath.ends_with(ext)) return true;
+  return false;
+}
+
 std::string sceneStem(const Demo& demo) {
-  return isSceneFile(demo.name) ? fs::path(demo.name).stem().string() : demo.name;
+  return isSceneFile(demo.name) || isScreenShaderFile(demo.name)
+             ? fs::path(demo.name).stem().string()
+             : demo.name;
+}
+
+Result<Demo> loadScreenShader(const std::string& path) {
+  if (!fs::is_regular_file(path)) return makeError("{}: cannot open the shader", path);
+  // As the scene file that says it: one pass, the picture.
+  Json doc = {
+      {"shadelab", 1},
+      {"description", fmt::format("screen shader {}", fs::path(path).filename().string())},
+      {"passes", Json::array({{{"name", "image"},
+                               {"fragment", fs::absolute(path).lexically_normal().string()}}})}};
+  return parseSceneFile(doc.dump(), path);
 }
 
 Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath) {
+  if (isScreenShaderFile(nameOrPath)) {
+    auto demo = loadScreenShader(nameOrPath);
+    if (!demo) return demo.error();
+    return std::make_shared<const Demo>(std::move(*demo));
+  }
   if (isSceneFile(nameOrPath)) {
     auto demo = loadSceneFile(nameOrPath);
     if (!demo) return demo.error();

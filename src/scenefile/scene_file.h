@@ -22,6 +22,10 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path);
 // A built-in scene by name, or a scene file by path (anything ending in .json).
 Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath);
 bool isSceneFile(const std::string& nameOrPath);
+// A screen shader given where a scene is taken (*.glsl, *.frag, *.fs): Shadertoy's (mainImage)
+// or a plain one, drawn as a scene of one screen pass.
+bool isScreenShaderFile(const std::string& nameOrPath);
+Result<Demo> loadScreenShader(const std::string& path);
 // What output files are named after: the scene's name, or a scene file's name without .json.
 std::string sceneStem(const Demo& demo);
 

@@ -373,6 +373,14 @@ expect_error "an unfed uniform under --strict" "u.frag:3: uniform 'lightPosition
 sed 's/"fragment": "u.frag"/"fragment": "u.frag", "bind": {"lightPosition": "light0.positon"}/' "$tmp/unfed/u.json" >"$tmp/unfed/b.json"
 expect_error "a binding to no system value" "'light0.positon' is not a system value: did you mean light0.position?" render "$tmp/unfed/b.json" --size 16x16 -o "$tmp/unfed/b.png"
 
+# A Shadertoy shader given as the scene; --frames with a pattern writes each frame.
+printf 'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, float(iFrame) / 255.0, 1.0); }\n' >"$tmp/unfed/toy.glsl"
+expect_success "render a Shadertoy shader" render "$tmp/unfed/toy.glsl" --size 16x8 -o "$tmp/unfed/toy.png"
+is_png "$tmp/unfed/toy.png" && ok || bad "render toy.glsl wrote no PNG"
+expect_success "render --frames with a pattern" render "$tmp/unfed/toy.glsl" --size 8x8 --frames 3 -o "$tmp/unfed/f_%03d.png"
+[ -f "$tmp/unfed/f_000.png" ] && [ -f "$tmp/unfed/f_002.png" ] && [ ! -e "$tmp/unfed/f_003.png" ] && ok || bad "--frames 3 did not write f_000..f_002"
+expect_error "a frame pattern with two %" "a frame pattern has one %d" render "$tmp/unfed/toy.glsl" --frames 2 -o "$tmp/unfed/%d_%d.png"
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then

@@ -149,11 +149,7 @@ void main() {
 class ForeignShaderTest : public test::GlTest {
  protected:
   std::string write(const std::string& name, const std::string& text) {
-    std::string path = dir.path(name);
-    FILE* f = std::fopen(path.c_str(), "w");
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
-    return path;
+    return dir.write(name, text);
   }
   // A white floor and a box under one point light (two for `lights`), seen from above.
   Scene scene(Material material, int lights = 1) {

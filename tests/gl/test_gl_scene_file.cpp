@@ -163,13 +163,25 @@ TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
   }
 }
 
-// Catches an example file that no longer loads or draws.
+// Catches an example file (a scene, or a screen shader in examples/dialects) that no longer
+// loads, draws, or feeds every input of its shaders.
 TEST_F(SceneFileTest, EveryExampleRenders) {
   int examples = 0;
-  for (const auto& entry : fs::directory_iterator(test::sourcePath("examples"))) {
-    if (entry.path().extension() != ".json") continue;
+  std::vector<fs::path> files;
+  for (const char* folder : {"examples", "examples/dialects"})
+    for (const auto& entry : fs::directory_iterator(test::sourcePath(folder)))
+      files.push_back(entry.path());
+  for (const fs::path& path : files) {
+    if (path.extension() != ".json" && path.filename() != "shadertoy.glsl") continue;
+    const fs::directory_entry entry(path);
     ++examples;
-    auto image = render(entry.path().string(), {}, 1.0f, 160, 90);
+    auto scene = test::demoScene(entry.path().string(), {}, 1.0f);
+    ASSERT_TRUE(scene) << entry.path() << ": " << scene.error().message;
+    auto image = test::renderScene(*scene, {.shaderDir = test::shaderDir(),
+                                            .strictFeeds = true,
+                                            .width = 160,
+                                            .height = 90,
+                                            .msaa = 1});
     ASSERT_TRUE(image) << entry.path() << ": " << image.error().message;
     const uint8_t* first = image->at(0, 0);
     bool varied = false;

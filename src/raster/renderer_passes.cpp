@@ -1,0 +1,136 @@
+// Renderer: screen passes (Scene::passes, docs/foreign-shaders.md) after the 3D picture — each a
+// fragment shader over the screen quad into a floating-point buffer of its own, two of them so
+// that a pass can read its previous frame; the last pass's buffer is the picture, copied as it
+// is (display-referred) into an RGBA8 target.
+#include "raster/renderer.h"
+
+namespace shadelab {
+
+namespace {
+
+constexpr const char* kScreenVertexShader = "screen.vert";
+
+}  // namespace
+
+ProgramFiles Renderer::passFiles(const ScreenPass& pass) {
+  return {.vertex = kScreenVertexShader, .fragment = pass.fragment};
+}
+
+Material Renderer::passMaterial(const ScreenPass& pass) {
+  return {.technique = Technique::Custom,
+          .vertexShader = kScreenVertexShader,
+          .fragmentShader = pass.fragment};
+}
+
+// The passes' feeds (their errors fail upload(), their warnings are the scene's) and buffers,
+// cleared: feedback starts from zero.
+Result<void> Renderer::preparePasses(const Scene& scene) {
+  passBuffers_.clear();
+  passLatest_.assign(scene.passes.size(), 0);
+  passesDrawn_ = false;
+  for (size_t i = 0; i < scene.passes.size(); ++i) {
+    const ScreenPass& pass = scene.passes[i];
+    auto it = programs_.find(passFiles(pass));
+    if (it == programs_.end()) continue;
+    Material material = passMaterial(pass);
+    auto feeds = resolveFeeds(it->second, it->second.sources(), material, {}, /*screen=*/true);
+    if (!feeds) return makeError("pass '{}': {}", pass.name, feeds.error().message);
+    for (const std::string& w : feeds->warnings) warnings_.push_back(w);
+    feeds_[{it->second.id(), -1 - int(i)}] = std::move(*feeds);
+    std::array<Framebuffer, 2> buffers;
+    for (Framebuffer& b : buffers) {
+      auto fb = Framebuffer::create({.width = desc_.width,
+                                     .height = desc_.height,
+                                     .colorFormat = GL_RGBA32F,
+                                     .depth = FramebufferDesc::Depth::None});
+      if (!fb) return fb.error();
+      b = std::move(*fb);
+      b.bind();
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    passBuffers_.push_back(std::move(buffers));
+  }
+  // A texture channel shows the image upright, as Shadertoy's do (its textures' vflip): row 0
+  // of the image, its top, at the top of the channel.
+  channelTextures_.clear();
+  for (const ScreenPass& pass : scene.passes)
+    for (const PassChannel& c : pass.channels)
+      if (c.kind == PassChannel::Kind::Texture && !channelTextures_.count(c.index)) {
+        const Texture& t = scene.textures[size_t(c.index)];
+        Image8 upright = t.image;
+        flipVertical(upright);
+        channelTextures_.emplace(c.index, Texture2D::create({.image = &upright, .srgb = t.srgb}));
+      }
+  if (!scene.passes.empty() && passOutput_.width() != desc_.width) {
+    auto out = Framebuffer::create({.width = desc_.width,
+                                    .height = desc_.height,
+                                    .colorFormat = GL_RGBA8,
+                                    .depth = FramebufferDesc::Depth::None});
+    if (!out) return out.error();
+    passOutput_ = std::move(*out);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return {};
+}
+
+// The 3D picture in linear light, for the "scene" channel: the linear target before the post
+// pass, or the sRGB output (decoded as it is sampled).
+const Texture2D& Renderer::scenePicture() const {
+  if (target_ == Target::Linear) return (desc_.msaa > 1 ? resolved_ : sceneTarget_).colorTexture();
+  return output().colorTexture();
+}
+
+void Renderer::passScreen(const Scene& scene) {
+  passesDrawn_ = false;
+  if (scene.passes.empty() || passBuffers_.size() != scene.passes.size()) return;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+#ifndef __EMSCRIPTEN__
+  glDisable(GL_FRAMEBUFFER_SRGB);  // a pass writes what it computes
+#endif
+  for (size_t i = 0; i < scene.passes.size(); ++i) {
+    const ScreenPass& pass = scene.passes[i];
+    Program& program = programs_.at(passFiles(pass));
+    FeedContext context{.scene = &scene,
+                        .lights = &frameLights_,
+                        .resolution = glm::vec2(desc_.width, desc_.height)};
+    Material material = passMaterial(pass);
+    context.material = &material;
+    for (size_t c = 0; c < pass.channels.size() && c < 4; ++c) {
+      const PassChannel& channel = pass.channels[c];
+      const Texture2D* texture = &white_;
+      if (channel.kind == PassChannel::Kind::Pass)
+        texture = &passBuffers_[size_t(channel.index)][size_t(passLatest_[size_t(channel.index)])]
+                       .colorTexture();
+      else if (channel.kind == PassChannel::Kind::Texture)
+        texture = &channelTextures_.at(channel.index);
+      else
+        texture = &scenePicture();
+      GLint unit = SHADELAB_UNIT_CHANNEL0 + GLint(c);
+      texture->bind(unit);
+      context.channelUnits[c] = unit;
+      context.channelSizes[c] = glm::vec3(texture->width(), texture->height(), 1.0f);
+    }
+    int write = 1 - passLatest_[i];
+    passBuffers_[i][size_t(write)].bind();
+    program.bind();
+    applyFeeds(program, feeds_.at({program.id(), -1 - int(i)}), context);
+    quad_.draw();
+    stats_.drawCalls += 1;
+    stats_.triangles += 2;
+    passLatest_[i] = write;
+  }
+  const Framebuffer& last = passBuffers_.back()[size_t(passLatest_.back())];
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, last.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, passOutput_.id());
+  glBlitFramebuffer(0, 0, desc_.width, desc_.height, 0, 0, desc_.width, desc_.height,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  for (int c = 0; c < 4; ++c) white_.bind(SHADELAB_UNIT_CHANNEL0 + c);
+  passesDrawn_ = true;
+  passDone("passes");
+}
+
+}  // namespace shadelab

@@ -1,0 +1,198 @@
+// Screen shaders and passes (Scene::passes): each Shadertoy input against its formula per pixel,
+// a plain glslViewer-style screen shader, a channel's texture, feedback accumulating exactly over
+// frames, and a post pass over the 3D scene.
+#include <cmath>
+#include <cstdio>
+
+#include "base/color.h"
+#include "demo_support.h"
+#include "gl/gl_environment.h"
+#include "scene/shapes.h"
+#include "scenefile/scene_file.h"
+#include "test_support.h"
+
+namespace shadelab {
+namespace {
+
+constexpr int kW = 40, kH = 24;
+
+class ScreenPassTest : public test::GlTest {
+ protected:
+  std::string write(const std::string& name, const std::string& text) {
+    return dir.write(name, text);
+  }
+  // One pass over nothing, or over `scene`.
+  Scene screen(const std::string& fragment, Scene scene = {}) {
+    scene.passes.push_back({.name = "image", .fragment = write("image.glsl", fragment)});
+    return scene;
+  }
+  std::unique_ptr<Renderer> renderer(const Scene& scene) {
+    auto r =
+        Renderer::create({.shaderDir = test::shaderDir(), .width = kW, .height = kH, .msaa = 1});
+    EXPECT_TRUE(r) << r.error().message;
+    if (!r) return nullptr;
+    auto up = r->upload(scene);
+    EXPECT_TRUE(up) << up.error().message;
+    if (!up) return nullptr;
+    EXPECT_TRUE(r->warnings().empty()) << r->warnings().front();
+    return std::make_unique<Renderer>(std::move(*r));
+  }
+  // Pixel (x, y) from the bottom left, as gl_FragCoord counts.
+  static glm::ivec3 at(const Image8& image, int x, int y) {
+    const uint8_t* p =
+        &image.pixels[(size_t(image.height - 1 - y) * size_t(image.width) + size_t(x)) * 3];
+    return {p[0], p[1], p[2]};
+  }
+  static int byteOf(float v) { return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+  test::TempDir dir;
+};
+
+// Catches gl_FragCoord, iResolution, iTime, iFrame, iTimeDelta, iMouse or iDate unfed or fed
+// wrongly (flipped y, a resolution of the wrong size, the frame off by one).
+TEST_F(ScreenPassTest, ShadertoyInputsAreWhatShadertoySays) {
+  Scene scene = screen(R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  vec2 uv = fragCoord / iResolution.xy;
+  if (fragCoord.y < 8.0) fragColor = vec4(uv, iTime / 8.0, 1.0);
+  else if (fragCoord.y < 16.0) fragColor = vec4(float(iFrame) / 255.0, iTimeDelta, iResolution.z, 1.0);
+  else fragColor = vec4(iMouse.xy / 255.0, iDate.w / 100000.0, 1.0);
+}
+)");
+  scene.time = 3.0f;
+  scene.inputs = {
+      .timeDelta = 0.25f, .frame = 7, .mouse = {12, 34, 5, -6}, .date = {2026, 11, 18, 45000}};
+  auto r = renderer(scene);
+  ASSERT_TRUE(r);
+  r->render(scene);
+  Image8 image = r->readback();
+  for (int x : {0, 13, kW - 1})
+    for (int y : {0, 5, 7}) {
+      glm::ivec3 c = at(image, x, y);
+      // Within one step: a driver may round a half either way.
+      EXPECT_NEAR(c.x, byteOf((float(x) + 0.5f) / kW), 1) << x << "," << y;
+      EXPECT_NEAR(c.y, byteOf((float(y) + 0.5f) / kH), 1) << x << "," << y;
+      EXPECT_NEAR(c.z, byteOf(0.375f), 1);
+    }
+  EXPECT_EQ(at(image, 3, 10), glm::ivec3(7, byteOf(0.25f), 255));  // frame, delta, aspect 1
+  glm::ivec3 mouse = at(image, 3, 20);
+  EXPECT_EQ(mouse.x, 12);
+  EXPECT_EQ(mouse.y, 34);
+  EXPECT_NEAR(mouse.z, byteOf(0.45f), 1);
+}
+
+// Catches a channel bound to the wrong unit or texture, or iChannelResolution not its size.
+TEST_F(ScreenPassTest, AChannelIsItsTexture) {
+  Scene scene = screen(R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = texelFetch(iChannel0, ivec2(fragCoord), 0);
+  if (fragCoord.y < 1.0) fragColor = vec4(iChannelResolution[0].xy / 255.0, 0.0, 1.0);
+}
+)");
+  Image8 checker = Image8::create(kW, kH, 3, 0);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      checker.pixels[(size_t(y) * kW + size_t(x)) * 3] = uint8_t((x * 7 + y * 3) % 256);
+  scene.textures.push_back({.image = checker, .srgb = false});
+  scene.passes[0].channels = {{PassChannel::Kind::Texture, 0}};
+  auto r = renderer(scene);
+  ASSERT_TRUE(r);
+  r->render(scene);
+  Image8 image = r->readback();
+  EXPECT_EQ(at(image, 0, 0), glm::ivec3(kW, kH, 0));
+  for (int y = 1; y < kH; y += 5)
+    for (int x = 0; x < kW; x += 7)
+      // The texture's row 0 is its top: the PNG's first row, uploaded as GL's last.
+      EXPECT_EQ(at(image, x, y).x, checker.pixels[(size_t(kH - 1 - y) * kW + size_t(x)) * 3])
+          << x << "," << y;
+}
+
+// Catches a pass reading this frame's output instead of the last (feedback), a buffer clamped
+// or 8-bit (floating point, as Shadertoy's), or frames not accumulating one by one.
+TEST_F(ScreenPassTest, FeedbackAccumulatesOverFrames) {
+  Scene scene;
+  scene.passes = {{.name = "A",
+                   .fragment = write("a.glsl", R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = texelFetch(iChannel0, ivec2(fragCoord), 0) + vec4(0.003, 0.5, 0.0, 0.0);
+}
+)"),
+                   .channels = {{PassChannel::Kind::Pass, 0}}},
+                  {.name = "image",
+                   .fragment = write("i.glsl", R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  vec4 a = texelFetch(iChannel0, ivec2(fragCoord), 0);
+  fragColor = vec4(a.x, a.y / 10.0, 0.0, 1.0);
+}
+)"),
+                   .channels = {{PassChannel::Kind::Pass, 0}}}};
+  auto r = renderer(scene);
+  ASSERT_TRUE(r);
+  for (int frame = 1; frame <= 9; ++frame) {
+    scene.inputs.frame = frame - 1;
+    r->render(scene);
+    glm::ivec3 c = at(r->readback(), 5, 5);
+    EXPECT_NEAR(c.x, byteOf(0.003f * float(frame)), 1) << "frame " << frame;
+    EXPECT_NEAR(c.y, byteOf(0.05f * float(frame)), 1) << "frame " << frame << ": past 1, unclamped";
+  }
+}
+
+// Catches the "scene" channel not being the 3D picture (or not in linear light), or the pass's
+// output encoded again: an identity pass stores the scene's linear values as they are.
+TEST_F(ScreenPassTest, APostPassReadsTheScenesLinearPicture) {
+  auto built = test::demoScene("diffuse", {}, 0.0f);
+  ASSERT_TRUE(built) << built.error().message;
+  Scene base = std::move(*built);
+  auto plain = test::renderScene(
+      base, {.shaderDir = test::shaderDir(), .width = kW, .height = kH, .msaa = 1});
+  ASSERT_TRUE(plain) << plain.error().message;
+  Scene post = screen(R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = vec4(texelFetch(iChannel0, ivec2(fragCoord), 0).rgb, 1.0);
+}
+)",
+                      base);
+  post.passes[0].channels = {{PassChannel::Kind::Scene, -1}};
+  auto r = renderer(post);
+  ASSERT_TRUE(r);
+  r->render(post);
+  Image8 image = r->readback();
+  int worst = 0;
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    worst =
+        std::max(worst, std::abs(int(image.pixels[i]) - byteOf(srgb8ToLinear(plain->pixels[i]))));
+  EXPECT_LE(worst, 1);
+}
+
+// Catches a plain screen shader (glslViewer's names, GLSL 1.20 style) without its inputs, and a
+// shader file given as a scene not becoming one pass.
+TEST_F(ScreenPassTest, AGlslViewerScreenShaderFileIsAScene) {
+  std::string path = write("plain.frag", R"(#ifdef GL_ES
+precision mediump float;
+#endif
+uniform vec2 u_resolution;
+uniform float u_time;
+varying vec2 v_texcoord;
+void main() {
+  vec2 st = gl_FragCoord.xy / u_resolution;
+  gl_FragColor = vec4(st.x, v_texcoord.y, u_time / 10.0, 1.0);
+}
+)");
+  auto demo = openScene(path);
+  ASSERT_TRUE(demo) << demo.error().message;
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(**demo, demoParams(**demo), 2.0f, warnings);
+  ASSERT_TRUE(scene) << scene.error().message;
+  ASSERT_EQ(scene->passes.size(), 1u);
+  scene->time = 2.0f;
+  auto r = renderer(*scene);
+  ASSERT_TRUE(r);
+  r->render(*scene);
+  Image8 image = r->readback();
+  glm::ivec3 c = at(image, 9, 17);
+  EXPECT_NEAR(c.x, byteOf(9.5f / kW), 1);
+  EXPECT_NEAR(c.y, byteOf(17.5f / kH), 1);
+  EXPECT_NEAR(c.z, byteOf(0.2f), 1);
+}
+
+}  // namespace
+}  // namespace shadelab
