@@ -82,6 +82,15 @@ struct Dialect {
   std::vector<DialectName> names;
 };
 
+// glslViewer's frame inputs (UNIFORMS.md), a surface's and a screen pass's alike, and `more`.
+std::vector<DialectName> glslViewerFrame(std::vector<DialectName> more) {
+  std::vector<DialectName> names = {
+      {"u_time", "time"}, {"u_delta", "timeDelta"},       {"u_frame", "frame"},
+      {"u_date", "date"}, {"u_resolution", "resolution"}, {"u_mouse", "mouse"}};
+  names.insert(names.end(), more.begin(), more.end());
+  return names;
+}
+
 const std::vector<Dialect>& dialects() {
   static const std::vector<Dialect> d = {
       {"lecture",
@@ -138,25 +147,18 @@ const std::vector<Dialect>& dialects() {
         {"spotLight.linear", "0"},
         {"spotLight.quadratic", "1"}}},
       // glslViewer's UNIFORMS.md.
-      {"glslViewer",
-       {{"u_time", "time"},
-        {"u_delta", "timeDelta"},
-        {"u_frame", "frame"},
-        {"u_date", "date"},
-        {"u_resolution", "resolution"},
-        {"u_mouse", "mouse"},
-        {"u_camera", "camera.eye"},
-        {"u_cameraDistance", "camera.distance"},
-        {"u_cameraNearClip", "camera.near"},
-        {"u_cameraFarClip", "camera.far"},
-        {"u_normalMatrix", "normalMatrix"},
-        {"u_modelMatrix", "toWorld"},
-        {"u_viewMatrix", "view"},
-        {"u_projectionMatrix", "projection"},
-        {"u_modelViewProjectionMatrix", "transform"},
-        {"u_light", "light0.position"},
-        {"u_lightColor", "light0.color"},
-        {"u_tex0", "texture"}}},
+      {"glslViewer", glslViewerFrame({{"u_camera", "camera.eye"},
+                                      {"u_cameraDistance", "camera.distance"},
+                                      {"u_cameraNearClip", "camera.near"},
+                                      {"u_cameraFarClip", "camera.far"},
+                                      {"u_normalMatrix", "normalMatrix"},
+                                      {"u_modelMatrix", "toWorld"},
+                                      {"u_viewMatrix", "view"},
+                                      {"u_projectionMatrix", "projection"},
+                                      {"u_modelViewProjectionMatrix", "transform"},
+                                      {"u_light", "light0.position"},
+                                      {"u_lightColor", "light0.color"},
+                                      {"u_tex0", "texture"}})},
   };
   return d;
 }
@@ -179,17 +181,10 @@ const std::vector<Dialect>& screenDialects() {
         {"iChannel3", "channel3"},
         {"iChannelResolution[]", "channels[].resolution"},
         {"iChannelTime[]", "time"}}},
-      {"glslViewer",
-       {{"u_time", "time"},
-        {"u_delta", "timeDelta"},
-        {"u_frame", "frame"},
-        {"u_date", "date"},
-        {"u_resolution", "resolution"},
-        {"u_mouse", "mouse"},
-        {"u_tex0", "channel0"},
-        {"u_tex1", "channel1"},
-        {"u_tex2", "channel2"},
-        {"u_tex3", "channel3"}}},
+      {"glslViewer", glslViewerFrame({{"u_tex0", "channel0"},
+                                      {"u_tex1", "channel1"},
+                                      {"u_tex2", "channel2"},
+                                      {"u_tex3", "channel3"}})},
   };
   return d;
 }
@@ -535,8 +530,8 @@ Value evaluate(const Feed& f, int index, const FeedContext& c) {
     case SystemValue::Channel:
       return number(float(f.light >= 0 && f.light < 4 ? c.channelUnits[f.light] : 0), true);
     case SystemValue::ChannelResolution:
-      return {.v = glm::vec4(index >= 0 && index < 4 ? c.channelSizes[index] : glm::vec3(0.0f),
-                             0.0f)};
+      return {
+          .v = glm::vec4(index >= 0 && index < 4 ? c.channelSizes[index] : glm::vec3(0.0f), 0.0f)};
     case SystemValue::Param: {
       auto it = c.material->uniforms.find(f.param);
       if (it == c.material->uniforms.end()) return {};
@@ -557,8 +552,7 @@ Value evaluate(const Feed& f, int index, const FeedContext& c) {
 
 }  // namespace
 
-void applyFeeds(Program& program, const ProgramFeeds& feeds, const FeedContext& context) {
-  (void)program;
+void applyFeeds(const ProgramFeeds& feeds, const FeedContext& context) {
   for (const UniformFeed& u : feeds.uniforms) {
     Value v = evaluate(u.feed, u.index, context);
     GLint at = u.uniform.location;

@@ -74,6 +74,7 @@ struct FeedContext {
   GLint channelUnits[4] = {0, 0, 0, 0};
   glm::vec3 channelSizes[4] = {};
 };
-void applyFeeds(Program& program, const ProgramFeeds& feeds, const FeedContext& context);
+// Sets the feeds' uniforms on the bound program.
+void applyFeeds(const ProgramFeeds& feeds, const FeedContext& context);
 
 }  // namespace shadelab

@@ -94,7 +94,7 @@ void Renderer::applyCustomFeeds(Program& program, const Drawable& d, const Rende
   auto feeds = feedsFor(program, *d.material, d.materialSlot);
   if (!feeds || !frameScene_) return;  // upload() reported it; a later variant's alike
   white_.bind(SHADELAB_UNIT_WHITE);
-  applyFeeds(program, **feeds,
+  applyFeeds(**feeds,
              {.world = view.mirror * d.world,
               .view = view.view,
               .projection = view.projection,

@@ -116,7 +116,7 @@ void Renderer::passScreen(const Scene& scene) {
     int write = 1 - passLatest_[i];
     passBuffers_[i][size_t(write)].bind();
     program.bind();
-    applyFeeds(program, feeds_.at({program.id(), -1 - int(i)}), context);
+    applyFeeds(feeds_.at({program.id(), -1 - int(i)}), context);
     quad_.draw();
     stats_.drawCalls += 1;
     stats_.triangles += 2;

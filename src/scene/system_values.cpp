@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "base/number.h"
+#include "base/text.h"
 
 namespace shadelab {
 
@@ -92,23 +93,6 @@ const char* feedShapeName(FeedShape s) {
 
 namespace {
 
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t up = row[j];
-      bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                  std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The nearest of `names` to `name`, if near enough to be a slip.
 }  // namespace
 
@@ -123,7 +107,7 @@ std::string nearestName(const std::string& name, const std::vector<std::string>&
   for (const std::string& n : names) {
     // A plain uniform is not mended by a struct's member, nor a member by a plain name.
     if (n == name || (n.find_first_of(".[") != std::string::npos) != member) continue;
-    size_t d = editDistance(name, n);
+    size_t d = editDistance(name, n, /*ignoreCase=*/true);
     // One a longer form of the other ("lightPosition", "lightPos") is as near as a slip.
     std::string a = lower(name), b = lower(n);
     if (std::min(a.size(), b.size()) >= 4 && (a.starts_with(b) || b.starts_with(a)))
@@ -161,7 +145,7 @@ Result<Feed> parseFeed(std::string_view text) {
   for (const SystemName& s : kSystem)
     if (t == s.name) {
       f.value = s.value;
-      if (f.value == SystemValue::Channel) f.light = t.back() - '0';  // which channel
+      if (f.value == SystemValue::Channel) f.light = t.back() - '0';      // which channel
       if (f.value == SystemValue::ChannelResolution) f.eachLight = true;  // per element
       return f;
     }

@@ -1,6 +1,8 @@
 // JSON values of a scene file, typed and checked, with Param references.
 #include "scenefile/values.h"
 
+#include "base/text.h"
+
 #include "base/json_depth.h"
 
 #include <algorithm>
@@ -10,21 +12,6 @@
 namespace shadelab {
 
 namespace {
-
-size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string kind(const Json& j) {
   if (j.is_string()) return fmt::format("the string \"{}\"", printable(j.get<std::string>()));
