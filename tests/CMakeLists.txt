@@ -22,6 +22,7 @@ add_executable(unit_tests
   unit/test_scene_export.cpp
   unit/test_scene_file.cpp
   unit/test_scene_graph.cpp
+  unit/test_system_values.cpp
   unit/test_shader_source.cpp
   unit/test_shapes.cpp
   unit/test_tangents.cpp

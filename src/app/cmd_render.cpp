@@ -15,6 +15,7 @@
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "scene/system_values.h"
 #include "scenefile/scene_file.h"
 
 namespace shadelab {
@@ -137,6 +138,7 @@ Result<void> render(const RenderOptions& o) {
       timer.phase(fmt::format("  pass {}", pass));
     });
   std::vector<std::pair<std::string, Image8>> rendered;
+  const std::time_t started = std::time(nullptr);
   for (Job& job : *jobs) {
     if (auto r = renderer->upload(job.scene); !r)
       return makeError("{}: {}", job.demo->name, r.error().message);
@@ -153,6 +155,7 @@ Result<void> render(const RenderOptions& o) {
       }
       job.scene.inputs.frame = f;
       job.scene.inputs.timeDelta = 1.0f / o.fps;
+      job.scene.inputs.date = shadertoyDate(started, float(f) / o.fps);  // iDate: the clock
       renderer->render(job.scene);
       if (!each && f + 1 < o.frames) continue;
       image = renderer->readback();

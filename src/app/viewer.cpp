@@ -195,6 +195,7 @@ Result<void> Viewer::run() {
     s.drawPanel(dt);
     if (!s.paused && !s.options.time) s.time += dt * s.speed;
     s.pose(clock);
+    s.updateInputs(dt, frame);
     s.checkShaders(clock);
     glm::ivec2 fb = s.context->framebufferSize();
     if (s.options.frames == 0 && fb != s.renderSize && fb.x > 0 && fb.y > 0)

@@ -1,9 +1,12 @@
 // The viewer's input: orbit, pan and zoom with the mouse, fly with the keys, F12 screenshots.
+#include <chrono>
+
 #include <imgui.h>
 
 #include "app/viewer_state.h"
 #include "demos/common.h"
 #include "scene/orbit.h"
+#include "scene/system_values.h"
 
 namespace shadelab {
 
@@ -60,6 +63,26 @@ void Viewer::State::handleInput(float dt) {
   // The camera lives in the Params, so the panel shows it and a rebuild keeps it.
   (void)live->params().setValue(kCameraEye.name, orbit.eye());
   (void)live->params().setValue(kCameraTarget.name, orbit.target);
+}
+
+void Viewer::State::updateInputs(float dt, int frame) {
+  FrameInputs& in = live->scene().inputs;
+  ImGuiIO& io = ImGui::GetIO();
+  // Held from a press over the picture (not the panel), in picture pixels from the bottom left.
+  bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && (mouseDown || !io.WantCaptureMouse);
+  glm::ivec2 window(0);
+  glfwGetWindowSize(this->window, &window.x, &window.y);
+  glm::vec2 scale = glm::vec2(renderSize) / glm::vec2(glm::max(window, glm::ivec2(1)));
+  glm::vec2 at(io.MousePos.x * scale.x, float(renderSize.y) - io.MousePos.y * scale.y);
+  in.mouse = nextShadertoyMouse(in.mouse, mouseDown, down, glm::floor(at));  // as Shadertoy rounds
+  mouseDown = down;
+  in.timeDelta = options.time ? 0.0f : dt;
+  in.frame = frame;
+  auto now = std::chrono::system_clock::now();
+  std::time_t t = std::chrono::system_clock::to_time_t(now);
+  float fraction =
+      std::chrono::duration<float>(now - std::chrono::system_clock::from_time_t(t)).count();
+  in.date = shadertoyDate(t, fraction);
 }
 
 }  // namespace shadelab

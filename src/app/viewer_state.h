@@ -56,6 +56,10 @@ struct Viewer::State {
   Result<void> resize(glm::ivec2 size);
   void pose(double now);
   void handleInput(float dt);
+  // The frame's inputs for the shaders (FrameInputs): the clock, the frame, iMouse from the left
+  // button over the picture, iDate.
+  void updateInputs(float dt, int frame);
+  bool mouseDown = false;  // the left button went down over the picture and is held
   void drawPanel(float dt);
   void checkShaders(double now);
   void present();

@@ -184,7 +184,11 @@ const std::vector<Dialect>& screenDialects() {
       {"glslViewer", glslViewerFrame({{"u_tex0", "channel0"},
                                       {"u_tex1", "channel1"},
                                       {"u_tex2", "channel2"},
-                                      {"u_tex3", "channel3"}})},
+                                      {"u_tex3", "channel3"},
+                                      {"u_tex0Resolution", "channel0.resolution"},
+                                      {"u_tex1Resolution", "channel1.resolution"},
+                                      {"u_tex2Resolution", "channel2.resolution"},
+                                      {"u_tex3Resolution", "channel3.resolution"}})},
   };
   return d;
 }
@@ -324,7 +328,9 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
       auto f = parseFeed(alt);
       if (!f) return f.error();
       wanted = feedShape(*f);
-      if (fits(wanted, u.type)) {
+      // A number goes into a vector too, in every component ("u_tex0Resolution": 0).
+      bool splat = f->value == SystemValue::Constant && fits(Shape::Vec3, u.type);
+      if (fits(wanted, u.type) || splat) {
         feed = *f;
         chosen = alt;
         break;
@@ -529,9 +535,11 @@ Value evaluate(const Feed& f, int index, const FeedContext& c) {
       return number(44100.0f);
     case SystemValue::Channel:
       return number(float(f.light >= 0 && f.light < 4 ? c.channelUnits[f.light] : 0), true);
-    case SystemValue::ChannelResolution:
+    case SystemValue::ChannelResolution: {
+      int which = f.eachLight ? index : f.light;
       return {
-          .v = glm::vec4(index >= 0 && index < 4 ? c.channelSizes[index] : glm::vec3(0.0f), 0.0f)};
+          .v = glm::vec4(which >= 0 && which < 4 ? c.channelSizes[which] : glm::vec3(0.0f), 0.0f)};
+    }
     case SystemValue::Param: {
       auto it = c.material->uniforms.find(f.param);
       if (it == c.material->uniforms.end()) return {};

@@ -10,16 +10,31 @@ namespace {
 
 constexpr const char* kScreenVertexShader = "screen.vert";
 
+// glslViewer's platform define (vera's Shader), which its shaders branch on.
+#if defined(__EMSCRIPTEN__)
+constexpr const char* kPlatformDefine = "PLATFORM_WEBGL 2";
+#elif defined(__APPLE__)
+constexpr const char* kPlatformDefine = "PLATFORM_OSX";
+#elif defined(_WIN32)
+constexpr const char* kPlatformDefine = "PLATFORM_WIN";
+#else
+constexpr const char* kPlatformDefine = "PLATFORM_LINUX";
+#endif
+
 }  // namespace
 
 ProgramFiles Renderer::passFiles(const ScreenPass& pass) {
-  return {.vertex = kScreenVertexShader, .fragment = pass.fragment};
+  ProgramFiles files{
+      .vertex = kScreenVertexShader, .fragment = pass.fragment, .defines = pass.defines};
+  files.defines.push_back(kPlatformDefine);
+  return files;
 }
 
 Material Renderer::passMaterial(const ScreenPass& pass) {
   return {.technique = Technique::Custom,
           .vertexShader = kScreenVertexShader,
-          .fragmentShader = pass.fragment};
+          .fragmentShader = pass.fragment,
+          .bind = pass.bind};
 }
 
 // The passes' feeds (their errors fail upload(), their warnings are the scene's) and buffers,

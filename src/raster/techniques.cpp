@@ -73,7 +73,13 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
     files.defines.push_back("SHADELAB_EMISSION");
   // The shared vertex stage writes the tangent frame, which the entry point then reads.
-  if (files.vertex == kSurfaceVertexShader) files.defines.push_back("SHADELAB_VERTEX_TANGENT");
+  if (files.vertex == kSurfaceVertexShader || files.vertex == kCustomVertexShader)
+    files.defines.push_back("SHADELAB_VERTEX_TANGENT");
+  // glslViewer's: which of its varyings the built-in vertex stage writes (the name, as it says).
+  if (files.vertex == kCustomVertexShader)
+    for (const char* d : {"MODEL_VERTEX_POSITION v_position", "MODEL_VERTEX_NORMAL v_normal",
+                          "MODEL_VERTEX_TEXCOORD v_texcoord", "MODEL_VERTEX_COLOR v_color"})
+      files.defines.push_back(d);
   bool entryPoint =
       material.technique != Technique::Diffuse && material.technique != Technique::Fur;
   if (entryPoint && features.debugView != SHADELAB_DEBUG_SHADED)

@@ -38,6 +38,9 @@ std::optional<Technique> parseTechnique(std::string_view name);
 // The built-in vertex stage of the lit techniques, in the shader folder; a custom material that
 // names no vertex shader has it.
 inline constexpr const char* kSurfaceVertexShader = "surface.vert";
+// A custom material's vertex stage where it names none: surface.vert's outputs and other tools'
+// default varyings (glslViewer's v_*, LearnOpenGL's FragPos, Normal, TexCoords).
+inline constexpr const char* kCustomVertexShader = "custom.vert";
 
 // The rasterizer draws with up to this many lights (a uniform block); the rest are an error.
 inline constexpr int kMaxLights = SHADELAB_MAX_LIGHTS;
@@ -154,8 +157,8 @@ struct Material {
   // "lights[].position", "$param": raster/feeds.h), and attribute -> "position", "normal", "uv",
   // "tangent", "bitangent" or "color". Names a dialect knows need neither.
   std::map<std::string, std::string> bind, attributes;
-  Technique traceAs = Technique::Custom;         // Custom: what the tracer shades it as (Custom:
-                                                 // it cannot, and refuses the scene)
+  Technique traceAs = Technique::Custom;  // Custom: what the tracer shades it as (Custom:
+                                          // it cannot, and refuses the scene)
   bool operator==(const Material&) const = default;
 };
 

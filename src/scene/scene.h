@@ -72,10 +72,10 @@ struct ShadowSettings {
 // shaders themselves (a custom shader's pow(c, 1 / 2.2)), stored as they are in an RGBA8 target.
 enum class Output { Linear, Display };
 
-// What a frame gives the shaders besides the scene, as the dialects name it (docs/foreign-shaders.md):
-// Shadertoy's iTimeDelta, iFrame, iMouse (pixels, from the bottom left: xy where the button is
-// held, zw where it went down, z negative while up, w negative after the click frame) and iDate
-// (year, month from 0, day, seconds into the day).
+// What a frame gives the shaders besides the scene, as the dialects name it
+// (docs/foreign-shaders.md): Shadertoy's iTimeDelta, iFrame, iMouse (pixels, from the bottom left:
+// xy where the button is held, zw where it went down, z negative while up, w negative after the
+// click frame) and iDate (year, month from 0, day, seconds into the day).
 struct FrameInputs {
   float timeDelta = 0.0f;
   int frame = 0;
@@ -95,8 +95,10 @@ struct PassChannel {
 };
 struct ScreenPass {
   std::string name;
-  std::string fragment;  // a file path
-  std::vector<PassChannel> channels;  // iChannel0 ... iChannel3
+  std::string fragment;                     // a file path
+  std::vector<PassChannel> channels;        // iChannel0 ... iChannel3
+  std::vector<std::string> defines;         // "NAME" or "NAME VALUE" (glslViewer's BUFFER_0 ...)
+  std::map<std::string, std::string> bind;  // uniform -> system value, as a material's
   bool operator==(const ScreenPass&) const = default;
 };
 
@@ -107,8 +109,8 @@ struct Scene {
   Node root{.name = "root"};
   std::vector<Light> lights;
   float exposure = 1.0f;  // multiplies every light's colors (exposedLights)
-  float time = 0.0f;   // seconds: when the scene was posed (shaders read it)
-  FrameInputs inputs;  // the frame's other inputs (custom shaders read them)
+  float time = 0.0f;      // seconds: when the scene was posed (shaders read it)
+  FrameInputs inputs;     // the frame's other inputs (custom shaders read them)
   Camera camera;
   glm::vec3 ambient{0.0f};     // Phong's ambient light (times the diffuse color)
   Environment environment;     // the sky; empty: the background color, and black reflections

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -61,6 +62,10 @@ const SystemName kSystem[] = {
     {"channel2", SystemValue::Channel, Shape::Sampler},
     {"channel3", SystemValue::Channel, Shape::Sampler},
     {"channels[].resolution", SystemValue::ChannelResolution, Shape::Vec3},
+    {"channel0.resolution", SystemValue::ChannelResolution, Shape::Vec3},
+    {"channel1.resolution", SystemValue::ChannelResolution, Shape::Vec3},
+    {"channel2.resolution", SystemValue::ChannelResolution, Shape::Vec3},
+    {"channel3.resolution", SystemValue::ChannelResolution, Shape::Vec3},
 };
 
 // A light's members: "lights[].x", "lightN.x".
@@ -145,8 +150,11 @@ Result<Feed> parseFeed(std::string_view text) {
   for (const SystemName& s : kSystem)
     if (t == s.name) {
       f.value = s.value;
-      if (f.value == SystemValue::Channel) f.light = t.back() - '0';      // which channel
-      if (f.value == SystemValue::ChannelResolution) f.eachLight = true;  // per element
+      if (f.value == SystemValue::Channel) f.light = t.back() - '0';  // which channel
+      if (f.value == SystemValue::ChannelResolution) {
+        f.eachLight = t.starts_with("channels[]");  // per element, or one channel's
+        if (!f.eachLight) f.light = t[7] - '0';
+      }
       return f;
     }
   std::string member;
@@ -168,6 +176,24 @@ Result<Feed> parseFeed(std::string_view text) {
   std::string near = nearestName(t, systemValueNames());
   return makeError("'{}' is not a system value{}", t,
                    near.empty() ? "" : fmt::format(": did you mean {}?", near));
+}
+
+glm::vec4 nextShadertoyMouse(glm::vec4 last, bool wasDown, bool down, glm::vec2 position) {
+  glm::vec2 at(std::abs(last.z), std::abs(last.w));  // where it last went down
+  if (!down) return {last.x, last.y, -at.x, -at.y};
+  if (!wasDown) return {position, position};  // the click frame: w positive
+  return {position, at.x, -at.y};
+}
+
+glm::vec4 shadertoyDate(std::time_t t, float fraction) {
+  std::tm local{};
+#if defined(_WIN32)
+  localtime_s(&local, &t);
+#else
+  localtime_r(&t, &local);
+#endif
+  float seconds = float(local.tm_hour * 3600 + local.tm_min * 60 + local.tm_sec) + fraction;
+  return {float(local.tm_year + 1900), float(local.tm_mon), float(local.tm_mday), seconds};
 }
 
 }  // namespace shadelab

@@ -3,9 +3,13 @@
 // "$param", a number. The rasterizer feeds them (raster/feeds.h).
 #pragma once
 
+#include <ctime>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include "base/error.h"
 
@@ -53,7 +57,10 @@ enum class SystemValue {
   EmissiveMap,
   WhiteTexture,
   // A screen pass's (Shadertoy's iFrameRate, iChannel0-3, iChannelResolution, iSampleRate).
-  FrameRate, Channel, ChannelResolution, SampleRate,
+  FrameRate,
+  Channel,
+  ChannelResolution,
+  SampleRate,
   Param,
   Constant,
 };
@@ -82,5 +89,14 @@ const char* feedShapeName(FeedShape shape);
 std::string nearestName(const std::string& name, const std::vector<std::string>& names);
 // Every system value's name, for messages ("did you mean").
 const std::vector<std::string>& systemValueNames();
+
+// Shadertoy's iMouse for a frame in which the button is `down` at `position` (pixels from the
+// bottom left), from the last frame's (`wasDown` then): xy follow the pointer while the button is
+// held and stay where it was let go; zw are where it went down, z negative while it is up, w
+// negative but on the frame it went down.
+glm::vec4 nextShadertoyMouse(glm::vec4 last, bool wasDown, bool down, glm::vec2 position);
+// Shadertoy's iDate at `t` (local time): year, month from 0, day of the month, seconds into the
+// day (with `fraction`, the part of a second past t).
+glm::vec4 shadertoyDate(std::time_t t, float fraction = 0.0f);
 
 }  // namespace shadelab

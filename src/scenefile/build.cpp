@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <regex>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -204,7 +205,8 @@ struct Builder {
     return environment(root);
   }
 
-  // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene"]}].
+  // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene"], "defines",
+  // "bind"}].
   Result<void> passes(const JsonValue& root) {
     if (!root.has("passes")) return {};
     JsonValue list = root.at("passes");
@@ -213,7 +215,7 @@ struct Builder {
     std::map<std::string, int> named;
     for (size_t i = 0; i < list.size(); ++i) {
       JsonValue p = list.at(i);
-      if (auto r = p.checkObject({"name", "fragment", "channels"}); !r) return r;
+      if (auto r = p.checkObject({"name", "fragment", "channels", "defines", "bind"}); !r) return r;
       auto name =
           p.has("name") ? p.at("name").string() : Result<std::string>(fmt::format("pass{}", i));
       if (!name) return name.error();
@@ -227,6 +229,7 @@ struct Builder {
       auto fragment = p.at("fragment").string();
       if (!fragment) return fragment.error();
       scene.passes.push_back({.name = *name, .fragment = resolvePath(doc, *fragment)});
+      if (auto r = passDefinesAndBindings(p, scene.passes.back()); !r) return r;
     }
     for (size_t i = 0; i < list.size(); ++i) {
       JsonValue p = list.at(i);
@@ -249,6 +252,26 @@ struct Builder {
         scene.passes[i].channels.push_back(channel);
       }
     }
+    return {};
+  }
+
+  // A pass's "defines" (["NAME", "NAME VALUE"]: glslViewer's BUFFER_0 ...) and "bind".
+  static Result<void> passDefinesAndBindings(const JsonValue& p, ScreenPass& pass) {
+    static const std::regex define(R"(^[A-Za-z_]\w*( [^\n]*)?$)");
+    if (p.has("defines")) {
+      JsonValue d = p.at("defines");
+      if (!d.isArray() || d.size() > 64) return d.fail("expected an array of defines");
+      for (size_t k = 0; k < d.size(); ++k) {
+        auto text = d.at(k).string();
+        if (!text) return text.error();
+        if (!std::regex_match(*text, define))
+          return d.at(k).fail("\"{}\": expected \"NAME\" or \"NAME VALUE\"", printable(*text));
+        pass.defines.push_back(*text);
+      }
+    }
+    Material m;
+    if (auto r = feedBindings(p, m); !r) return r;
+    pass.bind = m.bind;
     return {};
   }
 

@@ -31,6 +31,8 @@ Result<void> field(const JsonValue& v, const char* key, float& out, float lo, fl
 Result<void> field(const JsonValue& v, const char* key, bool& out);
 Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo, float hi);
 Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& name);
+// A material's (or a pass's) "bind" and "attributes" (raster/feeds.h), each value checked here.
+Result<void> feedBindings(const JsonValue& v, Material& m);
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
                           const Names& names, const Params& params);
 Result<Mesh> mesh(const JsonValue& v);

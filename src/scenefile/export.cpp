@@ -155,8 +155,9 @@ Result<OrderedJson> Exporter::material(const Material& m) {
     out["fur"] = fur;
   }
   if (m.technique == Technique::Custom) {
-    // The built-in surface vertex stage is what a file without "vertex" gets.
-    if (m.vertexShader != kSurfaceVertexShader) out["vertex"] = path(m.vertexShader);
+    // The built-in vertex stage is what a file without "vertex" gets.
+    if (m.vertexShader != kCustomVertexShader && m.vertexShader != kSurfaceVertexShader)
+      out["vertex"] = path(m.vertexShader);
     out["fragment"] = path(m.fragmentShader);
     if (m.traceAs != Technique::Custom) out["trace_as"] = std::string(techniqueName(m.traceAs));
     OrderedJson uniforms = OrderedJson::object();
@@ -385,6 +386,8 @@ Result<std::string> exportScene(const Demo& demo, const Params& params, float t,
       }
     }
     if (!channels.empty()) p["channels"] = channels;
+    if (!pass.defines.empty()) p["defines"] = pass.defines;
+    if (!pass.bind.empty()) p["bind"] = pass.bind;
     passes.push_back(std::move(p));
   }
   if (auto r = e.tables(doc); !r) return r.error();

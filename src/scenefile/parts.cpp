@@ -67,37 +67,6 @@ Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo
   return {};
 }
 
-namespace {
-
-Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
-  if (auto r = v.checkObject(
-          {"shells", "length", "strands", "strand_scale", "root_shade", "gravity", "lag_shells"});
-      !r)
-    return r.error();
-  if (v.has("shells")) {
-    auto s = v.at("shells").integer(1, 256);
-    if (!s) return s.error();
-    fur.shells = *s;
-  }
-  if (v.has("lag_shells")) {
-    auto s = v.at("lag_shells").integer(1, 256);
-    if (!s) return s.error();
-    fur.lagShells = *s;
-  }
-  if (v.has("strands")) {
-    auto t = lookup(names.textures, v.at("strands"), "texture");
-    if (!t) return t.error();
-    fur.strands = *t;
-  }
-  for (auto r : {field(v, "length", fur.length, 0.0f, 100.0f),
-                 field(v, "strand_scale", fur.strandScale, 0.001f, 1000.0f),
-                 field(v, "root_shade", fur.rootShade, 0.0f, 1.0f),
-                 field(v, "gravity", fur.gravity, -100.0f, 100.0f)})
-    if (!r) return r.error();
-  return {};
-}
-
-
 // "bind": uniform -> a system value, "$param" or a number; "attributes": attribute -> one of
 // the mesh's (raster/feeds.h). Each value is checked here, where the file says it.
 Result<void> feedBindings(const JsonValue& v, Material& m) {
@@ -137,13 +106,44 @@ Result<void> feedBindings(const JsonValue& v, Material& m) {
   return {};
 }
 
+namespace {
+
+Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
+  if (auto r = v.checkObject(
+          {"shells", "length", "strands", "strand_scale", "root_shade", "gravity", "lag_shells"});
+      !r)
+    return r.error();
+  if (v.has("shells")) {
+    auto s = v.at("shells").integer(1, 256);
+    if (!s) return s.error();
+    fur.shells = *s;
+  }
+  if (v.has("lag_shells")) {
+    auto s = v.at("lag_shells").integer(1, 256);
+    if (!s) return s.error();
+    fur.lagShells = *s;
+  }
+  if (v.has("strands")) {
+    auto t = lookup(names.textures, v.at("strands"), "texture");
+    if (!t) return t.error();
+    fur.strands = *t;
+  }
+  for (auto r : {field(v, "length", fur.length, 0.0f, 100.0f),
+                 field(v, "strand_scale", fur.strandScale, 0.001f, 1000.0f),
+                 field(v, "root_shade", fur.rootShade, 0.0f, 1.0f),
+                 field(v, "gravity", fur.gravity, -100.0f, 100.0f)})
+    if (!r) return r.error();
+  return {};
+}
+
+
 Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string& name,
                            const Params& params, Material& m) {
   if (!v.has("fragment")) return v.fail("a custom material names its \"fragment\" shader");
   auto fragment = v.at("fragment").string();
   if (!fragment) return fragment.error();
   m.fragmentShader = resolvePath(doc, *fragment);
-  m.vertexShader = kSurfaceVertexShader;  // the built-in vertex stage, in the shader folder
+  m.vertexShader = kCustomVertexShader;  // the built-in vertex stage, in the shader folder
   if (v.has("vertex")) {
     auto vertex = v.at("vertex").string();
     if (!vertex) return vertex.error();

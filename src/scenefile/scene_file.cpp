@@ -3,12 +3,15 @@
 #include "scenefile/scene_file.h"
 
 #include <filesystem>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include <glm/geometric.hpp>
 
 #include "base/file.h"
+#include "base/shader_source.h"
 #include "scenefile/animation.h"
 #include "scenefile/document.h"
 
@@ -357,14 +360,82 @@ std::string sceneStem(const Demo& demo) {
              : demo.name;
 }
 
+namespace {
+
+constexpr const char* kGlslViewerDefine = "GLSLVIEWER 340";
+
+// glslViewer's buffers in one file (its DEFINES.md; counted as its text.cpp does): the distinct
+// N of `#ifdef BUFFER_N`, `#if defined(BUFFER_N)` or `#elif defined(BUFFER_N)`, and of
+// DOUBLE_BUFFER_N alike. Each is the same file run again with that define on top.
+int countBranches(const std::string& text, const char* keyword) {
+  std::regex re(fmt::format(
+      R"((?:^\s*#(?:el)?if\s+defined\s*\(\s*{0}_(\d+)\s*\))|(?:^\s*#ifdef\s+{0}_(\d+)))", keyword));
+  std::set<std::string> found;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, re)) found.insert(m[1].matched ? m[1].str() : m[2].str());
+  }
+  return int(found.size());
+}
+
+// The passes of one screen shader file: glslViewer's buffers (u_bufferN, each drawn with
+// BUFFER_N defined), then its double buffers (u_doubleBufferN, DOUBLE_BUFFER_N: each reads its
+// own previous frame), then the picture, each reading all of them as glslViewer feeds them.
+Result<Json> screenPasses(const std::string& path) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  std::string fragment = fs::absolute(path).lexically_normal().string();
+  int buffers = countBranches(*text, "BUFFER"), doubles = countBranches(*text, "DOUBLE_BUFFER");
+  if (buffers + doubles > 4)
+    return makeError("{}: {} buffers and {} double buffers: the lab gives a pass at most 4", path,
+                     buffers, doubles);
+  Json channels = Json::array(), bind = Json::object();
+  std::vector<std::pair<std::string, std::string>> made;  // pass name, its define
+  for (int i = 0; i < buffers + doubles; ++i) {
+    bool single = i < buffers;
+    int n = single ? i : i - buffers;
+    std::string name = fmt::format("{}{}", single ? "buffer" : "doubleBuffer", n);
+    made.emplace_back(name, fmt::format("{}_{}", single ? "BUFFER" : "DOUBLE_BUFFER", n));
+    channels.push_back(name);
+    if (text->find("u_" + name) != std::string::npos)
+      bind["u_" + name] = fmt::format("channel{}", i);
+  }
+  // Its u_texN are the textures given to glslViewer, none here: the channels are the buffers.
+  for (int i = 0; i < 4 && !made.empty(); ++i) {
+    std::string tex = fmt::format("u_tex{}", i);
+    if (text->find(tex) == std::string::npos) continue;
+    bind[tex] = "white";
+    if (text->find(tex + "Resolution") != std::string::npos) bind[tex + "Resolution"] = 0;
+  }
+  Json passes = Json::array();
+  for (const auto& [name, define] : made)
+    passes.push_back(
+        {{"name", name}, {"fragment", fragment}, {"channels", channels}, {"defines", {define}}});
+  for (Json& p : passes)
+    if (!bind.empty()) p["bind"] = bind;
+  Json image = {{"name", "image"}, {"fragment", fragment}};
+  // A plain screen shader is glslViewer's: it may ask whether it runs there (DEFINES.md).
+  if (!isShadertoy(ShaderSource{.text = *text})) {
+    for (Json& p : passes) p["defines"].push_back(kGlslViewerDefine);
+    image["defines"] = {kGlslViewerDefine};
+  }
+  if (!made.empty()) image["channels"] = channels;
+  if (!bind.empty()) image["bind"] = bind;
+  passes.push_back(image);
+  return passes;
+}
+
+}  // namespace
+
 Result<Demo> loadScreenShader(const std::string& path) {
   if (!fs::is_regular_file(path)) return makeError("{}: cannot open the shader", path);
-  // As the scene file that says it: one pass, the picture.
-  Json doc = {
-      {"shadelab", 1},
-      {"description", fmt::format("screen shader {}", fs::path(path).filename().string())},
-      {"passes", Json::array({{{"name", "image"},
-                               {"fragment", fs::absolute(path).lexically_normal().string()}}})}};
+  auto passes = screenPasses(path);
+  if (!passes) return passes.error();
+  // As the scene file that says it: its passes, the last one the picture.
+  Json doc = {{"shadelab", 1},
+              {"description", fmt::format("screen shader {}", fs::path(path).filename().string())},
+              {"passes", *passes}};
   return parseSceneFile(doc.dump(), path);
 }
 

@@ -224,6 +224,41 @@ TEST_F(ForeignShaderTest, GlslViewerPairWithoutAVersionLineDrawsTheBuiltInDiffus
                     1, "glslViewer");
 }
 
+// glslViewer's 3D shader as it writes one for its default vertex stage: the varyings declared
+// under the MODEL_VERTEX_* that say the mesh has them.
+constexpr const char* kViewerFragmentAlone = R"(#ifdef GL_ES
+precision mediump float;
+#endif
+uniform vec3 u_light;
+uniform vec3 u_lightColor;
+varying vec4 v_position;
+#ifdef MODEL_VERTEX_NORMAL
+varying vec3 v_normal;
+#endif
+void main() {
+  vec3 L = u_light - v_position.xyz;
+  vec3 n = vec3(0.0, 0.0, 1.0);
+#ifdef MODEL_VERTEX_NORMAL
+  n = normalize(v_normal);
+#endif
+  gl_FragColor = vec4(u_lightColor * max(0.0, dot(n, normalize(L))) / dot(L, L), 1.0);
+}
+)";
+
+// Catches a fragment shader alone not given the varyings its tool's default vertex stage hands
+// on (glslViewer's v_position and v_normal in world space, with MODEL_VERTEX_NORMAL defined;
+// LearnOpenGL's FragPos, Normal, TexCoords): a link error, or a normal left in model space.
+TEST_F(ForeignShaderTest, FragmentShadersAloneGetTheirToolsVaryings) {
+  expectLikeDiffuse({.technique = Technique::Custom,
+                     .vertexShader = kCustomVertexShader,
+                     .fragmentShader = write("gv-alone.frag", kViewerFragmentAlone)},
+                    1, "glslViewer fragment alone");
+  expectLikeDiffuse({.technique = Technique::Custom,
+                     .vertexShader = kCustomVertexShader,
+                     .fragmentShader = write("lo-alone.frag", kLearnFragment)},
+                    2, "LearnOpenGL fragment alone");
+}
+
 // Catches "bind" and "attributes" not applied, or "lights[]" not per light in order.
 TEST_F(ForeignShaderTest, ACourseTemplatesOwnNamesAreFedThroughBind) {
   Material m{.technique = Technique::Custom,

@@ -194,5 +194,50 @@ void main() {
   EXPECT_NEAR(c.z, byteOf(0.2f), 1);
 }
 
+// Catches glslViewer's one-file passes not made (BUFFER_N, DOUBLE_BUFFER_N counted as it counts
+// them), a buffer's define missing, a double buffer not reading its previous frame, the picture
+// reading a buffer's u_tex0 as a texture, and its automatic defines (GLSLVIEWER, PLATFORM_*)
+// missing.
+TEST_F(ScreenPassTest, GlslViewerBuffersInOneFile) {
+  std::string path = write("buffers.frag", R"(
+uniform sampler2D u_buffer0;
+uniform sampler2D u_doubleBuffer0;
+uniform sampler2D u_tex0;
+uniform vec2 u_tex0Resolution;
+uniform vec2 u_resolution;
+void main() {
+  vec2 st = gl_FragCoord.xy / u_resolution;
+#if defined( BUFFER_0 )
+  gl_FragColor = vec4(st.x, 0.25, 0.0, 1.0);
+#elif defined(DOUBLE_BUFFER_0)
+  gl_FragColor = texture2D(u_doubleBuffer0, st) + vec4(0.1, 0.0, 0.0, 0.0);
+#else
+  float known = 0.0;
+#if defined(GLSLVIEWER) && (defined(PLATFORM_LINUX) || defined(PLATFORM_OSX) || defined(PLATFORM_WIN) || defined(PLATFORM_WEBGL))
+  known = 1.0;
+#endif
+  gl_FragColor = vec4(texture2D(u_buffer0, st).x, texture2D(u_doubleBuffer0, st).x,
+                      u_tex0Resolution == vec2(0.0) ? known : 0.5, 1.0);
+#endif
+}
+)");
+  auto demo = openScene(path);
+  ASSERT_TRUE(demo) << demo.error().message;
+  std::vector<std::string> warnings;
+  auto scene = buildDemo(**demo, demoParams(**demo), 0.0f, warnings);
+  ASSERT_TRUE(scene) << scene.error().message;
+  ASSERT_EQ(scene->passes.size(), 3u);
+  auto r = renderer(*scene);
+  ASSERT_TRUE(r);
+  for (int frame = 1; frame <= 3; ++frame) {
+    scene->inputs.frame = frame - 1;
+    r->render(*scene);
+    glm::ivec3 c = at(r->readback(), 31, 3);
+    EXPECT_NEAR(c.x, byteOf(31.5f / kW), 1);
+    EXPECT_NEAR(c.y, byteOf(0.1f * float(frame)), 1) << "frame " << frame;
+    EXPECT_EQ(c.z, 255);
+  }
+}
+
 }  // namespace
 }  // namespace shadelab
