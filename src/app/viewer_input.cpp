@@ -72,9 +72,8 @@ void Viewer::State::updateInputs(float dt, int frame) {
   bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && (mouseDown || !io.WantCaptureMouse);
   glm::ivec2 window(0);
   glfwGetWindowSize(this->window, &window.x, &window.y);
-  glm::vec2 scale = glm::vec2(renderSize) / glm::vec2(glm::max(window, glm::ivec2(1)));
-  glm::vec2 at(io.MousePos.x * scale.x, float(renderSize.y) - io.MousePos.y * scale.y);
-  in.mouse = nextShadertoyMouse(in.mouse, mouseDown, down, glm::floor(at));  // as Shadertoy rounds
+  glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, window, renderSize);
+  in.mouse = nextShadertoyMouse(in.mouse, mouseDown, down, at);
   mouseDown = down;
   in.timeDelta = options.time ? 0.0f : dt;
   in.frame = frame;

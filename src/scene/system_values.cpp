@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <glm/common.hpp>
 
 #include "base/number.h"
 #include "base/text.h"
@@ -183,6 +184,11 @@ glm::vec4 nextShadertoyMouse(glm::vec4 last, bool wasDown, bool down, glm::vec2 
   if (!down) return {last.x, last.y, -at.x, -at.y};
   if (!wasDown) return {position, position};  // the click frame: w positive
   return {position, at.x, -at.y};
+}
+
+glm::vec2 mousePixel(glm::vec2 cursor, glm::vec2 window, glm::vec2 picture) {
+  glm::vec2 at = cursor * picture / glm::max(window, glm::vec2(1.0f));
+  return glm::floor(glm::vec2(at.x, picture.y - at.y));
 }
 
 glm::vec4 shadertoyDate(std::time_t t, float fraction) {

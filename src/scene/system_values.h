@@ -95,6 +95,10 @@ const std::vector<std::string>& systemValueNames();
 // held and stay where it was let go; zw are where it went down, z negative while it is up, w
 // negative but on the frame it went down.
 glm::vec4 nextShadertoyMouse(glm::vec4 last, bool wasDown, bool down, glm::vec2 position);
+// A pointer at `cursor` in a window of `window` points (top left origin) over a picture of
+// `picture` pixels: the pixel under it, counted from the bottom left and rounded down, as
+// Shadertoy's iMouse counts.
+glm::vec2 mousePixel(glm::vec2 cursor, glm::vec2 window, glm::vec2 picture);
 // Shadertoy's iDate at `t` (local time): year, month from 0, day of the month, seconds into the
 // day (with `fraction`, the part of a second past t).
 glm::vec4 shadertoyDate(std::time_t t, float fraction = 0.0f);

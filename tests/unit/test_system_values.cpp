@@ -54,6 +54,14 @@ TEST(SystemValues, ShadertoyMouseOverAClick) {
   EXPECT_EQ(m, glm::vec4(3, 4, 3, 4)) << "a second click";
 }
 
+// Catches the pointer's y counted from the top, or a window scaled to a picture of another size
+// (a HiDPI framebuffer) not scaled.
+TEST(SystemValues, TheMouseIsAPictureSPixelFromTheBottomLeft) {
+  EXPECT_EQ(mousePixel({700.4f, 350.0f}, {800, 450}, {800, 450}), glm::vec2(700, 100));
+  EXPECT_EQ(mousePixel({0.2f, 449.9f}, {800, 450}, {800, 450}), glm::vec2(0, 0));
+  EXPECT_EQ(mousePixel({400, 100}, {800, 450}, {1600, 900}), glm::vec2(800, 700));
+}
+
 TEST(SystemValues, ShadertoyDateIsLocalYearMonthFromZeroDaySeconds) {
   const char* tz = std::getenv("TZ");
   std::string saved = tz ? tz : "";
