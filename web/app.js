@@ -1,9 +1,12 @@
 // shadelab in the browser: the wasm module (src/web/main.cpp) draws into the canvas; this is the
 // page around it — the Params panel (lil-gui), the shader editor (CodeMirror 6), the orbit
 // camera, drag-and-drop, the URL of the view, PNG download and the deterministic test mode.
-// URL: ?scene=phong&set=light0.pos:2,6,1&set=exposure:1.5&time=0.5&size=640x360&msaa=4
+// URL: ?scene=phong (or a name the menu shows: examples/toon.json)&set=light0.pos:2,6,1
+//      &set=exposure:1.5&time=0.5&size=640x360 (without: the canvas follows the window)&msaa=4
 //      &frames=N (draw N frames at `time`, then document.title = "shadelab:done") &panel=0
 //      &without=WEBGL_clip_cull_distance,EXT_color_buffer_float (the fallbacks)
+//      #files=BASE64URL (raw DEFLATE of a JSON object {path: text}: the edited files, which the
+//      link button writes, as Shadertoy shares a shader by its URL)
 import GUI from 'lil-gui';
 import { createEditor } from './editor.js';
 
@@ -24,15 +27,21 @@ function fatal(message) {
   document.title = 'shadelab:error';
 }
 
+// The scene menu's names (examples/toon.json) are the files under /shadelab.
+const sceneFile = (name) => (/^examples\//.test(name) ? `/shadelab/${name}` : name);
+const menuName = (name) => name.replace(/^\/shadelab\//, '');
+
 const state = {
   module: null,
-  scene: url.get('scene') || 'diffuse',
+  scene: sceneFile(url.get('scene') || 'diffuse'),
   time: url.has('time') ? Number(url.get('time')) : 0,
   playing: !url.has('time') && !url.has('frames'),
   params: [],
   gui: null,
   editor: null,
   file: null,
+  edited: {},  // path -> text of every edit that took: what the link shares
+  pointer: { x: 0, y: 0, down: false },  // over the canvas, its pixels from the bottom left
 };
 
 function call(name, returns, types, args) {
@@ -55,6 +64,7 @@ const api = {
   editFile: (path, text, t) =>
     call('shadelab_edit_file', 'string', ['string', 'string', 'number'], [path, text, t]),
   orbit: (dx, dy, zoom) => call('shadelab_orbit', null, ['number', 'number', 'number'], [dx, dy, zoom]),
+  pointer: (x, y, down) => call('shadelab_pointer', null, ['number', 'number', 'number'], [x, y, down ? 1 : 0]),
   glErrors: () => call('shadelab_gl_errors', 'string', [], []),
 };
 
@@ -153,10 +163,14 @@ function buildEditor() {
   const files = api.files();
   const select = document.getElementById('file');
   select.replaceChildren(...files.map((f) => new Option(f.replace('/shadelab/', ''), f)));
-  // The scene's own technique first (phong.frag), not the passes every scene has.
-  const own = (f) => /\.frag$/.test(f) && !/\/(post|sky|shadow[a-z_]*)\.frag$/.test(f);
+  // The scene's own shader first: a custom material's or a screen shader's (its own file, not
+  // one of the lab's), else its technique's (phong.frag), not the passes every scene has.
+  const shader = (f) => /\.(frag|glsl|fs)$/.test(f);
+  const mine = (f) => shader(f) && !f.startsWith('/shadelab/shaders/');
+  const own = (f) => /\.frag$/.test(f) && !/\/(post|sky|shadow[a-z_]*|screen|resolve)\.frag$/.test(f);
   if (!files.includes(state.file))
-    state.file = files.find((f) => f.endsWith(`/${state.scene}.frag`)) || files.find(own) || files[0];
+    state.file = files.find(mine) || files.find((f) => f.endsWith(`/${state.scene}.frag`)) ||
+      files.find(own) || files[0];
   select.value = state.file;
   select.onchange = () => { state.file = select.value; state.editor.setText(readFile(state.file)); };
   if (!state.editor) {
@@ -184,7 +198,9 @@ function applyEdit(text) {
   showError(error);
   state.editor.setDiagnostics(error ? diagnostics(error, state.file) : []);
   if (error) console.warn('shadelab: edit refused; the last good scene and programs keep drawing:\n' + error);
-  else if (state.file.endsWith('.json')) { state.params = api.params(); buildPanel(); }
+  else state.edited[state.file] = text;
+  if (error) return error;
+  if (state.file.endsWith('.json')) { state.params = api.params(); buildPanel(); }
   return error;
 }
 
@@ -194,12 +210,20 @@ function applyEdit(text) {
 function orbit() {
   const pointers = new Map();
   const moved = () => { state.params = api.params(); refreshPanel(); };
+  // Shadertoy's iMouse: the canvas pixel under the pointer, from the bottom left.
+  const at = (e) => {
+    const r = canvas.getBoundingClientRect();
+    state.pointer.x = Math.floor((e.clientX - r.left) / r.width * canvas.width);
+    state.pointer.y = Math.floor(canvas.height - (e.clientY - r.top) / r.height * canvas.height);
+  };
   canvas.addEventListener('pointerdown', (e) => {
+    if (e.button === 0) { at(e); state.pointer.down = true; }
     pointers.set(e.pointerId, [e.clientX, e.clientY]);
     canvas.setPointerCapture(e.pointerId);
   });
   canvas.addEventListener('pointermove', (e) => {
     if (!pointers.has(e.pointerId)) return;
+    if (state.pointer.down) at(e);
     const [px, py] = pointers.get(e.pointerId);
     if (pointers.size === 2) {  // pinch: the distance between the two fingers zooms
       const other = [...pointers.entries()].find(([id]) => id !== e.pointerId)[1];
@@ -212,7 +236,7 @@ function orbit() {
     pointers.set(e.pointerId, [e.clientX, e.clientY]);
     moved();
   });
-  const end = (e) => pointers.delete(e.pointerId);
+  const end = (e) => { pointers.delete(e.pointerId); if (e.button === 0) state.pointer.down = false; };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('wheel', (e) => {
@@ -224,7 +248,8 @@ function orbit() {
 
 // --- files dropped on the view ----------------------------------------------------------------
 // All files of one drop go to /uploads (an OBJ with its .mtl and textures); then a scene file
-// is loaded, a model replaces the scene's mesh, an image becomes its first texture Param.
+// or a screen shader (.glsl, .frag, .fs: Shadertoy's or glslViewer's) is loaded, a model
+// replaces the scene's mesh, an image becomes its first texture Param.
 function dropping() {
   const view = document.getElementById('view');
   view.addEventListener('dragover', (e) => { e.preventDefault(); view.classList.add('dragging'); });
@@ -242,24 +267,80 @@ function dropping() {
     const scene = names.find((n) => /\.json$/i.test(n));
     const model = names.find((n) => /\.(obj|gltf|glb)$/i.test(n));
     const image = names.find((n) => /\.(png|jpe?g|hdr|bmp|tga)$/i.test(n));
+    const shader = names.find((n) => /\.(glsl|frag|fs)$/i.test(n));
     if (scene) return selectScene(scene);
+    if (shader) return selectScene(shader);
     if (model) return setParam('mesh', model) && buildPanel();
     const texture = state.params.find((p) => p.type === 'path' && /texture/.test(p.name));
     if (image && texture) return setParam(texture.name, image) && buildPanel();
-    showError('drop an OBJ, glTF/GLB, scene file (.json) or image');
+    showError('drop an OBJ, glTF/GLB, scene file (.json), screen shader (.glsl, .frag) or image');
   });
 }
 
 // --- the view's URL and the picture -----------------------------------------------------------
 function viewUrl() {
   const q = new URLSearchParams();
-  q.set('scene', state.scene);
+  q.set('scene', menuName(state.scene));
   for (const p of state.params)
     if (JSON.stringify(p.value) !== JSON.stringify(p.default))
       q.append('set', `${p.name}:${formatValue(p, p.value)}`);
   q.set('time', state.time.toFixed(2));
-  q.set('size', `${canvas.width}x${canvas.height}`);
+  if (url.has('size')) q.set('size', `${canvas.width}x${canvas.height}`);
   return `${location.origin}${location.pathname}?${q.toString()}`;
+}
+
+// base64url of raw DEFLATE (RFC 1951) and back, with the browser's own (de)compressor.
+async function pack(object) {
+  const stream = new Blob([JSON.stringify(object)]).stream().pipeThrough(new CompressionStream('deflate-raw'));
+  const bytes = new Uint8Array(await new Response(stream).arrayBuffer());
+  let text = '';
+  for (const b of bytes) text += String.fromCharCode(b);
+  return btoa(text).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+async function unpack(text) {
+  const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+  const bytes = Uint8Array.from(binary, (c) => c.charCodeAt(0));
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw'));
+  return JSON.parse(await new Response(stream).text());
+}
+
+// #files=: the shared files written where they were edited (the lab's shaders, examples, or
+// files dropped in /uploads) before the scene is loaded.
+async function sharedFiles() {
+  const m = /^#files=([A-Za-z0-9_-]+)$/.exec(location.hash);
+  if (!m) return null;
+  let files;
+  try { files = await unpack(m[1]); } catch (e) { return `#files=: not base64url of raw-DEFLATE JSON (${e.message})`; }
+  if (!files || typeof files !== 'object' || Array.isArray(files)) return '#files=: expected a JSON object {path: text}';
+  const FS = state.module.FS;
+  for (const [file, text] of Object.entries(files)) {
+    if (!/^\/(shadelab|uploads)\/[^\0]+$/.test(file) || file.includes('/../') || typeof text !== 'string')
+      return `#files=: "${file}": expected a path under /shadelab or /uploads with its text`;
+    let dir = '';
+    for (const part of file.split('/').slice(1, -1)) {
+      dir += '/' + part;
+      try { FS.mkdir(dir); } catch (_) { /* there already */ }
+    }
+    FS.writeFile(file, text);
+    state.edited[file] = text;
+  }
+  return null;
+}
+
+// Without size=, the canvas takes the room the page gives it, in device pixels.
+function followWindow() {
+  const view = document.getElementById('view');
+  const fit = () => {
+    const ratio = window.devicePixelRatio || 1;
+    const width = Math.max(1, Math.floor(view.clientWidth * ratio));
+    const height = Math.max(1, Math.floor(Math.min(view.clientWidth * 9 / 16, window.innerHeight - 80) * ratio));
+    if (width === canvas.width && height === canvas.height) return;
+    [canvas.width, canvas.height] = [width, height];
+    canvas.style.width = `${width / ratio}px`;
+    if (!api.resize(width, height)) showError(api.error());
+  };
+  new ResizeObserver(fit).observe(view);
+  fit();
 }
 
 function selectScene(name) {
@@ -272,12 +353,25 @@ function selectScene(name) {
   return true;
 }
 
+// The example scene files, and the screen shaders no scene file of their folder names (a
+// Shadertoy file, not the passes of examples/dialects/passes.json).
+function exampleScenes(dir) {
+  const FS = state.module.FS;
+  const out = [], shaders = [];
+  let named = '';
+  for (const f of FS.readdir(dir).filter((n) => n !== '.' && n !== '..').sort()) {
+    const file = `${dir}/${f}`;
+    if (FS.isDir(FS.stat(file).mode)) { if (f !== 'models') out.push(...exampleScenes(file)); continue; }
+    if (/\.json$/.test(f)) { out.push(file); named += readFile(file); }
+    if (/\.glsl$/.test(f) && /\bmainImage\s*\(/.test(readFile(file))) shaders.push(file);
+  }
+  return out.concat(shaders.filter((s) => !named.includes(`"${s.replace(/.*\//, '')}"`)));
+}
+
 function controls() {
   const select = document.getElementById('scene');
-  const examples = state.module.FS.readdir('/shadelab/examples').filter((f) => /\.json$/.test(f))
-    .map((f) => '/shadelab/examples/' + f);
   select.replaceChildren(...api.scenes().map((s) => new Option(s.name, s.name)),
-    ...examples.map((f) => new Option(f.replace('/shadelab/examples/', 'examples/'), f)));
+    ...exampleScenes('/shadelab/examples').map((f) => new Option(menuName(f), f)));
   select.value = state.scene;
   select.onchange = () => selectScene(select.value);
   const play = document.getElementById('play'), slider = document.getElementById('time');
@@ -290,15 +384,16 @@ function controls() {
     a.download = `${state.scene.replace(/.*\//, '').replace(/\.json$/, '')}.png`;
     a.click();
   }, 'image/png');
-  document.getElementById('link').onclick = () => {
-    const link = viewUrl();
+  document.getElementById('link').onclick = async () => {
+    let link = viewUrl();
+    if (Object.keys(state.edited).length) link += '#files=' + await pack(state.edited);
     history.replaceState(null, '', link);
     navigator.clipboard?.writeText(link).catch(() => {});
   };
 }
 
 async function main() {
-  const size = url.has('size') ? parseSize(url.get('size')) : [640, 360];
+  const size = url.has('size') ? parseSize(url.get('size')) : [640, 360];  // until it follows
   if (!size) return fatal(`size=${url.get('size')}: expected WIDTHxHEIGHT, each 1 to 8192`);
   [canvas.width, canvas.height] = size;
   if (url.get('panel') === '0') document.body.classList.add('no-panel');
@@ -311,6 +406,8 @@ async function main() {
   // without those extensions.
   if (!api.init(size[0], size[1], Number(url.get('msaa') || 0), url.get('without') || ''))
     return fatal(api.error());
+  const shared = await sharedFiles();
+  if (shared) return fatal(shared);
   if (!api.load(state.scene, state.time)) return fatal(api.error());
   for (const s of url.getAll('set')) {
     const assignment = s.replace(':', '=');
@@ -329,16 +426,17 @@ async function main() {
     orbit();
     dropping();
   }
+  if (!url.has('size')) followWindow();
   if (frames > 0) {  // deterministic: N frames at the fixed time, then done (no animation loop)
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit };
+    window.shadelab = { api, state, applyEdit, pack, unpack };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit };
+  window.shadelab = { api, state, applyEdit, pack, unpack };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {
@@ -346,6 +444,7 @@ async function main() {
     last = now;
     slider.value = String(state.time % 10);
     clock.textContent = `${state.time.toFixed(2)} s`;
+    api.pointer(state.pointer.x, state.pointer.y, state.pointer.down);
     api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);

@@ -3,7 +3,9 @@
 // (Module.ccall). Strings returned stay valid until the next call that returns one.
 #include <emscripten/emscripten.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +19,7 @@
 #include "gpu/context.h"
 #include "gpu/gl.h"
 #include "live/live_scene.h"
+#include "scene/system_values.h"
 
 namespace shadelab {
 namespace {
@@ -30,6 +33,10 @@ struct App {
   std::optional<LiveScene> live;  // the scene, its Params and the renderer (as the viewer's)
   std::string error;              // the last call's failure, "" when it succeeded
   std::string returned;           // what the last string-returning call returned
+  // The frame's inputs (FrameInputs): the page's pointer, the frames drawn, the last frame's t.
+  bool pointerDown = false;
+  int frames = 0;
+  float lastTime = 0.0f;
 };
 
 App& app() {
@@ -127,6 +134,8 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scenes() {
 // A built-in scene by name, or a scene file in the page's file system; its Params at their
 // defaults, posed at time t.
 EMSCRIPTEN_KEEPALIVE int shadelab_load(const char* nameOrPath, float t) {
+  app().frames = 0;  // iFrame starts again with the scene, as its buffers do
+  app().lastTime = t;
   return done(app().live->open(nameOrPath, t));
 }
 
@@ -163,10 +172,25 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_params() {
 }
 
 // Draws the scene at time t into the canvas.
+// The page's pointer over the canvas for the next frame: its pixel from the bottom left, and
+// whether the button is held (Shadertoy's iMouse).
+EMSCRIPTEN_KEEPALIVE void shadelab_pointer(float x, float y, int down) {
+  App& a = app();
+  if (!a.live->hasScene()) return;
+  FrameInputs& in = a.live->scene().inputs;
+  in.mouse = nextShadertoyMouse(in.mouse, a.pointerDown, down != 0, {x, y});
+  a.pointerDown = down != 0;
+}
+
 EMSCRIPTEN_KEEPALIVE void shadelab_frame(float t) {
   App& a = app();
   if (!a.live->hasScene()) return;
   a.live->pose(t);
+  FrameInputs& in = a.live->scene().inputs;
+  in.frame = a.frames++;
+  in.timeDelta = std::max(0.0f, t - a.lastTime);
+  a.lastTime = t;
+  in.date = shadertoyDate(std::time(nullptr));
   a.live->render();
   a.live->renderer().output().blitToWindow(a.context->framebufferSize());
 }

@@ -4,10 +4,14 @@
 // Params reach the picture; a broken shader edit shows its error at its line and keeps the
 // picture, a good one changes it; the panel lists the scene's Params; both fallbacks (clip
 // distances by discard, an 8-bit target) still draw the scene; a drag orbits the camera; an OBJ
-// and a scene file dropped on the view are taken.
+// and a scene file dropped on the view are taken; each dialect's example (slide 27, LearnOpenGL,
+// a Shadertoy file, passes over a scene) against the desktop; a screen shader dropped runs; the
+// editor opens a scene's own shader; #files= carries edits; the canvas follows the window; the
+// pointer is iMouse.
 //   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
 // Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
 import { execFileSync } from 'node:child_process';
+import zlib from 'node:zlib';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -43,6 +47,11 @@ const scenes = {
   'examples/toon.json': 0.025,     // 0.0161
   'examples/slide23.json': 0.02,   // 0.0128
   'examples/scene-w.json': 0.013,  // 0.0083; "output": "display" on WebGL2
+  // The dialects, by the names the menu shows (?scene= takes them).
+  'examples/dialects/slide27.json': 0.032,       // 0.0217
+  'examples/dialects/learnopengl.json': 0.032,   // 0.0215
+  'examples/dialects/shadertoy.glsl': 0.01,      // 0.0009: no textures
+  'examples/dialects/passes.json': 0.025,        // 0.0156
 };
 
 let failures = 0;
@@ -95,8 +104,9 @@ const stem = (s) => s.replace(/.*\//, '').replace(/\.json$/, '');
 
 // Every raster scene and the example scene files, against the desktop.
 for (const [scene, bound] of Object.entries(scenes)) {
-  const pageScene = scene.startsWith('examples/') ? `/shadelab/${scene}` : scene;
-  const { page, problems } = await open(`scene=${pageScene}&frames=2&time=${time}&panel=0&size=${size}`);
+  // One frame where a pass reads its last (feedback), as the desktop's render draws one.
+  const frames = scene.endsWith('passes.json') ? 1 : 2;
+  const { page, problems } = await open(`scene=${scene}&frames=${frames}&time=${time}&panel=0&size=${size}`);
   check(problems.length === 0, `${scene}: no console or GL error${problems.length ? ': ' + problems.join(' | ') : ''}`);
   const web = await canvasPng(page, path.join(tmp, `${stem(scene)}.web.png`));
   await page.close();
@@ -232,6 +242,83 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   check(dimmer.error === '' && reloaded > kFlipBound,
     `a good scene-file edit (a dimmer light) is loaded again: FLIP ${reloaded.toFixed(4)}`);
   check(problems.length === 0, `drop and orbit: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// #files=: the edited files in the URL's hash (base64url of raw DEFLATE of {path: text}) are
+// what the page draws, and the link button writes them back the same way.
+{
+  const file = '/shadelab/shaders/diffuse.frag';
+  const original = fs.readFileSync(path.join(source, 'shaders/diffuse.frag'), 'utf8');
+  const halved = original.replace('float attenuation = 1.0 / (dist * dist);', 'float attenuation = 0.5 / (dist * dist);');
+  check(halved !== original, 'the edit for #files= applies to diffuse.frag');
+  const hash = zlib.deflateRawSync(Buffer.from(JSON.stringify({ [file]: halved }))).toString('base64url');
+  const { page, problems } = await open(`scene=diffuse&frames=2&time=${time}&size=${size}#files=${hash}`);
+  check(problems.length === 0, `#files=: no console error ${problems.join(' | ')}`);
+  const shared = flip(path.join(tmp, 'diffuse.desktop.png'), await canvasPng(page, path.join(tmp, 'files.web.png')));
+  check(shared > kFlipBound, `#files= draws the shared shader (half the light): FLIP ${shared.toFixed(4)}`);
+  await page.click('#link');
+  await page.waitForFunction(() => location.hash.startsWith('#files='));
+  const written = await page.evaluate(() => location.hash.slice(7));
+  const back = JSON.parse(zlib.inflateRawSync(Buffer.from(written, 'base64url')).toString('utf8'));
+  check(back[file] === halved, 'the link button writes the edited file into #files= (raw DEFLATE, base64url)');
+  await page.close();
+  const broken = await open(`scene=diffuse&frames=1&size=${size}#files=AAAA`);
+  check(broken.problems.some((p) => p.includes('#files=')), 'a #files= that is not DEFLATE is one clear error');
+  await broken.page.close();
+}
+
+// A Shadertoy file dropped runs as the scene; the editor opens it (a scene's own shader first:
+// toon.frag for the toon scene); the pointer held over the canvas is iMouse, from the bottom left.
+{
+  const { page, problems } = await open(`scene=examples/toon.json&frames=1&time=${time}&size=${size}`);
+  const opened = await page.evaluate(() => window.shadelab.state.file);
+  check(opened.endsWith('/toon.frag'), `the editor opens the scene's own shader (${opened})`);
+  const toy = 'void mainImage(out vec4 c, in vec2 p) { c = vec4(iMouse.xy / 255.0, iMouse.z > 0.0 ? 1.0 : 0.0, 1.0); }\n';
+  const dropped = await page.evaluate(async (t) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([t], 'toy.glsl'));
+    document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true }));
+    await new Promise((r) => setTimeout(r, 300));
+    return { scene: window.shadelab.state.scene, file: window.shadelab.state.file,
+      error: document.getElementById('errors').textContent };
+  }, toy);
+  check(dropped.scene === '/uploads/toy.glsl' && dropped.error === '' && dropped.file === '/uploads/toy.glsl',
+    `a dropped Shadertoy file is the scene, open in the editor (${dropped.scene}, ${dropped.file}${dropped.error ? ': ' + dropped.error : ''})`);
+  const box = await (await page.$('#canvas')).boundingBox();
+  await page.mouse.move(box.x + box.width * 0.25 + 0.5, box.y + box.height * 0.75 + 0.5);
+  await page.mouse.down();
+  const pixel = await page.evaluate(() => {
+    const s = window.shadelab;
+    s.api.pointer(s.state.pointer.x, s.state.pointer.y, s.state.pointer.down);
+    s.api.frame(0.5);
+    const c = document.createElement('canvas');
+    [c.width, c.height] = [1, 1];
+    c.getContext('2d').drawImage(document.getElementById('canvas'), 0, 0, 1, 1, 0, 0, 1, 1);
+    return [...c.getContext('2d').getImageData(0, 0, 1, 1).data];
+  });
+  await page.mouse.up();
+  const [w, h] = size.split('x').map(Number);
+  check(Math.abs(pixel[0] - w / 4) <= 1 && Math.abs(pixel[1] - h / 4) <= 1 && pixel[2] === 255,
+    `the pointer held at (${w / 4}, ${h / 4}) from the bottom left is iMouse (${pixel.slice(0, 3)})`);
+  check(problems.length === 0, `drop a shader, iMouse: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// Without size=, the canvas follows the window.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&panel=0`);
+  const sizes = async () => page.evaluate(() => [document.getElementById('canvas').width,
+    document.getElementById('view').clientWidth * (window.devicePixelRatio || 1)]);
+  await page.setViewport({ width: 900, height: 600 });
+  await page.waitForFunction(() => document.getElementById('canvas').width === Math.floor(document.getElementById('view').clientWidth * (window.devicePixelRatio || 1)));
+  const wide = await sizes();
+  await page.setViewport({ width: 500, height: 400 });
+  await page.waitForFunction((before) => document.getElementById('canvas').width !== before, {}, wide[0]);
+  const narrow = await sizes();
+  check(narrow[0] < wide[0] && narrow[0] === Math.floor(narrow[1]),
+    `the canvas follows the window (${wide[0]} px wide, then ${narrow[0]})`);
+  check(problems.length === 0, `following the window: no console error ${problems.join(' | ')}`);
   await page.close();
 }
 
