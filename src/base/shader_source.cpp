@@ -229,12 +229,18 @@ bool isShadertoy(const ShaderSource& source) {
 
 std::string stageEpilogue(const ShaderSource& source, ShaderStage stage) {
   if (stage != ShaderStage::Fragment || !isShadertoy(source)) return {};
-  return "\nvoid main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+  // A golfer's `#define mainImage(o, u) ...` is not this call's.
+  return "\n#undef mainImage\nvoid main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
          "  mainImage(color, gl_FragCoord.xy);\n  shadelab_fragColor = color;\n}\n";
 }
 
 bool usesLengthMethod(const ShaderSource& source) {
   return withoutComments(source.text).find(".length()") != std::string::npos;
+}
+
+bool usesPacking(const ShaderSource& source) {
+  static const std::regex packing(R"(\b(un)?pack(Snorm|Unorm|Half)2x16\s*\()");
+  return std::regex_search(withoutComments(source.text), packing);
 }
 
 std::string stagePrelude(const ShaderSource& source, ShaderStage stage) {

@@ -59,6 +59,9 @@ std::string stageEpilogue(const ShaderSource& source, ShaderStage stage);
 // Whether the code (not its comments) calls .length(): on a vector that takes GLSL 4.20 (or
 // ARB_shading_language_420pack), where it is the component count.
 bool usesLengthMethod(const ShaderSource& source);
+// Whether the code calls GLSL ES 3.00's packHalf2x16 and its kin, which desktop GLSL has from
+// 4.20 (or ARB_shading_language_packing).
+bool usesPacking(const ShaderSource& source);
 
 // The GLSL a driver takes. Shader files are desktop GLSL 3.30 core; for GLSL ES 3.00 (WebGL2,
 // OpenGL ES 3.0) toDialect rewrites an assembled source: `#version 300 es`, precision for every

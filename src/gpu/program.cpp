@@ -49,6 +49,9 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   if (!kGlEs && usesLengthMethod(source) &&
       hasGlExtension("GL_ARB_shading_language_420pack"))
     lines = "#extension GL_ARB_shading_language_420pack : enable\n" + lines;
+  // GLSL ES 3.00's packHalf2x16 and kin (Shadertoy's buffers use them to pack state).
+  if (!kGlEs && usesPacking(source) && hasGlExtension("GL_ARB_shading_language_packing"))
+    lines = "#extension GL_ARB_shading_language_packing : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
   withDefines += stageEpilogue(source, shaderStage);
   std::string dialectSource =

@@ -194,6 +194,27 @@ void main() {
   EXPECT_NEAR(c.z, byteOf(0.2f), 1);
 }
 
+// Catches GLSL ES 3.00 as Shadertoy takes it refused on the desktop: precision statements, a
+// global initialized from an input, mainImage without `in`, ES's packHalf2x16 (desktop GLSL
+// 4.20's), a golfer's macro named mainImage.
+TEST_F(ScreenPassTest, ShadertoyCodeAsTheSiteTakesIt) {
+  Scene scene = screen(R"(precision highp float;
+vec2 R = iResolution.xy;
+const vec3 cols[2] = vec3[2](vec3(1, 0, 0), vec3(0, 1, 0));
+#define mainImage(o, u) void mainImage(out vec4 o, vec2 u)
+mainImage(O, U) {
+  float q = unpackHalf2x16(packHalf2x16(vec2(0.25, 0.0))).x;
+  O = vec4(cols[int(U.x / R.x * 2.0)] * 0.5 + q, 1.0);
+}
+)");
+  auto r = renderer(scene);
+  ASSERT_TRUE(r);
+  r->render(scene);
+  Image8 image = r->readback();
+  EXPECT_EQ(at(image, 3, 3), glm::ivec3(byteOf(0.75f), byteOf(0.25f), byteOf(0.25f)));
+  EXPECT_EQ(at(image, kW - 3, 3), glm::ivec3(byteOf(0.25f), byteOf(0.75f), byteOf(0.25f)));
+}
+
 // Catches glslViewer's one-file passes not made (BUFFER_N, DOUBLE_BUFFER_N counted as it counts
 // them), a buffer's define missing, a double buffer not reading its previous frame, the picture
 // reading a buffer's u_tex0 as a texture, and its automatic defines (GLSLVIEWER, PLATFORM_*)
