@@ -50,6 +50,22 @@ Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ive
                             .progress = o.quiet ? nullptr : progressBar()});
 }
 
+// The scene's screen passes over the traced picture of its 3D part (their "scene" channel), as
+// the rasterizer applies them over its own: so that a trace compares like with like.
+Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult& traced) {
+  if (scene.passes.empty()) return {};
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  auto renderer = Renderer::create(
+      {.shaderDir = *shaderDir, .width = traced.linear.width, .height = traced.linear.height});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(scene); !r) return r.error();
+  traced.image = renderer->passesOver(scene, traced.linear);
+  return {};
+}
+
 Result<void> trace(const TraceOptions& o) {
   if (auto r = checkRenderSettings(o.size, o.time, 1); !r) return r.error();
   auto size = parseSize(o.size);
@@ -60,6 +76,7 @@ Result<void> trace(const TraceOptions& o) {
   if (!scene) return scene.error();
   auto traced = traceFor(o, *scene, *size);
   if (!traced) return traced.error();
+  if (auto r = applyPasses(o, *scene, *traced); !r) return r.error();
   if (auto r = saveImage(traced->image, output); !r) return r.error();
   fmt::print("{}\n", output);
   double camera = double(size->x) * double(size->y) * double(o.spp);
@@ -85,6 +102,7 @@ Result<int> compareScene(const TraceOptions& o) {
   if (!raster) return raster.error();
   auto traced = traceFor(o, *scene, *size);
   if (!traced) return traced.error();
+  if (auto r = applyPasses(o, *scene, *traced); !r) return r.error();
   auto c = compareImages(traced->image, *raster);
   if (!c) return c.error();
   Image8 sheet = createContactSheet(

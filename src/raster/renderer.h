@@ -116,6 +116,10 @@ class Renderer {
   // The last render in linear RGB, top row first: before the post pass, unclamped, with
   // `linearTarget`; else the output's 8-bit sRGB decoded.
   ImageF readbackLinear() const;
+  // The scene's screen passes over another renderer's picture of its 3D part (the tracer's:
+  // `linear`, RGB, top row first, the picture's size) as their "scene" channel: what render()
+  // then readback() give with this one's. The scene must have been uploaded.
+  Image8 passesOver(const Scene& scene, const ImageF& linear);
 
   const RenderStats& stats() const { return stats_; }
   // What upload() found unfed in the custom shaders ("file:line: uniform 'x' is never set: ..."),
@@ -286,6 +290,8 @@ class Renderer {
   std::vector<std::array<Framebuffer, 2>> passBuffers_;
   std::vector<int> passLatest_;  // which of a pass's two buffers holds its latest output
   std::map<int, Texture2D> channelTextures_;  // texture channels, upright
+  Texture2D givenPicture_;  // passesOver's picture, in place of the 3D one
+  bool pictureGiven_ = false;
   Framebuffer passOutput_;
   bool passesDrawn_ = false;
   void applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view);

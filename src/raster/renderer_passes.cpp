@@ -92,6 +92,7 @@ Result<void> Renderer::preparePasses(const Scene& scene) {
 // The 3D picture in linear light, for the "scene" channel: the linear target before the post
 // pass, or the sRGB output (decoded as it is sampled).
 const Texture2D& Renderer::scenePicture() const {
+  if (pictureGiven_) return givenPicture_;
   if (target_ == Target::Linear) return (desc_.msaa > 1 ? resolved_ : sceneTarget_).colorTexture();
   return output().colorTexture();
 }
@@ -146,6 +147,27 @@ void Renderer::passScreen(const Scene& scene) {
   for (int c = 0; c < 4; ++c) white_.bind(SHADELAB_UNIT_CHANNEL0 + c);
   passesDrawn_ = true;
   passDone("passes");
+}
+
+Image8 Renderer::passesOver(const Scene& scene, const ImageF& linear) {
+  if (givenPicture_.width() != linear.width || givenPicture_.height() != linear.height)
+    givenPicture_ = Texture2D::create({.width = linear.width,
+                                       .height = linear.height,
+                                       .format = GL_RGBA32F,
+                                       .srgb = false,
+                                       .mipmaps = false,
+                                       .anisotropy = 1.0f,
+                                       .wrap = GL_CLAMP_TO_EDGE});
+  ImageF rgba = convertChannels(linear, 4);
+  flipVertical(rgba);  // GL's rows from the bottom, as a framebuffer's
+  givenPicture_.bind(0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, linear.width, linear.height, GL_RGBA, GL_FLOAT,
+                  rgba.pixels.data());
+  pictureGiven_ = true;
+  passScreen(scene);
+  pictureGiven_ = false;
+  return readback();
 }
 
 }  // namespace shadelab

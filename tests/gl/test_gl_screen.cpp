@@ -10,6 +10,8 @@
 #include "scene/shapes.h"
 #include "scenefile/scene_file.h"
 #include "test_support.h"
+#include "trace/tracer.h"
+#include "compare/metrics.h"
 
 namespace shadelab {
 namespace {
@@ -161,6 +163,38 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     worst =
         std::max(worst, std::abs(int(image.pixels[i]) - byteOf(srgb8ToLinear(plain->pixels[i]))));
   EXPECT_LE(worst, 1);
+}
+
+// Catches the tracer's picture left without the scene's passes (so that compare held a
+// post-processed raster against a plain trace), or the traced picture given to them upside down
+// or not in linear light.
+TEST_F(ScreenPassTest, PassesApplyToTheTracersPictureToo) {
+  auto built = test::demoScene("diffuse", {}, 0.0f);
+  ASSERT_TRUE(built) << built.error().message;
+  // An inverting pass that keeps the left half as it is: flipped rows would show.
+  Scene post = screen(R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  vec3 c = texelFetch(iChannel0, ivec2(fragCoord), 0).rgb;
+  fragColor = vec4(fragCoord.x < iResolution.x * 0.5 ? c : 1.0 - min(c, 1.0), 1.0);
+}
+)",
+                      std::move(*built));
+  post.passes[0].channels = {{PassChannel::Kind::Scene, -1}};
+  constexpr int kW2 = 96, kH2 = 54;
+  auto r = Renderer::create({.shaderDir = test::shaderDir(), .width = kW2, .height = kH2});
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->upload(post));
+  r->render(post);
+  Image8 raster = r->readback();
+  auto traced = traceScene(post, {.width = kW2, .height = kH2, .spp = 16});
+  ASSERT_TRUE(traced) << traced.error().message;
+  Image8 passed = r->passesOver(post, traced->linear);
+  auto with = computeFlip(raster, passed, 67.0f);
+  auto without = computeFlip(raster, traced->image, 67.0f);
+  ASSERT_TRUE(with && without);
+  std::printf("passes over the trace: FLIP %.4f (without them %.4f)\n", with->mean, without->mean);
+  EXPECT_LE(with->mean, 0.05f);
+  EXPECT_GT(without->mean, 0.1f);
 }
 
 // Catches a plain screen shader (glslViewer's names, GLSL 1.20 style) without its inputs, and a
