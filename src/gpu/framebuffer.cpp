@@ -94,7 +94,24 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
                                    .wrap = GL_CLAMP_TO_EDGE});
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, fb.color_.id(), 0);
   }
-  if (desc.depth != FramebufferDesc::Depth::None) {
+  if (desc.depth != FramebufferDesc::Depth::None && desc.depthTexture && desc.samples == 1) {
+    bool stencil = desc.depth == FramebufferDesc::Depth::Depth24Stencil8;
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    fb.depthTexture_ = TextureName(texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, desc.width,
+                 desc.height, 0, stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT,
+                 stencil ? GL_UNSIGNED_INT_24_8 : GL_UNSIGNED_INT, nullptr);
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+      glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
+      glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER,
+                           stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                           GL_TEXTURE_2D, fb.depthTexture_.id(), 0);
+  } else if (desc.depth != FramebufferDesc::Depth::None) {
     bool stencil = desc.depth == FramebufferDesc::Depth::Depth24Stencil8;
     fb.depth_ = makeRenderbuffer(desc, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER,
@@ -116,7 +133,7 @@ void Framebuffer::bind() const {
 
 void Framebuffer::resolveTo(const Framebuffer& target, Resolve what) const {
   bool depth = what != Resolve::Color;
-  assert(!depth || (depth_.id() && target.depth_.id()));
+  assert(!depth || (depth_.id() && (target.depth_.id() || target.depthTexture_.id())));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, name_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
   GLbitfield mask =

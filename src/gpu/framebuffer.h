@@ -32,6 +32,9 @@ struct FramebufferDesc {
   // With samples > 1: color a multisample texture (a shader can fetch its samples, as the
   // renderer's resolve pass does) instead of a renderbuffer. Not on ES 3.0 (WebGL2).
   bool sampledMsaa = false;
+  // Single-sampled: the depth buffer a texture (nearest, clamped) that a shader samples, depth
+  // in r (the "scene.depth" channel), instead of a renderbuffer.
+  bool depthTexture = false;
 };
 
 class Framebuffer {
@@ -62,6 +65,8 @@ class Framebuffer {
   int samples() const { return samples_; }
   // The multisample color texture of a target made with `sampledMsaa` (0 otherwise).
   GLuint msaaColorTexture() const { return colorMsaaTexture_.id(); }
+  // The depth texture of a target made with `depthTexture` (0 otherwise).
+  GLuint depthTexture() const { return depthTexture_.id(); }
 
  private:
   FramebufferName name_;
@@ -69,6 +74,7 @@ class Framebuffer {
   RenderbufferName colorMsaa_;
   TextureName colorMsaaTexture_;  // sampledMsaa
   RenderbufferName depth_;
+  TextureName depthTexture_;
   int width_ = 0, height_ = 0, samples_ = 1;
 };
 

@@ -46,8 +46,7 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   // v.length() on a vector (the lecture's slide 27) is GLSL 4.20's: its component count. Where
   // the driver has the extension that brings it to 3.30, the shader compiles as written, and
   // draws what it says (a "distance" of 3).
-  if (!kGlEs && usesLengthMethod(source) &&
-      hasGlExtension("GL_ARB_shading_language_420pack"))
+  if (!kGlEs && usesLengthMethod(source) && hasGlExtension("GL_ARB_shading_language_420pack"))
     lines = "#extension GL_ARB_shading_language_420pack : enable\n" + lines;
   // GLSL ES 3.00's packHalf2x16 and kin (Shadertoy's buffers use them to pack state).
   if (!kGlEs && usesPacking(source) && hasGlExtension("GL_ARB_shading_language_packing"))

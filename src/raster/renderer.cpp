@@ -258,7 +258,7 @@ void Renderer::render(const Scene& scene) {
     glFrontFace(GL_CCW);
   }
   glDisable(GL_DEPTH_TEST);
-  passScreen(scene);
+  if (!skipPasses_) passScreen(scene);
   if (!linear) {
 #ifndef __EMSCRIPTEN__
     // Off again: the window's blit copies the output's bytes as they are.

@@ -93,6 +93,10 @@ struct RenderStats {
   uint64_t triangles = 0;  // instances counted
 };
 
+// A custom shader's own uniform (a Param's value, a material's "uniforms"), converted to the
+// type the shader declares it with; a uniform the program lacks is ignored, as GL does.
+void setCustomUniform(Program& program, const std::string& name, const UniformValue& value);
+
 class Renderer {
  public:
   // Needs a current GL context; fails on bad sizes, sample counts or post/sky shaders.
@@ -290,8 +294,10 @@ class Renderer {
   std::vector<std::array<Framebuffer, 2>> passBuffers_;
   std::vector<int> passLatest_;  // which of a pass's two buffers holds its latest output
   std::map<int, Texture2D> channelTextures_;  // texture channels, upright
-  Texture2D givenPicture_;  // passesOver's picture, in place of the 3D one
+  Texture2D givenPicture_;                    // passesOver's picture, in place of the 3D one
   bool pictureGiven_ = false;
+  Framebuffer sceneDepth_;   // the "scene.depth" channel: the 3D picture's depth, copied
+  bool skipPasses_ = false;  // render() draws the 3D part alone (passesOver's depth)
   Framebuffer passOutput_;
   bool passesDrawn_ = false;
   void applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view);

@@ -11,8 +11,6 @@
 
 namespace shadelab {
 
-namespace {
-
 // A custom shader's own uniform, converted to the type the shader declares it with (a scene
 // file's 4 may be an int or a float); a uniform the program lacks is ignored, as GL does.
 void setCustomUniform(Program& program, const std::string& name, const UniformValue& value) {
@@ -39,7 +37,7 @@ void setCustomUniform(Program& program, const std::string& name, const UniformVa
   }
 }
 
-}  // namespace
+namespace {}  // namespace
 
 // Opaque geometry in linear HDR. In the direct view the mirrors are skipped (passMirrors drew
 // them); in a mirror's view every other mirror is an opaque surface.

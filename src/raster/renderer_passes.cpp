@@ -34,6 +34,7 @@ Material Renderer::passMaterial(const ScreenPass& pass) {
   return {.technique = Technique::Custom,
           .vertexShader = kScreenVertexShader,
           .fragmentShader = pass.fragment,
+          .uniforms = pass.uniforms,
           .bind = pass.bind};
 }
 
@@ -77,6 +78,21 @@ Result<void> Renderer::preparePasses(const Scene& scene) {
         flipVertical(upright);
         channelTextures_.emplace(c.index, Texture2D::create({.image = &upright, .srgb = t.srgb}));
       }
+  sceneDepth_ = Framebuffer();
+  bool depth = false;
+  for (const ScreenPass& pass : scene.passes)
+    for (const PassChannel& c : pass.channels) depth |= c.kind == PassChannel::Kind::SceneDepth;
+  if (depth) {  // in the scene target's depth format, as the copy (a blit) requires
+    auto fb = Framebuffer::create({.width = desc_.width,
+                                   .height = desc_.height,
+                                   .colorFormat = GL_RGBA8,
+                                   .depth = target_ == Target::Linear
+                                                ? FramebufferDesc::Depth::Depth24Stencil8
+                                                : FramebufferDesc::Depth::Depth24,
+                                   .depthTexture = true});
+    if (!fb) return fb.error();
+    sceneDepth_ = std::move(*fb);
+  }
   if (!scene.passes.empty() && passOutput_.width() != desc_.width) {
     auto out = Framebuffer::create({.width = desc_.width,
                                     .height = desc_.height,
@@ -106,6 +122,7 @@ void Renderer::passScreen(const Scene& scene) {
 #ifndef __EMSCRIPTEN__
   glDisable(GL_FRAMEBUFFER_SRGB);  // a pass writes what it computes
 #endif
+  if (sceneDepth_.id()) sceneTarget_.resolveTo(sceneDepth_, Framebuffer::Resolve::DepthOnly);
   for (size_t i = 0; i < scene.passes.size(); ++i) {
     const ScreenPass& pass = scene.passes[i];
     Program& program = programs_.at(passFiles(pass));
@@ -125,13 +142,20 @@ void Renderer::passScreen(const Scene& scene) {
       else
         texture = &scenePicture();
       GLint unit = SHADELAB_UNIT_CHANNEL0 + GLint(c);
-      texture->bind(unit);
       context.channelUnits[c] = unit;
+      if (channel.kind == PassChannel::Kind::SceneDepth) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+        glBindTexture(GL_TEXTURE_2D, sceneDepth_.depthTexture());
+        context.channelSizes[c] = glm::vec3(sceneDepth_.width(), sceneDepth_.height(), 1.0f);
+        continue;
+      }
+      texture->bind(unit);
       context.channelSizes[c] = glm::vec3(texture->width(), texture->height(), 1.0f);
     }
     int write = 1 - passLatest_[i];
     passBuffers_[i][size_t(write)].bind();
     program.bind();
+    for (const auto& [name, value] : pass.uniforms) setCustomUniform(program, name, value);
     applyFeeds(feeds_.at({program.id(), -1 - int(i)}), context);
     quad_.draw();
     stats_.drawCalls += 1;
@@ -164,6 +188,11 @@ Image8 Renderer::passesOver(const Scene& scene, const ImageF& linear) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, linear.width, linear.height, GL_RGBA, GL_FLOAT,
                   rgba.pixels.data());
+  if (sceneDepth_.id()) {  // the depth is the scene's geometry: the rasterizer's is the tracer's
+    skipPasses_ = true;
+    render(scene);
+    skipPasses_ = false;
+  }
   pictureGiven_ = true;
   passScreen(scene);
   pictureGiven_ = false;

@@ -88,7 +88,7 @@ struct FrameInputs {
 // the whole picture — Shadertoy's (mainImage) or a plain one — reading up to four channels, its
 // output kept in a floating-point buffer. The last pass is the picture, display-referred.
 struct PassChannel {
-  enum class Kind { Pass, Texture, Scene };
+  enum class Kind { Pass, Texture, Scene, SceneDepth };  // SceneDepth: its depth buffer, in r
   Kind kind = Kind::Scene;
   int index = -1;  // Pass: which (itself or a later one: its previous frame); Texture: which
   bool operator==(const PassChannel&) const = default;
@@ -99,6 +99,7 @@ struct ScreenPass {
   std::vector<PassChannel> channels;        // iChannel0 ... iChannel3
   std::vector<std::string> defines;         // "NAME" or "NAME VALUE" (glslViewer's BUFFER_0 ...)
   std::map<std::string, std::string> bind;  // uniform -> system value, as a material's
+  std::map<std::string, UniformValue> uniforms;  // its annotated uniforms' Params
   bool operator==(const ScreenPass&) const = default;
 };
 

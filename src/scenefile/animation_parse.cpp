@@ -67,8 +67,8 @@ struct Reader {
   Result<Vector> scale(const JsonValue& v) const {
     auto ref = v.paramReference();
     const Param* p = ref ? params.find(*ref) : nullptr;
-    bool single = v.json().is_number() ||
-                  (p && p->type != ParamType::Vec3 && p->type != ParamType::Color);
+    bool single =
+        v.json().is_number() || (p && p->type != ParamType::Vec3 && p->type != ParamType::Color);
     if (!single) return vector(v, -1e6f, 1e6f);
     auto n = number(v, -1e6f, 1e6f);
     if (!n) return n.error();

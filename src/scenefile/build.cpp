@@ -205,7 +205,8 @@ struct Builder {
     return environment(root);
   }
 
-  // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene"], "defines",
+  // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene" |
+  // "scene.depth"], "defines",
   // "bind"}].
   Result<void> passes(const JsonValue& root) {
     if (!root.has("passes")) return {};
@@ -230,6 +231,7 @@ struct Builder {
       if (!fragment) return fragment.error();
       scene.passes.push_back({.name = *name, .fragment = resolvePath(doc, *fragment)});
       if (auto r = passDefinesAndBindings(p, scene.passes.back()); !r) return r;
+      scene.passes.back().uniforms = annotatedValues(doc, passKey(i), params);
     }
     for (size_t i = 0; i < list.size(); ++i) {
       JsonValue p = list.at(i);
@@ -242,12 +244,15 @@ struct Builder {
         PassChannel channel;
         if (*what == "scene") {
           channel.kind = PassChannel::Kind::Scene;
+        } else if (*what == "scene.depth") {
+          channel.kind = PassChannel::Kind::SceneDepth;
         } else if (named.count(*what)) {
           channel = {PassChannel::Kind::Pass, named[*what]};
         } else if (names.textures.count(*what)) {
           channel = {PassChannel::Kind::Texture, names.textures.at(*what)};
         } else {
-          return c.at(k).fail("no pass or texture named \"{}\" (or \"scene\")", printable(*what));
+          return c.at(k).fail("no pass or texture named \"{}\" (or \"scene\", \"scene.depth\")",
+                              printable(*what));
         }
         scene.passes[i].channels.push_back(channel);
       }

@@ -31,6 +31,13 @@ Result<void> field(const JsonValue& v, const char* key, float& out, float lo, fl
 Result<void> field(const JsonValue& v, const char* key, bool& out);
 Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo, float hi);
 Result<Texture> texture(const Doc& doc, const JsonValue& v, const std::string& name);
+// Doc::annotated's key for the i-th screen pass (materials are keyed by their names).
+inline std::string passKey(size_t i) {
+  return "passes[" + std::to_string(i) + "]";
+}
+// The values the Params give the annotated uniforms of Doc::annotated[key].
+std::map<std::string, UniformValue> annotatedValues(const Doc& doc, const std::string& key,
+                                                    const Params& params);
 // A material's (or a pass's) "bind" and "attributes" (raster/feeds.h), each value checked here.
 Result<void> feedBindings(const JsonValue& v, Material& m);
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,

@@ -377,6 +377,8 @@ Result<std::string> exportScene(const Demo& demo, const Params& params, float t,
     for (const PassChannel& c : pass.channels) {
       if (c.kind == PassChannel::Kind::Scene) {
         channels.push_back("scene");
+      } else if (c.kind == PassChannel::Kind::SceneDepth) {
+        channels.push_back("scene.depth");
       } else if (c.kind == PassChannel::Kind::Pass) {
         channels.push_back(scene.passes[size_t(c.index)].name);
       } else {

@@ -67,6 +67,24 @@ Result<void> field(const JsonValue& v, const char* key, glm::vec3& out, float lo
   return {};
 }
 
+std::map<std::string, UniformValue> annotatedValues(const Doc& doc, const std::string& key,
+                                                    const Params& params) {
+  std::map<std::string, UniformValue> out;
+  auto it = doc.annotated.find(key);
+  if (it == doc.annotated.end()) return out;
+  for (const ShaderParam& p : it->second) {
+    const Param* value = params.find(p.param.name);
+    if (!value) continue;
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (!std::is_same_v<T, std::string>) out[p.param.name] = x;
+        },
+        value->value);
+  }
+  return out;
+}
+
 // "bind": uniform -> a system value, "$param" or a number; "attributes": attribute -> one of
 // the mesh's (raster/feeds.h). Each value is checked here, where the file says it.
 Result<void> feedBindings(const JsonValue& v, Material& m) {
@@ -136,7 +154,6 @@ Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
   return {};
 }
 
-
 Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string& name,
                            const Params& params, Material& m) {
   if (!v.has("fragment")) return v.fail("a custom material names its \"fragment\" shader");
@@ -154,18 +171,8 @@ Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string
     if (!t) return t.error();
     m.traceAs = *parseTechnique(*t);
   }
-  auto it = doc.annotated.find(name);
-  if (it != doc.annotated.end())
-    for (const ShaderParam& p : it->second) {
-      const Param* value = params.find(p.param.name);
-      if (!value) continue;
-      std::visit(
-          [&](const auto& x) {
-            using T = std::decay_t<decltype(x)>;
-            if constexpr (!std::is_same_v<T, std::string>) m.uniforms[p.param.name] = x;
-          },
-          value->value);
-    }
+  for (const auto& [uniform, value] : annotatedValues(doc, name, params))
+    m.uniforms[uniform] = value;
   if (auto r = feedBindings(v, m); !r) return r.error();
   if (!v.has("uniforms")) return {};
   JsonValue u = v.at("uniforms");

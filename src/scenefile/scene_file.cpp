@@ -229,17 +229,31 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
 // The custom materials' annotated uniforms, each a Param unless the file declares one of the
 // same name.
 Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& params) {
-  if (!root.has("materials") || !root.at("materials").isObject()) return {};
-  JsonValue materials = root.at("materials");
-  for (const auto& [name, m] : materials.json().items()) {
-    // (Read before the materials are checked: a technique that is not a string is theirs to
-    // name, not an exception here — found by scripts/fuzz scene.)
-    if (!m.is_object() || !m.contains("technique") || m["technique"] != "custom") continue;
-    for (const char* stage : {"vertex", "fragment"}) {
-      if (!m.contains(stage) || !m[stage].is_string()) continue;
-      std::string path = scene_file::resolvePath(doc, m[stage].get<std::string>());
+  // (Read before the materials and passes are checked: a technique that is not a string is
+  // theirs to name, not an exception here — found by scripts/fuzz scene.)
+  std::vector<std::tuple<std::string, JsonValue, const char*>> files;  // key, where, stage
+  if (root.has("materials") && root.at("materials").isObject()) {
+    JsonValue materials = root.at("materials");
+    for (const auto& [name, m] : materials.json().items())
+      if (m.is_object() && m.contains("technique") && m["technique"] == "custom")
+        for (const char* stage : {"vertex", "fragment"})
+          if (m.contains(stage) && m[stage].is_string())
+            files.emplace_back(name, materials.at(name.c_str()), stage);
+  }
+  if (root.has("passes") && root.at("passes").isArray()) {
+    JsonValue passes = root.at("passes");
+    for (size_t i = 0; i < passes.size() && i < 16; ++i)
+      if (passes.at(i).isObject() && passes.at(i).json().contains("fragment") &&
+          passes.at(i).json()["fragment"].is_string())
+        files.emplace_back(scene_file::passKey(i), passes.at(i), "fragment");
+  }
+  for (const auto& [name, where, stage] : files) {
+    {
+      std::string path = scene_file::resolvePath(doc, where.json().at(stage).get<std::string>());
+      // A pass's missing file is the passes' to report, once they are checked (upload's).
+      if (name.starts_with("passes[") && !fs::is_regular_file(path)) continue;
       auto bytes = readFile(path, 1u << 20);
-      if (!bytes) return materials.at(name.c_str()).at(stage).fail("{}", bytes.error().message);
+      if (!bytes) return where.at(stage).fail("{}", bytes.error().message);
       auto found = annotatedUniforms(
           std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
       if (!found) return found.error();

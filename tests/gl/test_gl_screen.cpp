@@ -4,14 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/matrix.hpp>
+
 #include "base/color.h"
+#include "compare/metrics.h"
 #include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "scenefile/scene_file.h"
 #include "test_support.h"
 #include "trace/tracer.h"
-#include "compare/metrics.h"
 
 namespace shadelab {
 namespace {
@@ -197,6 +199,48 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   EXPECT_GT(without->mean, 0.1f);
 }
 
+// Catches "scene.depth" not the 3D picture's depth buffer (window space: the floor's depth where
+// the camera's ray through a pixel meets it, 1 where nothing was drawn), or given upside down.
+TEST_F(ScreenPassTest, SceneDepthIsTheDepthBuffer) {
+  Scene scene = screen(R"(
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = vec4(texelFetch(iChannel0, ivec2(fragCoord), 0).r, 0.0, 0.0, 1.0);
+}
+)");
+  scene.passes[0].channels = {{PassChannel::Kind::SceneDepth, -1}};
+  scene.camera = {.eye = {0.0f, 2.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+  scene.lights.push_back({.position = {0.0f, 3.0f, 0.0f}, .color = {5.0f, 5.0f, 5.0f}});
+  scene.root.add({.name = "floor",
+                  .mesh = scene.addMesh(createPlane({.halfSize = 3.0f})),
+                  .material = scene.addMaterial({})});
+  auto r = renderer(scene);
+  ASSERT_TRUE(r);
+  r->render(scene);
+  Image8 image = r->readback();
+  glm::mat4 toClip = scene.camera.projection(float(kW) / kH) * scene.camera.view();
+  glm::mat4 fromClip = glm::inverse(toClip);
+  int onFloor = 0;
+  for (int y : {2, 8, 14, 22})
+    for (int x : {3, 20, 37}) {
+      glm::vec2 ndc((x + 0.5f) / kW * 2.0f - 1.0f, (y + 0.5f) / kH * 2.0f - 1.0f);
+      glm::vec4 a = fromClip * glm::vec4(ndc, -1.0f, 1.0f),
+                b = fromClip * glm::vec4(ndc, 1.0f, 1.0f);
+      glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
+      float t = p0.y / (p0.y - p1.y);
+      glm::vec3 hit = p0 + t * (p1 - p0);
+      float expected = 1.0f;  // nothing there
+      if (t > 0.0f && std::abs(hit.x) < 2.9f && std::abs(hit.z) < 2.9f) {
+        glm::vec4 clip = toClip * glm::vec4(hit, 1.0f);
+        expected = clip.z / clip.w * 0.5f + 0.5f;
+        onFloor += 1;
+      } else if (t > 0.0f && std::abs(hit.x) < 3.1f && std::abs(hit.z) < 3.1f) {
+        continue;  // the floor's edge
+      }
+      EXPECT_NEAR(at(image, x, y).x, expected * 255.0f, 1.0f) << x << "," << y;
+    }
+  EXPECT_GE(onFloor, 4) << "the floor is seen";
+}
+
 // Catches a plain screen shader (glslViewer's names, GLSL 1.20 style) without its inputs, and a
 // shader file given as a scene not becoming one pass.
 TEST_F(ScreenPassTest, AGlslViewerScreenShaderFileIsAScene) {
@@ -247,6 +291,31 @@ mainImage(O, U) {
   Image8 image = r->readback();
   EXPECT_EQ(at(image, 3, 3), glm::ivec3(byteOf(0.75f), byteOf(0.25f), byteOf(0.25f)));
   EXPECT_EQ(at(image, kW - 3, 3), glm::ivec3(byteOf(0.25f), byteOf(0.75f), byteOf(0.25f)));
+}
+
+// Catches a screen shader's annotated uniform not becoming a Param, or its value (the default,
+// then one set) not reaching the pass.
+TEST_F(ScreenPassTest, AScreenShadersAnnotatedUniformsAreParams) {
+  std::string path = write("gain.glsl", R"(
+uniform float gain; // param 0.25 [0, 1] how bright
+void mainImage(out vec4 fragColor, in vec2 fragCoord) { fragColor = vec4(gain, 0.0, 0.0, 1.0); }
+)");
+  auto demo = openScene(path);
+  ASSERT_TRUE(demo) << demo.error().message;
+  Params params = demoParams(**demo);
+  ASSERT_TRUE(params.find("gain")) << "the annotation is a Param";
+  for (float gain : {0.25f, 0.75f}) {
+    if (gain != 0.25f) {
+      ASSERT_TRUE(params.setValue("gain", gain));
+    }
+    std::vector<std::string> warnings;
+    auto scene = buildDemo(**demo, params, 0.0f, warnings);
+    ASSERT_TRUE(scene) << scene.error().message;
+    auto r = renderer(*scene);
+    ASSERT_TRUE(r);
+    r->render(*scene);
+    EXPECT_EQ(at(r->readback(), 4, 4).x, byteOf(gain));
+  }
 }
 
 // Catches glslViewer's one-file passes not made (BUFFER_N, DOUBLE_BUFFER_N counted as it counts
