@@ -37,4 +37,8 @@ function(shadelab_web_link_options target)
     "--preload-file=${CMAKE_SOURCE_DIR}/shaders@/shadelab/shaders"
     "--preload-file=${CMAKE_SOURCE_DIR}/examples@/shadelab/examples")
   set_target_properties(${target} PROPERTIES OUTPUT_NAME shadelab SUFFIX .js)
+  # The package is made at link time: link again when a shader or an example changes or is added.
+  file(GLOB_RECURSE data CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*
+       ${CMAKE_SOURCE_DIR}/examples/*)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${data})
 endfunction()

@@ -354,7 +354,7 @@ function selectScene(name) {
 }
 
 // The example scene files, and the screen shaders no scene file of their folder names (a
-// Shadertoy file, not the passes of examples/dialects/passes.json).
+// Shadertoy or glslViewer file, not the passes of examples/dialects/passes.json).
 function exampleScenes(dir) {
   const FS = state.module.FS;
   const out = [], shaders = [];
@@ -363,7 +363,7 @@ function exampleScenes(dir) {
     const file = `${dir}/${f}`;
     if (FS.isDir(FS.stat(file).mode)) { if (f !== 'models') out.push(...exampleScenes(file)); continue; }
     if (/\.json$/.test(f)) { out.push(file); named += readFile(file); }
-    if (/\.glsl$/.test(f) && /\bmainImage\s*\(/.test(readFile(file))) shaders.push(file);
+    if (/\.(glsl|frag)$/.test(f) && /\bmainImage\s*\(|\bu_resolution\b/.test(readFile(file))) shaders.push(file);
   }
   return out.concat(shaders.filter((s) => !named.includes(`"${s.replace(/.*\//, '')}"`)));
 }

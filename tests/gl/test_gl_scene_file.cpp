@@ -172,7 +172,9 @@ TEST_F(SceneFileTest, EveryExampleRenders) {
     for (const auto& entry : fs::directory_iterator(test::sourcePath(folder)))
       files.push_back(entry.path());
   for (const fs::path& path : files) {
-    if (path.extension() != ".json" && path.filename() != "shadertoy.glsl") continue;
+    bool screenShader =
+        path.filename() == "shadertoy.glsl" || path.filename() == "glslviewer-buffers.frag";
+    if (path.extension() != ".json" && !screenShader) continue;
     const fs::directory_entry entry(path);
     ++examples;
     auto scene = test::demoScene(entry.path().string(), {}, 1.0f);

@@ -52,6 +52,8 @@ const scenes = {
   'examples/dialects/learnopengl.json': 0.032,   // 0.0215
   'examples/dialects/shadertoy.glsl': 0.01,      // 0.0009: no textures
   'examples/dialects/passes.json': 0.025,        // 0.0156
+  'examples/dialects/glslviewer.json': 0.01,     // 0.0063: no textures
+  'examples/dialects/glslviewer-buffers.frag': 0.01,  // 0.0001
 };
 
 let failures = 0;
@@ -105,7 +107,7 @@ const stem = (s) => s.replace(/.*\//, '').replace(/\.json$/, '');
 // Every raster scene and the example scene files, against the desktop.
 for (const [scene, bound] of Object.entries(scenes)) {
   // One frame where a pass reads its last (feedback), as the desktop's render draws one.
-  const frames = scene.endsWith('passes.json') ? 1 : 2;
+  const frames = /passes\.json|buffers\.frag/.test(scene) ? 1 : 2;
   const { page, problems } = await open(`scene=${scene}&frames=${frames}&time=${time}&panel=0&size=${size}`);
   check(problems.length === 0, `${scene}: no console or GL error${problems.length ? ': ' + problems.join(' | ') : ''}`);
   const web = await canvasPng(page, path.join(tmp, `${stem(scene)}.web.png`));
