@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "base/pcg.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
 #include "import/obj.h"
@@ -91,6 +92,27 @@ void BM_Flip(benchmark::State& state) {
       benchmark::Counter(double(state.iterations()) * 640 * 360, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Flip)->Unit(benchmark::kMillisecond);
+
+// What `compare` computes for a pair (FLIP, PSNR, SSIM), at 1920x1080 over every core: its
+// time per megapixel ("ms/MP") is the figure the README reports.
+void BM_Compare1080p(benchmark::State& state) {
+  Pcg32 rng(3);
+  Image8 a = Image8::create(1920, 1080, 3), b = a;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    a.pixels[i] = uint8_t(96 + (rng.nextU32() & 63u));
+    b.pixels[i] = uint8_t(a.pixels[i] ^ (rng.nextU32() & 15u));
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(computeFlip(a, b)->mean);
+    benchmark::DoNotOptimize(*computePsnr(a, b));
+    benchmark::DoNotOptimize(*computeSsim(a, b));
+  }
+  // Thousandths of a megapixel per second, inverted: milliseconds per megapixel.
+  state.counters["ms/MP"] =
+      benchmark::Counter(double(state.iterations()) * 1920 * 1080 / 1e9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Compare1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace shadelab

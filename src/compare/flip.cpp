@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "base/color.h"
+#include "base/parallel.h"
 #include "compare/metrics.h"
 
 namespace shadelab {
@@ -61,29 +62,53 @@ struct Kernel {
   std::vector<float> weight;
 };
 
-// One channel, convolved with mirrored borders.
-std::vector<float> convolve(const std::vector<float>& in, int w, int h, const Kernel& k) {
-  auto mirror = [](int i, int n) {
-    if (n == 1) return 0;
-    while (i < 0 || i >= n) i = i < 0 ? -i - 1 : 2 * n - 1 - i;
-    return i;
+int mirror(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) i = i < 0 ? -i - 1 : 2 * n - 1 - i;
+  return i;
+}
+
+// One row of a horizontal pass: the taps summed in the same order at every pixel, the borders
+// mirrored, the middle (where no tap leaves the row) without a test per tap.
+void convolveRow(const float* in, float* out, int w, const std::vector<float>& taps, int radius) {
+  auto at = [&](int x) {
+    float s = 0.0f;
+    for (int i = -radius; i <= radius; ++i) s += taps[size_t(i + radius)] * in[mirror(x + i, w)];
+    return s;
   };
-  std::vector<float> out(in.size(), 0.0f), tmp(in.size());
+  int lo = std::min(radius, w), hi = std::max(lo, w - radius);
+  for (int x = 0; x < lo; ++x) out[x] = at(x);
+  for (int x = lo; x < hi; ++x) {
+    float s = 0.0f;
+    const float* p = in + x - radius;
+    for (int i = 0; i <= 2 * radius; ++i) s += taps[size_t(i)] * p[i];
+    out[x] = s;
+  }
+  for (int x = hi; x < w; ++x) out[x] = at(x);
+}
+
+// One channel, convolved with mirrored borders, rows and then columns over every core. `tmp`
+// is scratch, kept between calls (fresh pages cost the kernel's zeroing).
+std::vector<float> convolve(const std::vector<float>& in, int w, int h, const Kernel& k,
+                            std::vector<float>& tmp) {
+  std::vector<float> out(in.size(), 0.0f);
+  tmp.resize(in.size());
+  const size_t width = size_t(w);
   for (size_t t = 0; t < k.weight.size(); ++t) {
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        float s = 0.0f;
-        for (int i = -k.radius; i <= k.radius; ++i)
-          s += k.x[t][size_t(i + k.radius)] * in[size_t(y * w + mirror(x + i, w))];
-        tmp[size_t(y * w + x)] = s;
+    parallelFor(size_t(h), [&](size_t y) {
+      convolveRow(&in[y * width], &tmp[y * width], w, k.x[t], k.radius);
+    });
+    parallelFor(size_t(h), [&](size_t row) {
+      int y = int(row);
+      float* o = &out[row * width];
+      std::vector<float> s(width, 0.0f);  // the column sums of this row, tap by tap
+      for (int j = -k.radius; j <= k.radius; ++j) {
+        const float c = k.y[t][size_t(j + k.radius)];
+        const float* src = &tmp[size_t(mirror(y + j, h)) * width];
+        for (size_t x = 0; x < width; ++x) s[x] += c * src[x];
       }
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        float s = 0.0f;
-        for (int j = -k.radius; j <= k.radius; ++j)
-          s += k.y[t][size_t(j + k.radius)] * tmp[size_t(mirror(y + j, h) * w + x)];
-        out[size_t(y * w + x)] += k.weight[t] * s;
-      }
+      for (size_t x = 0; x < width; ++x) o[x] += k.weight[t] * s[x];
+    });
   }
   return out;
 }
@@ -148,12 +173,15 @@ void toOpponent(const Image8& image, std::vector<float> (&opponent)[3], std::vec
   const size_t n = size_t(rgb.width) * size_t(rgb.height);
   for (auto& c : opponent) c.resize(n);
   luma.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const uint8_t* p = &rgb.pixels[i * 3];
-    glm::vec3 c = linearToYcxcz({srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])});
-    for (int k = 0; k < 3; ++k) opponent[k][i] = c[k];
-    luma[i] = (c.x + 16.0f) / 116.0f;  // achromatic, in [0, 1]
-  }
+  const size_t w = size_t(rgb.width);
+  parallelFor(size_t(rgb.height), [&](size_t y) {
+    for (size_t i = y * w; i < (y + 1) * w; ++i) {
+      const uint8_t* p = &rgb.pixels[i * 3];
+      glm::vec3 c = linearToYcxcz({srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])});
+      for (int k = 0; k < 3; ++k) opponent[k][i] = c[k];
+      luma[i] = (c.x + 16.0f) / 116.0f;  // achromatic, in [0, 1]
+    }
+  });
 }
 
 }  // namespace
@@ -171,41 +199,50 @@ Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, floa
   const Kernel csf[3] = {csfKernel(ppd, 1.0f, 0.0047f, 0.0f, 1e-5f),
                          csfKernel(ppd, 1.0f, 0.0053f, 0.0f, 1e-5f),
                          csfKernel(ppd, 34.1f, 0.04f, 13.5f, 0.025f)};
-  std::vector<float> filtered[2][3];
+  std::vector<float> filtered[2][3], tmp;
   for (int m = 0; m < 2; ++m)
-    for (int k = 0; k < 3; ++k) filtered[m][k] = convolve(opponent[m][k], w, h, csf[k]);
+    for (int k = 0; k < 3; ++k) filtered[m][k] = convolve(opponent[m][k], w, h, csf[k], tmp);
   const float qc = 0.7f, pc = 0.4f, pt = 0.95f, qf = 0.5f;
   const float cmax = std::pow(hyab(hunt(linearToLab({0, 1, 0})), hunt(linearToLab({0, 0, 1}))), qc);
   // Features: edges and points of the achromatic channel.
   const Kernel edge = featureKernel(ppd, true), point = featureKernel(ppd, false);
   std::vector<float> features[2][4];
   for (int m = 0; m < 2; ++m) {
-    features[m][0] = convolve(luma[m], w, h, edge);
-    features[m][1] = convolve(luma[m], w, h, transposed(edge));
-    features[m][2] = convolve(luma[m], w, h, point);
-    features[m][3] = convolve(luma[m], w, h, transposed(point));
+    features[m][0] = convolve(luma[m], w, h, edge, tmp);
+    features[m][1] = convolve(luma[m], w, h, transposed(edge), tmp);
+    features[m][2] = convolve(luma[m], w, h, point, tmp);
+    features[m][3] = convolve(luma[m], w, h, transposed(point), tmp);
   }
   FlipResult result{.errors = ImageF::create(w, h, 1)};
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    glm::vec3 lab[2];
-    for (int m = 0; m < 2; ++m) {
-      glm::vec3 rgb = ycxczToLinear({filtered[m][0][i], filtered[m][1][i], filtered[m][2][i]});
-      lab[m] = hunt(linearToLab(glm::clamp(rgb, 0.0f, 1.0f)));
+  // Row by row over every core; the sum in row order, whatever the thread count.
+  std::vector<double> rowSums(size_t(h), 0.0);
+  std::vector<float> rowMax(size_t(h), 0.0f);
+  parallelFor(size_t(h), [&](size_t y) {
+    for (size_t i = y * size_t(w); i < (y + 1) * size_t(w); ++i) {
+      glm::vec3 lab[2];
+      for (int m = 0; m < 2; ++m) {
+        glm::vec3 rgb = ycxczToLinear({filtered[m][0][i], filtered[m][1][i], filtered[m][2][i]});
+        lab[m] = hunt(linearToLab(glm::clamp(rgb, 0.0f, 1.0f)));
+      }
+      float e = std::pow(hyab(lab[0], lab[1]), qc);
+      float color = e < pc * cmax ? pt / (pc * cmax) * e
+                                  : pt + (e - pc * cmax) / (cmax - pc * cmax) * (1.0f - pt);
+      auto magnitude = [&](int m, int k) {
+        return std::hypot(features[m][k][i], features[m][k + 1][i]);
+      };
+      float edgeDiff = std::abs(magnitude(0, 0) - magnitude(1, 0));
+      float pointDiff = std::abs(magnitude(0, 2) - magnitude(1, 2));
+      float feature = std::pow(std::max(edgeDiff, pointDiff) / std::sqrt(2.0f), qf);
+      float flip = std::pow(color, 1.0f - feature);
+      result.errors.pixels[i] = flip;
+      rowSums[y] += flip;
+      rowMax[y] = std::max(rowMax[y], flip);
     }
-    float e = std::pow(hyab(lab[0], lab[1]), qc);
-    float color = e < pc * cmax ? pt / (pc * cmax) * e
-                                : pt + (e - pc * cmax) / (cmax - pc * cmax) * (1.0f - pt);
-    auto magnitude = [&](int m, int k) {
-      return std::hypot(features[m][k][i], features[m][k + 1][i]);
-    };
-    float edgeDiff = std::abs(magnitude(0, 0) - magnitude(1, 0));
-    float pointDiff = std::abs(magnitude(0, 2) - magnitude(1, 2));
-    float feature = std::pow(std::max(edgeDiff, pointDiff) / std::sqrt(2.0f), qf);
-    float flip = std::pow(color, 1.0f - feature);
-    result.errors.pixels[i] = flip;
-    sum += flip;
-    result.max = std::max(result.max, flip);
+  });
+  double sum = 0.0;
+  for (size_t y = 0; y < size_t(h); ++y) {
+    sum += rowSums[y];
+    result.max = std::max(result.max, rowMax[y]);
   }
   result.mean = float(sum / double(n));
   return result;

@@ -3,6 +3,7 @@
 #include <limits>
 #include <vector>
 
+#include "base/parallel.h"
 #include "compare/metrics.h"
 
 namespace shadelab {
@@ -48,8 +49,10 @@ Result<double> computeSsim(const Image8& a, const Image8& b) {
     gs += g[i + radius] = std::exp(-i * i / (2.0 * 1.5 * 1.5));
   for (double& v : g) v /= gs;
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
-  double total = 0.0;
-  for (int py = 0; py < h; ++py)
+  // Row by row over every core; the total in row order, whatever the thread count.
+  std::vector<double> rows(size_t(h), 0.0);
+  parallelFor(size_t(h), [&](size_t row) {
+    const int py = int(row);
     for (int px = 0; px < w; ++px) {
       double mx = 0, my = 0, sxx = 0, syy = 0, sxy = 0, wsum = 0;
       for (int j = -radius; j <= radius; ++j)
@@ -68,8 +71,12 @@ Result<double> computeSsim(const Image8& a, const Image8& b) {
       mx /= wsum;
       my /= wsum;
       double vx = sxx / wsum - mx * mx, vy = syy / wsum - my * my, cxy = sxy / wsum - mx * my;
-      total += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+      rows[row] +=
+          ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
     }
+  });
+  double total = 0.0;
+  for (double r : rows) total += r;
   return total / (double(w) * double(h));
 }
 

@@ -5,7 +5,12 @@
 
 #include <glm/vec3.hpp>
 
+#include <atomic>
+#include <vector>
+
 #include "base/color.h"
+#include "base/parallel.h"
+#include "base/pcg.h"
 #include "compare/metrics.h"
 
 namespace shadelab {
@@ -109,6 +114,49 @@ TEST(Flip, HeatMapRunsFromBlackToLightYellow) {
   EXPECT_LT(heat.at(0, 0)[0] + heat.at(0, 0)[1] + heat.at(0, 0)[2], 10);
   EXPECT_GT(heat.at(1, 0)[0], 240);
   EXPECT_GT(heat.at(1, 0)[1], 200);
+}
+
+// Catches the threaded convolution's middle (no mirrored taps) off by one against its borders:
+// FLIP is symmetric, so a pair mirrored left to right has its errors mirrored, up to the order
+// of a sum; and an image narrower than the kernels, all border, works.
+TEST(Flip, MirroredImagesHaveMirroredErrors) {
+  for (auto [w, h] : {std::pair{97, 41}, std::pair{7, 5}}) {
+    Pcg32 rng(7);
+    Image8 a = Image8::create(w, h, 3), b = Image8::create(w, h, 3);
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+      a.pixels[i] = uint8_t(rng.nextU32() & 255u);
+      b.pixels[i] = uint8_t(std::min(255u, a.pixels[i] + (rng.nextU32() & 63u)));
+    }
+    auto mirrored = [&](const Image8& image) {
+      Image8 m = image;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          for (int c = 0; c < 3; ++c)
+            m.pixels[size_t((y * w + x) * 3 + c)] =
+                image.pixels[size_t((y * w + w - 1 - x) * 3 + c)];
+      return m;
+    };
+    auto f = computeFlip(a, b), g = computeFlip(mirrored(a), mirrored(b));
+    ASSERT_TRUE(f && g);
+    float worst = 0.0f;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        worst = std::max(worst, std::abs(f->errors.pixels[size_t(y * w + x)] -
+                                         g->errors.pixels[size_t(y * w + w - 1 - x)]));
+    EXPECT_LT(worst, 1e-4f) << w << "x" << h;
+    EXPECT_GT(f->mean, 0.01f);
+  }
+}
+
+// Catches an index skipped or run twice, on any thread count.
+TEST(Parallel, EveryIndexOnce) {
+  for (int threads : {1, 2, 3, 8})
+    for (size_t count : {size_t(0), size_t(1), size_t(5), size_t(1000)}) {
+      std::vector<std::atomic<int>> seen(count);
+      parallelFor(
+          count, [&](size_t i) { seen[i]++; }, threads);
+      for (size_t i = 0; i < count; ++i) EXPECT_EQ(seen[i].load(), 1) << i << " of " << count;
+    }
 }
 
 }  // namespace
