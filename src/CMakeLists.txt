@@ -145,6 +145,7 @@ add_library(shadelab_trace STATIC
   trace/golf.cpp
   trace/shading.cpp
   trace/tracer.cpp
+  trace/probe.cpp
   trace/world.cpp
 )
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
@@ -163,6 +164,7 @@ add_library(shadelab_app STATIC
   app/cmd_new_shader.cpp
   app/cmd_render.cpp
   app/cmd_trace.cpp
+  app/cmd_probe.cpp
   app/contact_sheet.cpp
   app/options.cpp
   app/param_panel.cpp

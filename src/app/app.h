@@ -7,6 +7,7 @@
 #include "base/error.h"
 #include "base/image.h"
 #include "demos/demo.h"
+#include "trace/tracer.h"
 
 #include <glm/vec2.hpp>
 
@@ -77,6 +78,12 @@ struct TraceOptions {
   bool againstTrace = false;  // compare --trace: one scene, raster against the tracer
 };
 int runTrace(const TraceOptions& options);
+// `probe SCENE --pixel X,Y`: what that pixel sees, term by term, beside both renderers' values.
+struct ProbeOptions {
+  TraceOptions trace;  // scene, size, time, spp, sets, shader folder, json
+  std::string pixel;   // "X,Y": (0, 0) top left, as the PNG `render` writes at that size
+};
+int runProbe(const ProbeOptions& options);
 // `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.
 int runCompareScene(const TraceOptions& options);
 
@@ -113,6 +120,11 @@ int reportComparison(const ImageComparison& c, const std::string& reference,
                      const std::string& test, const std::string& heat, const TraceOptions& o);
 // One headless frame of a built scene.
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
+// The trace commands' pieces (cmd_trace.cpp): the scene as built at o.time with o.sets, its
+// trace at `size`, and its screen passes over the traced picture.
+Result<Scene> sceneFor(const TraceOptions& o);
+Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ivec2 size);
+Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult& traced);
 
 struct ExportOptions {
   std::string scene;

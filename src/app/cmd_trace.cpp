@@ -16,8 +16,6 @@
 
 namespace shadelab {
 
-namespace {
-
 namespace fs = std::filesystem;
 
 Result<Scene> sceneFor(const TraceOptions& o) {
@@ -27,6 +25,8 @@ Result<Scene> sceneFor(const TraceOptions& o) {
   if (!built) return built.error();
   return std::move(built->scene);
 }
+
+namespace {
 
 // A progress bar on stderr, for traces that take more than a second.
 std::function<void(float)> progressBar() {
@@ -41,6 +41,8 @@ std::function<void(float)> progressBar() {
     if (f >= 1.0f) fmt::print(stderr, "\n");
   };
 }
+
+}  // namespace
 
 Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ivec2 size) {
   return traceScene(scene, {.width = size.x,
@@ -65,6 +67,8 @@ Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult&
   traced.image = renderer->passesOver(scene, traced.linear);
   return {};
 }
+
+namespace {
 
 Result<void> trace(const TraceOptions& o) {
   if (auto r = checkRenderSettings(o.size, o.time, 1); !r) return r.error();

@@ -180,6 +180,20 @@ CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
   return compare;
 }
 
+CLI::App* addProbe(CLI::App& app, ProbeOptions& o) {
+  CLI::App* probe = app.add_subcommand(
+      "probe",
+      "what one pixel sees: the surface, each light's terms (N.L, 1/d^2, cone, shadow, diffuse, "
+      "specular), the rasterizer's and the tracer's values there and FLIP");
+  probe->add_option("scene", o.trace.scene, "scene name or file")->required();
+  probe->add_option("--pixel", o.pixel, "X,Y: the pixel, 0,0 top left as `render` writes it")
+      ->required();
+  probe->add_option("--shader-dir", o.trace.shaderDir, "the rasterizer's shader folder");
+  probe->add_flag("--json", o.trace.json, "one JSON object");
+  addTraceFlags(probe, o.trace);
+  return probe;
+}
+
 CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose) {
   CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
   list->add_option("scene", scene, "only this scene");
@@ -270,6 +284,10 @@ int main(int argc, char** argv) {
   ExportOptions exportOptions;
   CLI::App* exportCmd = addExport(app, exportOptions);
 
+  ProbeOptions probeOptions;
+  probeOptions.trace.quiet = true;
+  CLI::App* probeCmd = addProbe(app, probeOptions);
+
   if (auto exit = parse(app, argc, argv)) return *exit;
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
@@ -278,6 +296,7 @@ int main(int argc, char** argv) {
   if (*exportCmd) return runExport(exportOptions);
   if (*infoCmd) return runInfo(infoPath);
   if (*traceCmd) return runTrace(traceOptions);
+  if (*probeCmd) return runProbe(probeOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) return runCompare(compareInputs, traceOptions);
   if (*viewCmd) {

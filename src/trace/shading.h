@@ -22,6 +22,11 @@ class Shader {
 
   // Light arriving along the ray; `primary`: a camera ray (it sees the background color).
   glm::vec3 radiance(const Ray& ray, int depth, bool primary, Path& path) const;
+  // With the scene's shadows on, how much of light l reaches the hit: 0 or 1 for a point (one
+  // shadow ray), the fraction of its samples for an area light (Light::radius).
+  float visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const;
+  // The shading normal of a normal-mapped material (the interpolated one without a map).
+  glm::vec3 mappedNormal(const Hit& h, const Material& m) const;
 
  private:
   struct Shading;  // what every technique starts from at a hit
@@ -37,12 +42,8 @@ class Shader {
 
   glm::vec3 phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const;
   glm::vec3 diffuse(const Hit& h, glm::vec3 albedo, Path& path) const;
-  // With the scene's shadows on, how much of light l reaches the hit: 0 or 1 for a point (one
-  // shadow ray), the fraction of its samples for an area light (Light::radius).
-  float visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const;
   // Whether something lies between the hit and `distance` along `toLight` (unit).
   bool occluded(const Hit& h, glm::vec3 toLight, float distance, Path& path) const;
-  glm::vec3 mappedNormal(const Hit& h, const Material& m) const;
   glm::vec3 reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, int depth,
                       Path& path) const;
   glm::vec3 bounce(const Hit& h, glm::vec3 direction, int depth, Path& path) const;

@@ -37,7 +37,7 @@ std::vector<Surface> collectSurfaces(const Scene& scene) {
     if (node.mesh < 0) return;
     const Material* m = node.material >= 0 ? &scene.materials[size_t(node.material)] : &kDefault;
     const Mesh& mesh = scene.meshes[size_t(node.mesh)];
-    out.push_back({.material = m, .mesh = mesh});
+    out.push_back({.material = m, .materialIndex = node.material, .node = node.name, .mesh = mesh});
     transformMesh(out.back().mesh, world);
     const Fur& fur = m->fur;
     if (m->technique != Technique::Fur || fur.shells <= 1 || fur.strands < 0) return;
@@ -48,6 +48,8 @@ std::vector<Surface> collectSurfaces(const Scene& scene) {
       if (past != scene.pastWorlds.end() && !past->second.empty())
         pose = past->second[std::min(k, past->second.size() - 1)];
       Surface s{.material = m,
+                .materialIndex = node.material,
+                .node = node.name,
                 .mesh = mesh,
                 .shell = shell,
                 .height = float(shell) / float(fur.shells),

@@ -18,6 +18,8 @@ namespace shadelab {
 // One node's mesh in world space, with what shading needs per vertex; a fur shell too.
 struct Surface {
   const Material* material = nullptr;
+  int materialIndex = -1;  // in Scene::materials; -1: the default one
+  std::string node;        // the node's name
   Mesh mesh;
   int shell = 0;        // fur: 0 is the skin
   float height = 0.0f;  // fur: the shell's height h = shell / shells

@@ -381,6 +381,37 @@ expect_success "render --frames with a pattern" render "$tmp/unfed/toy.glsl" --s
 [ -f "$tmp/unfed/f_000.png" ] && [ -f "$tmp/unfed/f_002.png" ] && [ ! -e "$tmp/unfed/f_003.png" ] && ok || bad "--frames 3 did not write f_000..f_002"
 expect_error "a frame pattern with two %" "a frame pattern has one %d" render "$tmp/unfed/toy.glsl" --frames 2 -o "$tmp/unfed/%d_%d.png"
 
+# probe: the pixel's values are what render and trace write there (PPM: read without a decoder).
+if "$bin" probe diffuse --pixel 40,30 --size 64x36 --spp 4 --json >"$tmp/probe.json" 2>"$tmp/err" &&
+  "$bin" render diffuse --size 64x36 -o "$tmp/probe-r.ppm" >/dev/null 2>&1 &&
+  "$bin" trace diffuse --size 64x36 --spp 4 --quiet -o "$tmp/probe-t.ppm" >/dev/null 2>&1 &&
+  python3 -c '
+import json, sys
+def pixel(path, x, y):
+    data = open(path, "rb").read()
+    parts = data.split(maxsplit=4)
+    w = int(parts[1])
+    body = parts[4]
+    i = (y * w + x) * 3
+    return list(body[i:i + 3])
+p = json.load(open(sys.argv[1]))
+assert p["hit"] and p["node"] == "floor", p
+for key in ("position", "normal", "lights", "raster", "tracer", "flip"):
+    assert key in p, key
+l = p["lights"][0]
+for key in ("L", "distance", "n_dot_l", "attenuation", "diffuse", "specular"):
+    assert key in l, key
+assert 0 < l["n_dot_l"] <= 1 and abs(l["attenuation"] - 1 / l["distance"] ** 2) < 1e-6
+assert p["raster"]["srgb"] == pixel(sys.argv[2], 40, 30), (p["raster"], pixel(sys.argv[2], 40, 30))
+assert p["tracer"]["srgb"] == pixel(sys.argv[3], 40, 30), (p["tracer"], pixel(sys.argv[3], 40, 30))
+' "$tmp/probe.json" "$tmp/probe-r.ppm" "$tmp/probe-t.ppm"; then
+  ok
+else
+  bad "probe --json: $(cat "$tmp/err") $(head -c 300 "$tmp/probe.json")"
+fi
+expect_error "probe outside the picture" "--pixel 64,3: outside the 64x36 picture" probe diffuse --pixel 64,3 --size 64x36
+expect_error "probe with a malformed pixel" "--pixel '3;4': expected X,Y" probe diffuse --pixel "3;4" --size 64x36
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then

@@ -6,6 +6,7 @@
 #include "demos/demo.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
+#include "trace/probe.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
@@ -238,6 +239,71 @@ TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
     darker += b->image.pixels[i] + 20 < a->image.pixels[i];
   EXPECT_GT(darker, 50);
   EXPECT_FALSE(traceScene(lit, {.width = 0}));
+}
+
+// The probe (trace/probe.h) against slide 27's formula on the diffuse floor: N.L with the
+// world-space normal, 1/d^2 from the light's position, their product with the albedo and the
+// light's exposed color; the tracer's pixel there agrees with the sum. Catches a term computed
+// with the wrong vector (a model-space normal, L not normalized, d instead of d^2).
+TEST(Probe, TheDiffuseFloorsTermsAreSlide27s) {
+  constexpr int kW = 160, kH = 90;
+  Scene scene = demo("diffuse");
+  auto p = probePixel(scene, kW, kH, 80, 80);
+  ASSERT_TRUE(p) << p.error().message;
+  ASSERT_TRUE(p->hit);
+  EXPECT_EQ(p->node, "floor");
+  EXPECT_EQ(p->technique, Technique::Diffuse);
+  const Light& light = scene.lights[0];
+  glm::vec3 d = light.position - p->position;
+  float distance = glm::length(d);
+  ASSERT_EQ(p->lights.size(), 1u);
+  const LightTerms& t = p->lights[0];
+  EXPECT_NEAR(t.distance, distance, 1e-4f);
+  EXPECT_NEAR(t.attenuation, 1.0f / (distance * distance), 1e-6f);
+  EXPECT_NEAR(t.nDotL, glm::dot(glm::vec3(0, 1, 0), d / distance), 1e-5f);
+  EXPECT_NEAR(glm::dot(p->normal, glm::vec3(0, 1, 0)), 1.0f, 1e-5f);
+  glm::vec3 expected = p->albedo * t.nDotL * light.color * scene.exposure / (distance * distance);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(t.diffuse[c], expected[c], 1e-5f);
+    EXPECT_NEAR(p->direct[c], expected[c], 1e-5f);
+  }
+  auto traced = traceScene(scene, {.width = kW, .height = kH, .spp = 16});
+  ASSERT_TRUE(traced);
+  const float* px = &traced->linear.pixels[(size_t(80) * kW + 80) * 3];
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(px[c], p->direct[c], 0.05f * p->direct[c] + 1e-4f);
+}
+
+// At the brightest pixel of the Phong scene, a highlight: the mirror direction of the light
+// points at the eye, and the specular term is slide 34's. Catches the highlight about the wrong
+// vector (L instead of R, the half vector in Phong) or the exponent left out.
+TEST(Probe, APhongHighlightFollowsTheMirrorDirection) {
+  constexpr int kW = 160, kH = 90;
+  Scene scene = demo("phong");
+  auto traced = traceScene(scene, {.width = kW, .height = kH, .spp = 1});
+  ASSERT_TRUE(traced);
+  int best = 0;
+  for (int i = 0; i < kW * kH; ++i) {
+    const float* a = &traced->linear.pixels[size_t(i) * 3];
+    const float* b = &traced->linear.pixels[size_t(best) * 3];
+    if (a[0] + a[1] + a[2] > b[0] + b[1] + b[2]) best = i;
+  }
+  auto p = probePixel(scene, kW, kH, best % kW, best / kW);
+  ASSERT_TRUE(p) << p.error().message;
+  ASSERT_TRUE(p->hit);
+  ASSERT_EQ(p->technique, Technique::Phong);
+  const Material& m = scene.materials[size_t(p->material)];
+  const LightTerms* top = nullptr;
+  for (const LightTerms& t : p->lights)
+    if (!top || t.specular.x + t.specular.y > top->specular.x + top->specular.y) top = &t;
+  ASSERT_TRUE(top && top->specular.x + top->specular.y > 0.0f);
+  glm::vec3 r = glm::reflect(-top->L, p->normal);
+  EXPECT_GT(glm::dot(r, p->view), 0.93f) << "the highlight is where R meets the eye";
+  const Light& light = scene.lights[size_t(top->light)];
+  float spec = std::pow(glm::dot(top->L, glm::reflect(-p->view, p->normal)), m.shininess);
+  glm::vec3 expected =
+      m.specular * spec * light.specular * scene.exposure * top->attenuation * top->cone;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(top->specular[c], expected[c], 1e-4f + 1e-4f * expected[c]);
 }
 
 }  // namespace

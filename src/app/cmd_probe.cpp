@@ -1,0 +1,160 @@
+// `shadelab probe SCENE --pixel X,Y`: what one pixel sees — the surface, each light's terms (the
+// tracer's equations: trace/probe.h) — beside the rasterizer's and the tracer's values there
+// (what `render` and `trace` write at that size) and FLIP at that pixel.
+#include <cstdio>
+#include <regex>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.h"
+#include "base/color.h"
+#include "compare/metrics.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+#include "trace/probe.h"
+
+namespace shadelab {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec(glm::vec3 v) {
+  return Json::array({v.x, v.y, v.z});
+}
+
+// A renderer's value at the pixel: linear, and the sRGB bytes of its picture.
+struct PixelValue {
+  glm::vec3 linear{0.0f};
+  glm::ivec3 srgb{0};
+};
+
+PixelValue valueAt(const Image8& image, const ImageF* linear, int x, int y) {
+  const uint8_t* p = image.at(x, y);
+  PixelValue v{.srgb = {p[0], p[1], p[2]}};
+  if (linear) {
+    const float* f =
+        &linear->pixels[(size_t(y) * size_t(linear->width) + size_t(x)) * size_t(linear->channels)];
+    v.linear = {f[0], f[1], f[2]};
+  } else {
+    v.linear = {srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])};
+  }
+  return v;
+}
+
+Json valueJson(const PixelValue& v) {
+  return {{"linear", vec(v.linear)}, {"srgb", Json::array({v.srgb.x, v.srgb.y, v.srgb.z})}};
+}
+
+Json probeJson(const PixelProbe& p, glm::ivec2 pixel, glm::ivec2 size, const PixelValue& raster,
+               const PixelValue& traced, float flip) {
+  Json j = {{"pixel", Json::array({pixel.x, pixel.y})},
+            {"size", Json::array({size.x, size.y})},
+            {"hit", p.hit}};
+  if (p.hit) {
+    j["node"] = p.node;
+    j["material"] = p.material;
+    j["technique"] = std::string(techniqueName(p.technique));
+    j["position"] = vec(p.position);
+    j["normal"] = vec(p.normal);
+    j["geometric_normal"] = vec(p.geometric);
+    j["view"] = vec(p.view);
+    j["albedo"] = vec(p.albedo);
+    j["ambient"] = vec(p.ambient);
+    Json lights = Json::array();
+    for (const LightTerms& t : p.lights)
+      lights.push_back({{"light", t.light},
+                        {"L", vec(t.L)},
+                        {"distance", std::isinf(t.distance) ? Json(nullptr) : Json(t.distance)},
+                        {"n_dot_l", t.nDotL},
+                        {"attenuation", t.attenuation},
+                        {"cone", t.cone},
+                        {"visibility", t.visibility},
+                        {"diffuse", vec(t.diffuse)},
+                        {"specular", vec(t.specular)}});
+    j["lights"] = lights;
+    j["direct"] = vec(p.direct);
+  }
+  j["raster"] = valueJson(raster);
+  j["tracer"] = valueJson(traced);
+  j["difference"] = vec(traced.linear - raster.linear);
+  j["flip"] = flip;
+  return j;
+}
+
+void printProbe(const PixelProbe& p, glm::ivec2 pixel, const PixelValue& raster,
+                const PixelValue& traced, float flip) {
+  auto v3 = [](glm::vec3 v) { return fmt::format("({:.4f}, {:.4f}, {:.4f})", v.x, v.y, v.z); };
+  fmt::print("pixel {},{}: ", pixel.x, pixel.y);
+  if (!p.hit) {
+    fmt::print("the background\n");
+  } else {
+    fmt::print("node '{}', material {}, {}\n", p.node, p.material, techniqueName(p.technique));
+    fmt::print("  position {}  normal {}  geometric {}  view {}\n", v3(p.position), v3(p.normal),
+               v3(p.geometric), v3(p.view));
+    fmt::print("  albedo {}  ambient {}\n", v3(p.albedo), v3(p.ambient));
+    for (const LightTerms& t : p.lights)
+      fmt::print(
+          "  light {}: L {} distance {:.4f} N.L {:.4f} 1/d^2 {:.5f} cone {:.3f} visible {:.3f}\n"
+          "           diffuse {} specular {}\n",
+          t.light, v3(t.L), t.distance, t.nDotL, t.attenuation, t.cone, t.visibility, v3(t.diffuse),
+          v3(t.specular));
+    fmt::print("  direct light (ambient + the terms) {}\n", v3(p.direct));
+  }
+  fmt::print("  raster {} sRGB ({}, {}, {})\n", v3(raster.linear), raster.srgb.x, raster.srgb.y,
+             raster.srgb.z);
+  fmt::print("  tracer {} sRGB ({}, {}, {})\n", v3(traced.linear), traced.srgb.x, traced.srgb.y,
+             traced.srgb.z);
+  fmt::print("  difference {}  FLIP {:.4f}\n", v3(traced.linear - raster.linear), flip);
+}
+
+Result<glm::ivec2> parsePixel(const std::string& text, glm::ivec2 size) {
+  std::smatch m;
+  static const std::regex re(R"(^(\d{1,5}),(\d{1,5})$)");
+  if (!std::regex_match(text, m, re))
+    return makeError("--pixel '{}': expected X,Y (pixels, 0,0 top left)", text);
+  glm::ivec2 p(std::stoi(m[1]), std::stoi(m[2]));
+  if (p.x >= size.x || p.y >= size.y)
+    return makeError("--pixel {},{}: outside the {}x{} picture (0..{}, 0..{})", p.x, p.y, size.x,
+                     size.y, size.x - 1, size.y - 1);
+  return p;
+}
+
+Result<void> probe(const ProbeOptions& o) {
+  if (auto r = checkRenderSettings(o.trace.size, o.trace.time, 1); !r) return r.error();
+  auto size = parseSize(o.trace.size);
+  if (!size) return size.error();
+  auto pixel = parsePixel(o.pixel, *size);
+  if (!pixel) return pixel.error();
+  auto scene = sceneFor(o.trace);
+  if (!scene) return scene.error();
+  auto shaderDir = findShaderDir(o.trace.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  auto terms = probePixel(*scene, size->x, size->y, pixel->x, pixel->y);
+  if (!terms) return terms.error();
+  auto raster = rasterize(*scene, *size, *shaderDir);  // as `render` draws it
+  if (!raster) return raster.error();
+  auto traced = traceFor(o.trace, *scene, *size);
+  if (!traced) return traced.error();
+  bool passes = !scene->passes.empty();
+  if (auto r = applyPasses(o.trace, *scene, *traced); !r) return r.error();
+  auto flip = computeFlip(traced->image, *raster);
+  if (!flip) return flip.error();
+  PixelValue r = valueAt(*raster, nullptr, pixel->x, pixel->y);
+  PixelValue t = valueAt(traced->image, passes ? nullptr : &traced->linear, pixel->x, pixel->y);
+  float f = flip->errors.pixels[size_t(pixel->y) * size_t(size->x) + size_t(pixel->x)];
+  if (o.trace.json)
+    fmt::print("{}\n", probeJson(*terms, *pixel, *size, r, t, f).dump(2));
+  else
+    printProbe(*terms, *pixel, r, t, f);
+  return {};
+}
+
+}  // namespace
+
+int runProbe(const ProbeOptions& options) {
+  return exitCode(probe(options));
+}
+
+}  // namespace shadelab
