@@ -12,5 +12,12 @@ void main() {
   // vector's length, but softpipe takes it from the vector itself — this one, at the far plane,
   // hundreds long, made it read the smallest level (an even gray sky).
   vec3 direction = normalize(far.xyz / far.w);
-  outputColor = vec4(texture(environment, direction).rgb * environmentIntensity, 1.0);
+#ifdef SHADELAB_SKY_LEVEL0
+  // No pixel of this view minifies the cube (the renderer's bound): level 0 is what the filter
+  // reads, without the level of detail a cube map costs per pixel.
+  vec3 sky = textureLod(environment, direction, 0.0).rgb;
+#else
+  vec3 sky = texture(environment, direction).rgb;
+#endif
+  outputColor = vec4(sky * environmentIntensity, 1.0);
 }

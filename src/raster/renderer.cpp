@@ -307,7 +307,7 @@ void Renderer::passWorld(const Scene& scene, const RenderView& direct,
     setView(scene, direct);
     passOpaque(direct, drawables);  // drawWorld's passes, each timed
     passDone("opaque");
-    passSky();
+    passSky(direct);
     passDone("sky");
     passFur(scene, direct, drawables, furLate ? FurLayers::Skin : FurLayers::All);
     passDone("fur");
@@ -362,7 +362,7 @@ void Renderer::uploadMaterials(const Scene& scene) {
 void Renderer::drawWorld(const Scene& scene, const RenderView& view,
                          const std::vector<Drawable>& drawables) {
   passOpaque(view, drawables);
-  passSky();
+  passSky(view);
   passFur(scene, view, drawables);
 }
 

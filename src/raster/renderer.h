@@ -84,6 +84,10 @@ struct RenderView {
   int skipNode = -1;                // a mirror does not reflect itself (index in drawables)
 };
 
+// Whether no pixel of a view `height` pixels high through `projection` can minify a cube map of
+// `faceSize` texels a side (the sky pass then reads level 0 alone: the same picture, cheaper).
+bool skyMagnified(int faceSize, const glm::mat4& projection, int height);
+
 // The shadow map layers a light of this type needs: a point light's six cube faces, else one.
 int shadowLayers(LightType type);
 
@@ -187,7 +191,7 @@ class Renderer {
   void drawReflection(const Scene& scene, const RenderView& direct,
                       const std::vector<Drawable>& drawables, int mirror);
   void passOpaque(const RenderView& view, const std::vector<Drawable>& drawables);
-  void passSky();  // the view block holds its transform
+  void passSky(const RenderView& view);  // the view block holds its transform
   // Which of a fur's layers passFur draws: all of them, its skin (shell 0) or its shells.
   enum class FurLayers { All, Skin, Shells };
   void passFur(const Scene& scene, const RenderView& view, const std::vector<Drawable>& drawables,

@@ -160,13 +160,29 @@ void Renderer::bindMaterial(const Drawable& d) {
     (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(kUnitStrands);
 }
 
+// Whether no pixel of a view `height` pixels high through `projection` can minify a cube map
+// of `faceSize` texels: the largest angle a pixel spans (at the centre, 2 tan(fov/2) / height)
+// times the most a face's coordinates change with the angle (under 4, at a face's corner) in
+// texels is at most one texel a pixel.
+bool skyMagnified(int faceSize, const glm::mat4& projection, int height) {
+  float tanHalf = projection[1][1] != 0.0f ? 1.0f / std::abs(projection[1][1]) : 1e9f;
+  return 4.0f * float(faceSize) * tanHalf / float(std::max(1, height)) <= 1.0f;
+}
+
 // The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its
 // view direction (mirrored in a mirror's view).
-void Renderer::passSky() {
+void Renderer::passSky(const RenderView& view) {
   if (!hasEnvironment_) return;
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  sky_.bind();  // the view block holds its transform and intensity
+  // Where the view magnifies the whole cube, the variant that reads level 0 alone (the same
+  // picture: the filter reads nothing else there), made on first use.
+  GLint viewport[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  Program* level0 = skyMagnified(environment_.size(), view.projection, viewport[3])
+                        ? debugProgram({"sky.vert", "sky.frag", {"SHADELAB_SKY_LEVEL0"}})
+                        : nullptr;
+  (level0 ? *level0 : sky_).bind();  // the view block holds its transform and intensity
   quad_.draw();
   stats_.drawCalls += 1;
   stats_.triangles += 2;

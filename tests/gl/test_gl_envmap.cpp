@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "demo_support.h"
 #include "gl/gl_environment.h"
@@ -189,6 +190,55 @@ TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
       test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-s.view, s.normal);",
                           "vec3 R = -reflect(-s.view, s.normal);");
   test::expectFailsGolden(renderEnvmapScene(shaders), "envmap", "R negated");
+}
+
+// The sky pass's bound (raster/renderer.h): where it says the view magnifies the whole cube,
+// no pixel steps more than one texel on any face, measured as GL measures a cube's level of
+// detail (the face coordinates' change to the next pixel, in texels), with the view turned to a
+// face's centre, an edge and a corner. Catches a bound that lets a minified view read level 0
+// (a picture that is not the one the filter would give), and one so strict that 1280x720 never
+// takes it.
+TEST(SkyBound, AMagnifiedViewStepsAtMostOneTexel) {
+  auto face = [](glm::vec3 d) {  // (s, t) in [-1, 1] on the major axis's face, and which
+    glm::vec3 a = glm::abs(d);
+    int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+    glm::vec2 st = axis == 0   ? glm::vec2(d.y, d.z) / a.x
+                   : axis == 1 ? glm::vec2(d.x, d.z) / a.y
+                               : glm::vec2(d.x, d.y) / a.z;
+    return std::pair{st, axis * 2 + (d[axis] < 0.0f)};
+  };
+  int magnifiedViews = 0;
+  for (float fov : {0.6f, 0.9f, 1.2f})
+    for (int height : {360, 540, 720, 1080})
+      for (int size : {64, 256, 512}) {
+        Camera camera{.eye = {0, 0, 0}, .target = {0, 0, -1}, .fovY = fov};
+        glm::mat4 projection = camera.projection(16.0f / 9.0f);
+        if (!skyMagnified(size, projection, height)) continue;
+        ++magnifiedViews;
+        int width = height * 16 / 9;
+        for (glm::vec3 look : {glm::vec3(0, 0, -1), glm::vec3(1, 0, -1), glm::vec3(1, 1, -1)}) {
+          camera.target = look;
+          glm::mat4 inverse = glm::inverse(projection * camera.view());
+          auto dir = [&](float x, float y) {
+            glm::vec2 ndc(x / float(width) * 2.0f - 1.0f, 1.0f - y / float(height) * 2.0f);
+            glm::vec4 a = inverse * glm::vec4(ndc, -1, 1), b = inverse * glm::vec4(ndc, 1, 1);
+            return glm::vec3(b) / b.w - glm::vec3(a) / a.w;
+          };
+          float worst = 0.0f;
+          for (int y = 0; y < height; y += height / 24)
+            for (int x = 0; x < width; x += width / 24) {
+              auto [st, f] = face(dir(float(x) + 0.5f, float(y) + 0.5f));
+              for (glm::vec2 step : {glm::vec2(1, 0), glm::vec2(0, 1)}) {
+                auto [st2, f2] = face(dir(float(x) + 0.5f + step.x, float(y) + 0.5f + step.y));
+                if (f2 == f) worst = std::max(worst, glm::length(st2 - st) * float(size) / 2.0f);
+              }
+            }
+          EXPECT_LE(worst, 1.0f) << "fov " << fov << ", " << height << " px, faces of " << size;
+        }
+      }
+  EXPECT_GT(magnifiedViews, 3);
+  Camera lab{.eye = {0, 2, 4}, .target = {0, 0, 0}};  // the default fov, 1.2
+  EXPECT_TRUE(skyMagnified(256, lab.projection(16.0f / 9.0f), 720)) << "the demos' sky at 720p";
 }
 
 }  // namespace
