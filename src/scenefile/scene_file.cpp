@@ -226,47 +226,50 @@ Result<CommonDefaults> commonDefaults(const JsonValue& root) {
   return d;
 }
 
-// The custom materials' annotated uniforms, each a Param unless the file declares one of the
-// same name.
+// The custom materials' and the passes' annotated uniforms, each a Param unless the file
+// declares one of the same name.
 Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& params) {
   // (Read before the materials and passes are checked: a technique that is not a string is
   // theirs to name, not an exception here — found by scripts/fuzz scene.)
-  std::vector<std::tuple<std::string, JsonValue, const char*>> files;  // key, where, stage
+  struct Source {
+    std::string key;  // Doc::annotated's
+    JsonValue where;
+    const char* stage;
+    bool mayBeMissing;  // a pass's: upload reports a missing file, once the passes are checked
+  };
+  std::vector<Source> files;
   if (root.has("materials") && root.at("materials").isObject()) {
     JsonValue materials = root.at("materials");
     for (const auto& [name, m] : materials.json().items())
       if (m.is_object() && m.contains("technique") && m["technique"] == "custom")
         for (const char* stage : {"vertex", "fragment"})
           if (m.contains(stage) && m[stage].is_string())
-            files.emplace_back(name, materials.at(name.c_str()), stage);
+            files.push_back({name, materials.at(name.c_str()), stage, false});
   }
   if (root.has("passes") && root.at("passes").isArray()) {
     JsonValue passes = root.at("passes");
     for (size_t i = 0; i < passes.size() && i < 16; ++i)
       if (passes.at(i).isObject() && passes.at(i).json().contains("fragment") &&
           passes.at(i).json()["fragment"].is_string())
-        files.emplace_back(scene_file::passKey(i), passes.at(i), "fragment");
+        files.push_back({scene_file::passKey(i), passes.at(i), "fragment", true});
   }
-  for (const auto& [name, where, stage] : files) {
-    {
-      std::string path = scene_file::resolvePath(doc, where.json().at(stage).get<std::string>());
-      // A pass's missing file is the passes' to report, once they are checked (upload's).
-      if (name.starts_with("passes[") && !fs::is_regular_file(path)) continue;
-      auto bytes = readFile(path, 1u << 20);
-      if (!bytes) return where.at(stage).fail("{}", bytes.error().message);
-      auto found = annotatedUniforms(
-          std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
-      if (!found) return found.error();
-      for (ShaderParam& p : *found) {
-        auto same = std::find_if(params.begin(), params.end(),
-                                 [&](const Param& q) { return q.name == p.param.name; });
-        if (same == params.end())
-          params.push_back(p.param);
-        else if (same->type != p.param.type)
-          return makeError("{}: uniform {} is a {} here and a {} Param elsewhere", path,
-                           p.param.name, paramTypeName(p.param.type), paramTypeName(same->type));
-        doc.annotated[name].push_back(std::move(p));
-      }
+  for (const Source& f : files) {
+    std::string path = scene_file::resolvePath(doc, f.where.json().at(f.stage).get<std::string>());
+    if (f.mayBeMissing && !fs::is_regular_file(path)) continue;
+    auto bytes = readFile(path, 1u << 20);
+    if (!bytes) return f.where.at(f.stage).fail("{}", bytes.error().message);
+    auto found = annotatedUniforms(
+        std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
+    if (!found) return found.error();
+    for (ShaderParam& p : *found) {
+      auto same = std::find_if(params.begin(), params.end(),
+                               [&](const Param& q) { return q.name == p.param.name; });
+      if (same == params.end())
+        params.push_back(p.param);
+      else if (same->type != p.param.type)
+        return makeError("{}: uniform {} is a {} here and a {} Param elsewhere", path, p.param.name,
+                         paramTypeName(p.param.type), paramTypeName(same->type));
+      doc.annotated[f.key].push_back(std::move(p));
     }
   }
   return {};

@@ -18,11 +18,8 @@ namespace {
 Ray pixelRay(const Scene& scene, int width, int height, int x, int y) {
   glm::mat4 inverse =
       glm::inverse(scene.camera.projection(float(width) / float(height)) * scene.camera.view());
-  glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
-                1.0f - (float(y) + 0.5f) / float(height) * 2.0f);
-  glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-  glm::vec3 origin = glm::vec3(a) / a.w;
-  return {origin, glm::normalize(glm::vec3(b) / b.w - origin)};
+  return cameraRay(inverse, {(float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
+                             1.0f - (float(y) + 0.5f) / float(height) * 2.0f});
 }
 
 // Light l's terms at the hit, as shaders/common/lights.glsl computes them.
@@ -42,9 +39,7 @@ LightTerms terms(const Shader& shader, const Hit& h, const PixelProbe& p, const 
                p.technique == Technique::NormalMap;
   if (!phong) return t;
   float sp =
-      p.technique == Technique::BlinnPhong
-          ? std::pow(std::max(0.0f, glm::dot(p.normal, glm::normalize(t.L + p.view))), m.shininess)
-          : std::pow(std::max(0.0f, glm::dot(t.L, glm::reflect(-p.view, p.normal))), m.shininess);
+      specularFactor(p.technique == Technique::BlinnPhong, p.normal, t.L, p.view, m.shininess);
   t.specular = m.specular * sp * l.specular * k;
   return t;
 }

@@ -77,6 +77,11 @@ glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) 
   return shaded + emitted;
 }
 
+float specularFactor(bool blinn, glm::vec3 n, glm::vec3 toLight, glm::vec3 toEye, float shininess) {
+  return blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(toLight + toEye))), shininess)
+               : std::pow(std::max(0.0f, glm::dot(toLight, glm::reflect(-toEye, n))), shininess);
+}
+
 // shaders/common/lights.glsl, term for term.
 glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& path) const {
   const Hit& h = s.h;
@@ -89,8 +94,7 @@ glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& p
     if (nl <= 0.0f || in.falloff <= 0.0f) continue;
     float visible = visibility(h, l, in, path);
     if (visible <= 0.0f) continue;
-    float sp = blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(L + s.v))), s.m.shininess)
-                     : std::pow(std::max(0.0f, glm::dot(L, glm::reflect(-s.v, n))), s.m.shininess);
+    float sp = specularFactor(blinn, n, L, s.v, s.m.shininess);
     color += (albedo * nl * l.color + s.m.specular * sp * l.specular) * in.falloff * visible;
   }
   return color;

@@ -16,6 +16,10 @@ struct Path {
   uint64_t rays = 0;
 };
 
+// Phong's specular factor (R.V)^shininess, or Blinn-Phong's (N.H)^shininess:
+// shaders/common/lights.glsl's.
+float specularFactor(bool blinn, glm::vec3 n, glm::vec3 toLight, glm::vec3 toEye, float shininess);
+
 class Shader {
  public:
   Shader(const Scene& scene, const World& world);

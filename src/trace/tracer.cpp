@@ -31,11 +31,8 @@ glm::vec3 tracePixel(const Shader& shader, const TraceDesc& desc, const glm::mat
     float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);
     glm::vec2 ndc((float(x) + jx) / float(w) * 2.0f - 1.0f,
                   1.0f - (float(y) + jy) / float(h) * 2.0f);
-    glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-    glm::vec3 origin = glm::vec3(a) / a.w;
-    glm::vec3 dir = glm::normalize(glm::vec3(b) / b.w - origin);
     Path path{rng};
-    sum += shader.radiance({origin, dir}, desc.maxDepth, true, path);
+    sum += shader.radiance(cameraRay(inverse, ndc), desc.maxDepth, true, path);
     rays += path.rays;
   }
   return sum / float(desc.spp);

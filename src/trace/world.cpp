@@ -170,6 +170,12 @@ bool World::occluded(glm::vec3 from, glm::vec3 to) const {
   return r.tfar < 0.0f;
 }
 
+Ray cameraRay(const glm::mat4& inverse, glm::vec2 ndc) {
+  glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+  glm::vec3 origin = glm::vec3(a) / a.w;
+  return {origin, glm::normalize(glm::vec3(b) / b.w - origin)};
+}
+
 glm::vec3 World::offset(const Hit& h, glm::vec3 direction) const {
   return h.p + h.geometric * (glm::dot(direction, h.geometric) > 0.0f ? 1.0f : -1.0f) * epsilon_;
 }

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -29,6 +30,9 @@ struct Surface {
 struct Ray {
   glm::vec3 origin, direction;
 };
+// The camera ray through `ndc` (x right, y up, in [-1, 1]) of a view whose inverse
+// projection * view is `inverse`: from the near plane toward the far one, unit.
+Ray cameraRay(const glm::mat4& inverse, glm::vec2 ndc);
 
 struct Hit {
   const Surface* surface = nullptr;
