@@ -151,11 +151,17 @@ add_library(shadelab_trace STATIC
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
 
 
+# `check`: the technique's physics properties against any shader (the rasterizer against the
+# tracer, on scenes made for each class of mistake).
+add_library(shadelab_check STATIC check/check.cpp)
+target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace)
+
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
   app/bench_fur.cpp
   app/bench_json.cpp
   app/cmd_bench.cpp
+  app/cmd_check.cpp
   app/cmd_compare.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp
@@ -173,7 +179,7 @@ add_library(shadelab_app STATIC
   app/viewer_input.cpp
   app/viewer_panel.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_check shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
   nlohmann_json::nlohmann_json)
 
 add_executable(shadelab app/main.cpp)

@@ -78,6 +78,17 @@ struct TraceOptions {
   bool againstTrace = false;  // compare --trace: one scene, raster against the tracer
 };
 int runTrace(const TraceOptions& options);
+// `check SHADER.frag --as TECHNIQUE`: the technique's physics properties against the shader.
+struct CheckOptions {
+  std::string fragment, vertex;
+  std::string as;
+  std::string shaderDir;
+  int size = 64;
+  std::string images;  // a folder: each property's pictures, the shader's and the reference's
+  bool json = false;
+};
+int runCheck(const CheckOptions& options);
+
 // `probe SCENE --pixel X,Y`: what that pixel sees, term by term, beside both renderers' values.
 struct ProbeOptions {
   TraceOptions trace;  // scene, size, time, spp, sets, shader folder, json

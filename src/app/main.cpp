@@ -194,6 +194,24 @@ CLI::App* addProbe(CLI::App& app, ProbeOptions& o) {
   return probe;
 }
 
+CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
+  CLI::App* check = app.add_subcommand(
+      "check",
+      "run the physics the built-in shaders are held to against a shader in a technique's place: "
+      "each property passes or names the mistake (exit 1 on a failed one)");
+  check->add_option("shader", o.fragment, "the fragment shader (.frag)")->required();
+  check->add_option("--vertex", o.vertex,
+                    "its vertex shader (default: the lab's, which writes every dialect's varyings)");
+  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap or envmap")->required();
+  check->add_option("--size", o.size, "each property's picture, pixels a side (default 64)");
+  check->add_option("--images", o.images,
+                    "a folder: write each property's pictures there (NAME.shader.png, "
+                    "NAME.reference.png)");
+  check->add_option("--shader-dir", o.shaderDir, "the built-in shaders (includes)");
+  check->add_flag("--json", o.json, "one JSON object");
+  return check;
+}
+
 CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose) {
   CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
   list->add_option("scene", scene, "only this scene");
@@ -288,7 +306,11 @@ int main(int argc, char** argv) {
   probeOptions.trace.quiet = true;
   CLI::App* probeCmd = addProbe(app, probeOptions);
 
+  CheckOptions checkOptions;
+  CLI::App* checkCmd = addCheck(app, checkOptions);
+
   if (auto exit = parse(app, argc, argv)) return *exit;
+  if (*checkCmd) return runCheck(checkOptions);
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);

@@ -61,6 +61,7 @@ class Assembler {
 
   Result<ShaderSource> run(const std::string& file) {
     fs::path path = fs::path(root_) / file;
+    mainDir_ = path.parent_path();
     if (auto r = emitFile(path, 0, /*top=*/true); !r) return r.error();
     return ShaderSource{.text = out_.str(), .files = files_, .version = version_};
   }
@@ -123,8 +124,9 @@ class Assembler {
     size_t line = 0;
   };
 
-  // `#include "file"` (trimmed, at `at` in the file `from`): the file beside `from` or under the
-  // root, once per program.
+  // `#include "file"` (trimmed, at `at` in the file `from`): the file beside `from`, beside the
+  // main file (a student's copy of the lab's folder includes its own common/ throughout), or
+  // under the root; once per program.
   Result<void> emitInclude(const std::string& t, const fs::path& from, const Where& at, int depth) {
     size_t q0 = t.find('"'), q1 = t.rfind('"');
     if (q0 == std::string::npos || q1 <= q0)
@@ -133,8 +135,10 @@ class Assembler {
     if (depth + 1 > kMaxIncludeDepth)
       return makeError("{}:{}: includes nest deeper than {} (a cycle?)", at.file, at.line,
                        kMaxIncludeDepth);
-    fs::path local = from.parent_path() / include, shared = fs::path(root_) / include;
+    fs::path local = from.parent_path() / include, beside = mainDir_ / include,
+             shared = fs::path(root_) / include;
     fs::path found = files_in_.exists(local.string())    ? local
+                     : files_in_.exists(beside.string()) ? beside
                      : files_in_.exists(shared.string()) ? shared
                                                          : fs::path();
     if (found.empty())
@@ -147,6 +151,7 @@ class Assembler {
   }
 
   std::string root_;
+  fs::path mainDir_;  // the main file's folder: a copy of the lab's shaders there is used whole
   int version_ = 0;  // the main file's #version; 0 without one
   const ShaderFiles& files_in_;
   size_t total_ = 0;

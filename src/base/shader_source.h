@@ -39,7 +39,8 @@ inline constexpr size_t kMaxShaderSourceBytes = size_t(4) << 20;  // all files t
 
 // Loads `dir/file` — which starts with `#version 330 core` (or 330, 300 es, 100 to 150, or has
 // no version line: it becomes 330 core) — and splices in every
-// `#include "name"` (relative to the including file, then to `dir`; each file once, at most
+// `#include "name"` (relative to the including file, then to the main file's folder, then to
+// `dir`; each file once, at most
 // kMaxIncludeDepth deep, each file and the whole within the byte limits above).
 Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string& file,
                                       const ShaderFiles& files = diskShaderFiles());

@@ -60,7 +60,7 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   setTransforms(program, view.projection * view.view, view.mirror * d.world);
   bindMaterial(d);
   for (const auto& [name, value] : d.material->uniforms) setCustomUniform(program, name, value);
-  if (d.material->technique == Technique::Custom) applyCustomFeeds(program, d, view);
+  if (ownShaders(*d.material)) applyCustomFeeds(program, d, view);
   if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace
   meshes_[size_t(d.node->mesh)].draw();
   if (d.material->cullBackFaces) glDisable(GL_CULL_FACE);
@@ -108,7 +108,8 @@ Result<const ProgramFeeds*> Renderer::feedsFor(Program& program, const Material&
   auto key = std::pair{program.id(), slot};
   auto it = feeds_.find(key);
   if (it == feeds_.end()) {
-    std::vector<std::string> lab = {"transform", "toWorld", "normalToWorld"};
+    std::vector<std::string> lab = {"transform", "toWorld", "normalToWorld", "pastToWorld",
+                                    "shellBase"};
     for (const char* sampler : {"pixels", "environment", "reflection", "normalMap", "strands",
                                 "emissiveMap", "shadowMaps", "shadowDepths", "sceneSamples"})
       lab.push_back(sampler);
@@ -126,8 +127,11 @@ Result<void> Renderer::resolveSceneFeeds(const Scene& scene) {
   warnings_.clear();
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
-    if (m.technique != Technique::Custom) continue;
-    auto it = programs_.find(programFiles(m, uploadFeatures_));
+    if (!ownShaders(m)) continue;
+    DrawFeatures draw{.normalMapChannels = m.normalMap >= 0
+                                               ? scene.textures[size_t(m.normalMap)].image.channels
+                                               : white_.channels()};
+    auto it = programs_.find(programFiles(m, uploadFeatures_, draw));
     if (it == programs_.end()) continue;
     auto feeds = feedsFor(it->second, m, int(i));
     if (!feeds) return makeError("material {}: {}", i, feeds.error().message);

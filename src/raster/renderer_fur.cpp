@@ -31,6 +31,7 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
     program.set("pastToWorld", std::span<const glm::mat4>(past));
     setFrontFace(past[0]);
     bindMaterial(d);  // shell spacing, count, lag, gravity, strands: the material block
+    if (ownShaders(*d.material)) applyCustomFeeds(program, d, view);
     const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
     auto drawShells = [&](int first, int n) {
       if (n <= 0) return;

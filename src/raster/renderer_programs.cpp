@@ -2,6 +2,11 @@
 // compiled in (raster/techniques.h), made at upload and on first use.
 #include "raster/renderer.h"
 
+#include <algorithm>
+#include <regex>
+
+#include "base/shader_source.h"
+
 namespace shadelab {
 
 namespace {
@@ -41,8 +46,23 @@ ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files)
 
 }  // namespace
 
+// Whether a vertex stage other than the lab's writes the world-space tangent frame the entry
+// point reads (`out vec4 tangent`, as common/vertex.glsl declares it): a student's copy of
+// surface.vert in a technique's place (`check`) must get the frame as the original does.
+static bool writesTangent(const std::string& shaderDir, const std::string& vertex) {
+  auto source = loadShaderSource(shaderDir, vertex);
+  static const std::regex declared(R"((^|\n)\s*out\s+vec4\s+tangent\s*;)");
+  return source && std::regex_search(source->text, declared);
+}
+
 Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
-  return Program::create(programDesc(desc_.shaderDir, files));
+  ProgramDesc desc = programDesc(desc_.shaderDir, files);
+  const char* tangent = "SHADELAB_VERTEX_TANGENT";
+  if (std::find(desc.defines.begin(), desc.defines.end(), tangent) == desc.defines.end() &&
+      files.vertex != kSurfaceVertexShader && files.vertex != kCustomVertexShader &&
+      writesTangent(desc_.shaderDir, files.vertex))
+    desc.defines.push_back(tangent);
+  return Program::create(desc);
 }
 
 Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(

@@ -61,13 +61,22 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   const Entry& e = kTable[size_t(material.technique)];
   ProgramFiles files = e.vertex ? ProgramFiles{e.vertex, e.fragment}
                                 : ProgramFiles{material.vertexShader, material.fragmentShader};
+  // A built-in technique drawn with a shader of its own (`check`, `grade`: a student's in its
+  // place): the technique's defines and pass, the material's files; a fragment shader alone gets
+  // custom.vert's varyings (the lab's and the dialects'), a fur's its shells' fur.vert.
+  if (e.vertex && !material.fragmentShader.empty()) {
+    files.fragment = material.fragmentShader;
+    if (!material.vertexShader.empty())
+      files.vertex = material.vertexShader;
+    else if (material.technique != Technique::Fur)
+      files.vertex = kCustomVertexShader;
+  }
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
   if (material.technique != Technique::Custom)
     materialDefines(material, draw, files.defines);
-  else
-    files.attributes = customAttributeBindings(material.attributes);
+  if (ownShaders(material)) files.attributes = customAttributeBindings(material.attributes);
   if (features.lightCount >= 0)
     files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)

@@ -150,7 +150,11 @@ struct Material {
   // tracer draws a closed mesh alike either way. Not for fur (its shells cull themselves).
   bool cullBackFaces = false;
   Fur fur;                   // Technique::Fur only
-  std::string vertexShader;  // Technique::Custom only: file paths
+  // Technique::Custom: its file paths. A built-in technique: a fragment shader that replaces
+  // the technique's own (`check`, `grade`: a student's in its place), with the technique's
+  // defines, pass and tracing; its uniforms fed by name as a custom shader's. With it, a vertex
+  // shader too, or none: custom.vert (fur: fur.vert).
+  std::string vertexShader;
   std::string fragmentShader;
   std::map<std::string, UniformValue> uniforms;  // Custom: the shaders' own uniforms, by name
   // Custom: uniform (or "lights[].Member" for each light) -> what feeds it ("transform",
@@ -161,6 +165,12 @@ struct Material {
                                           // it cannot, and refuses the scene)
   bool operator==(const Material&) const = default;
 };
+
+// Whether the material is drawn with shader files of its own (a custom one, or a built-in
+// technique with a replaced shader): its uniforms are then fed by name (raster/feeds.h).
+inline bool ownShaders(const Material& m) {
+  return m.technique == Technique::Custom || !m.fragmentShader.empty();
+}
 
 // The technique a Phong-lit material takes when a model gives it a normal map.
 Technique withNormalMap(Technique technique);

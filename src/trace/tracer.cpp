@@ -26,6 +26,14 @@ glm::vec3 tracePixel(const Shader& shader, const TraceDesc& desc, const glm::mat
   int strata = std::max(1, int(std::sqrt(float(desc.spp))));
   Pcg32 rng(uint64_t(y) * uint64_t(w) + uint64_t(x));
   glm::vec3 sum(0.0f);
+  if (desc.centres) {
+    Path path{rng};
+    glm::vec2 ndc((float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
+                  1.0f - (float(y) + 0.5f) / float(h) * 2.0f);
+    sum = shader.radiance(cameraRay(inverse, ndc), desc.maxDepth, true, path);
+    rays += path.rays;
+    return sum;
+  }
   for (int s = 0; s < desc.spp; ++s) {
     float jx = (float(s % strata) + rng.nextFloat()) / float(strata);
     float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);

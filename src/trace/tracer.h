@@ -17,6 +17,9 @@ struct TraceDesc {
   int width = 1280;
   int height = 720;
   int spp = 16;      // samples per pixel (stratified jitter: antialiasing)
+  // One ray through each pixel's centre (spp ignored): the one sample a rasterizer without
+  // MSAA takes, for comparing the two pixel by pixel (`check`).
+  bool centres = false;
   int maxDepth = 6;  // reflection and refraction bounces
   int threads = 0;   // 0: every core
   // Called with the fraction done, from the calling thread, now and then.

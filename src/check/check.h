@@ -1,0 +1,64 @@
+// `shadelab check` (docs/explain.md): the physics the built-in shaders are held to, run against
+// any shader put in a technique's place. Each property is a small scene made to show one class
+// of mistake — irradiance falling as 1/d, a normal left in model space, a back face lit from
+// the wrong side — drawn by the rasterizer with the shader and by the tracer (the same
+// equations, on the CPU), and compared pixel by pixel on the object under test. A failed
+// property says the mistake in one sentence and where on the object it shows.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "scene/material.h"
+
+namespace shadelab {
+
+// A shader in a technique's place: its files (no fragment shader: the technique's own), fed as
+// a custom shader is (raster/feeds.h), with the technique's defines, pass and tracing.
+struct CheckedShader {
+  Technique technique = Technique::Diffuse;
+  std::string fragment, vertex;
+};
+
+enum class PropertyStatus { Passed, Failed, NotJudged };
+
+struct PropertyResult {
+  std::string name;       // "falloff"
+  std::string statement;  // what must hold: "irradiance falls as 1/d^2 and with N.L"
+  PropertyStatus status = PropertyStatus::Passed;
+  std::string mistake;  // failed: the physical mistake, one sentence; not judged: what failed first
+  std::string where;    // failed: where on the test object, with both values there
+  int compared = 0;     // the object's pixels compared
+  int off = 0;          // ... that differ from the reference by more than kCheckTolerance
+};
+
+struct CheckReport {
+  Technique technique = Technique::Diffuse;
+  std::vector<PropertyResult> properties;
+  std::vector<std::string> warnings;  // what the shader leaves unfed (raster/feeds.h)
+  bool passed() const;
+};
+
+struct CheckDesc {
+  std::string shaderDir;  // the built-in shaders: the other programs, and includes
+  int size = 64;          // each property's picture: size x size pixels, one sample each
+  // Where to write each judged property's pictures (NAME.shader.png, NAME.reference.png); empty:
+  // nowhere.
+  std::string imagesDir;
+};
+
+// A pixel is off where a channel differs by more than this many 8-bit sRGB codes; a property
+// fails where more than kCheckOffShare of its object's pixels (away from its outline) are off.
+inline constexpr int kCheckTolerance = 3;
+inline constexpr float kCheckOffShare = 0.04f;
+
+// The techniques `check` takes, and each one's properties in the order they run.
+bool checkable(Technique technique);
+std::vector<std::string> checkPropertyNames(Technique technique);
+
+// Needs a current GL context. Fails when the shader does not compile or link (the driver's
+// message, as render gives it) or the size is out of range.
+Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& desc);
+
+}  // namespace shadelab
