@@ -62,9 +62,10 @@ add_executable(gl_tests
   gl/test_gl_raw.cpp
   gl/test_gl_scene_file.cpp
   gl/test_gl_trace.cpp
+  gl/test_gl_check.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_live shadelab_trace shadelab_compare GTest::gtest)
+target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_live shadelab_check shadelab_trace shadelab_compare GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 # The GL suite again on a second driver, Mesa's softpipe (another rasterizer and texture unit, no
 # MSAA): the goldens by the calibrated FLIP rule (tests/gl/gl_environment.cpp), every physics and
@@ -90,6 +91,17 @@ add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARG
   --gtest_filter=NoDisplay.*:Viewer.BadOptions*)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)
+# `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
+# to a technique fails a named property, every shipped shader passes; on softpipe each bug
+# against its first technique. A process per check; not worth repeating under the sanitizers.
+if(NOT SHADELAB_SANITIZE)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME check_mutants COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mutants.py $<TARGET_FILE:shadelab>)
+  add_test(NAME check_mutants_softpipe COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mutants.py $<TARGET_FILE:shadelab> --driver softpipe
+    --first)
+endif()
 
 if(SHADELAB_SANITIZE)
   # Mesa unloads its driver at eglTerminate, so LeakSanitizer cannot name (or suppress) what the

@@ -200,8 +200,9 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
       "run the physics the built-in shaders are held to against a shader in a technique's place: "
       "each property passes or names the mistake (exit 1 on a failed one)");
   check->add_option("shader", o.fragment, "the fragment shader (.frag)")->required();
-  check->add_option("--vertex", o.vertex,
-                    "its vertex shader (default: the lab's, which writes every dialect's varyings)");
+  check->add_option(
+      "--vertex", o.vertex,
+      "its vertex shader (default: the lab's, which writes every dialect's varyings)");
   check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap or envmap")->required();
   check->add_option("--size", o.size, "each property's picture, pixels a side (default 64)");
   check->add_option("--images", o.images,

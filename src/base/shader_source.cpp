@@ -152,7 +152,7 @@ class Assembler {
 
   std::string root_;
   fs::path mainDir_;  // the main file's folder: a copy of the lab's shaders there is used whole
-  int version_ = 0;  // the main file's #version; 0 without one
+  int version_ = 0;   // the main file's #version; 0 without one
   const ShaderFiles& files_in_;
   size_t total_ = 0;
   std::ostringstream out_;

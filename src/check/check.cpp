@@ -117,8 +117,7 @@ Material matte(const Maker& k) {
 // renderers filter it alike) on a constant lean of `tilt` (x, y), which every mistake in the
 // frame turns the wrong way; green-down: stored as DirectX writes it.
 Texture bumpMap(int channels, bool greenDown = false, glm::vec2 tilt = {0.45f, -0.3f}) {
-  Image8 bumps =
-      heightToNormalMap(createNoiseHeight({.size = 32, .cells = 4, .seed = 5}), 2.0f, 3);
+  Image8 bumps = heightToNormalMap(createNoiseHeight({.size = 32, .cells = 4, .seed = 5}), 2.0f, 3);
   Image8 image = Image8::create(bumps.width, bumps.height, channels, 0);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -129,8 +128,8 @@ Texture bumpMap(int channels, bool greenDown = false, glm::vec2 tilt = {0.45f, -
       for (int c = 0; c < channels; ++c)
         image.at(x, y)[c] = uint8_t(std::lround((n[c] + 1.0f) * 127.5f));
     }
-  return Texture{.name = "check:bumps", .image = std::move(image), .srgb = false,
-                 .anisotropy = 1.0f};
+  return Texture{
+      .name = "check:bumps", .image = std::move(image), .srgb = false, .anisotropy = 1.0f};
 }
 
 // A normal-mapped plane at `local`, under a light close enough to rake the bumps.
@@ -328,18 +327,25 @@ std::vector<Property> properties() {
   auto isSpecular = [](Technique t) { return specular(t); };
   auto is = [](Technique want) { return [want](Technique t) { return t == want; }; };
   std::vector<Property> list;
-  list.push_back(
-      {"falloff", "irradiance falls as 1/d^2 and with N.L (slide 27)",
-       "the floor's irradiance is not I max(N.L, 0) / d^2", isLit,
-       [](const Maker& k) { return floorScene(k, matte(k)); }, {}, diagnoseFalloff});
-  list.push_back({"world-position", "a moved object is lit where it stands",
+  list.push_back({"falloff",
+                  "irradiance falls as 1/d^2 and with N.L (slide 27)",
+                  "the floor's irradiance is not I max(N.L, 0) / d^2",
+                  isLit,
+                  [](const Maker& k) { return floorScene(k, matte(k)); },
+                  {},
+                  diagnoseFalloff});
+  list.push_back({"world-position",
+                  "a moved object is lit where it stands",
                   "the position is not carried into world space: a moved object is lit as if it "
                   "stood at the origin",
                   isLit,
-                  [](const Maker& k) { return floorScene(k, matte(k), {2.5f, 0.0f, -1.5f}); },
+                  [](const Maker& k) {
+                    return floorScene(k, matte(k), {2.5f, 0.0f, -1.5f});
+                  },
                   {"falloff"}});
   list.push_back(
-      {"world-normal", "a rotated object is lit by its rotated normal",
+      {"world-normal",
+       "a rotated object is lit by its rotated normal",
        "the normal is not carried into world space: a rotated object is lit as if unrotated",
        isLit,
        [](const Maker& k) {
@@ -351,7 +357,8 @@ std::vector<Property> properties() {
        },
        {"world-position"}});
   list.push_back(
-      {"unit-normal", "the shading normal is unit length after interpolation and scaling",
+      {"unit-normal",
+       "the shading normal is unit length after interpolation and scaling",
        "the normal is not renormalized: its length (not 1 after a scale or interpolation) "
        "scales the light",
        isLit,
@@ -360,7 +367,8 @@ std::vector<Property> properties() {
        },
        {"falloff"}});
   list.push_back(
-      {"normal-matrix", "under a non-uniform scale the normal stays perpendicular to the surface",
+      {"normal-matrix",
+       "under a non-uniform scale the normal stays perpendicular to the surface",
        "the normal is transformed by the model matrix, not by its inverse transpose: under a "
        "non-uniform scale it leans off the surface",
        isLit,
@@ -370,7 +378,8 @@ std::vector<Property> properties() {
                             {1.7f, 2.55f, 2.8f});
        },
        {"unit-normal", "world-normal"}});
-  list.push_back({"back-faces", "a back face is lit from its own side",
+  list.push_back({"back-faces",
+                  "a back face is lit from its own side",
                   "back faces are lit from the wrong side: the normal is not turned toward the "
                   "viewer where gl_FrontFacing is false",
                   isLit,
@@ -381,7 +390,8 @@ std::vector<Property> properties() {
                     return s;
                   },
                   {"falloff"}});
-  list.push_back({"dark-side", "the side facing away from the light stays dark",
+  list.push_back({"dark-side",
+                  "the side facing away from the light stays dark",
                   "the side facing away from the light is lit: N.L is not clamped at 0 (abs(), "
                   "or a term added where N.L <= 0)",
                   isLit,
@@ -391,7 +401,8 @@ std::vector<Property> properties() {
                   },
                   {"falloff"}});
   list.push_back(
-      {"colors", "each color multiplies all three channels",
+      {"colors",
+       "each color multiplies all three channels",
        "a color does not reach all three channels: the albedo (material color times "
        "texture), the light's, the ambient or the specular color dropped or reduced to one "
        "component",
@@ -405,20 +416,22 @@ std::vector<Property> properties() {
          return s;
        },
        {"falloff"}});
-  list.push_back({"highlight", "the highlight follows the mirror direction toward the eye",
-                  "the highlight is not where the light's mirror direction meets the eye: "
-                  "R = reflect(-L, N) (Blinn: H = normalize(L + V)), with V the unit vector "
-                  "from the point to the camera (cameraPos - P, not -P)",
-                  isSpecular,
-                  [](const Maker& k) {
-                    Material m = k.material({0.3f, 0.3f, 0.35f});
-                    m.specular = glm::vec3(0.6f);
-                    m.shininess = 30.0f;
-                    return sphereScene(k, m, glm::mat4(1.0f), {-2.8f, 3.5f, 4.2f},
-                                       {1.4f, 0.9f, 3.0f});
-                  },
-                  {"falloff"}});
-  list.push_back({"spot", "a spot's cone fades smoothly about its axis",
+  list.push_back(
+      {"highlight",
+       "the highlight follows the mirror direction toward the eye",
+       "the highlight is not where the light's mirror direction meets the eye: "
+       "R = reflect(-L, N) (Blinn: H = normalize(L + V)), with V the unit vector "
+       "from the point to the camera (cameraPos - P, not -P)",
+       isSpecular,
+       [](const Maker& k) {
+         Material m = k.material({0.3f, 0.3f, 0.35f});
+         m.specular = glm::vec3(0.6f);
+         m.shininess = 30.0f;
+         return sphereScene(k, m, glm::mat4(1.0f), {-2.8f, 3.5f, 4.2f}, {1.4f, 0.9f, 3.0f});
+       },
+       {"falloff"}});
+  list.push_back({"spot",
+                  "a spot's cone fades smoothly about its axis",
                   "the spot's cone is missing or wrong: it is smoothstep(cos outer, cos inner, "
                   "cos theta), theta the angle between the axis and the direction from the light",
                   isLit,
@@ -433,8 +446,10 @@ std::vector<Property> properties() {
                     return s;
                   },
                   {"falloff"}});
-  list.push_back({"directional", "a directional light shines along its direction",
-                  "a directional light is not lit along its direction: L = -direction (toward the light), with no falloff",
+  list.push_back({"directional",
+                  "a directional light shines along its direction",
+                  "a directional light is not lit along its direction: L = -direction (toward the "
+                  "light), with no falloff",
                   isLit,
                   [](const Maker& k) {
                     Scene s = floorScene(k, matte(k));
@@ -446,7 +461,8 @@ std::vector<Property> properties() {
                   },
                   {"falloff"}});
   list.push_back(
-      {"shadow", "a shadow falls where the light is blocked, and only there",
+      {"shadow",
+       "a shadow falls where the light is blocked, and only there",
        "the shadow is in the wrong place: the shadow map is looked up with a point not in "
        "world space, the wrong cube face, or a bias toward the wrong side",
        isLit,
@@ -465,22 +481,25 @@ std::vector<Property> properties() {
        {"falloff"}});
   // The normal map's own (slides 43-50).
   auto normalMap = is(Technique::NormalMap);
-  list.push_back({"map-decode", "the map's texels decode to tangent-space directions",
-                  "the map's texels are not decoded into directions: n = texel * 2 - 1 (bytes: "
-                  "x / 127.5 - 1), z out of the surface",
-                  normalMap,
-                  [](const Maker& k) {
-                    return bumpScene(k, bumpMap(3), glm::mat4(1.0f), bumpPlane());
-                  },
-                  {"falloff"}});
-  list.push_back({"two-channel", "a two-channel map's z is rebuilt (slide 48)",
-                  "a two-channel map's z is not rebuilt as sqrt(1 - x^2 - y^2)", normalMap,
-                  [](const Maker& k) {
-                    return bumpScene(k, bumpMap(2, false, {0.6f, -0.45f}), glm::mat4(1.0f),
-                                     bumpPlane());
-                  },
-                  {"map-decode"}});
-  list.push_back({"map-rotated", "a rotated object's bumps turn with it",
+  list.push_back(
+      {"map-decode",
+       "the map's texels decode to tangent-space directions",
+       "the map's texels are not decoded into directions: n = texel * 2 - 1 (bytes: "
+       "x / 127.5 - 1), z out of the surface",
+       normalMap,
+       [](const Maker& k) { return bumpScene(k, bumpMap(3), glm::mat4(1.0f), bumpPlane()); },
+       {"falloff"}});
+  list.push_back(
+      {"two-channel",
+       "a two-channel map's z is rebuilt (slide 48)",
+       "a two-channel map's z is not rebuilt as sqrt(1 - x^2 - y^2)",
+       normalMap,
+       [](const Maker& k) {
+         return bumpScene(k, bumpMap(2, false, {0.6f, -0.45f}), glm::mat4(1.0f), bumpPlane());
+       },
+       {"map-decode"}});
+  list.push_back({"map-rotated",
+                  "a rotated object's bumps turn with it",
                   "the tangent frame is not carried into world space: a rotated object's bumps "
                   "are lit as if it were unrotated",
                   normalMap,
@@ -490,7 +509,8 @@ std::vector<Property> properties() {
                                      bumpPlane());
                   },
                   {"map-decode"}});
-  list.push_back({"uv-mirrored", "where the UVs are mirrored, the bumps are not inside out",
+  list.push_back({"uv-mirrored",
+                  "where the UVs are mirrored, the bumps are not inside out",
                   "tangent handedness is ignored: where the UVs are mirrored (tangent w = -1) the "
                   "bitangent must be w * cross(N, T)",
                   normalMap,
@@ -501,7 +521,8 @@ std::vector<Property> properties() {
                     return bumpScene(k, bumpMap(3), glm::mat4(1.0f), std::move(mesh));
                   },
                   {"map-decode"}});
-  list.push_back({"mirrored-object", "a mirrored object's bumps are not inside out",
+  list.push_back({"mirrored-object",
+                  "a mirrored object's bumps are not inside out",
                   "a mirrored object (negative scale) keeps its tangent's handedness: it must "
                   "flip where the model matrix's determinant is negative",
                   normalMap,
@@ -509,7 +530,8 @@ std::vector<Property> properties() {
                     return bumpScene(k, bumpMap(3), scale({-1.0f, 1.0f, 1.0f}), bumpPlane());
                   },
                   {"map-decode"}});
-  list.push_back({"map-back-face", "a back face's mapped normal faces the viewer",
+  list.push_back({"map-back-face",
+                  "a back face's mapped normal faces the viewer",
                   "a back face is lit by its front's mapped normal: it must be turned toward the "
                   "viewer where gl_FrontFacing is false",
                   normalMap,
@@ -520,14 +542,17 @@ std::vector<Property> properties() {
                     return s;
                   },
                   {"map-decode"}});
-  list.push_back({"green-down", "a DirectX (green-down) map lights as its OpenGL twin",
-                  "a DirectX (green-down) map's y is not flipped", normalMap,
+  list.push_back({"green-down",
+                  "a DirectX (green-down) map lights as its OpenGL twin",
+                  "a DirectX (green-down) map's y is not flipped",
+                  normalMap,
                   [](const Maker& k) {
                     return bumpScene(k, bumpMap(3, true), glm::mat4(1.0f), bumpPlane(),
                                      [](Material& m) { m.normalGreenDown = true; });
                   },
                   {"map-decode"}});
-  list.push_back({"strength", "normalStrength scales the bumps' slope",
+  list.push_back({"strength",
+                  "normalStrength scales the bumps' slope",
                   "normalStrength does not scale the map's x and y alike (and only them)",
                   normalMap,
                   [](const Maker& k) {
@@ -535,15 +560,16 @@ std::vector<Property> properties() {
                                      [](Material& m) { m.normalStrength = 0.4f; });
                   },
                   {"map-decode"}});
-  list.push_back({"skewed-tangents", "a tangent not perpendicular to the normal is made so",
+  list.push_back({"skewed-tangents",
+                  "a tangent not perpendicular to the normal is made so",
                   "the tangent is not made perpendicular to the normal (Gram-Schmidt: T - N "
                   "dot(N, T)) before the frame is built",
                   normalMap,
                   [](const Maker& k) {
                     Mesh mesh = bumpPlane();
                     for (size_t i = 0; i < mesh.tangents.size(); ++i) {
-                      glm::vec3 t = glm::normalize(glm::vec3(mesh.tangents[i]) +
-                                                   0.7f * mesh.normals[i]);
+                      glm::vec3 t =
+                          glm::normalize(glm::vec3(mesh.tangents[i]) + 0.7f * mesh.normals[i]);
                       mesh.tangents[i] = glm::vec4(t, mesh.tangents[i].w);
                     }
                     return bumpScene(k, bumpMap(3), glm::mat4(1.0f), std::move(mesh));
@@ -551,7 +577,8 @@ std::vector<Property> properties() {
                   {"map-decode"}});
   // Environment mapping's own (slides 38-42).
   auto envmap = is(Technique::EnvironmentMap);
-  list.push_back({"reflection", "the sky is reflected about the normal",
+  list.push_back({"reflection",
+                  "the sky is reflected about the normal",
                   "the sky is not reflected about the normal: R = reflect(-V, N), V the unit "
                   "vector toward the eye",
                   envmap,
@@ -564,7 +591,8 @@ std::vector<Property> properties() {
                     return s;
                   },
                   {"falloff"}});
-  list.push_back({"fresnel", "reflectance rises toward grazing angles (Schlick)",
+  list.push_back({"fresnel",
+                  "reflectance rises toward grazing angles (Schlick)",
                   "Schlick's Fresnel does not rise toward grazing angles: F = F0 + (1 - F0) "
                   "(1 - cos theta)^5",
                   envmap,
@@ -578,7 +606,8 @@ std::vector<Property> properties() {
                     return s;
                   },
                   {"reflection"}});
-  list.push_back({"refraction", "light entering glass bends by Snell's law",
+  list.push_back({"refraction",
+                  "light entering glass bends by Snell's law",
                   "the refraction does not bend by Snell's law entering the glass: T = "
                   "refract(-V, N, 1 / ior)",
                   envmap,
@@ -652,8 +681,8 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
         report.warnings.push_back(w);
     renderer->render(scene);
     Frame f{.size = desc.size, .raster = renderer->readback()};
-    auto traced =
-        traceScene(scene, {.width = desc.size, .height = desc.size, .centres = true, .maxDepth = 4});
+    auto traced = traceScene(
+        scene, {.width = desc.size, .height = desc.size, .centres = true, .maxDepth = 4});
     if (!traced) return traced.error();
     f.traced = std::move(traced->image);
     if (auto r = findSubject(scene, f); !r) return r.error();

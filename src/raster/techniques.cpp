@@ -74,8 +74,7 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
   if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
   if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
-  if (material.technique != Technique::Custom)
-    materialDefines(material, draw, files.defines);
+  if (material.technique != Technique::Custom) materialDefines(material, draw, files.defines);
   if (ownShaders(material)) files.attributes = customAttributeBindings(material.attributes);
   if (features.lightCount >= 0)
     files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));

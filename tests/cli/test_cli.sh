@@ -412,6 +412,42 @@ fi
 expect_error "probe outside the picture" "--pixel 64,3: outside the 64x36 picture" probe diffuse --pixel 64,3 --size 64x36
 expect_error "probe with a malformed pixel" "--pixel '3;4': expected X,Y" probe diffuse --pixel "3;4" --size 64x36
 
+# check: a shipped shader holds every property (exit 0); slide 27 as printed (L.length()) fails
+# the floor, naming the component count (exit 1); a shader that does not compile, a missing
+# file, an unknown technique: one line, exit 2.
+if "$bin" check "$root/shaders/phong.frag" --vertex "$root/shaders/surface.vert" --as phong \
+  --size 32 >"$tmp/out" 2>"$tmp/err" && grep -q "^pass falloff" "$tmp/out" &&
+  grep -q "12 of 12 properties hold as phong" "$tmp/out"; then
+  ok
+else
+  bad "check of the shipped phong: $(cat "$tmp/err") $(tail -3 "$tmp/out")"
+fi
+sed 's/float dist = length(L);/float dist = L.length();/' "$root/examples/dialects/slide27.frag" \
+  >"$tmp/slide27.frag"
+"$bin" check "$tmp/slide27.frag" --as diffuse --size 32 --json >"$tmp/check.json" 2>"$tmp/err"
+rc=$?
+if [ "$rc" -eq 1 ] && python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["passed"] is False and r["as"] == "diffuse", r
+floor = r["properties"][0]
+assert floor["name"] == "falloff" and floor["status"] == "failed", floor
+assert "L.length()" in floor["mistake"] and "worst at" in floor["where"], floor
+assert all(p["status"] == "not judged" for p in r["properties"][1:] if "falloff" in p.get("mistake", "")), r
+' "$tmp/check.json"; then
+  ok
+else
+  bad "check of slide 27 as printed: exit $rc $(cat "$tmp/err") $(head -c 400 "$tmp/check.json")"
+fi
+printf '#version 330 core\nout vec4 c;\nvoid main() { c = ; }\n' >"$tmp/broken.frag"
+# The driver's message, as render gives it: the file's name, then its file:line errors.
+"$bin" check "$tmp/broken.frag" --as phong --size 32 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+if [ "$rc" -eq 2 ] && grep -q "broken.frag: does not compile" "$tmp/err" &&
+  grep -q "broken.frag:3: error" "$tmp/err"; then ok; else bad "check of a broken shader: exit $rc $(cat "$tmp/err")"; fi
+expect_error "check of a missing shader" "nothere.frag: no such shader file" check "$tmp/nothere.frag" --as phong
+expect_error "check as an unknown technique" "--as 'gouraud': expected diffuse, phong" check "$tmp/slide27.frag" --as gouraud
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then
