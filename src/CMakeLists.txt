@@ -163,6 +163,8 @@ add_library(shadelab_app STATIC
   app/cmd_bench.cpp
   app/cmd_check.cpp
   app/cmd_compare.cpp
+  app/cmd_grade.cpp
+  app/grade_worker.cpp
   app/cmd_golf.cpp
   app/cmd_list.cpp
   app/cmd_export.cpp

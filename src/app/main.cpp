@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/app.h"
+#include "app/grade.h"
 #include "app/viewer.h"
 
 namespace {
@@ -213,6 +214,32 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
   return check;
 }
 
+CLI::App* addGrade(CLI::App& app, GradeOptions& o) {
+  CLI::App* grade = app.add_subcommand(
+      "grade",
+      "grade a class: each submission (a folder: a scene file, or a shader in the reference's "
+      "--as technique) rendered as the reference, compared, checked, in a process of its own; "
+      "report/index.html, grades.csv, grades.json");
+  grade->add_option("reference", o.reference, "a built-in scene or a scene file")->required();
+  grade->add_option("submissions", o.submissions, "the submissions' folders")->required();
+  grade->add_option("--as", o.as,
+                    "the technique a submission's shader replaces (and is checked as)");
+  grade->add_option("-o,--output", o.output, "the report's folder")->required();
+  grade->add_option("--size", o.size, "WxH, as the reference is rendered (default 320x180)");
+  grade->add_option("--time", o.time, "seconds into the scene's animation");
+  grade->add_option("--jobs", o.jobs, "submissions graded at once (default: one per core)");
+  grade->add_option("--flip-max", o.flipMax, "the most mean FLIP that passes (default 0.05)");
+  grade->add_option("--time-limit", o.timeLimit,
+                    "seconds a submission may take before it is stopped (default 60)");
+  grade->add_option("--memory", o.memoryMiB,
+                    "MiB of address space a submission may take "
+                    "(default 4096)");
+  grade->add_flag("--trace", o.trace, "trace each submission's scene too: FLIP against the tracer");
+  grade->add_option("--shader-dir", o.shaderDir, "the built-in shaders");
+  grade->add_option("--worker", o.worker, "(internal) grade this one submission")->group("");
+  return grade;
+}
+
 CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose) {
   CLI::App* list = app.add_subcommand("list", "list the scenes and their parameters");
   list->add_option("scene", scene, "only this scene");
@@ -310,8 +337,12 @@ int main(int argc, char** argv) {
   CheckOptions checkOptions;
   CLI::App* checkCmd = addCheck(app, checkOptions);
 
+  GradeOptions gradeOptions;
+  CLI::App* gradeCmd = addGrade(app, gradeOptions);
+
   if (auto exit = parse(app, argc, argv)) return *exit;
   if (*checkCmd) return runCheck(checkOptions);
+  if (*gradeCmd) return runGrade(gradeOptions);
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);

@@ -91,4 +91,14 @@ std::string fileExtension(const std::string& path) {
   return ext;
 }
 
+bool within(const std::string& root, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path r = std::filesystem::weakly_canonical(root, ec);
+  if (ec) return false;
+  std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+  if (ec) return false;
+  auto [end, at] = std::mismatch(r.begin(), r.end(), p.begin(), p.end());
+  return end == r.end();
+}
+
 }  // namespace shadelab

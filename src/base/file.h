@@ -30,4 +30,8 @@ std::optional<std::string> findReferencedFile(const std::string& dir, const std:
 // Lower-cased extension without the dot ("png"), or "" when there is none.
 std::string fileExtension(const std::string& path);
 
+// Whether `path` lies inside the folder `root` once both are made absolute and their symbolic
+// links followed (a path that does not exist yet: as far as it does).
+bool within(const std::string& root, const std::string& path);
+
 }  // namespace shadelab

@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/file.h"
 #include "import/model.h"
 #include "scene/transform.h"
 #include "scenefile/document.h"
@@ -344,8 +345,12 @@ struct Builder {
 }  // namespace
 
 std::string resolvePath(const Doc& doc, const std::string& path) {
-  if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(doc.dir) / path).lexically_normal().string();
+  if (path.empty()) return path;
+  std::string resolved =
+      fs::path(path).is_absolute() ? path : (fs::path(doc.dir) / path).lexically_normal().string();
+  if (doc.confine.empty() || within(doc.confine, resolved)) return resolved;
+  if (doc.escaped.empty()) doc.escaped = path;
+  return (fs::path(doc.confine) / "(outside this folder)" / path).string();  // never read
 }
 
 Result<Scene> build(const Doc& doc, const Params& params, std::vector<std::string>& warnings) {

@@ -17,6 +17,10 @@ struct Doc {
   Json json;
   // Per custom material: its shaders' annotated uniforms (each also a Param of the same name).
   std::map<std::string, std::vector<ShaderParam>> annotated;
+  // A folder no path in the file may leave (`grade`: a submission's); empty: anywhere. The
+  // first path that leaves it (symbolic links followed) is kept, and loading fails with it.
+  std::string confine;
+  mutable std::string escaped;
 };
 
 // Indices of what the document names (textures, materials, meshes), by name.

@@ -295,9 +295,10 @@ Result<std::vector<Param>> fileParams(Doc& doc, const JsonValue& root, const Par
 
 }  // namespace
 
-Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
-  auto doc = std::make_shared<Doc>();
-  doc->path = path;
+namespace {
+
+Result<Demo> parseDocument(std::shared_ptr<Doc> doc, std::string_view text) {
+  const std::string& path = doc->path;
   std::error_code ec;
   fs::path absolute = fs::absolute(fs::path(path), ec);
   doc->dir = (ec ? fs::path(path) : absolute).parent_path().string();
@@ -354,11 +355,26 @@ Result<Demo> parseSceneFile(std::string_view text, const std::string& path) {
   return demo;
 }
 
-Result<Demo> loadSceneFile(const std::string& path) {
+}  // namespace
+
+Result<Demo> parseSceneFile(std::string_view text, const std::string& path,
+                            const std::string& confine) {
+  auto doc = std::make_shared<Doc>();
+  doc->path = path;
+  doc->confine = confine;
+  auto demo = parseDocument(doc, text);
+  if (!doc->escaped.empty())  // what was read in its place (nothing) is not the mistake
+    return makeError("{}: the path '{}' leaves the folder {}", path, doc->escaped, confine);
+  return demo;
+}
+
+Result<Demo> loadSceneFile(const std::string& path, const std::string& confine) {
+  if (!confine.empty() && !within(confine, path))
+    return makeError("{}: the scene file lies outside the folder {}", path, confine);
   auto bytes = readFile(path, kMaxSceneFileBytes);
   if (!bytes) return bytes.error();
   return parseSceneFile(
-      std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
+      std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path, confine);
 }
 
 bool isSceneFile(const std::string& nameOrPath) {

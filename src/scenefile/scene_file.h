@@ -15,9 +15,12 @@ namespace shadelab {
 // Reads and checks the whole file (and the files it names), building it once at its Params'
 // defaults so that every error is found at load: one line naming the file, the place and what
 // was expected.
-Result<Demo> loadSceneFile(const std::string& path);
+// `confine`: a folder no path in the file may leave (`grade`, a submission's): a path that does
+// fails the load, naming it (before anything outside is read); empty: anywhere.
+Result<Demo> loadSceneFile(const std::string& path, const std::string& confine = "");
 // The same from text (tests, fuzzing): `path` names it and paths in it are relative to its folder.
-Result<Demo> parseSceneFile(std::string_view text, const std::string& path);
+Result<Demo> parseSceneFile(std::string_view text, const std::string& path,
+                            const std::string& confine = "");
 
 // A built-in scene by name, or a scene file by path (anything ending in .json).
 Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath);

@@ -1,0 +1,216 @@
+// One submission of `shadelab grade`, in its own process: what it is (a scene file, or a shader
+// in the reference's technique), rendered as the reference is, compared, checked, traced where
+// asked; the row written as <report>/<name>/result.json.
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.h"
+#include "app/grade.h"
+#include "base/file.h"
+#include "base/image_io.h"
+#include "base/shader_source.h"
+#include "check/check.h"
+#include "compare/metrics.h"
+#include "gpu/context.h"
+#include "raster/renderer.h"
+#include "scenefile/scene_file.h"
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+bool endsWith(const std::string& s, std::initializer_list<const char*> exts) {
+  for (const char* e : exts)
+    if (s.size() > std::string_view(e).size() && s.ends_with(e)) return true;
+  return false;
+}
+
+// What a submission's folder holds.
+struct Submission {
+  std::string folder, name;
+  std::string scene;             // a scene file, or
+  std::string fragment, vertex;  // a shader in the reference's technique
+};
+
+Result<Submission> findSubmission(const std::string& folder) {
+  Submission s{.folder = fs::absolute(folder).lexically_normal().string()};
+  s.name = fs::path(s.folder).filename().string();
+  std::vector<std::string> scenes, fragments, vertices;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(s.folder, ec)) {
+    std::string p = e.path().string();
+    if (!within(s.folder, p)) return makeError("{}: a link out of the submission's folder", p);
+    if (!e.is_regular_file()) continue;
+    if (endsWith(p, {".json"})) scenes.push_back(p);
+    if (endsWith(p, {".frag", ".fs"})) fragments.push_back(p);
+    if (endsWith(p, {".vert", ".vs"})) vertices.push_back(p);
+  }
+  if (ec) return makeError("{}: cannot list the folder: {}", s.folder, ec.message());
+  if (scenes.size() > 1) return makeError("{}: more than one scene file", s.folder);
+  if (scenes.size() == 1) {
+    s.scene = scenes[0];
+    return s;
+  }
+  if (fragments.size() != 1)
+    return makeError("{}: expected a scene file, or one fragment shader (.frag), found {}",
+                     s.folder, fragments.size());
+  if (vertices.size() > 1) return makeError("{}: more than one vertex shader", s.folder);
+  s.fragment = fragments[0];
+  if (!vertices.empty()) s.vertex = vertices[0];
+  return s;
+}
+
+// Every file a shader pulls in lies in the submission's folder or the lab's shaders.
+Result<void> confineShader(const std::string& file, const std::string& folder,
+                           const std::string& shaderDir) {
+  const ShaderFiles& disk = diskShaderFiles();
+  std::string outside;
+  ShaderFiles confined{.exists =
+                           [&](const std::string& p) {
+                             if (!disk.exists(p)) return false;
+                             if (within(folder, p) || within(shaderDir, p)) return true;
+                             if (outside.empty()) outside = p;
+                             return false;
+                           },
+                       .read = disk.read,
+                       .identity = disk.identity};
+  if (!within(folder, file)) return makeError("{}: outside the submission's folder", file);
+  auto source = loadShaderSource(shaderDir, file, confined);
+  if (!outside.empty())
+    return makeError("{}: includes {}, outside the submission's folder", file, outside);
+  if (!source) return source.error();
+  return {};
+}
+
+Result<Scene> referenceScene(const GradeOptions& o) {
+  TraceOptions t{.scene = o.reference, .time = o.time};
+  return sceneFor(t);
+}
+
+struct Graded {
+  Json row;
+  Image8 render, heat;
+};
+
+Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::string& shaderDir,
+                     glm::ivec2 size, const Image8& reference) {
+  auto technique = parseTechnique(o.as);
+  Scene scene;
+  Graded g;
+  g.row = {{"submission", s.name}, {"kind", s.scene.empty() ? "shader" : "scene"}};
+  std::vector<CheckedShader> checks;
+  if (!s.scene.empty()) {
+    auto demo = loadSceneFile(s.scene, s.folder);
+    if (!demo) return demo.error();
+    auto built = buildDemoWithSets(*demo, {}, o.time);
+    if (!built) return built.error();
+    scene = std::move(built->scene);
+    for (const Material& m : scene.materials) {
+      for (const std::string* f : {&m.fragmentShader, &m.vertexShader})
+        if (!f->empty() && *f != kCustomVertexShader)
+          if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
+      if (technique && m.technique == Technique::Custom && m.traceAs == *technique &&
+          checkable(*technique) && checks.empty())
+        checks.push_back({.technique = *technique,
+                          .fragment = m.fragmentShader,
+                          .vertex = m.vertexShader == kCustomVertexShader ? "" : m.vertexShader});
+    }
+    for (const ScreenPass& p : scene.passes)
+      if (auto r = confineShader(p.fragment, s.folder, shaderDir); !r) return r.error();
+  } else {
+    if (!technique || *technique == Technique::Custom)
+      return makeError(
+          "a shader submission replaces a technique: grade needs --as (diffuse, "
+          "phong, blinn-phong, normalmap, envmap or fur)");
+    for (const std::string* f : {&s.fragment, &s.vertex})
+      if (!f->empty())
+        if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
+    auto ref = referenceScene(o);
+    if (!ref) return ref.error();
+    scene = std::move(*ref);
+    int replaced = 0;
+    for (Material& m : scene.materials)
+      if (m.technique == *technique) {
+        m.fragmentShader = s.fragment;
+        m.vertexShader = s.vertex;
+        ++replaced;
+      }
+    if (replaced == 0)
+      return makeError("the reference {} has no {} material to replace", o.reference, o.as);
+    if (checkable(*technique))
+      checks.push_back({.technique = *technique, .fragment = s.fragment, .vertex = s.vertex});
+  }
+  auto render = rasterize(scene, size, shaderDir);
+  if (!render) return render.error();
+  g.render = std::move(*render);
+  auto flip = computeFlip(reference, g.render);
+  if (!flip) return flip.error();
+  g.heat = flipHeatMap(flip->errors);
+  auto psnr = computePsnr(reference, g.render);
+  auto ssim = computeSsim(reference, g.render);
+  g.row["flip"] = flip->mean;
+  g.row["flip_max"] = flip->max;
+  g.row["psnr"] = psnr && std::isfinite(*psnr) ? Json(*psnr) : Json(nullptr);
+  g.row["ssim"] = ssim ? Json(*ssim) : Json(nullptr);
+  bool passed = flip->mean <= o.flipMax;
+  Json properties = Json::array(), failed = Json::array();
+  if (!checks.empty()) {
+    auto context = createHeadlessContext({});
+    if (!context) return context.error();
+    auto report = checkShader(checks[0], {.shaderDir = shaderDir, .size = 48});
+    if (!report) return report.error();
+    for (const PropertyResult& p : report->properties) {
+      const char* status = p.status == PropertyStatus::Passed   ? "passed"
+                           : p.status == PropertyStatus::Failed ? "failed"
+                                                                : "not judged";
+      properties.push_back({{"name", p.name}, {"status", status}, {"mistake", p.mistake}});
+      if (p.status == PropertyStatus::Failed) failed.push_back(p.name);
+    }
+    passed = passed && report->passed();
+  }
+  g.row["properties"] = properties;
+  g.row["failed"] = failed;
+  if (o.trace) {
+    auto traced = traceScene(scene, {.width = size.x, .height = size.y, .spp = 16});
+    if (!traced) return traced.error();
+    auto vs = computeFlip(traced->image, g.render);
+    if (!vs) return vs.error();
+    g.row["flip_trace"] = vs->mean;
+  }
+  g.row["passed"] = passed;
+  return g;
+}
+
+}  // namespace
+
+int runGradeWorker(const GradeOptions& o) {
+  auto run = [&]() -> Result<void> {
+    auto size = parseSize(o.size);
+    if (!size) return size.error();
+    auto shaderDir = findShaderDir(o.shaderDir);
+    if (!shaderDir) return shaderDir.error();
+    std::string name = fs::path(fs::absolute(o.worker).lexically_normal()).filename().string();
+    std::string out = (fs::path(o.output) / name).string();
+    auto reference = loadImage8(o.output + "/reference.png");
+    if (!reference) return reference.error();
+    Json row;
+    auto s = findSubmission(o.worker);
+    Result<Graded> g = s ? grade(o, *s, *shaderDir, *size, *reference) : s.error();
+    if (g) {
+      row = std::move(g->row);
+      if (auto r = savePng(g->render, out + "/render.png"); !r) return r.error();
+      if (auto r = savePng(g->heat, out + "/heat.png"); !r) return r.error();
+    } else {
+      row = {{"submission", name}, {"passed", false}, {"error", g.error().message}};
+    }
+    return writeFileAtomic(out + "/result.json", row.dump(2) + "\n");
+  };
+  return exitCode(run());
+}
+
+}  // namespace shadelab
