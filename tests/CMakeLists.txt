@@ -98,6 +98,9 @@ if(NOT SHADELAB_SANITIZE)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME check_mutants COMMAND ${Python3_EXECUTABLE}
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mutants.py $<TARGET_FILE:shadelab>)
+  # grade over a class of every kind of submission; the report in Chromium (needs web/'s npm).
+  add_test(NAME grade_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade.sh
+    $<TARGET_FILE:shadelab>)
   add_test(NAME check_mutants_softpipe COMMAND ${Python3_EXECUTABLE}
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mutants.py $<TARGET_FILE:shadelab> --driver softpipe
     --first)

@@ -388,4 +388,112 @@ std::string translateShaderLog(const std::string& log, const std::vector<std::st
   return out;
 }
 
+namespace {
+
+// The index just past the parenthesis that closes the one at `open`, or npos.
+size_t closing(const std::string& code, size_t open) {
+  int depth = 0;
+  for (size_t i = open; i < code.size(); ++i) {
+    if (code[i] == '(') ++depth;
+    if (code[i] == ')' && --depth == 0) return i + 1;
+  }
+  return std::string::npos;
+}
+
+// The positions of `word` in `code` as a whole identifier followed (after blanks) by '('.
+std::vector<std::pair<size_t, size_t>> calls(const std::string& code, std::string_view word) {
+  std::vector<std::pair<size_t, size_t>> out;  // (word, its opening parenthesis)
+  for (size_t i = code.find(word); i != std::string::npos; i = code.find(word, i + 1)) {
+    if ((i > 0 && identifierChar(code[i - 1])) ||
+        (i + word.size() < code.size() && identifierChar(code[i + word.size()])))
+      continue;
+    size_t open = code.find_first_not_of(" \t\r\n", i + word.size());
+    if (open != std::string::npos && code[open] == '(') out.emplace_back(i, open);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string guardLoops(const std::string& text, int limit) {
+  // Comments and preprocessor lines blanked in a copy of the same length: positions found in
+  // it are positions in the text.
+  std::string code = text;
+  for (size_t i = 0; i + 1 < code.size(); ++i) {
+    if (code.compare(i, 2, "//") == 0) {
+      while (i < code.size() && code[i] != '\n') code[i++] = ' ';
+    } else if (code.compare(i, 2, "/*") == 0) {
+      size_t end = code.find("*/", i + 2);
+      end = end == std::string::npos ? code.size() : end + 2;
+      for (; i < end; ++i)
+        if (code[i] != '\n') code[i] = ' ';
+      --i;
+    }
+  }
+  for (size_t i = 0; i < code.size();) {
+    size_t end = code.find('\n', i);
+    if (end == std::string::npos) end = code.size();
+    size_t first = code.find_first_not_of(" \t", i);
+    if (first < end && code[first] == '#')
+      std::fill(code.begin() + long(i), code.begin() + long(end), ' ');
+    i = end + 1;
+  }
+  struct Edit {
+    size_t at, length;
+    std::string with;
+  };
+  std::vector<Edit> edits;
+  const std::string guard = "shadelab_loopGuard()";
+  for (auto [word, open] : calls(code, "while")) {
+    size_t close = closing(code, open);
+    if (close == std::string::npos) continue;
+    edits.push_back({open + 1, 0, guard + " && ("});
+    edits.push_back({close - 1, 0, ")"});
+  }
+  for (auto [word, open] : calls(code, "for")) {
+    size_t close = closing(code, open);
+    if (close == std::string::npos) continue;
+    // The condition: between the header's first and second top-level semicolons.
+    size_t first = std::string::npos, second = std::string::npos;
+    int depth = 0;
+    for (size_t i = open + 1; i + 1 < close; ++i) {
+      if (code[i] == '(') ++depth;
+      if (code[i] == ')') --depth;
+      if (code[i] == ';' && depth == 0) (first == std::string::npos ? first : second) = i;
+      if (second != std::string::npos) break;
+    }
+    if (second == std::string::npos) continue;
+    bool empty = code.find_first_not_of(" \t\r\n", first + 1) == second;
+    if (empty) {
+      edits.push_back({first + 1, 0, " " + guard});
+    } else {
+      edits.push_back({first + 1, 0, " " + guard + " && ("});
+      edits.push_back({second, 0, ")"});
+    }
+  }
+  auto mains = calls(code, "main");
+  for (auto [word, open] : mains) {
+    size_t before = code.find_last_not_of(" \t\r\n", word == 0 ? 0 : word - 1);
+    if (before != std::string::npos && before >= 3 && code.compare(before - 3, 4, "void") == 0) {
+      edits.push_back({word, 4, "shadelab_guardedMain"});
+      break;
+    }
+  }
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.at > b.at; });
+  std::string out = text;
+  for (const Edit& e : edits) out.replace(e.at, e.length, e.with);
+  // After the #version line and any #extension lines, which must come first.
+  size_t at = out.starts_with("#version") ? out.find('\n') + 1 : 0;
+  for (size_t e = out.find("\n#extension"); e != std::string::npos;
+       e = out.find("\n#extension", e + 1))
+    at = std::max(at, out.find('\n', e + 1) + 1);
+  out.insert(at, fmt::format("int shadelab_loopIterations = 0;\nbool shadelab_looped = false;\n"
+                             "bool shadelab_loopGuard() {{\n"
+                             "  if (++shadelab_loopIterations <= {}) return true;\n"
+                             "  shadelab_looped = true;\n  return false;\n}}\n",
+                             limit));
+  out += "\nvoid main() {\n  shadelab_guardedMain();\n  if (!shadelab_looped) discard;\n}\n";
+  return out;
+}
+
 }  // namespace shadelab

@@ -80,4 +80,14 @@ std::string toDialect(const std::string& source, ShaderStage stage, const GlslDi
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Intel) names the file: "dir/x.frag:12: error: ...".
 std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files);
 
+// A fragment stage instrumented to find endless loops (`grade`: llvmpipe ends a loop at its
+// cap, a GPU hangs): every `for` and `while` (and `do ... while`) condition first counts the
+// invocation's iterations, and past `limit` of them the loop ends; main() becomes a function that
+// a new main() calls, then discards the fragment unless the count was passed. A samples-passed
+// query over a draw thus counts the pixels that looped `limit` times. `text`: a whole stage's
+// source, from its #version line.
+std::string guardLoops(const std::string& text, int limit);
+// The define ("SHADELAB_LOOP_GUARD N") that asks a program's compile for guardLoops.
+inline constexpr const char* kLoopGuardDefine = "SHADELAB_LOOP_GUARD";
+
 }  // namespace shadelab

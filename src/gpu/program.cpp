@@ -53,6 +53,9 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
     lines = "#extension GL_ARB_shading_language_packing : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
   withDefines += stageEpilogue(source, shaderStage);
+  for (const std::string& d : defines)
+    if (shaderStage == ShaderStage::Fragment && d.starts_with(kLoopGuardDefine))
+      withDefines = guardLoops(withDefines, std::atoi(d.c_str() + std::strlen(kLoopGuardDefine)));
   std::string dialectSource =
       toDialect(withDefines, shaderStage,
                 {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});

@@ -59,6 +59,11 @@ struct RendererDesc {
   // process; its shader cache holds ours. The same bytes on llvmpipe.
   // Off: the driver's blit.
   bool resolvePass = true;
+  // `grade`'s endless-loop probe: above 0, every program counts its loops' iterations and ends
+  // them past this many, and every fragment that did not get there is discarded
+  // (base/shader_source.h guardLoops), so that a samples-passed query over render() counts the
+  // pixels that looped. The picture is then nothing to look at.
+  int loopGuard = 0;
 };
 
 // A Mesh in GPU buffers: positions, normals, UVs, tangents, colors (at the attribute locations

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <regex>
 
+#include <fmt/format.h>
+
 #include "base/shader_source.h"
 
 namespace shadelab {
@@ -62,6 +64,8 @@ Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
       files.vertex != kSurfaceVertexShader && files.vertex != kCustomVertexShader &&
       writesTangent(desc_.shaderDir, files.vertex))
     desc.defines.push_back(tangent);
+  if (desc_.loopGuard > 0)
+    desc.defines.push_back(fmt::format("{} {}", kLoopGuardDefine, desc_.loopGuard));
   return Program::create(desc);
 }
 

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# `shadelab grade` over a class that has a bit of everything: a good shader, a wrong one, one
+# that does not compile, an endless loop, an include and a texture that leave their folder, a
+# scene file, a link out of its folder. Every row must be right, the batch must finish, and the
+# report must open in Chromium (web/test/report.mjs). On softpipe, where an endless loop never
+# ends, the time limit must stop it and the rest be graded.
+# Usage: test_grade.sh path/to/shadelab
+set -u
+bin="$(realpath "$1")"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+failed=0
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+class="$tmp/class"
+mkdir -p "$class"/{alice,bob,carol,dave,eve,frank,gina,hal}
+cp "$root/shaders/phong.frag" "$class/alice/phong.frag"
+cat >"$class/bob/phong.frag" <<'GLSL'
+#version 330 core
+// Phong with the light vector turned round.
+#include "common/entry.glsl"
+vec3 brdf(Surface s, LightSample l) {
+  return phongTerm(s.normal, -l.L, s.view, s.albedo, l.color, l.specular);
+}
+GLSL
+printf '#version 330 core\nout vec4 c;\nvoid main() { c = ; }\n' >"$class/carol/phong.frag"
+cat >"$class/dave/phong.frag" <<'GLSL'
+#version 330 core
+#include "common/entry.glsl"
+uniform float never;  // 0: the loop below never ends
+vec3 brdf(Surface s, LightSample l) {
+  float x = 0.0;
+  for (int i = 0; never < 1.0; ++i) x += 1.0;
+  return vec3(x);
+}
+GLSL
+echo "// not the student's" >"$tmp/secret.glsl"
+printf '#version 330 core\n#include "../../secret.glsl"\n#include "common/entry.glsl"\n#include "common/phong_brdf.glsl"\n' \
+  >"$class/eve/phong.frag"
+cat >"$class/frank/scene.json" <<'JSON'
+{"shadelab": 1, "textures": {"t": {"file": "../../secret.png"}},
+ "materials": {"m": {"technique": "diffuse", "texture": "t"}},
+ "meshes": {"p": {"shape": "plane"}}, "nodes": [{"mesh": "p", "material": "m"}]}
+JSON
+"$bin" export phong -o "$class/gina/scene.json" >/dev/null 2>&1 || bad "export phong"
+ln -s "$tmp/secret.glsl" "$class/hal/phong.frag"
+
+"$bin" grade phong "$class"/* --as phong --size 96x54 --jobs 2 -o "$tmp/report" >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 0 ] || bad "grade exit $rc: $(cat "$tmp/err")"
+python3 - "$tmp/report" <<'PY' || bad "grades.csv / grades.json"
+import csv, json, sys
+report = sys.argv[1]
+rows = {r["submission"]: r for r in csv.DictReader(open(report + "/grades.csv"))}
+assert list(csv.reader(open(report + "/grades.csv")))[0] == \
+    ["submission", "passed", "flip", "psnr", "ssim", "failed_properties", "error"]
+want = {
+    "alice": ("yes", ""), "gina": ("yes", ""),
+    "bob": ("no", ""), "carol": ("no", "does not compile"),
+    "dave": ("no", "an endless loop"), "eve": ("no", "outside the submission's folder"),
+    "frank": ("no", "leaves the folder"), "hal": ("no", "a link out of the submission's folder"),
+}
+assert sorted(rows) == sorted(want), sorted(rows)
+for name, (passed, error) in want.items():
+    r = rows[name]
+    assert r["passed"] == passed, (name, r)
+    assert error in r["error"] and (error or not r["error"]), (name, r)
+assert float(rows["alice"]["flip"]) == 0.0 and rows["alice"]["failed_properties"] == ""
+assert float(rows["bob"]["flip"]) > 0.1 and "falloff" in rows["bob"]["failed_properties"], rows["bob"]
+assert "\n" not in open(report + "/grades.csv").read().split("\n", 1)[1].replace("\n", "", len(rows) - 1).rstrip("\n")
+graded = json.load(open(report + "/grades.json"))
+assert len(graded["submissions"]) == 8 and graded["as"] == "phong"
+bob = next(s for s in graded["submissions"] if s["submission"] == "bob")
+assert any(p["status"] == "failed" and p["mistake"] for p in bob["properties"]), bob
+PY
+if command -v node >/dev/null && [ -d "$root/web/node_modules/puppeteer-core" ]; then
+  node "$root/web/test/report.mjs" "$tmp/report" 8 || bad "the report in Chromium"
+else
+  bad "node or web/node_modules missing (scripts/bootstrap installs them)"
+fi
+
+# softpipe runs an endless loop for ever: the time limit stops it, the good one is graded.
+GALLIUM_DRIVER=softpipe "$bin" grade phong "$class/alice" "$class/dave" --as phong --size 48x27 \
+  --time-limit 8 -o "$tmp/soft" >"$tmp/out" 2>"$tmp/err"
+if ! python3 - "$tmp/soft" <<'PY'; then bad "softpipe: $(cat "$tmp/err")"; fi
+import csv, sys
+rows = {r["submission"]: r for r in csv.DictReader(open(sys.argv[1] + "/grades.csv"))}
+assert rows["alice"]["passed"] == "yes", rows
+assert "did not finish within 8 s" in rows["dave"]["error"], rows
+PY
+
+# Bad input: one line, exit 2.
+"$bin" grade phong "$tmp/nothere" -o "$tmp/r2" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "a submission is a folder" "$tmp/err" ||
+  bad "grade of a missing folder: $(cat "$tmp/err")"
+"$bin" grade phong "$class/alice" "$class/alice" -o "$tmp/r3" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "a second submission named 'alice'" "$tmp/err" || bad "two alices: $(cat "$tmp/err")"
+
+echo "grade: $failed failed"
+[ "$failed" -eq 0 ]
