@@ -151,9 +151,10 @@ add_library(shadelab_trace STATIC
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
 
 
-# `check`: the technique's physics properties against any shader (the rasterizer against the
-# tracer, on scenes made for each class of mistake).
-add_library(shadelab_check STATIC check/check.cpp)
+# What explains a picture: `check` (the technique's physics properties against any shader, the
+# rasterizer against the tracer on scenes made for each class of mistake) and `--watch` /
+# `--nan-map` (an expression's value per pixel, from an instrumented copy of the program).
+add_library(shadelab_check STATIC check/check.cpp check/watch.cpp)
 target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.

@@ -34,6 +34,8 @@ struct RenderOptions {
   int frames = 1;        // frames drawn in order (feedback accumulates); the last is written, or
                          // each where the output has a %d (out_%04d.png)
   float fps = 60.0f;     // frame i is drawn at time + i / fps
+  std::string watch;     // FILE:LINE:EXPR: the expression's false-color map in place of the picture
+  bool nanMap = false;   // the pixels whose color is NaN, infinite or negative, in its place
 };
 
 // "1280x720" -> (1280, 720); each side 1 to 16384.
@@ -93,6 +95,7 @@ int runCheck(const CheckOptions& options);
 struct ProbeOptions {
   TraceOptions trace;  // scene, size, time, spp, sets, shader folder, json
   std::string pixel;   // "X,Y": (0, 0) top left, as the PNG `render` writes at that size
+  std::string watch;   // FILE:LINE:EXPR: also the expression's value at the pixel
 };
 int runProbe(const ProbeOptions& options);
 // `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.

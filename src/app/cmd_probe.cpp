@@ -9,6 +9,7 @@
 
 #include "app/app.h"
 #include "base/color.h"
+#include "check/watch.h"
 #include "compare/metrics.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -141,13 +142,50 @@ Result<void> probe(const ProbeOptions& o) {
   if (auto r = applyPasses(o.trace, *scene, *traced); !r) return r.error();
   auto flip = computeFlip(traced->image, *raster);
   if (!flip) return flip.error();
+  std::optional<WatchMap> watched;
+  std::optional<ShaderWatch> watch;
+  if (!o.watch.empty()) {
+    auto w = parseShaderWatch(o.watch);
+    if (!w) return w.error();
+    auto context = createHeadlessContext({});
+    if (!context) return context.error();
+    auto map = renderWatch(*scene, *size, *shaderDir, *w);
+    if (!map) return map.error();
+    watch = *w;
+    watched = std::move(*map);
+  }
   PixelValue r = valueAt(*raster, nullptr, pixel->x, pixel->y);
   PixelValue t = valueAt(traced->image, passes ? nullptr : &traced->linear, pixel->x, pixel->y);
   float f = flip->errors.pixels[size_t(pixel->y) * size_t(size->x) + size_t(pixel->x)];
-  if (o.trace.json)
-    fmt::print("{}\n", probeJson(*terms, *pixel, *size, r, t, f).dump(2));
-  else
+  Json watchJson;
+  std::string watchLine;
+  if (watched) {
+    size_t i = size_t(pixel->y) * size_t(size->x) + size_t(pixel->x);
+    int c = watched->components[i];
+    glm::vec3 v = watched->values[i];
+    Json value = Json::array();
+    for (int k = 0; k < std::min(c, 3); ++k)
+      value.push_back(std::isfinite(v[k]) ? Json(v[k])
+                                          : Json(std::isnan(v[k]) ? "NaN"
+                                                 : v[k] > 0       ? "Inf"
+                                                                  : "-Inf"));
+    watchJson = {{"file", watch->file},
+                 {"line", watch->line},
+                 {"expression", watch->expression},
+                 {"ran", c > 0},
+                 {"value", value}};
+    watchLine =
+        c == 0 ? fmt::format("  watch {}: the line did not run for this pixel", watch->expression)
+               : fmt::format("  watch {} = {}", watch->expression, value.dump());
+  }
+  if (o.trace.json) {
+    Json j = probeJson(*terms, *pixel, *size, r, t, f);
+    if (watched) j["watch"] = watchJson;
+    fmt::print("{}\n", j.dump(2));
+  } else {
     printProbe(*terms, *pixel, r, t, f);
+    if (watched) fmt::print("{}\n", watchLine);
+  }
   return {};
 }
 

@@ -12,6 +12,7 @@
 #include "app/app.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "check/watch.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -104,6 +105,44 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   return jobs;
 }
 
+// --watch FILE:LINE:EXPR and --nan-map: the scene's explanation in place of its picture.
+Result<void> renderExplained(const RenderOptions& o, glm::ivec2 size,
+                             const std::string& shaderDir) {
+  if (o.all || o.frames != 1) return makeError("--watch and --nan-map take one scene, one frame");
+  auto jobs = prepareJobs(o, o.time);
+  if (!jobs) return jobs.error();
+  Job& job = jobs->front();
+  auto context = createHeadlessContext({.debug = o.glDebug || kDebugBuild});
+  if (!context) return context.error();
+  std::optional<WatchMap> watched;
+  if (!o.watch.empty()) {
+    auto watch = parseShaderWatch(o.watch);
+    if (!watch) return watch.error();
+    auto map = renderWatch(job.scene, size, shaderDir, *watch);
+    if (!map) return map.error();
+    if (map->reached == 0)
+      return makeError(
+          "--watch {}:{}: the line never ran in this scene (is the file one of "
+          "its shaders, and the line inside a function that runs?)",
+          watch->file, watch->line);
+    fmt::print("{}\n", watchSummary(*watch, *map));
+    if (!o.nanMap) {
+      if (auto r = saveImage(watchImage(*map), job.output); !r) return r.error();
+      fmt::print("{}\n", job.output);
+      return {};
+    }
+    watched = std::move(*map);
+  }
+  auto map = renderNanMap(job.scene, size, shaderDir);
+  if (!map) return map.error();
+  if (watched) markWatched(*map, *watched);
+  if (auto r = saveImage(map->image, job.output); !r) return r.error();
+  fmt::print("NaN {} pixels (magenta), infinite {} (orange), negative {} (cyan){}\n{}\n", map->nans,
+             map->infinities, map->negatives, watched ? ": the color or the watched value" : "",
+             job.output);
+  return {};
+}
+
 Result<void> render(const RenderOptions& o) {
   PhaseTimer timer(o.timings);
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
@@ -114,6 +153,7 @@ Result<void> render(const RenderOptions& o) {
   auto size = parseSize(o.size);
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
+  if (!o.watch.empty() || o.nanMap) return renderExplained(o, *size, *shaderDir);
   // The scenes are built (procedural textures, meshes: CPU work) on a second thread while this
   // one creates the GL context (Mesa loading LLVM: ~0.1 s): `render diffuse` 0.35 -> 0.31 s.
   // A bad scene or Param is still reported before anything is drawn, and before a context error.

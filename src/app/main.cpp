@@ -65,6 +65,13 @@ CLI::App* addRender(CLI::App& app, RenderOptions& render) {
                   "shader folder (default: found next to the binary)");
   cmd->add_flag("--gl-debug", render.glDebug, "debug context: print every OpenGL error");
   cmd->add_flag("--timings", render.timings, "print where the wall time goes, phase by phase");
+  cmd->add_option("--watch", render.watch,
+                  "FILE:LINE:EXPR: write the GLSL expression's value after that line of that "
+                  "shader, computed by the driver, as a false-color map (its range printed; NaN "
+                  "magenta, Inf orange) in place of the picture");
+  cmd->add_flag("--nan-map", render.nanMap,
+                "write the pixels whose color is NaN (magenta), infinite (orange) or negative "
+                "(cyan) over the dimmed picture, and count them");
   cmd->add_flag("--strict", render.strict,
                 "a custom shader's uniform or attribute that nothing feeds is an error (exit 2)");
   return cmd;
@@ -191,6 +198,9 @@ CLI::App* addProbe(CLI::App& app, ProbeOptions& o) {
       ->required();
   probe->add_option("--shader-dir", o.trace.shaderDir, "the rasterizer's shader folder");
   probe->add_flag("--json", o.trace.json, "one JSON object");
+  probe->add_option("--watch", o.watch,
+                    "FILE:LINE:EXPR: the GLSL expression's value at the pixel after that line "
+                    "of that shader, computed by the driver");
   addTraceFlags(probe, o.trace);
   return probe;
 }

@@ -496,4 +496,94 @@ std::string guardLoops(const std::string& text, int limit) {
   return out;
 }
 
+Result<ShaderWatch> parseShaderWatch(const std::string& text) {
+  static const std::regex form(R"(^(.+?):([0-9]{1,7}):(.+)$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    return makeError(
+        "--watch '{}': expected FILE:LINE:EXPR (a GLSL expression valid after "
+        "that line)",
+        text);
+  ShaderWatch w{.file = m[1], .line = std::stoi(m[2]), .expression = m[3]};
+  if (w.line < 1) return makeError("--watch '{}': lines count from 1", text);
+  if (!std::filesystem::is_regular_file(w.file))
+    return makeError("--watch '{}': no such shader file {}", text, w.file);
+  return w;
+}
+
+namespace {
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::equivalent(a, b, ec);
+}
+
+}  // namespace
+
+bool watches(const ShaderWatch& watch, const std::vector<std::string>& files) {
+  return std::any_of(files.begin(), files.end(),
+                     [&](const std::string& f) { return sameFile(f, watch.file); });
+}
+
+ShaderFiles watchedShaderFiles(const ShaderFiles& base, const ShaderWatch& watch) {
+  ShaderFiles files = base;
+  files.read = [&base, watch](const std::string& path) -> Result<std::string> {
+    auto text = base.read(path);
+    if (!text || !sameFile(path, watch.file)) return text;
+    std::vector<std::string> lines = splitLines(*text);
+    if (size_t(watch.line) > lines.size())
+      return makeError("--watch {}:{}: the file has {} lines", watch.file, watch.line,
+                       lines.size());
+    std::string& line = lines[size_t(watch.line) - 1];
+    size_t comment = line.find("//");
+    line.insert(comment == std::string::npos ? line.size() : comment,
+                " shadelab_watch((" + watch.expression + "));");
+    std::string out;
+    for (const std::string& l : lines) out += l + "\n";
+    return out;
+  };
+  return files;
+}
+
+Result<std::string> wrapWatchedMain(const std::string& text, const ShaderWatch& watch) {
+  std::string code = text;
+  static const std::regex output(R"(\bout\s+(?:(?:highp|mediump|lowp)\s+)?vec4\s+(\w+)\s*;)");
+  std::smatch m;
+  std::string target;
+  if (std::regex_search(code, m, output))
+    target = m[1];
+  else if (code.find("gl_FragColor") != std::string::npos)
+    target = "gl_FragColor";
+  else
+    return makeError("--watch {}: the fragment stage declares no vec4 output", watch.file);
+  static const std::regex mainDefinition(R"(\bvoid\s+main\s*\(\s*(void)?\s*\))");
+  if (!std::regex_search(code, m, mainDefinition))
+    return makeError("--watch {}: the fragment stage has no main()", watch.file);
+  std::string out = code.substr(0, size_t(m.position(0))) + "void shadelab_watchedMain()" +
+                    code.substr(size_t(m.position(0) + m.length(0)));
+  std::string record =
+      "vec4 shadelab_watched = vec4(0.0);\nint shadelab_watchedComponents = 0;\n"
+      "void shadelab_watch(float v) { shadelab_watched = vec4(v, 0.0, 0.0, 0.0); "
+      "shadelab_watchedComponents = 1; }\n"
+      "void shadelab_watch(vec2 v) { shadelab_watched = vec4(v, 0.0, 0.0); "
+      "shadelab_watchedComponents = 2; }\n"
+      "void shadelab_watch(vec3 v) { shadelab_watched = vec4(v, 0.0); "
+      "shadelab_watchedComponents = 3; }\n"
+      "void shadelab_watch(vec4 v) { shadelab_watched = v; shadelab_watchedComponents = 4; }\n"
+      "void shadelab_watch(int v) { shadelab_watch(float(v)); }\n"
+      "void shadelab_watch(bool v) { shadelab_watch(v ? 1.0 : 0.0); }\n"
+      "void shadelab_watch(ivec2 v) { shadelab_watch(vec2(v)); }\n"
+      "void shadelab_watch(ivec3 v) { shadelab_watch(vec3(v)); }\n"
+      "void shadelab_watch(ivec4 v) { shadelab_watch(vec4(v)); }\n";
+  size_t at = out.starts_with("#version") ? out.find('\n') + 1 : 0;
+  for (size_t e = out.find("\n#extension"); e != std::string::npos;
+       e = out.find("\n#extension", e + 1))
+    at = std::max(at, out.find('\n', e + 1) + 1);
+  out.insert(at, record);
+  out += fmt::format("\nvoid main() {{\n  shadelab_watchedMain();\n  {} = {};\n}}\n", target,
+                     watch.pass == 0 ? "shadelab_watched"
+                                     : "vec4(float(shadelab_watchedComponents), 0.0, 0.0, 1.0)");
+  return out;
+}
+
 }  // namespace shadelab

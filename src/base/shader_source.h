@@ -90,4 +90,28 @@ std::string guardLoops(const std::string& text, int limit);
 // The define ("SHADELAB_LOOP_GUARD N") that asks a program's compile for guardLoops.
 inline constexpr const char* kLoopGuardDefine = "SHADELAB_LOOP_GUARD";
 
+// `--watch FILE:LINE:EXPR`: the value of a GLSL expression at a line of a shader, computed by
+// the driver from an instrumented copy of the program (docs/explain.md).
+struct ShaderWatch {
+  std::string file;        // as given; matched by the file it names (links followed)
+  int line = 0;            // 1-based: the value after that line has run
+  std::string expression;  // float, int, bool, vec2-4 or ivec2-4
+  // What the fragment writes: 0 the value (x, y, z, w; unused components 0), 1 the number of
+  // its components in x (0 where the line did not run for that fragment).
+  int pass = 0;
+  bool operator==(const ShaderWatch&) const = default;
+};
+// "FILE:LINE:EXPR" -> the watch; the expression may itself hold colons.
+Result<ShaderWatch> parseShaderWatch(const std::string& text);
+// The files with the watched one read as it is, but for the expression recorded at the end of
+// its line (before a // comment there). `base` must outlive the result.
+ShaderFiles watchedShaderFiles(const ShaderFiles& base, const ShaderWatch& watch);
+// Whether the program's files include the watched one.
+bool watches(const ShaderWatch& watch, const std::vector<std::string>& files);
+// A whole fragment stage (from its #version line) whose files hold the watch, made to write
+// the watched value (or its component count, by watch.pass) instead of its color: the recording
+// functions after the #version and #extension lines, main() wrapped. Fails where no vec4 output
+// (nor gl_FragColor) is declared.
+Result<std::string> wrapWatchedMain(const std::string& text, const ShaderWatch& watch);
+
 }  // namespace shadelab

@@ -31,7 +31,8 @@ std::string withoutInputLocations(const std::string& text) {
 }
 
 Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
-                           const std::vector<std::string>& defines, bool namedInputs) {
+                           const std::vector<std::string>& defines, bool namedInputs,
+                           const std::optional<ShaderWatch>& watch = {}) {
   ShaderName shader(glCreateShader(stage));
   std::string withDefines = namedInputs ? withoutInputLocations(source.text) : source.text;
   size_t afterVersion = withDefines.find('\n') + 1;
@@ -56,6 +57,11 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
   for (const std::string& d : defines)
     if (shaderStage == ShaderStage::Fragment && d.starts_with(kLoopGuardDefine))
       withDefines = guardLoops(withDefines, std::atoi(d.c_str() + std::strlen(kLoopGuardDefine)));
+  if (watch && shaderStage == ShaderStage::Fragment && watches(*watch, source.files)) {
+    auto wrapped = wrapWatchedMain(withDefines, *watch);
+    if (!wrapped) return wrapped.error();
+    withDefines = std::move(*wrapped);
+  }
   std::string dialectSource =
       toDialect(withDefines, shaderStage,
                 {.es = kGlEs, .clipDistanceExtension = kGlEs && hasClipDistances()});
@@ -74,14 +80,16 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
 }  // namespace
 
 Result<Program> Program::create(const ProgramDesc& desc) {
-  auto vsSource = loadShaderSource(desc.shaderDir, desc.vertex);
+  ShaderFiles files =
+      desc.watch ? watchedShaderFiles(diskShaderFiles(), *desc.watch) : diskShaderFiles();
+  auto vsSource = loadShaderSource(desc.shaderDir, desc.vertex, files);
   if (!vsSource) return vsSource.error();
-  auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment);
+  auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment, files);
   if (!fsSource) return fsSource.error();
   bool named = !desc.attributeLocations.empty();
   auto vs = compile(GL_VERTEX_SHADER, *vsSource, desc.defines, named);
   if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines, false);
+  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines, false, desc.watch);
   if (!fs) return fs.error();
 
   Program program;

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <span>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -15,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include "base/error.h"
+#include "base/shader_source.h"
 #include "gpu/gl.h"
 
 namespace shadelab {
@@ -38,6 +40,9 @@ struct ProgramDesc {
   // layout(location = N) on its inputs is dropped, so that the names decide (a foreign shader's
   // locations need not be the lab's).
   std::vector<std::pair<std::string, GLuint>> attributeLocations;
+  // `--watch`: where the fragment stage's files hold the watched one, it writes the watched
+  // value instead of its color (base/shader_source.h wrapWatchedMain).
+  std::optional<ShaderWatch> watch;
 };
 
 class Program {

@@ -5,6 +5,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct RendererDesc {
   // (base/shader_source.h guardLoops), so that a samples-passed query over render() counts the
   // pixels that looped. The picture is then nothing to look at.
   int loopGuard = 0;
+  // `--watch`: the program whose fragment stage includes the watched file writes the watched
+  // value (or its component count) in place of its color; with linearTarget and msaa 1,
+  // readbackLinear() reads it per pixel (RGBA16F: half precision).
+  std::optional<ShaderWatch> watch;
 };
 
 // A Mesh in GPU buffers: positions, normals, UVs, tangents, colors (at the attribute locations

@@ -448,6 +448,38 @@ if [ "$rc" -eq 2 ] && grep -q "broken.frag: does not compile" "$tmp/err" &&
 expect_error "check of a missing shader" "nothere.frag: no such shader file" check "$tmp/nothere.frag" --as phong
 expect_error "check as an unknown technique" "--as 'gouraud': expected diffuse, phong" check "$tmp/slide27.frag" --as gouraud
 
+# --watch: the expression's range on stdout, its false-color map written; the probe's value at
+# its pixel; a malformed watch, a file that is not there, an expression that does not compile
+# at that line: exit 2. --nan-map counts.
+line=$(grep -n "float dist = length(L);" "$root/shaders/diffuse.frag" | cut -d: -f1)
+if "$bin" render diffuse --size 64x36 --watch "$root/shaders/diffuse.frag:$line:dist" \
+  -o "$tmp/watch.png" >"$tmp/out" 2>"$tmp/err" && is_png "$tmp/watch.png" &&
+  grep -q "diffuse.frag:$line: dist (float): [0-9.]* \.\. [0-9.]* over [0-9]* pixels; NaN 0, Inf 0" "$tmp/out"; then
+  ok
+else
+  bad "render --watch: $(cat "$tmp/err") $(cat "$tmp/out")"
+fi
+if "$bin" probe diffuse --pixel 40,30 --size 64x36 --spp 1 --json \
+  --watch "$root/shaders/diffuse.frag:$line:dist" >"$tmp/pw.json" 2>"$tmp/err" && python3 -c '
+import json, math, sys
+p = json.load(open(sys.argv[1]))
+light = [0, 10, 0]  # where the diffuse scene has its light
+d = math.dist(p["position"], light)
+w = p["watch"]
+assert w["ran"] and abs(w["value"][0] - d) < 2e-3 * d, (w, d)
+' "$tmp/pw.json"; then ok; else bad "probe --watch: $(cat "$tmp/err") $(tail -c 300 "$tmp/pw.json")"; fi
+expect_error "a watch without a line" "expected FILE:LINE:EXPR" render diffuse --watch "dist" -o "$tmp/w.png"
+expect_error "a watch of a missing file" "no such shader file" render diffuse --watch "$tmp/none.frag:3:x" -o "$tmp/w.png"
+"$bin" render diffuse --size 32x18 --watch "$root/shaders/diffuse.frag:$line:nothing" -o "$tmp/w.png" >/dev/null 2>"$tmp/err"
+rc=$?
+if [ "$rc" -eq 2 ] && grep -q "diffuse.frag:$line: error: .nothing' undeclared" "$tmp/err"; then ok; else bad "a watch that does not compile: $rc $(cat "$tmp/err")"; fi
+if "$bin" render diffuse --size 32x18 --nan-map -o "$tmp/nan.png" >"$tmp/out" 2>"$tmp/err" &&
+  grep -q "^NaN 0 pixels (magenta), infinite 0 (orange), negative 0 (cyan)" "$tmp/out" && is_png "$tmp/nan.png"; then
+  ok
+else
+  bad "render --nan-map: $(cat "$tmp/err") $(cat "$tmp/out")"
+fi
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then
