@@ -171,6 +171,7 @@ add_library(shadelab_app STATIC
   app/cmd_export.cpp
   app/cmd_info.cpp
   app/cmd_new_shader.cpp
+  app/exercises.cpp
   app/cmd_render.cpp
   app/cmd_trace.cpp
   app/cmd_probe.cpp

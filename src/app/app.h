@@ -87,6 +87,7 @@ struct CheckOptions {
   std::string shaderDir;
   int size = 64;
   std::string images;  // a folder: each property's pictures, the shader's and the reference's
+  bool lecture = false;  // the lecture's properties alone (not spots, suns, shadows)
   bool json = false;
 };
 int runCheck(const CheckOptions& options);
@@ -150,7 +151,7 @@ struct ExportOptions {
 int runExport(const ExportOptions& options);
 
 // `new-shader PATH`: PATH.vert, PATH.frag and PATH.json, a starter that compiles and lights.
-int runNewShader(const std::string& path);
+int runNewShader(const std::string& path, const std::string& exercise = "");
 
 // The title slide's 2D tracer: its ASCII PGM to `output` ("" or "-": stdout).
 int runGolf(const std::string& output, int size);

@@ -61,7 +61,7 @@ Result<CheckReport> check(const CheckOptions& o) {
   };
   return checkShader(
       {.technique = *technique, .fragment = absolute(o.fragment), .vertex = absolute(o.vertex)},
-      {.shaderDir = *shaderDir, .size = o.size, .imagesDir = o.images});
+      {.shaderDir = *shaderDir, .size = o.size, .imagesDir = o.images, .lectureOnly = o.lecture});
 }
 
 }  // namespace

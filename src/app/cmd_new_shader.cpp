@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
+#include "app/exercises.h"
 #include "base/file.h"
 
 namespace shadelab {
@@ -87,7 +88,31 @@ constexpr const char* kScene = R"({{
 }}
 )";
 
-Result<void> newShader(const std::string& path) {
+// The exercise's scene: the starter's teapot on a floor, traced as its technique.
+constexpr const char* kExerciseScene = R"({{
+  "shadelab": 1,
+  "description": "{name}: exercise {technique} (slides {slides}); shadelab check {name}.frag{vertexArg} --as {technique} --lecture",
+  "camera": {{"eye": [0, 2.6, 4.2], "target": [0, 0.7, 0]}},
+  "exposure": 1,
+  "ambient": [0.03, 0.03, 0.04],
+  "lights": [{{"position": [2, 4, 3], "color": [10, 10, 8]}}],
+  "textures": {{"wood": {{"procedural": "wood"}}}},
+  "materials": {{
+    "mine": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
+             "trace_as": "{technique}", "color": [0.8, 0.5, 0.3], "specular": [0.5, 0.5, 0.5],
+             "shininess": 24}},
+    "floor": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
+              "trace_as": "{technique}", "texture": "wood"}}
+  }},
+  "meshes": {{"teapot": {{"shape": "teapot"}}, "floor": {{"shape": "plane", "half_size": 8, "uv_repeat": 1.6}}}},
+  "nodes": [
+    {{"name": "floor", "mesh": "floor", "material": "floor"}},
+    {{"name": "teapot", "mesh": "teapot", "material": "mine", "scale": 0.5}}
+  ]
+}}
+)";
+
+Result<void> newShader(const std::string& path, const std::string& exercise) {
   fs::path base(path);
   std::string name = base.filename().string();
   if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -96,24 +121,48 @@ Result<void> newShader(const std::string& path) {
   std::error_code ec;
   if (!base.parent_path().empty() && !fs::is_directory(base.parent_path(), ec))
     return makeError("new-shader: folder '{}' does not exist", base.parent_path().string());
-  const std::pair<const char*, const char*> files[] = {
+  std::vector<std::pair<const char*, const char*>> files = {
       {".vert", kVertex}, {".frag", kFragment}, {".json", kScene}};
+  const Exercise* chosen = nullptr;
+  if (!exercise.empty()) {
+    std::string names;
+    for (const Exercise& e : exercises()) {
+      names += (names.empty() ? "" : ", ") + std::string(e.technique);
+      if (exercise == e.technique) chosen = &e;
+    }
+    if (!chosen)
+      return makeError("--exercise '{}': expected one of {}", printable(exercise), names);
+    files = {{".frag", chosen->fragment}, {".json", kExerciseScene}};
+    if (*chosen->vertex) files.insert(files.begin(), {".vert", chosen->vertex});
+  }
   for (auto [ext, text] : files)
     if (fs::exists(path + ext, ec))
       return makeError("new-shader: {}{} exists; it is left as it is", path, ext);
-  for (auto [ext, text] : files)
-    if (auto r =
-            writeFileAtomic(path + ext, fmt::format(fmt::runtime(text), fmt::arg("name", name)));
-        !r)
-      return r.error();
-  fmt::print("{0}.vert\n{0}.frag\n{0}.json   (try: shadelab view {0}.json)\n", path);
+  bool vertex = !chosen || *chosen->vertex;
+  for (auto [ext, text] : files) {
+    std::string body =
+        fmt::format(fmt::runtime(text), fmt::arg("name", name),
+                    fmt::arg("technique", chosen ? chosen->technique : ""),
+                    fmt::arg("slides", chosen ? chosen->slides : ""),
+                    fmt::arg("vertexArg", vertex ? " --vertex " + name + ".vert" : ""),
+                    fmt::arg("vertexField", vertex ? " \"vertex\": \"" + name + ".vert\"," : ""));
+    if (auto r = writeFileAtomic(path + ext, body); !r) return r.error();
+  }
+  for (auto [ext, text] : files) fmt::print("{}{}\n", path, ext);
+  if (chosen)
+    fmt::print(
+        "(exercise {}: write the TODOs; shadelab check {}.frag{} --as {} --lecture says "
+        "what is missing)\n",
+        chosen->technique, path, vertex ? " --vertex " + path + ".vert" : "", chosen->technique);
+  else
+    fmt::print("(try: shadelab view {}.json)\n", path);
   return {};
 }
 
 }  // namespace
 
-int runNewShader(const std::string& path) {
-  return exitCode(newShader(path));
+int runNewShader(const std::string& path, const std::string& exercise) {
+  return exitCode(newShader(path, exercise));
 }
 
 }  // namespace shadelab

@@ -220,6 +220,9 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
                     "a folder: write each property's pictures there (NAME.shader.png, "
                     "NAME.reference.png)");
   check->add_option("--shader-dir", o.shaderDir, "the built-in shaders (includes)");
+  check->add_flag("--lecture", o.lecture,
+                  "the lecture's properties alone: not the spots, suns and shadows the lab's "
+                  "techniques add (the exercises)");
   check->add_flag("--json", o.json, "one JSON object");
   return check;
 }
@@ -257,10 +260,13 @@ CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose) {
   return list;
 }
 
-CLI::App* addNewShader(CLI::App& app, std::string& path) {
+CLI::App* addNewShader(CLI::App& app, std::string& path, std::string& exercise) {
   CLI::App* newShader = app.add_subcommand(
       "new-shader", "write NAME.vert, NAME.frag and NAME.json: a commented starter for a shader");
   newShader->add_option("name", path, "the files' path without extension")->required();
+  newShader->add_option("--exercise", exercise,
+                        "diffuse or phong: a starter whose key lines (the lecture's) are TODOs; "
+                        "`check --as` fails until they are written");
   return newShader;
 }
 
@@ -329,7 +335,8 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = addBench(app, benchOptions);
 
   std::string newShaderPath;
-  CLI::App* newShader = addNewShader(app, newShaderPath);
+  std::string exercise;
+  CLI::App* newShader = addNewShader(app, newShaderPath, exercise);
 
   std::vector<std::string> compareInputs;
   CLI::App* compare = addCompare(app, compareInputs, traceOptions);
@@ -356,7 +363,7 @@ int main(int argc, char** argv) {
   if (*list) return runList(listScene, verbose);
   if (*cmd) return runRender(render);
   if (*golf) return runGolf(golfOutput, golfSize);
-  if (*newShader) return runNewShader(newShaderPath);
+  if (*newShader) return runNewShader(newShaderPath, exercise);
   if (*exportCmd) return runExport(exportOptions);
   if (*infoCmd) return runInfo(infoPath);
   if (*traceCmd) return runTrace(traceOptions);

@@ -185,6 +185,7 @@ struct Property {
   std::function<Scene(const Maker&)> scene;
   std::vector<const char*> after = {};
   std::function<std::string(const Frame&, const Scene&)> diagnose = {};
+  bool lecture = true;  // false: what the lab's techniques have beyond the lecture's slides
 };
 
 // What both renderers made of a property's scene.
@@ -445,7 +446,9 @@ std::vector<Property> properties() {
                     l.softness = 0.6f;
                     return s;
                   },
-                  {"falloff"}});
+                  {"falloff"},
+                  {},
+                  false});
   list.push_back({"directional",
                   "a directional light shines along its direction",
                   "a directional light is not lit along its direction: L = -direction (toward the "
@@ -459,7 +462,9 @@ std::vector<Property> properties() {
                     l.color = l.specular = {0.55f, 0.45f, 0.35f};
                     return s;
                   },
-                  {"falloff"}});
+                  {"falloff"},
+                  {},
+                  false});
   list.push_back(
       {"shadow",
        "a shadow falls where the light is blocked, and only there",
@@ -478,7 +483,9 @@ std::vector<Property> properties() {
          s.shadows = true;
          return s;
        },
-       {"falloff"}});
+       {"falloff"},
+       {},
+       false});
   // The normal map's own (slides 43-50).
   auto normalMap = is(Technique::NormalMap);
   list.push_back(
@@ -662,7 +669,7 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
           a.param.defaultValue);
   }
   for (const Property& p : properties()) {
-    if (!p.applies(shader.technique)) continue;
+    if (!p.applies(shader.technique) || (desc.lectureOnly && !p.lecture)) continue;
     PropertyResult result{.name = p.name, .statement = p.statement};
     std::vector<std::string> unmet;
     for (const char* r : p.after)

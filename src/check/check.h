@@ -46,6 +46,8 @@ struct CheckDesc {
   // Where to write each judged property's pictures (NAME.shader.png, NAME.reference.png); empty:
   // nowhere.
   std::string imagesDir;
+  // The lecture's properties alone: not the lab's spots, suns and shadows.
+  bool lectureOnly = false;
 };
 
 // A pixel is off where a channel differs by more than this many 8-bit sRGB codes; a property

@@ -480,6 +480,39 @@ else
   bad "render --nan-map: $(cat "$tmp/err") $(cat "$tmp/out")"
 fi
 
+# Exercises: each starter compiles and renders, `check --lecture` fails it, and the lecture's
+# lines written in place of its TODOs (as a student would) make it pass, property by property.
+exercise() {  # exercise TECHNIQUE VERTEX(0/1) SED-SCRIPT-FOR-THE-FRAG [SED-SCRIPT-FOR-THE-VERT]
+  local t="$1" vert="$2" d="$tmp/ex-$1"
+  mkdir -p "$d"
+  local vargs=()
+  [ "$vert" -eq 1 ] && vargs=(--vertex "$d/mine.vert")
+  if ! "$bin" new-shader "$d/mine" --exercise "$t" >"$tmp/out" 2>"$tmp/err" ||
+    ! "$bin" render "$d/mine.json" --size 32x18 -o "$d/mine.png" >/dev/null 2>"$tmp/err"; then
+    bad "exercise $t: the starter does not render: $(cat "$tmp/err")"; return
+  fi
+  "$bin" check "$d/mine.frag" "${vargs[@]}" --as "$t" --lecture --size 32 >"$tmp/out" 2>&1
+  [ $? -eq 1 ] && grep -q "^FAIL" "$tmp/out" || { bad "exercise $t: the starter passes check"; return; }
+  sed -i "$3" "$d/mine.frag"
+  [ -n "${4:-}" ] && sed -i "$4" "$d/mine.vert"
+  if "$bin" check "$d/mine.frag" "${vargs[@]}" --as "$t" --lecture --size 32 >"$tmp/out" 2>&1; then
+    ok
+  else
+    bad "exercise $t: solved, check still fails: $(grep -A1 FAIL "$tmp/out")"
+  fi
+}
+exercise diffuse 1 's|  vec3 L = vec3(0.0, 1.0, 0.0);|  vec3 L = lightPos - worldPos.xyz;|
+s|  float dist = 1.0;|  float dist = length(L); L = normalize(L);|
+s|  float attenuation = 1.0;|  float attenuation = 1.0 / (dist * dist);|
+s|  vec3 N = vec3(0.0, 1.0, 0.0);|  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);|
+s|  float cosine = 1.0;|  float cosine = max(0.0, dot(N, L));|' \
+  's|  worldPos = vec4(vPosition, 1.0);|  worldPos = toWorld * vec4(vPosition, 1.0);|
+s|  normal = vec4(vNormal, 0.0);|  normal = vec4(normalToWorld * vNormal, 0.0);|'
+exercise phong 0 's|  vec3 diffuse = vec3(0.0);|  vec3 diffuse = s.albedo * l.color * max(0.0, dot(s.normal, l.L));|
+s|  vec3 R = s.normal;|  vec3 R = reflect(-l.L, s.normal);|
+s|  vec3 specular = vec3(0.0);|  vec3 specular = dot(s.normal, l.L) > 0.0 ? specularColor * l.specular * pow(max(0.0, dot(R, s.view)), shininess) : vec3(0.0);|'
+expect_error "an unknown exercise" "--exercise 'fur': expected one of diffuse, phong" new-shader "$tmp/nope" --exercise fur
+
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
   (cd / && "$tmp/prefix/bin/shadelab" render diffuse -o "$tmp/installed.png" --size 32x18 >/dev/null 2>&1); then

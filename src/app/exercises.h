@@ -1,0 +1,20 @@
+// `shadelab new-shader NAME --exercise TECHNIQUE` (docs/explain.md, "Exercises"): starters
+// whose key lines, the lecture's, are marked TODOs: each compiles and draws something neutral,
+// and `check --as TECHNIQUE` fails, property by property, until they are written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shadelab {
+
+struct Exercise {
+  const char* technique;  // what `check --as` takes, and the scene file's trace_as
+  const char* slides;     // the lecture's slides it follows
+  const char* vertex;     // NAME.vert (fmt: {name}); empty: none (the lab's vertex stage)
+  const char* fragment;   // NAME.frag
+};
+
+const std::vector<Exercise>& exercises();
+
+}  // namespace shadelab
