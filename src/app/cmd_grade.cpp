@@ -124,7 +124,10 @@ std::string number(const Json& v, const char* format) {
 std::string failedList(const Json& row) {
   std::string out;
   if (row.contains("failed"))
-    for (const Json& f : row["failed"]) out += (out.empty() ? "" : ";") + f.get<std::string>();
+    for (const Json& f : row["failed"]) {
+      if (!out.empty()) out += ';';
+      out += f.get<std::string>();
+    }
   return out;
 }
 
