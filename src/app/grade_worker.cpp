@@ -229,11 +229,22 @@ int runGradeWorker(const GradeOptions& o) {
     if (!shaderDir) return shaderDir.error();
     std::string name = fs::path(fs::absolute(o.worker).lexically_normal()).filename().string();
     std::string out = (fs::path(o.output) / name).string();
+    // Nothing outside the submission is read, whatever names it (a model's material library, a
+    // glTF's buffers): only the lab's shaders, the reference's folder and the report are.
+    std::vector<std::string> readable = {fs::absolute(o.worker).lexically_normal().string(),
+                                         *shaderDir,
+                                         fs::absolute(o.output + "/reference.png").string()};
+    if (isSceneFile(o.reference))
+      readable.push_back(fs::absolute(o.reference).parent_path().string());
+    confineReads(readable);
     auto reference = loadImage8(o.output + "/reference.png");
     if (!reference) return reference.error();
     Json row;
     auto s = findSubmission(o.worker);
     Result<Graded> g = s ? grade(o, *s, *shaderDir, *size, *reference) : s.error();
+    if (g && !firstRefusedRead().empty())  // a loader went on without it: still the mistake
+      g = makeError("{}: outside the submission's folder (named by one of its files)",
+                    firstRefusedRead());
     if (g) {
       row = std::move(g->row);
       if (auto r = savePng(g->render, out + "/render.png"); !r) return r.error();

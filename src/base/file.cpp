@@ -15,7 +15,35 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::vector<std::string>& readableRoots() {
+  static std::vector<std::string> roots;  // set once, before any thread reads
+  return roots;
+}
+
+std::string& refusedRead() {  // a grading worker's, which reads on one thread
+  static std::string path;
+  return path;
+}
+
+}  // namespace
+
+void confineReads(std::vector<std::string> roots) {
+  readableRoots() = std::move(roots);
+}
+
+std::string firstRefusedRead() {
+  return refusedRead();
+}
+
 Result<std::vector<uint8_t>> readFile(const std::string& path, uint64_t maxBytes) {
+  const std::vector<std::string>& roots = readableRoots();
+  if (!roots.empty() && std::none_of(roots.begin(), roots.end(),
+                                     [&](const std::string& r) { return within(r, path); })) {
+    if (refusedRead().empty()) refusedRead() = path;
+    return makeError("{}: outside the submission's folder {}", path, roots.front());
+  }
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError("{}: is a directory, expected a file", path);
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))

@@ -33,5 +33,11 @@ std::string fileExtension(const std::string& path);
 // Whether `path` lies inside the folder `root` once both are made absolute and their symbolic
 // links followed (a path that does not exist yet: as far as it does).
 bool within(const std::string& root, const std::string& path);
+// The folders this process may read files from (`grade`'s worker: the submission's folder, the
+// lab's shaders, the reference's folder); empty, the default: anywhere. readFile (and every
+// loader above it: images, models, shaders, scene files) then refuses any other path, naming it.
+void confineReads(std::vector<std::string> roots);
+// The first path readFile refused since, if any (a loader may carry on without the file).
+std::string firstRefusedRead();
 
 }  // namespace shadelab

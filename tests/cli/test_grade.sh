@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `shadelab grade` over a class that has a bit of everything: a good shader, a wrong one, one
-# that does not compile, an endless loop, an include and a texture that leave their folder, a
-# scene file, a link out of its folder. Every row must be right, the batch must finish, and the
+# that does not compile, an endless loop, an include, a texture and a model's material library
+# that leave their folder, a scene file, a link out of its folder. Every row must be right, the batch must finish, and the
 # report must open in Chromium (web/test/report.mjs). On softpipe, where an endless loop never
 # ends, the time limit must stop it and the rest be graded.
 # Usage: test_grade.sh path/to/shadelab
@@ -14,7 +14,7 @@ failed=0
 bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 
 class="$tmp/class"
-mkdir -p "$class"/{alice,bob,carol,dave,eve,frank,gina,hal}
+mkdir -p "$class"/{alice,bob,carol,dave,eve,frank,gina,hal,ivan}
 cp "$root/shaders/phong.frag" "$class/alice/phong.frag"
 cat >"$class/bob/phong.frag" <<'GLSL'
 #version 330 core
@@ -45,6 +45,10 @@ cat >"$class/frank/scene.json" <<'JSON'
 JSON
 "$bin" export phong -o "$class/gina/scene.json" >/dev/null 2>&1 || bad "export phong"
 ln -s "$tmp/secret.glsl" "$class/hal/phong.frag"
+# A model whose material library lies outside: the loader would carry on without it.
+printf 'newmtl m\nKd 1 0 0\n' >"$tmp/secret.mtl"
+printf 'mtllib ../../secret.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$class/ivan/tri.obj"
+echo '{"shadelab": 1, "nodes": [{"name": "t", "model": "tri.obj"}]}' >"$class/ivan/scene.json"
 
 "$bin" grade phong "$class"/* --as phong --size 96x54 --jobs 2 -o "$tmp/report" >"$tmp/out" 2>"$tmp/err"
 rc=$?
@@ -60,6 +64,7 @@ want = {
     "bob": ("no", ""), "carol": ("no", "does not compile"),
     "dave": ("no", "an endless loop"), "eve": ("no", "outside the submission's folder"),
     "frank": ("no", "leaves the folder"), "hal": ("no", "a link out of the submission's folder"),
+    "ivan": ("no", "secret.mtl: outside the submission's folder"),
 }
 assert sorted(rows) == sorted(want), sorted(rows)
 for name, (passed, error) in want.items():
@@ -70,12 +75,12 @@ assert float(rows["alice"]["flip"]) == 0.0 and rows["alice"]["failed_properties"
 assert float(rows["bob"]["flip"]) > 0.1 and "falloff" in rows["bob"]["failed_properties"], rows["bob"]
 assert "\n" not in open(report + "/grades.csv").read().split("\n", 1)[1].replace("\n", "", len(rows) - 1).rstrip("\n")
 graded = json.load(open(report + "/grades.json"))
-assert len(graded["submissions"]) == 8 and graded["as"] == "phong"
+assert len(graded["submissions"]) == 9 and graded["as"] == "phong"
 bob = next(s for s in graded["submissions"] if s["submission"] == "bob")
 assert any(p["status"] == "failed" and p["mistake"] for p in bob["properties"]), bob
 PY
 if command -v node >/dev/null && [ -d "$root/web/node_modules/puppeteer-core" ]; then
-  node "$root/web/test/report.mjs" "$tmp/report" 8 || bad "the report in Chromium"
+  node "$root/web/test/report.mjs" "$tmp/report" 9 || bad "the report in Chromium"
 else
   bad "node or web/node_modules missing (scripts/bootstrap installs them)"
 fi
