@@ -14,7 +14,6 @@
 #include "check/check.h"
 #include "compare/metrics.h"
 #include "gpu/context.h"
-#include "gpu/query.h"
 #include "raster/renderer.h"
 #include "scenefile/scene_file.h"
 
@@ -93,31 +92,6 @@ Result<Scene> referenceScene(const GradeOptions& o) {
   return sceneFor(t);
 }
 
-// More loop iterations than any lab shader takes in one invocation, and fewer than llvmpipe's
-// cap on one loop (65535), so that a loop the driver would cut short is seen.
-constexpr int kLoopLimit = 50000;
-
-// The pixels whose shading ran past kLoopLimit iterations (raster/renderer.h loopGuard): the
-// scene drawn once more, without what draws no shader of its own (shadow maps, the sky).
-Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& shaderDir) {
-  scene.shadows = false;
-  scene.environment = Environment{};
-  auto context = createHeadlessContext({});
-  if (!context) return context.error();
-  auto renderer = Renderer::create({.shaderDir = shaderDir,
-                                    .width = size.x,
-                                    .height = size.y,
-                                    .msaa = 1,
-                                    .loopGuard = kLoopLimit});
-  if (!renderer) return renderer.error();
-  if (auto r = renderer->upload(scene); !r) return r.error();
-  Query samples = Query::create(GL_SAMPLES_PASSED);
-  samples.begin();
-  renderer->render(scene);
-  samples.end();
-  return samples.result();
-}
-
 struct Graded {
   Json row;
   Image8 render, heat;
@@ -171,15 +145,15 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
     if (checkable(*technique))
       checks.push_back({.technique = *technique, .fragment = s.fragment, .vertex = s.vertex});
   }
+  {  // before any draw without the guard: on a GPU an endless loop hangs it
+    auto context = createHeadlessContext({});
+    if (!context) return context.error();
+    auto looped = loopedPixels(scene, size, shaderDir);
+    if (!looped) return looped.error();
+    if (*looped > 0) return makeError("{}", endlessLoop(*looped));
+  }
   auto render = rasterize(scene, size, shaderDir);
   if (!render) return render.error();
-  auto looped = loopedPixels(scene, size, shaderDir);
-  if (!looped) return looped.error();
-  if (*looped > 0)
-    return makeError(
-        "an endless loop: {} pixels ran more than {} loop iterations in one "
-        "invocation (llvmpipe ends such a loop at its cap; a GPU hangs or resets)",
-        *looped, kLoopLimit);
   g.render = std::move(*render);
   auto flip = computeFlip(reference, g.render);
   if (!flip) return flip.error();

@@ -16,6 +16,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "base/shader_params.h"
+#include "gpu/query.h"
 #include "raster/renderer.h"
 #include "scene/mesh.h"
 #include "scene/recipes.h"
@@ -633,6 +634,30 @@ std::vector<Property> properties() {
 
 }  // namespace
 
+Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& shaderDir) {
+  scene.shadows = false;
+  scene.environment = Environment{};
+  auto renderer = Renderer::create({.shaderDir = shaderDir,
+                                    .width = size.x,
+                                    .height = size.y,
+                                    .msaa = 1,
+                                    .loopGuard = kLoopLimit});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(scene); !r) return r.error();
+  Query samples = Query::create(GL_SAMPLES_PASSED);
+  samples.begin();
+  renderer->render(scene);
+  samples.end();
+  return samples.result();
+}
+
+std::string endlessLoop(uint64_t pixels) {
+  return fmt::format(
+      "an endless loop: {} pixels ran more than {} loop iterations in one invocation (llvmpipe "
+      "ends such a loop at its cap; a GPU hangs or resets)",
+      pixels, kLoopLimit);
+}
+
 bool checkable(Technique technique) {
   return lit(technique);
 }
@@ -682,6 +707,17 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
       continue;
     }
     Scene scene = albedoInTextures(p.scene(maker));
+    if (report.properties.empty()) {  // before any draw without the guard (a GPU would hang)
+      auto looped = loopedPixels(scene, {desc.size, desc.size}, desc.shaderDir);
+      if (!looped) return looped.error();
+      if (*looped > 0) {
+        report.properties.push_back({.name = "loops-end",
+                                     .statement = "every loop ends",
+                                     .status = PropertyStatus::Failed,
+                                     .mistake = endlessLoop(*looped)});
+        return report;
+      }
+    }
     if (auto r = renderer->upload(scene); !r) return r.error();
     for (const std::string& w : renderer->warnings())
       if (std::find(report.warnings.begin(), report.warnings.end(), w) == report.warnings.end())

@@ -9,8 +9,11 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include "base/error.h"
+
 #include "scene/material.h"
+#include "scene/scene.h"
 
 namespace shadelab {
 
@@ -58,6 +61,16 @@ inline constexpr float kCheckOffShare = 0.04f;
 // The techniques `check` takes, and each one's properties in the order they run.
 bool checkable(Technique technique);
 std::vector<std::string> checkPropertyNames(Technique technique);
+
+// More loop iterations than any lab shader takes in one invocation, and fewer than llvmpipe's
+// cap on one loop (65535), so that a loop the driver would cut short is seen.
+inline constexpr int kLoopLimit = 50000;
+// Needs a current GL context. The pixels whose shading ran past kLoopLimit loop iterations
+// (raster/renderer.h loopGuard): the scene drawn with every loop counted, without what draws no
+// shader of its own (shadow maps, the sky). Safe on a GPU: no loop runs past the limit.
+Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& shaderDir);
+// "an endless loop: N pixels ran more than ..."
+std::string endlessLoop(uint64_t pixels);
 
 // Needs a current GL context. Fails when the shader does not compile or link (the driver's
 // message, as render gives it) or the size is out of range.

@@ -445,6 +445,12 @@ printf '#version 330 core\nout vec4 c;\nvoid main() { c = ; }\n' >"$tmp/broken.f
 rc=$?
 if [ "$rc" -eq 2 ] && grep -q "broken.frag: does not compile" "$tmp/err" &&
   grep -q "broken.frag:3: error" "$tmp/err"; then ok; else bad "check of a broken shader: exit $rc $(cat "$tmp/err")"; fi
+# An endless loop is found before any draw that could hang a GPU: the one property that fails.
+printf '#version 330 core\n#include "common/entry.glsl"\nuniform float never;\nvec3 brdf(Surface s, LightSample l) {\n  float x = 0.0;\n  while (never < 1.0) x += 1.0;\n  return vec3(x);\n}\n' >"$tmp/loop.frag"
+"$bin" check "$tmp/loop.frag" --as phong --size 32 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q "^FAIL loops-end: every loop ends" "$tmp/out" &&
+  grep -q "an endless loop: [0-9]* pixels ran more than 50000" "$tmp/out"; then ok; else bad "check of an endless loop: $rc $(cat "$tmp/out")"; fi
 expect_error "check of a missing shader" "nothere.frag: no such shader file" check "$tmp/nothere.frag" --as phong
 expect_error "check as an unknown technique" "--as 'gouraud': expected diffuse, phong" check "$tmp/slide27.frag" --as gouraud
 

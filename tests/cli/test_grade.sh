@@ -3,7 +3,7 @@
 # that does not compile, an endless loop, an include, a texture and a model's material library
 # that leave their folder, a scene file, a link out of its folder. Every row must be right, the batch must finish, and the
 # report must open in Chromium (web/test/report.mjs). On softpipe, where an endless loop never
-# ends, the time limit must stop it and the rest be graded.
+# ends, the loop guard must find it before it can hang, and the time limit stop a slow shader.
 # Usage: test_grade.sh path/to/shadelab
 set -u
 bin="$(realpath "$1")"
@@ -85,14 +85,27 @@ else
   bad "node or web/node_modules missing (scripts/bootstrap installs them)"
 fi
 
-# softpipe runs an endless loop for ever: the time limit stops it, the good one is graded.
-GALLIUM_DRIVER=softpipe "$bin" grade phong "$class/alice" "$class/dave" --as phong --size 48x27 \
-  --time-limit 8 -o "$tmp/soft" >"$tmp/out" 2>"$tmp/err"
+# softpipe runs an endless loop for ever: the guard finds it before any draw that could hang
+# (as on a GPU), and a shader that merely takes too long is stopped by the time limit while the
+# rest is graded.
+mkdir -p "$tmp/slow/kim"
+cat >"$tmp/slow/kim/phong.frag" <<'GLSL'
+#version 330 core
+#include "common/entry.glsl"
+vec3 brdf(Surface s, LightSample l) {
+  float x = 0.5;
+  for (int i = 0; i < 40000; ++i) x = fract(x * 3.7 + 0.1);  // ends, slowly
+  return vec3(x);
+}
+GLSL
+GALLIUM_DRIVER=softpipe "$bin" grade phong "$class/alice" "$class/dave" "$tmp/slow/kim" --as phong \
+  --size 96x54 --time-limit 4 -o "$tmp/soft" >"$tmp/out" 2>"$tmp/err"
 if ! python3 - "$tmp/soft" <<'PY'; then bad "softpipe: $(cat "$tmp/err")"; fi
 import csv, sys
 rows = {r["submission"]: r for r in csv.DictReader(open(sys.argv[1] + "/grades.csv"))}
 assert rows["alice"]["passed"] == "yes", rows
-assert "did not finish within 8 s" in rows["dave"]["error"], rows
+assert "an endless loop" in rows["dave"]["error"], rows
+assert "did not finish within 4 s" in rows["kim"]["error"], rows
 PY
 
 # Bad input: one line, exit 2.
