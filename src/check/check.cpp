@@ -133,6 +133,14 @@ Texture bumpMap(int channels, bool greenDown = false, glm::vec2 tilt = {0.45f, -
       .name = "check:bumps", .image = std::move(image), .srgb = false, .anisotropy = 1.0f};
 }
 
+// The matte floor under a light of another type, pointing along `direction`.
+Scene floorLitBy(const Maker& k, LightType type, glm::vec3 direction) {
+  Scene s = floorScene(k, matte(k));
+  s.lights[0].type = type;
+  s.lights[0].direction = direction;
+  return s;
+}
+
 // A normal-mapped plane at `local`, under a light close enough to rake the bumps.
 Scene bumpScene(const Maker& k, Texture map, glm::mat4 local, Mesh mesh,
                 std::function<void(Material&)> tweak = {}) {
@@ -172,6 +180,16 @@ Scene albedoInTextures(Scene s) {
     // What the texture holds: the color as 8 bits carry it.
     m.color = glm::vec3(1.0f);
   }
+  return s;
+}
+
+// A dark plane at `local` under the sky, its material as `tweak` makes it (a mirror, glass).
+Scene skyPlane(const Maker& k, glm::vec3 eye, float halfSize, glm::mat4 local,
+               const std::function<void(Material&)>& tweak) {
+  Scene s = skyScene(k, eye);
+  Material m = k.material({0.1f, 0.1f, 0.1f});
+  tweak(m);
+  addNode(s, kSubject, createPlane({.halfSize = halfSize, .subdivisions = 4}), m, local);
   return s;
 }
 
@@ -438,13 +456,10 @@ std::vector<Property> properties() {
                   "cos theta), theta the angle between the axis and the direction from the light",
                   isLit,
                   [](const Maker& k) {
-                    Scene s = floorScene(k, matte(k));
-                    Light& l = s.lights[0];
-                    l.type = LightType::Spot;
-                    l.position = {0.3f, 3.1f, 0.0f};
-                    l.direction = {0.35f, -1.0f, 0.15f};
-                    l.angle = 0.55f;
-                    l.softness = 0.6f;
+                    Scene s = floorLitBy(k, LightType::Spot, {0.35f, -1.0f, 0.15f});
+                    s.lights[0].position = {0.3f, 3.1f, 0.0f};
+                    s.lights[0].angle = 0.55f;
+                    s.lights[0].softness = 0.6f;
                     return s;
                   },
                   {"falloff"},
@@ -456,11 +471,8 @@ std::vector<Property> properties() {
                   "light), with no falloff",
                   isLit,
                   [](const Maker& k) {
-                    Scene s = floorScene(k, matte(k));
-                    Light& l = s.lights[0];
-                    l.type = LightType::Directional;
-                    l.direction = {0.4f, -1.0f, -0.3f};
-                    l.color = l.specular = {0.55f, 0.45f, 0.35f};
+                    Scene s = floorLitBy(k, LightType::Directional, {0.4f, -1.0f, -0.3f});
+                    s.lights[0].color = s.lights[0].specular = {0.55f, 0.45f, 0.35f};  // no 1/d^2
                     return s;
                   },
                   {"falloff"},
@@ -591,12 +603,9 @@ std::vector<Property> properties() {
                   "vector toward the eye",
                   envmap,
                   [](const Maker& k) {
-                    Scene s = skyScene(k, {0.6f, 0.8f, 3.2f});
-                    Material m = k.material({0.1f, 0.1f, 0.1f});
-                    m.reflectivity = 0.85f;
-                    addNode(s, kSubject, createPlane({.halfSize = 1.4f, .subdivisions = 4}), m,
-                            rotate(-0.6f, {0, 1, 0}) * rotate(0.9f, {1, 0, 0}));
-                    return s;
+                    return skyPlane(k, {0.6f, 0.8f, 3.2f}, 1.4f,
+                                    rotate(-0.6f, {0, 1, 0}) * rotate(0.9f, {1, 0, 0}),
+                                    [](Material& m) { m.reflectivity = 0.85f; });
                   },
                   {"falloff"}});
   list.push_back({"fresnel",
@@ -604,14 +613,11 @@ std::vector<Property> properties() {
                   "Schlick's Fresnel does not rise toward grazing angles: F = F0 + (1 - F0) "
                   "(1 - cos theta)^5",
                   envmap,
-                  [](const Maker& k) {
-                    Scene s = skyScene(k, {0.3f, 1.1f, 3.0f});  // grazing at the far edge
-                    Material m = k.material({0.1f, 0.1f, 0.1f});
-                    m.reflectivity = 0.04f;
-                    m.fresnel = true;
-                    addNode(s, kSubject, createPlane({.halfSize = 2.0f, .subdivisions = 4}), m,
-                            glm::mat4(1.0f));
-                    return s;
+                  [](const Maker& k) {  // the floor, grazing at its far edge
+                    return skyPlane(k, {0.3f, 1.1f, 3.0f}, 2.0f, glm::mat4(1.0f), [](Material& m) {
+                      m.reflectivity = 0.04f;
+                      m.fresnel = true;
+                    });
                   },
                   {"reflection"}});
   list.push_back({"refraction",
@@ -620,13 +626,12 @@ std::vector<Property> properties() {
                   "refract(-V, N, 1 / ior)",
                   envmap,
                   [](const Maker& k) {
-                    Scene s = skyScene(k, {0.0f, 0.6f, 3.4f});
-                    Material m = k.material({0.1f, 0.1f, 0.1f});
-                    m.transmission = 1.0f;
-                    m.ior = 1.5f;
-                    addNode(s, kSubject, createPlane({.halfSize = 1.4f, .subdivisions = 4}), m,
-                            rotate(0.5f, {0, 1, 0}) * rotate(1.1f, {1, 0, 0}));
-                    return s;
+                    return skyPlane(k, {0.0f, 0.6f, 3.4f}, 1.4f,
+                                    rotate(0.5f, {0, 1, 0}) * rotate(1.1f, {1, 0, 0}),
+                                    [](Material& m) {
+                                      m.transmission = 1.0f;
+                                      m.ior = 1.5f;
+                                    });
                   },
                   {"falloff"}});
   return list;
