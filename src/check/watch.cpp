@@ -54,7 +54,7 @@ Result<WatchMap> renderWatch(const Scene& scene, glm::ivec2 size, const std::str
     m.components[i] = c >= 0.5f && c <= 4.5f ? int(std::lround(c)) : 0;
     if (m.components[i] == 0) continue;
     ++m.reached;
-    m.type = std::max(m.type, m.components[i]);
+    m.arity = std::max(m.arity, m.components[i]);
     glm::vec3 v = m.values[i];
     bool nan = false, inf = false;
     for (int k = 0; k < std::min(3, m.components[i]); ++k) {
@@ -93,12 +93,12 @@ Image8 watchImage(const WatchMap& m) {
         color = {1.0f, 0.0f, 1.0f};
       else if (inf)
         color = {1.0f, 0.5f, 0.0f};
-      else if (m.type == 1)
+      else if (m.arity == 1)
         color = ramp(m.max.x > m.min.x ? (v.x - m.min.x) / (m.max.x - m.min.x) : 0.5f);
       else
         for (int k = 0; k < 3; ++k)
           color[k] =
-              k < m.type && m.max[k] > m.min[k] ? (v[k] - m.min[k]) / (m.max[k] - m.min[k]) : 0.0f;
+              k < m.arity && m.max[k] > m.min[k] ? (v[k] - m.min[k]) / (m.max[k] - m.min[k]) : 0.0f;
       for (int k = 0; k < 3; ++k)
         p[k] = uint8_t(std::lround(std::clamp(color[k], 0.0f, 1.0f) * 255));
     }
@@ -108,10 +108,10 @@ Image8 watchImage(const WatchMap& m) {
 std::string watchSummary(const ShaderWatch& w, const WatchMap& m) {
   static const char* types[] = {"never ran", "float", "vec2", "vec3", "vec4 (x, y, z shown)"};
   std::string range;
-  for (int k = 0; k < std::min(3, m.type); ++k)
+  for (int k = 0; k < std::min(3, m.arity); ++k)
     range += fmt::format("{}{:.6g} .. {:.6g}", k ? ", " : "", m.min[k], m.max[k]);
   return fmt::format("{}:{}: {} ({}): {} over {} pixels; NaN {}, Inf {}", w.file, w.line,
-                     w.expression, types[std::clamp(m.type, 0, 4)],
+                     w.expression, types[std::clamp(m.arity, 0, 4)],
                      m.finite ? range : std::string("no finite value"), m.reached, m.nans,
                      m.infinities);
 }

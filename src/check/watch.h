@@ -19,7 +19,7 @@ struct WatchMap {
   int width = 0, height = 0;
   std::vector<glm::vec3> values;  // per pixel, top row first: x, y, z (a vec4's w is not read)
   std::vector<int> components;    // per pixel: the value's; 0 where the line did not run
-  int type = 0;                   // the expression's components (1 to 4); 0: it never ran
+  int arity = 0;                  // the expression's components (1 to 4); 0: it never ran
   int reached = 0, nans = 0, infinities = 0, finite = 0;
   glm::vec3 min{0.0f}, max{0.0f};  // over the finite values of the pixels reached
   glm::vec3 at(int x, int y) const { return values[size_t(y) * size_t(width) + size_t(x)]; }

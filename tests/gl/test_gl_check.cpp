@@ -143,7 +143,7 @@ TEST_F(WatchTest, AWatchedDistanceIsTheDistanceToTheLight) {
   auto map = renderWatch(scene, {w, h}, test::shaderDir(),
                          {.file = file, .line = line, .expression = "dist"});
   ASSERT_TRUE(map) << map.error().message;
-  EXPECT_EQ(map->type, 1);
+  EXPECT_EQ(map->arity, 1);
   World world;
   ASSERT_TRUE(world.build(scene));
   glm::mat4 inverse = glm::inverse(scene.camera.projection(float(w) / h) * scene.camera.view());
@@ -172,7 +172,7 @@ TEST_F(WatchTest, AWatchedOutputIsThePicture) {
   auto map = renderWatch(scene, {64, 36}, test::shaderDir(),
                          {.file = file, .line = line, .expression = "outputColor"});
   ASSERT_TRUE(map) << map.error().message;
-  EXPECT_EQ(map->type, 4);
+  EXPECT_EQ(map->arity, 4);
   auto renderer = Renderer::create(
       {.shaderDir = test::shaderDir(), .width = 64, .height = 36, .msaa = 1, .linearTarget = true});
   ASSERT_TRUE(renderer);
