@@ -96,9 +96,9 @@ constexpr const char* kExerciseScene = R"({{
   "exposure": 1,
   "ambient": [0.03, 0.03, 0.04],
   "lights": [{{"position": [2, 4, 3], "color": [10, 10, 8]}}],
-  "textures": {{"wood": {{"procedural": "wood"}}}},
+  {scene}
   "materials": {{
-    "mine": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
+    "mine": {{"technique": "custom",{vertexField} "fragment": "{name}.frag", {material}
              "trace_as": "{technique}", "color": [0.8, 0.5, 0.3], "specular": [0.5, 0.5, 0.5],
              "shininess": 24}},
     "floor": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
@@ -145,6 +145,10 @@ Result<void> newShader(const std::string& path, const std::string& exercise) {
                     fmt::arg("technique", chosen ? chosen->technique : ""),
                     fmt::arg("slides", chosen ? chosen->slides : ""),
                     fmt::arg("vertexArg", vertex ? " --vertex " + name + ".vert" : ""),
+                    fmt::arg("material", chosen ? chosen->material : ""),
+                    fmt::arg("scene", chosen && *chosen->scene
+                                          ? chosen->scene
+                                          : R"("textures": {"wood": {"procedural": "wood"}},)"),
                     fmt::arg("vertexField", vertex ? " \"vertex\": \"" + name + ".vert\"," : ""));
     if (auto r = writeFileAtomic(path + ext, body); !r) return r.error();
   }

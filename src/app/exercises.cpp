@@ -85,12 +85,91 @@ vec3 brdf(Surface s, LightSample l) {{
 }}
 )";
 
+constexpr const char* kNormalMapFragment = R"(#version 330 core
+// {name}.frag, exercise "normalmap" (slides 46-50): a normal looked up in a texture, stored in
+// tangent space, taken to world space by the interpolated frame, Phong-lit. The surface entry
+// point (common/entry.glsl) builds the Surface s with its frame (s.tangent, s.bitangent, both
+// unit, the bitangent already signed by the tangent's handedness) and calls surface() first.
+// `shadelab check {name}.frag --as normalmap --lecture` says what is still missing.
+#define SHADELAB_SURFACE_HOOK
+#include "common/entry.glsl"
+#include "common/phong_brdf.glsl"
+
+uniform sampler2D normalMap;  // the map, linear: RGB8, or RG8 (two channels, slide 48)
+
+// The material's settings: compiled in where the renderer draws the normalmap technique with
+// this file (`check`), else read from the material block (a custom material: {name}.json).
+#ifdef SHADELAB_NORMAL_MAP
+#define NORMAL_MAP_ON (SHADELAB_NORMAL_MAP != 0)
+#define NORMAL_TWO_CHANNELS (SHADELAB_NORMAL_CHANNELS == 2)
+#define NORMAL_GREEN_DOWN (SHADELAB_NORMAL_GREEN_DOWN != 0)  // DirectX's maps: green points down
+#else
+#define NORMAL_MAP_ON (hasNormalMap != 0)
+#define NORMAL_TWO_CHANNELS (normalMapChannels == 2)
+#define NORMAL_GREEN_DOWN (normalGreenDown != 0)
+#endif
+
+vec3 tangentSpaceNormal(vec2 uv) {{
+  vec3 texel = texture(normalMap, uv).rgb;  // each channel a byte / 255, in 0..1
+  // TODO (slide 47): the texel as a direction: each byte x stands for x / 127.5 - 1, in -1..1.
+  vec3 n = vec3(0.0, 0.0, 1.0);
+  // TODO (slide 48): a two-channel map holds x and y alone: z follows from x^2 + y^2 + z^2 = 1.
+  // TODO: a green-down map's y points the other way.
+  // TODO: normalStrength (the material's) scales the bumps' slope: x and y, not z.
+  return normalize(n);
+}}
+
+void surface(inout Surface s) {{
+  if (!NORMAL_MAP_ON || dot(s.tangent, s.tangent) == 0.0) return;  // no map, or no frame
+  vec3 n = tangentSpaceNormal(s.uv);
+  // TODO (slide 50): n in world space, N' = x T + y B + z N, with the front face's normal (on a
+  // back face s.normal was turned toward the viewer: frontNormal(s) is the front's); then turned
+  // toward the viewer again on a back face (s.frontFacing).
+  s.normal = s.normal + 0.0 * n;
+}}
+)";
+
+constexpr const char* kEnvmapFragment = R"(#version 330 core
+// {name}.frag, exercise "envmap" (slides 37-43): at the fragment we have V and N; reflect V
+// about N and look the reflected direction up in the sky; Schlick's Fresnel mixes the reflection
+// with the Phong-lit surface. The surface entry point (common/entry.glsl) lights the surface and
+// hands it to shade(). `shadelab check {name}.frag --as envmap --lecture` says what is missing.
+#define SHADELAB_OUTPUT_HOOK
+#include "common/entry.glsl"
+#include "common/phong_brdf.glsl"
+
+uniform samplerCube environment;  // the sky, linear HDR
+
+vec3 sky(vec3 direction) {{
+  return texture(environment, direction).rgb * environmentIntensity;
+}}
+
+vec4 shade(Surface s, vec3 lit) {{
+  // TODO (slides 37, 43): R, the direction toward the eye mirrored about the normal (GLSL's
+  // reflect takes the incoming direction: from the eye, -s.view).
+  vec3 R = s.normal;
+  // TODO: the glass (transmission, the material's): through the surface along
+  // refract(-s.view, s.normal, 1.0 / ior) (air to glass), mixed in by transmission.
+  // TODO (Schlick): how much is reflected: reflectivity (F0) at normal incidence, rising to 1 at
+  // grazing angles, F = F0 + (1 - F0) (1 - cos theta)^5 where the material asks for fresnel
+  // (cos theta = N.V); F0 alone where it does not.
+  float F = 0.0;
+  return vec4(mix(lit, sky(R), F) + emission(s.uv), 1.0);
+}}
+)";
+
 }  // namespace
 
 const std::vector<Exercise>& exercises() {
   static const std::vector<Exercise> list = {
       {"diffuse", "25-27", kDiffuseVertex, kDiffuseFragment},
       {"phong", "31-35", "", kPhongFragment},
+      {"normalmap", "46-50", "", kNormalMapFragment, R"("normal_map": "rivets",)",
+       R"("textures": {"wood": {"procedural": "wood"},
+    "rivets": {"procedural": "rivets-normals", "depth": 6, "srgb": false}},)"},
+      {"envmap", "37-43", "", kEnvmapFragment, R"("reflectivity": 0.05, "fresnel": true,)",
+       R"("environment": {},
+  "textures": {"wood": {"procedural": "wood"}},)"},
   };
   return list;
 }

@@ -13,6 +13,10 @@ struct Exercise {
   const char* slides;     // the lecture's slides it follows
   const char* vertex;     // NAME.vert (fmt: {name}); empty: none (the lab's vertex stage)
   const char* fragment;   // NAME.frag
+  // NAME.json's: the teapot's material's fields beyond its color (JSON, each ending in a comma)
+  // and the scene's own top-level fields (an environment, the textures a normal map needs).
+  const char* material = "";
+  const char* scene = "";
 };
 
 const std::vector<Exercise>& exercises();

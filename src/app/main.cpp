@@ -264,9 +264,11 @@ CLI::App* addNewShader(CLI::App& app, std::string& path, std::string& exercise) 
   CLI::App* newShader = app.add_subcommand(
       "new-shader", "write NAME.vert, NAME.frag and NAME.json: a commented starter for a shader");
   newShader->add_option("name", path, "the files' path without extension")->required();
-  newShader->add_option("--exercise", exercise,
-                        "diffuse or phong: a starter whose key lines (the lecture's) are TODOs; "
-                        "`check --as` fails until they are written");
+  newShader->add_option(
+      "--exercise", exercise,
+      "diffuse, phong, normalmap or envmap: a starter whose key lines (the lecture's) are "
+      "TODOs; "
+      "`check --as` fails until they are written");
   return newShader;
 }
 

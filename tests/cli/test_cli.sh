@@ -517,7 +517,11 @@ s|  normal = vec4(vNormal, 0.0);|  normal = vec4(normalToWorld * vNormal, 0.0);|
 exercise phong 0 's|  vec3 diffuse = vec3(0.0);|  vec3 diffuse = s.albedo * l.color * max(0.0, dot(s.normal, l.L));|
 s|  vec3 R = s.normal;|  vec3 R = reflect(-l.L, s.normal);|
 s|  vec3 specular = vec3(0.0);|  vec3 specular = dot(s.normal, l.L) > 0.0 ? specularColor * l.specular * pow(max(0.0, dot(R, s.view)), shininess) : vec3(0.0);|'
-expect_error "an unknown exercise" "--exercise 'fur': expected one of diffuse, phong" new-shader "$tmp/nope" --exercise fur
+exercise normalmap 0 's|  vec3 n = vec3(0.0, 0.0, 1.0);|  vec3 n = texel * 255.0 / 127.5 - 1.0; if (NORMAL_TWO_CHANNELS) n.z = sqrt(max(0.0, 1.0 - dot(n.xy, n.xy))); if (NORMAL_GREEN_DOWN) n.y = -n.y; n.xy *= normalStrength;|
+s|  s.normal = s.normal + 0.0 \* n;|  vec3 m = normalize(n.x * s.tangent + n.y * s.bitangent + n.z * frontNormal(s)); s.normal = s.frontFacing ? m : -m;|'
+exercise envmap 0 's|  vec3 R = s.normal;|  vec3 R = reflect(-s.view, s.normal); if (transmission > 0.0) lit = mix(lit, sky(refract(-s.view, s.normal, 1.0 / ior)), transmission);|
+s|  float F = 0.0;|  float F = fresnel != 0 ? reflectivity + (1.0 - reflectivity) * pow(1.0 - max(0.0, dot(s.normal, s.view)), 5.0) : reflectivity;|'
+expect_error "an unknown exercise" "--exercise 'fur': expected one of diffuse, phong, normalmap, envmap" new-shader "$tmp/nope" --exercise fur
 
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
