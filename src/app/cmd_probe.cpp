@@ -87,22 +87,9 @@ Json probeJson(const PixelProbe& p, glm::ivec2 pixel, glm::ivec2 size, const Pix
 void printProbe(const PixelProbe& p, glm::ivec2 pixel, const PixelValue& raster,
                 const PixelValue& traced, float flip) {
   auto v3 = [](glm::vec3 v) { return fmt::format("({:.4f}, {:.4f}, {:.4f})", v.x, v.y, v.z); };
-  fmt::print("pixel {},{}: ", pixel.x, pixel.y);
-  if (!p.hit) {
-    fmt::print("the background\n");
-  } else {
-    fmt::print("node '{}', material {}, {}\n", p.node, p.material, techniqueName(p.technique));
-    fmt::print("  position {}  normal {}  geometric {}  view {}\n", v3(p.position), v3(p.normal),
-               v3(p.geometric), v3(p.view));
-    fmt::print("  albedo {}  ambient {}\n", v3(p.albedo), v3(p.ambient));
-    for (const LightTerms& t : p.lights)
-      fmt::print(
-          "  light {}: L {} distance {:.4f} N.L {:.4f} 1/d^2 {:.5f} cone {:.3f} visible {:.3f}\n"
-          "           diffuse {} specular {}\n",
-          t.light, v3(t.L), t.distance, t.nDotL, t.attenuation, t.cone, t.visibility, v3(t.diffuse),
-          v3(t.specular));
-    fmt::print("  direct light (ambient + the terms) {}\n", v3(p.direct));
-  }
+  std::vector<std::string> lines = describeProbe(p);
+  fmt::print("pixel {},{}: {}\n", pixel.x, pixel.y, lines.front());
+  for (size_t i = 1; i < lines.size(); ++i) fmt::print("{}\n", lines[i]);
   fmt::print("  raster {} sRGB ({}, {}, {})\n", v3(raster.linear), raster.srgb.x, raster.srgb.y,
              raster.srgb.z);
   fmt::print("  tracer {} sRGB ({}, {}, {})\n", v3(traced.linear), traced.srgb.x, traced.srgb.y,

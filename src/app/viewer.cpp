@@ -229,6 +229,10 @@ Image8 Viewer::readback() const {
   return s_->live->renderer().readback();
 }
 
+Result<Viewer::Probe> Viewer::probe(glm::ivec2 pixel) {
+  return s_->probeAt(pixel);
+}
+
 int runView(const ViewOptions& options) {
   auto viewer = Viewer::open(options);
   if (!viewer) {

@@ -10,6 +10,9 @@
 
 #include "base/error.h"
 #include "base/image.h"
+#include "trace/probe.h"
+
+#include <glm/vec2.hpp>
 
 namespace shadelab {
 
@@ -45,6 +48,15 @@ class Viewer {
   const std::string& sceneError() const;
   // The scene as last drawn (without the panel), RGB8 top row first.
   Image8 readback() const;
+  // What pixel (x, y) of the picture as last drawn sees ((0, 0) top left): the tracer's terms
+  // (trace/probe.h) and the rasterizer's sRGB value there, shown in the panel's probe window
+  // until the next probe. The P key probes the pixel under the cursor.
+  struct Probe {
+    glm::ivec2 pixel{0};
+    PixelProbe terms;
+    glm::ivec3 raster{0};
+  };
+  Result<Probe> probe(glm::ivec2 pixel);
 
   struct State;
 

@@ -52,6 +52,18 @@ void Viewer::State::handleInput(float dt) {
       }
     }
   }
+  // P: probe the pixel under the cursor (its terms in the probe window).
+  bool pNow = !io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_P) == GLFW_PRESS;
+  if (pNow && !pKey) {
+    glm::ivec2 size(0);
+    glfwGetWindowSize(window, &size.x, &size.y);
+    glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, size, renderSize);
+    glm::ivec2 pixel(int(at.x), renderSize.y - 1 - int(at.y));  // from the top left
+    if (pixel.x >= 0 && pixel.y >= 0 && pixel.x < renderSize.x && pixel.y < renderSize.y)
+      if (auto r = probeAt(pixel); !r)
+        fmt::print(stderr, "shadelab: probe: {}\n", r.error().message);
+  }
+  pKey = pNow;
   bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
   if (f12Now && !f12)
     if (auto r =
@@ -82,6 +94,15 @@ void Viewer::State::updateInputs(float dt, int frame) {
   float fraction =
       std::chrono::duration<float>(now - std::chrono::system_clock::from_time_t(t)).count();
   in.date = shadertoyDate(t, fraction);
+}
+
+Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
+  auto terms = probePixel(live->scene(), renderSize.x, renderSize.y, pixel.x, pixel.y);
+  if (!terms) return terms.error();
+  Image8 picture = live->renderer().readback();
+  const uint8_t* p = picture.at(pixel.x, pixel.y);
+  probe = Viewer::Probe{.pixel = pixel, .terms = std::move(*terms), .raster = {p[0], p[1], p[2]}};
+  return *probe;
 }
 
 }  // namespace shadelab

@@ -8,7 +8,18 @@
 
 namespace shadelab {
 
+// The last probe (P over the picture): the tracer's terms there and the rasterizer's value.
+static void drawProbe(const Viewer::Probe& p) {
+  ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("probe (P over the picture)");
+  ImGui::Text("pixel %d,%d  raster sRGB (%d, %d, %d)", p.pixel.x, p.pixel.y, p.raster.x, p.raster.y,
+              p.raster.z);
+  for (const std::string& line : describeProbe(p.terms)) ImGui::TextUnformatted(line.c_str());
+  ImGui::End();
+}
+
 void Viewer::State::drawPanel(float dt) {
+  if (probe) drawProbe(*probe);
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
                            ImGuiCond_FirstUseEver);

@@ -65,7 +65,10 @@ struct Viewer::State {
   void present();
   Result<void> saveScreenshot(const std::string& path);
   Image8 windowPixels() const;
-  Image8 lastWindow;  // withPanel: the last frame's window, read before the swap
+  Image8 lastWindow;                   // withPanel: the last frame's window, read before the swap
+  std::optional<Viewer::Probe> probe;  // the last pixel probed (P): shown in its window
+  Result<Viewer::Probe> probeAt(glm::ivec2 pixel);
+  bool pKey = false;
 };
 
 // Seconds since the window system started (GLFW's clock).

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -85,6 +87,25 @@ Result<PixelProbe> probePixel(const Scene& scene, int width, int height, int x, 
     p.lights.push_back(t);
   }
   return p;
+}
+
+std::vector<std::string> describeProbe(const PixelProbe& p) {
+  auto v3 = [](glm::vec3 v) { return fmt::format("({:.4f}, {:.4f}, {:.4f})", v.x, v.y, v.z); };
+  if (!p.hit) return {"the background"};
+  std::vector<std::string> lines = {
+      fmt::format("node '{}', material {}, {}", p.node, p.material, techniqueName(p.technique)),
+      fmt::format("  position {}  normal {}  geometric {}  view {}", v3(p.position), v3(p.normal),
+                  v3(p.geometric), v3(p.view)),
+      fmt::format("  albedo {}  ambient {}", v3(p.albedo), v3(p.ambient))};
+  for (const LightTerms& t : p.lights) {
+    lines.push_back(fmt::format(
+        "  light {}: L {} distance {:.4f} N.L {:.4f} 1/d^2 {:.5f} cone {:.3f} visible {:.3f}",
+        t.light, v3(t.L), t.distance, t.nDotL, t.attenuation, t.cone, t.visibility));
+    lines.push_back(
+        fmt::format("           diffuse {} specular {}", v3(t.diffuse), v3(t.specular)));
+  }
+  lines.push_back(fmt::format("  direct light (ambient + the terms) {}", v3(p.direct)));
+  return lines;
 }
 
 }  // namespace shadelab

@@ -39,5 +39,8 @@ struct PixelProbe {
 
 // The pixel (x, y) of a width x height picture, (0, 0) top left as a PNG shows it.
 Result<PixelProbe> probePixel(const Scene& scene, int width, int height, int x, int y);
+// The terms as lines of text: what it sees, its frame, each light's terms, the direct light
+// (`shadelab probe` prints them, the viewer's probe window shows them).
+std::vector<std::string> describeProbe(const PixelProbe& p);
 
 }  // namespace shadelab

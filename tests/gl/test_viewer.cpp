@@ -150,6 +150,42 @@ TEST(Viewer, SavingTheSceneFileReloadsItAndKeepsTheLastGoodScene) {
   EXPECT_EQ(runView(o), 0);
 }
 
+// Catches the viewer's probe reading another pixel than the one asked (rows from the bottom,
+// a window-sized picture) or another scene than the one on screen: its terms are the headless
+// probe's of the same scene and pixel, its raster value the viewer's own picture there.
+TEST(Viewer, ProbingAPixelGivesItsTermsAndItsValue) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ViewOptions o = scripted("diffuse", 1);
+  std::optional<Viewer::Probe> probed;
+  Image8 picture;
+  std::string error;
+  o.afterFrame = [&](Viewer& v, int) {
+    auto p = v.probe({80, 70});  // the floor in front of the teapot
+    if (!p) error = p.error().message;
+    if (p) probed = *p;
+    picture = v.readback();
+    auto outside = v.probe({160, 3});
+    if (outside) error = "a pixel outside the picture was probed";
+  };
+  auto viewer = Viewer::open(o);
+  ASSERT_TRUE(viewer) << viewer.error().message;
+  ASSERT_TRUE((*viewer)->run());
+  ASSERT_TRUE(probed) << error;
+  EXPECT_EQ(error, "");
+  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  ASSERT_TRUE(scene);
+  auto want = probePixel(*scene, 160, 90, 80, 70);
+  ASSERT_TRUE(want);
+  EXPECT_TRUE(probed->terms.hit);
+  EXPECT_EQ(probed->terms.node, want->node);
+  EXPECT_EQ(probed->terms.position, want->position);
+  ASSERT_EQ(probed->terms.lights.size(), want->lights.size());
+  EXPECT_EQ(probed->terms.lights[0].nDotL, want->lights[0].nDotL);
+  const uint8_t* px = picture.at(80, 70);
+  EXPECT_EQ(probed->raster, glm::ivec3(px[0], px[1], px[2]));
+  EXPECT_EQ(describeProbe(probed->terms).front().rfind("node 'floor'", 0), 0u);
+}
+
 TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
   ViewOptions o = scripted("nope", 1);
   auto v = Viewer::open(o);
