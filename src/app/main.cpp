@@ -90,6 +90,9 @@ CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option
   *timeOption = viewCmd->add_option("--time", viewTime, "fix the animation time, in seconds");
   viewCmd->add_option("--frames", view.frames,
                       "scripted: draw this many frames, then exit (0: until closed)");
+  viewCmd->add_option("--watch", view.watch,
+                      "FILE:LINE:EXPR: a GLSL expression's value (after that line of that shader, "
+                      "computed by the driver) at each pixel probed with P");
   viewCmd->add_option("--screenshot", view.screenshot,
                       "scripted: write the last frame (without the panel) to this .png/.ppm");
   viewCmd->add_flag("--with-panel", view.withPanel,

@@ -162,6 +162,12 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
     if (options.frames == 0) return makeError("--screenshot needs --frames N (a scripted run)");
     if (auto r = checkOutputFile(options.screenshot); !r) return r.error();
   }
+  std::optional<ShaderWatch> watch;
+  if (!options.watch.empty()) {
+    auto w = parseShaderWatch(options.watch);
+    if (!w) return w.error();
+    watch = *w;
+  }
   auto demo = openScene(options.scene);
   if (!demo) return demo.error();
   auto shaderDir = findShaderDir(options.shaderDir);
@@ -170,6 +176,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   std::unique_ptr<Viewer> viewer(new Viewer);
   viewer->s_ = std::make_unique<State>();
   State& s = *viewer->s_;
+  s.watch = watch;
+  std::snprintf(s.watchText.data(), s.watchText.size(), "%s", options.watch.c_str());
   s.options = options;
   s.shaderDir = *shaderDir;
   s.time = options.time.value_or(0.0f);

@@ -28,6 +28,7 @@ struct ViewOptions {
   int frames = 0;             // > 0: scripted — draw this many frames, then exit
   std::optional<float> time;  // a fixed animation time (no clock)
   std::string screenshot;     // written after the last scripted frame
+  std::string watch;          // FILE:LINE:EXPR: its value at each probed pixel (the panel's too)
   bool withPanel = false;     // the screenshot shows the whole window, panel included
   bool visible = true;
   // Called after every frame is shown (tests script edits between frames with it).
@@ -55,6 +56,11 @@ class Viewer {
     glm::ivec2 pixel{0};
     PixelProbe terms;
     glm::ivec3 raster{0};
+    // With a watch (--watch, or the probe window's field): the expression's value there, its
+    // component count (0: the line did not run for this pixel), or why there is none.
+    glm::vec3 watched{0.0f};
+    int watchedComponents = 0;
+    std::string watchError;
   };
   Result<Probe> probe(glm::ivec2 pixel);
 

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "app/viewer_state.h"
+#include "check/watch.h"
 #include "demos/common.h"
 #include "scene/orbit.h"
 #include "scene/system_values.h"
@@ -101,7 +102,18 @@ Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
   if (!terms) return terms.error();
   Image8 picture = live->renderer().readback();
   const uint8_t* p = picture.at(pixel.x, pixel.y);
-  probe = Viewer::Probe{.pixel = pixel, .terms = std::move(*terms), .raster = {p[0], p[1], p[2]}};
+  Viewer::Probe out{.pixel = pixel, .terms = std::move(*terms), .raster = {p[0], p[1], p[2]}};
+  if (watch) {  // drawn by the driver from an instrumented copy of the programs
+    auto map = renderWatch(live->scene(), renderSize, shaderDir, *watch);
+    if (map) {
+      size_t i = size_t(pixel.y) * size_t(renderSize.x) + size_t(pixel.x);
+      out.watched = map->values[i];
+      out.watchedComponents = map->components[i];
+    } else {
+      out.watchError = map.error().message;
+    }
+  }
+  probe = std::move(out);
   return *probe;
 }
 

@@ -8,18 +8,40 @@
 
 namespace shadelab {
 
-// The last probe (P over the picture): the tracer's terms there and the rasterizer's value.
-static void drawProbe(const Viewer::Probe& p) {
+// The last probe (P over the picture): the tracer's terms there, the rasterizer's value, and
+// the watched expression's; the watch is typed here (FILE:LINE:EXPR, Enter).
+void Viewer::State::drawProbe() {
   ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
   ImGui::Begin("probe (P over the picture)");
-  ImGui::Text("pixel %d,%d  raster sRGB (%d, %d, %d)", p.pixel.x, p.pixel.y, p.raster.x, p.raster.y,
-              p.raster.z);
-  for (const std::string& line : describeProbe(p.terms)) ImGui::TextUnformatted(line.c_str());
+  if (ImGui::InputText("watch", watchText.data(), watchText.size(),
+                       ImGuiInputTextFlags_EnterReturnsTrue)) {
+    std::string text = watchText.data();
+    auto w = parseShaderWatch(text);
+    watch = text.empty() || !w ? std::nullopt : std::optional<ShaderWatch>(*w);
+    if (probe) {
+      glm::ivec2 pixel = probe->pixel;
+      (void)probeAt(pixel);
+      if (!text.empty() && !w) probe->watchError = w.error().message;
+    }
+  }
+  if (probe) {
+    const Viewer::Probe& p = *probe;
+    ImGui::Text("pixel %d,%d  raster sRGB (%d, %d, %d)", p.pixel.x, p.pixel.y, p.raster.x,
+                p.raster.y, p.raster.z);
+    for (const std::string& line : describeProbe(p.terms)) ImGui::TextUnformatted(line.c_str());
+    if (!p.watchError.empty())
+      ImGui::TextWrapped("watch: %s", p.watchError.c_str());
+    else if (watch && p.watchedComponents == 0)
+      ImGui::TextUnformatted("watch: the line did not run for this pixel");
+    else if (watch)
+      ImGui::Text("watch %s = (%.6g, %.6g, %.6g)", watch->expression.c_str(), p.watched.x,
+                  p.watched.y, p.watched.z);
+  }
   ImGui::End();
 }
 
 void Viewer::State::drawPanel(float dt) {
-  if (probe) drawProbe(*probe);
+  if (probe || watch) drawProbe();
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
                            ImGuiCond_FirstUseEver);

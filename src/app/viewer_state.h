@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/viewer.h"
+#include "base/shader_source.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "live/live_scene.h"
@@ -61,6 +62,7 @@ struct Viewer::State {
   void updateInputs(float dt, int frame);
   bool mouseDown = false;  // the left button went down over the picture and is held
   void drawPanel(float dt);
+  void drawProbe();
   void checkShaders(double now);
   void present();
   Result<void> saveScreenshot(const std::string& path);
@@ -68,6 +70,8 @@ struct Viewer::State {
   Image8 lastWindow;                   // withPanel: the last frame's window, read before the swap
   std::optional<Viewer::Probe> probe;  // the last pixel probed (P): shown in its window
   Result<Viewer::Probe> probeAt(glm::ivec2 pixel);
+  std::optional<ShaderWatch> watch;   // what probeAt also reads at its pixel
+  std::array<char, 512> watchText{};  // the probe window's field
   bool pKey = false;
 };
 

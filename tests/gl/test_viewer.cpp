@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
 #include "app/viewer.h"
 #include "base/file.h"
 #include "base/image_io.h"
@@ -186,6 +189,34 @@ TEST(Viewer, ProbingAPixelGivesItsTermsAndItsValue) {
   EXPECT_EQ(describeProbe(probed->terms).front().rfind("node 'floor'", 0), 0u);
 }
 
+// Catches the viewer's watch reading another pixel or program than the probe's: --watch of
+// diffuse.frag's `dist` at the probed floor pixel is that point's distance to the light.
+TEST(Viewer, AWatchedExpressionIsReadAtTheProbedPixel) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ViewOptions o = scripted("diffuse", 1);
+  std::string file = test::sourcePath("shaders/diffuse.frag");
+  auto text = readTextFile(file);
+  ASSERT_TRUE(text);
+  size_t at = text->find("float dist = length(L);");
+  ASSERT_NE(at, std::string::npos);
+  int line = 1 + int(std::count(text->begin(), text->begin() + long(at), '\n'));
+  o.watch = fmt::format("{}:{}:dist", file, line);
+  std::optional<Viewer::Probe> probed;
+  o.afterFrame = [&](Viewer& v, int) {
+    if (auto p = v.probe({80, 70})) probed = *p;
+  };
+  auto viewer = Viewer::open(o);
+  ASSERT_TRUE(viewer) << viewer.error().message;
+  ASSERT_TRUE((*viewer)->run());
+  ASSERT_TRUE(probed);
+  EXPECT_EQ(probed->watchError, "");
+  EXPECT_EQ(probed->watchedComponents, 1);
+  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  ASSERT_TRUE(scene);
+  float want = glm::length(scene->lights[0].position - probed->terms.position);
+  EXPECT_NEAR(probed->watched.x, want, 2e-3f * want);
+}
+
 TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
   ViewOptions o = scripted("nope", 1);
   auto v = Viewer::open(o);
@@ -201,6 +232,11 @@ TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
   v = Viewer::open(o);
   ASSERT_FALSE(v);
   EXPECT_NE(v.error().message.find("WIDTHxHEIGHT"), std::string::npos);
+  o = scripted("diffuse", 1);
+  o.watch = "dist";
+  v = Viewer::open(o);
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().message.find("expected FILE:LINE:EXPR"), std::string::npos);
 }
 
 }  // namespace
