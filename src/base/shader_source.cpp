@@ -196,23 +196,22 @@ Result<ShaderSource> loadShaderSource(const std::string& dir, const std::string&
 namespace {
 
 // The text without its comments (each replaced by a space), for looking for words in code.
+// The text with its comments blanked to spaces (their newlines kept): the same length, so that
+// a position found in it is a position in the text, and lines stay lines.
 std::string withoutComments(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 2, "//") == 0) {
-      i = text.find('\n', i);
-      if (i == std::string::npos) break;
-      out += '\n';
-    } else if (text.compare(i, 2, "/*") == 0) {
-      size_t end = text.find("*/", i + 2);
-      i = end == std::string::npos ? text.size() : end + 1;
-      out += ' ';
-    } else {
-      out += text[i];
+  std::string code = text;
+  for (size_t i = 0; i + 1 < code.size(); ++i) {
+    if (code.compare(i, 2, "//") == 0) {
+      while (i < code.size() && code[i] != '\n') code[i++] = ' ';
+    } else if (code.compare(i, 2, "/*") == 0) {
+      size_t end = code.find("*/", i + 2);
+      end = end == std::string::npos ? code.size() : end + 2;
+      for (; i < end; ++i)
+        if (code[i] != '\n') code[i] = ' ';
+      --i;
     }
   }
-  return out;
+  return code;
 }
 
 bool hasWord(const std::string& code, const std::string& word) {
@@ -390,6 +389,16 @@ std::string translateShaderLog(const std::string& log, const std::vector<std::st
 
 namespace {
 
+// Where a stage's own declarations may go: after its #version line and any #extension lines,
+// which must come first.
+size_t afterDirectives(const std::string& out) {
+  size_t at = out.starts_with("#version") ? out.find('\n') + 1 : 0;
+  for (size_t e = out.find("\n#extension"); e != std::string::npos;
+       e = out.find("\n#extension", e + 1))
+    at = std::max(at, out.find('\n', e + 1) + 1);
+  return at;
+}
+
 // The index just past the parenthesis that closes the one at `open`, or npos.
 size_t closing(const std::string& code, size_t open) {
   int depth = 0;
@@ -418,18 +427,7 @@ std::vector<std::pair<size_t, size_t>> calls(const std::string& code, std::strin
 std::string guardLoops(const std::string& text, int limit) {
   // Comments and preprocessor lines blanked in a copy of the same length: positions found in
   // it are positions in the text.
-  std::string code = text;
-  for (size_t i = 0; i + 1 < code.size(); ++i) {
-    if (code.compare(i, 2, "//") == 0) {
-      while (i < code.size() && code[i] != '\n') code[i++] = ' ';
-    } else if (code.compare(i, 2, "/*") == 0) {
-      size_t end = code.find("*/", i + 2);
-      end = end == std::string::npos ? code.size() : end + 2;
-      for (; i < end; ++i)
-        if (code[i] != '\n') code[i] = ' ';
-      --i;
-    }
-  }
+  std::string code = withoutComments(text);
   for (size_t i = 0; i < code.size();) {
     size_t end = code.find('\n', i);
     if (end == std::string::npos) end = code.size();
@@ -482,11 +480,7 @@ std::string guardLoops(const std::string& text, int limit) {
   std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.at > b.at; });
   std::string out = text;
   for (const Edit& e : edits) out.replace(e.at, e.length, e.with);
-  // After the #version line and any #extension lines, which must come first.
-  size_t at = out.starts_with("#version") ? out.find('\n') + 1 : 0;
-  for (size_t e = out.find("\n#extension"); e != std::string::npos;
-       e = out.find("\n#extension", e + 1))
-    at = std::max(at, out.find('\n', e + 1) + 1);
+  size_t at = afterDirectives(out);
   out.insert(at, fmt::format("int shadelab_loopIterations = 0;\nbool shadelab_looped = false;\n"
                              "bool shadelab_loopGuard() {{\n"
                              "  if (++shadelab_loopIterations <= {}) return true;\n"
@@ -575,10 +569,7 @@ Result<std::string> wrapWatchedMain(const std::string& text, const ShaderWatch& 
       "void shadelab_watch(ivec2 v) { shadelab_watch(vec2(v)); }\n"
       "void shadelab_watch(ivec3 v) { shadelab_watch(vec3(v)); }\n"
       "void shadelab_watch(ivec4 v) { shadelab_watch(vec4(v)); }\n";
-  size_t at = out.starts_with("#version") ? out.find('\n') + 1 : 0;
-  for (size_t e = out.find("\n#extension"); e != std::string::npos;
-       e = out.find("\n#extension", e + 1))
-    at = std::max(at, out.find('\n', e + 1) + 1);
+  size_t at = afterDirectives(out);
   out.insert(at, record);
   out += fmt::format("\nvoid main() {{\n  shadelab_watchedMain();\n  {} = {};\n}}\n", target,
                      watch.pass == 0 ? "shadelab_watched"

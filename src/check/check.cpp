@@ -89,11 +89,10 @@ Mesh floorMesh() {
 }
 
 // The floor of slide 27: a plane under a point light, seen from above at a slant.
-Scene floorScene(const Maker& k, Material m, glm::vec3 offset = glm::vec3(0.0f)) {
+Scene floorScene(Material m, glm::vec3 offset = glm::vec3(0.0f)) {
   Scene s = emptyScene(offset + glm::vec3(0, 5, 4.5f), offset, 1.0f);
   addNode(s, kSubject, floorMesh(), std::move(m), translate(offset));
   s.lights.push_back(pointLight(offset + glm::vec3(1.2f, 2.95f, 0.6f)));
-  (void)k;
   return s;
 }
 
@@ -135,7 +134,7 @@ Texture bumpMap(int channels, bool greenDown = false, glm::vec2 tilt = {0.45f, -
 
 // The matte floor under a light of another type, pointing along `direction`.
 Scene floorLitBy(const Maker& k, LightType type, glm::vec3 direction) {
-  Scene s = floorScene(k, matte(k));
+  Scene s = floorScene(matte(k));
   s.lights[0].type = type;
   s.lights[0].direction = direction;
   return s;
@@ -158,11 +157,10 @@ Mesh bumpPlane() {
 }
 
 // The sky a reflection or a refraction looks up.
-Scene skyScene(const Maker& k, glm::vec3 eye) {
+Scene skyScene(glm::vec3 eye) {
   Scene s = emptyScene(eye, {0, 0, 0}, 0.9f);
   s.environment = createSky({.size = 32, .sunColor = glm::vec3(0.0f)});
   s.lights.push_back(pointLight({-4.5f, 5.6f, 6.7f}));
-  (void)k;
   return s;
 }
 
@@ -186,7 +184,7 @@ Scene albedoInTextures(Scene s) {
 // A dark plane at `local` under the sky, its material as `tweak` makes it (a mirror, glass).
 Scene skyPlane(const Maker& k, glm::vec3 eye, float halfSize, glm::mat4 local,
                const std::function<void(Material&)>& tweak) {
-  Scene s = skyScene(k, eye);
+  Scene s = skyScene(eye);
   Material m = k.material({0.1f, 0.1f, 0.1f});
   tweak(m);
   addNode(s, kSubject, createPlane({.halfSize = halfSize, .subdivisions = 4}), m, local);
@@ -351,7 +349,7 @@ std::vector<Property> properties() {
                   "irradiance falls as 1/d^2 and with N.L (slide 27)",
                   "the floor's irradiance is not I max(N.L, 0) / d^2",
                   isLit,
-                  [](const Maker& k) { return floorScene(k, matte(k)); },
+                  [](const Maker& k) { return floorScene(matte(k)); },
                   {},
                   diagnoseFalloff});
   list.push_back({"world-position",
@@ -360,7 +358,7 @@ std::vector<Property> properties() {
                   "stood at the origin",
                   isLit,
                   [](const Maker& k) {
-                    return floorScene(k, matte(k), {2.5f, 0.0f, -1.5f});
+                    return floorScene(matte(k), {2.5f, 0.0f, -1.5f});
                   },
                   {"falloff"}});
   list.push_back(
@@ -485,7 +483,7 @@ std::vector<Property> properties() {
        "world space, the wrong cube face, or a bias toward the wrong side",
        isLit,
        [](const Maker& k) {
-         Scene s = floorScene(k, matte(k));
+         Scene s = floorScene(matte(k));
          Material blocker = matte(k);
          s.addMaterial(blocker);
          int mesh = s.addMesh(createSphere({.radius = 0.45f}));
