@@ -146,6 +146,7 @@ add_library(shadelab_trace STATIC
   trace/shading.cpp
   trace/tracer.cpp
   trace/probe.cpp
+  trace/progressive.cpp
   trace/world.cpp
 )
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
@@ -182,6 +183,7 @@ add_library(shadelab_app STATIC
   app/viewer.cpp
   app/viewer_input.cpp
   app/viewer_panel.cpp
+  app/viewer_reference.cpp
 )
 target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_check shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
   nlohmann_json::nlohmann_json)

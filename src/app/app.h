@@ -86,7 +86,7 @@ struct CheckOptions {
   std::string as;
   std::string shaderDir;
   int size = 64;
-  std::string images;  // a folder: each property's pictures, the shader's and the reference's
+  std::string images;    // a folder: each property's pictures, the shader's and the reference's
   bool lecture = false;  // the lecture's properties alone (not spots, suns, shadows)
   bool json = false;
 };
@@ -117,6 +117,19 @@ struct BenchOptions {
   bool passes = false;    // also time each pass of render() (Renderer::setPassObserver)
 };
 int runBench(const BenchOptions& options);
+// `bench trace`: the reference tracer's rays per second per scene, camera and shadow rays apart.
+struct BenchTraceOptions {
+  std::vector<std::string> scenes;  // empty: every scene
+  std::string size = "1280x720";
+  int spp = 16;
+  int runs = 3;
+  int threads = 0;
+  float time = 0.5f;
+  bool shadows = false;  // shadows on in every scene
+  std::vector<std::string> sets;
+  bool json = false;
+};
+int runBenchTrace(const BenchTraceOptions& options);
 
 struct ImageComparison {
   float flipMean = 0, flipMax = 0;

@@ -100,6 +100,9 @@ CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option
   viewCmd->add_option("--shader-dir", view.shaderDir,
                       "shader folder (default: found next to the binary)");
   viewCmd->add_flag("--gl-debug", view.glDebug, "debug context: print every OpenGL error");
+  viewCmd->add_flag("--reference", view.reference,
+                    "open showing the live reference: the tracer refining the view (R: raster, "
+                    "reference, FLIP map)");
 
   return viewCmd;
 }
@@ -157,6 +160,23 @@ CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions) {
                      "debug, resolve, post), each ended by glFinish, in frames of their own");
 
   return benchCmd;
+}
+
+CLI::App* addBenchTrace(CLI::App& bench, BenchTraceOptions& o) {
+  CLI::App* c = bench.add_subcommand(
+      "trace",
+      "the reference tracer per scene: rays per second, camera, shadow and bounce rays apart "
+      "(median of --runs traces, Embree's build timed apart)");
+  c->add_option("scenes", o.scenes, "scenes (default: all)");
+  c->add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
+  c->add_option("--spp", o.spp, "samples per pixel")->capture_default_str();
+  c->add_option("--runs", o.runs, "traces per scene")->capture_default_str();
+  c->add_option("--threads", o.threads, "threads (0: every core)");
+  c->add_option("--time", o.time, "animation time")->capture_default_str();
+  c->add_flag("--shadows", o.shadows, "shadow rays on in every scene");
+  addSetOption(c, o.sets, "set a parameter where a scene has it");
+  c->add_flag("--json", o.json, "machine-readable output");
+  return c;
 }
 
 CLI::App* addGolf(CLI::App& app, std::string& output, int& size) {
@@ -338,6 +358,8 @@ int main(int argc, char** argv) {
 
   BenchOptions benchOptions;
   CLI::App* benchCmd = addBench(app, benchOptions);
+  BenchTraceOptions benchTraceOptions;
+  CLI::App* benchTraceCmd = addBenchTrace(*benchCmd, benchTraceOptions);
 
   std::string newShaderPath;
   std::string exercise;
@@ -373,6 +395,7 @@ int main(int argc, char** argv) {
   if (*infoCmd) return runInfo(infoPath);
   if (*traceCmd) return runTrace(traceOptions);
   if (*probeCmd) return runProbe(probeOptions);
+  if (*benchTraceCmd) return runBenchTrace(benchTraceOptions);
   if (*benchCmd) return runBench(benchOptions);
   if (*compare) return runCompare(compareInputs, traceOptions);
   if (*viewCmd) {

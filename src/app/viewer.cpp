@@ -71,6 +71,7 @@ Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool appl
     return r.error();
   furRing.clear();
   sceneError.clear();
+  ++sceneVersion;
   glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
   return {};
 }
@@ -85,6 +86,7 @@ void Viewer::State::checkSceneFile() {
     fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
   } else if (*r) {
     sceneError.clear();
+    ++sceneVersion;
     fmt::print(stderr, "shadelab: scene reloaded\n");
   }
 }
@@ -93,6 +95,7 @@ void Viewer::State::checkSceneFile() {
 Result<void> Viewer::State::rebuild() {
   dirty = false;
   lastRebuild = viewerClock();
+  ++sceneVersion;
   return live->rebuild(time);
 }
 
@@ -142,7 +145,7 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
 }
 
 void Viewer::State::present() {
-  live->renderer().output().blitToWindow(context->framebufferSize());
+  if (!presentReference()) live->renderer().output().blitToWindow(context->framebufferSize());
 }
 
 Viewer::~Viewer() {
@@ -181,6 +184,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   s.options = options;
   s.shaderDir = *shaderDir;
   s.time = options.time.value_or(0.0f);
+  s.picture = options.reference ? Picture::Reference : Picture::Raster;
   s.live.emplace(*shaderDir, options.msaa);
   if (auto r = s.openWindow(); !r) return r.error();
   if (auto r = s.selectScene(*demo, true); !r) return r.error();
@@ -209,6 +213,7 @@ Result<void> Viewer::run() {
     if (s.options.frames == 0 && fb != s.renderSize && fb.x > 0 && fb.y > 0)
       if (auto r = s.resize(fb); !r) return r.error();
     s.live->render();
+    s.updateReference();
     s.present();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -219,6 +224,13 @@ Result<void> Viewer::run() {
   }
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();
+  if (s.options.frames > 0 && s.referenceFrame.spp > 0)  // scripted: what the reference reached
+    fmt::print(stderr,
+               "shadelab: live reference: {}x{}, first picture {:.0f} ms after the view was "
+               "set, {} spp after {} frames, {:.1f} M rays/s\n",
+               s.referenceFrame.image.width, s.referenceFrame.image.height,
+               s.referenceFrame.firstSeconds * 1e3, s.referenceFrame.spp, s.frameCount,
+               s.referenceFrame.raysPerSecond * 1e-6);
   if (s.context->debugLog().errorCount() > 0)
     return makeError("{} OpenGL error(s) while viewing (printed above)",
                      s.context->debugLog().errorCount());

@@ -30,6 +30,7 @@ struct ViewOptions {
   std::string screenshot;     // written after the last scripted frame
   std::string watch;          // FILE:LINE:EXPR: its value at each probed pixel (the panel's too)
   bool withPanel = false;     // the screenshot shows the whole window, panel included
+  bool reference = false;     // open showing the live reference (the R key's first picture)
   bool visible = true;
   // Called after every frame is shown (tests script edits between frames with it).
   std::function<void(Viewer&, int frame)> afterFrame;
@@ -61,8 +62,35 @@ class Viewer {
     glm::vec3 watched{0.0f};
     int watchedComponents = 0;
     std::string watchError;
+    // The live reference's sRGB value there and its spp (0: no reference of this view yet).
+    glm::ivec3 reference{0};
+    int referenceSpp = 0;
   };
   Result<Probe> probe(glm::ivec2 pixel);
+
+  // What the window shows; R cycles through them. While it is not the raster, the tracer
+  // refines the view on screen in the background (trace/progressive.h), 1 spp first, starting
+  // over on any change of the camera, a Param, the scene or the size (and, finishing its pass
+  // first, of the animation's time).
+  enum class Picture { Raster, Reference, Flip };
+  void show(Picture picture);
+  Picture shown() const;
+  // The live reference as it stands: its picture, spp, which view it is of (counting from 1
+  // with every restart), rays per second, and the time to its first picture. nullopt: none yet.
+  struct Reference {
+    Image8 image;
+    int spp = 0;
+    uint64_t view = 0;
+    double raysPerSecond = 0.0;
+    double firstSeconds = 0.0;
+  };
+  std::optional<Reference> reference() const;
+  // A Param as --set takes it ("light0.color=1,0,0", "camera.eye=0,2,8"), applied as the panel
+  // applies it (the scene rebuilt), or for the camera's as a drag does (posed, not rebuilt); for
+  // scripts and tests.
+  Result<void> set(const std::string& assignment);
+  // Ends run() after the frame being drawn.
+  void close();
 
   struct State;
 

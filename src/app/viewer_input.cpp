@@ -65,6 +65,10 @@ void Viewer::State::handleInput(float dt) {
         fmt::print(stderr, "shadelab: probe: {}\n", r.error().message);
   }
   pKey = pNow;
+  // R: the raster, the live reference, the FLIP map between them, in turn.
+  bool rNow = !io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS;
+  if (rNow && !rKey) picture = Viewer::Picture((int(picture) + 1) % 3);
+  rKey = rNow;
   bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
   if (f12Now && !f12)
     if (auto r =
@@ -100,9 +104,16 @@ void Viewer::State::updateInputs(float dt, int frame) {
 Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
   auto terms = probePixel(live->scene(), renderSize.x, renderSize.y, pixel.x, pixel.y);
   if (!terms) return terms.error();
-  Image8 picture = live->renderer().readback();
-  const uint8_t* p = picture.at(pixel.x, pixel.y);
+  Image8 raster = live->renderer().readback();
+  const uint8_t* p = raster.at(pixel.x, pixel.y);
   Viewer::Probe out{.pixel = pixel, .terms = std::move(*terms), .raster = {p[0], p[1], p[2]}};
+  const ReferenceFrame& f = referenceFrame;
+  if (picture != Viewer::Picture::Raster && f.spp > 0 && f.view == requestedView &&
+      f.image.width == renderSize.x && f.image.height == renderSize.y) {
+    const uint8_t* q = f.image.at(pixel.x, pixel.y);
+    out.reference = {q[0], q[1], q[2]};
+    out.referenceSpp = f.spp;
+  }
   if (watch) {  // drawn by the driver from an instrumented copy of the programs
     auto map = renderWatch(live->scene(), renderSize, shaderDir, *watch);
     if (map) {

@@ -28,6 +28,9 @@ void Viewer::State::drawProbe() {
     const Viewer::Probe& p = *probe;
     ImGui::Text("pixel %d,%d  raster sRGB (%d, %d, %d)", p.pixel.x, p.pixel.y, p.raster.x,
                 p.raster.y, p.raster.z);
+    if (p.referenceSpp > 0)
+      ImGui::Text("live reference sRGB (%d, %d, %d) at %d spp", p.reference.x, p.reference.y,
+                  p.reference.z, p.referenceSpp);
     for (const std::string& line : describeProbe(p.terms)) ImGui::TextUnformatted(line.c_str());
     if (!p.watchError.empty())
       ImGui::TextWrapped("watch: %s", p.watchError.c_str());
@@ -79,6 +82,7 @@ void Viewer::State::drawPanel(float dt) {
   ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
               renderSize.x, renderSize.y,
               live->hasRenderer() ? live->renderer().msaa() : options.msaa);
+  drawReferencePanel();
   if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
   for (const std::string& w : live->warnings())
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());

@@ -9,16 +9,20 @@
 
 #include <array>
 #include <deque>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "app/app.h"
 #include "app/viewer.h"
 #include "base/shader_source.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
+#include "gpu/framebuffer.h"
 #include "live/live_scene.h"
+#include "trace/progressive.h"
 
 namespace shadelab {
 
@@ -73,6 +77,32 @@ struct Viewer::State {
   std::optional<ShaderWatch> watch;   // what probeAt also reads at its pixel
   std::array<char, 512> watchText{};  // the probe window's field
   bool pKey = false;
+
+  // The live reference (viewer_reference.cpp): the picture shown, the tracer refining the view,
+  // what it was last given, its newest picture and the FLIP map against the raster.
+  Viewer::Picture picture = Viewer::Picture::Raster;
+  std::unique_ptr<ProgressiveTrace> tracer;
+  uint64_t sceneVersion = 0;  // counts rebuilds, scene changes and reloads
+  struct Traced {
+    uint64_t sceneVersion = 0;
+    Camera camera;
+    float time = 0.0f;
+    glm::ivec2 size{0};
+    bool operator==(const Traced&) const = default;
+  };
+  std::optional<Traced> traced;  // what the tracer was last given
+  Image8 tracedRaster;           // the raster picture of that view (FLIP's other side)
+  uint64_t requestedView = 0;    // the view the tracer was last given (ProgressiveTrace's count)
+  ReferenceFrame referenceFrame;
+  Framebuffer referenceTarget;  // referenceFrame's picture (or the FLIP map) to blit
+  bool referenceShowsHeat = false;
+  std::future<Result<ImageComparison>> heat;
+  uint64_t heatOf = 0;  // view * 65536 + spp of the frame the FLIP map is of
+  float heatMean = 0.0f;
+  bool rKey = false;
+  void updateReference();
+  void drawReferencePanel();
+  bool presentReference();
 };
 
 // Seconds since the window system started (GLFW's clock).

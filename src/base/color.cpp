@@ -2,6 +2,7 @@
 #include "base/color.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace shadelab {
@@ -14,8 +15,10 @@ float linearToSrgb(float c) {
   return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-float srgb8ToLinear(uint8_t c) {
-  return srgbToLinear(float(c) / 255.0f);
+std::array<float, 256> srgb8Table() {
+  std::array<float, 256> t{};
+  for (int i = 0; i < 256; ++i) t[size_t(i)] = srgbToLinear(float(i) / 255.0f);
+  return t;
 }
 
 uint8_t linearToSrgb8(float c) {

@@ -50,16 +50,6 @@ float spotCone(const Light& light, glm::vec3 fromLight) {
   return x * x * (3.0f - 2.0f * x);  // GLSL's smoothstep
 }
 
-LightIncidence lightIncidence(const Light& light, glm::vec3 p) {
-  if (light.type == LightType::Directional)
-    return {.toLight = -lightDirection(light), .falloff = 1.0f, .distance = INFINITY};
-  glm::vec3 toLight = light.position - p;
-  float d = glm::length(toLight);
-  LightIncidence in{.toLight = toLight / d, .falloff = 1.0f / (d * d), .distance = d};
-  if (light.type == LightType::Spot) in.falloff *= spotCone(light, -in.toLight);
-  return in;
-}
-
 Technique withNormalMap(Technique technique) {
   return technique == Technique::Phong || technique == Technique::BlinnPhong ? Technique::NormalMap
                                                                              : technique;

@@ -3,6 +3,7 @@
 // own implementation in one table (raster/techniques.cpp, trace/shading.cpp).
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "base/image.h"
@@ -83,12 +85,22 @@ struct LightIncidence {
   float falloff = 0.0f;
   float distance = 0.0f;
 };
-LightIncidence lightIncidence(const Light& light, glm::vec3 p);
 // The light's direction, unit; straight down where it is zero (a scene file refuses that).
 glm::vec3 lightDirection(const Light& light);
 // The spot's cone: 1 within angle * (1 - softness) of the axis, 0 beyond `angle`, smoothstep
 // in cos between; `fromLight` is the unit vector from the light to the point.
 float spotCone(const Light& light, glm::vec3 fromLight);
+// Inline: the tracer asks it for every light at every hit, and a call returning the struct
+// through memory cost it a store-forwarding stall each time.
+inline LightIncidence lightIncidence(const Light& light, glm::vec3 p) {
+  if (light.type == LightType::Directional)
+    return {.toLight = -lightDirection(light), .falloff = 1.0f, .distance = INFINITY};
+  glm::vec3 toLight = light.position - p;
+  float d = glm::length(toLight);
+  LightIncidence in{.toLight = toLight / d, .falloff = 1.0f / (d * d), .distance = d};
+  if (light.type == LightType::Spot) in.falloff *= spotCone(light, -in.toLight);
+  return in;
+}
 
 // What both renderers light with: the enabled lights in order, colors times `exposure`.
 std::vector<Light> exposedLights(const std::vector<Light>& lights, float exposure);
@@ -149,7 +161,7 @@ struct Material {
   // (the default): both sides are drawn and lit, as an open mesh (Newell's teapot) needs. The
   // tracer draws a closed mesh alike either way. Not for fur (its shells cull themselves).
   bool cullBackFaces = false;
-  Fur fur;                   // Technique::Fur only
+  Fur fur;  // Technique::Fur only
   // Technique::Custom: its file paths. A built-in technique: a fragment shader that replaces
   // the technique's own (`check`, `grade`: a student's in its place), with the technique's
   // defines, pass and tracing; its uniforms fed by name as a custom shader's. With it, a vertex

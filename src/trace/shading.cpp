@@ -57,10 +57,56 @@ Shader::Shader(const Scene& scene, const World& world)
 glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) const {
   Hit h;
   ++path.rays;
-  if (!world_.intersect(ray, h)) {
+  return shade(ray, world_.intersect(ray, h) ? &h : nullptr, depth, primary, path);
+}
+
+void Shader::radiance16(const bool* active, const Ray* rays, int depth, Path* const* paths,
+                        glm::vec3* out) const {
+  constexpr int kN = World::kPacket;
+  std::array<Hit, kN> hits;
+  bool found[kN] = {};
+  world_.intersect16(active, rays, hits.data(), found, true);
+  // Each lane's shadow rays, light by light: a packet per light.
+  bool cast[kN][kMaxLights] = {};
+  glm::vec3 from[kMaxLights][kN], to[kMaxLights][kN];
+  int lights = int(lights_.size());
+  for (int i = 0; i < kN; ++i) {
+    if (!active[i]) continue;
+    ++paths[i]->rays;
+    paths[i]->castFor = nullptr;
+    if (!found[i] || !scene_.shadows) continue;
+    glm::vec3 f[kMaxLights], t[kMaxLights];
+    paths[i]->castFor = &hits[size_t(i)];
+    paths[i]->blocked.fill(-1);
+    shadowRays(hits[size_t(i)], cast[i], f, t, *paths[i]);
+    for (int l = 0; l < lights; ++l) from[l][i] = f[l], to[l][i] = t[l];
+  }
+  for (int l = 0; l < lights; ++l) {
+    bool any = false, lanes[kN], blocked[kN] = {};
+    for (int i = 0; i < kN; ++i) any |= lanes[i] = active[i] && found[i] && cast[i][l];
+    if (!any) continue;
+    world_.occluded16(lanes, from[l], to[l], blocked);
+    for (int i = 0; i < kN; ++i) {
+      if (!lanes[i]) continue;
+      paths[i]->blocked[size_t(l)] = blocked[i] ? 1 : 0;
+      ++paths[i]->rays;
+      ++paths[i]->shadowRays;
+    }
+  }
+  for (int i = 0; i < kN; ++i) {
+    if (!active[i]) continue;
+    out[i] = shade(rays[i], found[i] ? &hits[size_t(i)] : nullptr, depth, true, *paths[i]);
+    paths[i]->castFor = nullptr;
+    paths[i]->incidences = 0;
+  }
+}
+
+glm::vec3 Shader::shade(const Ray& ray, const Hit* hit, int depth, bool primary, Path& path) const {
+  if (!hit) {
     if (!scene_.environment.empty()) return sampleEnvironment(scene_.environment, ray.direction);
     return primary ? scene_.background : glm::vec3(0.0f);
   }
+  const Hit& h = *hit;
   const Material& m = *h.surface->material;
   glm::vec3 albedo = m.color;
   if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
@@ -77,9 +123,36 @@ glm::vec3 Shader::radiance(const Ray& ray, int depth, bool primary, Path& path) 
   return shaded + emitted;
 }
 
+// What phong() and diffuse() will ask visibility() about at this hit: the point lights (an area
+// light draws random numbers, so it stays in its place) that the shading normal faces.
+void Shader::shadowRays(const Hit& h, bool* cast, glm::vec3* from, glm::vec3* to,
+                        Path& path) const {
+  const Material& m = *h.surface->material;
+  Technique t = m.technique == Technique::Custom ? m.traceAs : m.technique;
+  glm::vec3 n = t == Technique::NormalMap ? mappedNormal(h, m) : h.n;
+  size_t count = t == Technique::Diffuse ? std::min<size_t>(1, lights_.size()) : lights_.size();
+  path.incidences = count;
+  for (size_t l = 0; l < lights_.size(); ++l) {
+    cast[l] = false;
+    if (l >= count) continue;
+    const LightIncidence& in = path.incidence[l] = lightIncidence(lights_[l], h.p);
+    if (lights_[l].radius > 0.0f) continue;
+    if (glm::dot(n, in.toLight) <= 0.0f || in.falloff <= 0.0f) continue;
+    cast[l] = true;
+    shadowRay(h, in.toLight, in.distance, from[l], to[l]);
+  }
+}
+
 float specularFactor(bool blinn, glm::vec3 n, glm::vec3 toLight, glm::vec3 toEye, float shininess) {
-  return blinn ? std::pow(std::max(0.0f, glm::dot(n, glm::normalize(toLight + toEye))), shininess)
-               : std::pow(std::max(0.0f, glm::dot(toLight, glm::reflect(-toEye, n))), shininess);
+  float base = blinn ? std::max(0.0f, glm::dot(n, glm::normalize(toLight + toEye)))
+                     : std::max(0.0f, glm::dot(toLight, glm::reflect(-toEye, n)));
+  // pow(0, s) is 0 for any s > 0: half a lit sphere, without the call.
+  return base == 0.0f && shininess > 0.0f ? 0.0f : std::pow(base, shininess);
+}
+
+LightIncidence Shader::incidence(const Hit& h, size_t l, const Path& path) const {
+  if (path.castFor == &h && l < path.incidences) return path.incidence[l];
+  return lightIncidence(lights_[l], h.p);
 }
 
 // shaders/common/lights.glsl, term for term.
@@ -87,8 +160,9 @@ glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& p
   const Hit& h = s.h;
   bool blinn = s.technique == Technique::BlinnPhong;
   glm::vec3 color = scene_.ambient * albedo;
-  for (const Light& l : lights_) {
-    LightIncidence in = lightIncidence(l, h.p);
+  for (size_t i = 0; i < lights_.size(); ++i) {
+    const Light& l = lights_[i];
+    LightIncidence in = incidence(h, i, path);
     glm::vec3 L = in.toLight;
     float nl = glm::dot(n, L);
     if (nl <= 0.0f || in.falloff <= 0.0f) continue;
@@ -100,12 +174,20 @@ glm::vec3 Shader::phong(const Shading& s, glm::vec3 n, glm::vec3 albedo, Path& p
   return color;
 }
 
-bool Shader::occluded(const Hit& h, glm::vec3 toLight, float distance, Path& path) const {
-  ++path.rays;
-  glm::vec3 from = world_.offset(h, toLight);
+void Shader::shadowRay(const Hit& h, glm::vec3 toLight, float distance, glm::vec3& from,
+                       glm::vec3& to) const {
+  from = world_.offset(h, toLight);
   // A directional light's shadow ray reaches past the scene (its size: the world's bounds).
   float reach = std::isinf(distance) ? world_.extent() * 4.0f + 1.0f : distance;
-  return world_.occluded(from, h.p + toLight * reach);
+  to = h.p + toLight * reach;
+}
+
+bool Shader::occluded(const Hit& h, glm::vec3 toLight, float distance, Path& path) const {
+  ++path.rays;
+  ++path.shadowRays;
+  glm::vec3 from, to;
+  shadowRay(h, toLight, distance, from, to);
+  return world_.occluded(from, to);
 }
 
 // An area light (radius > 0): the fraction of shadow rays that reach it, toward points spread
@@ -113,7 +195,12 @@ bool Shader::occluded(const Hit& h, glm::vec3 toLight, float distance, Path& pat
 // through its centre, or the sun's disc of angular radius `radius`.
 float Shader::visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const {
   if (!scene_.shadows) return 1.0f;
-  if (!(l.radius > 0.0f)) return occluded(h, in.toLight, in.distance, path) ? 0.0f : 1.0f;
+  if (!(l.radius > 0.0f)) {
+    size_t i = size_t(&l - lights_.data());
+    if (path.castFor == &h && i < lights_.size() && path.blocked[i] >= 0)
+      return path.blocked[i] ? 0.0f : 1.0f;  // cast with its packet (radiance16)
+    return occluded(h, in.toLight, in.distance, path) ? 0.0f : 1.0f;
+  }
   glm::vec3 axis = in.toLight;
   glm::vec3 t = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
   glm::vec3 u = glm::normalize(glm::cross(t, axis)), v = glm::cross(axis, u);
@@ -148,7 +235,7 @@ float Shader::visibility(const Hit& h, const Light& l, const LightIncidence& in,
 glm::vec3 Shader::diffuse(const Hit& h, glm::vec3 albedo, Path& path) const {
   if (lights_.empty()) return glm::vec3(0.0f);
   const Light& l = lights_[0];
-  LightIncidence in = lightIncidence(l, h.p);
+  LightIncidence in = incidence(h, 0, path);
   float nl = glm::dot(h.n, in.toLight);
   if (nl <= 0.0f || in.falloff <= 0.0f) return glm::vec3(0.0f);
   float visible = visibility(h, l, in, path);

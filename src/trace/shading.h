@@ -2,6 +2,7 @@
 // table in shading.cpp), with Whitted-style recursion for what the rasterizer fakes.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "base/pcg.h"
@@ -13,7 +14,15 @@ namespace shadelab {
 // One camera sample's walk: its random numbers and how many rays it cast.
 struct Path {
   Pcg32& rng;
-  uint64_t rays = 0;
+  uint64_t rays = 0;        // every ray: camera, bounce and shadow
+  uint64_t shadowRays = 0;  // of them, shadow rays
+  // The shadow rays toward the point lights of the hit `castFor`, cast beforehand in a packet
+  // (Shader::radiance16), by light: 1 blocked, 0 clear, -1 not cast (cast when asked).
+  const Hit* castFor = nullptr;
+  std::array<int8_t, kMaxLights> blocked{};
+  // And what lightIncidence gave there for lights [0, incidences).
+  std::array<LightIncidence, kMaxLights> incidence;
+  size_t incidences = 0;
 };
 
 // Phong's specular factor (R.V)^shininess, or Blinn-Phong's (N.H)^shininess:
@@ -26,6 +35,12 @@ class Shader {
 
   // Light arriving along the ray; `primary`: a camera ray (it sees the background color).
   glm::vec3 radiance(const Ray& ray, int depth, bool primary, Path& path) const;
+  // The same for World::kPacket camera rays at once: the rays traced as a packet, then the
+  // shadow rays their hits cast toward each point light as packets, then each lane shaded as
+  // radiance() shades it (its own path, its random numbers in the same order), so that every
+  // lane's value is radiance()'s. Lanes not `active` are left alone.
+  void radiance16(const bool* active, const Ray* rays, int depth, Path* const* paths,
+                  glm::vec3* out) const;
   // With the scene's shadows on, how much of light l reaches the hit: 0 or 1 for a point (one
   // shadow ray), the fraction of its samples for an area light (Light::radius).
   float visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const;
@@ -34,6 +49,16 @@ class Shader {
 
  private:
   struct Shading;  // what every technique starts from at a hit
+  // The light leaving the hit `h` (nullptr: the ray missed) back along the ray.
+  glm::vec3 shade(const Ray& ray, const Hit* h, int depth, bool primary, Path& path) const;
+  // Which point lights shading `h` will ask about with a shadow ray (those the shading normal
+  // faces, with falloff), in `from`/`to` by light index; false for those it will not.
+  void shadowRays(const Hit& h, bool* cast, glm::vec3* from, glm::vec3* to, Path& path) const;
+  // lightIncidence of light l at the hit, as radiance16 found it if it did.
+  LightIncidence incidence(const Hit& h, size_t l, const Path& path) const;
+  // The ray from just off the hit toward a light `distance` away along `toLight` (unit).
+  void shadowRay(const Hit& h, glm::vec3 toLight, float distance, glm::vec3& from,
+                 glm::vec3& to) const;
   using ShadeFn = glm::vec3 (Shader::*)(const Shading&, int depth, Path& path) const;
   static const ShadeFn kTechniques[];
 

@@ -1,11 +1,21 @@
-// The reference tracer: camera rays over 16x16 tiles on every core, one PCG stream per pixel.
+// The reference tracer: 16x16 tiles on every core, camera rays in packets of 4x4 pixels, one PCG
+// stream per pixel.
 #include "trace/tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <thread>
+#include <utility>
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -18,41 +28,88 @@ namespace shadelab {
 
 namespace {
 
-// One pixel's samples: stratified where spp is a square, jittered within each cell, one PCG
-// stream per pixel (the same image for any thread count). `rays` counts what it cast.
-glm::vec3 tracePixel(const Shader& shader, const TraceDesc& desc, const glm::mat4& inverse, int x,
-                     int y, uint64_t& rays) {
+constexpr int kBlock = 4;  // a packet's pixels: kBlock x kBlock
+static_assert(kBlock * kBlock == World::kPacket);
+
+template <size_t... I>
+std::array<Path, sizeof...(I)> pathsOver(Pcg32* rngs, std::index_sequence<I...>) {
+  return {Path{rngs[I]}...};
+}
+
+// Below the window's threads: the scheduler gives them the cores first (Linux: a thread's nice
+// value is its own).
+void lowerThreadPriority() {
+#ifdef __linux__
+  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
+#endif
+}
+
+struct Counts {
+  uint64_t rays = 0, shadow = 0;
+};
+
+// The samples of a block of kBlock x kBlock pixels from (x0, y0), a packet of camera rays per
+// sample: stratified where spp is a square, jittered within each cell, one PCG stream per pixel
+// drawn in the order one pixel at a time would draw it (the same image for any thread count and
+// packet size).
+void traceBlock(const Shader& shader, const TraceDesc& desc, const glm::mat4& inverse, int x0,
+                int y0, ImageF& out, Counts& counts) {
+  constexpr int kN = World::kPacket;
   const int w = desc.width, h = desc.height;
-  int strata = std::max(1, int(std::sqrt(float(desc.spp))));
-  Pcg32 rng(uint64_t(y) * uint64_t(w) + uint64_t(x));
-  glm::vec3 sum(0.0f);
-  if (desc.centres) {
-    Path path{rng};
-    glm::vec2 ndc((float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
-                  1.0f - (float(y) + 0.5f) / float(h) * 2.0f);
-    sum = shader.radiance(cameraRay(inverse, ndc), desc.maxDepth, true, path);
-    rays += path.rays;
-    return sum;
+  const int strata = std::max(1, int(std::sqrt(float(desc.spp))));
+  const int samples = desc.centres ? 1 : desc.spp;
+  bool active[kN];
+  Pcg32 rngs[kN];
+  for (int i = 0; i < kN; ++i) {
+    int x = x0 + i % kBlock, y = y0 + i / kBlock;
+    active[i] = x < w && y < h;
+    // Sequence n's seeds follow sequence n - 1's: every pixel of every pass its own stream.
+    rngs[i] = Pcg32((desc.sequence * uint64_t(h) + uint64_t(y)) * uint64_t(w) + uint64_t(x));
   }
-  for (int s = 0; s < desc.spp; ++s) {
-    float jx = (float(s % strata) + rng.nextFloat()) / float(strata);
-    float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);
-    glm::vec2 ndc((float(x) + jx) / float(w) * 2.0f - 1.0f,
-                  1.0f - (float(y) + jy) / float(h) * 2.0f);
-    Path path{rng};
-    sum += shader.radiance(cameraRay(inverse, ndc), desc.maxDepth, true, path);
-    rays += path.rays;
+  std::array<Path, kN> paths = pathsOver(rngs, std::make_index_sequence<kN>());
+  Path* lanes[kN];
+  for (int i = 0; i < kN; ++i) lanes[i] = &paths[size_t(i)];
+  glm::vec3 sums[kN] = {};
+  for (int s = 0; s < samples; ++s) {
+    Ray rays[kN];
+    for (int i = 0; i < kN; ++i) {
+      if (!active[i]) continue;
+      float jx = 0.5f, jy = 0.5f;
+      if (!desc.centres) {
+        jx = (float(s % strata) + rngs[i].nextFloat()) / float(strata);
+        jy = (float((s / strata) % strata) + rngs[i].nextFloat()) / float(strata);
+      }
+      glm::vec2 ndc((float(x0 + i % kBlock) + jx) / float(w) * 2.0f - 1.0f,
+                    1.0f - (float(y0 + i / kBlock) + jy) / float(h) * 2.0f);
+      rays[i] = cameraRay(inverse, ndc);
+    }
+    glm::vec3 values[kN];
+    shader.radiance16(active, rays, desc.maxDepth, lanes, values);
+    for (int i = 0; i < kN; ++i)
+      if (active[i]) sums[i] += values[i];
   }
-  return sum / float(desc.spp);
+  for (int i = 0; i < kN; ++i) {
+    if (!active[i]) continue;
+    glm::vec3 c = desc.centres ? sums[i] : sums[i] / float(desc.spp);
+    float* p = out.at(x0 + i % kBlock, y0 + i / kBlock);
+    for (int k = 0; k < 3; ++k) p[k] = c[k];
+    counts.rays += paths[size_t(i)].rays;
+    counts.shadow += paths[size_t(i)].shadowRays;
+  }
 }
 
 }  // namespace
 
-Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
-  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
-    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
-                     desc.height);
-  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+struct Tracer::Impl {
+  explicit Impl(const Scene& s) : scene(s) {}
+  const Scene& scene;
+  World world;
+  std::optional<Shader> shader;
+};
+
+Tracer::~Tracer() = default;
+
+Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene) {
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
     if (m.technique == Technique::Custom && m.traceAs == Technique::Custom)
@@ -61,46 +118,75 @@ Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
           "stands for (\"trace_as\": \"phong\", ...)",
           i, m.fragmentShader);
   }
-  auto start = std::chrono::steady_clock::now();
-  World world;
-  if (auto r = world.build(scene); !r) return r.error();
-  Shader shader(scene, world);
+  std::unique_ptr<Tracer> tracer(new Tracer);
+  tracer->impl_ = std::make_unique<Impl>(scene);
+  if (auto r = tracer->impl_->world.build(scene); !r) return r.error();
+  tracer->impl_->shader.emplace(scene, tracer->impl_->world);
+  return tracer;
+}
 
+Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
+  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
+    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
+                     desc.height);
+  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  auto start = std::chrono::steady_clock::now();
+  const Scene& scene = impl_->scene;
+  const Shader& shader = *impl_->shader;
   const int w = desc.width, h = desc.height, tile = 16;
   const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile, tiles = tilesX * tilesY;
   glm::mat4 inverse =
       glm::inverse(scene.camera.projection(float(w) / float(h)) * scene.camera.view());
   TraceResult result{.linear = ImageF::create(w, h, 3)};
   std::atomic<int> next{0}, done{0};
-  std::atomic<uint64_t> rays{0};
+  std::atomic<uint64_t> rays{0}, shadowRays{0};
+  auto cancelled = [&] { return desc.cancel && desc.cancel->load(std::memory_order_relaxed); };
   auto work = [&] {
-    uint64_t local = 0;
-    for (int t; (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
+    if (desc.background) lowerThreadPriority();
+    Counts local;
+    for (int t; !cancelled() && (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
       int tx = t % tilesX, ty = t / tilesX;
-      for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); ++y)
-        for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); ++x) {
-          glm::vec3 c = tracePixel(shader, desc, inverse, x, y, local);
-          for (int k = 0; k < 3; ++k) result.linear.at(x, y)[k] = c[k];
-        }
+      for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); y += kBlock)
+        for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); x += kBlock)
+          traceBlock(shader, desc, inverse, x, y, result.linear, local);
     }
-    rays.fetch_add(local);
+    rays.fetch_add(local.rays);
+    shadowRays.fetch_add(local.shadow);
   };
   int threads =
       desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i) pool.emplace_back(work);
-  while (desc.progress && done.load() < tiles) {
+  while (desc.progress && done.load() < tiles && !cancelled()) {
     desc.progress(float(done.load()) / float(tiles));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (std::thread& t : pool) t.join();
+  if (cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);
 
   result.image = Image8::create(w, h, 3);
   for (size_t i = 0; i < result.linear.pixels.size(); ++i)
     result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
   result.rays = rays.load();
+  result.shadowRays = shadowRays.load();
+  result.cameraRays = uint64_t(w) * uint64_t(h) * uint64_t(desc.centres ? 1 : desc.spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
+  auto start = std::chrono::steady_clock::now();
+  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
+    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
+                     desc.height);
+  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  auto tracer = Tracer::create(scene);
+  if (!tracer) return tracer.error();
+  auto result = (*tracer)->trace(desc);
+  if (result)
+    result->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

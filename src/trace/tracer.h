@@ -5,7 +5,9 @@
 // PCG stream, so the image is the same for any thread count.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <memory>
 
 #include "base/error.h"
 #include "base/image.h"
@@ -16,12 +18,19 @@ namespace shadelab {
 struct TraceDesc {
   int width = 1280;
   int height = 720;
-  int spp = 16;      // samples per pixel (stratified jitter: antialiasing)
+  int spp = 16;  // samples per pixel (stratified jitter: antialiasing)
   // One ray through each pixel's centre (spp ignored): the one sample a rasterizer without
   // MSAA takes, for comparing the two pixel by pixel (`check`).
   bool centres = false;
   int maxDepth = 6;  // reflection and refraction bounces
   int threads = 0;   // 0: every core
+  // Which samples: 0 those of every trace; n > 0 another set, drawn from other streams, for a
+  // picture refined pass by pass (ProgressiveTrace: pass n at 1 spp is sequence n).
+  uint64_t sequence = 0;
+  // When set (from another thread) the trace stops at the next tile and fails with "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
+  // Its threads at a lower priority, so that a window drawing beside it stays interactive.
+  bool background = false;
   // Called with the fraction done, from the calling thread, now and then.
   std::function<void(float)> progress;
 };
@@ -30,11 +39,30 @@ struct TraceResult {
   ImageF linear;  // RGB, linear, before clamping
   Image8 image;   // RGB8 sRGB, as the rasterizer's post pass writes it
   double seconds = 0.0;
-  uint64_t rays = 0;  // every ray cast: camera, bounce and shadow
+  uint64_t rays = 0;        // every ray cast: camera, bounce and shadow
+  uint64_t cameraRays = 0;  // of them, camera rays (width * height * spp)
+  uint64_t shadowRays = 0;  // and shadow rays
 };
 
-// Fails on bad sizes, a custom material without a technique to trace it as, or a scene Embree
-// cannot take.
+// A scene ready to trace (Embree's scene built once) for any number of traces: of other sizes,
+// sample sets or spp. The Scene must outlive it.
+class Tracer {
+ public:
+  // Fails on a custom material without a technique to trace it as, or a scene Embree cannot
+  // take.
+  static Result<std::unique_ptr<Tracer>> create(const Scene& scene);
+  ~Tracer();
+  // Fails on bad sizes or spp, or when cancelled. `seconds` counts this trace alone.
+  Result<TraceResult> trace(const TraceDesc& desc) const;
+
+ private:
+  Tracer() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Tracer::create, then trace; `seconds` counts both (Embree's build included). Fails on bad
+// sizes, a custom material without a technique to trace it as, or a scene Embree cannot take.
 Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc);
 
 }  // namespace shadelab

@@ -2,6 +2,7 @@
 #include "trace/world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -130,26 +131,69 @@ bool World::intersect(const Ray& ray, Hit& h) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  const Surface& s = surfaces_[rh.hit.geomID];
-  const uint32_t* i = &s.mesh.indices[size_t(rh.hit.primID) * 3];
-  float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  fillHit(ray, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v,
+          {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, rh.ray.tfar, h);
+  return true;
+}
+
+void World::intersect16(const bool* active, const Ray* rays, Hit* hits, bool* found,
+                        bool coherent) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  if (coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) int valid[kPacket];
+  alignas(64) RTCRayHit16 rh;
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = active[i] ? -1 : 0;
+    const Ray& r = rays[i];
+    rh.ray.org_x[i] = r.origin.x;
+    rh.ray.org_y[i] = r.origin.y;
+    rh.ray.org_z[i] = r.origin.z;
+    rh.ray.dir_x[i] = r.direction.x;
+    rh.ray.dir_y[i] = r.direction.y;
+    rh.ray.dir_z[i] = r.direction.z;
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = INFINITY;
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = 0xFFFFFFFF;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, scene_, &context, &rh);
+  for (int i = 0; i < kPacket; ++i) {
+    if (!active[i]) continue;
+    found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (found[i])
+      fillHit(rays[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
+              {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]}, rh.ray.tfar[i], hits[i]);
+  }
+}
+
+void World::fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, float v,
+                    glm::vec3 ng, float t, Hit& h) const {
+  const Surface& s = surfaces_[geomID];
+  const uint32_t* i = &s.mesh.indices[size_t(primID) * 3];
+  float w = 1.0f - u - v;
   h.surface = &s;
-  h.t = rh.ray.tfar;
+  h.t = t;
   h.p = ray.origin + ray.direction * h.t;
   h.n = glm::normalize(w * s.mesh.normals[i[0]] + u * s.mesh.normals[i[1]] +
                        v * s.mesh.normals[i[2]]);
   h.uv = w * s.mesh.uvs[i[0]] + u * s.mesh.uvs[i[1]] + v * s.mesh.uvs[i[2]];
-  if (!s.mesh.tangents.empty())
+  h.tangent = glm::vec4(0.0f);
+  if (s.material->normalMap >= 0 && !s.mesh.tangents.empty())
     h.tangent = w * s.mesh.tangents[i[0]] + u * s.mesh.tangents[i[1]] + v * s.mesh.tangents[i[2]];
+  h.color = glm::vec4(1.0f);
   if (!s.mesh.colors.empty())
     h.color = w * s.mesh.colors[i[0]] + u * s.mesh.colors[i[1]] + v * s.mesh.colors[i[2]];
-  h.geometric = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  h.geometric = glm::normalize(ng);
   h.front = glm::dot(h.geometric, ray.direction) < 0.0f;  // as gl_FrontFacing
   if (!h.front) {
     h.n = -h.n;
     h.geometric = -h.geometric;
   }
-  return true;
 }
 
 bool World::occluded(glm::vec3 from, glm::vec3 to) const {
@@ -170,15 +214,49 @@ bool World::occluded(glm::vec3 from, glm::vec3 to) const {
   return r.tfar < 0.0f;
 }
 
-Ray cameraRay(const glm::mat4& inverse, glm::vec2 ndc) {
-  glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-  glm::vec3 origin = glm::vec3(a) / a.w;
-  return {origin, glm::normalize(glm::vec3(b) / b.w - origin)};
+void World::occluded16(const bool* active, const glm::vec3* from, const glm::vec3* to,
+                       bool* blocked) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // toward one light from one block
+  alignas(64) int valid[kPacket];
+  alignas(64) RTCRay16 r;
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = active[i] ? -1 : 0;
+    glm::vec3 d = to[i] - from[i];
+    r.org_x[i] = from[i].x;
+    r.org_y[i] = from[i].y;
+    r.org_z[i] = from[i].z;
+    r.dir_x[i] = d.x;
+    r.dir_y[i] = d.y;
+    r.dir_z[i] = d.z;
+    r.tnear[i] = 0.0f;
+    r.tfar[i] = 1.0f - 1e-4f;
+    r.time[i] = 0.0f;
+    r.mask[i] = 0xFFFFFFFF;
+    r.id[i] = unsigned(i);
+    r.flags[i] = 0;
+  }
+  rtcOccluded16(valid, scene_, &context, &r);
+  for (int i = 0; i < kPacket; ++i)
+    if (active[i]) blocked[i] = r.tfar[i] < 0.0f;
 }
 
 glm::vec3 World::offset(const Hit& h, glm::vec3 direction) const {
   return h.p + h.geometric * (glm::dot(direction, h.geometric) > 0.0f ? 1.0f : -1.0f) * epsilon_;
 }
+
+namespace {
+
+// x wrapped into [0, size): one compare for the neighbours bilinear filtering asks for.
+int wrap(int x, int size) {
+  if (x >= 0 && x < size) return x;
+  if (x == -1) return size - 1;
+  if (x == size) return 0;
+  return ((x % size) + size) % size;
+}
+
+}  // namespace
 
 // Bilinear, repeating; sRGB textures decoded to linear as the GPU does.
 glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw) {
@@ -187,20 +265,24 @@ glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw) {
   float fy = (uv.y - std::floor(uv.y)) * float(im.height) - 0.5f;
   int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
   float ax = fx - float(x0), ay = fy - float(y0);
+  const bool decode = !raw && t.srgb;
+  const int channels = im.channels;
+  const std::array<float, 256>& srgb = srgb8Lookup();
   auto texel = [&](int x, int y) {
-    x = ((x % im.width) + im.width) % im.width;
-    y = ((y % im.height) + im.height) % im.height;
     const uint8_t* p = im.at(x, y);
+    if (channels >= 3 && decode) return glm::vec3(srgb[p[0]], srgb[p[1]], srgb[p[2]]);
     glm::vec3 c;
     for (int k = 0; k < 3; ++k) {
-      uint8_t v = p[std::min(k, im.channels - 1)];
-      if (im.channels == 2 && k == 2) v = 0;  // RG maps have no blue
-      c[k] = !raw && t.srgb ? srgb8ToLinear(v) : float(v) / 255.0f;
+      uint8_t v = p[std::min(k, channels - 1)];
+      if (channels == 2 && k == 2) v = 0;  // RG maps have no blue
+      c[k] = decode ? srgb[v] : float(v) / 255.0f;
     }
     return c;
   };
-  return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), ax),
-                  glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), ax), ay);
+  int xa = wrap(x0, im.width), xb = wrap(x0 + 1, im.width);
+  int ya = wrap(y0, im.height), yb = wrap(y0 + 1, im.height);
+  return glm::mix(glm::mix(texel(xa, ya), texel(xb, ya), ax),
+                  glm::mix(texel(xa, yb), texel(xb, yb), ax), ay);
 }
 
 }  // namespace shadelab

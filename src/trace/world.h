@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -31,16 +32,21 @@ struct Ray {
   glm::vec3 origin, direction;
 };
 // The camera ray through `ndc` (x right, y up, in [-1, 1]) of a view whose inverse
-// projection * view is `inverse`: from the near plane toward the far one, unit.
-Ray cameraRay(const glm::mat4& inverse, glm::vec2 ndc);
+// projection * view is `inverse`: from the near plane toward the far one, unit. Inline: a Ray
+// returned through memory by a call stalled the packet's next load of it.
+inline Ray cameraRay(const glm::mat4& inverse, glm::vec2 ndc) {
+  glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+  glm::vec3 origin = glm::vec3(a) / a.w;
+  return {origin, glm::normalize(glm::vec3(b) / b.w - origin)};
+}
 
 struct Hit {
   const Surface* surface = nullptr;
   float t = 0.0f;
   glm::vec3 p, n, geometric;  // n: interpolated, both facing the ray
   glm::vec2 uv;
-  glm::vec4 tangent{0.0f};
-  glm::vec4 color{1.0f};  // the mesh's vertex color; white where it has none
+  glm::vec4 tangent{0.0f};  // where the material has a normal map (the one reader)
+  glm::vec4 color{1.0f};    // the mesh's vertex color; white where it has none
   bool front = true;
 };
 
@@ -58,12 +64,25 @@ class World {
   bool intersect(const Ray& ray, Hit& h) const;
   // Whether anything lies between `from` and `to` (shadow rays).
   bool occluded(glm::vec3 from, glm::vec3 to) const;
+
+  // kPacket rays at once, through Embree's packet traversal (rtcIntersect16, rtcOccluded16): the
+  // same answers as the calls above, ray by ray. Lanes not `active` are neither traced nor
+  // written. `coherent`: the rays start close together and point alike (a tile's camera rays).
+  static constexpr int kPacket = 16;
+  void intersect16(const bool* active, const Ray* rays, Hit* hits, bool* found,
+                   bool coherent) const;
+  void occluded16(const bool* active, const glm::vec3* from, const glm::vec3* to,
+                  bool* blocked) const;
   // A ray origin just off the surface, on the side `direction` leaves by.
   glm::vec3 offset(const Hit& h, glm::vec3 direction) const;
   // The diagonal of the world's bounds.
   float extent() const { return extent_; }
 
  private:
+  // The Hit of a ray Embree found to hit triangle `primID` of geometry `geomID` at `t`.
+  void fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, float v, glm::vec3 ng,
+               float t, Hit& h) const;
+
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;  // by Embree geometry ID; not resized once geometry exists

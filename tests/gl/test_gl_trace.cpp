@@ -7,7 +7,11 @@
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "trace/probe.h"
+#include "trace/shading.h"
 #include "trace/tracer.h"
+#include "trace/world.h"
+
+#include <glm/matrix.hpp>
 
 namespace shadelab {
 namespace {
@@ -177,6 +181,79 @@ TEST(Tracer, SameImageForAnyThreadCount) {
   EXPECT_TRUE(one->image == two->image);
   EXPECT_TRUE(one->linear == two->linear);
   EXPECT_GT(one->rays, uint64_t(64 * 36 * 4));
+}
+
+// What the tracer drew one ray at a time before camera and shadow rays went in packets: every
+// pixel's samples in turn, each path from its camera ray down (Shader::radiance).
+struct RayByRay {
+  ImageF linear;
+  uint64_t rays = 0, shadowRays = 0;
+};
+RayByRay traceRayByRay(const Scene& scene, int w, int h, int spp) {
+  World world;
+  EXPECT_TRUE(world.build(scene));
+  Shader shader(scene, world);
+  glm::mat4 inverse =
+      glm::inverse(scene.camera.projection(float(w) / float(h)) * scene.camera.view());
+  RayByRay out{.linear = ImageF::create(w, h, 3)};
+  int strata = std::max(1, int(std::sqrt(float(spp))));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      Pcg32 rng(uint64_t(y) * uint64_t(w) + uint64_t(x));
+      glm::vec3 sum(0.0f);
+      for (int s = 0; s < spp; ++s) {
+        float jx = (float(s % strata) + rng.nextFloat()) / float(strata);
+        float jy = (float((s / strata) % strata) + rng.nextFloat()) / float(strata);
+        glm::vec2 ndc((float(x) + jx) / float(w) * 2.0f - 1.0f,
+                      1.0f - (float(y) + jy) / float(h) * 2.0f);
+        Path path{rng};
+        sum += shader.radiance(cameraRay(inverse, ndc), 6, true, path);
+        out.rays += path.rays;
+        out.shadowRays += path.shadowRays;
+      }
+      glm::vec3 c = sum / float(spp);
+      for (int k = 0; k < 3; ++k) out.linear.at(x, y)[k] = c[k];
+    }
+  return out;
+}
+
+// The packets (4x4 camera rays, then their shadow rays light by light) give every pixel what
+// one ray at a time gives it, value for value: with point lights whose shadow rays go in
+// packets, an area light whose samples draw random numbers mid-path, a glossy mirror that
+// bounces, a normal map (the shading normal decides which shadow rays are cast), fur's
+// filtered shells; and casts the same rays, no more. Catches a lane mixed up with another, the
+// random numbers drawn out of order, or a shadow ray cast for a light the shading does not ask
+// about (the normal map's interpolated normal taken for its mapped one, diffuse's other
+// lights); an odd size puts partial packets at the edges.
+TEST(Tracer, PacketsTraceWhatOneRayAtATimeTraces) {
+  struct Case {
+    const char* scene;
+    std::vector<std::string> sets;
+    bool secondLight = false;  // diffuse lights with the first; the second casts no shadow ray
+  };
+  const std::vector<Case> cases = {
+      {"phong", {"shadows=true"}},
+      {"diffuse", {"shadows=true", "light0.radius=0.6", "shadow.samples=4"}},
+      {"diffuse", {"shadows=true"}, true},
+      {"envmap", {"shadows=true", "teapot.gloss=200"}},
+      {"normalmap", {"shadows=true"}},
+      {"fur", {"shadows=true"}},
+      {"mirror", {"shadows=true"}}};
+  for (const Case& c : cases) {
+    Scene scene = demo(c.scene, c.sets);
+    if (c.secondLight) scene.lights.push_back({.position = {-3.0f, 6.0f, 2.0f}});
+    auto packets = traceScene(scene, {.width = 37, .height = 21, .spp = 4});
+    ASSERT_TRUE(packets) << c.scene << ": " << packets.error().message;
+    RayByRay single = traceRayByRay(scene, 37, 21, 4);
+    size_t differ = 0;
+    for (size_t i = 0; i < single.linear.pixels.size(); ++i)
+      differ += single.linear.pixels[i] != packets->linear.pixels[i];
+    EXPECT_EQ(differ, 0u) << c.scene << ": values unlike one ray at a time's";
+    EXPECT_EQ(packets->rays, single.rays) << c.scene;
+    EXPECT_EQ(packets->shadowRays, single.shadowRays) << c.scene;
+    EXPECT_GT(packets->shadowRays, 0u) << c.scene;
+    EXPECT_EQ(packets->cameraRays, uint64_t(37 * 21 * 4)) << c.scene;
+  }
 }
 
 // Fur is traced as the shells' geometry: each shell passes rays where no strand reaches it.

@@ -10,12 +10,17 @@
 #include <glm/geometric.hpp>
 
 #include "app/viewer.h"
+#include "base/color.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demo_support.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "test_support.h"
+#include "trace/tracer.h"
+
+#include <chrono>
+#include <thread>
 
 namespace shadelab {
 namespace {
@@ -215,6 +220,75 @@ TEST(Viewer, AWatchedExpressionIsReadAtTheProbedPixel) {
   ASSERT_TRUE(scene);
   float want = glm::length(scene->lights[0].position - probed->terms.position);
   EXPECT_NEAR(probed->watched.x, want, 2e-3f * want);
+}
+
+// What the live reference shows at `spp` for the phong scene with `sets`: the mean of passes
+// 0 .. spp - 1, each the trace at 1 spp of its own sequence (ProgressiveTrace's passes).
+Image8 referenceAt(const std::vector<std::string>& sets, glm::ivec2 size, int spp) {
+  auto scene = test::demoScene("phong", sets, 0.5f);
+  EXPECT_TRUE(scene);
+  auto tracer = Tracer::create(*scene);
+  EXPECT_TRUE(tracer);
+  std::vector<double> sum(size_t(size.x) * size_t(size.y) * 3, 0.0);
+  for (int pass = 0; pass < spp; ++pass) {
+    auto t =
+        (*tracer)->trace({.width = size.x, .height = size.y, .spp = 1, .sequence = uint64_t(pass)});
+    EXPECT_TRUE(t);
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(t->linear.pixels[i]);
+  }
+  Image8 image = Image8::create(size.x, size.y, 3);
+  for (size_t i = 0; i < sum.size(); ++i)
+    image.pixels[i] = linearToSrgb8(float(sum[i] / double(spp)));
+  return image;
+}
+
+// The live reference (R): the tracer refines the view on screen pass by pass, and starts over
+// from 1 spp when the camera moves and when a Param changes; every picture it shows is the
+// trace of the view on screen at its spp. Catches a reference that keeps refining the old view
+// after a camera move or a Param change, one of another view, or a mean that leaves a pass out.
+TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  const glm::ivec2 size(96, 54);
+  ViewOptions o = scripted("phong", 600);
+  o.size = "96x54";
+  o.reference = true;
+  const std::vector<std::vector<std::string>> views = {
+      {}, {"camera.eye=3,2.5,6"}, {"camera.eye=3,2.5,6", "light0.color=2,9,2"}};
+  struct Seen {
+    Viewer::Reference reference;
+    Image8 raster;
+  };
+  std::vector<Seen> seen;
+  o.afterFrame = [&](Viewer& v, int) {
+    auto r = v.reference();
+    size_t phase = seen.size();
+    if (!r || r->view != phase + 1 || r->spp < 2) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      return;
+    }
+    seen.push_back({*r, v.readback()});
+    if (seen.size() == 1) {
+      EXPECT_TRUE(v.set("camera.eye=3,2.5,6"));
+    } else if (seen.size() == 2) {
+      EXPECT_TRUE(v.set("light0.color=2,9,2"));
+    }
+    if (seen.size() == 3) v.close();
+  };
+  auto viewer = Viewer::open(o);
+  ASSERT_TRUE(viewer) << viewer.error().message;
+  ASSERT_TRUE((*viewer)->run());
+  ASSERT_EQ(seen.size(), 3u) << "the reference did not start over on each change";
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const Viewer::Reference& r = seen[i].reference;
+    EXPECT_GT(r.raysPerSecond, 0.0);
+    EXPECT_GT(r.firstSeconds, 0.0);
+    EXPECT_TRUE(r.image == referenceAt(views[i], size, r.spp))
+        << "view " << i + 1 << " at " << r.spp << " spp is not the trace of the view on screen";
+    if (i > 0) {
+      EXPECT_FALSE(r.image == seen[i - 1].reference.image) << "view " << i + 1;
+    }
+  }
+  (*viewer).reset();
 }
 
 TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {

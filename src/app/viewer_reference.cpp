@@ -1,0 +1,160 @@
+// The viewer's live reference: the tracer refining the view on screen in the background
+// (ProgressiveTrace), shown instead of the raster (R), or the FLIP map between the two.
+#include <imgui.h>
+
+#include <fmt/format.h>
+
+#include "app/viewer_state.h"
+#include "base/image.h"
+
+namespace shadelab {
+
+namespace {
+
+// Uploads an RGB8 picture (top row first) into a single-sampled RGBA8 target of its size.
+Result<void> uploadPicture(Framebuffer& target, const Image8& image) {
+  if (target.width() != image.width || target.height() != image.height) {
+    auto fb = Framebuffer::create({.width = image.width,
+                                   .height = image.height,
+                                   .colorFormat = GL_RGBA8,
+                                   .depth = FramebufferDesc::Depth::None});
+    if (!fb) return fb.error();
+    target = std::move(*fb);
+  }
+  Image8 rows = image;
+  flipVertical(rows);  // GL's rows go bottom up
+  glBindTexture(GL_TEXTURE_2D, target.colorTexture().id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height,
+                  image.channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, rows.pixels.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return {};
+}
+
+uint64_t frameKey(const ReferenceFrame& f) {
+  return f.view * 65536u + uint64_t(f.spp);
+}
+
+}  // namespace
+
+// Each frame, after the raster is drawn: the tracer given the view when anything it draws
+// changed (the camera, a Param or the scene, the size: at once; the animation's time: after
+// the pass under way), its newest picture taken, and with FLIP shown the map computed off the
+// frame loop against the raster of the same view.
+void Viewer::State::updateReference() {
+  if (picture == Viewer::Picture::Raster) {
+    tracer.reset();  // stops the worker: the cores are the window's again
+    traced.reset();
+    return;
+  }
+  if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
+  Traced now{.sceneVersion = sceneVersion,
+             .camera = live->scene().camera,
+             .time = time,
+             .size = renderSize};
+  if (!traced || !(*traced == now)) {
+    bool urgent = !traced || traced->sceneVersion != now.sceneVersion ||
+                  !(traced->camera == now.camera) || traced->size != now.size;
+    requestedView = tracer->restart(live->scene(), renderSize, urgent);
+    traced = now;
+    tracedRaster = live->renderer().readback();
+  }
+  ReferenceFrame frame;
+  if (tracer->newest(frame, referenceFrame.view, referenceFrame.spp)) {
+    referenceFrame = std::move(frame);
+    if (picture == Viewer::Picture::Reference || !referenceShowsHeat) {
+      if (auto r = uploadPicture(referenceTarget, referenceFrame.image); !r)
+        sceneError = r.error().message;
+      referenceShowsHeat = false;
+    }
+  }
+  if (picture != Viewer::Picture::Flip) {
+    if (referenceShowsHeat) (void)uploadPicture(referenceTarget, referenceFrame.image);
+    referenceShowsHeat = false;
+    return;
+  }
+  if (heat.valid() && heat.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    auto c = heat.get();
+    if (c) {
+      heatMean = c->flipMean;
+      if (auto r = uploadPicture(referenceTarget, c->heat); !r) sceneError = r.error().message;
+      referenceShowsHeat = true;
+    }
+  }
+  bool current = referenceFrame.view == requestedView && referenceFrame.spp > 0 &&
+                 referenceFrame.image.width == tracedRaster.width &&
+                 referenceFrame.image.height == tracedRaster.height;
+  if (!heat.valid() && current && heatOf != frameKey(referenceFrame)) {
+    heatOf = frameKey(referenceFrame);
+    heat =
+        std::async(std::launch::async, [reference = referenceFrame.image, raster = tracedRaster] {
+          return compareImages(reference, raster);
+        });
+  }
+}
+
+bool Viewer::State::presentReference() {
+  if (picture == Viewer::Picture::Raster || referenceFrame.spp == 0) return false;
+  if (picture == Viewer::Picture::Flip && !referenceShowsHeat) return false;
+  referenceTarget.blitToWindow(context->framebufferSize());
+  return true;
+}
+
+void Viewer::State::drawReferencePanel() {
+  int shown = int(picture);
+  ImGui::TextUnformatted("picture (R):");
+  ImGui::SameLine();
+  ImGui::RadioButton("raster", &shown, int(Viewer::Picture::Raster));
+  ImGui::SameLine();
+  ImGui::RadioButton("reference", &shown, int(Viewer::Picture::Reference));
+  ImGui::SameLine();
+  ImGui::RadioButton("FLIP", &shown, int(Viewer::Picture::Flip));
+  picture = Viewer::Picture(shown);
+  if (picture == Viewer::Picture::Raster) return;
+  std::string error = tracer ? tracer->error() : "";
+  if (!error.empty()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "reference: %s", error.c_str());
+    return;
+  }
+  const ReferenceFrame& f = referenceFrame;
+  if (f.spp == 0 || f.view != requestedView) {
+    ImGui::TextUnformatted("reference: tracing the first sample...");
+    return;
+  }
+  ImGui::Text("reference: %d spp, %.1f M rays/s, first picture %.0f ms", f.spp,
+              f.raysPerSecond * 1e-6, f.firstSeconds * 1e3);
+  if (picture == Viewer::Picture::Flip && referenceShowsHeat)
+    ImGui::Text("FLIP %.4f (raster against the reference)", heatMean);
+}
+
+void Viewer::show(Picture p) {
+  s_->picture = p;
+}
+
+Viewer::Picture Viewer::shown() const {
+  return s_->picture;
+}
+
+std::optional<Viewer::Reference> Viewer::reference() const {
+  const ReferenceFrame& f = s_->referenceFrame;
+  if (f.spp == 0) return std::nullopt;
+  return Reference{.image = f.image,
+                   .spp = f.spp,
+                   .view = f.view,
+                   .raysPerSecond = f.raysPerSecond,
+                   .firstSeconds = f.firstSeconds};
+}
+
+Result<void> Viewer::set(const std::string& assignment) {
+  // The camera's Params pose the scene every frame, as a drag sets them: no rebuild.
+  bool camera = assignment.rfind("camera.", 0) == 0;
+  if (auto r = s_->live->set(assignment, s_->time, !camera); !r) return r.error();
+  if (!camera) ++s_->sceneVersion;
+  return {};
+}
+
+void Viewer::close() {
+  glfwSetWindowShouldClose(s_->window, GLFW_TRUE);
+}
+
+}  // namespace shadelab

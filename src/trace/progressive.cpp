@@ -1,0 +1,125 @@
+// The live reference: a worker thread traces pass after pass of the newest view.
+#include "trace/progressive.h"
+
+#include <chrono>
+
+#include "base/color.h"
+
+namespace shadelab {
+
+ProgressiveTrace::ProgressiveTrace(int maxSpp, int threads)
+    : maxSpp_(maxSpp), threads_(threads), worker_([this] { run(); }) {}
+
+ProgressiveTrace::~ProgressiveTrace() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+uint64_t ProgressiveTrace::restart(const Scene& scene, glm::ivec2 size, bool now) {
+  std::lock_guard lock(mutex_);
+  pending_ = Job{.scene = scene,
+                 .size = size,
+                 .view = ++views_,
+                 .requested = std::chrono::steady_clock::now()};
+  if (now) cancel_ = true;
+  wake_.notify_all();
+  return views_;
+}
+
+bool ProgressiveTrace::newest(ReferenceFrame& out, uint64_t seenView, int seenSpp) const {
+  std::shared_ptr<const ReferenceFrame> frame;
+  {
+    std::lock_guard lock(mutex_);
+    frame = shown_;
+  }
+  if (!frame || (frame->view == seenView && frame->spp == seenSpp)) return false;
+  out = *frame;
+  return true;
+}
+
+std::string ProgressiveTrace::error() const {
+  std::lock_guard lock(mutex_);
+  return error_;
+}
+
+void ProgressiveTrace::run() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || pending_; });
+      if (stop_) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      cancel_ = false;
+    }
+    traceView(job);
+  }
+}
+
+// Pass n is sequence n at 1 spp (pass 0: the picture `trace --spp 1` draws); the passes' linear
+// values are summed and the mean shown after each. Ends at maxSpp, or when a newer view waits
+// (at once when it was asked for `now`, else after the pass under way).
+void ProgressiveTrace::traceView(Job& job) {
+  auto tracer = Tracer::create(job.scene);
+  {
+    std::lock_guard lock(mutex_);
+    error_ = tracer ? "" : tracer.error().message;
+  }
+  if (!tracer) return;
+  const int w = job.size.x, h = job.size.y;
+  std::vector<double> sum(size_t(w) * size_t(h) * 3, 0.0);
+  uint64_t rays = 0;
+  double seconds = 0.0, first = 0.0;
+  auto lastShown = std::chrono::steady_clock::now();
+  for (int pass = 0; pass < maxSpp_; ++pass) {
+    auto traced = (*tracer)->trace({.width = w,
+                                    .height = h,
+                                    .spp = 1,
+                                    .threads = threads_,
+                                    .sequence = uint64_t(pass),
+                                    .cancel = &cancel_,
+                                    .background = true});
+    if (!traced) {
+      std::lock_guard lock(mutex_);
+      if (!cancel_) error_ = traced.error().message;
+      return;
+    }
+    rays += traced->rays;
+    seconds += traced->seconds;
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(traced->linear.pixels[i]);
+    auto now = std::chrono::steady_clock::now();
+    if (pass == 0) first = std::chrono::duration<double>(now - job.requested).count();
+    // Every pass while there are few; then about four pictures a second.
+    bool show = pass < 8 || pass + 1 == maxSpp_ || now - lastShown > std::chrono::milliseconds(250);
+    std::lock_guard lock(mutex_);
+    if (show || pending_) {
+      auto frame = std::make_shared<ReferenceFrame>();
+      frame->spp = pass + 1;
+      frame->view = job.view;
+      frame->raysPerSecond = seconds > 0.0 ? double(rays) / seconds : 0.0;
+      frame->firstSeconds = first;
+      if (pass == 0) {
+        frame->linear = std::move(traced->linear);
+        frame->image = std::move(traced->image);
+      } else {
+        frame->linear = ImageF::create(w, h, 3);
+        frame->image = Image8::create(w, h, 3);
+        for (size_t i = 0; i < sum.size(); ++i) {
+          frame->linear.pixels[i] = float(sum[i] / double(pass + 1));
+          frame->image.pixels[i] = linearToSrgb8(frame->linear.pixels[i]);
+        }
+      }
+      shown_ = std::move(frame);
+      lastShown = now;
+    }
+    if (pending_ || stop_) return;
+  }
+}
+
+}  // namespace shadelab
