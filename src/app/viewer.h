@@ -83,6 +83,10 @@ class Viewer {
     uint64_t view = 0;
     double raysPerSecond = 0.0;
     double firstSeconds = 0.0;
+    // With FLIP shown: the mean of the map on screen, the raster against this view's reference
+    // (-1 until one is computed), and the spp of the reference it was computed from.
+    float flip = -1.0f;
+    int flipSpp = 0;
   };
   std::optional<Reference> reference() const;
   // A Param as --set takes it ("light0.color=1,0,0", "camera.eye=0,2,8"), applied as the panel

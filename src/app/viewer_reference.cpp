@@ -77,6 +77,7 @@ void Viewer::State::updateReference() {
     auto c = heat.get();
     if (c) {
       heatMean = c->flipMean;
+      heatSpp = int(heatOf % 65536u);
       if (auto r = uploadPicture(referenceTarget, c->heat); !r) sceneError = r.error().message;
       referenceShowsHeat = true;
     }
@@ -124,7 +125,7 @@ void Viewer::State::drawReferencePanel() {
   ImGui::Text("reference: %d spp, %.1f M rays/s, first picture %.0f ms", f.spp,
               f.raysPerSecond * 1e-6, f.firstSeconds * 1e3);
   if (picture == Viewer::Picture::Flip && referenceShowsHeat)
-    ImGui::Text("FLIP %.4f (raster against the reference)", heatMean);
+    ImGui::Text("FLIP %.4f (raster against the reference at %d spp)", heatMean, heatSpp);
 }
 
 void Viewer::show(Picture p) {
@@ -138,11 +139,14 @@ Viewer::Picture Viewer::shown() const {
 std::optional<Viewer::Reference> Viewer::reference() const {
   const ReferenceFrame& f = s_->referenceFrame;
   if (f.spp == 0) return std::nullopt;
+  bool heat = s_->picture == Picture::Flip && s_->referenceShowsHeat;
   return Reference{.image = f.image,
                    .spp = f.spp,
                    .view = f.view,
                    .raysPerSecond = f.raysPerSecond,
-                   .firstSeconds = f.firstSeconds};
+                   .firstSeconds = f.firstSeconds,
+                   .flip = heat ? s_->heatMean : -1.0f,
+                   .flipSpp = heat ? s_->heatSpp : 0};
 }
 
 Result<void> Viewer::set(const std::string& assignment) {

@@ -99,6 +99,7 @@ struct Viewer::State {
   std::future<Result<ImageComparison>> heat;
   uint64_t heatOf = 0;  // view * 65536 + spp of the frame the FLIP map is of
   float heatMean = 0.0f;
+  int heatSpp = 0;  // of the reference the map on screen was computed from
   bool rKey = false;
   void updateReference();
   void drawReferencePanel();

@@ -11,6 +11,7 @@
 
 #include "app/viewer.h"
 #include "base/color.h"
+#include "compare/metrics.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demo_support.h"
@@ -243,9 +244,11 @@ Image8 referenceAt(const std::vector<std::string>& sets, glm::ivec2 size, int sp
 }
 
 // The live reference (R): the tracer refines the view on screen pass by pass, and starts over
-// from 1 spp when the camera moves and when a Param changes; every picture it shows is the
-// trace of the view on screen at its spp. Catches a reference that keeps refining the old view
-// after a camera move or a Param change, one of another view, or a mean that leaves a pass out.
+// from 1 spp when the camera moves (posed as a drag poses it, no rebuild) and when a Param
+// changes; every picture it shows is the trace of the view on screen at its spp; R's third
+// picture, the FLIP map, is FLIP of the raster against it. Catches a reference that keeps
+// refining the old view after a camera move or a Param change, one of another view, a mean that
+// leaves a pass out, or a map of other pictures.
 TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
   const glm::ivec2 size(96, 54);
@@ -259,9 +262,18 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
     Image8 raster;
   };
   std::vector<Seen> seen;
+  std::optional<Viewer::Reference> flipped;  // R twice more: the FLIP map of the last view
   o.afterFrame = [&](Viewer& v, int) {
     auto r = v.reference();
     size_t phase = seen.size();
+    if (phase == 3) {
+      if (r && r->flip >= 0.0f) {
+        flipped = *r;
+        v.close();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      return;
+    }
     if (!r || r->view != phase + 1 || r->spp < 2) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       return;
@@ -272,7 +284,7 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
     } else if (seen.size() == 2) {
       EXPECT_TRUE(v.set("light0.color=2,9,2"));
     }
-    if (seen.size() == 3) v.close();
+    if (seen.size() == 3) v.show(Viewer::Picture::Flip);
   };
   auto viewer = Viewer::open(o);
   ASSERT_TRUE(viewer) << viewer.error().message;
@@ -288,6 +300,12 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
       EXPECT_FALSE(r.image == seen[i - 1].reference.image) << "view " << i + 1;
     }
   }
+  // The map's mean is FLIP's, the raster of the view against its reference at the spp shown.
+  ASSERT_TRUE(flipped) << "no FLIP map";
+  auto flip = computeFlip(referenceAt(views[2], size, flipped->flipSpp), seen[2].raster);
+  ASSERT_TRUE(flip);
+  EXPECT_EQ(flipped->flip, flip->mean);
+  EXPECT_GT(flip->mean, 0.0f);
   (*viewer).reset();
 }
 
