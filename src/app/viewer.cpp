@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <deque>
@@ -224,13 +225,17 @@ Result<void> Viewer::run() {
   }
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();
-  if (s.options.frames > 0 && s.referenceFrame.spp > 0)  // scripted: what the reference reached
+  if (s.options.frames > 0 && s.referenceFrame().spp > 0) {  // scripted: what the reference reached
+    int n = std::min(s.frameCount, int(s.frameMs.size()));
+    std::vector<float> ms(s.frameMs.begin() + 1, s.frameMs.begin() + std::max(n, 1));
+    std::sort(ms.begin(), ms.end());
     fmt::print(stderr,
                "shadelab: live reference: {}x{}, first picture {:.0f} ms after the view was "
-               "set, {} spp after {} frames, {:.1f} M rays/s\n",
-               s.referenceFrame.image.width, s.referenceFrame.image.height,
-               s.referenceFrame.firstSeconds * 1e3, s.referenceFrame.spp, s.frameCount,
-               s.referenceFrame.raysPerSecond * 1e-6);
+               "set, {} spp after {} frames (median frame {:.1f} ms), {:.1f} M rays/s\n",
+               s.referenceFrame().image.width, s.referenceFrame().image.height,
+               s.referenceFrame().firstSeconds * 1e3, s.referenceFrame().spp, s.frameCount,
+               ms.empty() ? 0.0f : ms[ms.size() / 2], s.referenceFrame().raysPerSecond * 1e-6);
+  }
   if (s.context->debugLog().errorCount() > 0)
     return makeError("{} OpenGL error(s) while viewing (printed above)",
                      s.context->debugLog().errorCount());

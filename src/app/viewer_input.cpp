@@ -107,7 +107,7 @@ Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
   Image8 raster = live->renderer().readback();
   const uint8_t* p = raster.at(pixel.x, pixel.y);
   Viewer::Probe out{.pixel = pixel, .terms = std::move(*terms), .raster = {p[0], p[1], p[2]}};
-  const ReferenceFrame& f = referenceFrame;
+  const ReferenceFrame& f = referenceFrame();
   if (picture != Viewer::Picture::Raster && f.spp > 0 && f.view == requestedView &&
       f.image.width == renderSize.x && f.image.height == renderSize.y) {
     const uint8_t* q = f.image.at(pixel.x, pixel.y);

@@ -31,7 +31,7 @@ Result<void> uploadPicture(Framebuffer& target, const Image8& image) {
   return {};
 }
 
-uint64_t frameKey(const ReferenceFrame& f) {
+uint64_t frameKey(const ReferenceFrame& f) {  // view and spp
   return f.view * 65536u + uint64_t(f.spp);
 }
 
@@ -43,8 +43,14 @@ uint64_t frameKey(const ReferenceFrame& f) {
 // frame loop against the raster of the same view.
 void Viewer::State::updateReference() {
   if (picture == Viewer::Picture::Raster) {
+    if (!tracer) return;
+    if (heat.valid()) heat.wait();
+    heat = {};
     tracer.reset();  // stops the worker: the cores are the window's again
     traced.reset();
+    referenceShown.reset();  // a new tracer counts its views from 1 again
+    referenceShowsHeat = false;
+    requestedView = heatOf = 0;
     return;
   }
   if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
@@ -59,17 +65,16 @@ void Viewer::State::updateReference() {
     traced = now;
     tracedRaster = live->renderer().readback();
   }
-  ReferenceFrame frame;
-  if (tracer->newest(frame, referenceFrame.view, referenceFrame.spp)) {
-    referenceFrame = std::move(frame);
+  if (auto frame = tracer->newest(referenceFrame().view, referenceFrame().spp)) {
+    referenceShown = std::move(frame);
     if (picture == Viewer::Picture::Reference || !referenceShowsHeat) {
-      if (auto r = uploadPicture(referenceTarget, referenceFrame.image); !r)
+      if (auto r = uploadPicture(referenceTarget, referenceFrame().image); !r)
         sceneError = r.error().message;
       referenceShowsHeat = false;
     }
   }
   if (picture != Viewer::Picture::Flip) {
-    if (referenceShowsHeat) (void)uploadPicture(referenceTarget, referenceFrame.image);
+    if (referenceShowsHeat) (void)uploadPicture(referenceTarget, referenceFrame().image);
     referenceShowsHeat = false;
     return;
   }
@@ -82,20 +87,19 @@ void Viewer::State::updateReference() {
       referenceShowsHeat = true;
     }
   }
-  bool current = referenceFrame.view == requestedView && referenceFrame.spp > 0 &&
-                 referenceFrame.image.width == tracedRaster.width &&
-                 referenceFrame.image.height == tracedRaster.height;
-  if (!heat.valid() && current && heatOf != frameKey(referenceFrame)) {
-    heatOf = frameKey(referenceFrame);
-    heat =
-        std::async(std::launch::async, [reference = referenceFrame.image, raster = tracedRaster] {
-          return compareImages(reference, raster);
-        });
+  bool current = referenceFrame().view == requestedView && referenceFrame().spp > 0 &&
+                 referenceFrame().image.width == tracedRaster.width &&
+                 referenceFrame().image.height == tracedRaster.height;
+  if (!heat.valid() && current && heatOf != frameKey(referenceFrame())) {
+    heatOf = frameKey(referenceFrame());
+    heat = std::async(std::launch::async, [frame = referenceShown, raster = tracedRaster] {
+      return compareImages(frame->image, raster);
+    });
   }
 }
 
 bool Viewer::State::presentReference() {
-  if (picture == Viewer::Picture::Raster || referenceFrame.spp == 0) return false;
+  if (picture == Viewer::Picture::Raster || referenceFrame().spp == 0) return false;
   if (picture == Viewer::Picture::Flip && !referenceShowsHeat) return false;
   referenceTarget.blitToWindow(context->framebufferSize());
   return true;
@@ -117,7 +121,7 @@ void Viewer::State::drawReferencePanel() {
     ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "reference: %s", error.c_str());
     return;
   }
-  const ReferenceFrame& f = referenceFrame;
+  const ReferenceFrame& f = referenceFrame();
   if (f.spp == 0 || f.view != requestedView) {
     ImGui::TextUnformatted("reference: tracing the first sample...");
     return;
@@ -137,7 +141,7 @@ Viewer::Picture Viewer::shown() const {
 }
 
 std::optional<Viewer::Reference> Viewer::reference() const {
-  const ReferenceFrame& f = s_->referenceFrame;
+  const ReferenceFrame& f = s_->referenceFrame();
   if (f.spp == 0) return std::nullopt;
   bool heat = s_->picture == Picture::Flip && s_->referenceShowsHeat;
   return Reference{.image = f.image,

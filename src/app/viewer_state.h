@@ -93,7 +93,11 @@ struct Viewer::State {
   std::optional<Traced> traced;  // what the tracer was last given
   Image8 tracedRaster;           // the raster picture of that view (FLIP's other side)
   uint64_t requestedView = 0;    // the view the tracer was last given (ProgressiveTrace's count)
-  ReferenceFrame referenceFrame;
+  std::shared_ptr<const ReferenceFrame> referenceShown;  // the newest picture taken
+  const ReferenceFrame& referenceFrame() const {
+    static const ReferenceFrame kNone;
+    return referenceShown ? *referenceShown : kNone;
+  }
   Framebuffer referenceTarget;  // referenceFrame's picture (or the FLIP map) to blit
   bool referenceShowsHeat = false;
   std::future<Result<ImageComparison>> heat;

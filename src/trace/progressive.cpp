@@ -31,15 +31,15 @@ uint64_t ProgressiveTrace::restart(const Scene& scene, glm::ivec2 size, bool now
   return views_;
 }
 
-bool ProgressiveTrace::newest(ReferenceFrame& out, uint64_t seenView, int seenSpp) const {
+std::shared_ptr<const ReferenceFrame> ProgressiveTrace::newest(uint64_t seenView,
+                                                               int seenSpp) const {
   std::shared_ptr<const ReferenceFrame> frame;
   {
     std::lock_guard lock(mutex_);
     frame = shown_;
   }
-  if (!frame || (frame->view == seenView && frame->spp == seenSpp)) return false;
-  out = *frame;
-  return true;
+  if (!frame || (frame->view == seenView && frame->spp == seenSpp)) return nullptr;
+  return frame;
 }
 
 std::string ProgressiveTrace::error() const {

@@ -42,8 +42,9 @@ class ProgressiveTrace {
   // drop the pass under way (the camera or a Param changed); otherwise it is finished and shown
   // first (a new animation frame: an animated scene still gets pictures).
   uint64_t restart(const Scene& scene, glm::ivec2 size, bool now);
-  // The newest picture, if one is newer than (view, spp) `seen`; false otherwise.
-  bool newest(ReferenceFrame& out, uint64_t seenView, int seenSpp) const;
+  // The newest picture, if one is newer than (view, spp) `seen`; null otherwise. Shared, not
+  // copied: the caller's frame loop takes it as it is.
+  std::shared_ptr<const ReferenceFrame> newest(uint64_t seenView, int seenSpp) const;
   // Why the last view could not be traced ("" when it could).
   std::string error() const;
 

@@ -37,10 +37,11 @@ std::array<Path, sizeof...(I)> pathsOver(Pcg32* rngs, std::index_sequence<I...>)
 }
 
 // Below the window's threads: the scheduler gives them the cores first (Linux: a thread's nice
-// value is its own).
+// value is its own). Nice 19: measured against 10 (the raster's frames 1.9x slower beside it)
+// and SCHED_IDLE (the first picture late), README's Results.
 void lowerThreadPriority() {
 #ifdef __linux__
-  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
+  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);
 #endif
 }
 
