@@ -46,7 +46,7 @@ Json reportJson(const CheckOptions& o, const CheckReport& r) {
 Result<CheckReport> check(const CheckOptions& o) {
   auto technique = parseTechnique(o.as);
   if (!technique || !checkable(*technique))
-    return makeError("--as '{}': expected diffuse, phong, blinn-phong, normalmap or envmap", o.as);
+    return makeError("--as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap or fur", o.as);
   for (const std::string* f : {&o.fragment, &o.vertex})
     if (!f->empty() && !std::filesystem::is_regular_file(*f))
       return makeError("{}: no such shader file", *f);

@@ -237,7 +237,7 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
   check->add_option(
       "--vertex", o.vertex,
       "its vertex shader (default: the lab's, which writes every dialect's varyings)");
-  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap or envmap")->required();
+  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap, envmap or fur")->required();
   check->add_option("--size", o.size, "each property's picture, pixels a side (default 64)");
   check->add_option("--images", o.images,
                     "a folder: write each property's pictures there (NAME.shader.png, "

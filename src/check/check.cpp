@@ -39,11 +39,11 @@ constexpr const char* kSubject = "subject";  // the node (or nodes) a property j
 
 bool lit(Technique t) {
   return t == Technique::Diffuse || t == Technique::Phong || t == Technique::BlinnPhong ||
-         t == Technique::NormalMap || t == Technique::EnvironmentMap;
+         t == Technique::NormalMap || t == Technique::EnvironmentMap || t == Technique::Fur;
 }
 bool specular(Technique t) {
   return t == Technique::Phong || t == Technique::BlinnPhong || t == Technique::NormalMap ||
-         t == Technique::EnvironmentMap;
+         t == Technique::EnvironmentMap || t == Technique::Fur;
 }
 
 // What a property's scene is made from: the checked technique, and its shader's files.
@@ -59,6 +59,9 @@ struct Maker {
     m.fragmentShader = shader.fragment;
     m.vertexShader = shader.fragment.empty() ? "" : shader.vertex;
     m.uniforms = uniforms;
+    // Fur's lighting is judged on its skin alone, at full brightness; its own properties add
+    // shells, strands, root shade, gravity and lag.
+    if (technique == Technique::Fur) m.fur = Fur{.shells = 1, .rootShade = 1.0f};
     return m;
   }
 };
@@ -188,6 +191,39 @@ Scene skyPlane(const Maker& k, glm::vec3 eye, float halfSize, glm::mat4 local,
   Material m = k.material({0.1f, 0.1f, 0.1f});
   tweak(m);
   addNode(s, kSubject, createPlane({.halfSize = halfSize, .subdivisions = 4}), m, local);
+  return s;
+}
+
+// A strand texture of `lengths` (a square of cells, row by row), one texel a cell, magnified,
+// read as the nearest texel by both renderers. Each length sits 0.105 above a shell's height
+// (and 0.02 below the next's at 8 shells), so that every fragment drawn is opaque (fur.frag's
+// soft tips fade over 1/12) and the picture is the tracer's, which draws shells opaque.
+Texture strandTexture(const std::vector<float>& lengths) {
+  int n = int(std::lround(std::sqrt(float(lengths.size()))));
+  Image8 image = Image8::create(n, n, 1);
+  for (int i = 0; i < n * n; ++i)
+    image.pixels[size_t(i)] = uint8_t(std::lround(lengths[size_t(i)] * 255.0f));
+  return Texture{.name = "check:strands",
+                 .image = std::move(image),
+                 .srgb = false,
+                 .anisotropy = 1.0f,
+                 .nearest = true};
+}
+
+// A furred sphere: shells of `length` (model units) under a uniform scale, every strand as
+// long as the fur, `tweak` for gravity or lag.
+Scene furSphere(const Maker& k, const std::function<void(Scene&, Material&)>& tweak = {}) {
+  Scene s = emptyScene({0.0f, 0.5f, 3.4f}, {0, 0, 0}, 0.9f);
+  Material m = matte(k);
+  m.fur = Fur{.shells = 8,
+              .length = 0.4f,
+              .strands = s.addTexture(strandTexture({1.0f})),
+              .strandScale = 1.0f,
+              .rootShade = 0.45f};
+  if (tweak) tweak(s, m);
+  addNode(s, kSubject, createSphere({.radius = 1.0f, .slices = 64, .stacks = 32}), std::move(m),
+          scale(glm::vec3(0.8f)));
+  s.lights.push_back(pointLight({-1.6f, 2.4f, 2.9f}));
   return s;
 }
 
@@ -632,6 +668,74 @@ std::vector<Property> properties() {
                                     });
                   },
                   {"falloff"}});
+  // Shell fur's own (slides 54-60).
+  auto fur = is(Technique::Fur);
+  list.push_back({"root-shade",
+                  "the skin is shaded darker by rootShade (shell 0: h = 0)",
+                  "the skin is not darkened by rootShade: the albedo is mix(rootShade, 1, h), h "
+                  "= shell / shellCount, 0 at the skin",
+                  fur,
+                  [](const Maker& k) {
+                    Material m = matte(k);
+                    m.fur.rootShade = 0.45f;
+                    return floorScene(m);
+                  },
+                  {"falloff"}});
+  list.push_back(
+      {"shells",
+       "shell i stands i / shells of the fur's length out along the normal",
+       "the shells do not stand out along the normal by h * length (model units, before the "
+       "model matrix), or are shaded with another h than shell / shellCount",
+       fur,
+       [](const Maker& k) { return furSphere(k); },
+       {"falloff"}});
+  list.push_back({"strands",
+                  "a shell shows only where a strand reaches above its height",
+                  "the strands do not end at their length: shell i must be discarded where the "
+                  "strand texture (at uv * strandScale) is at most h = i / shells",
+                  fur,
+                  [](const Maker& k) {
+                    Scene s = emptyScene({0.0f, 3.0f, 2.6f}, {0, 0, 0}, 0.8f);
+                    Material m = matte(k);
+                    m.fur = Fur{.shells = 8,
+                                .length = 0.5f,
+                                .strands = s.addTexture(strandTexture(
+                                    {0.355f, 0.855f, 0.605f, 0.23f, 0.98f, 0.355f, 0.73f, 0.48f,
+                                     0.605f})),
+                                .strandScale = 2.0f,
+                                .rootShade = 0.3f};  // each shell its own brightness
+                    addNode(s, kSubject, createPlane({.halfSize = 1.5f, .subdivisions = 4}),
+                            std::move(m), glm::mat4(1.0f));
+                    s.lights.push_back(pointLight({0.8f, 2.6f, 1.4f}));
+                    return s;
+                  },
+                  {"shells"}});
+  list.push_back({"gravity",
+                  "gravity bends the tips by g h^2 (slide 60), the roots not at all",
+                  "gravity does not bend the shells by gravity * h^2 in world space (linear in h, "
+                  "in model space, or not at all)",
+                  fur,
+                  [](const Maker& k) {
+                    return furSphere(k, [](Scene&, Material& m) {
+                      m.fur.gravity = {0.3f, -0.25f, 0.0f};
+                    });
+                  },
+                  {"shells"}});
+  list.push_back(
+      {"lag",
+       "shell i takes the pose of i / lagShells steps ago (slide 59)",
+       "the shells do not lag: shell i must be placed by the past model matrix i / lagShells "
+       "steps back (prevMat), not by the current one",
+       fur,
+       [](const Maker& k) {
+         return furSphere(k, [](Scene& s, Material& m) {
+           m.fur.lagShells = 2;
+           std::vector<glm::mat4>& past = s.pastWorlds[kSubject];
+           for (int i = 0; i < kFurHistory; ++i)  // newest first: the node moved right
+             past.push_back(translate({-0.06f * float(i), 0.0f, 0.0f}) * scale(glm::vec3(0.8f)));
+         });
+       },
+       {"shells"}});
   return list;
 }
 
@@ -674,7 +778,8 @@ std::vector<std::string> checkPropertyNames(Technique technique) {
 
 Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& desc) {
   if (!checkable(shader.technique))
-    return makeError("check --as {}: expected diffuse, phong, blinn-phong, normalmap or envmap",
+    return makeError(
+        "check --as {}: expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
                      techniqueName(shader.technique));
   if (desc.size < 16 || desc.size > 1024)
     return makeError("check size {}: expected 16 to 1024 pixels", desc.size);

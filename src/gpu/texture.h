@@ -17,6 +17,7 @@ struct Texture2DDesc {
   bool srgb = true;          // image holds color: sampling decodes sRGB to linear
   bool mipmaps = true;
   float anisotropy = 8.0f;  // clamped to the driver's maximum; 1 turns it off
+  bool nearest = false;     // the nearest texel, no mipmaps (hard-edged cells)
   GLenum wrap = GL_REPEAT;
 };
 

@@ -377,8 +377,11 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
       fed = *r;
     }
     if (fed) continue;
-    if (std::find(labNames.begin(), labNames.end(), u.name) != labNames.end() ||
-        material.uniforms.count(u.name)) {
+    // The lab's own, whole or an element of its array (fur's pastToWorld[k]).
+    auto isLab = [&](const std::string& n) {
+      return std::find(labNames.begin(), labNames.end(), n) != labNames.end();
+    };
+    if (isLab(u.name) || isLab(baseName(u.name)) || material.uniforms.count(u.name)) {
       out.described.push_back(
           fmt::format("uniform {} {}: {}", glTypeName(u.type), u.name,
                       material.uniforms.count(u.name) ? "its Param" : "the lab"));

@@ -113,6 +113,9 @@ struct Texture {
   // in every shell, they make llvmpipe's (software) anisotropic filtering over 100x slower
   // under MSAA, and alpha-tested strands should not be smeared along the view anyway.
   float anisotropy = 8.0f;
+  // The nearest texel, in both renderers, instead of bilinear filtering: hard-edged cells
+  // (check's strand lengths). Not in scene files.
+  bool nearest = false;
   TextureRecipe recipe;  // what made the image (scene/recipes.h)
   bool operator==(const Texture&) const = default;
 };

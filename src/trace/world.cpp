@@ -261,6 +261,18 @@ int wrap(int x, int size) {
 // Bilinear, repeating; sRGB textures decoded to linear as the GPU does.
 glm::vec3 sampleTexture(const Texture& t, glm::vec2 uv, bool raw) {
   const Image8& im = t.image;
+  if (t.nearest) {  // the texel the point falls in, as GL_NEAREST takes it
+    glm::vec2 f = uv - glm::floor(uv);
+    int x = std::min(int(f.x * float(im.width)), im.width - 1);
+    int y = std::min(int(f.y * float(im.height)), im.height - 1);
+    glm::vec3 c;
+    for (int k = 0; k < 3; ++k) {
+      uint8_t v = im.at(x, y)[std::min(k, im.channels - 1)];
+      if (im.channels == 2 && k == 2) v = 0;
+      c[k] = !raw && t.srgb ? srgb8ToLinear(v) : float(v) / 255.0f;
+    }
+    return c;
+  }
   float fx = (uv.x - std::floor(uv.x)) * float(im.width) - 0.5f;
   float fy = (uv.y - std::floor(uv.y)) * float(im.height) - 0.5f;
   int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));

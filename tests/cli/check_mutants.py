@@ -30,6 +30,7 @@ TECHNIQUES = {
     "blinn-phong": ("phong.frag", "surface.vert"),
     "normalmap": ("normalmap.frag", "surface.vert"),
     "envmap": ("envmap.frag", "surface.vert"),
+    "fur": ("fur.frag", "fur.vert"),
 }
 FRAME = ("tangent = vec4(m * t.xyz,", "determinant(m) < 0.0 ? -t.w : t.w",
          "s.bitangent = s.handedness * cross(N, s.tangent);",
@@ -50,6 +51,8 @@ def not_applicable(bug, technique):
         return "the tangent frame is read by a normal map alone"
     if bug["file"] == "common/lights.glsl" and technique == "diffuse" and text in LIGHT_LOOP:
         return "diffuse.frag computes its own light (slide 27); the light loop is the entry point's"
+    if text == "if (NdotL <= 0.0) return vec3(0.0);" and technique == "fur":
+        return "fur.frag calls phong(), which skips a light behind the surface before phongTerm"
     if text == "normalize(L + V)" and technique != "blinn-phong":
         return "Blinn-Phong's half vector; the others take Phong's R"
     if text == "vec3 R = reflect(-V, N);" and technique == "blinn-phong":

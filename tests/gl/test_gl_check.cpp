@@ -25,7 +25,7 @@ const PropertyResult* property(const CheckReport& r, const std::string& name) {
 // disagreeing on it), or one that judges too few pixels to mean anything.
 TEST_F(CheckTest, TheBuiltInTechniquesHoldEveryProperty) {
   for (Technique t : {Technique::Diffuse, Technique::Phong, Technique::BlinnPhong,
-                      Technique::NormalMap, Technique::EnvironmentMap}) {
+                      Technique::NormalMap, Technique::EnvironmentMap, Technique::Fur}) {
     auto report = checkShader({.technique = t}, {.shaderDir = test::shaderDir(), .size = 48});
     ASSERT_TRUE(report) << report.error().message;
     EXPECT_EQ(report->properties.size(), checkPropertyNames(t).size());
