@@ -132,7 +132,8 @@ Result<void> newShader(const std::string& path, const std::string& exercise) {
     }
     if (!chosen)
       return makeError("--exercise '{}': expected one of {}", printable(exercise), names);
-    files = {{".frag", chosen->fragment}, {".json", kExerciseScene}};
+    files = {{".frag", chosen->fragment},
+             {".json", chosen->sceneFile ? chosen->sceneFile : kExerciseScene}};
     if (*chosen->vertex) files.insert(files.begin(), {".vert", chosen->vertex});
   }
   for (auto [ext, text] : files)

@@ -158,6 +158,105 @@ vec4 shade(Surface s, vec3 lit) {{
 }}
 )";
 
+constexpr const char* kFurVertex = R"(#version 330 core
+// {name}.vert, exercise "fur" (slides 54-60): the mesh is drawn once per shell (all shells in
+// one instanced draw: shell = shellBase + gl_InstanceID); shell i is the surface pushed out along
+// its normal, posed where the object was a few frames ago, and bent by gravity at its tips.
+// `shadelab check {name}.frag --vertex {name}.vert --as fur --lecture` says what is missing.
+#include "common/blocks.glsl"
+
+layout(location = SHADELAB_ATTRIBUTE_POSITION) in vec3 vPosition;  // model space
+layout(location = SHADELAB_ATTRIBUTE_NORMAL) in vec3 vNormal;
+layout(location = SHADELAB_ATTRIBUTE_UV) in vec2 vUV;
+
+// [k]: model to world space k frames ago ([0]: now): slide 59's prevMat ring.
+uniform mat4 pastToWorld[SHADELAB_FUR_HISTORY];
+uniform int shellBase;  // the first shell of this draw
+// From the material block: shellCount, shellOffset (the fur's length / shellCount, in model
+// units), lagShells (shells per frame of lag), furGravity (world space).
+
+out vec4 worldPos;  // world space
+out vec4 normal;    // world space
+out vec2 uv;
+flat out int shell;
+
+void main() {{
+  shell = shellBase + gl_InstanceID;
+  float h = float(shell) / float(shellCount);  // 0 at the skin, toward 1 at the tips
+  // TODO (slide 59): the outer shells lag: shell i takes the pose of i / lagShells frames ago
+  // (at most SHADELAB_FUR_HISTORY - 1).
+  mat4 toWorld = pastToWorld[0];
+  // TODO (slide 59): shell i stands i * shellOffset out along the normal (model space).
+  worldPos = toWorld * vec4(vPosition, 1.0);
+  // TODO (slide 60): gravity bends the tips most and the roots not at all: furGravity * h^2.
+  normal = vec4(transpose(inverse(mat3(toWorld))) * vNormal, 0.0);
+  uv = vUV;
+  gl_Position = viewProj * worldPos;
+  gl_ClipDistance[0] = dot(clipPlane, worldPos);  // a planar mirror's clip plane: leave it
+}}
+)";
+
+constexpr const char* kFurFragment = R"(#version 330 core
+// {name}.frag, exercise "fur" (slides 54-58): each texel of the strand texture holds how long
+// its strand is (0..1 of the fur's length); shell i, at height h = i / shellCount, shows only
+// where a strand reaches above it, so strands thin out toward their tips. The roots are darker:
+// the fur shadows itself. `shadelab check {name}.frag --vertex {name}.vert --as fur --lecture`.
+#include "common/lights.glsl"
+
+in vec2 uv;
+in vec4 normal;
+in vec4 worldPos;
+flat in int shell;
+
+uniform sampler2D pixels;   // the fur's color
+uniform sampler2D strands;  // strand length per texel; strandScale repeats it across the uvs
+
+out vec4 outputColor;
+
+void main() {{
+  float h = float(shell) / float(shellCount);
+  float alpha = 1.0;
+  if (shell > 0) {{
+    float strand = texture(strands, uv * strandScale).r;
+    // TODO (slide 58): no strand reaches this shell here: discard the fragment.
+    alpha = clamp((strand - h) * 12.0, 0.0, 1.0);  // soft tips
+  }}
+  vec3 N = normalize(normal.xyz) * (gl_FrontFacing ? 1.0 : -1.0);
+  vec3 V = normalize(cameraPos - worldPos.xyz);
+  vec3 albedo = texture(pixels, uv).rgb * materialColor;
+  // TODO: the roots are darker: the albedo times rootShade at the skin (h = 0), rising to 1 at
+  // the tips.
+  outputColor = vec4(phong(worldPos.xyz, N, V, albedo), alpha);
+}}
+)";
+
+// The fur exercise's scene: a furred teapot (the starter's shells) on a floor, spinning.
+constexpr const char* kFurScene = R"({{
+  "shadelab": 1,
+  "description": "{name}: exercise fur (slides 54-60); shadelab check {name}.frag --vertex {name}.vert --as fur --lecture",
+  "camera": {{"eye": [0, 2.6, 4.2], "target": [0, 0.7, 0]}},
+  "exposure": 1,
+  "ambient": [0.03, 0.03, 0.04],
+  "lights": [{{"position": [2, 4, 3], "color": [10, 10, 8]}}],
+  "textures": {{"wood": {{"procedural": "wood"}},
+               "strands": {{"procedural": "strands", "srgb": false, "anisotropy": 1}}}},
+  "materials": {{
+    "mine": {{"technique": "fur", "vertex": "{name}.vert", "fragment": "{name}.frag",
+             "color": [0.8, 0.77, 0.72], "specular": [0.08, 0.08, 0.08], "shininess": 12,
+             "fur": {{"shells": 30, "length": 0.6, "strands": "strands", "strand_scale": 1,
+                     "root_shade": 0.35,
+                     "gravity": [0, -0.08, 0], "lag_shells": 4}}}},
+    "floor": {{"technique": "phong", "texture": "wood", "specular": [0.06, 0.06, 0.06]}}
+  }},
+  "meshes": {{"teapot": {{"shape": "teapot"}}, "floor": {{"shape": "plane", "half_size": 8, "uv_repeat": 1.6}}}},
+  "nodes": [
+    {{"name": "floor", "mesh": "floor", "material": "floor"}},
+    {{"name": "teapot", "mesh": "teapot", "material": "mine", "scale": 0.5}}
+  ],
+  "animation": [{{"node": "teapot", "spin": {{"axis": [0, 1, 0], "speed": 1}}}}]
+}}
+)";
+
 }  // namespace
 
 const std::vector<Exercise>& exercises() {
@@ -170,6 +269,7 @@ const std::vector<Exercise>& exercises() {
       {"envmap", "37-43", "", kEnvmapFragment, R"("reflectivity": 0.05, "fresnel": true,)",
        R"("environment": {},
   "textures": {"wood": {"procedural": "wood"}},)"},
+      {"fur", "54-60", kFurVertex, kFurFragment, "", "", kFurScene},
   };
   return list;
 }

@@ -17,6 +17,9 @@ struct Exercise {
   // and the scene's own top-level fields (an environment, the textures a normal map needs).
   const char* material = "";
   const char* scene = "";
+  // NAME.json whole (fmt: {name}) where the technique is not a custom material traced as it
+  // (fur draws its shells itself); null: the shared template with the two fields above.
+  const char* sceneFile = nullptr;
 };
 
 const std::vector<Exercise>& exercises();

@@ -289,7 +289,7 @@ CLI::App* addNewShader(CLI::App& app, std::string& path, std::string& exercise) 
   newShader->add_option("name", path, "the files' path without extension")->required();
   newShader->add_option(
       "--exercise", exercise,
-      "diffuse, phong, normalmap or envmap: a starter whose key lines (the lecture's) are "
+      "diffuse, phong, normalmap, envmap or fur: a starter whose key lines (the lecture's) are "
       "TODOs; "
       "`check --as` fails until they are written");
   return newShader;

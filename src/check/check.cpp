@@ -697,30 +697,29 @@ std::vector<Property> properties() {
                   [](const Maker& k) {
                     Scene s = emptyScene({0.0f, 3.0f, 2.6f}, {0, 0, 0}, 0.8f);
                     Material m = matte(k);
-                    m.fur = Fur{.shells = 8,
-                                .length = 0.5f,
-                                .strands = s.addTexture(strandTexture(
-                                    {0.355f, 0.855f, 0.605f, 0.23f, 0.98f, 0.355f, 0.73f, 0.48f,
-                                     0.605f})),
-                                .strandScale = 2.0f,
-                                .rootShade = 0.3f};  // each shell its own brightness
+                    m.fur = Fur{
+                        .shells = 8,
+                        .length = 0.5f,
+                        .strands = s.addTexture(strandTexture(
+                            {0.355f, 0.855f, 0.605f, 0.23f, 0.98f, 0.355f, 0.73f, 0.48f, 0.605f})),
+                        .strandScale = 2.0f,
+                        .rootShade = 0.3f};  // each shell its own brightness
                     addNode(s, kSubject, createPlane({.halfSize = 1.5f, .subdivisions = 4}),
                             std::move(m), glm::mat4(1.0f));
                     s.lights.push_back(pointLight({0.8f, 2.6f, 1.4f}));
                     return s;
                   },
                   {"shells"}});
-  list.push_back({"gravity",
-                  "gravity bends the tips by g h^2 (slide 60), the roots not at all",
-                  "gravity does not bend the shells by gravity * h^2 in world space (linear in h, "
-                  "in model space, or not at all)",
-                  fur,
-                  [](const Maker& k) {
-                    return furSphere(k, [](Scene&, Material& m) {
-                      m.fur.gravity = {0.3f, -0.25f, 0.0f};
-                    });
-                  },
-                  {"shells"}});
+  list.push_back(
+      {"gravity",
+       "gravity bends the tips by g h^2 (slide 60), the roots not at all",
+       "gravity does not bend the shells by gravity * h^2 in world space (linear in h, "
+       "in model space, or not at all)",
+       fur,
+       [](const Maker& k) {
+         return furSphere(k, [](Scene&, Material& m) { m.fur.gravity = {0.3f, -0.25f, 0.0f}; });
+       },
+       {"shells"}});
   list.push_back(
       {"lag",
        "shell i takes the pose of i / lagShells steps ago (slide 59)",
@@ -780,7 +779,7 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
   if (!checkable(shader.technique))
     return makeError(
         "check --as {}: expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
-                     techniqueName(shader.technique));
+        techniqueName(shader.technique));
   if (desc.size < 16 || desc.size > 1024)
     return makeError("check size {}: expected 16 to 1024 pixels", desc.size);
   auto renderer = Renderer::create(

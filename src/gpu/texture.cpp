@@ -59,7 +59,9 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   if (desc.nearest) mipmaps = false;
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, desc.nearest ? GL_NEAREST : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                  desc.nearest ? GL_NEAREST : mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+                  desc.nearest ? GL_NEAREST
+                  : mipmaps    ? GL_LINEAR_MIPMAP_LINEAR
+                               : GL_LINEAR);
   bool anisotropic = hasGlExtension("GL_EXT_texture_filter_anisotropic") ||
                      hasGlExtension("GL_ARB_texture_filter_anisotropic");
   if (mipmaps && anisotropic && desc.anisotropy > 1.0f) {

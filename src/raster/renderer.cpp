@@ -141,9 +141,8 @@ void Renderer::uploadData(const Scene& scene) {
   }
   textures_.clear();
   for (const Texture& t : scene.textures)
-    textures_.push_back(
-        Texture2D::create(
-            {.image = &t.image, .srgb = t.srgb, .anisotropy = t.anisotropy, .nearest = t.nearest}));
+    textures_.push_back(Texture2D::create(
+        {.image = &t.image, .srgb = t.srgb, .anisotropy = t.anisotropy, .nearest = t.nearest}));
   hasEnvironment_ = !scene.environment.empty();
   environment_ = Cubemap();
   if (hasEnvironment_) {

@@ -153,6 +153,10 @@ Result<OrderedJson> Exporter::material(const Material& m) {
     fur["gravity"] = vec3Json(f.gravity);
     fur["lag_shells"] = f.lagShells;
     out["fur"] = fur;
+    if (!m.fragmentShader.empty()) {  // shaders of its own (the fur exercise)
+      if (!m.vertexShader.empty()) out["vertex"] = path(m.vertexShader);
+      out["fragment"] = path(m.fragmentShader);
+    }
   }
   if (m.technique == Technique::Custom) {
     // The built-in vertex stage is what a file without "vertex" gets.

@@ -2,6 +2,7 @@
 // readers the builder shares.
 #include <cctype>
 #include <regex>
+#include <string_view>
 
 #include "scene/mesh.h"
 #include "scene/system_values.h"
@@ -272,8 +273,28 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
     if (auto r = furSettings(v.at("fur"), names, m.fur); !r) return r.error();
   }
   bool custom = m.technique == Technique::Custom;
-  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms", "bind", "attributes"})
-    if (v.has(key) && !custom) return v.at(key).fail("only a custom material has \"{}\"", key);
+  // A fur material may draw its shells with shaders of its own (the fur exercise): fur's pass,
+  // shells and tracing stay; without "vertex", the lab's fur.vert.
+  bool ownFur = m.technique == Technique::Fur && v.has("fragment");
+  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms", "bind", "attributes"}) {
+    bool furKey = m.technique == Technique::Fur &&
+                  (std::string_view(key) == "vertex" || std::string_view(key) == "fragment");
+    if (v.has(key) && !custom && !furKey)
+      return v.at(key).fail("only a custom material has \"{}\"", key);
+  }
+  if (m.technique == Technique::Fur && v.has("vertex") && !ownFur)
+    return v.at("vertex").fail(
+        "a fur material with a \"vertex\" shader names its \"fragment\" too");
+  if (ownFur) {
+    auto fragment = v.at("fragment").string();
+    if (!fragment) return fragment.error();
+    m.fragmentShader = resolvePath(doc, *fragment);
+    if (v.has("vertex")) {
+      auto vertex = v.at("vertex").string();
+      if (!vertex) return vertex.error();
+      m.vertexShader = resolvePath(doc, *vertex);
+    }
+  }
   if (custom)
     if (auto r = customShaders(doc, v, name, params, m); !r) return r.error();
   return m;

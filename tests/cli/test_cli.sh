@@ -541,7 +541,15 @@ exercise normalmap 0 's|  vec3 n = vec3(0.0, 0.0, 1.0);|  vec3 n = texel * 255.0
 s|  s.normal = s.normal + 0.0 \* n;|  vec3 m = normalize(n.x * s.tangent + n.y * s.bitangent + n.z * frontNormal(s)); s.normal = s.frontFacing ? m : -m;|'
 exercise envmap 0 's|  vec3 R = s.normal;|  vec3 R = reflect(-s.view, s.normal); if (transmission > 0.0) lit = mix(lit, sky(refract(-s.view, s.normal, 1.0 / ior)), transmission);|
 s|  float F = 0.0;|  float F = fresnel != 0 ? reflectivity + (1.0 - reflectivity) * pow(1.0 - max(0.0, dot(s.normal, s.view)), 5.0) : reflectivity;|'
-expect_error "an unknown exercise" "--exercise 'fur': expected one of diffuse, phong, normalmap, envmap" new-shader "$tmp/nope" --exercise fur
+exercise fur 1 's|    // TODO (slide 58): no strand reaches this shell here: discard the fragment.|    if (strand <= h) discard;|
+s|  vec3 albedo = texture(pixels, uv).rgb \* materialColor;|  vec3 albedo = texture(pixels, uv).rgb * materialColor * mix(rootShade, 1.0, h);|' \
+  's|  mat4 toWorld = pastToWorld\[0\];|  mat4 toWorld = pastToWorld[min(shell / lagShells, SHADELAB_FUR_HISTORY - 1)];|
+s|  worldPos = toWorld \* vec4(vPosition, 1.0);|  worldPos = toWorld * vec4(vPosition + float(shell) * shellOffset * vNormal, 1.0);|
+s|  // TODO (slide 60): gravity bends the tips most and the roots not at all: furGravity \* h^2.|  worldPos.xyz += furGravity * h * h;|'
+expect_error "an unknown exercise" "--exercise 'hair': expected one of diffuse, phong, normalmap, envmap, fur" new-shader "$tmp/nope" --exercise hair
+# A fur material may name shaders of its own; a "vertex" alone is an error.
+printf '{"shadelab": 1, "materials": {"f": {"technique": "fur", "vertex": "x.vert"}}, "meshes": {"m": {"shape": "sphere"}}, "nodes": [{"name": "n", "mesh": "m", "material": "f"}]}' >"$tmp/furvert.json"
+expect_error "fur vertex without fragment" "names its \"fragment\" too" render "$tmp/furvert.json" -o "$tmp/x.png"
 
 # `cmake --install` gives a binary that runs from anywhere.
 if cmake --install "$(dirname "$bin")/.." --prefix "$tmp/prefix" >/dev/null 2>&1 &&
