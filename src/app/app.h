@@ -1,6 +1,7 @@
 // The command-line front end: each command is a function from its options to an exit code.
 #pragma once
 
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -148,6 +149,16 @@ int reportComparison(const ImageComparison& c, const std::string& reference,
                      const std::string& test, const std::string& heat, const TraceOptions& o);
 // One headless frame of a built scene.
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
+// Frame f of a sequence that starts at `time` (`render --frames`, `grade --frames`): the scene
+// posed at time + f / fps (frame 0 is the scene as built), and the frame's inputs (iFrame,
+// iTimeDelta, iDate from `started`).
+void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float time, int f,
+                  float fps, std::time_t started);
+// `frames` headless frames of a built scene in order, as `render --frames` draws them (the
+// screen passes' feedback accumulating): the last one.
+Result<Image8> rasterizeFrames(const Demo& demo, const Params& params, Scene scene, float time,
+                               int frames, float fps, glm::ivec2 size,
+                               const std::string& shaderDir);
 // The trace commands' pieces (cmd_trace.cpp): the scene as built at o.time with o.sets, its
 // trace at `size`, and its screen passes over the traced picture.
 Result<Scene> sceneFor(const TraceOptions& o);

@@ -21,6 +21,7 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "scene/material.h"
+#include "scenefile/scene_file.h"
 
 namespace shadelab {
 
@@ -46,6 +47,8 @@ pid_t spawn(const GradeOptions& o, const Worker& w) {
                                    "-o",         o.output,
                                    "--size",     o.size,
                                    "--time",     fmt::format("{}", o.time),
+                                   "--frames",   fmt::format("{}", o.frames),
+                                   "--fps",      fmt::format("{}", o.fps),
                                    "--flip-max", fmt::format("{}", o.flipMax)};
   if (!o.as.empty()) args.insert(args.end(), {"--as", o.as});
   if (o.trace) args.push_back("--trace");
@@ -276,6 +279,10 @@ Result<void> grade(const GradeOptions& o) {
         o.as);
   if (o.output.empty()) return makeError("grade: -o REPORT (a folder) is required");
   if (o.jobs < 0 || o.jobs > 256) return makeError("--jobs {}: expected 0 to 256", o.jobs);
+  if (o.frames < 1 || o.frames > 100000)
+    return makeError("--frames {}: expected 1 to 100000", o.frames);
+  if (!(o.fps > 0.0f && o.fps <= 1000.0f))
+    return makeError("--fps {}: expected more than 0, at most 1000", o.fps);
   if (o.timeLimit < 1 || o.timeLimit > 86400)
     return makeError("--time-limit {}: expected 1 to 86400 seconds", o.timeLimit);
   if (o.memoryMiB < 256) return makeError("--memory {}: expected at least 256 MiB", o.memoryMiB);
@@ -305,10 +312,12 @@ Result<void> grade(const GradeOptions& o) {
     if (ec) return makeError("{}: cannot make the folder: {}", dir.string(), ec.message());
   }
   // The reference, once: what every submission is compared with.
-  TraceOptions t{.scene = o.reference, .time = o.time};
-  auto scene = sceneFor(t);
-  if (!scene) return scene.error();
-  auto reference = rasterize(*scene, *size, *shaderDir);
+  auto demo = openScene(o.reference);
+  if (!demo) return demo.error();
+  auto built = buildDemoWithSets(**demo, {}, o.time);
+  if (!built) return built.error();
+  auto reference = rasterizeFrames(**demo, built->params, built->scene, o.time, o.frames, o.fps,
+                                   *size, *shaderDir);
   if (!reference) return reference.error();
   if (auto r = savePng(*reference, o.output + "/reference.png"); !r) return r.error();
 

@@ -188,14 +188,7 @@ Result<void> render(const RenderOptions& o) {
     Image8 image;
     bool each = job.output.find('%') != std::string::npos;
     for (int f = 0; f < o.frames; ++f) {
-      if (f > 0) {  // frame 0 is the scene as built, at --time
-        float t = o.time + float(f) / o.fps;
-        poseDemo(*job.demo, job.scene, job.params, t);
-        job.scene.time = t;
-      }
-      job.scene.inputs.frame = f;
-      job.scene.inputs.timeDelta = 1.0f / o.fps;
-      job.scene.inputs.date = shadertoyDate(started, float(f) / o.fps);  // iDate: the clock
+      advanceFrame(*job.demo, job.params, job.scene, o.time, f, o.fps, started);
       renderer->render(job.scene);
       if (!each && f + 1 < o.frames) continue;
       image = renderer->readback();

@@ -11,6 +11,7 @@
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "scene/system_values.h"
 #include "scenefile/scene_file.h"
 #include "trace/tracer.h"
 
@@ -131,6 +132,34 @@ int runCompareScene(const TraceOptions& options) {
     return kExitUsage;
   }
   return *r;
+}
+
+void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float time, int f,
+                  float fps, std::time_t started) {
+  if (f > 0) {  // frame 0 is the scene as built, at `time`
+    float t = time + float(f) / fps;
+    poseDemo(demo, scene, params, t);
+    scene.time = t;
+  }
+  scene.inputs.frame = f;
+  scene.inputs.timeDelta = 1.0f / fps;
+  scene.inputs.date = shadertoyDate(started, float(f) / fps);  // iDate: the clock
+}
+
+Result<Image8> rasterizeFrames(const Demo& demo, const Params& params, Scene scene, float time,
+                               int frames, float fps, glm::ivec2 size,
+                               const std::string& shaderDir) {
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  auto renderer = Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y});
+  if (!renderer) return renderer.error();
+  if (auto r = renderer->upload(scene); !r) return r.error();
+  const std::time_t started = std::time(nullptr);
+  for (int f = 0; f < frames; ++f) {
+    advanceFrame(demo, params, scene, time, f, fps, started);
+    renderer->render(scene);
+  }
+  return renderer->readback();
 }
 
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir) {

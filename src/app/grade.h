@@ -14,6 +14,8 @@ struct GradeOptions {
   std::string output;                    // the report folder
   std::string size = "320x180";
   float time = 0.0f;
+  int frames = 1;  // frames drawn in order, the last one graded (render --frames)
+  float fps = 60.0f;
   int jobs = 0;           // workers at once; 0: one per core
   float flipMax = 0.05f;  // a submission passes at most this mean FLIP from the reference
   int timeLimit = 60;     // seconds a submission may take

@@ -87,9 +87,19 @@ Result<void> confineShader(const std::string& file, const std::string& folder,
   return {};
 }
 
-Result<Scene> referenceScene(const GradeOptions& o) {
-  TraceOptions t{.scene = o.reference, .time = o.time};
-  return sceneFor(t);
+// A scene as graded: what poses it frame by frame (grade --frames), and the scene as built.
+struct Sequence {
+  std::shared_ptr<const Demo> demo;
+  Params params;
+  Scene scene;
+};
+
+Result<Sequence> referenceScene(const GradeOptions& o) {
+  auto demo = openScene(o.reference);
+  if (!demo) return demo.error();
+  auto built = buildDemoWithSets(**demo, {}, o.time);
+  if (!built) return built.error();
+  return Sequence{*demo, std::move(built->params), std::move(built->scene)};
 }
 
 struct Graded {
@@ -100,7 +110,8 @@ struct Graded {
 Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::string& shaderDir,
                      glm::ivec2 size, const Image8& reference) {
   auto technique = parseTechnique(o.as);
-  Scene scene;
+  Sequence sequence;
+  Scene& scene = sequence.scene;
   Graded g;
   g.row = {{"submission", s.name}, {"kind", s.scene.empty() ? "shader" : "scene"}};
   std::vector<CheckedShader> checks;
@@ -109,13 +120,18 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
     if (!demo) return demo.error();
     auto built = buildDemoWithSets(*demo, {}, o.time);
     if (!built) return built.error();
+    sequence.demo = std::make_shared<const Demo>(std::move(*demo));
+    sequence.params = std::move(built->params);
     scene = std::move(built->scene);
     for (const Material& m : scene.materials) {
       for (const std::string* f : {&m.fragmentShader, &m.vertexShader})
         if (!f->empty() && *f != kCustomVertexShader)
           if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
-      if (technique && m.technique == Technique::Custom && m.traceAs == *technique &&
-          checkable(*technique) && checks.empty())
+      // A custom material traced as the technique, or the technique's own with shaders of
+      // its own (a fur material's).
+      bool mine = technique && ((m.technique == Technique::Custom && m.traceAs == *technique) ||
+                                (m.technique == *technique && !m.fragmentShader.empty()));
+      if (mine && checkable(*technique) && checks.empty())
         checks.push_back({.technique = *technique,
                           .fragment = m.fragmentShader,
                           .vertex = m.vertexShader == kCustomVertexShader ? "" : m.vertexShader});
@@ -132,7 +148,7 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
         if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
     auto ref = referenceScene(o);
     if (!ref) return ref.error();
-    scene = std::move(*ref);
+    sequence = std::move(*ref);
     int replaced = 0;
     for (Material& m : scene.materials)
       if (m.technique == *technique) {
@@ -152,7 +168,8 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
     if (!looped) return looped.error();
     if (*looped > 0) return makeError("{}", endlessLoop(*looped));
   }
-  auto render = rasterize(scene, size, shaderDir);
+  auto render = rasterizeFrames(*sequence.demo, sequence.params, scene, o.time, o.frames, o.fps,
+                                size, shaderDir);
   if (!render) return render.error();
   g.render = std::move(*render);
   auto flip = computeFlip(reference, g.render);

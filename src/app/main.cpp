@@ -237,7 +237,8 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
   check->add_option(
       "--vertex", o.vertex,
       "its vertex shader (default: the lab's, which writes every dialect's varyings)");
-  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap, envmap or fur")->required();
+  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap, envmap or fur")
+      ->required();
   check->add_option("--size", o.size, "each property's picture, pixels a side (default 64)");
   check->add_option("--images", o.images,
                     "a folder: write each property's pictures there (NAME.shader.png, "
@@ -263,6 +264,11 @@ CLI::App* addGrade(CLI::App& app, GradeOptions& o) {
   grade->add_option("-o,--output", o.output, "the report's folder")->required();
   grade->add_option("--size", o.size, "WxH, as the reference is rendered (default 320x180)");
   grade->add_option("--time", o.time, "seconds into the scene's animation");
+  grade->add_option("--frames", o.frames,
+                    "draw the reference and each submission this many frames in order, as "
+                    "render --frames does (screen passes' feedback accumulating), and grade the "
+                    "last (default 1)");
+  grade->add_option("--fps", o.fps, "frames per second for --frames (default 60)");
   grade->add_option("--jobs", o.jobs, "submissions graded at once (default: one per core)");
   grade->add_option("--flip-max", o.flipMax, "the most mean FLIP that passes (default 0.05)");
   grade->add_option("--time-limit", o.timeLimit,

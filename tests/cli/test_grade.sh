@@ -108,6 +108,26 @@ assert "an endless loop" in rows["dave"]["error"], rows
 assert "did not finish within 4 s" in rows["kim"]["error"], rows
 PY
 
+# --frames: the reference and every submission drawn as `render --frames` draws them, the last
+# frame graded. The reference is render's picture byte for byte (and not frame 0's), and the
+# shipped shader, drawn the same way, matches it exactly.
+mkdir -p "$tmp/seqclass/lee"
+cp "$root/shaders/diffuse.frag" "$tmp/seqclass/lee/diffuse.frag"
+"$bin" grade diffuse "$tmp/seqclass/lee" --as diffuse --size 96x54 --frames 12 --fps 4 \
+  -o "$tmp/seq" >"$tmp/out" 2>"$tmp/err" || bad "grade --frames: $(cat "$tmp/err")"
+"$bin" render diffuse --size 96x54 --frames 12 --fps 4 -o "$tmp/last.png" >/dev/null 2>&1
+"$bin" render diffuse --size 96x54 -o "$tmp/first.png" >/dev/null 2>&1
+if cmp -s "$tmp/seq/reference.png" "$tmp/last.png" && ! cmp -s "$tmp/last.png" "$tmp/first.png" &&
+  python3 -c '
+import csv, sys
+rows = {r["submission"]: r for r in csv.DictReader(open(sys.argv[1]))}
+assert rows["lee"]["passed"] == "yes" and float(rows["lee"]["flip"]) == 0.0, rows
+' "$tmp/seq/grades.csv"; then :; else
+  bad "grade --frames: the reference is not render --frames' last frame, or lee's differs"
+fi
+"$bin" grade phong "$class/alice" --frames 0 -o "$tmp/r4" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "\-\-frames 0" "$tmp/err" || bad "grade --frames 0: $(cat "$tmp/err")"
+
 # Bad input: one line, exit 2.
 "$bin" grade phong "$tmp/nothere" -o "$tmp/r2" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "a submission is a folder" "$tmp/err" ||
