@@ -242,9 +242,6 @@ void World::occluded16(const bool* active, const glm::vec3* from, const glm::vec
     if (active[i]) blocked[i] = r.tfar[i] < 0.0f;
 }
 
-glm::vec3 World::offset(const Hit& h, glm::vec3 direction) const {
-  return h.p + h.geometric * (glm::dot(direction, h.geometric) > 0.0f ? 1.0f : -1.0f) * epsilon_;
-}
 
 namespace {
 

@@ -74,7 +74,9 @@ class World {
   void occluded16(const bool* active, const glm::vec3* from, const glm::vec3* to,
                   bool* blocked) const;
   // A ray origin just off the surface, on the side `direction` leaves by.
-  glm::vec3 offset(const Hit& h, glm::vec3 direction) const;
+  glm::vec3 offset(const Hit& h, glm::vec3 direction) const {
+    return h.p + h.geometric * (glm::dot(direction, h.geometric) > 0.0f ? 1.0f : -1.0f) * epsilon_;
+  }
   // The diagonal of the world's bounds.
   float extent() const { return extent_; }
 
