@@ -88,6 +88,10 @@ constexpr const char* kScene = R"({{
 }}
 )";
 
+// An exercise scene's teapot spinning (fur's shells trail it).
+constexpr const char* kSpin =
+    ",\n  \"animation\": [{\"node\": \"teapot\", \"spin\": {\"axis\": [0, 1, 0], \"speed\": 1}}]";
+
 // The exercise's scene: the starter's teapot on a floor, traced as its technique.
 constexpr const char* kExerciseScene = R"({{
   "shadelab": 1,
@@ -98,19 +102,24 @@ constexpr const char* kExerciseScene = R"({{
   "lights": [{{"position": [2, 4, 3], "color": [10, 10, 8]}}],
   {scene}
   "materials": {{
-    "mine": {{"technique": "custom",{vertexField} "fragment": "{name}.frag", {material}
-             "trace_as": "{technique}", "color": [0.8, 0.5, 0.3], "specular": [0.5, 0.5, 0.5],
-             "shininess": 24}},
-    "floor": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
-              "trace_as": "{technique}", "texture": "wood"}}
+{materials}
   }},
   "meshes": {{"teapot": {{"shape": "teapot"}}, "floor": {{"shape": "plane", "half_size": 8, "uv_repeat": 1.6}}}},
   "nodes": [
     {{"name": "floor", "mesh": "floor", "material": "floor"}},
     {{"name": "teapot", "mesh": "teapot", "material": "mine", "scale": 0.5}}
-  ]
+  ]{animation}
 }}
 )";
+
+// Its materials: the starter as a custom material traced as the technique, on the teapot and
+// the floor.
+constexpr const char* kExerciseMaterials =
+    R"(    "mine": {{"technique": "custom",{vertexField} "fragment": "{name}.frag", {material}
+             "trace_as": "{technique}", "color": [0.8, 0.5, 0.3], "specular": [0.5, 0.5, 0.5],
+             "shininess": 24}},
+    "floor": {{"technique": "custom",{vertexField} "fragment": "{name}.frag",
+              "trace_as": "{technique}", "texture": "wood"}})";
 
 Result<void> newShader(const std::string& path, const std::string& exercise) {
   fs::path base(path);
@@ -132,17 +141,24 @@ Result<void> newShader(const std::string& path, const std::string& exercise) {
     }
     if (!chosen)
       return makeError("--exercise '{}': expected one of {}", printable(exercise), names);
-    files = {{".frag", chosen->fragment},
-             {".json", chosen->sceneFile ? chosen->sceneFile : kExerciseScene}};
+    files = {{".frag", chosen->fragment}, {".json", kExerciseScene}};
     if (*chosen->vertex) files.insert(files.begin(), {".vert", chosen->vertex});
   }
   for (auto [ext, text] : files)
     if (fs::exists(path + ext, ec))
       return makeError("new-shader: {}{} exists; it is left as it is", path, ext);
   bool vertex = !chosen || *chosen->vertex;
+  std::string vertexField = vertex ? " \"vertex\": \"" + name + ".vert\"," : "";
+  std::string materials =
+      chosen ? fmt::format(fmt::runtime(chosen->materials ? chosen->materials : kExerciseMaterials),
+                           fmt::arg("name", name), fmt::arg("technique", chosen->technique),
+                           fmt::arg("material", chosen->material),
+                           fmt::arg("vertexField", vertexField))
+             : "";
   for (auto [ext, text] : files) {
     std::string body =
-        fmt::format(fmt::runtime(text), fmt::arg("name", name),
+        fmt::format(fmt::runtime(text), fmt::arg("name", name), fmt::arg("materials", materials),
+                    fmt::arg("animation", chosen && chosen->spins ? kSpin : ""),
                     fmt::arg("technique", chosen ? chosen->technique : ""),
                     fmt::arg("slides", chosen ? chosen->slides : ""),
                     fmt::arg("vertexArg", vertex ? " --vertex " + name + ".vert" : ""),
@@ -150,7 +166,7 @@ Result<void> newShader(const std::string& path, const std::string& exercise) {
                     fmt::arg("scene", chosen && *chosen->scene
                                           ? chosen->scene
                                           : R"("textures": {"wood": {"procedural": "wood"}},)"),
-                    fmt::arg("vertexField", vertex ? " \"vertex\": \"" + name + ".vert\"," : ""));
+                    fmt::arg("vertexField", vertexField));
     if (auto r = writeFileAtomic(path + ext, body); !r) return r.error();
   }
   for (auto [ext, text] : files) fmt::print("{}{}\n", path, ext);

@@ -230,32 +230,13 @@ void main() {{
 }}
 )";
 
-// The fur exercise's scene: a furred teapot (the starter's shells) on a floor, spinning.
-constexpr const char* kFurScene = R"({{
-  "shadelab": 1,
-  "description": "{name}: exercise fur (slides 54-60); shadelab check {name}.frag --vertex {name}.vert --as fur --lecture",
-  "camera": {{"eye": [0, 2.6, 4.2], "target": [0, 0.7, 0]}},
-  "exposure": 1,
-  "ambient": [0.03, 0.03, 0.04],
-  "lights": [{{"position": [2, 4, 3], "color": [10, 10, 8]}}],
-  "textures": {{"wood": {{"procedural": "wood"}},
-               "strands": {{"procedural": "strands", "srgb": false, "anisotropy": 1}}}},
-  "materials": {{
-    "mine": {{"technique": "fur", "vertex": "{name}.vert", "fragment": "{name}.frag",
+// The fur exercise's materials: a fur teapot drawn with the starter's shells, a Phong floor.
+constexpr const char* kFurMaterials =
+    R"(    "mine": {{"technique": "fur", "vertex": "{name}.vert", "fragment": "{name}.frag",
              "color": [0.8, 0.77, 0.72], "specular": [0.08, 0.08, 0.08], "shininess": 12,
              "fur": {{"shells": 30, "length": 0.6, "strands": "strands", "strand_scale": 1,
-                     "root_shade": 0.35,
-                     "gravity": [0, -0.08, 0], "lag_shells": 4}}}},
-    "floor": {{"technique": "phong", "texture": "wood", "specular": [0.06, 0.06, 0.06]}}
-  }},
-  "meshes": {{"teapot": {{"shape": "teapot"}}, "floor": {{"shape": "plane", "half_size": 8, "uv_repeat": 1.6}}}},
-  "nodes": [
-    {{"name": "floor", "mesh": "floor", "material": "floor"}},
-    {{"name": "teapot", "mesh": "teapot", "material": "mine", "scale": 0.5}}
-  ],
-  "animation": [{{"node": "teapot", "spin": {{"axis": [0, 1, 0], "speed": 1}}}}]
-}}
-)";
+                     "root_shade": 0.35, "gravity": [0, -0.08, 0], "lag_shells": 4}}}},
+    "floor": {{"technique": "phong", "texture": "wood", "specular": [0.06, 0.06, 0.06]}})";
 
 }  // namespace
 
@@ -269,7 +250,10 @@ const std::vector<Exercise>& exercises() {
       {"envmap", "37-43", "", kEnvmapFragment, R"("reflectivity": 0.05, "fresnel": true,)",
        R"("environment": {},
   "textures": {"wood": {"procedural": "wood"}},)"},
-      {"fur", "54-60", kFurVertex, kFurFragment, "", "", kFurScene},
+      {"fur", "54-60", kFurVertex, kFurFragment, "",
+       R"("textures": {"wood": {"procedural": "wood"},
+    "strands": {"procedural": "strands", "srgb": false, "anisotropy": 1}},)",
+       kFurMaterials, true},
   };
   return list;
 }

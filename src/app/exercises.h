@@ -17,9 +17,10 @@ struct Exercise {
   // and the scene's own top-level fields (an environment, the textures a normal map needs).
   const char* material = "";
   const char* scene = "";
-  // NAME.json whole (fmt: {name}) where the technique is not a custom material traced as it
-  // (fur draws its shells itself); null: the shared template with the two fields above.
-  const char* sceneFile = nullptr;
+  // NAME.json's materials "mine" (the teapot) and "floor" (fmt: {name}) where the starter is not
+  // a custom material traced as the technique (fur draws its shells itself); null: that.
+  const char* materials = nullptr;
+  bool spins = false;  // the teapot spins (fur's shells trail it)
 };
 
 const std::vector<Exercise>& exercises();
