@@ -185,7 +185,8 @@ void main() {{
   float h = float(shell) / float(shellCount);  // 0 at the skin, toward 1 at the tips
   // TODO (slide 59): the outer shells lag: shell i takes the pose of i / lagShells frames ago
   // (at most SHADELAB_FUR_HISTORY - 1).
-  mat4 toWorld = pastToWorld[0];
+  int past = 0;
+  mat4 toWorld = pastToWorld[past];
   // TODO (slide 59): shell i stands i * shellOffset out along the normal (model space).
   worldPos = toWorld * vec4(vPosition, 1.0);
   // TODO (slide 60): gravity bends the tips most and the roots not at all: furGravity * h^2.

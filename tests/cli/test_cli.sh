@@ -543,7 +543,7 @@ exercise envmap 0 's|  vec3 R = s.normal;|  vec3 R = reflect(-s.view, s.normal);
 s|  float F = 0.0;|  float F = fresnel != 0 ? reflectivity + (1.0 - reflectivity) * pow(1.0 - max(0.0, dot(s.normal, s.view)), 5.0) : reflectivity;|'
 exercise fur 1 's|    // TODO (slide 58): no strand reaches this shell here: discard the fragment.|    if (strand <= h) discard;|
 s|  vec3 albedo = texture(pixels, uv).rgb \* materialColor;|  vec3 albedo = texture(pixels, uv).rgb * materialColor * mix(rootShade, 1.0, h);|' \
-  's|  mat4 toWorld = pastToWorld\[0\];|  mat4 toWorld = pastToWorld[min(shell / lagShells, SHADELAB_FUR_HISTORY - 1)];|
+  's|  int past = 0;|  int past = min(shell / lagShells, SHADELAB_FUR_HISTORY - 1);|
 s|  worldPos = toWorld \* vec4(vPosition, 1.0);|  worldPos = toWorld * vec4(vPosition + float(shell) * shellOffset * vNormal, 1.0);|
 s|  // TODO (slide 60): gravity bends the tips most and the roots not at all: furGravity \* h^2.|  worldPos.xyz += furGravity * h * h;|'
 expect_error "an unknown exercise" "--exercise 'hair': expected one of diffuse, phong, normalmap, envmap, fur" new-shader "$tmp/nope" --exercise hair
