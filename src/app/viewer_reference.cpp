@@ -50,7 +50,7 @@ void Viewer::State::updateReference() {
     traced.reset();
     referenceShown.reset();  // a new tracer counts its views from 1 again
     referenceShowsHeat = false;
-    requestedView = heatOf = 0;
+    requestedView = heatOf = tracedRasterView = 0;
     return;
   }
   if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
@@ -61,9 +61,10 @@ void Viewer::State::updateReference() {
   if (!traced || !(*traced == now)) {
     bool urgent = !traced || traced->sceneVersion != now.sceneVersion ||
                   !(traced->camera == now.camera) || traced->size != now.size;
+    // Every frame the camera moves, at once: a view given only once it is still for a frame
+    // came later after the camera stopped (measured), though the frames meanwhile were faster.
     requestedView = tracer->restart(live->scene(), renderSize, urgent);
     traced = now;
-    tracedRaster = live->renderer().readback();
   }
   if (auto frame = tracer->newest(referenceFrame().view, referenceFrame().spp)) {
     referenceShown = std::move(frame);
@@ -77,6 +78,12 @@ void Viewer::State::updateReference() {
     if (referenceShowsHeat) (void)uploadPicture(referenceTarget, referenceFrame().image);
     referenceShowsHeat = false;
     return;
+  }
+  // The raster of the view being traced, read back once per view and only for the map (a
+  // readback a frame would slow the window while the camera moves).
+  if (tracedRasterView != requestedView) {
+    tracedRaster = live->renderer().readback();
+    tracedRasterView = requestedView;
   }
   if (heat.valid() && heat.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     auto c = heat.get();

@@ -90,9 +90,10 @@ struct Viewer::State {
     glm::ivec2 size{0};
     bool operator==(const Traced&) const = default;
   };
-  std::optional<Traced> traced;  // what the tracer was last given
-  Image8 tracedRaster;           // the raster picture of that view (FLIP's other side)
-  uint64_t requestedView = 0;    // the view the tracer was last given (ProgressiveTrace's count)
+  std::optional<Traced> traced;   // what the tracer was last given
+  Image8 tracedRaster;            // the raster picture of that view (FLIP's other side)
+  uint64_t tracedRasterView = 0;  // the view tracedRaster is of
+  uint64_t requestedView = 0;     // the view the tracer was last given (ProgressiveTrace's count)
   std::shared_ptr<const ReferenceFrame> referenceShown;  // the newest picture taken
   const ReferenceFrame& referenceFrame() const {
     static const ReferenceFrame kNone;
