@@ -31,8 +31,8 @@ Result<void> uploadPicture(Framebuffer& target, const Image8& image) {
   return {};
 }
 
-uint64_t frameKey(const ReferenceFrame& f) {  // view and spp
-  return f.view * 65536u + uint64_t(f.spp);
+std::pair<uint64_t, int> frameKey(const ReferenceFrame& f) {
+  return {f.view, f.spp};
 }
 
 }  // namespace
@@ -50,7 +50,8 @@ void Viewer::State::updateReference() {
     traced.reset();
     referenceShown.reset();  // a new tracer counts its views from 1 again
     referenceShowsHeat = false;
-    requestedView = heatOf = tracedRasterView = 0;
+    requestedView = tracedRasterView = 0;
+    heatOf = {};
     return;
   }
   if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
@@ -89,7 +90,7 @@ void Viewer::State::updateReference() {
     auto c = heat.get();
     if (c) {
       heatMean = c->flipMean;
-      heatSpp = int(heatOf % 65536u);
+      heatSpp = heatOf.second;
       if (auto r = uploadPicture(referenceTarget, c->heat); !r) sceneError = r.error().message;
       referenceShowsHeat = true;
     }

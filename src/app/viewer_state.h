@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "app/app.h"
 #include "app/viewer.h"
@@ -102,7 +103,7 @@ struct Viewer::State {
   Framebuffer referenceTarget;  // referenceFrame's picture (or the FLIP map) to blit
   bool referenceShowsHeat = false;
   std::future<Result<ImageComparison>> heat;
-  uint64_t heatOf = 0;  // view * 65536 + spp of the frame the FLIP map is of
+  std::pair<uint64_t, int> heatOf;  // the view and spp of the frame the FLIP map is of
   float heatMean = 0.0f;
   int heatSpp = 0;  // of the reference the map on screen was computed from
   bool rKey = false;

@@ -64,10 +64,10 @@ Result<PixelProbe> probePixel(const Scene& scene, int width, int height, int x, 
   p.hit = true;
   p.node = h.surface->node;
   p.material = h.surface->materialIndex;
-  p.technique = m.technique == Technique::Custom ? m.traceAs : m.technique;
+  p.technique = tracedAs(m);
   p.position = h.p;
   p.geometric = h.geometric;
-  p.normal = p.technique == Technique::NormalMap ? shader.mappedNormal(h, m) : h.n;
+  p.normal = shader.shadingNormal(h, p.technique);
   p.albedo = m.color;
   if (m.texture >= 0) p.albedo *= sampleTexture(scene.textures[size_t(m.texture)], h.uv);
   if (p.technique != Technique::PlanarMirror && p.technique != Technique::Fur)

@@ -110,7 +110,7 @@ glm::vec3 Shader::shade(const Ray& ray, const Hit* hit, int depth, bool primary,
   const Material& m = *h.surface->material;
   glm::vec3 albedo = m.color;
   if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
-  Technique t = m.technique == Technique::Custom ? m.traceAs : m.technique;
+  Technique t = tracedAs(m);
   // shaders/common/surface.glsl: vertex colors and emission belong to the surface techniques;
   // the mirror and the fur's shells have neither.
   bool surface = t != Technique::PlanarMirror && t != Technique::Fur;
@@ -127,9 +127,8 @@ glm::vec3 Shader::shade(const Ray& ray, const Hit* hit, int depth, bool primary,
 // light draws random numbers, so it stays in its place) that the shading normal faces.
 void Shader::shadowRays(const Hit& h, bool* cast, glm::vec3* from, glm::vec3* to,
                         Path& path) const {
-  const Material& m = *h.surface->material;
-  Technique t = m.technique == Technique::Custom ? m.traceAs : m.technique;
-  glm::vec3 n = t == Technique::NormalMap ? mappedNormal(h, m) : h.n;
+  Technique t = tracedAs(*h.surface->material);
+  glm::vec3 n = shadingNormal(h, t);
   size_t count = t == Technique::Diffuse ? std::min<size_t>(1, lights_.size()) : lights_.size();
   path.incidences = count;
   for (size_t l = 0; l < lights_.size(); ++l) {

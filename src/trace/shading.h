@@ -29,6 +29,11 @@ struct Path {
 // shaders/common/lights.glsl's.
 float specularFactor(bool blinn, glm::vec3 n, glm::vec3 toLight, glm::vec3 toEye, float shininess);
 
+// The technique the tracer shades a material with: its own, or a custom shader's `traceAs`.
+inline Technique tracedAs(const Material& m) {
+  return m.technique == Technique::Custom ? m.traceAs : m.technique;
+}
+
 class Shader {
  public:
   Shader(const Scene& scene, const World& world);
@@ -46,6 +51,10 @@ class Shader {
   float visibility(const Hit& h, const Light& l, const LightIncidence& in, Path& path) const;
   // The shading normal of a normal-mapped material (the interpolated one without a map).
   glm::vec3 mappedNormal(const Hit& h, const Material& m) const;
+  // The normal technique t shades the hit with: the mapped one for a normal map, else h.n.
+  glm::vec3 shadingNormal(const Hit& h, Technique t) const {
+    return t == Technique::NormalMap ? mappedNormal(h, *h.surface->material) : h.n;
+  }
 
  private:
   struct Shading;  // what every technique starts from at a hit

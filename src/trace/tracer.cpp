@@ -99,6 +99,14 @@ void traceBlock(const Shader& shader, const TraceDesc& desc, const glm::mat4& in
   }
 }
 
+Result<void> checkTraceDesc(const TraceDesc& desc) {
+  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
+    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
+                     desc.height);
+  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  return {};
+}
+
 }  // namespace
 
 struct Tracer::Impl {
@@ -127,10 +135,7 @@ Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene) {
 }
 
 Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
-  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
-    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
-                     desc.height);
-  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  if (auto r = checkTraceDesc(desc); !r) return r.error();
   auto start = std::chrono::steady_clock::now();
   const Scene& scene = impl_->scene;
   const Shader& shader = *impl_->shader;
@@ -178,10 +183,7 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
 
 Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {
   auto start = std::chrono::steady_clock::now();
-  if (desc.width < 1 || desc.height < 1 || desc.width > 16384 || desc.height > 16384)
-    return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
-                     desc.height);
-  if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  if (auto r = checkTraceDesc(desc); !r) return r.error();
   auto tracer = Tracer::create(scene);
   if (!tracer) return tracer.error();
   auto result = (*tracer)->trace(desc);

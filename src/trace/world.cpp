@@ -242,7 +242,6 @@ void World::occluded16(const bool* active, const glm::vec3* from, const glm::vec
     if (active[i]) blocked[i] = r.tfar[i] < 0.0f;
 }
 
-
 namespace {
 
 // x wrapped into [0, size): one compare for the neighbours bilinear filtering asks for.
