@@ -33,7 +33,7 @@ function(shadelab_web_link_options target)
   set_source_files_properties(${shadelab_web_third_party} PROPERTIES COMPILE_OPTIONS -w)
   target_link_options(${target} PRIVATE -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
     -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1 -sEXPORT_NAME=createShadelab
-    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,FS,UTF8ToString
+    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,FS,UTF8ToString,HEAPU8
     "--preload-file=${CMAKE_SOURCE_DIR}/shaders@/shadelab/shaders"
     "--preload-file=${CMAKE_SOURCE_DIR}/examples@/shadelab/examples")
   set_target_properties(${target} PROPERTIES OUTPUT_NAME shadelab SUFFIX .js)

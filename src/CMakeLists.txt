@@ -87,6 +87,7 @@ add_library(shadelab_raster STATIC
   raster/renderer_passes.cpp
   raster/renderer_programs.cpp
   raster/renderer_targets.cpp
+  raster/watch.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
@@ -123,14 +124,6 @@ target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_
 add_library(shadelab_live STATIC live/live_scene.cpp)
 target_link_libraries(shadelab_live PUBLIC shadelab_raster shadelab_scenefile)
 
-if(EMSCRIPTEN)
-  # The page's program (web/): the rasterizer, the scenes and scene files; no tracer, no CLI.
-  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
-  target_link_libraries(shadelab_web PRIVATE shadelab_live)
-  shadelab_web_link_options(shadelab_web)
-  return()
-endif()
-
 # Image metrics; no OpenGL.
 add_library(shadelab_compare STATIC
   compare/flip.cpp
@@ -138,24 +131,39 @@ add_library(shadelab_compare STATIC
 )
 target_link_libraries(shadelab_compare PUBLIC shadelab_base)
 
-# The CPU side of the contrast: no OpenGL here.
-find_package(embree 3 REQUIRED)
-find_package(Threads REQUIRED)
+# The CPU side of the contrast: no OpenGL here. Embree finds the hits; on the web, without it and
+# without threads, our BVH does (trace/bvh.h), and there is no live reference (a worker thread).
 add_library(shadelab_trace STATIC
+  trace/bvh.cpp
   trace/golf.cpp
   trace/shading.cpp
   trace/tracer.cpp
   trace/probe.cpp
-  trace/progressive.cpp
   trace/world.cpp
 )
-target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE embree Threads::Threads)
+target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE nlohmann_json::nlohmann_json)
+if(NOT EMSCRIPTEN)
+  find_package(embree 3 REQUIRED)
+  find_package(Threads REQUIRED)
+  target_sources(shadelab_trace PRIVATE trace/progressive.cpp)
+  target_link_libraries(shadelab_trace PRIVATE embree Threads::Threads)
+  target_compile_definitions(shadelab_trace PRIVATE SHADELAB_EMBREE)
+endif()
 
+if(EMSCRIPTEN)
+  # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
+  # BVH (the probe's), FLIP; no CLI.
+  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
+  target_link_libraries(shadelab_web PRIVATE shadelab_live shadelab_trace shadelab_compare)
+  shadelab_web_link_options(shadelab_web)
+  return()
+endif()
 
 # What explains a picture: `check` (the technique's physics properties against any shader, the
-# rasterizer against the tracer on scenes made for each class of mistake) and `--watch` /
-# `--nan-map` (an expression's value per pixel, from an instrumented copy of the program).
-add_library(shadelab_check STATIC check/check.cpp check/watch.cpp)
+# rasterizer against the tracer on scenes made for each class of mistake). `--watch` and
+# `--nan-map` (an expression's value per pixel, from an instrumented copy of the program) are the
+# rasterizer's own (raster/watch.h), so that the page has them too.
+add_library(shadelab_check STATIC check/check.cpp)
 target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace)
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.

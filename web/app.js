@@ -66,6 +66,13 @@ const api = {
   orbit: (dx, dy, zoom) => call('shadelab_orbit', null, ['number', 'number', 'number'], [dx, dy, zoom]),
   pointer: (x, y, down) => call('shadelab_pointer', null, ['number', 'number', 'number'], [x, y, down ? 1 : 0]),
   glErrors: () => call('shadelab_gl_errors', 'string', [], []),
+  watch: (spec, t) => JSON.parse(call('shadelab_watch', 'string', ['string', 'number'], [spec, t])),
+  watchAt: (x, y) => JSON.parse(call('shadelab_watch_at', 'string', ['number', 'number'], [x, y])),
+  watchClear: () => call('shadelab_watch_clear', null, [], []),
+  nanMap: (t) => JSON.parse(call('shadelab_nan_map', 'string', ['number'], [t])),
+  image: () => call('shadelab_image', 'number', [], []),
+  probe: (x, y, t, spp) =>
+    JSON.parse(call('shadelab_probe', 'string', ['number', 'number', 'number', 'number'], [x, y, t, spp])),
 };
 
 // A Param's value as `--set` writes it.
@@ -89,6 +96,7 @@ function setParam(name, value) {
   else showError('');
   state.params = api.params();
   if (!ok) refreshPanel();
+  else refreshExplain();
   return ok;
 }
 
@@ -201,7 +209,124 @@ function applyEdit(text) {
   else state.edited[state.file] = text;
   if (error) return error;
   if (state.file.endsWith('.json')) { state.params = api.params(); buildPanel(); }
+  refreshExplain();
   return error;
+}
+
+// --- explain a picture: the watch and the NaN map ----------------------------------------------
+// `--watch` and `--nan-map` on the page (src/raster/watch.h): the map is drawn over the canvas
+// (#overlay) until "picture"; the pointer over it shows the watched value at its pixel.
+const overlay = document.getElementById('overlay');
+const explainBox = document.getElementById('explain');
+const explain = { watch: null, shown: null, hover: '', lines: [], probe: [], last: null };
+
+// The watch field as `--watch` takes it; "LINE:EXPR" watches the file open in the editor, a
+// FILE as the menu names it (shaders/diffuse.frag) is the page's /shadelab/shaders/diffuse.frag.
+function watchSpec(text) {
+  text = text.trim();
+  if (/^\d+:/.test(text)) return `${state.file}:${text}`;
+  const file = text.slice(0, text.indexOf(':'));
+  if (!file.startsWith('/') && state.module.FS.analyzePath(`/shadelab/${file}`).exists)
+    return `/shadelab/${text}`;
+  return text;
+}
+
+function showExplain() {
+  explainBox.textContent = [...explain.lines, explain.hover, ...explain.probe].filter((l) => l).join('\n');
+}
+
+// The last map the module made (shadelab_image) over the canvas.
+function showOverlay(width, height) {
+  const bytes = state.module.HEAPU8.slice(api.image(), api.image() + width * height * 4);
+  [overlay.width, overlay.height] = [width, height];
+  overlay.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(bytes.buffer), width, height), 0, 0);
+  overlay.style.width = `${canvas.clientWidth}px`;
+  overlay.style.height = `${canvas.clientHeight}px`;
+  overlay.hidden = false;
+}
+
+function hidePicture() {
+  overlay.hidden = true;
+  explain.shown = null;
+}
+
+// The watch's range: a scalar's ramp (watchImage's colors) from min to max; a vector's
+// components each over its own range as red, green, blue.
+function legend(r) {
+  const n = (v) => (typeof v === 'number' ? +v.toPrecision(6) : v);
+  if (r.arity <= 1) return `ramp: ${n(r.min[0])} (dark blue) .. ${n(r.max[0])} (yellow); NaN magenta, Inf orange, gray checker: the line did not run`;
+  return ['red', 'green', 'blue'].slice(0, Math.min(3, r.arity))
+    .map((c, i) => `${c}: ${n(r.min[i])} .. ${n(r.max[i])}`).join(', ') + '; NaN magenta, Inf orange';
+}
+
+function runWatch(text) {
+  if (!text.trim()) { api.watchClear(); explain.watch = null; hidePicture(); explain.lines = []; showExplain(); return null; }
+  const spec = watchSpec(text);
+  const r = api.watch(spec, state.time);
+  if (r.error) { explain.lines = [r.error]; showExplain(); return r; }
+  explain.watch = spec;
+  explain.shown = 'watch';
+  explain.lines = [`${r.summary} (t = ${state.time.toFixed(2)} s)`, legend(r)];
+  showOverlay(r.width, r.height);
+  showExplain();
+  return r;
+}
+
+function runNanMap() {
+  const r = api.nanMap(state.time);
+  if (r.error) { explain.lines = [r.error]; showExplain(); return r; }
+  explain.shown = 'nan';
+  explain.lines = [`NaN map (t = ${state.time.toFixed(2)} s): ${r.nans} NaN (magenta), ${r.infinities} Inf ` +
+    `(orange), ${r.negatives} negative (cyan)${explain.watch ? ', the watched value\'s too' : ''}`];
+  showOverlay(r.width, r.height);
+  showExplain();
+  return r;
+}
+
+// The canvas pixel under the pointer, from the top left (as `probe --pixel` counts).
+function pixelAt(e) {
+  const r = canvas.getBoundingClientRect();
+  return [Math.floor((e.clientX - r.left) / r.width * canvas.width),
+    Math.floor((e.clientY - r.top) / r.height * canvas.height)];
+}
+
+// `probe --pixel X,Y` on the page: the pixel's terms, the page's value there beside the tracer's
+// (16 spp, as `probe`'s default) and FLIP there, the watch's value while a watch is on.
+function probe(x, y) {
+  const r = api.probe(x, y, state.time, 16);
+  explain.last = r;
+  explain.probe = r.error ? [r.error] : r.lines;
+  showExplain();
+  return r;
+}
+
+function explaining() {
+  const field = document.getElementById('watch');
+  document.getElementById('watch-go').onclick = () => runWatch(field.value);
+  field.addEventListener('keydown', (e) => { if (e.key === 'Enter') runWatch(field.value); });
+  document.getElementById('nan').onclick = () => runNanMap();
+  document.getElementById('picture').onclick = () => { hidePicture(); explain.hover = ''; showExplain(); };
+  // Shift+click, or P over the canvas, probes the pixel (as P does in the viewer).
+  let over = null;
+  canvas.addEventListener('pointerdown', (e) => { if (e.shiftKey && e.button === 0) probe(...pixelAt(e)); });
+  canvas.addEventListener('keydown', (e) => { if ((e.key === 'p' || e.key === 'P') && over) probe(...over); });
+  canvas.addEventListener('pointerleave', () => { over = null; });
+  canvas.addEventListener('pointermove', (e) => {
+    over = pixelAt(e);
+    if (!explain.watch || overlay.hidden) return;
+    const [x, y] = pixelAt(e);
+    const v = api.watchAt(x, y);
+    explain.hover = !v ? '' : v.ran ? `pixel ${x},${y}: ${v.value.join(', ')}` : `pixel ${x},${y}: the line did not run`;
+    showExplain();
+  });
+}
+
+// After an edit or a Param change the map shown is made again (the watch first: the NaN map
+// marks its values too).
+function refreshExplain() {
+  if (explain.shown === 'watch') return runWatch(explain.watch);
+  if (explain.watch && api.watch(explain.watch, state.time).error) { api.watchClear(); explain.watch = null; }
+  if (explain.shown === 'nan') runNanMap();
 }
 
 // --- the orbit camera -------------------------------------------------------------------------
@@ -217,6 +342,7 @@ function orbit() {
     state.pointer.y = Math.floor(canvas.height - (e.clientY - r.top) / r.height * canvas.height);
   };
   canvas.addEventListener('pointerdown', (e) => {
+    if (e.shiftKey) return;  // a probe (explaining)
     if (e.button === 0) { at(e); state.pointer.down = true; }
     pointers.set(e.pointerId, [e.clientX, e.clientY]);
     canvas.setPointerCapture(e.pointerId);
@@ -347,6 +473,7 @@ function selectScene(name) {
   if (!api.load(name, state.time)) { showError(api.error()); return false; }
   state.scene = name;
   state.params = api.params();
+  hidePicture();  // the map was the last scene's
   buildPanel();
   buildEditor();
   showError('');
@@ -425,18 +552,19 @@ async function main() {
     controls();
     orbit();
     dropping();
+    explaining();
   }
   if (!url.has('size')) followWindow();
   if (frames > 0) {  // deterministic: N frames at the fixed time, then done (no animation loop)
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit, pack, unpack };
+    window.shadelab = { api, state, applyEdit, pack, unpack, explain };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit, pack, unpack };
+  window.shadelab = { api, state, applyEdit, pack, unpack, explain };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {

@@ -5,97 +5,17 @@
 #include <regex>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "app/app.h"
-#include "base/color.h"
-#include "check/watch.h"
 #include "compare/metrics.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "raster/watch.h"
 #include "trace/probe.h"
 
 namespace shadelab {
 
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-Json vec(glm::vec3 v) {
-  return Json::array({v.x, v.y, v.z});
-}
-
-// A renderer's value at the pixel: linear, and the sRGB bytes of its picture.
-struct PixelValue {
-  glm::vec3 linear{0.0f};
-  glm::ivec3 srgb{0};
-};
-
-PixelValue valueAt(const Image8& image, const ImageF* linear, int x, int y) {
-  const uint8_t* p = image.at(x, y);
-  PixelValue v{.srgb = {p[0], p[1], p[2]}};
-  if (linear) {
-    const float* f =
-        &linear->pixels[(size_t(y) * size_t(linear->width) + size_t(x)) * size_t(linear->channels)];
-    v.linear = {f[0], f[1], f[2]};
-  } else {
-    v.linear = {srgb8ToLinear(p[0]), srgb8ToLinear(p[1]), srgb8ToLinear(p[2])};
-  }
-  return v;
-}
-
-Json valueJson(const PixelValue& v) {
-  return {{"linear", vec(v.linear)}, {"srgb", Json::array({v.srgb.x, v.srgb.y, v.srgb.z})}};
-}
-
-Json probeJson(const PixelProbe& p, glm::ivec2 pixel, glm::ivec2 size, const PixelValue& raster,
-               const PixelValue& traced, float flip) {
-  Json j = {{"pixel", Json::array({pixel.x, pixel.y})},
-            {"size", Json::array({size.x, size.y})},
-            {"hit", p.hit}};
-  if (p.hit) {
-    j["node"] = p.node;
-    j["material"] = p.material;
-    j["technique"] = std::string(techniqueName(p.technique));
-    j["position"] = vec(p.position);
-    j["normal"] = vec(p.normal);
-    j["geometric_normal"] = vec(p.geometric);
-    j["view"] = vec(p.view);
-    j["albedo"] = vec(p.albedo);
-    j["ambient"] = vec(p.ambient);
-    Json lights = Json::array();
-    for (const LightTerms& t : p.lights)
-      lights.push_back({{"light", t.light},
-                        {"L", vec(t.L)},
-                        {"distance", std::isinf(t.distance) ? Json(nullptr) : Json(t.distance)},
-                        {"n_dot_l", t.nDotL},
-                        {"attenuation", t.attenuation},
-                        {"cone", t.cone},
-                        {"visibility", t.visibility},
-                        {"diffuse", vec(t.diffuse)},
-                        {"specular", vec(t.specular)}});
-    j["lights"] = lights;
-    j["direct"] = vec(p.direct);
-  }
-  j["raster"] = valueJson(raster);
-  j["tracer"] = valueJson(traced);
-  j["difference"] = vec(traced.linear - raster.linear);
-  j["flip"] = flip;
-  return j;
-}
-
-void printProbe(const PixelProbe& p, glm::ivec2 pixel, const PixelValue& raster,
-                const PixelValue& traced, float flip) {
-  auto v3 = [](glm::vec3 v) { return fmt::format("({:.4f}, {:.4f}, {:.4f})", v.x, v.y, v.z); };
-  std::vector<std::string> lines = describeProbe(p);
-  fmt::print("pixel {},{}: {}\n", pixel.x, pixel.y, lines.front());
-  for (size_t i = 1; i < lines.size(); ++i) fmt::print("{}\n", lines[i]);
-  fmt::print("  raster {} sRGB ({}, {}, {})\n", v3(raster.linear), raster.srgb.x, raster.srgb.y,
-             raster.srgb.z);
-  fmt::print("  tracer {} sRGB ({}, {}, {})\n", v3(traced.linear), traced.srgb.x, traced.srgb.y,
-             traced.srgb.z);
-  fmt::print("  difference {}  FLIP {:.4f}\n", v3(traced.linear - raster.linear), flip);
-}
 
 Result<glm::ivec2> parsePixel(const std::string& text, glm::ivec2 size) {
   std::smatch m;
@@ -141,37 +61,19 @@ Result<void> probe(const ProbeOptions& o) {
     watch = *w;
     watched = std::move(*map);
   }
-  PixelValue r = valueAt(*raster, nullptr, pixel->x, pixel->y);
-  PixelValue t = valueAt(traced->image, passes ? nullptr : &traced->linear, pixel->x, pixel->y);
-  float f = flip->errors.pixels[size_t(pixel->y) * size_t(size->x) + size_t(pixel->x)];
-  Json watchJson;
-  std::string watchLine;
+  ProbeReport report{.terms = std::move(*terms), .pixel = *pixel, .size = *size};
+  report.raster = pixelValue(*raster, nullptr, pixel->x, pixel->y);
+  report.tracer = pixelValue(traced->image, passes ? nullptr : &traced->linear, pixel->x, pixel->y);
+  report.flip = flip->errors.pixels[size_t(pixel->y) * size_t(size->x) + size_t(pixel->x)];
   if (watched) {
     size_t i = size_t(pixel->y) * size_t(size->x) + size_t(pixel->x);
-    int c = watched->components[i];
-    glm::vec3 v = watched->values[i];
-    Json value = Json::array();
-    for (int k = 0; k < std::min(c, 3); ++k)
-      value.push_back(std::isfinite(v[k]) ? Json(v[k])
-                                          : Json(std::isnan(v[k]) ? "NaN"
-                                                 : v[k] > 0       ? "Inf"
-                                                                  : "-Inf"));
-    watchJson = {{"file", watch->file},
-                 {"line", watch->line},
-                 {"expression", watch->expression},
-                 {"ran", c > 0},
-                 {"value", value}};
-    watchLine =
-        c == 0 ? fmt::format("  watch {}: the line did not run for this pixel", watch->expression)
-               : fmt::format("  watch {} = {}", watch->expression, value.dump());
+    report.watched = {
+        .watch = *watch, .components = watched->components[i], .value = watched->values[i]};
   }
   if (o.trace.json) {
-    Json j = probeJson(*terms, *pixel, *size, r, t, f);
-    if (watched) j["watch"] = watchJson;
-    fmt::print("{}\n", j.dump(2));
+    fmt::print("{}\n", probeReportJson(report));
   } else {
-    printProbe(*terms, *pixel, r, t, f);
-    if (watched) fmt::print("{}\n", watchLine);
+    for (const std::string& line : describeProbeReport(report)) fmt::print("{}\n", line);
   }
   return {};
 }

@@ -12,7 +12,7 @@
 #include "app/app.h"
 #include "base/file.h"
 #include "base/image_io.h"
-#include "check/watch.h"
+#include "raster/watch.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"

@@ -4,7 +4,7 @@
 #include <imgui.h>
 
 #include "app/viewer_state.h"
-#include "check/watch.h"
+#include "raster/watch.h"
 #include "demos/common.h"
 #include "scene/orbit.h"
 #include "scene/system_values.h"

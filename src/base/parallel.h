@@ -12,7 +12,11 @@
 namespace shadelab {
 
 inline int defaultThreads() {
+#ifdef __EMSCRIPTEN__
+  return 1;  // the page's module is built without threads
+#else
   return int(std::max(1u, std::thread::hardware_concurrency()));
+#endif
 }
 
 template <class Fn>

@@ -248,6 +248,33 @@ Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, floa
   return result;
 }
 
+int flipSupport(float ppd) {
+  return std::max(csfKernel(ppd, 1.0f, 0.0047f, 0.0f, 1e-5f).radius,
+                  featureKernel(ppd, true).radius);
+}
+
+Result<float> flipAt(const Image8& reference, const Image8& test, int x, int y, float ppd) {
+  if (reference.width != test.width || reference.height != test.height)
+    return makeError("images differ in size: {}x{} and {}x{}", reference.width, reference.height,
+                     test.width, test.height);
+  if (x < 0 || y < 0 || x >= reference.width || y >= reference.height)
+    return makeError("pixel {},{} outside the {}x{} picture", x, y, reference.width,
+                     reference.height);
+  // The window's edges lie beyond the pixel's filters, or are the picture's own (mirrored alike).
+  const int r = flipSupport(ppd);
+  const int x0 = std::max(0, x - r), y0 = std::max(0, y - r);
+  const int x1 = std::min(reference.width, x + r + 1), y1 = std::min(reference.height, y + r + 1);
+  auto crop = [&](const Image8& im) {
+    Image8 out = Image8::create(x1 - x0, y1 - y0, im.channels);
+    for (int row = y0; row < y1; ++row)
+      std::copy_n(im.at(x0, row), size_t(x1 - x0) * size_t(im.channels), out.at(0, row - y0));
+    return out;
+  };
+  auto f = computeFlip(crop(reference), crop(test), ppd);
+  if (!f) return f.error();
+  return f->errors.pixels[size_t(y - y0) * size_t(x1 - x0) + size_t(x - x0)];
+}
+
 Image8 flipHeatMap(const ImageF& errors) {
   // Matt Zucker's polynomial fit of matplotlib's magma.
   const glm::vec3 c[7] = {{-0.002136485f, -0.000749655f, -0.005386128f},

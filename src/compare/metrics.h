@@ -19,6 +19,13 @@ inline constexpr float kFlipPixelsPerDegree = 67.0206f;
 // Both images sRGB 8-bit, same size, RGB (other channel counts are converted).
 Result<FlipResult> computeFlip(const Image8& reference, const Image8& test,
                                float pixelsPerDegree = kFlipPixelsPerDegree);
+// The radius, in pixels, of the widest filter FLIP applies (its CSF and feature kernels): a
+// pixel's error depends on the pixels within it alone.
+int flipSupport(float pixelsPerDegree = kFlipPixelsPerDegree);
+// FLIP at pixel (x, y) alone (the probe's): computeFlip over the pixels within flipSupport of
+// it, which gives that pixel the value computeFlip over the whole picture gives it.
+Result<float> flipAt(const Image8& reference, const Image8& test, int x, int y,
+                     float pixelsPerDegree = kFlipPixelsPerDegree);
 // 10 log10(1 / MSE) over the RGB values in [0, 1]; infinity for identical images.
 Result<double> computePsnr(const Image8& a, const Image8& b);
 // Wang et al. 2004 on luma (Rec. 601 of the sRGB values): 11x11 Gaussian window, sigma 1.5,

@@ -61,9 +61,11 @@ void traceBlock(const Shader& shader, const TraceDesc& desc, const glm::mat4& in
   const int samples = desc.centres ? 1 : desc.spp;
   bool active[kN];
   Pcg32 rngs[kN];
+  const auto& r = desc.region;
   for (int i = 0; i < kN; ++i) {
     int x = x0 + i % kBlock, y = y0 + i / kBlock;
-    active[i] = x < w && y < h;
+    active[i] = x < w && y < h &&
+                (r.width == 0 || (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height));
     // Sequence n's seeds follow sequence n - 1's: every pixel of every pass its own stream.
     rngs[i] = Pcg32((desc.sequence * uint64_t(h) + uint64_t(y)) * uint64_t(w) + uint64_t(x));
   }
@@ -104,6 +106,11 @@ Result<void> checkTraceDesc(const TraceDesc& desc) {
     return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
                      desc.height);
   if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  const auto& r = desc.region;
+  if (r.width != 0 && (r.width < 0 || r.height < 1 || r.x < 0 || r.y < 0 ||
+                       r.x + r.width > desc.width || r.y + r.height > desc.height))
+    return makeError("trace region {},{} {}x{}: expected a rectangle inside the {}x{} picture", r.x,
+                     r.y, r.width, r.height, desc.width, desc.height);
   return {};
 }
 
@@ -118,7 +125,7 @@ struct Tracer::Impl {
 
 Tracer::~Tracer() = default;
 
-Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene) {
+Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene, Intersector with) {
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
     if (m.technique == Technique::Custom && m.traceAs == Technique::Custom)
@@ -129,7 +136,7 @@ Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene) {
   }
   std::unique_ptr<Tracer> tracer(new Tracer);
   tracer->impl_ = std::make_unique<Impl>(scene);
-  if (auto r = tracer->impl_->world.build(scene); !r) return r.error();
+  if (auto r = tracer->impl_->world.build(scene, with); !r) return r.error();
   tracer->impl_->shader.emplace(scene, tracer->impl_->world);
   return tracer;
 }
@@ -150,8 +157,12 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   auto work = [&] {
     if (desc.background) lowerThreadPriority();
     Counts local;
+    const auto& r = desc.region;
     for (int t; !cancelled() && (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
       int tx = t % tilesX, ty = t / tilesX;
+      if (r.width != 0 && ((tx + 1) * tile <= r.x || tx * tile >= r.x + r.width ||
+                           (ty + 1) * tile <= r.y || ty * tile >= r.y + r.height))
+        continue;  // outside the region
       for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); y += kBlock)
         for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); x += kBlock)
           traceBlock(shader, desc, inverse, x, y, result.linear, local);
@@ -162,7 +173,15 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   int threads =
       desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+#ifdef __EMSCRIPTEN__
+  (void)threads;
+  work();  // on this thread: the page's module is built without threads
+#else
+  if (threads == 1 && !desc.progress && !desc.background)
+    work();  // on this thread
+  else
+    for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+#endif
   while (desc.progress && done.load() < tiles && !cancelled()) {
     desc.progress(float(done.load()) / float(tiles));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -176,7 +195,10 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
     result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
   result.rays = rays.load();
   result.shadowRays = shadowRays.load();
-  result.cameraRays = uint64_t(w) * uint64_t(h) * uint64_t(desc.centres ? 1 : desc.spp);
+  uint64_t pixels = desc.region.width != 0
+                        ? uint64_t(desc.region.width) * uint64_t(desc.region.height)
+                        : uint64_t(w) * uint64_t(h);
+  result.cameraRays = pixels * uint64_t(desc.centres ? 1 : desc.spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

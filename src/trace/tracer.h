@@ -15,6 +15,10 @@
 
 namespace shadelab {
 
+// What finds the hits: Embree, or our BVH (trace/bvh.h: the web build's; on the desktop the
+// tests' second). Default: Embree where the build has it, else the BVH.
+enum class Intersector { Default, Embree, Bvh };
+
 struct TraceDesc {
   int width = 1280;
   int height = 720;
@@ -22,8 +26,13 @@ struct TraceDesc {
   // One ray through each pixel's centre (spp ignored): the one sample a rasterizer without
   // MSAA takes, for comparing the two pixel by pixel (`check`).
   bool centres = false;
+  // Only these pixels (x, y from the top left, width, height; width 0: all), the others left
+  // 0: each traced as in the whole picture (its own random stream), e.g. around a probed pixel.
+  struct {
+    int x = 0, y = 0, width = 0, height = 0;
+  } region;
   int maxDepth = 6;  // reflection and refraction bounces
-  int threads = 0;   // 0: every core
+  int threads = 0;   // 0: every core (one on the web: no threads there)
   // Which samples: 0 those of every trace; n > 0 another set, drawn from other streams, for a
   // picture refined pass by pass (ProgressiveTrace: pass n at 1 spp is sequence n).
   uint64_t sequence = 0;
@@ -40,7 +49,7 @@ struct TraceResult {
   Image8 image;   // RGB8 sRGB, as the rasterizer's post pass writes it
   double seconds = 0.0;
   uint64_t rays = 0;        // every ray cast: camera, bounce and shadow
-  uint64_t cameraRays = 0;  // of them, camera rays (width * height * spp)
+  uint64_t cameraRays = 0;  // of them, camera rays (the pixels traced * spp)
   uint64_t shadowRays = 0;  // and shadow rays
 };
 
@@ -49,8 +58,9 @@ struct TraceResult {
 class Tracer {
  public:
   // Fails on a custom material without a technique to trace it as, or a scene Embree cannot
-  // take.
-  static Result<std::unique_ptr<Tracer>> create(const Scene& scene);
+  // take. `with`: what finds the hits (Embree where the build has it; the BVH on the web).
+  static Result<std::unique_ptr<Tracer>> create(const Scene& scene,
+                                                Intersector with = Intersector::Default);
   ~Tracer();
   // Fails on bad sizes or spp, or when cancelled. `seconds` counts this trace alone.
   Result<TraceResult> trace(const TraceDesc& desc) const;

@@ -1,6 +1,10 @@
 // The tracer's world: meshes and fur shells flattened into world space, and Embree's queries.
 #include "trace/world.h"
 
+#ifdef SHADELAB_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,19 +20,24 @@ namespace {
 const Material kDefault{};
 
 // A fur shell lets rays through where no strand reaches its height (fur.frag's discard).
+bool strandThere(const Surface& s, unsigned prim, float u, float v) {
+  const uint32_t* idx = &s.mesh.indices[size_t(prim) * 3];
+  glm::vec2 uv =
+      (1.0f - u - v) * s.mesh.uvs[idx[0]] + u * s.mesh.uvs[idx[1]] + v * s.mesh.uvs[idx[2]];
+  return sampleTexture(*s.strands, uv * s.material->fur.strandScale, true).x > s.height;
+}
+
+#ifdef SHADELAB_EMBREE
 void shellFilter(const RTCFilterFunctionNArguments* args) {
   const Surface& s = *static_cast<const Surface*>(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     unsigned prim = RTCHitN_primID(args->hit, args->N, i);
     float u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
-    const uint32_t* idx = &s.mesh.indices[size_t(prim) * 3];
-    glm::vec2 uv =
-        (1.0f - u - v) * s.mesh.uvs[idx[0]] + u * s.mesh.uvs[idx[1]] + v * s.mesh.uvs[idx[2]];
-    float strand = sampleTexture(*s.strands, uv * s.material->fur.strandScale, true).x;
-    if (strand <= s.height) args->valid[i] = 0;
+    if (!strandThere(s, prim, u, v)) args->valid[i] = 0;
   }
 }
+#endif
 
 // Every drawn node's mesh in world space; a furry node adds its shells (fur.vert's geometry:
 // pushed out along the normal, posed i / lagShells steps back, the tips bent by gravity).
@@ -69,23 +78,55 @@ std::vector<Surface> collectSurfaces(const Scene& scene) {
 }  // namespace
 
 World::~World() {
+#ifdef SHADELAB_EMBREE
   if (scene_) rtcReleaseScene(scene_);
   if (device_) rtcReleaseDevice(device_);
+#endif
 }
 
-Result<void> World::build(const Scene& scene) {
-  device_ = rtcNewDevice(nullptr);
-  if (!device_)
-    return makeError("Embree: cannot create a device (error {})", int(rtcGetDeviceError(nullptr)));
-  scene_ = rtcNewScene(device_);
+bool World::hasEmbree() {
+#ifdef SHADELAB_EMBREE
+  return true;
+#else
+  return false;
+#endif
+}
+
+Result<void> World::build(const Scene& scene, Intersector with) {
+  if (with == Intersector::Default) with = hasEmbree() ? Intersector::Embree : Intersector::Bvh;
+  with_ = with;
   surfaces_ = collectSurfaces(scene);
   Bounds all{glm::vec3(1e30f), glm::vec3(-1e30f)};
-  for (size_t id = 0; id < surfaces_.size(); ++id) {
-    Surface& s = surfaces_[id];
+  for (const Surface& s : surfaces_) {
     if (s.mesh.triangleCount() == 0) continue;
     Bounds b = computeBounds(s.mesh);
     all.min = glm::min(all.min, b.min);
     all.max = glm::max(all.max, b.max);
+  }
+  if (all.max.x >= all.min.x) {
+    extent_ = std::max(glm::length(all.size()), 1.0f);
+    epsilon_ = 1e-5f * extent_;
+  }
+  if (with == Intersector::Bvh) {
+    std::vector<const Mesh*> meshes;
+    std::vector<bool> shells;
+    for (const Surface& s : surfaces_) {
+      meshes.push_back(&s.mesh);
+      shells.push_back(s.shell > 0);
+    }
+    bvh_.build(meshes, shells, [this](uint32_t geometry, uint32_t primitive, float u, float v) {
+      return strandThere(surfaces_[geometry], primitive, u, v);
+    });
+    return {};
+  }
+#ifdef SHADELAB_EMBREE
+  device_ = rtcNewDevice(nullptr);
+  if (!device_)
+    return makeError("Embree: cannot create a device (error {})", int(rtcGetDeviceError(nullptr)));
+  scene_ = rtcNewScene(device_);
+  for (size_t id = 0; id < surfaces_.size(); ++id) {
+    Surface& s = surfaces_[id];
+    if (s.mesh.triangleCount() == 0) continue;
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
         g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.mesh.vertexCount()));
@@ -108,14 +149,24 @@ Result<void> World::build(const Scene& scene) {
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
     return makeError("Embree: the scene could not be built (error {})",
                      int(rtcGetDeviceError(device_)));
-  if (all.max.x >= all.min.x) {
-    extent_ = std::max(glm::length(all.size()), 1.0f);
-    epsilon_ = 1e-5f * extent_;
-  }
   return {};
+#else
+  return makeError("this build has no Embree: the tracer's hits come from its BVH");
+#endif
 }
 
 bool World::intersect(const Ray& ray, Hit& h) const {
+#ifdef SHADELAB_EMBREE
+  if (with_ == Intersector::Embree) return intersectEmbree(ray, h);
+#endif
+  BvhHit b;
+  if (!bvh_.intersect(ray.origin, ray.direction, INFINITY, b)) return false;
+  fillHit(ray, b.geometry, b.primitive, b.u, b.v, b.ng, b.t, h);
+  return true;
+}
+
+#ifdef SHADELAB_EMBREE
+bool World::intersectEmbree(const Ray& ray, Hit& h) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh{};
@@ -136,8 +187,16 @@ bool World::intersect(const Ray& ray, Hit& h) const {
   return true;
 }
 
+#endif
+
 void World::intersect16(const bool* active, const Ray* rays, Hit* hits, bool* found,
                         bool coherent) const {
+  if (with_ == Intersector::Bvh) {
+    for (int i = 0; i < kPacket; ++i)
+      if (active[i]) found[i] = intersect(rays[i], hits[i]);
+    return;
+  }
+#ifdef SHADELAB_EMBREE
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   if (coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -169,6 +228,9 @@ void World::intersect16(const bool* active, const Ray* rays, Hit* hits, bool* fo
       fillHit(rays[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
               {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]}, rh.ray.tfar[i], hits[i]);
   }
+#else
+  (void)coherent;
+#endif
 }
 
 void World::fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, float v,
@@ -197,6 +259,8 @@ void World::fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, f
 }
 
 bool World::occluded(glm::vec3 from, glm::vec3 to) const {
+  if (with_ == Intersector::Bvh) return bvh_.occluded(from, to - from, 1.0f - 1e-4f);
+#ifdef SHADELAB_EMBREE
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   glm::vec3 d = to - from;
@@ -212,10 +276,19 @@ bool World::occluded(glm::vec3 from, glm::vec3 to) const {
   r.mask = 0xFFFFFFFF;
   rtcOccluded1(scene_, &context, &r);
   return r.tfar < 0.0f;
+#else
+  return false;  // not reached: a World without Embree has a BVH
+#endif
 }
 
 void World::occluded16(const bool* active, const glm::vec3* from, const glm::vec3* to,
                        bool* blocked) const {
+  if (with_ == Intersector::Bvh) {
+    for (int i = 0; i < kPacket; ++i)
+      if (active[i]) blocked[i] = occluded(from[i], to[i]);
+    return;
+  }
+#ifdef SHADELAB_EMBREE
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // toward one light from one block
@@ -240,6 +313,7 @@ void World::occluded16(const bool* active, const glm::vec3* from, const glm::vec
   rtcOccluded16(valid, scene_, &context, &r);
   for (int i = 0; i < kPacket; ++i)
     if (active[i]) blocked[i] = r.tfar[i] < 0.0f;
+#endif
 }
 
 namespace {

@@ -1,8 +1,7 @@
 // The tracer's world: every drawn node's mesh (and every fur shell) in world space, in one
-// Embree scene, with the hit queries shading asks.
+// Embree scene (or, where the build has no Embree, our BVH: trace/bvh.h), with the hit queries
+// shading asks.
 #pragma once
-
-#include <embree3/rtcore.h>
 
 #include <vector>
 
@@ -14,6 +13,12 @@
 
 #include "base/error.h"
 #include "scene/scene.h"
+#include "trace/bvh.h"
+#include "trace/tracer.h"  // Intersector
+
+// Embree's handles (embree3/rtcore.h), which only world.cpp includes.
+struct RTCDeviceTy;
+struct RTCSceneTy;
 
 namespace shadelab {
 
@@ -57,17 +62,19 @@ class World {
   World& operator=(const World&) = delete;
   ~World();
 
-  // Fails when Embree cannot take the scene.
-  Result<void> build(const Scene& scene);
+  // Fails when Embree cannot take the scene, or Embree is asked for in a build without it.
+  Result<void> build(const Scene& scene, Intersector with = Intersector::Default);
+  static bool hasEmbree();
 
   // The nearest hit along the ray, if any.
   bool intersect(const Ray& ray, Hit& h) const;
   // Whether anything lies between `from` and `to` (shadow rays).
   bool occluded(glm::vec3 from, glm::vec3 to) const;
 
-  // kPacket rays at once, through Embree's packet traversal (rtcIntersect16, rtcOccluded16): the
-  // same answers as the calls above, ray by ray. Lanes not `active` are neither traced nor
-  // written. `coherent`: the rays start close together and point alike (a tile's camera rays).
+  // kPacket rays at once, through Embree's packet traversal (rtcIntersect16, rtcOccluded16; the
+  // BVH takes them one by one): the same answers as the calls above, ray by ray. Lanes not `active`
+  // are neither traced nor written. `coherent`: the rays start close together and point alike (a
+  // tile's camera rays).
   static constexpr int kPacket = 16;
   void intersect16(const bool* active, const Ray* rays, Hit* hits, bool* found,
                    bool coherent) const;
@@ -84,10 +91,13 @@ class World {
   // The Hit of a ray Embree found to hit triangle `primID` of geometry `geomID` at `t`.
   void fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, float v, glm::vec3 ng,
                float t, Hit& h) const;
+  bool intersectEmbree(const Ray& ray, Hit& h) const;
 
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
-  std::vector<Surface> surfaces_;  // by Embree geometry ID; not resized once geometry exists
+  RTCDeviceTy* device_ = nullptr;
+  RTCSceneTy* scene_ = nullptr;
+  Intersector with_ = Intersector::Bvh;
+  Bvh bvh_;
+  std::vector<Surface> surfaces_;  // by geometry ID; not resized once geometry exists
   float epsilon_ = 1e-4f;          // ray offset, scaled to the scene
   float extent_ = 1.0f;
 };

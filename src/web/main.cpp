@@ -4,6 +4,7 @@
 #include <emscripten/emscripten.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -15,11 +16,15 @@
 #include <nlohmann/json.hpp>
 
 #include "base/file.h"
+#include "compare/metrics.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "gpu/gl.h"
 #include "live/live_scene.h"
+#include "raster/watch.h"
 #include "scene/system_values.h"
+#include "trace/probe.h"
+#include "trace/tracer.h"
 
 namespace shadelab {
 namespace {
@@ -37,6 +42,12 @@ struct App {
   bool pointerDown = false;
   int frames = 0;
   float lastTime = 0.0f;
+  // The last watch (shadelab_watch) and the last picture made for the page to show (a watch's
+  // false color or a NaN map), RGBA, top row first.
+  std::optional<ShaderWatch> watch;
+  std::optional<WatchMap> watched;
+  int imageWidth = 0, imageHeight = 0;
+  std::vector<uint8_t> rgba;
 };
 
 App& app() {
@@ -61,6 +72,34 @@ Json valueJson(const ParamValue& v) {
   if (auto* f = std::get_if<float>(&v)) return *f;
   if (auto* c = std::get_if<glm::vec3>(&v)) return Json::array({c->x, c->y, c->z});
   return std::get<std::string>(v);
+}
+
+Json vec3Json(glm::vec3 v) {
+  return Json::array({v.x, v.y, v.z});
+}
+
+// JSON's numbers have no NaN or infinity: those values as the strings "NaN", "Inf", "-Inf".
+Json numberJson(float v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0.0f ? "Inf" : "-Inf";
+  return v;
+}
+
+void keepImage(const Image8& image) {
+  App& a = app();
+  a.imageWidth = image.width;
+  a.imageHeight = image.height;
+  a.rgba.assign(size_t(image.width) * size_t(image.height) * 4, 255);
+  for (size_t i = 0, n = size_t(image.width) * size_t(image.height); i < n; ++i)
+    for (size_t k = 0; k < 3; ++k)
+      a.rgba[i * 4 + k] =
+          image
+              .pixels[i * size_t(image.channels) + std::min<size_t>(k, size_t(image.channels) - 1)];
+}
+
+// {"error": message}: what the watch and NaN-map calls return when they fail (the page shows it).
+const char* giveError(const std::string& message) {
+  return give(Json{{"error", message}}.dump());
 }
 
 // 1 where `r` succeeded, else 0 with its message for shadelab_error.
@@ -209,6 +248,130 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_edit_file(const char* path, const char
   LiveScene& live = *app().live;
   auto r = live.isTheSceneFile(path) ? live.reloadSceneFile(t) : live.renderer().reloadShaders();
   return give(r ? std::string() : r.error().message);
+}
+
+// `--watch FILE:LINE:EXPR` on the page (raster/watch.h): the expression's value at every pixel of
+// the scene posed at t, at the canvas's size, computed by the driver from an instrumented copy
+// of the programs. Returns {summary, arity, reached, nans, infinities, finite, min, max} (the
+// false-color map in shadelab_image) or {error}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_watch(const char* spec, float t) {
+  App& a = app();
+  if (!a.live->hasScene()) return giveError("no scene to watch");
+  auto watch = parseShaderWatch(spec);
+  if (!watch) return giveError(watch.error().message);
+  a.live->pose(t);
+  const Renderer& r = a.live->renderer();
+  auto map = renderWatch(a.live->scene(), {r.width(), r.height()}, kShaderDir, *watch);
+  if (!map) return giveError(map.error().message);
+  a.watch = *watch;
+  a.watched = std::move(*map);
+  keepImage(watchImage(*a.watched));
+  const WatchMap& m = *a.watched;
+  return give(Json{
+      {"summary", watchSummary(*watch, m)},
+      {"arity", m.arity},
+      {"reached", m.reached},
+      {"nans", m.nans},
+      {"infinities", m.infinities},
+      {"finite", m.finite},
+      {"min", vec3Json(m.min)},
+      {"max", vec3Json(m.max)},
+      {"width", m.width},
+      {"height",
+       m.height}}.dump());
+}
+
+// The last watch's value at pixel (x, y), from the top left: {ran, components, value}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_watch_at(int x, int y) {
+  const App& a = app();
+  if (!a.watched || x < 0 || y < 0 || x >= a.watched->width || y >= a.watched->height)
+    return give("null");
+  const WatchMap& m = *a.watched;
+  int c = m.components[size_t(y) * size_t(m.width) + size_t(x)];
+  glm::vec3 v = m.at(x, y);
+  Json value = Json::array();
+  for (int k = 0; k < std::min(3, c); ++k) value.push_back(numberJson(v[k]));
+  return give(Json{{"ran", c > 0}, {"components", c}, {"value", value}}.dump());
+}
+
+// No watch: the NaN map marks the color alone again.
+EMSCRIPTEN_KEEPALIVE void shadelab_watch_clear() {
+  app().watch.reset();
+  app().watched.reset();
+}
+
+// `--nan-map` on the page: the pixels of the scene posed at t whose linear color (or, while a
+// watch is on, the watched value) is NaN, infinite or negative. Returns {nans, infinities,
+// negatives} (the map in shadelab_image) or {error}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_nan_map(float t) {
+  App& a = app();
+  if (!a.live->hasScene()) return giveError("no scene for a NaN map");
+  a.live->pose(t);
+  const Renderer& r = a.live->renderer();
+  auto map = renderNanMap(a.live->scene(), {r.width(), r.height()}, kShaderDir);
+  if (!map) return giveError(map.error().message);
+  if (a.watched && a.watched->width == map->image.width && a.watched->height == map->image.height)
+    markWatched(*map, *a.watched);
+  keepImage(map->image);
+  return give(Json{{"nans", map->nans},
+                   {"infinities", map->infinities},
+                   {"negatives", map->negatives},
+                   {"width", map->image.width},
+                   {"height", map->image.height}}
+                  .dump());
+}
+
+// `probe --pixel X,Y` on the page: what pixel (x, y) of the canvas (from the top left) sees in
+// the scene posed at t — the terms, the page's own value there, the tracer's (over its BVH, the
+// pixel's window alone, at `spp`) and FLIP there, the watch's value while a watch is on — as
+// `probe --json` writes it, with "lines" (its text) added; or {error}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_probe(int x, int y, float t, int spp) {
+  App& a = app();
+  if (!a.live->hasScene()) return giveError("no scene to probe");
+  a.live->pose(t);
+  const Scene& scene = a.live->scene();
+  Renderer& renderer = a.live->renderer();
+  const int w = renderer.width(), h = renderer.height();
+  auto terms = probePixel(scene, w, h, x, y);
+  if (!terms) return giveError(terms.error().message);
+  a.live->render();  // the picture the page shows, read back as `render` writes it
+  Image8 raster = renderer.readback();
+  ProbeReport report{.terms = std::move(*terms), .pixel = {x, y}, .size = {w, h}};
+  report.raster = pixelValue(raster, nullptr, x, y);
+  // The tracer over the pixels FLIP at (x, y) reads (flipAt's window), each as in a whole trace.
+  const int r = flipSupport();
+  TraceDesc desc{.width = w, .height = h, .spp = spp};
+  desc.region = {.x = std::max(0, x - r), .y = std::max(0, y - r)};
+  desc.region.width = std::min(w, x + r + 1) - desc.region.x;
+  desc.region.height = std::min(h, y + r + 1) - desc.region.y;
+  auto tracer =
+      scene.passes.empty()
+          ? Tracer::create(scene)
+          : Result<std::unique_ptr<Tracer>>(makeError(
+                "the scene's screen passes run over a trace in the desktop's probe only"));
+  auto traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
+  if (traced) {
+    report.tracer = pixelValue(traced->image, &traced->linear, x, y);
+    auto f = flipAt(traced->image, raster, x, y);
+    if (!f) return giveError(f.error().message);
+    report.flip = *f;
+  } else {
+    report.tracerError = traced.error().message;
+  }
+  if (a.watched && a.watched->width == w && a.watched->height == h) {
+    size_t i = size_t(y) * size_t(w) + size_t(x);
+    report.watched = ProbeReport::Watched{
+        .watch = *a.watch, .components = a.watched->components[i], .value = a.watched->values[i]};
+  }
+  Json j = Json::parse(probeReportJson(report));
+  j["lines"] = describeProbeReport(report);
+  return give(j.dump());
+}
+
+// The last picture made for the page (a watch's map, a NaN map): width * height RGBA bytes,
+// top row first, in the module's memory until the next such call.
+EMSCRIPTEN_KEEPALIVE const uint8_t* shadelab_image() {
+  return app().rgba.data();
 }
 
 // GL errors since the last call (glGetError drained), as "name name ...", "" for none.

@@ -106,7 +106,7 @@ TEST_F(CheckTest, AShaderThatDoesNotCompileIsAnError) {
 }  // namespace
 }  // namespace shadelab
 
-#include "check/watch.h"
+#include "raster/watch.h"
 #include "trace/world.h"
 
 namespace shadelab {

@@ -183,6 +183,36 @@ TEST(Tracer, SameImageForAnyThreadCount) {
   EXPECT_GT(one->rays, uint64_t(64 * 36 * 4));
 }
 
+// A region (the probe's window on the page) is traced as in the whole picture, pixel for pixel,
+// and nothing outside it. Catches a region's pixels drawing another pixel's random stream, or
+// the region taken from the bottom left.
+TEST(Tracer, ARegionIsTracedAsInTheWholePicture) {
+  Scene scene = demo("phong");
+  scene.shadows = true;
+  TraceDesc all{.width = 70, .height = 40, .spp = 4};
+  TraceDesc part = all;
+  part.region = {.x = 9, .y = 5, .width = 23, .height = 30};
+  auto whole = traceScene(scene, all);
+  auto region = traceScene(scene, part);
+  ASSERT_TRUE(whole && region);
+  int inside = 0, equal = 0, outside = 0;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 70; ++x) {
+      bool in = x >= 9 && x < 32 && y >= 5 && y < 35;
+      const float* a = whole->linear.at(x, y);
+      const float* b = region->linear.at(x, y);
+      bool same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+      inside += in;
+      equal += in && same;
+      outside += !in && (b[0] != 0.0f || b[1] != 0.0f || b[2] != 0.0f);
+    }
+  EXPECT_EQ(equal, inside);
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(region->cameraRays, uint64_t(23 * 30 * 4));
+  part.region.width = 80;
+  EXPECT_FALSE(traceScene(scene, part));
+}
+
 // What the tracer drew one ray at a time before camera and shadow rays went in packets: every
 // pixel's samples in turn, each path from its camera ray down (Shader::radiance).
 struct RayByRay {
@@ -253,6 +283,67 @@ TEST(Tracer, PacketsTraceWhatOneRayAtATimeTraces) {
     EXPECT_EQ(packets->shadowRays, single.shadowRays) << c.scene;
     EXPECT_GT(packets->shadowRays, 0u) << c.scene;
     EXPECT_EQ(packets->cameraRays, uint64_t(37 * 21 * 4)) << c.scene;
+  }
+}
+
+// Our BVH (the web build's intersector, trace/bvh.h) against Embree on every scene, shadows on:
+// camera rays meet the same surface at the same distance, facing the same way, with the same
+// interpolated normal and uv; shadow rays from there get the same answer; and the traced
+// pictures agree. Catches a flipped geometric normal (gl_FrontFacing), barycentrics taken in
+// the wrong order, the fur shells' strand filter not applied, a box test that skips a node.
+TEST(Tracer, TheBvhFindsWhatEmbreeFinds) {
+  constexpr int w = 48, h = 27;
+  for (const Demo& d : demos()) {
+    Scene scene = demo(d.name);
+    scene.shadows = true;
+    World embree, bvh;
+    ASSERT_TRUE(embree.build(scene, Intersector::Embree)) << d.name;
+    ASSERT_TRUE(bvh.build(scene, Intersector::Bvh)) << d.name;
+    glm::mat4 inverse =
+        glm::inverse(scene.camera.projection(float(w) / float(h)) * scene.camera.view());
+    int rays = 0, hits = 0, differ = 0, shadows = 0, shadowsDiffer = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        Ray ray = cameraRay(inverse, {(float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
+                                      1.0f - (float(y) + 0.5f) / float(h) * 2.0f});
+        Hit a, b;
+        bool fa = embree.intersect(ray, a), fb = bvh.intersect(ray, b);
+        ++rays;
+        if (fa != fb) {
+          ++differ;
+          continue;
+        }
+        if (!fa) continue;
+        ++hits;
+        bool same = a.surface == b.surface || a.surface->node == b.surface->node;
+        same = same && std::abs(a.t - b.t) <= 1e-4f * a.t && a.front == b.front &&
+               glm::dot(a.n, b.n) > 0.9999f && glm::length(a.uv - b.uv) < 1e-3f;
+        if (!same) {
+          ++differ;
+          continue;
+        }
+        for (const Light& l : scene.lights) {
+          if (!l.enabled || l.type == LightType::Directional) continue;
+          glm::vec3 from = embree.offset(a, l.position - a.p);
+          ++shadows;
+          shadowsDiffer += embree.occluded(from, l.position) != bvh.occluded(from, l.position);
+        }
+      }
+    // A ray that grazes an edge between two triangles may be given to either.
+    EXPECT_LE(differ, rays / 100) << d.name << ": " << differ << " of " << rays << " camera rays";
+    EXPECT_GT(hits, 50) << d.name;
+    EXPECT_LE(shadowsDiffer, std::max(1, shadows / 100))
+        << d.name << ": " << shadowsDiffer << " of " << shadows << " shadow rays";
+    auto te = Tracer::create(scene, Intersector::Embree);
+    auto tb = Tracer::create(scene, Intersector::Bvh);
+    ASSERT_TRUE(te && tb) << d.name;
+    auto pe = (*te)->trace({.width = 64, .height = 36, .spp = 4});
+    auto pb = (*tb)->trace({.width = 64, .height = 36, .spp = 4});
+    ASSERT_TRUE(pe && pb) << d.name;
+    auto f = computeFlip(pe->image, pb->image);
+    ASSERT_TRUE(f);
+    EXPECT_LT(f->mean, 0.01f) << d.name << ": the BVH's picture unlike Embree's";
+    EXPECT_EQ(pe->cameraRays, pb->cameraRays);
   }
 }
 

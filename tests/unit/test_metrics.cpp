@@ -149,6 +149,27 @@ TEST(Flip, MirroredImagesHaveMirroredErrors) {
 }
 
 // Catches an index skipped or run twice, on any thread count.
+// The probe's FLIP at one pixel: over the window of flipSupport around it, the same value as
+// over the whole picture, at the corners, the edges and inside, on noise (every filter tap
+// counts). Catches a window narrower than the filters, and a window cut at the wrong place.
+TEST(Flip, FlipAtAPixelIsTheWholePicturesValueThere) {
+  Pcg32 rng(7);
+  Image8 a = Image8::create(61, 47, 3), b = Image8::create(61, 47, 3);
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    a.pixels[i] = uint8_t(rng.nextFloat() * 255.0f);
+    b.pixels[i] = uint8_t(rng.nextFloat() * 255.0f);
+  }
+  auto whole = computeFlip(a, b);
+  ASSERT_TRUE(whole);
+  EXPECT_EQ(flipSupport(), 10);  // at 67 pixels per degree
+  for (auto [x, y] : {std::pair{0, 0}, {60, 46}, {30, 23}, {5, 40}, {11, 11}, {49, 35}, {60, 0}}) {
+    auto at = flipAt(a, b, x, y);
+    ASSERT_TRUE(at);
+    EXPECT_EQ(*at, whole->errors.pixels[size_t(y) * 61 + size_t(x)]) << x << "," << y;
+  }
+  EXPECT_FALSE(flipAt(a, b, 61, 0));
+}
+
 TEST(Parallel, EveryIndexOnce) {
   for (int threads : {1, 2, 3, 8})
     for (size_t count : {size_t(0), size_t(1), size_t(5), size_t(1000)}) {

@@ -7,7 +7,7 @@
 // and a scene file dropped on the view are taken; each dialect's example (slide 27, LearnOpenGL,
 // a Shadertoy file, passes over a scene) against the desktop; a screen shader dropped runs; the
 // editor opens a scene's own shader; #files= carries edits; the canvas follows the window; the
-// pointer is iMouse.
+// pointer is iMouse; a watched expression, the NaN map and the probe agree with the desktop's.
 //   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
 // Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
 import { execFileSync } from 'node:child_process';
@@ -83,8 +83,8 @@ async function open(query) {
   return { page, problems };
 }
 
-async function canvasPng(page, file) {
-  const data = await page.evaluate(() => document.getElementById('canvas').toDataURL('image/png'));
+async function canvasPng(page, file, id = 'canvas') {
+  const data = await page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
   fs.writeFileSync(file, Buffer.from(data.split(',')[1], 'base64'));
   return file;
 }
@@ -321,6 +321,145 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   check(narrow[0] < wide[0] && narrow[0] === Math.floor(narrow[1]),
     `the canvas follows the window (${wide[0]} px wide, then ${narrow[0]})`);
   check(problems.length === 0, `following the window: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// Explain on the page, the watch and the NaN map (src/raster/watch.h through shadelab_watch): a
+// watched expression's value under the pointer is the desktop probe's watch at that pixel (the
+// driver computes both); its false-color map is the desktop's `render --watch` map; an
+// expression that does not compile is refused at its line; a planted normalize(normal.xyz * 0.0)
+// is NaN in every pixel the watch reaches and the NaN map marks them; the shipped shader has none.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&time=${time}&size=${size}`);
+  const lines = fs.readFileSync(path.join(source, 'shaders/diffuse.frag'), 'utf8').split('\n');
+  const distLine = lines.findIndex((l) => /float dist = /.test(l)) + 1;
+  const normalLine = lines.findIndex((l) => /vec3 N = normalize\(normal/.test(l)) + 1;
+  check(distLine > 0 && normalLine > 0, `diffuse.frag has the watched lines (${distLine}, ${normalLine})`);
+  const watch = `shaders/diffuse.frag:${distLine}:dist`;
+  await page.type('#watch', watch);
+  await page.click('#watch-go');
+  const explained = () => page.evaluate(() => document.getElementById('explain').textContent);
+  const summary = (await explained()).split('\n')[0];
+  check(/diffuse\.frag:\d+: dist \(float\): [0-9.]+ \.\. [0-9.]+ over \d+ pixels; NaN 0, Inf 0/.test(summary),
+    `the watch's range is shown: ${summary}`);
+  const desk = path.join(tmp, 'watch.desktop.png');
+  const printed = execFileSync(shadelab, ['render', 'diffuse', '--size', size, '--time', time,
+    '--watch', watch, '-o', desk], { cwd: source, encoding: 'utf8' });
+  const mapFlip = flip(desk, await canvasPng(page, path.join(tmp, 'watch.web.png'), 'overlay'));
+  check(mapFlip <= 0.03, `the page's watch map is the desktop's (FLIP ${mapFlip.toFixed(4)}; desktop: ${printed.trim().split('\n').pop()})`);
+  const box = await (await page.$('#canvas')).boundingBox();
+  for (const [x, y] of [[160, 150], [40, 170], [280, 140], [165, 95]]) {
+    await page.mouse.move(box.x + x + 0.5, box.y + y + 0.5);
+    const hover = (await explained()).split('\n').pop();
+    const probe = JSON.parse(execFileSync(shadelab, ['probe', 'diffuse', '--pixel', `${x},${y}`,
+      '--size', size, '--time', time, '--watch', watch, '--json'], { cwd: source, encoding: 'utf8' }));
+    const m = /^pixel (\d+),(\d+): ([-0-9.e]+)$/.exec(hover);
+    const value = m && Number(m[3]), want = probe.watch.value[0];
+    check(m && Number(m[1]) === x && Number(m[2]) === y && Math.abs(value - want) <= 2e-3 * Math.abs(want),
+      `the watched dist under the pointer at ${x},${y} is the desktop probe's (${hover}; desktop ${want})`);
+  }
+  const bad = await page.evaluate((l) => {
+    document.getElementById('watch').value = `${l}:nosuchname`;
+    document.getElementById('watch-go').click();
+    return document.getElementById('explain').textContent;
+  }, distLine);
+  check(bad.includes(`diffuse.frag:${distLine}`) && bad.includes('nosuchname'),
+    `an expression that does not compile is refused at its line: ${bad.split('\n')[0]}`);
+  // The planted NaN: the normal of a zero vector (not a constant one, which ANGLE folds to 0).
+  const click = (id) => page.evaluate((i) => {
+    document.getElementById(i).click();
+    return document.getElementById('explain').textContent.split('\n')[0];
+  }, id);
+  const watchFor = (text) => page.evaluate((t) => { document.getElementById('watch').value = t; }, text);
+  const original = await page.evaluate(() => {
+    const s = window.shadelab;
+    return new TextDecoder().decode(s.state.module.FS.readFile(s.state.file));
+  });
+  const edit = (text) => page.evaluate((t) => window.shadelab.applyEdit(t), text);
+  const editError = await edit(original.replace('vec3 N = normalize(normal.xyz)', 'vec3 N = normalize(normal.xyz * 0.0)'));
+  await watchFor(`${normalLine}:N`);
+  const watched = await click('watch-go');
+  const reached = Number((/over (\d+) pixels/.exec(watched) || [])[1]);
+  check(editError === '' && reached > 0 && watched.includes(`NaN ${reached},`),
+    `a planted normalize(normal.xyz * 0.0) is NaN wherever the watch of N reaches (${watched})`);
+  const count = (text, what) => Number((new RegExp(`(\\d+) ${what}`).exec(text) || [])[1]);
+  const marked = await click('nan');
+  check(count(marked, 'NaN') >= reached, `the NaN map marks them: ${marked}`);
+  // The shipped shader again: the NaN map marks a watched value that is NaN where the color is
+  // not, and without the watch it finds nothing.
+  await edit(original);
+  await watchFor(`${distLine}:sqrt(-dist)`);
+  const negative = Number((/over (\d+) pixels/.exec(await click('watch-go')) || [])[1]);
+  const onlyWatched = await click('nan');
+  await watchFor('');
+  await click('watch-go');
+  const clean = await click('nan');
+  check(count(clean, 'NaN') === 0 && count(clean, 'Inf') === 0 && count(clean, 'negative') === 0,
+    `the shipped shader's NaN map is clean (${clean})`);
+  check(negative > 0 && count(onlyWatched, 'NaN') === negative,
+    `a watched sqrt(-dist) is marked NaN in all its ${negative} pixels: ${onlyWatched}`);
+  check(problems.length === 0, `watch and NaN map: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// The probe on the page (Shift+click, or P, through shadelab_probe): the terms of a floor pixel
+// and of the teapot are the desktop probe's (the page's tracer over its BVH, the desktop's over
+// Embree), N.L and 1/d^2 their formulas, the direct light their sum; the page's tracer value is
+// the desktop's, its raster value the page's own picture there; P probes the pixel under the
+// pointer; with a watch on, the probe gives the watched value there.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&time=${time}&size=${size}`);
+  const box = await (await page.$('#canvas')).boundingBox();
+  const near = (a, b, tol) => Math.abs(a - b) <= tol * Math.max(1, Math.abs(b));
+  const nearAll = (a, b, tol) => a.length === b.length && a.every((v, i) => near(v, b[i], tol));
+  for (const [x, y] of [[160, 150], [165, 95]]) {
+    await page.keyboard.down('Shift');
+    await page.mouse.click(box.x + x + 0.5, box.y + y + 0.5);
+    await page.keyboard.up('Shift');
+    const web = await page.evaluate(() => window.shadelab.explain.last);
+    const desk = JSON.parse(execFileSync(shadelab, ['probe', 'diffuse', '--pixel', `${x},${y}`,
+      '--size', size, '--time', time, '--json'], { encoding: 'utf8' }));
+    check(web && !web.error && web.pixel[0] === x && web.pixel[1] === y && web.node === desk.node &&
+      web.technique === desk.technique, `probe ${x},${y}: Shift+click probes ${web && web.node} (${web && web.technique}), as the desktop (${desk.node})`);
+    if (!web || web.error) continue;
+    const [wl, dl] = [web.lights[0], desk.lights[0]];
+    check(nearAll(web.position, desk.position, 1e-4) && nearAll(web.normal, desk.normal, 1e-4) &&
+      web.lights.length === desk.lights.length && near(wl.n_dot_l, dl.n_dot_l, 1e-4) &&
+      near(wl.attenuation, dl.attenuation, 1e-4) && nearAll(wl.diffuse, dl.diffuse, 1e-3),
+      `probe ${x},${y}: position, normal, N.L ${wl.n_dot_l.toFixed(4)}, 1/d^2 ${wl.attenuation.toFixed(5)} and the diffuse term are the desktop's`);
+    const dot = web.normal.reduce((s, v, i) => s + v * wl.L[i], 0);
+    const sum = web.lights.reduce((acc, l) => acc.map((v, i) => v + l.diffuse[i] + l.specular[i]), web.ambient);
+    check(near(wl.n_dot_l, dot, 1e-5) && near(wl.attenuation, 1 / (wl.distance * wl.distance), 1e-5) &&
+      nearAll(web.direct, sum, 1e-5), `probe ${x},${y}: N.L is N.L, 1/d^2 is 1/distance^2, the direct light is their sum`);
+    check(nearAll(web.tracer.linear, desk.tracer.linear, 0.01) &&
+      web.tracer.srgb.every((v, i) => Math.abs(v - desk.tracer.srgb[i]) <= 1),
+      `probe ${x},${y}: the page's tracer ${web.tracer.srgb} is the desktop's ${desk.tracer.srgb}`);
+    const shown = await page.evaluate((px, py) => {
+      const c = document.createElement('canvas');
+      [c.width, c.height] = [1, 1];
+      c.getContext('2d').drawImage(document.getElementById('canvas'), px, py, 1, 1, 0, 0, 1, 1);
+      return [...c.getContext('2d').getImageData(0, 0, 1, 1).data].slice(0, 3);
+    }, x, y);
+    check(web.raster.srgb.every((v, i) => Math.abs(v - shown[i]) <= 1) &&
+      web.raster.srgb.every((v, i) => Math.abs(v - desk.raster.srgb[i]) <= 12) && web.flip >= 0 && web.flip <= 1,
+      `probe ${x},${y}: the raster value ${web.raster.srgb} is the page's picture there (${shown}; desktop ${desk.raster.srgb}), FLIP ${web.flip.toFixed(4)} (desktop ${desk.flip.toFixed(4)})`);
+  }
+  const spec = `shaders/diffuse.frag:${fs.readFileSync(path.join(source, 'shaders/diffuse.frag'), 'utf8')
+    .split('\n').findIndex((l) => /float dist = /.test(l)) + 1}:dist`;
+  await page.type('#watch', spec);
+  await page.click('#watch-go');
+  await page.focus('#canvas');
+  await page.mouse.move(box.x + 40.5, box.y + 170.5);
+  const started = Date.now();
+  await page.keyboard.press('p');
+  const elapsed = Date.now() - started;
+  const withWatch = await page.evaluate(() => ({ last: window.shadelab.explain.last, at: window.shadelab.api.watchAt(40, 170),
+    text: document.getElementById('explain').textContent }));
+  const l = withWatch.last;
+  check(l && l.pixel[0] === 40 && l.pixel[1] === 170 && l.watch && l.watch.ran &&
+    l.watch.value[0] === withWatch.at.value[0] && withWatch.text.includes('watch dist = '),
+    `P probes the pixel under the pointer with the watched dist there (${l && l.watch && l.watch.value}; ${elapsed} ms)`);
+  check(problems.length === 0, `the probe: no console error ${problems.join(' | ')}`);
   await page.close();
 }
 

@@ -1,6 +1,6 @@
-// --watch and --nan-map (app/watch.h): the scene drawn into a linear target, one sample a pixel,
+// --watch and --nan-map (raster/watch.h): the scene drawn into a linear target, one sample a pixel,
 // with the watched program writing its value (then its component count) in place of its color.
-#include "check/watch.h"
+#include "raster/watch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "base/color.h"
+#include "gpu/gl.h"
 #include "raster/renderer.h"
 
 namespace shadelab {
@@ -16,6 +17,13 @@ namespace {
 
 Result<ImageF> renderLinear(const Scene& scene, glm::ivec2 size, const std::string& shaderDir,
                             std::optional<ShaderWatch> watch) {
+  // WebGL2 without float color buffers draws the linear target in 8 bits (gpu/framebuffer.cpp):
+  // no NaN, nothing below 0 or above 1 would come back.
+  if (kGlEs && !hasGlExtension("GL_EXT_color_buffer_float") &&
+      !hasGlExtension("GL_EXT_color_buffer_half_float"))
+    return makeError(
+        "--watch and the NaN map need a float color target (EXT_color_buffer_float), which "
+        "this browser does not offer");
   auto renderer = Renderer::create({.shaderDir = shaderDir,
                                     .width = size.x,
                                     .height = size.y,
