@@ -1,6 +1,7 @@
 // One submission of `shadelab grade`, in its own process: what it is (a scene file, or a shader
 // in the reference's technique), rendered as the reference is, compared, checked, traced where
 // asked; the row written as <report>/<name>/result.json.
+#include <ctime>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -199,7 +200,10 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
   }
   g.row["properties"] = properties;
   g.row["failed"] = failed;
-  if (o.trace) {
+  if (o.trace) {  // the frame graded: the last of --frames
+    if (o.frames > 1)
+      advanceFrame(*sequence.demo, sequence.params, scene, o.time, o.frames - 1, o.fps,
+                   std::time(nullptr));
     auto traced = traceScene(scene, {.width = size.x, .height = size.y, .spp = 16});
     if (!traced) return traced.error();
     auto vs = computeFlip(traced->image, g.render);

@@ -137,8 +137,11 @@ Image8 Viewer::State::windowPixels() const {
 }
 
 Result<void> Viewer::State::saveScreenshot(const std::string& path) {
-  const Image8& image =
-      options.withPanel && !lastWindow.empty() ? lastWindow : live->renderer().readback();
+  // What the window shows: the whole window with the panel, else the picture (the raster, or
+  // the live reference or its FLIP map while R shows one).
+  const Image8 image = options.withPanel && !lastWindow.empty() ? lastWindow
+                       : showsReference() ? convertChannels(referenceTarget.readPixels(), 3)
+                                          : live->renderer().readback();
   if (auto r = saveImage(image, path); !r) return r.error();
   fmt::print("{}\n", path);
   std::fflush(stdout);

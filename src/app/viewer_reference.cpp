@@ -106,9 +106,13 @@ void Viewer::State::updateReference() {
   }
 }
 
-bool Viewer::State::presentReference() {
+bool Viewer::State::showsReference() const {
   if (picture == Viewer::Picture::Raster || referenceFrame().spp == 0) return false;
-  if (picture == Viewer::Picture::Flip && !referenceShowsHeat) return false;
+  return picture != Viewer::Picture::Flip || referenceShowsHeat;
+}
+
+bool Viewer::State::presentReference() {
+  if (!showsReference()) return false;
   referenceTarget.blitToWindow(context->framebufferSize());
   return true;
 }

@@ -110,6 +110,8 @@ struct Viewer::State {
   void updateReference();
   void drawReferencePanel();
   bool presentReference();
+  // Whether the window shows the reference (or its FLIP map) in place of the raster.
+  bool showsReference() const;
 };
 
 // Seconds since the window system started (GLFW's clock).

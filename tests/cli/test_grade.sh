@@ -110,13 +110,23 @@ PY
 
 # --frames: the reference and every submission drawn as `render --frames` draws them, the last
 # frame graded. The reference is render's picture byte for byte (and not frame 0's), and the
-# shipped shader, drawn the same way, matches it exactly.
+# shipped shader, drawn the same way, matches it exactly; --trace traces that last frame (at
+# 11 / 4 s), not the scene as built.
 mkdir -p "$tmp/seqclass/lee"
 cp "$root/shaders/diffuse.frag" "$tmp/seqclass/lee/diffuse.frag"
-"$bin" grade diffuse "$tmp/seqclass/lee" --as diffuse --size 96x54 --frames 12 --fps 4 \
+"$bin" grade diffuse "$tmp/seqclass/lee" --as diffuse --size 96x54 --frames 12 --fps 4 --trace \
   -o "$tmp/seq" >"$tmp/out" 2>"$tmp/err" || bad "grade --frames: $(cat "$tmp/err")"
 "$bin" render diffuse --size 96x54 --frames 12 --fps 4 -o "$tmp/last.png" >/dev/null 2>&1
 "$bin" render diffuse --size 96x54 -o "$tmp/first.png" >/dev/null 2>&1
+"$bin" trace diffuse --size 96x54 --time 2.75 --spp 16 -o "$tmp/last-trace.png" >/dev/null 2>&1
+"$bin" compare "$tmp/last-trace.png" "$tmp/last.png" --json >"$tmp/last-trace.json" 2>&1
+python3 -c '
+import json, sys
+row = {r["submission"]: r for r in json.load(open(sys.argv[1]))["submissions"]}["lee"]
+want = json.load(open(sys.argv[2]))["flip_mean"]
+assert abs(row["flip_trace"] - want) <= 1e-6, (row["flip_trace"], want)
+' "$tmp/seq/grades.json" "$tmp/last-trace.json" ||
+  bad "grade --frames --trace: flip_trace is not the last frame traced against it"
 if cmp -s "$tmp/seq/reference.png" "$tmp/last.png" && ! cmp -s "$tmp/last.png" "$tmp/first.png" &&
   python3 -c '
 import csv, sys

@@ -11,9 +11,9 @@
 
 #include "app/viewer.h"
 #include "base/color.h"
-#include "compare/metrics.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "compare/metrics.h"
 #include "demo_support.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
@@ -263,13 +263,19 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   };
   std::vector<Seen> seen;
   std::optional<Viewer::Reference> flipped;  // R twice more: the FLIP map of the last view
+  std::optional<Viewer::Reference> last;     // the reference again: what the screenshot shows
+  test::TempDir dir;
+  o.screenshot = dir.path("shown.png");
   o.afterFrame = [&](Viewer& v, int) {
     auto r = v.reference();
     size_t phase = seen.size();
     if (phase == 3) {
-      if (r && r->flip >= 0.0f) {
-        flipped = *r;
+      if (flipped) {
+        last = r;
         v.close();
+      } else if (r && r->flip >= 0.0f) {
+        flipped = *r;
+        v.show(Viewer::Picture::Reference);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       return;
@@ -306,6 +312,11 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   ASSERT_TRUE(flip);
   EXPECT_EQ(flipped->flip, flip->mean);
   EXPECT_GT(flip->mean, 0.0f);
+  // The screenshot (F12's, or --screenshot's) is the picture shown: the reference, not the raster.
+  ASSERT_TRUE(last);
+  auto shot = loadImage8(o.screenshot, 3);
+  ASSERT_TRUE(shot) << shot.error().message;
+  EXPECT_TRUE(*shot == last->image) << "the screenshot is not the reference shown";
   (*viewer).reset();
 }
 
