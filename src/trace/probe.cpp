@@ -51,11 +51,16 @@ LightTerms terms(const Shader& shader, const Hit& h, const PixelProbe& p, const 
 }  // namespace
 
 Result<PixelProbe> probePixel(const Scene& scene, int width, int height, int x, int y) {
+  World world;
+  if (auto r = world.build(scene); !r) return r.error();
+  return probePixel(scene, world, width, height, x, y);
+}
+
+Result<PixelProbe> probePixel(const Scene& scene, const World& world, int width, int height, int x,
+                              int y) {
   if (width < 1 || height < 1 || x < 0 || y < 0 || x >= width || y >= height)
     return makeError("pixel {},{}: expected 0..{} and 0..{} in a {}x{} picture", x, y, width - 1,
                      height - 1, width, height);
-  World world;
-  if (auto r = world.build(scene); !r) return r.error();
   Shader shader(scene, world);
   Ray ray = pixelRay(scene, width, height, x, y);
   Hit h;

@@ -41,8 +41,13 @@ struct PixelProbe {
   glm::vec3 direct{0.0f};          // ambient + the sum of the terms: the direct lighting
 };
 
+class World;
+
 // The pixel (x, y) of a width x height picture, (0, 0) top left as a PNG shows it.
 Result<PixelProbe> probePixel(const Scene& scene, int width, int height, int x, int y);
+// The same over a world already built for the scene (a Tracer's: Tracer::world).
+Result<PixelProbe> probePixel(const Scene& scene, const World& world, int width, int height, int x,
+                              int y);
 // The terms as lines of text: what it sees, its frame, each light's terms, the direct light
 // (`shadelab probe` prints them, the viewer's probe window shows them).
 std::vector<std::string> describeProbe(const PixelProbe& p);

@@ -125,6 +125,10 @@ struct Tracer::Impl {
 
 Tracer::~Tracer() = default;
 
+const World& Tracer::world() const {
+  return impl_->world;
+}
+
 Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene, Intersector with) {
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];

@@ -15,6 +15,8 @@
 
 namespace shadelab {
 
+class World;
+
 // What finds the hits: Embree, or our BVH (trace/bvh.h: the web build's; on the desktop the
 // tests' second). Default: Embree where the build has it, else the BVH.
 enum class Intersector { Default, Embree, Bvh };
@@ -64,6 +66,8 @@ class Tracer {
   ~Tracer();
   // Fails on bad sizes or spp, or when cancelled. `seconds` counts this trace alone.
   Result<TraceResult> trace(const TraceDesc& desc) const;
+  // The world it traces (trace/world.h): for a probe of the same scene (probePixel).
+  const World& world() const;
 
  private:
   Tracer() = default;

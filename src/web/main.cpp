@@ -332,7 +332,14 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_probe(int x, int y, float t, int spp) 
   const Scene& scene = a.live->scene();
   Renderer& renderer = a.live->renderer();
   const int w = renderer.width(), h = renderer.height();
-  auto terms = probePixel(scene, w, h, x, y);
+  auto tracer =
+      scene.passes.empty()
+          ? Tracer::create(scene)
+          : Result<std::unique_ptr<Tracer>>(makeError(
+                "the scene's screen passes run over a trace in the desktop's probe only"));
+  // One world (one BVH build) for the terms and the trace where the scene can be traced.
+  auto terms =
+      tracer ? probePixel(scene, (*tracer)->world(), w, h, x, y) : probePixel(scene, w, h, x, y);
   if (!terms) return giveError(terms.error().message);
   a.live->render();  // the picture the page shows, read back as `render` writes it
   Image8 raster = renderer.readback();
@@ -344,11 +351,6 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_probe(int x, int y, float t, int spp) 
   desc.region = {.x = std::max(0, x - r), .y = std::max(0, y - r)};
   desc.region.width = std::min(w, x + r + 1) - desc.region.x;
   desc.region.height = std::min(h, y + r + 1) - desc.region.y;
-  auto tracer =
-      scene.passes.empty()
-          ? Tracer::create(scene)
-          : Result<std::unique_ptr<Tracer>>(makeError(
-                "the scene's screen passes run over a trace in the desktop's probe only"));
   auto traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
   if (traced) {
     report.tracer = pixelValue(traced->image, &traced->linear, x, y);
