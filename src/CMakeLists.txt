@@ -139,6 +139,7 @@ add_library(shadelab_trace STATIC
   trace/shading.cpp
   trace/tracer.cpp
   trace/probe.cpp
+  trace/stepped.cpp
   trace/world.cpp
 )
 target_link_libraries(shadelab_trace PUBLIC shadelab_scene PRIVATE nlohmann_json::nlohmann_json)

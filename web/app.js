@@ -71,6 +71,9 @@ const api = {
   watchClear: () => call('shadelab_watch_clear', null, [], []),
   nanMap: (t) => JSON.parse(call('shadelab_nan_map', 'string', ['number'], [t])),
   image: () => call('shadelab_image', 'number', [], []),
+  referenceStep: (t, seconds) =>
+    JSON.parse(call('shadelab_reference_step', 'string', ['number', 'number'], [t, seconds])),
+  referenceFlip: () => JSON.parse(call('shadelab_reference_flip', 'string', [], [])),
   probe: (x, y, t, spp) =>
     JSON.parse(call('shadelab_probe', 'string', ['number', 'number', 'number', 'number'], [x, y, t, spp])),
 };
@@ -290,6 +293,36 @@ function pixelAt(e) {
     Math.floor((e.clientY - r.top) / r.height * canvas.height)];
 }
 
+// The live reference (the viewer's R): the tracer refines the view between frames, for about
+// 30 ms a frame (shadelab_reference_step), starting over when the view changes; "FLIP" shows
+// the raster against it. Both stay on the overlay until "picture".
+function stepReference(seconds = 0.03) {
+  const r = api.referenceStep(state.time, seconds);
+  if (r.error) { explain.lines = [`reference: ${r.error}`]; showExplain(); return r; }
+  const progress = r.spp === 0 ? `tracing the first pass: ${r.rows} of ${r.height} rows`
+    : `${r.spp} spp`;
+  explain.lines = [`reference: ${progress}, ${(r.rays_per_second * 1e-6).toFixed(2)} M rays/s ` +
+    '(the tracer over its BVH, on the page\'s thread)'];
+  if (explain.shown === 'reference' && r.changed) showOverlay(canvas.width, canvas.height);
+  if (explain.shown === 'flip' && (r.changed || !explain.flip) && r.spp > 0) {
+    explain.flip = api.referenceFlip();
+    if (!explain.flip.error) showOverlay(canvas.width, canvas.height);
+  }
+  if (explain.shown === 'flip')
+    explain.lines.push(!explain.flip ? 'FLIP: after the first pass'
+      : explain.flip.error || `FLIP ${explain.flip.flip_mean.toFixed(4)} (the raster against the reference at ${explain.flip.spp} spp)`);
+  if (r.restarted && !r.changed && explain.shown === 'reference') overlay.hidden = true;  // the last view's
+  showExplain();
+  return r;
+}
+
+function showReference(kind, seconds = 0.03) {
+  explain.shown = kind;
+  explain.flip = null;
+  overlay.hidden = true;
+  return stepReference(seconds);
+}
+
 // `probe --pixel X,Y` on the page: the pixel's terms, the page's value there beside the tracer's
 // (16 spp, as `probe`'s default) and FLIP there, the watch's value while a watch is on.
 function probe(x, y) {
@@ -305,7 +338,14 @@ function explaining() {
   document.getElementById('watch-go').onclick = () => runWatch(field.value);
   field.addEventListener('keydown', (e) => { if (e.key === 'Enter') runWatch(field.value); });
   document.getElementById('nan').onclick = () => runNanMap();
-  document.getElementById('picture').onclick = () => { hidePicture(); explain.hover = ''; showExplain(); };
+  document.getElementById('picture').onclick = () => {
+    hidePicture();
+    explain.hover = '';
+    explain.lines = [];
+    showExplain();
+  };
+  document.getElementById('reference').onclick = () => showReference('reference');
+  document.getElementById('flip').onclick = () => showReference('flip');
   // Shift+click, or P over the canvas, probes the pixel (as P does in the viewer).
   let over = null;
   canvas.addEventListener('pointerdown', (e) => { if (e.shiftKey && e.button === 0) probe(...pixelAt(e)); });
@@ -322,8 +362,9 @@ function explaining() {
 }
 
 // After an edit or a Param change the map shown is made again (the watch first: the NaN map
-// marks its values too).
+// marks its values too); the reference starts over by itself.
 function refreshExplain() {
+  if (explain.shown === 'reference' || explain.shown === 'flip') return;
   if (explain.shown === 'watch') return runWatch(explain.watch);
   if (explain.watch && api.watch(explain.watch, state.time).error) { api.watchClear(); explain.watch = null; }
   if (explain.shown === 'nan') runNanMap();
@@ -559,12 +600,12 @@ async function main() {
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit, pack, unpack, explain };
+    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit, pack, unpack, explain };
+  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {
@@ -574,6 +615,7 @@ async function main() {
     clock.textContent = `${state.time.toFixed(2)} s`;
     api.pointer(state.pointer.x, state.pointer.y, state.pointer.down);
     api.frame(state.time);
+    if (explain.shown === 'reference' || explain.shown === 'flip') stepReference();
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
     requestAnimationFrame(tick);

@@ -24,6 +24,7 @@
 #include "raster/watch.h"
 #include "scene/system_values.h"
 #include "trace/probe.h"
+#include "trace/stepped.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
@@ -48,6 +49,12 @@ struct App {
   std::optional<WatchMap> watched;
   int imageWidth = 0, imageHeight = 0;
   std::vector<uint8_t> rgba;
+  // The live reference (shadelab_reference_step): its view (the scene, its Params, edits and
+  // size) and time; `edits` counts loads and file edits.
+  SteppedTrace reference;
+  std::string referenceView;
+  float referenceTime = 0.0f;
+  uint64_t edits = 0;
 };
 
 App& app() {
@@ -175,6 +182,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_scenes() {
 EMSCRIPTEN_KEEPALIVE int shadelab_load(const char* nameOrPath, float t) {
   app().frames = 0;  // iFrame starts again with the scene, as its buffers do
   app().lastTime = t;
+  ++app().edits;
   return done(app().live->open(nameOrPath, t));
 }
 
@@ -245,6 +253,7 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_files() {
 // drawing and the error (file:line: message) is returned; "" when it took.
 EMSCRIPTEN_KEEPALIVE const char* shadelab_edit_file(const char* path, const char* text, float t) {
   if (auto w = writeFileAtomic(path, text); !w) return give(w.error().message);
+  ++app().edits;
   LiveScene& live = *app().live;
   auto r = live.isTheSceneFile(path) ? live.reloadSceneFile(t) : live.renderer().reloadShaders();
   return give(r ? std::string() : r.error().message);
@@ -368,6 +377,63 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_probe(int x, int y, float t, int spp) 
   Json j = Json::parse(probeReportJson(report));
   j["lines"] = describeProbeReport(report);
   return give(j.dump());
+}
+
+// The live reference on the page (trace/stepped.h; the viewer's R): the scene posed at t traced
+// at the canvas's size, a pass of 1 spp at a time, the passes averaged, for about `seconds` a
+// call (the page calls it between frames). It starts over when the scene, a Param (the camera
+// among them), a file or the size changes, and after the pass under way when only t does.
+// Returns {spp, rows, height, rays_per_second, changed, restarted} (with `changed`, the mean in
+// shadelab_image) or {error}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_reference_step(float t, double seconds) {
+  App& a = app();
+  if (!a.live->hasScene()) return giveError("no scene to trace");
+  a.live->pose(t);
+  const Renderer& renderer = a.live->renderer();
+  glm::ivec2 size(renderer.width(), renderer.height());
+  std::string view = fmt::format("{}|{}|{}x{}|", a.live->demo().name, a.edits, size.x, size.y);
+  for (const Param& p : a.live->params().list())
+    view += p.name + "=" + valueJson(p.value).dump() + ";";
+  if (!a.live->scene().passes.empty())
+    return giveError("the scene's screen passes run over a trace in the desktop's viewer only");
+  SteppedTrace& r = a.reference;
+  bool restarted = false;
+  if (!r.started() || view != a.referenceView ||
+      (t != a.referenceTime && r.rowsDone() == 0 && r.spp() > 0)) {
+    a.referenceView = view;
+    a.referenceTime = t;
+    restarted = true;
+    if (auto s = r.restart(a.live->scene(), size); !s) {
+      a.referenceView.clear();
+      return giveError(s.error().message);
+    }
+  }
+  auto changed = r.step(seconds);
+  if (!changed) return giveError(changed.error().message);
+  if (*changed) keepImage(r.image());
+  return give(Json{
+      {"spp", r.spp()},
+      {"rows", r.rowsDone()},
+      {"height", size.y},
+      {"rays_per_second", r.raysPerSecond()},
+      {"changed", *changed},
+      {"restarted",
+       restarted}}.dump());
+}
+
+// R's third picture on the page: FLIP of the page's raster against the live reference at the
+// spp it has reached. Returns {flip_mean, flip_max, spp} (the heat map in shadelab_image) or
+// {error}.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_reference_flip() {
+  App& a = app();
+  const SteppedTrace& r = a.reference;
+  if (r.spp() == 0) return giveError("the reference has no pass yet");
+  a.live->render();
+  Image8 raster = a.live->renderer().readback();
+  auto flip = computeFlip(r.image(), raster);
+  if (!flip) return giveError(flip.error().message);
+  keepImage(flipHeatMap(flip->errors));
+  return give(Json{{"flip_mean", flip->mean}, {"flip_max", flip->max}, {"spp", r.spp()}}.dump());
 }
 
 // The last picture made for the page (a watch's map, a NaN map): width * height RGBA bytes,

@@ -1,6 +1,7 @@
 // The rasterizer against the reference tracer on the same scenes: where both compute the same
 // equations (direct lighting without shadows, sky reflections, a planar mirror) FLIP stays below
 // a threshold set from measurement; a tracer without specular, or without the mirror, fails it.
+#include "base/color.h"
 #include "compare/metrics.h"
 #include "demo_support.h"
 #include "demos/demo.h"
@@ -8,6 +9,7 @@
 #include "scene/shapes.h"
 #include "trace/probe.h"
 #include "trace/shading.h"
+#include "trace/stepped.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
 
@@ -211,6 +213,40 @@ TEST(Tracer, ARegionIsTracedAsInTheWholePicture) {
   EXPECT_EQ(region->cameraRays, uint64_t(23 * 30 * 4));
   part.region.width = 80;
   EXPECT_FALSE(traceScene(scene, part));
+}
+
+// The page's live reference, a band of rows a step: after k passes it is the mean of the traces
+// of sample sets 0 .. k - 1, pixel for pixel (what ProgressiveTrace shows at k spp), and a
+// restart starts from nothing. Catches a band traced twice or skipped, a pass of the wrong
+// sample set, a mean divided by the wrong count.
+TEST(Tracer, TheSteppedReferenceIsTheMeanOfItsPasses) {
+  Scene scene = demo("phong");
+  scene.shadows = true;
+  const int w = 40, h = 37;  // three bands, the last partial
+  SteppedTrace stepped;
+  ASSERT_TRUE(stepped.restart(scene, {w, h}));
+  int steps = 0;
+  while (stepped.spp() < 3) {
+    auto r = stepped.step(0.0);  // one band a step
+    ASSERT_TRUE(r) << r.error().message;
+    ++steps;
+  }
+  EXPECT_EQ(steps, 9);
+  auto tracer = Tracer::create(scene);
+  ASSERT_TRUE(tracer);
+  std::vector<double> sum(size_t(w) * size_t(h) * 3, 0.0);
+  for (int pass = 0; pass < 3; ++pass) {
+    auto t = (*tracer)->trace({.width = w, .height = h, .spp = 1, .sequence = uint64_t(pass)});
+    ASSERT_TRUE(t);
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(t->linear.pixels[i]);
+  }
+  Image8 want = Image8::create(w, h, 3);
+  for (size_t i = 0; i < sum.size(); ++i) want.pixels[i] = linearToSrgb8(float(sum[i] / 3.0));
+  EXPECT_TRUE(stepped.image() == want);
+  EXPECT_GT(stepped.raysPerSecond(), 0.0);
+  ASSERT_TRUE(stepped.restart(scene, {w, h}));
+  EXPECT_EQ(stepped.spp(), 0);
+  EXPECT_TRUE(stepped.image().empty());
 }
 
 // What the tracer drew one ray at a time before camera and shadow rays went in packets: every

@@ -7,7 +7,8 @@
 // and a scene file dropped on the view are taken; each dialect's example (slide 27, LearnOpenGL,
 // a Shadertoy file, passes over a scene) against the desktop; a screen shader dropped runs; the
 // editor opens a scene's own shader; #files= carries edits; the canvas follows the window; the
-// pointer is iMouse; a watched expression, the NaN map and the probe agree with the desktop's.
+// pointer is iMouse; a watched expression, the NaN map, the probe and the live reference agree
+// with the desktop's.
 //   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
 // Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
 import { execFileSync } from 'node:child_process';
@@ -460,6 +461,54 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
     l.watch.value[0] === withWatch.at.value[0] && withWatch.text.includes('watch dist = '),
     `P probes the pixel under the pointer with the watched dist there (${l && l.watch && l.watch.value}; ${elapsed} ms)`);
   check(problems.length === 0, `the probe: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// The live reference on the page ("reference", "FLIP"; trace/stepped.h between frames): its first
+// pass is the desktop's `trace --spp 1` (the page's tracer over its BVH, the desktop's over
+// Embree), it refines pass by pass, starts over when the camera moves, and "FLIP" shows the
+// raster against it.
+{
+  const small = '160x90';
+  const { page, problems } = await open(`scene=phong&frames=1&time=${time}&size=${small}`);
+  const first = await page.evaluate(() => {
+    for (let r = window.shadelab.showReference('reference', 0), i = 0; i < 200; ++i) {
+      if (r.error || r.spp >= 1) return r;
+      r = window.shadelab.stepReference(0);  // a band of rows a call
+    }
+    return null;
+  });
+  check(first && first.spp === 1, `the reference's first pass (${JSON.stringify(first)})`);
+  const desk = path.join(tmp, 'reference.desktop.png');
+  execFileSync(shadelab, ['trace', 'phong', '--size', small, '--time', time, '--spp', '1', '-o', desk],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
+  const pass0 = flip(desk, await canvasPng(page, path.join(tmp, 'reference.web.png'), 'overlay'));
+  check(pass0 <= 0.005, `the page's first pass is the desktop's trace --spp 1: FLIP ${pass0.toFixed(5)}`);
+  const more = await page.evaluate(() => {
+    let r;
+    for (let i = 0; i < 400; ++i) if ((r = window.shadelab.stepReference(0.02)).spp >= 3) break;
+    window.shadelab.api.orbit(40, 0, 0);
+    const moved = window.shadelab.stepReference(0.0);
+    return { spp: r.spp, moved, text: document.getElementById('explain').textContent };
+  });
+  check(more.spp >= 3 && more.moved.restarted && more.moved.spp === 0,
+    `it refines (${more.spp} spp: ${more.text}) and starts over when the camera moves (${JSON.stringify(more.moved)})`);
+  await page.click('#reference');
+  const button = await page.evaluate(() => ({ shown: window.shadelab.explain.shown,
+    hidden: document.getElementById('overlay').hidden }));
+  check(button.shown === 'reference' && !button.hidden, `the reference button shows it (${JSON.stringify(button)})`);
+  await page.click('#flip');
+  const heat = await page.evaluate(() => {
+    for (let i = 0; i < 200; ++i) {
+      window.shadelab.stepReference(0.02);
+      const f = window.shadelab.explain.flip;
+      if (f && !f.error) return { f, text: document.getElementById('explain').textContent };
+    }
+    return null;
+  });
+  check(heat && heat.f.flip_mean > 0 && heat.f.flip_mean < 0.2 && heat.text.includes('FLIP 0.'),
+    `FLIP of the raster against the reference is shown: ${heat && heat.text.split('\n').pop()}`);
+  check(problems.length === 0, `the live reference: no console error ${problems.join(' | ')}`);
   await page.close();
 }
 
