@@ -127,6 +127,7 @@ struct BenchTraceOptions {
   int threads = 0;
   float time = 0.5f;
   bool shadows = false;  // shadows on in every scene
+  bool bvh = false;      // the lab's own BVH (the web build's) in place of Embree
   std::vector<std::string> sets;
   bool json = false;
 };

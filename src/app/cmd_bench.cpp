@@ -373,7 +373,8 @@ Result<void> bench(BenchOptions o) {
   return {};
 }
 
-// `bench trace`: each scene traced `runs` times (Embree's scene built once, apart), medians:
+// `bench trace`: each scene traced `runs` times (Embree's scene, or with --bvh the lab's BVH,
+// built once, apart), medians:
 // every ray, camera rays and shadow rays per second, each count over the trace's wall time.
 Result<void> benchTrace(const BenchTraceOptions& o) {
   auto size = parseSize(o.size);
@@ -392,7 +393,7 @@ Result<void> benchTrace(const BenchTraceOptions& o) {
     Scene& scene = built->scene;
     if (o.shadows) scene.shadows = true;
     auto start = Clock::now();
-    auto tracer = Tracer::create(scene);
+    auto tracer = Tracer::create(scene, o.bvh ? Intersector::Bvh : Intersector::Embree);
     if (!tracer) return makeError("{}: {}", demo->name, tracer.error().message);
     double setupMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     std::vector<double> seconds;
@@ -413,6 +414,7 @@ Result<void> benchTrace(const BenchTraceOptions& o) {
                      {"height", size->y},
                      {"spp", o.spp},
                      {"shadows", scene.shadows},
+                     {"intersector", o.bvh ? "bvh" : "embree"},
                      {"setup_ms", setupMs},
                      {"trace_s", t},
                      {"rays", last.rays},

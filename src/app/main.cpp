@@ -174,6 +174,7 @@ CLI::App* addBenchTrace(CLI::App& bench, BenchTraceOptions& o) {
   c->add_option("--threads", o.threads, "threads (0: every core)");
   c->add_option("--time", o.time, "animation time")->capture_default_str();
   c->add_flag("--shadows", o.shadows, "shadow rays on in every scene");
+  c->add_flag("--bvh", o.bvh, "the lab's own BVH (the web build's) in place of Embree");
   addSetOption(c, o.sets, "set a parameter where a scene has it");
   c->add_flag("--json", o.json, "machine-readable output");
   return c;

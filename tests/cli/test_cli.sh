@@ -205,6 +205,19 @@ assert rows[0]["shadow_rays"] > 2 * rows[1]["shadow_rays"], rows
 else
   bad "bench trace --json: $(cat "$tmp/bt.json")"
 fi
+# --bvh: the same rays through the lab's BVH (the web build's intersector), said so.
+if "$bin" bench trace phong --size 32x18 --spp 2 --runs 1 --shadows --bvh --json >"$tmp/bb.json" \
+  2>&1 && python3 -c '
+import json, sys
+embree, bvh = json.load(open(sys.argv[1]))[0], json.load(open(sys.argv[2]))[0]
+assert embree["intersector"] == "embree" and bvh["intersector"] == "bvh", (embree, bvh)
+assert bvh["camera_rays"] == embree["camera_rays"], (embree, bvh)
+assert abs(bvh["shadow_rays"] - embree["shadow_rays"]) <= embree["shadow_rays"] // 100, (embree, bvh)
+' "$tmp/bt.json" "$tmp/bb.json"; then
+  ok
+else
+  bad "bench trace --bvh --json: $(cat "$tmp/bb.json")"
+fi
 expect_success "bench trace, a table" bench trace envmap --size 32x18 --spp 1 --runs 1
 if grep -q "M shadow/s" "$tmp/out" && grep -q "^envmap " "$tmp/out"; then ok; else bad "bench trace table: $(cat "$tmp/out")"; fi
 expect_error "bench trace --runs 0" "--runs 0" bench trace phong --runs 0
