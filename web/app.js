@@ -276,6 +276,7 @@ function runWatch(text) {
 }
 
 function runNanMap() {
+  explain.hover = '';
   const r = api.nanMap(state.time);
   if (r.error) { explain.lines = [r.error]; showExplain(); return r; }
   explain.shown = 'nan';
@@ -318,6 +319,7 @@ function stepReference(seconds = 0.03) {
 
 function showReference(kind, seconds = 0.03) {
   explain.shown = kind;
+  explain.hover = '';
   explain.flip = null;
   overlay.hidden = true;
   return stepReference(seconds);
@@ -353,7 +355,7 @@ function explaining() {
   canvas.addEventListener('pointerleave', () => { over = null; });
   canvas.addEventListener('pointermove', (e) => {
     over = pixelAt(e);
-    if (!explain.watch || overlay.hidden) return;
+    if (explain.shown !== 'watch' || overlay.hidden) return;
     const [x, y] = pixelAt(e);
     const v = api.watchAt(x, y);
     explain.hover = !v ? '' : v.ran ? `pixel ${x},${y}: ${v.value.join(', ')}` : `pixel ${x},${y}: the line did not run`;
