@@ -12,10 +12,10 @@
 #include "app/app.h"
 #include "base/file.h"
 #include "base/image_io.h"
-#include "raster/watch.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
+#include "raster/watch.h"
 #include "scene/system_values.h"
 #include "scenefile/scene_file.h"
 

@@ -4,8 +4,8 @@
 #include <imgui.h>
 
 #include "app/viewer_state.h"
-#include "raster/watch.h"
 #include "demos/common.h"
+#include "raster/watch.h"
 #include "scene/orbit.h"
 #include "scene/system_values.h"
 
