@@ -151,21 +151,24 @@ if(NOT EMSCRIPTEN)
   target_compile_definitions(shadelab_trace PRIVATE SHADELAB_EMBREE)
 endif()
 
-if(EMSCRIPTEN)
-  # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
-  # BVH (the probe's), FLIP; no CLI.
-  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
-  target_link_libraries(shadelab_web PRIVATE shadelab_live shadelab_trace shadelab_compare)
-  shadelab_web_link_options(shadelab_web)
-  return()
-endif()
-
 # What explains a picture: `check` (the technique's physics properties against any shader, the
 # rasterizer against the tracer on scenes made for each class of mistake). `--watch` and
 # `--nan-map` (an expression's value per pixel, from an instrumented copy of the program) are the
 # rasterizer's own (raster/watch.h), so that the page has them too.
 add_library(shadelab_check STATIC check/check.cpp)
-target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace)
+target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace PRIVATE
+  nlohmann_json::nlohmann_json)
+
+if(EMSCRIPTEN)
+  # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
+  # BVH (the probe's), FLIP, check; no CLI.
+  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
+  target_link_libraries(shadelab_web PRIVATE shadelab_live shadelab_trace shadelab_compare
+    shadelab_check)
+  shadelab_web_link_options(shadelab_web)
+  return()
+endif()
+
 
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC

@@ -74,6 +74,8 @@ const api = {
   referenceStep: (t, seconds) =>
     JSON.parse(call('shadelab_reference_step', 'string', ['number', 'number'], [t, seconds])),
   referenceFlip: () => JSON.parse(call('shadelab_reference_flip', 'string', [], [])),
+  check: (fragment, vertex, technique) =>
+    JSON.parse(call('shadelab_check', 'string', ['string', 'string', 'string'], [fragment, vertex, technique])),
   probe: (x, y, t, spp) =>
     JSON.parse(call('shadelab_probe', 'string', ['number', 'number', 'number', 'number'], [x, y, t, spp])),
 };
@@ -325,6 +327,24 @@ function showReference(kind, seconds = 0.03) {
   return stepReference(seconds);
 }
 
+// `check FILE --as TECHNIQUE` on the page: the physics properties against the file open in the
+// editor (a .vert in place of the lab's vertex stage, the technique's own fragment stage).
+function runCheck(technique) {
+  const vertex = /\.vert$/.test(state.file);
+  const r = api.check(vertex ? '' : state.file, vertex ? state.file : '', technique);
+  explain.check = r;
+  explain.lines = r.error ? [r.error] : r.lines;
+  explain.hover = '';
+  showExplain();
+  return r;
+}
+
+// The technique a file's name says (phong.frag, my_normalmap.frag), else the one chosen.
+function checkTechniqueFor(file, chosen) {
+  const name = file.replace(/.*\//, '');
+  return ['blinn-phong', 'normalmap', 'envmap', 'diffuse', 'phong', 'fur'].find((t) => name.includes(t)) || chosen;
+}
+
 // `probe --pixel X,Y` on the page: the pixel's terms, the page's value there beside the tracer's
 // (16 spp, as `probe`'s default) and FLIP there, the watch's value while a watch is on.
 function probe(x, y) {
@@ -346,6 +366,10 @@ function explaining() {
     explain.lines = [];
     showExplain();
   };
+  const as = document.getElementById('check-as');
+  document.getElementById('check').onclick = () => runCheck(as.value);
+  document.getElementById('file').addEventListener('change', () => { as.value = checkTechniqueFor(state.file, as.value); });
+  as.value = checkTechniqueFor(state.file || '', as.value);
   document.getElementById('reference').onclick = () => showReference('reference');
   document.getElementById('flip').onclick = () => showReference('flip');
   // Shift+click, or P over the canvas, probes the pixel (as P does in the viewer).
@@ -602,12 +626,12 @@ async function main() {
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference };
+    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference };
+  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {

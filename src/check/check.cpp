@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <nlohmann/json.hpp>
 
 #include "base/color.h"
 #include "base/file.h"
@@ -750,7 +751,12 @@ Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& s
                                     .loopGuard = kLoopLimit});
   if (!renderer) return renderer.error();
   if (auto r = renderer->upload(scene); !r) return r.error();
+#ifdef __EMSCRIPTEN__
+  // ES counts no samples, only whether any passed: 1 for any (endlessLoop says no number).
+  Query samples = Query::create(GL_ANY_SAMPLES_PASSED);
+#else
   Query samples = Query::create(GL_SAMPLES_PASSED);
+#endif
   samples.begin();
   renderer->render(scene);
   samples.end();
@@ -759,9 +765,9 @@ Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& s
 
 std::string endlessLoop(uint64_t pixels) {
   return fmt::format(
-      "an endless loop: {} pixels ran more than {} loop iterations in one invocation (llvmpipe "
-      "ends such a loop at its cap; a GPU hangs or resets)",
-      pixels, kLoopLimit);
+      "an endless loop: {} ran more than {} loop iterations in one invocation (llvmpipe ends such "
+      "a loop at its cap; a GPU hangs or resets)",
+      kGlEs ? std::string("pixels") : fmt::format("{} pixels", pixels), kLoopLimit);
 }
 
 bool checkable(Technique technique) {
@@ -856,6 +862,47 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
     report.properties.push_back(std::move(result));
   }
   return report;
+}
+
+std::string checkReportJson(const CheckReport& r, const CheckedShader& shader) {
+  using Json = nlohmann::ordered_json;
+  Json props = Json::array();
+  for (const PropertyResult& p : r.properties) {
+    Json j = {{"name", p.name},
+              {"holds", p.statement},
+              {"status", p.status == PropertyStatus::Passed   ? "passed"
+                         : p.status == PropertyStatus::Failed ? "failed"
+                                                              : "not judged"},
+              {"compared", p.compared},
+              {"off", p.off}};
+    if (!p.mistake.empty()) j["mistake"] = p.mistake;
+    if (!p.where.empty()) j["where"] = p.where;
+    props.push_back(j);
+  }
+  Json out = {{"shader", shader.fragment},
+              {"vertex", shader.vertex},
+              {"as", std::string(techniqueName(r.technique))},
+              {"passed", r.passed()},
+              {"properties", props},
+              {"warnings", r.warnings}};
+  return out.dump(2);
+}
+
+std::vector<std::string> describeCheckReport(const CheckReport& r, const std::string& fragment) {
+  std::vector<std::string> lines;
+  int held = 0;
+  for (const PropertyResult& p : r.properties) {
+    const char* status = p.status == PropertyStatus::Passed   ? "pass"
+                         : p.status == PropertyStatus::Failed ? "FAIL"
+                                                              : "skip";
+    lines.push_back(fmt::format("{} {}: {}", status, p.name, p.statement));
+    held += p.status == PropertyStatus::Passed;
+    if (!p.mistake.empty()) lines.push_back("     " + p.mistake);
+    if (!p.where.empty()) lines.push_back("     " + p.where);
+  }
+  lines.push_back(fmt::format("{}: {} of {} properties hold as {}", fragment, held,
+                              r.properties.size(), techniqueName(r.technique)));
+  return lines;
 }
 
 }  // namespace shadelab

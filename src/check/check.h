@@ -67,7 +67,8 @@ std::vector<std::string> checkPropertyNames(Technique technique);
 inline constexpr int kLoopLimit = 50000;
 // Needs a current GL context. The pixels whose shading ran past kLoopLimit loop iterations
 // (raster/renderer.h loopGuard): the scene drawn with every loop counted, without what draws no
-// shader of its own (shadow maps, the sky). Safe on a GPU: no loop runs past the limit.
+// shader of its own (shadow maps, the sky). Safe on a GPU: no loop runs past the limit. On
+// WebGL2, which counts no samples, 1 where any pixel looped.
 Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& shaderDir);
 // "an endless loop: N pixels ran more than ..."
 std::string endlessLoop(uint64_t pixels);
@@ -75,5 +76,11 @@ std::string endlessLoop(uint64_t pixels);
 // Needs a current GL context. Fails when the shader does not compile or link (the driver's
 // message, as render gives it) or the size is out of range.
 Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& desc);
+
+// The report as `check --json` writes it (docs/explain.md), and as `check` prints it: a line a
+// property ("pass falloff: ..."), its mistake and where, then "N of M properties hold as ...".
+std::string checkReportJson(const CheckReport& report, const CheckedShader& shader);
+std::vector<std::string> describeCheckReport(const CheckReport& report,
+                                             const std::string& fragment);
 
 }  // namespace shadelab

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/file.h"
+#include "check/check.h"
 #include "compare/metrics.h"
 #include "demos/demo.h"
 #include "gpu/context.h"
@@ -434,6 +436,28 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_reference_flip() {
   if (!flip) return giveError(flip.error().message);
   keepImage(flipHeatMap(flip->errors));
   return give(Json{{"flip_mean", flip->mean}, {"flip_max", flip->max}, {"spp", r.spp()}}.dump());
+}
+
+// `check FRAGMENT [--vertex VERTEX] --as TECHNIQUE` on the page (check/check.h): the
+// technique's physics properties run against the shader files (the editor's, in the page's file
+// system; vertex "" the lab's own). Returns the report as `check --json` writes it, with "lines"
+// (its text) added; or {error} (a compile error at its line, a technique check does not take).
+EMSCRIPTEN_KEEPALIVE const char* shadelab_check(const char* fragment, const char* vertex,
+                                                const char* technique) {
+  auto t = parseTechnique(technique);
+  if (!t || !checkable(*t))
+    return giveError(
+        fmt::format("check as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
+                    technique));
+  CheckedShader shader{.technique = *t, .fragment = fragment, .vertex = vertex};
+  for (const std::string* f : {&shader.fragment, &shader.vertex})
+    if (!f->empty() && !std::filesystem::is_regular_file(*f))
+      return giveError(fmt::format("{}: no such shader file", *f));
+  auto report = checkShader(shader, {.shaderDir = kShaderDir});
+  if (!report) return giveError(report.error().message);
+  Json j = Json::parse(checkReportJson(*report, shader));
+  j["lines"] = describeCheckReport(*report, shader.fragment);
+  return give(j.dump());
 }
 
 // The last picture made for the page (a watch's map, a NaN map): width * height RGBA bytes,

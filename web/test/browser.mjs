@@ -7,8 +7,8 @@
 // and a scene file dropped on the view are taken; each dialect's example (slide 27, LearnOpenGL,
 // a Shadertoy file, passes over a scene) against the desktop; a screen shader dropped runs; the
 // editor opens a scene's own shader; #files= carries edits; the canvas follows the window; the
-// pointer is iMouse; a watched expression, the NaN map, the probe and the live reference agree
-// with the desktop's.
+// pointer is iMouse; a watched expression, the NaN map, the probe, the live reference and check
+// agree with the desktop's.
 //   node web/test/browser.mjs BUILD_WEB_DIR SHADELAB_BINARY
 // Run by ctest (web_tests) after scripts/web; exits 1 on any failure, 2 on bad arguments.
 import { execFileSync } from 'node:child_process';
@@ -509,6 +509,62 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   check(heat && heat.f.flip_mean > 0 && heat.f.flip_mean < 0.2 && heat.text.includes('FLIP 0.'),
     `FLIP of the raster against the reference is shown: ${heat && heat.text.split('\n').pop()}`);
   check(problems.length === 0, `the live reference: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
+// check on the page (check/check.h on the page's WebGL2 and its BVH tracer): the shipped
+// diffuse.frag holds every property, as the desktop's check says; slide 27 with 1/d in place of
+// 1/d^2 fails falloff with the desktop's sentence; a shader that does not compile is refused
+// with its line.
+{
+  const { page, problems } = await open(`scene=diffuse&frames=1&time=${time}&size=${size}`);
+  const statuses = (r) => r.properties.map((p) => `${p.name}:${p.status}`).join(' ');
+  const started = Date.now();
+  const good = await page.evaluate(() => {
+    document.getElementById('check').click();
+    return { r: window.shadelab.explain.check, as: document.getElementById('check-as').value };
+  });
+  const ms = Date.now() - started;
+  const desk = JSON.parse(execFileSync(shadelab, ['check', 'shaders/diffuse.frag', '--as', 'diffuse', '--json'],
+    { cwd: source, encoding: 'utf8' }));
+  check(good.as === 'diffuse' && good.r.passed && good.r.as === 'diffuse' && statuses(good.r) === statuses(desk),
+    `check on the page: the shipped diffuse.frag holds as on the desktop (${statuses(good.r)}; ${ms} ms)`);
+  const original = fs.readFileSync(path.join(source, 'shaders/diffuse.frag'), 'utf8');
+  const bug = original.replace('float attenuation = 1.0 / (dist * dist);', 'float attenuation = 1.0 / dist;');
+  check(bug !== original, 'the 1/d bug applies to diffuse.frag');
+  const bugFile = path.join(tmp, 'one-over-d.frag');
+  fs.writeFileSync(bugFile, bug);
+  let deskBug;
+  try {
+    deskBug = JSON.parse(execFileSync(shadelab, ['check', bugFile, '--as', 'diffuse', '--json'],
+      { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).toString());
+  } catch (e) {
+    deskBug = JSON.parse(e.stdout.toString());  // exit 1: a property failed
+  } finally {
+    fs.rmSync(bugFile, { force: true });
+  }
+  const webBug = await page.evaluate((t) => {
+    const s = window.shadelab;
+    const error = s.applyEdit(t);
+    document.getElementById('check').click();
+    return { error, r: s.explain.check, text: document.getElementById('explain').textContent };
+  }, bug);
+  const falloff = (r) => r.properties.find((p) => p.name === 'falloff');
+  check(webBug.error === '' && !webBug.r.passed && falloff(webBug.r).status === 'failed' &&
+    falloff(webBug.r).mistake === falloff(deskBug).mistake && webBug.text.includes('FAIL falloff'),
+    `check on the page: 1/d fails falloff as on the desktop: "${falloff(webBug.r).mistake}"`);
+  const broken = await page.evaluate((t) => {
+    const s = window.shadelab;
+    const file = '/uploads/broken.frag';
+    try { s.state.module.FS.mkdir('/uploads'); } catch (_) { /* there already */ }
+    s.state.module.FS.writeFile(file, t);
+    const r = s.api.check(file, '', 'diffuse');
+    s.applyEdit(s.state.module.FS.readFile(s.state.file, { encoding: 'utf8' }));
+    return r;
+  }, original.replace('float attenuation = 1.0 / (dist * dist);', 'float attenuation = 1.0 / (dst * dist);'));
+  check(broken.error && /broken\.frag:\d+:.*dst/.test(broken.error),
+    `check on the page: a shader that does not compile is refused at its line (${(broken.error || '').split('\n').slice(0, 2).join(' / ')})`);
+  check(problems.length === 0, `check on the page: no console error ${problems.join(' | ')}`);
   await page.close();
 }
 
