@@ -330,6 +330,12 @@ function showReference(kind, seconds = 0.03) {
 // `check FILE --as TECHNIQUE` on the page: the physics properties against the file open in the
 // editor (a .vert in place of the lab's vertex stage, the technique's own fragment stage).
 function runCheck(technique) {
+  if (!/\.(frag|glsl|fs|vert)$/.test(state.file)) {
+    explain.check = { error: `check takes a shader (.frag, .glsl, .fs or .vert); the editor has ${state.file} open` };
+    explain.lines = [explain.check.error];
+    showExplain();
+    return explain.check;
+  }
   const vertex = /\.vert$/.test(state.file);
   const r = api.check(vertex ? '' : state.file, vertex ? state.file : '', technique);
   explain.check = r;
