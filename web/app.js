@@ -242,7 +242,8 @@ function showExplain() {
 
 // The last map the module made (shadelab_image) over the canvas.
 function showOverlay(width, height) {
-  const bytes = state.module.HEAPU8.slice(api.image(), api.image() + width * height * 4);
+  const at = api.image();
+  const bytes = state.module.HEAPU8.slice(at, at + width * height * 4);
   [overlay.width, overlay.height] = [width, height];
   overlay.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(bytes.buffer), width, height), 0, 0);
   overlay.style.width = `${canvas.clientWidth}px`;
@@ -386,7 +387,7 @@ function explaining() {
   canvas.addEventListener('pointermove', (e) => {
     over = pixelAt(e);
     if (explain.shown !== 'watch' || overlay.hidden) return;
-    const [x, y] = pixelAt(e);
+    const [x, y] = over;
     const v = api.watchAt(x, y);
     explain.hover = !v ? '' : v.ran ? `pixel ${x},${y}: ${v.value.join(', ')}` : `pixel ${x},${y}: the line did not run`;
     showExplain();

@@ -253,6 +253,14 @@ int flipSupport(float ppd) {
                   featureKernel(ppd, true).radius);
 }
 
+FlipWindow flipWindow(int x, int y, int width, int height, float ppd) {
+  const int r = flipSupport(ppd);
+  FlipWindow w{.x = std::max(0, x - r), .y = std::max(0, y - r)};
+  w.width = std::min(width, x + r + 1) - w.x;
+  w.height = std::min(height, y + r + 1) - w.y;
+  return w;
+}
+
 Result<float> flipAt(const Image8& reference, const Image8& test, int x, int y, float ppd) {
   if (reference.width != test.width || reference.height != test.height)
     return makeError("images differ in size: {}x{} and {}x{}", reference.width, reference.height,
@@ -261,18 +269,17 @@ Result<float> flipAt(const Image8& reference, const Image8& test, int x, int y, 
     return makeError("pixel {},{} outside the {}x{} picture", x, y, reference.width,
                      reference.height);
   // The window's edges lie beyond the pixel's filters, or are the picture's own (mirrored alike).
-  const int r = flipSupport(ppd);
-  const int x0 = std::max(0, x - r), y0 = std::max(0, y - r);
-  const int x1 = std::min(reference.width, x + r + 1), y1 = std::min(reference.height, y + r + 1);
+  const FlipWindow win = flipWindow(x, y, reference.width, reference.height, ppd);
   auto crop = [&](const Image8& im) {
-    Image8 out = Image8::create(x1 - x0, y1 - y0, im.channels);
-    for (int row = y0; row < y1; ++row)
-      std::copy_n(im.at(x0, row), size_t(x1 - x0) * size_t(im.channels), out.at(0, row - y0));
+    Image8 out = Image8::create(win.width, win.height, im.channels);
+    for (int row = 0; row < win.height; ++row)
+      std::copy_n(im.at(win.x, win.y + row), size_t(win.width) * size_t(im.channels),
+                  out.at(0, row));
     return out;
   };
   auto f = computeFlip(crop(reference), crop(test), ppd);
   if (!f) return f.error();
-  return f->errors.pixels[size_t(y - y0) * size_t(x1 - x0) + size_t(x - x0)];
+  return f->errors.pixels[size_t(y - win.y) * size_t(win.width) + size_t(x - win.x)];
 }
 
 Image8 flipHeatMap(const ImageF& errors) {

@@ -22,8 +22,14 @@ Result<FlipResult> computeFlip(const Image8& reference, const Image8& test,
 // The radius, in pixels, of the widest filter FLIP applies (its CSF and feature kernels): a
 // pixel's error depends on the pixels within it alone.
 int flipSupport(float pixelsPerDegree = kFlipPixelsPerDegree);
-// FLIP at pixel (x, y) alone (the probe's): computeFlip over the pixels within flipSupport of
-// it, which gives that pixel the value computeFlip over the whole picture gives it.
+// The pixels within flipSupport of (x, y) in a width x height picture: what FLIP there reads.
+struct FlipWindow {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+FlipWindow flipWindow(int x, int y, int width, int height,
+                      float pixelsPerDegree = kFlipPixelsPerDegree);
+// FLIP at pixel (x, y) alone (the probe's): computeFlip over its flipWindow, which gives that
+// pixel the value computeFlip over the whole picture gives it.
 Result<float> flipAt(const Image8& reference, const Image8& test, int x, int y,
                      float pixelsPerDegree = kFlipPixelsPerDegree);
 // 10 log10(1 / MSE) over the RGB values in [0, 1]; infinity for identical images.

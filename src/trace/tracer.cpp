@@ -194,8 +194,13 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   if (cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);
 
+  // Encoded where traced: outside a region the picture stays 0, as its linear values do.
   result.image = Image8::create(w, h, 3);
-  for (size_t i = 0; i < result.linear.pixels.size(); ++i)
+  const bool region = desc.region.width != 0;
+  const size_t from = region ? size_t(desc.region.y) * size_t(w) * 3 : 0;
+  const size_t to = region ? size_t(desc.region.y + desc.region.height) * size_t(w) * 3
+                           : result.linear.pixels.size();
+  for (size_t i = from; i < to; ++i)
     result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
   result.rays = rays.load();
   result.shadowRays = shadowRays.load();

@@ -49,7 +49,6 @@ struct App {
   // false color or a NaN map), RGBA, top row first.
   std::optional<ShaderWatch> watch;
   std::optional<WatchMap> watched;
-  int imageWidth = 0, imageHeight = 0;
   std::vector<uint8_t> rgba;
   // The live reference (shadelab_reference_step): its view (the scene, its Params, edits and
   // size) and time; `edits` counts loads and file edits.
@@ -96,8 +95,6 @@ Json numberJson(float v) {
 
 void keepImage(const Image8& image) {
   App& a = app();
-  a.imageWidth = image.width;
-  a.imageHeight = image.height;
   a.rgba.assign(size_t(image.width) * size_t(image.height) * 4, 255);
   for (size_t i = 0, n = size_t(image.width) * size_t(image.height); i < n; ++i)
     for (size_t k = 0; k < 3; ++k)
@@ -278,18 +275,17 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_watch(const char* spec, float t) {
   a.watched = std::move(*map);
   keepImage(watchImage(*a.watched));
   const WatchMap& m = *a.watched;
-  return give(Json{
-      {"summary", watchSummary(*watch, m)},
-      {"arity", m.arity},
-      {"reached", m.reached},
-      {"nans", m.nans},
-      {"infinities", m.infinities},
-      {"finite", m.finite},
-      {"min", vec3Json(m.min)},
-      {"max", vec3Json(m.max)},
-      {"width", m.width},
-      {"height",
-       m.height}}.dump());
+  Json j = {{"summary", watchSummary(*watch, m)},
+            {"arity", m.arity},
+            {"reached", m.reached},
+            {"nans", m.nans},
+            {"infinities", m.infinities},
+            {"finite", m.finite},
+            {"min", vec3Json(m.min)},
+            {"max", vec3Json(m.max)},
+            {"width", m.width},
+            {"height", m.height}};
+  return give(j.dump());
 }
 
 // The last watch's value at pixel (x, y), from the top left: {ran, components, value}.
@@ -357,11 +353,9 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_probe(int x, int y, float t, int spp) 
   ProbeReport report{.terms = std::move(*terms), .pixel = {x, y}, .size = {w, h}};
   report.raster = pixelValue(raster, nullptr, x, y);
   // The tracer over the pixels FLIP at (x, y) reads (flipAt's window), each as in a whole trace.
-  const int r = flipSupport();
+  const FlipWindow win = flipWindow(x, y, w, h);
   TraceDesc desc{.width = w, .height = h, .spp = spp};
-  desc.region = {.x = std::max(0, x - r), .y = std::max(0, y - r)};
-  desc.region.width = std::min(w, x + r + 1) - desc.region.x;
-  desc.region.height = std::min(h, y + r + 1) - desc.region.y;
+  desc.region = {.x = win.x, .y = win.y, .width = win.width, .height = win.height};
   auto traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
   if (traced) {
     report.tracer = pixelValue(traced->image, &traced->linear, x, y);
@@ -413,14 +407,10 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_reference_step(float t, double seconds
   auto changed = r.step(seconds);
   if (!changed) return giveError(changed.error().message);
   if (*changed) keepImage(r.image());
-  return give(Json{
-      {"spp", r.spp()},
-      {"rows", r.rowsDone()},
-      {"height", size.y},
-      {"rays_per_second", r.raysPerSecond()},
-      {"changed", *changed},
-      {"restarted",
-       restarted}}.dump());
+  Json j = {{"spp", r.spp()},      {"rows", r.rowsDone()},
+            {"height", size.y},    {"rays_per_second", r.raysPerSecond()},
+            {"changed", *changed}, {"restarted", restarted}};
+  return give(j.dump());
 }
 
 // R's third picture on the page: FLIP of the page's raster against the live reference at the
