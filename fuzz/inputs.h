@@ -9,7 +9,7 @@
 #include <string>
 
 #include "base/image_io.h"
-#include "base/shader_source.h"
+#include "base/shader_dialect.h"
 #include "import/gltf.h"
 #include "import/obj.h"
 #include "scenefile/scene_file.h"

@@ -3,11 +3,14 @@ add_library(shadelab_base STATIC
   base/color.cpp
   base/file.cpp
   base/file_watch.cpp
+  base/glsl_text.cpp
   base/image.cpp
   base/image_io.cpp
   base/number.cpp
   base/params.cpp
   base/png_encode.cpp
+  base/shader_dialect.cpp
+  base/shader_log.cpp
   base/shader_params.cpp
   base/shader_source.cpp
 )
@@ -83,11 +86,12 @@ add_library(shadelab_raster STATIC
   raster/renderer_shadows.cpp
   raster/renderer_debug.cpp
   raster/renderer_draw.cpp
+  raster/dialect_names.cpp
+  raster/feed_values.cpp
   raster/feeds.cpp
   raster/renderer_passes.cpp
   raster/renderer_programs.cpp
   raster/renderer_targets.cpp
-  raster/watch.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
@@ -112,6 +116,8 @@ add_library(shadelab_scenefile STATIC
   scenefile/animation_parse.cpp
   scenefile/build.cpp
   scenefile/export.cpp
+  scenefile/exporter.cpp
+  scenefile/file_params.cpp
   scenefile/parts.cpp
   scenefile/recipes.cpp
   scenefile/scene_file.cpp
@@ -121,8 +127,9 @@ target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_
 
 # A scene on screen while a person edits it (the viewer's and the web page's): the renderer, the
 # scenes and scene files together.
-add_library(shadelab_live STATIC live/live_scene.cpp)
-target_link_libraries(shadelab_live PUBLIC shadelab_raster shadelab_scenefile)
+add_library(shadelab_live STATIC live/live_probe.cpp live/live_scene.cpp live/live_view.cpp)
+target_link_libraries(shadelab_live PUBLIC shadelab_raster shadelab_scenefile shadelab_explain
+  shadelab_trace shadelab_compare)
 
 # Image metrics; no OpenGL.
 add_library(shadelab_compare STATIC
@@ -151,20 +158,39 @@ if(NOT EMSCRIPTEN)
   target_compile_definitions(shadelab_trace PRIVATE SHADELAB_EMBREE)
 endif()
 
-# What explains a picture: `check` (the technique's physics properties against any shader, the
-# rasterizer against the tracer on scenes made for each class of mistake). `--watch` and
-# `--nan-map` (an expression's value per pixel, from an instrumented copy of the program) are the
-# rasterizer's own (raster/watch.h), so that the page has them too.
-add_library(shadelab_check STATIC check/check.cpp)
-target_link_libraries(shadelab_check PUBLIC shadelab_raster shadelab_trace PRIVATE
-  nlohmann_json::nlohmann_json)
+# What explains a picture (src/explain/, above the rasterizer, the tracer and the metrics):
+# `check`'s properties by family (the technique's physics against any shader, the rasterizer
+# against the tracer on scenes made for each class of mistake), the shader instrumentation and
+# the watch and NaN map on it, the probe's report.
+add_library(shadelab_explain STATIC
+  explain/check.cpp
+  explain/check_frame.cpp
+  explain/check_scenes.cpp
+  explain/grade_report.cpp
+  explain/instrument.cpp
+  explain/page_template.cpp
+  explain/probe_report.cpp
+  explain/properties_environment.cpp
+  explain/properties_fur.cpp
+  explain/properties_lighting.cpp
+  explain/properties_normal_map.cpp
+  explain/watch.cpp
+)
+# grade's report template (explain/grade_report.html) compiled in: the page is that file.
+set(grade_template ${CMAKE_CURRENT_SOURCE_DIR}/explain/grade_report.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${grade_template})
+file(READ ${grade_template} SHADELAB_GRADE_TEMPLATE)
+configure_file(explain/grade_report_template.cpp.in grade_report_template.cpp @ONLY)
+target_sources(shadelab_explain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/grade_report_template.cpp)
+target_link_libraries(shadelab_explain PUBLIC shadelab_raster shadelab_trace shadelab_compare
+  PRIVATE nlohmann_json::nlohmann_json)
 
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
   # BVH (the probe's), FLIP, check; no CLI.
-  add_executable(shadelab_web web/main.cpp ${shadelab_web_third_party})
+  add_executable(shadelab_web page/main.cpp page/explain.cpp ${shadelab_web_third_party})
   target_link_libraries(shadelab_web PRIVATE shadelab_live shadelab_trace shadelab_compare
-    shadelab_check)
+    shadelab_explain)
   shadelab_web_link_options(shadelab_web)
   return()
 endif()
@@ -174,7 +200,9 @@ endif()
 add_library(shadelab_app STATIC
   app/bench_fur.cpp
   app/bench_json.cpp
+  app/bench_print.cpp
   app/cmd_bench.cpp
+  app/cmd_bench_trace.cpp
   app/cmd_check.cpp
   app/cmd_compare.cpp
   app/cmd_grade.cpp
@@ -197,10 +225,10 @@ add_library(shadelab_app STATIC
   app/viewer_panel.cpp
   app/viewer_reference.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_check shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_explain shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
   nlohmann_json::nlohmann_json)
 
-add_executable(shadelab app/main.cpp)
+add_executable(shadelab app/main.cpp app/cli_scene_commands.cpp app/cli_other_commands.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_app CLI11::CLI11)
 
 # `cmake --install`: the binary finds ../share/shadelab/shaders next to itself; the framework's

@@ -23,6 +23,9 @@ add_executable(unit_tests
   unit/test_scene_file.cpp
   unit/test_scene_graph.cpp
   unit/test_system_values.cpp
+  unit/test_instrument.cpp
+  unit/test_shader_dialect.cpp
+  unit/test_shader_log.cpp
   unit/test_shader_source.cpp
   unit/test_shapes.cpp
   unit/test_tangents.cpp
@@ -31,7 +34,7 @@ add_executable(unit_tests
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz)
 # stb (its writers) only to make test files in formats shadelab reads but does not write.
 # nlohmann: the scene-file tests read the format's internal headers.
-target_link_libraries(unit_tests PRIVATE shadelab_import shadelab_trace shadelab_compare shadelab_scenefile nlohmann_json::nlohmann_json PkgConfig::STB GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE shadelab_import shadelab_explain shadelab_trace shadelab_compare shadelab_scenefile nlohmann_json::nlohmann_json PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # One process, one context: shaders compile at the first draw (tens of ms), so the GL tests share it.
@@ -62,10 +65,11 @@ add_executable(gl_tests
   gl/test_gl_raw.cpp
   gl/test_gl_scene_file.cpp
   gl/test_gl_trace.cpp
+  gl/test_gl_tracer.cpp
   gl/test_gl_check.cpp
 )
 target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_live shadelab_check shadelab_trace shadelab_compare GTest::gtest)
+target_link_libraries(gl_tests PRIVATE shadelab_bench shadelab_live shadelab_explain shadelab_trace shadelab_compare GTest::gtest)
 add_test(NAME gl_tests COMMAND gl_tests)
 # The GL suite again on a second driver, Mesa's softpipe (another rasterizer and texture unit, no
 # MSAA): the goldens by the calibrated FLIP rule (tests/gl/gl_environment.cpp), every physics and
@@ -91,6 +95,8 @@ add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARG
   --gtest_filter=NoDisplay.*:Viewer.BadOptions*)
 
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)
+add_test(NAME cli_explain_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_explain.sh
+  $<TARGET_FILE:shadelab>)
 # `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
 # to a technique fails a named property, every shipped shader passes; on softpipe each bug
 # against its first technique. A process per check; not worth repeating under the sanitizers.
@@ -110,7 +116,7 @@ if(SHADELAB_SANITIZE)
   # Mesa unloads its driver at eglTerminate, so LeakSanitizer cannot name (or suppress) what the
   # driver keeps until exit. Processes that load a driver run without leak detection; the unit
   # tests, which cover every loader and the CPU-side code, keep it.
-  set_tests_properties(gl_tests window_tests window_no_display cli_tests PROPERTIES
+  set_tests_properties(gl_tests window_tests window_no_display cli_tests cli_explain_tests PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
@@ -124,6 +130,7 @@ if(NOT SHADELAB_SANITIZE)
 endif()
 
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
+add_test(NAME check_size COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_size.sh)
 add_test(NAME check_abi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_abi.sh)
 
 # The installed package and examples/my-app against it; the .deb. Not under the sanitizers (the

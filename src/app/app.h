@@ -155,11 +155,20 @@ Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string&
 // iTimeDelta, iDate from `started`).
 void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float time, int f,
                   float fps, std::time_t started);
-// `frames` headless frames of a built scene in order, as `render --frames` draws them (the
-// screen passes' feedback accumulating): the last one.
-Result<Image8> rasterizeFrames(const Demo& demo, const Params& params, Scene scene, float time,
-                               int frames, float fps, glm::ivec2 size,
-                               const std::string& shaderDir);
+// A sequence of headless frames of a built scene (`render --frames`, `grade --frames`).
+struct FramesDesc {
+  const Demo* demo = nullptr;      // what poses the scene frame by frame
+  const Params* params = nullptr;  // ... with these Params
+  Scene scene;                     // as built
+  float time = 0.0f;               // frame 0's
+  int frames = 1;
+  float fps = 60.0f;
+  glm::ivec2 size{320, 180};
+  std::string shaderDir;
+};
+// The frames drawn in order, as `render --frames` draws them (the screen passes' feedback
+// accumulating): the last one.
+Result<Image8> rasterizeFrames(FramesDesc desc);
 // The trace commands' pieces (cmd_trace.cpp): the scene as built at o.time with o.sets, its
 // trace at `size`, and its screen passes over the traced picture.
 Result<Scene> sceneFor(const TraceOptions& o);

@@ -2,6 +2,7 @@
 // it as JSON).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 
 #include "base/error.h"
 #include "base/timing.h"
+#include "demos/demo.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 
@@ -70,6 +72,21 @@ Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std:
 // The fur's cost against shell count and resolution (half, once and 1.5 times `base`).
 Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 base,
                                             const std::string& shaderDir);
+
+// The other program a frame is held against: the raw-GL reference or the floor program.
+enum class Other { Raw, Floor };
+
+// The scenes named, or all of them (cmd_bench.cpp).
+Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
+    const std::vector<std::string>& names);
+
+// The text tables (bench_print.cpp).
+void printPasses(const SceneFigures& f);
+void printSceneRow(const SceneFigures& f);
+void printVsOther(Other kind, const VsOther& r);
+void printFurSweep(const std::vector<FurSweepPoint>& sweep);
+void printBenchHeader(const GlInfo& info, glm::ivec2 size, const BenchOptions& o);
+void printBenchFooter(double contextMs);
 
 // The report as JSON text (`bench --json`).
 std::string benchJson(const BenchReport& report);

@@ -115,7 +115,6 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
 // machine's speed hits both alike. CPU: this thread's time per frame, so framework - other is
 // what our code costs the CPU. The two must draw the same picture, or the ratio compares
 // different work: beyond kVsOtherFlip the scene is reported and not compared.
-enum class Other { Raw, Floor };
 
 // The other program for a scene, as two calls: draw a frame, read it back.
 struct OtherProgram {
@@ -185,83 +184,6 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
                                         .frameworkCpu = summarize(cpu[0]).median,
                                         .otherCpu = summarize(cpu[1]).median,
                                         .flip = flip->mean});
-}
-
-// The scenes named, or all of them.
-Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
-    const std::vector<std::string>& names) {
-  std::vector<std::shared_ptr<const Demo>> chosen;
-  for (const std::string& name : names) {
-    auto d = openScene(name);
-    if (!d) return d.error();
-    chosen.push_back(*d);
-  }
-  if (chosen.empty())
-    for (const Demo& d : demos())
-      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
-  return chosen;
-}
-
-void printPasses(const SceneFigures& f) {
-  if (f.passes.empty()) return;
-  std::string row;
-  for (const auto& [pass, ms] : f.passes) row += fmt::format(" {} {:.2f}", pass, ms);
-  fmt::print("  passes (ms, each ended by glFinish):{} | frame {:.2f}\n", row, f.passFrameMs);
-}
-
-void printSceneRow(const SceneFigures& f) {
-  fmt::print("{:<11} {:>9.1f} {:>22} {:>10.2f} {:>7.2f} {:>9.2f} {:>6} {:>10} {:>12} {:>8.0f}\n",
-             f.name, f.firstFrameMs,
-             fmt::format("{:.2f} ({:.1f}-{:.1f})", f.frameMs.median, f.frameMs.p10, f.frameMs.p90),
-             f.submitMs.median, f.cpuMs.median, f.gpuMs.median, f.stats.drawCalls,
-             f.stats.triangles, f.samplesPassed, f.peakMb);
-}
-
-void printVsOther(Other kind, const VsOther& r) {
-  const char* other = kind == Other::Raw ? "the raw-GL reference" : "the floor program";
-  if (!r.compared()) {
-    fmt::print(
-        "{}: {} draws another picture with these settings (FLIP {:.3f} > {}): not compared\n",
-        r.scene, other, r.flip, kVsOtherFlip);
-    return;
-  }
-  fmt::print(
-      "{}, static frame against {}: {:.2f} ms against {:.2f}: {:.3f}x (FLIP {:.4f}); CPU on this "
-      "thread {:.2f} ms against {:.2f}: our code {:+.2f} ms\n",
-      r.scene, kind == Other::Raw ? "raw GL" : "its floor", r.framework, r.other,
-      r.framework / r.other, r.flip, r.frameworkCpu, r.otherCpu, r.frameworkCpu - r.otherCpu);
-}
-
-void printFurSweep(const std::vector<FurSweepPoint>& sweep) {
-  fmt::print(
-      "fur sweep, ms per frame, as drawn / shells multisampled / plain (speedup over "
-      "plain):\n{:>10}",
-      "shells");
-  for (int i = 0; i < 4; ++i) fmt::print(" {:>24}", sweep[size_t(i)].shells);
-  for (size_t i = 0; i < sweep.size(); ++i) {
-    const FurSweepPoint& p = sweep[i];
-    if (i % 4 == 0) fmt::print("\n{:>10}", fmt::format("{}x{}", p.size.x, p.size.y));
-    fmt::print(" {:>24}", fmt::format("{:.0f} / {:.0f} / {:.0f} ({:.2f}x)", p.m.now,
-                                      p.m.multisampled, p.m.plain, p.m.plain / p.m.now));
-  }
-  fmt::print("\n");
-}
-
-void printBenchHeader(const GlInfo& info, glm::ivec2 size, const BenchOptions& o) {
-  fmt::print("{} | {} | {}x{}, {}x MSAA, {} frames each (frame: bounded by glFinish)\n",
-             info.renderer, info.version, size.x, size.y, o.msaa, o.frames);
-  fmt::print("{:<11} {:>9} {:>22} {:>10} {:>7} {:>9} {:>6} {:>10} {:>12} {:>8}\n", "scene",
-             "first ms", "frame ms (p10-p90)", "submit ms", "cpu ms", "gpu ms", "draws",
-             "triangles", "samples", "peak MB");
-}
-
-void printBenchFooter(double contextMs) {
-  fmt::print(
-      "context creation {:.1f} ms. submit: the render() call itself (a software driver "
-      "rasterizes inside it); cpu: this thread's CPU time per frame (ours and the driver's "
-      "front end); gpu: GL_TIME_ELAPSED (0 where the driver does not time); "
-      "samples: passed the depth test in all passes\n",
-      contextMs);
 }
 
 // Each chosen scene's figures, printed as they come unless JSON.
@@ -373,75 +295,25 @@ Result<void> bench(BenchOptions o) {
   return {};
 }
 
-// `bench trace`: each scene traced `runs` times (Embree's scene, or with --bvh the lab's BVH,
-// built once, apart), medians:
-// every ray, camera rays and shadow rays per second, each count over the trace's wall time.
-Result<void> benchTrace(const BenchTraceOptions& o) {
-  auto size = parseSize(o.size);
-  if (!size) return size.error();
-  if (o.runs < 1 || o.runs > 100) return makeError("--runs {}: expected 1 to 100", o.runs);
-  if (o.spp < 1 || o.spp > 65536) return makeError("--spp {}: expected 1 to 65536", o.spp);
-  auto scenes = chooseScenes(o.scenes);
-  if (!scenes) return scenes.error();
-  nlohmann::json out = nlohmann::json::array();
-  if (!o.json)
-    fmt::print("{:<12} {:>9} {:>9} {:>12} {:>14} {:>14} {:>14}\n", "scene", "setup ms", "trace s",
-               "M rays/s", "M camera/s", "M shadow/s", "M bounce/s");
-  for (const auto& demo : *scenes) {
-    auto built = buildDemoWithSets(*demo, o.sets, o.time, true);
-    if (!built) return built.error();
-    Scene& scene = built->scene;
-    if (o.shadows) scene.shadows = true;
-    auto start = Clock::now();
-    auto tracer = Tracer::create(scene, o.bvh ? Intersector::Bvh : Intersector::Embree);
-    if (!tracer) return makeError("{}: {}", demo->name, tracer.error().message);
-    double setupMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    std::vector<double> seconds;
-    TraceResult last;
-    for (int run = 0; run < o.runs; ++run) {
-      auto traced = (*tracer)->trace(
-          {.width = size->x, .height = size->y, .spp = o.spp, .threads = o.threads});
-      if (!traced) return makeError("{}: {}", demo->name, traced.error().message);
-      seconds.push_back(traced->seconds);
-      last = std::move(*traced);
-    }
-    double t = summarize(seconds).median;
-    auto perSecond = [&](uint64_t n) { return double(n) / t * 1e-6; };
-    uint64_t bounce = last.rays - last.cameraRays - last.shadowRays;
-    if (o.json) {
-      out.push_back({{"scene", demo->name},
-                     {"width", size->x},
-                     {"height", size->y},
-                     {"spp", o.spp},
-                     {"shadows", scene.shadows},
-                     {"intersector", o.bvh ? "bvh" : "embree"},
-                     {"setup_ms", setupMs},
-                     {"trace_s", t},
-                     {"rays", last.rays},
-                     {"camera_rays", last.cameraRays},
-                     {"shadow_rays", last.shadowRays},
-                     {"bounce_rays", bounce},
-                     {"rays_per_s", double(last.rays) / t},
-                     {"camera_rays_per_s", double(last.cameraRays) / t},
-                     {"shadow_rays_per_s", double(last.shadowRays) / t}});
-    } else {
-      fmt::print("{:<12} {:>9.1f} {:>9.3f} {:>12.2f} {:>14.2f} {:>14.2f} {:>14.2f}\n", demo->name,
-                 setupMs, t, perSecond(last.rays), perSecond(last.cameraRays),
-                 perSecond(last.shadowRays), perSecond(bounce));
-    }
-  }
-  if (o.json) fmt::print("{}\n", out.dump(2));
-  return {};
-}
-
 }  // namespace
+
+// The scenes named, or all of them.
+Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
+    const std::vector<std::string>& names) {
+  std::vector<std::shared_ptr<const Demo>> chosen;
+  for (const std::string& name : names) {
+    auto d = openScene(name);
+    if (!d) return d.error();
+    chosen.push_back(*d);
+  }
+  if (chosen.empty())
+    for (const Demo& d : demos())
+      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
+  return chosen;
+}
 
 int runBench(const BenchOptions& options) {
   return exitCode(bench(options));
-}
-
-int runBenchTrace(const BenchTraceOptions& options) {
-  return exitCode(benchTrace(options));
 }
 
 }  // namespace shadelab

@@ -1,5 +1,5 @@
 // `shadelab check SHADER.frag --as TECHNIQUE`: the physics the built-in shaders are held to,
-// run against a student's shader in that technique's place (check/check.h). Exit 0 when every
+// run against a student's shader in that technique's place (explain/check.h). Exit 0 when every
 // property holds, 1 when one fails, 2 when the shader does not compile or link.
 #include <cstdio>
 #include <filesystem>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
-#include "check/check.h"
+#include "explain/check.h"
 #include "gpu/context.h"
 
 namespace shadelab {

@@ -20,6 +20,7 @@
 #include "app/grade.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "explain/grade_report.h"
 #include "scene/material.h"
 #include "scenefile/scene_file.h"
 
@@ -111,166 +112,7 @@ Json finished(const GradeOptions& o, const Worker& w, int status, bool killed) {
   }
 }
 
-// A field of one line (a compiler's several lines joined by " | "), quoted where it must be.
-std::string csvField(std::string s) {
-  for (size_t i = 0; (i = s.find('\n', i)) != std::string::npos;) s.replace(i, 1, " | ");
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string number(const Json& v, const char* format) {
-  return v.is_number() ? fmt::format(fmt::runtime(format), v.get<double>()) : "";
-}
-
-std::string failedList(const Json& row) {
-  std::string out;
-  if (row.contains("failed"))
-    for (const Json& f : row["failed"]) {
-      if (!out.empty()) out += ';';
-      out += f.get<std::string>();
-    }
-  return out;
-}
-
-std::string csv(const std::vector<Json>& rows) {
-  std::string out = "submission,passed,flip,psnr,ssim,failed_properties,error\n";
-  for (const Json& r : rows)
-    out += fmt::format(
-        "{},{},{},{},{},{},{}\n", csvField(r["submission"].get<std::string>()),
-        r["passed"].get<bool>() ? "yes" : "no", number(r.value("flip", Json()), "{:.4f}"),
-        number(r.value("psnr", Json()), "{:.2f}"), number(r.value("ssim", Json()), "{:.4f}"),
-        csvField(failedList(r)), csvField(r.value("error", std::string())));
-  return out;
-}
-
-std::string html(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-// Percent-encoded for a relative link (a folder's name may hold any character).
-std::string href(std::string_view s) {
-  std::string out;
-  for (unsigned char c : s)
-    out += std::isalnum(c) || std::strchr("-_.~", c) ? std::string(1, char(c))
-                                                     : fmt::format("%{:02X}", c);
-  return out;
-}
-
-std::string indexHtml(const GradeOptions& o, const std::vector<Json>& rows) {
-  std::vector<std::string> props;  // every property any submission was checked on, in order
-  for (const Json& r : rows)
-    if (r.contains("properties"))
-      for (const Json& p : r["properties"]) {
-        std::string n = p["name"].get<std::string>();
-        if (std::find(props.begin(), props.end(), n) == props.end()) props.push_back(n);
-      }
-  std::string out =
-      fmt::format(R"(<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>shadelab grades: {0}</title>
-<style>
-body {{ font: 14px system-ui, sans-serif; margin: 1.5em; }}
-table {{ border-collapse: collapse; }}
-th, td {{ border: 1px solid #ccc; padding: 4px 6px; vertical-align: top; }}
-th {{ background: #eee; cursor: pointer; user-select: none; }}
-img {{ width: 160px; image-rendering: pixelated; }}
-.pass {{ background: #dfd; }} .fail {{ background: #fdd; }} .skip {{ color: #999; }}
-.error {{ max-width: 28em; white-space: pre-wrap; }}
-</style></head><body>
-<h1>Grades: {0}</h1>
-<p>{1} submissions against <code>{0}</code>{2} at {3}; a submission passes with mean FLIP at most
-{4} and every property of <code>shadelab check</code>. Click a column's head to sort by it.</p>
-<p>Reference:<br><img src="reference.png" alt="reference"></p>
-<table id="grades"><thead><tr>
-<th data-type="text">submission</th><th data-type="text">passed</th><th data-type="number">FLIP</th>
-<th data-type="number">PSNR</th><th data-type="number">SSIM</th><th data-type="text">failed properties</th>
-<th data-type="text">error</th><th>picture</th><th>heat map</th>)",
-                  html(o.reference), rows.size(),
-                  o.as.empty() ? std::string() : " as " + html(o.as), html(o.size), o.flipMax);
-  for (const std::string& p : props) out += fmt::format("<th data-type=\"text\">{}</th>", html(p));
-  out += "</tr></thead><tbody>\n";
-  for (const Json& r : rows) {
-    std::string name = r["submission"].get<std::string>();
-    bool passed = r["passed"].get<bool>();
-    bool pictured = r.contains("flip");
-    out += fmt::format(
-        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td class=\"error\">{}</td><td>{}</td><td>{}</td>",
-        passed ? "pass" : "fail", html(name), passed ? "yes" : "no",
-        number(r.value("flip", Json()), "{:.4f}"), number(r.value("psnr", Json()), "{:.2f}"),
-        number(r.value("ssim", Json()), "{:.4f}"), html(failedList(r)),
-        html(r.value("error", std::string())),
-        pictured ? fmt::format("<img src=\"{}/render.png\" alt=\"{}\">", href(name), html(name))
-                 : "",
-        pictured ? fmt::format("<img src=\"{}/heat.png\" alt=\"heat map\">", href(name)) : "");
-    for (const std::string& p : props) {
-      std::string cell;
-      if (r.contains("properties"))
-        for (const Json& q : r["properties"])
-          if (q["name"] == p) {
-            std::string s = q["status"].get<std::string>();
-            cell = fmt::format("<td class=\"{}\" title=\"{}\">{}</td>",
-                               s == "passed"   ? "pass"
-                               : s == "failed" ? "fail"
-                                               : "skip",
-                               html(q.value("mistake", std::string())),
-                               s == "passed"   ? "pass"
-                               : s == "failed" ? "FAIL"
-                                               : "-");
-          }
-      out += cell.empty() ? "<td class=\"skip\"></td>" : cell;
-    }
-    out += "</tr>\n";
-  }
-  out += R"(</tbody></table>
-<script>
-// Sorting by a column: numbers as numbers (empty last), text as text; a second click reverses.
-document.querySelectorAll('#grades th[data-type]').forEach((th, column) => {
-  th.addEventListener('click', () => {
-    const body = th.closest('table').tBodies[0];
-    const up = th.dataset.order !== 'up';
-    document.querySelectorAll('#grades th').forEach(h => delete h.dataset.order);
-    th.dataset.order = up ? 'up' : 'down';
-    const key = row => row.cells[column].textContent.trim();
-    const rows = [...body.rows].sort((a, b) => {
-      let x = key(a), y = key(b);
-      if (th.dataset.type === 'number') {
-        x = x === '' ? Infinity : parseFloat(x);
-        y = y === '' ? Infinity : parseFloat(y);
-        return up ? x - y : y - x;
-      }
-      return up ? x.localeCompare(y) : y.localeCompare(x);
-    });
-    rows.forEach(r => body.appendChild(r));
-  });
-});
-</script>
-</body></html>
-)";
-  return out;
-}
-
-Result<void> grade(const GradeOptions& o) {
+Result<void> checkGradeOptions(const GradeOptions& o) {
   if (o.submissions.empty()) return makeError("grade: expected at least one submission folder");
   if (!o.as.empty() && !parseTechnique(o.as))
     return makeError(
@@ -286,6 +128,11 @@ Result<void> grade(const GradeOptions& o) {
   if (o.timeLimit < 1 || o.timeLimit > 86400)
     return makeError("--time-limit {}: expected 1 to 86400 seconds", o.timeLimit);
   if (o.memoryMiB < 256) return makeError("--memory {}: expected at least 256 MiB", o.memoryMiB);
+  return {};
+}
+
+// A worker per submission folder (each named by its folder), and the report's folders made.
+Result<std::vector<Worker>> submissionWorkers(const GradeOptions& o) {
   std::vector<Worker> workers;
   std::set<std::string> names;
   for (const std::string& s : o.submissions) {
@@ -298,10 +145,6 @@ Result<void> grade(const GradeOptions& o) {
       return makeError("{}: a second submission named '{}'", s, w.name);
     workers.push_back(std::move(w));
   }
-  auto size = parseSize(o.size);
-  if (!size) return size.error();
-  auto shaderDir = findShaderDir(o.shaderDir);
-  if (!shaderDir) return shaderDir.error();
   std::error_code ec;
   fs::create_directories(o.output, ec);
   if (ec) return makeError("{}: cannot make the report folder: {}", o.output, ec.message());
@@ -311,18 +154,47 @@ Result<void> grade(const GradeOptions& o) {
     fs::create_directories(dir, ec);
     if (ec) return makeError("{}: cannot make the folder: {}", dir.string(), ec.message());
   }
-  // The reference, once: what every submission is compared with.
+  return workers;
+}
+
+// The reference, once: what every submission is compared with (report/reference.png).
+Result<void> renderReference(const GradeOptions& o, glm::ivec2 size, const std::string& shaderDir) {
   auto demo = openScene(o.reference);
   if (!demo) return demo.error();
   auto built = buildDemoWithSets(**demo, {}, o.time);
   if (!built) return built.error();
-  auto reference = rasterizeFrames(**demo, built->params, built->scene, o.time, o.frames, o.fps,
-                                   *size, *shaderDir);
+  auto reference = rasterizeFrames({.demo = demo->get(),
+                                    .params = &built->params,
+                                    .scene = built->scene,
+                                    .time = o.time,
+                                    .frames = o.frames,
+                                    .fps = o.fps,
+                                    .size = size,
+                                    .shaderDir = shaderDir});
   if (!reference) return reference.error();
-  if (auto r = savePng(*reference, o.output + "/reference.png"); !r) return r.error();
+  return savePng(*reference, o.output + "/reference.png");
+}
 
-  int jobs = o.jobs > 0 ? o.jobs : std::max(1, int(std::thread::hardware_concurrency()));
-  auto start = std::chrono::steady_clock::now();
+// Whether the worker has ended (its row then set), stopping it past the time limit.
+bool reaped(const GradeOptions& o, Worker& w) {
+  int status = 0;
+  pid_t r = waitpid(w.pid, &status, WNOHANG);
+  bool late = std::chrono::steady_clock::now() - w.started > std::chrono::seconds(o.timeLimit);
+  if (r == 0 && !late) return false;
+  if (r == 0) {  // past the limit: the whole group goes, and its shader with it
+    kill(-w.pid, SIGKILL);
+    waitpid(w.pid, &status, 0);
+  }
+  w.row = finished(o, w, status, r == 0);
+  fmt::print(stderr, "grade: {} {}\n", w.name,
+             w.row.value("passed", false) ? "passed"
+             : w.row.contains("error")    ? "error: " + w.row["error"].get<std::string>()
+                                          : "failed " + failedProperties(w.row));
+  return true;
+}
+
+// Every worker run, `jobs` at once.
+void runWorkers(const GradeOptions& o, std::vector<Worker>& workers, int jobs) {
   size_t next = 0, done = 0;
   std::vector<Worker*> running;
   while (done < workers.size()) {
@@ -339,36 +211,46 @@ Result<void> grade(const GradeOptions& o) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     for (auto it = running.begin(); it != running.end();) {
-      Worker& w = **it;
-      int status = 0;
-      pid_t r = waitpid(w.pid, &status, WNOHANG);
-      bool late = std::chrono::steady_clock::now() - w.started > std::chrono::seconds(o.timeLimit);
-      if (r == 0 && !late) {
+      if (!reaped(o, **it)) {
         ++it;
         continue;
       }
-      if (r == 0) {  // past the limit: the whole group goes, and its shader with it
-        kill(-w.pid, SIGKILL);
-        waitpid(w.pid, &status, 0);
-      }
-      w.row = finished(o, w, status, r == 0);
-      fmt::print(stderr, "grade: {} {}\n", w.name,
-                 w.row.value("passed", false) ? "passed"
-                 : w.row.contains("error")    ? "error: " + w.row["error"].get<std::string>()
-                                              : "failed " + failedList(w.row));
       ++done;
       it = running.erase(it);
     }
   }
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::vector<Json> rows;
-  for (const Worker& w : workers) rows.push_back(w.row);
+}
+
+// grades.json, grades.csv and index.html, each written whole.
+Result<void> writeReport(const GradeOptions& o, const std::vector<Json>& rows, double seconds,
+                         int jobs) {
   Json all = {{"reference", o.reference}, {"as", o.as},         {"size", o.size},
               {"flip_max", o.flipMax},    {"seconds", seconds}, {"jobs", jobs},
               {"submissions", rows}};
+  auto page = gradesPage(
+      {.reference = o.reference, .as = o.as, .size = o.size, .flipMax = o.flipMax}, rows);
+  if (!page) return page.error();
   if (auto r = writeFileAtomic(o.output + "/grades.json", all.dump(2) + "\n"); !r) return r;
-  if (auto r = writeFileAtomic(o.output + "/grades.csv", csv(rows)); !r) return r;
-  if (auto r = writeFileAtomic(o.output + "/index.html", indexHtml(o, rows)); !r) return r;
+  if (auto r = writeFileAtomic(o.output + "/grades.csv", gradesCsv(rows)); !r) return r;
+  return writeFileAtomic(o.output + "/index.html", *page);
+}
+
+Result<void> grade(const GradeOptions& o) {
+  if (auto r = checkGradeOptions(o); !r) return r;
+  auto workers = submissionWorkers(o);
+  if (!workers) return workers.error();
+  auto size = parseSize(o.size);
+  if (!size) return size.error();
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  if (auto r = renderReference(o, *size, *shaderDir); !r) return r;
+  int jobs = o.jobs > 0 ? o.jobs : std::max(1, int(std::thread::hardware_concurrency()));
+  auto start = std::chrono::steady_clock::now();
+  runWorkers(o, *workers, jobs);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<Json> rows;
+  for (const Worker& w : *workers) rows.push_back(w.row);
+  if (auto r = writeReport(o, rows, seconds, jobs); !r) return r;
   size_t passed = std::count_if(rows.begin(), rows.end(),
                                 [](const Json& r) { return r["passed"].get<bool>(); });
   fmt::print("{} of {} passed; {:.1f} s, {:.1f} submissions a minute ({} at once); {}/index.html\n",

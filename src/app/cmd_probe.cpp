@@ -7,10 +7,10 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
-#include "compare/metrics.h"
+#include "explain/probe_report.h"
+#include "explain/watch.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
-#include "raster/watch.h"
 #include "trace/probe.h"
 
 namespace shadelab {
@@ -47,8 +47,6 @@ Result<void> probe(const ProbeOptions& o) {
   if (!traced) return traced.error();
   bool passes = !scene->passes.empty();
   if (auto r = applyPasses(o.trace, *scene, *traced); !r) return r.error();
-  auto flip = computeFlip(traced->image, *raster);
-  if (!flip) return flip.error();
   std::optional<WatchMap> watched;
   std::optional<ShaderWatch> watch;
   if (!o.watch.empty()) {
@@ -61,19 +59,19 @@ Result<void> probe(const ProbeOptions& o) {
     watch = *w;
     watched = std::move(*map);
   }
-  ProbeReport report{.terms = std::move(*terms), .pixel = *pixel, .size = *size};
-  report.raster = pixelValue(*raster, nullptr, pixel->x, pixel->y);
-  report.tracer = pixelValue(traced->image, passes ? nullptr : &traced->linear, pixel->x, pixel->y);
-  report.flip = flip->errors.pixels[size_t(pixel->y) * size_t(size->x) + size_t(pixel->x)];
-  if (watched) {
-    size_t i = size_t(pixel->y) * size_t(size->x) + size_t(pixel->x);
-    report.watched = {
-        .watch = *watch, .components = watched->components[i], .value = watched->values[i]};
-  }
+  auto report =
+      assembleProbe(std::move(*terms), {.pixel = *pixel,
+                                        .size = *size,
+                                        .raster = &*raster,
+                                        .traced = &traced->image,
+                                        .tracedLinear = passes ? nullptr : &traced->linear,
+                                        .watched = watched ? &*watched : nullptr,
+                                        .watch = watch ? &*watch : nullptr});
+  if (!report) return report.error();
   if (o.trace.json) {
-    fmt::print("{}\n", probeReportJson(report));
+    fmt::print("{}\n", probeReportJson(*report));
   } else {
-    for (const std::string& line : describeProbeReport(report)) fmt::print("{}\n", line);
+    for (const std::string& line : describeProbeReport(*report)) fmt::print("{}\n", line);
   }
   return {};
 }

@@ -13,9 +13,9 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "demos/demo.h"
+#include "explain/watch.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
-#include "raster/watch.h"
 #include "scene/system_values.h"
 #include "scenefile/scene_file.h"
 
@@ -143,6 +143,31 @@ Result<void> renderExplained(const RenderOptions& o, glm::ivec2 size,
   return {};
 }
 
+// One job's frames drawn in order; each written where the output has a %, else the last.
+Result<Image8> renderJob(Renderer& renderer, Job& job, const RenderOptions& o, PhaseTimer& timer,
+                         std::time_t started) {
+  if (auto r = renderer.upload(job.scene); !r)
+    return makeError("{}: {}", job.demo->name, r.error().message);
+  for (const std::string& w : renderer.warnings())
+    std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.demo->name.c_str(), w.c_str());
+  timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
+  Image8 image;
+  bool each = job.output.find('%') != std::string::npos;
+  for (int f = 0; f < o.frames; ++f) {
+    advanceFrame(*job.demo, job.params, job.scene, o.time, f, o.fps, started);
+    renderer.render(job.scene);
+    if (!each && f + 1 < o.frames) continue;
+    image = renderer.readback();
+    timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
+                            job.demo->name));
+    std::string output = frameOutput(job.output, f);
+    if (auto r = saveImage(image, output); !r) return r.error();
+    timer.phase(fmt::format("{}: image written", job.demo->name));
+    fmt::print("{}\n", output);
+  }
+  return image;
+}
+
 Result<void> render(const RenderOptions& o) {
   PhaseTimer timer(o.timings);
   if (auto r = checkRenderSettings(o.size, o.time, o.msaa); !r) return r.error();
@@ -180,26 +205,9 @@ Result<void> render(const RenderOptions& o) {
   std::vector<std::pair<std::string, Image8>> rendered;
   const std::time_t started = std::time(nullptr);
   for (Job& job : *jobs) {
-    if (auto r = renderer->upload(job.scene); !r)
-      return makeError("{}: {}", job.demo->name, r.error().message);
-    for (const std::string& w : renderer->warnings())
-      std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.demo->name.c_str(), w.c_str());
-    timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
-    Image8 image;
-    bool each = job.output.find('%') != std::string::npos;
-    for (int f = 0; f < o.frames; ++f) {
-      advanceFrame(*job.demo, job.params, job.scene, o.time, f, o.fps, started);
-      renderer->render(job.scene);
-      if (!each && f + 1 < o.frames) continue;
-      image = renderer->readback();
-      timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
-                              job.demo->name));
-      std::string output = frameOutput(job.output, f);
-      if (auto r = saveImage(image, output); !r) return r.error();
-      timer.phase(fmt::format("{}: image written", job.demo->name));
-      fmt::print("{}\n", output);
-    }
-    if (o.all) rendered.emplace_back(job.demo->name, std::move(image));
+    auto image = renderJob(*renderer, job, o, timer, started);
+    if (!image) return image.error();
+    if (o.all) rendered.emplace_back(job.demo->name, std::move(*image));
   }
   if (o.all) {
     std::string sheet = (fs::path(o.output) / "contact-sheet.png").string();

@@ -1,4 +1,5 @@
 // `shadelab trace`: the reference ray tracer; `shadelab compare <scene>`: raster | trace | FLIP.
+#include <cassert>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -146,18 +147,18 @@ void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float ti
   scene.inputs.date = shadertoyDate(started, float(f) / fps);  // iDate: the clock
 }
 
-Result<Image8> rasterizeFrames(const Demo& demo, const Params& params, Scene scene, float time,
-                               int frames, float fps, glm::ivec2 size,
-                               const std::string& shaderDir) {
+Result<Image8> rasterizeFrames(FramesDesc d) {
+  assert(d.demo && d.params);
   auto context = createHeadlessContext({});
   if (!context) return context.error();
-  auto renderer = Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y});
+  auto renderer =
+      Renderer::create({.shaderDir = d.shaderDir, .width = d.size.x, .height = d.size.y});
   if (!renderer) return renderer.error();
-  if (auto r = renderer->upload(scene); !r) return r.error();
+  if (auto r = renderer->upload(d.scene); !r) return r.error();
   const std::time_t started = std::time(nullptr);
-  for (int f = 0; f < frames; ++f) {
-    advanceFrame(demo, params, scene, time, f, fps, started);
-    renderer->render(scene);
+  for (int f = 0; f < d.frames; ++f) {
+    advanceFrame(*d.demo, *d.params, d.scene, d.time, f, d.fps, started);
+    renderer->render(d.scene);
   }
   return renderer->readback();
 }

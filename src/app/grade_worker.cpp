@@ -12,8 +12,8 @@
 #include "base/file.h"
 #include "base/image_io.h"
 #include "base/shader_source.h"
-#include "check/check.h"
 #include "compare/metrics.h"
+#include "explain/check.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scenefile/scene_file.h"
@@ -108,71 +108,64 @@ struct Graded {
   Image8 render, heat;
 };
 
-Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::string& shaderDir,
-                     glm::ivec2 size, const Image8& reference) {
+// A scene-file submission: its scene as built, its shaders kept inside its folder, and the
+// shader `check` judges (a custom material traced as the technique, or the technique's own
+// with shaders of its own: a fur material's).
+Result<Sequence> sceneSubmission(const GradeOptions& o, const Submission& s,
+                                 const std::string& shaderDir, std::vector<CheckedShader>& checks) {
   auto technique = parseTechnique(o.as);
-  Sequence sequence;
-  Scene& scene = sequence.scene;
-  Graded g;
-  g.row = {{"submission", s.name}, {"kind", s.scene.empty() ? "shader" : "scene"}};
-  std::vector<CheckedShader> checks;
-  if (!s.scene.empty()) {
-    auto demo = loadSceneFile(s.scene, s.folder);
-    if (!demo) return demo.error();
-    auto built = buildDemoWithSets(*demo, {}, o.time);
-    if (!built) return built.error();
-    sequence.demo = std::make_shared<const Demo>(std::move(*demo));
-    sequence.params = std::move(built->params);
-    scene = std::move(built->scene);
-    for (const Material& m : scene.materials) {
-      for (const std::string* f : {&m.fragmentShader, &m.vertexShader})
-        if (!f->empty() && *f != kCustomVertexShader)
-          if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
-      // A custom material traced as the technique, or the technique's own with shaders of
-      // its own (a fur material's).
-      bool mine = technique && ((m.technique == Technique::Custom && m.traceAs == *technique) ||
-                                (m.technique == *technique && !m.fragmentShader.empty()));
-      if (mine && checkable(*technique) && checks.empty())
-        checks.push_back({.technique = *technique,
-                          .fragment = m.fragmentShader,
-                          .vertex = m.vertexShader == kCustomVertexShader ? "" : m.vertexShader});
-    }
-    for (const ScreenPass& p : scene.passes)
-      if (auto r = confineShader(p.fragment, s.folder, shaderDir); !r) return r.error();
-  } else {
-    if (!technique || *technique == Technique::Custom)
-      return makeError(
-          "a shader submission replaces a technique: grade needs --as (diffuse, "
-          "phong, blinn-phong, normalmap, envmap or fur)");
-    for (const std::string* f : {&s.fragment, &s.vertex})
-      if (!f->empty())
+  auto demo = loadSceneFile(s.scene, s.folder);
+  if (!demo) return demo.error();
+  auto built = buildDemoWithSets(*demo, {}, o.time);
+  if (!built) return built.error();
+  Sequence sequence{std::make_shared<const Demo>(std::move(*demo)), std::move(built->params),
+                    std::move(built->scene)};
+  for (const Material& m : sequence.scene.materials) {
+    for (const std::string* f : {&m.fragmentShader, &m.vertexShader})
+      if (!f->empty() && *f != kCustomVertexShader)
         if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
-    auto ref = referenceScene(o);
-    if (!ref) return ref.error();
-    sequence = std::move(*ref);
-    int replaced = 0;
-    for (Material& m : scene.materials)
-      if (m.technique == *technique) {
-        m.fragmentShader = s.fragment;
-        m.vertexShader = s.vertex;
-        ++replaced;
-      }
-    if (replaced == 0)
-      return makeError("the reference {} has no {} material to replace", o.reference, o.as);
-    if (checkable(*technique))
-      checks.push_back({.technique = *technique, .fragment = s.fragment, .vertex = s.vertex});
+    bool mine = technique && ((m.technique == Technique::Custom && m.traceAs == *technique) ||
+                              (m.technique == *technique && !m.fragmentShader.empty()));
+    if (mine && checkable(*technique) && checks.empty())
+      checks.push_back({.technique = *technique,
+                        .fragment = m.fragmentShader,
+                        .vertex = m.vertexShader == kCustomVertexShader ? "" : m.vertexShader});
   }
-  {  // before any draw without the guard: on a GPU an endless loop hangs it
-    auto context = createHeadlessContext({});
-    if (!context) return context.error();
-    auto looped = loopedPixels(scene, size, shaderDir);
-    if (!looped) return looped.error();
-    if (*looped > 0) return makeError("{}", endlessLoop(*looped));
-  }
-  auto render = rasterizeFrames(*sequence.demo, sequence.params, scene, o.time, o.frames, o.fps,
-                                size, shaderDir);
-  if (!render) return render.error();
-  g.render = std::move(*render);
+  for (const ScreenPass& p : sequence.scene.passes)
+    if (auto r = confineShader(p.fragment, s.folder, shaderDir); !r) return r.error();
+  return sequence;
+}
+
+// A shader submission: the reference with its shader in the technique's place.
+Result<Sequence> shaderSubmission(const GradeOptions& o, const Submission& s,
+                                  const std::string& shaderDir,
+                                  std::vector<CheckedShader>& checks) {
+  auto technique = parseTechnique(o.as);
+  if (!technique || *technique == Technique::Custom)
+    return makeError(
+        "a shader submission replaces a technique: grade needs --as (diffuse, "
+        "phong, blinn-phong, normalmap, envmap or fur)");
+  for (const std::string* f : {&s.fragment, &s.vertex})
+    if (!f->empty())
+      if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
+  auto sequence = referenceScene(o);
+  if (!sequence) return sequence.error();
+  int replaced = 0;
+  for (Material& m : sequence->scene.materials)
+    if (m.technique == *technique) {
+      m.fragmentShader = s.fragment;
+      m.vertexShader = s.vertex;
+      ++replaced;
+    }
+  if (replaced == 0)
+    return makeError("the reference {} has no {} material to replace", o.reference, o.as);
+  if (checkable(*technique))
+    checks.push_back({.technique = *technique, .fragment = s.fragment, .vertex = s.vertex});
+  return sequence;
+}
+
+// FLIP (with its heat map), PSNR and SSIM of the render against the reference, into the row.
+Result<void> compare(const Image8& reference, Graded& g) {
   auto flip = computeFlip(reference, g.render);
   if (!flip) return flip.error();
   g.heat = flipHeatMap(flip->errors);
@@ -182,27 +175,63 @@ Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::stri
   g.row["flip_max"] = flip->max;
   g.row["psnr"] = psnr && std::isfinite(*psnr) ? Json(*psnr) : Json(nullptr);
   g.row["ssim"] = ssim ? Json(*ssim) : Json(nullptr);
-  bool passed = flip->mean <= o.flipMax;
-  Json properties = Json::array(), failed = Json::array();
-  if (!checks.empty()) {
+  return {};
+}
+
+// `check` of the shader, its properties into the row; whether every one passed.
+Result<bool> check(const CheckedShader& shader, const std::string& shaderDir, Json& row) {
+  auto context = createHeadlessContext({});
+  if (!context) return context.error();
+  auto report = checkShader(shader, {.shaderDir = shaderDir, .size = 48});
+  if (!report) return report.error();
+  for (const PropertyResult& p : report->properties) {
+    const char* status = p.status == PropertyStatus::Passed   ? "passed"
+                         : p.status == PropertyStatus::Failed ? "failed"
+                                                              : "not judged";
+    row["properties"].push_back({{"name", p.name}, {"status", status}, {"mistake", p.mistake}});
+    if (p.status == PropertyStatus::Failed) row["failed"].push_back(p.name);
+  }
+  return report->passed();
+}
+
+Result<Graded> grade(const GradeOptions& o, const Submission& s, const std::string& shaderDir,
+                     glm::ivec2 size, const Image8& reference) {
+  Graded g;
+  g.row = {{"submission", s.name}, {"kind", s.scene.empty() ? "shader" : "scene"}};
+  std::vector<CheckedShader> checks;
+  auto sequence = s.scene.empty() ? shaderSubmission(o, s, shaderDir, checks)
+                                  : sceneSubmission(o, s, shaderDir, checks);
+  if (!sequence) return sequence.error();
+  Scene& scene = sequence->scene;
+  {  // before any draw without the guard: on a GPU an endless loop hangs it
     auto context = createHeadlessContext({});
     if (!context) return context.error();
-    auto report = checkShader(checks[0], {.shaderDir = shaderDir, .size = 48});
-    if (!report) return report.error();
-    for (const PropertyResult& p : report->properties) {
-      const char* status = p.status == PropertyStatus::Passed   ? "passed"
-                           : p.status == PropertyStatus::Failed ? "failed"
-                                                                : "not judged";
-      properties.push_back({{"name", p.name}, {"status", status}, {"mistake", p.mistake}});
-      if (p.status == PropertyStatus::Failed) failed.push_back(p.name);
-    }
-    passed = passed && report->passed();
+    auto looped = loopedPixels(scene, size, shaderDir);
+    if (!looped) return looped.error();
+    if (*looped > 0) return makeError("{}", endlessLoop(*looped));
   }
-  g.row["properties"] = properties;
-  g.row["failed"] = failed;
+  auto render = rasterizeFrames({.demo = sequence->demo.get(),
+                                 .params = &sequence->params,
+                                 .scene = scene,
+                                 .time = o.time,
+                                 .frames = o.frames,
+                                 .fps = o.fps,
+                                 .size = size,
+                                 .shaderDir = shaderDir});
+  if (!render) return render.error();
+  g.render = std::move(*render);
+  if (auto r = compare(reference, g); !r) return r.error();
+  bool passed = g.row["flip"].get<float>() <= o.flipMax;
+  g.row["properties"] = Json::array();
+  g.row["failed"] = Json::array();
+  if (!checks.empty()) {
+    auto held = check(checks[0], shaderDir, g.row);
+    if (!held) return held.error();
+    passed = passed && *held;
+  }
   if (o.trace) {  // the frame graded: the last of --frames
     if (o.frames > 1)
-      advanceFrame(*sequence.demo, sequence.params, scene, o.time, o.frames - 1, o.fps,
+      advanceFrame(*sequence->demo, sequence->params, scene, o.time, o.frames - 1, o.fps,
                    std::time(nullptr));
     auto traced = traceScene(scene, {.width = size.x, .height = size.y, .spp = 16});
     if (!traced) return traced.error();

@@ -70,9 +70,7 @@ Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool appl
                             options.time.value_or(time));
       !r)
     return r.error();
-  furRing.clear();
   sceneError.clear();
-  ++sceneVersion;
   glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
   return {};
 }
@@ -87,7 +85,6 @@ void Viewer::State::checkSceneFile() {
     fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
   } else if (*r) {
     sceneError.clear();
-    ++sceneVersion;
     fmt::print(stderr, "shadelab: scene reloaded\n");
   }
 }
@@ -96,34 +93,16 @@ void Viewer::State::checkSceneFile() {
 Result<void> Viewer::State::rebuild() {
   dirty = false;
   lastRebuild = viewerClock();
-  ++sceneVersion;
   return live->rebuild(time);
 }
 
 // The pose at the current time. Fur lag: a fixed --time takes the ring from the animation, as
-// headless rendering does; a live window samples what is on screen every lagStep seconds, so the
-// fur trails whatever the user does (spins, scrubbing time, pausing: then it settles).
+// headless rendering does; a live window's fur trails what is on screen (LiveScene::poseTrailing).
 void Viewer::State::pose(double clock) {
-  Scene& scene = live->scene();
-  if (options.time) {
+  if (options.time)
     live->pose(time);
-    return;
-  }
-  animateDemo(live->demo(), scene, live->params(), time);
-  scene.pastWorlds.clear();
-  if (scene.lagStep <= 0.0f) return;
-  bool sample = clock - lastRingSample >= scene.lagStep;
-  if (sample) lastRingSample = clock;
-  traverse(scene.root, [&](const Node& node, const glm::mat4& world) {
-    if (node.mesh < 0 || node.material < 0) return;
-    if (scene.materials[size_t(node.material)].technique != Technique::Fur) return;
-    std::deque<glm::mat4>& ring = furRing[node.name];
-    if (sample || ring.empty()) ring.push_front(world);
-    while (ring.size() > size_t(kFurHistory - 1)) ring.pop_back();
-    std::vector<glm::mat4>& past = scene.pastWorlds[node.name];
-    past.push_back(world);
-    past.insert(past.end(), ring.begin(), ring.end());
-  });
+  else
+    live->poseTrailing(time, clock);
 }
 
 Image8 Viewer::State::windowPixels() const {

@@ -43,6 +43,32 @@ void Viewer::State::drawProbe() {
   ImGui::End();
 }
 
+// The frame times of the last frames as a plot, their mean as its overlay.
+void Viewer::State::drawFrameTimes(float dt) {
+  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
+  float sum = 0.0f;
+  for (float v : frameMs) sum += v;
+  int n = std::min(frameCount + 1, int(frameMs.size()));
+  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
+                                    1000.0f * float(n) / std::max(sum, 1e-3f));
+  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
+                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
+                   ImVec2(0, 50));
+}
+
+// A shader edit that does not compile: the driver's message, over the picture.
+void Viewer::State::drawShaderError() {
+  ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10), ImGuiCond_Always,
+                          ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
+  ImGui::Begin("shader error", nullptr,
+               ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
+  ImGui::TextWrapped("%s", shaderError.c_str());
+  ImGui::End();
+}
+
 void Viewer::State::drawPanel(float dt) {
   if (probe || watch) drawProbe();
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
@@ -70,15 +96,7 @@ void Viewer::State::drawPanel(float dt) {
   ImGui::DragFloat("time", &time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
   ImGui::Checkbox("fly (WASD, QE, drag to look)", &fly);
 
-  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
-  float sum = 0.0f;
-  for (float v : frameMs) sum += v;
-  int n = std::min(frameCount + 1, int(frameMs.size()));
-  std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
-                                    1000.0f * float(n) / std::max(sum, 1e-3f));
-  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
-                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
-                   ImVec2(0, 50));
+  drawFrameTimes(dt);
   ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
               renderSize.x, renderSize.y,
               live->hasRenderer() ? live->renderer().msaa() : options.msaa);
@@ -95,17 +113,7 @@ void Viewer::State::drawPanel(float dt) {
   }
   ImGui::End();
 
-  if (!shaderError.empty()) {
-    ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10),
-                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
-    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.9f, 0), ImGuiCond_Always);
-    ImGui::Begin("shader error", nullptr,
-                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
-    ImGui::TextWrapped("%s", shaderError.c_str());
-    ImGui::End();
-  }
+  if (!shaderError.empty()) drawShaderError();
 }
 
 // Live editing: on any change to a shader file, rebuild every program; on failure keep the last

@@ -55,16 +55,11 @@ void Viewer::State::updateReference() {
     return;
   }
   if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
-  Traced now{.sceneVersion = sceneVersion,
-             .camera = live->scene().camera,
-             .time = time,
-             .size = renderSize};
-  if (!traced || !(*traced == now)) {
-    bool urgent = !traced || traced->sceneVersion != now.sceneVersion ||
-                  !(traced->camera == now.camera) || traced->size != now.size;
+  ReferenceView now = live->referenceView(time);
+  if (ReferenceRestart restart = referenceRestart(traced, now); restart != ReferenceRestart::None) {
     // Every frame the camera moves, at once: a view given only once it is still for a frame
     // came later after the camera stopped (measured), though the frames meanwhile were faster.
-    requestedView = tracer->restart(live->scene(), renderSize, urgent);
+    requestedView = tracer->restart(live->scene(), renderSize, restart == ReferenceRestart::Now);
     traced = now;
   }
   if (auto frame = tracer->newest(referenceFrame().view, referenceFrame().spp)) {
@@ -169,7 +164,6 @@ Result<void> Viewer::set(const std::string& assignment) {
   // The camera's Params pose the scene every frame, as a drag sets them: no rebuild.
   bool camera = assignment.rfind("camera.", 0) == 0;
   if (auto r = s_->live->set(assignment, s_->time, !camera); !r) return r.error();
-  if (!camera) ++s_->sceneVersion;
   return {};
 }
 

@@ -18,8 +18,8 @@
 
 #include "app/app.h"
 #include "app/viewer.h"
-#include "base/shader_source.h"
 #include "demos/demo.h"
+#include "explain/instrument.h"
 #include "gpu/context.h"
 #include "gpu/framebuffer.h"
 #include "live/live_scene.h"
@@ -44,8 +44,6 @@ struct Viewer::State {
   float time = 0.0f, speed = 1.0f;
   bool paused = false;
   bool fly = false;
-  std::map<std::string, std::deque<glm::mat4>> furRing;  // newest first
-  double lastRingSample = -1e9;
 
   double lastWatch = 0.0;
   std::string shaderError;
@@ -62,11 +60,14 @@ struct Viewer::State {
   Result<void> resize(glm::ivec2 size);
   void pose(double now);
   void handleInput(float dt);
+  CameraMove cameraInput(float dt) const;
   // The frame's inputs for the shaders (FrameInputs): the clock, the frame, iMouse from the left
   // button over the picture, iDate.
   void updateInputs(float dt, int frame);
   bool mouseDown = false;  // the left button went down over the picture and is held
   void drawPanel(float dt);
+  void drawFrameTimes(float dt);
+  void drawShaderError();
   void drawProbe();
   void checkShaders(double now);
   void present();
@@ -83,18 +84,10 @@ struct Viewer::State {
   // what it was last given, its newest picture and the FLIP map against the raster.
   Viewer::Picture picture = Viewer::Picture::Raster;
   std::unique_ptr<ProgressiveTrace> tracer;
-  uint64_t sceneVersion = 0;  // counts rebuilds, scene changes and reloads
-  struct Traced {
-    uint64_t sceneVersion = 0;
-    Camera camera;
-    float time = 0.0f;
-    glm::ivec2 size{0};
-    bool operator==(const Traced&) const = default;
-  };
-  std::optional<Traced> traced;   // what the tracer was last given
-  Image8 tracedRaster;            // the raster picture of that view (FLIP's other side)
-  uint64_t tracedRasterView = 0;  // the view tracedRaster is of
-  uint64_t requestedView = 0;     // the view the tracer was last given (ProgressiveTrace's count)
+  std::optional<ReferenceView> traced;  // what the tracer was last given
+  Image8 tracedRaster;                  // the raster picture of that view (FLIP's other side)
+  uint64_t tracedRasterView = 0;        // the view tracedRaster is of
+  uint64_t requestedView = 0;  // the view the tracer was last given (ProgressiveTrace's count)
   std::shared_ptr<const ReferenceFrame> referenceShown;  // the newest picture taken
   const ReferenceFrame& referenceFrame() const {
     static const ReferenceFrame kNone;

@@ -18,6 +18,22 @@ bool parseFloat(std::string_view s, float& out) {
   return parseFloatExact(s, out);
 }
 
+// Whether every component of a Param's value lies in [lo, hi] (a string always does).
+bool withinRange(const ParamValue& value, float lo, float hi) {
+  auto inRange = [&](float x) { return x >= lo && x <= hi; };
+  return std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, glm::vec3>)
+          return inRange(x.x) && inRange(x.y) && inRange(x.z);
+        else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, float>)
+          return inRange(float(x));
+        else
+          return true;
+      },
+      value);
+}
+
 // One annotated uniform: its GLSL type and name, the keyword ("param" or "color") and what
 // follows it: DEFAULT [MIN, MAX] DESCRIPTION.
 Result<ShaderParam> annotation(const std::string& glsl, const std::string& name,
@@ -66,18 +82,7 @@ Result<ShaderParam> annotation(const std::string& glsl, const std::string& name,
   }
   p.param.min = lo;
   p.param.max = hi;
-  auto inRange = [&](float x) { return x >= lo && x <= hi; };
-  bool ok = std::visit(
-      [&](const auto& x) {
-        using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, glm::vec3>)
-          return inRange(x.x) && inRange(x.y) && inRange(x.z);
-        else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, float>)
-          return inRange(float(x));
-        else
-          return true;
-      },
-      p.param.value);
+  bool ok = withinRange(p.param.value, lo, hi);
   if (!ok) return fail("the default is outside its range");
   p.param.defaultValue = p.param.value;
   return p;

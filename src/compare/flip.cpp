@@ -184,6 +184,16 @@ void toOpponent(const Image8& image, std::vector<float> (&opponent)[3], std::vec
   });
 }
 
+// Features: edges and points of the achromatic channel (x and y responses of each).
+void featureMaps(const std::vector<float>& luma, int w, int h, float ppd,
+                 std::vector<float> (&features)[4], std::vector<float>& tmp) {
+  const Kernel edge = featureKernel(ppd, true), point = featureKernel(ppd, false);
+  features[0] = convolve(luma, w, h, edge, tmp);
+  features[1] = convolve(luma, w, h, transposed(edge), tmp);
+  features[2] = convolve(luma, w, h, point, tmp);
+  features[3] = convolve(luma, w, h, transposed(point), tmp);
+}
+
 }  // namespace
 
 Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, float ppd) {
@@ -204,15 +214,8 @@ Result<FlipResult> computeFlip(const Image8& reference, const Image8& test, floa
     for (int k = 0; k < 3; ++k) filtered[m][k] = convolve(opponent[m][k], w, h, csf[k], tmp);
   const float qc = 0.7f, pc = 0.4f, pt = 0.95f, qf = 0.5f;
   const float cmax = std::pow(hyab(hunt(linearToLab({0, 1, 0})), hunt(linearToLab({0, 0, 1}))), qc);
-  // Features: edges and points of the achromatic channel.
-  const Kernel edge = featureKernel(ppd, true), point = featureKernel(ppd, false);
   std::vector<float> features[2][4];
-  for (int m = 0; m < 2; ++m) {
-    features[m][0] = convolve(luma[m], w, h, edge, tmp);
-    features[m][1] = convolve(luma[m], w, h, transposed(edge), tmp);
-    features[m][2] = convolve(luma[m], w, h, point, tmp);
-    features[m][3] = convolve(luma[m], w, h, transposed(point), tmp);
-  }
+  for (int m = 0; m < 2; ++m) featureMaps(luma[m], w, h, ppd, features[m], tmp);
   FlipResult result{.errors = ImageF::create(w, h, 1)};
   // Row by row over every core; the sum in row order, whatever the thread count.
   std::vector<double> rowSums(size_t(h), 0.0);

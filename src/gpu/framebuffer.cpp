@@ -52,6 +52,23 @@ TextureName multisampleTexture(const FramebufferDesc& desc, GLenum format) {
 }
 #endif
 
+// A depth (and stencil) texture of the target's size, read as the nearest texel.
+TextureName makeDepthTexture(const FramebufferDesc& desc, bool stencil) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  TextureName name(texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, desc.width,
+               desc.height, 0, stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT,
+               stencil ? GL_UNSIGNED_INT_24_8 : GL_UNSIGNED_INT, nullptr);
+  for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+    glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
+  for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
+    glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return name;
+}
+
 }  // namespace
 
 Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
@@ -96,18 +113,7 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   }
   if (desc.depth != FramebufferDesc::Depth::None && desc.depthTexture && desc.samples == 1) {
     bool stencil = desc.depth == FramebufferDesc::Depth::Depth24Stencil8;
-    GLuint texture = 0;
-    glGenTextures(1, &texture);
-    fb.depthTexture_ = TextureName(texture);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, desc.width,
-                 desc.height, 0, stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT,
-                 stencil ? GL_UNSIGNED_INT_24_8 : GL_UNSIGNED_INT, nullptr);
-    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-      glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
-    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
-      glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    fb.depthTexture_ = makeDepthTexture(desc, stencil);
     glFramebufferTexture2D(GL_FRAMEBUFFER,
                            stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
                            GL_TEXTURE_2D, fb.depthTexture_.id(), 0);

@@ -5,6 +5,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "base/shader_dialect.h"
+#include "base/shader_log.h"
 #include "base/shader_source.h"
 
 namespace shadelab {
@@ -32,7 +34,7 @@ std::string withoutInputLocations(const std::string& text) {
 
 Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
                            const std::vector<std::string>& defines, bool namedInputs,
-                           const std::optional<ShaderWatch>& watch = {}) {
+                           const std::vector<ShaderInstrument>& instruments = {}) {
   ShaderName shader(glCreateShader(stage));
   std::string withDefines = namedInputs ? withoutInputLocations(source.text) : source.text;
   size_t afterVersion = withDefines.find('\n') + 1;
@@ -54,13 +56,11 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
     lines = "#extension GL_ARB_shading_language_packing : enable\n" + lines;
   withDefines.insert(afterVersion, lines);
   withDefines += stageEpilogue(source, shaderStage);
-  for (const std::string& d : defines)
-    if (shaderStage == ShaderStage::Fragment && d.starts_with(kLoopGuardDefine))
-      withDefines = guardLoops(withDefines, std::atoi(d.c_str() + std::strlen(kLoopGuardDefine)));
-  if (watch && shaderStage == ShaderStage::Fragment && watches(*watch, source.files)) {
-    auto wrapped = wrapWatchedMain(withDefines, *watch);
-    if (!wrapped) return wrapped.error();
-    withDefines = std::move(*wrapped);
+  for (const ShaderInstrument& instrument : instruments) {
+    if (shaderStage != ShaderStage::Fragment || !instrument.fragment) continue;
+    auto rewritten = instrument.fragment(withDefines, source.files);
+    if (!rewritten) return rewritten.error();
+    withDefines = std::move(*rewritten);
   }
   std::string dialectSource =
       toDialect(withDefines, shaderStage,
@@ -80,8 +80,13 @@ Result<ShaderName> compile(GLenum stage, const ShaderSource& source,
 }  // namespace
 
 Result<Program> Program::create(const ProgramDesc& desc) {
-  ShaderFiles files =
-      desc.watch ? watchedShaderFiles(diskShaderFiles(), *desc.watch) : diskShaderFiles();
+  // Each instrument's files over the last's (reserved: each refers to the one before it).
+  std::vector<ShaderFiles> layers;
+  layers.reserve(desc.instruments.size() + 1);
+  layers.push_back(diskShaderFiles());
+  for (const ShaderInstrument& instrument : desc.instruments)
+    if (instrument.files) layers.push_back(instrument.files(layers.back()));
+  const ShaderFiles& files = layers.back();
   auto vsSource = loadShaderSource(desc.shaderDir, desc.vertex, files);
   if (!vsSource) return vsSource.error();
   auto fsSource = loadShaderSource(desc.shaderDir, desc.fragment, files);
@@ -89,7 +94,7 @@ Result<Program> Program::create(const ProgramDesc& desc) {
   bool named = !desc.attributeLocations.empty();
   auto vs = compile(GL_VERTEX_SHADER, *vsSource, desc.defines, named);
   if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines, false, desc.watch);
+  auto fs = compile(GL_FRAGMENT_SHADER, *fsSource, desc.defines, false, desc.instruments);
   if (!fs) return fs.error();
 
   Program program;

@@ -1,9 +1,10 @@
 // Shader programs loaded from files, with #include, file:line errors and cached uniform locations.
 #pragma once
 
+#include <functional>
 #include <map>
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,6 +28,17 @@ struct ProgramSources {
   std::vector<std::vector<std::string>> files;
 };
 
+// A rewrite of a program's text before it compiles, for the tools that instrument shaders
+// (explain/instrument.h: the loop guard, the watch). `files`, where set, reads the shader files
+// its own way over the ones it is given (which outlive it); `fragment`, where set, rewrites the
+// whole fragment stage (from its #version line: after the defines, before the dialect), given
+// the files its source strings number.
+struct ShaderInstrument {
+  std::function<ShaderFiles(const ShaderFiles& base)> files;
+  std::function<Result<std::string>(const std::string& text, const std::vector<std::string>& files)>
+      fragment;
+};
+
 struct ProgramDesc {
   std::string shaderDir;  // root of the shader tree (shaders/, or --shader-dir)
   std::string vertex;     // file names inside shaderDir: "diffuse.vert" (or absolute paths)
@@ -40,9 +52,8 @@ struct ProgramDesc {
   // layout(location = N) on its inputs is dropped, so that the names decide (a foreign shader's
   // locations need not be the lab's).
   std::vector<std::pair<std::string, GLuint>> attributeLocations;
-  // `--watch`: where the fragment stage's files hold the watched one, it writes the watched
-  // value instead of its color (base/shader_source.h wrapWatchedMain).
-  std::optional<ShaderWatch> watch;
+  // In order: each instrument's files over the last's, each one's fragment rewrite in turn.
+  std::vector<ShaderInstrument> instruments;
 };
 
 class Program {

@@ -1,6 +1,7 @@
 // LiveScene: each change built aside and swapped in only when the whole of it worked.
 #include "live/live_scene.h"
 
+#include "base/file.h"
 #include "demos/common.h"
 #include "scenefile/scene_file.h"
 
@@ -29,6 +30,8 @@ Result<void> LiveScene::show(std::shared_ptr<const Demo> demo, Params params, fl
   params_ = std::move(params);
   scene_ = std::move(*built);
   warnings_ = std::move(warnings);
+  ++version_;
+  furRing_.clear();
   warnings_.insert(warnings_.end(), renderer_->warnings().begin(), renderer_->warnings().end());
   sceneFile_.watch(isSceneFile(demo_->name) ? std::vector<std::string>{demo_->name}
                                             : std::vector<std::string>{});
@@ -65,19 +68,6 @@ Result<void> LiveScene::set(const std::string& assignment, float t, bool rebuild
   return show(demo_, std::move(next), t);
 }
 
-void LiveScene::orbit(glm::vec2 drag, float zoomSteps) {
-  // From the camera Params, not the camera last posed: several moves may come between frames.
-  Camera camera = scene_.camera;
-  camera.eye = params_.get(kCameraEye);
-  camera.target = params_.get(kCameraTarget);
-  Orbit o = Orbit::fromCamera(camera);
-  o.rotate(drag);
-  o.zoom(zoomSteps);
-  // The camera lives in the Params, so a panel shows it and a rebuild keeps it.
-  (void)params_.setValue(kCameraEye.name, o.eye());
-  (void)params_.setValue(kCameraTarget.name, o.target);
-}
-
 Result<bool> LiveScene::reloadChangedSceneFile(float t) {
   if (!demo_ || !sceneFile_.changed()) return false;
   if (auto r = reloadSceneFile(t); !r) return r.error();
@@ -107,7 +97,19 @@ Result<bool> LiveScene::reloadChangedShaders() {
   auto r = renderer_->reloadShaders();
   watchFiles();  // an #include may have been added or removed
   if (!r) return r.error();
+  ++version_;
   return true;
+}
+
+Result<void> LiveScene::editFile(const std::string& path, const std::string& text, float t) {
+  if (auto w = writeFileAtomic(path, text); !w) return w.error();
+  if (isTheSceneFile(path)) return reloadSceneFile(t);
+  if (!renderer_) return makeError("no renderer to reload");
+  auto r = renderer_->reloadShaders();
+  watchFiles();  // an #include may have been added or removed
+  if (!r) return r.error();
+  ++version_;
+  return {};
 }
 
 void LiveScene::pose(float t) {

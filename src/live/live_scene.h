@@ -4,21 +4,71 @@
 // The viewer (app/viewer.cpp) and the web page (web/main.cpp) both drive one.
 #pragma once
 
+#include <chrono>
+#include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "base/error.h"
 #include "base/file_watch.h"
 #include "base/params.h"
 #include "demos/demo.h"
+#include "explain/probe_report.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
 
 namespace shadelab {
+
+// One move of the orbit camera (scene/orbit.h), as the viewer's mouse and keys and the page's
+// pointer make it; LiveScene::moveCamera applies it, for both.
+struct CameraMove {
+  glm::vec2 turn{0.0f};  // a drag, pixels: about the target, or (flying) about the eye
+  bool flying = false;
+  glm::vec2 pan{0.0f};  // a right-drag, pixels of a view `viewHeight` pixels high
+  float viewHeight = 1.0f;
+  float zoom = 0.0f;    // wheel notches: each 10% closer
+  glm::vec3 fly{0.0f};  // (right, up, forward), in units of the distance to the target
+  bool any() const {
+    return turn != glm::vec2(0.0f) || pan != glm::vec2(0.0f) || zoom != 0.0f ||
+           fly != glm::vec3(0.0f);
+  }
+};
+
+// What the live reference traces (the viewer's R, the page's "reference"): the scene as far as
+// its version tells (LiveScene counts every change of what is drawn other than the camera and
+// the time), the camera posed, the time and the size.
+struct ReferenceView {
+  uint64_t version = 0;
+  Camera camera;
+  float time = 0.0f;
+  glm::ivec2 size{0};
+  bool operator==(const ReferenceView&) const = default;
+};
+enum class ReferenceRestart { None, AfterPass, Now };
+// The live reference's restart policy, the viewer's and the page's: a change of the scene, a
+// Param, an edit, the size or the camera restarts it at once; a new time only after the pass
+// under way (else a playing animation would never get past one sample a pixel).
+ReferenceRestart referenceRestart(const std::optional<ReferenceView>& traced,
+                                  const ReferenceView& now);
+
+// A probe of the scene on screen (LiveScene::probe).
+struct LiveProbeDesc {
+  glm::ivec2 pixel{0};  // (0, 0) top left
+  bool redraw = false;  // draw the scene again first (else: the picture as last drawn)
+  // The tracer's value there: a picture of this view the caller has (the viewer's live
+  // reference), else, with spp > 0, the pixel's FLIP window traced now; else none.
+  const Image8* reference = nullptr;
+  int spp = 0;
+  // A watch on: its map as the caller made it, else one drawn now.
+  const ShaderWatch* watch = nullptr;
+  const WatchMap* watched = nullptr;
+};
 
 class LiveScene {
  public:
@@ -40,9 +90,12 @@ class LiveScene {
   // `rebuildScene` is false (a Param posing applies every frame: the camera's). On failure the
   // Params stay as they were.
   Result<void> set(const std::string& assignment, float t, bool rebuildScene = true);
-  // The orbit camera (scene/orbit.h): the camera Params turned by `drag` pixels and zoomed by
-  // `zoomSteps` notches, from the camera on screen.
-  void orbit(glm::vec2 drag, float zoomSteps);
+  // The orbit camera (scene/orbit.h): the camera Params moved (turned, panned, zoomed, flown,
+  // in that order) from the camera Params, not the camera last posed: several moves may come
+  // between frames. A move that moves nothing leaves them as they are.
+  void moveCamera(const CameraMove& move);
+  // The page's pointer: turned by `drag` pixels and zoomed by `zoomSteps` notches.
+  void orbit(glm::vec2 drag, float zoomSteps) { moveCamera({.turn = drag, .zoom = zoomSteps}); }
 
   // The scene file loaded again (posed at t): a Param set away from its default keeps its value
   // where the file still declares it, the others take the file's new defaults. On an error the
@@ -57,8 +110,29 @@ class LiveScene {
   // programs keep drawing. false: none had changed.
   Result<bool> reloadChangedShaders();
 
+  // A file's new text written and taken: the scene file loaded again (posed at t), a shader
+  // rebuilding every program (the files watched again). On an error the last good scene or
+  // programs keep drawing and the error (file:line: message) is returned.
+  Result<void> editFile(const std::string& path, const std::string& text, float t);
+
   // Poses the scene at time t (its animation, fur lag taken from the animation) and draws it.
   void pose(float t);
+  // Poses it at t for a live window: fur lags behind what is on screen, the ring of past
+  // poses sampled every lagStep seconds of `clock`, so the fur trails whatever the person does
+  // (spins, scrubbing time, pausing: then it settles).
+  void poseTrailing(float t, double clock);
+  // The frame inputs (Shadertoy's iMouse, iFrame, iTimeDelta, iDate): the pointer over the
+  // picture (pixels from the bottom left) and whether it is held; the frame's number and time
+  // step, and the clock's `now`.
+  void pointer(glm::vec2 at, bool down);
+  void frameInputs(int frame, float timeDelta, std::chrono::system_clock::time_point now);
+  // What the live reference would trace now, posed at t.
+  ReferenceView referenceView(float t) const;
+  // What one pixel sees (explain/probe_report.h): the terms, both renderers' values, FLIP
+  // there, the watched value; a watch that fails to draw leaves its error in watchError.
+  Result<ProbeReport> probe(const LiveProbeDesc& desc);
+  // Counts the changes of what is drawn other than the camera Params and the time.
+  uint64_t version() const { return version_; }
   void render() { renderer_->render(scene_); }
 
   bool hasScene() const { return demo_ != nullptr; }
@@ -89,6 +163,10 @@ class LiveScene {
   std::vector<std::string> warnings_;
   Scene scene_;
   FileWatch sceneFile_, shaderFiles_;
+  uint64_t version_ = 0;
+  bool pointerDown_ = false;
+  std::map<std::string, std::deque<glm::mat4>> furRing_;  // newest first
+  double lastRingSample_ = -1e9;
 };
 
 }  // namespace shadelab

@@ -15,80 +15,94 @@ namespace shadelab {
 #member, offsetof(block, member)   \
   }
 
-const std::vector<BlockLayout>& blockLayouts() {
-  static const std::vector<BlockLayout> layouts = [] {
-    std::vector<BlockLayout> all = {
-        {"ViewBlock",
-         BlockBinding::View,
-         sizeof(ViewBlock),
-         {SHADELAB_MEMBER(ViewBlock, viewMatrix), SHADELAB_MEMBER(ViewBlock, projection),
-          SHADELAB_MEMBER(ViewBlock, viewProj), SHADELAB_MEMBER(ViewBlock, skyTransform),
-          SHADELAB_MEMBER(ViewBlock, clipPlane), SHADELAB_MEMBER(ViewBlock, cameraPos),
-          SHADELAB_MEMBER(ViewBlock, time), SHADELAB_MEMBER(ViewBlock, viewportSize),
-          SHADELAB_MEMBER(ViewBlock, environmentIntensity),
-          SHADELAB_MEMBER(ViewBlock, environmentSize), SHADELAB_MEMBER(ViewBlock, debugView)}},
-        {"LightsBlock",
-         BlockBinding::Lights,
-         sizeof(LightsBlock),
-         {SHADELAB_MEMBER(LightsBlock, ambient), SHADELAB_MEMBER(LightsBlock, lightCount)}},
-        {"MaterialBlock",
-         BlockBinding::Material,
-         sizeof(MaterialBlock),
-         {SHADELAB_MEMBER(MaterialBlock, materialColor),
-          SHADELAB_MEMBER(MaterialBlock, shininess),
-          SHADELAB_MEMBER(MaterialBlock, specularColor),
-          SHADELAB_MEMBER(MaterialBlock, reflectivity),
-          SHADELAB_MEMBER(MaterialBlock, furGravity),
-          SHADELAB_MEMBER(MaterialBlock, shellOffset),
-          SHADELAB_MEMBER(MaterialBlock, transmission),
-          SHADELAB_MEMBER(MaterialBlock, ior),
-          SHADELAB_MEMBER(MaterialBlock, glossiness),
-          SHADELAB_MEMBER(MaterialBlock, blinnPhong),
-          SHADELAB_MEMBER(MaterialBlock, fresnel),
-          SHADELAB_MEMBER(MaterialBlock, hasNormalMap),
-          SHADELAB_MEMBER(MaterialBlock, normalMapChannels),
-          SHADELAB_MEMBER(MaterialBlock, normalDecode),
-          SHADELAB_MEMBER(MaterialBlock, normalGreenDown),
-          SHADELAB_MEMBER(MaterialBlock, normalStrength),
-          SHADELAB_MEMBER(MaterialBlock, shellCount),
-          SHADELAB_MEMBER(MaterialBlock, lagShells),
-          SHADELAB_MEMBER(MaterialBlock, strandScale),
-          SHADELAB_MEMBER(MaterialBlock, rootShade),
-          SHADELAB_MEMBER(MaterialBlock, emissiveColor),
-          SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}},
-        {"ShadowBlock",
-         BlockBinding::Shadow,
-         sizeof(ShadowBlock),
-         {{"shadowMatrix[0]", offsetof(ShadowBlock, shadowMatrix)},
-          SHADELAB_MEMBER(ShadowBlock, shadowToLightWorld),
-          {"shadowLight[0]", offsetof(ShadowBlock, shadowLight)},
-          {"shadowTexel[0]", offsetof(ShadowBlock, shadowTexel)},
-          {"shadowArea[0]", offsetof(ShadowBlock, shadowArea)},
-          SHADELAB_MEMBER(ShadowBlock, shadowsOn),
-          SHADELAB_MEMBER(ShadowBlock, shadowBias),
-          SHADELAB_MEMBER(ShadowBlock, shadowNormalOffset),
-          SHADELAB_MEMBER(ShadowBlock, shadowPcfRadius)}}};
-    // The light array's members, each element named as GL names them.
-    const std::pair<const char*, size_t> members[] = {
-        {"position", offsetof(LightStd140, position)},
-        {"type", offsetof(LightStd140, type)},
-        {"color", offsetof(LightStd140, color)},
-        {"cosOuter", offsetof(LightStd140, cosOuter)},
-        {"specular", offsetof(LightStd140, specular)},
-        {"cosInner", offsetof(LightStd140, cosInner)},
-        {"direction", offsetof(LightStd140, direction)}};
-    static std::vector<std::string> names;
-    names.reserve(std::size(members) * kMaxLights);  // no reallocation: the c_str()s are kept
-    for (int i = 0; i < kMaxLights; ++i) {
-      size_t base = offsetof(LightsBlock, lights) + size_t(i) * sizeof(LightStd140);
-      std::string prefix = "lights[" + std::to_string(i) + "].";
-      for (auto [member, offset] : members) {
-        names.push_back(prefix + member);
-        all[1].members.push_back({names.back().c_str(), base + offset});
-      }
+namespace {
+
+BlockLayout viewLayout() {
+  return {"ViewBlock",
+          BlockBinding::View,
+          sizeof(ViewBlock),
+          {SHADELAB_MEMBER(ViewBlock, viewMatrix), SHADELAB_MEMBER(ViewBlock, projection),
+           SHADELAB_MEMBER(ViewBlock, viewProj), SHADELAB_MEMBER(ViewBlock, skyTransform),
+           SHADELAB_MEMBER(ViewBlock, clipPlane), SHADELAB_MEMBER(ViewBlock, cameraPos),
+           SHADELAB_MEMBER(ViewBlock, time), SHADELAB_MEMBER(ViewBlock, viewportSize),
+           SHADELAB_MEMBER(ViewBlock, environmentIntensity),
+           SHADELAB_MEMBER(ViewBlock, environmentSize), SHADELAB_MEMBER(ViewBlock, debugView)}};
+}
+
+BlockLayout materialLayout() {
+  return {"MaterialBlock",
+          BlockBinding::Material,
+          sizeof(MaterialBlock),
+          {SHADELAB_MEMBER(MaterialBlock, materialColor),
+           SHADELAB_MEMBER(MaterialBlock, shininess),
+           SHADELAB_MEMBER(MaterialBlock, specularColor),
+           SHADELAB_MEMBER(MaterialBlock, reflectivity),
+           SHADELAB_MEMBER(MaterialBlock, furGravity),
+           SHADELAB_MEMBER(MaterialBlock, shellOffset),
+           SHADELAB_MEMBER(MaterialBlock, transmission),
+           SHADELAB_MEMBER(MaterialBlock, ior),
+           SHADELAB_MEMBER(MaterialBlock, glossiness),
+           SHADELAB_MEMBER(MaterialBlock, blinnPhong),
+           SHADELAB_MEMBER(MaterialBlock, fresnel),
+           SHADELAB_MEMBER(MaterialBlock, hasNormalMap),
+           SHADELAB_MEMBER(MaterialBlock, normalMapChannels),
+           SHADELAB_MEMBER(MaterialBlock, normalDecode),
+           SHADELAB_MEMBER(MaterialBlock, normalGreenDown),
+           SHADELAB_MEMBER(MaterialBlock, normalStrength),
+           SHADELAB_MEMBER(MaterialBlock, shellCount),
+           SHADELAB_MEMBER(MaterialBlock, lagShells),
+           SHADELAB_MEMBER(MaterialBlock, strandScale),
+           SHADELAB_MEMBER(MaterialBlock, rootShade),
+           SHADELAB_MEMBER(MaterialBlock, emissiveColor),
+           SHADELAB_MEMBER(MaterialBlock, hasEmissiveMap)}};
+}
+
+BlockLayout shadowLayout() {
+  return {"ShadowBlock",
+          BlockBinding::Shadow,
+          sizeof(ShadowBlock),
+          {{"shadowMatrix[0]", offsetof(ShadowBlock, shadowMatrix)},
+           SHADELAB_MEMBER(ShadowBlock, shadowToLightWorld),
+           {"shadowLight[0]", offsetof(ShadowBlock, shadowLight)},
+           {"shadowTexel[0]", offsetof(ShadowBlock, shadowTexel)},
+           {"shadowArea[0]", offsetof(ShadowBlock, shadowArea)},
+           SHADELAB_MEMBER(ShadowBlock, shadowsOn),
+           SHADELAB_MEMBER(ShadowBlock, shadowBias),
+           SHADELAB_MEMBER(ShadowBlock, shadowNormalOffset),
+           SHADELAB_MEMBER(ShadowBlock, shadowPcfRadius)}};
+}
+
+// The lights block (made once, by blockLayouts): its fields, then the light array's members,
+// each element named as GL names them.
+BlockLayout lightsLayout() {
+  BlockLayout layout = {
+      "LightsBlock",
+      BlockBinding::Lights,
+      sizeof(LightsBlock),
+      {SHADELAB_MEMBER(LightsBlock, ambient), SHADELAB_MEMBER(LightsBlock, lightCount)}};
+  const std::pair<const char*, size_t> members[] = {
+      {"position", offsetof(LightStd140, position)},  {"type", offsetof(LightStd140, type)},
+      {"color", offsetof(LightStd140, color)},        {"cosOuter", offsetof(LightStd140, cosOuter)},
+      {"specular", offsetof(LightStd140, specular)},  {"cosInner", offsetof(LightStd140, cosInner)},
+      {"direction", offsetof(LightStd140, direction)}};
+  static std::vector<std::string> names;
+  names.reserve(std::size(members) * kMaxLights);  // no reallocation: the c_str()s are kept
+  for (int i = 0; i < kMaxLights; ++i) {
+    size_t base = offsetof(LightsBlock, lights) + size_t(i) * sizeof(LightStd140);
+    std::string prefix = "lights[" + std::to_string(i) + "].";
+    for (auto [member, offset] : members) {
+      names.push_back(prefix + member);
+      layout.members.push_back({names.back().c_str(), base + offset});
     }
-    return all;
-  }();
+  }
+  return layout;
+}
+
+}  // namespace
+
+const std::vector<BlockLayout>& blockLayouts() {
+  static const std::vector<BlockLayout> layouts = {viewLayout(), lightsLayout(), materialLayout(),
+                                                   shadowLayout()};
   return layouts;
 }
 

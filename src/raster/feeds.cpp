@@ -1,5 +1,5 @@
-// Feeds: system values by name, the dialects' names, resolution against a linked program's
-// active uniforms, and setting them per draw.
+// Feeds: a linked program's active uniforms and attributes resolved against the material's
+// bindings, the lab's names and the dialects' (raster/dialect_names.h).
 #include "raster/feeds.h"
 
 #include <algorithm>
@@ -8,10 +8,9 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <glm/gtc/type_ptr.hpp>
-#include <glm/matrix.hpp>
 
 #include "base/number.h"
+#include "raster/dialect_names.h"
 
 namespace shadelab {
 
@@ -71,128 +70,6 @@ std::string glTypeName(GLenum type) {
   }
 }
 
-// A dialect's names: the uniform (a pattern with [] for each light where it has one) and what
-// feeds it; "a|b" takes the first alternative the uniform's type fits.
-struct DialectName {
-  const char* uniform;
-  const char* feed;
-};
-struct Dialect {
-  const char* name;
-  std::vector<DialectName> names;
-};
-
-// glslViewer's frame inputs (UNIFORMS.md), a surface's and a screen pass's alike, and `more`.
-std::vector<DialectName> glslViewerFrame(std::vector<DialectName> more) {
-  std::vector<DialectName> names = {
-      {"u_time", "time"}, {"u_delta", "timeDelta"},       {"u_frame", "frame"},
-      {"u_date", "date"}, {"u_resolution", "resolution"}, {"u_mouse", "mouse"}};
-  names.insert(names.end(), more.begin(), more.end());
-  return names;
-}
-
-const std::vector<Dialect>& dialects() {
-  static const std::vector<Dialect> d = {
-      {"lecture",
-       {{"transform", "transform"},
-        {"toWorld", "toWorld"},
-        {"normalToWorld", "normalToWorld"},
-        {"lightPos", "light0.position"},
-        {"lightColor", "light0.color"}}},
-      // LearnOpenGL's lighting chapters: its structs with the constants that make its
-      // attenuation the lab's 1/d^2 (constant 0, linear 0, quadratic 1).
-      {"LearnOpenGL",
-       {{"model", "toWorld"},
-        {"view", "view"},
-        {"projection", "projection"},
-        {"viewPos", "camera.eye"},
-        {"objectColor", "material.color"},
-        {"material.ambient", "material.color"},
-        {"material.diffuse", "texture|material.color"},
-        {"material.specular", "white|material.specular"},
-        {"material.shininess", "material.shininess"},
-        {"texture_diffuse1", "texture"},
-        {"texture_specular1", "white"},
-        {"texture_normal1", "normal_map"},
-        {"light.position", "light0.position"},
-        {"light.direction", "light0.direction"},
-        {"light.ambient", "ambient"},
-        {"light.diffuse", "light0.color"},
-        {"light.specular", "light0.specular"},
-        {"light.color", "light0.color"},
-        {"light.constant", "0"},
-        {"light.linear", "0"},
-        {"light.quadratic", "1"},
-        {"light.cutOff", "light0.cos_inner"},
-        {"light.outerCutOff", "light0.cos_outer"},
-        {"pointLights[].position", "lights[].position"},
-        {"pointLights[].ambient", "ambient"},
-        {"pointLights[].diffuse", "lights[].color"},
-        {"pointLights[].specular", "lights[].specular"},
-        {"pointLights[].constant", "0"},
-        {"pointLights[].linear", "0"},
-        {"pointLights[].quadratic", "1"},
-        {"dirLight.direction", "light0.direction"},
-        {"dirLight.ambient", "ambient"},
-        {"dirLight.diffuse", "light0.color"},
-        {"dirLight.specular", "light0.specular"},
-        {"spotLight.position", "light0.position"},
-        {"spotLight.direction", "light0.direction"},
-        {"spotLight.cutOff", "light0.cos_inner"},
-        {"spotLight.outerCutOff", "light0.cos_outer"},
-        {"spotLight.ambient", "ambient"},
-        {"spotLight.diffuse", "light0.color"},
-        {"spotLight.specular", "light0.specular"},
-        {"spotLight.constant", "0"},
-        {"spotLight.linear", "0"},
-        {"spotLight.quadratic", "1"}}},
-      // glslViewer's UNIFORMS.md.
-      {"glslViewer", glslViewerFrame({{"u_camera", "camera.eye"},
-                                      {"u_cameraDistance", "camera.distance"},
-                                      {"u_cameraNearClip", "camera.near"},
-                                      {"u_cameraFarClip", "camera.far"},
-                                      {"u_normalMatrix", "normalMatrix"},
-                                      {"u_modelMatrix", "toWorld"},
-                                      {"u_viewMatrix", "view"},
-                                      {"u_projectionMatrix", "projection"},
-                                      {"u_modelViewProjectionMatrix", "transform"},
-                                      {"u_light", "light0.position"},
-                                      {"u_lightColor", "light0.color"},
-                                      {"u_tex0", "texture"}})},
-  };
-  return d;
-}
-
-// A screen pass's: Shadertoy's inputs, and glslViewer's with its textures as the channels.
-const std::vector<Dialect>& screenDialects() {
-  static const std::vector<Dialect> d = {
-      {"Shadertoy",
-       {{"iResolution", "resolution"},
-        {"iTime", "time"},
-        {"iTimeDelta", "timeDelta"},
-        {"iFrameRate", "frameRate"},
-        {"iFrame", "frame"},
-        {"iMouse", "mouse"},
-        {"iDate", "date"},
-        {"iSampleRate", "sampleRate"},
-        {"iChannel0", "channel0"},
-        {"iChannel1", "channel1"},
-        {"iChannel2", "channel2"},
-        {"iChannel3", "channel3"},
-        {"iChannelResolution[]", "channels[].resolution"},
-        {"iChannelTime[]", "time"}}},
-      {"glslViewer", glslViewerFrame({{"u_tex0", "channel0"},
-                                      {"u_tex1", "channel1"},
-                                      {"u_tex2", "channel2"},
-                                      {"u_tex3", "channel3"},
-                                      {"u_tex0Resolution", "channel0.resolution"},
-                                      {"u_tex1Resolution", "channel1.resolution"},
-                                      {"u_tex2Resolution", "channel2.resolution"},
-                                      {"u_tex3Resolution", "channel3.resolution"}})},
-  };
-  return d;
-}
-
 // "lights[3].Position" -> "lights[].Position" and 3 (the first index); no index: -1.
 std::pair<std::string, int> pattern(const std::string& name) {
   std::string out;
@@ -249,15 +126,7 @@ const std::vector<AttributeName>& attributeNames() {
 }
 
 std::vector<std::string> customAttributeBindings(const std::map<std::string, std::string>& own) {
-  // The lab's (and the lecture's), LearnOpenGL's and glslViewer's vertex attributes.
-  static const std::map<std::string, std::string> known = {
-      {"vPosition", "position"},  {"vNormal", "normal"},       {"vUV", "uv"},
-      {"vTangent", "tangent"},    {"vColor", "color"},         {"aPos", "position"},
-      {"aNormal", "normal"},      {"aTexCoords", "uv"},        {"aTexCoord", "uv"},
-      {"aTangent", "tangent"},    {"aBitangent", "bitangent"}, {"aColor", "color"},
-      {"a_position", "position"}, {"a_normal", "normal"},      {"a_texcoord", "uv"},
-      {"a_tangent", "tangent"},   {"a_color", "color"}};
-  std::map<std::string, std::string> all = known;
+  std::map<std::string, std::string> all = dialectAttributes();
   for (const auto& [name, what] : own) all[name] = what;
   std::vector<std::string> out;
   for (const auto& [name, what] : all)
@@ -305,21 +174,41 @@ std::vector<std::pair<std::string, GLenum>> activeAttributes(GLuint program) {
   return out;
 }
 
-Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& sources,
-                                  const Material& material,
-                                  const std::vector<std::string>& labNames, bool screen) {
-  const std::vector<Dialect>& known_dialects = screen ? screenDialects() : dialects();
-  ProgramFeeds out;
-  std::vector<ActiveUniform> uniforms = activeUniforms(program.id());
-  std::vector<std::string> known;  // every name something could feed, for "did you mean"
-  for (const auto& [name, feed] : material.bind) known.push_back(name);
-  for (const Dialect& d : known_dialects)
-    for (const DialectName& n : d.names) known.push_back(n.uniform);
-  known.insert(known.end(), labNames.begin(), labNames.end());
-  for (const auto& [name, value] : material.uniforms) known.push_back(name);
+namespace {
 
-  auto take = [&](const ActiveUniform& u, int index, const std::string& text,
-                  const std::string& origin) -> Result<bool> {
+// Resolves one program's feeds: its explicit bindings, then the lab's own names and Params,
+// then the dialects' names; what nothing feeds is a warning naming its declaration.
+class FeedResolver {
+ public:
+  FeedResolver(Program& program, const ProgramSources& sources, const Material& material,
+               const std::vector<std::string>& labNames, bool screen)
+      : program_(program),
+        sources_(sources),
+        material_(material),
+        labNames_(labNames),
+        dialects_(screen ? screenDialects() : surfaceDialects()),
+        uniforms_(activeUniforms(program.id())) {
+    // Every name something could feed, for "did you mean".
+    for (const auto& [name, feed] : material.bind) known_.push_back(name);
+    for (const Dialect& d : dialects_)
+      for (const DialectName& n : d.names) known_.push_back(n.uniform);
+    known_.insert(known_.end(), labNames.begin(), labNames.end());
+    for (const auto& [name, value] : material.uniforms) known_.push_back(name);
+  }
+
+  Result<ProgramFeeds> run() {
+    if (auto r = checkBindings(); !r) return r.error();
+    for (const ActiveUniform& u : uniforms_)
+      if (auto r = resolve(u); !r) return r.error();
+    resolveAttributes();
+    return std::move(out_);
+  }
+
+ private:
+  // The first of `text`'s alternatives the uniform's type fits; false where none does (for a
+  // dialect's name: not that name), an error for an explicit binding.
+  Result<bool> take(const ActiveUniform& u, int index, const std::string& text,
+                    const std::string& origin) {
     std::string chosen;
     Feed feed;
     std::stringstream alternatives(text);
@@ -337,265 +226,118 @@ Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& source
       }
     }
     if (chosen.empty()) {
-      if (origin != "bind") return false;  // a dialect's name of another type: not that name
-      std::string where = declaration(sources, "uniform", baseName(u.name));
+      if (origin != "bind") return false;
+      std::string where = declaration(sources_, "uniform", baseName(u.name));
       return makeError("{}uniform '{}' is a {}, and {} is a {}", where.empty() ? "" : where + ": ",
                        u.name, glTypeName(u.type), text, feedShapeName(wanted));
     }
-    out.uniforms.push_back({u, feed, index, origin});
-    out.described.push_back(
+    out_.uniforms.push_back({u, feed, index, origin});
+    out_.described.push_back(
         fmt::format("uniform {} {}: {} ({})", glTypeName(u.type), u.name, chosen, origin));
     return true;
-  };
+  }
 
   // An explicit binding that names no uniform the program declares is a mistake.
-  for (const auto& entry : material.bind) {
-    const std::string& name = entry.first;
-    const std::string pat = pattern(name).first;
-    bool active = std::any_of(uniforms.begin(), uniforms.end(), [&](const ActiveUniform& u) {
-      return u.name == name || pattern(u.name).first == pat;
-    });
-    if (!active && declaration(sources, "uniform", baseName(name)).empty()) {
+  Result<void> checkBindings() const {
+    for (const auto& entry : material_.bind) {
+      const std::string& name = entry.first;
+      const std::string pat = pattern(name).first;
+      bool active = std::any_of(uniforms_.begin(), uniforms_.end(), [&](const ActiveUniform& u) {
+        return u.name == name || pattern(u.name).first == pat;
+      });
+      if (active || !declaration(sources_, "uniform", baseName(name)).empty()) continue;
       std::vector<std::string> names;
-      for (const ActiveUniform& u : uniforms) names.push_back(pattern(u.name).first);
+      for (const ActiveUniform& u : uniforms_) names.push_back(pattern(u.name).first);
       std::string near = nearestName(name, names);
-      return makeError("bind: '{}' is not a uniform of {} + {}{}", name, material.vertexShader,
-                       material.fragmentShader,
+      return makeError("bind: '{}' is not a uniform of {} + {}{}", name, material_.vertexShader,
+                       material_.fragmentShader,
                        near.empty() ? "" : fmt::format(": did you mean {}?", near));
     }
+    return {};
   }
-  for (const ActiveUniform& u : uniforms) {
-    auto [uniformPattern, uniformIndex] = pattern(u.name);
-    const std::string pat = uniformPattern;
-    const int index = uniformIndex;
+
+  bool isLab(const std::string& n) const {
+    return std::find(labNames_.begin(), labNames_.end(), n) != labNames_.end();
+  }
+
+  Result<void> resolve(const ActiveUniform& u) {
+    const auto [pat, index] = pattern(u.name);
     bool fed = false;
     for (const std::string& key : {u.name, pat}) {
-      auto it = material.bind.find(key);
-      if (fed || it == material.bind.end()) continue;
+      auto it = material_.bind.find(key);
+      if (fed || it == material_.bind.end()) continue;
       auto r = take(u, index, it->second, "bind");
       if (!r) return r.error();
       fed = *r;
     }
-    if (fed) continue;
+    if (fed) return {};
     // The lab's own, whole or an element of its array (fur's pastToWorld[k]).
-    auto isLab = [&](const std::string& n) {
-      return std::find(labNames.begin(), labNames.end(), n) != labNames.end();
-    };
-    if (isLab(u.name) || isLab(baseName(u.name)) || material.uniforms.count(u.name)) {
-      out.described.push_back(
+    if (isLab(u.name) || isLab(baseName(u.name)) || material_.uniforms.count(u.name)) {
+      out_.described.push_back(
           fmt::format("uniform {} {}: {}", glTypeName(u.type), u.name,
-                      material.uniforms.count(u.name) ? "its Param" : "the lab"));
-      continue;
+                      material_.uniforms.count(u.name) ? "its Param" : "the lab"));
+      return {};
     }
-    for (const Dialect& d : known_dialects) {
+    for (const Dialect& d : dialects_)
       for (const DialectName& n : d.names) {
         if (fed || (u.name != n.uniform && pat != n.uniform)) continue;
         auto r = take(u, index, n.feed, d.name);
         if (!r) return r.error();
         fed = *r;
       }
-    }
-    if (fed) continue;
-    std::string where = declaration(sources, "uniform", baseName(u.name));
-    std::string near = nearestName(u.name, known);
-    out.warnings.push_back(
+    if (fed) return {};
+    std::string where = declaration(sources_, "uniform", baseName(u.name));
+    std::string near = nearestName(u.name, known_);
+    out_.warnings.push_back(
         fmt::format("{}uniform '{}' is never set{}", where.empty() ? "" : where + ": ", u.name,
                     near.empty() ? "" : fmt::format(": did you mean {}?", near)));
-    out.described.push_back(
+    out_.described.push_back(
         fmt::format("uniform {} {}: nothing (it stays 0)", glTypeName(u.type), u.name));
+    return {};
   }
-  std::vector<std::string> attributes = customAttributeBindings(material.attributes);
-  for (const auto& attribute : activeAttributes(program.id())) {
-    const std::string& name = attribute.first;
-    const GLenum type = attribute.second;
-    auto bound = std::find_if(attributes.begin(), attributes.end(), [&](const std::string& a) {
-      return a.substr(0, a.find('=')) == name;
-    });
-    if (bound != attributes.end()) {
-      GLuint location = GLuint(std::atoi(bound->c_str() + bound->find('=') + 1));
-      for (const AttributeName& a : attributeNames())
-        if (a.location == location)
-          out.described.push_back(
-              fmt::format("attribute {} {}: {}", glTypeName(type), name, a.name));
-      continue;
+
+  void resolveAttributes() {
+    std::vector<std::string> attributes = customAttributeBindings(material_.attributes);
+    for (const auto& [name, type] : activeAttributes(program_.id())) {
+      auto bound = std::find_if(attributes.begin(), attributes.end(), [&](const std::string& a) {
+        return a.substr(0, a.find('=')) == name;
+      });
+      if (bound != attributes.end()) {
+        GLuint location = GLuint(std::atoi(bound->c_str() + bound->find('=') + 1));
+        for (const AttributeName& a : attributeNames())
+          if (a.location == location)
+            out_.described.push_back(
+                fmt::format("attribute {} {}: {}", glTypeName(type), name, a.name));
+        continue;
+      }
+      std::string where = declaration(sources_, "(in|attribute)", name);
+      std::vector<std::string> names;
+      for (const std::string& a : attributes) names.push_back(a.substr(0, a.find('=')));
+      std::string near = nearestName(name, names);
+      out_.warnings.push_back(
+          fmt::format("{}attribute '{}' is never fed{}", where.empty() ? "" : where + ": ", name,
+                      near.empty() ? ": name it in the material's \"attributes\""
+                                   : fmt::format(": did you mean {}?", near)));
+      out_.described.push_back(fmt::format("attribute {} {}: nothing", glTypeName(type), name));
     }
-    std::string where = declaration(sources, "(in|attribute)", name);
-    std::vector<std::string> names;
-    for (const std::string& a : attributes) names.push_back(a.substr(0, a.find('=')));
-    std::string near = nearestName(name, names);
-    out.warnings.push_back(fmt::format("{}attribute '{}' is never fed{}",
-                                       where.empty() ? "" : where + ": ", name,
-                                       near.empty() ? ": name it in the material's \"attributes\""
-                                                    : fmt::format(": did you mean {}?", near)));
-    out.described.push_back(fmt::format("attribute {} {}: nothing", glTypeName(type), name));
   }
-  return out;
-}
 
-namespace {
-
-struct Value {
-  glm::mat4 m{1.0f};
-  glm::vec4 v{0.0f};
-  bool matrix = false;
-  bool integer = false;
+  Program& program_;
+  const ProgramSources& sources_;
+  const Material& material_;
+  const std::vector<std::string>& labNames_;
+  const std::vector<Dialect>& dialects_;
+  std::vector<ActiveUniform> uniforms_;
+  std::vector<std::string> known_;
+  ProgramFeeds out_;
 };
-
-Value vec(glm::vec3 v, float w) {
-  return {.v = glm::vec4(v, w)};
-}
-
-Value evaluate(const Feed& f, int index, const FeedContext& c) {
-  const Scene& s = *c.scene;
-  glm::mat4 modelView = c.view * c.world;
-  int lightIndex = f.eachLight ? index : f.light;
-  const Light* light = c.lights && lightIndex >= 0 && size_t(lightIndex) < c.lights->size()
-                           ? &(*c.lights)[size_t(lightIndex)]
-                           : nullptr;
-  auto number = [](float x, bool integer = false) {
-    return Value{.v = glm::vec4(x), .integer = integer};
-  };
-  switch (f.value) {
-    case SystemValue::Transform:
-      return {.m = c.projection * modelView, .matrix = true};
-    case SystemValue::ToWorld:
-      return {.m = c.world, .matrix = true};
-    case SystemValue::NormalToWorld:
-      return {.m = glm::mat4(glm::transpose(glm::inverse(glm::mat3(c.world)))), .matrix = true};
-    case SystemValue::View:
-      return {.m = c.view, .matrix = true};
-    case SystemValue::Projection:
-      return {.m = c.projection, .matrix = true};
-    case SystemValue::ViewProjection:
-      return {.m = c.projection * c.view, .matrix = true};
-    case SystemValue::ModelView:
-      return {.m = modelView, .matrix = true};
-    case SystemValue::NormalMatrix:
-      return {.m = glm::mat4(glm::transpose(glm::inverse(glm::mat3(modelView)))), .matrix = true};
-    case SystemValue::CameraEye:
-      return vec(s.camera.eye, 1.0f);
-    case SystemValue::CameraTarget:
-      return vec(s.camera.target, 1.0f);
-    case SystemValue::CameraDirection:
-      return vec(glm::normalize(s.camera.target - s.camera.eye), 0.0f);
-    case SystemValue::CameraDistance:
-      return number(glm::length(s.camera.target - s.camera.eye));
-    case SystemValue::CameraNear:
-      return number(s.camera.near);
-    case SystemValue::CameraFar:
-      return number(s.camera.far);
-    case SystemValue::LightsCount:
-      return number(float(c.lights ? c.lights->size() : 0), true);
-    case SystemValue::LightPosition:
-      return light ? vec(light->position, 1.0f) : Value{};
-    case SystemValue::LightColor:
-      return light ? vec(light->color, 1.0f) : Value{};
-    case SystemValue::LightSpecular:
-      return light ? vec(light->specular, 1.0f) : Value{};
-    case SystemValue::LightDirection:
-      return light ? vec(lightDirection(*light), 0.0f) : Value{};
-    case SystemValue::LightType:
-      return number(light ? float(light->type) : 0.0f, true);
-    case SystemValue::LightAngle:
-      return number(light ? light->angle : 0.0f);
-    case SystemValue::LightCosInner:
-      return number(light ? std::cos(light->angle * (1.0f - light->softness)) : 0.0f);
-    case SystemValue::LightCosOuter:
-      return number(light ? std::cos(light->angle) : 0.0f);
-    case SystemValue::Ambient:
-      return vec(s.ambient, 1.0f);
-    case SystemValue::Exposure:
-      return number(s.exposure);
-    case SystemValue::Time:
-      return number(s.time);
-    case SystemValue::TimeDelta:
-      return number(s.inputs.timeDelta);
-    case SystemValue::Frame:
-      return number(float(s.inputs.frame), true);
-    case SystemValue::Resolution:
-      return {.v = glm::vec4(c.resolution, 1.0f, 0.0f)};
-    case SystemValue::Mouse:
-      return {.v = s.inputs.mouse};
-    case SystemValue::Date:
-      return {.v = s.inputs.date};
-    case SystemValue::MaterialColor:
-      return vec(c.material->color, 1.0f);
-    case SystemValue::MaterialSpecular:
-      return vec(c.material->specular, 1.0f);
-    case SystemValue::MaterialShininess:
-      return number(c.material->shininess);
-    case SystemValue::Texture:
-      return number(float(c.units[0]), true);
-    case SystemValue::NormalMap:
-      return number(float(c.units[1]), true);
-    case SystemValue::EmissiveMap:
-      return number(float(c.units[2]), true);
-    case SystemValue::WhiteTexture:
-      return number(float(c.units[3]), true);
-    case SystemValue::FrameRate:
-      return number(s.inputs.timeDelta > 0.0f ? 1.0f / s.inputs.timeDelta : 60.0f);
-    case SystemValue::SampleRate:
-      return number(44100.0f);
-    case SystemValue::Channel:
-      return number(float(f.light >= 0 && f.light < 4 ? c.channelUnits[f.light] : 0), true);
-    case SystemValue::ChannelResolution: {
-      int which = f.eachLight ? index : f.light;
-      return {
-          .v = glm::vec4(which >= 0 && which < 4 ? c.channelSizes[which] : glm::vec3(0.0f), 0.0f)};
-    }
-    case SystemValue::Param: {
-      auto it = c.material->uniforms.find(f.param);
-      if (it == c.material->uniforms.end()) return {};
-      return std::visit(
-          [](auto x) -> Value {
-            if constexpr (std::is_same_v<decltype(x), glm::vec3>)
-              return vec(x, 1.0f);
-            else
-              return Value{.v = glm::vec4(float(x))};
-          },
-          it->second);
-    }
-    case SystemValue::Constant:
-      return number(f.constant);
-  }
-  return {};
-}
 
 }  // namespace
 
-void applyFeeds(const ProgramFeeds& feeds, const FeedContext& context) {
-  for (const UniformFeed& u : feeds.uniforms) {
-    Value v = evaluate(u.feed, u.index, context);
-    GLint at = u.uniform.location;
-    switch (u.uniform.type) {
-      case GL_FLOAT_MAT4:
-        glUniformMatrix4fv(at, 1, GL_FALSE, glm::value_ptr(v.m));
-        break;
-      case GL_FLOAT_MAT3: {
-        glm::mat3 m(v.m);
-        glUniformMatrix3fv(at, 1, GL_FALSE, glm::value_ptr(m));
-        break;
-      }
-      case GL_FLOAT_VEC4:
-        glUniform4fv(at, 1, glm::value_ptr(v.v));
-        break;
-      case GL_FLOAT_VEC3:
-        glUniform3fv(at, 1, glm::value_ptr(v.v));
-        break;
-      case GL_FLOAT_VEC2:
-        glUniform2fv(at, 1, glm::value_ptr(v.v));
-        break;
-      case GL_FLOAT:
-        glUniform1f(at, v.v.x);
-        break;
-      case GL_UNSIGNED_INT:
-        glUniform1ui(at, GLuint(std::max(0.0f, std::round(v.v.x))));
-        break;
-      default:
-        glUniform1i(at, GLint(std::lround(v.v.x)));
-        break;  // int, bool, samplers
-    }
-  }
+Result<ProgramFeeds> resolveFeeds(Program& program, const ProgramSources& sources,
+                                  const Material& material,
+                                  const std::vector<std::string>& labNames, bool screen) {
+  return FeedResolver(program, sources, material, labNames, screen).run();
 }
 
 }  // namespace shadelab

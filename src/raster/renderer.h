@@ -60,15 +60,10 @@ struct RendererDesc {
   // process; its shader cache holds ours. The same bytes on llvmpipe.
   // Off: the driver's blit.
   bool resolvePass = true;
-  // `grade`'s endless-loop probe: above 0, every program counts its loops' iterations and ends
-  // them past this many, and every fragment that did not get there is discarded
-  // (base/shader_source.h guardLoops), so that a samples-passed query over render() counts the
-  // pixels that looped. The picture is then nothing to look at.
-  int loopGuard = 0;
-  // `--watch`: the program whose fragment stage includes the watched file writes the watched
-  // value (or its component count) in place of its color; with linearTarget and msaa 1,
-  // readbackLinear() reads it per pixel (RGBA16F: half precision).
-  std::optional<ShaderWatch> watch;
+  // What rewrites every program's text before it compiles (explain/instrument.h): `check`'s
+  // endless-loop probe (the picture is then nothing to look at), `--watch` (with linearTarget
+  // and msaa 1, readbackLinear() reads the watched value per pixel, RGBA16F: half precision).
+  std::vector<ShaderInstrument> instruments;
 };
 
 // A Mesh in GPU buffers: positions, normals, UVs, tangents, colors (at the attribute locations

@@ -38,6 +38,23 @@ Material Renderer::passMaterial(const ScreenPass& pass) {
           .bind = pass.bind};
 }
 
+// A pass's two float targets (this frame's and the last), cleared: feedback starts from zero.
+static Result<std::array<Framebuffer, 2>> passBuffers(int width, int height) {
+  std::array<Framebuffer, 2> buffers;
+  for (Framebuffer& b : buffers) {
+    auto fb = Framebuffer::create({.width = width,
+                                   .height = height,
+                                   .colorFormat = GL_RGBA32F,
+                                   .depth = FramebufferDesc::Depth::None});
+    if (!fb) return fb.error();
+    b = std::move(*fb);
+    b.bind();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  return buffers;
+}
+
 // The passes' feeds (their errors fail upload(), their warnings are the scene's) and buffers,
 // cleared: feedback starts from zero.
 Result<void> Renderer::preparePasses(const Scene& scene) {
@@ -53,19 +70,9 @@ Result<void> Renderer::preparePasses(const Scene& scene) {
     if (!feeds) return makeError("pass '{}': {}", pass.name, feeds.error().message);
     for (const std::string& w : feeds->warnings) warnings_.push_back(w);
     feeds_[{it->second.id(), -1 - int(i)}] = std::move(*feeds);
-    std::array<Framebuffer, 2> buffers;
-    for (Framebuffer& b : buffers) {
-      auto fb = Framebuffer::create({.width = desc_.width,
-                                     .height = desc_.height,
-                                     .colorFormat = GL_RGBA32F,
-                                     .depth = FramebufferDesc::Depth::None});
-      if (!fb) return fb.error();
-      b = std::move(*fb);
-      b.bind();
-      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
-    passBuffers_.push_back(std::move(buffers));
+    auto buffers = passBuffers(desc_.width, desc_.height);
+    if (!buffers) return buffers.error();
+    passBuffers_.push_back(std::move(*buffers));
   }
   // A texture channel shows the image upright, as Shadertoy's do (its textures' vflip): row 0
   // of the image, its top, at the top of the channel.

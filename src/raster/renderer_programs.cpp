@@ -64,9 +64,7 @@ Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
       files.vertex != kSurfaceVertexShader && files.vertex != kCustomVertexShader &&
       writesTangent(desc_.shaderDir, files.vertex))
     desc.defines.push_back(tangent);
-  desc.watch = desc_.watch;
-  if (desc_.loopGuard > 0)
-    desc.defines.push_back(fmt::format("{} {}", kLoopGuardDefine, desc_.loopGuard));
+  desc.instruments = desc_.instruments;
   return Program::create(desc);
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/shader_params.h"
+#include "demos/common.h"
 #include "scene/scene.h"
 #include "scenefile/values.h"
 
@@ -54,6 +55,11 @@ Result<glm::mat4> nodeTransform(const JsonValue& v);
 // translate(t) * rotate(z) * rotate(y) * rotate(x) * scale(s), rotations in degrees: how a
 // node's and a keyframe's transforms are composed.
 glm::mat4 composeTransform(glm::vec3 t, glm::vec3 degrees, glm::vec3 s);
+
+// The common Params' defaults from the file's camera, lights and shadow map.
+Result<CommonDefaults> commonDefaults(const JsonValue& root);
+// The file's own Params, then those its custom shaders annotate (recorded in doc.annotated).
+Result<std::vector<Param>> fileParams(Doc& doc, const JsonValue& root, const Params& common);
 
 // The file's path for a path written in it.
 std::string resolvePath(const Doc& doc, const std::string& path);

@@ -222,6 +222,33 @@ Result<void> normalMapSettings(const JsonValue& v, Material& m) {
   return {};
 }
 
+// Which materials may name shaders: a custom one, and a fur material its own (the fur
+// exercise: fur's pass, shells and tracing stay; without "vertex", the lab's fur.vert).
+Result<void> ownShaders(const Doc& doc, const JsonValue& v, Material& m) {
+  bool custom = m.technique == Technique::Custom;
+  bool ownFur = m.technique == Technique::Fur && v.has("fragment");
+  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms", "bind", "attributes"}) {
+    bool furKey = m.technique == Technique::Fur &&
+                  (std::string_view(key) == "vertex" || std::string_view(key) == "fragment");
+    if (v.has(key) && !custom && !furKey)
+      return v.at(key).fail("only a custom material has \"{}\"", key);
+  }
+  if (m.technique == Technique::Fur && v.has("vertex") && !ownFur)
+    return v.at("vertex").fail(
+        "a fur material with a \"vertex\" shader names its \"fragment\" too");
+  if (ownFur) {
+    auto fragment = v.at("fragment").string();
+    if (!fragment) return fragment.error();
+    m.fragmentShader = resolvePath(doc, *fragment);
+    if (v.has("vertex")) {
+      auto vertex = v.at("vertex").string();
+      if (!vertex) return vertex.error();
+      m.vertexShader = resolvePath(doc, *vertex);
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<Material> material(const Doc& doc, const JsonValue& v, const std::string& name,
@@ -272,30 +299,8 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
     if (m.technique != Technique::Fur) return v.at("fur").fail("only a fur material has fur");
     if (auto r = furSettings(v.at("fur"), names, m.fur); !r) return r.error();
   }
-  bool custom = m.technique == Technique::Custom;
-  // A fur material may draw its shells with shaders of its own (the fur exercise): fur's pass,
-  // shells and tracing stay; without "vertex", the lab's fur.vert.
-  bool ownFur = m.technique == Technique::Fur && v.has("fragment");
-  for (const char* key : {"vertex", "fragment", "trace_as", "uniforms", "bind", "attributes"}) {
-    bool furKey = m.technique == Technique::Fur &&
-                  (std::string_view(key) == "vertex" || std::string_view(key) == "fragment");
-    if (v.has(key) && !custom && !furKey)
-      return v.at(key).fail("only a custom material has \"{}\"", key);
-  }
-  if (m.technique == Technique::Fur && v.has("vertex") && !ownFur)
-    return v.at("vertex").fail(
-        "a fur material with a \"vertex\" shader names its \"fragment\" too");
-  if (ownFur) {
-    auto fragment = v.at("fragment").string();
-    if (!fragment) return fragment.error();
-    m.fragmentShader = resolvePath(doc, *fragment);
-    if (v.has("vertex")) {
-      auto vertex = v.at("vertex").string();
-      if (!vertex) return vertex.error();
-      m.vertexShader = resolvePath(doc, *vertex);
-    }
-  }
-  if (custom)
+  if (auto r = ownShaders(doc, v, m); !r) return r.error();
+  if (m.technique == Technique::Custom)
     if (auto r = customShaders(doc, v, name, params, m); !r) return r.error();
   return m;
 }

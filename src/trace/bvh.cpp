@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -71,6 +72,47 @@ void Bvh::build(const std::vector<const Mesh*>& meshes, std::vector<bool> filter
   for (uint32_t i : order) tris_.push_back(all[i]);
 }
 
+namespace {
+
+struct BinSplit {
+  float cost = std::numeric_limits<float>::max();
+  int axis = -1, split = 0;
+};
+
+// The triangles binned by centroid along `axis` over the centres' bounds; `best` becomes the
+// plane between two bins where the summed area times count is least, if it beats `best`.
+void cheapestPlane(std::span<const uint32_t> tris, int axis, const Bounds& centres,
+                   const std::vector<glm::vec3>& centroids, const std::vector<Bounds>& boxes,
+                   BinSplit& best) {
+  std::array<Bounds, kBins> bins;
+  bins.fill(empty());
+  std::array<uint32_t, kBins> counts{};
+  float scale = float(kBins) / (centres.max[axis] - centres.min[axis]);
+  for (uint32_t t : tris) {
+    int b = std::min(kBins - 1, int((centroids[t][axis] - centres.min[axis]) * scale));
+    grow(bins[size_t(b)], boxes[t]);
+    ++counts[size_t(b)];
+  }
+  std::array<float, kBins> leftCost{};
+  Bounds left = empty();
+  uint32_t n = 0;
+  for (int b = 0; b < kBins - 1; ++b) {
+    grow(left, bins[size_t(b)]);
+    n += counts[size_t(b)];
+    leftCost[size_t(b)] = n ? area(left) * float(n) : 0.0f;
+  }
+  Bounds right = empty();
+  n = 0;
+  for (int b = kBins - 1; b > 0; --b) {
+    grow(right, bins[size_t(b)]);
+    n += counts[size_t(b)];
+    float cost = leftCost[size_t(b - 1)] + (n ? area(right) * float(n) : 0.0f);
+    if (cost < best.cost) best = {cost, axis, b};
+  }
+}
+
+}  // namespace
+
 uint32_t Bvh::buildNode(std::vector<uint32_t>& order, uint32_t first, uint32_t count, int depth,
                         const std::vector<glm::vec3>& centroids, const std::vector<Bounds>& boxes) {
   uint32_t index = uint32_t(nodes_.size());
@@ -89,41 +131,12 @@ uint32_t Bvh::buildNode(std::vector<uint32_t>& order, uint32_t first, uint32_t c
   };
   if (count <= kLeafSize || depth >= kMaxDepth) return leaf();
   // The cheapest of the bins' planes on each axis (surface area heuristic).
-  float bestCost = std::numeric_limits<float>::max();
-  int bestAxis = -1, bestSplit = 0;
+  BinSplit best;
   glm::vec3 extent = centres.max - centres.min;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (extent[axis] <= 0.0f) continue;
-    std::array<Bounds, kBins> bins;
-    bins.fill(empty());
-    std::array<uint32_t, kBins> counts{};
-    float scale = float(kBins) / extent[axis];
-    for (uint32_t i = first; i < first + count; ++i) {
-      int b = std::min(kBins - 1, int((centroids[order[i]][axis] - centres.min[axis]) * scale));
-      grow(bins[size_t(b)], boxes[order[i]]);
-      ++counts[size_t(b)];
-    }
-    std::array<float, kBins> leftCost{};
-    Bounds left = empty();
-    uint32_t n = 0;
-    for (int b = 0; b < kBins - 1; ++b) {
-      grow(left, bins[size_t(b)]);
-      n += counts[size_t(b)];
-      leftCost[size_t(b)] = n ? area(left) * float(n) : 0.0f;
-    }
-    Bounds right = empty();
-    n = 0;
-    for (int b = kBins - 1; b > 0; --b) {
-      grow(right, bins[size_t(b)]);
-      n += counts[size_t(b)];
-      float cost = leftCost[size_t(b - 1)] + (n ? area(right) * float(n) : 0.0f);
-      if (cost < bestCost) {
-        bestCost = cost;
-        bestAxis = axis;
-        bestSplit = b;
-      }
-    }
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    if (extent[axis] > 0.0f)
+      cheapestPlane({order.data() + first, count}, axis, centres, centroids, boxes, best);
+  const int bestAxis = best.axis, bestSplit = best.split;
   uint32_t half = count / 2;
   if (bestAxis >= 0) {
     float scale = float(kBins) / extent[bestAxis];

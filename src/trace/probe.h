@@ -12,7 +12,6 @@
 
 #include "base/error.h"
 #include "base/image.h"
-#include "base/shader_source.h"
 #include "scene/scene.h"
 
 namespace shadelab {
@@ -51,34 +50,5 @@ Result<PixelProbe> probePixel(const Scene& scene, const World& world, int width,
 // The terms as lines of text: what it sees, its frame, each light's terms, the direct light
 // (`shadelab probe` prints them, the viewer's probe window shows them).
 std::vector<std::string> describeProbe(const PixelProbe& p);
-
-// A renderer's value at a pixel: linear, and the sRGB bytes of its picture.
-struct PixelValue {
-  glm::vec3 linear{0.0f};
-  glm::ivec3 srgb{0};
-};
-// Pixel (x, y) of `image`; linear from `linear` where given, else the bytes decoded.
-PixelValue pixelValue(const Image8& image, const ImageF* linear, int x, int y);
-
-// What `probe` reports (the CLI's and the page's): the terms, both renderers' values, FLIP
-// there, and a watched expression's value.
-struct ProbeReport {
-  PixelProbe terms;
-  glm::ivec2 pixel{0}, size{0};
-  PixelValue raster;
-  std::optional<PixelValue> tracer;  // none where the scene cannot be traced (tracerError says)
-  std::string tracerError;
-  float flip = 0.0f;  // FLIP at the pixel, of the raster against the tracer
-  struct Watched {
-    ShaderWatch watch;
-    int components = 0;  // 0: the line did not run for this pixel
-    glm::vec3 value{0.0f};
-  };
-  std::optional<Watched> watched;
-};
-// As `probe --json` writes it (docs/explain.md): position, normal, lights, raster, tracer, flip...
-std::string probeReportJson(const ProbeReport& report);
-// As `probe` prints it.
-std::vector<std::string> describeProbeReport(const ProbeReport& report);
 
 }  // namespace shadelab

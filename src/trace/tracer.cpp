@@ -145,6 +145,23 @@ Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene, Intersector w
   return tracer;
 }
 
+// The picture encoded where traced (outside a region it stays 0, as its linear values do),
+// and the camera rays cast.
+static void encodeTraced(const TraceDesc& desc, TraceResult& result) {
+  const int w = desc.width, h = desc.height;
+  result.image = Image8::create(w, h, 3);
+  const bool region = desc.region.width != 0;
+  const size_t from = region ? size_t(desc.region.y) * size_t(w) * 3 : 0;
+  const size_t to = region ? size_t(desc.region.y + desc.region.height) * size_t(w) * 3
+                           : result.linear.pixels.size();
+  for (size_t i = from; i < to; ++i)
+    result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
+  uint64_t pixels = desc.region.width != 0
+                        ? uint64_t(desc.region.width) * uint64_t(desc.region.height)
+                        : uint64_t(w) * uint64_t(h);
+  result.cameraRays = pixels * uint64_t(desc.centres ? 1 : desc.spp);
+}
+
 Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   if (auto r = checkTraceDesc(desc); !r) return r.error();
   auto start = std::chrono::steady_clock::now();
@@ -194,20 +211,9 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   if (cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);
 
-  // Encoded where traced: outside a region the picture stays 0, as its linear values do.
-  result.image = Image8::create(w, h, 3);
-  const bool region = desc.region.width != 0;
-  const size_t from = region ? size_t(desc.region.y) * size_t(w) * 3 : 0;
-  const size_t to = region ? size_t(desc.region.y + desc.region.height) * size_t(w) * 3
-                           : result.linear.pixels.size();
-  for (size_t i = from; i < to; ++i)
-    result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
+  encodeTraced(desc, result);
   result.rays = rays.load();
   result.shadowRays = shadowRays.load();
-  uint64_t pixels = desc.region.width != 0
-                        ? uint64_t(desc.region.width) * uint64_t(desc.region.height)
-                        : uint64_t(w) * uint64_t(h);
-  result.cameraRays = pixels * uint64_t(desc.centres ? 1 : desc.spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

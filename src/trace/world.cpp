@@ -92,6 +92,26 @@ bool World::hasEmbree() {
 #endif
 }
 
+#ifdef SHADELAB_EMBREE
+// A surface's triangles as an Embree geometry; a fur shell's filtered to its strands.
+static RTCGeometry embreeGeometry(RTCDevice device, Surface& s) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.mesh.vertexCount()));
+  for (size_t i = 0; i < s.mesh.vertexCount(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + size_t(k)] = s.mesh.positions[i][k];
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), s.mesh.triangleCount()));
+  std::copy(s.mesh.indices.begin(), s.mesh.indices.end(), idx);
+  if (s.shell > 0) {
+    rtcSetGeometryUserData(g, &s);
+    rtcSetGeometryIntersectFilterFunction(g, shellFilter);
+    rtcSetGeometryOccludedFilterFunction(g, shellFilter);
+  }
+  return g;
+}
+#endif
+
 Result<void> World::build(const Scene& scene, Intersector with) {
   if (with == Intersector::Default) with = hasEmbree() ? Intersector::Embree : Intersector::Bvh;
   with_ = with;
@@ -127,20 +147,7 @@ Result<void> World::build(const Scene& scene, Intersector with) {
   for (size_t id = 0; id < surfaces_.size(); ++id) {
     Surface& s = surfaces_[id];
     if (s.mesh.triangleCount() == 0) continue;
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.mesh.vertexCount()));
-    for (size_t i = 0; i < s.mesh.vertexCount(); ++i)
-      for (int k = 0; k < 3; ++k) v[3 * i + size_t(k)] = s.mesh.positions[i][k];
-    auto* idx = static_cast<uint32_t*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-                                s.mesh.triangleCount()));
-    std::copy(s.mesh.indices.begin(), s.mesh.indices.end(), idx);
-    if (s.shell > 0) {
-      rtcSetGeometryUserData(g, &s);
-      rtcSetGeometryIntersectFilterFunction(g, shellFilter);
-      rtcSetGeometryOccludedFilterFunction(g, shellFilter);
-    }
+    RTCGeometry g = embreeGeometry(device_, s);
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(scene_, g, unsigned(id));
     rtcReleaseGeometry(g);

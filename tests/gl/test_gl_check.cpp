@@ -1,11 +1,11 @@
-// `check` (check/check.h): the built-in techniques hold every property, a broken shader fails
+// `check` (explain/check.h): the built-in techniques hold every property, a broken shader fails
 // the one its mistake is about with the sentence that names it, and what builds on a failed
 // property waits for it. (tests/cli/check_mutants.py runs every student bug through the CLI.)
 #include <filesystem>
 
 #include "base/file.h"
-#include "check/check.h"
 #include "demo_support.h"
+#include "explain/check.h"
 #include "gl/gl_environment.h"
 #include "raster/renderer.h"
 #include "test_support.h"
@@ -106,7 +106,7 @@ TEST_F(CheckTest, AShaderThatDoesNotCompileIsAnError) {
 }  // namespace
 }  // namespace shadelab
 
-#include "raster/watch.h"
+#include "explain/watch.h"
 #include "trace/world.h"
 
 namespace shadelab {

@@ -243,12 +243,30 @@ Image8 referenceAt(const std::vector<std::string>& sets, glm::ivec2 size, int sp
   return image;
 }
 
+// A reference picture is the trace of its view at its spp, and not the previous view's.
+void expectTheViewsTrace(const Viewer::Reference& r, const Viewer::Reference* previous,
+                         const std::vector<std::string>& view, glm::ivec2 size, size_t i) {
+  EXPECT_GT(r.raysPerSecond, 0.0);
+  EXPECT_GT(r.firstSeconds, 0.0);
+  EXPECT_TRUE(r.image == referenceAt(view, size, r.spp))
+      << "view " << i + 1 << " at " << r.spp << " spp is not the trace of the view on screen";
+  if (previous) {
+    EXPECT_FALSE(r.image == previous->image) << "view " << i + 1;
+  }
+}
+
 // The live reference (R): the tracer refines the view on screen pass by pass, and starts over
 // from 1 spp when the camera moves (posed as a drag poses it, no rebuild) and when a Param
 // changes; every picture it shows is the trace of the view on screen at its spp; R's third
 // picture, the FLIP map, is FLIP of the raster against it. Catches a reference that keeps
 // refining the old view after a camera move or a Param change, one of another view, a mean that
 // leaves a pass out, or a map of other pictures.
+// A view's reference as the viewer showed it, and the raster then.
+struct SeenReference {
+  Viewer::Reference reference;
+  Image8 raster;
+};
+
 TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
   const glm::ivec2 size(96, 54);
@@ -257,11 +275,7 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   o.reference = true;
   const std::vector<std::vector<std::string>> views = {
       {}, {"camera.eye=3,2.5,6"}, {"camera.eye=3,2.5,6", "light0.color=2,9,2"}};
-  struct Seen {
-    Viewer::Reference reference;
-    Image8 raster;
-  };
-  std::vector<Seen> seen;
+  std::vector<SeenReference> seen;
   std::optional<Viewer::Reference> flipped;  // R twice more: the FLIP map of the last view
   std::optional<Viewer::Reference> last;     // the reference again: what the screenshot shows
   test::TempDir dir;
@@ -285,10 +299,9 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
       return;
     }
     seen.push_back({*r, v.readback()});
-    if (seen.size() == 1) {
-      EXPECT_TRUE(v.set("camera.eye=3,2.5,6"));
-    } else if (seen.size() == 2) {
-      EXPECT_TRUE(v.set("light0.color=2,9,2"));
+    // The next change: the camera, then a Param; after the third view, the FLIP map.
+    if (seen.size() < 3) {
+      EXPECT_TRUE(v.set(views[seen.size()].back()));
     }
     if (seen.size() == 3) v.show(Viewer::Picture::Flip);
   };
@@ -296,16 +309,9 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   ASSERT_TRUE(viewer) << viewer.error().message;
   ASSERT_TRUE((*viewer)->run());
   ASSERT_EQ(seen.size(), 3u) << "the reference did not start over on each change";
-  for (size_t i = 0; i < seen.size(); ++i) {
-    const Viewer::Reference& r = seen[i].reference;
-    EXPECT_GT(r.raysPerSecond, 0.0);
-    EXPECT_GT(r.firstSeconds, 0.0);
-    EXPECT_TRUE(r.image == referenceAt(views[i], size, r.spp))
-        << "view " << i + 1 << " at " << r.spp << " spp is not the trace of the view on screen";
-    if (i > 0) {
-      EXPECT_FALSE(r.image == seen[i - 1].reference.image) << "view " << i + 1;
-    }
-  }
+  for (size_t i = 0; i < seen.size(); ++i)
+    expectTheViewsTrace(seen[i].reference, i > 0 ? &seen[i - 1].reference : nullptr, views[i], size,
+                        i);
   // The map's mean is FLIP's, the raster of the view against its reference at the spp shown.
   ASSERT_TRUE(flipped) << "no FLIP map";
   auto flip = computeFlip(referenceAt(views[2], size, flipped->flipSpp), seen[2].raster);

@@ -113,65 +113,66 @@ TEST(SceneFile, AnimationSpinsOrbitsFacesAndInterpolatesKeyframes) {
   EXPECT_NEAR(w[3].x, 4.0f, 1e-5f) << "no loop: the last keyframe holds";
 }
 
-TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
-  struct Case {
-    std::string text, fragment;
-  };
-  const Case cases[] = {
-      {"{\n  \"nodes\": [\n    {\"name\": \"a\",}\n  ]\n}", "test.json:3:18: malformed JSON"},
-      {scene(R"("camra": {},)"), "unknown key \"camra\" (did you mean \"camera\"?)"},
-      {R"({"nodes": [{"name": "a", "mesh": "nope"}]})", "nodes[0].mesh: no mesh named \"nope\""},
-      {R"({"nodes": [{"name": "a", "translate": [0, "x", 0]}]})", "expected a number"},
-      {R"({"nodes": [{"name": "a", "scale": true}]})", "expected [x, y, z], found a boolean"},
-      {R"({"nodes": [{"name": "a"}, {"name": "a"}]})", "a second node named \"a\""},
-      {R"({"passes": [{"name": "A", "fragment": "a.glsl", "channels": ["B"]}]})",
-       "passes[0].channels[0]: no pass or texture named \"B\" (or \"scene\", \"scene.depth\")"},
-      {R"({"passes": [{"name": "A"}]})", "passes[0]: a pass names its \"fragment\" shader"},
-      {R"({"passes": [{"name": "A", "fragment": "a"}, {"name": "A", "fragment": "b"}]})",
-       "pass name \"A\": expected a new identifier"},
-      {R"({"passes": [{"fragment": "a", "channels": ["scene", "scene", "scene", "scene", "scene"]}]})",
-       "expected an array of at most 4 channels"},
-      {R"({"materials": {"m": {"reflectivity": 2}}, "nodes": []})",
-       "materials.m.reflectivity: 2 is out of range, expected 0 to 1"},
-      {R"({"materials": {"m": {"technique": "phongg"}}, "nodes": []})",
-       "\"phongg\" is not one of the choices (did you mean \"phong\"?)"},
-      {R"({"textures": {"t": {"file": "missing.png"}}, "nodes": []})", "missing.png"},
-      {R"({"materials": {"m": {"color": "$nope"}}, "nodes": []})", "\"$nope\" names no Param"},
-      {R"({"materials": {"m": {"technique": "custom", "fragment": "none.frag"}}, "nodes": []})",
-       "none.frag"},
-      {R"({"materials": {"m": {"technique": "phong", "fragment": "x.frag"}}, "nodes": []})",
-       "only a custom material has \"fragment\""},
-      {R"({"animation": [{"node": "ghost", "spin": {}}], "nodes": []})", "no node named \"ghost\""},
-      {R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}], "nodes": []})", "at most 8"},
-      {R"({"params": [{"name": "Bad Name", "type": "float", "default": 1}], "nodes": []})",
-       "a Param name is letters, digits"},
-      {R"({"params": [{"name": "exposure", "type": "float", "default": 1, "min": 0, "max": 2}],
+// Bad scene files, each with what its one-line error must say.
+struct BadFile {
+  std::string text, fragment;
+};
+const BadFile kBadFiles[] = {
+    {"{\n  \"nodes\": [\n    {\"name\": \"a\",}\n  ]\n}", "test.json:3:18: malformed JSON"},
+    {scene(R"("camra": {},)"), "unknown key \"camra\" (did you mean \"camera\"?)"},
+    {R"({"nodes": [{"name": "a", "mesh": "nope"}]})", "nodes[0].mesh: no mesh named \"nope\""},
+    {R"({"nodes": [{"name": "a", "translate": [0, "x", 0]}]})", "expected a number"},
+    {R"({"nodes": [{"name": "a", "scale": true}]})", "expected [x, y, z], found a boolean"},
+    {R"({"nodes": [{"name": "a"}, {"name": "a"}]})", "a second node named \"a\""},
+    {R"({"passes": [{"name": "A", "fragment": "a.glsl", "channels": ["B"]}]})",
+     "passes[0].channels[0]: no pass or texture named \"B\" (or \"scene\", \"scene.depth\")"},
+    {R"({"passes": [{"name": "A"}]})", "passes[0]: a pass names its \"fragment\" shader"},
+    {R"({"passes": [{"name": "A", "fragment": "a"}, {"name": "A", "fragment": "b"}]})",
+     "pass name \"A\": expected a new identifier"},
+    {R"({"passes": [{"fragment": "a", "channels": ["scene", "scene", "scene", "scene", "scene"]}]})",
+     "expected an array of at most 4 channels"},
+    {R"({"materials": {"m": {"reflectivity": 2}}, "nodes": []})",
+     "materials.m.reflectivity: 2 is out of range, expected 0 to 1"},
+    {R"({"materials": {"m": {"technique": "phongg"}}, "nodes": []})",
+     "\"phongg\" is not one of the choices (did you mean \"phong\"?)"},
+    {R"({"textures": {"t": {"file": "missing.png"}}, "nodes": []})", "missing.png"},
+    {R"({"materials": {"m": {"color": "$nope"}}, "nodes": []})", "\"$nope\" names no Param"},
+    {R"({"materials": {"m": {"technique": "custom", "fragment": "none.frag"}}, "nodes": []})",
+     "none.frag"},
+    {R"({"materials": {"m": {"technique": "phong", "fragment": "x.frag"}}, "nodes": []})",
+     "only a custom material has \"fragment\""},
+    {R"({"animation": [{"node": "ghost", "spin": {}}], "nodes": []})", "no node named \"ghost\""},
+    {R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}], "nodes": []})", "at most 8"},
+    {R"({"params": [{"name": "Bad Name", "type": "float", "default": 1}], "nodes": []})",
+     "a Param name is letters, digits"},
+    {R"({"params": [{"name": "exposure", "type": "float", "default": 1, "min": 0, "max": 2}],
            "nodes": []})",
-       "is a common Param already"},
-      {R"({"shadelab": 2, "nodes": []})", "version 1"},
-      {R"({"nodes": {}})", "expected an array of nodes"},
-      {"[1, 2", "malformed JSON"},
-      // Found by scripts/fuzz scene: the JSON library throws another exception for these.
-      {"{\n  \"exposure\": 66E666}", "test.json:2:15: malformed JSON: 66E666 is too large"},
-      {R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "nodes": []})",
-       "a direction cannot be zero"},
-      {R"({"lights": [{"type": "lamp"}], "nodes": []})", "\"lamp\" is not one of the choices"},
-      {R"({"shadow_map": {"size": 8}, "nodes": []})", "shadow_map.size: 8 is out of range"},
-      {R"({"shadow_map": {"samples": 0}, "nodes": []})", "shadow_map.samples: 0 is out of range"},
-      {R"({"lights": [{"radius": -0.5}], "nodes": []})", "lights[0].radius: -0.5 is out of range"},
-      {R"({"materials": {"m": {"technique": 3}}, "nodes": []})", "materials.m.technique"},
-      {R"({"materials": {"m": {"technique": "fur", "cull_back_faces": true}}, "nodes": []})",
-       "materials.m.cull_back_faces: a fur material culls its own shells"},
-      {R"({"materials": {"m": {"cull_back_faces": 1}}, "nodes": []})",
-       "materials.m.cull_back_faces"},
-      {R"({"output": "display", "meshes": {"b": {"shape": "sphere"}},
+     "is a common Param already"},
+    {R"({"shadelab": 2, "nodes": []})", "version 1"},
+    {R"({"nodes": {}})", "expected an array of nodes"},
+    {"[1, 2", "malformed JSON"},
+    // Found by scripts/fuzz scene: the JSON library throws another exception for these.
+    {"{\n  \"exposure\": 66E666}", "test.json:2:15: malformed JSON: 66E666 is too large"},
+    {R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "nodes": []})",
+     "a direction cannot be zero"},
+    {R"({"lights": [{"type": "lamp"}], "nodes": []})", "\"lamp\" is not one of the choices"},
+    {R"({"shadow_map": {"size": 8}, "nodes": []})", "shadow_map.size: 8 is out of range"},
+    {R"({"shadow_map": {"samples": 0}, "nodes": []})", "shadow_map.samples: 0 is out of range"},
+    {R"({"lights": [{"radius": -0.5}], "nodes": []})", "lights[0].radius: -0.5 is out of range"},
+    {R"({"materials": {"m": {"technique": 3}}, "nodes": []})", "materials.m.technique"},
+    {R"({"materials": {"m": {"technique": "fur", "cull_back_faces": true}}, "nodes": []})",
+     "materials.m.cull_back_faces: a fur material culls its own shells"},
+    {R"({"materials": {"m": {"cull_back_faces": 1}}, "nodes": []})", "materials.m.cull_back_faces"},
+    {R"({"output": "display", "meshes": {"b": {"shape": "sphere"}},
            "nodes": [{"name": "ball", "mesh": "b"}]})",
-       "output: node 'ball' draws with a built-in technique, which writes linear light"},
-      {R"({"output": "display", "environment": {"intensity": 1}, "nodes": []})",
-       "output: a scene with a sky writes linear light"},
-      {R"({"output": "srgb", "nodes": []})", "\"srgb\" is not one of the choices"},
-  };
-  for (const Case& c : cases) {
+     "output: node 'ball' draws with a built-in technique, which writes linear light"},
+    {R"({"output": "display", "environment": {"intensity": 1}, "nodes": []})",
+     "output: a scene with a sky writes linear light"},
+    {R"({"output": "srgb", "nodes": []})", "\"srgb\" is not one of the choices"},
+};
+
+TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
+  for (const BadFile& c : kBadFiles) {
     std::string e = error(c.text);
     EXPECT_NE(e.find(c.fragment), std::string::npos) << "got: " << e << "\nfor: " << c.text;
     EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;

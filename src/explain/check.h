@@ -66,7 +66,7 @@ std::vector<std::string> checkPropertyNames(Technique technique);
 // cap on one loop (65535), so that a loop the driver would cut short is seen.
 inline constexpr int kLoopLimit = 50000;
 // Needs a current GL context. The pixels whose shading ran past kLoopLimit loop iterations
-// (raster/renderer.h loopGuard): the scene drawn with every loop counted, without what draws no
+// (explain/instrument.h guardLoops): the scene drawn with every loop counted, without what draws no
 // shader of its own (shadow maps, the sky). Safe on a GPU: no loop runs past the limit. On
 // WebGL2, which counts no samples, 1 where any pixel looped.
 Result<uint64_t> loopedPixels(Scene scene, glm::ivec2 size, const std::string& shaderDir);

@@ -1,6 +1,9 @@
-// --watch and --nan-map (raster/watch.h): the scene drawn into a linear target, one sample a pixel,
-// with the watched program writing its value (then its component count) in place of its color.
-#include "raster/watch.h"
+// --watch and --nan-map (explain/watch.h): the scene drawn into a linear target, one sample a
+// pixel, with the watched program writing its value (then its component count) in place of its
+// color.
+#include "explain/watch.h"
+
+#include <vector>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "base/color.h"
+#include "explain/instrument.h"
 #include "gpu/gl.h"
 #include "raster/renderer.h"
 
@@ -29,7 +33,8 @@ Result<ImageF> renderLinear(const Scene& scene, glm::ivec2 size, const std::stri
                                     .height = size.y,
                                     .msaa = 1,
                                     .linearTarget = true,
-                                    .watch = watch});
+                                    .instruments = watch ? std::vector{watchInstrument(*watch)}
+                                                         : std::vector<ShaderInstrument>{}});
   if (!renderer) return renderer.error();
   if (auto r = renderer->upload(scene); !r) return r.error();
   renderer->render(scene);

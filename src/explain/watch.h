@@ -10,7 +10,7 @@
 
 #include "base/error.h"
 #include "base/image.h"
-#include "base/shader_source.h"
+#include "explain/instrument.h"
 #include "scene/scene.h"
 
 namespace shadelab {

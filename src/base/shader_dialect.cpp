@@ -1,0 +1,96 @@
+// The dialect translation (base/shader_dialect.h): stage preludes and epilogues, GLSL ES 3.00.
+#include "base/shader_dialect.h"
+
+#include <regex>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "base/glsl_text.h"
+
+namespace shadelab {
+
+bool isShadertoy(const ShaderSource& source) {
+  static const std::regex mainDefined(R"(\bvoid\s+main\s*\()");
+  std::string code = withoutComments(source.text);
+  return hasWord(code, "mainImage") && !std::regex_search(code, mainDefined);
+}
+
+std::string stageEpilogue(const ShaderSource& source, ShaderStage stage) {
+  if (stage != ShaderStage::Fragment || !isShadertoy(source)) return {};
+  // A golfer's `#define mainImage(o, u) ...` is not this call's.
+  return "\n#undef mainImage\nvoid main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+         "  mainImage(color, gl_FragCoord.xy);\n  shadelab_fragColor = color;\n}\n";
+}
+
+bool usesLengthMethod(const ShaderSource& source) {
+  return withoutComments(source.text).find(".length()") != std::string::npos;
+}
+
+bool usesPacking(const ShaderSource& source) {
+  static const std::regex packing(R"(\b(un)?pack(Snorm|Unorm|Half)2x16\s*\()");
+  return std::regex_search(withoutComments(source.text), packing);
+}
+
+std::string stagePrelude(const ShaderSource& source, ShaderStage stage) {
+  bool vertex = stage == ShaderStage::Vertex;
+  std::string out;
+  // Shadertoy's inputs, as it declares them for a shader (its "Shader Inputs").
+  if (!vertex && isShadertoy(source))
+    out +=
+        "uniform vec3 iResolution;\nuniform float iTime;\nuniform float iTimeDelta;\n"
+        "uniform float iFrameRate;\nuniform int iFrame;\nuniform float iChannelTime[4];\n"
+        "uniform vec3 iChannelResolution[4];\nuniform vec4 iMouse;\nuniform vec4 iDate;\n"
+        "uniform float iSampleRate;\nuniform sampler2D iChannel0;\nuniform sampler2D iChannel1;\n"
+        "uniform sampler2D iChannel2;\nuniform sampler2D iChannel3;\n"
+        "out vec4 shadelab_fragColor;\n";
+  if (source.version == 330 || source.version == 300) return out;
+  std::string code = withoutComments(source.text);
+  if (hasWord(code, "attribute") && vertex) out += "#define attribute in\n";
+  if (hasWord(code, "varying")) out += vertex ? "#define varying out\n" : "#define varying in\n";
+  const std::pair<const char*, const char*> renamed[] = {{"texture2D", "texture"},
+                                                         {"texture2DProj", "textureProj"},
+                                                         {"texture2DLod", "textureLod"},
+                                                         {"texture2DProjLod", "textureProjLod"},
+                                                         {"textureCube", "texture"},
+                                                         {"textureCubeLod", "textureLod"},
+                                                         {"texture2DLodEXT", "textureLod"},
+                                                         {"textureCubeLodEXT", "textureLod"},
+                                                         {"texture2DGradEXT", "textureGrad"},
+                                                         {"gl_FragDepthEXT", "gl_FragDepth"}};
+  for (auto [from, to] : renamed)
+    if (hasWord(code, from)) out += fmt::format("#define {} {}\n", from, to);
+  if (!vertex && hasWord(code, "gl_FragColor"))
+    out += "out vec4 shadelab_FragColor;\n#define gl_FragColor shadelab_FragColor\n";
+  else if (!vertex && hasWord(code, "gl_FragData"))
+    out += "out vec4 shadelab_FragData[1];\n#define gl_FragData shadelab_FragData\n";
+  return out;
+}
+
+std::string toDialect(const std::string& source, ShaderStage stage, const GlslDialect& dialect) {
+  if (!dialect.es) return source;
+  size_t firstLine = source.find('\n');
+  std::string body = firstLine == std::string::npos ? std::string() : source.substr(firstLine + 1);
+  std::string prelude = "#version 300 es\n";
+  if (dialect.clipDistanceExtension)
+    prelude += "#extension GL_ANGLE_clip_cull_distance : require\n";
+  // ES gives float and int no default in the fragment stage, nor these samplers in any.
+  prelude +=
+      "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+      "precision highp samplerCube;\nprecision highp sampler2DArray;\n"
+      "precision highp sampler2DShadow;\nprecision highp sampler2DArrayShadow;\n"
+      "precision highp sampler3D;\n#define SHADELAB_GLSL_ES 1\n";
+  if (dialect.clipDistanceExtension) return prelude + body;
+  // gl_ClipDistance[0] by hand: an output written before main's own code runs, and a discard.
+  bool vertex = stage == ShaderStage::Vertex;
+  prelude += vertex ? "out float shadelab_clipDistance;\n" : "in float shadelab_clipDistance;\n";
+  body = replaceWord(body, "gl_ClipDistance[0]", "shadelab_clipDistance");
+  body = replaceWord(body, "main", "shadelab_main");
+  body +=
+      vertex
+          ? "void main() {\n  shadelab_clipDistance = 1.0;\n  shadelab_main();\n}\n"
+          : "void main() {\n  if (shadelab_clipDistance < 0.0) discard;\n  shadelab_main();\n}\n";
+  return prelude + body;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,50 @@
+// What one pixel of the scene on screen sees (LiveScene::probe), for the viewer's P and the
+// page's Shift+click: the report `probe` prints, from the pictures on screen.
+#include "compare/metrics.h"
+#include "explain/watch.h"
+#include "live/live_scene.h"
+#include "trace/tracer.h"
+
+namespace shadelab {
+
+Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
+  const int w = renderer_->width(), h = renderer_->height(), x = d.pixel.x, y = d.pixel.y;
+  if (x < 0 || y < 0 || x >= w || y >= h)
+    return makeError("pixel {},{}: outside the {}x{} picture", x, y, w, h);
+  // One world (one BVH build) for the terms and the trace where the scene is traced now.
+  auto tracer =
+      d.spp > 0 && scene_.passes.empty()
+          ? Tracer::create(scene_)
+          : Result<std::unique_ptr<Tracer>>(makeError(
+                "the scene's screen passes run over a trace in the desktop's probe only"));
+  auto terms = d.spp > 0 && tracer ? probePixel(scene_, (*tracer)->world(), w, h, x, y)
+                                   : probePixel(scene_, w, h, x, y);
+  if (!terms) return terms.error();
+  if (d.redraw) render();
+  Image8 raster = renderer_->readback();  // as `render` writes it
+  ProbeInputs in{.pixel = d.pixel, .size = {w, h}, .raster = &raster, .traced = d.reference};
+  Result<TraceResult> traced = makeError("no reference of this view yet");
+  if (!d.reference && d.spp > 0) {
+    // The tracer over the pixels FLIP at (x, y) reads (flipAt's window), each as in a whole
+    // trace.
+    const FlipWindow win = flipWindow(x, y, w, h);
+    TraceDesc desc{.width = w, .height = h, .spp = d.spp};
+    desc.region = {.x = win.x, .y = win.y, .width = win.width, .height = win.height};
+    traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
+    if (traced) in.traced = &traced->image, in.tracedLinear = &traced->linear;
+  }
+  if (!in.traced) in.tracerError = traced.error().message;
+  Result<WatchMap> drawn = makeError("no watch");
+  std::string watchError;
+  if (d.watch && !d.watched) {  // drawn by the driver from an instrumented copy of the programs
+    drawn = renderWatch(scene_, {w, h}, shaderDir_, *d.watch);
+    if (!drawn) watchError = drawn.error().message;
+  }
+  in.watch = d.watch;
+  in.watched = d.watched ? d.watched : drawn ? &*drawn : nullptr;
+  auto report = assembleProbe(std::move(*terms), in);
+  if (report) report->watchError = std::move(watchError);
+  return report;
+}
+
+}  // namespace shadelab
