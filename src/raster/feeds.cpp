@@ -298,7 +298,9 @@ class FeedResolver {
 
   void resolveAttributes() {
     std::vector<std::string> attributes = customAttributeBindings(material_.attributes);
-    for (const auto& [name, type] : activeAttributes(program_.id())) {
+    for (const auto& attribute : activeAttributes(program_.id())) {
+      const std::string& name = attribute.first;  // (a structured binding: not capturable in C++20)
+      const GLenum type = attribute.second;
       auto bound = std::find_if(attributes.begin(), attributes.end(), [&](const std::string& a) {
         return a.substr(0, a.find('=')) == name;
       });
