@@ -127,7 +127,7 @@ target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_
 
 # A scene on screen while a person edits it (the viewer's and the web page's): the renderer, the
 # scenes and scene files together.
-add_library(shadelab_live STATIC live/live_probe.cpp live/live_scene.cpp live/live_view.cpp)
+add_library(shadelab_live STATIC live/camera_input.cpp live/live_probe.cpp live/live_scene.cpp live/live_view.cpp)
 target_link_libraries(shadelab_live PUBLIC shadelab_raster shadelab_scenefile shadelab_explain
   shadelab_trace shadelab_compare)
 

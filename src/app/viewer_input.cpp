@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include "live/camera_input.h"
 #include "app/viewer_state.h"
 #include "demos/common.h"
 #include "explain/probe_report.h"
@@ -15,20 +16,19 @@ namespace shadelab {
 // The mouse's and the keys' camera move this frame (LiveScene::moveCamera applies it).
 CameraMove Viewer::State::cameraInput(float dt) const {
   ImGuiIO& io = ImGui::GetIO();
-  CameraMove move{.flying = fly, .viewHeight = float(renderSize.y)};
-  if (!io.WantCaptureMouse) {
-    glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) move.turn = delta;
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) move.pan = delta;
-    move.zoom = io.MouseWheel;
-  }
-  if (!io.WantCaptureKeyboard && fly) {
-    auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
-    glm::vec3 keys(key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
-                   key(GLFW_KEY_W) - key(GLFW_KEY_S));
-    move.fly = keys * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) ? 2.0f : 0.6f) * dt;
-  }
-  return move;
+  auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+  return cameraMove({.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y},
+                     .left = ImGui::IsMouseDown(ImGuiMouseButton_Left),
+                     .right = ImGui::IsMouseDown(ImGuiMouseButton_Right),
+                     .wheel = io.MouseWheel,
+                     .panelHasMouse = io.WantCaptureMouse,
+                     .panelHasKeyboard = io.WantCaptureKeyboard,
+                     .keys = {key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
+                              key(GLFW_KEY_W) - key(GLFW_KEY_S)},
+                     .shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS,
+                     .flying = fly,
+                     .dt = dt,
+                     .viewHeight = float(renderSize.y)});
 }
 
 void Viewer::State::handleInput(float dt) {

@@ -1,12 +1,14 @@
 // The scene on screen (live/live_scene.h), as the viewer and the web page drive it: a change that
 // fails leaves the scene drawing, a reloaded scene file keeps what the person set and takes the
-// file's new defaults, the orbit camera turns about the target.
+// file's new defaults, the orbit camera turns about the target, from the viewer and the page alike.
 #include <glm/geometric.hpp>
 
 #include "base/file.h"
 #include "demos/common.h"
 #include "gl/gl_environment.h"
+#include "live/camera_input.h"
 #include "live/live_scene.h"
+#include "scene/orbit.h"
 #include "test_support.h"
 
 namespace shadelab {
@@ -87,6 +89,53 @@ TEST_F(LiveSceneTest, TheOrbitTurnsAboutTheTargetAndZooms) {
   EXPECT_EQ(live.params().get(kCameraTarget), target);
   live.orbit({0.0f, 0.0f}, 1.0f);
   EXPECT_NEAR(glm::distance(live.params().get(kCameraEye), target), 0.9f * distance, 1e-4f);
+}
+
+// The camera Params after `move`, from diffuse's camera.
+std::pair<glm::vec3, glm::vec3> movedBy(LiveScene& live, const CameraMove& move) {
+  EXPECT_TRUE(live.open("diffuse", 0.0f));
+  live.moveCamera(move);
+  return {live.params().get(kCameraEye), live.params().get(kCameraTarget)};
+}
+
+// One orbit camera, driven from both: the viewer's drag (live/camera_input.h, from its mouse)
+// and the page's (LiveScene::orbit, from shadelab_orbit) of the same pixels move the camera
+// alike, and as scene/orbit.h moves it; a wheel notch zooms both 10% closer. The viewer's own
+// moves: a right-drag pans eye and target together, flying turns about the eye, WASD flies.
+// Catches one of them reversed, scaled or dropped, or the page's and the viewer's drifting apart.
+TEST_F(LiveSceneTest, TheViewersAndThePagesDragsMoveOneOrbitCamera) {
+  ASSERT_TRUE(live.open("diffuse", 0.0f));
+  const glm::vec3 eye = live.params().get(kCameraEye), target = live.params().get(kCameraTarget);
+  Orbit expected = Orbit::fromCamera(Camera{.eye = eye, .target = target});
+  expected.rotate({40.0f, -15.0f});
+  live.orbit({40.0f, -15.0f}, 0.0f);  // the page
+  glm::vec3 page = live.params().get(kCameraEye);
+  auto viewer = movedBy(live, cameraMove({.mouseDelta = {40.0f, -15.0f}, .left = true}));
+  EXPECT_EQ(viewer.first, page) << "the viewer's drag is not the page's";
+  EXPECT_NEAR(glm::distance(page, expected.eye()), 0.0f, 1e-5f);
+  EXPECT_EQ(viewer.second, target);
+  ASSERT_TRUE(live.open("diffuse", 0.0f));
+  live.orbit({0.0f, 0.0f}, 1.0f);
+  auto zoomed = movedBy(live, cameraMove({.wheel = 1.0f}));
+  EXPECT_EQ(zoomed.first, live.params().get(kCameraEye));
+  EXPECT_NEAR(glm::distance(zoomed.first, target), 0.9f * glm::distance(eye, target), 1e-4f);
+  EXPECT_EQ(movedBy(live, cameraMove(
+                              {.mouseDelta = {40.0f, -15.0f}, .left = true, .panelHasMouse = true}))
+                .first,
+            eye)
+      << "a drag over the panel moves nothing";
+  auto panned =
+      movedBy(live, cameraMove({.mouseDelta = {30.0f, 10.0f}, .right = true, .viewHeight = 36.0f}));
+  EXPECT_GT(glm::distance(panned.second, target), 0.1f);
+  EXPECT_NEAR(glm::distance(panned.first - panned.second, eye - target), 0.0f, 1e-4f);
+  auto looked =
+      movedBy(live, cameraMove({.mouseDelta = {40.0f, 0.0f}, .left = true, .flying = true}));
+  EXPECT_NEAR(glm::distance(looked.first, eye), 0.0f, 1e-4f) << "flying turns about the eye";
+  EXPECT_GT(glm::distance(looked.second, target), 0.1f);
+  auto flown = movedBy(live, cameraMove({.keys = {0.0f, 0.0f, 1.0f}, .flying = true, .dt = 0.5f}));
+  float d = glm::distance(eye, target);
+  EXPECT_NEAR(glm::dot(flown.first - eye, glm::normalize(target - eye)), 0.3f * d, 1e-3f * d)
+      << "W flies forward 0.6 distances a second";
 }
 
 }  // namespace
