@@ -1,8 +1,9 @@
 // my-app: the course template's MyApplication on the installed shadelab framework. A teapot on a
 // wooden floor under a world-space point light, a two-level scene graph animated in code, drawn
-// with my own shader pair (shaders/lambert.*); drag to orbit. `--headless out.png [--time T]`
-// renders one frame to a file instead; `--builtin` draws with shadelab's diffuse technique;
-// `--scene FILE.json` draws a scene file instead (docs/scene-format.md), animated as it says.
+// with my own shader pair (shaders/lambert.*: slide 27's brdf on the surface entry point); drag
+// to orbit. `--headless out.png [--time T]` renders one frame to a file instead; `--builtin`
+// draws with shadelab's diffuse technique; `--scene FILE.json` draws a scene file instead
+// (docs/scene-format.md), animated as it says.
 #include <shadelab/gpu/gl.h>  // epoxy before GLFW
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -29,13 +30,12 @@ Scene createScene(bool builtin) {
   Material mine{.technique = builtin ? Technique::Diffuse : Technique::Custom,
                 .vertexShader = MY_SHADER_DIR "/lambert.vert",
                 .fragmentShader = MY_SHADER_DIR "/lambert.frag"};
-  Material wood = mine;
+  Material wood = mine, clay = mine;
   wood.texture = scene.addTexture({.name = "wood", .image = createWoodTexture()});
+  clay.color = {0.8f, 0.45f, 0.3f};
   scene.root.add({.name = "floor",
                   .mesh = scene.addMesh(createPlane({.halfSize = 8.0f, .uvRepeat = 1.6f})),
                   .material = scene.addMaterial(wood)});
-  Material clay = mine;
-  clay.color = {0.8f, 0.45f, 0.3f};
   // Two levels: a turntable carries the teapot, which turns on its own as well.
   Node turntable{.name = "turntable"};
   turntable.add({.name = "teapot",
@@ -54,97 +54,58 @@ void animate(Scene& scene, float t) {
       translate({1.2f, 0.0f, 0.0f}) * rotate(-2.0f * t, {0, 1, 0}) * scale(glm::vec3(0.3f));
 }
 
-int fail(const Error& e) {
-  std::fprintf(stderr, "my-app: %s\n", e.message.c_str());
+int fail(const std::string& message) {
+  std::fprintf(stderr, "my-app: %s\n", message.c_str());
   return 2;
 }
 
-// A scene file, loaded and built at its Params' defaults, posed by its own animation.
-struct SceneFile {
-  Demo demo;
-  Params params;
-};
-
-Result<Scene> loadScene(const std::string& path, float time, std::optional<SceneFile>& file) {
-  auto demo = loadSceneFile(path);
-  if (!demo) return demo.error();
-  file = SceneFile{.demo = std::move(*demo)};
-  file->params = demoParams(file->demo);
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(file->demo, file->params, time, warnings);
-  for (const std::string& w : warnings) std::fprintf(stderr, "my-app: %s\n", w.c_str());
-  return scene;
-}
-
-struct Options {
+int main(int argc, char** argv) {
   std::string headless, scenePath;
   float time = 0.0f;
   bool builtin = false;
-};
-
-bool parseOptions(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--headless" && i + 1 < argc)
-      o.headless = argv[++i];
-    else if (a == "--time" && i + 1 < argc) {
-      char* end = nullptr;
-      o.time = std::strtof(argv[++i], &end);
-      if (end == argv[i] || *end != 0) return false;
+    std::string a = argv[i], value = i + 1 < argc ? argv[i + 1] : "";
+    char* end = nullptr;
+    if (a == "--builtin") {
+      builtin = true;
+    } else if (a == "--time" &&
+               (time = std::strtof(value.c_str(), &end), end != value.c_str() && *end == 0)) {
+      ++i;
+    } else if ((a == "--headless" || a == "--scene") && !value.empty()) {
+      (a == "--headless" ? headless : scenePath) = value;
+      ++i;
+    } else {
+      return fail("usage: my-app [--headless out.png] [--time T] [--builtin] [--scene F.json]");
     }
-    else if (a == "--builtin")
-      o.builtin = true;
-    else if (a == "--scene" && i + 1 < argc)
-      o.scenePath = argv[++i];
-    else
-      return false;
   }
-  return true;
-}
-
-int main(int argc, char** argv) {
-  Options o;
-  if (!parseOptions(argc, argv, o))
-    return fail({"usage: my-app [--headless out.png] [--time T] [--builtin] [--scene F.json]"});
-  const std::string &headless = o.headless, &scenePath = o.scenePath;
-  float time = o.time;
-  bool builtin = o.builtin;
   auto context =
       headless.empty() ? createWindowContext({.title = "my-app"}) : createHeadlessContext();
-  if (!context) return fail(context.error());
+  if (!context) return fail(context.error().message);
   glm::ivec2 size = headless.empty() ? (*context)->framebufferSize() : glm::ivec2(640, 360);
   auto renderer =
       Renderer::create({.shaderDir = SHADELAB_SHADER_DIR, .width = size.x, .height = size.y});
-  if (!renderer) return fail(renderer.error());
-  std::optional<SceneFile> file;
-  Scene scene;
-  if (scenePath.empty()) {
-    scene = createScene(builtin);
-  } else {
-    auto loaded = loadScene(scenePath, time, file);
-    if (!loaded) return fail(loaded.error());
-    scene = std::move(*loaded);
-  }
-  auto pose = [&](float t) {
-    if (file)
-      poseDemo(file->demo, scene, file->params, t);
-    else
-      animate(scene, t);
-  };
-  if (auto r = renderer->upload(scene); !r) return fail(r.error());
-
+  if (!renderer) return fail(renderer.error().message);
+  // A scene file is opened, built and posed by the framework; mine is built and posed here.
+  std::vector<std::string> warnings;
+  auto file = scenePath.empty() ? Result<OpenedScene>(makeError("no file"))
+                                : openAndBuild(scenePath, time, warnings);
+  if (!scenePath.empty() && !file) return fail(file.error().message);
+  for (const std::string& w : warnings) std::fprintf(stderr, "my-app: warning: %s\n", w.c_str());
+  Scene mine = file ? Scene() : createScene(builtin);
+  Scene& scene = file ? file->scene : mine;
+  auto pose = [&](float t) { file ? file->pose(t) : animate(scene, t); };
+  if (auto r = renderer->upload(scene); !r) return fail(r.error().message);
   if (!headless.empty()) {
     pose(time);
     renderer->render(scene);
-    if (auto r = saveImage(renderer->readback(), headless); !r) return fail(r.error());
-    return 0;
+    auto saved = saveImage(renderer->readback(), headless);
+    return saved ? 0 : fail(saved.error().message);
   }
   auto* window = static_cast<GLFWwindow*>((*context)->nativeWindow());
   Orbit orbit = Orbit::fromCamera(scene.camera);
-  glm::dvec2 last(0.0);
+  glm::dvec2 last(0.0), cursor;
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
-    glm::dvec2 cursor;
     glfwGetCursorPos(window, &cursor.x, &cursor.y);
     if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS)
       orbit.rotate(glm::vec2(cursor - last));

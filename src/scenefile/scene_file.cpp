@@ -203,6 +203,17 @@ Result<Demo> loadScreenShader(const std::string& path) {
   return parseSceneFile(doc.dump(), path);
 }
 
+Result<OpenedScene> openAndBuild(const std::string& nameOrPath, float t,
+                                 std::vector<std::string>& warnings) {
+  auto demo = openScene(nameOrPath);
+  if (!demo) return demo.error();
+  OpenedScene opened{.demo = *demo, .params = demoParams(**demo)};
+  auto scene = buildDemo(**demo, opened.params, t, warnings);
+  if (!scene) return scene.error();
+  opened.scene = std::move(*scene);
+  return opened;
+}
+
 Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath) {
   if (isScreenShaderFile(nameOrPath)) {
     auto demo = loadScreenShader(nameOrPath);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "base/error.h"
 #include "demos/demo.h"
@@ -29,6 +30,17 @@ bool isSceneFile(const std::string& nameOrPath);
 // or a plain one, drawn as a scene of one screen pass.
 bool isScreenShaderFile(const std::string& nameOrPath);
 Result<Demo> loadScreenShader(const std::string& path);
+// A scene ready to draw, for an application: opened (openScene), its Params at their defaults,
+// built posed at t; pose() poses it at another time, by its own animation.
+struct OpenedScene {
+  std::shared_ptr<const Demo> demo;
+  Params params;
+  Scene scene;
+  void pose(float t) { poseDemo(*demo, scene, params, t); }
+};
+// `warnings`: what the build warns of (a model's missing material library, ...).
+Result<OpenedScene> openAndBuild(const std::string& nameOrPath, float t,
+                                 std::vector<std::string>& warnings);
 // What output files are named after: the scene's name, or a scene file's name without .json.
 std::string sceneStem(const Demo& demo);
 

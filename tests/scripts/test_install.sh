@@ -59,9 +59,9 @@ g++ -std=c++20 "$tmp/my-app/main.cpp" -o "$tmp/pc-app" \
 "$tmp/pc-app" --headless "$tmp/pc.png" --time 1
 cmp -s "$tmp/pc.png" "$tmp/mine.png" || fail "built through pkg-config, the app draws another picture"
 
-# Teeth: the student who forgets the falloff must fail the comparison.
-sed -i 's/ \* attenuation \* / * /' "$tmp/my-app/shaders/lambert.frag"
-grep -q 'dot(L, N)) \* lights' "$tmp/my-app/shaders/lambert.frag" || fail "the mutant did not take"
+# Teeth: the student who cancels the falloff (the entry point's 1/d^2) must fail the comparison.
+sed -i 's/ \* l.color;/ * l.color * l.d2;/' "$tmp/my-app/shaders/lambert.frag"
+grep -q 'l.color \* l.d2' "$tmp/my-app/shaders/lambert.frag" || fail "the mutant did not take"
 "$app" --headless "$tmp/broken.png" --time 1
 f="$(flip "$tmp/builtin.png" "$tmp/broken.png")"
 awk -v f="$f" 'BEGIN { exit !(f > 0.05) }' || fail "a shader without 1/d^2 passed: FLIP $f"
