@@ -63,6 +63,54 @@
 #define SHADELAB_DEBUG_UVS 4
 
 #ifdef __cplusplus
+// The variants the renderer compiles a program with, each a #define given before the program's
+// text (docs/shaders.md): the shaders test the names (#ifdef SHADELAB_SPECULAR ...), C++ gives
+// them as shadelab::variant::specular, ..., so that a misspelt one does not compile.
+// scripts/check-abi refuses such a name written as a string anywhere else, and a name the
+// shaders test that no variant or shader defines.
+namespace shadelab::variant {
+inline constexpr const char* specular = "SHADELAB_SPECULAR";  // 1: Blinn-Phong, 0: Phong
+inline constexpr const char* fresnel = "SHADELAB_FRESNEL";  // 1: Schlick's Fresnel
+inline constexpr const char* glossy = "SHADELAB_GLOSSY";  // envmap: a blurred reflection
+inline constexpr const char* transmission = "SHADELAB_TRANSMISSION";  // envmap: refraction
+inline constexpr const char* normalMap = "SHADELAB_NORMAL_MAP";  // normalmap: a map is bound
+inline constexpr const char* normalChannels = "SHADELAB_NORMAL_CHANNELS";  // 2 or 3
+inline constexpr const char* normalDecode = "SHADELAB_NORMAL_DECODE";  // 0 exact, 1 slide 47's
+inline constexpr const char* normalGreenDown = "SHADELAB_NORMAL_GREEN_DOWN";  // 1: a DirectX map
+inline constexpr const char* mirrorMode = "SHADELAB_MIRROR_MODE";  // SHADELAB_MIRROR_*
+inline constexpr const char* shadows = "SHADELAB_SHADOWS";  // the shadow maps are looked up
+inline constexpr const char* softShadows = "SHADELAB_SOFT_SHADOWS";  // as area lights
+inline constexpr const char* lightTypes = "SHADELAB_LIGHT_TYPES";  // a spot or a sun is on
+inline constexpr const char* lightCount = "SHADELAB_LIGHT_COUNT";  // the lights the loops run over
+inline constexpr const char* emission = "SHADELAB_EMISSION";  // the material gives off light
+inline constexpr const char* vertexTangent = "SHADELAB_VERTEX_TANGENT";  // `tangent` written
+inline constexpr const char* debugView = "SHADELAB_DEBUG_VIEW";  // SHADELAB_DEBUG_*
+inline constexpr const char* samples = "SHADELAB_SAMPLES";  // resolve.frag: the samples a pixel
+inline constexpr const char* skyLevel0 = "SHADELAB_SKY_LEVEL0";  // sky.frag: mip level 0 alone
+}  // namespace shadelab::variant
+
+// The samplers the renderer binds, each by its name at its unit, and the uniform blocks by
+// their names at their bindings (the blocks are declared below).
+namespace shadelab::abi {
+struct NamedSlot {
+  const char* name;
+  int slot;
+};
+inline constexpr NamedSlot kSamplers[] = {{"pixels", SHADELAB_UNIT_PIXELS},
+                                          {"environment", SHADELAB_UNIT_ENVIRONMENT},
+                                          {"reflection", SHADELAB_UNIT_REFLECTION},
+                                          {"normalMap", SHADELAB_UNIT_NORMAL_MAP},
+                                          {"strands", SHADELAB_UNIT_STRANDS},
+                                          {"emissiveMap", SHADELAB_UNIT_EMISSIVE},
+                                          {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
+                                          {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
+                                          {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}};
+inline constexpr NamedSlot kBlocks[] = {{"ViewBlock", SHADELAB_BINDING_VIEW},
+                                        {"LightsBlock", SHADELAB_BINDING_LIGHTS},
+                                        {"MaterialBlock", SHADELAB_BINDING_MATERIAL},
+                                        {"ShadowBlock", SHADELAB_BINDING_SHADOW}};
+}  // namespace shadelab::abi
+
 // C++: a struct with default member values, explicit padding where std140 leaves a gap, in
 // namespace shadelab::abi (base/shader_abi.h names the glm types first).
 #define SHADELAB_BLOCK(name) struct name

@@ -18,7 +18,7 @@ namespace shadelab {
 namespace {
 
 BlockLayout viewLayout() {
-  return {"ViewBlock",
+  return {abi::kBlocks[0].name,
           BlockBinding::View,
           sizeof(ViewBlock),
           {SHADELAB_MEMBER(ViewBlock, viewMatrix), SHADELAB_MEMBER(ViewBlock, projection),
@@ -30,7 +30,7 @@ BlockLayout viewLayout() {
 }
 
 BlockLayout materialLayout() {
-  return {"MaterialBlock",
+  return {abi::kBlocks[2].name,
           BlockBinding::Material,
           sizeof(MaterialBlock),
           {SHADELAB_MEMBER(MaterialBlock, materialColor),
@@ -58,7 +58,7 @@ BlockLayout materialLayout() {
 }
 
 BlockLayout shadowLayout() {
-  return {"ShadowBlock",
+  return {abi::kBlocks[3].name,
           BlockBinding::Shadow,
           sizeof(ShadowBlock),
           {{"shadowMatrix[0]", offsetof(ShadowBlock, shadowMatrix)},
@@ -76,7 +76,7 @@ BlockLayout shadowLayout() {
 // each element named as GL names them.
 BlockLayout lightsLayout() {
   BlockLayout layout = {
-      "LightsBlock",
+      abi::kBlocks[1].name,
       BlockBinding::Lights,
       sizeof(LightsBlock),
       {SHADELAB_MEMBER(LightsBlock, ambient), SHADELAB_MEMBER(LightsBlock, lightCount)}};

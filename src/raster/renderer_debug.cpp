@@ -49,7 +49,7 @@ Program* Renderer::debugProgram(const ProgramFiles& files) {
 // the frame's light types.
 std::vector<std::string> Renderer::debugDefines() const {
   std::vector<std::string> defines;
-  if (features_.lightTypes) defines.push_back("SHADELAB_LIGHT_TYPES");
+  if (features_.lightTypes) defines.push_back(variant::lightTypes);
   return defines;
 }
 

@@ -110,9 +110,7 @@ Result<const ProgramFeeds*> Renderer::feedsFor(Program& program, const Material&
   if (it == feeds_.end()) {
     std::vector<std::string> lab = {"transform", "toWorld", "normalToWorld", "pastToWorld",
                                     "shellBase"};
-    for (const char* sampler : {"pixels", "environment", "reflection", "normalMap", "strands",
-                                "emissiveMap", "shadowMaps", "shadowDepths", "sceneSamples"})
-      lab.push_back(sampler);
+    for (const abi::NamedSlot& sampler : abi::kSamplers) lab.push_back(sampler.name);
     auto feeds = resolveFeeds(program, program.sources(), material, lab);
     if (!feeds) return feeds.error();
     it = feeds_.emplace(key, std::move(*feeds)).first;
@@ -184,7 +182,7 @@ void Renderer::passSky(const RenderView& view) {
   GLint viewport[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, viewport);
   Program* level0 = skyMagnified(environment_.size(), view.projection, viewport[3])
-                        ? debugProgram({"sky.vert", "sky.frag", {"SHADELAB_SKY_LEVEL0"}})
+                        ? debugProgram({"sky.vert", "sky.frag", {variant::skyLevel0}})
                         : nullptr;
   (level0 ? *level0 : sky_).bind();  // the view block holds its transform and intensity
   quad_.draw();

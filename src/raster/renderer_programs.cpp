@@ -23,27 +23,16 @@ std::vector<std::pair<std::string, GLuint>> attributeLocations(
   return out;
 }
 
-// Every program gets the same block bindings and sampler units (one sampler type per unit).
+// Every program gets the same block bindings and sampler units (one sampler type per unit),
+// as common/abi.h names them.
 ProgramDesc programDesc(const std::string& shaderDir, const ProgramFiles& files) {
-  auto binding = [](BlockBinding b) { return GLuint(b); };
-  return {.shaderDir = shaderDir,
-          .vertex = files.vertex,
-          .fragment = files.fragment,
-          .blockBindings = {{"ViewBlock", binding(BlockBinding::View)},
-                            {"LightsBlock", binding(BlockBinding::Lights)},
-                            {"MaterialBlock", binding(BlockBinding::Material)},
-                            {"ShadowBlock", binding(BlockBinding::Shadow)}},
-          .samplerUnits = {{"pixels", SHADELAB_UNIT_PIXELS},
-                           {"environment", SHADELAB_UNIT_ENVIRONMENT},
-                           {"reflection", SHADELAB_UNIT_REFLECTION},
-                           {"normalMap", SHADELAB_UNIT_NORMAL_MAP},
-                           {"strands", SHADELAB_UNIT_STRANDS},
-                           {"emissiveMap", SHADELAB_UNIT_EMISSIVE},
-                           {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
-                           {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
-                           {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}},
-          .defines = files.defines,
-          .attributeLocations = attributeLocations(files.attributes)};
+  ProgramDesc desc{.shaderDir = shaderDir, .vertex = files.vertex, .fragment = files.fragment};
+  for (const abi::NamedSlot& b : abi::kBlocks)
+    desc.blockBindings.emplace_back(b.name, GLuint(b.slot));
+  for (const abi::NamedSlot& s : abi::kSamplers) desc.samplerUnits.emplace_back(s.name, s.slot);
+  desc.defines = files.defines;
+  desc.attributeLocations = attributeLocations(files.attributes);
+  return desc;
 }
 
 }  // namespace
@@ -59,7 +48,7 @@ static bool writesTangent(const std::string& shaderDir, const std::string& verte
 
 Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
   ProgramDesc desc = programDesc(desc_.shaderDir, files);
-  const char* tangent = "SHADELAB_VERTEX_TANGENT";
+  const char* tangent = variant::vertexTangent;
   if (std::find(desc.defines.begin(), desc.defines.end(), tangent) == desc.defines.end() &&
       files.vertex != kSurfaceVertexShader && files.vertex != kCustomVertexShader &&
       writesTangent(desc_.shaderDir, files.vertex))

@@ -60,7 +60,7 @@ Renderer::Target Renderer::targetFor(const Scene& scene, bool stencilMirrors) co
 }
 
 ProgramFiles Renderer::resolveFiles() const {
-  return {"post.vert", "resolve.frag", {fmt::format("SHADELAB_SAMPLES {}", desc_.msaa)}};
+  return {"post.vert", "resolve.frag", {fmt::format("{} {}", variant::samples, desc_.msaa)}};
 }
 
 // The resolve as a pass of our own (shaders/resolve.frag: the mean of each pixel's samples,

@@ -40,19 +40,19 @@ void materialDefines(const Material& m, DrawFeatures draw, std::vector<std::stri
   auto flag = [&](const char* name, int value) {
     defines.push_back(std::string(name) + " " + std::to_string(value));
   };
-  flag("SHADELAB_SPECULAR", m.technique == Technique::BlinnPhong);
-  flag("SHADELAB_FRESNEL", m.fresnel);
+  flag(variant::specular, m.technique == Technique::BlinnPhong);
+  flag(variant::fresnel, m.fresnel);
   if (m.technique == Technique::EnvironmentMap) {
-    flag("SHADELAB_GLOSSY", m.glossiness > 0.0f);
-    flag("SHADELAB_TRANSMISSION", m.transmission > 0.0f);
+    flag(variant::glossy, m.glossiness > 0.0f);
+    flag(variant::transmission, m.transmission > 0.0f);
   }
   if (m.technique == Technique::NormalMap) {
-    flag("SHADELAB_NORMAL_MAP", m.normalMap >= 0);
-    flag("SHADELAB_NORMAL_CHANNELS", draw.normalMapChannels);
-    flag("SHADELAB_NORMAL_DECODE", int(m.normalDecode));
-    flag("SHADELAB_NORMAL_GREEN_DOWN", m.normalGreenDown);
+    flag(variant::normalMap, m.normalMap >= 0);
+    flag(variant::normalChannels, draw.normalMapChannels);
+    flag(variant::normalDecode, int(m.normalDecode));
+    flag(variant::normalGreenDown, m.normalGreenDown);
   }
-  if (m.technique == Technique::PlanarMirror) flag("SHADELAB_MIRROR_MODE", draw.mirrorMode);
+  if (m.technique == Technique::PlanarMirror) flag(variant::mirrorMode, draw.mirrorMode);
 }
 
 }  // namespace
@@ -71,18 +71,19 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
     else if (material.technique != Technique::Fur)
       files.vertex = kCustomVertexShader;
   }
-  if (features.shadows) files.defines.push_back("SHADELAB_SHADOWS");
-  if (features.lightTypes) files.defines.push_back("SHADELAB_LIGHT_TYPES");
-  if (features.shadows && features.softShadows) files.defines.push_back("SHADELAB_SOFT_SHADOWS");
+  if (features.shadows) files.defines.push_back(variant::shadows);
+  if (features.lightTypes) files.defines.push_back(variant::lightTypes);
+  if (features.shadows && features.softShadows) files.defines.push_back(variant::softShadows);
   if (material.technique != Technique::Custom) materialDefines(material, draw, files.defines);
   if (ownShaders(material)) files.attributes = customAttributeBindings(material.attributes);
   if (features.lightCount >= 0)
-    files.defines.push_back("SHADELAB_LIGHT_COUNT " + std::to_string(features.lightCount));
+    files.defines.push_back(std::string(variant::lightCount) + " " +
+                            std::to_string(features.lightCount));
   if (material.emissive != glm::vec3(0.0f) || material.emissiveMap >= 0)
-    files.defines.push_back("SHADELAB_EMISSION");
+    files.defines.push_back(variant::emission);
   // The shared vertex stage writes the tangent frame, which the entry point then reads.
   if (files.vertex == kSurfaceVertexShader || files.vertex == kCustomVertexShader)
-    files.defines.push_back("SHADELAB_VERTEX_TANGENT");
+    files.defines.push_back(variant::vertexTangent);
   // glslViewer's: which of its varyings the built-in vertex stage writes (the name, as it says).
   if (files.vertex == kCustomVertexShader)
     for (const char* d : {"MODEL_VERTEX_POSITION v_position", "MODEL_VERTEX_NORMAL v_normal",
@@ -91,7 +92,8 @@ ProgramFiles programFiles(const Material& material, FrameFeatures features, Draw
   bool entryPoint =
       material.technique != Technique::Diffuse && material.technique != Technique::Fur;
   if (entryPoint && features.debugView != SHADELAB_DEBUG_SHADED)
-    files.defines.push_back("SHADELAB_DEBUG_VIEW " + std::to_string(features.debugView));
+    files.defines.push_back(std::string(variant::debugView) + " " +
+                            std::to_string(features.debugView));
   return files;
 }
 

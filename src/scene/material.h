@@ -125,14 +125,18 @@ struct Texture {
 enum class NormalDecode { Exact, Slide47 };
 
 // Shell fur (slides 54-60) on a node's mesh: `shells` copies pushed out along the normal.
+// The defaults the shaders' MaterialBlock declares (common/abi.h), written there once: a
+// Material's fields that the block carries start from them.
+inline const abi::MaterialBlock kMaterialBlockDefaults{};
+
 struct Fur {
-  int shells = 30;           // at least 1; shell i sits i * length / shells out (i = 0: skin)
-  float length = 0.6f;       // model units (slide 59: 30 shells of 0.02)
-  int strands = -1;          // Scene::textures: strand length per texel (1 channel, linear)
-  float strandScale = 8.0f;  // strand texture repeats per UV unit: more, thinner strands
-  float rootShade = 0.35f;   // brightness at the roots (they are shadowed), 1 at the tips
-  glm::vec3 gravity{0.0f};   // world-space bend of the tips
-  int lagShells = 4;         // slide 59's prevMat[19 - i/4]: shell i lags i/lagShells steps
+  int shells = 30;      // at least 1; shell i sits i * length / shells out (i = 0: skin)
+  float length = 0.6f;  // model units (slide 59: 30 shells of 0.02)
+  int strands = -1;     // Scene::textures: strand length per texel (1 channel, linear)
+  float strandScale = kMaterialBlockDefaults.strandScale;  // strand texture repeats per UV unit
+  float rootShade = kMaterialBlockDefaults.rootShade;      // brightness at the roots, 1 at the tips
+  glm::vec3 gravity = kMaterialBlockDefaults.furGravity;   // world-space bend of the tips
+  int lagShells = kMaterialBlockDefaults.lagShells;        // slide 59's prevMat[19 - i/4]
   bool operator==(const Fur&) const = default;
 };
 
@@ -142,23 +146,26 @@ using UniformValue = std::variant<bool, int, float, glm::vec3>;
 // One material model for every technique; each reads the fields it uses.
 struct Material {
   Technique technique = Technique::Diffuse;
-  glm::vec3 color{1.0f};      // diffuse color; multiplies the texture (linear)
-  int texture = -1;           // index into Scene::textures; -1: white
-  glm::vec3 specular{0.0f};   // Phong's specular color (slide 34)
-  float shininess = 32.0f;    // Phong's exponent alpha
-  float reflectivity = 0.0f;  // mirror reflectance at normal incidence, 0..1
-  bool fresnel = false;       // Schlick: reflectance rises to 1 at grazing angles
-  float glossiness = 0.0f;    // 0: a sharp mirror; else the exponent of the lobe of
-                              // reflected directions around R (lower: blurrier)
-  float transmission = 0.0f;  // refraction: how much of the unreflected light is seen through
-  float ior = 1.5f;           // index of refraction for `transmission`
-  int normalMap = -1;         // Scene::textures, linear RG8 or RGB8 tangent space; -1: none
+  glm::vec3 color = kMaterialBlockDefaults.materialColor;  // diffuse; multiplies the texture
+  int texture = -1;                                        // index into Scene::textures; -1: white
+  glm::vec3 specular = kMaterialBlockDefaults.specularColor;  // Phong's (slide 34)
+  float shininess = kMaterialBlockDefaults.shininess;         // Phong's exponent alpha
+  float reflectivity = kMaterialBlockDefaults.reflectivity;   // at normal incidence, 0..1
+  bool fresnel = false;  // Schlick: reflectance rises to 1 at grazing angles
+  // 0: a sharp mirror; else the exponent of the lobe of reflected directions around R (lower:
+  // blurrier)
+  float glossiness = kMaterialBlockDefaults.glossiness;
+  // Refraction: how much of the unreflected light is seen through.
+  float transmission = kMaterialBlockDefaults.transmission;
+  float ior = kMaterialBlockDefaults.ior;  // index of refraction for `transmission`
+  int normalMap = -1;  // Scene::textures, linear RG8 or RGB8 tangent space; -1: none
   NormalDecode normalDecode = NormalDecode::Exact;
   bool normalGreenDown = false;  // DirectX-convention map: green points down the image
-  float normalStrength = 1.0f;   // scales the map's x and y (0: flat)
-  glm::vec3 emissive{0.0f};      // light the surface gives off itself (linear, unlit, not
-                                 // scaled by exposure); multiplies `emissiveMap`
-  int emissiveMap = -1;          // Scene::textures (sRGB color); -1: white
+  float normalStrength = kMaterialBlockDefaults.normalStrength;  // scales x and y (0: flat)
+  // Light the surface gives off itself (linear, unlit, not scaled by exposure); multiplies
+  // `emissiveMap`.
+  glm::vec3 emissive = kMaterialBlockDefaults.emissiveColor;
+  int emissiveMap = -1;  // Scene::textures (sRGB color); -1: white
   // The rasterizer skips the triangles facing away (GL_CULL_FACE): for a closed mesh, whose
   // back faces are always hidden behind its front ones, they are then not shaded at all. Off
   // (the default): both sides are drawn and lit, as an open mesh (Newell's teapot) needs. The

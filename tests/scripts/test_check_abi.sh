@@ -31,4 +31,8 @@ plant src/raster/renderer.cpp '  {"normalMap", 3},' "a sampler unit as a number"
 plant bench/raw_reference.cpp "  glActiveTexture(GL_TEXTURE3);" "a texture unit as a number"
 plant shaders/surface.vert "layout(location = 3) in vec4 vTangent;" "an attribute location"
 plant shaders/common/blocks.glsl "layout(std140) uniform ViewBlock {" "a uniform block declared"
+# A variant's name as a string in C++ (not shadelab::variant::...), and a misspelt one tested.
+plant src/raster/techniques.cpp '  flag("SHADELAB_SPECULAR", 1);' "the variant SHADELAB_SPECULAR as a string"
+printf '#ifdef SHADELAB_SPECULR\n#endif\n' >"$tmp/misspelt"
+plant shaders/common/lights.glsl "$(cat "$tmp/misspelt")" "SHADELAB_SPECULR is tested, but no variant"
 echo "check-abi: passes the tree, fails every planted second copy"
