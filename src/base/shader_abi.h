@@ -50,4 +50,3 @@ static_assert(offsetof(ShadowBlock, shadowToLightWorld) == 64 * SHADELAB_MAX_SHA
                   64 * SHADELAB_MAX_SHADOW_LAYERS + 64 + 48 * SHADELAB_MAX_LIGHTS + 16);
 
 }  // namespace shadelab::abi
-
