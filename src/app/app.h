@@ -66,19 +66,22 @@ Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
 // Every scene (or just `scene`) with its Params; verbose adds each Param's type, default, range.
 int runList(const std::string& scene, bool verbose);
 int runRender(const RenderOptions& options);
-struct TraceOptions {
+// The scene a tracing command draws (trace, compare <scene>, probe): which, posed how, and
+// traced how.
+struct TracedSceneOptions {
   std::string scene;
-  std::string output;
   std::string size = "640x360";
   float time = 0.0f;
   int spp = 16;
   int threads = 0;
   std::vector<std::string> sets;
-  std::string shaderDir;      // compare: the rasterizer's shaders
-  bool quiet = false;         // no progress bar
-  bool json = false;          // compare: the numbers as JSON
-  float failAbove = -1.0f;    // compare: exit 1 when FLIP's mean is above it (< 0: never)
-  bool againstTrace = false;  // compare --trace: one scene, raster against the tracer
+  std::string shaderDir;  // the rasterizer's shaders (compare, probe; the passes over a trace)
+  bool quiet = false;     // no progress bar
+};
+// `trace SCENE`.
+struct TraceOptions {
+  TracedSceneOptions traced;
+  std::string output;
 };
 int runTrace(const TraceOptions& options);
 // `check SHADER.frag --as TECHNIQUE`: the technique's physics properties against the shader.
@@ -95,13 +98,23 @@ int runCheck(const CheckOptions& options);
 
 // `probe SCENE --pixel X,Y`: what that pixel sees, term by term, beside both renderers' values.
 struct ProbeOptions {
-  TraceOptions trace;  // scene, size, time, spp, sets, shader folder, json
-  std::string pixel;   // "X,Y": (0, 0) top left, as the PNG `render` writes at that size
-  std::string watch;   // FILE:LINE:EXPR: also the expression's value at the pixel
+  TracedSceneOptions traced;
+  bool json = false;
+  std::string pixel;  // "X,Y": (0, 0) top left, as the PNG `render` writes at that size
+  std::string watch;  // FILE:LINE:EXPR: also the expression's value at the pixel
 };
 int runProbe(const ProbeOptions& options);
-// `compare <scene>`: raster and trace at one size and time, side by side with the FLIP map.
-int runCompareScene(const TraceOptions& options);
+// `compare A B` (two images, or two scene files rendered alike) or `compare SCENE` (raster
+// against trace at one size and time, side by side with the FLIP map).
+struct CompareOptions {
+  std::vector<std::string> inputs;  // two images or scene files, or one scene
+  TracedSceneOptions traced;        // one scene: how it is drawn and traced; two files: alike
+  std::string output;               // the heat map, or the side-by-side sheet
+  bool json = false;                // the numbers as JSON
+  float failAbove = -1.0f;          // exit 1 when FLIP's mean is above it (< 0: never)
+  bool againstTrace = false;        // --trace: one scene, raster against the tracer
+};
+int runCompareScene(const CompareOptions& options);
 
 struct BenchOptions {
   std::vector<std::string> scenes;  // empty: every scene
@@ -142,12 +155,12 @@ Result<ImageComparison> compareImages(const Image8& reference, const Image8& tes
 std::string formatComparison(const ImageComparison& c);
 // `compare A B [-o heat]`: two images, or two scene files rendered alike (size, time, --set); the
 // numbers on stdout (text or --json), the heat map to -o; exit 1 above --fail-above.
-int runCompareFiles(const std::string& a, const std::string& b, const TraceOptions& options);
+int runCompareFiles(const std::string& a, const std::string& b, const CompareOptions& options);
 // `compare`: two inputs as runCompareFiles, one scene as runCompareScene (raster vs trace).
-int runCompare(const std::vector<std::string>& inputs, TraceOptions options);
+int runCompare(CompareOptions options);
 // Prints a comparison as text or JSON; the exit code: 1 when FLIP's mean is above --fail-above.
 int reportComparison(const ImageComparison& c, const std::string& reference,
-                     const std::string& test, const std::string& heat, const TraceOptions& o);
+                     const std::string& test, const std::string& heat, const CompareOptions& o);
 // One headless frame of a built scene.
 Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
 // Frame f of a sequence that starts at `time` (`render --frames`, `grade --frames`): the scene
@@ -171,9 +184,9 @@ struct FramesDesc {
 Result<Image8> rasterizeFrames(FramesDesc desc);
 // The trace commands' pieces (cmd_trace.cpp): the scene as built at o.time with o.sets, its
 // trace at `size`, and its screen passes over the traced picture.
-Result<Scene> sceneFor(const TraceOptions& o);
-Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ivec2 size);
-Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult& traced);
+Result<Scene> sceneFor(const TracedSceneOptions& o);
+Result<TraceResult> traceFor(const TracedSceneOptions& o, const Scene& scene, glm::ivec2 size);
+Result<void> applyPasses(const TracedSceneOptions& o, const Scene& scene, TraceResult& traced);
 
 struct ExportOptions {
   std::string scene;

@@ -30,7 +30,7 @@ struct Commands {
   BenchOptions bench;
   BenchTraceOptions benchTrace;
   std::string newShaderPath, exercise;
-  std::vector<std::string> compareInputs;
+  CompareOptions compare;
   std::string infoPath;
   ExportOptions exportOptions;
   ProbeOptions probe;
@@ -47,15 +47,14 @@ struct Commands {
 void addSetOption(CLI::App* c, std::vector<std::string>& sets, const std::string& description);
 // The commands that draw, trace, time and compare scenes (cli_scene_commands.cpp); trace and
 // compare <scene> (and probe) share the trace flags.
-void addTraceFlags(CLI::App* c, TraceOptions& traceOptions);
+void addTraceFlags(CLI::App* c, TracedSceneOptions& traced);
 CLI::App* addRender(CLI::App& app, RenderOptions& render);
 CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option** timeOption);
 CLI::App* addTrace(CLI::App& app, TraceOptions& traceOptions);
 CLI::App* addBench(CLI::App& app, BenchOptions& benchOptions);
 CLI::App* addBenchTrace(CLI::App& bench, BenchTraceOptions& o);
 CLI::App* addGolf(CLI::App& app, std::string& output, int& size);
-CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
-                     TraceOptions& traceOptions);
+CLI::App* addCompare(CLI::App& app, CompareOptions& o);
 // The commands that explain, check, grade, write and describe (cli_other_commands.cpp).
 CLI::App* addProbe(CLI::App& app, ProbeOptions& o);
 CLI::App* addCheck(CLI::App& app, CheckOptions& o);

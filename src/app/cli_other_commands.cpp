@@ -9,15 +9,15 @@ CLI::App* addProbe(CLI::App& app, ProbeOptions& o) {
       "probe",
       "what one pixel sees: the surface, each light's terms (N.L, 1/d^2, cone, shadow, diffuse, "
       "specular), the rasterizer's and the tracer's values there and FLIP");
-  probe->add_option("scene", o.trace.scene, "scene name or file")->required();
+  probe->add_option("scene", o.traced.scene, "scene name or file")->required();
   probe->add_option("--pixel", o.pixel, "X,Y: the pixel, 0,0 top left as `render` writes it")
       ->required();
-  probe->add_option("--shader-dir", o.trace.shaderDir, "the rasterizer's shader folder");
-  probe->add_flag("--json", o.trace.json, "one JSON object");
+  probe->add_option("--shader-dir", o.traced.shaderDir, "the rasterizer's shader folder");
+  probe->add_flag("--json", o.json, "one JSON object");
   probe->add_option("--watch", o.watch,
                     "FILE:LINE:EXPR: the GLSL expression's value at the pixel after that line "
                     "of that shader, computed by the driver");
-  addTraceFlags(probe, o.trace);
+  addTraceFlags(probe, o.traced);
   return probe;
 }
 

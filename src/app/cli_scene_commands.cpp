@@ -75,14 +75,14 @@ CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option
   return viewCmd;
 }
 
-// trace and compare <scene> share these.
-void addTraceFlags(CLI::App* c, TraceOptions& traceOptions) {
-  c->add_option("--size", traceOptions.size, "image size WIDTHxHEIGHT")->capture_default_str();
-  c->add_option("--time", traceOptions.time, "animation time in seconds")->capture_default_str();
-  c->add_option("--spp", traceOptions.spp, "samples per pixel")->capture_default_str();
-  c->add_option("--threads", traceOptions.threads, "threads (0: every core)");
-  addSetOption(c, traceOptions.sets, "set a parameter: --set name=value (repeatable)");
-  c->add_flag("--quiet", traceOptions.quiet, "no progress bar");
+// trace, compare <scene> and probe share these.
+void addTraceFlags(CLI::App* c, TracedSceneOptions& traced) {
+  c->add_option("--size", traced.size, "image size WIDTHxHEIGHT")->capture_default_str();
+  c->add_option("--time", traced.time, "animation time in seconds")->capture_default_str();
+  c->add_option("--spp", traced.spp, "samples per pixel")->capture_default_str();
+  c->add_option("--threads", traced.threads, "threads (0: every core)");
+  addSetOption(c, traced.sets, "set a parameter: --set name=value (repeatable)");
+  c->add_flag("--quiet", traced.quiet, "no progress bar");
 }
 
 CLI::App* addTrace(CLI::App& app, TraceOptions& traceOptions) {
@@ -90,10 +90,10 @@ CLI::App* addTrace(CLI::App& app, TraceOptions& traceOptions) {
       "trace",
       "render a scene with the CPU reference ray tracer (true reflections, refraction, "
       "optional shadows)");
-  traceCmd->add_option("scene", traceOptions.scene, "scene name")->required();
+  traceCmd->add_option("scene", traceOptions.traced.scene, "scene name")->required();
   traceCmd->add_option("-o,--output", traceOptions.output,
                        "output image (default <scene>-trace.png)");
-  addTraceFlags(traceCmd, traceOptions);
+  addTraceFlags(traceCmd, traceOptions.traced);
 
   return traceCmd;
 }
@@ -156,26 +156,25 @@ CLI::App* addGolf(CLI::App& app, std::string& output, int& size) {
   return golf;
 }
 
-CLI::App* addCompare(CLI::App& app, std::vector<std::string>& compareInputs,
-                     TraceOptions& traceOptions) {
+CLI::App* addCompare(CLI::App& app, CompareOptions& o) {
   CLI::App* compare =
       app.add_subcommand("compare",
                          "compare A.png B.png (or A.json B.json, rendered alike): FLIP (mean, "
                          "max), PSNR, SSIM and a FLIP heat map; compare <scene>: raster | trace | "
                          "FLIP side by side");
-  compare->add_option("inputs", compareInputs, "two images, two scene files, or one scene")
+  compare->add_option("inputs", o.inputs, "two images, two scene files, or one scene")
       ->expected(1, 2)
       ->required();
-  compare->add_option("-o,--output", traceOptions.output,
+  compare->add_option("-o,--output", o.output,
                       "heat map (two images) or side-by-side sheet (a scene)");
-  compare->add_option("--shader-dir", traceOptions.shaderDir, "the rasterizer's shader folder");
-  compare->add_flag("--json", traceOptions.json, "the numbers as one JSON object");
-  compare->add_option("--fail-above", traceOptions.failAbove,
+  compare->add_option("--shader-dir", o.traced.shaderDir, "the rasterizer's shader folder");
+  compare->add_flag("--json", o.json, "the numbers as one JSON object");
+  compare->add_option("--fail-above", o.failAbove,
                       "exit 1 when FLIP's mean is above this (for grading scripts)");
-  compare->add_flag("--trace", traceOptions.againstTrace,
+  compare->add_flag("--trace", o.againstTrace,
                     "with one scene (name or file): the rasterizer against the tracer (the "
                     "default for one scene)");
-  addTraceFlags(compare, traceOptions);
+  addTraceFlags(compare, o.traced);
 
   return compare;
 }

@@ -35,7 +35,7 @@ std::string formatComparison(const ImageComparison& c) {
 }
 
 int reportComparison(const ImageComparison& c, const std::string& reference,
-                     const std::string& test, const std::string& heat, const TraceOptions& o) {
+                     const std::string& test, const std::string& heat, const CompareOptions& o) {
   bool failed = o.failAbove >= 0.0f && !(c.flipMean <= double(o.failAbove));
   if (o.json) {
     auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
@@ -58,7 +58,7 @@ int reportComparison(const ImageComparison& c, const std::string& reference,
 namespace {
 
 Result<std::pair<Image8, Image8>> renderSceneFiles(const std::string& a, const std::string& b,
-                                                   const TraceOptions& o) {
+                                                   const TracedSceneOptions& o) {
   if (auto r = checkRenderSettings(o.size, o.time, 4); !r) return r.error();
   auto size = parseSize(o.size);
   auto shaderDir = findShaderDir(o.shaderDir);
@@ -78,7 +78,7 @@ Result<std::pair<Image8, Image8>> renderSceneFiles(const std::string& a, const s
 
 }  // namespace
 
-int runCompareFiles(const std::string& a, const std::string& b, const TraceOptions& o) {
+int runCompareFiles(const std::string& a, const std::string& b, const CompareOptions& o) {
   auto fail = [](const std::string& m) {
     fmt::print(stderr, "shadelab: {}\n", m);
     return kExitUsage;
@@ -91,7 +91,7 @@ int runCompareFiles(const std::string& a, const std::string& b, const TraceOptio
     if (auto r = checkOutputFile(heat); !r) return fail(r.error().message);
   Image8 ia, ib;
   if (scenes) {
-    auto images = renderSceneFiles(a, b, o);
+    auto images = renderSceneFiles(a, b, o.traced);
     if (!images) return fail(images.error().message);
     ia = std::move(images->first);
     ib = std::move(images->second);
@@ -110,13 +110,14 @@ int runCompareFiles(const std::string& a, const std::string& b, const TraceOptio
   return reportComparison(*c, a, b, heat, o);
 }
 
-int runCompare(const std::vector<std::string>& inputs, TraceOptions options) {
+int runCompare(CompareOptions options) {
+  const std::vector<std::string>& inputs = options.inputs;
   if (inputs.size() == 2 && options.againstTrace) {
     fmt::print(stderr, "shadelab: compare --trace takes one scene (raster against trace)\n");
     return kExitUsage;
   }
   if (inputs.size() == 2) return runCompareFiles(inputs[0], inputs[1], options);
-  options.scene = inputs[0];
+  options.traced.scene = inputs[0];
   return runCompareScene(options);
 }
 

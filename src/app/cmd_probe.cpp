@@ -30,23 +30,23 @@ Result<glm::ivec2> parsePixel(const std::string& text, glm::ivec2 size) {
 }
 
 Result<void> probe(const ProbeOptions& o) {
-  if (auto r = checkRenderSettings(o.trace.size, o.trace.time, 1); !r) return r.error();
-  auto size = parseSize(o.trace.size);
+  if (auto r = checkRenderSettings(o.traced.size, o.traced.time, 1); !r) return r.error();
+  auto size = parseSize(o.traced.size);
   if (!size) return size.error();
   auto pixel = parsePixel(o.pixel, *size);
   if (!pixel) return pixel.error();
-  auto scene = sceneFor(o.trace);
+  auto scene = sceneFor(o.traced);
   if (!scene) return scene.error();
-  auto shaderDir = findShaderDir(o.trace.shaderDir);
+  auto shaderDir = findShaderDir(o.traced.shaderDir);
   if (!shaderDir) return shaderDir.error();
   auto terms = probePixel(*scene, size->x, size->y, pixel->x, pixel->y);
   if (!terms) return terms.error();
   auto raster = rasterize(*scene, *size, *shaderDir);  // as `render` draws it
   if (!raster) return raster.error();
-  auto traced = traceFor(o.trace, *scene, *size);
+  auto traced = traceFor(o.traced, *scene, *size);
   if (!traced) return traced.error();
   bool passes = !scene->passes.empty();
-  if (auto r = applyPasses(o.trace, *scene, *traced); !r) return r.error();
+  if (auto r = applyPasses(o.traced, *scene, *traced); !r) return r.error();
   std::optional<WatchMap> watched;
   std::optional<ShaderWatch> watch;
   if (!o.watch.empty()) {
@@ -68,7 +68,7 @@ Result<void> probe(const ProbeOptions& o) {
                                         .watched = watched ? &*watched : nullptr,
                                         .watch = watch ? &*watch : nullptr});
   if (!report) return report.error();
-  if (o.trace.json) {
+  if (o.json) {
     fmt::print("{}\n", probeReportJson(*report));
   } else {
     for (const std::string& line : describeProbeReport(*report)) fmt::print("{}\n", line);

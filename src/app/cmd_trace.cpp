@@ -20,7 +20,7 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 
-Result<Scene> sceneFor(const TraceOptions& o) {
+Result<Scene> sceneFor(const TracedSceneOptions& o) {
   auto demo = openScene(o.scene);
   if (!demo) return demo.error();
   auto built = buildDemoWithSets(**demo, o.sets, o.time);
@@ -46,7 +46,7 @@ std::function<void(float)> progressBar() {
 
 }  // namespace
 
-Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ivec2 size) {
+Result<TraceResult> traceFor(const TracedSceneOptions& o, const Scene& scene, glm::ivec2 size) {
   return traceScene(scene, {.width = size.x,
                             .height = size.y,
                             .spp = o.spp,
@@ -56,7 +56,7 @@ Result<TraceResult> traceFor(const TraceOptions& o, const Scene& scene, glm::ive
 
 // The scene's screen passes over the traced picture of its 3D part (their "scene" channel), as
 // the rasterizer applies them over its own: so that a trace compares like with like.
-Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult& traced) {
+Result<void> applyPasses(const TracedSceneOptions& o, const Scene& scene, TraceResult& traced) {
   if (scene.passes.empty()) return {};
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
@@ -72,11 +72,12 @@ Result<void> applyPasses(const TraceOptions& o, const Scene& scene, TraceResult&
 
 namespace {
 
-Result<void> trace(const TraceOptions& o) {
+Result<void> trace(const TraceOptions& options) {
+  const TracedSceneOptions& o = options.traced;
   if (auto r = checkRenderSettings(o.size, o.time, 1); !r) return r.error();
   auto size = parseSize(o.size);
   std::string output =
-      o.output.empty() ? fs::path(o.scene).stem().string() + "-trace.png" : o.output;
+      options.output.empty() ? fs::path(o.scene).stem().string() + "-trace.png" : options.output;
   if (auto r = checkOutputFile(output); !r) return r.error();
   auto scene = sceneFor(o);
   if (!scene) return scene.error();
@@ -94,11 +95,12 @@ Result<void> trace(const TraceOptions& o) {
   return {};
 }
 
-Result<int> compareScene(const TraceOptions& o) {
+Result<int> compareScene(const CompareOptions& options) {
+  const TracedSceneOptions& o = options.traced;
   if (auto r = checkRenderSettings(o.size, o.time, 4); !r) return r.error();
   auto size = parseSize(o.size);
   std::string output =
-      o.output.empty() ? fs::path(o.scene).stem().string() + "-compare.png" : o.output;
+      options.output.empty() ? fs::path(o.scene).stem().string() + "-compare.png" : options.output;
   if (auto r = checkOutputFile(output); !r) return r.error();
   auto scene = sceneFor(o);
   if (!scene) return scene.error();
@@ -117,7 +119,7 @@ Result<int> compareScene(const TraceOptions& o) {
        {fmt::format("FLIP {:.3f} (max {:.2f})", c->flipMean, c->flipMax), c->heat}},
       size->x);
   if (auto r = saveImage(sheet, output); !r) return r.error();
-  return reportComparison(*c, o.scene + " (trace)", o.scene + " (raster)", output, o);
+  return reportComparison(*c, o.scene + " (trace)", o.scene + " (raster)", output, options);
 }
 
 }  // namespace
@@ -126,7 +128,7 @@ int runTrace(const TraceOptions& options) {
   return exitCode(trace(options));
 }
 
-int runCompareScene(const TraceOptions& options) {
+int runCompareScene(const CompareOptions& options) {
   auto r = compareScene(options);
   if (!r) {
     fmt::print(stderr, "shadelab: {}\n", r.error().message);

@@ -55,10 +55,10 @@ void addCommands(CLI::App& app, Commands& c) {
   c.benchCmd = addBench(app, c.bench);
   c.benchTraceCmd = addBenchTrace(*c.benchCmd, c.benchTrace);
   c.newShaderCmd = addNewShader(app, c.newShaderPath, c.exercise);
-  c.compareCmd = addCompare(app, c.compareInputs, c.trace);
+  c.compareCmd = addCompare(app, c.compare);
   c.infoCmd = addInfo(app, c.infoPath);
   c.exportCmd = addExport(app, c.exportOptions);
-  c.probe.trace.quiet = true;
+  c.probe.traced.quiet = true;
   c.probeCmd = addProbe(app, c.probe);
   c.checkCmd = addCheck(app, c.check);
   c.gradeCmd = addGrade(app, c.grade);
@@ -78,7 +78,7 @@ int runCommand(Commands& c) {
   if (*c.probeCmd) return runProbe(c.probe);
   if (*c.benchTraceCmd) return runBenchTrace(c.benchTrace);
   if (*c.benchCmd) return runBench(c.bench);
-  if (*c.compareCmd) return runCompare(c.compareInputs, c.trace);
+  if (*c.compareCmd) return runCompare(c.compare);
   if (*c.viewCmd) {
     if (*c.viewTimeOption) c.view.time = c.viewTime;
     return runView(c.view);

@@ -3,11 +3,11 @@
 
 #include <imgui.h>
 
-#include "live/camera_input.h"
 #include "app/viewer_state.h"
 #include "demos/common.h"
 #include "explain/probe_report.h"
 #include "explain/watch.h"
+#include "live/camera_input.h"
 #include "scene/orbit.h"
 #include "scene/system_values.h"
 
