@@ -26,12 +26,13 @@ Result<void> LiveScene::show(std::shared_ptr<const Demo> demo, Params params, fl
     if (demo_) (void)renderer_->upload(scene_);  // it uploaded before: the scene on screen again
     return makeError("{}: {}", demo->name, u.error().message);
   }
+  // Another scene starts its fur's trail afresh; a rebuild or a reload of the same keeps it.
+  if (!demo_ || demo->name != demo_->name) furRing_.clear();
   demo_ = std::move(demo);
   params_ = std::move(params);
   scene_ = std::move(*built);
   warnings_ = std::move(warnings);
   ++version_;
-  furRing_.clear();
   warnings_.insert(warnings_.end(), renderer_->warnings().begin(), renderer_->warnings().end());
   sceneFile_.watch(isSceneFile(demo_->name) ? std::vector<std::string>{demo_->name}
                                             : std::vector<std::string>{});
