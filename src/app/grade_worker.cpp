@@ -185,10 +185,8 @@ Result<bool> check(const CheckedShader& shader, const std::string& shaderDir, Js
   auto report = checkShader(shader, {.shaderDir = shaderDir, .size = 48});
   if (!report) return report.error();
   for (const PropertyResult& p : report->properties) {
-    const char* status = p.status == PropertyStatus::Passed   ? "passed"
-                         : p.status == PropertyStatus::Failed ? "failed"
-                                                              : "not judged";
-    row["properties"].push_back({{"name", p.name}, {"status", status}, {"mistake", p.mistake}});
+    row["properties"].push_back(
+        {{"name", p.name}, {"status", statusName(p.status)}, {"mistake", p.mistake}});
     if (p.status == PropertyStatus::Failed) row["failed"].push_back(p.name);
   }
   return report->passed();

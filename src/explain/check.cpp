@@ -22,6 +22,12 @@ namespace shadelab {
 using checking::Frame;
 using checking::Property;
 
+const char* statusName(PropertyStatus status) {
+  return status == PropertyStatus::Passed   ? "passed"
+         : status == PropertyStatus::Failed ? "failed"
+                                            : "not judged";
+}
+
 bool CheckReport::passed() const {
   return std::none_of(properties.begin(), properties.end(),
                       [](const PropertyResult& p) { return p.status != PropertyStatus::Passed; });
@@ -200,9 +206,7 @@ std::string checkReportJson(const CheckReport& r, const CheckedShader& shader) {
   for (const PropertyResult& p : r.properties) {
     Json j = {{"name", p.name},
               {"holds", p.statement},
-              {"status", p.status == PropertyStatus::Passed   ? "passed"
-                         : p.status == PropertyStatus::Failed ? "failed"
-                                                              : "not judged"},
+              {"status", statusName(p.status)},
               {"compared", p.compared},
               {"off", p.off}};
     if (!p.mistake.empty()) j["mistake"] = p.mistake;

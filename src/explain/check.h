@@ -25,6 +25,8 @@ struct CheckedShader {
 };
 
 enum class PropertyStatus { Passed, Failed, NotJudged };
+// "passed", "failed" or "not judged", as `check --json` and grade's rows write it.
+const char* statusName(PropertyStatus status);
 
 struct PropertyResult {
   std::string name;       // "falloff"

@@ -19,7 +19,6 @@ using namespace shadelab::page;
 
 extern "C" {
 
-
 // `--watch FILE:LINE:EXPR` on the page (explain/watch.h): the expression's value at every pixel of
 // the scene posed at t, at the canvas's size, computed by the driver from an instrumented copy
 // of the programs. Returns {summary, arity, reached, nans, infinities, finite, min, max} (the

@@ -26,7 +26,6 @@ App& app() {
   return a;
 }
 
-
 const char* give(std::string text) {
   app().returned = std::move(text);
   return app().returned.c_str();

@@ -22,7 +22,6 @@ namespace shadelab::page {
 
 using Json = nlohmann::json;
 
-
 constexpr const char* kShaderDir = "/shadelab/shaders";
 
 struct App {

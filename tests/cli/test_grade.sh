@@ -5,13 +5,7 @@
 # report must open in Chromium (web/test/report.mjs). On softpipe, where an endless loop never
 # ends, the loop guard must find it before it can hang, and the time limit stop a slow shader.
 # Usage: test_grade.sh path/to/shadelab
-set -u
-bin="$(realpath "$1")"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failed=0
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "$0")/cli_lib.sh" "$1"
 
 class="$tmp/class"
 mkdir -p "$class"/{alice,bob,carol,dave,eve,frank,gina,hal,ivan}
