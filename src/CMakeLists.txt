@@ -79,19 +79,21 @@ endif()
 add_library(shadelab_raster STATIC
   raster/blocks.cpp
   raster/gpu_mesh.cpp
-  raster/renderer.cpp
-  raster/renderer_fur.cpp
-  raster/techniques.cpp
-  raster/renderer_mirror.cpp
-  raster/renderer_shadows.cpp
-  raster/renderer_debug.cpp
-  raster/renderer_draw.cpp
   raster/dialect_names.cpp
   raster/feed_values.cpp
   raster/feeds.cpp
-  raster/renderer_passes.cpp
-  raster/renderer_programs.cpp
-  raster/renderer_targets.cpp
+  raster/frame_targets.cpp
+  raster/pass_fur.cpp
+  raster/pass_mirrors.cpp
+  raster/pass_screen.cpp
+  raster/pass_shadow_debug.cpp
+  raster/pass_shadows.cpp
+  raster/pass_sky.cpp
+  raster/renderer.cpp
+  raster/scene_gpu.cpp
+  raster/scene_gpu_draw.cpp
+  raster/scene_gpu_programs.cpp
+  raster/techniques.cpp
 )
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 

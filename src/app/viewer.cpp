@@ -39,8 +39,8 @@ Result<void> Viewer::State::openWindow() {
                                   .vsync = options.frames == 0,
                                   .debug = options.glDebug || kDebugBuild});
   if (!ctx) return ctx.error();
-  context = std::move(*ctx);
-  window = static_cast<GLFWwindow*>(context->nativeWindow());
+  window.context = std::move(*ctx);
+  window.glfw = static_cast<GLFWwindow*>(window.context->nativeWindow());
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -48,30 +48,30 @@ Result<void> Viewer::State::openWindow() {
   io.IniFilename = nullptr;  // nothing written next to the user's files
   ImGui::StyleColorsDark();
   float xs = 1.0f, ys = 1.0f;
-  glfwGetWindowContentScale(window, &xs, &ys);
+  glfwGetWindowContentScale(window.glfw, &xs, &ys);
   ImGui::GetStyle().ScaleAllSizes(xs);
   io.FontGlobalScale = xs;  // DPI-aware text
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplGlfw_InitForOpenGL(window.glfw, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  imgui = true;
+  window.imgui = true;
   // Scripted runs render exactly --size; a person's window renders at its framebuffer's size.
-  return resize(options.frames > 0 ? *size : context->framebufferSize());
+  return resize(options.frames > 0 ? *size : window.context->framebufferSize());
 }
 
 Result<void> Viewer::State::resize(glm::ivec2 size) {
   if (size.x < 1 || size.y < 1) return {};  // minimized: keep the old targets
   if (auto r = live->resize(size); !r) return r.error();
-  renderSize = size;
+  window.renderSize = size;
   return {};
 }
 
 Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool applySets) {
   if (auto r = live->select(d, applySets ? options.sets : std::vector<std::string>{},
-                            options.time.value_or(time));
+                            options.time.value_or(clock.time));
       !r)
     return r.error();
-  sceneError.clear();
-  glfwSetWindowTitle(window, fmt::format("shadelab — {}", d->name).c_str());
+  edits.sceneError.clear();
+  glfwSetWindowTitle(window.glfw, fmt::format("shadelab — {}", d->name).c_str());
   return {};
 }
 
@@ -79,34 +79,34 @@ Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool appl
 // keep their values). On an error the last good scene stays, and the panel shows the error until a
 // save fixes it.
 void Viewer::State::checkSceneFile() {
-  auto r = live->reloadChangedSceneFile(time);
+  auto r = live->reloadChangedSceneFile(clock.time);
   if (!r) {
-    sceneError = r.error().message;
-    fmt::print(stderr, "shadelab: scene reload failed: {}\n", sceneError);
+    edits.sceneError = r.error().message;
+    fmt::print(stderr, "shadelab: scene reload failed: {}\n", edits.sceneError);
   } else if (*r) {
-    sceneError.clear();
+    edits.sceneError.clear();
     fmt::print(stderr, "shadelab: scene reloaded\n");
   }
 }
 
 // After a Param changed: the scene again from the Params. On failure the last good scene stays.
 Result<void> Viewer::State::rebuild() {
-  dirty = false;
-  lastRebuild = viewerClock();
-  return live->rebuild(time);
+  edits.dirty = false;
+  edits.lastRebuild = viewerClock();
+  return live->rebuild(clock.time);
 }
 
 // The pose at the current time. Fur lag: a fixed --time takes the ring from the animation, as
 // headless rendering does; a live window's fur trails what is on screen (LiveScene::poseTrailing).
-void Viewer::State::pose(double clock) {
+void Viewer::State::pose(double now) {
   if (options.time)
-    live->pose(time);
+    live->pose(clock.time);
   else
-    live->poseTrailing(time, clock);
+    live->poseTrailing(clock.time, now);
 }
 
 Image8 Viewer::State::windowPixels() const {
-  glm::ivec2 fb = context->framebufferSize();
+  glm::ivec2 fb = window.context->framebufferSize();
   Image8 image = Image8::create(fb.x, fb.y, 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -118,8 +118,8 @@ Image8 Viewer::State::windowPixels() const {
 Result<void> Viewer::State::saveScreenshot(const std::string& path) {
   // What the window shows: the whole window with the panel, else the picture (the raster, or
   // the live reference or its FLIP map while R shows one).
-  const Image8 image = options.withPanel && !lastWindow.empty() ? lastWindow
-                       : showsReference() ? convertChannels(referenceTarget.readPixels(), 3)
+  const Image8 image = options.withPanel && !window.lastPixels.empty() ? window.lastPixels
+                       : showsReference() ? convertChannels(reference.target.readPixels(), 3)
                                           : live->renderer().readback();
   if (auto r = saveImage(image, path); !r) return r.error();
   fmt::print("{}\n", path);
@@ -128,11 +128,12 @@ Result<void> Viewer::State::saveScreenshot(const std::string& path) {
 }
 
 void Viewer::State::present() {
-  if (!presentReference()) live->renderer().output().blitToWindow(context->framebufferSize());
+  if (!presentReference())
+    live->renderer().output().blitToWindow(window.context->framebufferSize());
 }
 
 Viewer::~Viewer() {
-  if (s_ && s_->imgui) {
+  if (s_ && s_->window.imgui) {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -162,12 +163,13 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   std::unique_ptr<Viewer> viewer(new Viewer);
   viewer->s_ = std::make_unique<State>();
   State& s = *viewer->s_;
-  s.watch = watch;
-  std::snprintf(s.watchText.data(), s.watchText.size(), "%s", options.watch.c_str());
+  s.probing.watch = watch;
+  std::snprintf(s.probing.watchText.data(), s.probing.watchText.size(), "%s",
+                options.watch.c_str());
   s.options = options;
   s.shaderDir = *shaderDir;
-  s.time = options.time.value_or(0.0f);
-  s.picture = options.reference ? Picture::Reference : Picture::Raster;
+  s.clock.time = options.time.value_or(0.0f);
+  s.reference.picture = options.reference ? Picture::Reference : Picture::Raster;
   s.live.emplace(*shaderDir, options.msaa);
   if (auto r = s.openWindow(); !r) return r.error();
   if (auto r = s.selectScene(*demo, true); !r) return r.error();
@@ -177,7 +179,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
 Result<void> Viewer::run() {
   State& s = *s_;
   double last = viewerClock();
-  for (int frame = 0; !glfwWindowShouldClose(s.window); ++frame) {
+  for (int frame = 0; !glfwWindowShouldClose(s.window.glfw); ++frame) {
     if (s.options.frames > 0 && frame >= s.options.frames) break;
     glfwPollEvents();
     double clock = viewerClock();
@@ -188,48 +190,49 @@ Result<void> Viewer::run() {
     ImGui::NewFrame();
     if (s.options.frames == 0) s.handleInput(dt);
     s.drawPanel(dt);
-    if (!s.paused && !s.options.time) s.time += dt * s.speed;
+    if (!s.clock.paused && !s.options.time) s.clock.time += dt * s.clock.speed;
     s.pose(clock);
     s.updateInputs(dt, frame);
     s.checkShaders(clock);
-    glm::ivec2 fb = s.context->framebufferSize();
-    if (s.options.frames == 0 && fb != s.renderSize && fb.x > 0 && fb.y > 0)
+    glm::ivec2 fb = s.window.context->framebufferSize();
+    if (s.options.frames == 0 && fb != s.window.renderSize && fb.x > 0 && fb.y > 0)
       if (auto r = s.resize(fb); !r) return r.error();
     s.live->render();
     s.updateReference();
     s.present();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (s.options.withPanel && frame + 1 == s.options.frames) s.lastWindow = s.windowPixels();
-    s.context->swapBuffers();
-    s.frameCount = frame + 1;
+    if (s.options.withPanel && frame + 1 == s.options.frames)
+      s.window.lastPixels = s.windowPixels();
+    s.window.context->swapBuffers();
+    s.clock.frames = frame + 1;
     if (s.options.afterFrame) s.options.afterFrame(*this, frame);
   }
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();
   if (s.options.frames > 0 && s.referenceFrame().spp > 0) {  // scripted: what the reference reached
-    int n = std::min(s.frameCount, int(s.frameMs.size()));
-    std::vector<float> ms(s.frameMs.begin() + 1, s.frameMs.begin() + std::max(n, 1));
+    int n = std::min(s.clock.frames, int(s.clock.frameMs.size()));
+    std::vector<float> ms(s.clock.frameMs.begin() + 1, s.clock.frameMs.begin() + std::max(n, 1));
     std::sort(ms.begin(), ms.end());
     fmt::print(stderr,
                "shadelab: live reference: {}x{}, first picture {:.0f} ms after the view was "
                "set, {} spp after {} frames (median frame {:.1f} ms), {:.1f} M rays/s\n",
                s.referenceFrame().image.width, s.referenceFrame().image.height,
-               s.referenceFrame().firstSeconds * 1e3, s.referenceFrame().spp, s.frameCount,
+               s.referenceFrame().firstSeconds * 1e3, s.referenceFrame().spp, s.clock.frames,
                ms.empty() ? 0.0f : ms[ms.size() / 2], s.referenceFrame().raysPerSecond * 1e-6);
   }
-  if (s.context->debugLog().errorCount() > 0)
+  if (s.window.context->debugLog().errorCount() > 0)
     return makeError("{} OpenGL error(s) while viewing (printed above)",
-                     s.context->debugLog().errorCount());
+                     s.window.context->debugLog().errorCount());
   return {};
 }
 
 const std::string& Viewer::sceneError() const {
-  return s_->sceneError;
+  return s_->edits.sceneError;
 }
 
 const std::string& Viewer::shaderError() const {
-  return s_->shaderError;
+  return s_->edits.shaderError;
 }
 
 Image8 Viewer::readback() const {

@@ -16,7 +16,7 @@ namespace shadelab {
 // The mouse's and the keys' camera move this frame (LiveScene::moveCamera applies it).
 CameraMove Viewer::State::cameraInput(float dt) const {
   ImGuiIO& io = ImGui::GetIO();
-  auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+  auto key = [&](int k) { return glfwGetKey(window.glfw, k) == GLFW_PRESS ? 1.0f : 0.0f; };
   return cameraMove({.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y},
                      .left = ImGui::IsMouseDown(ImGuiMouseButton_Left),
                      .right = ImGui::IsMouseDown(ImGuiMouseButton_Right),
@@ -25,61 +25,63 @@ CameraMove Viewer::State::cameraInput(float dt) const {
                      .panelHasKeyboard = io.WantCaptureKeyboard,
                      .keys = {key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
                               key(GLFW_KEY_W) - key(GLFW_KEY_S)},
-                     .shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS,
-                     .flying = fly,
+                     .shift = glfwGetKey(window.glfw, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS,
+                     .flying = keys.fly,
                      .dt = dt,
-                     .viewHeight = float(renderSize.y)});
+                     .viewHeight = float(window.renderSize.y)});
 }
 
 void Viewer::State::handleInput(float dt) {
   ImGuiIO& io = ImGui::GetIO();
   live->moveCamera(cameraInput(dt));
   if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-    glfwSetWindowShouldClose(window, GLFW_TRUE);
+    glfwSetWindowShouldClose(window.glfw, GLFW_TRUE);
   // P: probe the pixel under the cursor (its terms in the probe window).
-  bool pNow = !io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_P) == GLFW_PRESS;
-  if (pNow && !pKey) {
+  bool pNow = !io.WantCaptureKeyboard && glfwGetKey(window.glfw, GLFW_KEY_P) == GLFW_PRESS;
+  if (pNow && !keys.p) {
     glm::ivec2 size(0);
-    glfwGetWindowSize(window, &size.x, &size.y);
-    glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, size, renderSize);
-    glm::ivec2 pixel(int(at.x), renderSize.y - 1 - int(at.y));  // from the top left
-    if (pixel.x >= 0 && pixel.y >= 0 && pixel.x < renderSize.x && pixel.y < renderSize.y)
+    glfwGetWindowSize(window.glfw, &size.x, &size.y);
+    glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, size, window.renderSize);
+    glm::ivec2 pixel(int(at.x), window.renderSize.y - 1 - int(at.y));  // from the top left
+    if (pixel.x >= 0 && pixel.y >= 0 && pixel.x < window.renderSize.x &&
+        pixel.y < window.renderSize.y)
       if (auto r = probeAt(pixel); !r)
         fmt::print(stderr, "shadelab: probe: {}\n", r.error().message);
   }
-  pKey = pNow;
+  keys.p = pNow;
   // R: the raster, the live reference, the FLIP map between them, in turn.
-  bool rNow = !io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS;
-  if (rNow && !rKey) picture = Viewer::Picture((int(picture) + 1) % 3);
-  rKey = rNow;
-  bool f12Now = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
-  if (f12Now && !f12)
-    if (auto r =
-            saveScreenshot(fmt::format("shadelab-{}-{:03}.png", live->demo().name, ++screenshots));
+  bool rNow = !io.WantCaptureKeyboard && glfwGetKey(window.glfw, GLFW_KEY_R) == GLFW_PRESS;
+  if (rNow && !keys.r) reference.picture = Viewer::Picture((int(reference.picture) + 1) % 3);
+  keys.r = rNow;
+  bool f12Now = glfwGetKey(window.glfw, GLFW_KEY_F12) == GLFW_PRESS;
+  if (f12Now && !keys.f12)
+    if (auto r = saveScreenshot(
+            fmt::format("shadelab-{}-{:03}.png", live->demo().name, ++window.screenshots));
         !r)
       fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
-  f12 = f12Now;
+  keys.f12 = f12Now;
 }
 
 void Viewer::State::updateInputs(float dt, int frame) {
   ImGuiIO& io = ImGui::GetIO();
   // Held from a press over the picture (not the panel), in picture pixels from the bottom left.
-  bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && (mouseDown || !io.WantCaptureMouse);
-  glm::ivec2 window(0);
-  glfwGetWindowSize(this->window, &window.x, &window.y);
-  glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, window, renderSize);
+  bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && (keys.mouseDown || !io.WantCaptureMouse);
+  glm::ivec2 windowSize(0);
+  glfwGetWindowSize(window.glfw, &windowSize.x, &windowSize.y);
+  glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, windowSize, window.renderSize);
   live->pointer(at, down);
-  mouseDown = down;
+  keys.mouseDown = down;
   live->frameInputs(frame, options.time ? 0.0f : dt, std::chrono::system_clock::now());
 }
 
 Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
   const ReferenceFrame& f = referenceFrame();
-  bool reference = picture != Viewer::Picture::Raster && f.spp > 0 && f.view == requestedView &&
-                   f.image.width == renderSize.x && f.image.height == renderSize.y;
+  bool versus = reference.picture != Viewer::Picture::Raster && f.spp > 0 &&
+                f.view == reference.requestedView && f.image.width == window.renderSize.x &&
+                f.image.height == window.renderSize.y;
   auto report = live->probe({.pixel = pixel,
-                             .reference = reference ? &f.image : nullptr,
-                             .watch = watch ? &*watch : nullptr});
+                             .reference = versus ? &f.image : nullptr,
+                             .watch = probing.watch ? &*probing.watch : nullptr});
   if (!report) return report.error();
   Viewer::Probe out{
       .pixel = pixel, .terms = std::move(report->terms), .raster = report->raster.srgb};
@@ -92,8 +94,8 @@ Result<Viewer::Probe> Viewer::State::probeAt(glm::ivec2 pixel) {
     out.watchedComponents = report->watched->components;
   }
   out.watchError = std::move(report->watchError);
-  probe = std::move(out);
-  return *probe;
+  probing.last = std::move(out);
+  return *probing.last;
 }
 
 }  // namespace shadelab

@@ -13,19 +13,19 @@ namespace shadelab {
 void Viewer::State::drawProbe() {
   ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
   ImGui::Begin("probe (P over the picture)");
-  if (ImGui::InputText("watch", watchText.data(), watchText.size(),
+  if (ImGui::InputText("watch", probing.watchText.data(), probing.watchText.size(),
                        ImGuiInputTextFlags_EnterReturnsTrue)) {
-    std::string text = watchText.data();
+    std::string text = probing.watchText.data();
     auto w = parseShaderWatch(text);
-    watch = text.empty() || !w ? std::nullopt : std::optional<ShaderWatch>(*w);
-    if (probe) {
-      glm::ivec2 pixel = probe->pixel;
+    probing.watch = text.empty() || !w ? std::nullopt : std::optional<ShaderWatch>(*w);
+    if (probing.last) {
+      glm::ivec2 pixel = probing.last->pixel;
       (void)probeAt(pixel);
-      if (!text.empty() && !w) probe->watchError = w.error().message;
+      if (!text.empty() && !w) probing.last->watchError = w.error().message;
     }
   }
-  if (probe) {
-    const Viewer::Probe& p = *probe;
+  if (probing.last) {
+    const Viewer::Probe& p = *probing.last;
     ImGui::Text("pixel %d,%d  raster sRGB (%d, %d, %d)", p.pixel.x, p.pixel.y, p.raster.x,
                 p.raster.y, p.raster.z);
     if (p.referenceSpp > 0)
@@ -34,10 +34,10 @@ void Viewer::State::drawProbe() {
     for (const std::string& line : describeProbe(p.terms)) ImGui::TextUnformatted(line.c_str());
     if (!p.watchError.empty())
       ImGui::TextWrapped("watch: %s", p.watchError.c_str());
-    else if (watch && p.watchedComponents == 0)
+    else if (probing.watch && p.watchedComponents == 0)
       ImGui::TextUnformatted("watch: the line did not run for this pixel");
-    else if (watch)
-      ImGui::Text("watch %s = (%.6g, %.6g, %.6g)", watch->expression.c_str(), p.watched.x,
+    else if (probing.watch)
+      ImGui::Text("watch %s = (%.6g, %.6g, %.6g)", probing.watch->expression.c_str(), p.watched.x,
                   p.watched.y, p.watched.z);
   }
   ImGui::End();
@@ -45,14 +45,14 @@ void Viewer::State::drawProbe() {
 
 // The frame times of the last frames as a plot, their mean as its overlay.
 void Viewer::State::drawFrameTimes(float dt) {
-  frameMs[size_t(frameCount % int(frameMs.size()))] = dt * 1000.0f;
+  clock.frameMs[size_t(clock.frames % int(clock.frameMs.size()))] = dt * 1000.0f;
   float sum = 0.0f;
-  for (float v : frameMs) sum += v;
-  int n = std::min(frameCount + 1, int(frameMs.size()));
+  for (float v : clock.frameMs) sum += v;
+  int n = std::min(clock.frames + 1, int(clock.frameMs.size()));
   std::string overlay = fmt::format("{:.1f} ms ({:.0f} fps)", sum / float(n),
                                     1000.0f * float(n) / std::max(sum, 1e-3f));
-  ImGui::PlotLines("frame", frameMs.data(), int(frameMs.size()),
-                   (frameCount + 1) % int(frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
+  ImGui::PlotLines("frame", clock.frameMs.data(), int(clock.frameMs.size()),
+                   (clock.frames + 1) % int(clock.frameMs.size()), overlay.c_str(), 0.0f, 50.0f,
                    ImVec2(0, 50));
 }
 
@@ -65,12 +65,12 @@ void Viewer::State::drawShaderError() {
   ImGui::Begin("shader error", nullptr,
                ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "still drawing with the last good shaders:");
-  ImGui::TextWrapped("%s", shaderError.c_str());
+  ImGui::TextWrapped("%s", edits.shaderError.c_str());
   ImGui::End();
 }
 
 void Viewer::State::drawPanel(float dt) {
-  if (probe || watch) drawProbe();
+  if (probing.last || probing.watch) drawProbe();
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
                            ImGuiCond_FirstUseEver);
@@ -82,56 +82,57 @@ void Viewer::State::drawPanel(float dt) {
         if (auto r =
                 selectScene(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d), false);
             !r)
-          sceneError = r.error().message;
+          edits.sceneError = r.error().message;
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", live->demo().description.c_str());
 
-  ImGui::Checkbox("pause", &paused);
+  ImGui::Checkbox("pause", &clock.paused);
   ImGui::SameLine();
-  if (ImGui::Button("step")) time += 1.0f / 60.0f;
+  if (ImGui::Button("step")) clock.time += 1.0f / 60.0f;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
-  ImGui::SliderFloat("speed", &speed, 0.0f, 4.0f, "%.2fx");
-  ImGui::DragFloat("time", &time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
-  ImGui::Checkbox("fly (WASD, QE, drag to look)", &fly);
+  ImGui::SliderFloat("speed", &clock.speed, 0.0f, 4.0f, "%.2fx");
+  ImGui::DragFloat("time", &clock.time, 0.01f, -1000.0f, 1000.0f, "%.2f s");
+  ImGui::Checkbox("fly (WASD, QE, drag to look)", &keys.fly);
 
   drawFrameTimes(dt);
-  ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", context->info().renderer.c_str(),
-              renderSize.x, renderSize.y,
+  ImGui::Text("%s | %dx%d, %dx MSAA | F12: screenshot", window.context->info().renderer.c_str(),
+              window.renderSize.x, window.renderSize.y,
               live->hasRenderer() ? live->renderer().msaa() : options.msaa);
   drawReferencePanel();
-  if (!sceneError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", sceneError.c_str());
+  if (!edits.sceneError.empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", edits.sceneError.c_str());
   for (const std::string& w : live->warnings())
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());
   ImGui::Separator();
   ParamPanelResult changed = drawParamPanel(live->params());
-  if (changed.changed) dirty = true;
-  if (dirty && (changed.finished || viewerClock() - lastRebuild > 0.25)) {
+  if (changed.changed) edits.dirty = true;
+  if (edits.dirty && (changed.finished || viewerClock() - edits.lastRebuild > 0.25)) {
     auto r = rebuild();
-    sceneError = r ? std::string() : r.error().message;
+    edits.sceneError = r ? std::string() : r.error().message;
   }
   ImGui::End();
 
-  if (!shaderError.empty()) drawShaderError();
+  if (!edits.shaderError.empty()) drawShaderError();
 }
 
 // Live editing: on any change to a shader file, rebuild every program; on failure keep the last
 // good ones and show the error until a save fixes it.
-void Viewer::State::checkShaders(double clock) {
-  if (options.frames == 0 && clock - lastWatch < 0.25) return;
-  lastWatch = clock;
+void Viewer::State::checkShaders(double now) {
+  if (options.frames == 0 && now - edits.lastWatch < 0.25) return;
+  edits.lastWatch = now;
   checkSceneFile();
   auto r = live->reloadChangedShaders();
   if (r && !*r) return;  // nothing changed
   std::string error = r ? std::string() : r.error().message;
-  if (error != shaderError) {
+  if (error != edits.shaderError) {
     if (!error.empty())
       fmt::print(stderr, "shadelab: shader reload failed: {}\n", error);
     else
       fmt::print(stderr, "shadelab: shaders reloaded\n");
   }
-  shaderError = error;
+  edits.shaderError = error;
 }
 
 // The renderer's output, scaled to the window; the panel goes on top.

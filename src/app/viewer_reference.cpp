@@ -42,78 +42,93 @@ std::pair<uint64_t, int> frameKey(const ReferenceFrame& f) {
 // the pass under way), its newest picture taken, and with FLIP shown the map computed off the
 // frame loop against the raster of the same view.
 void Viewer::State::updateReference() {
-  if (picture == Viewer::Picture::Raster) {
-    if (!tracer) return;
-    if (heat.valid()) heat.wait();
-    heat = {};
-    tracer.reset();  // stops the worker: the cores are the window's again
-    traced.reset();
-    referenceShown.reset();  // a new tracer counts its views from 1 again
-    referenceShowsHeat = false;
-    requestedView = tracedRasterView = 0;
-    heatOf = {};
+  if (reference.picture == Viewer::Picture::Raster) {
+    reference.stop();
     return;
   }
-  if (!tracer) tracer = std::make_unique<ProgressiveTrace>();
-  ReferenceView now = live->referenceView(time);
-  if (ReferenceRestart restart = referenceRestart(traced, now); restart != ReferenceRestart::None) {
+  if (!reference.tracer) reference.tracer = std::make_unique<ProgressiveTrace>();
+  ReferenceView now = live->referenceView(clock.time);
+  if (ReferenceRestart restart = referenceRestart(reference.traced, now);
+      restart != ReferenceRestart::None) {
     // Every frame the camera moves, at once: a view given only once it is still for a frame
     // came later after the camera stopped (measured), though the frames meanwhile were faster.
-    requestedView = tracer->restart(live->scene(), renderSize, restart == ReferenceRestart::Now);
-    traced = now;
+    reference.requestedView = reference.tracer->restart(live->scene(), window.renderSize,
+                                                        restart == ReferenceRestart::Now);
+    reference.traced = now;
   }
-  if (auto frame = tracer->newest(referenceFrame().view, referenceFrame().spp)) {
-    referenceShown = std::move(frame);
-    if (picture == Viewer::Picture::Reference || !referenceShowsHeat) {
-      if (auto r = uploadPicture(referenceTarget, referenceFrame().image); !r)
-        sceneError = r.error().message;
-      referenceShowsHeat = false;
+  if (auto frame = reference.tracer->newest(referenceFrame().view, referenceFrame().spp)) {
+    reference.shown = std::move(frame);
+    if (reference.picture == Viewer::Picture::Reference || !reference.showsHeat) {
+      if (auto r = uploadPicture(reference.target, referenceFrame().image); !r)
+        edits.sceneError = r.error().message;
+      reference.showsHeat = false;
     }
   }
-  if (picture != Viewer::Picture::Flip) {
-    if (referenceShowsHeat) (void)uploadPicture(referenceTarget, referenceFrame().image);
-    referenceShowsHeat = false;
+  if (reference.picture != Viewer::Picture::Flip) {
+    if (reference.showsHeat) (void)uploadPicture(reference.target, referenceFrame().image);
+    reference.showsHeat = false;
     return;
   }
+  updateHeat();
+}
+
+// The raster of the view being traced against the reference: the FLIP map taken when it is
+// ready, another begun for a newer picture.
+void Viewer::State::updateHeat() {
   // The raster of the view being traced, read back once per view and only for the map (a
   // readback a frame would slow the window while the camera moves).
-  if (tracedRasterView != requestedView) {
-    tracedRaster = live->renderer().readback();
-    tracedRasterView = requestedView;
+  if (reference.tracedRasterView != reference.requestedView) {
+    reference.tracedRaster = live->renderer().readback();
+    reference.tracedRasterView = reference.requestedView;
   }
-  if (heat.valid() && heat.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-    auto c = heat.get();
+  if (reference.heat.valid() &&
+      reference.heat.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    auto c = reference.heat.get();
     if (c) {
-      heatMean = c->flipMean;
-      heatSpp = heatOf.second;
-      if (auto r = uploadPicture(referenceTarget, c->heat); !r) sceneError = r.error().message;
-      referenceShowsHeat = true;
+      reference.heatMean = c->flipMean;
+      reference.heatSpp = reference.heatOf.second;
+      if (auto r = uploadPicture(reference.target, c->heat); !r)
+        edits.sceneError = r.error().message;
+      reference.showsHeat = true;
     }
   }
-  bool current = referenceFrame().view == requestedView && referenceFrame().spp > 0 &&
-                 referenceFrame().image.width == tracedRaster.width &&
-                 referenceFrame().image.height == tracedRaster.height;
-  if (!heat.valid() && current && heatOf != frameKey(referenceFrame())) {
-    heatOf = frameKey(referenceFrame());
-    heat = std::async(std::launch::async, [frame = referenceShown, raster = tracedRaster] {
-      return compareImages(frame->image, raster);
-    });
+  bool current = referenceFrame().view == reference.requestedView && referenceFrame().spp > 0 &&
+                 referenceFrame().image.width == reference.tracedRaster.width &&
+                 referenceFrame().image.height == reference.tracedRaster.height;
+  if (!reference.heat.valid() && current && reference.heatOf != frameKey(referenceFrame())) {
+    reference.heatOf = frameKey(referenceFrame());
+    reference.heat =
+        std::async(std::launch::async, [frame = reference.shown, raster = reference.tracedRaster] {
+          return compareImages(frame->image, raster);
+        });
   }
 }
 
+void Viewer::State::Reference::stop() {
+  if (!tracer) return;
+  if (heat.valid()) heat.wait();
+  heat = {};
+  tracer.reset();  // stops the worker: the cores are the window's again
+  traced.reset();
+  shown.reset();  // a new tracer counts its views from 1 again
+  showsHeat = false;
+  requestedView = tracedRasterView = 0;
+  heatOf = {};
+}
+
 bool Viewer::State::showsReference() const {
-  if (picture == Viewer::Picture::Raster || referenceFrame().spp == 0) return false;
-  return picture != Viewer::Picture::Flip || referenceShowsHeat;
+  if (reference.picture == Viewer::Picture::Raster || referenceFrame().spp == 0) return false;
+  return reference.picture != Viewer::Picture::Flip || reference.showsHeat;
 }
 
 bool Viewer::State::presentReference() {
   if (!showsReference()) return false;
-  referenceTarget.blitToWindow(context->framebufferSize());
+  reference.target.blitToWindow(window.context->framebufferSize());
   return true;
 }
 
 void Viewer::State::drawReferencePanel() {
-  int shown = int(picture);
+  int shown = int(reference.picture);
   ImGui::TextUnformatted("picture (R):");
   ImGui::SameLine();
   ImGui::RadioButton("raster", &shown, int(Viewer::Picture::Raster));
@@ -121,54 +136,55 @@ void Viewer::State::drawReferencePanel() {
   ImGui::RadioButton("reference", &shown, int(Viewer::Picture::Reference));
   ImGui::SameLine();
   ImGui::RadioButton("FLIP", &shown, int(Viewer::Picture::Flip));
-  picture = Viewer::Picture(shown);
-  if (picture == Viewer::Picture::Raster) return;
-  std::string error = tracer ? tracer->error() : "";
+  reference.picture = Viewer::Picture(shown);
+  if (reference.picture == Viewer::Picture::Raster) return;
+  std::string error = reference.tracer ? reference.tracer->error() : "";
   if (!error.empty()) {
     ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "reference: %s", error.c_str());
     return;
   }
   const ReferenceFrame& f = referenceFrame();
-  if (f.spp == 0 || f.view != requestedView) {
+  if (f.spp == 0 || f.view != reference.requestedView) {
     ImGui::TextUnformatted("reference: tracing the first sample...");
     return;
   }
   ImGui::Text("reference: %d spp, %.1f M rays/s, first picture %.0f ms", f.spp,
               f.raysPerSecond * 1e-6, f.firstSeconds * 1e3);
-  if (picture == Viewer::Picture::Flip && referenceShowsHeat)
-    ImGui::Text("FLIP %.4f (raster against the reference at %d spp)", heatMean, heatSpp);
+  if (reference.picture == Viewer::Picture::Flip && reference.showsHeat)
+    ImGui::Text("FLIP %.4f (raster against the reference at %d spp)", reference.heatMean,
+                reference.heatSpp);
 }
 
 void Viewer::show(Picture p) {
-  s_->picture = p;
+  s_->reference.picture = p;
 }
 
 Viewer::Picture Viewer::shown() const {
-  return s_->picture;
+  return s_->reference.picture;
 }
 
 std::optional<Viewer::Reference> Viewer::reference() const {
   const ReferenceFrame& f = s_->referenceFrame();
   if (f.spp == 0) return std::nullopt;
-  bool heat = s_->picture == Picture::Flip && s_->referenceShowsHeat;
+  bool heat = s_->reference.picture == Picture::Flip && s_->reference.showsHeat;
   return Reference{.image = f.image,
                    .spp = f.spp,
                    .view = f.view,
                    .raysPerSecond = f.raysPerSecond,
                    .firstSeconds = f.firstSeconds,
-                   .flip = heat ? s_->heatMean : -1.0f,
-                   .flipSpp = heat ? s_->heatSpp : 0};
+                   .flip = heat ? s_->reference.heatMean : -1.0f,
+                   .flipSpp = heat ? s_->reference.heatSpp : 0};
 }
 
 Result<void> Viewer::set(const std::string& assignment) {
   // The camera's Params pose the scene every frame, as a drag sets them: no rebuild.
   bool camera = assignment.rfind("camera.", 0) == 0;
-  if (auto r = s_->live->set(assignment, s_->time, !camera); !r) return r.error();
+  if (auto r = s_->live->set(assignment, s_->clock.time, !camera); !r) return r.error();
   return {};
 }
 
 void Viewer::close() {
-  glfwSetWindowShouldClose(s_->window, GLFW_TRUE);
+  glfwSetWindowShouldClose(s_->window.glfw, GLFW_TRUE);
 }
 
 }  // namespace shadelab

@@ -30,28 +30,65 @@ namespace shadelab {
 struct Viewer::State {
   ViewOptions options;
   std::string shaderDir;
-  std::unique_ptr<Context> context;
-  GLFWwindow* window = nullptr;
-  bool imgui = false;
   // The scene (a built-in one or a scene file), its Params, the renderer drawing it, and the
   // files it watches; made once the window's context is.
   std::optional<LiveScene> live;
-  glm::ivec2 renderSize{0};
-  std::string sceneError;  // the last failed rebuild (the previous scene stays)
-  bool dirty = false;
-  double lastRebuild = 0.0;
 
-  float time = 0.0f, speed = 1.0f;
-  bool paused = false;
-  bool fly = false;
-
-  double lastWatch = 0.0;
-  std::string shaderError;
-
-  std::array<float, 240> frameMs{};
-  int frameCount = 0;
-  int screenshots = 0;
-  bool f12 = false;
+  // The window, its GL context and the panel's (ImGui).
+  struct Window {
+    std::unique_ptr<Context> context;
+    GLFWwindow* glfw = nullptr;
+    bool imgui = false;
+    glm::ivec2 renderSize{0};
+    Image8 lastPixels;  // withPanel: the last frame's window, read before the swap
+    int screenshots = 0;
+  } window;
+  // What the scene's and the shaders' edits left: the last failed rebuild or reload (the
+  // previous scene or programs stay) and when files were last looked at.
+  struct Edits {
+    std::string sceneError;
+    std::string shaderError;
+    bool dirty = false;  // a Param changed: rebuild
+    double lastRebuild = 0.0;
+    double lastWatch = 0.0;
+  } edits;
+  // The animation's clock and the frame times the panel plots.
+  struct Clock {
+    float time = 0.0f, speed = 1.0f;
+    bool paused = false;
+    std::array<float, 240> frameMs{};
+    int frames = 0;
+  } clock;
+  // Keys and buttons held (each acts once per press).
+  struct Keys {
+    bool fly = false;  // F: the camera flies (WASD) instead of orbiting
+    bool f12 = false, p = false, r = false;
+    bool mouseDown = false;  // the left button went down over the picture and is held
+  } keys;
+  // The probe window: the last pixel probed (P) and the watch it also reads there.
+  struct Probing {
+    std::optional<Viewer::Probe> last;
+    std::optional<ShaderWatch> watch;
+    std::array<char, 512> watchText{};  // the probe window's field
+  } probing;
+  // The live reference (viewer_reference.cpp): the picture shown, the tracer refining the view,
+  // what it was last given, its newest picture and the FLIP map against the raster.
+  struct Reference {
+    Viewer::Picture picture = Viewer::Picture::Raster;
+    std::unique_ptr<ProgressiveTrace> tracer;
+    std::optional<ReferenceView> traced;  // what the tracer was last given
+    Image8 tracedRaster;                  // the raster picture of that view (FLIP's other side)
+    uint64_t tracedRasterView = 0;        // the view tracedRaster is of
+    uint64_t requestedView = 0;  // the view the tracer was last given (ProgressiveTrace's count)
+    std::shared_ptr<const ReferenceFrame> shown;  // the newest picture taken
+    Framebuffer target;                           // the shown picture (or the FLIP map) to blit
+    bool showsHeat = false;
+    std::future<Result<ImageComparison>> heat;
+    std::pair<uint64_t, int> heatOf;  // the view and spp of the frame the FLIP map is of
+    float heatMean = 0.0f;
+    int heatSpp = 0;  // of the reference the map on screen was computed from
+    void stop();      // the raster shown again: the tracer stopped, its pictures dropped
+  } reference;
 
   Result<void> openWindow();
   Result<void> selectScene(std::shared_ptr<const Demo> demo, bool applySets);
@@ -64,7 +101,6 @@ struct Viewer::State {
   // The frame's inputs for the shaders (FrameInputs): the clock, the frame, iMouse from the left
   // button over the picture, iDate.
   void updateInputs(float dt, int frame);
-  bool mouseDown = false;  // the left button went down over the picture and is held
   void drawPanel(float dt);
   void drawFrameTimes(float dt);
   void drawShaderError();
@@ -73,34 +109,14 @@ struct Viewer::State {
   void present();
   Result<void> saveScreenshot(const std::string& path);
   Image8 windowPixels() const;
-  Image8 lastWindow;                   // withPanel: the last frame's window, read before the swap
-  std::optional<Viewer::Probe> probe;  // the last pixel probed (P): shown in its window
   Result<Viewer::Probe> probeAt(glm::ivec2 pixel);
-  std::optional<ShaderWatch> watch;   // what probeAt also reads at its pixel
-  std::array<char, 512> watchText{};  // the probe window's field
-  bool pKey = false;
 
-  // The live reference (viewer_reference.cpp): the picture shown, the tracer refining the view,
-  // what it was last given, its newest picture and the FLIP map against the raster.
-  Viewer::Picture picture = Viewer::Picture::Raster;
-  std::unique_ptr<ProgressiveTrace> tracer;
-  std::optional<ReferenceView> traced;  // what the tracer was last given
-  Image8 tracedRaster;                  // the raster picture of that view (FLIP's other side)
-  uint64_t tracedRasterView = 0;        // the view tracedRaster is of
-  uint64_t requestedView = 0;  // the view the tracer was last given (ProgressiveTrace's count)
-  std::shared_ptr<const ReferenceFrame> referenceShown;  // the newest picture taken
   const ReferenceFrame& referenceFrame() const {
     static const ReferenceFrame kNone;
-    return referenceShown ? *referenceShown : kNone;
+    return reference.shown ? *reference.shown : kNone;
   }
-  Framebuffer referenceTarget;  // referenceFrame's picture (or the FLIP map) to blit
-  bool referenceShowsHeat = false;
-  std::future<Result<ImageComparison>> heat;
-  std::pair<uint64_t, int> heatOf;  // the view and spp of the frame the FLIP map is of
-  float heatMean = 0.0f;
-  int heatSpp = 0;  // of the reference the map on screen was computed from
-  bool rKey = false;
   void updateReference();
+  void updateHeat();
   void drawReferencePanel();
   bool presentReference();
   // Whether the window shows the reference (or its FLIP map) in place of the raster.

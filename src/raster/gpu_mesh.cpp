@@ -1,7 +1,7 @@
 // A Mesh in GPU buffers, drawn once or instanced.
 #include <glm/geometric.hpp>
 
-#include "raster/renderer.h"
+#include "raster/scene_gpu.h"
 
 namespace shadelab {
 

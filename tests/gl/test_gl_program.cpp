@@ -142,7 +142,7 @@ TEST_F(ProgramTest, LinkErrorIsReportedWithBothFiles) {
 // test's failure as a bug that does not compile).
 TEST_F(ProgramTest, TheShippedShadersBuild) {
   // The shadow debug views' fragment shaders are drawn with another program's vertex shader
-  // (src/raster/renderer_debug.cpp).
+  // (src/raster/pass_shadow_debug.cpp).
   const std::map<std::string, std::string> sharedVertex = {
       {"shadow_map_view", "post.vert"}, {"shadow_mask", "diffuse.vert"}, {"resolve", "post.vert"}};
   // The renderer compiles the resolve pass for its sample count.

@@ -1,5 +1,5 @@
-// Renderer: drawing a node (its program, matrices, winding, material and textures), the
-// opaque pass, and the sky.
+// SceneGpu: drawing a node (its program, matrices, winding, material, textures and the custom
+// shaders' feeds).
 #include <algorithm>
 #include <cmath>
 #include <variant>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
 
-#include "raster/renderer.h"
+#include "raster/scene_gpu.h"
 
 namespace shadelab {
 
@@ -37,24 +37,9 @@ void setCustomUniform(Program& program, const std::string& name, const UniformVa
   }
 }
 
-namespace {}  // namespace
-
-// Opaque geometry in linear HDR. In the direct view the mirrors are skipped (passMirrors drew
-// them); in a mirror's view every other mirror is an opaque surface.
-void Renderer::passOpaque(const RenderView& view, const std::vector<Drawable>& drawables) {
-  bool reflected = view.skipNode >= 0;
-  for (size_t i = 0; i < drawables.size(); ++i) {
-    RasterPass pass = drawables[i].pass;
-    if (int(i) == view.skipNode || (pass == RasterPass::Mirror && !reflected) ||
-        pass == RasterPass::Fur)
-      continue;
-    draw(drawables[i], view, SHADELAB_MIRROR_SURFACE);
-  }
-}
-
 // mirrorMode: how a planar mirror's surface goes over its reflection (SHADELAB_MIRROR_*,
 // compiled into its program).
-void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
+void SceneGpu::draw(const Drawable& d, const RenderView& view, int mirrorMode, RenderStats& stats) {
   Program& program = programFor(*d.material, mirrorMode);
   program.bind();
   setTransforms(program, view.projection * view.view, view.mirror * d.world);
@@ -64,11 +49,11 @@ void Renderer::draw(const Drawable& d, const RenderView& view, int mirrorMode) {
   if (d.material->cullBackFaces) glEnable(GL_CULL_FACE);  // the winding follows setFrontFace
   meshes_[size_t(d.node->mesh)].draw();
   if (d.material->cullBackFaces) glDisable(GL_CULL_FACE);
-  count(meshes_[size_t(d.node->mesh)]);
+  stats.count(meshes_[size_t(d.node->mesh)]);
 }
 
 // The per-draw matrices (slide 25's two and the normals'), and the winding that goes with them.
-void Renderer::setTransforms(Program& program, const glm::mat4& viewProj, const glm::mat4& world) {
+void SceneGpu::setTransforms(Program& program, const glm::mat4& viewProj, const glm::mat4& world) {
   setFrontFace(world);
   program.set("transform", viewProj * world);
   program.set("toWorld", world);
@@ -78,32 +63,27 @@ void Renderer::setTransforms(Program& program, const glm::mat4& viewProj, const 
 // A mirroring transform — the mirror pass's reflection, or a node's own negative scale —
 // reverses its triangles' winding: the front face follows it, so that gl_FrontFacing (which the
 // shaders light an open mesh's inside by) and the fur's culling stay right.
-void Renderer::setFrontFace(const glm::mat4& world) {
+void SceneGpu::setFrontFace(const glm::mat4& world) {
   glFrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
 }
 
-void Renderer::count(const GpuMesh& mesh, int instances) {
-  ++stats_.drawCalls;
-  stats_.triangles += uint64_t(mesh.indexCount / 3) * uint64_t(instances);
-}
-
 // The uniforms the custom shaders name by system value or dialect (raster/feeds.h).
-void Renderer::applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view) {
+void SceneGpu::applyCustomFeeds(Program& program, const Drawable& d, const RenderView& view) {
   auto feeds = feedsFor(program, *d.material, d.materialSlot);
   if (!feeds || !frameScene_) return;  // upload() reported it; a later variant's alike
   white_.bind(SHADELAB_UNIT_WHITE);
-  applyFeeds(**feeds,
-             {.world = view.mirror * d.world,
-              .view = view.view,
-              .projection = view.projection,
-              .scene = frameScene_,
-              .lights = &frameLights_,
-              .material = d.material,
-              .resolution = glm::vec2(desc_.width, desc_.height),
-              .units = {kUnitTexture, kUnitNormalMap, kUnitEmissive, SHADELAB_UNIT_WHITE}});
+  applyFeeds(**feeds, {.world = view.mirror * d.world,
+                       .view = view.view,
+                       .projection = view.projection,
+                       .scene = frameScene_,
+                       .lights = &frameLights_,
+                       .material = d.material,
+                       .resolution = glm::vec2(desc_.width, desc_.height),
+                       .units = {SHADELAB_UNIT_PIXELS, SHADELAB_UNIT_NORMAL_MAP,
+                                 SHADELAB_UNIT_EMISSIVE, SHADELAB_UNIT_WHITE}});
 }
 
-Result<const ProgramFeeds*> Renderer::feedsFor(Program& program, const Material& material,
+Result<const ProgramFeeds*> SceneGpu::feedsFor(Program& program, const Material& material,
                                                int slot) {
   auto key = std::pair{program.id(), slot};
   auto it = feeds_.find(key);
@@ -120,7 +100,7 @@ Result<const ProgramFeeds*> Renderer::feedsFor(Program& program, const Material&
 
 // Every custom material's program resolved: its errors fail upload(), its warnings are kept
 // (strict: the first fails it too).
-Result<void> Renderer::resolveSceneFeeds(const Scene& scene) {
+Result<void> SceneGpu::resolveSceneFeeds(const Scene& scene) {
   feeds_.clear();
   warnings_.clear();
   for (size_t i = 0; i < scene.materials.size(); ++i) {
@@ -140,7 +120,7 @@ Result<void> Renderer::resolveSceneFeeds(const Scene& scene) {
   return {};
 }
 
-std::vector<std::string> Renderer::feedReport() const {
+std::vector<std::string> SceneGpu::feedReport() const {
   std::vector<std::string> out;
   for (const auto& [key, feeds] : feeds_) {
     out.push_back(fmt::format("material {}:", key.second));
@@ -149,47 +129,17 @@ std::vector<std::string> Renderer::feedReport() const {
   return out;
 }
 
-void Renderer::bindMaterial(const Drawable& d) {
+void SceneGpu::bindMaterial(const Drawable& d) {
   const Material& m = *d.material;
   materialBlocks_.bindUniform(GLuint(BlockBinding::Material),
                               size_t(d.materialSlot) * materialStride_, sizeof(MaterialBlock));
   assert(m.texture < int(textures_.size()) && m.normalMap < int(textures_.size()));
-  (m.texture >= 0 ? textures_[size_t(m.texture)] : white_).bind(kUnitTexture);
-  (m.normalMap >= 0 ? textures_[size_t(m.normalMap)] : white_).bind(kUnitNormalMap);
+  (m.texture >= 0 ? textures_[size_t(m.texture)] : white_).bind(SHADELAB_UNIT_PIXELS);
+  (m.normalMap >= 0 ? textures_[size_t(m.normalMap)] : white_).bind(SHADELAB_UNIT_NORMAL_MAP);
   assert(m.emissiveMap < int(textures_.size()));
-  if (m.emissiveMap >= 0) textures_[size_t(m.emissiveMap)].bind(kUnitEmissive);
+  if (m.emissiveMap >= 0) textures_[size_t(m.emissiveMap)].bind(SHADELAB_UNIT_EMISSIVE);
   if (m.technique == Technique::Fur)
-    (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(kUnitStrands);
-}
-
-// Whether no pixel of a view `height` pixels high through `projection` can minify a cube map
-// of `faceSize` texels: the largest angle a pixel spans (at the centre, 2 tan(fov/2) / height)
-// times the most a face's coordinates change with the angle (under 4, at a face's corner) in
-// texels is at most one texel a pixel.
-bool skyMagnified(int faceSize, const glm::mat4& projection, int height) {
-  float tanHalf = projection[1][1] != 0.0f ? 1.0f / std::abs(projection[1][1]) : 1e9f;
-  return 4.0f * float(faceSize) * tanHalf / float(std::max(1, height)) <= 1.0f;
-}
-
-// The sky where nothing was drawn: a screen quad at the far plane, each pixel looking up its
-// view direction (mirrored in a mirror's view).
-void Renderer::passSky(const RenderView& view) {
-  if (!hasEnvironment_) return;
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  // Where the view magnifies the whole cube, the variant that reads level 0 alone (the same
-  // picture: the filter reads nothing else there), made on first use.
-  GLint viewport[4] = {0, 0, 1, 1};
-  glGetIntegerv(GL_VIEWPORT, viewport);
-  Program* level0 = skyMagnified(environment_.size(), view.projection, viewport[3])
-                        ? debugProgram({"sky.vert", "sky.frag", {variant::skyLevel0}})
-                        : nullptr;
-  (level0 ? *level0 : sky_).bind();  // the view block holds its transform and intensity
-  quad_.draw();
-  stats_.drawCalls += 1;
-  stats_.triangles += 2;
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
+    (m.fur.strands >= 0 ? textures_[size_t(m.fur.strands)] : white_).bind(SHADELAB_UNIT_STRANDS);
 }
 
 }  // namespace shadelab

@@ -8,7 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "raster/renderer.h"
+#include "raster/pass_shadows.h"
 
 namespace shadelab {
 
@@ -96,89 +96,98 @@ int shadowLayers(LightType type) {
   return type == LightType::Point ? 6 : 1;
 }
 
-Bounds Renderer::worldBounds(const std::vector<Drawable>& drawables) const {
-  Bounds all{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-  for (const Drawable& d : drawables) {
-    const Bounds& b = meshBounds_[size_t(d.node->mesh)];
-    for (int c = 0; c < 8; ++c) {
-      glm::vec3 w(d.world * glm::vec4(b.corner(c), 1.0f));
-      all.min = glm::min(all.min, w);
-      all.max = glm::max(all.max, w);
-    }
-  }
-  if (!(all.max.x >= all.min.x)) all = {glm::vec3(-1.0f), glm::vec3(1.0f)};
-  return all;
+Result<ShadowPass> ShadowPass::create() {
+  ShadowPass pass;
+  pass.buffer_ = Buffer::create({.target = GL_UNIFORM_BUFFER, .data = bytesOfValue(ShadowBlock{})});
+  auto none = ShadowMaps::create(1, 1);
+  if (!none) return none.error();
+  pass.noMaps_ = std::move(*none);
+  return pass;
 }
 
-void Renderer::passShadows(const Scene& scene, const std::vector<Drawable>& drawables) {
-  shadows_ = ShadowBlock{};
-  for (glm::vec4& info : shadows_.shadowLight) info.w = -1.0f;
+void ShadowPass::adopt(std::map<ProgramFiles, Program>& programs) {
+  program_ = std::move(programs.at(kProgram));
+  programs.erase(kProgram);
+}
+
+void ShadowPass::draw(const RasterFrame& frame) {
+  const Scene& scene = frame.scene;
+  const std::vector<Drawable>& drawables = frame.drawables;
+  FrameFeatures features = frame.gpu.features();
+  block_ = ShadowBlock{};
+  for (glm::vec4& info : block_.shadowLight) info.w = -1.0f;
   std::vector<Light> lights = exposedLights(scene.lights, scene.exposure);
   if (lights.size() > size_t(kMaxLights)) lights.resize(size_t(kMaxLights));
-  shadowLights_ = 0;
+  lights_ = 0;
   // The debug views show the maps even where the picture has no shadows.
-  if ((!features_.shadows && scene.shadowSettings.debug == ShadowDebug::Off) || lights.empty())
+  if ((!features.shadows && scene.shadowSettings.debug == ShadowDebug::Off) || lights.empty())
     return;
   const ShadowSettings& settings = scene.shadowSettings;
-  if (!prepareShadowMaps(settings, lights)) return;
-  ShadowScene around{worldBounds(drawables), {}, float(settings.mapSize)};
+  if (!prepare(frame.gpu, settings, lights)) return;
+  ShadowScene around{frame.gpu.worldBounds(drawables), {}, float(settings.mapSize)};
   // Each drawable's box in world space, for the nearest caster that soft shadows and the map
   // view read (shadowArea.w); a frame with neither does without.
-  if (features_.softShadows || settings.debug == ShadowDebug::Map)
-    for (const Drawable& dr : drawables) around.casters.push_back(worldBounds({dr}));
+  if (features.softShadows || settings.debug == ShadowDebug::Map)
+    for (const Drawable& dr : drawables) around.casters.push_back(frame.gpu.worldBounds({dr}));
   int layer = 0;
-  shadowProgram_.bind();
+  program_.bind();
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    ShadowFrame frame = shadowFrame(l, around);
-    shadows_.shadowTexel[i] = frame.texel;
-    shadows_.shadowArea[i] = frame.area;
-    shadows_.shadowLight[i] = glm::vec4(l.position, float(layer));
-    shadowTypes_[i] = l.type;
-    for (const glm::mat4& m : frame.matrices) {
-      shadows_.shadowMatrix[layer] = m;
-      shadowMaps_.bindLayer(layer++);
+    ShadowFrame lightView = shadowFrame(l, around);
+    block_.shadowTexel[i] = lightView.texel;
+    block_.shadowArea[i] = lightView.area;
+    block_.shadowLight[i] = glm::vec4(l.position, float(layer));
+    types_[i] = l.type;
+    for (const glm::mat4& m : lightView.matrices) {
+      block_.shadowMatrix[layer] = m;
+      maps_.bindLayer(layer++);
       glClear(GL_DEPTH_BUFFER_BIT);
       for (const Drawable& dr : drawables) {
-        shadowProgram_.set("transform", m * dr.world);
-        meshes_[size_t(dr.node->mesh)].draw();
-        count(meshes_[size_t(dr.node->mesh)]);
+        program_.set("transform", m * dr.world);
+        frame.gpu.mesh(dr).draw();
+        frame.stats.count(frame.gpu.mesh(dr));
       }
     }
   }
-  shadowLights_ = int(lights.size());
-  shadows_.shadowsOn = 1;
-  shadows_.shadowBias = settings.bias;
-  shadows_.shadowNormalOffset = settings.normalOffset;
-  shadows_.shadowPcfRadius = std::max(0, (settings.pcf - 1) / 2);
+  lights_ = int(lights.size());
+  block_.shadowsOn = 1;
+  block_.shadowBias = settings.bias;
+  block_.shadowNormalOffset = settings.normalOffset;
+  block_.shadowPcfRadius = std::max(0, (settings.pcf - 1) / 2);
 }
 
-bool Renderer::prepareShadowMaps(const ShadowSettings& settings, const std::vector<Light>& lights) {
-  if (!shadowProgram_.id()) {  // made on first use: a frame without shadows never compiles it
-    auto program = loadProgram(kShadowProgram);
+bool ShadowPass::prepare(const SceneGpu& gpu, const ShadowSettings& settings,
+                         const std::vector<Light>& lights) {
+  if (!program_.id()) {  // made on first use: a frame without shadows never compiles it
+    auto program = gpu.loadProgram(kProgram);
     if (!program) return false;  // our own two-line shaders; drawn without shadows should they fail
-    shadowProgram_ = std::move(*program);
+    program_ = std::move(*program);
   }
   int layers = 0;
   for (const Light& l : lights) layers += shadowLayers(l.type);
-  if (shadowMaps_.size() != settings.mapSize || shadowMaps_.layers() < layers) {
+  if (maps_.size() != settings.mapSize || maps_.layers() < layers) {
     // Within the driver's limits (upload() checked the size): drawn without shadows otherwise.
     auto maps = ShadowMaps::create(settings.mapSize, layers);
     if (!maps) return false;
-    shadowMaps_ = std::move(*maps);
+    maps_ = std::move(*maps);
   }
   return true;
 }
 
-void Renderer::setShadowView(const RenderView& view) {
-  shadows_.shadowToLightWorld = glm::inverse(view.mirror);
-  shadowBlock_.update(bytesOfValue(shadows_), GL_DYNAMIC_DRAW);
-  shadowBlock_.bindUniform(GLuint(BlockBinding::Shadow));
-  const ShadowMaps& maps = shadowMaps_.empty() ? noShadowMaps_ : shadowMaps_;
-  maps.bindTexture(kUnitShadowMaps);
-  maps.bindDepths(kUnitShadowDepths);
+void ShadowPass::bindView(const RenderView& view) {
+  block_.shadowToLightWorld = glm::inverse(view.mirror);
+  buffer_.update(bytesOfValue(block_), GL_DYNAMIC_DRAW);
+  buffer_.bindUniform(GLuint(BlockBinding::Shadow));
+  const ShadowMaps& maps = maps_.empty() ? noMaps_ : maps_;
+  maps.bindTexture(SHADELAB_UNIT_SHADOW_MAPS);
+  maps.bindDepths(SHADELAB_UNIT_SHADOW_DEPTHS);
+}
+
+void RasterFrame::setView(const RenderView& view) const {
+  gpu.setView(scene, view);
+  shadows.bindView(view);
 }
 
 }  // namespace shadelab

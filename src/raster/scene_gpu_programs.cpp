@@ -1,6 +1,6 @@
-// Renderer: the programs a scene's materials are drawn with, a variant per set of features
+// SceneGpu: the programs a scene's materials are drawn with, a variant per set of features
 // compiled in (raster/techniques.h), made at upload and on first use.
-#include "raster/renderer.h"
+#include "raster/scene_gpu.h"
 
 #include <algorithm>
 #include <regex>
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "base/shader_source.h"
+#include "raster/pass_screen.h"
 
 namespace shadelab {
 
@@ -46,7 +47,7 @@ static bool writesTangent(const std::string& shaderDir, const std::string& verte
   return source && std::regex_search(source->text, declared);
 }
 
-Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
+Result<Program> SceneGpu::loadProgram(const ProgramFiles& files) const {
   ProgramDesc desc = programDesc(desc_.shaderDir, files);
   const char* tangent = variant::vertexTangent;
   if (std::find(desc.defines.begin(), desc.defines.end(), tangent) == desc.defines.end() &&
@@ -57,7 +58,7 @@ Result<Program> Renderer::loadProgram(const ProgramFiles& files) const {
   return Program::create(desc);
 }
 
-Result<std::map<ProgramFiles, Program>> Renderer::loadPrograms(
+Result<std::map<ProgramFiles, Program>> SceneGpu::loadPrograms(
     const std::vector<ProgramFiles>& files) const {
   std::map<ProgramFiles, Program> programs;
   for (const ProgramFiles& f : files) {
@@ -75,7 +76,7 @@ static int normalMapChannels(const Material& m, const std::vector<Texture>& text
   return m.normalMap >= 0 ? textures[size_t(m.normalMap)].image.channels : whiteChannels;
 }
 
-Program& Renderer::programFor(const Material& material, int mirrorMode) {
+Program& SceneGpu::programFor(const Material& material, int mirrorMode) {
   int channels = material.normalMap >= 0 ? textures_[size_t(material.normalMap)].channels()
                                          : white_.channels();
   auto it = programs_.find(
@@ -84,7 +85,7 @@ Program& Renderer::programFor(const Material& material, int mirrorMode) {
   return it->second;
 }
 
-std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
+std::vector<ProgramFiles> SceneGpu::sceneProgramFiles(const Scene& scene,
                                                       FrameFeatures features) const {
   std::vector<ProgramFiles> files = {programFiles(kDefaultMaterial, features)};
   // A mirror's surface: over its reflection (by the scene's method) from the front, alone from
@@ -99,14 +100,14 @@ std::vector<ProgramFiles> Renderer::sceneProgramFiles(const Scene& scene,
       files.push_back(programFiles(m, features, draw));
     }
   }
-  for (const ScreenPass& pass : scene.passes) files.push_back(passFiles(pass));
+  for (const ScreenPass& pass : scene.passes) files.push_back(screenPassFiles(pass));
   return files;
 }
 
 // Lights changed after upload() (shadows turned on, a spot): the programs for them are made on
 // first use. They are the same files with other defines, which upload() compiled with its own;
 // should one still fail, the frame is drawn with upload()'s.
-FrameFeatures Renderer::ensurePrograms(const Scene& scene) {
+FrameFeatures SceneGpu::ensurePrograms(const Scene& scene) {
   FrameFeatures wanted = frameFeatures(scene);
   std::vector<ProgramFiles> missing;
   for (const ProgramFiles& f : sceneProgramFiles(scene, wanted))

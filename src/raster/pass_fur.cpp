@@ -3,22 +3,23 @@
 #include <array>
 #include <span>
 
-#include "raster/renderer.h"
+#include "raster/pass_fur.h"
 
 namespace shadelab {
 
 // Shell fur (slides 54-60), after the sky so the strands blend over it: each fur node's shells,
 // inner to outer, blended, shell i drawn with the node's pose i / lagShells steps ago.
 // `layers`: the skin alone, the shells alone (drawn after an MSAA resolve), or both.
-void Renderer::passFur(const Scene& scene, const RenderView& view,
-                       const std::vector<Drawable>& drawables, FurLayers layers) {
+void FurPass::draw(const RasterFrame& frame, const RenderView& view, Layers layers) const {
+  const std::vector<Drawable>& drawables = frame.drawables;
+  const Scene& scene = frame.scene;
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (size_t i = 0; i < drawables.size(); ++i) {
     const Drawable& d = drawables[i];
     if (d.pass != RasterPass::Fur || int(i) == view.skipNode) continue;
     const Fur& fur = d.material->fur;
-    Program& program = programFor(*d.material);
+    Program& program = frame.gpu.programFor(*d.material);
     program.bind();
     // The lecture's ring of previous matrices; steps it does not hold repeat the oldest it has.
     std::array<glm::mat4, kFurHistory> past;
@@ -29,31 +30,31 @@ void Renderer::passFur(const Scene& scene, const RenderView& view,
       past[k] = view.mirror * world;
     }
     program.set("pastToWorld", std::span<const glm::mat4>(past));
-    setFrontFace(past[0]);
-    bindMaterial(d);  // shell spacing, count, lag, gravity, strands: the material block
-    if (ownShaders(*d.material)) applyCustomFeeds(program, d, view);
-    const GpuMesh& mesh = meshes_[size_t(d.node->mesh)];
+    SceneGpu::setFrontFace(past[0]);
+    frame.gpu.bindMaterial(d);  // shell spacing, count, lag, gravity, strands: the material block
+    if (ownShaders(*d.material)) frame.gpu.applyCustomFeeds(program, d, view);
+    const GpuMesh& mesh = frame.gpu.mesh(d);
     auto drawShells = [&](int first, int n) {
       if (n <= 0) return;
-      if (desc_.furInstancing) {
+      if (instancing_) {
         program.set("shellBase", first);
         mesh.drawInstanced(n);
-        count(mesh, n);
+        frame.stats.count(mesh, n);
         return;
       }
       for (int shell = first; shell < first + n; ++shell) {
         program.set("shellBase", shell);
         mesh.draw();
-        count(mesh);
+        frame.stats.count(mesh);
       }
     };
-    if (layers == FurLayers::All && !desc_.furCullBackShells) {
+    if (layers == Layers::All && !cullBackShells_) {
       drawShells(0, fur.shells);
       continue;
     }
-    if (layers != FurLayers::Shells) drawShells(0, 1);  // the skin, both sides (teapots are open)
-    if (layers == FurLayers::Skin) continue;
-    if (desc_.furCullBackShells) glEnable(GL_CULL_FACE);
+    if (layers != Layers::Shells) drawShells(0, 1);  // the skin, both sides (teapots are open)
+    if (layers == Layers::Skin) continue;
+    if (cullBackShells_) glEnable(GL_CULL_FACE);
     drawShells(1, fur.shells - 1);
     glDisable(GL_CULL_FACE);
   }

@@ -1,15 +1,49 @@
-// Renderer: the frame's targets (by the scene's output), the MSAA resolve, the post pass that
-// encodes a linear target, and reading the picture back.
-#include "raster/renderer.h"
+// FrameTargets: the frame's targets (by the scene's output), the MSAA resolve, the post pass
+// that encodes a linear target.
+#include "raster/frame_targets.h"
 
 #include "base/color.h"
 
 namespace shadelab {
 
+FrameTargets FrameTargets::create(const RendererDesc& desc) {
+  FrameTargets t;
+  t.desc_ = desc;
+  t.desc_.msaa = resolveMsaa(desc.msaa);
+  // The resolve pass needs the target as a multisample texture with that many samples (GL 3.3
+  // asks drivers for one at least; ES 3.0 has none).
+  GLint textureSamples = 0;
+#ifndef __EMSCRIPTEN__
+  glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &textureSamples);
+#endif
+  t.resolvePass_ = desc.resolvePass && t.desc_.msaa > 1 && textureSamples >= t.desc_.msaa;
+  t.quad_ = ScreenQuad::create();
+  return t;
+}
+
+std::vector<ProgramFiles> FrameTargets::programFiles() const {
+  std::vector<ProgramFiles> files = {kPost};
+  if (resolvePass_) files.push_back(resolveFiles());
+  return files;
+}
+
+void FrameTargets::adopt(std::map<ProgramFiles, Program>& programs) {
+  post_ = std::move(programs.at(kPost));
+  programs.erase(kPost);
+  if (!resolvePass_) return;
+  resolve_ = std::move(programs.at(resolveFiles()));
+  programs.erase(resolveFiles());
+}
+
+std::vector<const Program*> FrameTargets::programs() const {
+  if (resolvePass_) return {&post_, &resolve_};
+  return {&post_};
+}
+
 // The scene's target and the output. Linear: RGBA16F, a resolve of it and an RGBA8 output for
 // the post pass. Srgb: an sRGB8 target that GL encodes on write, the output itself or resolved
 // into it. Display: the same in RGBA8, stored as the shaders write it.
-Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
+Result<void> FrameTargets::ensure(Target target, bool resolveDepth) {
   resolveDepth = resolveDepth && desc_.msaa > 1;
   if (sceneTarget_.id() && target == target_ && resolveDepth == resolveDepth_) return {};
   target_ = target;
@@ -52,14 +86,14 @@ Result<void> Renderer::ensureTargets(Target target, bool resolveDepth) {
 }
 
 // The target a scene is drawn into (docs/architecture.md, "The frame").
-Renderer::Target Renderer::targetFor(const Scene& scene, bool stencilMirrors) const {
+FrameTargets::Target FrameTargets::targetFor(const Scene& scene, bool stencilMirrors) const {
   if (scene.output == Output::Display) return Target::Display;
   // ES has no switch for the encoding, and a blit from an sRGB target to the canvas decodes it.
   if (desc_.linearTarget || kGlEs || stencilMirrors) return Target::Linear;
   return Target::Srgb;
 }
 
-ProgramFiles Renderer::resolveFiles() const {
+ProgramFiles FrameTargets::resolveFiles() const {
   return {"post.vert", "resolve.frag", {fmt::format("{} {}", variant::samples, desc_.msaa)}};
 }
 
@@ -67,8 +101,9 @@ ProgramFiles Renderer::resolveFiles() const {
 // in linear light) where there is one: on llvmpipe the driver's blit is compiled at its first
 // use in every process, and this shader comes from the driver's shader cache (docs/
 // architecture.md has the cost). Depth, for fur's shells, is still copied by a blit.
-void Renderer::resolveSamples(const Framebuffer& target, bool depthToo) {
+void FrameTargets::resolve(bool depthToo) const {
   using Resolve = Framebuffer::Resolve;
+  const Framebuffer& target = resolved();
   if (!resolvePass_) {
     sceneTarget_.resolveTo(target, depthToo ? Resolve::ColorAndDepth : Resolve::Color);
     return;
@@ -78,7 +113,7 @@ void Renderer::resolveSamples(const Framebuffer& target, bool depthToo) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   resolve_.bind();
-  glActiveTexture(GL_TEXTURE0 + kUnitSceneSamples);
+  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_SCENE_SAMPLES);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, sceneTarget_.msaaColorTexture());
   glActiveTexture(GL_TEXTURE0);
   quad_.draw();
@@ -89,29 +124,28 @@ void Renderer::resolveSamples(const Framebuffer& target, bool depthToo) {
 }
 
 // Resolved linear HDR -> output: clamp and sRGB-encode (shaders/post.frag).
-void Renderer::passPost() {
+void FrameTargets::post(RenderStats& stats) const {
   output_.bind();
   post_.bind();
-  (desc_.msaa > 1 ? resolved_ : sceneTarget_).colorTexture().bind(kUnitTexture);
+  linear().colorTexture().bind(SHADELAB_UNIT_PIXELS);
   quad_.draw();
-  stats_.drawCalls += 1;
-  stats_.triangles += 2;
+  stats.countQuad();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-Image8 Renderer::readback() const {
-  return convertChannels(output().readPixels(), 3);
-}
-
-ImageF Renderer::readbackLinear() const {
-  if (target_ != Target::Linear || passesDrawn_) {
-    Image8 srgb = readback();
-    ImageF linear = ImageF::create(srgb.width, srgb.height, 3);
-    for (size_t i = 0; i < srgb.pixels.size(); ++i)
-      linear.pixels[i] = srgb8ToLinear(srgb.pixels[i]);
-    return linear;
-  }
-  return (desc_.msaa > 1 ? resolved_ : sceneTarget_).readPixelsLinear();
+// The scene's target bound and cleared (the sRGB encoding switched on for an sRGB target).
+void FrameTargets::clear(const Scene& scene) const {
+#ifndef __EMSCRIPTEN__  // ES has no switch: never Target::Srgb there
+  // Every write to the sRGB target (the clear color too) is encoded, every blend and the
+  // resolve are done in linear light.
+  if (target_ == Target::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+#endif
+  sceneTarget_.bind();
+  glm::vec3 clear = scene.background;  // linear; a display target takes it encoded
+  if (target_ == Target::Display)
+    clear = {linearToSrgb(clear.x), linearToSrgb(clear.y), linearToSrgb(clear.z)};
+  glClearColor(clear.x, clear.y, clear.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 }  // namespace shadelab

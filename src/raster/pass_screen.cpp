@@ -1,0 +1,214 @@
+// Screen passes (Scene::passes, docs/foreign-shaders.md) after the 3D picture — each a
+// fragment shader over the screen quad into a floating-point buffer of its own, two of them so
+// that a pass can read its previous frame; the last pass's buffer is the picture, copied as it
+// is (display-referred) into an RGBA8 target.
+#include "raster/pass_screen.h"
+
+namespace shadelab {
+
+namespace {
+
+constexpr const char* kScreenVertexShader = "screen.vert";
+
+// glslViewer's platform define (vera's Shader), which its shaders branch on.
+#if defined(__EMSCRIPTEN__)
+constexpr const char* kPlatformDefine = "PLATFORM_WEBGL 2";
+#elif defined(__APPLE__)
+constexpr const char* kPlatformDefine = "PLATFORM_OSX";
+#elif defined(_WIN32)
+constexpr const char* kPlatformDefine = "PLATFORM_WIN";
+#else
+constexpr const char* kPlatformDefine = "PLATFORM_LINUX";
+#endif
+
+}  // namespace
+
+ProgramFiles screenPassFiles(const ScreenPass& pass) {
+  ProgramFiles files{
+      .vertex = kScreenVertexShader, .fragment = pass.fragment, .defines = pass.defines};
+  files.defines.push_back(kPlatformDefine);
+  return files;
+}
+
+Material screenPassMaterial(const ScreenPass& pass) {
+  return {.technique = Technique::Custom,
+          .vertexShader = kScreenVertexShader,
+          .fragmentShader = pass.fragment,
+          .uniforms = pass.uniforms,
+          .bind = pass.bind};
+}
+
+// A pass's two float targets (this frame's and the last), cleared: feedback starts from zero.
+static Result<std::array<Framebuffer, 2>> passBuffers(int width, int height) {
+  std::array<Framebuffer, 2> buffers;
+  for (Framebuffer& b : buffers) {
+    auto fb = Framebuffer::create({.width = width,
+                                   .height = height,
+                                   .colorFormat = GL_RGBA32F,
+                                   .depth = FramebufferDesc::Depth::None});
+    if (!fb) return fb.error();
+    b = std::move(*fb);
+    b.bind();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  return buffers;
+}
+
+ScreenPasses ScreenPasses::create() {
+  ScreenPasses passes;
+  passes.quad_ = ScreenQuad::create();
+  return passes;
+}
+
+// The passes' feeds, buffers and channel textures.
+Result<void> ScreenPasses::prepare(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets) {
+  buffers_.clear();
+  latest_.assign(scene.passes.size(), 0);
+  drawn_ = false;
+  int width = targets.desc().width, height = targets.desc().height;
+  for (size_t i = 0; i < scene.passes.size(); ++i) {
+    const ScreenPass& pass = scene.passes[i];
+    Program* program = gpu.findProgram(screenPassFiles(pass));
+    if (!program) continue;
+    Material material = screenPassMaterial(pass);
+    auto feeds = resolveFeeds(*program, program->sources(), material, {}, /*screen=*/true);
+    if (!feeds) return makeError("pass '{}': {}", pass.name, feeds.error().message);
+    for (const std::string& w : feeds->warnings) gpu.warn(w);
+    gpu.setFeeds(program->id(), -1 - int(i), std::move(*feeds));
+    auto buffers = passBuffers(width, height);
+    if (!buffers) return buffers.error();
+    buffers_.push_back(std::move(*buffers));
+  }
+  // A texture channel shows the image upright, as Shadertoy's do (its textures' vflip): row 0
+  // of the image, its top, at the top of the channel.
+  channelTextures_.clear();
+  for (const ScreenPass& pass : scene.passes)
+    for (const PassChannel& c : pass.channels)
+      if (c.kind == PassChannel::Kind::Texture && !channelTextures_.count(c.index)) {
+        const Texture& t = scene.textures[size_t(c.index)];
+        Image8 upright = t.image;
+        flipVertical(upright);
+        channelTextures_.emplace(c.index, Texture2D::create({.image = &upright, .srgb = t.srgb}));
+      }
+  return prepareTargets(scene, targets);
+}
+
+// The scene's depth copy where a pass reads it, and the output.
+Result<void> ScreenPasses::prepareTargets(const Scene& scene, const FrameTargets& targets) {
+  int width = targets.desc().width, height = targets.desc().height;
+  sceneDepth_ = Framebuffer();
+  bool depth = false;
+  for (const ScreenPass& pass : scene.passes)
+    for (const PassChannel& c : pass.channels) depth |= c.kind == PassChannel::Kind::SceneDepth;
+  if (depth) {  // in the scene target's depth format, as the copy (a blit) requires
+    auto fb = Framebuffer::create({.width = width,
+                                   .height = height,
+                                   .colorFormat = GL_RGBA8,
+                                   .depth = targets.target() == FrameTargets::Target::Linear
+                                                ? FramebufferDesc::Depth::Depth24Stencil8
+                                                : FramebufferDesc::Depth::Depth24,
+                                   .depthTexture = true});
+    if (!fb) return fb.error();
+    sceneDepth_ = std::move(*fb);
+  }
+  if (!scene.passes.empty() && output_.width() != width) {
+    auto out = Framebuffer::create({.width = width,
+                                    .height = height,
+                                    .colorFormat = GL_RGBA8,
+                                    .depth = FramebufferDesc::Depth::None});
+    if (!out) return out.error();
+    output_ = std::move(*out);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return {};
+}
+
+// Each channel's texture bound to its unit (the 3D picture in linear light for "scene": the
+// linear target before the post pass, or the sRGB output, decoded as it is sampled).
+void ScreenPasses::bindChannels(const ScreenPass& pass, SceneGpu& gpu, const FrameTargets& targets,
+                                const Texture2D* given, FeedContext& context) const {
+  for (size_t c = 0; c < pass.channels.size() && c < 4; ++c) {
+    const PassChannel& channel = pass.channels[c];
+    const Texture2D* texture = &gpu.white();
+    if (channel.kind == PassChannel::Kind::Pass)
+      texture =
+          &buffers_[size_t(channel.index)][size_t(latest_[size_t(channel.index)])].colorTexture();
+    else if (channel.kind == PassChannel::Kind::Texture)
+      texture = &channelTextures_.at(channel.index);
+    else if (given)
+      texture = given;
+    else
+      texture = targets.target() == FrameTargets::Target::Linear ? &targets.linear().colorTexture()
+                                                                 : &targets.output().colorTexture();
+    GLint unit = SHADELAB_UNIT_CHANNEL0 + GLint(c);
+    context.channelUnits[c] = unit;
+    if (channel.kind == PassChannel::Kind::SceneDepth) {
+      glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+      glBindTexture(GL_TEXTURE_2D, sceneDepth_.depthTexture());
+      context.channelSizes[c] = glm::vec3(sceneDepth_.width(), sceneDepth_.height(), 1.0f);
+      continue;
+    }
+    texture->bind(unit);
+    context.channelSizes[c] = glm::vec3(texture->width(), texture->height(), 1.0f);
+  }
+}
+
+bool ScreenPasses::draw(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets,
+                        const Texture2D* given, RenderStats& stats) {
+  drawn_ = false;
+  if (scene.passes.empty() || buffers_.size() != scene.passes.size()) return false;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+#ifndef __EMSCRIPTEN__
+  glDisable(GL_FRAMEBUFFER_SRGB);  // a pass writes what it computes
+#endif
+  if (sceneDepth_.id()) targets.scene().resolveTo(sceneDepth_, Framebuffer::Resolve::DepthOnly);
+  int width = targets.desc().width, height = targets.desc().height;
+  for (size_t i = 0; i < scene.passes.size(); ++i) {
+    const ScreenPass& pass = scene.passes[i];
+    Program& program = gpu.program(screenPassFiles(pass));
+    FeedContext context{
+        .scene = &scene, .lights = &gpu.frameLights(), .resolution = glm::vec2(width, height)};
+    Material material = screenPassMaterial(pass);
+    context.material = &material;
+    bindChannels(pass, gpu, targets, given, context);
+    int write = 1 - latest_[i];
+    buffers_[i][size_t(write)].bind();
+    program.bind();
+    for (const auto& [name, value] : pass.uniforms) setCustomUniform(program, name, value);
+    applyFeeds(gpu.feeds(program.id(), -1 - int(i)), context);
+    quad_.draw();
+    stats.countQuad();
+    latest_[i] = write;
+  }
+  const Framebuffer& last = buffers_.back()[size_t(latest_.back())];
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, last.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, output_.id());
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  for (int c = 0; c < 4; ++c) gpu.white().bind(SHADELAB_UNIT_CHANNEL0 + c);
+  drawn_ = true;
+  return true;
+}
+
+const Texture2D& ScreenPasses::give(const ImageF& linear) {
+  if (given_.width() != linear.width || given_.height() != linear.height)
+    given_ = Texture2D::create({.width = linear.width,
+                                .height = linear.height,
+                                .format = GL_RGBA32F,
+                                .srgb = false,
+                                .mipmaps = false,
+                                .anisotropy = 1.0f,
+                                .wrap = GL_CLAMP_TO_EDGE});
+  ImageF rgba = convertChannels(linear, 4);
+  flipVertical(rgba);  // GL's rows from the bottom, as a framebuffer's
+  given_.bind(0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, linear.width, linear.height, GL_RGBA, GL_FLOAT,
+                  rgba.pixels.data());
+  return given_;
+}
+
+}  // namespace shadelab

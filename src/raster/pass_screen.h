@@ -1,0 +1,54 @@
+// Screen passes (pass_screen.cpp, Scene::passes, docs/foreign-shaders.md) after the 3D picture:
+// each a fragment shader over the screen quad into float buffers of its own.
+#pragma once
+
+#include <array>
+#include <map>
+#include <vector>
+
+#include "gpu/framebuffer.h"
+#include "gpu/texture.h"
+#include "raster/frame_targets.h"
+#include "raster/scene_gpu.h"
+
+namespace shadelab {
+
+// A screen pass's program (screen.vert and its fragment shader, with glslViewer's platform
+// define) and the material its feeds are resolved for.
+ProgramFiles screenPassFiles(const ScreenPass& pass);
+Material screenPassMaterial(const ScreenPass& pass);
+
+class ScreenPasses {
+ public:
+  static ScreenPasses create();
+  // upload(): the passes' feeds (into `gpu`: their errors fail upload(), their warnings are the
+  // scene's), their buffers cleared (feedback starts from zero), their channels' textures.
+  Result<void> prepare(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets);
+  // Whether a pass reads the scene's depth (passesOver() then draws the 3D part for it).
+  bool readsDepth() const { return sceneDepth_.id() != 0; }
+  // The passes over the 3D picture — the targets', or `given` (passesOver()); false where the
+  // scene has none (or upload() did not prepare them).
+  bool draw(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets, const Texture2D* given,
+            RenderStats& stats);
+  bool drawn() const { return drawn_; }
+  const Framebuffer& output() const { return output_; }  // the last pass's picture, RGBA8
+  // A picture of the 3D part from elsewhere (linear RGB, top row first) as a texture.
+  const Texture2D& give(const ImageF& linear);
+  void forget() { drawn_ = false; }
+
+ private:
+  void bindChannels(const ScreenPass& pass, SceneGpu& gpu, const FrameTargets& targets,
+                    const Texture2D* given, FeedContext& context) const;
+  Result<void> prepareTargets(const Scene& scene, const FrameTargets& targets);
+
+  std::vector<std::array<Framebuffer, 2>> buffers_;
+  std::vector<int> latest_;                   // which of a pass's two buffers holds its latest
+  std::map<int, Texture2D> channelTextures_;  // texture channels, upright
+  Texture2D given_;                           // passesOver's picture, in place of the 3D one
+  Framebuffer sceneDepth_;                    // the "scene.depth" channel: the 3D depth, copied
+  Framebuffer output_;
+  bool drawn_ = false;
+  ScreenQuad quad_;
+};
+
+}  // namespace shadelab
