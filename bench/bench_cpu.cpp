@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "base/pcg.h"
+#include "builtin/scene_spec.h"
 #include "compare/metrics.h"
-#include "demos/demo.h"
 #include "import/obj.h"
 #include "scene/teapot.h"
 #include "trace/tracer.h"
@@ -15,16 +15,16 @@
 namespace shadelab {
 namespace {
 
-Scene demoScene(const char* name) {
-  const Demo* demo = findDemo(name);
-  Params params = demoParams(*demo);
+Scene builtinScene(const char* name) {
+  const SceneSpec* spec = findBuiltinScene(name);
+  Params params = defaultParams(*spec);
   std::vector<std::string> warnings;
-  return *buildDemo(*demo, params, 0.5f, warnings);
+  return *buildScene(*spec, params, 0.5f, warnings);
 }
 
 // Camera, bounce and shadow rays per second, on the teapot scene at 640x360, 1 spp.
 void traceScene(benchmark::State& state, const char* name, bool shadows) {
-  Scene scene = demoScene(name);
+  Scene scene = builtinScene(name);
   scene.shadows = shadows;
   uint64_t rays = 0;
   for (auto _ : state) {

@@ -5,11 +5,11 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(shadelab_layers base scene import gpu raster trace compare demos scenefile)
+set(shadelab_layers base scene import gpu raster trace compare builtin scenefile)
 # Headers that stay inside: they name third-party internals (tinygltf, Embree) or are data.
 set(shadelab_internal_headers
   import/gltf_container.h import/gltf_converter.h import/obj_materials.h scene/teapot_data.h trace/shading.h trace/world.h
-  scenefile/document.h scenefile/recipes.h scenefile/values.h)
+  scenefile/document.h scenefile/recipe_json.h scenefile/values.h)
 
 foreach(layer ${shadelab_layers})
   set_target_properties(shadelab_${layer} PROPERTIES EXPORT_NAME ${layer})

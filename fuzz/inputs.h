@@ -96,12 +96,12 @@ inline bool shaderInput(std::span<const uint8_t> bytes) {
 // A scene file's text; the files it names are looked for where none exist.
 inline bool sceneInput(std::span<const uint8_t> bytes) {
   std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  auto demo = parseSceneFile(text, std::string(kNowhere) + "/fuzz.json");
-  if (!oneLine(demo)) return false;
-  if (!demo) return true;
+  auto spec = parseSceneFile(text, std::string(kNowhere) + "/fuzz.json");
+  if (!oneLine(spec)) return false;
+  if (!spec) return true;
   // Loaded: it builds and poses at its defaults, as every command will.
   std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, demoParams(*demo), 0.5f, warnings);
+  auto scene = buildScene(*spec, defaultParams(*spec), 0.5f, warnings);
   if (!scene) return false;
   for (const Mesh& mesh : scene->meshes)
     if (!indicesInRange(mesh)) return false;

@@ -98,21 +98,22 @@ add_library(shadelab_raster STATIC
 target_link_libraries(shadelab_raster PUBLIC shadelab_scene shadelab_gpu)
 
 # The built-in scenes.
-add_library(shadelab_demos STATIC
-  demos/common.cpp
-  demos/diffuse.cpp
-  demos/envmap.cpp
-  demos/fur.cpp
-  demos/mirror.cpp
-  demos/normalmap.cpp
-  demos/phong.cpp
-  demos/registry.cpp
-  demos/scenegraph.cpp
+add_library(shadelab_builtin STATIC
+  builtin/common.cpp
+  builtin/diffuse.cpp
+  builtin/envmap.cpp
+  builtin/fur.cpp
+  builtin/mirror.cpp
+  builtin/normalmap.cpp
+  builtin/phong.cpp
+  builtin/registry.cpp
+  builtin/scene_spec.cpp
+  builtin/scenegraph.cpp
 )
-target_link_libraries(shadelab_demos PUBLIC shadelab_import)
+target_link_libraries(shadelab_builtin PUBLIC shadelab_import)
 
-# The scene-file format (docs/scene-format.md), above the scenes: a file loads as a Demo, and a
-# Demo exports as a file. nlohmann stays inside (its headers are not installed).
+# The scene-file format (docs/scene-format.md), above the scenes: a file loads as a SceneSpec, and a
+# SceneSpec exports as a file. nlohmann stays inside (its headers are not installed).
 add_library(shadelab_scenefile STATIC
   scenefile/animation.cpp
   scenefile/animation_parse.cpp
@@ -121,11 +122,11 @@ add_library(shadelab_scenefile STATIC
   scenefile/exporter.cpp
   scenefile/file_params.cpp
   scenefile/parts.cpp
-  scenefile/recipes.cpp
+  scenefile/recipe_json.cpp
   scenefile/scene_file.cpp
   scenefile/values.cpp
 )
-target_link_libraries(shadelab_scenefile PUBLIC shadelab_demos PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(shadelab_scenefile PUBLIC shadelab_builtin PRIVATE nlohmann_json::nlohmann_json)
 
 # A scene on screen while a person edits it (the viewer's and the web page's): the renderer, the
 # scenes and scene files together.
@@ -163,12 +164,15 @@ endif()
 # What explains a picture (src/explain/, above the rasterizer, the tracer and the metrics):
 # `check`'s properties by family (the technique's physics against any shader, the rasterizer
 # against the tracer on scenes made for each class of mistake), the shader instrumentation and
-# the watch and NaN map on it, the probe's report.
+# the watch and NaN map on it, the probe's report, a scene's headless frames, grade's submission
+# and its report.
 add_library(shadelab_explain STATIC
   explain/check.cpp
   explain/check_frame.cpp
   explain/check_scenes.cpp
+  explain/frames.cpp
   explain/grade_report.cpp
+  explain/grade_submission.cpp
   explain/instrument.cpp
   explain/page_template.cpp
   explain/probe_report.cpp
@@ -185,7 +189,7 @@ file(READ ${grade_template} SHADELAB_GRADE_TEMPLATE)
 configure_file(explain/grade_report_template.cpp.in grade_report_template.cpp @ONLY)
 target_sources(shadelab_explain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/grade_report_template.cpp)
 target_link_libraries(shadelab_explain PUBLIC shadelab_raster shadelab_trace shadelab_compare
-  PRIVATE nlohmann_json::nlohmann_json)
+  shadelab_scenefile nlohmann_json::nlohmann_json)
 
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our

@@ -7,7 +7,8 @@
 
 #include "base/error.h"
 #include "base/image.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
+#include "explain/frames.h"
 #include "trace/tracer.h"
 
 #include <glm/vec2.hpp>
@@ -45,20 +46,6 @@ Result<glm::ivec2> parseSize(const std::string& text);
 Result<void> checkOutputFile(const std::string& path);
 // A command's exit code for its result: 0, or the error as one line on stderr and kExitUsage.
 int exitCode(const Result<void>& result);
-
-// A demo's Params with `sets` ("name=value") applied; with `onlyKnown`, names the demo does not
-// have are skipped.
-Result<Params> paramsWithSets(const Demo& demo, const std::vector<std::string>& sets,
-                              bool onlyKnown = false);
-// A demo's Params with `sets` ("name=value") applied, and its scene posed at time t; warnings
-// go to stderr. With `onlyKnown`, names the demo does not have are skipped (they are another
-// scene's: bench over many scenes).
-struct BuiltDemo {
-  Params params;
-  Scene scene;
-};
-Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::string>& sets,
-                                    float time, bool onlyKnown = false);
 
 // --size, --time and --msaa together.
 Result<void> checkRenderSettings(const std::string& size, float time, int msaa);
@@ -161,27 +148,6 @@ int runCompare(CompareOptions options);
 // Prints a comparison as text or JSON; the exit code: 1 when FLIP's mean is above --fail-above.
 int reportComparison(const ImageComparison& c, const std::string& reference,
                      const std::string& test, const std::string& heat, const CompareOptions& o);
-// One headless frame of a built scene.
-Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir);
-// Frame f of a sequence that starts at `time` (`render --frames`, `grade --frames`): the scene
-// posed at time + f / fps (frame 0 is the scene as built), and the frame's inputs (iFrame,
-// iTimeDelta, iDate from `started`).
-void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float time, int f,
-                  float fps, std::time_t started);
-// A sequence of headless frames of a built scene (`render --frames`, `grade --frames`).
-struct FramesDesc {
-  const Demo* demo = nullptr;      // what poses the scene frame by frame
-  const Params* params = nullptr;  // ... with these Params
-  Scene scene;                     // as built
-  float time = 0.0f;               // frame 0's
-  int frames = 1;
-  float fps = 60.0f;
-  glm::ivec2 size{320, 180};
-  std::string shaderDir;
-};
-// The frames drawn in order, as `render --frames` draws them (the screen passes' feedback
-// accumulating): the last one.
-Result<Image8> rasterizeFrames(FramesDesc desc);
 // The trace commands' pieces (cmd_trace.cpp): the scene as built at o.time with o.sets, its
 // trace at `size`, and its screen passes over the traced picture.
 Result<Scene> sceneFor(const TracedSceneOptions& o);

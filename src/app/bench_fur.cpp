@@ -5,8 +5,8 @@
 #include "app/app.h"
 #include "app/bench_report.h"
 #include "base/timing.h"
+#include "builtin/scene_spec.h"
 #include "compare/metrics.h"
-#include "demos/demo.h"
 
 namespace shadelab {
 
@@ -16,10 +16,10 @@ namespace shadelab {
 // method's.
 Result<FurMethods> furMethods(const BenchOptions& o, glm::ivec2 size, const std::string& shaderDir,
                               int frames, std::optional<int> shells) {
-  const Demo* demo = findDemo("fur");
+  const SceneSpec* spec = findBuiltinScene("fur");
   std::vector<std::string> sets = o.sets;
   if (shells) sets.push_back(fmt::format("fur.shells={}", *shells));
-  auto built = buildDemoWithSets(*demo, sets, o.time, true);
+  auto built = buildSceneWithSets(*spec, sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
   FurMethods m;

@@ -12,7 +12,7 @@
 
 #include "base/error.h"
 #include "base/timing.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 
@@ -77,7 +77,7 @@ Result<std::vector<FurSweepPoint>> furSweep(const BenchOptions& o, glm::ivec2 ba
 enum class Other { Raw, Floor };
 
 // The scenes named, or all of them (cmd_bench.cpp).
-Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
+Result<std::vector<std::shared_ptr<const SceneSpec>>> chooseScenes(
     const std::vector<std::string>& names);
 
 // The text tables (bench_print.cpp).

@@ -19,8 +19,8 @@
 #include "base/timing.h"
 #include "bench/lower_bound.h"
 #include "bench/raw_reference.h"
+#include "builtin/scene_spec.h"
 #include "compare/metrics.h"
-#include "demos/demo.h"
 #include "gpu/context.h"
 #include "gpu/query.h"
 #include "raster/renderer.h"
@@ -39,7 +39,7 @@ double peakRssMb() {
 
 // Frames of their own with a glFinish as each pass ends, so that on any driver a pass's time is
 // its own work (a GPU would otherwise overlap them; the sum is a little over a plain frame's).
-void timePasses(Renderer& renderer, const Demo& demo, Scene& scene, Params& params,
+void timePasses(Renderer& renderer, const SceneSpec& spec, Scene& scene, Params& params,
                 const BenchOptions& o, SceneFigures& f) {
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> times;
@@ -52,7 +52,7 @@ void timePasses(Renderer& renderer, const Demo& demo, Scene& scene, Params& para
     last = Clock::now();
   });
   for (int i = 0; i < o.frames; ++i) {
-    poseDemo(demo, scene, params, o.time + float(i) / 60.0f);
+    poseScene(spec, scene, params, o.time + float(i) / 60.0f);
     auto t0 = Clock::now();
     last = t0;
     renderer.render(scene);
@@ -63,10 +63,10 @@ void timePasses(Renderer& renderer, const Demo& demo, Scene& scene, Params& para
   f.passFrameMs = summarize(frames).median;
 }
 
-Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::ivec2 size,
+Result<SceneFigures> benchScene(const SceneSpec& spec, const BenchOptions& o, glm::ivec2 size,
                                 const std::string& shaderDir) {
-  SceneFigures f{.name = demo.name};
-  auto built = buildDemoWithSets(demo, o.sets, o.time, true);
+  SceneFigures f{.name = spec.name};
+  auto built = buildSceneWithSets(spec, o.sets, o.time, true);
   if (!built) return built.error();
   Params& params = built->params;
   Scene* scene = &built->scene;
@@ -76,7 +76,7 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
       Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
   if (!renderer) return renderer.error();
   if (auto r = renderer->upload(*scene); !r)
-    return makeError("{}: {}", demo.name, r.error().message);
+    return makeError("{}: {}", spec.name, r.error().message);
   renderer->render(*scene);
   glFinish();
   f.firstFrameMs = msSince(start);
@@ -84,7 +84,7 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   Query samplesQuery = Query::create(GL_SAMPLES_PASSED), timeQuery = Query::create(GL_TIME_ELAPSED);
   std::vector<double> frame, submit, cpu, gpu;
   for (int i = 0; i < o.frames; ++i) {
-    poseDemo(demo, *scene, params, o.time + float(i) / 60.0f);  // an animated frame
+    poseScene(spec, *scene, params, o.time + float(i) / 60.0f);  // an animated frame
     auto t0 = Clock::now();
     double c0 = threadCpuMs();
     samplesQuery.begin();
@@ -104,7 +104,7 @@ Result<SceneFigures> benchScene(const Demo& demo, const BenchOptions& o, glm::iv
   f.cpuMs = summarize(cpu);
   f.gpuMs = summarize(gpu);
   f.stats = renderer->stats();
-  if (o.passes) timePasses(*renderer, demo, *scene, params, o, f);
+  if (o.passes) timePasses(*renderer, spec, *scene, params, o, f);
   f.peakMb = peakRssMb();
   return f;
 }
@@ -142,16 +142,16 @@ Result<std::optional<OtherProgram>> makeOther(Other kind, const Scene& scene, gl
   return wrap(std::move(*floor));
 }
 
-Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const BenchOptions& o,
+Result<std::optional<VsOther>> vsOther(Other kind, const SceneSpec& spec, const BenchOptions& o,
                                        glm::ivec2 size, const std::string& shaderDir) {
-  auto built = buildDemoWithSets(demo, o.sets, o.time, true);
+  auto built = buildSceneWithSets(spec, o.sets, o.time, true);
   if (!built) return built.error();
   Scene* scene = &built->scene;
   auto other = makeOther(kind, *scene, size, o.msaa, shaderDir);
   if (!other) return other.error();
   if (!*other) {
     std::string why = kind == Other::Raw ? rawUnsupported(*scene) : lowerBoundUnsupported(*scene);
-    return std::optional<VsOther>(VsOther{.scene = demo.name, .skipped = why});
+    return std::optional<VsOther>(VsOther{.scene = spec.name, .skipped = why});
   }
   auto renderer =
       Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y, .msaa = o.msaa});
@@ -178,7 +178,7 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
       times[which].push_back(ms);
       cpu[which].push_back(cpuMs);
     }
-  return std::optional<VsOther>(VsOther{.scene = demo.name,
+  return std::optional<VsOther>(VsOther{.scene = spec.name,
                                         .framework = summarize(times[0]).median,
                                         .other = summarize(times[1]).median,
                                         .frameworkCpu = summarize(cpu[0]).median,
@@ -188,8 +188,8 @@ Result<std::optional<VsOther>> vsOther(Other kind, const Demo& demo, const Bench
 
 // Each chosen scene's figures, printed as they come unless JSON.
 Result<std::vector<SceneFigures>> benchScenes(
-    const std::vector<std::shared_ptr<const Demo>>& chosen, const BenchOptions& o, glm::ivec2 size,
-    const std::string& shaderDir) {
+    const std::vector<std::shared_ptr<const SceneSpec>>& chosen, const BenchOptions& o,
+    glm::ivec2 size, const std::string& shaderDir) {
   std::vector<SceneFigures> all;
   for (const auto& d : chosen) {
     auto f = benchScene(*d, o, size, shaderDir);
@@ -202,7 +202,7 @@ Result<std::vector<SceneFigures>> benchScenes(
 
 // Each chosen scene against its raw GL or floor program, printed as it comes unless JSON.
 Result<std::vector<VsOther>> vsOthers(Other kind,
-                                      const std::vector<std::shared_ptr<const Demo>>& chosen,
+                                      const std::vector<std::shared_ptr<const SceneSpec>>& chosen,
                                       const BenchOptions& o, glm::ivec2 size,
                                       const std::string& shaderDir) {
   std::vector<VsOther> compared;
@@ -243,7 +243,7 @@ Result<void> bench(BenchOptions o) {
   auto size = parseSize(o.size);
   auto scenes = chooseScenes(o.scenes);
   if (!scenes) return scenes.error();
-  const std::vector<std::shared_ptr<const Demo>>& chosen = *scenes;
+  const std::vector<std::shared_ptr<const SceneSpec>>& chosen = *scenes;
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
   // glibc would hand llvmpipe's per-frame memory back and fault it in again (2x slower frames).
@@ -298,17 +298,17 @@ Result<void> bench(BenchOptions o) {
 }  // namespace
 
 // The scenes named, or all of them.
-Result<std::vector<std::shared_ptr<const Demo>>> chooseScenes(
+Result<std::vector<std::shared_ptr<const SceneSpec>>> chooseScenes(
     const std::vector<std::string>& names) {
-  std::vector<std::shared_ptr<const Demo>> chosen;
+  std::vector<std::shared_ptr<const SceneSpec>> chosen;
   for (const std::string& name : names) {
     auto d = openScene(name);
     if (!d) return d.error();
     chosen.push_back(*d);
   }
   if (chosen.empty())
-    for (const Demo& d : demos())
-      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
+    for (const SceneSpec& d : builtinScenes())
+      chosen.push_back(std::shared_ptr<const SceneSpec>(std::shared_ptr<const SceneSpec>(), &d));
   return chosen;
 }
 

@@ -8,7 +8,7 @@
 #include "app/app.h"
 #include "app/bench_report.h"
 #include "base/timing.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
@@ -16,22 +16,22 @@ namespace shadelab {
 namespace {
 
 // One scene's traces: timed, then its row printed (or its JSON kept in `out`).
-Result<void> benchTraceScene(const Demo& demo, const BenchTraceOptions& o, glm::ivec2 size,
+Result<void> benchTraceScene(const SceneSpec& spec, const BenchTraceOptions& o, glm::ivec2 size,
                              nlohmann::json& out) {
-  auto built = buildDemoWithSets(demo, o.sets, o.time, true);
+  auto built = buildSceneWithSets(spec, o.sets, o.time, true);
   if (!built) return built.error();
   Scene& scene = built->scene;
   if (o.shadows) scene.shadows = true;
   auto start = Clock::now();
   auto tracer = Tracer::create(scene, o.bvh ? Intersector::Bvh : Intersector::Embree);
-  if (!tracer) return makeError("{}: {}", demo.name, tracer.error().message);
+  if (!tracer) return makeError("{}: {}", spec.name, tracer.error().message);
   double setupMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   std::vector<double> seconds;
   TraceResult last;
   for (int run = 0; run < o.runs; ++run) {
     auto traced =
         (*tracer)->trace({.width = size.x, .height = size.y, .spp = o.spp, .threads = o.threads});
-    if (!traced) return makeError("{}: {}", demo.name, traced.error().message);
+    if (!traced) return makeError("{}: {}", spec.name, traced.error().message);
     seconds.push_back(traced->seconds);
     last = std::move(*traced);
   }
@@ -39,7 +39,7 @@ Result<void> benchTraceScene(const Demo& demo, const BenchTraceOptions& o, glm::
   auto perSecond = [&](uint64_t n) { return double(n) / t * 1e-6; };
   uint64_t bounce = last.rays - last.cameraRays - last.shadowRays;
   if (o.json) {
-    out.push_back({{"scene", demo.name},
+    out.push_back({{"scene", spec.name},
                    {"width", size.x},
                    {"height", size.y},
                    {"spp", o.spp},
@@ -55,7 +55,7 @@ Result<void> benchTraceScene(const Demo& demo, const BenchTraceOptions& o, glm::
                    {"camera_rays_per_s", double(last.cameraRays) / t},
                    {"shadow_rays_per_s", double(last.shadowRays) / t}});
   } else {
-    fmt::print("{:<12} {:>9.1f} {:>9.3f} {:>12.2f} {:>14.2f} {:>14.2f} {:>14.2f}\n", demo.name,
+    fmt::print("{:<12} {:>9.1f} {:>9.3f} {:>12.2f} {:>14.2f} {:>14.2f} {:>14.2f}\n", spec.name,
                setupMs, t, perSecond(last.rays), perSecond(last.cameraRays),
                perSecond(last.shadowRays), perSecond(bounce));
   }
@@ -76,8 +76,8 @@ Result<void> benchTrace(const BenchTraceOptions& o) {
   if (!o.json)
     fmt::print("{:<12} {:>9} {:>9} {:>12} {:>14} {:>14} {:>14}\n", "scene", "setup ms", "trace s",
                "M rays/s", "M camera/s", "M shadow/s", "M bounce/s");
-  for (const auto& demo : *scenes)
-    if (auto r = benchTraceScene(*demo, o, *size, out); !r) return r;
+  for (const auto& spec : *scenes)
+    if (auto r = benchTraceScene(*spec, o, *size, out); !r) return r;
   if (o.json) fmt::print("{}\n", out.dump(2));
   return {};
 }

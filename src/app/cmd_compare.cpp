@@ -65,9 +65,9 @@ Result<std::pair<Image8, Image8>> renderSceneFiles(const std::string& a, const s
   if (!shaderDir) return shaderDir.error();
   std::vector<Image8> images;
   for (const std::string& file : {a, b}) {
-    auto demo = openScene(file);
-    if (!demo) return demo.error();
-    auto built = buildDemoWithSets(**demo, o.sets, o.time, /*onlyKnown=*/true);
+    auto spec = openScene(file);
+    if (!spec) return spec.error();
+    auto built = buildSceneWithSets(**spec, o.sets, o.time, /*onlyKnown=*/true);
     if (!built) return built.error();
     auto image = rasterize(built->scene, *size, *shaderDir);
     if (!image) return makeError("{}: {}", file, image.error().message);

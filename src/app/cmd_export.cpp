@@ -23,12 +23,12 @@ Result<void> exportTo(const ExportOptions& o) {
   if (!folder.empty() && !fs::is_directory(folder, ec))
     return makeError("-o {}: folder '{}' does not exist", printable(o.output), folder.string());
   if (!std::isfinite(o.time)) return makeError("--time: expected a finite number of seconds");
-  auto demo = openScene(o.scene);
-  if (!demo) return demo.error();
-  auto params = paramsWithSets(**demo, o.sets);
+  auto spec = openScene(o.scene);
+  if (!spec) return spec.error();
+  auto params = paramsWithSets(**spec, o.sets);
   if (!params) return params.error();
   std::vector<std::string> warnings;
-  auto text = exportScene(**demo, *params, o.time, o.output, warnings);
+  auto text = exportScene(**spec, *params, o.time, o.output, warnings);
   for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
   if (!text) return makeError("export {}: {}", o.scene, text.error().message);
   return writeFileAtomic(o.output, *text);

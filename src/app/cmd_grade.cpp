@@ -159,11 +159,11 @@ Result<std::vector<Worker>> submissionWorkers(const GradeOptions& o) {
 
 // The reference, once: what every submission is compared with (report/reference.png).
 Result<void> renderReference(const GradeOptions& o, glm::ivec2 size, const std::string& shaderDir) {
-  auto demo = openScene(o.reference);
-  if (!demo) return demo.error();
-  auto built = buildDemoWithSets(**demo, {}, o.time);
+  auto spec = openScene(o.reference);
+  if (!spec) return spec.error();
+  auto built = buildSceneWithSets(**spec, {}, o.time);
   if (!built) return built.error();
-  auto reference = rasterizeFrames({.demo = demo->get(),
+  auto reference = rasterizeFrames({.spec = spec->get(),
                                     .params = &built->params,
                                     .scene = built->scene,
                                     .time = o.time,

@@ -6,7 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "app/app.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scenefile/scene_file.h"
@@ -15,11 +15,11 @@ namespace shadelab {
 
 namespace {
 
-void listScene(const Demo& demo, bool verbose) {
-  fmt::print("{:<12} {}\n", demo.name, demo.description);
+void listScene(const SceneSpec& spec, bool verbose) {
+  fmt::print("{:<12} {}\n", spec.name, spec.description);
   if (!verbose) return;
   {
-    Params params = demoParams(demo);
+    Params params = defaultParams(spec);
     for (const Param& p : params.list()) {
       std::string range;
       if (p.type == ParamType::Int || p.type == ParamType::Float || p.type == ParamType::Vec3 ||
@@ -37,10 +37,10 @@ void listScene(const Demo& demo, bool verbose) {
 
 // A scene's custom programs: what feeds each uniform and attribute, and what nothing does
 // (uploaded on a small headless target: the driver lists what the shaders use).
-Result<void> listFeeds(const Demo& demo) {
-  Params params = demoParams(demo);
+Result<void> listFeeds(const SceneSpec& spec) {
+  Params params = defaultParams(spec);
   std::vector<std::string> warnings;
-  auto scene = buildDemo(demo, params, 0.0f, warnings);
+  auto scene = buildScene(spec, params, 0.0f, warnings);
   if (!scene) return scene.error();
   bool custom = std::any_of(scene->materials.begin(), scene->materials.end(),
                             [](const Material& m) { return m.technique == Technique::Custom; });
@@ -62,16 +62,16 @@ Result<void> listFeeds(const Demo& demo) {
 
 int runList(const std::string& scene, bool verbose) {
   if (scene.empty()) {
-    for (const Demo& demo : demos()) listScene(demo, verbose);
+    for (const SceneSpec& spec : builtinScenes()) listScene(spec, verbose);
     return 0;
   }
-  auto demo = openScene(scene);
-  if (!demo) {
-    fmt::print(stderr, "shadelab: {}\n", demo.error().message);
+  auto spec = openScene(scene);
+  if (!spec) {
+    fmt::print(stderr, "shadelab: {}\n", spec.error().message);
     return kExitUsage;
   }
-  listScene(**demo, verbose);
-  if (verbose) return exitCode(listFeeds(**demo));
+  listScene(**spec, verbose);
+  if (verbose) return exitCode(listFeeds(**spec));
   return 0;
 }
 

@@ -12,7 +12,7 @@
 #include "app/app.h"
 #include "base/file.h"
 #include "base/image_io.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "explain/watch.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -43,7 +43,7 @@ class PhaseTimer {
 };
 
 struct Job {
-  std::shared_ptr<const Demo> demo;
+  std::shared_ptr<const SceneSpec> spec;
   Scene scene;
   Params params;
   std::string output;
@@ -67,14 +67,14 @@ bool isFramePattern(const std::string& output) {
 
 // Everything that can be checked without GL: scenes, params, meshes, textures, outputs.
 Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
-  std::vector<std::shared_ptr<const Demo>> chosen;
+  std::vector<std::shared_ptr<const SceneSpec>> chosen;
   if (o.all) {
     if (o.output.empty()) return makeError("render --all: pass -o DIR for the images");
     std::error_code ec;
     if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
       return makeError("-o {}: is a file, expected a folder for --all", o.output);
-    for (const Demo& d : demos())
-      chosen.push_back(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d));
+    for (const SceneSpec& d : builtinScenes())
+      chosen.push_back(std::shared_ptr<const SceneSpec>(std::shared_ptr<const SceneSpec>(), &d));
   } else {
     if (o.scene.empty())
       return makeError("render: name a scene (see `shadelab list`) or pass --all");
@@ -83,13 +83,13 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
     chosen.push_back(*d);
   }
   std::vector<Job> jobs;
-  for (const auto& demo : chosen) {
-    auto built = buildDemoWithSets(*demo, o.sets, time);
+  for (const auto& spec : chosen) {
+    auto built = buildSceneWithSets(*spec, o.sets, time);
     if (!built) return built.error();
-    std::string stem = sceneStem(*demo);
+    std::string stem = sceneStem(*spec);
     std::string output = o.all ? (fs::path(o.output) / (stem + ".png")).string()
                                : (o.output.empty() ? stem + ".png" : o.output);
-    jobs.push_back({demo, std::move(built->scene), std::move(built->params), output});
+    jobs.push_back({spec, std::move(built->scene), std::move(built->params), output});
   }
   if (o.all) {
     std::error_code ec, ignored;
@@ -147,22 +147,22 @@ Result<void> renderExplained(const RenderOptions& o, glm::ivec2 size,
 Result<Image8> renderJob(Renderer& renderer, Job& job, const RenderOptions& o, PhaseTimer& timer,
                          std::time_t started) {
   if (auto r = renderer.upload(job.scene); !r)
-    return makeError("{}: {}", job.demo->name, r.error().message);
+    return makeError("{}: {}", job.spec->name, r.error().message);
   for (const std::string& w : renderer.warnings())
-    std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.demo->name.c_str(), w.c_str());
-  timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.demo->name));
+    std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.spec->name.c_str(), w.c_str());
+  timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.spec->name));
   Image8 image;
   bool each = job.output.find('%') != std::string::npos;
   for (int f = 0; f < o.frames; ++f) {
-    advanceFrame(*job.demo, job.params, job.scene, o.time, f, o.fps, started);
+    advanceFrame(*job.spec, job.params, job.scene, o.time, f, o.fps, started);
     renderer.render(job.scene);
     if (!each && f + 1 < o.frames) continue;
     image = renderer.readback();
     timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
-                            job.demo->name));
+                            job.spec->name));
     std::string output = frameOutput(job.output, f);
     if (auto r = saveImage(image, output); !r) return r.error();
-    timer.phase(fmt::format("{}: image written", job.demo->name));
+    timer.phase(fmt::format("{}: image written", job.spec->name));
     fmt::print("{}\n", output);
   }
   return image;
@@ -207,7 +207,7 @@ Result<void> render(const RenderOptions& o) {
   for (Job& job : *jobs) {
     auto image = renderJob(*renderer, job, o, timer, started);
     if (!image) return image.error();
-    if (o.all) rendered.emplace_back(job.demo->name, std::move(*image));
+    if (o.all) rendered.emplace_back(job.spec->name, std::move(*image));
   }
   if (o.all) {
     std::string sheet = (fs::path(o.output) / "contact-sheet.png").string();

@@ -9,7 +9,7 @@
 
 #include "app/app.h"
 #include "base/image_io.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/system_values.h"
@@ -21,9 +21,9 @@ namespace shadelab {
 namespace fs = std::filesystem;
 
 Result<Scene> sceneFor(const TracedSceneOptions& o) {
-  auto demo = openScene(o.scene);
-  if (!demo) return demo.error();
-  auto built = buildDemoWithSets(**demo, o.sets, o.time);
+  auto spec = openScene(o.scene);
+  if (!spec) return spec.error();
+  auto built = buildSceneWithSets(**spec, o.sets, o.time);
   if (!built) return built.error();
   return std::move(built->scene);
 }
@@ -135,44 +135,6 @@ int runCompareScene(const CompareOptions& options) {
     return kExitUsage;
   }
   return *r;
-}
-
-void advanceFrame(const Demo& demo, const Params& params, Scene& scene, float time, int f,
-                  float fps, std::time_t started) {
-  if (f > 0) {  // frame 0 is the scene as built, at `time`
-    float t = time + float(f) / fps;
-    poseDemo(demo, scene, params, t);
-    scene.time = t;
-  }
-  scene.inputs.frame = f;
-  scene.inputs.timeDelta = 1.0f / fps;
-  scene.inputs.date = shadertoyDate(started, float(f) / fps);  // iDate: the clock
-}
-
-Result<Image8> rasterizeFrames(FramesDesc d) {
-  assert(d.demo && d.params);
-  auto context = createHeadlessContext({});
-  if (!context) return context.error();
-  auto renderer =
-      Renderer::create({.shaderDir = d.shaderDir, .width = d.size.x, .height = d.size.y});
-  if (!renderer) return renderer.error();
-  if (auto r = renderer->upload(d.scene); !r) return r.error();
-  const std::time_t started = std::time(nullptr);
-  for (int f = 0; f < d.frames; ++f) {
-    advanceFrame(*d.demo, *d.params, d.scene, d.time, f, d.fps, started);
-    renderer->render(d.scene);
-  }
-  return renderer->readback();
-}
-
-Result<Image8> rasterize(const Scene& scene, glm::ivec2 size, const std::string& shaderDir) {
-  auto context = createHeadlessContext({});
-  if (!context) return context.error();
-  auto renderer = Renderer::create({.shaderDir = shaderDir, .width = size.x, .height = size.y});
-  if (!renderer) return renderer.error();
-  if (auto r = renderer->upload(scene); !r) return r.error();
-  renderer->render(scene);
-  return renderer->readback();
 }
 
 }  // namespace shadelab

@@ -47,29 +47,6 @@ int exitCode(const Result<void>& result) {
   return kExitUsage;
 }
 
-Result<Params> paramsWithSets(const Demo& demo, const std::vector<std::string>& sets,
-                              bool onlyKnown) {
-  Params params = demoParams(demo);
-  for (const std::string& s : sets) {
-    if (onlyKnown && !params.has(s.substr(0, s.find('=')))) continue;
-    if (auto r = params.assign(s); !r) return makeError("{}: {}", demo.name, r.error().message);
-  }
-  return params;
-}
-
-Result<BuiltDemo> buildDemoWithSets(const Demo& demo, const std::vector<std::string>& sets,
-                                    float time, bool onlyKnown) {
-  auto params = paramsWithSets(demo, sets, onlyKnown);
-  if (!params) return params.error();
-  BuiltDemo b{std::move(*params), {}};
-  std::vector<std::string> warnings;
-  auto scene = buildDemo(demo, b.params, time, warnings);
-  for (const std::string& w : warnings) fmt::print(stderr, "shadelab: warning: {}\n", w);
-  if (!scene) return makeError("{}: {}", demo.name, scene.error().message);
-  b.scene = std::move(*scene);
-  return b;
-}
-
 Result<void> checkRenderSettings(const std::string& size, float time, int msaa) {
   if (auto r = parseSize(size); !r) return r.error();
   if (!std::isfinite(time)) return makeError("--time: expected a finite number of seconds");

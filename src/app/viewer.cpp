@@ -21,7 +21,7 @@
 #include "app/param_panel.h"
 #include "base/file_watch.h"
 #include "base/image_io.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
@@ -65,7 +65,7 @@ Result<void> Viewer::State::resize(glm::ivec2 size) {
   return {};
 }
 
-Result<void> Viewer::State::selectScene(std::shared_ptr<const Demo> d, bool applySets) {
+Result<void> Viewer::State::selectScene(std::shared_ptr<const SceneSpec> d, bool applySets) {
   if (auto r = live->select(d, applySets ? options.sets : std::vector<std::string>{},
                             options.time.value_or(clock.time));
       !r)
@@ -155,8 +155,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
     if (!w) return w.error();
     watch = *w;
   }
-  auto demo = openScene(options.scene);
-  if (!demo) return demo.error();
+  auto spec = openScene(options.scene);
+  if (!spec) return spec.error();
   auto shaderDir = findShaderDir(options.shaderDir);
   if (!shaderDir) return shaderDir.error();
 
@@ -172,7 +172,7 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   s.reference.picture = options.reference ? Picture::Reference : Picture::Raster;
   s.live.emplace(*shaderDir, options.msaa);
   if (auto r = s.openWindow(); !r) return r.error();
-  if (auto r = s.selectScene(*demo, true); !r) return r.error();
+  if (auto r = s.selectScene(*spec, true); !r) return r.error();
   return viewer;
 }
 

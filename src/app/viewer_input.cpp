@@ -4,7 +4,7 @@
 #include <imgui.h>
 
 #include "app/viewer_state.h"
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "explain/probe_report.h"
 #include "explain/watch.h"
 #include "live/camera_input.h"
@@ -56,7 +56,7 @@ void Viewer::State::handleInput(float dt) {
   bool f12Now = glfwGetKey(window.glfw, GLFW_KEY_F12) == GLFW_PRESS;
   if (f12Now && !keys.f12)
     if (auto r = saveScreenshot(
-            fmt::format("shadelab-{}-{:03}.png", live->demo().name, ++window.screenshots));
+            fmt::format("shadelab-{}-{:03}.png", live->spec().name, ++window.screenshots));
         !r)
       fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
   keys.f12 = f12Now;

@@ -75,17 +75,17 @@ void Viewer::State::drawPanel(float dt) {
   ImGui::SetNextWindowSize(ImVec2(380 * ImGui::GetIO().FontGlobalScale, 560),
                            ImGuiCond_FirstUseEver);
   ImGui::Begin("shadelab");
-  const Demo& demo = live->demo();
-  if (ImGui::BeginCombo("scene", demo.name.c_str())) {
-    for (const Demo& d : demos())
-      if (ImGui::Selectable(d.name.c_str(), &d == &demo) && &d != &demo)
-        if (auto r =
-                selectScene(std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), &d), false);
+  const SceneSpec& spec = live->spec();
+  if (ImGui::BeginCombo("scene", spec.name.c_str())) {
+    for (const SceneSpec& d : builtinScenes())
+      if (ImGui::Selectable(d.name.c_str(), &d == &spec) && &d != &spec)
+        if (auto r = selectScene(
+                std::shared_ptr<const SceneSpec>(std::shared_ptr<const SceneSpec>(), &d), false);
             !r)
           edits.sceneError = r.error().message;
     ImGui::EndCombo();
   }
-  ImGui::TextWrapped("%s", live->demo().description.c_str());
+  ImGui::TextWrapped("%s", live->spec().description.c_str());
 
   ImGui::Checkbox("pause", &clock.paused);
   ImGui::SameLine();

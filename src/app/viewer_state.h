@@ -18,7 +18,7 @@
 
 #include "app/app.h"
 #include "app/viewer.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "explain/instrument.h"
 #include "gpu/context.h"
 #include "gpu/framebuffer.h"
@@ -91,7 +91,7 @@ struct Viewer::State {
   } reference;
 
   Result<void> openWindow();
-  Result<void> selectScene(std::shared_ptr<const Demo> demo, bool applySets);
+  Result<void> selectScene(std::shared_ptr<const SceneSpec> spec, bool applySets);
   void checkSceneFile();
   Result<void> rebuild();
   Result<void> resize(glm::ivec2 size);

@@ -27,7 +27,7 @@ struct Param {
   std::vector<std::string> choices;  // Choice only; value is one of them
 };
 
-// A Param's name with the type of its value, so that a demo declares and reads it through one
+// A Param's name with the type of its value, so that a scene declares and reads it through one
 // constant and spells the name once: `const FloatKey kSpin{"spin"}`, then `p.addFloat(kSpin, ...)`
 // and `p.get(kSpin)`. T: bool, int, float, glm::vec3 (Vec3 and Color), std::string (Choice, Path).
 template <class T>

@@ -2,7 +2,7 @@
 #include "live/live_scene.h"
 
 #include "base/file.h"
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "scenefile/scene_file.h"
 
 namespace shadelab {
@@ -11,80 +11,80 @@ Result<void> LiveScene::resize(glm::ivec2 size) {
   auto r =
       Renderer::create({.shaderDir = shaderDir_, .width = size.x, .height = size.y, .msaa = msaa_});
   if (!r) return r.error();
-  if (demo_)
+  if (spec_)
     if (auto u = r->upload(scene_); !u) return u.error();
   renderer_ = std::move(*r);
   watchFiles();
   return {};
 }
 
-Result<void> LiveScene::show(std::shared_ptr<const Demo> demo, Params params, float t) {
+Result<void> LiveScene::show(std::shared_ptr<const SceneSpec> spec, Params params, float t) {
   std::vector<std::string> warnings;
-  auto built = buildDemo(*demo, params, t, warnings);
+  auto built = buildScene(*spec, params, t, warnings);
   if (!built) return built.error();
   if (auto u = renderer_->upload(*built); !u) {
-    if (demo_) (void)renderer_->upload(scene_);  // it uploaded before: the scene on screen again
-    return makeError("{}: {}", demo->name, u.error().message);
+    if (spec_) (void)renderer_->upload(scene_);  // it uploaded before: the scene on screen again
+    return makeError("{}: {}", spec->name, u.error().message);
   }
   // Another scene starts its fur's trail afresh; a rebuild or a reload of the same keeps it.
-  if (!demo_ || demo->name != demo_->name) furRing_.clear();
-  demo_ = std::move(demo);
+  if (!spec_ || spec->name != spec_->name) furRing_.clear();
+  spec_ = std::move(spec);
   params_ = std::move(params);
   scene_ = std::move(*built);
   warnings_ = std::move(warnings);
   ++version_;
   warnings_.insert(warnings_.end(), renderer_->warnings().begin(), renderer_->warnings().end());
-  sceneFile_.watch(isSceneFile(demo_->name) ? std::vector<std::string>{demo_->name}
+  sceneFile_.watch(isSceneFile(spec_->name) ? std::vector<std::string>{spec_->name}
                                             : std::vector<std::string>{});
   watchFiles();
   return {};
 }
 
-Result<void> LiveScene::select(std::shared_ptr<const Demo> demo,
+Result<void> LiveScene::select(std::shared_ptr<const SceneSpec> spec,
                                const std::vector<std::string>& sets, float t) {
-  Params params = demoParams(*demo);
+  Params params = defaultParams(*spec);
   for (const std::string& s : sets)
     if (auto r = params.assign(s); !r) return r.error();
-  return show(std::move(demo), std::move(params), t);
+  return show(std::move(spec), std::move(params), t);
 }
 
 Result<void> LiveScene::open(const std::string& nameOrPath, float t) {
-  auto demo = openScene(nameOrPath);
-  if (!demo) return demo.error();
-  return select(*demo, {}, t);
+  auto spec = openScene(nameOrPath);
+  if (!spec) return spec.error();
+  return select(*spec, {}, t);
 }
 
 Result<void> LiveScene::rebuild(float t) {
-  return show(demo_, params_, t);
+  return show(spec_, params_, t);
 }
 
 Result<void> LiveScene::set(const std::string& assignment, float t, bool rebuildScene) {
-  if (!demo_) return makeError("no scene is loaded");
+  if (!spec_) return makeError("no scene is loaded");
   Params next = params_;
   if (auto r = next.assign(assignment); !r) return r.error();
   if (!rebuildScene) {
     params_ = std::move(next);
     return {};
   }
-  return show(demo_, std::move(next), t);
+  return show(spec_, std::move(next), t);
 }
 
 Result<bool> LiveScene::reloadChangedSceneFile(float t) {
-  if (!demo_ || !sceneFile_.changed()) return false;
+  if (!spec_ || !sceneFile_.changed()) return false;
   if (auto r = reloadSceneFile(t); !r) return r.error();
   return true;
 }
 
 bool LiveScene::isTheSceneFile(const std::string& path) const {
-  return demo_ && isSceneFile(demo_->name) && path == demo_->name;
+  return spec_ && isSceneFile(spec_->name) && path == spec_->name;
 }
 
 Result<void> LiveScene::reloadSceneFile(float t) {
-  if (!demo_ || !isSceneFile(demo_->name)) return makeError("the scene is not a scene file");
-  auto loaded = loadSceneFile(demo_->name);
+  if (!spec_ || !isSceneFile(spec_->name)) return makeError("the scene is not a scene file");
+  auto loaded = loadSceneFile(spec_->name);
   if (!loaded) return loaded.error();
-  auto next = std::make_shared<const Demo>(std::move(*loaded));
-  Params kept = demoParams(*next);
+  auto next = std::make_shared<const SceneSpec>(std::move(*loaded));
+  Params kept = defaultParams(*next);
   // A Param the person set keeps its value; one left at its default takes the file's new
   // default (the file's light edited is the light drawn). Out of the new range: the default.
   for (const Param& p : params_.list())
@@ -114,7 +114,7 @@ Result<void> LiveScene::editFile(const std::string& path, const std::string& tex
 }
 
 void LiveScene::pose(float t) {
-  poseDemo(*demo_, scene_, params_, t);
+  poseScene(*spec_, scene_, params_, t);
 }
 
 std::vector<std::string> LiveScene::editableFiles() const {

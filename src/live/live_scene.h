@@ -18,7 +18,7 @@
 #include "base/error.h"
 #include "base/file_watch.h"
 #include "base/params.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "explain/probe_report.h"
 #include "raster/renderer.h"
 #include "scene/orbit.h"
@@ -78,9 +78,9 @@ class LiveScene {
   // A renderer of this size, the scene uploaded to it. Needs a current GL context; on failure
   // the old renderer stays.
   Result<void> resize(glm::ivec2 size);
-  // Shows `demo`: its Params at their defaults with `sets` ("name=value") applied, built and
+  // Shows `spec`: its Params at their defaults with `sets` ("name=value") applied, built and
   // posed at time t. On failure the scene on screen stays.
-  Result<void> select(std::shared_ptr<const Demo> demo, const std::vector<std::string>& sets,
+  Result<void> select(std::shared_ptr<const SceneSpec> spec, const std::vector<std::string>& sets,
                       float t);
   // A built-in scene by name or a scene file by path, as select() shows it.
   Result<void> open(const std::string& nameOrPath, float t);
@@ -135,8 +135,8 @@ class LiveScene {
   uint64_t version() const { return version_; }
   void render() { renderer_->render(scene_); }
 
-  bool hasScene() const { return demo_ != nullptr; }
-  const Demo& demo() const { return *demo_; }
+  bool hasScene() const { return spec_ != nullptr; }
+  const SceneSpec& spec() const { return *spec_; }
   Params& params() { return params_; }
   const Params& params() const { return params_; }
   Scene& scene() { return scene_; }
@@ -152,13 +152,13 @@ class LiveScene {
   std::vector<std::string> editableFiles() const;
 
  private:
-  Result<void> show(std::shared_ptr<const Demo> demo, Params params, float t);
+  Result<void> show(std::shared_ptr<const SceneSpec> spec, Params params, float t);
   void watchFiles();
 
   std::string shaderDir_;
   int msaa_ = 0;
   std::optional<Renderer> renderer_;
-  std::shared_ptr<const Demo> demo_;
+  std::shared_ptr<const SceneSpec> spec_;
   Params params_;
   std::vector<std::string> warnings_;
   Scene scene_;

@@ -3,7 +3,7 @@
 // and when it restarts.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "live/live_scene.h"
 #include "scene/system_values.h"
 
@@ -33,7 +33,7 @@ void LiveScene::moveCamera(const CameraMove& m) {
 }
 
 void LiveScene::poseTrailing(float t, double clock) {
-  animateDemo(*demo_, scene_, params_, t);
+  animateScene(*spec_, scene_, params_, t);
   scene_.pastWorlds.clear();
   if (scene_.lagStep <= 0.0f) return;
   bool sample = clock - lastRingSample_ >= scene_.lagStep;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "base/file.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "gpu/gl.h"
 #include "page/page.h"
 #include "scene/system_values.h"
@@ -135,7 +135,8 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_info() {
 // The built-in scenes: [{name, description}].
 EMSCRIPTEN_KEEPALIVE const char* shadelab_scenes() {
   Json j = Json::array();
-  for (const Demo& d : demos()) j.push_back({{"name", d.name}, {"description", d.description}});
+  for (const SceneSpec& d : builtinScenes())
+    j.push_back({{"name", d.name}, {"description", d.description}});
   return give(j.dump());
 }
 

@@ -123,7 +123,7 @@ struct Scene {
   std::vector<ScreenPass> passes;  // after the 3D picture (its "scene" channel), in order
   DebugView debugView = DebugView::Shaded;
   // Fur lag: pastWorlds[node][k] is the node's world transform k steps ago (k = 0: now), at most
-  // kFurHistory of them. Filled by whoever animates the scene: buildDemo from animate at
+  // kFurHistory of them. Filled by whoever animates the scene: buildScene from animate at
   // t - k * lagStep; a viewer from its frames. Missing entries mean no lag.
   float lagStep = 0.0f;  // seconds per step; 0: no lag
   std::map<std::string, std::vector<glm::mat4>> pastWorlds;

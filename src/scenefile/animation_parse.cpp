@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "scenefile/animation.h"
 #include "scenefile/document.h"
 

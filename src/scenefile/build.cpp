@@ -12,7 +12,7 @@
 #include "import/model.h"
 #include "scene/transform.h"
 #include "scenefile/document.h"
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 
 namespace shadelab::scene_file {
 

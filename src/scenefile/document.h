@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "base/shader_params.h"
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "scene/scene.h"
 #include "scenefile/values.h"
 

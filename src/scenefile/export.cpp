@@ -11,10 +11,10 @@
 
 #include <fmt/format.h>
 
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "scenefile/document.h"
 #include "scenefile/exporter.h"
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 #include "scenefile/scene_file.h"
 
 namespace shadelab {
@@ -142,13 +142,13 @@ Result<OrderedJson> passesJson(const Scene& scene, Exporter& e) {
 
 }  // namespace
 
-Result<std::string> exportScene(const Demo& demo, const Params& params, float t,
+Result<std::string> exportScene(const SceneSpec& spec, const Params& params, float t,
                                 const std::string& outputPath, std::vector<std::string>& warnings) {
   // With a motion the file says, the scene at rest (as built); else posed at t.
   OrderedJson motion;
-  if (!demo.motion.empty()) motion = OrderedJson::parse(demo.motion);
+  if (!spec.motion.empty()) motion = OrderedJson::parse(spec.motion);
   auto built =
-      demo.motion.empty() ? buildDemo(demo, params, t, warnings) : demo.build(params, warnings);
+      spec.motion.empty() ? buildScene(spec, params, t, warnings) : spec.build(params, warnings);
   if (!built) return built.error();
   const Scene& scene = *built;
   std::error_code ec;
@@ -157,7 +157,7 @@ Result<std::string> exportScene(const Demo& demo, const Params& params, float t,
 
   OrderedJson doc;
   doc["shadelab"] = 1;
-  doc["description"] = demo.description;
+  doc["description"] = spec.description;
   doc["params"] = OrderedJson::array();
   cameraAndLights(params, doc);
   if (auto r = settings(scene, e, doc); !r) return r.error();

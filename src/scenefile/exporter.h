@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "scenefile/document.h"
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 
 namespace shadelab::scene_file {
 

@@ -7,7 +7,7 @@
 #include "scene/mesh.h"
 #include "scene/system_values.h"
 #include "scenefile/document.h"
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 
 namespace shadelab::scene_file {
 

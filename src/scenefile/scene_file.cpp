@@ -1,5 +1,6 @@
 // Scene files: the document checked at load, its Params (declared, and annotated in its
-// shaders), the common Params' defaults from its camera and lights, and the Demo that builds it.
+// shaders), the common Params' defaults from its camera and lights, and the SceneSpec that builds
+// it.
 #include "scenefile/scene_file.h"
 
 #include <filesystem>
@@ -28,7 +29,7 @@ constexpr uint64_t kMaxSceneFileBytes = 16u << 20;
 
 namespace {
 
-Result<Demo> parseDocument(std::shared_ptr<Doc> doc, std::string_view text) {
+Result<SceneSpec> parseDocument(std::shared_ptr<Doc> doc, std::string_view text) {
   const std::string& path = doc->path;
   std::error_code ec;
   fs::path absolute = fs::absolute(fs::path(path), ec);
@@ -60,46 +61,46 @@ Result<Demo> parseDocument(std::shared_ptr<Doc> doc, std::string_view text) {
     if (!d) return d.error();
     description = *d;
   }
-  Demo demo{.name = path,
-            .description = description,
-            .common = *common,
-            .declare =
-                [params = *params](Params& p) {
-                  for (const Param& q : params) declareParam(p, q);
-                },
-            .build =
-                [doc](const Params& p, std::vector<std::string>& warnings) {
-                  return scene_file::build(*doc, p, warnings);
-                },
-            .motion = doc->json.contains("animation") ? doc->json["animation"].dump() : ""};
+  SceneSpec spec{.name = path,
+                 .description = description,
+                 .common = *common,
+                 .declare =
+                     [params = *params](Params& p) {
+                       for (const Param& q : params) declareParam(p, q);
+                     },
+                 .build =
+                     [doc](const Params& p, std::vector<std::string>& warnings) {
+                       return scene_file::build(*doc, p, warnings);
+                     },
+                 .motion = doc->json.contains("animation") ? doc->json["animation"].dump() : ""};
   // The animation parsed once, with the file's Params: every Param it reads checked over its
   // whole range, so that posing (with any values they take) cannot fail.
-  auto animation = scene_file::parseAnimation(*doc, demoParams(demo));
+  auto animation = scene_file::parseAnimation(*doc, defaultParams(spec));
   if (!animation) return animation.error();
-  demo.animate = [animation = std::make_shared<const scene_file::Animation>(std::move(*animation))](
+  spec.animate = [animation = std::make_shared<const scene_file::Animation>(std::move(*animation))](
                      Scene& scene, const Params& p, float t) {
     scene_file::animate(*animation, scene, p, t);
   };
   // Everything the file names is read and checked now, at its defaults.
   std::vector<std::string> warnings;
-  if (auto scene = demo.build(demoParams(demo), warnings); !scene) return scene.error();
-  return demo;
+  if (auto scene = spec.build(defaultParams(spec), warnings); !scene) return scene.error();
+  return spec;
 }
 
 }  // namespace
 
-Result<Demo> parseSceneFile(std::string_view text, const std::string& path,
-                            const std::string& confine) {
+Result<SceneSpec> parseSceneFile(std::string_view text, const std::string& path,
+                                 const std::string& confine) {
   auto doc = std::make_shared<Doc>();
   doc->path = path;
   doc->confine = confine;
-  auto demo = parseDocument(doc, text);
+  auto spec = parseDocument(doc, text);
   if (!doc->escaped.empty())  // what was read in its place (nothing) is not the mistake
     return makeError("{}: the path '{}' leaves the folder {}", path, doc->escaped, confine);
-  return demo;
+  return spec;
 }
 
-Result<Demo> loadSceneFile(const std::string& path, const std::string& confine) {
+Result<SceneSpec> loadSceneFile(const std::string& path, const std::string& confine) {
   if (!confine.empty() && !within(confine, path))
     return makeError("{}: the scene file lies outside the folder {}", path, confine);
   auto bytes = readFile(path, kMaxSceneFileBytes);
@@ -118,10 +119,10 @@ bool isScreenShaderFile(const std::string& nameOrPath) {
   return false;
 }
 
-std::string sceneStem(const Demo& demo) {
-  return isSceneFile(demo.name) || isScreenShaderFile(demo.name)
-             ? fs::path(demo.name).stem().string()
-             : demo.name;
+std::string sceneStem(const SceneSpec& spec) {
+  return isSceneFile(spec.name) || isScreenShaderFile(spec.name)
+             ? fs::path(spec.name).stem().string()
+             : spec.name;
 }
 
 namespace {
@@ -192,7 +193,7 @@ Result<Json> screenPasses(const std::string& path) {
 
 }  // namespace
 
-Result<Demo> loadScreenShader(const std::string& path) {
+Result<SceneSpec> loadScreenShader(const std::string& path) {
   if (!fs::is_regular_file(path)) return makeError("{}: cannot open the shader", path);
   auto passes = screenPasses(path);
   if (!passes) return passes.error();
@@ -205,31 +206,31 @@ Result<Demo> loadScreenShader(const std::string& path) {
 
 Result<OpenedScene> openAndBuild(const std::string& nameOrPath, float t,
                                  std::vector<std::string>& warnings) {
-  auto demo = openScene(nameOrPath);
-  if (!demo) return demo.error();
-  OpenedScene opened{.demo = *demo, .params = demoParams(**demo)};
-  auto scene = buildDemo(**demo, opened.params, t, warnings);
+  auto spec = openScene(nameOrPath);
+  if (!spec) return spec.error();
+  OpenedScene opened{.spec = *spec, .params = defaultParams(**spec)};
+  auto scene = buildScene(**spec, opened.params, t, warnings);
   if (!scene) return scene.error();
   opened.scene = std::move(*scene);
   return opened;
 }
 
-Result<std::shared_ptr<const Demo>> openScene(const std::string& nameOrPath) {
+Result<std::shared_ptr<const SceneSpec>> openScene(const std::string& nameOrPath) {
   if (isScreenShaderFile(nameOrPath)) {
-    auto demo = loadScreenShader(nameOrPath);
-    if (!demo) return demo.error();
-    return std::make_shared<const Demo>(std::move(*demo));
+    auto spec = loadScreenShader(nameOrPath);
+    if (!spec) return spec.error();
+    return std::make_shared<const SceneSpec>(std::move(*spec));
   }
   if (isSceneFile(nameOrPath)) {
-    auto demo = loadSceneFile(nameOrPath);
-    if (!demo) return demo.error();
-    return std::make_shared<const Demo>(std::move(*demo));
+    auto spec = loadSceneFile(nameOrPath);
+    if (!spec) return spec.error();
+    return std::make_shared<const SceneSpec>(std::move(*spec));
   }
-  const Demo* d = findDemo(nameOrPath);
+  const SceneSpec* d = findBuiltinScene(nameOrPath);
   if (!d)
     return makeError("unknown scene '{}' (see `shadelab list`, or give a scene file: *.json)",
                      nameOrPath);
-  return std::shared_ptr<const Demo>(std::shared_ptr<const Demo>(), d);
+  return std::shared_ptr<const SceneSpec>(std::shared_ptr<const SceneSpec>(), d);
 }
 
 }  // namespace shadelab

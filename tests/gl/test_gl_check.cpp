@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "base/file.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "explain/check.h"
 #include "gl/gl_environment.h"
 #include "raster/renderer.h"
@@ -114,7 +114,7 @@ namespace {
 
 // The diffuse floor alone (the teapot hidden), as the watch tests see it.
 Scene floorOnly() {
-  auto scene = test::demoScene("diffuse", {"teapot.show=false"}, 0.0f);
+  auto scene = test::builtinScene("diffuse", {"teapot.show=false"}, 0.0f);
   EXPECT_TRUE(scene);
   return scene ? *scene : Scene{};
 }

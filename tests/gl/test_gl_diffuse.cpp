@@ -10,8 +10,8 @@
 #include "base/color.h"
 #include "base/file.h"
 #include "base/image_io.h"
-#include "demo_support.h"
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
+#include "builtin_support.h"
 #include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
 #include "raster/renderer.h"
@@ -22,9 +22,9 @@ namespace {
 
 constexpr int kWidth = 320, kHeight = 180;
 
-Result<Image8> renderDemo(const std::string& name, const std::vector<std::string>& sets, float t,
-                          const std::string& shaderDir, int msaa) {
-  auto scene = test::demoScene(name, sets, t);
+Result<Image8> renderBuiltin(const std::string& name, const std::vector<std::string>& sets, float t,
+                             const std::string& shaderDir, int msaa) {
+  auto scene = test::builtinScene(name, sets, t);
   if (!scene) return scene.error();
   return test::renderScene(
       *scene, {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = msaa});
@@ -37,7 +37,7 @@ class DiffuseTest : public test::GlTest {};
 // Catches any change of the diffuse picture, exactly, on the pinned llvmpipe only (FLIP elsewhere);
 // the physics below is what holds on other drivers.
 TEST_F(DiffuseTest, MatchesGolden) {
-  auto image = renderDemo("diffuse", {}, 0.5f, test::shaderDir(), 0);
+  auto image = renderBuiltin("diffuse", {}, 0.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "diffuse");
 }
@@ -45,7 +45,7 @@ TEST_F(DiffuseTest, MatchesGolden) {
 // Catches any change of the scenegraph picture (slide 23's hierarchy), exactly on the pinned
 // llvmpipe only.
 TEST_F(DiffuseTest, ScenegraphMatchesGolden) {
-  auto image = renderDemo("scenegraph", {}, 1.5f, test::shaderDir(), 0);
+  auto image = renderBuiltin("scenegraph", {}, 1.5f, test::shaderDir(), 0);
   ASSERT_TRUE(image) << image.error().message;
   test::expectMatchesGolden(*image, "scenegraph");
 }
@@ -54,11 +54,11 @@ PhysicsCheck checkFloorIrradiance(const std::string& shaderDir) {
   test::TempDir dir;
   Image8 gray = Image8::create(4, 4, 3, 200);
   if (!savePng(gray, dir.path("gray.png"))) return {.failures = {"cannot write gray.png"}};
-  auto image = renderDemo("diffuse",
-                          {"teapot.show=false", "floor.texture=" + dir.path("gray.png"),
-                           "exposure=" + std::to_string(test::kFloorExposure), "camera.eye=0,7,9",
-                           "camera.target=0,0,0"},
-                          0.0f, shaderDir, 1);
+  auto image = renderBuiltin("diffuse",
+                             {"teapot.show=false", "floor.texture=" + dir.path("gray.png"),
+                              "exposure=" + std::to_string(test::kFloorExposure),
+                              "camera.eye=0,7,9", "camera.target=0,0,0"},
+                             0.0f, shaderDir, 1);
   return test::checkFloorIrradiance(image, kWidth, kHeight);
 }
 
@@ -119,7 +119,7 @@ TEST_F(ReloadTest, KeepsTheLastGoodProgramsUntilTheFileIsFixed) {
   std::string frag = dir.path("shaders/diffuse.frag");
   auto original = readTextFile(frag);
   ASSERT_TRUE(original);
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  auto scene = test::builtinScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene);
   auto renderer =
       Renderer::create({.shaderDir = dir.path("shaders"), .width = 64, .height = 36, .msaa = 1});

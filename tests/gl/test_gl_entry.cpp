@@ -9,7 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "base/color.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "test_support.h"

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "raster/renderer.h"
@@ -172,8 +172,8 @@ TEST_F(EnvmapTest, FresnelFollowsSchlick) {
 }
 
 Result<Image8> renderEnvmapScene(const std::string& shaderDir) {
-  return test::renderDemo("envmap", {}, 0.5f,
-                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
+  return test::renderBuiltin("envmap", {}, 0.5f,
+                             {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
 // Catches any change of the envmap picture, exactly on the pinned llvmpipe only.
@@ -238,7 +238,7 @@ TEST(SkyBound, AMagnifiedViewStepsAtMostOneTexel) {
       }
   EXPECT_GT(magnifiedViews, 3);
   Camera lab{.eye = {0, 2, 4}, .target = {0, 0, 0}};  // the default fov, 1.2
-  EXPECT_TRUE(skyMagnified(256, lab.projection(16.0f / 9.0f), 720)) << "the demos' sky at 720p";
+  EXPECT_TRUE(skyMagnified(256, lab.projection(16.0f / 9.0f), 720)) << "the scenes' sky at 720p";
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/color.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "test_support.h"

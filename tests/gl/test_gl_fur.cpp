@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "raster/renderer.h"
@@ -21,12 +21,12 @@ constexpr int kWidth = 320, kHeight = 180;
 
 Image8 renderFur(const std::vector<std::string>& sets, float t, bool instanced = true,
                  const std::string& shaderDir = test::shaderDir(), int msaa = 0) {
-  auto image = test::renderDemo("fur", sets, t,
-                                {.shaderDir = shaderDir,
-                                 .width = kWidth,
-                                 .height = kHeight,
-                                 .msaa = msaa,
-                                 .furInstancing = instanced});
+  auto image = test::renderBuiltin("fur", sets, t,
+                                   {.shaderDir = shaderDir,
+                                    .width = kWidth,
+                                    .height = kHeight,
+                                    .msaa = msaa,
+                                    .furInstancing = instanced});
   EXPECT_TRUE(image) << image.error().message;
   return image ? *image : Image8();
 }
@@ -137,7 +137,7 @@ namespace {
 // method: within FLIP 0.01 of it (measured: 0.003 at 1920x1080).
 // Catches the culling optimisation removing visible shells. Both sides run the same shaders.
 TEST_F(FurTest, CullingHiddenShellsKeepsThePicture) {
-  auto scene = test::demoScene("fur", {}, 0.5f);
+  auto scene = test::builtinScene("fur", {}, 0.5f);
   ASSERT_TRUE(scene);
   RendererDesc desc{.shaderDir = test::shaderDir(), .width = kWidth, .height = kHeight};
   auto culled = test::renderScene(*scene, desc);
@@ -161,7 +161,7 @@ TEST_F(FurTest, ShellsAfterTheResolveKeepThePicture) {
   for (bool linear : {false, true}) {
     SCOPED_TRACE(linear ? "linear target" : "sRGB8 target");
     for (int shells : {30, 1}) {
-      auto scene = test::demoScene("fur", {fmt::format("fur.shells={}", shells)}, 0.5f);
+      auto scene = test::builtinScene("fur", {fmt::format("fur.shells={}", shells)}, 0.5f);
       ASSERT_TRUE(scene);
       RendererDesc desc{.shaderDir = test::shaderDir(),
                         .width = kWidth,

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/image_io.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gltf_builder.h"
 #include "import/gltf.h"
@@ -86,7 +86,7 @@ TEST_F(GltfRenderTest, NormalMappedModelDrawsLikeItsObjTwin) {
 
   RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180};
   auto render = [&](const std::string& mesh) {
-    return test::renderDemo("normalmap", {"mesh=" + mesh}, 1.0f, desc);
+    return test::renderBuiltin("normalmap", {"mesh=" + mesh}, 1.0f, desc);
   };
   auto fromObj = render(dir.path("twin.obj"));
   auto fromGltf = render(gltf);
@@ -118,7 +118,7 @@ TEST_F(GltfRenderTest, EveryScenesTakesAGltfModel) {
        {"diffuse", "scenegraph", "phong", "envmap", "mirror", "normalmap", "fur"}) {
     std::vector<std::string> sets = {"mesh=" + path};
     if (std::string(scene) == "fur") sets.push_back("fur.shells=4");
-    auto built = test::demoScene(scene, sets, 0.5f);
+    auto built = test::builtinScene(scene, sets, 0.5f);
     ASSERT_TRUE(built) << scene << ": " << built.error().message;
     EXPECT_NE(findNode(built->root, "ring"), nullptr) << scene;
     auto image =

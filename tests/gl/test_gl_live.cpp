@@ -4,7 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "base/file.h"
-#include "demos/common.h"
+#include "builtin/common.h"
 #include "gl/gl_environment.h"
 #include "live/camera_input.h"
 #include "live/live_scene.h"
@@ -73,7 +73,7 @@ TEST_F(LiveSceneTest, AChangeThatFailsLeavesTheSceneOnScreen) {
   EXPECT_FALSE(live.set("exposure=1e9", 0.0f)) << "out of range";
   EXPECT_TRUE(draw() == before);
   EXPECT_FALSE(live.open("no-such-scene", 0.0f));
-  EXPECT_EQ(live.demo().name, "diffuse");
+  EXPECT_EQ(live.spec().name, "diffuse");
 }
 
 // Catches an orbit that drifts off its target or zooms the wrong way.

@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "bench/lower_bound.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "test_support.h"
 
@@ -39,7 +39,7 @@ class FloorScenes : public test::GlTest, public testing::WithParamInterface<cons
 // written again in bench/lower_bound.cpp, so this also holds the framework's shaders to a second
 // writing of them.
 TEST_P(FloorScenes, DrawsTheFrameworksPicture) {
-  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  auto scene = test::builtinScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
   for (int msaa : {1, 4}) {
     if (msaa > resolveMsaa(0)) continue;  // softpipe has no MSAA
@@ -55,7 +55,7 @@ INSTANTIATE_TEST_SUITE_P(Covered, FloorScenes,
 // (sRGB-encoded on write) and the floor's from docs/scene-w.md (gamma 2.2 into RGBA8,
 // back faces culled), FLIP <= 0.01.
 TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
-  auto scene = test::demoScene(test::sourcePath("examples/scene-w.json"), {}, 0.5f);
+  auto scene = test::builtinScene(test::sourcePath("examples/scene-w.json"), {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
   EXPECT_EQ(lowerBoundUnsupported(*scene), "");
   Image8 framework;
@@ -69,13 +69,13 @@ TEST_F(FloorTest, SceneWsFloorDrawsTheScenesPicture) {
 
 // Catches the floor timing a scene it cannot draw (its ratio would compare other work).
 TEST(FloorUnsupported, NamesWhatItDoesNotDraw) {
-  auto texture = test::demoScene("mirror", {"mirror.method=texture"}, 0.5f);
+  auto texture = test::builtinScene("mirror", {"mirror.method=texture"}, 0.5f);
   ASSERT_TRUE(texture);
   EXPECT_EQ(lowerBoundUnsupported(*texture), "its mirror is drawn by the texture method");
-  auto shadows = test::demoScene("diffuse", {"shadows=true"}, 0.5f);
+  auto shadows = test::builtinScene("diffuse", {"shadows=true"}, 0.5f);
   ASSERT_TRUE(shadows);
   EXPECT_EQ(lowerBoundUnsupported(*shadows), "it has shadows");
-  auto spot = test::demoScene("diffuse", {"light0.type=spot"}, 0.5f);
+  auto spot = test::builtinScene("diffuse", {"light0.type=spot"}, 0.5f);
   ASSERT_TRUE(spot);
   EXPECT_EQ(lowerBoundUnsupported(*spot), "a light is not a point light");
 }
@@ -87,7 +87,7 @@ class OutputPaths : public test::GlTest, public testing::WithParamInterface<cons
 // switched on (every pixel darker), blending or the MSAA resolve done on encoded values, a
 // highlight clamped before a mirror dims it. Every scene, 1 and 4 samples.
 TEST_P(OutputPaths, DirectSrgbDrawsTheLinearTargetsPicture) {
-  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  auto scene = test::builtinScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
   for (int msaa : {1, 4}) {
     if (msaa > resolveMsaa(0)) continue;
@@ -108,7 +108,7 @@ TEST_P(OutputPaths, DirectSrgbDrawsTheLinearTargetsPicture) {
 // llvmpipe the bytes are the same, elsewhere a driver may round one step apart.
 TEST_P(OutputPaths, TheResolvePassDrawsTheBlitsPicture) {
   if (resolveMsaa(0) < 4) GTEST_SKIP() << "the driver has no 4x MSAA";
-  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  auto scene = test::builtinScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
   for (bool linear : {false, true}) {
     RendererDesc desc{.shaderDir = test::shaderDir(),

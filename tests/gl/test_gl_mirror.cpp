@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "raster/renderer.h"
@@ -18,7 +18,7 @@ namespace shadelab {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 180;
-const float kMirrorHalf = 2.5f;  // the mirror demo's default mirror.size
+const float kMirrorHalf = 2.5f;  // the mirror scene's default mirror.size
 
 Image8 render(const Scene& scene, int msaa, const std::string& shaderDir = test::shaderDir()) {
   auto image = test::renderScene(
@@ -28,7 +28,7 @@ Image8 render(const Scene& scene, int msaa, const std::string& shaderDir = test:
 }
 
 Scene mirrorScene(const std::vector<std::string>& sets) {
-  auto scene = test::demoScene("mirror", sets, 0.0f);
+  auto scene = test::builtinScene("mirror", sets, 0.0f);
   EXPECT_TRUE(scene) << scene.error().message;
   return scene ? *scene : Scene();
 }

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "base/color.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gltf_builder.h"
 #include "import/model.h"
@@ -106,7 +106,7 @@ TEST_F(ModelMaterialTest, StripsAndFansDrawLikeTheirLists) {
   };
   RendererDesc desc{.shaderDir = test::shaderDir(), .width = 160, .height = 90};
   auto render = [&](const std::string& path) {
-    return test::renderDemo("phong", {"mesh=" + path, "count=1"}, 0.5f, desc);
+    return test::renderBuiltin("phong", {"mesh=" + path, "count=1"}, 0.5f, desc);
   };
   auto list = render(write("list", listed, 4));
   auto strip = render(write("strip", {a, c, b, d}, 5));

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "raster/renderer.h"
@@ -272,7 +272,7 @@ TEST_F(NormalMapTest, FlippedGreenFailsTheCheck) {
 // Catches a flat map that tilts the normal (decode off by more than a rounding), or a mapped normal
 // left in tangent space.
 TEST_F(NormalMapTest, FlatMapChangesNothing) {
-  auto scene = test::demoScene("normalmap", {}, 0.5f);
+  auto scene = test::builtinScene("normalmap", {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
   Image8 flat = Image8::create(4, 4, 3, 128);
   for (int y = 0; y < 4; ++y)
@@ -309,8 +309,8 @@ TEST_F(NormalMapTest, FlatMapChangesNothing) {
 // Catches z rebuilt wrongly from two channels (without the square root, or not at all).
 TEST_F(NormalMapTest, TwoAndThreeChannelMapsAgree) {
   RendererDesc desc{.shaderDir = test::shaderDir(), .width = 320, .height = 180, .msaa = 0};
-  auto three = test::renderDemo("normalmap", {}, 0.5f, desc);
-  auto two = test::renderDemo("normalmap", {"normalmap.channels=2"}, 0.5f, desc);
+  auto three = test::renderBuiltin("normalmap", {}, 0.5f, desc);
+  auto two = test::renderBuiltin("normalmap", {"normalmap.channels=2"}, 0.5f, desc);
   ASSERT_TRUE(three && two);
   long total = 0;
   int maxDiff = 0;
@@ -355,8 +355,8 @@ TEST_F(NormalMapTest, DebugViewsShowTheFrame) {
 }
 
 Result<Image8> renderNormalmapScene(const std::string& shaderDir) {
-  return test::renderDemo("normalmap", {}, 0.5f,
-                          {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
+  return test::renderBuiltin("normalmap", {}, 0.5f,
+                             {.shaderDir = shaderDir, .width = 320, .height = 180, .msaa = 0});
 }
 
 // Catches any change of the normalmap picture, exactly on the pinned llvmpipe only.

@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "raster/renderer.h"
@@ -195,7 +195,7 @@ TEST_F(PhongTest, PhongAndBlinnPhongDifferAsTheirFormulasPredict) {
 constexpr int kGoldenWidth = 320, kGoldenHeight = 180;
 
 Result<Image8> renderPhongScene(const std::string& shaderDir) {
-  return test::renderDemo(
+  return test::renderBuiltin(
       "phong", {}, 0.5f,
       {.shaderDir = shaderDir, .width = kGoldenWidth, .height = kGoldenHeight, .msaa = 0});
 }

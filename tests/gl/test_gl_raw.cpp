@@ -1,7 +1,7 @@
 // The raw-GL reference of `shadelab bench --vs-raw` must draw the framework's picture, or its
 // timing says nothing.
 #include "bench/raw_reference.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 
 namespace shadelab {
@@ -15,7 +15,7 @@ class RawReferenceScenes : public test::GlTest, public testing::WithParamInterfa
 // GL program's. Both load the same shader files: it cannot catch a bug in them, only make the
 // timing of --vs-raw mean something.
 TEST_P(RawReferenceScenes, DrawsTheFrameworksPicture) {
-  auto scene = test::demoScene(GetParam(), {}, 0.5f);
+  auto scene = test::builtinScene(GetParam(), {}, 0.5f);
   ASSERT_TRUE(scene);
   auto framework =
       test::renderScene(*scene, {.shaderDir = test::shaderDir(), .width = 320, .height = 180});
@@ -36,7 +36,7 @@ INSTANTIATE_TEST_SUITE_P(LitScenes, RawReferenceScenes,
 // Catches the raw reference timing a scene it cannot draw.
 TEST_F(RawReferenceTest, RefusesWhatItDoesNotDraw) {
   for (const char* name : {"envmap", "mirror", "fur"}) {
-    auto scene = test::demoScene(name, {}, 0.5f);
+    auto scene = test::builtinScene(name, {}, 0.5f);
     ASSERT_TRUE(scene);
     EXPECT_FALSE(rawUnsupported(*scene).empty()) << name;
     auto raw = rawFrames(*scene, {32, 18}, 1, 1, test::shaderDir());

@@ -6,7 +6,7 @@
 
 #include "base/file.h"
 #include "base/image_io.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/floor_physics.h"
 #include "gl/gl_environment.h"
 #include "scenefile/export.h"
@@ -23,7 +23,7 @@ class SceneFileTest : public test::GlTest {
  protected:
   Result<Image8> render(const std::string& file, const std::vector<std::string>& sets, float t,
                         int width, int height, int msaa = 1) {
-    auto scene = test::demoScene(file, sets, t);
+    auto scene = test::builtinScene(file, sets, t);
     if (!scene) return scene.error();
     return test::renderScene(
         *scene, {.shaderDir = test::shaderDir(), .width = width, .height = height, .msaa = msaa});
@@ -118,9 +118,9 @@ TEST_F(SceneFileTest, CustomCopyOfDiffusePassesTheFloorPhysics) {
 // Catches a custom shader's annotated uniform not becoming a Param, or not reaching the shader.
 TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
   std::string toon = test::sourcePath("examples/toon.json");
-  auto demo = openScene(toon);
-  ASSERT_TRUE(demo) << demo.error().message;
-  Params params = demoParams(**demo);
+  auto spec = openScene(toon);
+  ASSERT_TRUE(spec) << spec.error().message;
+  Params params = defaultParams(**spec);
   ASSERT_TRUE(params.has("bands")) << "the annotation on toon.frag's uniform declares it";
   EXPECT_EQ(params.getInt("bands"), 4);
   auto two = render(toon, {"bands=2"}, 1.0f, 160, 90);
@@ -129,14 +129,14 @@ TEST_F(SceneFileTest, ToonBandsAreAParamThatChangesThePicture) {
   ASSERT_TRUE(two && five && fiveAgain) << (two ? "" : two.error().message);
   EXPECT_GT(meanDifference(*two, *five), 0.5) << "the bands must show";
   EXPECT_EQ(meanDifference(*five, *fiveAgain), 0.0);
-  EXPECT_FALSE(test::demoScene(toon, {"bands=9"}, 0.0f)) << "out of the annotation's range";
+  EXPECT_FALSE(test::builtinScene(toon, {"bands=9"}, 0.0f)) << "out of the annotation's range";
 }
 
 // Catches the scene-file reader building another scene than the built-in one. The same shaders draw
 // both.
 TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
   auto file = render(test::sourcePath("examples/slide23.json"), {}, 0.7f, 320, 180, 0);
-  auto scene = test::demoScene(
+  auto scene = test::builtinScene(
       "diffuse", {"camera.eye=0,14.5,0", "camera.target=0,0,0", "camera.up=0,0,-1"}, 0.7f);
   ASSERT_TRUE(file && scene) << (file ? scene.error().message : file.error().message);
   auto builtIn = test::renderScene(
@@ -149,15 +149,15 @@ TEST_F(SceneFileTest, HandWrittenSlide23FileDrawsItsBuiltInTwin) {
 // pixel, at a time where its motion has moved it (the scene-level check is SceneExport).
 // Catches export losing a setting. The same shaders draw both.
 TEST_F(SceneFileTest, EveryExportedBuiltInSceneDrawsTheSamePicture) {
-  for (const Demo& demo : demos()) {
-    SCOPED_TRACE(demo.name);
-    const std::string path = dir.path(demo.name + ".json");
+  for (const SceneSpec& spec : builtinScenes()) {
+    SCOPED_TRACE(spec.name);
+    const std::string path = dir.path(spec.name + ".json");
     std::vector<std::string> warnings;
-    auto text = exportScene(demo, demoParams(demo), 0.7f, path, warnings);
+    auto text = exportScene(spec, defaultParams(spec), 0.7f, path, warnings);
     ASSERT_TRUE(text) << text.error().message;
     ASSERT_TRUE(writeFileAtomic(path, *text));
     auto file = render(path, {}, 0.7f, 160, 90, 0);
-    auto builtIn = render(demo.name, {}, 0.7f, 160, 90, 0);
+    auto builtIn = render(spec.name, {}, 0.7f, 160, 90, 0);
     ASSERT_TRUE(file && builtIn) << (file ? builtIn.error().message : file.error().message);
     EXPECT_EQ(meanDifference(*file, *builtIn), 0.0);
   }
@@ -177,7 +177,7 @@ TEST_F(SceneFileTest, EveryExampleRenders) {
     if (path.extension() != ".json" && !screenShader) continue;
     const fs::directory_entry entry(path);
     ++examples;
-    auto scene = test::demoScene(entry.path().string(), {}, 1.0f);
+    auto scene = test::builtinScene(entry.path().string(), {}, 1.0f);
     ASSERT_TRUE(scene) << entry.path() << ": " << scene.error().message;
     auto image = test::renderScene(*scene, {.shaderDir = test::shaderDir(),
                                             .strictFeeds = true,

@@ -7,8 +7,8 @@
 #include <glm/matrix.hpp>
 
 #include "base/color.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "scenefile/scene_file.h"
@@ -143,7 +143,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
 // Catches the "scene" channel not being the 3D picture (or not in linear light), or the pass's
 // output encoded again: an identity pass stores the scene's linear values as they are.
 TEST_F(ScreenPassTest, APostPassReadsTheScenesLinearPicture) {
-  auto built = test::demoScene("diffuse", {}, 0.0f);
+  auto built = test::builtinScene("diffuse", {}, 0.0f);
   ASSERT_TRUE(built) << built.error().message;
   Scene base = std::move(*built);
   auto plain = test::renderScene(
@@ -171,7 +171,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
 // post-processed raster against a plain trace), or the traced picture given to them upside down
 // or not in linear light.
 TEST_F(ScreenPassTest, PassesApplyToTheTracersPictureToo) {
-  auto built = test::demoScene("diffuse", {}, 0.0f);
+  auto built = test::builtinScene("diffuse", {}, 0.0f);
   ASSERT_TRUE(built) << built.error().message;
   // An inverting pass that keeps the left half as it is: flipped rows would show.
   Scene post = screen(R"(
@@ -255,10 +255,10 @@ void main() {
   gl_FragColor = vec4(st.x, v_texcoord.y, u_time / 10.0, 1.0);
 }
 )");
-  auto demo = openScene(path);
-  ASSERT_TRUE(demo) << demo.error().message;
+  auto spec = openScene(path);
+  ASSERT_TRUE(spec) << spec.error().message;
   std::vector<std::string> warnings;
-  auto scene = buildDemo(**demo, demoParams(**demo), 2.0f, warnings);
+  auto scene = buildScene(**spec, defaultParams(**spec), 2.0f, warnings);
   ASSERT_TRUE(scene) << scene.error().message;
   ASSERT_EQ(scene->passes.size(), 1u);
   scene->time = 2.0f;
@@ -300,16 +300,16 @@ TEST_F(ScreenPassTest, AScreenShadersAnnotatedUniformsAreParams) {
 uniform float gain; // param 0.25 [0, 1] how bright
 void mainImage(out vec4 fragColor, in vec2 fragCoord) { fragColor = vec4(gain, 0.0, 0.0, 1.0); }
 )");
-  auto demo = openScene(path);
-  ASSERT_TRUE(demo) << demo.error().message;
-  Params params = demoParams(**demo);
+  auto spec = openScene(path);
+  ASSERT_TRUE(spec) << spec.error().message;
+  Params params = defaultParams(**spec);
   ASSERT_TRUE(params.find("gain")) << "the annotation is a Param";
   for (float gain : {0.25f, 0.75f}) {
     if (gain != 0.25f) {
       ASSERT_TRUE(params.setValue("gain", gain));
     }
     std::vector<std::string> warnings;
-    auto scene = buildDemo(**demo, params, 0.0f, warnings);
+    auto scene = buildScene(**spec, params, 0.0f, warnings);
     ASSERT_TRUE(scene) << scene.error().message;
     auto r = renderer(*scene);
     ASSERT_TRUE(r);
@@ -345,10 +345,10 @@ void main() {
 #endif
 }
 )");
-  auto demo = openScene(path);
-  ASSERT_TRUE(demo) << demo.error().message;
+  auto spec = openScene(path);
+  ASSERT_TRUE(spec) << spec.error().message;
   std::vector<std::string> warnings;
-  auto scene = buildDemo(**demo, demoParams(**demo), 0.0f, warnings);
+  auto scene = buildScene(**spec, defaultParams(**spec), 0.0f, warnings);
   ASSERT_TRUE(scene) << scene.error().message;
   ASSERT_EQ(scene->passes.size(), 3u);
   auto r = renderer(*scene);

@@ -13,7 +13,7 @@
 #include <glm/matrix.hpp>
 
 #include "base/color.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/shadow_scenes.h"
 #include "scene/shapes.h"

@@ -2,9 +2,9 @@
 // equations (direct lighting without shadows, sky reflections, a planar mirror) FLIP stays below
 // a threshold set from measurement; a tracer without specular, or without the mirror, fails it.
 #include "base/color.h"
+#include "builtin/scene_spec.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
-#include "demos/demo.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "trace/probe.h"
@@ -41,8 +41,8 @@ Pair renderBoth(const Scene& raster, const Scene& traced) {
   return p;
 }
 
-Scene demo(const std::string& name, const std::vector<std::string>& sets = {}) {
-  auto scene = test::demoScene(name, sets, 0.5f);
+Scene spec(const std::string& name, const std::vector<std::string>& sets = {}) {
+  auto scene = test::builtinScene(name, sets, 0.5f);
   EXPECT_TRUE(scene) << scene.error().message;
   return scene ? *scene : Scene();
 }
@@ -57,7 +57,7 @@ class TraceTest : public test::GlTest {};
 // < 0.03), on any driver: a term dropped, a wrong falloff, a vector in the wrong space.
 TEST_F(TraceTest, DirectLightingAgreesWithTheRasterizer) {
   for (const char* name : {"diffuse", "phong"}) {
-    Scene scene = demo(name);
+    Scene scene = spec(name);
     Pair p = renderBoth(scene, scene);
     EXPECT_LT(p.flip, kThreshold) << name;
   }
@@ -73,7 +73,7 @@ constexpr float kShadowThreshold = 0.03f;
 // mirror.
 TEST_F(TraceTest, ShadowsAgreeWithTheTracer) {
   for (const char* name : {"diffuse", "phong", "scenegraph", "mirror"}) {
-    Scene scene = demo(name, {"shadows=true"});
+    Scene scene = spec(name, {"shadows=true"});
     Pair p = renderBoth(scene, scene);
     EXPECT_LT(p.flip, kShadowThreshold) << name;
     Scene unshadowed = scene;
@@ -119,7 +119,7 @@ TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
   for (const Case& c : cases) {
     std::vector<std::string> sets = c.sets;
     sets.push_back("shadows=true");
-    Scene scene = demo(c.name, sets);
+    Scene scene = spec(c.name, sets);
     Pair p = renderBoth(scene, scene);
     EXPECT_LT(p.flip, c.bound) << c.name;
     std::printf("%s %s with shadows: FLIP %.4f (bound %.3f)\n", c.name,
@@ -129,7 +129,7 @@ TEST_F(TraceTest, EveryScenesShadowsAgreeWithTheTracer) {
 
 // Shows the FLIP bound sees a specular term missing (here in the tracer).
 TEST_F(TraceTest, ATracerWithoutSpecularFailsIt) {
-  Scene scene = demo("phong");
+  Scene scene = spec("phong");
   Scene dropped = scene;
   for (Material& m : dropped.materials) m.specular = glm::vec3(0.0f);  // the tracer's term, gone
   Pair p = renderBoth(scene, dropped);
@@ -155,7 +155,7 @@ TEST_F(TraceTest, SkyReflectionMatchesTheEnvironmentMap) {
 // Catches the mirror's reflection or blending (F vs 1 - F) differing from the tracer's, and shows
 // the bound sees a missing reflection.
 TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
-  Scene scene = demo("mirror");
+  Scene scene = spec("mirror");
   Pair p = renderBoth(scene, scene);
   EXPECT_LT(p.flip, kThreshold);
   Scene dull = scene;
@@ -167,8 +167,8 @@ TEST_F(TraceTest, PlanarMirrorAgreesAndAMissingReflectionFails) {
 
 // Catches a scene the tracer cannot trace. CPU only.
 TEST(Tracer, TracesEveryScene) {
-  for (const Demo& d : demos()) {
-    auto t = traceScene(demo(d.name), {.width = 32, .height = 18, .spp = 1});
+  for (const SceneSpec& d : builtinScenes()) {
+    auto t = traceScene(spec(d.name), {.width = 32, .height = 18, .spp = 1});
     ASSERT_TRUE(t) << d.name << ": " << t.error().message;
     EXPECT_GE(t->rays, uint64_t(32 * 18)) << d.name << ": a camera ray per pixel at least";
   }
@@ -176,7 +176,7 @@ TEST(Tracer, TracesEveryScene) {
 
 // Catches a race or thread-dependent sampling in the tracer.
 TEST(Tracer, SameImageForAnyThreadCount) {
-  Scene scene = demo("envmap");
+  Scene scene = spec("envmap");
   auto one = traceScene(scene, {.width = 64, .height = 36, .spp = 4, .threads = 1});
   auto two = traceScene(scene, {.width = 64, .height = 36, .spp = 4, .threads = 2});
   ASSERT_TRUE(one && two);

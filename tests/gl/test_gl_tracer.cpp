@@ -1,9 +1,9 @@
 // The tracer on its own (no GL): regions, the stepped reference, packets, the lab's BVH held to
 // Embree's, fur, gloss and shadows; and the probe's terms against the slides' formulas.
 #include "base/color.h"
+#include "builtin/scene_spec.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
-#include "demos/demo.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "trace/probe.h"
@@ -17,8 +17,8 @@
 namespace shadelab {
 namespace {
 
-Scene demo(const std::string& name, const std::vector<std::string>& sets = {}) {
-  auto scene = test::demoScene(name, sets, 0.5f);
+Scene builtinScene(const std::string& name, const std::vector<std::string>& sets = {}) {
+  auto scene = test::builtinScene(name, sets, 0.5f);
   EXPECT_TRUE(scene) << scene.error().message;
   return scene ? *scene : Scene();
 }
@@ -27,7 +27,7 @@ Scene demo(const std::string& name, const std::vector<std::string>& sets = {}) {
 // and nothing outside it. Catches a region's pixels drawing another pixel's random stream, or
 // the region taken from the bottom left.
 TEST(Tracer, ARegionIsTracedAsInTheWholePicture) {
-  Scene scene = demo("phong");
+  Scene scene = builtinScene("phong");
   scene.shadows = true;
   TraceDesc all{.width = 70, .height = 40, .spp = 4};
   TraceDesc part = all;
@@ -58,7 +58,7 @@ TEST(Tracer, ARegionIsTracedAsInTheWholePicture) {
 // restart starts from nothing. Catches a band traced twice or skipped, a pass of the wrong
 // sample set, a mean divided by the wrong count.
 TEST(Tracer, TheSteppedReferenceIsTheMeanOfItsPasses) {
-  Scene scene = demo("phong");
+  Scene scene = builtinScene("phong");
   scene.shadows = true;
   const int w = 40, h = 37;  // three bands, the last partial
   SteppedTrace stepped;
@@ -144,7 +144,7 @@ TEST(Tracer, PacketsTraceWhatOneRayAtATimeTraces) {
       {"fur", {"shadows=true"}},
       {"mirror", {"shadows=true"}}};
   for (const Case& c : cases) {
-    Scene scene = demo(c.scene, c.sets);
+    Scene scene = builtinScene(c.scene, c.sets);
     if (c.secondLight) scene.lights.push_back({.position = {-3.0f, 6.0f, 2.0f}});
     auto packets = traceScene(scene, {.width = 37, .height = 21, .spp = 4});
     ASSERT_TRUE(packets) << c.scene << ": " << packets.error().message;
@@ -167,8 +167,8 @@ TEST(Tracer, PacketsTraceWhatOneRayAtATimeTraces) {
 // the wrong order, the fur shells' strand filter not applied, a box test that skips a node.
 TEST(Tracer, TheBvhFindsWhatEmbreeFinds) {
   constexpr int w = 48, h = 27;
-  for (const Demo& d : demos()) {
-    Scene scene = demo(d.name);
+  for (const SceneSpec& d : builtinScenes()) {
+    Scene scene = builtinScene(d.name);
     scene.shadows = true;
     World embree, bvh;
     ASSERT_TRUE(embree.build(scene, Intersector::Embree)) << d.name;
@@ -226,7 +226,7 @@ TEST(Tracer, TheBvhFindsWhatEmbreeFinds) {
 TEST(Tracer, FurShellsWidenTheSilhouette) {
   const std::vector<std::string> plain = {"floor.show=false", "sky.intensity=0", "fur.length=1.5"};
   auto covered = [&](std::vector<std::string> sets) {
-    auto t = traceScene(demo("fur", sets), {.width = 96, .height = 54, .spp = 4});
+    auto t = traceScene(builtinScene("fur", sets), {.width = 96, .height = 54, .spp = 4});
     EXPECT_TRUE(t);
     int n = 0;
     for (size_t i = 0; i < t->image.pixels.size(); i += 3)
@@ -271,7 +271,7 @@ TEST(Tracer, GlossyReflectionBlendsNeighbouringDirections) {
 
 // Catches the tracer's shadow rays not occluding.
 TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
-  Scene lit = demo("diffuse"), shadowed = lit;
+  Scene lit = builtinScene("diffuse"), shadowed = lit;
   shadowed.shadows = true;
   auto a = traceScene(lit, {.width = 96, .height = 54, .spp = 4});
   auto b = traceScene(shadowed, {.width = 96, .height = 54, .spp = 4});
@@ -289,7 +289,7 @@ TEST(Tracer, ShadowsDarkenTheFloorUnderTheTeapot) {
 // with the wrong vector (a model-space normal, L not normalized, d instead of d^2).
 TEST(Probe, TheDiffuseFloorsTermsAreSlide27s) {
   constexpr int kW = 160, kH = 90;
-  Scene scene = demo("diffuse");
+  Scene scene = builtinScene("diffuse");
   auto p = probePixel(scene, kW, kH, 80, 80);
   ASSERT_TRUE(p) << p.error().message;
   ASSERT_TRUE(p->hit);
@@ -320,7 +320,7 @@ TEST(Probe, TheDiffuseFloorsTermsAreSlide27s) {
 // vector (L instead of R, the half vector in Phong) or the exponent left out.
 TEST(Probe, APhongHighlightFollowsTheMirrorDirection) {
   constexpr int kW = 160, kH = 90;
-  Scene scene = demo("phong");
+  Scene scene = builtinScene("phong");
   auto traced = traceScene(scene, {.width = kW, .height = kH, .spp = 1});
   ASSERT_TRUE(traced);
   int best = 0;

@@ -17,7 +17,7 @@
 #include <glm/matrix.hpp>
 
 #include "base/color.h"
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
 #include "scene/shapes.h"

@@ -13,9 +13,9 @@
 #include "base/color.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "builtin/scene_spec.h"
+#include "builtin_support.h"
 #include "compare/metrics.h"
-#include "demo_support.h"
-#include "demos/demo.h"
 #include "gpu/context.h"
 #include "test_support.h"
 #include "trace/tracer.h"
@@ -53,7 +53,7 @@ TEST(Viewer, ScriptedScreenshotIsTheHeadlessRender) {
 
   auto context = createHeadlessContext({.debug = true});
   ASSERT_TRUE(context) << context.error().message;
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  auto scene = test::builtinScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene);
   auto headless = test::renderScene(
       *scene, {.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180});
@@ -122,7 +122,7 @@ TEST(Viewer, LiveShaderEditingKeepsTheLastGoodProgramAndRecovers) {
 
 TEST(Viewer, EverySceneOpens) {
   if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
-  for (const Demo& d : demos()) EXPECT_EQ(runView(scripted(d.name, 2)), 0) << d.name;
+  for (const SceneSpec& d : builtinScenes()) EXPECT_EQ(runView(scripted(d.name, 2)), 0) << d.name;
   for (const char* file : {"examples/toon.json", "examples/models.json"})
     EXPECT_EQ(runView(scripted(test::sourcePath(file), 2)), 0) << file;
 }
@@ -181,7 +181,7 @@ TEST(Viewer, ProbingAPixelGivesItsTermsAndItsValue) {
   ASSERT_TRUE((*viewer)->run());
   ASSERT_TRUE(probed) << error;
   EXPECT_EQ(error, "");
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  auto scene = test::builtinScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene);
   auto want = probePixel(*scene, 160, 90, 80, 70);
   ASSERT_TRUE(want);
@@ -217,7 +217,7 @@ TEST(Viewer, AWatchedExpressionIsReadAtTheProbedPixel) {
   ASSERT_TRUE(probed);
   EXPECT_EQ(probed->watchError, "");
   EXPECT_EQ(probed->watchedComponents, 1);
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  auto scene = test::builtinScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene);
   float want = glm::length(scene->lights[0].position - probed->terms.position);
   EXPECT_NEAR(probed->watched.x, want, 2e-3f * want);
@@ -226,7 +226,7 @@ TEST(Viewer, AWatchedExpressionIsReadAtTheProbedPixel) {
 // What the live reference shows at `spp` for the phong scene with `sets`: the mean of passes
 // 0 .. spp - 1, each the trace at 1 spp of its own sequence (ProgressiveTrace's passes).
 Image8 referenceAt(const std::vector<std::string>& sets, glm::ivec2 size, int spp) {
-  auto scene = test::demoScene("phong", sets, 0.5f);
+  auto scene = test::builtinScene("phong", sets, 0.5f);
   EXPECT_TRUE(scene);
   auto tracer = Tracer::create(*scene);
   EXPECT_TRUE(tracer);

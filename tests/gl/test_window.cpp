@@ -3,7 +3,7 @@
 
 #include <cstdlib>
 
-#include "demo_support.h"
+#include "builtin_support.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "test_support.h"
@@ -24,7 +24,7 @@ TEST(Window, RendersTheDiffuseSceneLikeTheHeadlessPath) {
   ASSERT_TRUE(context) << context.error().message;
   EXPECT_GE((*context)->framebufferSize().x, 1);
 
-  auto scene = test::demoScene("diffuse", {}, 0.5f);
+  auto scene = test::builtinScene("diffuse", {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
   RendererDesc desc{.shaderDir = test::sourcePath("shaders"), .width = 320, .height = 180};
   auto windowed = test::renderScene(*scene, desc);
@@ -55,7 +55,7 @@ TEST(Window, TheBlitShowsTheOutputsBytes) {
   auto context = createWindowContext({.width = 64, .height = 36, .visible = false});
   ASSERT_TRUE(context) << context.error().message;
   glm::ivec2 size = (*context)->framebufferSize();
-  auto scene = test::demoScene("phong", {}, 0.5f);
+  auto scene = test::builtinScene("phong", {}, 0.5f);
   ASSERT_TRUE(scene) << scene.error().message;
   for (int msaa : {1, 4}) {
     auto renderer = Renderer::create({.shaderDir = test::sourcePath("shaders"),

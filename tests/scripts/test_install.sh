@@ -45,7 +45,7 @@ awk -v f="$f" 'BEGIN { exit !(f <= 0.01) }' || fail "app vs tests/golden/my-app.
 "$app" --headless "$tmp/file.png" --time 1.5 --scene "$src/examples/toon.json"
 "$shadelab" render "$src/examples/toon.json" -o "$tmp/file-ref.png" --size 640x360 --time 1.5 >/dev/null
 cmp -s "$tmp/file.png" "$tmp/file-ref.png" || fail "my-app --scene draws another picture than shadelab render"
-for f in include/shadelab/scenefile/scene_file.h include/shadelab/demos/demo.h \
+for f in include/shadelab/scenefile/scene_file.h include/shadelab/builtin/scene_spec.h \
   include/shadelab/common/abi.h lib/libshadelab_scenefile.a; do
   [ -e "$tmp/prefix/$f" ] || fail "the install lacks $f"
 done

@@ -11,7 +11,7 @@
 
 #include "base/file.h"
 #include "scenefile/export.h"
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 #include "scenefile/scene_file.h"
 #include "test_support.h"
 
@@ -83,15 +83,15 @@ struct Case {
   std::vector<std::string> sets;
 };
 
-Params paramsOf(const Demo& demo, const std::vector<std::string>& sets) {
-  Params p = demoParams(demo);
+Params paramsOf(const SceneSpec& spec, const std::vector<std::string>& sets) {
+  Params p = defaultParams(spec);
   for (const std::string& s : sets) EXPECT_TRUE(p.assign(s)) << s;
   return p;
 }
 
 std::vector<Case> cases() {
   std::vector<Case> all;
-  for (const Demo& d : demos()) all.push_back({d.name, {}});
+  for (const SceneSpec& d : builtinScenes()) all.push_back({d.name, {}});
   const std::string photo = test::dataPath("obj/checker.png");
   std::vector<Case> variants = {
       {"diffuse", {"floor.size=3", "teapot.color=0.2,0.5,0.7", "spin=2.5", "exposure=7"}},
@@ -122,16 +122,16 @@ TEST(SceneExport, EveryBuiltInSceneLoadsBackAsTheSameScene) {
   const float t = 0.7f;  // the motion has moved everything it moves
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.scene + (c.sets.empty() ? "" : " --set " + c.sets.front() + " ..."));
-    const Demo* demo = findDemo(c.scene);
-    ASSERT_TRUE(demo);
-    Params params = paramsOf(*demo, c.sets);
+    const SceneSpec* spec = findBuiltinScene(c.scene);
+    ASSERT_TRUE(spec);
+    Params params = paramsOf(*spec, c.sets);
     std::vector<std::string> warnings;
-    auto text = exportScene(*demo, params, t, dir.path(c.scene + ".json"), warnings);
+    auto text = exportScene(*spec, params, t, dir.path(c.scene + ".json"), warnings);
     ASSERT_TRUE(text) << text.error().message;
     auto file = parseSceneFile(*text, dir.path(c.scene + ".json"));
     ASSERT_TRUE(file) << file.error().message;
-    auto original = buildDemo(*demo, params, t, warnings);
-    auto loaded = buildDemo(*file, demoParams(*file), t, warnings);
+    auto original = buildScene(*spec, params, t, warnings);
+    auto loaded = buildScene(*file, defaultParams(*file), t, warnings);
     ASSERT_TRUE(original && loaded);
     expectSameScene(*original, *loaded);
     EXPECT_TRUE(warnings.empty()) << warnings.front();
@@ -140,15 +140,15 @@ TEST(SceneExport, EveryBuiltInSceneLoadsBackAsTheSameScene) {
 
 TEST(SceneExport, WritingTheWrittenFileAgainIsAFixedPoint) {
   test::TempDir dir;
-  for (const Demo& demo : demos()) {
-    SCOPED_TRACE(demo.name);
+  for (const SceneSpec& spec : builtinScenes()) {
+    SCOPED_TRACE(spec.name);
     std::vector<std::string> warnings;
-    const std::string path = dir.path(demo.name + ".json");
-    auto first = exportScene(demo, demoParams(demo), 0.4f, path, warnings);
+    const std::string path = dir.path(spec.name + ".json");
+    auto first = exportScene(spec, defaultParams(spec), 0.4f, path, warnings);
     ASSERT_TRUE(first) << first.error().message;
     auto file = parseSceneFile(*first, path);
     ASSERT_TRUE(file) << file.error().message;
-    auto second = exportScene(*file, demoParams(*file), 0.4f, path, warnings);
+    auto second = exportScene(*file, defaultParams(*file), 0.4f, path, warnings);
     ASSERT_TRUE(second) << second.error().message;
     EXPECT_EQ(*first, *second);
   }
@@ -157,18 +157,18 @@ TEST(SceneExport, WritingTheWrittenFileAgainIsAFixedPoint) {
 TEST(SceneExport, TheMotionsParamsAreTheFilesToSet) {
   test::TempDir dir;
   std::vector<std::string> warnings;
-  const Demo& diffuse = *findDemo("diffuse");
+  const SceneSpec& diffuse = *findBuiltinScene("diffuse");
   auto text =
       exportScene(diffuse, paramsOf(diffuse, {"spin=3"}), 0.0f, dir.path("d.json"), warnings);
   ASSERT_TRUE(text);
   auto file = parseSceneFile(*text, dir.path("d.json"));
   ASSERT_TRUE(file);
-  Params p = demoParams(*file);
+  Params p = defaultParams(*file);
   ASSERT_TRUE(p.has("spin"));
   EXPECT_EQ(p.get(FloatKey{"spin"}), 3.0f);  // the exported value is the file's default
   // --set on the file turns the teapot as --set on the built-in scene does.
-  auto built = buildDemo(diffuse, paramsOf(diffuse, {"spin=-1.5"}), 2.0f, warnings);
-  auto fromFile = buildDemo(*file, paramsOf(*file, {"spin=-1.5"}), 2.0f, warnings);
+  auto built = buildScene(diffuse, paramsOf(diffuse, {"spin=-1.5"}), 2.0f, warnings);
+  auto fromFile = buildScene(*file, paramsOf(*file, {"spin=-1.5"}), 2.0f, warnings);
   ASSERT_TRUE(built && fromFile);
   expectSameScene(*built, *fromFile);
 }
@@ -179,8 +179,9 @@ TEST(SceneExport, TheMotionsParamsAreTheFilesToSet) {
 TEST(SceneExport, TheScenegraphsJointsMoveAsTheBuiltInAtEveryTime) {
   test::TempDir dir;
   std::vector<std::string> warnings;
-  const Demo& scenegraph = *findDemo("scenegraph");
-  auto text = exportScene(scenegraph, demoParams(scenegraph), 0.0f, dir.path("s.json"), warnings);
+  const SceneSpec& scenegraph = *findBuiltinScene("scenegraph");
+  auto text =
+      exportScene(scenegraph, defaultParams(scenegraph), 0.0f, dir.path("s.json"), warnings);
   ASSERT_TRUE(text) << text.error().message;
   EXPECT_NE(text->find("\"swing\""), std::string::npos) << "written with its motion, not posed";
   auto file = parseSceneFile(*text, dir.path("s.json"));
@@ -189,8 +190,8 @@ TEST(SceneExport, TheScenegraphsJointsMoveAsTheBuiltInAtEveryTime) {
        {std::vector<std::string>{}, std::vector<std::string>{"speed=2.5", "target.radius=4"}})
     for (float t : {0.0f, 0.7f, 1.3f, 5.1f, 12.4f}) {
       SCOPED_TRACE(fmt::format("t = {}, {} Params set", t, sets.size()));
-      auto built = buildDemo(scenegraph, paramsOf(scenegraph, sets), t, warnings);
-      auto loaded = buildDemo(*file, paramsOf(*file, sets), t, warnings);
+      auto built = buildScene(scenegraph, paramsOf(scenegraph, sets), t, warnings);
+      auto loaded = buildScene(*file, paramsOf(*file, sets), t, warnings);
       ASSERT_TRUE(built && loaded);
       expectSameScene(*built, *loaded);
     }
@@ -201,15 +202,15 @@ TEST(SceneExport, SceneFilesExportToo) {
   for (const char* example :
        {"examples/toon.json", "examples/slide23.json", "examples/scene-w.json"}) {
     SCOPED_TRACE(example);
-    auto demo = loadSceneFile(test::sourcePath(example));
-    ASSERT_TRUE(demo) << demo.error().message;
+    auto spec = loadSceneFile(test::sourcePath(example));
+    ASSERT_TRUE(spec) << spec.error().message;
     std::vector<std::string> warnings;
-    auto text = exportScene(*demo, paramsOf(*demo, {}), 1.3f, dir.path("x.json"), warnings);
+    auto text = exportScene(*spec, paramsOf(*spec, {}), 1.3f, dir.path("x.json"), warnings);
     ASSERT_TRUE(text) << text.error().message;
     auto file = parseSceneFile(*text, dir.path("x.json"));
     ASSERT_TRUE(file) << file.error().message;
-    auto a = buildDemo(*demo, demoParams(*demo), 1.3f, warnings);
-    auto b = buildDemo(*file, demoParams(*file), 1.3f, warnings);
+    auto a = buildScene(*spec, defaultParams(*spec), 1.3f, warnings);
+    auto b = buildScene(*file, defaultParams(*file), 1.3f, warnings);
     ASSERT_TRUE(a && b);
     expectSameScene(*a, *b);
   }
@@ -217,7 +218,7 @@ TEST(SceneExport, SceneFilesExportToo) {
 
 TEST(SceneExport, AModelsMeshIsRefusedByNodeNotWrittenWrong) {
   test::TempDir dir;
-  const Demo& diffuse = *findDemo("diffuse");
+  const SceneSpec& diffuse = *findBuiltinScene("diffuse");
   std::vector<std::string> warnings;
   auto text = exportScene(diffuse, paramsOf(diffuse, {"mesh=" + test::dataPath("obj/cube.obj")}),
                           0.0f, dir.path("m.json"), warnings);

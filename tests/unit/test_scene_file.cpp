@@ -25,18 +25,18 @@ std::string scene(const std::string& extra = "") {
 
 Result<Scene> built(const std::string& text, const std::vector<std::string>& sets = {},
                     float t = 0.0f) {
-  auto demo = parseSceneFile(text, "/nowhere/test.json");
-  if (!demo) return demo.error();
-  Params params = demoParams(*demo);
+  auto spec = parseSceneFile(text, "/nowhere/test.json");
+  if (!spec) return spec.error();
+  Params params = defaultParams(*spec);
   for (const std::string& s : sets)
     if (auto r = params.assign(s); !r) return r.error();
   std::vector<std::string> warnings;
-  return buildDemo(*demo, params, t, warnings);
+  return buildScene(*spec, params, t, warnings);
 }
 
 std::string error(const std::string& text) {
-  auto demo = parseSceneFile(text, "/nowhere/test.json");
-  return demo ? std::string("(loaded)") : demo.error().message;
+  auto spec = parseSceneFile(text, "/nowhere/test.json");
+  return spec ? std::string("(loaded)") : spec.error().message;
 }
 
 TEST(SceneFile, BuildsNodesMaterialsMeshesAndTheCommonParams) {

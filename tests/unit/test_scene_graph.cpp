@@ -1,10 +1,10 @@
-// Scene graph: world = parent * local at any depth, look-towards frames, the scenegraph demo.
+// Scene graph: world = parent * local at any depth, look-towards frames, the scenegraph scene.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "scene/camera.h"
 #include "scene/node.h"
 
@@ -109,17 +109,17 @@ int depthOf(const Node& node, const std::string& name, int depth = 0) {
   return -1;
 }
 
-TEST(ScenegraphDemo, HeadFacesTheMovingTargetAndTheTeapotIsDeep) {
-  const Demo* demo = findDemo("scenegraph");
-  ASSERT_NE(demo, nullptr);
-  Params params = demoParams(*demo);
+TEST(ScenegraphSpec, HeadFacesTheMovingTargetAndTheTeapotIsDeep) {
+  const SceneSpec* spec = findBuiltinScene("scenegraph");
+  ASSERT_NE(spec, nullptr);
+  Params params = defaultParams(*spec);
   std::vector<std::string> warnings;
-  auto scene = buildDemo(*demo, params, 0.0f, warnings);
+  auto scene = buildScene(*spec, params, 0.0f, warnings);
   ASSERT_TRUE(scene) << scene.error().message;
   EXPECT_GE(depthOf(scene->root, "teapot"), 4);  // root > body > shoulder > elbow > hand > teapot
   glm::vec3 previousTarget(0.0f);
   for (float t : {0.0f, 0.9f, 2.3f, 4.1f, 7.7f}) {
-    animateDemo(*demo, *scene, params, t);
+    animateScene(*spec, *scene, params, t);
     glm::mat4 head, target, body;
     ASSERT_TRUE(worldTransform(scene->root, "head", head));
     ASSERT_TRUE(worldTransform(scene->root, "target", target));

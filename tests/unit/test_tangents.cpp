@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "demos/demo.h"
+#include "builtin/scene_spec.h"
 #include "mesh_checks.h"
 #include "scene/shapes.h"
 #include "scene/teapot.h"
@@ -116,20 +116,20 @@ TEST(Tangents, NoUvAreaStillGivesAFrame) {
 }
 
 // Slide 59's ring, reproducibly: entry k is the pose of animate(t - k * lagStep).
-TEST(FurHistory, BuildDemoRecordsThePastPoses) {
-  const Demo* fur = findDemo("fur");
+TEST(FurHistory, BuildSceneRecordsThePastPoses) {
+  const SceneSpec* fur = findBuiltinScene("fur");
   ASSERT_TRUE(fur);
-  Params params = demoParams(*fur);
+  Params params = defaultParams(*fur);
   ASSERT_TRUE(params.assign("spin=2"));
   ASSERT_TRUE(params.assign("fur.lag=0.1"));
   std::vector<std::string> warnings;
-  auto scene = buildDemo(*fur, params, 1.0f, warnings);
+  auto scene = buildScene(*fur, params, 1.0f, warnings);
   ASSERT_TRUE(scene) << scene.error().message;
   auto it = scene->pastWorlds.find("teapot");
   ASSERT_NE(it, scene->pastWorlds.end());
   ASSERT_EQ(it->second.size(), 8u) << "30 shells, 4 per step: 8 poses";
   for (size_t k = 0; k < it->second.size(); ++k) {
-    auto past = buildDemo(*fur, params, 1.0f - 0.1f * float(k), warnings);
+    auto past = buildScene(*fur, params, 1.0f - 0.1f * float(k), warnings);
     ASSERT_TRUE(past);
     glm::mat4 world;
     ASSERT_TRUE(worldTransform(past->root, "teapot", world));
@@ -141,7 +141,7 @@ TEST(FurHistory, BuildDemoRecordsThePastPoses) {
   EXPECT_EQ(now, it->second[0]) << "the scene is left posed at t";
 
   ASSERT_TRUE(params.assign("fur.lag=0"));
-  auto still = buildDemo(*fur, params, 1.0f, warnings);
+  auto still = buildScene(*fur, params, 1.0f, warnings);
   ASSERT_TRUE(still);
   EXPECT_TRUE(still->pastWorlds.empty()) << "no lag, no history";
 }

@@ -2,8 +2,8 @@
 // light that circles them: normals from tangent-space maps, Phong-shaded, with debug views.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/shapes.h"
 #include "scene/surface_maps.h"
 
@@ -83,7 +83,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 }  // namespace
 
-Demo normalmapDemo() {
+SceneSpec normalmapSpec() {
   return {.name = "normalmap",
           .description =
               "slides 45-52: a brick floor and a riveted teapot, tangent-space normal "

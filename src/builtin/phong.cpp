@@ -4,8 +4,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/transform.h"
@@ -107,7 +107,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 }  // namespace
 
-Demo phongDemo() {
+SceneSpec phongSpec() {
   return {.name = "phong",
           .description =
               "slides 30-35: ambient + diffuse + specular, exponents rising along a "

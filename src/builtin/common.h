@@ -1,4 +1,5 @@
-// Pieces every demo shares: common Params, the hero mesh (teapot or --set mesh=file.obj), textures.
+// Pieces every built-in scene shares: common Params, the hero mesh (teapot or --set mesh=file.obj),
+// textures.
 #pragma once
 
 #include <functional>
@@ -12,7 +13,7 @@
 
 namespace shadelab {
 
-// The Params every demo shares (declareCommonParams) and those the shared helpers read.
+// The Params every built-in scene shares (declareCommonParams) and those the shared helpers read.
 inline const Vec3Key kCameraEye{"camera.eye"};
 inline const FloatKey kCameraFov{"camera.fov"};
 inline const Vec3Key kCameraTarget{"camera.target"};
@@ -57,7 +58,7 @@ struct LightKeys {
 };
 const LightKeys& lightKeys(int i);
 
-// Defaults a demo gives the common Params.
+// Defaults a scene gives the common Params.
 struct CommonDefaults {
   glm::vec3 eye{0.0f, 2.6f, 4.2f};
   glm::vec3 target{0.0f, 0.7f, 0.0f};
@@ -74,7 +75,7 @@ struct CommonDefaults {
 // camera.eye, camera.target, camera.up, camera.fov; for each light N: lightN.pos, lightN.color,
 // lightN.on (and lightN.specular with `specular`); exposure; mesh.
 void declareCommonParams(Params& params, const CommonDefaults& defaults = {});
-// Camera, lights, exposure and shadows from the Params. The registry calls both, once: a demo
+// Camera, lights, exposure and shadows from the Params. The registry calls both, once: a scene
 // declares and reads only its own Params.
 void applyCommonParams(Scene& scene, const Params& params);
 
@@ -86,7 +87,7 @@ void spinSpinner(Scene& scene, const Params& params, float t, glm::vec3 offset =
 // fur), or every light turned about y by `orbit` (phong, normalmap).
 void animateSpinner(Scene& scene, const Params& params, float t);
 void animateOrbitingLights(Scene& scene, const Params& params, float t);
-// The same as Demo::motion, for export.
+// The same as SceneSpec::motion, for export.
 inline constexpr const char* kSpinnerMotion =
     R"([{"node": "spinner", "spin": {"axis": [0, 1, 0], "speed": "$spin"}}])";
 inline constexpr const char* kOrbitingLightsMotion =
@@ -96,7 +97,7 @@ inline constexpr const char* kOrbitingLightsMotion =
 void declareSkyParams(Params& params);
 Result<void> applySkyParams(Scene& scene, const Params& params);
 
-// The object a demo shows: Newell's teapot scaled by `scale`, or the OBJ named by the `mesh`
+// The object a scene shows: Newell's teapot scaled by `scale`, or the OBJ named by the `mesh`
 // Param, fitted to the teapot's size and set on y = 0. Its parts use `material` unless the OBJ
 // brings its own. Returns the node (name `name`), not yet added to the scene's tree.
 Result<Node> createHeroNode(Scene& scene, const Params& params, const std::string& name,
@@ -108,7 +109,7 @@ Result<Node> createHeroNode(Scene& scene, const Params& params, const std::strin
 Node withMaterials(Scene& scene, const Node& node, const std::function<void(Material&)>& edit);
 
 // The wooden floor most scenes stand on: a plane at y = 0 (moved by `offset`) named "floor",
-// textured with procedural wood, or with the floor.texture Param's image where the demo
+// textured with procedural wood, or with the floor.texture Param's image where the scene
 // declares that Param. `material` gives the rest (its texture is replaced).
 struct WoodFloorDesc {
   float halfSize = 8.0f;

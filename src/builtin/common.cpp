@@ -1,5 +1,5 @@
-// Common demo Params and assets.
-#include "demos/common.h"
+// The common Params and assets.
+#include "builtin/common.h"
 
 #include <algorithm>
 #include <cassert>

@@ -2,8 +2,8 @@
 // pixel reflects the view vector about the normal and looks the result up in the sky's cube map.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/shapes.h"
 #include "scene/transform.h"
 
@@ -85,7 +85,7 @@ void animate(Scene& scene, const Params& p, float t) {
 
 }  // namespace
 
-Demo envmapDemo() {
+SceneSpec envmapSpec() {
   return {.name = "envmap",
           .description =
               "slide 43: a mirror teapot and a glass sphere in the sky, reflecting "

@@ -1,6 +1,6 @@
 // Scene-file recipes: a table of (key, member, range) per recipe, read by readFields and written
 // by writeFields, so a field cannot be read under one name and written under another.
-#include "scenefile/recipes.h"
+#include "scenefile/recipe_json.h"
 
 #include <cmath>
 #include <cstdio>

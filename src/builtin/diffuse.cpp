@@ -1,8 +1,8 @@
 // Scene `diffuse` (slides 20-28): a spinning teapot on a wooden floor under a world-space light.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 
@@ -51,7 +51,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 }  // namespace
 
-Demo diffuseDemo() {
+SceneSpec diffuseSpec() {
   return {.name = "diffuse",
           .description =
               "slides 20-28: a spinning teapot on a wooden floor, world-space point light, 1/d^2",

@@ -3,8 +3,8 @@
 // and the render-to-texture method are one Param apart.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/transform.h"
@@ -110,7 +110,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 }  // namespace
 
-Demo mirrorDemo() {
+SceneSpec mirrorSpec() {
   return {.name = "mirror",
           .description =
               "slides 38-42: a planar mirror by the stencil buffer (or a texture), "

@@ -6,8 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/motion.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
@@ -164,7 +164,7 @@ const char* const kMotion = R"([
 
 }  // namespace
 
-Demo scenegraphDemo() {
+SceneSpec scenegraphSpec() {
   return {
       .name = "scenegraph",
       .description =

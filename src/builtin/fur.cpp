@@ -2,8 +2,8 @@
 // shells, the outer shells lagging behind the spin as the lecture's ring of matrices makes them.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "demos/common.h"
-#include "demos/demo.h"
+#include "builtin/common.h"
+#include "builtin/scene_spec.h"
 #include "scene/procedural.h"
 #include "scene/shapes.h"
 #include "scene/surface_maps.h"
@@ -81,7 +81,7 @@ Result<Scene> build(const Params& p, std::vector<std::string>& warnings) {
 
 }  // namespace
 
-Demo furDemo() {
+SceneSpec furSpec() {
   return {.name = "fur",
           .description =
               "slides 54-60: shell fur on a spinning teapot, one instanced draw, the "
