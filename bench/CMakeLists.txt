@@ -5,10 +5,14 @@ add_library(shadelab_bench STATIC raw_reference.cpp lower_bound.cpp lower_bound_
 target_include_directories(shadelab_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadelab_bench PUBLIC shadelab_raster)
 
-# Benchmarks (Google Benchmark). Built with the rest; run by hand or by scripts/bench.
-find_package(benchmark REQUIRED)
-add_executable(bench_cpu bench_cpu.cpp)
-target_link_libraries(bench_cpu PRIVATE shadelab_trace shadelab_compare shadelab_builtin benchmark::benchmark fmt::fmt)
+# Benchmarks (Google Benchmark). Built with the rest (not under the sanitizers, which would time
+# their checks); run by hand or by scripts/bench.
+if(NOT SHADELAB_SANITIZE)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_cpu bench_cpu.cpp)
+  target_link_libraries(bench_cpu PRIVATE shadelab_trace shadelab_compare shadelab_builtin
+    benchmark::benchmark fmt::fmt)
+endif()
 # A smoke run: the benchmarks build and run (no time is asserted; not under the sanitizers).
 if(SHADELAB_TESTS AND NOT SHADELAB_SANITIZE)
   add_test(NAME bench_smoke COMMAND bench_cpu --benchmark_filter=BM_TraceDiffuse/0|BM_Flip --benchmark_min_time=0.01)

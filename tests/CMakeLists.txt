@@ -129,9 +129,12 @@ if(NOT SHADELAB_SANITIZE)
     ${CMAKE_SOURCE_DIR}/build/web $<TARGET_FILE:shadelab>)
 endif()
 
-add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
-add_test(NAME check_size COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_size.sh)
-add_test(NAME check_abi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_abi.sh)
+# The gates' own tests read the sources, not a build: once, in the test tree.
+if(NOT SHADELAB_SANITIZE)
+  add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layers.sh)
+  add_test(NAME check_size COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_size.sh)
+  add_test(NAME check_abi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_abi.sh)
+endif()
 
 # The installed package and examples/my-app against it; the .deb. Not under the sanitizers (the
 # installed static libraries would carry them into an app built without).

@@ -4,10 +4,12 @@
 // formulas.
 #include <array>
 #include <cmath>
+#include <filesystem>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/file.h"
 #include "builtin_support.h"
 #include "gl/gl_environment.h"
 #include "gl/pixel_rays.h"
@@ -190,6 +192,40 @@ TEST_F(EnvmapTest, GoldenFailsWithTheReflectionVectorNegated) {
       test::mutateShaders(dir.path(), "envmap.frag", "vec3 R = reflect(-s.view, s.normal);",
                           "vec3 R = -reflect(-s.view, s.normal);");
   test::expectFailsGolden(renderEnvmapScene(shaders), "envmap", "R negated");
+}
+
+// Catches a pass that keeps a program reloadShaders() rebuilt (raster/pass_sky.h): an edit of
+// sky.frag reaches the sky in both of its programs, the level-0 variant where the view magnifies
+// the cube (made on first use, before the edit) and the plain one.
+TEST_F(EnvmapTest, AnEditOfTheSkyReachesBothOfItsPrograms) {
+  test::TempDir dir;
+  std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
+                        std::filesystem::copy_options::recursive);
+  const std::string frag = dir.path("shaders/sky.frag");
+  auto original = readTextFile(frag);
+  ASSERT_TRUE(original);
+  Scene scene = cubeScene({.technique = Technique::EnvironmentMap, .reflectivity = 1.0f});
+  for (int height : {144, 36}) {
+    SCOPED_TRACE(height);
+    ASSERT_EQ(skyMagnified(64, scene.camera.projection(64.0f / float(height)), height),
+              height == 144);
+    ASSERT_TRUE(writeFileAtomic(frag, *original));
+    auto renderer = Renderer::create(
+        {.shaderDir = dir.path("shaders"), .width = 64, .height = height, .msaa = 1});
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    ASSERT_TRUE(renderer->upload(scene));
+    auto corner = [&] {
+      renderer->render(scene);
+      const uint8_t* p = renderer->readback().at(1, 1);  // sky: the sphere is in the middle
+      return glm::ivec3(p[0], p[1], p[2]);
+    };
+    EXPECT_NE(corner(), glm::ivec3(255, 0, 255)) << "the cube's sky before the edit";
+    ASSERT_TRUE(writeFileAtomic(
+        frag, std::string("#version 330 core\nout vec4 outputColor;\n"
+                          "void main() { outputColor = vec4(1.0, 0.0, 1.0, 1.0); }\n")));
+    ASSERT_TRUE(renderer->reloadShaders());
+    EXPECT_EQ(corner(), glm::ivec3(255, 0, 255)) << "the edit takes effect";
+  }
 }
 
 // The sky pass's bound (raster/renderer.h): where it says the view magnifies the whole cube,
