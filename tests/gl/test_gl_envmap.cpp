@@ -216,7 +216,8 @@ TEST_F(EnvmapTest, AnEditOfTheSkyReachesBothOfItsPrograms) {
     ASSERT_TRUE(renderer->upload(scene));
     auto corner = [&] {
       renderer->render(scene);
-      const uint8_t* p = renderer->readback().at(1, 1);  // sky: the sphere is in the middle
+      Image8 image = renderer->readback();
+      const uint8_t* p = image.at(1, 1);  // sky: the sphere is in the middle
       return glm::ivec3(p[0], p[1], p[2]);
     };
     EXPECT_NE(corner(), glm::ivec3(255, 0, 255)) << "the cube's sky before the edit";
