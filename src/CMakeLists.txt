@@ -85,10 +85,12 @@ add_library(shadelab_raster STATIC
   raster/frame_targets.cpp
   raster/pass_fur.cpp
   raster/pass_mirrors.cpp
+  raster/pass_records.cpp
   raster/pass_screen.cpp
   raster/pass_shadow_debug.cpp
   raster/pass_shadows.cpp
   raster/pass_sky.cpp
+  raster/record_shader.cpp
   raster/renderer.cpp
   raster/scene_gpu.cpp
   raster/scene_gpu_draw.cpp
@@ -149,6 +151,9 @@ add_library(shadelab_trace STATIC
   trace/shading.cpp
   trace/tracer.cpp
   trace/probe.cpp
+  trace/record_queue.cpp
+  trace/records.cpp
+  trace/shading_records.cpp
   trace/stepped.cpp
   trace/world.cpp
 )
@@ -180,6 +185,7 @@ add_library(shadelab_explain STATIC
   explain/properties_fur.cpp
   explain/properties_lighting.cpp
   explain/properties_normal_map.cpp
+  explain/shaded_trace.cpp
   explain/watch.cpp
 )
 # grade's report template (explain/grade_report.html) compiled in: the page is that file.

@@ -36,6 +36,7 @@
 #define SHADELAB_UNIT_SCENE_SAMPLES 8   // sampler2DMS sceneSamples: the MSAA resolve's input
 #define SHADELAB_UNIT_WHITE 9           // sampler2D: white, for a custom shader's map the material lacks
 #define SHADELAB_UNIT_CHANNEL0 10       // sampler2D: a screen pass's channels, 10 to 13 (iChannel0-3)
+#define SHADELAB_UNIT_RECORDS 14        // sampler2DArray shadelabRecords: the tracer's hit records
 
 // Vertex attribute locations.
 #define SHADELAB_ATTRIBUTE_POSITION 0  // vec3 vPosition, model space
@@ -62,6 +63,25 @@
 #define SHADELAB_DEBUG_HANDEDNESS 3
 #define SHADELAB_DEBUG_UVS 4
 
+// The tracer's hit records (trace/records.h writes them, raster/pass_records.h runs a material's
+// own shader on them through common/entry.glsl): one hit of a surface entry-point material a
+// record, SHADELAB_RECORD_TEXELS(lights) RGBA32F texels, texel k in layer k of the records'
+// texture array, at the record's place in the batch (record i at x = i % SHADELAB_RECORD_WIDTH,
+// y = i / SHADELAB_RECORD_WIDTH; the shaded colors come back at the same places).
+#define SHADELAB_RECORD_POSITION 0   // xyz: world position; w: 1 where the front face was hit
+#define SHADELAB_RECORD_NORMAL 1     // xyz: the interpolated normal, the mesh's side; w: uv.x
+#define SHADELAB_RECORD_GEOMETRIC 2  // xyz: the triangle's normal, facing the ray; w: uv.y
+#define SHADELAB_RECORD_VIEW 3       // xyz: unit, back along the ray (toward the eye)
+#define SHADELAB_RECORD_TANGENT 4    // xyz: the interpolated tangent, w its handedness; 0 without
+#define SHADELAB_RECORD_COLOR 5      // the vertex color, linear RGBA; white where the mesh has none
+#define SHADELAB_RECORD_FOOTPRINT 6  // xy, zw: d uv across the sample's footprint, its two axes
+// Then two a light that is on, in the lights block's order: (L, d2), (cone, visibility, 0, 0),
+// as LightSample has them.
+#define SHADELAB_RECORD_LIGHTS 7
+#define SHADELAB_RECORD_TEXELS(lights) (SHADELAB_RECORD_LIGHTS + 2 * (lights))
+#define SHADELAB_RECORD_WIDTH 1024  // records a row of a batch
+#define SHADELAB_RECORD_ROWS 128    // rows a batch: at most 131072 records a draw
+
 #ifdef __cplusplus
 // The variants the renderer compiles a program with, each a #define given before the program's
 // text (docs/shaders.md): the shaders test the names (#ifdef SHADELAB_SPECULAR ...), C++ gives
@@ -87,6 +107,9 @@ inline constexpr const char* vertexTangent = "SHADELAB_VERTEX_TANGENT";  // `tan
 inline constexpr const char* debugView = "SHADELAB_DEBUG_VIEW";  // SHADELAB_DEBUG_*
 inline constexpr const char* samples = "SHADELAB_SAMPLES";  // resolve.frag: the samples a pixel
 inline constexpr const char* skyLevel0 = "SHADELAB_SKY_LEVEL0";  // sky.frag: mip level 0 alone
+// The surface entry point reads its surface and lights from the tracer's records
+// (SHADELAB_RECORD_*) instead of the vertex stage and the shadow maps.
+inline constexpr const char* traceRecords = "SHADELAB_TRACE_RECORDS";
 }  // namespace shadelab::variant
 
 // The samplers the renderer binds, each by its name at its unit, and the uniform blocks by
@@ -104,7 +127,8 @@ inline constexpr NamedSlot kSamplers[] = {{"pixels", SHADELAB_UNIT_PIXELS},
                                           {"emissiveMap", SHADELAB_UNIT_EMISSIVE},
                                           {"shadowMaps", SHADELAB_UNIT_SHADOW_MAPS},
                                           {"shadowDepths", SHADELAB_UNIT_SHADOW_DEPTHS},
-                                          {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES}};
+                                          {"sceneSamples", SHADELAB_UNIT_SCENE_SAMPLES},
+                                          {"shadelabRecords", SHADELAB_UNIT_RECORDS}};
 inline constexpr NamedSlot kBlocks[] = {{"ViewBlock", SHADELAB_BINDING_VIEW},
                                         {"LightsBlock", SHADELAB_BINDING_LIGHTS},
                                         {"MaterialBlock", SHADELAB_BINDING_MATERIAL},

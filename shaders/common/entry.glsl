@@ -23,11 +23,58 @@
 #include "common/lights.glsl"
 #include "common/surface.glsl"
 
+#ifdef SHADELAB_TRACE_RECORDS
+// The reference tracer's hits (common/abi.h: SHADELAB_RECORD_*), a fragment each: what the
+// vertex stage would have interpolated, read from the hit's record under the same names, and
+// each light as the tracer's shadow rays found it.
+uniform sampler2DArray shadelabRecords;
+vec2 uv;
+vec4 normal;
+vec4 worldPos;
+vec4 tangent;
+bool shadelabFrontFacing;
+vec2 shadelabUvDx, shadelabUvDy;  // d uv across the sample's footprint: texture lookups' LOD
+vec4 shadelabRecord(int k) {
+  return texelFetch(shadelabRecords, ivec3(ivec2(gl_FragCoord.xy), k), 0);
+}
+void shadelabReadRecord() {
+  vec4 p = shadelabRecord(SHADELAB_RECORD_POSITION), n = shadelabRecord(SHADELAB_RECORD_NORMAL);
+  vec4 g = shadelabRecord(SHADELAB_RECORD_GEOMETRIC), f = shadelabRecord(SHADELAB_RECORD_FOOTPRINT);
+  worldPos = vec4(p.xyz, 1.0);
+  shadelabFrontFacing = p.w > 0.5;
+  normal = vec4(n.xyz, 0.0);
+  uv = vec2(n.w, g.w);
+  tangent = shadelabRecord(SHADELAB_RECORD_TANGENT);
+  vertexColor = shadelabRecord(SHADELAB_RECORD_COLOR);
+  shadelabUvDx = f.xy;
+  shadelabUvDy = f.zw;
+}
+#define SHADELAB_FRONT_FACING shadelabFrontFacing
+#define SHADELAB_VIEW_VECTOR shadelabRecord(SHADELAB_RECORD_VIEW).xyz
+// A lookup over the footprint d uv (dx, dy): as a GPU's anisotropic filter takes it (at most 8
+// taps along the longer axis, each at the level of the footprint's width over the taps).
+vec4 shadelabFootprint(sampler2D s, vec2 p, vec2 dx, vec2 dy) {
+  vec2 size = vec2(textureSize(s, 0));
+  float a = length(dx * size), b = length(dy * size);
+  vec2 major = a > b ? dx : dy;
+  float longer = max(a, b), shorter = min(a, b);
+  float taps = clamp(ceil(longer / max(shorter, 1e-6)), 1.0, 8.0);
+  float lod = log2(max(longer / taps, 1e-6));
+  vec4 sum = vec4(0.0);
+  for (float i = 0.5; i < taps; i += 1.0) sum += textureLod(s, p + major * (i / taps - 0.5), lod);
+  return sum / taps;
+}
+#define SHADELAB_ALBEDO_TEXEL shadelabFootprint(pixels, uv, shadelabUvDx, shadelabUvDy)
+#else
 in vec2 uv;        // interpolated texture coordinates
 in vec4 normal;    // interpolated normal, world space
 in vec4 worldPos;  // world space position of the fragment
 #ifdef SHADELAB_VERTEX_TANGENT  // the renderer's, where the vertex stage is shaders/surface.vert
 in vec4 tangent;                // world space; w: handedness
+#endif
+#define SHADELAB_FRONT_FACING gl_FrontFacing
+#define SHADELAB_VIEW_VECTOR normalize(cameraPos - worldPos.xyz)
+#define SHADELAB_ALBEDO_TEXEL texture(pixels, uv)
 #endif
 
 uniform sampler2D pixels;  // the material's texture (sRGB: decoded to linear on sampling)
@@ -84,15 +131,15 @@ vec3 tangentToWorld(Surface s, vec3 n) {
 
 Surface shadelabSurface() {
   Surface s;
-  s.frontFacing = gl_FrontFacing;
+  s.frontFacing = SHADELAB_FRONT_FACING;
   vec3 N = normalize(normal.xyz);
   s.position = worldPos.xyz;
-  s.normal = N * (gl_FrontFacing ? 1.0 : -1.0);  // the teapot is open: its inside is lit too
-  s.view = normalize(cameraPos - worldPos.xyz);
+  s.normal = N * (s.frontFacing ? 1.0 : -1.0);  // the teapot is open: its inside is lit too
+  s.view = SHADELAB_VIEW_VECTOR;
   s.uv = uv;
   s.vertexColor = vertexColor;
-  s.albedo = texture(pixels, uv).rgb * materialColor * vertexColor.rgb;
-#ifdef SHADELAB_VERTEX_TANGENT
+  s.albedo = SHADELAB_ALBEDO_TEXEL.rgb * materialColor * vertexColor.rgb;
+#if defined(SHADELAB_VERTEX_TANGENT) || defined(SHADELAB_TRACE_RECORDS)
   // Interpolation bends the frame: make T perpendicular to N again; B follows from both.
   vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
   float lengthT = length(T);
@@ -111,8 +158,17 @@ LightSample lightSample(int i, Surface s) {
   LightSample l;
   l.index = i;
   l.type = lights[i].type;
+#ifdef SHADELAB_TRACE_RECORDS
+  vec4 a = shadelabRecord(SHADELAB_RECORD_LIGHTS + 2 * i);
+  vec4 b = shadelabRecord(SHADELAB_RECORD_LIGHTS + 2 * i + 1);
+  l.L = a.xyz;
+  l.d2 = a.w;
+  l.cone = b.x;
+  l.visibility = b.y;
+#else
   l.cone = lightIncidence(i, s.position, l.L, l.d2);
   l.visibility = shadowVisibility(i, s.position, s.normal, l.L);
+#endif
   l.color = lights[i].color;
   l.specular = lights[i].specular;
   return l;
@@ -138,6 +194,9 @@ vec3 debugColor(Surface s) {
 #endif
 
 void main() {
+#ifdef SHADELAB_TRACE_RECORDS
+  shadelabReadRecord();
+#endif
   Surface s = shadelabSurface();
 #ifdef SHADELAB_SURFACE_HOOK
   surface(s);
@@ -160,4 +219,31 @@ void main() {
   outputColor = vec4(lit + emission(s.uv), 1.0);
 #endif
 #endif
+#ifdef SHADELAB_TRACE_RECORDS
+  outputColor.a = 1.0;  // written: the batch's target is cleared to 0, so 0 marks a discard
+#endif
 }
+
+#ifdef SHADELAB_TRACE_RECORDS
+// The shader's own lookups at the record's footprint too: a fragment of the records pass has no
+// neighbours on the same surface to take derivatives from. (Other coordinates than uv get uv's.)
+vec4 shadelabTexture(sampler2D s, vec2 p) {
+  return shadelabFootprint(s, p, shadelabUvDx, shadelabUvDy);
+}
+vec4 shadelabTexture(sampler2D s, vec2 p, float bias) {
+  return shadelabFootprint(s, p, shadelabUvDx * exp2(bias), shadelabUvDy * exp2(bias));
+}
+vec4 shadelabTexture(samplerCube s, vec3 d) {
+  return textureLod(s, d, 0.0);
+}
+vec4 shadelabTexture(samplerCube s, vec3 d, float bias) {
+  return textureLod(s, d, max(bias, 0.0));
+}
+vec4 shadelabTexture(sampler3D s, vec3 p) {
+  return textureLod(s, p, 0.0);
+}
+vec4 shadelabTexture(sampler2DArray s, vec3 p) {
+  return textureLod(s, p, 0.0);
+}
+#define texture shadelabTexture
+#endif

@@ -3,7 +3,11 @@
 // off itself (MaterialBlock::emissiveColor, times the emissive map), added unlit.
 #include "common/blocks.glsl"
 
+#ifdef SHADELAB_TRACE_RECORDS
+vec4 vertexColor;  // the tracer's record of the hit (common/entry.glsl)
+#else
 in vec4 vertexColor;            // linear RGBA; white where the mesh has none
+#endif
 uniform sampler2D emissiveMap;  // sRGB color: decoded to linear on sampling
 
 // Compiled in only for a material that emits (SHADELAB_EMISSION, set by the renderer): on a

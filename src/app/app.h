@@ -64,6 +64,7 @@ struct TracedSceneOptions {
   std::vector<std::string> sets;
   std::string shaderDir;  // the rasterizer's shaders (compare, probe; the passes over a trace)
   bool quiet = false;     // no progress bar
+  bool gpuBrdfs = false;  // the built-in brdfs' GLSL on the tracer's hits (explain/shaded_trace.h)
 };
 // `trace SCENE`.
 struct TraceOptions {
@@ -128,6 +129,8 @@ struct BenchTraceOptions {
   float time = 0.5f;
   bool shadows = false;  // shadows on in every scene
   bool bvh = false;      // the lab's own BVH (the web build's) in place of Embree
+  bool custom = false;   // each scene again through the records pass (raster/pass_records.h)
+  std::string shaderDir;
   std::vector<std::string> sets;
   bool json = false;
 };

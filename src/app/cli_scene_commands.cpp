@@ -83,6 +83,10 @@ void addTraceFlags(CLI::App* c, TracedSceneOptions& traced) {
   c->add_option("--threads", traced.threads, "threads (0: every core)");
   addSetOption(c, traced.sets, "set a parameter: --set name=value (repeatable)");
   c->add_flag("--quiet", traced.quiet, "no progress bar");
+  c->add_flag("--gpu-brdfs", traced.gpuBrdfs,
+              "shade the built-in brdfs (phong, blinn-phong, normalmap) with their GLSL on the "
+              "tracer's hits, as a custom shader's are, instead of their C++ equations (their "
+              "textures at level 0, as the C++ samples them)");
 }
 
 CLI::App* addTrace(CLI::App& app, TraceOptions& traceOptions) {
@@ -143,6 +147,12 @@ CLI::App* addBenchTrace(CLI::App& bench, BenchTraceOptions& o) {
   c->add_option("--time", o.time, "animation time")->capture_default_str();
   c->add_flag("--shadows", o.shadows, "shadow rays on in every scene");
   c->add_flag("--bvh", o.bvh, "the lab's own BVH (the web build's) in place of Embree");
+  c->add_flag("--custom", o.custom,
+              "each scene again with its brdfs' GLSL run by the GPU driver on the tracer's hits "
+              "(the path of a custom shader on the surface entry point), beside the C++ path");
+  c->add_option("--shader-dir", o.shaderDir,
+                "the shaders (default: the installed or the source "
+                "tree's)");
   addSetOption(c, o.sets, "set a parameter where a scene has it");
   c->add_flag("--json", o.json, "machine-readable output");
   return c;

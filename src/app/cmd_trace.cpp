@@ -10,6 +10,7 @@
 #include "app/app.h"
 #include "base/image_io.h"
 #include "builtin/scene_spec.h"
+#include "explain/shaded_trace.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
 #include "scene/system_values.h"
@@ -47,11 +48,24 @@ std::function<void(float)> progressBar() {
 }  // namespace
 
 Result<TraceResult> traceFor(const TracedSceneOptions& o, const Scene& scene, glm::ivec2 size) {
-  return traceScene(scene, {.width = size.x,
-                            .height = size.y,
-                            .spp = o.spp,
-                            .threads = o.threads,
-                            .progress = o.quiet ? nullptr : progressBar()});
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  std::vector<std::string> notes;
+  auto traced = traceShaded(scene,
+                            {.width = size.x,
+                             .height = size.y,
+                             .spp = o.spp,
+                             .threads = o.threads,
+                             .progress = o.quiet ? nullptr : progressBar(),
+                             .levelZero = o.gpuBrdfs},
+                            *shaderDir, &notes, o.gpuBrdfs);
+  for (const std::string& note : notes) fmt::print(stderr, "shadelab: trace: {}\n", note);
+  if (traced && traced->records.discarded > 0)
+    fmt::print(stderr,
+               "shadelab: trace: {} of {} hits were discarded by their shader; the trace shows "
+               "them black (it does not go on through them)\n",
+               traced->records.discarded, traced->records.records);
+  return traced;
 }
 
 // The scene's screen passes over the traced picture of its 3D part (their "scene" channel), as
@@ -92,6 +106,12 @@ Result<void> trace(const TraceOptions& options) {
              "rays/s)\n",
              size->x, size->y, o.spp, traced->seconds,
              double(traced->rays) / traced->seconds * 1e-6, camera / traced->seconds * 1e-6);
+  const RecordStats& r = traced->records;
+  if (r.records > 0)
+    fmt::print(stderr,
+               "shadelab: {} hits shaded by their materials' own shaders, in {} draws: {:.2f} s "
+               "in the GPU driver\n",
+               r.records, r.batches, r.seconds);
   return {};
 }
 

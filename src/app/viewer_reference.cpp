@@ -6,6 +6,7 @@
 
 #include "app/viewer_state.h"
 #include "base/image.h"
+#include "explain/shaded_trace.h"
 
 namespace shadelab {
 
@@ -46,7 +47,8 @@ void Viewer::State::updateReference() {
     reference.stop();
     return;
   }
-  if (!reference.tracer) reference.tracer = std::make_unique<ProgressiveTrace>();
+  if (!reference.tracer)  // custom materials shaded with their own shaders, on its own context
+    reference.tracer = std::make_unique<ProgressiveTrace>(4096, 0, referenceShading(shaderDir));
   ReferenceView now = live->referenceView(clock.time);
   if (ReferenceRestart restart = referenceRestart(reference.traced, now);
       restart != ReferenceRestart::None) {

@@ -15,7 +15,24 @@ bool hasClipDistances() {
 }
 #endif
 
+namespace {
+thread_local Context* currentContext = nullptr;
+}  // namespace
+
+Context::~Context() {
+  if (currentContext == this) currentContext = nullptr;
+}
+
+Context* Context::current() {
+  return currentContext;
+}
+
+void Context::markCurrent() {
+  currentContext = this;
+}
+
 Result<void> Context::finishSetup(bool debug) {
+  markCurrent();
   auto str = [](GLenum name) {
     const GLubyte* s = glGetString(name);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();

@@ -37,8 +37,11 @@ struct WindowDesc {
 
 class Context {
  public:
-  virtual ~Context() = default;
+  virtual ~Context();
   virtual void makeCurrent() = 0;
+  // The context last made current on this thread (by its creation or makeCurrent()), null
+  // where there is none or it is gone: what a part that needs GL uses before making its own.
+  static Context* current();
   // Size of the default framebuffer in pixels; (0, 0) when there is none (headless).
   virtual glm::ivec2 framebufferSize() const = 0;
   virtual void swapBuffers() = 0;
@@ -52,6 +55,7 @@ class Context {
  protected:
   // Reads the GL strings, checks for 3.3 and installs debug output; call once current.
   Result<void> finishSetup(bool debug);
+  void markCurrent();
 
  private:
   GlInfo info_;

@@ -82,6 +82,7 @@ class EglContext final : public Context {
 
   void makeCurrent() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+    markCurrent();
   }
   glm::ivec2 framebufferSize() const override { return {0, 0}; }
   void swapBuffers() override {}

@@ -43,7 +43,10 @@ class GlfwContext final : public Context {
     return finishSetup(desc.debug);
   }
 
-  void makeCurrent() override { glfwMakeContextCurrent(window_); }
+  void makeCurrent() override {
+    glfwMakeContextCurrent(window_);
+    markCurrent();
+  }
   glm::ivec2 framebufferSize() const override {
     glm::ivec2 size(0);
     glfwGetFramebufferSize(window_, &size.x, &size.y);

@@ -23,7 +23,10 @@ class WebContext final : public Context {
   WebContext(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE handle, std::string selector)
       : handle_(handle), selector_(std::move(selector)) {}
   ~WebContext() override { emscripten_webgl_destroy_context(handle_); }
-  void makeCurrent() override { emscripten_webgl_make_context_current(handle_); }
+  void makeCurrent() override {
+    emscripten_webgl_make_context_current(handle_);
+    markCurrent();
+  }
   glm::ivec2 framebufferSize() const override {
     int w = 0, h = 0;
     emscripten_webgl_get_drawing_buffer_size(handle_, &w, &h);

@@ -67,11 +67,20 @@ Texture2D Texture2D::create(const Texture2DDesc& desc) {
   if (mipmaps && anisotropic && desc.anisotropy > 1.0f) {
     GLfloat maxAnisotropy = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maxAnisotropy);
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT,
-                    std::min(desc.anisotropy, maxAnisotropy));
+    texture.anisotropy_ = std::min(desc.anisotropy, maxAnisotropy);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, texture.anisotropy_);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   return texture;
+}
+
+void Texture2D::setAnisotropic(bool on) const {
+  if (anisotropy_ <= 1.0f) return;
+  GLint bound = 0;  // the active unit's texture, bound again after
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  glBindTexture(GL_TEXTURE_2D, name_.id());
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, on ? anisotropy_ : 1.0f);
+  glBindTexture(GL_TEXTURE_2D, GLuint(bound));
 }
 
 void Texture2D::bind(int unit) const {

@@ -31,12 +31,17 @@ class Texture2D {
   int width() const { return width_; }
   int height() const { return height_; }
   int channels() const { return channels_; }  // of the image it was made from (0: a target)
+  // Anisotropic filtering off (1 sample) or back at the texture's own (where it has any): the
+  // tracer's records pass filters along the footprint itself (llvmpipe's anisotropic filter
+  // takes the footprint from the fragment's neighbours even for textureGrad).
+  void setAnisotropic(bool on) const;
 
  private:
   TextureName name_;
   int width_ = 0;
   int height_ = 0;
   int channels_ = 0;
+  float anisotropy_ = 1.0f;
 };
 
 }  // namespace shadelab

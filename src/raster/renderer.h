@@ -5,10 +5,12 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
+#include "base/hit_records.h"
 #include "base/image.h"
 #include "raster/frame.h"
 #include "raster/frame_targets.h"
@@ -50,6 +52,11 @@ class Renderer {
   // `linear`, RGB, top row first, the picture's size) as their "scene" channel: what render()
   // then readback() give with this one's. The scene must have been uploaded.
   Image8 passesOver(const Scene& scene, const ImageF& linear);
+
+  // What runs the scene's surface entry-point materials' own shaders on the tracer's hits
+  // (raster/pass_records.h; with `builtins`, the built-in brdfs' too), through this renderer's
+  // uploaded scene: it must stay uploaded while the result is used, on this context's thread.
+  Result<std::unique_ptr<RecordShader>> recordShader(const Scene& scene, bool builtins = false);
 
   const RenderStats& stats() const { return stats_; }
   // What upload() found unfed in the custom shaders ("file:line: uniform 'x' is never set: ..."),

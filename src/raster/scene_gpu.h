@@ -107,6 +107,10 @@ class SceneGpu {
   const Cubemap& environment() const { return environment_; }
   const Texture2D& white() const { return white_; }
   int whiteChannels() const { return white_.channels(); }
+  // Every texture's anisotropic filtering on (their own) or off (Texture2D::setAnisotropic).
+  void setAnisotropic(bool on) const {
+    for (const Texture2D& t : textures_) t.setAnisotropic(on);
+  }
 
   // A frame begins: its scene, its lights (on, exposed), the programs of its features.
   void beginFrame(const Scene& scene);

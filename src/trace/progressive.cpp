@@ -7,8 +7,12 @@
 
 namespace shadelab {
 
-ProgressiveTrace::ProgressiveTrace(int maxSpp, int threads)
-    : maxSpp_(maxSpp), threads_(threads), worker_([this] { run(); }) {}
+ProgressiveTrace::ProgressiveTrace(int maxSpp, int threads,
+                                   std::unique_ptr<ReferenceShading> shading)
+    : maxSpp_(maxSpp),
+      threads_(threads),
+      shading_(std::move(shading)),
+      worker_([this] { run(); }) {}
 
 ProgressiveTrace::~ProgressiveTrace() {
   {
@@ -53,38 +57,62 @@ void ProgressiveTrace::run() {
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || pending_; });
-      if (stop_) return;
+      if (stop_) break;
       job = std::move(*pending_);
       pending_.reset();
       cancel_ = false;
     }
     traceView(job);
   }
+  tracer_.reset();
+  if (shading_) shading_->release();  // on this thread, where its context is current
+}
+
+Result<void> ProgressiveTrace::prepare(Job& job) {
+  Scene last = std::move(traced_);  // what the tracer's world still points into, for now
+  traced_ = std::move(job.scene);
+  if (!tracer_ || !tracer_->rebind(traced_)) {
+    tracer_.reset();
+    auto tracer = Tracer::create(traced_);
+    if (!tracer) return tracer.error();
+    tracer_ = std::move(*tracer);
+  }
+  shader_ = nullptr;
+  if (shading_) {
+    auto shader = shading_->shaderFor(traced_);
+    if (!shader) return shader.error();
+    shader_ = *shader;
+  }
+  return {};
 }
 
 // Pass n is sequence n at 1 spp (pass 0: the picture `trace --spp 1` draws); the passes' linear
 // values are summed and the mean shown after each. Ends at maxSpp, or when a newer view waits
 // (at once when it was asked for `now`, else after the pass under way).
 void ProgressiveTrace::traceView(Job& job) {
-  auto tracer = Tracer::create(job.scene);
+  auto prepared = prepare(job);
   {
     std::lock_guard lock(mutex_);
-    error_ = tracer ? "" : tracer.error().message;
+    error_ = prepared ? "" : prepared.error().message;
   }
-  if (!tracer) return;
+  if (!prepared) {
+    tracer_.reset();
+    return;
+  }
   const int w = job.size.x, h = job.size.y;
   std::vector<double> sum(size_t(w) * size_t(h) * 3, 0.0);
   uint64_t rays = 0;
   double seconds = 0.0, first = 0.0;
   auto lastShown = std::chrono::steady_clock::now();
   for (int pass = 0; pass < maxSpp_; ++pass) {
-    auto traced = (*tracer)->trace({.width = w,
-                                    .height = h,
-                                    .spp = 1,
-                                    .threads = threads_,
-                                    .sequence = uint64_t(pass),
-                                    .cancel = &cancel_,
-                                    .background = true});
+    auto traced = tracer_->trace({.width = w,
+                                  .height = h,
+                                  .spp = 1,
+                                  .threads = threads_,
+                                  .sequence = uint64_t(pass),
+                                  .cancel = &cancel_,
+                                  .background = true,
+                                  .shader = shader_});
     if (!traced) {
       std::lock_guard lock(mutex_);
       if (!cancel_) error_ = traced.error().message;

@@ -19,6 +19,18 @@
 
 namespace shadelab {
 
+// What shades the custom materials of the views the reference traces with their own shaders
+// (explain/shaded_trace.h has the lab's): called on the reference's worker thread only.
+class ReferenceShading {
+ public:
+  virtual ~ReferenceShading() = default;
+  // For this view (null: nothing to shade), made again only where the scene changed what it
+  // compiles; valid until the next call.
+  virtual Result<RecordShader*> shaderFor(const Scene& scene) = 0;
+  // Its GL objects and context let go, on the worker thread, before the worker ends.
+  virtual void release() = 0;
+};
+
 // What the reference shows now.
 struct ReferenceFrame {
   Image8 image;  // RGB8 sRGB, as TraceResult::image
@@ -33,7 +45,10 @@ class ProgressiveTrace {
  public:
   // At most `maxSpp` passes a view; `threads` as TraceDesc's (0: every core), at a lower
   // priority than the caller's.
-  explicit ProgressiveTrace(int maxSpp = 4096, int threads = 0);
+  // `shading`: what shades the custom materials on the surface entry point (null: they are
+  // traced as their trace_as technique, and one without fails).
+  explicit ProgressiveTrace(int maxSpp = 4096, int threads = 0,
+                            std::unique_ptr<ReferenceShading> shading = nullptr);
   ~ProgressiveTrace();
   ProgressiveTrace(const ProgressiveTrace&) = delete;
   ProgressiveTrace& operator=(const ProgressiveTrace&) = delete;
@@ -57,6 +72,9 @@ class ProgressiveTrace {
   };
   void run();
   void traceView(Job& job);
+  // The worker's tracer for the job's scene: the last one's world kept where its geometry is the
+  // same (a camera move, most Params), else built again; and its shader.
+  Result<void> prepare(Job& job);
 
   const int maxSpp_, threads_;
   mutable std::mutex mutex_;
@@ -67,6 +85,11 @@ class ProgressiveTrace {
   std::atomic<bool> cancel_{false};
   std::shared_ptr<const ReferenceFrame> shown_;
   std::string error_;
+  // The worker's own: the scene traced, its tracer, what shades its custom materials.
+  Scene traced_;
+  std::unique_ptr<Tracer> tracer_;
+  std::unique_ptr<ReferenceShading> shading_;
+  RecordShader* shader_ = nullptr;
   std::thread worker_;
 };
 

@@ -107,6 +107,7 @@ glm::vec3 Shader::shade(const Ray& ray, const Hit* hit, int depth, bool primary,
     return primary ? scene_.background : glm::vec3(0.0f);
   }
   const Hit& h = *hit;
+  if (recorded(h, path)) return record(ray, h, path);
   const Material& m = *h.surface->material;
   glm::vec3 albedo = m.color;
   if (m.texture >= 0) albedo *= sampleTexture(scene_.textures[size_t(m.texture)], h.uv);
@@ -128,15 +129,19 @@ glm::vec3 Shader::shade(const Ray& ray, const Hit* hit, int depth, bool primary,
 void Shader::shadowRays(const Hit& h, bool* cast, glm::vec3* from, glm::vec3* to,
                         Path& path) const {
   Technique t = tracedAs(*h.surface->material);
-  glm::vec3 n = shadingNormal(h, t);
-  size_t count = t == Technique::Diffuse ? std::min<size_t>(1, lights_.size()) : lights_.size();
+  // A material its own shader shades: every light that reaches it, whichever way it faces (its
+  // brdf is asked about each, with the visibility).
+  bool own = recorded(h, path);
+  glm::vec3 n = own ? h.n : shadingNormal(h, t);
+  size_t count =
+      t == Technique::Diffuse && !own ? std::min<size_t>(1, lights_.size()) : lights_.size();
   path.incidences = count;
   for (size_t l = 0; l < lights_.size(); ++l) {
     cast[l] = false;
     if (l >= count) continue;
     const LightIncidence& in = path.incidence[l] = lightIncidence(lights_[l], h.p);
     if (lights_[l].radius > 0.0f) continue;
-    if (glm::dot(n, in.toLight) <= 0.0f || in.falloff <= 0.0f) continue;
+    if ((!own && glm::dot(n, in.toLight) <= 0.0f) || in.falloff <= 0.0f) continue;
     cast[l] = true;
     shadowRay(h, in.toLight, in.distance, from[l], to[l]);
   }
@@ -267,7 +272,20 @@ glm::vec3 Shader::bounce(const Hit& h, glm::vec3 direction, int depth, Path& pat
   if (depth <= 0)
     return scene_.environment.empty() ? glm::vec3(0.0f)
                                       : sampleEnvironment(scene_.environment, direction);
-  return radiance({world_.offset(h, direction), direction}, depth - 1, false, path);
+  float travelled = path.travelled;
+  path.travelled += h.t;
+  glm::vec3 c = radiance({world_.offset(h, direction), direction}, depth - 1, false, path);
+  path.travelled = travelled;
+  return c;
+}
+
+glm::vec3 Shader::weighted(const Hit& h, glm::vec3 direction, int depth, glm::vec3 weight,
+                           Path& path) const {
+  glm::vec3 before = path.weight;
+  path.weight *= weight;
+  glm::vec3 c = bounce(h, direction, depth, path);
+  path.weight = before;
+  return c;
 }
 
 // What the rasterizer fakes, for real: the whole scene in the mirror direction (or a sample of
@@ -281,7 +299,7 @@ glm::vec3 Shader::reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, in
     glm::vec3 g = samplePhongLobe(r, s.m.glossiness, path.rng);
     if (glm::dot(g, n) > 0.0f) r = g;  // below the surface: keep the mirror direction
   }
-  return glm::mix(surface, bounce(s.h, r, depth, path), f);
+  return glm::mix(surface, weighted(s.h, r, depth, glm::vec3(f), path), f);
 }
 
 glm::vec3 Shader::shadeDiffuse(const Shading& s, int, Path& path) const {
@@ -308,9 +326,13 @@ glm::vec3 Shader::shadeEnvironmentMap(const Shading& s, int depth, Path& path) c
   if (s.m.transmission > 0.0f) {
     float eta = s.h.front ? 1.0f / s.m.ior : s.m.ior;  // entering, or leaving the solid
     glm::vec3 t = glm::refract(s.ray.direction, n, eta);
+    // What the light through weighs in the picture: the transmission, times what reflected()
+    // then leaves of the surface.
+    float f = reflectance(s.m, n, s.v);
+    glm::vec3 weight(s.m.transmission * (f > 0.0f ? 1.0f - f : 1.0f));
     glm::vec3 through = glm::length(t) > 0.0f
-                            ? bounce(s.h, glm::normalize(t), depth, path)
-                            : bounce(s.h, glm::reflect(s.ray.direction, n), depth, path);
+                            ? weighted(s.h, glm::normalize(t), depth, weight, path)
+                            : weighted(s.h, glm::reflect(s.ray.direction, n), depth, weight, path);
     surface = glm::mix(surface, through, s.m.transmission);
   }
   return reflected(s, n, surface, depth, path);

@@ -11,11 +11,22 @@
 
 namespace shadelab {
 
+class RecordSink;
+
 // One camera sample's walk: its random numbers and how many rays it cast.
 struct Path {
   Pcg32& rng;
   uint64_t rays = 0;        // every ray: camera, bounce and shadow
   uint64_t shadowRays = 0;  // of them, shadow rays
+  // Where the hits of materials a shader of their own shades go (trace/records.h; null: none
+  // is), with the pixel this sample is of, what its light weighs in that pixel here (1/spp,
+  // times the reflectances and transmissions on the way), the distance the path has come and
+  // the angle a sample's footprint spreads by (its texture lookups' LOD).
+  RecordSink* records = nullptr;
+  uint32_t pixel = 0;
+  glm::vec3 weight{1.0f};
+  float travelled = 0.0f;
+  float spread = 0.0f;
   // The shadow rays toward the point lights of the hit `castFor`, cast beforehand in a packet
   // (Shader::radiance16), by light: 1 blocked, 0 clear, -1 not cast (cast when asked).
   const Hit* castFor = nullptr;
@@ -38,6 +49,7 @@ class Shader {
  public:
   Shader(const Scene& scene, const World& world);
 
+  int lightCount() const { return int(lights_.size()); }
   // Light arriving along the ray; `primary`: a camera ray (it sees the background color).
   glm::vec3 radiance(const Ray& ray, int depth, bool primary, Path& path) const;
   // The same for World::kPacket camera rays at once: the rays traced as a packet, then the
@@ -85,6 +97,14 @@ class Shader {
   glm::vec3 reflected(const Shading& s, glm::vec3 n, glm::vec3 surface, int depth,
                       Path& path) const;
   glm::vec3 bounce(const Hit& h, glm::vec3 direction, int depth, Path& path) const;
+  // bounce(), its light weighing `weight` in what the caller returns (for the records' weight).
+  glm::vec3 weighted(const Hit& h, glm::vec3 direction, int depth, glm::vec3 weight,
+                     Path& path) const;
+  // Whether the hit's material is shaded by its own shader (the path records it).
+  static bool recorded(const Hit& h, const Path& path);
+  // The hit's record, to be shaded with its material's own shader (trace/shading_records.cpp):
+  // black here, its color added to the pixel later.
+  glm::vec3 record(const Ray& ray, const Hit& h, Path& path) const;
 
   const Scene& scene_;
   const World& world_;

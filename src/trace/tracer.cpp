@@ -22,6 +22,7 @@
 
 #include "base/color.h"
 #include "base/pcg.h"
+#include "trace/record_queue.h"
 #include "trace/shading.h"
 
 namespace shadelab {
@@ -53,8 +54,20 @@ struct Counts {
 // sample: stratified where spp is a square, jittered within each cell, one PCG stream per pixel
 // drawn in the order one pixel at a time would draw it (the same image for any thread count and
 // packet size).
-void traceBlock(const Shader& shader, const TraceDesc& desc, const glm::mat4& inverse, int x0,
-                int y0, ImageF& out, Counts& counts) {
+// `records`: where the hits of materials with shaders of their own go (null: none has one),
+// `spread`: the angle a sample's footprint spans.
+struct BlockContext {
+  const Shader& shader;
+  const TraceDesc& desc;
+  const glm::mat4& inverse;
+  float spread;
+};
+
+void traceBlock(const BlockContext& b, int x0, int y0, ImageF& out, Counts& counts,
+                RecordSink* records) {
+  const Shader& shader = b.shader;
+  const TraceDesc& desc = b.desc;
+  const glm::mat4& inverse = b.inverse;
   constexpr int kN = World::kPacket;
   const int w = desc.width, h = desc.height;
   const int strata = std::max(1, int(std::sqrt(float(desc.spp))));
@@ -71,7 +84,13 @@ void traceBlock(const Shader& shader, const TraceDesc& desc, const glm::mat4& in
   }
   std::array<Path, kN> paths = pathsOver(rngs, std::make_index_sequence<kN>());
   Path* lanes[kN];
-  for (int i = 0; i < kN; ++i) lanes[i] = &paths[size_t(i)];
+  for (int i = 0; i < kN; ++i) {
+    lanes[i] = &paths[size_t(i)];
+    lanes[i]->records = records;
+    lanes[i]->pixel = uint32_t((y0 + i / kBlock) * w + x0 + i % kBlock);
+    lanes[i]->weight = glm::vec3(1.0f / float(samples));
+    lanes[i]->spread = b.spread;
+  }
   glm::vec3 sums[kN] = {};
   for (int s = 0; s < samples; ++s) {
     Ray rays[kN];
@@ -117,8 +136,8 @@ Result<void> checkTraceDesc(const TraceDesc& desc) {
 }  // namespace
 
 struct Tracer::Impl {
-  explicit Impl(const Scene& s) : scene(s) {}
-  const Scene& scene;
+  explicit Impl(const Scene& s) : scene(&s) {}
+  const Scene* scene;
   World world;
   std::optional<Shader> shader;
 };
@@ -130,19 +149,18 @@ const World& Tracer::world() const {
 }
 
 Result<std::unique_ptr<Tracer>> Tracer::create(const Scene& scene, Intersector with) {
-  for (size_t i = 0; i < scene.materials.size(); ++i) {
-    const Material& m = scene.materials[i];
-    if (m.technique == Technique::Custom && m.traceAs == Technique::Custom)
-      return makeError(
-          "material {} ({}): the tracer cannot run a custom shader; name the built-in model it "
-          "stands for (\"trace_as\": \"phong\", ...)",
-          i, m.fragmentShader);
-  }
   std::unique_ptr<Tracer> tracer(new Tracer);
   tracer->impl_ = std::make_unique<Impl>(scene);
   if (auto r = tracer->impl_->world.build(scene, with); !r) return r.error();
   tracer->impl_->shader.emplace(scene, tracer->impl_->world);
   return tracer;
+}
+
+bool Tracer::rebind(const Scene& scene) {
+  if (!impl_->world.rebind(scene)) return false;
+  impl_->scene = &scene;
+  impl_->shader.emplace(scene, impl_->world);
+  return true;
 }
 
 // The picture encoded where traced (outside a region it stays 0, as its linear values do),
@@ -162,60 +180,135 @@ static void encodeTraced(const TraceDesc& desc, TraceResult& result) {
   result.cameraRays = pixels * uint64_t(desc.centres ? 1 : desc.spp);
 }
 
+// Which materials desc.shader shades (by index), or why the scene cannot be traced: a custom
+// material that it does not shade and no technique stands for.
+static Result<std::vector<char>> recordedMaterials(const Scene& scene, const TraceDesc& desc) {
+  std::vector<char> takes(scene.materials.size(), 0);
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    takes[i] = desc.shader && desc.shader->shades(int(i));
+    if (m.technique != Technique::Custom || takes[i] || m.traceAs != Technique::Custom) continue;
+    if (desc.shader)
+      return makeError(
+          "material {} ({}): the tracer runs a shader on the surface entry point "
+          "(common/entry.glsl); this one has its own main(): name the built-in model it stands "
+          "for (\"trace_as\": \"phong\", ...)",
+          i, m.fragmentShader);
+    return makeError(
+        "material {} ({}): this trace runs no shaders (it has no GL context); name the built-in "
+        "model the shader stands for (\"trace_as\": \"phong\", ...)",
+        i, m.fragmentShader);
+  }
+  return takes;
+}
+
+// The angle between neighbouring samples' rays at the picture's centre: a sample's footprint.
+static float sampleSpread(const glm::mat4& inverse, const TraceDesc& desc) {
+  if (desc.levelZero) return 0.0f;
+  Ray a = cameraRay(inverse, glm::vec2(0.0f)),
+      b = cameraRay(inverse, {0.0f, 2.0f / float(desc.height)});
+  float angle = std::acos(std::clamp(glm::dot(a.direction, b.direction), -1.0f, 1.0f));
+  return desc.centres ? angle : angle / std::sqrt(float(desc.spp));
+}
+
+struct Tracer::Run {
+  const TraceDesc& desc;
+  BlockContext block;
+  ImageF& out;
+  RecordQueue* queue;  // null: no records
+  int tilesX, tiles;
+  std::atomic<int> next{0}, done{0}, working{0};
+  std::atomic<uint64_t> rays{0}, shadowRays{0};
+  bool cancelled() const {
+    return (desc.cancel && desc.cancel->load(std::memory_order_relaxed)) ||
+           (queue && queue->failed());
+  }
+  void work(const std::vector<char>* takes);
+};
+
+void Tracer::Run::work(const std::vector<char>* takes) {
+  constexpr int tile = 16;
+  const int w = desc.width, h = desc.height;
+  if (desc.background) lowerThreadPriority();
+  Counts local;
+  RecordSink records(takes, block.shader.lightCount());
+  const auto& r = desc.region;
+  auto stop = [this] { return cancelled(); };
+  for (int t; !cancelled() && (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
+    int tx = t % tilesX, ty = t / tilesX;
+    if (r.width != 0 && ((tx + 1) * tile <= r.x || tx * tile >= r.x + r.width ||
+                         (ty + 1) * tile <= r.y || ty * tile >= r.y + r.height))
+      continue;  // outside the region
+    for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); y += kBlock)
+      for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); x += kBlock)
+        traceBlock(block, x, y, out, local, queue ? &records : nullptr);
+    if (queue && records.size() > 0) queue->push(records, stop);
+  }
+  rays.fetch_add(local.rays);
+  shadowRays.fetch_add(local.shadow);
+  working.fetch_sub(1);
+  if (queue) queue->wake();
+}
+
 Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   if (auto r = checkTraceDesc(desc); !r) return r.error();
+  auto takes = recordedMaterials(*impl_->scene, desc);
+  if (!takes) return takes.error();
   auto start = std::chrono::steady_clock::now();
-  const Scene& scene = impl_->scene;
-  const Shader& shader = *impl_->shader;
+  const Scene& scene = *impl_->scene;
   const int w = desc.width, h = desc.height, tile = 16;
-  const int tilesX = (w + tile - 1) / tile, tilesY = (h + tile - 1) / tile, tiles = tilesX * tilesY;
   glm::mat4 inverse =
       glm::inverse(scene.camera.projection(float(w) / float(h)) * scene.camera.view());
   TraceResult result{.linear = ImageF::create(w, h, 3)};
-  std::atomic<int> next{0}, done{0};
-  std::atomic<uint64_t> rays{0}, shadowRays{0};
-  auto cancelled = [&] { return desc.cancel && desc.cancel->load(std::memory_order_relaxed); };
-  auto work = [&] {
-    if (desc.background) lowerThreadPriority();
-    Counts local;
-    const auto& r = desc.region;
-    for (int t; !cancelled() && (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
-      int tx = t % tilesX, ty = t / tilesX;
-      if (r.width != 0 && ((tx + 1) * tile <= r.x || tx * tile >= r.x + r.width ||
-                           (ty + 1) * tile <= r.y || ty * tile >= r.y + r.height))
-        continue;  // outside the region
-      for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); y += kBlock)
-        for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); x += kBlock)
-          traceBlock(shader, desc, inverse, x, y, result.linear, local);
-    }
-    rays.fetch_add(local.rays);
-    shadowRays.fetch_add(local.shadow);
-  };
   int threads =
       desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
 #ifdef __EMSCRIPTEN__
-  (void)threads;
-  work();  // on this thread: the page's module is built without threads
+  const bool inlined = true;  // on this thread: the page's module is built without threads
 #else
-  if (threads == 1 && !desc.progress && !desc.background)
-    work();  // on this thread
-  else
-    for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+  const bool inlined = threads == 1 && !desc.progress && !desc.background;
 #endif
-  while (desc.progress && done.load() < tiles && !cancelled()) {
-    desc.progress(float(done.load()) / float(tiles));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  bool anyRecorded = std::find(takes->begin(), takes->end(), 1) != takes->end();
+  std::optional<RecordQueue> queue;
+  if (anyRecorded) queue.emplace(scene, *desc.shader, result.linear, inlined);
+  const int tilesX = (w + tile - 1) / tile, tiles = tilesX * ((h + tile - 1) / tile);
+  Run run{.desc = desc,
+          .block = {*impl_->shader, desc, inverse, sampleSpread(inverse, desc)},
+          .out = result.linear,
+          .queue = queue ? &*queue : nullptr,
+          .tilesX = tilesX,
+          .tiles = tiles};
+  run.working = inlined ? 1 : threads;
+  std::vector<std::thread> pool;
+  if (inlined)
+    run.work(&*takes);
+  else
+    for (int i = 0; i < threads; ++i) pool.emplace_back([&] { run.work(&*takes); });
+  Result<void> shaded = serveRun(run, queue ? &*queue : nullptr);
   for (std::thread& t : pool) t.join();
-  if (cancelled()) return makeError("cancelled");
+  if (!shaded) return shaded.error();
+  if (run.cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);
 
   encodeTraced(desc, result);
-  result.rays = rays.load();
-  result.shadowRays = shadowRays.load();
+  result.rays = run.rays.load();
+  result.shadowRays = run.shadowRays.load();
+  if (queue) result.records = queue->stats();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+// While the workers trace: the progress reported, and the records shaded as they come.
+Result<void> Tracer::serveRun(Run& run, RecordQueue* queue) {
+  const TraceDesc& desc = run.desc;
+  auto tick = [&] {
+    if (desc.progress && !run.cancelled()) desc.progress(float(run.done.load()) / float(run.tiles));
+  };
+  if (queue) return queue->serve([&] { return run.working.load() == 0; }, tick);
+  while (desc.progress && run.working.load() > 0 && !run.cancelled()) {
+    tick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return {};
 }
 
 Result<TraceResult> traceScene(const Scene& scene, const TraceDesc& desc) {

@@ -10,8 +10,10 @@
 #include <memory>
 
 #include "base/error.h"
+#include "base/hit_records.h"
 #include "base/image.h"
 #include "scene/scene.h"
+#include "trace/records.h"
 
 namespace shadelab {
 
@@ -44,6 +46,14 @@ struct TraceDesc {
   bool background = false;
   // Called with the fraction done, from the calling thread, now and then.
   std::function<void(float)> progress;
+  // What shades the materials that have shaders of their own on the surface entry point, with
+  // those shaders, through the GPU driver (Renderer::recordShader), on the calling thread: the
+  // tracer hands it their hits (trace/records.h). Null: such a material is traced as its
+  // `traceAs` technique, and a trace of one without fails.
+  RecordShader* shader = nullptr;
+  // The records' texture lookups at level 0, bilinear, as the C++ equations sample, instead of
+  // over each sample's footprint (the test that holds the GLSL brdfs to the C++ ones).
+  bool levelZero = false;
 };
 
 struct TraceResult {
@@ -53,24 +63,34 @@ struct TraceResult {
   uint64_t rays = 0;        // every ray cast: camera, bounce and shadow
   uint64_t cameraRays = 0;  // of them, camera rays (the pixels traced * spp)
   uint64_t shadowRays = 0;  // and shadow rays
+  RecordStats records;      // the hits TraceDesc::shader shaded
 };
 
 // A scene ready to trace (Embree's scene built once) for any number of traces: of other sizes,
 // sample sets or spp. The Scene must outlive it.
 class Tracer {
  public:
-  // Fails on a custom material without a technique to trace it as, or a scene Embree cannot
-  // take. `with`: what finds the hits (Embree where the build has it; the BVH on the web).
+  // Fails on a scene Embree cannot take. `with`: what finds the hits (Embree where the build
+  // has it; the BVH on the web).
   static Result<std::unique_ptr<Tracer>> create(const Scene& scene,
                                                 Intersector with = Intersector::Default);
   ~Tracer();
-  // Fails on bad sizes or spp, or when cancelled. `seconds` counts this trace alone.
+  // Fails on bad sizes or spp, a custom material that neither desc.shader shades nor a
+  // technique stands for (`traceAs`), a failure of the shader, or when cancelled. `seconds`
+  // counts this trace alone.
   Result<TraceResult> trace(const TraceDesc& desc) const;
+  // Traces `scene` from now on where its world is this one's — the same meshes where they were,
+  // fur's shells alike — keeping the world built (a camera moved, a Param that leaves the
+  // geometry alone: its materials, lights and sky may differ); false, changing nothing,
+  // otherwise. `scene` must outlive it.
+  bool rebind(const Scene& scene);
   // The world it traces (trace/world.h): for a probe of the same scene (probePixel).
   const World& world() const;
 
  private:
   Tracer() = default;
+  struct Run;  // one trace's tiles, threads and records (tracer.cpp)
+  static Result<void> serveRun(Run& run, class RecordQueue* queue);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

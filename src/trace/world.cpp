@@ -162,6 +162,19 @@ Result<void> World::build(const Scene& scene, Intersector with) {
 #endif
 }
 
+bool World::rebind(const Scene& scene) {
+  std::vector<Surface> now = collectSurfaces(scene);
+  if (now.size() != surfaces_.size()) return false;
+  for (size_t i = 0; i < now.size(); ++i)
+    if (now[i].mesh != surfaces_[i].mesh || now[i].shell != surfaces_[i].shell) return false;
+  for (size_t i = 0; i < now.size(); ++i) {  // the materials, strands and names of `scene`
+    Mesh mesh = std::move(surfaces_[i].mesh);
+    surfaces_[i] = std::move(now[i]);
+    surfaces_[i].mesh = std::move(mesh);  // the one Embree's buffers were copied from
+  }
+  return true;
+}
+
 bool World::intersect(const Ray& ray, Hit& h) const {
 #ifdef SHADELAB_EMBREE
   if (with_ == Intersector::Embree) return intersectEmbree(ray, h);
@@ -251,8 +264,10 @@ void World::fillHit(const Ray& ray, unsigned geomID, unsigned primID, float u, f
   h.n = glm::normalize(w * s.mesh.normals[i[0]] + u * s.mesh.normals[i[1]] +
                        v * s.mesh.normals[i[2]]);
   h.uv = w * s.mesh.uvs[i[0]] + u * s.mesh.uvs[i[1]] + v * s.mesh.uvs[i[2]];
+  h.triangle = primID;
   h.tangent = glm::vec4(0.0f);
-  if (s.material->normalMap >= 0 && !s.mesh.tangents.empty())
+  if ((s.material->normalMap >= 0 || s.material->technique == Technique::Custom) &&
+      !s.mesh.tangents.empty())
     h.tangent = w * s.mesh.tangents[i[0]] + u * s.mesh.tangents[i[1]] + v * s.mesh.tangents[i[2]];
   h.color = glm::vec4(1.0f);
   if (!s.mesh.colors.empty())

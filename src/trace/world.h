@@ -50,8 +50,9 @@ struct Hit {
   float t = 0.0f;
   glm::vec3 p, n, geometric;  // n: interpolated, both facing the ray
   glm::vec2 uv;
-  glm::vec4 tangent{0.0f};  // where the material has a normal map (the one reader)
+  glm::vec4 tangent{0.0f};  // where the material has a normal map or its own shader
   glm::vec4 color{1.0f};    // the mesh's vertex color; white where it has none
+  uint32_t triangle = 0;    // in the surface's mesh
   bool front = true;
 };
 
@@ -65,6 +66,9 @@ class World {
   // Fails when Embree cannot take the scene, or Embree is asked for in a build without it.
   Result<void> build(const Scene& scene, Intersector with = Intersector::Default);
   static bool hasEmbree();
+  // The scene's surfaces, where they are those built (the same meshes in the same places): their
+  // materials then taken from `scene`, which must outlive the world; false otherwise.
+  bool rebind(const Scene& scene);
 
   // The nearest hit along the ray, if any.
   bool intersect(const Ray& ray, Hit& h) const;

@@ -1,6 +1,7 @@
 // The surface entry point (shaders/common/entry.glsl): a custom shader that writes only a brdf
 // gets the spot's cone and the shadow where the geometry puts them, pixel by pixel against the
-// formula, in the rasterizer and in the tracer (which shades it as its trace_as technique).
+// formula, in the rasterizer and in the tracer (which shades it as its trace_as technique, and
+// with the brdf itself on its hits).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -10,6 +11,7 @@
 
 #include "base/color.h"
 #include "builtin_support.h"
+#include "explain/shaded_trace.h"
 #include "gl/gl_environment.h"
 #include "scene/shapes.h"
 #include "test_support.h"
@@ -176,6 +178,18 @@ TEST_F(SurfaceEntryTest, ACustomBrdfGetsTheSpotsConeAndShadow) {
   auto traced = traceScene(scene, {.width = kWidth, .height = kHeight, .spp = 1});
   ASSERT_TRUE(traced) << traced.error().message;
   expectPasses(checkFloor(traced->image, scene), "tracer");
+  // And with the brdf itself run on the tracer's hits (the records pass), without trace_as.
+  test::TempDir dir;
+  std::string fragment = dir.path("lambert.frag");
+  std::FILE* f = std::fopen(fragment.c_str(), "w");
+  std::fputs(kLambert, f);
+  std::fclose(f);
+  Scene own = spotScene(fragment);
+  for (Material& m : own.materials) m.traceAs = Technique::Custom;
+  auto shaded = traceShaded(own, {.width = kWidth, .height = kHeight, .spp = 1}, test::shaderDir());
+  ASSERT_TRUE(shaded) << shaded.error().message;
+  EXPECT_GT(shaded->records.records, 0u);
+  expectPasses(checkFloor(shaded->image, own), "tracer, the shader's own brdf");
 }
 
 // The entry point's light loop broken as a student would: each fails the check above.

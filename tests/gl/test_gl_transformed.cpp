@@ -284,7 +284,7 @@ TEST_F(TransformedMutantTest, ABackFaceNotTurnedFails) {
       500u);
   // The surface entry point's flip, which phong and normalmap (without a map) light by.
   EXPECT_GT(failures(Technique::NormalMap, "common/entry.glsl",
-                     "s.normal = N * (gl_FrontFacing ? 1.0 : -1.0);", "s.normal = N;", true),
+                     "s.normal = N * (s.frontFacing ? 1.0 : -1.0);", "s.normal = N;", true),
             500u);
 }
 

@@ -16,6 +16,7 @@
 #include "builtin/scene_spec.h"
 #include "builtin_support.h"
 #include "compare/metrics.h"
+#include "explain/shaded_trace.h"
 #include "gpu/context.h"
 #include "test_support.h"
 #include "trace/tracer.h"
@@ -324,6 +325,46 @@ TEST(Viewer, TheLiveReferenceStartsOverOnACameraAndAParamChange) {
   ASSERT_TRUE(shot) << shot.error().message;
   EXPECT_TRUE(*shot == last->image) << "the screenshot is not the reference shown";
   (*viewer).reset();
+}
+
+// Catches a live reference that traces a custom material as a built-in technique, or shades
+// its hits otherwise than `trace` does: the toon example's first reference picture is the trace
+// at 1 spp with its own shader (explain/shaded_trace.h) byte for byte, and not its trace as Phong.
+TEST(Viewer, TheLiveReferenceShadesACustomMaterialWithItsOwnShader) {
+  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  const glm::ivec2 size(96, 54);
+  ViewOptions o = scripted(test::sourcePath("examples/toon.json"), 600);
+  o.size = "96x54";
+  o.reference = true;
+  std::optional<Viewer::Reference> first;
+  o.afterFrame = [&](Viewer& v, int) {
+    if (auto r = v.reference(); r && r->spp >= 1) {
+      first = *r;
+      v.close();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  };
+  auto viewer = Viewer::open(o);
+  ASSERT_TRUE(viewer) << viewer.error().message;
+  ASSERT_TRUE((*viewer)->run());
+  (*viewer).reset();
+  ASSERT_TRUE(first) << "no reference picture";
+  auto scene = test::builtinScene(test::sourcePath("examples/toon.json"), {}, 0.5f);
+  ASSERT_TRUE(scene);
+  TraceDesc desc{.width = size.x, .height = size.y, .spp = 1};
+  auto own = traceShaded(*scene, desc, test::sourcePath("shaders"));
+  ASSERT_TRUE(own) << own.error().message;
+  Image8 shown = first->spp == 1 ? first->image : Image8{};
+  if (first->spp == 1) {
+    EXPECT_TRUE(shown == own->image) << "the reference is not the trace with the toon shader";
+  }
+  for (Material& m : scene->materials) m.traceAs = Technique::Phong;
+  auto phong = traceScene(*scene, desc);
+  ASSERT_TRUE(phong);
+  EXPECT_FALSE(first->image == phong->image) << "the reference traced the toon shader as Phong";
+  auto flip = computeFlip(own->image, first->image);
+  ASSERT_TRUE(flip);
+  EXPECT_LT(flip->mean, 0.1f);  // a later pass: the same picture, less noisy
 }
 
 TEST(Viewer, BadOptionsAreErrorsBeforeAnyWindow) {
