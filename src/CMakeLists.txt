@@ -181,6 +181,7 @@ add_library(shadelab_explain STATIC
   explain/instrument.cpp
   explain/page_template.cpp
   explain/probe_report.cpp
+  explain/probe_shaded.cpp
   explain/properties_environment.cpp
   explain/properties_fur.cpp
   explain/properties_lighting.cpp

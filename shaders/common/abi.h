@@ -110,6 +110,8 @@ inline constexpr const char* skyLevel0 = "SHADELAB_SKY_LEVEL0";  // sky.frag: mi
 // The surface entry point reads its surface and lights from the tracer's records
 // (SHADELAB_RECORD_*) instead of the vertex stage and the shadow maps.
 inline constexpr const char* traceRecords = "SHADELAB_TRACE_RECORDS";
+// ... and with shadelabProbeLight >= 0 writes that light's brdf alone (`probe`).
+inline constexpr const char* traceProbe = "SHADELAB_TRACE_PROBE";
 }  // namespace shadelab::variant
 
 // The samplers the renderer binds, each by its name at its unit, and the uniform blocks by

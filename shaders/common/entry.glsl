@@ -49,6 +49,9 @@ void shadelabReadRecord() {
   shadelabUvDx = f.xy;
   shadelabUvDy = f.zw;
 }
+#ifdef SHADELAB_TRACE_PROBE
+uniform int shadelabProbeLight;  // -1: the shading as traced; else this light's brdf alone
+#endif
 #define SHADELAB_FRONT_FACING shadelabFrontFacing
 #define SHADELAB_VIEW_VECTOR shadelabRecord(SHADELAB_RECORD_VIEW).xyz
 // A lookup over the footprint d uv (dx, dy): as a GPU's anisotropic filter takes it (at most 8
@@ -200,6 +203,12 @@ void main() {
   Surface s = shadelabSurface();
 #ifdef SHADELAB_SURFACE_HOOK
   surface(s);
+#endif
+#if defined(SHADELAB_TRACE_RECORDS) && defined(SHADELAB_TRACE_PROBE)
+  if (shadelabProbeLight >= 0) {  // the probe's: one light's brdf(s, l) alone
+    outputColor = vec4(brdf(s, lightSample(shadelabProbeLight, s)), 1.0);
+    return;
+  }
 #endif
 #if SHADELAB_DEBUG_SHOWN
   outputColor = vec4(srgbToLinear(debugColor(s)), 1.0);

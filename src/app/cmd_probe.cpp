@@ -8,6 +8,7 @@
 
 #include "app/app.h"
 #include "explain/probe_report.h"
+#include "explain/probe_shaded.h"
 #include "explain/watch.h"
 #include "gpu/context.h"
 #include "raster/renderer.h"
@@ -41,6 +42,7 @@ Result<void> probe(const ProbeOptions& o) {
   if (!shaderDir) return shaderDir.error();
   auto terms = probePixel(*scene, size->x, size->y, pixel->x, pixel->y);
   if (!terms) return terms.error();
+  if (auto r = probeOwnShader(*scene, *shaderDir, *size, *pixel, *terms); !r) return r.error();
   auto raster = rasterize(*scene, *size, *shaderDir);  // as `render` draws it
   if (!raster) return raster.error();
   auto traced = traceFor(o.traced, *scene, *size);

@@ -11,9 +11,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <map>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -197,7 +199,8 @@ Result<void> Viewer::run() {
     glm::ivec2 fb = s.window.context->framebufferSize();
     if (s.options.frames == 0 && fb != s.window.renderSize && fb.x > 0 && fb.y > 0)
       if (auto r = s.resize(fb); !r) return r.error();
-    s.live->render();
+    bool drawn = s.needsRaster();
+    if (drawn) s.live->render();
     s.updateReference();
     s.present();
     ImGui::Render();
@@ -207,6 +210,8 @@ Result<void> Viewer::run() {
     s.window.context->swapBuffers();
     s.clock.frames = frame + 1;
     if (s.options.afterFrame) s.options.afterFrame(*this, frame);
+    // The reference alone on screen, still: the cores are the tracer's, but for the panel.
+    if (!drawn) std::this_thread::sleep_for(std::chrono::milliseconds(15));
   }
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();

@@ -118,6 +118,13 @@ void Viewer::State::Reference::stop() {
   heatOf = {};
 }
 
+bool Viewer::State::needsRaster() const {
+  if (reference.picture != Viewer::Picture::Reference || !reference.traced || !reference.shown)
+    return true;
+  return referenceRestart(reference.traced, live->referenceView(clock.time)) !=
+         ReferenceRestart::None;
+}
+
 bool Viewer::State::showsReference() const {
   if (reference.picture == Viewer::Picture::Raster || referenceFrame().spp == 0) return false;
   return reference.picture != Viewer::Picture::Flip || reference.showsHeat;

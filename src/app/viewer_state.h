@@ -121,6 +121,9 @@ struct Viewer::State {
   bool presentReference();
   // Whether the window shows the reference (or its FLIP map) in place of the raster.
   bool showsReference() const;
+  // Whether this frame draws the raster: but where the reference alone is shown and its view is
+  // the one already traced (a picture nobody sees would take the tracer's cores).
+  bool needsRaster() const;
 };
 
 // Seconds since the window system started (GLFW's clock).

@@ -39,6 +39,10 @@ class RecordShader {
   // the shader discarded it; `scene`: the traced one (its lights, camera, materials' values).
   virtual Result<void> shade(const Scene& scene, const RecordBatch& batch,
                              std::vector<glm::vec4>& out) = 0;
+  // The same with `light` >= 0: that light's brdf(s, l) alone, before 1/d2, cone and
+  // visibility (`probe`'s terms).
+  virtual Result<void> shadeLight(const Scene& scene, const RecordBatch& batch, int light,
+                                  std::vector<glm::vec4>& out) = 0;
   // What differs from the rasterizer's picture, once each ("toon.frag:23: shade() reads
   // gl_FragCoord, ..."), for the caller to report.
   virtual std::vector<std::string> notes() const = 0;

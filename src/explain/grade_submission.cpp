@@ -14,6 +14,7 @@
 #include "compare/metrics.h"
 #include "explain/check.h"
 #include "explain/frames.h"
+#include "explain/shaded_trace.h"
 #include "gpu/context.h"
 #include "scenefile/scene_file.h"
 #include "trace/tracer.h"
@@ -233,7 +234,9 @@ Result<GradedSubmission> gradeSubmission(const GradeDesc& o, const std::string& 
     if (o.frames > 1)
       advanceFrame(*sequence->spec, sequence->params, scene, o.time, o.frames - 1, o.fps,
                    std::time(nullptr));
-    auto traced = traceScene(scene, {.width = size.x, .height = size.y, .spp = 16});
+    // A custom material shaded with its own shader (explain/shaded_trace.h), its files confined
+    // above as the raster's were.
+    auto traced = traceShaded(scene, {.width = size.x, .height = size.y, .spp = 16}, shaderDir);
     if (!traced) return traced.error();
     auto vs = computeFlip(traced->image, g.render);
     if (!vs) return vs.error();

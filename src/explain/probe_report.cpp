@@ -98,9 +98,11 @@ std::string probeReportJson(const ProbeReport& r) {
                         {"cone", t.cone},
                         {"visibility", t.visibility},
                         {"diffuse", vec(t.diffuse)},
-                        {"specular", vec(t.specular)}});
+                        {"specular", vec(t.specular)},
+                        {"brdf", p.ownShader ? vec(t.brdf) : Json(nullptr)}});
     j["lights"] = lights;
     j["direct"] = vec(p.direct);
+    j["own_shader"] = p.ownShader;
   }
   j["raster"] = valueJson(r.raster);
   if (r.tracer) {

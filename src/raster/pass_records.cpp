@@ -25,7 +25,8 @@ bool builtinBrdf(Technique t) {
 
 // The material's program in the records variant: its own fragment shader over records.vert, in
 // the frame's lights (their count and types) without the shadow maps, shaded, not a debug view.
-ProgramFiles recordFiles(const Scene& scene, const Material& m, int normalMapChannels) {
+ProgramFiles recordFiles(const Scene& scene, const Material& m, int normalMapChannels,
+                         bool probe = false) {
   FrameFeatures f = frameFeatures(scene);
   f.shadows = f.softShadows = false;
   f.debugView = SHADELAB_DEBUG_SHADED;
@@ -34,6 +35,7 @@ ProgramFiles recordFiles(const Scene& scene, const Material& m, int normalMapCha
   files.attributes.clear();
   std::erase_if(files.defines, [](const std::string& d) { return d.starts_with("MODEL_VERTEX_"); });
   files.defines.push_back(variant::traceRecords);
+  if (probe) files.defines.push_back(variant::traceProbe);
   return files;
 }
 
@@ -145,11 +147,24 @@ Result<void> RecordPass::ensureRecords(int layers) {
   return {};
 }
 
-Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBatch& batch,
-                               std::vector<glm::vec4>& out) {
-  auto it = programs_.find(batch.material);
+Result<Program*> RecordPass::program(SceneGpu& gpu, const Scene& scene, int material, bool probe) {
+  auto it = programs_.find(material);
   if (it == programs_.end())
-    return makeError("material {}: not a material the records pass shades", batch.material);
+    return makeError("material {}: not a material the records pass shades", material);
+  if (!probe) return &it->second;
+  if (auto p = probePrograms_.find(material); p != probePrograms_.end()) return &p->second;
+  const Material& m = scene.materials[size_t(material)];
+  int channels =
+      m.normalMap >= 0 ? scene.textures[size_t(m.normalMap)].image.channels : gpu.whiteChannels();
+  auto made = gpu.loadProgram(recordFiles(scene, m, channels, true));
+  if (!made) return made.error();
+  return &probePrograms_.emplace(material, std::move(*made)).first->second;
+}
+
+Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBatch& batch,
+                               std::vector<glm::vec4>& out, int probeLight) {
+  auto found = program(gpu, scene, batch.material, probeLight >= 0);
+  if (!found) return found.error();
   const int layers = batch.texelsPerRecord();
   if (auto r = ensureRecords(layers); !r) return r;
   const int rows = int((batch.count + SHADELAB_RECORD_WIDTH - 1) / SHADELAB_RECORD_WIDTH);
@@ -172,7 +187,7 @@ Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBa
   std::vector<Drawable> drawables = gpu.collect(scene);
   auto d = std::find_if(drawables.begin(), drawables.end(),
                         [&](const Drawable& x) { return x.materialSlot == batch.material; });
-  Program& program = it->second;
+  Program& program = **found;
   target_.bind();
   glViewport(0, 0, SHADELAB_RECORD_WIDTH, rows);
   glDisable(GL_DEPTH_TEST);
@@ -181,6 +196,7 @@ Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBa
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
   program.bind();
+  if (probeLight >= 0) program.set("shadelabProbeLight", probeLight);
   const Material& m = scene.materials[size_t(batch.material)];
   if (d != drawables.end()) {
     gpu.bindMaterial(*d);

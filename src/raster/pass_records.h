@@ -38,14 +38,18 @@ class RecordPass {
                                    bool builtins);
   bool shades(int material) const { return programs_.count(material) != 0; }
   // The batch's colors (base/hit_records.h), in the scene's frame: its lights, ambient, camera.
+  // `probeLight` >= 0: that light's brdf alone (the probe variant, made on first use).
   Result<void> shade(SceneGpu& gpu, const Scene& scene, const RecordBatch& batch,
-                     std::vector<glm::vec4>& out);
+                     std::vector<glm::vec4>& out, int probeLight = -1);
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
   Result<void> ensureRecords(int layers);
 
-  std::map<int, Program> programs_;  // by material
+  Result<Program*> program(SceneGpu& gpu, const Scene& scene, int material, bool probe);
+
+  std::map<int, Program> programs_;       // by material
+  std::map<int, Program> probePrograms_;  // by material, made on first use
   TextureName records_;
   int layers_ = 0;
   Framebuffer target_;

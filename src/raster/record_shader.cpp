@@ -15,6 +15,10 @@ class RendererRecordShader : public RecordShader {
                      std::vector<glm::vec4>& out) override {
     return pass_.shade(gpu_, scene, batch, out);
   }
+  Result<void> shadeLight(const Scene& scene, const RecordBatch& batch, int light,
+                          std::vector<glm::vec4>& out) override {
+    return pass_.shade(gpu_, scene, batch, out, light);
+  }
   std::vector<std::string> notes() const override { return pass_.notes(); }
 
  private:

@@ -15,15 +15,14 @@
 
 namespace shadelab {
 
-namespace {
-
-// The camera ray through the centre of pixel (x, y), as the tracer casts its samples.
 Ray pixelRay(const Scene& scene, int width, int height, int x, int y) {
   glm::mat4 inverse =
       glm::inverse(scene.camera.projection(float(width) / float(height)) * scene.camera.view());
   return cameraRay(inverse, {(float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
                              1.0f - (float(y) + 0.5f) / float(height) * 2.0f});
 }
+
+namespace {
 
 // Light l's terms at the hit, as shaders/common/lights.glsl computes them.
 LightTerms terms(const Shader& shader, const Hit& h, const PixelProbe& p, const Material& m,
@@ -107,10 +106,16 @@ std::vector<std::string> describeProbe(const PixelProbe& p) {
     lines.push_back(fmt::format(
         "  light {}: L {} distance {:.4f} N.L {:.4f} 1/d^2 {:.5f} cone {:.3f} visible {:.3f}",
         t.light, v3(t.L), t.distance, t.nDotL, t.attenuation, t.cone, t.visibility));
-    lines.push_back(
-        fmt::format("           diffuse {} specular {}", v3(t.diffuse), v3(t.specular)));
+    if (p.ownShader)
+      lines.push_back(fmt::format("           brdf {} (its shader's)  x 1/d^2 x cone x visible {}",
+                                  v3(t.brdf), v3(t.diffuse)));
+    else
+      lines.push_back(
+          fmt::format("           diffuse {} specular {}", v3(t.diffuse), v3(t.specular)));
   }
-  lines.push_back(fmt::format("  direct light (ambient + the terms) {}", v3(p.direct)));
+  lines.push_back(p.ownShader
+                      ? fmt::format("  shaded by its own shader {}", v3(p.direct))
+                      : fmt::format("  direct light (ambient + the terms) {}", v3(p.direct)));
   return lines;
 }
 

@@ -26,6 +26,9 @@ struct LightTerms {
   float visibility = 1.0f;   // shadows: the fraction of the light that reaches the point
   glm::vec3 diffuse{0.0f};   // albedo * max(N.L, 0) * color * attenuation * cone * visibility
   glm::vec3 specular{0.0f};  // Phong's (or Blinn-Phong's) term, alike
+  // A material its own shader shades (PixelProbe::ownShader): the shader's brdf(s, l) for this
+  // light, before 1/d^2, cone and visibility, in place of diffuse and specular.
+  glm::vec3 brdf{0.0f};
 };
 
 struct PixelProbe {
@@ -38,7 +41,14 @@ struct PixelProbe {
   glm::vec3 ambient{0.0f};         // the ambient term, where the technique has one
   std::vector<LightTerms> lights;  // each light the technique lights with (diffuse: the first)
   glm::vec3 direct{0.0f};          // ambient + the sum of the terms: the direct lighting
+  // Shaded by its own shader on the tracer's hit (explain/probe_shaded.h): each light's brdf,
+  // and `direct` what the shader writes there.
+  bool ownShader = false;
 };
+
+// The camera ray through the centre of pixel (x, y), as the tracer casts its samples.
+struct Ray;
+Ray pixelRay(const Scene& scene, int width, int height, int x, int y);
 
 class World;
 

@@ -86,6 +86,20 @@ Result<void> ProgressiveTrace::prepare(Job& job) {
   return {};
 }
 
+// The mean of `spp` passes' sums (1: the pass itself, exactly).
+static std::shared_ptr<ReferenceFrame> meanFrame(const std::vector<double>& sum, glm::ivec2 size,
+                                                 int spp) {
+  auto frame = std::make_shared<ReferenceFrame>();
+  frame->spp = spp;
+  frame->linear = ImageF::create(size.x, size.y, 3);
+  frame->image = Image8::create(size.x, size.y, 3);
+  for (size_t i = 0; i < sum.size(); ++i) {
+    frame->linear.pixels[i] = float(sum[i] / double(spp));
+    frame->image.pixels[i] = linearToSrgb8(frame->linear.pixels[i]);
+  }
+  return frame;
+}
+
 // Pass n is sequence n at 1 spp (pass 0: the picture `trace --spp 1` draws); the passes' linear
 // values are summed and the mean shown after each. Ends at maxSpp, or when a newer view waits
 // (at once when it was asked for `now`, else after the pass under way).
@@ -104,14 +118,20 @@ void ProgressiveTrace::traceView(Job& job) {
   uint64_t rays = 0;
   double seconds = 0.0, first = 0.0;
   auto lastShown = std::chrono::steady_clock::now();
-  for (int pass = 0; pass < maxSpp_; ++pass) {
+  for (int spp = 0; spp < maxSpp_;) {
+    // A pass a trace while there are few; then four at once, each the same as alone (their
+    // samples coherent: faster), summed in the same order. Records go one pass a trace.
+    int passes = spp < 8 || shader_ ? 1 : std::min(4, maxSpp_ - spp);
     auto traced = tracer_->trace({.width = w,
                                   .height = h,
                                   .spp = 1,
                                   .threads = threads_,
-                                  .sequence = uint64_t(pass),
+                                  .sequence = uint64_t(spp),
+                                  .sequences = passes,
+                                  .sum = passes > 1 ? sum.data() : nullptr,
                                   .cancel = &cancel_,
                                   .background = true,
+                                  .encode = false,
                                   .shader = shader_});
     if (!traced) {
       std::lock_guard lock(mutex_);
@@ -120,29 +140,19 @@ void ProgressiveTrace::traceView(Job& job) {
     }
     rays += traced->rays;
     seconds += traced->seconds;
-    for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(traced->linear.pixels[i]);
+    if (passes == 1)
+      for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(traced->linear.pixels[i]);
+    spp += passes;
     auto now = std::chrono::steady_clock::now();
-    if (pass == 0) first = std::chrono::duration<double>(now - job.requested).count();
+    if (spp == 1) first = std::chrono::duration<double>(now - job.requested).count();
     // Every pass while there are few; then about four pictures a second.
-    bool show = pass < 8 || pass + 1 == maxSpp_ || now - lastShown > std::chrono::milliseconds(250);
+    bool show = spp <= 8 || spp == maxSpp_ || now - lastShown > std::chrono::milliseconds(250);
     std::lock_guard lock(mutex_);
     if (show || pending_) {
-      auto frame = std::make_shared<ReferenceFrame>();
-      frame->spp = pass + 1;
+      auto frame = meanFrame(sum, job.size, spp);
       frame->view = job.view;
       frame->raysPerSecond = seconds > 0.0 ? double(rays) / seconds : 0.0;
       frame->firstSeconds = first;
-      if (pass == 0) {
-        frame->linear = std::move(traced->linear);
-        frame->image = std::move(traced->image);
-      } else {
-        frame->linear = ImageF::create(w, h, 3);
-        frame->image = Image8::create(w, h, 3);
-        for (size_t i = 0; i < sum.size(); ++i) {
-          frame->linear.pixels[i] = float(sum[i] / double(pass + 1));
-          frame->image.pixels[i] = linearToSrgb8(frame->linear.pixels[i]);
-        }
-      }
       shown_ = std::move(frame);
       lastShown = now;
     }

@@ -63,35 +63,14 @@ struct BlockContext {
   float spread;
 };
 
-void traceBlock(const BlockContext& b, int x0, int y0, ImageF& out, Counts& counts,
-                RecordSink* records) {
-  const Shader& shader = b.shader;
-  const TraceDesc& desc = b.desc;
-  const glm::mat4& inverse = b.inverse;
+// One sample set of the block's lanes (desc.spp camera rays a pixel), summed into `sums`.
+void sampleLanes(const BlockContext& b, int x0, int y0, const bool* active, Pcg32* rngs,
+                 Path* const* lanes, glm::vec3* sums) {
   constexpr int kN = World::kPacket;
+  const TraceDesc& desc = b.desc;
   const int w = desc.width, h = desc.height;
   const int strata = std::max(1, int(std::sqrt(float(desc.spp))));
   const int samples = desc.centres ? 1 : desc.spp;
-  bool active[kN];
-  Pcg32 rngs[kN];
-  const auto& r = desc.region;
-  for (int i = 0; i < kN; ++i) {
-    int x = x0 + i % kBlock, y = y0 + i / kBlock;
-    active[i] = x < w && y < h &&
-                (r.width == 0 || (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height));
-    // Sequence n's seeds follow sequence n - 1's: every pixel of every pass its own stream.
-    rngs[i] = Pcg32((desc.sequence * uint64_t(h) + uint64_t(y)) * uint64_t(w) + uint64_t(x));
-  }
-  std::array<Path, kN> paths = pathsOver(rngs, std::make_index_sequence<kN>());
-  Path* lanes[kN];
-  for (int i = 0; i < kN; ++i) {
-    lanes[i] = &paths[size_t(i)];
-    lanes[i]->records = records;
-    lanes[i]->pixel = uint32_t((y0 + i / kBlock) * w + x0 + i % kBlock);
-    lanes[i]->weight = glm::vec3(1.0f / float(samples));
-    lanes[i]->spread = b.spread;
-  }
-  glm::vec3 sums[kN] = {};
   for (int s = 0; s < samples; ++s) {
     Ray rays[kN];
     for (int i = 0; i < kN; ++i) {
@@ -103,18 +82,58 @@ void traceBlock(const BlockContext& b, int x0, int y0, ImageF& out, Counts& coun
       }
       glm::vec2 ndc((float(x0 + i % kBlock) + jx) / float(w) * 2.0f - 1.0f,
                     1.0f - (float(y0 + i / kBlock) + jy) / float(h) * 2.0f);
-      rays[i] = cameraRay(inverse, ndc);
+      rays[i] = cameraRay(b.inverse, ndc);
     }
     glm::vec3 values[kN];
-    shader.radiance16(active, rays, desc.maxDepth, lanes, values);
+    b.shader.radiance16(active, rays, desc.maxDepth, lanes, values);
     for (int i = 0; i < kN; ++i)
       if (active[i]) sums[i] += values[i];
   }
+}
+
+void traceBlock(const BlockContext& b, int x0, int y0, ImageF& out, Counts& counts,
+                RecordSink* records) {
+  constexpr int kN = World::kPacket;
+  const TraceDesc& desc = b.desc;
+  const int w = desc.width, h = desc.height;
+  const int samples = desc.centres ? 1 : desc.spp;
+  bool active[kN];
+  Pcg32 rngs[kN];
+  const auto& r = desc.region;
+  for (int i = 0; i < kN; ++i) {
+    int x = x0 + i % kBlock, y = y0 + i / kBlock;
+    active[i] = x < w && y < h &&
+                (r.width == 0 || (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height));
+  }
+  std::array<Path, kN> paths = pathsOver(rngs, std::make_index_sequence<kN>());
+  Path* lanes[kN];
+  for (int i = 0; i < kN; ++i) {
+    lanes[i] = &paths[size_t(i)];
+    lanes[i]->records = records;
+    lanes[i]->pixel = uint32_t((y0 + i / kBlock) * w + x0 + i % kBlock);
+    lanes[i]->weight = glm::vec3(1.0f / float(samples));
+    lanes[i]->spread = b.spread;
+  }
+  for (int q = 0; q < std::max(1, desc.sequences); ++q) {
+    // Sequence n's seeds follow sequence n - 1's: every pixel of every pass its own stream.
+    uint64_t sequence = desc.sequence + uint64_t(q);
+    for (int i = 0; i < kN; ++i)
+      rngs[i] = Pcg32((sequence * uint64_t(h) + uint64_t(y0 + i / kBlock)) * uint64_t(w) +
+                      uint64_t(x0 + i % kBlock));
+    glm::vec3 sums[kN] = {};
+    sampleLanes(b, x0, y0, active, rngs, lanes, sums);
+    for (int i = 0; i < kN; ++i) {
+      if (!active[i]) continue;
+      glm::vec3 c = desc.centres ? sums[i] : sums[i] / float(desc.spp);
+      size_t at = size_t(lanes[i]->pixel) * 3;
+      if (desc.sum)
+        for (int k = 0; k < 3; ++k) desc.sum[at + size_t(k)] += double(c[k]);
+      else
+        for (int k = 0; k < 3; ++k) out.pixels[at + size_t(k)] = c[k];
+    }
+  }
   for (int i = 0; i < kN; ++i) {
     if (!active[i]) continue;
-    glm::vec3 c = desc.centres ? sums[i] : sums[i] / float(desc.spp);
-    float* p = out.at(x0 + i % kBlock, y0 + i / kBlock);
-    for (int k = 0; k < 3; ++k) p[k] = c[k];
     counts.rays += paths[size_t(i)].rays;
     counts.shadow += paths[size_t(i)].shadowRays;
   }
@@ -125,6 +144,9 @@ Result<void> checkTraceDesc(const TraceDesc& desc) {
     return makeError("trace size {}x{}: each side must be 1 to 16384 pixels", desc.width,
                      desc.height);
   if (desc.spp < 1 || desc.spp > 65536) return makeError("--spp {}: expected 1 to 65536", desc.spp);
+  if (desc.sequences < 1 || desc.sequences > 65536 || (desc.sequences > 1 && !desc.sum))
+    return makeError("trace of {} sequences: expected 1 to 65536, more than one into a sum",
+                     desc.sequences);
   const auto& r = desc.region;
   if (r.width != 0 && (r.width < 0 || r.height < 1 || r.x < 0 || r.y < 0 ||
                        r.x + r.width > desc.width || r.y + r.height > desc.height))
@@ -165,19 +187,20 @@ bool Tracer::rebind(const Scene& scene) {
 
 // The picture encoded where traced (outside a region it stays 0, as its linear values do),
 // and the camera rays cast.
-static void encodeTraced(const TraceDesc& desc, TraceResult& result) {
+static void encodeTraced(const TraceDesc& desc, TraceResult& result, bool encoded) {
   const int w = desc.width, h = desc.height;
-  result.image = Image8::create(w, h, 3);
   const bool region = desc.region.width != 0;
   const size_t from = region ? size_t(desc.region.y) * size_t(w) * 3 : 0;
   const size_t to = region ? size_t(desc.region.y + desc.region.height) * size_t(w) * 3
                            : result.linear.pixels.size();
-  for (size_t i = from; i < to; ++i)
-    result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
+  if (!encoded && desc.encode)  // else each worker encoded its tiles
+    for (size_t i = from; i < to; ++i)
+      result.image.pixels[i] = linearToSrgb8(result.linear.pixels[i]);
   uint64_t pixels = desc.region.width != 0
                         ? uint64_t(desc.region.width) * uint64_t(desc.region.height)
                         : uint64_t(w) * uint64_t(h);
-  result.cameraRays = pixels * uint64_t(desc.centres ? 1 : desc.spp);
+  result.cameraRays =
+      pixels * uint64_t(desc.centres ? 1 : desc.spp) * uint64_t(std::max(1, desc.sequences));
 }
 
 // Which materials desc.shader shades (by index), or why the scene cannot be traced: a custom
@@ -188,16 +211,11 @@ static Result<std::vector<char>> recordedMaterials(const Scene& scene, const Tra
     const Material& m = scene.materials[i];
     takes[i] = desc.shader && desc.shader->shades(int(i));
     if (m.technique != Technique::Custom || takes[i] || m.traceAs != Technique::Custom) continue;
-    if (desc.shader)
-      return makeError(
-          "material {} ({}): the tracer runs a shader on the surface entry point "
-          "(common/entry.glsl); this one has its own main(): name the built-in model it stands "
-          "for (\"trace_as\": \"phong\", ...)",
-          i, m.fragmentShader);
     return makeError(
-        "material {} ({}): this trace runs no shaders (it has no GL context); name the built-in "
-        "model the shader stands for (\"trace_as\": \"phong\", ...)",
-        i, m.fragmentShader);
+        "material {} ({}): the tracer runs a shader on the surface entry point "
+        "(common/entry.glsl) on its hits; this one has its own main(){}: name the built-in model "
+        "it stands for (\"trace_as\": \"phong\", ...)",
+        i, m.fragmentShader, desc.shader ? "" : " (or this trace has no GL to run shaders with)");
   }
   return takes;
 }
@@ -215,6 +233,7 @@ struct Tracer::Run {
   const TraceDesc& desc;
   BlockContext block;
   ImageF& out;
+  Image8& image;       // encoded tile by tile as traced, where there are no records
   RecordQueue* queue;  // null: no records
   int tilesX, tiles;
   std::atomic<int> next{0}, done{0}, working{0};
@@ -224,7 +243,18 @@ struct Tracer::Run {
            (queue && queue->failed());
   }
   void work(const std::vector<char>* takes);
+  void encodeTile(int tx, int ty);
 };
+
+void Tracer::Run::encodeTile(int tx, int ty) {
+  constexpr int tile = 16;
+  const int w = desc.width, h = desc.height;
+  for (int y = ty * tile; y < std::min(h, (ty + 1) * tile); ++y) {
+    size_t from = (size_t(y) * size_t(w) + size_t(tx * tile)) * 3;
+    size_t to = (size_t(y) * size_t(w) + size_t(std::min(w, (tx + 1) * tile))) * 3;
+    for (size_t i = from; i < to; ++i) image.pixels[i] = linearToSrgb8(out.pixels[i]);
+  }
+}
 
 void Tracer::Run::work(const std::vector<char>* takes) {
   constexpr int tile = 16;
@@ -243,6 +273,7 @@ void Tracer::Run::work(const std::vector<char>* takes) {
       for (int x = tx * tile; x < std::min(w, (tx + 1) * tile); x += kBlock)
         traceBlock(block, x, y, out, local, queue ? &records : nullptr);
     if (queue && records.size() > 0) queue->push(records, stop);
+    if (!queue && desc.encode) encodeTile(tx, ty);  // with records, once they are all in
   }
   rays.fetch_add(local.rays);
   shadowRays.fetch_add(local.shadow);
@@ -260,6 +291,7 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   glm::mat4 inverse =
       glm::inverse(scene.camera.projection(float(w) / float(h)) * scene.camera.view());
   TraceResult result{.linear = ImageF::create(w, h, 3)};
+  if (desc.encode) result.image = Image8::create(w, h, 3);
   int threads =
       desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
 #ifdef __EMSCRIPTEN__
@@ -268,12 +300,14 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   const bool inlined = threads == 1 && !desc.progress && !desc.background;
 #endif
   bool anyRecorded = std::find(takes->begin(), takes->end(), 1) != takes->end();
+  if (anyRecorded && desc.sum) return makeError("a trace with records is one sequence, written");
   std::optional<RecordQueue> queue;
   if (anyRecorded) queue.emplace(scene, *desc.shader, result.linear, inlined);
   const int tilesX = (w + tile - 1) / tile, tiles = tilesX * ((h + tile - 1) / tile);
   Run run{.desc = desc,
           .block = {*impl_->shader, desc, inverse, sampleSpread(inverse, desc)},
           .out = result.linear,
+          .image = result.image,
           .queue = queue ? &*queue : nullptr,
           .tilesX = tilesX,
           .tiles = tiles};
@@ -289,7 +323,7 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   if (run.cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);
 
-  encodeTraced(desc, result);
+  encodeTraced(desc, result, !queue);
   result.rays = run.rays.load();
   result.shadowRays = run.shadowRays.load();
   if (queue) result.records = queue->stats();

@@ -40,10 +40,18 @@ struct TraceDesc {
   // Which samples: 0 those of every trace; n > 0 another set, drawn from other streams, for a
   // picture refined pass by pass (ProgressiveTrace: pass n at 1 spp is sequence n).
   uint64_t sequence = 0;
+  // Sequences `sequence` .. + sequences - 1 in one trace, each as a trace of its own would
+  // give it, added to `sum` (RGB doubles a pixel) in that order instead of written
+  // (ProgressiveTrace: several passes at once, the same sums); with records, 1 only.
+  int sequences = 1;
+  double* sum = nullptr;
   // When set (from another thread) the trace stops at the next tile and fails with "cancelled".
   const std::atomic<bool>* cancel = nullptr;
   // Its threads at a lower priority, so that a window drawing beside it stays interactive.
   bool background = false;
+  // The sRGB picture too (TraceResult::image); off: the linear values alone (the live reference
+  // encodes the mean of its passes itself).
+  bool encode = true;
   // Called with the fraction done, from the calling thread, now and then.
   std::function<void(float)> progress;
   // What shades the materials that have shaders of their own on the surface entry point, with

@@ -34,6 +34,43 @@ fi
 expect_error "probe outside the picture" "--pixel 64,3: outside the 64x36 picture" probe diffuse --pixel 64,3 --size 64x36
 expect_error "probe with a malformed pixel" "--pixel '3;4': expected X,Y" probe diffuse --pixel "3;4" --size 64x36
 
+# The tracer runs a custom material's own shader: probe on the toon teapot gives its band in both
+# columns, each light's brdf from the shader itself, and what the shader writes as the tracer's
+# value; a hook reading what only the rasterizer has is named once with its line; a shader with
+# its own main() and no trace_as is one line, exit 2.
+if "$bin" probe "$root/examples/toon.json" --pixel 48,30 --size 96x54 --spp 1 --json \
+    >"$tmp/toon.json" 2>"$tmp/err" &&
+  python3 -c '
+import json, sys
+p = json.load(open(sys.argv[1]))
+assert p["hit"] and p["node"] == "teapot" and p["own_shader"], p
+l = p["lights"][0]
+assert l["brdf"] is not None and max(l["brdf"]) > 1.0, l
+raster, tracer = p["raster"]["srgb"], p["tracer"]["srgb"]
+assert all(abs(a - b) <= 3 for a, b in zip(raster, tracer)), (raster, tracer)
+assert all(abs(a - b) < 0.01 for a, b in zip(p["direct"], p["tracer"]["linear"])), p
+' "$tmp/toon.json"; then
+  ok
+else
+  bad "probe of a toon pixel: $(cat "$tmp/err") $(head -c 400 "$tmp/toon.json")"
+fi
+sed -e 's|"fragment": "toon.frag"|"fragment": "'"$tmp"'/coord.frag"|' "$root/examples/toon.json" \
+  >"$tmp/coord.json"
+printf '#version 330 core\n#define SHADELAB_OUTPUT_HOOK\n#include "common/entry.glsl"\nvec3 brdf(Surface s, LightSample l) { return s.albedo * l.color; }\nvec4 shade(Surface s, vec3 lit) {\n  return vec4(lit * fract(gl_FragCoord.x * 0.1), 1.0);\n}\n' \
+  >"$tmp/coord.frag"
+if "$bin" trace "$tmp/coord.json" --size 32x18 --spp 1 --quiet -o "$tmp/coord.png" \
+    >/dev/null 2>"$tmp/err" && grep -q "coord.frag:6: shade() reads gl_FragCoord" "$tmp/err" &&
+  [ "$(grep -c gl_FragCoord "$tmp/err")" -eq 1 ]; then
+  ok
+else
+  bad "trace of a hook reading gl_FragCoord: $(cat "$tmp/err")"
+fi
+sed -e 's|"fragment": "toon.frag"|"fragment": "'"$root"'/examples/dialects/slide27.frag"|' \
+  "$root/examples/toon.json" >"$tmp/own-main.json"
+expect_error "trace of a shader with its own main() and no trace_as" \
+  "this one has its own main()" \
+  trace "$tmp/own-main.json" --size 32x18 --spp 1 --quiet -o "$tmp/own-main.png"
+
 # check: a shipped shader holds every property (exit 0); slide 27 as printed (L.length()) fails
 # the floor, naming the component count (exit 1); a shader that does not compile, a missing
 # file, an unknown technique: one line, exit 2.

@@ -185,5 +185,46 @@ TEST(Tracer, SameImageForAnyThreadCount) {
   EXPECT_GT(one->rays, uint64_t(64 * 36 * 4));
 }
 
+// Catches several passes at once (the live reference's, once past its first pictures) that
+// differ from the passes one by one: a sequence's seeds, its order in the sum, a lost pass.
+TEST(Tracer, SequencesAtOnceAreTheirPassesSummed) {
+  Scene scene = spec("envmap");
+  auto tracer = Tracer::create(scene);
+  ASSERT_TRUE(tracer);
+  const int w = 48, h = 27;
+  std::vector<double> apart(size_t(w * h * 3), 0.0), together(apart.size(), 0.0);
+  for (uint64_t q = 5; q < 9; ++q) {
+    auto t = (*tracer)->trace({.width = w, .height = h, .spp = 1, .sequence = q});
+    ASSERT_TRUE(t);
+    for (size_t i = 0; i < apart.size(); ++i) apart[i] += double(t->linear.pixels[i]);
+  }
+  auto t = (*tracer)->trace(
+      {.width = w, .height = h, .spp = 1, .sequence = 5, .sequences = 4, .sum = together.data()});
+  ASSERT_TRUE(t) << t.error().message;
+  EXPECT_TRUE(apart == together);
+  EXPECT_EQ(t->cameraRays, uint64_t(w * h * 4));
+}
+
+// Catches a live reference that rebuilds its world on every camera move (half the viewer's
+// frame rate while the camera moved), or keeps a world the geometry has left: a camera move and
+// a material's Param keep it, and trace what a new tracer traces; a node moved does not.
+TEST(Tracer, ACameraMoveKeepsTheWorldAndAMovedNodeDoesNot) {
+  Scene scene = spec("phong");
+  auto tracer = Tracer::create(scene);
+  ASSERT_TRUE(tracer);
+  Scene moved = scene;
+  moved.camera.eye += glm::vec3(0.5f, 0.2f, 0.0f);
+  moved.materials[0].color = glm::vec3(0.1f, 0.9f, 0.2f);
+  ASSERT_TRUE((*tracer)->rebind(moved));
+  TraceDesc desc{.width = 48, .height = 27, .spp = 2};
+  auto kept = (*tracer)->trace(desc);
+  auto fresh = traceScene(moved, desc);
+  ASSERT_TRUE(kept && fresh);
+  EXPECT_TRUE(kept->image == fresh->image);
+  Scene shifted = moved;
+  shifted.root.children[0].local[3] += glm::vec4(0.3f, 0.0f, 0.0f, 0.0f);
+  EXPECT_FALSE((*tracer)->rebind(shifted));
+}
+
 }  // namespace
 }  // namespace shadelab
