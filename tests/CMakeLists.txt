@@ -98,6 +98,8 @@ add_test(NAME window_no_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARG
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:shadelab>)
 add_test(NAME cli_explain_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_explain.sh
   $<TARGET_FILE:shadelab>)
+add_test(NAME cli_trace_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_trace.sh
+  $<TARGET_FILE:shadelab>)
 # `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
 # to a technique fails a named property, every shipped shader passes; on softpipe each bug
 # against its first technique. A process per check; not worth repeating under the sanitizers.
@@ -117,7 +119,8 @@ if(SHADELAB_SANITIZE)
   # Mesa unloads its driver at eglTerminate, so LeakSanitizer cannot name (or suppress) what the
   # driver keeps until exit. Processes that load a driver run without leak detection; the unit
   # tests, which cover every loader and the CPU-side code, keep it.
-  set_tests_properties(gl_tests window_tests window_no_display cli_tests cli_explain_tests PROPERTIES
+  set_tests_properties(gl_tests window_tests window_no_display cli_tests cli_explain_tests
+    cli_trace_tests PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 

@@ -130,6 +130,8 @@ struct BenchTraceOptions {
   bool shadows = false;  // shadows on in every scene
   bool bvh = false;      // the lab's own BVH (the web build's) in place of Embree
   bool custom = false;   // each scene again through the records pass (raster/pass_records.h)
+  bool live = false;     // the live reference on the same view, beside
+  float liveSeconds = 2.0f;
   std::string shaderDir;
   std::vector<std::string> sets;
   bool json = false;

@@ -150,6 +150,12 @@ CLI::App* addBenchTrace(CLI::App& bench, BenchTraceOptions& o) {
   c->add_flag("--custom", o.custom,
               "each scene again with its brdfs' GLSL run by the GPU driver on the tracer's hits "
               "(the path of a custom shader on the surface entry point), beside the C++ path");
+  c->add_flag("--live", o.live,
+              "the live reference (the viewer's, without a window) on the same view: its rays/s "
+              "over its passes beside the trace's");
+  c->add_option("--live-seconds", o.liveSeconds, "how long the live reference refines")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1f, 60.0f));
   c->add_option("--shader-dir", o.shaderDir,
                 "the shaders (default: the installed or the source "
                 "tree's)");

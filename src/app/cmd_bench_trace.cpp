@@ -1,6 +1,7 @@
 // `shadelab bench trace`: the reference tracer's rays per second, per scene (Embree's hits, or
 // the lab's BVH), the median of several runs.
 #include <chrono>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "base/timing.h"
 #include "builtin/scene_spec.h"
 #include "explain/shaded_trace.h"
+#include "trace/progressive.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
@@ -66,6 +68,36 @@ void reportTraces(const std::string& name, const BenchTraceOptions& o, glm::ivec
                  {"shadow_rays_per_s", double(last.shadowRays) / t}});
 }
 
+// The live reference on the same view (the viewer's, without a window): its passes for
+// --live-seconds, its rays per second over them beside the trace's.
+Result<void> benchLive(const std::string& name, const BenchTraceOptions& o, glm::ivec2 size,
+                       const Scene& scene, const Timed& traced, nlohmann::json& out) {
+  ProgressiveTrace live(4096, o.threads, referenceShading(o.shaderDir));
+  live.restart(scene, size, true);
+  auto until = Clock::now() + std::chrono::duration<double>(o.liveSeconds);
+  std::shared_ptr<const ReferenceFrame> last;
+  while (Clock::now() < until) {
+    if (auto f = live.newest(last ? last->view : 0, last ? last->spp : 0)) last = std::move(f);
+    if (!live.error().empty()) return makeError("{} (live): {}", name, live.error());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!last) return makeError("{} (live): no picture in {} s", name, o.liveSeconds);
+  double trace = double(traced.last.rays) / traced.seconds;
+  if (o.json) {
+    out.push_back({{"scene", name + " live"},
+                   {"spp", last->spp},
+                   {"rays_per_s", last->raysPerSecond},
+                   {"of_trace", last->raysPerSecond / trace}});
+    return {};
+  }
+  fmt::print(
+      "{:<18} the live reference: {} spp in {:.1f} s, {:.2f} M rays/s, {:.0f} % of the "
+      "trace's\n",
+      name + " live", last->spp, o.liveSeconds, last->raysPerSecond * 1e-6,
+      100.0 * last->raysPerSecond / trace);
+  return {};
+}
+
 // One scene's traces: timed, then its row printed; with --custom again with its brdfs' GLSL on
 // the tracer's hits, and the ratio of the two.
 Result<void> benchTraceScene(const SceneSpec& spec, const BenchTraceOptions& o, glm::ivec2 size,
@@ -89,6 +121,8 @@ Result<void> benchTraceScene(const SceneSpec& spec, const BenchTraceOptions& o, 
   auto timed = timeTraces(**tracer, desc, o.runs);
   if (!timed) return makeError("{}: {}", spec.name, timed.error().message);
   reportTraces(spec.name, o, size, scene, setupMs, *timed, out);
+  if (o.live)
+    if (auto r = benchLive(spec.name, o, size, scene, *timed, out); !r) return r;
   if (!o.custom || desc.shader) return {};
   start = Clock::now();
   auto glsl = TraceShading::create(scene, o.shaderDir, true);
@@ -102,8 +136,9 @@ Result<void> benchTraceScene(const SceneSpec& spec, const BenchTraceOptions& o, 
     fmt::print(
         "{:<18} the brdfs' GLSL on the hits: {:.2f}x the C++ path's rays/s ({} hits, "
         "{:.3f} s of it in the GPU driver)\n",
-        "", timed->seconds / custom->seconds, custom->last.records.records,
-        custom->last.records.seconds);
+        "",
+        (double(custom->last.rays) / custom->seconds) / (double(timed->last.rays) / timed->seconds),
+        custom->last.records.records, custom->last.records.seconds);
   return {};
 }
 

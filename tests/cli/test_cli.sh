@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The command line as a user meets it: exit codes, one-line errors, nothing half-written. The
-# explain commands' (probe, check, --watch, exercises): test_cli_explain.sh.
+# explain commands' (probe, check, --watch, exercises): test_cli_explain.sh; bench trace's:
+# test_cli_trace.sh.
 # Usage: test_cli.sh path/to/shadelab
 source "$(dirname "$0")/cli_lib.sh" "$1"
 
@@ -159,39 +160,6 @@ assert mirror["mirrors"] > 2 * diffuse["mirrors"], (mirror, diffuse)
 else
   bad "bench --passes --json: $(cat "$tmp/p.json")"
 fi
-# bench trace: rays per second per scene, camera and shadow rays counted apart.
-if "$bin" bench trace phong diffuse --size 32x18 --spp 2 --runs 1 --shadows --json >"$tmp/bt.json" \
-  2>&1 && python3 -c '
-import json, sys
-rows = json.load(open(sys.argv[1]))
-assert [r["scene"] for r in rows] == ["phong", "diffuse"], rows
-for r in rows:
-    assert r["camera_rays"] == 32 * 18 * 2 and r["shadows"], r
-    assert r["shadow_rays"] > 0 and r["rays"] >= r["camera_rays"] + r["shadow_rays"], r
-    assert r["rays_per_s"] > r["camera_rays_per_s"] > 0 and r["trace_s"] > 0, r
-# phong lights with three lights, diffuse with one: more shadow rays a camera ray
-assert rows[0]["shadow_rays"] > 2 * rows[1]["shadow_rays"], rows
-' "$tmp/bt.json"; then
-  ok
-else
-  bad "bench trace --json: $(cat "$tmp/bt.json")"
-fi
-# --bvh: the same rays through the lab's BVH (the web build's intersector), said so.
-if "$bin" bench trace phong --size 32x18 --spp 2 --runs 1 --shadows --bvh --json >"$tmp/bb.json" \
-  2>&1 && python3 -c '
-import json, sys
-embree, bvh = json.load(open(sys.argv[1]))[0], json.load(open(sys.argv[2]))[0]
-assert embree["intersector"] == "embree" and bvh["intersector"] == "bvh", (embree, bvh)
-assert bvh["camera_rays"] == embree["camera_rays"], (embree, bvh)
-assert abs(bvh["shadow_rays"] - embree["shadow_rays"]) <= embree["shadow_rays"] // 100, (embree, bvh)
-' "$tmp/bt.json" "$tmp/bb.json"; then
-  ok
-else
-  bad "bench trace --bvh --json: $(cat "$tmp/bb.json")"
-fi
-expect_success "bench trace, a table" bench trace envmap --size 32x18 --spp 1 --runs 1
-if grep -q "M shadow/s" "$tmp/out" && grep -q "^envmap " "$tmp/out"; then ok; else bad "bench trace table: $(cat "$tmp/out")"; fi
-expect_error "bench trace --runs 0" "--runs 0" bench trace phong --runs 0
 # --vs-floor: the floor program times the scenes it draws, and says why it skips the others.
 if "$bin" bench phong mirror --frames 2 --size 64x36 --vs-floor --set mirror.method=texture \
   --json >"$tmp/f.json" 2>&1 &&
