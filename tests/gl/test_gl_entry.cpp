@@ -154,13 +154,18 @@ void expectPasses(const Check& check, const std::string& what) {
   EXPECT_TRUE(check.failures.empty()) << what << ": " << check.failures.size() << " values off";
 }
 
-Check rasterCheck(const std::string& shaderDir) {
-  test::TempDir dir;
+// kLambert written into `dir`: its path.
+std::string writeLambert(const test::TempDir& dir) {
   std::string fragment = dir.path("lambert.frag");
   std::FILE* f = std::fopen(fragment.c_str(), "w");
   std::fputs(kLambert, f);
   std::fclose(f);
-  Scene scene = spotScene(fragment);
+  return fragment;
+}
+
+Check rasterCheck(const std::string& shaderDir) {
+  test::TempDir dir;
+  Scene scene = spotScene(writeLambert(dir));
   auto image = test::renderScene(
       scene, {.shaderDir = shaderDir, .width = kWidth, .height = kHeight, .msaa = 1});
   if (!image) return {.failures = {image.error().message}};
@@ -180,11 +185,7 @@ TEST_F(SurfaceEntryTest, ACustomBrdfGetsTheSpotsConeAndShadow) {
   expectPasses(checkFloor(traced->image, scene), "tracer");
   // And with the brdf itself run on the tracer's hits (the records pass), without trace_as.
   test::TempDir dir;
-  std::string fragment = dir.path("lambert.frag");
-  std::FILE* f = std::fopen(fragment.c_str(), "w");
-  std::fputs(kLambert, f);
-  std::fclose(f);
-  Scene own = spotScene(fragment);
+  Scene own = spotScene(writeLambert(dir));
   for (Material& m : own.materials) m.traceAs = Technique::Custom;
   auto shaded = traceShaded(own, {.width = kWidth, .height = kHeight, .spp = 1}, test::shaderDir());
   ASSERT_TRUE(shaded) << shaded.error().message;
