@@ -81,7 +81,8 @@ if(NOT SHADELAB_SANITIZE)
     ENVIRONMENT "GALLIUM_DRIVER=softpipe;SHADELAB_EXPECT_RENDERER=softpipe")
 endif()
 
-add_executable(window_tests test_support.cpp gl/test_window.cpp gl/test_viewer.cpp)
+add_executable(window_tests test_support.cpp gl/test_window.cpp gl/test_viewer.cpp
+  gl/test_viewer_reference.cpp)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(window_tests PRIVATE shadelab_app GTest::gtest_main)
 find_program(XVFB_RUN xvfb-run)

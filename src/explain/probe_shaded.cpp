@@ -38,7 +38,14 @@ Result<void> probeOwnShader(const Scene& scene, const std::string& shaderDir, gl
   auto shading = TraceShading::create(scene, shaderDir);
   if (!shading) return shading.error();
   RecordShader* own = (*shading)->shader();
-  if (!own || !own->shades(p.material)) return {};
+  if (!own) return {};
+  return probeOwnShader(scene, *own, size, pixel, p);
+}
+
+Result<void> probeOwnShader(const Scene& scene, RecordShader& ownShader, glm::ivec2 size,
+                            glm::ivec2 pixel, PixelProbe& p) {
+  RecordShader* own = &ownShader;
+  if (!p.hit || p.material < 0 || !own->shades(p.material)) return {};
   auto tracer = Tracer::create(scene);
   if (!tracer) return tracer.error();
   Shader shader(scene, (*tracer)->world());

@@ -1,6 +1,7 @@
 // What one pixel of the scene on screen sees (LiveScene::probe), for the viewer's P and the
 // page's Shift+click: the report `probe` prints, from the pictures on screen.
 #include "compare/metrics.h"
+#include "explain/probe_shaded.h"
 #include "explain/watch.h"
 #include "live/live_scene.h"
 #include "trace/tracer.h"
@@ -20,6 +21,15 @@ Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
   auto terms = d.spp > 0 && tracer ? probePixel(scene_, (*tracer)->world(), w, h, x, y)
                                    : probePixel(scene_, w, h, x, y);
   if (!terms) return terms.error();
+  // A custom material its own shader shades: its brdf per light, and the tracer's value, from
+  // the shader itself, run by this renderer (the page's WebGL2 does not yet).
+  std::unique_ptr<RecordShader> own;
+#ifndef __EMSCRIPTEN__
+  if (auto shader = renderer_->recordShader(scene_); shader) {
+    own = std::move(*shader);
+    if (auto r = probeOwnShader(scene_, *own, {w, h}, d.pixel, *terms); !r) return r.error();
+  }
+#endif
   if (d.redraw) render();
   Image8 raster = renderer_->readback();  // as `render` writes it
   ProbeInputs in{.pixel = d.pixel, .size = {w, h}, .raster = &raster, .traced = d.reference};
@@ -28,7 +38,7 @@ Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
     // The tracer over the pixels FLIP at (x, y) reads (flipAt's window), each as in a whole
     // trace.
     const FlipWindow win = flipWindow(x, y, w, h);
-    TraceDesc desc{.width = w, .height = h, .spp = d.spp};
+    TraceDesc desc{.width = w, .height = h, .spp = d.spp, .shader = own.get()};
     desc.region = {.x = win.x, .y = win.y, .width = win.width, .height = win.height};
     traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
     if (traced) in.traced = &traced->image, in.tracedLinear = &traced->linear;

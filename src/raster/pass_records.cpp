@@ -188,6 +188,9 @@ Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBa
   auto d = std::find_if(drawables.begin(), drawables.end(),
                         [&](const Drawable& x) { return x.materialSlot == batch.material; });
   Program& program = **found;
+  GLint framebuffer = 0, viewport[4] = {};  // the caller's, again after (a window's frame)
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_VIEWPORT, viewport);
   target_.bind();
   glViewport(0, 0, SHADELAB_RECORD_WIDTH, rows);
   glDisable(GL_DEPTH_TEST);
@@ -210,6 +213,8 @@ Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBa
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, SHADELAB_RECORD_WIDTH, rows, GL_RGBA, GL_FLOAT, out.data());
   glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
     return makeError("the tracer's records pass: GL error 0x{:x}", e);
   return {};
