@@ -50,12 +50,7 @@ struct Counts {
   uint64_t rays = 0, shadow = 0;
 };
 
-// The samples of a block of kBlock x kBlock pixels from (x0, y0), a packet of camera rays per
-// sample: stratified where spp is a square, jittered within each cell, one PCG stream per pixel
-// drawn in the order one pixel at a time would draw it (the same image for any thread count and
-// packet size).
-// `records`: where the hits of materials with shaders of their own go (null: none has one),
-// `spread`: the angle a sample's footprint spans.
+// What every block of a trace shares; `spread`: the angle a sample's footprint spans.
 struct BlockContext {
   const Shader& shader;
   const TraceDesc& desc;
@@ -91,6 +86,11 @@ void sampleLanes(const BlockContext& b, int x0, int y0, const bool* active, Pcg3
   }
 }
 
+// The samples of a block of kBlock x kBlock pixels from (x0, y0), a packet of camera rays per
+// sample: stratified where spp is a square, jittered within each cell, one PCG stream per pixel
+// and sequence drawn in the order one pixel at a time would draw it (the same image for any
+// thread count and packet size). `records`: where the hits of materials with shaders of their
+// own go (null: none has one).
 void traceBlock(const BlockContext& b, int x0, int y0, ImageF& out, Counts& counts,
                 RecordSink* records) {
   constexpr int kN = World::kPacket;
