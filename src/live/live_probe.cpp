@@ -8,28 +8,45 @@
 
 namespace shadelab {
 
+struct LiveScene::ProbeWorld {
+  Scene scene;  // what `tracer` traces: a copy of scene_ when it was probed
+  std::unique_ptr<Tracer> tracer;
+};
+
+Result<const LiveScene::ProbeWorld*> LiveScene::probeWorld() {
+  if (!probeWorld_) probeWorld_ = std::make_shared<ProbeWorld>();
+  ProbeWorld& p = *probeWorld_;
+  Scene last = std::move(p.scene);  // the tracer's world points into it, for now
+  p.scene = scene_;
+  if (!p.tracer || !p.tracer->rebind(p.scene)) {
+    p.tracer.reset();
+    auto tracer = Tracer::create(p.scene);
+    if (!tracer) return tracer.error();
+    p.tracer = std::move(*tracer);
+  }
+  return &p;
+}
+
 Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
   const int w = renderer_->width(), h = renderer_->height(), x = d.pixel.x, y = d.pixel.y;
   if (x < 0 || y < 0 || x >= w || y >= h)
     return makeError("pixel {},{}: outside the {}x{} picture", x, y, w, h);
-  // One world (one BVH build) for the terms and the trace where the scene is traced now.
-  auto tracer =
-      d.spp > 0 && scene_.passes.empty()
-          ? Tracer::create(scene_)
-          : Result<std::unique_ptr<Tracer>>(makeError(
-                "the scene's screen passes run over a trace in the desktop's probe only"));
-  auto terms = d.spp > 0 && tracer ? probePixel(scene_, (*tracer)->world(), w, h, x, y)
-                                   : probePixel(scene_, w, h, x, y);
+  // One world (one BVH build, kept for the next probe) for the terms and the trace where the
+  // scene is traced now.
+  auto world = d.spp > 0 && scene_.passes.empty()
+                   ? probeWorld()
+                   : Result<const ProbeWorld*>(makeError(
+                         "the scene's screen passes run over a trace in the desktop's probe only"));
+  auto terms = d.spp > 0 && world ? probePixel(scene_, (*world)->tracer->world(), w, h, x, y)
+                                  : probePixel(scene_, w, h, x, y);
   if (!terms) return terms.error();
   // A custom material its own shader shades: its brdf per light, and the tracer's value, from
-  // the shader itself, run by this renderer (the page's WebGL2 does not yet).
+  // the shader itself, run by this renderer (the window's GL, the page's WebGL2).
   std::unique_ptr<RecordShader> own;
-#ifndef __EMSCRIPTEN__
   if (auto shader = renderer_->recordShader(scene_); shader) {
     own = std::move(*shader);
     if (auto r = probeOwnShader(scene_, *own, {w, h}, d.pixel, *terms); !r) return r.error();
   }
-#endif
   if (d.redraw) render();
   Image8 raster = renderer_->readback();  // as `render` writes it
   ProbeInputs in{.pixel = d.pixel, .size = {w, h}, .raster = &raster, .traced = d.reference};
@@ -40,7 +57,7 @@ Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
     const FlipWindow win = flipWindow(x, y, w, h);
     TraceDesc desc{.width = w, .height = h, .spp = d.spp, .shader = own.get()};
     desc.region = {.x = win.x, .y = win.y, .width = win.width, .height = win.height};
-    traced = tracer ? (*tracer)->trace(desc) : Result<TraceResult>(tracer.error());
+    traced = world ? (*world)->tracer->trace(desc) : Result<TraceResult>(world.error());
     if (traced) in.traced = &traced->image, in.tracedLinear = &traced->linear;
   }
   if (!in.traced) in.tracerError = traced.error().message;

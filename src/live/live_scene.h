@@ -154,6 +154,10 @@ class LiveScene {
  private:
   Result<void> show(std::shared_ptr<const SceneSpec> spec, Params params, float t);
   void watchFiles();
+  struct ProbeWorld;  // live_probe.cpp
+  // The probe's tracer for scene_ as it is now: the last probe's world kept where the geometry
+  // is the same (a click after a camera move or a Param), else built again.
+  Result<const ProbeWorld*> probeWorld();
 
   std::string shaderDir_;
   int msaa_ = 0;
@@ -167,6 +171,7 @@ class LiveScene {
   bool pointerDown_ = false;
   std::map<std::string, std::deque<glm::mat4>> furRing_;  // newest first
   double lastRingSample_ = -1e9;
+  std::shared_ptr<ProbeWorld> probeWorld_;  // shared_ptr: complete in live_probe.cpp alone
 };
 
 }  // namespace shadelab

@@ -15,6 +15,7 @@
 
 #include "base/file.h"
 #include "builtin/scene_spec.h"
+#include "explain/shaded_trace.h"
 #include "gpu/gl.h"
 #include "page/page.h"
 #include "scene/system_values.h"
@@ -104,6 +105,8 @@ EMSCRIPTEN_KEEPALIVE int shadelab_init(int width, int height, int msaa, const ch
   if (!context) return fail(context.error().message);
   a.context = std::move(*context);
   a.live.emplace(kShaderDir, msaa);
+  // The live reference runs a custom material's own shader on this context (its records pass).
+  a.reference.setShading(referenceShading(kShaderDir));
   return shadelab_resize(width, height);
 }
 

@@ -15,21 +15,10 @@
 
 #include "base/image.h"
 #include "scene/scene.h"
+#include "trace/reference_shading.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
-
-// What shades the custom materials of the views the reference traces with their own shaders
-// (explain/shaded_trace.h has the lab's): called on the reference's worker thread only.
-class ReferenceShading {
- public:
-  virtual ~ReferenceShading() = default;
-  // For this view (null: nothing to shade), made again only where the scene changed what it
-  // compiles; valid until the next call.
-  virtual Result<RecordShader*> shaderFor(const Scene& scene) = 0;
-  // Its GL objects and context let go, on the worker thread, before the worker ends.
-  virtual void release() = 0;
-};
 
 // What the reference shows now.
 struct ReferenceFrame {

@@ -8,8 +8,14 @@
 
 namespace shadelab {
 
-Result<void> SteppedTrace::restart(const Scene& scene, glm::ivec2 size) {
+void SteppedTrace::setShading(std::unique_ptr<ReferenceShading> shading) {
   tracer_.reset();
+  shader_ = nullptr;
+  shading_ = std::move(shading);
+}
+
+Result<void> SteppedTrace::restart(const Scene& scene, glm::ivec2 size) {
+  std::unique_ptr<Scene> last = std::move(scene_);  // the tracer's world points into it, for now
   scene_ = std::make_unique<Scene>(scene);
   size_ = size;
   sum_.assign(size_t(size.x) * size_t(size.y) * 3, 0.0);
@@ -18,9 +24,21 @@ Result<void> SteppedTrace::restart(const Scene& scene, glm::ivec2 size) {
   image_ = Image8();
   rays_ = 0;
   seconds_ = 0.0;
-  auto tracer = Tracer::create(*scene_);
-  if (!tracer) return tracer.error();
-  tracer_ = std::move(*tracer);
+  shader_ = nullptr;
+  if (!tracer_ || !tracer_->rebind(*scene_)) {
+    tracer_.reset();
+    auto tracer = Tracer::create(*scene_);
+    if (!tracer) return tracer.error();
+    tracer_ = std::move(*tracer);
+  }
+  if (shading_) {
+    auto shader = shading_->shaderFor(*scene_);
+    if (!shader) {
+      tracer_.reset();
+      return shader.error();
+    }
+    shader_ = *shader;
+  }
   return {};
 }
 
@@ -30,7 +48,12 @@ Result<bool> SteppedTrace::step(double seconds, int maxSpp) {
   const int w = size_.x, h = size_.y;
   bool completed = false;
   while (spp_ < maxSpp) {
-    TraceDesc desc{.width = w, .height = h, .spp = 1, .sequence = uint64_t(spp_)};
+    TraceDesc desc{.width = w,
+                   .height = h,
+                   .spp = 1,
+                   .sequence = uint64_t(spp_),
+                   .encode = false,
+                   .shader = shader_};
     desc.region = {.x = 0, .y = row_, .width = w, .height = std::min(kBand, h - row_)};
     auto traced = tracer_->trace(desc);
     if (!traced) return traced.error();

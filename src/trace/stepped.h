@@ -12,14 +12,19 @@
 #include "base/error.h"
 #include "base/image.h"
 #include "scene/scene.h"
+#include "trace/reference_shading.h"
 #include "trace/tracer.h"
 
 namespace shadelab {
 
 class SteppedTrace {
  public:
-  // Starts over on a copy of `scene` at `size`; fails as Tracer::create fails (the last view's
-  // passes are dropped either way).
+  // What shades the custom materials on the surface entry point from the next restart() on
+  // (null, as at first: they are traced as their trace_as technique, and one without fails).
+  void setShading(std::unique_ptr<ReferenceShading> shading);
+  // Starts over on a copy of `scene` at `size`, its world kept where its geometry is the last
+  // view's (a camera move, most Params); fails as Tracer::create or the shading fails (the last
+  // view's passes are dropped either way).
   Result<void> restart(const Scene& scene, glm::ivec2 size);
   // Traces bands of rows until `seconds` have passed (one band at least) or `maxSpp` passes are
   // done; true when a pass was completed (image() changed).
@@ -36,6 +41,8 @@ class SteppedTrace {
   static constexpr int kBand = 16;  // rows a trace call: one row of tiles
   std::unique_ptr<Scene> scene_;    // the Tracer's, which keeps a reference to it
   std::unique_ptr<Tracer> tracer_;
+  std::unique_ptr<ReferenceShading> shading_;
+  RecordShader* shader_ = nullptr;  // shading_'s for scene_
   glm::ivec2 size_{0};
   std::vector<double> sum_;  // the completed passes' linear values, summed
   std::vector<float> pass_;  // the pass under way, rows 0 .. row_ - 1 filled

@@ -192,6 +192,51 @@ export async function explainTests({ open, canvasPng, desktop, flip, check, tmp,
   await page.close();
 }
 
+// The live reference and the probe on a custom material (toon.frag): the page's tracer hands its
+// hits to the material's own shader through WebGL2 (raster/pass_records.h), so its first pass is
+// the desktop's `trace --spp 1` of the toon teapot, bands and all; a Phong stand-in is not. The
+// probe there gives each light's brdf from the shader and the band in both columns; a second
+// probe after a camera move keeps the world built (Tracer::rebind).
+{
+  const small = '160x90', scene = 'examples/toon.json';
+  const { page, problems } = await open(`scene=${scene}&frames=1&time=${time}&size=${small}`);
+  const first = await page.evaluate(() => {
+    for (let r = window.shadelab.showReference('reference', 0), i = 0; i < 200; ++i) {
+      if (r.error || r.spp >= 1) return r;
+      r = window.shadelab.stepReference(0);
+    }
+    return null;
+  });
+  check(first && first.spp === 1, `the toon reference's first pass (${JSON.stringify(first)})`);
+  const web = await canvasPng(page, path.join(tmp, 'toon-reference.web.png'), 'overlay');
+  const trace = (sceneFile, out) => {
+    execFileSync(shadelab, ['trace', sceneFile, '--size', small, '--time', time, '--spp', '1', '-o', out],
+      { stdio: ['ignore', 'ignore', 'pipe'] });
+    return out;
+  };
+  const own = flip(trace(path.join(source, scene), path.join(tmp, 'toon-reference.desktop.png')), web);
+  const phongScene = path.join(tmp, 'toon-as-phong.json');  // what a Phong stand-in would trace
+  fs.writeFileSync(phongScene, fs.readFileSync(path.join(source, scene), 'utf8')
+    .replaceAll('"technique": "custom", "fragment": "toon.frag"', '"technique": "phong"'));
+  const phong = flip(trace(phongScene, path.join(tmp, 'toon-as-phong.png')), web);
+  check(own <= 0.005 && phong > 4 * Math.max(own, 0.005),
+    `the page traces the toon teapot with toon.frag: FLIP ${own.toFixed(5)} to the desktop's trace, ${phong.toFixed(4)} to a Phong trace`);
+  const probed = await page.evaluate(() => {
+    const s = window.shadelab;
+    const a = s.api.probe(80, 50, s.state.time, 1);
+    s.api.orbit(30, 0, 0);
+    const t0 = performance.now();
+    const b = s.api.probe(80, 50, s.state.time, 1);
+    return { a, b, ms: performance.now() - t0 };
+  });
+  const a = probed.a;
+  check(a && !a.error && a.hit && a.own_shader && a.lights[0].brdf && Math.max(...a.lights[0].brdf) > 0 &&
+    a.raster.srgb.every((v, k) => Math.abs(v - a.tracer.srgb[k]) <= 4) && probed.b.own_shader,
+    `the page's probe on the toon teapot: the brdf from toon.frag, the band in both columns (${a && JSON.stringify(a.error || { brdf: a.lights[0].brdf, raster: a.raster.srgb, tracer: a.tracer.srgb })}; after a camera move ${probed.ms.toFixed(0)} ms)`);
+  check(problems.length === 0, `the toon reference: no console error ${problems.join(' | ')}`);
+  await page.close();
+}
+
 // check on the page (check/check.h on the page's WebGL2 and its BVH tracer): the shipped
 // diffuse.frag holds every property, as the desktop's check says; slide 27 with 1/d in place of
 // 1/d^2 fails falloff with the desktop's sentence; a shader that does not compile is refused
