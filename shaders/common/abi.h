@@ -65,9 +65,11 @@
 
 // The tracer's hit records (trace/records.h writes them, raster/pass_records.h runs a material's
 // own shader on them through common/entry.glsl): one hit of a surface entry-point material a
-// record, SHADELAB_RECORD_TEXELS(lights) RGBA32F texels, texel k in layer k of the records'
-// texture array, at the record's place in the batch (record i at x = i % SHADELAB_RECORD_WIDTH,
-// y = i / SHADELAB_RECORD_WIDTH; the shaded colors come back at the same places).
+// record, SHADELAB_RECORD_TEXELS(lights) RGBA32F texels in a row. The records' texture array
+// holds a batch's records one after another: texel k of record i at place t = i * texels + k,
+// which is x = t % SHADELAB_RECORD_WIDTH, y = (t / SHADELAB_RECORD_WIDTH) % SHADELAB_RECORD_ROWS
+// of layer t / (SHADELAB_RECORD_WIDTH * SHADELAB_RECORD_ROWS). Record i's shaded color comes back
+// at x = i % SHADELAB_RECORD_WIDTH, y = i / SHADELAB_RECORD_WIDTH of the target.
 #define SHADELAB_RECORD_POSITION 0   // xyz: world position; w: 1 where the front face was hit
 #define SHADELAB_RECORD_NORMAL 1     // xyz: the interpolated normal, the mesh's side; w: uv.x
 #define SHADELAB_RECORD_GEOMETRIC 2  // xyz: the triangle's normal, facing the ray; w: uv.y

@@ -34,8 +34,13 @@ vec4 worldPos;
 vec4 tangent;
 bool shadelabFrontFacing;
 vec2 shadelabUvDx, shadelabUvDy;  // d uv across the sample's footprint: texture lookups' LOD
-vec4 shadelabRecord(int k) {
-  return texelFetch(shadelabRecords, ivec3(ivec2(gl_FragCoord.xy), k), 0);
+vec4 shadelabRecord(int k) {  // texel k of this fragment's record
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  int t = (at.y * SHADELAB_RECORD_WIDTH + at.x) * SHADELAB_RECORD_TEXELS(SHADELAB_LIGHTS) + k;
+  return texelFetch(shadelabRecords,
+                    ivec3(t % SHADELAB_RECORD_WIDTH, (t / SHADELAB_RECORD_WIDTH) % SHADELAB_RECORD_ROWS,
+                          t / (SHADELAB_RECORD_WIDTH * SHADELAB_RECORD_ROWS)),
+                    0);
 }
 void shadelabReadRecord() {
   vec4 p = shadelabRecord(SHADELAB_RECORD_POSITION), n = shadelabRecord(SHADELAB_RECORD_NORMAL);

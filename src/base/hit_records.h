@@ -18,9 +18,15 @@ inline constexpr size_t kRecordCapacity = size_t(SHADELAB_RECORD_WIDTH) * SHADEL
 struct RecordBatch {
   int material = -1;  // in Scene::materials
   int lights = 0;     // the lights that are on: SHADELAB_RECORD_TEXELS(lights) texels a record
-  size_t count = 0;   // records, at most kRecordCapacity
-  // Layer by layer: texel k of record i at [k * kRecordCapacity + i].
-  std::vector<glm::vec4> texels;
+  size_t count = 0;   // records, at most kRecordCapacity: the pieces' records together
+  // The records where the tracer wrote them, in runs: piece p holds pieces[p].records records,
+  // texel k of its record r at texels[r * texelsPerRecord() + k]. Batch record i is the i-th
+  // record of the pieces taken in order.
+  struct Piece {
+    const glm::vec4* texels;
+    size_t records;
+  };
+  std::vector<Piece> pieces;
   int texelsPerRecord() const { return SHADELAB_RECORD_TEXELS(lights); }
 };
 
@@ -46,6 +52,10 @@ class RecordShader {
   // What differs from the rasterizer's picture, once each ("toon.frag:23: shade() reads
   // gl_FragCoord, ..."), for the caller to report.
   virtual std::vector<std::string> notes() const = 0;
+
+  // The colors a batch gets back, kept with the shader (used on its one thread) from batch to
+  // batch and trace to trace: their memory, not their contents.
+  std::vector<glm::vec4> colors;
 };
 
 }  // namespace shadelab

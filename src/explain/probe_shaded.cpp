@@ -51,7 +51,8 @@ Result<void> probeOwnShader(const Scene& scene, RecordShader& ownShader, glm::iv
   Shader shader(scene, (*tracer)->world());
   std::vector<char> takes(scene.materials.size(), 0);
   takes[size_t(p.material)] = 1;
-  std::vector<RecordSink> hit(1, RecordSink(&takes, shader.lightCount()));
+  std::vector<RecordSink> hit;
+  hit.emplace_back(&takes, shader.lightCount());
   Pcg32 rng(uint64_t(pixel.y) * uint64_t(size.x) + uint64_t(pixel.x));
   Path path{rng};
   path.records = &hit[0];

@@ -147,6 +147,35 @@ Result<void> RecordPass::ensureRecords(int layers) {
   return {};
 }
 
+// `count` texels from place `first` on (abi.h: SHADELAB_RECORD_*) into the records' array: the
+// part of a row where a run starts or ends, whole rows between, a call a layer.
+static void uploadTexels(const glm::vec4* texels, size_t first, size_t count) {
+  constexpr size_t kRow = SHADELAB_RECORD_WIDTH, kLayer = kRow * SHADELAB_RECORD_ROWS;
+  while (count > 0) {
+    const size_t x = first % kRow, y = first % kLayer / kRow, z = first / kLayer;
+    size_t rows = 1, width = std::min(count, kRow - x);
+    if (x == 0 && count >= kRow)
+      rows = std::min(count / kRow, SHADELAB_RECORD_ROWS - y), width = kRow;
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(x), GLint(y), GLint(z), GLsizei(width),
+                    GLsizei(rows), 1, GL_RGBA, GL_FLOAT, texels);
+    const size_t n = rows * width;
+    texels += n, first += n, count -= n;
+  }
+}
+
+// The batch's pieces, one after another, where the tracer wrote them (no copy on the way).
+void RecordPass::uploadRecords(const RecordBatch& batch) {
+  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_RECORDS);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, records_.id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const size_t k = size_t(batch.texelsPerRecord());
+  size_t place = 0;
+  for (const RecordBatch::Piece& p : batch.pieces) {
+    uploadTexels(p.texels, place, p.records * k);
+    place += p.records * k;
+  }
+}
+
 Result<Program*> RecordPass::program(SceneGpu& gpu, const Scene& scene, int material, bool probe) {
   auto it = programs_.find(material);
   if (it == programs_.end())
@@ -165,18 +194,11 @@ Result<void> RecordPass::shade(SceneGpu& gpu, const Scene& scene, const RecordBa
                                std::vector<glm::vec4>& out, int probeLight) {
   auto found = program(gpu, scene, batch.material, probeLight >= 0);
   if (!found) return found.error();
-  const int layers = batch.texelsPerRecord();
-  if (auto r = ensureRecords(layers); !r) return r;
+  if (auto r = ensureRecords(batch.texelsPerRecord()); !r) return r;  // room for a full batch
   const int rows = int((batch.count + SHADELAB_RECORD_WIDTH - 1) / SHADELAB_RECORD_WIDTH);
   out.resize(size_t(rows) * SHADELAB_RECORD_WIDTH);
   if (rows == 0) return {};
-  glActiveTexture(GL_TEXTURE0 + SHADELAB_UNIT_RECORDS);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, records_.id());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, SHADELAB_RECORD_ROWS);
-  glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, SHADELAB_RECORD_WIDTH, rows, layers, GL_RGBA,
-                  GL_FLOAT, batch.texels.data());
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  uploadRecords(batch);
 
   gpu.beginFrame(scene);
   gpu.bindFrame(scene);

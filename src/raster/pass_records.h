@@ -45,6 +45,7 @@ class RecordPass {
 
  private:
   Result<void> ensureRecords(int layers);
+  void uploadRecords(const RecordBatch& batch);
 
   Result<Program*> program(SceneGpu& gpu, const Scene& scene, int material, bool probe);
 

@@ -7,11 +7,46 @@ namespace shadelab {
 
 namespace {
 // Records that may wait before a worker is held back: a few batches.
-constexpr size_t kMostQueued = 4 * kRecordCapacity;
+constexpr size_t kMostQueued = 2 * kRecordCapacity;
 }  // namespace
 
-RecordQueue::RecordQueue(const Scene& scene, RecordShader& shader, ImageF& out, bool inlined)
-    : scene_(scene), shader_(shader), out_(out), inlined_(inlined) {}
+RecordQueue::RecordQueue(const Scene& scene, RecordShader& shader, ImageF& out, bool inlined,
+                         const std::vector<char>* takes, int lights, std::vector<RecordSink> pool)
+    : scene_(scene),
+      shader_(shader),
+      out_(out),
+      inlined_(inlined),
+      takes_(takes),
+      lights_(lights),
+      spare_(std::move(pool)) {
+  for (RecordSink& s : spare_) s.reuse(takes, lights);
+}
+
+RecordSink RecordQueue::sink() {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (!inlined_) lock.lock();
+  if (spare_.empty()) return RecordSink(takes_, lights_);
+  RecordSink s = std::move(spare_.back());
+  spare_.pop_back();
+  return s;
+}
+
+void RecordQueue::giveBack(RecordSink sink) {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (!inlined_) lock.lock();
+  sink.clear();
+  spare_.push_back(std::move(sink));
+}
+
+std::vector<RecordSink> RecordQueue::release() {
+  std::lock_guard lock(mutex_);
+  for (RecordSink& s : queued_) {
+    s.clear();
+    spare_.push_back(std::move(s));
+  }
+  queued_.clear();
+  return std::move(spare_);
+}
 
 Result<void> RecordQueue::shade(std::vector<RecordSink>& sinks) {
   auto r = RecordSink::shade(sinks, scene_, shader_, out_, stats_);
@@ -35,12 +70,12 @@ void RecordQueue::push(RecordSink& sink, const std::function<bool()>& cancelled)
     sink = std::move(spare_.back());
     spare_.pop_back();
   } else {
-    sink = queued_.back().emptyLike();
+    sink = RecordSink(takes_, lights_);
   }
   if (inlined_) {
     if (queuedRecords_ >= kRecordCapacity && !failed()) {
       (void)shade(queued_);
-      spare_ = std::move(queued_);
+      for (RecordSink& s : queued_) spare_.push_back(std::move(s));
       queued_.clear();
       queuedRecords_ = 0;
     }
@@ -73,6 +108,10 @@ Result<void> RecordQueue::serve(const std::function<bool()>& finished,
     if (tick) tick();
     if (!failed() && !taken.empty()) (void)shade(taken);
     if (done || failed()) break;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    for (RecordSink& s : taken) spare_.push_back(std::move(s));  // the pool's again (release)
   }
   if (failed()) return makeError("{}", error_);
   return {};

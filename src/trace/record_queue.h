@@ -17,7 +17,15 @@ class RecordQueue {
  public:
   // `inlined`: the workers are the serving thread itself (one thread, or the web's), which
   // shades as the records come.
-  RecordQueue(const Scene& scene, RecordShader& shader, ImageF& out, bool inlined);
+  // `takes`, `lights`: the sinks' (RecordSink's); `pool`: sinks an earlier trace left, whose
+  // memory it serves the workers with first (their pages touched already).
+  RecordQueue(const Scene& scene, RecordShader& shader, ImageF& out, bool inlined,
+              const std::vector<char>* takes, int lights, std::vector<RecordSink> pool = {});
+  // A worker's sink for its first tile, and its last one given back when it is done.
+  RecordSink sink();
+  void giveBack(RecordSink sink);
+  // Every sink, empty, once the trace is over: the next trace's pool.
+  std::vector<RecordSink> release();
   // A tile's records, from a worker (taken; `sink` is left empty, with the memory of a sink
   // shaded before). Waits while more than a few batches' worth wait, unless failed() or
   // `cancelled`.
@@ -38,6 +46,8 @@ class RecordQueue {
   RecordShader& shader_;
   ImageF& out_;
   const bool inlined_;
+  const std::vector<char>* takes_;
+  const int lights_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<RecordSink> queued_;

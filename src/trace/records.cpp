@@ -1,56 +1,80 @@
 // The tracer's records: kept as found, shaded a batch of one material at a time.
 #include "trace/records.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace shadelab {
 
-glm::vec4* RecordSink::add(int material, uint32_t pixel, glm::vec3 weight) {
-  materials_.push_back(material);
-  pixels_.push_back(pixel);
-  weights_.push_back(weight);
-  texels_.resize(texels_.size() + size_t(texels()));
-  return texels_.data() + texels_.size() - size_t(texels());
+void RecordSink::grow(size_t texels) {
+  size_t capacity = std::max({texels, 2 * capacity_, size_t(4096)});
+  std::unique_ptr<glm::vec4[]> more(new glm::vec4[capacity]);  // not cleared: add() fills it
+  std::copy_n(texels_.get(), used_, more.get());
+  texels_ = std::move(more);
+  capacity_ = capacity;
+}
+
+void RecordSink::reuse(const std::vector<char>* takes, int lights) {
+  takes_ = takes;
+  lights_ = lights;
+  clear();
 }
 
 void RecordSink::clear() {
-  materials_.clear();
-  pixels_.clear();
-  weights_.clear();
-  texels_.clear();
+  records_.clear();
+  used_ = 0;
 }
 
-// One material's records gathered into batches (layer by layer), each shaded when full.
+// One material's records gathered into a batch, run by run where the tracer wrote them, each
+// batch shaded when full.
 struct RecordSink::Batcher {
   const Scene& scene;
   RecordShader& shader;
   ImageF& out;
   RecordStats& stats;
   RecordBatch batch;
-  std::vector<glm::vec4> colors;
-  std::vector<std::pair<const RecordSink*, size_t>> members;  // the batch's records
+  struct Run {
+    const RecordSink* sink;
+    size_t first, count;
+  };
+  std::vector<Run> runs;  // the batch's records
 
-  void add(const RecordSink& sink, size_t i) {
-    const size_t k = size_t(sink.texels()), j = members.size();
-    const glm::vec4* from = &sink.texels_[i * k];
-    for (size_t t = 0; t < k; ++t) batch.texels[t * kRecordCapacity + j] = from[t];
-    members.emplace_back(&sink, i);
-  }
   Result<void> flush() {
-    batch.count = members.size();
     if (batch.count == 0) return {};
+    std::vector<glm::vec4>& colors = shader.colors;
     if (auto r = shader.shade(scene, batch, colors); !r) return r;
-    for (size_t j = 0; j < members.size(); ++j) {
-      const auto& [sink, i] = members[j];
-      glm::vec4 c = colors[j];
-      stats.discarded += c.w == 0.0f;
-      float* p = out.pixels.data() + size_t(sink->pixels_[i]) * 3;
-      glm::vec3 w = sink->weights_[i];
-      for (int ch = 0; ch < 3; ++ch) p[ch] += c[ch] * w[ch];
-    }
-    stats.records += members.size();
+    const glm::vec4* c = colors.data();
+    for (const Run& run : runs)
+      for (size_t i = run.first; i < run.first + run.count; ++i, ++c) {
+        stats.discarded += c->w == 0.0f;
+        const Record& record = run.sink->records_[i];
+        float* p = out.pixels.data() + size_t(record.pixel) * 3;
+        for (int ch = 0; ch < 3; ++ch) p[ch] += (*c)[ch] * record.weight[ch];
+      }
+    stats.records += batch.count;
     ++stats.batches;
-    members.clear();
+    runs.clear();
+    batch.pieces.clear();
+    batch.count = 0;
+    return {};
+  }
+  // Every record of `sink` of `material`, in order, a run of them a piece.
+  Result<void> addAll(const RecordSink& sink, int material) {
+    const size_t n = sink.records_.size(), k = size_t(sink.texels());
+    for (size_t i = 0; i < n;) {
+      if (sink.records_[i].material != material) {
+        ++i;
+        continue;
+      }
+      size_t end = i + 1, room = kRecordCapacity - batch.count;
+      while (end < n && end - i < room && sink.records_[end].material == material) ++end;
+      runs.push_back({&sink, i, end - i});
+      batch.pieces.push_back({sink.texels_.get() + i * k, end - i});
+      batch.count += end - i;
+      i = end;
+      if (batch.count == kRecordCapacity)
+        if (auto r = flush(); !r) return r;
+    }
     return {};
   }
 };
@@ -64,21 +88,15 @@ Result<void> RecordSink::shade(const std::vector<RecordSink>& sinks, const Scene
             .out = out,
             .stats = stats,
             .batch = {.lights = sinks[0].lights_}};
-  b.batch.texels.resize(size_t(sinks[0].texels()) * kRecordCapacity);
   for (int last = -1;;) {  // each material in turn, from the lowest index
     int material = -1;
     for (const RecordSink& sink : sinks)
-      for (int m : sink.materials_)
-        if (m > last && (material < 0 || m < material)) material = m;
+      for (const Record& r : sink.records_)
+        if (r.material > last && (material < 0 || r.material < material)) material = r.material;
     if (material < 0) break;
     b.batch.material = last = material;
     for (const RecordSink& sink : sinks)
-      for (size_t i = 0; i < sink.pixels_.size(); ++i) {
-        if (sink.materials_[i] != material) continue;
-        b.add(sink, i);
-        if (b.members.size() == kRecordCapacity)
-          if (auto r = b.flush(); !r) return r;
-      }
+      if (auto r = b.addAll(sink, material); !r) return r;
     if (auto r = b.flush(); !r) return r;
   }
   stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

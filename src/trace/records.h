@@ -32,11 +32,20 @@ class RecordSink {
   }
   int lights() const { return lights_; }
   int texels() const { return SHADELAB_RECORD_TEXELS(lights_); }
-  // A new record's texels() texels, to fill (SHADELAB_RECORD_*); its color times `weight` goes
-  // to `pixel` (y * width + x).
-  glm::vec4* add(int material, uint32_t pixel, glm::vec3 weight);
-  size_t size() const { return pixels_.size(); }
-  RecordSink emptyLike() const { return RecordSink(takes_, lights_); }
+  // A new record's texels() texels, to fill (SHADELAB_RECORD_*: not cleared); its color times
+  // `weight` goes to `pixel` (y * width + x).
+  glm::vec4* add(int material, uint32_t pixel, glm::vec3 weight) {
+    const size_t k = size_t(texels());
+    if (used_ + k > capacity_) grow(used_ + k);
+    records_.push_back({material, pixel, weight});
+    glm::vec4* r = texels_.get() + used_;
+    used_ += k;
+    return r;
+  }
+  size_t size() const { return records_.size(); }
+  // Empty, for another trace's records (its memory kept: a tracer's sinks serve trace after
+  // trace without touching new pages).
+  void reuse(const std::vector<char>* takes, int lights);
   void clear();  // keeps the memory, for the next tile
   // Every record of `sinks` shaded by `shader`, a batch at a time of one material (materials in
   // order, each one's records in order: a pixel's sum, its records all in one sink, does not
@@ -47,12 +56,17 @@ class RecordSink {
 
  private:
   struct Batcher;
+  struct Record {
+    int material;
+    uint32_t pixel;
+    glm::vec3 weight;
+  };
+  void grow(size_t texels);
   const std::vector<char>* takes_;
   int lights_;
-  std::vector<int> materials_;
-  std::vector<uint32_t> pixels_;
-  std::vector<glm::vec3> weights_;
-  std::vector<glm::vec4> texels_;  // texels() a record, in order
+  std::vector<Record> records_;
+  std::unique_ptr<glm::vec4[]> texels_;  // texels() a record, in order: used_ of capacity_
+  size_t used_ = 0, capacity_ = 0;
 };
 
 }  // namespace shadelab

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -162,6 +163,8 @@ struct Tracer::Impl {
   const Scene* scene;
   World world;
   std::optional<Shader> shader;
+  std::mutex poolMutex;
+  std::vector<RecordSink> pool;  // the last trace's record sinks, for the next one's
 };
 
 Tracer::~Tracer() = default;
@@ -261,7 +264,7 @@ void Tracer::Run::work(const std::vector<char>* takes) {
   const int w = desc.width, h = desc.height;
   if (desc.background) lowerThreadPriority();
   Counts local;
-  RecordSink records(takes, block.shader.lightCount());
+  RecordSink records = queue ? queue->sink() : RecordSink(takes, 0);
   const auto& r = desc.region;
   auto stop = [this] { return cancelled(); };
   for (int t; !cancelled() && (t = next.fetch_add(1)) < tiles; done.fetch_add(1)) {
@@ -277,6 +280,7 @@ void Tracer::Run::work(const std::vector<char>* takes) {
   }
   rays.fetch_add(local.rays);
   shadowRays.fetch_add(local.shadow);
+  if (queue) queue->giveBack(std::move(records));
   working.fetch_sub(1);
   if (queue) queue->wake();
 }
@@ -302,7 +306,12 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
   bool anyRecorded = std::find(takes->begin(), takes->end(), 1) != takes->end();
   if (anyRecorded && desc.sum) return makeError("a trace with records is one sequence, written");
   std::optional<RecordQueue> queue;
-  if (anyRecorded) queue.emplace(scene, *desc.shader, result.linear, inlined);
+  if (anyRecorded) {
+    std::lock_guard lock(impl_->poolMutex);  // another trace of this tracer's at once gets none
+    queue.emplace(scene, *desc.shader, result.linear, inlined, &*takes, impl_->shader->lightCount(),
+                  std::move(impl_->pool));
+    impl_->pool.clear();
+  }
   const int tilesX = (w + tile - 1) / tile, tiles = tilesX * ((h + tile - 1) / tile);
   Run run{.desc = desc,
           .block = {*impl_->shader, desc, inverse, sampleSpread(inverse, desc)},
@@ -319,6 +328,10 @@ Result<TraceResult> Tracer::trace(const TraceDesc& desc) const {
     for (int i = 0; i < threads; ++i) pool.emplace_back([&] { run.work(&*takes); });
   Result<void> shaded = serveRun(run, queue ? &*queue : nullptr);
   for (std::thread& t : pool) t.join();
+  if (queue) {
+    std::lock_guard lock(impl_->poolMutex);
+    impl_->pool = queue->release();
+  }
   if (!shaded) return shaded.error();
   if (run.cancelled()) return makeError("cancelled");
   if (desc.progress) desc.progress(1.0f);

@@ -178,5 +178,41 @@ TEST_F(TraceRecordsTest, AShadowTheShadowMapMissesShowsInTheTraceAlone) {
   EXPECT_NEAR(tBeside, rBeside, 4);
 }
 
+// Catches records put in the wrong place on their way (a run uploaded at another place, a row
+// split wrong, a batch cut mid-run and its colors added to other pixels) or left over from an
+// earlier trace (a tracer's sinks are kept for the next one): more hits than a batch holds, so
+// that one batch is full and cut, traced with one thread (the records shaded as they come),
+// with two, and again by the same tracer, give the same picture to the bit, and it is the C++
+// equations' (FLIP <= 0.005).
+TEST_F(TraceRecordsTest, TheRecordsPictureIsTheSameForAnyThreadsBatchesAndTraces) {
+  auto scene = test::builtinScene("phong", {}, 0.5f);
+  ASSERT_TRUE(scene) << scene.error().message;
+  for (Material& m : scene->materials) m.texture = -1;  // as in the test above
+  auto tracer = Tracer::create(*scene);
+  auto shading = TraceShading::create(*scene, test::shaderDir(), true);
+  ASSERT_TRUE(tracer && shading);
+  const int w = 192, h = 108, spp = 12;  // 160000 hits or so: more than a batch
+  TraceDesc desc{.width = w, .height = h, .spp = spp, .threads = 1, .levelZero = true};
+  auto cpp = (*tracer)->trace(desc);
+  desc.shader = (*shading)->shader();
+  auto one = (*tracer)->trace(desc);
+  desc.threads = 2;
+  auto two = (*tracer)->trace(desc);
+  auto again = (*tracer)->trace(desc);
+  ASSERT_TRUE(cpp && one && two && again);
+  EXPECT_GT(one->records.records, kRecordCapacity);
+  EXPECT_GE(one->records.batches, 2u);
+  EXPECT_EQ(one->records.records, two->records.records);
+  EXPECT_EQ(two->records.records, again->records.records);
+  EXPECT_TRUE(one->linear.pixels == two->linear.pixels) << "one thread against two";
+  EXPECT_TRUE(two->linear.pixels == again->linear.pixels) << "the tracer's second trace";
+  auto flip = computeFlip(cpp->image, two->image);
+  ASSERT_TRUE(flip);
+  std::printf("%llu hits in %llu batches, FLIP %.5f against the C++\n",
+              static_cast<unsigned long long>(two->records.records),
+              static_cast<unsigned long long>(two->records.batches), flip->mean);
+  EXPECT_LE(flip->mean, 0.005f);
+}
+
 }  // namespace
 }  // namespace shadelab
