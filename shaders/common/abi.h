@@ -72,15 +72,18 @@
 // at x = i % SHADELAB_RECORD_WIDTH, y = i / SHADELAB_RECORD_WIDTH of the target.
 #define SHADELAB_RECORD_POSITION 0   // xyz: world position; w: 1 where the front face was hit
 #define SHADELAB_RECORD_NORMAL 1     // xyz: the interpolated normal, the mesh's side; w: uv.x
-#define SHADELAB_RECORD_GEOMETRIC 2  // xyz: the triangle's normal, facing the ray; w: uv.y
-#define SHADELAB_RECORD_VIEW 3       // xyz: unit, back along the ray (toward the eye)
-#define SHADELAB_RECORD_TANGENT 4    // xyz: the interpolated tangent, w its handedness; 0 without
-#define SHADELAB_RECORD_COLOR 5      // the vertex color, linear RGBA; white where the mesh has none
-#define SHADELAB_RECORD_FOOTPRINT 6  // xy, zw: d uv across the sample's footprint, its two axes
-// Then two a light that is on, in the lights block's order: (L, d2), (cone, visibility, 0, 0),
-// as LightSample has them.
-#define SHADELAB_RECORD_LIGHTS 7
-#define SHADELAB_RECORD_TEXELS(lights) (SHADELAB_RECORD_LIGHTS + 2 * (lights))
+#define SHADELAB_RECORD_VIEW 2       // xyz: unit, back along the ray (toward the eye); w: uv.y
+#define SHADELAB_RECORD_TANGENT 3    // xyz: the interpolated tangent, w its handedness; 0 without
+#define SHADELAB_RECORD_COLOR 4      // the vertex color, linear RGBA; white where the mesh has none
+#define SHADELAB_RECORD_FOOTPRINT 5  // xy, zw: d uv across the sample's footprint, its two axes
+// Then the lights that are on, in the lights block's order, as LightSample has them: a texel
+// each, (L, d2); then a texel each two: light 2j's (cone, visibility) in xy, light 2j + 1's in
+// zw. (The record holds what the vertex stage gives a fragment: the triangle's own normal is
+// not among it, and only the front flag is taken from it.)
+#define SHADELAB_RECORD_LIGHTS 6
+#define SHADELAB_RECORD_LIGHT(i) (SHADELAB_RECORD_LIGHTS + (i))
+#define SHADELAB_RECORD_SHADOW(lights, i) (SHADELAB_RECORD_LIGHTS + (lights) + (i) / 2)
+#define SHADELAB_RECORD_TEXELS(lights) (SHADELAB_RECORD_LIGHTS + (lights) + ((lights) + 1) / 2)
 #define SHADELAB_RECORD_WIDTH 1024  // records a row of a batch
 #define SHADELAB_RECORD_ROWS 128    // rows a batch: at most 131072 records a draw
 

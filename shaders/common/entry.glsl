@@ -44,11 +44,11 @@ vec4 shadelabRecord(int k) {  // texel k of this fragment's record
 }
 void shadelabReadRecord() {
   vec4 p = shadelabRecord(SHADELAB_RECORD_POSITION), n = shadelabRecord(SHADELAB_RECORD_NORMAL);
-  vec4 g = shadelabRecord(SHADELAB_RECORD_GEOMETRIC), f = shadelabRecord(SHADELAB_RECORD_FOOTPRINT);
+  vec4 v = shadelabRecord(SHADELAB_RECORD_VIEW), f = shadelabRecord(SHADELAB_RECORD_FOOTPRINT);
   worldPos = vec4(p.xyz, 1.0);
   shadelabFrontFacing = p.w > 0.5;
   normal = vec4(n.xyz, 0.0);
-  uv = vec2(n.w, g.w);
+  uv = vec2(n.w, v.w);
   tangent = shadelabRecord(SHADELAB_RECORD_TANGENT);
   vertexColor = shadelabRecord(SHADELAB_RECORD_COLOR);
   shadelabUvDx = f.xy;
@@ -167,12 +167,13 @@ LightSample lightSample(int i, Surface s) {
   l.index = i;
   l.type = lights[i].type;
 #ifdef SHADELAB_TRACE_RECORDS
-  vec4 a = shadelabRecord(SHADELAB_RECORD_LIGHTS + 2 * i);
-  vec4 b = shadelabRecord(SHADELAB_RECORD_LIGHTS + 2 * i + 1);
+  vec4 a = shadelabRecord(SHADELAB_RECORD_LIGHT(i));
+  vec4 b = shadelabRecord(SHADELAB_RECORD_SHADOW(SHADELAB_LIGHTS, i));
   l.L = a.xyz;
   l.d2 = a.w;
-  l.cone = b.x;
-  l.visibility = b.y;
+  vec2 shadow = i % 2 == 0 ? b.xy : b.zw;
+  l.cone = shadow.x;
+  l.visibility = shadow.y;
 #else
   l.cone = lightIncidence(i, s.position, l.L, l.d2);
   l.visibility = shadowVisibility(i, s.position, s.normal, l.L);

@@ -50,8 +50,7 @@ glm::vec3 Shader::record(const Ray& ray, const Hit& h, Path& path) const {
   glm::vec4* r = sink.add(h.surface->materialIndex, path.pixel, path.weight);
   r[SHADELAB_RECORD_POSITION] = glm::vec4(h.p, h.front ? 1.0f : 0.0f);
   r[SHADELAB_RECORD_NORMAL] = glm::vec4(h.front ? h.n : -h.n, h.uv.x);  // the mesh's side
-  r[SHADELAB_RECORD_GEOMETRIC] = glm::vec4(h.geometric, h.uv.y);
-  r[SHADELAB_RECORD_VIEW] = glm::vec4(-ray.direction, 0.0f);
+  r[SHADELAB_RECORD_VIEW] = glm::vec4(-ray.direction, h.uv.y);
   r[SHADELAB_RECORD_TANGENT] = h.tangent;
   r[SHADELAB_RECORD_COLOR] = h.color;
   r[SHADELAB_RECORD_FOOTPRINT] = uvFootprint(ray, h, (path.travelled + h.t) * path.spread);
@@ -62,9 +61,11 @@ glm::vec3 Shader::record(const Ray& ray, const Hit& h, Path& path) const {
     float cone = light.type == LightType::Spot ? spotCone(light, -in.toLight) : 1.0f;
     // Shadow rays toward the lights that reach the hit (the brdf decides what faces it).
     float visible = in.falloff > 0.0f || !scene_.shadows ? visibility(h, light, in, path) : 0.0f;
-    r[SHADELAB_RECORD_LIGHTS + 2 * l] =
-        glm::vec4(in.toLight, sun ? 1.0f : in.distance * in.distance);
-    r[SHADELAB_RECORD_LIGHTS + 2 * l + 1] = glm::vec4(cone, visible, 0.0f, 0.0f);
+    r[SHADELAB_RECORD_LIGHT(l)] = glm::vec4(in.toLight, sun ? 1.0f : in.distance * in.distance);
+    glm::vec4& shadow = r[SHADELAB_RECORD_SHADOW(size_t(sink.lights()), l)];
+    shadow[int(l % 2) * 2] = cone;
+    shadow[int(l % 2) * 2 + 1] = visible;
+    if (l % 2 == 0) shadow.z = shadow.w = 0.0f;  // the next light's, or none
   }
   return glm::vec3(0.0f);
 }
