@@ -11,11 +11,9 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <map>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -210,8 +208,9 @@ Result<void> Viewer::run() {
     s.window.context->swapBuffers();
     s.clock.frames = frame + 1;
     if (s.options.afterFrame) s.options.afterFrame(*this, frame);
-    // The reference alone on screen, still: the cores are the tracer's, but for the panel.
-    if (!drawn) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    // The reference alone on screen, still: the cores are the tracer's, but for the panel, drawn
+    // again when an event comes (at once) or else 20 times a second (the reference's newest).
+    if (!drawn) glfwWaitEventsTimeout(0.05);
   }
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();

@@ -159,6 +159,8 @@ void Viewer::State::drawReferencePanel() {
   }
   ImGui::Text("reference: %d spp, %.1f M rays/s, first picture %.0f ms", f.spp,
               f.raysPerSecond * 1e-6, f.firstSeconds * 1e3);
+  if (!needsRaster())  // as `bench trace --live` measures it beside `trace`
+    ImGui::TextUnformatted("still: no raster drawn, the cores are the tracer's");
   if (reference.picture == Viewer::Picture::Flip && reference.showsHeat)
     ImGui::Text("FLIP %.4f (raster against the reference at %d spp)", reference.heatMean,
                 reference.heatSpp);
