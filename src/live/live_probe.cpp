@@ -11,7 +11,26 @@ namespace shadelab {
 struct LiveScene::ProbeWorld {
   Scene scene;  // what `tracer` traces: a copy of scene_ when it was probed
   std::unique_ptr<Tracer> tracer;
+  // The records pass of the renderer's scene (custom materials' own shaders), made for the
+  // scene's `version`: kept across camera moves and clicks.
+  std::unique_ptr<RecordShader> own;
+  uint64_t version = 0;
 };
+
+void LiveScene::dropProbeShader() {
+  if (probeWorld_) probeWorld_->own.reset();
+}
+
+RecordShader* LiveScene::probeShader() {
+  if (!probeWorld_) probeWorld_ = std::make_shared<ProbeWorld>();
+  ProbeWorld& p = *probeWorld_;
+  if (!p.own || p.version != version_) {
+    p.own.reset();
+    if (auto shader = renderer_->recordShader(scene_)) p.own = std::move(*shader);
+    p.version = version_;
+  }
+  return p.own.get();
+}
 
 Result<const LiveScene::ProbeWorld*> LiveScene::probeWorld() {
   if (!probeWorld_) probeWorld_ = std::make_shared<ProbeWorld>();
@@ -42,11 +61,9 @@ Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
   if (!terms) return terms.error();
   // A custom material its own shader shades: its brdf per light, and the tracer's value, from
   // the shader itself, run by this renderer (the window's GL, the page's WebGL2).
-  std::unique_ptr<RecordShader> own;
-  if (auto shader = renderer_->recordShader(scene_); shader) {
-    own = std::move(*shader);
+  RecordShader* own = probeShader();
+  if (own)
     if (auto r = probeOwnShader(scene_, *own, {w, h}, d.pixel, *terms); !r) return r.error();
-  }
   if (d.redraw) render();
   Image8 raster = renderer_->readback();  // as `render` writes it
   ProbeInputs in{.pixel = d.pixel, .size = {w, h}, .raster = &raster, .traced = d.reference};
@@ -55,7 +72,7 @@ Result<ProbeReport> LiveScene::probe(const LiveProbeDesc& d) {
     // The tracer over the pixels FLIP at (x, y) reads (flipAt's window), each as in a whole
     // trace.
     const FlipWindow win = flipWindow(x, y, w, h);
-    TraceDesc desc{.width = w, .height = h, .spp = d.spp, .shader = own.get()};
+    TraceDesc desc{.width = w, .height = h, .spp = d.spp, .shader = own};
     desc.region = {.x = win.x, .y = win.y, .width = win.width, .height = win.height};
     traced = world ? (*world)->tracer->trace(desc) : Result<TraceResult>(world.error());
     if (traced) in.traced = &traced->image, in.tracedLinear = &traced->linear;

@@ -13,6 +13,7 @@ Result<void> LiveScene::resize(glm::ivec2 size) {
   if (!r) return r.error();
   if (spec_)
     if (auto u = r->upload(scene_); !u) return u.error();
+  dropProbeShader();
   renderer_ = std::move(*r);
   watchFiles();
   return {};

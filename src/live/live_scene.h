@@ -158,6 +158,10 @@ class LiveScene {
   // The probe's tracer for scene_ as it is now: the last probe's world kept where the geometry
   // is the same (a click after a camera move or a Param), else built again.
   Result<const ProbeWorld*> probeWorld();
+  // The renderer's records pass for scene_ as drawn now, made again after a change of what is
+  // drawn; null where no material runs its own shader.
+  RecordShader* probeShader();
+  void dropProbeShader();  // before the renderer it was made with goes
 
   std::string shaderDir_;
   int msaa_ = 0;

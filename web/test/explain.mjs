@@ -221,18 +221,29 @@ export async function explainTests({ open, canvasPng, desktop, flip, check, tmp,
   const phong = flip(trace(phongScene, path.join(tmp, 'toon-as-phong.png')), web);
   check(own <= 0.005 && phong > 4 * Math.max(own, 0.005),
     `the page traces the toon teapot with toon.frag: FLIP ${own.toFixed(5)} to the desktop's trace, ${phong.toFixed(4)} to a Phong trace`);
-  const probed = await page.evaluate(() => {
+  const probed = await page.evaluate(async () => {
     const s = window.shadelab;
     const a = s.api.probe(80, 50, s.state.time, 1);
     s.api.orbit(30, 0, 0);
     const t0 = performance.now();
     const b = s.api.probe(80, 50, s.state.time, 1);
-    return { a, b, ms: performance.now() - t0 };
+    const ms = performance.now() - t0;
+    // An edit halves the brdf: the probe's programs are made again.
+    const text = new TextDecoder().decode(s.state.module.FS.readFile(s.state.file));
+    const error = await s.applyEdit(text.replace('vec3 brdf(Surface s, LightSample l) {',
+      'vec3 toonBrdf(Surface s, LightSample l) {') +
+      '\nvec3 brdf(Surface s, LightSample l) { return 0.5 * toonBrdf(s, l); }\n');
+    const c = s.api.probe(80, 50, s.state.time, 1);
+    return { a, b, c, ms, error, file: s.state.file };
   });
   const a = probed.a;
   check(a && !a.error && a.hit && a.own_shader && a.lights[0].brdf && Math.max(...a.lights[0].brdf) > 0 &&
     a.raster.srgb.every((v, k) => Math.abs(v - a.tracer.srgb[k]) <= 4) && probed.b.own_shader,
     `the page's probe on the toon teapot: the brdf from toon.frag, the band in both columns (${a && JSON.stringify(a.error || { brdf: a.lights[0].brdf, raster: a.raster.srgb, tracer: a.tracer.srgb })}; after a camera move ${probed.ms.toFixed(0)} ms)`);
+  const { b, c } = probed;
+  check(!probed.error && probed.file.endsWith('toon.frag') && c.own_shader &&
+    c.lights[0].brdf.every((v, k) => Math.abs(v - 0.5 * b.lights[0].brdf[k]) <= 1e-4 * b.lights[0].brdf[k]),
+    `an edit of toon.frag reaches the probe's brdf (${JSON.stringify(b.lights[0].brdf)} -> ${JSON.stringify(c.error || probed.error || c.lights[0].brdf)})`);
   check(problems.length === 0, `the toon reference: no console error ${problems.join(' | ')}`);
   await page.close();
 }
