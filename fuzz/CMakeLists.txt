@@ -9,7 +9,7 @@ target_link_libraries(shadelab_fuzz_third_party PRIVATE PkgConfig::STB PkgConfig
 # deliberate integer tricks, which are not ours to change).
 target_compile_options(shadelab_fuzz_third_party PRIVATE -w -g -fsanitize=fuzzer-no-link,address)
 
-foreach(target obj gltf image shader)
+foreach(target obj gltf image shader brdf)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE shadelab_flags shadelab_fuzz_third_party
     shadelab_import shadelab_scene shadelab_base)

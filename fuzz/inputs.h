@@ -3,11 +3,13 @@
 // invariant breaks: an index past its vertices, a multi-line error, a wrong pixel count.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <span>
 #include <string>
 
+#include "base/brdf_file.h"
 #include "base/image_io.h"
 #include "base/shader_dialect.h"
 #include "import/gltf.h"
@@ -65,6 +67,22 @@ inline bool imageInput(std::span<const uint8_t> bytes) {
   auto hdr = decodeImageF(bytes, "fuzz", 3, limits);
   return oneLine(hdr) &&
          (!hdr || hdr->pixels.size() == size_t(hdr->width) * size_t(hdr->height) * 3);
+}
+
+// A BRDF Explorer .brdf file: one-line errors and warnings; parameters and the shader at lines
+// of the file.
+inline bool brdfInput(std::span<const uint8_t> bytes) {
+  std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  auto file = parseBrdfFile(text, "fuzz.brdf");
+  if (!oneLine(file)) return false;
+  if (!file) return true;
+  const int lines = int(std::count(text.begin(), text.end(), '\n')) + 1;
+  for (const BrdfParameter& p : file->parameters)
+    if (p.line < 2 || p.line > lines || p.name.empty()) return false;
+  for (const std::string& w : file->warnings)
+    if (w.find('\n') != std::string::npos) return false;
+  const int shaderLines = int(std::count(file->shader.begin(), file->shader.end(), '\n'));
+  return file->shaderLine >= 2 && file->shaderLine + shaderLines - 1 <= lines;
 }
 
 // The input split at NUL bytes: s/main.frag, then s/0.glsl, s/1.glsl... which it may include

@@ -1,5 +1,6 @@
 # Libraries, one per layer (ARCHITECTURE.md): each links only the layers below it.
 add_library(shadelab_base STATIC
+  base/brdf_file.cpp
   base/color.cpp
   base/file.cpp
   base/file_watch.cpp

@@ -5,6 +5,7 @@ set_source_files_properties(test_support.cpp PROPERTIES COMPILE_DEFINITIONS "${S
 
 add_executable(unit_tests
   test_support.cpp
+  unit/test_brdf_file.cpp
   unit/test_fuzz_replay.cpp
   unit/test_gltf.cpp
   unit/test_gltf_errors.cpp

@@ -45,6 +45,10 @@ TEST(FuzzReplay, Shader) {
   EXPECT_GE(replay("shader", fuzz::shaderInput), 5);
 }
 
+TEST(FuzzReplay, Brdf) {
+  EXPECT_GE(replay("brdf", fuzz::brdfInput), 5);
+}
+
 TEST(FuzzReplay, Scene) {
   EXPECT_GE(replay("scene", fuzz::sceneInput), 5);
 }

@@ -1,0 +1,227 @@
+// BRDF Explorer's analytic .brdf files (base/brdf_file.h).
+#include "base/brdf_file.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <regex>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "base/file.h"
+
+namespace shadelab {
+
+namespace {
+
+std::string_view trimmed(std::string_view s) {
+  const char* space = " \t\r\n\f\v";
+  size_t a = s.find_first_not_of(space);
+  if (a == std::string_view::npos) return {};
+  return s.substr(a, s.find_last_not_of(space) - a + 1);
+}
+
+bool identifier(const std::string& s) {
+  static const std::regex id(R"([A-Za-z_][A-Za-z0-9_]*)");
+  return std::regex_match(s, id) && !s.starts_with("gl_");
+}
+
+// The parameters section's line, as BRDFBase::processParameterLine takes it (its words after
+// the type: a float's MIN MAX DEFAULT, a bool's DEFAULT, a color's R G B; more are ignored).
+struct ParameterLine {
+  const std::string& path;
+  int line;
+  Result<float> number(std::istringstream& in, const char* what, const std::string& form) const {
+    std::string word;
+    if (!(in >> word)) return makeError("{}:{}: '{}' has no {}", path, line, form, what);
+    char* end = nullptr;
+    float v = std::strtof(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0')
+      return makeError("{}:{}: {} '{}' in '{}': expected a number", path, line, what, word, form);
+    return v;
+  }
+  Result<BrdfParameter> parse(const std::string& text) const;
+};
+
+Result<BrdfParameter> ParameterLine::parse(const std::string& text) const {
+  std::istringstream in(text);
+  std::string type;
+  BrdfParameter p{.line = line};
+  in >> type >> p.name;
+  if (type != "float" && type != "bool" && type != "color")
+    return makeError("{}:{}: unknown parameter type '{}', expected float, bool or color", path,
+                     line, type);
+  if (!identifier(p.name))
+    return makeError("{}:{}: '{}' is not a GLSL name, expected '{} NAME ...'", path, line, p.name,
+                     type);
+  if (type == "float") {
+    const std::string form = "float " + p.name + " MIN MAX DEFAULT";
+    auto lo = number(in, "MIN", form);
+    auto hi = lo ? number(in, "MAX", form) : Result<float>(lo.error());
+    auto v = hi ? number(in, "DEFAULT", form) : Result<float>(hi.error());
+    if (!v) return v.error();
+    p.min = *lo, p.max = *hi, p.value = glm::vec3(*v, 0.0f, 0.0f);
+  } else if (type == "bool") {  // BRDF Explorer reads 0 or 1; true and false are taken too
+    p.type = BrdfParameter::Type::Bool;
+    std::string word;
+    in >> word;
+    if (word == "true") word = "1";
+    if (word == "false") word = "0";
+    std::istringstream one(word);
+    auto v = number(one, "DEFAULT", "bool " + p.name + " DEFAULT");
+    if (!v) return v.error();
+    p.min = 0.0f, p.max = 1.0f, p.value = glm::vec3(*v != 0.0f ? 1.0f : 0.0f, 0.0f, 0.0f);
+  } else {
+    p.type = BrdfParameter::Type::Color;
+    const std::string form = "color " + p.name + " R G B";
+    for (int c = 0; c < 3; ++c) {
+      auto v = number(in, c == 0 ? "R" : c == 1 ? "G" : "B", form);
+      if (!v) return v.error();
+      p.value[c] = *v;
+    }
+  }
+  return p;
+}
+
+// The sections as they are read: which is open, since which line.
+struct Reader {
+  const std::string& path;
+  BrdfFile file;
+  std::string section;
+  int sectionLine = 0;
+  bool sawShader = false;
+  std::vector<std::string> shaderLines;
+
+  void warn(int line, const std::string& what) {
+    std::string w = fmt::format("{}:{}: {}", path, line, what);
+    if (std::find(file.warnings.begin(), file.warnings.end(), w) == file.warnings.end())
+      file.warnings.push_back(std::move(w));
+  }
+  Result<void> directive(int line, const std::string& text);
+  Result<void> content(int line, const std::string& raw, std::string_view text);
+};
+
+Result<void> Reader::directive(int line, const std::string& text) {
+  std::istringstream in(text);
+  std::string word, name;
+  in >> word >> name;
+  if (name.empty()) return makeError("{}:{}: '{}' without a section's name", path, line, word);
+  if (word == "::begin") {
+    if (!section.empty())
+      return makeError("{}:{}: ::begin {} inside '{}' (line {}), expected ::end {} first", path,
+                       line, name, section, sectionLine, section);
+    section = name, sectionLine = line;
+    if (name == "shader") {
+      if (sawShader) return makeError("{}:{}: a second shader section", path, line);
+      sawShader = true, file.shaderLine = line + 1;
+    } else if (name != "parameters" && name != "isFunc") {
+      warn(line, fmt::format("section '{}' skipped (BRDF Explorer reads parameters, shader "
+                             "and isFunc)",
+                             name));
+    }
+    return {};
+  }
+  if (section.empty()) return makeError("{}:{}: ::end {} outside any section", path, line, name);
+  if (name != section)
+    return makeError("{}:{}: ::end {}, expected ::end {} (::begin {} at line {})", path, line, name,
+                     section, section, sectionLine);
+  section.clear();
+  return {};
+}
+
+Result<void> Reader::content(int line, const std::string& raw, std::string_view text) {
+  if (section == "parameters") {
+    auto p = ParameterLine{path, line}.parse(std::string(text));
+    if (!p) return p.error();
+    for (const BrdfParameter& q : file.parameters)
+      if (q.name == p->name)
+        return makeError("{}:{}: parameter '{}' again (line {})", path, line, p->name, q.line);
+    file.parameters.push_back(std::move(*p));
+  } else if (section == "shader") {
+    shaderLines.resize(size_t(line - file.shaderLine), std::string());
+    shaderLines.push_back(raw);
+  } else if (section == "isFunc") {
+    file.importanceSampler += raw + "\n";
+  } else if (section.empty()) {
+    warn(line, "a line outside any section, skipped");
+  }
+  return {};
+}
+
+Result<void> checkShader(const Reader& r) {
+  if (!r.sawShader)
+    return makeError(
+        "{}: no '::begin shader' section, expected one defining vec3 BRDF(vec3 L, "
+        "vec3 V, vec3 N, vec3 X, vec3 Y)",
+        r.path);
+  static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
+  static const std::regex brdf(R"(\bvec3\s+BRDF\s*\()");
+  if (!std::regex_search(std::regex_replace(r.file.shader, comments, " "), brdf))
+    return makeError(
+        "{}:{}: the shader section defines no vec3 BRDF(vec3 L, vec3 V, vec3 N, "
+        "vec3 X, vec3 Y)",
+        r.path, r.file.shaderLine - 1);
+  return {};
+}
+
+}  // namespace
+
+Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
+  Reader r{.path = path, .file = {.path = path}};
+  std::vector<std::string> lines;
+  for (size_t at = 0; at <= text.size();) {
+    size_t end = std::min(text.find('\n', at), text.size());
+    std::string line(text.substr(at, end - at));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    at = end + 1;
+  }
+  std::string_view first = trimmed(lines[0]);
+  std::string type(first.substr(0, first.find(' ')));
+  if (type != "analytic")
+    return makeError(
+        "{}:1: '{}', expected 'analytic' (the lab reads BRDF Explorer's analytic "
+        ".brdf files)",
+        path, type);
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const int line = int(i) + 1;
+    std::string_view t = trimmed(lines[i]);
+    if (t.empty()) continue;
+    if (t[0] == '#') {
+      if (r.section == "shader")
+        r.warn(line,
+               "a '#' line in the shader section is a comment in a .brdf file (BRDF "
+               "Explorer skips it), not a preprocessor line");
+      continue;
+    }
+    std::string text(t), token = text.substr(0, text.find_first_of(" \t"));
+    auto done = token == "::begin" || token == "::end" ? r.directive(line, text)
+                                                       : r.content(line, lines[i], t);
+    if (!done) return done.error();
+  }
+  if (!r.section.empty())
+    return makeError("{}:{}: ::begin {} has no ::end {}", path, r.sectionLine, r.section,
+                     r.section);
+  for (const std::string& l : r.shaderLines) r.file.shader += l + "\n";
+  if (auto s = checkShader(r); !s) return s.error();
+  return std::move(r.file);
+}
+
+Result<BrdfFile> loadBrdfFile(const std::string& path) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return parseBrdfFile(*text, path);
+}
+
+std::string brdfUniforms(const BrdfFile& file) {
+  std::string out;
+  for (const BrdfParameter& p : file.parameters) {
+    const char* type = p.type == BrdfParameter::Type::Float  ? "float"
+                       : p.type == BrdfParameter::Type::Bool ? "bool"
+                                                             : "vec3";
+    out += fmt::format("uniform {} {};\n", type, p.name);
+  }
+  return out;
+}
+
+}  // namespace shadelab
