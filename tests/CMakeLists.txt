@@ -67,6 +67,7 @@ add_executable(gl_tests
   gl/test_gl_scene_file.cpp
   gl/test_gl_trace.cpp
   gl/test_gl_trace_records.cpp
+  gl/test_gl_brdf_file.cpp
   gl/test_gl_tracer.cpp
   gl/test_gl_check.cpp
 )

@@ -9,12 +9,13 @@
 #include <fmt/format.h>
 
 #include "base/file.h"
+#include "base/glsl_text.h"
 
 namespace shadelab {
 
 namespace {
 
-std::string_view trimmed(std::string_view s) {
+std::string_view trimView(std::string_view s) {
   const char* space = " \t\r\n\f\v";
   size_t a = s.find_first_not_of(space);
   if (a == std::string_view::npos) return {};
@@ -176,7 +177,7 @@ Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
     lines.push_back(std::move(line));
     at = end + 1;
   }
-  std::string_view first = trimmed(lines[0]);
+  std::string_view first = trimView(lines[0]);
   std::string type(first.substr(0, first.find(' ')));
   if (type != "analytic")
     return makeError(
@@ -185,7 +186,7 @@ Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
         path, type);
   for (size_t i = 1; i < lines.size(); ++i) {
     const int line = int(i) + 1;
-    std::string_view t = trimmed(lines[i]);
+    std::string_view t = trimView(lines[i]);
     if (t.empty()) continue;
     if (t[0] == '#') {
       if (r.section == "shader")
@@ -222,6 +223,82 @@ std::string brdfUniforms(const BrdfFile& file) {
     out += fmt::format("uniform {} {};\n", type, p.name);
   }
   return out;
+}
+
+std::vector<std::string> definedFunctions(const std::string& source) {
+  static const std::regex function(R"(^\s*[A-Za-z_]\w*\s+([A-Za-z_]\w*)\s*\([^;]*$)");
+  std::vector<std::string> names;
+  int depth = 0;
+  for (const std::string& line : splitLines(withoutComments(source))) {
+    std::smatch m;
+    if (depth == 0 && !line.starts_with("#") && std::regex_search(line, m, function) &&
+        std::find(names.begin(), names.end(), m[1].str()) == names.end())
+      names.push_back(m[1]);
+    for (char c : line) depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+  }
+  return names;
+}
+
+namespace {
+
+// A parameter's uniform with its Param annotation (base/shader_params.h); a range that leaves
+// out the default is widened to it.
+std::string annotatedUniform(const BrdfParameter& p) {
+  switch (p.type) {
+    case BrdfParameter::Type::Bool:
+      return fmt::format("uniform bool {};  // param {}", p.name,
+                         p.value.x != 0.0f ? "true" : "false");
+    case BrdfParameter::Type::Color: {
+      float top = std::max({1.0f, p.value.x, p.value.y, p.value.z});
+      return fmt::format("uniform vec3 {};  // color {},{},{} [0, {}]", p.name, p.value.x,
+                         p.value.y, p.value.z, top);
+    }
+    default:
+      return fmt::format("uniform float {};  // param {} [{}, {}]", p.name, p.value.x,
+                         std::min(p.min, p.value.x), std::max(p.max, p.value.x));
+  }
+}
+
+}  // namespace
+
+std::string brdfEntryPoint(const BrdfFile& file, const std::vector<std::string>& labFunctions) {
+  std::vector<std::string> renamed;
+  for (const std::string& f : labFunctions) {
+    bool used = hasWord(file.shader, f);
+    for (const BrdfParameter& p : file.parameters) used |= p.name == f;
+    if (used && f != "main") renamed.push_back(f);
+  }
+  std::string out = "#version 330 core\n";
+  for (const std::string& f : renamed) out += fmt::format("#define {0} shadelab_lab_{0}\n", f);
+  out +=
+      "#include \"common/entry.glsl\"\n"
+      "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y);\n"
+      "vec3 brdf(Surface s, LightSample l) {  // f_r (per sr) in the lecture's units\n"
+      "  return 3.14159265358979 * BRDF(l.L, s.view, s.normal, s.tangent, s.bitangent) *\n"
+      "         max(dot(s.normal, l.L), 0.0) * l.color;\n"
+      "}\n";
+  for (const std::string& f : renamed) out += fmt::format("#undef {}\n", f);
+  for (const BrdfParameter& p : file.parameters)
+    out += fmt::format("#line {} 0\n{}\n", p.line, annotatedUniform(p));
+  out += fmt::format("#line {} 0\n", file.shaderLine);
+  return out + file.shader;
+}
+
+std::string brdfAnnotations(const BrdfFile& file) {
+  std::string out;
+  int line = 1;
+  for (const BrdfParameter& p : file.parameters) {
+    for (; line < p.line; ++line) out += '\n';
+    out += annotatedUniform(p);
+  }
+  return out + '\n';
+}
+
+Result<std::string> annotationText(std::string_view text, const std::string& path) {
+  if (!path.ends_with(".brdf")) return std::string(text);
+  auto file = parseBrdfFile(text, path);
+  if (!file) return file.error();
+  return brdfAnnotations(*file);
 }
 
 }  // namespace shadelab

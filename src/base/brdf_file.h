@@ -49,4 +49,22 @@ Result<BrdfFile> loadBrdfFile(const std::string& path);
 // each, in the file's order.
 std::string brdfUniforms(const BrdfFile& file);
 
+// The functions `source` defines at its top level, by name (once each).
+std::vector<std::string> definedFunctions(const std::string& source);
+
+// The file as a fragment shader on the lab's surface entry point (common/entry.glsl), line k of
+// its shader at line k of the file (#line, file 0: the file is the program's main file):
+//   brdf(s, l) = pi * BRDF(l.L, s.view, s.normal, s.tangent, s.bitangent) * max(N.L, 0) * l.color
+// — f_r per steradian times the cosine, in the lecture's units, where Lambert has no 1/pi
+// (docs/shading.md) — and each parameter an annotated uniform (a Param: panel, --set, page).
+// The lab's own functions whose names the file uses (`labFunctions`: definedFunctions of
+// common/entry.glsl) are renamed inside the lab's code alone, so that the file keeps its names.
+std::string brdfEntryPoint(const BrdfFile& file, const std::vector<std::string>& labFunctions);
+// The parameters' annotated uniforms alone, each at its parameter's line (blank lines between):
+// what base/shader_params.h reads the file's Params from.
+std::string brdfAnnotations(const BrdfFile& file);
+// A shader file's text as base/shader_params.h reads its annotations: a .brdf's
+// brdfAnnotations, any other file as it is.
+Result<std::string> annotationText(std::string_view text, const std::string& path);
+
 }  // namespace shadelab

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "base/brdf_file.h"
 #include "base/file.h"
 #include "base/glsl_text.h"
 
@@ -49,7 +50,7 @@ class Assembler {
  private:
   Result<void> emitFile(const fs::path& path, int depth, bool top) {
     std::string name = path.lexically_normal().string();
-    auto lines = readLines(name);
+    auto lines = top && name.ends_with(".brdf") ? brdfLines(name) : readLines(name);
     if (!lines) return lines.error();
     size_t first = 0;
     while (first < lines->size() && trimmed((*lines)[first]).empty()) ++first;
@@ -97,6 +98,20 @@ class Assembler {
       return makeError("{}: the shader and its includes exceed {} bytes", name,
                        kMaxShaderSourceBytes);
     return splitLines(*text);
+  }
+
+  // BRDF Explorer's .brdf as the main file: its translation onto the surface entry point
+  // (base/brdf_file.h), renaming the lab's functions whose names it uses.
+  Result<std::vector<std::string>> brdfLines(const std::string& name) {
+    auto text = readLines(name);
+    if (!text) return text.error();
+    std::string joined;
+    for (const std::string& l : *text) joined += l + '\n';
+    auto file = parseBrdfFile(joined, name);
+    if (!file) return file.error();
+    auto lab = loadShaderSource(root_, "common/entry.glsl", files_in_);
+    if (!lab) return lab.error();
+    return splitLines(brdfEntryPoint(*file, definedFunctions(lab->text)));
   }
 
   struct Where {

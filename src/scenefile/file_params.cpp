@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/brdf_file.h"
 #include "base/file.h"
 #include "scenefile/document.h"
 #include "scenefile/scene_file.h"
@@ -236,11 +237,14 @@ Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& pa
   std::vector<Source> files;
   if (root.has("materials") && root.at("materials").isObject()) {
     JsonValue materials = root.at("materials");
-    for (const auto& [name, m] : materials.json().items())
-      if (m.is_object() && m.contains("technique") && m["technique"] == "custom")
-        for (const char* stage : {"vertex", "fragment"})
+    for (const auto& [name, m] : materials.json().items()) {
+      if (!m.is_object() || (m.contains("brdf") && m.contains("fragment"))) continue;
+      bool custom = m.contains("technique") && m["technique"] == "custom";
+      if (custom || (m.contains("brdf") && !m.contains("technique")))
+        for (const char* stage : {"vertex", "fragment", "brdf"})
           if (m.contains(stage) && m[stage].is_string())
             files.push_back({name, materials.at(name.c_str()), stage, false});
+    }
   }
   if (root.has("passes") && root.at("passes").isArray()) {
     JsonValue passes = root.at("passes");
@@ -254,8 +258,10 @@ Result<void> annotations(Doc& doc, const JsonValue& root, std::vector<Param>& pa
     if (f.mayBeMissing && !fs::is_regular_file(path)) continue;
     auto bytes = readFile(path, 1u << 20);
     if (!bytes) return f.where.at(f.stage).fail("{}", bytes.error().message);
-    auto found = annotatedUniforms(
+    auto text = annotationText(  // a .brdf's parameters as annotated uniforms
         std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
+    if (!text) return f.where.at(f.stage).fail("{}", text.error().message);
+    auto found = annotatedUniforms(*text, path);
     if (!found) return found.error();
     for (ShaderParam& p : *found) {
       auto same = std::find_if(params.begin(), params.end(),

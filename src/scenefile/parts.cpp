@@ -157,9 +157,13 @@ Result<void> furSettings(const JsonValue& v, const Names& names, Fur& fur) {
 
 Result<void> customShaders(const Doc& doc, const JsonValue& v, const std::string& name,
                            const Params& params, Material& m) {
-  if (!v.has("fragment")) return v.fail("a custom material names its \"fragment\" shader");
-  auto fragment = v.at("fragment").string();
+  const char* key = v.has("brdf") ? "brdf" : "fragment";
+  if (!v.has(key))
+    return v.fail("a custom material names its \"fragment\" shader (or its \"brdf\")");
+  auto fragment = v.at(key).string();
   if (!fragment) return fragment.error();
+  if (v.has("brdf") && !fragment->ends_with(".brdf"))
+    return v.at(key).fail("'{}': a \"brdf\" is a BRDF Explorer .brdf file", *fragment);
   m.fragmentShader = resolvePath(doc, *fragment);
   m.vertexShader = kCustomVertexShader;  // the built-in vertex stage, in the shader folder
   if (v.has("vertex")) {
@@ -222,6 +226,17 @@ Result<void> normalMapSettings(const JsonValue& v, Material& m) {
   return {};
 }
 
+// BRDF Explorer's .brdf ("brdf"): a custom material on the surface entry point.
+Result<void> brdfMaterial(const JsonValue& v, Material& m) {
+  if (!v.has("brdf")) return {};
+  if (v.has("technique") && m.technique != Technique::Custom)
+    return v.at("technique").fail("a material with a \"brdf\" is custom");
+  if (v.has("fragment"))
+    return v.at("fragment").fail("a material names a \"brdf\" or a \"fragment\", not both");
+  m.technique = Technique::Custom;
+  return {};
+}
+
 // Which materials may name shaders: a custom one, and a fur material its own (the fur
 // exercise: fur's pass, shells and tracing stay; without "vertex", the lab's fur.vert).
 Result<void> ownShaders(const Doc& doc, const JsonValue& v, Material& m) {
@@ -264,7 +279,8 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
                               "fur",          "vertex",
                               "fragment",     "trace_as",
                               "uniforms",     "cull_back_faces",
-                              "bind",         "attributes"});
+                              "bind",         "attributes",
+                              "brdf"});
       !r)
     return r.error();
   Material m;
@@ -275,6 +291,7 @@ Result<Material> material(const Doc& doc, const JsonValue& v, const std::string&
     if (!t) return t.error();
     m.technique = *parseTechnique(*t);
   }
+  if (auto r = brdfMaterial(v, m); !r) return r.error();
   for (auto r :
        {field(v, "color", m.color, 0.0f, 1000.0f), field(v, "specular", m.specular, 0.0f, 1000.0f),
         field(v, "shininess", m.shininess, 0.0f, 100000.0f),

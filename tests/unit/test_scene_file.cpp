@@ -169,6 +169,10 @@ const BadFile kBadFiles[] = {
     {R"({"output": "display", "environment": {"intensity": 1}, "nodes": []})",
      "output: a scene with a sky writes linear light"},
     {R"({"output": "srgb", "nodes": []})", "\"srgb\" is not one of the choices"},
+    {R"({"materials": {"m": {"brdf": "a.brdf", "fragment": "a.frag"}}, "nodes": []})",
+     "materials.m.fragment: a material names a \"brdf\" or a \"fragment\", not both"},
+    {R"({"materials": {"m": {"technique": "phong", "brdf": "a.brdf"}}, "nodes": []})",
+     "materials.m.technique: a material with a \"brdf\" is custom"},
 };
 
 TEST(SceneFile, BadFilesAreOneLineNamingThePlace) {
