@@ -64,12 +64,15 @@ Result<BrdfParameter> ParameterLine::parse(const std::string& text) const {
     p.min = *lo, p.max = *hi, p.value = glm::vec3(*v, 0.0f, 0.0f);
   } else if (type == "bool") {  // BRDF Explorer reads 0 or 1; true and false are taken too
     p.type = BrdfParameter::Type::Bool;
+    std::istringstream::pos_type at = in.tellg();
     std::string word;
     in >> word;
-    if (word == "true") word = "1";
-    if (word == "false") word = "0";
-    std::istringstream one(word);
-    auto v = number(one, "DEFAULT", "bool " + p.name + " DEFAULT");
+    Result<float> v = word == "true" ? 1.0f : 0.0f;
+    if (word != "true" && word != "false") {
+      in.clear();
+      in.seekg(at);
+      v = number(in, "DEFAULT", "bool " + p.name + " DEFAULT");
+    }
     if (!v) return v.error();
     p.min = 0.0f, p.max = 1.0f, p.value = glm::vec3(*v != 0.0f ? 1.0f : 0.0f, 0.0f, 0.0f);
   } else {
@@ -214,17 +217,6 @@ Result<BrdfFile> loadBrdfFile(const std::string& path) {
   return parseBrdfFile(*text, path);
 }
 
-std::string brdfUniforms(const BrdfFile& file) {
-  std::string out;
-  for (const BrdfParameter& p : file.parameters) {
-    const char* type = p.type == BrdfParameter::Type::Float  ? "float"
-                       : p.type == BrdfParameter::Type::Bool ? "bool"
-                                                             : "vec3";
-    out += fmt::format("uniform {} {};\n", type, p.name);
-  }
-  return out;
-}
-
 std::vector<std::string> definedFunctions(const std::string& source) {
   static const std::regex function(R"(^\s*[A-Za-z_]\w*\s+([A-Za-z_]\w*)\s*\([^;]*$)");
   std::vector<std::string> names;
@@ -246,16 +238,16 @@ namespace {
 std::string annotatedUniform(const BrdfParameter& p) {
   switch (p.type) {
     case BrdfParameter::Type::Bool:
-      return fmt::format("uniform bool {};  // param {}", p.name,
+      return fmt::format("uniform bool {}{};  // param {}", kBrdfUniformPrefix, p.name,
                          p.value.x != 0.0f ? "true" : "false");
     case BrdfParameter::Type::Color: {
       float top = std::max({1.0f, p.value.x, p.value.y, p.value.z});
-      return fmt::format("uniform vec3 {};  // color {},{},{} [0, {}]", p.name, p.value.x,
-                         p.value.y, p.value.z, top);
+      return fmt::format("uniform vec3 {}{};  // color {},{},{} [0, {}]", kBrdfUniformPrefix,
+                         p.name, p.value.x, p.value.y, p.value.z, top);
     }
     default:
-      return fmt::format("uniform float {};  // param {} [{}, {}]", p.name, p.value.x,
-                         std::min(p.min, p.value.x), std::max(p.max, p.value.x));
+      return fmt::format("uniform float {}{};  // param {} [{}, {}]", kBrdfUniformPrefix, p.name,
+                         p.value.x, std::min(p.min, p.value.x), std::max(p.max, p.value.x));
   }
 }
 
@@ -278,6 +270,8 @@ std::string brdfEntryPoint(const BrdfFile& file, const std::vector<std::string>&
       "         max(dot(s.normal, l.L), 0.0) * l.color;\n"
       "}\n";
   for (const std::string& f : renamed) out += fmt::format("#undef {}\n", f);
+  for (const BrdfParameter& p : file.parameters)  // the file's names for its uniforms
+    out += fmt::format("#define {0} {1}{0}\n", p.name, kBrdfUniformPrefix);
   for (const BrdfParameter& p : file.parameters)
     out += fmt::format("#line {} 0\n{}\n", p.line, annotatedUniform(p));
   out += fmt::format("#line {} 0\n", file.shaderLine);

@@ -20,6 +20,11 @@
 
 namespace shadelab {
 
+// A parameter's uniform is named with this prefix in the program (`ior` is
+// shadelab_brdf_ior), so that no name of the lab's shaders (a material's `ior`, `shininess`)
+// takes it; its Param keeps the parameter's name.
+inline constexpr const char* kBrdfUniformPrefix = "shadelab_brdf_";
+
 struct BrdfParameter {
   enum class Type { Float, Bool, Color };
   Type type = Type::Float;
@@ -44,10 +49,6 @@ struct BrdfFile {
 Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path);
 // The file read and parsed.
 Result<BrdfFile> loadBrdfFile(const std::string& path);
-
-// The uniforms BRDF Explorer declares for the parameters (`uniform float NAME;` ...), a line
-// each, in the file's order.
-std::string brdfUniforms(const BrdfFile& file);
 
 // The functions `source` defines at its top level, by name (once each).
 std::vector<std::string> definedFunctions(const std::string& source);

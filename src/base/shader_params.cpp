@@ -1,6 +1,8 @@
 // Uniform annotations: `uniform TYPE NAME; // param DEFAULT [MIN, MAX] DESCRIPTION`.
 #include "base/shader_params.h"
 
+#include "base/brdf_file.h"
+
 #include <charconv>
 #include <regex>
 
@@ -50,7 +52,9 @@ Result<ShaderParam> annotation(const std::string& glsl, const std::string& name,
   float lo = 0.0f, hi = 0.0f;
   if (ranged && (!parseFloat(v[2].str(), lo) || !parseFloat(v[3].str(), hi) || !(lo <= hi)))
     return fail("expected a range [min, max] with min <= max");
-  ShaderParam p{.param = {.name = name, .description = v[4]}, .glsl = glsl};
+  ShaderParam p{.param = {.name = name, .description = v[4]}, .glsl = glsl, .uniform = name};
+  if (name.starts_with(kBrdfUniformPrefix))  // a .brdf's parameter (base/brdf_file.h)
+    p.param.name = name.substr(std::string_view(kBrdfUniformPrefix).size());
   if (keyword == "color" && glsl != "vec3") return fail("'color' is for vec3 uniforms");
   if (glsl == "bool") {
     if (def != "true" && def != "false") return fail("expected 'param true' or 'param false'");

@@ -17,8 +17,9 @@
 namespace shadelab {
 
 struct ShaderParam {
-  Param param;       // name = the uniform's name
-  std::string glsl;  // the uniform's GLSL type: float, int, bool, vec3
+  Param param;          // name = the uniform's, or a .brdf parameter's (kBrdfUniformPrefix off)
+  std::string glsl;     // the uniform's GLSL type: float, int, bool, vec3
+  std::string uniform;  // the uniform's name in the program
 };
 
 // Every annotated uniform of `text` (one shader file, includes not expanded). A malformed

@@ -59,7 +59,7 @@ Result<std::map<std::string, UniformValue>> annotatedDefaults(const CheckedShade
     std::visit(
         [&](const auto& v) {
           if constexpr (!std::is_same_v<std::decay_t<decltype(v)>, std::string>)
-            uniforms[a.param.name] = v;
+            uniforms[a.uniform] = v;
         },
         a.param.defaultValue);
   return uniforms;

@@ -79,7 +79,7 @@ std::map<std::string, UniformValue> annotatedValues(const Doc& doc, const std::s
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
-          if constexpr (!std::is_same_v<T, std::string>) out[p.param.name] = x;
+          if constexpr (!std::is_same_v<T, std::string>) out[p.uniform] = x;
         },
         value->value);
   }

@@ -76,21 +76,22 @@ TEST_F(BrdfFileTest, LambertAtReflectanceOneIsTheDiffuseTechniqueInWhite) {
 }
 
 // Catches a translation that moves the file's lines (an error naming the wrong line), or that
-// lets the lab's own function names collide with the file's: a .brdf with a parameter
-// `emission` and a function lightIncidence() of the lab's signature (both the lab's functions)
-// compiles; one with an unknown name at its line 7 is refused at "bad.brdf:7".
+// lets the lab's own names collide with the file's: a .brdf with parameters `emission` (the
+// lab's function) and `ior` (its material's uniform), and a function lightIncidence() of the
+// lab's signature compiles; one with an unknown name at its line 7 is refused at "bad.brdf:7".
 TEST_F(BrdfFileTest, ItsLinesAreItsOwnAndTheLabsNamesAreOutOfItsWay) {
   test::TempDir dir;
   dir.write("clash.brdf", R"(analytic
 ::begin parameters
 float emission 0 1 0.8
+float ior 1 3 1.5
 ::end parameters
 ::begin shader
 float lightIncidence(int i, vec3 p, out vec3 L, out float d2) { L = p; d2 = 1.0; return emission; }
 vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {
   vec3 l;
   float d2;
-  return vec3(lightIncidence(0, L, l, d2) / 3.14159265);
+  return vec3(lightIncidence(0, L, l, d2) / (3.14159265 * ior));
 }
 ::end shader
 )");

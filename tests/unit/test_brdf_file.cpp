@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "base/brdf_file.h"
+#include "base/shader_params.h"
 #include "test_support.h"
 
 namespace shadelab {
@@ -26,8 +27,18 @@ TEST(BrdfFile, ParametersAndShaderAreReadAsBrdfExplorerReadsThem) {
   EXPECT_EQ(tint.value, glm::vec3(1.0f));
   EXPECT_EQ(clamp.type, BrdfParameter::Type::Bool);
   EXPECT_EQ(clamp.value.x, 1.0f);
-  EXPECT_EQ(brdfUniforms(*f),
-            "uniform float reflectance;\nuniform vec3 tint;\nuniform bool clampBelow;\n");
+  // Its parameters as the lab's annotated uniforms, each at its line (Params of their names).
+  EXPECT_NE(brdfAnnotations(*f).find(
+                "\n\n\n\n\nuniform float shadelab_brdf_reflectance;  // param 1 [0, 1]\n"
+                "uniform vec3 shadelab_brdf_tint;  // color 1,1,1 [0, 1]\n"
+                "uniform bool shadelab_brdf_clampBelow;  // param true\n"),
+            std::string::npos)
+      << brdfAnnotations(*f);
+  auto params = annotatedUniforms(brdfAnnotations(*f), "lambert.brdf");
+  ASSERT_TRUE(params) << params.error().message;
+  ASSERT_EQ(params->size(), 3u);
+  EXPECT_EQ((*params)[0].param.name, "reflectance");
+  EXPECT_EQ((*params)[0].uniform, "shadelab_brdf_reflectance");
   // Line k of the shader is line shaderLine + k - 1 of the file.
   EXPECT_EQ(f->shaderLine, 12);
   std::vector<std::string> lines;
