@@ -2,7 +2,6 @@
 #include "base/brdf_file.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <regex>
 #include <sstream>
 
@@ -10,17 +9,11 @@
 
 #include "base/file.h"
 #include "base/glsl_text.h"
+#include "base/number.h"
 
 namespace shadelab {
 
 namespace {
-
-std::string_view trimView(std::string_view s) {
-  const char* space = " \t\r\n\f\v";
-  size_t a = s.find_first_not_of(space);
-  if (a == std::string_view::npos) return {};
-  return s.substr(a, s.find_last_not_of(space) - a + 1);
-}
 
 bool identifier(const std::string& s) {
   static const std::regex id(R"([A-Za-z_][A-Za-z0-9_]*)");
@@ -35,9 +28,8 @@ struct ParameterLine {
   Result<float> number(std::istringstream& in, const char* what, const std::string& form) const {
     std::string word;
     if (!(in >> word)) return makeError("{}:{}: '{}' has no {}", path, line, form, what);
-    char* end = nullptr;
-    float v = std::strtof(word.c_str(), &end);
-    if (end == word.c_str() || *end != '\0')
+    float v = 0.0f;  // as istream's >> reads it: a '+' too
+    if (!parseFloatExact(std::string_view(word).substr(word.starts_with('+') ? 1 : 0), v))
       return makeError("{}:{}: {} '{}' in '{}': expected a number", path, line, what, word, form);
     return v;
   }
@@ -102,7 +94,7 @@ struct Reader {
       file.warnings.push_back(std::move(w));
   }
   Result<void> directive(int line, const std::string& text);
-  Result<void> content(int line, const std::string& raw, std::string_view text);
+  Result<void> content(int line, const std::string& raw, const std::string& text);
 };
 
 Result<void> Reader::directive(int line, const std::string& text) {
@@ -133,9 +125,9 @@ Result<void> Reader::directive(int line, const std::string& text) {
   return {};
 }
 
-Result<void> Reader::content(int line, const std::string& raw, std::string_view text) {
+Result<void> Reader::content(int line, const std::string& raw, const std::string& text) {
   if (section == "parameters") {
-    auto p = ParameterLine{path, line}.parse(std::string(text));
+    auto p = ParameterLine{path, line}.parse(text);
     if (!p) return p.error();
     for (const BrdfParameter& q : file.parameters)
       if (q.name == p->name)
@@ -180,7 +172,7 @@ Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
     lines.push_back(std::move(line));
     at = end + 1;
   }
-  std::string_view first = trimView(lines[0]);
+  const std::string first = trimmed(lines[0]);
   std::string type(first.substr(0, first.find(' ')));
   if (type != "analytic")
     return makeError(
@@ -189,7 +181,7 @@ Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
         path, type);
   for (size_t i = 1; i < lines.size(); ++i) {
     const int line = int(i) + 1;
-    std::string_view t = trimView(lines[i]);
+    const std::string t = trimmed(lines[i]);
     if (t.empty()) continue;
     if (t[0] == '#') {
       if (r.section == "shader")
@@ -198,8 +190,8 @@ Result<BrdfFile> parseBrdfFile(std::string_view text, const std::string& path) {
                "Explorer skips it), not a preprocessor line");
       continue;
     }
-    std::string text(t), token = text.substr(0, text.find_first_of(" \t"));
-    auto done = token == "::begin" || token == "::end" ? r.directive(line, text)
+    const std::string token = t.substr(0, t.find_first_of(" \t"));
+    auto done = token == "::begin" || token == "::end" ? r.directive(line, t)
                                                        : r.content(line, lines[i], t);
     if (!done) return done.error();
   }
