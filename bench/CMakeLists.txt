@@ -12,8 +12,13 @@ if(NOT SHADELAB_SANITIZE)
   add_executable(bench_cpu bench_cpu.cpp)
   target_link_libraries(bench_cpu PRIVATE shadelab_trace shadelab_compare shadelab_builtin
     benchmark::benchmark fmt::fmt)
+  # Through the driver: the BRDF lab's measurements.
+  add_executable(bench_gl bench_gl.cpp)
+  target_compile_definitions(bench_gl PRIVATE ${SHADELAB_SOURCE_DIR_DEFINE})
+  target_link_libraries(bench_gl PRIVATE shadelab_explain benchmark::benchmark fmt::fmt)
 endif()
 # A smoke run: the benchmarks build and run (no time is asserted; not under the sanitizers).
 if(SHADELAB_TESTS AND NOT SHADELAB_SANITIZE)
   add_test(NAME bench_smoke COMMAND bench_cpu --benchmark_filter=BM_TraceDiffuse/0|BM_Flip --benchmark_min_time=0.01)
+  add_test(NAME bench_gl_smoke COMMAND bench_gl --benchmark_filter=BM_BrdfJsonGgx --benchmark_min_time=0.01)
 endif()

@@ -173,6 +173,12 @@ endif()
 # the watch and NaN map on it, the probe's report, a scene's headless frames, grade's submission
 # and its report.
 add_library(shadelab_explain STATIC
+  explain/brdf_analysis.cpp
+  explain/brdf_eval.cpp
+  explain/brdf_plots.cpp
+  explain/brdf_report.cpp
+  explain/brdf_sheet.cpp
+  explain/brdf_views.cpp
   explain/check.cpp
   explain/check_frame.cpp
   explain/check_scenes.cpp
@@ -181,6 +187,7 @@ add_library(shadelab_explain STATIC
   explain/grade_submission.cpp
   explain/instrument.cpp
   explain/page_template.cpp
+  explain/plot_canvas.cpp
   explain/probe_report.cpp
   explain/probe_shaded.cpp
   explain/properties_environment.cpp
@@ -197,7 +204,7 @@ file(READ ${grade_template} SHADELAB_GRADE_TEMPLATE)
 configure_file(explain/grade_report_template.cpp.in grade_report_template.cpp @ONLY)
 target_sources(shadelab_explain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/grade_report_template.cpp)
 target_link_libraries(shadelab_explain PUBLIC shadelab_raster shadelab_trace shadelab_compare
-  shadelab_scenefile nlohmann_json::nlohmann_json)
+  shadelab_scenefile nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
 
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
@@ -217,6 +224,7 @@ add_library(shadelab_app STATIC
   app/bench_print.cpp
   app/cmd_bench.cpp
   app/cmd_bench_trace.cpp
+  app/cmd_brdf.cpp
   app/cmd_check.cpp
   app/cmd_compare.cpp
   app/cmd_grade.cpp

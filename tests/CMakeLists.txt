@@ -5,6 +5,7 @@ set_source_files_properties(test_support.cpp PROPERTIES COMPILE_DEFINITIONS "${S
 
 add_executable(unit_tests
   test_support.cpp
+  unit/test_brdf_analysis.cpp
   unit/test_brdf_file.cpp
   unit/test_fuzz_replay.cpp
   unit/test_gltf.cpp
@@ -44,6 +45,7 @@ add_executable(gl_tests
   gl/floor_physics.cpp
   gl/gl_environment.cpp
   gl/test_gl_blocks.cpp
+  gl/test_gl_brdf_lab.cpp
   gl/test_gl_diffuse.cpp
   gl/test_gl_entry.cpp
   gl/test_gl_foreign.cpp
@@ -102,6 +104,8 @@ add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
 add_test(NAME cli_explain_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_explain.sh
   $<TARGET_FILE:shadelab>)
 add_test(NAME cli_trace_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_trace.sh
+  $<TARGET_FILE:shadelab>)
+add_test(NAME cli_brdf_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_brdf.sh
   $<TARGET_FILE:shadelab>)
 # `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
 # to a technique fails a named property, every shipped shader passes; on softpipe each bug

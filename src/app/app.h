@@ -84,6 +84,18 @@ struct CheckOptions {
 };
 int runCheck(const CheckOptions& options);
 
+// `brdf FILE`: BRDF Explorer's views of a brdf on a sheet, and its physics (--json).
+struct BrdfOptions {
+  std::string file;  // an entry-point fragment shader, a .brdf file, phong or blinn-phong
+  std::vector<std::string> sets;
+  std::string output;  // the sheet (default FILE's stem + "-brdf.png"; none with --json alone)
+  std::string shaderDir;
+  int size = 256;  // each view, pixels a side
+  int spp = 16;    // the traced teapot's samples per pixel
+  bool json = false;
+};
+int runBrdf(const BrdfOptions& options);
+
 // `probe SCENE --pixel X,Y`: what that pixel sees, term by term, beside both renderers' values.
 struct ProbeOptions {
   TracedSceneOptions traced;

@@ -35,11 +35,12 @@ struct Commands {
   ExportOptions exportOptions;
   ProbeOptions probe;
   CheckOptions check;
+  BrdfOptions brdf;
   GradeOptions grade;
   CLI::App *list = nullptr, *renderCmd = nullptr, *viewCmd = nullptr, *golfCmd = nullptr,
            *traceCmd = nullptr, *benchCmd = nullptr, *benchTraceCmd = nullptr,
            *newShaderCmd = nullptr, *compareCmd = nullptr, *infoCmd = nullptr, *exportCmd = nullptr,
-           *probeCmd = nullptr, *checkCmd = nullptr, *gradeCmd = nullptr;
+           *probeCmd = nullptr, *checkCmd = nullptr, *brdfCmd = nullptr, *gradeCmd = nullptr;
 };
 
 // --set name=value, repeatable; one value each, so `render --set k=v diffuse` leaves the scene
@@ -58,6 +59,7 @@ CLI::App* addCompare(CLI::App& app, CompareOptions& o);
 // The commands that explain, check, grade, write and describe (cli_other_commands.cpp).
 CLI::App* addProbe(CLI::App& app, ProbeOptions& o);
 CLI::App* addCheck(CLI::App& app, CheckOptions& o);
+CLI::App* addBrdf(CLI::App& app, BrdfOptions& o);
 CLI::App* addGrade(CLI::App& app, GradeOptions& o);
 CLI::App* addList(CLI::App& app, std::string& scene, bool& verbose);
 CLI::App* addNewShader(CLI::App& app, std::string& path, std::string& exercise);

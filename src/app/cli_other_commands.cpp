@@ -26,11 +26,16 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
       "check",
       "run the physics the built-in shaders are held to against a shader in a technique's place: "
       "each property passes or names the mistake (exit 1 on a failed one)");
-  check->add_option("shader", o.fragment, "the fragment shader (.frag)")->required();
+  check
+      ->add_option("shader", o.fragment, "the fragment shader (.frag; with --as brdf also a .brdf)")
+      ->required();
   check->add_option(
       "--vertex", o.vertex,
       "its vertex shader (default: the lab's, which writes every dialect's varyings)");
-  check->add_option("--as", o.as, "diffuse, phong, blinn-phong, normalmap, envmap or fur")
+  check
+      ->add_option("--as", o.as,
+                   "diffuse, phong, blinn-phong, normalmap, envmap, fur, or brdf (the brdf's "
+                   "physics over direction pairs)")
       ->required();
   check->add_option("--size", o.size, "each property's picture, pixels a side (default 64)");
   check->add_option("--images", o.images,
@@ -42,6 +47,27 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& o) {
                   "techniques add (the exercises)");
   check->add_flag("--json", o.json, "one JSON object");
   return check;
+}
+
+CLI::App* addBrdf(CLI::App& app, BrdfOptions& o) {
+  CLI::App* brdf = app.add_subcommand(
+      "brdf",
+      "BRDF Explorer's views of a brdf, evaluated by the driver: polar lobes, a 3D lobe, the "
+      "albedo, the theta_h/theta_d slice, a lit sphere and a traced teapot on one sheet; and its "
+      "physics (finite, non-negative, horizon, reciprocal, energy)");
+  brdf->add_option("file", o.file,
+                   "an entry-point fragment shader, a BRDF Explorer .brdf file, phong or "
+                   "blinn-phong")
+      ->required();
+  addSetOption(brdf, o.sets, "a Param of the brdf or material.color, .specular, .shininess");
+  brdf->add_option("-o,--output", o.output, "the sheet (default: FILE's stem + -brdf.png)");
+  brdf->add_flag("--json", o.json,
+                 "one JSON object: albedo, reciprocity, min, nonfinite, samples (no sheet "
+                 "unless -o)");
+  brdf->add_option("--size", o.size, "each view, pixels a side (default 256)");
+  brdf->add_option("--spp", o.spp, "the traced teapot's samples per pixel (default 16)");
+  brdf->add_option("--shader-dir", o.shaderDir, "the built-in shaders (includes)");
+  return brdf;
 }
 
 CLI::App* addGrade(CLI::App& app, GradeOptions& o) {

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
+#include "explain/brdf_eval.h"
+#include "explain/brdf_report.h"
 #include "explain/check.h"
 #include "gpu/context.h"
 
@@ -14,11 +16,30 @@ namespace shadelab {
 
 namespace {
 
+// `--as brdf`: the physics of the shader's brdf over direction pairs (explain/brdf_report.h).
+Result<CheckReport> checkBrdf(const CheckOptions& o) {
+  if (!o.vertex.empty()) return makeError("--vertex: a brdf has no vertex stage to check");
+  auto shaderDir = findShaderDir(o.shaderDir);
+  if (!shaderDir) return shaderDir.error();
+  auto context = createHeadlessContext({.debug = kDebugBuild});
+  if (!context) return context.error();
+  auto subject = openBrdf(o.fragment, {}, *shaderDir);
+  if (!subject) return subject.error();
+  auto physics = analyzeBrdf(subject->evaluator->function());
+  if (!physics) return physics.error();
+  return CheckReport{.technique = Technique::Custom,
+                     .properties = brdfProperties(*physics),
+                     .warnings = subject->evaluator->warnings(),
+                     .as = "brdf",
+                     .detailsJson = brdfReportJson(*physics, o.fragment, subject->params)};
+}
+
 Result<CheckReport> check(const CheckOptions& o) {
+  if (o.as == "brdf") return checkBrdf(o);
   auto technique = parseTechnique(o.as);
   if (!technique || !checkable(*technique))
-    return makeError("--as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
-                     o.as);
+    return makeError(
+        "--as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap, fur or brdf", o.as);
   for (const std::string* f : {&o.fragment, &o.vertex})
     if (!f->empty() && !std::filesystem::is_regular_file(*f))
       return makeError("{}: no such shader file", *f);

@@ -61,12 +61,14 @@ void addCommands(CLI::App& app, Commands& c) {
   c.probe.traced.quiet = true;
   c.probeCmd = addProbe(app, c.probe);
   c.checkCmd = addCheck(app, c.check);
+  c.brdfCmd = addBrdf(app, c.brdf);
   c.gradeCmd = addGrade(app, c.grade);
 }
 
 // The chosen command's exit code.
 int runCommand(Commands& c) {
   if (*c.checkCmd) return runCheck(c.check);
+  if (*c.brdfCmd) return runBrdf(c.brdf);
   if (*c.gradeCmd) return runGrade(c.grade);
   if (*c.list) return runList(c.listScene, c.verbose);
   if (*c.renderCmd) return runRender(c.render);

@@ -3,6 +3,7 @@
 #include "explain/check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include <fmt/format.h>
@@ -211,14 +212,19 @@ std::string checkReportJson(const CheckReport& r, const CheckedShader& shader) {
               {"off", p.off}};
     if (!p.mistake.empty()) j["mistake"] = p.mistake;
     if (!p.where.empty()) j["where"] = p.where;
+    if (p.value) j["value"] = std::isfinite(*p.value) ? Json(*p.value) : Json(nullptr);
+    if (p.worst)
+      j["worst"] = {{"L", {p.worst->first.x, p.worst->first.y, p.worst->first.z}},
+                    {"V", {p.worst->second.x, p.worst->second.y, p.worst->second.z}}};
     props.push_back(j);
   }
   Json out = {{"shader", shader.fragment},
               {"vertex", shader.vertex},
-              {"as", std::string(techniqueName(r.technique))},
+              {"as", r.as.empty() ? std::string(techniqueName(r.technique)) : r.as},
               {"passed", r.passed()},
               {"properties", props},
               {"warnings", r.warnings}};
+  if (!r.detailsJson.empty()) out["details"] = Json::parse(r.detailsJson);
   return out.dump(2);
 }
 
@@ -235,7 +241,8 @@ std::vector<std::string> describeCheckReport(const CheckReport& r, const std::st
     if (!p.where.empty()) lines.push_back("     " + p.where);
   }
   lines.push_back(fmt::format("{}: {} of {} properties hold as {}", fragment, held,
-                              r.properties.size(), techniqueName(r.technique)));
+                              r.properties.size(),
+                              r.as.empty() ? techniqueName(r.technique) : r.as.c_str()));
   return lines;
 }
 

@@ -6,10 +6,13 @@
 // property says the mistake in one sentence and where on the object it shows.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include "base/error.h"
 
 #include "scene/material.h"
@@ -36,12 +39,18 @@ struct PropertyResult {
   std::string where;    // failed: where on the test object, with both values there
   int compared = 0;     // the object's pixels compared
   int off = 0;          // ... that differ from the reference by more than kCheckTolerance
+  // A brdf's property (`check --as brdf`: the pairs compared and past the limit): its figure,
+  // and the direction pair (L, V) where it is worst.
+  std::optional<float> value;
+  std::optional<std::pair<glm::vec3, glm::vec3>> worst;
 };
 
 struct CheckReport {
   Technique technique = Technique::Diffuse;
   std::vector<PropertyResult> properties;
   std::vector<std::string> warnings;  // what the shader leaves unfed (raster/feeds.h)
+  std::string as;           // what it was checked as where that is not a technique: "brdf"
+  std::string detailsJson;  // a JSON object `check --json` carries as "details" (brdf's figures)
   bool passed() const;
 };
 
