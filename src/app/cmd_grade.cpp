@@ -114,10 +114,10 @@ Json finished(const GradeOptions& o, const Worker& w, int status, bool killed) {
 
 Result<void> checkGradeOptions(const GradeOptions& o) {
   if (o.submissions.empty()) return makeError("grade: expected at least one submission folder");
-  if (!o.as.empty() && !parseTechnique(o.as))
+  if (!o.as.empty() && o.as != "brdf" && !parseTechnique(o.as))
     return makeError(
         "--as '{}': expected a technique (diffuse, phong, blinn-phong, normalmap, "
-        "envmap, fur)",
+        "envmap, fur) or brdf",
         o.as);
   if (o.output.empty()) return makeError("grade: -o REPORT (a folder) is required");
   if (o.jobs < 0 || o.jobs > 256) return makeError("--jobs {}: expected 0 to 256", o.jobs);

@@ -25,6 +25,7 @@ namespace shadelab {
 struct CheckedShader {
   Technique technique = Technique::Diffuse;
   std::string fragment, vertex;
+  bool brdf = false;  // `--as brdf`: the brdf's physics over direction pairs (brdf_report.h)
 };
 
 enum class PropertyStatus { Passed, Failed, NotJudged };

@@ -12,10 +12,13 @@
 #include "base/file.h"
 #include "base/shader_source.h"
 #include "compare/metrics.h"
+#include "explain/brdf_eval.h"
+#include "explain/brdf_report.h"
 #include "explain/check.h"
 #include "explain/frames.h"
 #include "explain/shaded_trace.h"
 #include "gpu/context.h"
+#include "raster/pass_records.h"
 #include "scenefile/scene_file.h"
 #include "trace/tracer.h"
 
@@ -49,7 +52,7 @@ Result<Submission> findSubmission(const std::string& folder) {
     if (!within(s.folder, p)) return makeError("{}: a link out of the submission's folder", p);
     if (!e.is_regular_file()) continue;
     if (endsWith(p, {".json"})) scenes.push_back(p);
-    if (endsWith(p, {".frag", ".fs"})) fragments.push_back(p);
+    if (endsWith(p, {".frag", ".fs", ".brdf"})) fragments.push_back(p);
     if (endsWith(p, {".vert", ".vs"})) vertices.push_back(p);
   }
   if (ec) return makeError("{}: cannot list the folder: {}", s.folder, ec.message());
@@ -59,8 +62,9 @@ Result<Submission> findSubmission(const std::string& folder) {
     return s;
   }
   if (fragments.size() != 1)
-    return makeError("{}: expected a scene file, or one fragment shader (.frag), found {}",
-                     s.folder, fragments.size());
+    return makeError(
+        "{}: expected a scene file, or one fragment shader (.frag, or .brdf), found {}", s.folder,
+        fragments.size());
   if (vertices.size() > 1) return makeError("{}: more than one vertex shader", s.folder);
   s.fragment = fragments[0];
   if (!vertices.empty()) s.vertex = vertices[0];
@@ -120,6 +124,10 @@ Result<Sequence> sceneSubmission(const GradeDesc& o, const Submission& s,
     for (const std::string* f : {&m.fragmentShader, &m.vertexShader})
       if (!f->empty() && *f != kCustomVertexShader)
         if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
+    if (o.as == "brdf" && checks.empty() && m.technique == Technique::Custom &&
+        onSurfaceEntry(shaderDir, m))
+      checks.push_back(
+          {.technique = Technique::Custom, .fragment = m.fragmentShader, .brdf = true});
     bool mine = technique && ((m.technique == Technique::Custom && m.traceAs == *technique) ||
                               (m.technique == *technique && !m.fragmentShader.empty()));
     if (mine && checkable(*technique) && checks.empty())
@@ -132,15 +140,39 @@ Result<Sequence> sceneSubmission(const GradeDesc& o, const Submission& s,
   return sequence;
 }
 
+// A brdf submission (an entry-point shader or a .brdf): the reference with it in every custom
+// material's place that is on the surface entry point, its uniforms kept.
+Result<Sequence> brdfSubmission(const GradeDesc& o, const Submission& s,
+                                const std::string& shaderDir, std::vector<CheckedShader>& checks) {
+  if (!s.vertex.empty()) return makeError("{}: a brdf submission has no vertex shader", s.vertex);
+  if (auto r = confineShader(s.fragment, s.folder, shaderDir); !r) return r.error();
+  auto sequence = referenceScene(o);
+  if (!sequence) return sequence.error();
+  int replaced = 0;
+  for (Material& m : sequence->scene.materials)
+    if (m.technique == Technique::Custom && onSurfaceEntry(shaderDir, m)) {
+      m.fragmentShader = s.fragment;
+      ++replaced;
+    }
+  if (replaced == 0)
+    return makeError(
+        "the reference {} has no custom material on the surface entry point for a "
+        "brdf to replace",
+        o.reference);
+  checks.push_back({.technique = Technique::Custom, .fragment = s.fragment, .brdf = true});
+  return sequence;
+}
+
 // A shader submission: the reference with its shader in the technique's place.
 Result<Sequence> shaderSubmission(const GradeDesc& o, const Submission& s,
                                   const std::string& shaderDir,
                                   std::vector<CheckedShader>& checks) {
+  if (o.as == "brdf") return brdfSubmission(o, s, shaderDir, checks);
   auto technique = parseTechnique(o.as);
   if (!technique || *technique == Technique::Custom)
     return makeError(
         "a shader submission replaces a technique: grade needs --as (diffuse, "
-        "phong, blinn-phong, normalmap, envmap or fur)");
+        "phong, blinn-phong, normalmap, envmap, fur or brdf)");
   for (const std::string* f : {&s.fragment, &s.vertex})
     if (!f->empty())
       if (auto r = confineShader(*f, s.folder, shaderDir); !r) return r.error();
@@ -175,10 +207,20 @@ Result<void> compareTo(const Image8& reference, GradedSubmission& g) {
 }
 
 // `check` of the shader, its properties into the row; whether every one passed.
+Result<CheckReport> checkBrdf(const CheckedShader& shader, const std::string& shaderDir) {
+  auto subject = openBrdf(shader.fragment, {}, shaderDir);
+  if (!subject) return subject.error();
+  auto physics = analyzeBrdf(subject->evaluator->function());
+  if (!physics) return physics.error();
+  return CheckReport{
+      .technique = Technique::Custom, .properties = brdfProperties(*physics), .as = "brdf"};
+}
+
 Result<bool> checkProperties(const CheckedShader& shader, const std::string& shaderDir, Json& row) {
   auto context = createHeadlessContext({});
   if (!context) return context.error();
-  auto report = checkShader(shader, {.shaderDir = shaderDir, .size = 48});
+  auto report = shader.brdf ? checkBrdf(shader, shaderDir)
+                            : checkShader(shader, {.shaderDir = shaderDir, .size = 48});
   if (!report) return report.error();
   for (const PropertyResult& p : report->properties) {
     row["properties"].push_back(
