@@ -1,5 +1,6 @@
 #version 330 core
 // Shadow maps: depth alone, from a light (src/raster/renderer_shadows.cpp).
+#define SHADELAB_ABI_NO_BLOCKS  // it reads none: WebGL2 would refuse the draw while one is unbound
 #include "common/abi.h"
 
 layout(location = SHADELAB_ATTRIBUTE_POSITION) in vec3 vPosition;

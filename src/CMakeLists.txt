@@ -209,7 +209,7 @@ target_link_libraries(shadelab_explain PUBLIC shadelab_raster shadelab_trace sha
 if(EMSCRIPTEN)
   # The page's program (web/): the rasterizer, the scenes and scene files, the tracer over our
   # BVH (the probe's), FLIP, check; no CLI.
-  add_executable(shadelab_web page/main.cpp page/explain.cpp ${shadelab_web_third_party})
+  add_executable(shadelab_web page/main.cpp page/explain.cpp page/brdf.cpp ${shadelab_web_third_party})
   target_link_libraries(shadelab_web PRIVATE shadelab_live shadelab_trace shadelab_compare
     shadelab_explain)
   shadelab_web_link_options(shadelab_web)

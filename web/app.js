@@ -11,6 +11,8 @@ import GUI from 'lil-gui';
 import { createEditor } from './editor.js';
 import { url, canvas, formatValue, menuName, state, api, parseSize, fatal, showError } from './page.js';
 import { hidePicture, stepReference, showReference, runCheck, probe, explaining, refreshExplain, explain } from './explain.js';
+import { brdf, drawBrdf, scheduleBrdf } from './brdf.js';
+import { layout } from './layout.js';
 
 // Sets one Param; camera Params only move the view (the scene is posed from them every frame),
 // the others rebuild the scene. On failure the control goes back to the value in effect.
@@ -98,7 +100,7 @@ function buildEditor() {
   select.replaceChildren(...files.map((f) => new Option(f.replace('/shadelab/', ''), f)));
   // The scene's own shader first: a custom material's or a screen shader's (its own file, not
   // one of the lab's), else its technique's (phong.frag), not the passes every scene has.
-  const shader = (f) => /\.(frag|glsl|fs)$/.test(f);
+  const shader = (f) => /\.(frag|glsl|fs|brdf)$/.test(f);
   const mine = (f) => shader(f) && !f.startsWith('/shadelab/shaders/');
   const own = (f) => /\.frag$/.test(f) && !/\/(post|sky|shadow[a-z_]*|screen|resolve)\.frag$/.test(f);
   if (!files.includes(state.file))
@@ -285,6 +287,7 @@ function selectScene(name) {
   hidePicture();  // the map was the last scene's
   buildPanel();
   buildEditor();
+  scheduleBrdf();
   showError('');
   return true;
 }
@@ -356,6 +359,7 @@ async function main() {
 
   const frames = url.has('frames') ? Number(url.get('frames')) : 0;
   if (url.get('panel') !== '0') {
+    layout(url.has('size') ? size[0] : 0);
     buildPanel();
     buildEditor();
     controls();
@@ -368,12 +372,12 @@ async function main() {
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck };
+    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck };
+  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {

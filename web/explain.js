@@ -1,6 +1,7 @@
 // Explaining a picture on the page (the explain bar under the canvas): the watch and the NaN
 // map over the canvas, the probe, the live reference and its FLIP map, check.
 import { canvas, state, api } from './page.js';
+import { isBrdfFile, scheduleBrdf } from './brdf.js';
 
 // `--watch` and `--nan-map` on the page (src/raster/watch.h): the map is drawn over the canvas
 // (#overlay) until "picture"; the pointer over it shows the watched value at its pixel.
@@ -114,8 +115,8 @@ export function showReference(kind, seconds = 0.03) {
 // `check FILE --as TECHNIQUE` on the page: the physics properties against the file open in the
 // editor (a .vert in place of the lab's vertex stage, the technique's own fragment stage).
 export function runCheck(technique) {
-  if (!/\.(frag|glsl|fs|vert)$/.test(state.file)) {
-    explain.check = { error: `check takes a shader (.frag, .glsl, .fs or .vert); the editor has ${state.file} open` };
+  if (!/\.(frag|glsl|fs|vert|brdf)$/.test(state.file) || (/\.brdf$/.test(state.file) && technique !== 'brdf')) {
+    explain.check = { error: `check takes a shader (.frag, .glsl, .fs or .vert; a .brdf as brdf); the editor has ${state.file} open` };
     explain.lines = [explain.check.error];
     showExplain();
     return explain.check;
@@ -129,10 +130,12 @@ export function runCheck(technique) {
   return r;
 }
 
-// The technique a file's name says (phong.frag, my_normalmap.frag), else the one chosen.
+// The technique a file's name says (phong.frag, my_normalmap.frag), else brdf for a brdf of its
+// own (a .brdf, or a shader on the surface entry point: toon.frag), else the one chosen.
 export function checkTechniqueFor(file, chosen) {
   const name = file.replace(/.*\//, '');
-  return ['blinn-phong', 'normalmap', 'envmap', 'diffuse', 'phong', 'fur'].find((t) => name.includes(t)) || chosen;
+  const named = ['blinn-phong', 'normalmap', 'envmap', 'diffuse', 'phong', 'fur'].find((t) => name.includes(t));
+  return named || (isBrdfFile(file) ? 'brdf' : chosen);
 }
 
 // `probe --pixel X,Y` on the page: the pixel's terms, the page's value there beside the tracer's
@@ -158,8 +161,12 @@ export function explaining() {
   };
   const as = document.getElementById('check-as');
   document.getElementById('check').onclick = () => runCheck(as.value);
-  document.getElementById('file').addEventListener('change', () => { as.value = checkTechniqueFor(state.file, as.value); });
+  document.getElementById('file').addEventListener('change', () => {
+    as.value = checkTechniqueFor(state.file, as.value);
+    scheduleBrdf();
+  });
   as.value = checkTechniqueFor(state.file || '', as.value);
+  scheduleBrdf();
   document.getElementById('reference').onclick = () => showReference('reference');
   document.getElementById('flip').onclick = () => showReference('flip');
   // Shift+click, or P over the canvas, probes the pixel (as P does in the viewer).
@@ -180,6 +187,7 @@ export function explaining() {
 // After an edit or a Param change the map shown is made again (the watch first: the NaN map
 // marks its values too); the reference starts over by itself.
 export function refreshExplain() {
+  scheduleBrdf();
   if (explain.shown === 'reference' || explain.shown === 'flip') return;
   if (explain.shown === 'watch') return runWatch(explain.watch);
   if (explain.watch && api.watch(explain.watch, state.time).error) { api.watchClear(); explain.watch = null; }

@@ -66,6 +66,7 @@ export const api = {
   referenceFlip: () => JSON.parse(call('shadelab_reference_flip', 'string', [], [])),
   check: (fragment, vertex, technique) =>
     JSON.parse(call('shadelab_check', 'string', ['string', 'string', 'string'], [fragment, vertex, technique])),
+  brdf: (file, size) => JSON.parse(call('shadelab_brdf', 'string', ['string', 'number'], [file, size])),
   probe: (x, y, t, spp) =>
     JSON.parse(call('shadelab_probe', 'string', ['number', 'number', 'number', 'number'], [x, y, t, spp])),
 };

@@ -154,6 +154,10 @@ namespace shadelab::abi {
 #define SHADELAB_PAD(name, count)
 #endif
 
+// The uniform blocks. A program that reads none of them (the shadow maps' depth pass) defines
+// SHADELAB_ABI_NO_BLOCKS before including this file: std140 blocks are active whether read or
+// not, and WebGL2 refuses a draw while an active block has no buffer bound.
+#if defined(__cplusplus) || !defined(SHADELAB_ABI_NO_BLOCKS)
 // Per view: the direct one, or a mirror's reflected one.
 SHADELAB_BLOCK(ViewBlock) {
   mat4 viewMatrix SHADELAB_INIT(mat4(1.0f));    // world to eye space
@@ -236,6 +240,7 @@ SHADELAB_BLOCK(ShadowBlock) {
   float shadowNormalOffset SHADELAB_INIT(1.0f);  // texels, along the normal
   int shadowPcfRadius SHADELAB_INIT(1);          // (2r + 1)^2 taps, each a 2x2 comparison
 };
+#endif  // the uniform blocks
 
 #ifdef __cplusplus
 }  // namespace shadelab::abi

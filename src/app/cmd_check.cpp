@@ -8,7 +8,6 @@
 
 #include "app/app.h"
 #include "explain/brdf_eval.h"
-#include "explain/brdf_report.h"
 #include "explain/check.h"
 #include "gpu/context.h"
 
@@ -17,25 +16,17 @@ namespace shadelab {
 namespace {
 
 // `--as brdf`: the physics of the shader's brdf over direction pairs (explain/brdf_report.h).
-Result<CheckReport> checkBrdf(const CheckOptions& o) {
+Result<CheckReport> checkAsBrdf(const CheckOptions& o) {
   if (!o.vertex.empty()) return makeError("--vertex: a brdf has no vertex stage to check");
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
   auto context = createHeadlessContext({.debug = kDebugBuild});
   if (!context) return context.error();
-  auto subject = openBrdf(o.fragment, {}, *shaderDir);
-  if (!subject) return subject.error();
-  auto physics = analyzeBrdf(subject->evaluator->function());
-  if (!physics) return physics.error();
-  return CheckReport{.technique = Technique::Custom,
-                     .properties = brdfProperties(*physics),
-                     .warnings = subject->evaluator->warnings(),
-                     .as = "brdf",
-                     .detailsJson = brdfReportJson(*physics, o.fragment, subject->params)};
+  return checkBrdf(o.fragment, {}, *shaderDir);
 }
 
 Result<CheckReport> check(const CheckOptions& o) {
-  if (o.as == "brdf") return checkBrdf(o);
+  if (o.as == "brdf") return checkAsBrdf(o);
   auto technique = parseTechnique(o.as);
   if (!technique || !checkable(*technique))
     return makeError(

@@ -47,10 +47,19 @@ bool parseLogLine(const std::string& line, std::string& source, std::string& num
   return true;
 }
 
+// GLSL ES 3.00 (WebGL2, ANGLE's words) refusing an int where a float is wanted, which desktop
+// GLSL 1.20 and later convert: BRDF Explorer's files lean on it (1 - f0).
+bool implicitIntToFloat(const std::string& message) {
+  bool refused = message.find("wrong operand types") != std::string::npos ||
+                 message.find("cannot convert from") != std::string::npos;
+  return refused && message.find("int'") != std::string::npos &&
+         message.find("float'") != std::string::npos;
+}
+
 }  // namespace
 
 std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files) {
-  std::string out;
+  std::string out, hinted;  // hinted: where the int -> float hint was given ("file:line")
   for (const std::string& line : splitLines(log)) {
     std::string source, number, message, text = line;
     if (parseLogLine(line, source, number, message)) {
@@ -59,6 +68,11 @@ std::string translateShaderLog(const std::string& log, const std::vector<std::st
       std::string file =
           ec == std::errc() && i < files.size() ? files[i] : "<source " + source + ">";
       text = file + ":" + number + ": " + message;
+      if (implicitIntToFloat(message)) {  // its cascade at the same line (an int '=' ...) is one
+        if (hinted == file + ":" + number) continue;
+        hinted = file + ":" + number;
+        text += " (GLSL ES converts no int to float, as desktop GLSL does: write 1.0, not 1)";
+      }
     }
     if (trimmed(text).empty()) continue;
     if (!out.empty()) out += "\n";

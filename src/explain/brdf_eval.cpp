@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "explain/brdf_report.h"
 #include "scenefile/scene_file.h"
 
 namespace shadelab {
@@ -196,6 +197,28 @@ std::vector<std::string> BrdfEvaluator::warnings() const {
   std::vector<std::string> all = renderer_->warnings();
   for (const std::string& n : shader_->notes()) all.push_back(n);
   return all;
+}
+
+Result<CheckReport> checkBrdf(const std::string& file, const std::vector<std::string>& sets,
+                              const std::string& shaderDir, const BrdfAnalysisDesc& desc) {
+  auto subject = openBrdf(file, sets, shaderDir);
+  if (!subject) return subject.error();
+  auto physics = analyzeBrdf(subject->evaluator->function(), desc);
+  if (!physics) return physics.error();
+  CheckReport report{.technique = Technique::Custom,
+                     .properties = brdfProperties(*physics),
+                     .warnings = subject->evaluator->warnings(),
+                     .as = "brdf",
+                     .detailsJson = brdfReportJson(*physics, file, subject->params)};
+  // The entry point's plumbing around the brdf, raster against trace (explain/check.h); the
+  // built-in techniques' is `check --as phong`'s.
+  if (isBuiltinBrdf(file)) return report;
+  std::string path = fs::absolute(file).lexically_normal().string();
+  auto lit = checkShader({.technique = Technique::Custom, .fragment = path, .brdf = true},
+                         {.shaderDir = shaderDir, .size = 48});
+  if (!lit) return lit.error();
+  for (PropertyResult& p : lit->properties) report.properties.push_back(std::move(p));
+  return report;
 }
 
 }  // namespace shadelab

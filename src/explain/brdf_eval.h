@@ -13,6 +13,7 @@
 #include "base/hit_records.h"
 #include "builtin/scene_spec.h"
 #include "explain/brdf_analysis.h"
+#include "explain/check.h"
 #include "raster/renderer.h"
 
 namespace shadelab {
@@ -67,5 +68,10 @@ struct BrdfSubject {
 };
 Result<BrdfSubject> openBrdf(const std::string& file, const std::vector<std::string>& sets,
                              const std::string& shaderDir);
+
+// `check FILE --as brdf`: the brdf's five properties as check's report, the warnings, and the
+// whole `brdf --json` object as its detailsJson. Needs a current GL context.
+Result<CheckReport> checkBrdf(const std::string& file, const std::vector<std::string>& sets,
+                              const std::string& shaderDir, const BrdfAnalysisDesc& desc = {});
 
 }  // namespace shadelab

@@ -9,11 +9,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/brdf_file.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "base/shader_params.h"
 #include "explain/instrument.h"
 #include "explain/property.h"
+#include "explain/shaded_trace.h"
 #include "gpu/query.h"
 #include "raster/renderer.h"
 #include "trace/tracer.h"
@@ -52,7 +54,9 @@ namespace {
 Result<std::map<std::string, UniformValue>> annotatedDefaults(const CheckedShader& shader) {
   std::map<std::string, UniformValue> uniforms;
   if (shader.fragment.empty()) return uniforms;
-  auto text = readTextFile(shader.fragment);
+  auto file = readTextFile(shader.fragment);
+  if (!file) return file.error();
+  auto text = annotationText(*file, shader.fragment);  // a .brdf's parameter block, as uniforms
   if (!text) return text.error();
   auto annotated = annotatedUniforms(*text, shader.fragment);
   if (!annotated) return annotated.error();
@@ -83,8 +87,11 @@ Result<Frame> drawBoth(Renderer& renderer, const Scene& scene, const CheckDesc& 
     if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
   renderer.render(scene);
   Frame f{.size = desc.size, .raster = renderer.readback()};
-  auto traced =
-      traceScene(scene, {.width = desc.size, .height = desc.size, .centres = true, .maxDepth = 4});
+  // A brdf's plumbing: its own shader on the tracer's hits too, so that only the entry point's
+  // lights, cones and shadows can differ.
+  TraceDesc d{.width = desc.size, .height = desc.size, .centres = true, .maxDepth = 4};
+  auto traced = hasShadedMaterials(scene, desc.shaderDir) ? traceShaded(scene, d, desc.shaderDir)
+                                                          : traceScene(scene, d);
   if (!traced) return traced.error();
   f.traced = std::move(traced->image);
   if (auto r = checking::findSubject(scene, f); !r) return r.error();
@@ -112,8 +119,15 @@ void judge(const Property& p, const Frame& f, const Scene& scene, PropertyResult
       fmt::format("{} of {} pixels off; {}", result.off, result.compared, checking::worst(f));
 }
 
+// `check --as brdf`'s plumbing: what the entry point does with the brdf's light.
+bool plumbing(const CheckedShader& shader, const Property& p) {
+  static const std::vector<std::string> kPlumbing = {"falloff", "spot", "directional", "shadow"};
+  return std::find(kPlumbing.begin(), kPlumbing.end(), p.name) != kPlumbing.end() && shader.brdf &&
+         shader.technique == Technique::Custom;
+}
+
 Result<void> checkDescValid(const CheckedShader& shader, const CheckDesc& desc) {
-  if (!checkable(shader.technique))
+  if (!checkable(shader.technique) && !(shader.brdf && shader.technique == Technique::Custom))
     return makeError(
         "check --as {}: expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
         techniqueName(shader.technique));
@@ -174,7 +188,8 @@ Result<CheckReport> checkShader(const CheckedShader& shader, const CheckDesc& de
   if (!uniforms) return uniforms.error();
   checking::Maker maker{shader.technique, shader, std::move(*uniforms)};
   for (const Property& p : checking::allProperties()) {
-    if (!p.applies(shader.technique) || (desc.lectureOnly && !p.lecture)) continue;
+    bool applies = shader.brdf ? plumbing(shader, p) : p.applies(shader.technique);
+    if (!applies || (desc.lectureOnly && !p.lecture)) continue;
     PropertyResult result{.name = p.name, .statement = p.statement};
     if (std::vector<std::string> unmet = unmetBefore(p, report); !unmet.empty()) {
       result.status = PropertyStatus::NotJudged;

@@ -25,7 +25,10 @@ namespace shadelab {
 struct CheckedShader {
   Technique technique = Technique::Diffuse;
   std::string fragment, vertex;
-  bool brdf = false;  // `--as brdf`: the brdf's physics over direction pairs (brdf_report.h)
+  // `--as brdf`: the brdf's physics over direction pairs (brdf_report.h); checkShader with
+  // technique Custom then judges the entry point's plumbing around it (falloff, spot,
+  // directional, shadow), its own shader on the tracer's hits too.
+  bool brdf = false;
 };
 
 enum class PropertyStatus { Passed, Failed, NotJudged };

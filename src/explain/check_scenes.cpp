@@ -28,6 +28,9 @@ Material Maker::material(glm::vec3 color) const {
   m.shininess = 24.0f;
   m.fragmentShader = shader.fragment;
   m.vertexShader = shader.fragment.empty() ? "" : shader.vertex;
+  // A brdf's plumbing (check --as brdf): the lab's vertex stage for a custom material.
+  if (technique == Technique::Custom && m.vertexShader.empty())
+    m.vertexShader = kCustomVertexShader;
   m.uniforms = uniforms;
   // Fur's lighting is judged on its skin alone, at full brightness; its own properties add
   // shells, strands, root shade, gravity and lag.

@@ -13,7 +13,6 @@
 #include "base/shader_source.h"
 #include "compare/metrics.h"
 #include "explain/brdf_eval.h"
-#include "explain/brdf_report.h"
 #include "explain/check.h"
 #include "explain/frames.h"
 #include "explain/shaded_trace.h"
@@ -207,19 +206,10 @@ Result<void> compareTo(const Image8& reference, GradedSubmission& g) {
 }
 
 // `check` of the shader, its properties into the row; whether every one passed.
-Result<CheckReport> checkBrdf(const CheckedShader& shader, const std::string& shaderDir) {
-  auto subject = openBrdf(shader.fragment, {}, shaderDir);
-  if (!subject) return subject.error();
-  auto physics = analyzeBrdf(subject->evaluator->function());
-  if (!physics) return physics.error();
-  return CheckReport{
-      .technique = Technique::Custom, .properties = brdfProperties(*physics), .as = "brdf"};
-}
-
 Result<bool> checkProperties(const CheckedShader& shader, const std::string& shaderDir, Json& row) {
   auto context = createHeadlessContext({});
   if (!context) return context.error();
-  auto report = shader.brdf ? checkBrdf(shader, shaderDir)
+  auto report = shader.brdf ? checkBrdf(shader.fragment, {}, shaderDir)
                             : checkShader(shader, {.shaderDir = shaderDir, .size = 48});
   if (!report) return report.error();
   for (const PropertyResult& p : report->properties) {

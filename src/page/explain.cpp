@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "compare/metrics.h"
+#include "explain/brdf_eval.h"
 #include "explain/check.h"
 #include "explain/probe_report.h"
 #include "explain/watch.h"
@@ -165,11 +166,20 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_reference_flip() {
 // (its text) added; or {error} (a compile error at its line, a technique check does not take).
 EMSCRIPTEN_KEEPALIVE const char* shadelab_check(const char* fragment, const char* vertex,
                                                 const char* technique) {
+  if (std::string(technique) == "brdf") {  // the file's brdf over direction pairs
+    if (!std::filesystem::is_regular_file(fragment))
+      return giveError(fmt::format("{}: no such shader file", fragment));
+    auto report = checkBrdf(fragment, {}, kShaderDir);
+    if (!report) return giveError(report.error().message);
+    Json j = Json::parse(checkReportJson(*report, {.fragment = fragment}));
+    j["lines"] = describeCheckReport(*report, fragment);
+    return give(j.dump());
+  }
   auto t = parseTechnique(technique);
   if (!t || !checkable(*t))
-    return giveError(
-        fmt::format("check as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap or fur",
-                    technique));
+    return giveError(fmt::format(
+        "check as '{}': expected diffuse, phong, blinn-phong, normalmap, envmap, fur or brdf",
+        technique));
   CheckedShader shader{.technique = *t, .fragment = fragment, .vertex = vertex};
   for (const std::string* f : {&shader.fragment, &shader.vertex})
     if (!f->empty() && !std::filesystem::is_regular_file(*f))

@@ -37,6 +37,9 @@ assert (w, h) == (3 * 128 + 4 * 14, 84 + 2 * (128 + 16 + 14) + 14), (w, h)
 # check --as brdf: the GGX example holds all five (exit 0); the toon shader is not physical
 # (exit 1), and --json names each property's worst pair and carries the brdf's figures.
 expect_success "check ggx.frag --as brdf" check "$root/examples/ggx.frag" --as brdf
+# A path relative to where it is run, as a student types it.
+if (cd "$root" && "$bin" check examples/ggx.brdf --as brdf >"$tmp/out" 2>"$tmp/err") &&
+  grep -q "9 of 9 properties hold as brdf" "$tmp/out"; then ok; else bad "check a relative .brdf: $(cat "$tmp/err")"; fi
 "$bin" check "$root/examples/toon.frag" --as brdf --json >"$tmp/toon.json" 2>"$tmp/err"
 rc=$?
 if [ "$rc" -eq 1 ] && python3 -c '
@@ -64,7 +67,7 @@ if "$bin" grade "$root/examples/ggx.json" "$tmp/class/good" "$tmp/class/nocos" "
 import json, sys
 rows = {r["submission"]: r for r in json.load(open(sys.argv[1]))["submissions"]}
 assert rows["good"]["passed"] and rows["good"]["failed"] == [], rows["good"]
-assert [p["name"] for p in rows["good"]["properties"]] == ["finite", "non-negative", "horizon", "reciprocal", "energy"]
+assert [p["name"] for p in rows["good"]["properties"]] == ["finite", "non-negative", "horizon", "reciprocal", "energy", "falloff", "spot", "directional", "shadow"]
 assert not rows["nocos"]["passed"] and rows["nocos"]["failed"] == ["reciprocal", "energy"], rows["nocos"]
 assert not rows["lambert"]["passed"] and rows["lambert"]["failed"] == [] and rows["lambert"]["flip"] > 0.3, rows["lambert"]
 ' "$tmp/report/grades.json"; then ok; else bad "grade --as brdf: $(cat "$tmp/out")"; fi

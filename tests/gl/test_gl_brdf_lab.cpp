@@ -3,6 +3,7 @@
 // student wrote, and each of a student's one-line mistakes fails its own property.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "base/file.h"
 #include "explain/brdf_eval.h"
@@ -72,6 +73,19 @@ TEST_F(BrdfLabTest, ABrdfFilesBlinnPhongHasItsClosedFormAlbedo) {
                    {.albedoAngles = {0.0f}, .directions = 16});
   ASSERT_TRUE(p) << p.error().message;
   EXPECT_NEAR(p->albedo[0].rgb.x / expected, 1.0, 0.005);
+}
+
+// Catches the .brdf wrapper's convention drifting from the entry point's (a pi, a cosine): the
+// same GGX written both ways (examples/ggx.brdf, examples/ggx.frag) has the same albedo.
+TEST_F(BrdfLabTest, TheSameBrdfAsAFileAndOnTheEntryPointAgree) {
+  auto file = measure(test::sourcePath("examples/ggx.brdf"), {"base=1,0.5,0.25", "roughness=0.2"});
+  auto frag = measure(test::sourcePath("examples/ggx.frag"),
+                      {"material.color=1,0.5,0.25", "roughness=0.2"});
+  ASSERT_TRUE(file && frag) << (file ? frag.error().message : file.error().message);
+  for (size_t i = 0; i < file->albedo.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(file->albedo[i].rgb[c], frag->albedo[i].rgb[c], 1e-4f) << file->albedo[i].theta;
+  EXPECT_LT(file->albedo[0].rgb.z, file->albedo[0].rgb.x - 0.1f);  // the color reached the file
 }
 
 // A student's one-line mistakes in an entry-point brdf, each failing its own property: the
@@ -166,6 +180,45 @@ TEST_F(BrdfLabTest, AShaderWithoutABrdfIsOneLine) {
   auto none = openBrdf("no-such.brdf", {}, test::shaderDir());
   ASSERT_FALSE(none);
   EXPECT_NE(none.error().message.find("no-such.brdf: no such file"), std::string::npos);
+}
+
+// check --as brdf's plumbing: the entry point's falloff, spot cone, directional light and shadow
+// around the student's brdf, the raster against the tracer running the same shader on its hits.
+// The shipped entry point holds all four; a copy of the lab's shaders with one line of its
+// light or shadow code broken (tests/mutants/shader_bugs.json's) fails the property it is about.
+TEST_F(BrdfLabTest, TheEntryPointsPlumbingAroundABrdfIsJudged) {
+  const std::string file = test::sourcePath("tests/data/brdf/physical.frag");
+  auto statuses = [&](const std::string& shaderDir) {
+    auto r = checkShader({.technique = Technique::Custom, .fragment = file, .brdf = true},
+                         {.shaderDir = shaderDir, .size = 48});
+    std::string out;
+    if (!r) return "error: " + r.error().message;
+    for (const PropertyResult& p : r->properties) out += p.name + ":" + statusName(p.status) + " ";
+    return out;
+  };
+  EXPECT_EQ(statuses(test::shaderDir()),
+            "falloff:passed spot:passed directional:passed shadow:passed ");
+  struct Bug {
+    const char *file, *from, *to, *fails;
+  };
+  const Bug bugs[] = {
+      {"common/lights.glsl", "d2 = dist * dist;", "d2 = dist;", "falloff:failed"},
+      {"common/lights.glsl", "spotCone(i, -L)", "spotCone(i, L)", "spot:failed"},
+      {"common/lights.glsl", "L = -lights[i].direction;", "L = lights[i].direction;",
+       "directional:failed"},
+      {"common/shadows.glsl", "return sum / (taps * taps);", "return 1.0;", "shadow:failed"}};
+  for (const Bug& b : bugs) {
+    test::TempDir dir;
+    std::filesystem::copy(test::shaderDir(), dir.path("shaders"),
+                          std::filesystem::copy_options::recursive);
+    std::string path = dir.path("shaders/" + std::string(b.file));
+    std::string text = readTextFile(path).value();
+    ASSERT_NE(text.find(b.from), std::string::npos) << b.from;
+    text.replace(text.find(b.from), std::string(b.from).size(), b.to);
+    dir.write("shaders/" + std::string(b.file), text);
+    std::string got = statuses(dir.path("shaders"));
+    EXPECT_NE(got.find(b.fails), std::string::npos) << b.to << ": " << got;
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { chromium, launch, serve } from './harness.mjs';
 import { explainTests } from './explain.mjs';
+import { brdfTests } from './brdf.mjs';
 
 const [webDir, shadelab] = process.argv.slice(2);
 if (!webDir || !shadelab || !fs.existsSync(path.join(webDir, 'shadelab.wasm'))) {
@@ -327,6 +328,7 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
 }
 
 await explainTests({ open, canvasPng, desktop, flip, check, tmp, shadelab, source, size, time });
+await brdfTests({ open, check, shadelab, source });
 
 await browser.close();
 server.close();
