@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/brdf_file.h"
 #include "explain/brdf_report.h"
 #include "scenefile/scene_file.h"
 
@@ -162,6 +163,8 @@ Result<std::unique_ptr<BrdfEvaluator>> BrdfEvaluator::create(const Scene& scene,
         "common/entry.glsl), so it has no brdf(s, l) to evaluate",
         name);
   e->shader_ = std::move(*shader);
+  if (name.ends_with(".brdf"))
+    if (auto file = loadBrdfFile(name)) e->fileWarnings_ = file->warnings;
   return e;
 }
 
@@ -194,7 +197,8 @@ Result<BrdfSubject> openBrdf(const std::string& file, const std::vector<std::str
 }
 
 std::vector<std::string> BrdfEvaluator::warnings() const {
-  std::vector<std::string> all = renderer_->warnings();
+  std::vector<std::string> all = fileWarnings_;
+  for (const std::string& w : renderer_->warnings()) all.push_back(w);
   for (const std::string& n : shader_->notes()) all.push_back(n);
   return all;
 }

@@ -56,6 +56,7 @@ class BrdfEvaluator {
   std::optional<Renderer> renderer_;
   std::unique_ptr<RecordShader> shader_;
   std::vector<glm::vec4> texels_;
+  std::vector<std::string> fileWarnings_;  // a .brdf's parser's (a '#' line in its shader)
 };
 
 // A brdf opened for the lab: its sphere scene built with `sets`, and its evaluator. Needs a

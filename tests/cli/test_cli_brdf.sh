@@ -75,6 +75,11 @@ else
   bad "grade --as brdf: exit $? ($(cat "$tmp/err"))"
 fi
 
+# The .brdf parser's warnings reach the user: a '#' line in the shader is BRDF Explorer's comment.
+printf 'analytic\n::begin shader\n# lambert\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(0.3); }\n::end shader\n' >"$tmp/hash.brdf"
+if "$bin" brdf "$tmp/hash.brdf" --json >"$tmp/out" 2>"$tmp/err" &&
+  grep -q "hash.brdf:3: a '#' line in the shader section is a comment" "$tmp/err"; then ok; else bad "a .brdf's warning: $(cat "$tmp/err")"; fi
+
 # Bad input: one line, exit 2.
 expect_error "brdf of no file" "nope.brdf: no such file" brdf "$tmp/nope.brdf" --json
 expect_error "brdf of a shader without brdf()" "not on the surface entry point" brdf "$root/shaders/diffuse.frag" --json
