@@ -140,8 +140,13 @@ Result<SceneSpec> brdfSceneSpec(const std::string& file, BrdfStage stage) {
   doc.update(stageScene(stage));
   std::string where = isBuiltinBrdf(file) ? fs::current_path().string()
                                           : fs::path(fs::absolute(file)).parent_path().string();
-  auto spec = parseSceneFile(doc.dump(), (fs::path(where) / "brdf-lab.json").string());
-  if (!spec) return spec.error();
+  std::string scene = (fs::path(where) / "brdf-lab.json").string();
+  auto spec = parseSceneFile(doc.dump(), scene);
+  if (!spec) {  // the file's own line, without the scene this writes around it
+    std::string message = spec.error().message, lead = scene + ": materials.brdf.";
+    size_t colon = message.starts_with(lead) ? message.find(": ", lead.size()) : std::string::npos;
+    return Error{colon == std::string::npos ? message : message.substr(colon + 2)};
+  }
   spec->name = fs::path(file).stem().string();
   return spec;
 }

@@ -86,6 +86,13 @@ expect_error "brdf of a shader without brdf()" "not on the surface entry point" 
 expect_error "brdf --size out of range" "--size 20: expected 128 to 1024" brdf "$data/lambert.brdf" --size 20
 printf 'analytic\n::begin parameters\nfloat k 0 1\n::end parameters\n' >"$tmp/short.brdf"
 expect_error "a .brdf parameter without its default" "short.brdf:3:" brdf "$tmp/short.brdf" --json
+printf 'analytic\n::begin parameters\nvec2 k 0 1 0.5\n::end parameters\n' >"$tmp/type.brdf"
+expect_error "a .brdf parameter of an unknown type" "type.brdf:3: unknown parameter type 'vec2'" brdf "$tmp/type.brdf" --json
+printf 'analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(1.0); }\n' >"$tmp/open.brdf"
+expect_error "a .brdf section without its ::end" "open.brdf:2: ::begin shader has no ::end shader" check "$tmp/open.brdf" --as brdf
+printf 'analytic\n::begin shader\nvec3 f(vec3 L) { return L; }\n::end shader\n' >"$tmp/nobrdf.brdf"
+expect_error "a .brdf without BRDF()" "nobrdf.brdf:2: the shader section defines no vec3 BRDF" brdf "$tmp/nobrdf.brdf" --json
+if "$bin" brdf "$tmp/nobrdf.brdf" --json 2>&1 | grep -q "brdf-lab.json"; then bad "the lab's own scene leaks into a .brdf's error"; else ok; fi
 printf 'analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return oops; }\n::end shader\n' >"$tmp/broken.brdf"
 expect_error "a .brdf that does not compile" "broken.brdf:3:" check "$tmp/broken.brdf" --as brdf
 expect_error "check --as brdf with a vertex shader" "--vertex: a brdf has no vertex stage" check "$data/lambert.brdf" --as brdf --vertex "$root/shaders/surface.vert"
