@@ -41,6 +41,18 @@ struct Axes {
   }
 };
 
+// A panel's plot box: x from 0 to 90 degrees, y from 0 to yMax, inside its margins.
+Axes panelAxes(int size, float yMax) {
+  return {float(kMargin) + 8,
+          float(kMargin) - 8,
+          float(size) - 10,
+          float(size) - float(kMargin),
+          0.0f,
+          90.0f,
+          0.0f,
+          yMax};
+}
+
 void drawAxes(Canvas& c, const Axes& a, float xStep, float yStep, const char* xLabel,
               const char* yLabel) {
   for (float x = a.x0; x <= a.x1 + 1e-3f; x += xStep) {
@@ -147,14 +159,7 @@ Canvas albedoPanel(const BrdfPhysics& physics, int size) {
   float top = 0.0f;
   for (const AlbedoAngle& a : physics.albedo) top = std::max({top, a.rgb.x, a.rgb.y, a.rgb.z});
   float yMax = std::max(1.25f, std::ceil(top * 4.0f + 0.5f) / 4.0f);
-  Axes axes{float(kMargin) + 8,
-            float(kMargin) - 8,
-            float(size) - 10,
-            float(size) - float(kMargin),
-            0.0f,
-            90.0f,
-            0.0f,
-            yMax};
+  Axes axes = panelAxes(size, yMax);
   drawAxes(c, axes, 15.0f, yMax > 2.5f ? 1.0f : 0.25f, "theta_v", "albedo");
   for (float x = 0.0f; x < 90.0f; x += 6.0f)
     c.line(axes.at(x, 1.0f), axes.at(x + 3.0f, 1.0f), kInk);
@@ -170,14 +175,7 @@ Canvas albedoPanel(const BrdfPhysics& physics, int size) {
 
 Canvas slicePanel(const BrdfPlotData& data, int size) {
   Canvas c = Canvas::create(size, size, kPaper);
-  Axes axes{float(kMargin) + 8,
-            float(kMargin) - 8,
-            float(size) - 10,
-            float(size) - float(kMargin),
-            0.0f,
-            90.0f,
-            0.0f,
-            90.0f};
+  Axes axes = panelAxes(size, 90.0f);
   float top = largestLuminance(data.slice);
   int left = int(axes.left), right = int(axes.right), up = int(axes.top), down = int(axes.bottom);
   for (int y = up; y < down; ++y)
