@@ -183,7 +183,9 @@ add_library(shadelab_explain STATIC
   explain/check_frame.cpp
   explain/check_scenes.cpp
   explain/frames.cpp
+  explain/grade_outputs.cpp
   explain/grade_report.cpp
+  explain/grade_rubric.cpp
   explain/grade_submission.cpp
   explain/instrument.cpp
   explain/page_template.cpp

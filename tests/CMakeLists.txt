@@ -107,6 +107,8 @@ add_test(NAME cli_trace_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
   $<TARGET_FILE:shadelab>)
 add_test(NAME cli_brdf_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_brdf.sh
   $<TARGET_FILE:shadelab>)
+add_test(NAME grade_outputs_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade_outputs.sh
+  $<TARGET_FILE:shadelab>)
 # `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
 # to a technique fails a named property, every shipped shader passes; on softpipe each bug
 # against its first technique. A process per check; not worth repeating under the sanitizers.

@@ -97,6 +97,12 @@ CLI::App* addGrade(CLI::App& app, GradeOptions& o) {
                     "(default 4096)");
   grade->add_flag("--trace", o.trace, "trace each submission's scene too: FLIP against the tracer");
   grade->add_option("--shader-dir", o.shaderDir, "the built-in shaders");
+  grade->add_option("--rubric", o.rubric,
+                    "points per property and FLIP, a cap for what does not compile "
+                    "(docs/explain.md): each row's score and maximum");
+  grade->add_option("--junit", o.junit, "also write JUnit XML there (a testcase per check)");
+  grade->add_option("--gradescope", o.gradescope,
+                    "also write Gradescope's results.json there (one submission)");
   grade->add_option("--worker", o.worker, "(internal) grade this one submission")->group("");
   return grade;
 }

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -20,7 +21,9 @@
 #include "app/grade.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "explain/grade_outputs.h"
 #include "explain/grade_report.h"
+#include "explain/grade_rubric.h"
 #include "scene/material.h"
 #include "scenefile/scene_file.h"
 
@@ -128,6 +131,10 @@ Result<void> checkGradeOptions(const GradeOptions& o) {
   if (o.timeLimit < 1 || o.timeLimit > 86400)
     return makeError("--time-limit {}: expected 1 to 86400 seconds", o.timeLimit);
   if (o.memoryMiB < 256) return makeError("--memory {}: expected at least 256 MiB", o.memoryMiB);
+  if (!o.gradescope.empty() && o.submissions.size() != 1)
+    return makeError(
+        "--gradescope writes one submission's results.json: expected one folder, got {}",
+        o.submissions.size());
   return {};
 }
 
@@ -221,6 +228,16 @@ void runWorkers(const GradeOptions& o, std::vector<Worker>& workers, int jobs) {
   }
 }
 
+// --junit and --gradescope, each written whole.
+Result<void> writeOutputs(const GradeOptions& o, const std::vector<Json>& rows, double seconds) {
+  GradeOutputDesc desc{.reference = o.reference, .flipMax = o.flipMax, .seconds = seconds};
+  if (!o.junit.empty())
+    if (auto r = writeFileAtomic(o.junit, junitXml(rows, desc)); !r) return r;
+  if (!o.gradescope.empty())
+    if (auto r = writeFileAtomic(o.gradescope, gradescopeJson(rows.front(), desc)); !r) return r;
+  return {};
+}
+
 // grades.json, grades.csv and index.html, each written whole.
 Result<void> writeReport(const GradeOptions& o, const std::vector<Json>& rows, double seconds,
                          int jobs) {
@@ -243,6 +260,12 @@ Result<void> grade(const GradeOptions& o) {
   if (!size) return size.error();
   auto shaderDir = findShaderDir(o.shaderDir);
   if (!shaderDir) return shaderDir.error();
+  std::optional<Rubric> rubric;
+  if (!o.rubric.empty()) {
+    auto loaded = loadRubric(o.rubric);
+    if (!loaded) return loaded.error();
+    rubric = std::move(*loaded);
+  }
   if (auto r = renderReference(o, *size, *shaderDir); !r) return r;
   int jobs = o.jobs > 0 ? o.jobs : std::max(1, int(std::thread::hardware_concurrency()));
   auto start = std::chrono::steady_clock::now();
@@ -250,7 +273,10 @@ Result<void> grade(const GradeOptions& o) {
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<Json> rows;
   for (const Worker& w : *workers) rows.push_back(w.row);
+  if (rubric)
+    for (Json& row : rows) scoreRow(*rubric, row);
   if (auto r = writeReport(o, rows, seconds, jobs); !r) return r;
+  if (auto r = writeOutputs(o, rows, seconds); !r) return r;
   size_t passed = std::count_if(rows.begin(), rows.end(),
                                 [](const Json& r) { return r["passed"].get<bool>(); });
   fmt::print("{} of {} passed; {:.1f} s, {:.1f} submissions a minute ({} at once); {}/index.html\n",

@@ -22,7 +22,10 @@ struct GradeOptions {
   int memoryMiB = 4096;   // address space a submission's process may take
   bool trace = false;     // each submission's scene also traced: FLIP against the tracer
   std::string shaderDir;
-  std::string worker;  // internal: grade this one submission (the parent's child process)
+  std::string rubric;      // points per property and FLIP (explain/grade_rubric.h)
+  std::string junit;       // JUnit XML of every submission, written there
+  std::string gradescope;  // Gradescope's results.json of the one submission, written there
+  std::string worker;      // internal: grade this one submission (the parent's child process)
 };
 
 int runGrade(const GradeOptions& options);

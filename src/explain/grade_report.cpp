@@ -83,6 +83,9 @@ Json pageRow(const Json& r, const std::vector<std::string>& props) {
           {"failed", failedProperties(r)},
           {"error", r.value("error", std::string())},
           {"pictured", r.contains("flip")},
+          {"scored", r.contains("score")},
+          {"score", number(r.value("score", Json()), "{:g}")},
+          {"max", number(r.value("max", Json()), "{:g}")},
           {"href", href(name)},
           {"cells", cells}};
 }
@@ -99,14 +102,23 @@ std::string failedProperties(const Json& row) {
   return out;
 }
 
+static bool scored(const std::vector<Json>& rows) {
+  return !rows.empty() && rows.front().contains("score");
+}
+
 std::string gradesCsv(const std::vector<Json>& rows) {
-  std::string out = "submission,passed,flip,psnr,ssim,failed_properties,error\n";
-  for (const Json& r : rows)
+  std::string out = "submission,passed,flip,psnr,ssim,failed_properties,error";
+  out += scored(rows) ? ",score,max\n" : "\n";
+  for (const Json& r : rows) {
     out += fmt::format(
-        "{},{},{},{},{},{},{}\n", csvField(r["submission"].get<std::string>()),
+        "{},{},{},{},{},{},{}", csvField(r["submission"].get<std::string>()),
         r["passed"].get<bool>() ? "yes" : "no", number(r.value("flip", Json()), "{:.4f}"),
         number(r.value("psnr", Json()), "{:.2f}"), number(r.value("ssim", Json()), "{:.4f}"),
         csvField(failedProperties(r)), csvField(r.value("error", std::string())));
+    if (scored(rows))
+      out += fmt::format(",{},{}", number(r["score"], "{:g}"), number(r["max"], "{:g}"));
+    out += "\n";
+  }
   return out;
 }
 
@@ -118,8 +130,17 @@ Result<std::string> gradesPage(const GradeReportDesc& desc, const std::vector<Js
                {"size", desc.size},
                {"flip_max", fmt::format("{}", desc.flipMax)},
                {"properties", props},
+               {"scored", scored(rows)},
                {"rows", Json::array()}};
-  for (const Json& r : rows) page["rows"].push_back(pageRow(r, props));
+  double sum = 0.0;
+  for (const Json& r : rows) {
+    page["rows"].push_back(pageRow(r, props));
+    if (r.contains("score")) sum += r["score"].get<double>();
+  }
+  if (scored(rows))
+    page["totals"] = {{"mean", fmt::format("{:.2f}", sum / double(rows.size()))},
+                      {"max", fmt::format("{:g}", rows.front()["max"].get<double>())},
+                      {"sum", fmt::format("{:g}", sum)}};
   return renderTemplate(kGradeReportTemplate, page, "explain/grade_report.html");
 }
 

@@ -213,8 +213,12 @@ Result<bool> checkProperties(const CheckedShader& shader, const std::string& sha
                             : checkShader(shader, {.shaderDir = shaderDir, .size = 48});
   if (!report) return report.error();
   for (const PropertyResult& p : report->properties) {
-    row["properties"].push_back(
-        {{"name", p.name}, {"status", statusName(p.status)}, {"mistake", p.mistake}});
+    row["properties"].push_back({{"name", p.name},
+                                 {"status", statusName(p.status)},
+                                 {"mistake", p.mistake},
+                                 {"where", p.where},
+                                 {"compared", p.compared},
+                                 {"off", p.off}});
     if (p.status == PropertyStatus::Failed) row["failed"].push_back(p.name);
   }
   return report->passed();
