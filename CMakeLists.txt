@@ -21,6 +21,8 @@ else()
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
+  # Clips (src/base/clip.h): Debian's FFmpeg libraries.
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
   find_package(glfw3 REQUIRED)
   find_package(glm REQUIRED)
   find_package(fmt REQUIRED)

@@ -219,6 +219,11 @@ if(EMSCRIPTEN)
 endif()
 
 
+# Clips (base/clip.h: .mp4, .webm, .gif) through FFmpeg's libraries: `render -o clip.mp4`, the
+# viewer's recording, grade's feedback. A library of its own, above base; not on the web.
+add_library(shadelab_clip STATIC base/clip.cpp base/clip_palette.cpp base/clip_read.cpp)
+target_link_libraries(shadelab_clip PUBLIC shadelab_base PRIVATE PkgConfig::FFMPEG)
+
 # The commands and the viewer, as a library so the window tests can drive the viewer.
 add_library(shadelab_app STATIC
   app/bench_fur.cpp
@@ -243,13 +248,14 @@ add_library(shadelab_app STATIC
   app/contact_sheet.cpp
   app/options.cpp
   app/param_panel.cpp
+  app/progress.cpp
   app/shader_dir.cpp
   app/viewer.cpp
   app/viewer_input.cpp
   app/viewer_panel.cpp
   app/viewer_reference.cpp
 )
-target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_explain shadelab_trace shadelab_compare PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
+target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_explain shadelab_trace shadelab_compare shadelab_clip PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB
   nlohmann_json::nlohmann_json)
 
 add_executable(shadelab app/main.cpp app/cli_scene_commands.cpp app/cli_other_commands.cpp)

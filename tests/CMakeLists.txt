@@ -109,6 +109,12 @@ add_test(NAME cli_brdf_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_c
   $<TARGET_FILE:shadelab>)
 add_test(NAME grade_outputs_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade_outputs.sh
   $<TARGET_FILE:shadelab>)
+# Clips: `render -o clip.mp4|webm|gif` decoded back (tools/clip_frame.cpp) frame by frame against
+# `render --time`, and the progress bars on a terminal only.
+add_executable(clip_frame tools/clip_frame.cpp)
+target_link_libraries(clip_frame PRIVATE shadelab_clip)
+add_test(NAME clip_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_clips.sh
+  $<TARGET_FILE:shadelab> $<TARGET_FILE:clip_frame>)
 # `check` against the students' bugs of tests/mutants/shader_bugs.json: every one that applies
 # to a technique fails a named property, every shipped shader passes; on softpipe each bug
 # against its first technique. A process per check; not worth repeating under the sanitizers.

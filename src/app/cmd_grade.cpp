@@ -19,6 +19,7 @@
 
 #include "app/app.h"
 #include "app/grade.h"
+#include "app/progress.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "explain/grade_outputs.h"
@@ -193,18 +194,24 @@ bool reaped(const GradeOptions& o, Worker& w) {
     waitpid(w.pid, &status, 0);
   }
   w.row = finished(o, w, status, r == 0);
+  return true;
+}
+
+// Its line on stderr, as each submission ends.
+void announce(const Worker& w) {
   fmt::print(stderr, "grade: {} {}\n", w.name,
              w.row.value("passed", false) ? "passed"
              : w.row.contains("error")    ? "error: " + w.row["error"].get<std::string>()
                                           : "failed " + failedProperties(w.row));
-  return true;
 }
 
 // Every worker run, `jobs` at once.
 void runWorkers(const GradeOptions& o, std::vector<Worker>& workers, int jobs) {
   size_t next = 0, done = 0;
   std::vector<Worker*> running;
+  Progress progress("grade", int(workers.size()));
   while (done < workers.size()) {
+    progress.step(int(done));
     while (running.size() < size_t(jobs) && next < workers.size()) {
       Worker& w = workers[next++];
       w.started = std::chrono::steady_clock::now();
@@ -222,10 +229,13 @@ void runWorkers(const GradeOptions& o, std::vector<Worker>& workers, int jobs) {
         ++it;
         continue;
       }
+      progress.done();  // the bar's line cleared for the submission's own
+      announce(**it);
       ++done;
       it = running.erase(it);
     }
   }
+  progress.done();
 }
 
 // --junit and --gradescope, each written whole.

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 
 #include "app/app.h"
+#include "app/progress.h"
+#include "base/clip.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "builtin/scene_spec.h"
@@ -70,6 +72,8 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   std::vector<std::shared_ptr<const SceneSpec>> chosen;
   if (o.all) {
     if (o.output.empty()) return makeError("render --all: pass -o DIR for the images");
+    if (isClipFile(o.output))
+      return makeError("-o {}: render --all writes images into a folder, not a clip", o.output);
     std::error_code ec;
     if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
       return makeError("-o {}: is a file, expected a folder for --all", o.output);
@@ -100,6 +104,13 @@ Result<std::vector<Job>> prepareJobs(const RenderOptions& o, float time) {
   for (const Job& job : jobs) {
     if (job.output.find('%') != std::string::npos && !isFramePattern(job.output))
       return makeError("-o {}: a frame pattern has one %d or %0Nd", job.output);
+    if (isClipFile(job.output)) {  // a clip: every frame encoded into it
+      fs::path parent = fs::path(job.output).parent_path();
+      std::error_code ec;
+      if (!parent.empty() && !fs::is_directory(parent, ec))
+        return makeError("-o {}: folder '{}' does not exist", job.output, parent.string());
+      continue;
+    }
     if (auto r = checkOutputFile(frameOutput(job.output, 0)); !r) return r.error();
   }
   return jobs;
@@ -143,6 +154,27 @@ Result<void> renderExplained(const RenderOptions& o, glm::ivec2 size,
   return {};
 }
 
+// A job whose output is a clip: frame f at time + f / fps, each encoded as it is drawn.
+Result<Image8> renderClip(Renderer& renderer, Job& job, const RenderOptions& o,
+                          std::time_t started) {
+  auto clip = ClipWriter::create(
+      {.path = job.output, .width = renderer.width(), .height = renderer.height(), .fps = o.fps});
+  if (!clip) return clip.error();
+  Progress progress("render", o.frames);
+  Image8 image;
+  for (int f = 0; f < o.frames; ++f) {
+    advanceFrame(*job.spec, job.params, job.scene, o.time, f, o.fps, started);
+    renderer.render(job.scene);
+    image = renderer.readback();
+    if (auto r = (*clip)->add(image); !r) return r.error();
+    progress.step(f + 1);
+  }
+  if (auto r = (*clip)->finish(); !r) return r.error();
+  progress.done();
+  fmt::print("{}\n", job.output);
+  return image;
+}
+
 // One job's frames drawn in order; each written where the output has a %, else the last.
 Result<Image8> renderJob(Renderer& renderer, Job& job, const RenderOptions& o, PhaseTimer& timer,
                          std::time_t started) {
@@ -151,11 +183,14 @@ Result<Image8> renderJob(Renderer& renderer, Job& job, const RenderOptions& o, P
   for (const std::string& w : renderer.warnings())
     std::fprintf(stderr, "shadelab: %s: warning: %s\n", job.spec->name.c_str(), w.c_str());
   timer.phase(fmt::format("{}: upload (programs linked, meshes, textures)", job.spec->name));
+  if (isClipFile(job.output)) return renderClip(renderer, job, o, started);
   Image8 image;
   bool each = job.output.find('%') != std::string::npos;
+  Progress progress("render", o.frames >= 30 ? o.frames : 0);
   for (int f = 0; f < o.frames; ++f) {
     advanceFrame(*job.spec, job.params, job.scene, o.time, f, o.fps, started);
     renderer.render(job.scene);
+    progress.step(f + 1);
     if (!each && f + 1 < o.frames) continue;
     image = renderer.readback();
     timer.phase(fmt::format("{}: frame and readback (the driver compiles at the first draw)",
