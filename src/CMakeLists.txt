@@ -253,6 +253,7 @@ add_library(shadelab_app STATIC
   app/viewer.cpp
   app/viewer_input.cpp
   app/viewer_panel.cpp
+  app/viewer_record.cpp
   app/viewer_reference.cpp
 )
 target_link_libraries(shadelab_app PUBLIC shadelab_bench shadelab_live shadelab_explain shadelab_trace shadelab_compare shadelab_clip PRIVATE PkgConfig::IMGUI glfw PkgConfig::STB

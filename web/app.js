@@ -13,6 +13,7 @@ import { url, canvas, formatValue, menuName, state, api, parseSize, fatal, showE
 import { hidePicture, stepReference, showReference, runCheck, probe, explaining, refreshExplain, explain } from './explain.js';
 import { brdf, drawBrdf, scheduleBrdf } from './brdf.js';
 import { layout } from './layout.js';
+import { recordButton, recording } from './record.js';
 
 // Sets one Param; camera Params only move the view (the scene is posed from them every frame),
 // the others rebuild the scene. On failure the control goes back to the value in effect.
@@ -323,6 +324,7 @@ function controls() {
     a.download = `${state.scene.replace(/.*\//, '').replace(/\.json$/, '')}.png`;
     a.click();
   }, 'image/png');
+  recordButton(canvas, () => state.scene);
   document.getElementById('link').onclick = async () => {
     let link = viewUrl();
     if (Object.keys(state.edited).length) link += '#files=' + await pack(state.edited);
@@ -372,12 +374,12 @@ async function main() {
     for (let i = 0; i < frames; ++i) api.frame(state.time);
     const errors = api.glErrors();
     if (errors) console.error(`shadelab: GL errors: ${errors}`);
-    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf };
+    window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf, recording };
     document.title = 'shadelab:done';
     console.log('shadelab:done');
     return;
   }
-  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf };
+  window.shadelab = { api, state, applyEdit, pack, unpack, explain, showReference, stepReference, runCheck, brdf, drawBrdf, recording };
   const slider = document.getElementById('time'), clock = document.getElementById('clock');
   let last = performance.now();
   const tick = (now) => {

@@ -63,6 +63,9 @@ CLI::App* addView(CLI::App& app, ViewOptions& view, float& viewTime, CLI::Option
                       "computed by the driver) at each pixel probed with P");
   viewCmd->add_option("--screenshot", view.screenshot,
                       "scripted: write the last frame (without the panel) to this .png/.ppm");
+  viewCmd->add_option("--record", view.record,
+                      "record every frame shown (the picture, without the panel) to this "
+                      ".mp4/.webm/.gif, at 60 frames a second (V starts and stops one by hand)");
   viewCmd->add_flag("--with-panel", view.withPanel,
                     "scripted: the screenshot shows the whole window, panel included");
   viewCmd->add_option("--shader-dir", view.shaderDir,

@@ -118,13 +118,17 @@ Image8 Viewer::State::windowPixels() const {
 Result<void> Viewer::State::saveScreenshot(const std::string& path) {
   // What the window shows: the whole window with the panel, else the picture (the raster, or
   // the live reference or its FLIP map while R shows one).
-  const Image8 image = options.withPanel && !window.lastPixels.empty() ? window.lastPixels
-                       : showsReference() ? convertChannels(reference.target.readPixels(), 3)
-                                          : live->renderer().readback();
+  const Image8 image =
+      options.withPanel && !window.lastPixels.empty() ? window.lastPixels : picture();
   if (auto r = saveImage(image, path); !r) return r.error();
   fmt::print("{}\n", path);
   std::fflush(stdout);
   return {};
+}
+
+Image8 Viewer::State::picture() const {
+  return showsReference() ? convertChannels(reference.target.readPixels(), 3)
+                          : live->renderer().readback();
 }
 
 void Viewer::State::present() {
@@ -149,6 +153,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
     if (options.frames == 0) return makeError("--screenshot needs --frames N (a scripted run)");
     if (auto r = checkOutputFile(options.screenshot); !r) return r.error();
   }
+  if (!options.record.empty() && !isClipFile(options.record))
+    return makeError("--record {}: expected a .mp4, .webm or .gif clip", options.record);
   std::optional<ShaderWatch> watch;
   if (!options.watch.empty()) {
     auto w = parseShaderWatch(options.watch);
@@ -173,6 +179,8 @@ Result<std::unique_ptr<Viewer>> Viewer::open(const ViewOptions& options) {
   s.live.emplace(*shaderDir, options.msaa);
   if (auto r = s.openWindow(); !r) return r.error();
   if (auto r = s.selectScene(*spec, true); !r) return r.error();
+  if (!options.record.empty())
+    if (auto r = s.startRecording(options.record); !r) return r.error();
   return viewer;
 }
 
@@ -201,6 +209,7 @@ Result<void> Viewer::run() {
     if (drawn) s.live->render();
     s.updateReference();
     s.present();
+    s.recordFrame();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (s.options.withPanel && frame + 1 == s.options.frames)
@@ -212,6 +221,8 @@ Result<void> Viewer::run() {
     // again when an event comes (at once) or else 20 times a second (the reference's newest).
     if (!drawn) glfwWaitEventsTimeout(0.05);
   }
+  if (s.recording.clip)
+    if (auto r = s.stopRecording(); !r) return r.error();
   if (!s.options.screenshot.empty())
     if (auto r = s.saveScreenshot(s.options.screenshot); !r) return r.error();
   if (s.options.frames > 0 && s.referenceFrame().spp > 0) {  // scripted: what the reference reached

@@ -28,6 +28,7 @@ struct ViewOptions {
   int frames = 0;             // > 0: scripted — draw this many frames, then exit
   std::optional<float> time;  // a fixed animation time (no clock)
   std::string screenshot;     // written after the last scripted frame
+  std::string record;         // a clip (.mp4, .webm, .gif) of every frame shown, from the start
   std::string watch;          // FILE:LINE:EXPR: its value at each probed pixel (the panel's too)
   bool withPanel = false;     // the screenshot shows the whole window, panel included
   bool reference = false;     // open showing the live reference (the R key's first picture)

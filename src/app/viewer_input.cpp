@@ -1,4 +1,5 @@
-// The viewer's input: orbit, pan and zoom with the mouse, fly with the keys, F12 screenshots.
+// The viewer's input: orbit, pan and zoom with the mouse, fly with the keys, F12 screenshots,
+// V recordings.
 #include <chrono>
 
 #include <imgui.h>
@@ -60,6 +61,15 @@ void Viewer::State::handleInput(float dt) {
         !r)
       fmt::print(stderr, "shadelab: screenshot: {}\n", r.error().message);
   keys.f12 = f12Now;
+  // V: record the picture to a clip, or stop and write it.
+  bool vNow = !io.WantCaptureKeyboard && glfwGetKey(window.glfw, GLFW_KEY_V) == GLFW_PRESS;
+  if (vNow && !keys.v) {
+    auto r = recording.clip ? stopRecording()
+                            : startRecording(fmt::format("shadelab-{}-{:03}.mp4", live->spec().name,
+                                                         ++window.screenshots));
+    if (!r) fmt::print(stderr, "shadelab: recording: {}\n", r.error().message);
+  }
+  keys.v = vNow;
 }
 
 void Viewer::State::updateInputs(float dt, int frame) {

@@ -18,6 +18,7 @@
 
 #include "app/app.h"
 #include "app/viewer.h"
+#include "base/clip.h"
 #include "builtin/scene_spec.h"
 #include "explain/instrument.h"
 #include "gpu/context.h"
@@ -62,9 +63,16 @@ struct Viewer::State {
   // Keys and buttons held (each acts once per press).
   struct Keys {
     bool fly = false;  // F: the camera flies (WASD) instead of orbiting
-    bool f12 = false, p = false, r = false;
+    bool f12 = false, p = false, r = false, v = false;
     bool mouseDown = false;  // the left button went down over the picture and is held
   } keys;
+  // V (or --record): the picture shown, a clip frame each frame drawn, at 60 frames a second.
+  struct Recording {
+    std::unique_ptr<ClipWriter> clip;
+    std::string path;
+    glm::ivec2 size{0};
+    int frames = 0;
+  } recording;
   // The probe window: the last pixel probed (P) and the watch it also reads there.
   struct Probing {
     std::optional<Viewer::Probe> last;
@@ -108,6 +116,12 @@ struct Viewer::State {
   void checkShaders(double now);
   void present();
   Result<void> saveScreenshot(const std::string& path);
+  // The picture the window shows without its panel: the raster, or the reference while R shows it.
+  Image8 picture() const;
+  // Recording (viewer_record.cpp): started at `path`, or stopped and the clip finished.
+  Result<void> startRecording(const std::string& path);
+  Result<void> stopRecording();
+  void recordFrame();
   Image8 windowPixels() const;
   Result<Viewer::Probe> probeAt(glm::ivec2 pixel);
 

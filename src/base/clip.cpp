@@ -105,7 +105,10 @@ Result<void> FfmpegClip::open(const ClipDesc& d, const Format& f) {
     av_opt_set(codec_->priv_data, "crf",
                f.pixels == AV_PIX_FMT_YUV420P && std::string(f.encoder) == "libx264" ? "16" : "24",
                0);
-  if (std::string(f.encoder) == "libx264") av_opt_set(codec_->priv_data, "preset", "medium", 0);
+  if (std::string(f.encoder) == "libx264") {
+    av_opt_set(codec_->priv_data, "preset", "medium", 0);
+    codec_->max_b_frames = 0;  // frames in order: a frame's packet is that frame's
+  }
   if (std::string(f.encoder) == "libvpx-vp9")
     av_opt_set(codec_->priv_data, "b", "0", 0), av_opt_set(codec_->priv_data, "cpu-used", "4", 0);
   if (int e = avcodec_open2(codec_, encoder, nullptr); e < 0)
@@ -128,6 +131,11 @@ Result<void> FfmpegClip::encode(AVFrame* frame) {
     int e = avcodec_receive_packet(codec_, packet_);
     if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) return {};
     if (e < 0) return makeError("{}: encoding: {}", desc_.path, averror(e));
+    // Each frame lasts one frame: MP4's edit list ends with the last one's duration, and a
+    // last packet without any is cut off (marked discard) by the reader.
+    if (packet_->duration <= 0)
+      packet_->duration =
+          std::max<int64_t>(1, av_rescale_q(1, av_inv_q(codec_->framerate), codec_->time_base));
     av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
     packet_->stream_index = stream_->index;
     if (int w = av_interleaved_write_frame(muxer_, packet_); w < 0)

@@ -20,6 +20,12 @@ for ext in mp4 webm gif; do
     [ ! -e "$tmp/c.$ext.part" ]; then ok; else bad "$ext: $(cat "$tmp/err") $(cat "$tmp/info")"; fi
 done
 
+# Every length keeps its last frame (MP4's edit list cut one off where a packet had no duration).
+for n in 10 13; do
+  "$bin" render "$scene" --frames $n --fps 24 --size 64x36 -o "$tmp/len.mp4" >/dev/null 2>&1
+  if "$frame" "$tmp/len.mp4" | grep -q "^frames $n "; then ok; else bad "$n frames: $("$frame" "$tmp/len.mp4")"; fi
+done
+
 # Frame k against render --time 0.5 + k/24, for H.264 and VP9: within the codec's loss, and
 # nearer its own time than the next frame's (the frames in order, none dropped or doubled).
 for k in 0 1 5 6 10 11; do
@@ -61,6 +67,22 @@ if "$bin" render "$scene" --frames 2 --size 161x91 -o "$tmp/odd.mp4" >/dev/null 
 expect_error "a clip type the lab does not write" "unknown image type '.avi'" render "$scene" --frames 2 -o "$tmp/c.avi"
 expect_error "a clip into a missing folder" "folder '$tmp/none' does not exist" render "$scene" --frames 2 -o "$tmp/none/c.mp4"
 expect_error "render --all into a clip" "render --all writes images into a folder, not a clip" render --all --frames 2 -o "$tmp/all.mp4"
+
+# The viewer's recording (--record, as V does by hand): every frame shown, the picture without
+# the panel; at a fixed --time each is the headless render (the scripted screenshot).
+if command -v xvfb-run >/dev/null; then
+  if xvfb-run -a "$bin" view "$scene" --size 160x90 --time 0.5 --frames 10 --record "$tmp/view.mp4" \
+      --screenshot "$tmp/view.png" >"$tmp/out" 2>"$tmp/err" &&
+    "$frame" "$tmp/view.mp4" 9 "$tmp/view9.png" | grep -q "^frames 10 fps 60 codec h264 size 160x90$"; then
+    p=$(psnr "$tmp/view9.png" "$tmp/view.png")
+    if python3 -c "import sys; sys.exit(0 if $p >= 35 else 1)"; then ok; else bad "the viewer's recording: PSNR $p dB against its screenshot"; fi
+  else
+    bad "view --record: $(cat "$tmp/err")"
+  fi
+  expect_error "view --record of an image" "--record $tmp/x.png: expected a .mp4, .webm or .gif clip" view "$scene" --frames 1 --record "$tmp/x.png"
+else
+  bad "xvfb-run is missing (scripts/bootstrap installs xvfb)"
+fi
 
 # The progress bar: on a terminal (script's pty) it shows the frames; in a pipe, nothing.
 if command -v script >/dev/null; then

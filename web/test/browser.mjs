@@ -19,6 +19,7 @@ import path from 'node:path';
 import { chromium, launch, serve } from './harness.mjs';
 import { explainTests } from './explain.mjs';
 import { brdfTests } from './brdf.mjs';
+import { recordTests } from './record.mjs';
 
 const [webDir, shadelab] = process.argv.slice(2);
 if (!webDir || !shadelab || !fs.existsSync(path.join(webDir, 'shadelab.wasm'))) {
@@ -329,6 +330,7 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
 
 await explainTests({ open, canvasPng, desktop, flip, check, tmp, shadelab, source, size, time });
 await brdfTests({ open, check, shadelab, source });
+await recordTests({ open, check });
 
 await browser.close();
 server.close();
