@@ -107,8 +107,12 @@ add_test(NAME cli_trace_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
   $<TARGET_FILE:shadelab>)
 add_test(NAME cli_brdf_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_brdf.sh
   $<TARGET_FILE:shadelab>)
-add_test(NAME grade_outputs_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade_outputs.sh
-  $<TARGET_FILE:shadelab>)
+# grade's points, JUnit and Gradescope, and --as brdf (grade's memory limit leaves no room for
+# the sanitizers' shadow memory: not under them).
+if(NOT SHADELAB_SANITIZE)
+  add_test(NAME grade_outputs_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade_outputs.sh
+    $<TARGET_FILE:shadelab>)
+endif()
 # Clips: `render -o clip.mp4|webm|gif` decoded back (tools/clip_frame.cpp) frame by frame against
 # `render --time`, and the progress bars on a terminal only.
 add_executable(clip_frame tools/clip_frame.cpp)
@@ -135,7 +139,7 @@ if(SHADELAB_SANITIZE)
   # driver keeps until exit. Processes that load a driver run without leak detection; the unit
   # tests, which cover every loader and the CPU-side code, keep it.
   set_tests_properties(gl_tests window_tests window_no_display cli_tests cli_explain_tests
-    cli_trace_tests PROPERTIES
+    cli_trace_tests cli_brdf_tests clip_tests PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 

@@ -52,29 +52,6 @@ assert by["reciprocal"]["value"] > 1e-3 and by["finite"]["status"] == "passed", 
 assert len(d["details"]["albedo"]) >= 7, d["details"]
 ' "$tmp/toon.json"; then ok; else bad "check toon --as brdf: exit $rc, $(cat "$tmp/err")"; fi
 
-# grade --as brdf: each submission's brdf in the reference's custom materials, judged by its
-# picture and by check --as brdf: the GGX example passes; with its specular term left without
-# N.L it fails reciprocal and energy; BRDF Explorer's Lambert (a .brdf) holds the physics but
-# draws white where the reference is colored.
-mkdir -p "$tmp/class/good" "$tmp/class/nocos" "$tmp/class/lambert"
-cp "$root/examples/ggx.frag" "$tmp/class/good/"
-sed 's|  return PI \* NL \* (diffuse \* l.color + specular \* l.specular);|  return PI * (NL * diffuse * l.color + specular * l.specular);|' \
-  "$root/examples/ggx.frag" >"$tmp/class/nocos/ggx.frag"
-cp "$data/lambert.brdf" "$tmp/class/lambert/"
-if "$bin" grade "$root/examples/ggx.json" "$tmp/class/good" "$tmp/class/nocos" "$tmp/class/lambert" \
-    --as brdf --size 96x54 -o "$tmp/report" >"$tmp/out" 2>"$tmp/err" || [ $? -eq 1 ]; then
-  if python3 -c '
-import json, sys
-rows = {r["submission"]: r for r in json.load(open(sys.argv[1]))["submissions"]}
-assert rows["good"]["passed"] and rows["good"]["failed"] == [], rows["good"]
-assert [p["name"] for p in rows["good"]["properties"]] == ["finite", "non-negative", "horizon", "reciprocal", "energy", "falloff", "spot", "directional", "shadow"]
-assert not rows["nocos"]["passed"] and rows["nocos"]["failed"] == ["reciprocal", "energy"], rows["nocos"]
-assert not rows["lambert"]["passed"] and rows["lambert"]["failed"] == [] and rows["lambert"]["flip"] > 0.3, rows["lambert"]
-' "$tmp/report/grades.json"; then ok; else bad "grade --as brdf: $(cat "$tmp/out")"; fi
-else
-  bad "grade --as brdf: exit $? ($(cat "$tmp/err"))"
-fi
-
 # The .brdf parser's warnings reach the user: a '#' line in the shader is BRDF Explorer's comment.
 printf 'analytic\n::begin shader\n# lambert\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(0.3); }\n::end shader\n' >"$tmp/hash.brdf"
 if "$bin" brdf "$tmp/hash.brdf" --json >"$tmp/out" 2>"$tmp/err" &&

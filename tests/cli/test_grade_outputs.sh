@@ -94,6 +94,29 @@ assert abs(sum(t["score"] for t in r["tests"]) - r["score"]) < 1e-9
 falloff = next(t for t in r["tests"] if t["name"] == "falloff")
 assert falloff["score"] == 0 and falloff["max_score"] == 3 and falloff["status"] == "failed"
 PY
+# grade --as brdf: each submission's brdf in the reference's custom materials, judged by its
+# picture and by check --as brdf: the GGX example passes; with its specular term left without
+# N.L it fails reciprocal and energy; BRDF Explorer's Lambert (a .brdf) holds the physics but
+# draws white where the reference is colored.
+mkdir -p "$tmp/bclass/good" "$tmp/bclass/nocos" "$tmp/bclass/lambert"
+cp "$root/examples/ggx.frag" "$tmp/bclass/good/"
+sed 's|  return PI \* NL \* (diffuse \* l.color + specular \* l.specular);|  return PI * (NL * diffuse * l.color + specular * l.specular);|' \
+  "$root/examples/ggx.frag" >"$tmp/bclass/nocos/ggx.frag"
+cp "$root/tests/data/brdf/lambert.brdf" "$tmp/bclass/lambert/"
+if "$bin" grade "$root/examples/ggx.json" "$tmp/bclass/good" "$tmp/bclass/nocos" "$tmp/bclass/lambert" \
+    --as brdf --size 96x54 -o "$tmp/breport" >"$tmp/out" 2>"$tmp/err" || [ $? -eq 1 ]; then
+  if python3 -c '
+import json, sys
+rows = {r["submission"]: r for r in json.load(open(sys.argv[1]))["submissions"]}
+assert rows["good"]["passed"] and rows["good"]["failed"] == [], rows["good"]
+assert [p["name"] for p in rows["good"]["properties"]] == ["finite", "non-negative", "horizon", "reciprocal", "energy", "falloff", "spot", "directional", "shadow"]
+assert not rows["nocos"]["passed"] and rows["nocos"]["failed"] == ["reciprocal", "energy"], rows["nocos"]
+assert not rows["lambert"]["passed"] and rows["lambert"]["failed"] == [] and rows["lambert"]["flip"] > 0.3, rows["lambert"]
+' "$tmp/breport/grades.json"; then ok; else bad "grade --as brdf: $(cat "$tmp/out")"; fi
+else
+  bad "grade --as brdf: exit $? ($(cat "$tmp/err"))"
+fi
+
 expect_error "--gradescope with two submissions" "--gradescope writes one submission's results.json" \
   grade diffuse "$class/ann" "$class/ben" --as diffuse --gradescope "$tmp/x.json" -o "$tmp/r2"
 printf '{"shadelab_rubric": 1, "properties": {"falloff": "three"}}' >"$tmp/bad.json"
