@@ -183,7 +183,10 @@ add_library(shadelab_explain STATIC
   explain/check_frame.cpp
   explain/check_scenes.cpp
   explain/frames.cpp
+  explain/grade_feedback.cpp
   explain/grade_outputs.cpp
+  explain/grade_plots.cpp
+  explain/grade_probe.cpp
   explain/grade_report.cpp
   explain/grade_rubric.cpp
   explain/grade_submission.cpp
@@ -205,6 +208,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${grade_template}
 file(READ ${grade_template} SHADELAB_GRADE_TEMPLATE)
 configure_file(explain/grade_report_template.cpp.in grade_report_template.cpp @ONLY)
 target_sources(shadelab_explain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/grade_report_template.cpp)
+# The student's feedback page (explain/feedback.html), compiled in the same way.
+set(feedback_template ${CMAKE_CURRENT_SOURCE_DIR}/explain/feedback.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${feedback_template})
+file(READ ${feedback_template} SHADELAB_FEEDBACK_TEMPLATE)
+configure_file(explain/feedback_template.cpp.in feedback_template.cpp @ONLY)
+target_sources(shadelab_explain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/feedback_template.cpp)
 target_link_libraries(shadelab_explain PUBLIC shadelab_raster shadelab_trace shadelab_compare
   shadelab_scenefile nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
 

@@ -22,6 +22,7 @@
 #include "app/progress.h"
 #include "base/file.h"
 #include "base/image_io.h"
+#include "explain/grade_feedback.h"
 #include "explain/grade_outputs.h"
 #include "explain/grade_report.h"
 #include "explain/grade_rubric.h"
@@ -238,6 +239,17 @@ void runWorkers(const GradeOptions& o, std::vector<Worker>& workers, int jobs) {
   progress.done();
 }
 
+// Each submission's feedback.html, in its folder of the report.
+Result<void> writeFeedback(const GradeOptions& o, const std::vector<Json>& rows) {
+  for (const Json& row : rows) {
+    std::string folder = (fs::path(o.output) / row["submission"].get<std::string>()).string();
+    auto page = feedbackPage(row, {.flipMax = o.flipMax, .folder = folder});
+    if (!page) return page.error();
+    if (auto r = writeFileAtomic(folder + "/feedback.html", *page); !r) return r;
+  }
+  return {};
+}
+
 // --junit and --gradescope, each written whole.
 Result<void> writeOutputs(const GradeOptions& o, const std::vector<Json>& rows, double seconds) {
   GradeOutputDesc desc{.reference = o.reference, .flipMax = o.flipMax, .seconds = seconds};
@@ -287,6 +299,7 @@ Result<void> grade(const GradeOptions& o) {
     for (Json& row : rows) scoreRow(*rubric, row);
   if (auto r = writeReport(o, rows, seconds, jobs); !r) return r;
   if (auto r = writeOutputs(o, rows, seconds); !r) return r;
+  if (auto r = writeFeedback(o, rows); !r) return r;
   size_t passed = std::count_if(rows.begin(), rows.end(),
                                 [](const Json& r) { return r["passed"].get<bool>(); });
   fmt::print("{} of {} passed; {:.1f} s, {:.1f} submissions a minute ({} at once); {}/index.html\n",

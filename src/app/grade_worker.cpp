@@ -34,6 +34,8 @@ int runGradeWorker(const GradeOptions& o) {
     if (isSceneFile(o.reference))
       readable.push_back(fs::absolute(o.reference).parent_path().string());
     confineReads(readable);
+    std::error_code ec;
+    fs::create_directories(out + "/checks", ec);  // check's pictures, for the feedback page
     auto reference = loadImage8(o.output + "/reference.png");
     if (!reference) return reference.error();
     Json row;
@@ -45,7 +47,8 @@ int runGradeWorker(const GradeOptions& o) {
                                                   .fps = o.fps,
                                                   .flipMax = o.flipMax,
                                                   .trace = o.trace,
-                                                  .shaderDir = *shaderDir},
+                                                  .shaderDir = *shaderDir,
+                                                  .imagesDir = out + "/checks"},
                                                  o.worker, *reference);
     if (g && !firstRefusedRead().empty())  // a loader went on without it: still the mistake
       g = makeError("{}: outside the submission's folder (named by one of its files)",

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "explain/grade_plots.h"
 #include "explain/page_template.h"
 
 namespace shadelab {
@@ -137,6 +138,7 @@ Result<std::string> gradesPage(const GradeReportDesc& desc, const std::vector<Js
     page["rows"].push_back(pageRow(r, props));
     if (r.contains("score")) sum += r["score"].get<double>();
   }
+  page["plots"] = classPlots(rows, desc.flipMax);
   if (scored(rows))
     page["totals"] = {{"mean", fmt::format("{:.2f}", sum / double(rows.size()))},
                       {"max", fmt::format("{:g}", rows.front()["max"].get<double>())},

@@ -15,6 +15,7 @@
 #include "explain/brdf_eval.h"
 #include "explain/check.h"
 #include "explain/frames.h"
+#include "explain/grade_probe.h"
 #include "explain/shaded_trace.h"
 #include "gpu/context.h"
 #include "raster/pass_records.h"
@@ -191,29 +192,37 @@ Result<Sequence> shaderSubmission(const GradeDesc& o, const Submission& s,
   return sequence;
 }
 
-// FLIP (with its heat map), PSNR and SSIM of the render against the reference, into the row.
-Result<void> compareTo(const Image8& reference, GradedSubmission& g) {
+// FLIP (with its heat map), PSNR and SSIM of the render against the reference, into the row;
+// the pixel where FLIP is largest.
+Result<glm::ivec2> compareTo(const Image8& reference, GradedSubmission& g) {
   auto flip = computeFlip(reference, g.render);
   if (!flip) return flip.error();
   g.heat = flipHeatMap(flip->errors);
+  glm::ivec2 worst(0);
+  for (int y = 0; y < flip->errors.height; ++y)
+    for (int x = 0; x < flip->errors.width; ++x)
+      if (*flip->errors.at(x, y) > *flip->errors.at(worst.x, worst.y)) worst = {x, y};
   auto psnr = computePsnr(reference, g.render);
   auto ssim = computeSsim(reference, g.render);
   g.row["flip"] = flip->mean;
   g.row["flip_max"] = flip->max;
   g.row["psnr"] = psnr && std::isfinite(*psnr) ? Json(*psnr) : Json(nullptr);
   g.row["ssim"] = ssim ? Json(*ssim) : Json(nullptr);
-  return {};
+  return flip->max > 0.0f ? worst : glm::ivec2(-1);  // -1: the pictures do not differ
 }
 
 // `check` of the shader, its properties into the row; whether every one passed.
-Result<bool> checkProperties(const CheckedShader& shader, const std::string& shaderDir, Json& row) {
+Result<bool> checkProperties(const CheckedShader& shader, const GradeDesc& o, Json& row) {
   auto context = createHeadlessContext({});
   if (!context) return context.error();
-  auto report = shader.brdf ? checkBrdf(shader.fragment, {}, shaderDir)
-                            : checkShader(shader, {.shaderDir = shaderDir, .size = 48});
+  auto report =
+      shader.brdf
+          ? checkBrdf(shader.fragment, {}, o.shaderDir)
+          : checkShader(shader, {.shaderDir = o.shaderDir, .size = 48, .imagesDir = o.imagesDir});
   if (!report) return report.error();
   for (const PropertyResult& p : report->properties) {
     row["properties"].push_back({{"name", p.name},
+                                 {"holds", p.statement},
                                  {"status", statusName(p.status)},
                                  {"mistake", p.mistake},
                                  {"where", p.where},
@@ -257,19 +266,21 @@ Result<GradedSubmission> gradeSubmission(const GradeDesc& o, const std::string& 
                                  .shaderDir = shaderDir});
   if (!render) return render.error();
   g.render = std::move(*render);
-  if (auto r = compareTo(reference, g); !r) return r.error();
+  auto worst = compareTo(reference, g);
+  if (!worst) return worst.error();
   bool passed = g.row["flip"].get<float>() <= o.flipMax;
   g.row["properties"] = Json::array();
   g.row["failed"] = Json::array();
   if (!checks.empty()) {
-    auto held = checkProperties(checks[0], shaderDir, g.row);
+    auto held = checkProperties(checks[0], o, g.row);
     if (!held) return held.error();
     passed = passed && *held;
   }
-  if (o.trace) {  // the frame graded: the last of --frames
-    if (o.frames > 1)
-      advanceFrame(*sequence->spec, sequence->params, scene, o.time, o.frames - 1, o.fps,
-                   std::time(nullptr));
+  if (o.frames > 1)  // the frame graded, for the trace and the probe: the last of --frames
+    advanceFrame(*sequence->spec, sequence->params, scene, o.time, o.frames - 1, o.fps,
+                 std::time(nullptr));
+  if (worst->x >= 0) probeWorst(scene, g, *worst, o);
+  if (o.trace) {
     // A custom material shaded with its own shader (explain/shaded_trace.h), its files confined
     // above as the raster's were.
     auto traced = traceShaded(scene, {.width = size.x, .height = size.y, .spp = 16}, shaderDir);

@@ -24,10 +24,15 @@ struct GradeDesc {
   float flipMax = 0.05f;  // a submission passes at most this mean FLIP from the reference
   bool trace = false;     // the scene also traced: FLIP against the tracer
   std::string shaderDir;
+  // Where `check` writes each judged property's two pictures (NAME.shader.png,
+  // NAME.reference.png) for the feedback page; empty: nowhere.
+  std::string imagesDir;
 };
 
 struct GradedSubmission {
-  nlohmann::ordered_json row;  // submission, kind, flip, psnr, ssim, properties, failed, passed
+  // submission, kind, flip, psnr, ssim, properties, failed, passed; and "probe": the tracer's
+  // terms at the pixel where FLIP is largest ({"pixel", "lines"}), or "probe_error"
+  nlohmann::ordered_json row;
   Image8 render, heat;
 };
 

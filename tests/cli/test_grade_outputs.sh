@@ -61,6 +61,15 @@ assert all(float(lines[n]["score"]) == rows[n]["score"] and float(lines[n]["max"
 page = open(report + "/index.html").read()
 assert "Scored by the rubric: mean" in page and f"{rows['ann']['score']:g} / {top:g}" in page
 PY
+# The report and each student's feedback page in Chromium: the plots' marks, the links, the
+# pictures, the failed properties with their sentences and pictures, the marked compiler line.
+if command -v node >/dev/null && [ -d "$root/web/node_modules/puppeteer-core" ]; then
+  node "$root/web/test/report.mjs" "$tmp/report" 5 >"$tmp/chromium" 2>&1 || bad "the report in Chromium: $(cat "$tmp/chromium")"
+  node "$root/web/test/feedback.mjs" "$tmp/report" >"$tmp/chromium" 2>&1 && ok || bad "the feedback pages in Chromium: $(cat "$tmp/chromium")"
+else
+  bad "node or web/node_modules missing (scripts/bootstrap installs them)"
+fi
+
 if xmllint --noout --schema "$root/tests/data/junit/junit.xsd" "$tmp/junit.xml" 2>"$tmp/xmlerr" &&
   python3 - "$tmp/junit.xml" <<'PY'; then ok; else bad "JUnit: $(cat "$tmp/xmlerr")"; fi
 import sys, xml.etree.ElementTree as ET

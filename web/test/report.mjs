@@ -1,5 +1,6 @@
 // `shadelab grade`'s report opened from disk in headless Chromium: one row per submission with
-// its grade, the pictures load, and a click on a column's head sorts the rows by it.
+// its grade, the pictures load, the class's plots have their marks, each row links its feedback
+// page, and a click on a column's head sorts the rows by it.
 //   node web/test/report.mjs REPORT_DIR EXPECTED_ROWS
 // Run by tests/cli/test_grade.sh; exits 1 on any failure, 2 on bad arguments.
 import fs from 'node:fs';
@@ -38,15 +39,33 @@ try {
   const broken = await page.$$eval('img', (imgs) =>
     imgs.filter((i) => !(i.complete && i.naturalWidth > 0)).map((i) => i.getAttribute('src')));
   check(broken.length === 0, `pictures that do not load: ${broken.join(', ')}`);
+  // The class at a glance: each plot has its marks (a bar a bin or property), the pass rates one
+  // bar a property checked; with a rubric, the scores' histogram too.
+  const plots = await page.$$eval('svg.plot', (svgs) => Object.fromEntries(svgs.map((g) =>
+    [g.id, g.querySelectorAll('rect.bar').length])));
+  check(plots['flip-plot'] === 20, `the FLIP distribution's bins: ${JSON.stringify(plots)}`);
+  const checked = new Set(grades.submissions.flatMap((s) => (s.properties || []).map((p) => p.name)));
+  check(plots['pass-plot'] === checked.size, `a pass-rate bar a property (${checked.size}): ${JSON.stringify(plots)}`);
+  const scored = grades.submissions.some((s) => 'score' in s);
+  check(!scored || plots['score-plot'] === 10, `the scores' histogram: ${JSON.stringify(plots)}`);
+  const marked = await page.$$eval('#flip-plot rect.bar', (bars) =>
+    bars.reduce((n, b) => n + Number(b.querySelector('title').textContent.split(': ').pop()), 0));
+  check(marked === grades.submissions.filter((s) => typeof s.flip === 'number').length,
+    `the FLIP bins count every graded submission (${marked})`);
+  // Each row links its feedback page, written beside its pictures.
+  const links = await page.$$eval('#grades tbody tr td:first-child a', (as) => as.map((a) => a.getAttribute('href')));
+  check(links.length === rows.length && links.every((l) => fs.existsSync(path.join(report, decodeURIComponent(l)))),
+    `every row links its feedback.html: ${links.join(', ')}`);
   // Sorting by FLIP, up then down: numbers in order, the ungraded (no FLIP) last going up.
-  const flips = async () => page.$$eval('#grades tbody tr', (trs) =>
-    trs.map((tr) => tr.cells[2].textContent.trim()));
-  await page.click('#grades th:nth-child(3)');
+  const column = 1 + (await page.$$eval('#grades thead th', (ths) => ths.map((t) => t.textContent))).indexOf('FLIP');
+  const flips = async () => page.$$eval('#grades tbody tr', (trs, c) =>
+    trs.map((tr) => tr.cells[c - 1].textContent.trim()), column);
+  await page.click(`#grades th:nth-child(${column})`);
   const up = await flips();
   const numbers = up.filter((f) => f !== '').map(Number);
   check(numbers.every((f, i) => i === 0 || numbers[i - 1] <= f), `FLIP up: ${up}`);
   check(up.slice(0, numbers.length).every((f) => f !== ''), `ungraded rows first going up: ${up}`);
-  await page.click('#grades th:nth-child(3)');
+  await page.click(`#grades th:nth-child(${column})`);
   const down = (await flips()).filter((f) => f !== '').map(Number);
   check(down.every((f, i) => i === 0 || down[i - 1] >= f), `FLIP down: ${down}`);
   await page.click('#grades th:nth-child(1)');
