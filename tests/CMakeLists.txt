@@ -111,7 +111,7 @@ add_test(NAME cli_brdf_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_c
 # the sanitizers' shadow memory: not under them).
 if(NOT SHADELAB_SANITIZE)
   add_test(NAME grade_outputs_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_grade_outputs.sh
-    $<TARGET_FILE:shadelab>)
+    $<TARGET_FILE:shadelab> $<TARGET_FILE:clip_frame>)
 endif()
 # Clips: `render -o clip.mp4|webm|gif` decoded back (tools/clip_frame.cpp) frame by frame against
 # `render --time`, and the progress bars on a terminal only.

@@ -1,6 +1,7 @@
 // One submission of `shadelab grade`, in its own process: its reads confined to its folder, the
 // lab's shaders and the reference, graded (explain/grade_submission.h), and the row written as
 // <report>/<name>/result.json.
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 
 #include "app/app.h"
 #include "app/grade.h"
+#include "base/clip.h"
 #include "base/file.h"
 #include "base/image_io.h"
 #include "explain/grade_submission.h"
@@ -17,6 +19,36 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+
+namespace {
+
+// --frames N: the frames as a clip for the feedback page (WebM: what a browser plays), made at
+// the first frame's size.
+struct FrameClip {
+  std::string path;
+  float fps;
+  std::unique_ptr<ClipWriter> writer;
+  std::function<Result<void>(const Image8&)> adder() {
+    return [this](const Image8& frame) -> Result<void> {
+      if (!writer) {
+        auto made = ClipWriter::create({.path = path,
+                                        .width = frame.width,
+                                        .height = frame.height,
+                                        .fps = std::clamp(fps, 1.0f, 240.0f)});
+        if (!made) return made.error();
+        writer = std::move(*made);
+      }
+      return writer->add(frame);
+    };
+  }
+  Result<void> finish(Json& row) {
+    if (auto r = writer->finish(); !r) return r;
+    row["clip"] = "clip.webm";
+    return {};
+  }
+};
+
+}  // namespace
 
 int runGradeWorker(const GradeOptions& o) {
   auto run = [&]() -> Result<void> {
@@ -39,6 +71,7 @@ int runGradeWorker(const GradeOptions& o) {
     auto reference = loadImage8(o.output + "/reference.png");
     if (!reference) return reference.error();
     Json row;
+    FrameClip clip{out + "/clip.webm", o.fps};
     Result<GradedSubmission> g = gradeSubmission({.reference = o.reference,
                                                   .as = o.as,
                                                   .size = *size,
@@ -48,11 +81,14 @@ int runGradeWorker(const GradeOptions& o) {
                                                   .flipMax = o.flipMax,
                                                   .trace = o.trace,
                                                   .shaderDir = *shaderDir,
-                                                  .imagesDir = out + "/checks"},
+                                                  .imagesDir = out + "/checks",
+                                                  .eachFrame = clip.adder()},
                                                  o.worker, *reference);
     if (g && !firstRefusedRead().empty())  // a loader went on without it: still the mistake
       g = makeError("{}: outside the submission's folder (named by one of its files)",
                     firstRefusedRead());
+    if (g && clip.writer)
+      if (auto r = clip.finish(g->row); !r) return r.error();
     if (g) {
       row = std::move(g->row);
       if (auto r = savePng(g->render, out + "/render.png"); !r) return r.error();

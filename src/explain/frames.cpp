@@ -33,6 +33,8 @@ Result<Image8> rasterizeFrames(FramesDesc d) {
   for (int f = 0; f < d.frames; ++f) {
     advanceFrame(*d.spec, *d.params, d.scene, d.time, f, d.fps, started);
     renderer->render(d.scene);
+    if (d.eachFrame)
+      if (auto r = d.eachFrame(renderer->readback()); !r) return r.error();
   }
   return renderer->readback();
 }

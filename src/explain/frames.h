@@ -2,6 +2,8 @@
 // `probe` judge a picture by.
 #pragma once
 
+#include <functional>
+
 #include <ctime>
 #include <string>
 
@@ -31,6 +33,8 @@ struct FramesDesc {
   float fps = 60.0f;
   glm::ivec2 size{320, 180};
   std::string shaderDir;
+  // Called with every frame as it is drawn (grade --frames' clip); empty: only the last is read.
+  std::function<Result<void>(const Image8&)> eachFrame;
 };
 // The frames drawn in order, as `render --frames` draws them (the screen passes' feedback
 // accumulating): the last one.

@@ -87,6 +87,7 @@ Result<std::string> feedbackPage(const Json& row, const FeedbackDesc& d) {
   if (row.contains("flip") && row["flip"].is_number())
     page["pictured"] = {{"flip", fmt::format("{:.4f}", row["flip"].get<double>())},
                         {"flip_max", fmt::format("{}", d.flipMax)}};
+  if (row.contains("clip") && page.contains("pictured")) page["pictured"]["clip"] = row["clip"];
   if (row.contains("probe")) {
     std::string text;
     for (const Json& l : row["probe"]["lines"]) text += l.get<std::string>() + "\n";

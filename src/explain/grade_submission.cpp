@@ -263,7 +263,8 @@ Result<GradedSubmission> gradeSubmission(const GradeDesc& o, const std::string& 
                                  .frames = o.frames,
                                  .fps = o.fps,
                                  .size = size,
-                                 .shaderDir = shaderDir});
+                                 .shaderDir = shaderDir,
+                                 .eachFrame = o.frames > 1 ? o.eachFrame : nullptr});
   if (!render) return render.error();
   g.render = std::move(*render);
   auto worst = compareTo(reference, g);

@@ -4,6 +4,7 @@
 // (app/grade_worker.cpp) confines its reads and writes the row.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <glm/vec2.hpp>
@@ -27,6 +28,8 @@ struct GradeDesc {
   // Where `check` writes each judged property's two pictures (NAME.shader.png,
   // NAME.reference.png) for the feedback page; empty: nowhere.
   std::string imagesDir;
+  // With frames > 1: called with each frame drawn (the worker's clip for the feedback page).
+  std::function<Result<void>(const Image8&)> eachFrame;
 };
 
 struct GradedSubmission {

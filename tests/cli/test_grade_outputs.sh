@@ -5,8 +5,9 @@
 # derived here from the row's statuses and FLIP, not read back; JUnit XML valid against the
 # schema CI systems read (tests/data/junit/junit.xsd, with xmllint) and holding each check,
 # Gradescope's results.json with the fields and types its specification names, and bad rubrics.
-# Usage: test_grade_outputs.sh path/to/shadelab
+# Usage: test_grade_outputs.sh path/to/shadelab path/to/clip_frame
 source "$(dirname "$0")/cli_lib.sh" "$1"
+frame="$(realpath "$2")"  # tests/tools/clip_frame: a clip decoded
 
 class="$tmp/class"
 mkdir -p "$class"/{ann,ben,cat,dan,eli}
@@ -125,6 +126,11 @@ assert not rows["lambert"]["passed"] and rows["lambert"]["failed"] == [] and row
 else
   bad "grade --as brdf: exit $? ($(cat "$tmp/err"))"
 fi
+
+# grade --frames N: each submission's frames as a clip on its feedback page (WebM, in order).
+if "$bin" grade diffuse "$class/ann" --as diffuse --size 96x54 --frames 8 --fps 24 -o "$tmp/frames" \
+    >"$tmp/out" 2>"$tmp/err" && "$frame" "$tmp/frames/ann/clip.webm" | grep -q "^frames 8 fps 24 codec vp9" &&
+  grep -q '<video id="clip" src="clip.webm"' "$tmp/frames/ann/feedback.html"; then ok; else bad "grade --frames' clip: $(cat "$tmp/err")"; fi
 
 expect_error "--gradescope with two submissions" "--gradescope writes one submission's results.json" \
   grade diffuse "$class/ann" "$class/ben" --as diffuse --gradescope "$tmp/x.json" -o "$tmp/r2"
