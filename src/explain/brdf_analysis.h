@@ -30,7 +30,7 @@ glm::vec3 directionAt(float thetaDegrees, float phiDegrees);
 // N itself and the last eight grazing (89.99 degrees from N, every 45 degrees of azimuth).
 std::vector<glm::vec3> spreadDirections(int count);
 
-// f_r in channel c from a value the lab's brdf returned for a light at L (per steradian).
+// f_r (per steradian, each channel) from a value the lab's brdf returned for a light at L.
 glm::vec3 brdfValue(const glm::vec3& labValue, const glm::vec3& L);
 
 struct AlbedoAngle {

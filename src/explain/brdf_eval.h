@@ -37,7 +37,7 @@ class BrdfEvaluator {
   static Result<std::unique_ptr<BrdfEvaluator>> create(const Scene& scene,
                                                        const std::string& shaderDir,
                                                        const std::string& name);
-  // The lab's brdf(s, l) for each pair: N, X, Y the lab lab's frame, uv (0.5, 0.5), a white
+  // The lab's brdf(s, l) for each pair: N, X, Y the lab's frame, uv (0.5, 0.5), a white
   // vertex color, the light's L with d2 = 1, cone and visibility 1.
   Result<void> evaluate(const std::vector<DirectionPair>& pairs, std::vector<glm::vec3>& out);
   BrdfFunction function() {
