@@ -61,6 +61,7 @@ target_link_libraries(shadelab_import PUBLIC shadelab_scene PRIVATE tinyobjloade
 add_library(shadelab_gpu STATIC
   gpu/buffer.cpp
   gpu/context.cpp
+  gpu/cube_target.cpp
   gpu/cubemap.cpp
   gpu/debug.cpp
   gpu/framebuffer.cpp

@@ -52,6 +52,7 @@ add_executable(gl_tests
   gl/test_gl_foreign.cpp
   gl/test_gl_screen.cpp
   gl/test_gl_channels.cpp
+  gl/test_gl_shadertoy_cube.cpp
   gl/test_gl_shadertoy_json.cpp
   gl/test_gl_wild.cpp
   gl/test_gl_directives.cpp

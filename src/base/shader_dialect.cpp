@@ -13,14 +13,44 @@ namespace shadelab {
 bool isShadertoy(const ShaderSource& source) {
   static const std::regex mainDefined(R"(\bvoid\s+main\s*\()");
   std::string code = withoutComments(source.text);
-  return hasWord(code, "mainImage") && !std::regex_search(code, mainDefined);
+  return (hasWord(code, "mainImage") || hasWord(code, "mainCubemap")) &&
+         !std::regex_search(code, mainDefined);
+}
+
+// Shadertoy's main() for a cube-map pass (its pass.js): each face drawn with the ray from the
+// cube's centre through the face's pixel, the corners of face f (GL's order) at
+// shadelab_cubeCorners[4f..4f+3] — bottom left, bottom right, top right, top left of the
+// drawn face.
+static std::string cubemapMain() {
+  return "uniform int shadelab_cubeFace;\n"
+         "const vec3 shadelab_cubeCorners[24] = vec3[24](\n"
+         "  vec3(1, 1, 1), vec3(1, 1, -1), vec3(1, -1, -1), vec3(1, -1, 1),\n"
+         "  vec3(-1, 1, -1), vec3(-1, 1, 1), vec3(-1, -1, 1), vec3(-1, -1, -1),\n"
+         "  vec3(-1, 1, -1), vec3(1, 1, -1), vec3(1, 1, 1), vec3(-1, 1, 1),\n"
+         "  vec3(-1, -1, 1), vec3(1, -1, 1), vec3(1, -1, -1), vec3(-1, -1, -1),\n"
+         "  vec3(-1, 1, 1), vec3(1, 1, 1), vec3(1, -1, 1), vec3(-1, -1, 1),\n"
+         "  vec3(1, 1, -1), vec3(-1, 1, -1), vec3(-1, -1, -1), vec3(1, -1, -1));\n"
+         "void main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+         "  int f = 4 * shadelab_cubeFace;\n  vec2 st = gl_FragCoord.xy / iResolution.xy;\n"
+         "  vec3 rd = normalize(mix(mix(shadelab_cubeCorners[f], shadelab_cubeCorners[f + 1], "
+         "st.x),\n    mix(shadelab_cubeCorners[f + 3], shadelab_cubeCorners[f + 2], st.x), "
+         "st.y));\n"
+         "  mainCubemap(color, gl_FragCoord.xy, vec3(0.0), rd);\n  shadelab_fragColor = "
+         "color;\n}\n";
 }
 
 std::string stageEpilogue(const ShaderSource& source, ShaderStage stage) {
   if (stage != ShaderStage::Fragment || !isShadertoy(source)) return {};
+  std::string code = withoutComments(source.text);
   // A golfer's `#define mainImage(o, u) ...` is not this call's.
-  return "\n#undef mainImage\nvoid main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
-         "  mainImage(color, gl_FragCoord.xy);\n  shadelab_fragColor = color;\n}\n";
+  std::string image =
+      "void main() {\n  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+      "  mainImage(color, gl_FragCoord.xy);\n  shadelab_fragColor = color;\n}\n";
+  if (!hasWord(code, "mainCubemap")) return "\n#undef mainImage\n" + image;
+  if (!hasWord(code, "mainImage")) return "\n#undef mainCubemap\n" + cubemapMain();
+  // Both: the cube-map pass's (SHADELAB_CUBE_PASS) or the picture's.
+  return "\n#undef mainImage\n#undef mainCubemap\n#ifdef SHADELAB_CUBE_PASS\n" + cubemapMain() +
+         "#else\n" + image + "#endif\n";
 }
 
 bool usesLengthMethod(const ShaderSource& source) {

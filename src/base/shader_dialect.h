@@ -26,10 +26,12 @@ inline constexpr const char* kThreeDialectDefine = "SHADELAB_DIALECT_THREE";
 // fragment stage's linearToOutputTexel is the identity: the lab encodes the picture itself.
 // Empty where the code is not three.js's (and `force` is off).
 std::string threePrelude(const std::string& code, ShaderStage stage, bool force);
-// A Shadertoy shader: it defines mainImage(out vec4, in vec2) and no main(). stagePrelude then
-// declares Shadertoy's inputs (iResolution, iTime, iTimeDelta, iFrameRate, iFrame, iChannelTime,
-// iChannelResolution, iMouse, iDate, iSampleRate, iChannel0-3) and stageEpilogue (to go after
-// the file) writes the main() that calls mainImage with gl_FragCoord.xy.
+// A Shadertoy shader: it defines mainImage(out vec4, in vec2) or mainCubemap(out vec4, in vec2,
+// in vec3, in vec3), and no main(). stagePrelude then declares Shadertoy's inputs (iResolution,
+// iTime, iTimeDelta, iFrameRate, iFrame, iChannelTime, iChannelResolution, iMouse, iDate,
+// iSampleRate, iChannel0-3) and stageEpilogue (to go after the file) writes the main() that
+// calls mainImage with gl_FragCoord.xy, or mainCubemap with the ray through the pixel of the
+// face shadelab_cubeFace (0 to 5, set by the pass) as Shadertoy's Cube A does.
 bool isShadertoy(const ShaderSource& source);
 std::string stageEpilogue(const ShaderSource& source, ShaderStage stage);
 // Whether the code (not its comments) calls .length(): on a vector that takes GLSL 4.20 (or

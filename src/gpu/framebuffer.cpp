@@ -13,8 +13,6 @@ int resolveMsaa(int requested) {
   return std::max(1, std::min(kDefaultMsaa, int(maxSamples)));
 }
 
-namespace {
-
 // WebGL2 renders into float targets only with EXT_color_buffer_float (or _half_float): without
 // either, the linear target is RGBA8 — clamped to 0..1 and 8-bit before the post pass (darker
 // gradients band, lights above 1 clip).
@@ -24,6 +22,8 @@ GLenum drawableColorFormat(GLenum format) {
     return GL_RGBA8;
   return format;
 }
+
+namespace {
 
 RenderbufferName makeRenderbuffer(const FramebufferDesc& desc, GLenum format) {
   GLuint rb = 0;

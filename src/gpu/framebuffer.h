@@ -18,6 +18,10 @@ namespace shadelab {
 inline constexpr int kDefaultMsaa = 4;
 int resolveMsaa(int requested);
 
+// The color format a target is made in: `format`, or RGBA8 where the context cannot draw into
+// float formats (WebGL2 without EXT_color_buffer_float or _half_float).
+GLenum drawableColorFormat(GLenum format);
+
 struct FramebufferDesc {
   int width = 0;
   int height = 0;

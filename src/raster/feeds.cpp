@@ -195,8 +195,9 @@ class FeedResolver {
     for (const Dialect& d : dialects_)
       for (const DialectName& n : d.names) known_.push_back(n.uniform);
     // The lab's own names but those no user binds (its shadow arrays, its resolve's samples).
-    static const char* const internal[] = {"shadowMaps",      "shadowDepths", "sceneSamples",
-                                           "shadelabRecords", "pastToWorld",  "shellBase"};
+    static const char* const internal[] = {"shadowMaps",       "shadowDepths", "sceneSamples",
+                                           "shadelabRecords",  "pastToWorld",  "shellBase",
+                                           "shadelab_cubeFace"};
     for (const std::string& n : labNames)
       if (std::find(std::begin(internal), std::end(internal), n) == std::end(internal))
         known_.push_back(n);

@@ -4,11 +4,15 @@
 // is (display-referred) into an RGBA8 target.
 #include "raster/pass_screen.h"
 
+#include <algorithm>
+
 namespace shadelab {
 
 namespace {
 
 constexpr const char* kScreenVertexShader = "screen.vert";
+// The uniforms the passes set themselves: a cube-map pass's face (base/shader_dialect.h).
+const std::vector<std::string> kPassUniforms = {"shadelab_cubeFace"};
 
 // glslViewer's platform define (vera's Shader), which its shaders branch on.
 #if defined(__EMSCRIPTEN__)
@@ -23,10 +27,22 @@ constexpr const char* kPlatformDefine = "PLATFORM_LINUX";
 
 }  // namespace
 
-ProgramFiles screenPassFiles(const ScreenPass& pass) {
+bool readsCube(const Scene& scene, const PassChannel& channel) {
+  return channel.kind == PassChannel::Kind::Environment ||
+         (channel.kind == PassChannel::Kind::Pass && scene.passes[size_t(channel.index)].cube > 0);
+}
+
+ProgramFiles screenPassFiles(const Scene& scene, const ScreenPass& pass) {
   ProgramFiles files{
       .vertex = kScreenVertexShader, .fragment = pass.fragment, .defines = pass.defines};
   files.defines.push_back(kPlatformDefine);
+  if (pass.cube > 0) files.defines.push_back("SHADELAB_CUBE_PASS");
+  for (size_t c = 0; c < pass.channels.size() && c < 4; ++c) {
+    std::string cube = fmt::format("SHADELAB_CHANNEL{}_CUBE", c);
+    if (readsCube(scene, pass.channels[c]) &&
+        std::find(files.defines.begin(), files.defines.end(), cube) == files.defines.end())
+      files.defines.push_back(cube);
+  }
   return files;
 }
 
@@ -61,24 +77,41 @@ ScreenPasses ScreenPasses::create() {
   return passes;
 }
 
+// A pass's two targets: picture-sized buffers, or cube maps of its size.
+Result<void> ScreenPasses::addBuffers(const ScreenPass& pass, int width, int height) {
+  buffers_.emplace_back();
+  cubes_.emplace_back();
+  if (pass.cube == 0) {
+    auto buffers = passBuffers(width, height);
+    if (!buffers) return buffers.error();
+    buffers_.back() = std::move(*buffers);
+    return {};
+  }
+  for (CubeTarget& cube : cubes_.back()) {
+    auto made = CubeTarget::create(pass.cube);
+    if (!made) return makeError("pass '{}': {}", pass.name, made.error().message);
+    cube = std::move(*made);
+  }
+  return {};
+}
+
 // The passes' feeds, buffers and channel textures.
 Result<void> ScreenPasses::prepare(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets) {
   buffers_.clear();
+  cubes_.clear();
   latest_.assign(scene.passes.size(), 0);
   drawn_ = false;
   int width = targets.desc().width, height = targets.desc().height;
   for (size_t i = 0; i < scene.passes.size(); ++i) {
     const ScreenPass& pass = scene.passes[i];
-    Program* program = gpu.findProgram(screenPassFiles(pass));
+    Program* program = gpu.findProgram(screenPassFiles(scene, pass));
     if (!program) continue;
     Material material = screenPassMaterial(pass);
-    auto feeds = resolveFeeds(*program, program->sources(), material, {}, /*screen=*/true);
+    auto feeds = resolveFeeds(*program, program->sources(), material, kPassUniforms, true);
     if (!feeds) return makeError("pass '{}': {}", pass.name, feeds.error().message);
     for (const std::string& w : feeds->warnings) gpu.warn(w);
     gpu.setFeeds(program->id(), -1 - int(i), std::move(*feeds));
-    auto buffers = passBuffers(width, height);
-    if (!buffers) return buffers.error();
-    buffers_.push_back(std::move(*buffers));
+    if (auto r = addBuffers(pass, width, height); !r) return r;
   }
   prepareChannels(scene);
   return prepareTargets(scene, targets);
@@ -172,7 +205,7 @@ void ScreenPasses::bindChannels(const Scene& scene, size_t i, SceneGpu& gpu,
   for (size_t c = 0; c < pass.channels.size() && c < 4; ++c) {
     const PassChannel& channel = pass.channels[c];
     const Texture2D* texture = &gpu.white();
-    if (channel.kind == PassChannel::Kind::Pass)
+    if (channel.kind == PassChannel::Kind::Pass && !readsCube(scene, channel))
       texture =
           &buffers_[size_t(channel.index)][size_t(latest_[size_t(channel.index)])].colorTexture();
     else if (channel.kind == PassChannel::Kind::Texture)
@@ -190,6 +223,12 @@ void ScreenPasses::bindChannels(const Scene& scene, size_t i, SceneGpu& gpu,
       context.channelSizes[c] = glm::vec3(gpu.sky().size(), gpu.sky().size(), 1.0f);
       continue;
     }
+    if (readsCube(scene, channel)) {  // a cube-map pass's latest
+      size_t p = size_t(channel.index);
+      cubes_[p][size_t(latest_[p])].bind(unit);
+      context.channelSizes[c] = glm::vec3(scene.passes[p].cube, scene.passes[p].cube, 1.0f);
+      continue;
+    }
     if (channel.kind == PassChannel::Kind::SceneDepth) {
       glActiveTexture(GLenum(GL_TEXTURE0 + unit));
       glBindTexture(GL_TEXTURE_2D, sceneDepth_.depthTexture());
@@ -199,6 +238,61 @@ void ScreenPasses::bindChannels(const Scene& scene, size_t i, SceneGpu& gpu,
     texture->bind(unit);
     context.channelSizes[c] = glm::vec3(texture->width(), texture->height(), 1.0f);
   }
+}
+
+// A pass's feeds, resolved anew where its shaders were loaded again (an edit); null where they
+// no longer resolve (a warning).
+const ProgramFeeds* ScreenPasses::feedsFor(Program& program, const Scene& scene, size_t i,
+                                           SceneGpu& gpu) {
+  if (const ProgramFeeds* feeds = gpu.findFeeds(program.id(), -1 - int(i))) return feeds;
+  const ScreenPass& pass = scene.passes[i];
+  Material material = screenPassMaterial(pass);
+  auto resolved = resolveFeeds(program, program.sources(), material, kPassUniforms, true);
+  if (!resolved) {
+    gpu.warn(fmt::format("pass '{}': {}", pass.name, resolved.error().message));
+    return nullptr;
+  }
+  gpu.setFeeds(program.id(), -1 - int(i), std::move(*resolved));
+  return gpu.findFeeds(program.id(), -1 - int(i));
+}
+
+// One pass into its other buffer (a cube-map pass: each face, shadelab_cubeFace telling which),
+// which is then its latest; its levels made where a channel reads it mipmapped.
+bool ScreenPasses::drawPass(const Scene& scene, size_t i, SceneGpu& gpu,
+                            const FrameTargets& targets, const Texture2D* given,
+                            RenderStats& stats) {
+  const ScreenPass& pass = scene.passes[i];
+  Program& program = gpu.program(screenPassFiles(scene, pass));
+  glm::vec2 size = pass.cube ? glm::vec2(float(pass.cube))
+                             : glm::vec2(targets.desc().width, targets.desc().height);
+  FeedContext context{.scene = &scene, .lights = &gpu.frameLights(), .resolution = size};
+  Material material = screenPassMaterial(pass);
+  context.material = &material;
+  bindChannels(scene, i, gpu, targets, given, context);
+  program.bind();
+  for (const auto& [name, value] : pass.uniforms) setCustomUniform(program, name, value);
+  const ProgramFeeds* feeds = feedsFor(program, scene, i, gpu);
+  if (!feeds) return false;
+  applyFeeds(*feeds, context);
+  size_t write = size_t(1 - latest_[i]);
+  for (int face = 0; face < (pass.cube ? 6 : 1); ++face) {
+    if (pass.cube) {
+      cubes_[i][write].bindFace(face);
+      program.set("shadelab_cubeFace", face);
+    } else {
+      buffers_[i][write].bind();
+    }
+    quad_.draw();
+    stats.countQuad();
+  }
+  latest_[i] = int(write);
+  if (mipmapped_[i] && pass.cube) {
+    cubes_[i][write].makeMipmaps();
+  } else if (mipmapped_[i]) {  // a channel reads it mipmapped: its levels, made from this frame
+    buffers_[i][write].colorTexture().bind(0);
+    glGenerateMipmap(GL_TEXTURE_2D);
+  }
+  return true;
 }
 
 bool ScreenPasses::draw(const Scene& scene, SceneGpu& gpu, const FrameTargets& targets,
@@ -212,38 +306,9 @@ bool ScreenPasses::draw(const Scene& scene, SceneGpu& gpu, const FrameTargets& t
   glDisable(GL_FRAMEBUFFER_SRGB);  // a pass writes what it computes
 #endif
   if (sceneDepth_.id()) targets.scene().resolveTo(sceneDepth_, Framebuffer::Resolve::DepthOnly);
+  for (size_t i = 0; i < scene.passes.size(); ++i)
+    if (!drawPass(scene, i, gpu, targets, given, stats)) return false;
   int width = targets.desc().width, height = targets.desc().height;
-  for (size_t i = 0; i < scene.passes.size(); ++i) {
-    const ScreenPass& pass = scene.passes[i];
-    Program& program = gpu.program(screenPassFiles(pass));
-    FeedContext context{
-        .scene = &scene, .lights = &gpu.frameLights(), .resolution = glm::vec2(width, height)};
-    Material material = screenPassMaterial(pass);
-    context.material = &material;
-    bindChannels(scene, i, gpu, targets, given, context);
-    int write = 1 - latest_[i];
-    buffers_[i][size_t(write)].bind();
-    program.bind();
-    for (const auto& [name, value] : pass.uniforms) setCustomUniform(program, name, value);
-    const ProgramFeeds* feeds = gpu.findFeeds(program.id(), -1 - int(i));
-    if (!feeds) {  // the shaders were loaded again (an edit): their feeds are resolved anew
-      auto resolved = resolveFeeds(program, program.sources(), material, {}, /*screen=*/true);
-      if (!resolved) {
-        gpu.warn(fmt::format("pass '{}': {}", pass.name, resolved.error().message));
-        return false;
-      }
-      gpu.setFeeds(program.id(), -1 - int(i), std::move(*resolved));
-      feeds = gpu.findFeeds(program.id(), -1 - int(i));
-    }
-    applyFeeds(*feeds, context);
-    quad_.draw();
-    stats.countQuad();
-    latest_[i] = write;
-    if (mipmapped_[i]) {  // a channel reads it mipmapped: its levels, made from this frame
-      buffers_[i][size_t(write)].colorTexture().bind(0);
-      glGenerateMipmap(GL_TEXTURE_2D);
-    }
-  }
   const Framebuffer& last = buffers_.back()[size_t(latest_.back())];
   glBindFramebuffer(GL_READ_FRAMEBUFFER, last.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, output_.id());

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "gpu/cube_target.h"
 #include "gpu/framebuffer.h"
 #include "gpu/texture.h"
 #include "raster/frame_targets.h"
@@ -14,9 +15,12 @@
 
 namespace shadelab {
 
+// Whether a pass's channel is read as a samplerCube: the sky, or a cube-map pass.
+bool readsCube(const Scene& scene, const PassChannel& channel);
 // A screen pass's program (screen.vert and its fragment shader, with glslViewer's platform
-// define) and the material its feeds are resolved for.
-ProgramFiles screenPassFiles(const ScreenPass& pass);
+// define, SHADELAB_CHANNELn_CUBE for each cube channel, SHADELAB_CUBE_PASS for a cube-map pass)
+// and the material its feeds are resolved for.
+ProgramFiles screenPassFiles(const Scene& scene, const ScreenPass& pass);
 Material screenPassMaterial(const ScreenPass& pass);
 
 class ScreenPasses {
@@ -44,9 +48,14 @@ class ScreenPasses {
   void bindChannels(const Scene& scene, size_t i, SceneGpu& gpu, const FrameTargets& targets,
                     const Texture2D* given, FeedContext& context) const;
   void prepareChannels(const Scene& scene);
+  Result<void> addBuffers(const ScreenPass& pass, int width, int height);
   Result<void> prepareTargets(const Scene& scene, const FrameTargets& targets);
+  const ProgramFeeds* feedsFor(Program& program, const Scene& scene, size_t i, SceneGpu& gpu);
+  bool drawPass(const Scene& scene, size_t i, SceneGpu& gpu, const FrameTargets& targets,
+                const Texture2D* given, RenderStats& stats);
 
-  std::vector<std::array<Framebuffer, 2>> buffers_;
+  std::vector<std::array<Framebuffer, 2>> buffers_;  // a picture-sized pass's
+  std::vector<std::array<CubeTarget, 2>> cubes_;     // a cube-map pass's
   std::vector<int> latest_;  // which of a pass's two buffers holds its latest
   std::map<ChannelKey, Texture2D> channelTextures_;   // texture channels
   std::vector<std::array<SamplerName, 4>> samplers_;  // per pass and channel: its settings, or 0

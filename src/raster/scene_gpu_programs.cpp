@@ -100,7 +100,7 @@ std::vector<ProgramFiles> SceneGpu::sceneProgramFiles(const Scene& scene,
       files.push_back(programFiles(m, features, draw));
     }
   }
-  for (const ScreenPass& pass : scene.passes) files.push_back(screenPassFiles(pass));
+  for (const ScreenPass& pass : scene.passes) files.push_back(screenPassFiles(scene, pass));
   return files;
 }
 

@@ -102,8 +102,8 @@ struct ChannelSampler {
   bool operator==(const ChannelSampler&) const = default;
 };
 struct PassChannel {
-  // SceneDepth: its depth buffer, in r; Environment: the sky's cube map (a samplerCube channel:
-  // the pass's SHADELAB_CHANNELn_CUBE define declares it so).
+  // SceneDepth: its depth buffer, in r; Environment: the sky's cube map. That and a cube-map
+  // pass are samplerCube channels (the pass is compiled with SHADELAB_CHANNELn_CUBE defined).
   enum class Kind { Pass, Texture, Scene, SceneDepth, Environment };
   Kind kind = Kind::Scene;
   int index = -1;  // Pass: which (itself or a later one: its previous frame); Texture: which
@@ -124,6 +124,9 @@ struct ScreenPass {
   std::vector<std::string> defines;         // "NAME" or "NAME VALUE" (glslViewer's BUFFER_0 ...)
   std::map<std::string, std::string> bind;  // uniform -> system value, as a material's
   std::map<std::string, UniformValue> uniforms;  // its annotated uniforms' Params
+  // A cube-map pass (Shadertoy's Cube A): drawn once per face into six square faces of this
+  // size, read by a channel as a samplerCube; 0: a picture-sized pass.
+  int cube = 0;
   bool operator==(const ScreenPass&) const = default;
 };
 

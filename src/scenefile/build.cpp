@@ -208,8 +208,8 @@ struct Builder {
   }
 
   // "passes": [{"name", "fragment", "channels": [pass name | texture key | "scene" |
-  // "scene.depth" | {"source", sampler settings}] (scenefile/pass_channels.h), "defines",
-  // "bind"}].
+  // "scene.depth" | "environment" | {"source", sampler settings}] (scenefile/pass_channels.h),
+  // "defines", "bind", "cube": a face's size}].
   Result<void> passes(const JsonValue& root) {
     if (!root.has("passes")) return {};
     JsonValue list = root.at("passes");
@@ -218,7 +218,8 @@ struct Builder {
     std::map<std::string, int> named;
     for (size_t i = 0; i < list.size(); ++i) {
       JsonValue p = list.at(i);
-      if (auto r = p.checkObject({"name", "fragment", "channels", "defines", "bind"}); !r) return r;
+      if (auto r = p.checkObject({"name", "fragment", "channels", "defines", "bind", "cube"}); !r)
+        return r;
       auto name =
           p.has("name") ? p.at("name").string() : Result<std::string>(fmt::format("pass{}", i));
       if (!name) return name.error();
@@ -234,6 +235,7 @@ struct Builder {
       scene.passes.push_back({.name = *name, .fragment = resolvePath(doc, *fragment)});
       if (auto r = passDefinesAndBindings(p, scene.passes.back()); !r) return r;
       scene.passes.back().uniforms = annotatedValues(doc, passKey(i), params);
+      if (auto r = cubePass(p, i + 1 == list.size(), scene.passes.back()); !r) return r;
     }
     for (size_t i = 0; i < list.size(); ++i) {
       JsonValue p = list.at(i);
@@ -246,6 +248,16 @@ struct Builder {
         scene.passes[i].channels.push_back(*channel);
       }
     }
+    return {};
+  }
+
+  // A cube-map pass's "cube": the size of its faces; the last pass, the picture, is none.
+  static Result<void> cubePass(const JsonValue& p, bool last, ScreenPass& pass) {
+    if (!p.has("cube")) return {};
+    auto size = p.at("cube").integer(1, 4096);
+    if (!size) return size.error();
+    if (last) return p.at("cube").fail("the last pass is the picture: it cannot be a cube map");
+    pass.cube = *size;
     return {};
   }
 

@@ -136,6 +136,7 @@ Result<OrderedJson> passesJson(const Scene& scene, Exporter& e) {
     if (!channels.empty()) p["channels"] = channels;
     if (!pass.defines.empty()) p["defines"] = pass.defines;
     if (!pass.bind.empty()) p["bind"] = pass.bind;
+    if (pass.cube > 0) p["cube"] = pass.cube;
     passes.push_back(std::move(p));
   }
   return passes;

@@ -14,6 +14,7 @@
 #include "base/file.h"
 #include "base/glsl_text.h"
 #include "base/shader_dialect.h"
+#include "base/shader_source.h"
 #include "scenefile/animation.h"
 #include "scenefile/document.h"
 #include "scenefile/shadertoy_directives.h"
@@ -157,6 +158,23 @@ int countBranches(const std::string& text, const char* keyword) {
   return int(found.size());
 }
 
+// A lone Shadertoy cube-map pass (mainCubemap, no mainImage) shown all round: its cube at the
+// site's size, then the picture an equirectangular panorama of it (longitude across, -z in the
+// middle; latitude up), drawn by an inline shader beside the file.
+Json cubePanorama(const std::string& fragment) {
+  std::string viewer = fragment + " [panorama]";
+  setInlineShaderFile(
+      viewer,
+      "// The cube map all round: longitude across (-z in the middle), latitude up.\n"
+      "void mainImage(out vec4 fragColor, in vec2 fragCoord) {\n"
+      "  vec2 uv = fragCoord / iResolution.xy;\n"
+      "  float lon = (2.0 * uv.x - 1.0) * 3.14159265, lat = (uv.y - 0.5) * 3.14159265;\n"
+      "  vec3 d = vec3(cos(lat) * sin(lon), sin(lat), -cos(lat) * cos(lon));\n"
+      "  fragColor = vec4(texture(iChannel0, d).rgb, 1.0);\n}\n");
+  return Json::array({{{"name", "cube"}, {"fragment", fragment}, {"cube", 1024}},
+                      {{"name", "image"}, {"fragment", viewer}, {"channels", {"cube"}}}});
+}
+
 // The passes of one screen shader file: glslViewer's buffers (u_bufferN, each drawn with
 // BUFFER_N defined), then its double buffers (u_doubleBufferN, DOUBLE_BUFFER_N: each reads its
 // own previous frame), then the picture, each reading all of them as glslViewer feeds them.
@@ -164,6 +182,10 @@ Result<Json> screenPasses(const std::string& path) {
   auto text = readTextFile(path);
   if (!text) return text.error();
   std::string fragment = fs::absolute(path).lexically_normal().string();
+  std::string code = withoutComments(*text);
+  if (isShadertoy(ShaderSource{.text = code}) && hasWord(code, "mainCubemap") &&
+      !hasWord(code, "mainImage"))
+    return cubePanorama(fragment);
   int buffers = countBranches(*text, "BUFFER"), doubles = countBranches(*text, "DOUBLE_BUFFER");
   if (buffers + doubles > 4)
     return makeError("{}: {} buffers and {} double buffers: the lab gives a pass at most 4", path,

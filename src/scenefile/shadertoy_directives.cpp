@@ -53,7 +53,6 @@ struct Reader {
   bool structure = true;    // false: a re-read (an edit) rewrites lines, channels left alone
   std::string keyboard;     // the keyboard's inline file, once made
   std::string environment;  // the sky's faces, a pattern with '*', where a channel is a cube map
-  std::map<std::string, std::vector<std::string>> defines;  // file -> its cube channels' defines
 
   // A path written in `from` (line `line`), "file://" or not: found, inside the folder.
   Result<std::string> resolve(const std::string& from, size_t line, std::string written) {
@@ -141,7 +140,6 @@ Result<void> Reader::channel(const std::string& path, size_t number, int n,
                        environment);
     environment = star;
     settings["source"] = "environment";
-    defines[path].push_back(fmt::format("SHADELAB_CHANNEL{}_CUBE", n));
   } else if (what.starts_with("https://") || what.starts_with("http://")) {
     warnings.push_back(
         fmt::format("{}:{}: iChannel{} \"{}\": nothing is downloaded: drawn "
@@ -298,7 +296,6 @@ Result<Json> shaderToyDirectivesScene(const std::string& path, std::vector<std::
     }
     Json p = {{"name", names[f]}, {"fragment", f}};
     if (!list.empty()) p["channels"] = list;
-    if (!reader.defines[f].empty()) p["defines"] = reader.defines[f];
     passes.push_back(p);
   }
   Json doc = {{"shadelab", 1},

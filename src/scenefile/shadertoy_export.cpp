@@ -16,6 +16,8 @@ namespace fs = std::filesystem;
 
 constexpr int kBufferIds[] = {257, 258, 259, 260};
 constexpr int kImageId = 37;
+constexpr int kCubeId = 41;  // Cube A's
+constexpr int kCube = -1;    // in `buffers`: the cube-map pass
 
 std::string flag(bool b) {
   return b ? "true" : "false";
@@ -58,11 +60,11 @@ struct Writer {
     return out;
   }
 
-  // One channel as an input: a buffer by its id, a texture by its file.
+  // One channel as an input: a buffer or Cube A by its id, a texture or the sky by its file.
   Result<Json> input(const Json& channel, int index, const std::map<std::string, int>& buffers) {
     std::string source =
         channel.is_string() ? channel.get<std::string>() : channel.value("source", "");
-    bool texture = !buffers.count(source);
+    bool texture = !buffers.count(source) && source != "environment";
     Json sampler = {{"filter", texture ? "mipmap" : "linear"},
                     {"wrap", texture ? "repeat" : "clamp"},
                     {"vflip", "true"},
@@ -75,6 +77,11 @@ struct Writer {
         if (channel.contains(key)) sampler[key] = flag(channel[key].get<bool>());
     }
     Json in = {{"channel", index}, {"sampler", sampler}, {"published", 1}};
+    if (buffers.count(source) && buffers.at(source) == kCube) {
+      in.update({{"id", kCubeId}, {"src", "/media/previz/cubemap00.png"}, {"ctype", "cubemap"}});
+      return in;
+    }
+    if (source == "environment") return sky(in, index);
     if (!texture) {
       int b = buffers.at(source);
       in.update({{"id", kBufferIds[b]},
@@ -103,7 +110,73 @@ struct Writer {
     in.update({{"id", source}, {"src", src}, {"ctype", "texture"}});
     return in;
   }
+
+  // The sky as a cube-map input: its faces' file ('*' taken out: Shadertoy's first face, the
+  // others _1 to _5); a sky of no files is left empty.
+  Json sky(Json in, int index) {
+    const Json& env = doc.contains("environment") ? doc["environment"] : Json::object();
+    std::string file = env.value("file", "");
+    if (file.find('*') == std::string::npos) {
+      warnings.push_back(fmt::format(
+          "channel {}: the sky is no six faces of files, and Shadertoy takes files: left empty",
+          index));
+      return Json();
+    }
+    file.erase(file.find('*'), 1);
+    in.update({{"id", "sky"}, {"src", file}, {"ctype", "cubemap"}});
+    in["sampler"]["filter"] = "linear";
+    in["sampler"]["wrap"] = "clamp";
+    return in;
+  }
 };
+
+// Which buffer each pass but the last is (0 to 3 in order, kCube for a cube-map pass).
+Result<std::map<std::string, int>> bufferLetters(const Json& passes) {
+  std::map<std::string, int> buffers;
+  int next = 0;
+  bool cube = false;
+  for (size_t i = 0; i + 1 < passes.size(); ++i) {
+    std::string name = passes[i]["name"];
+    if (passes[i].contains("cube") && cube)
+      return makeError("pass '{}': a second cube-map pass, and Shadertoy has one (Cube A)", name);
+    if (passes[i].contains("cube")) {
+      buffers[name] = kCube;
+      cube = true;
+    } else if (next == 4) {
+      return makeError("pass '{}': a fifth buffer, and Shadertoy has four (A to D)", name);
+    } else {
+      buffers[name] = next++;
+    }
+  }
+  return buffers;
+}
+
+// One pass as Shadertoy's: its code, its inputs, its output's id, name and type.
+Result<Json> renderPass(Writer& w, const Json& p, bool image,
+                        const std::map<std::string, int>& buffers) {
+  std::string name = p["name"];
+  std::set<std::string> seen;
+  auto code = w.code((w.dir / p["fragment"].get<std::string>()).string(), seen, true);
+  if (!code) return makeError("pass '{}': {}", name, code.error().message);
+  if (!isShadertoy(ShaderSource{.text = withoutComments(w.common + *code)}))
+    return makeError(
+        "pass '{}' is no Shadertoy pass: it defines no mainImage or mainCubemap (or a main)", name);
+  Json inputs = Json::array();
+  const Json& channels = p.contains("channels") ? p["channels"] : Json::array();
+  for (size_t c = 0; c < channels.size(); ++c) {
+    auto in = w.input(channels[c], int(c), buffers);
+    if (!in) return makeError("pass '{}': {}", name, in.error().message);
+    if (!in->is_null()) inputs.push_back(*in);
+  }
+  int b = image ? 0 : buffers.at(name);
+  int id = image ? kImageId : b == kCube ? kCubeId : kBufferIds[b];
+  std::string shown = image        ? std::string("Image")
+                      : b == kCube ? std::string("Cube A")
+                                   : fmt::format("Buffer {}", char('A' + b));
+  return Json{{"inputs", inputs},  {"outputs", {{{"id", id}, {"channel", 0}}}},
+              {"code", *code},     {"name", shown},
+              {"description", ""}, {"type", image ? "image" : b == kCube ? "cubemap" : "buffer"}};
+}
 
 }  // namespace
 
@@ -113,34 +186,14 @@ Result<std::string> shadertoyJson(const Json& doc, const std::string& dir,
     return makeError("the scene has a 3D part (nodes): Shadertoy's JSON holds screen passes only");
   if (!doc.contains("passes")) return makeError("the scene has no passes: nothing for Shadertoy");
   const Json& passes = doc["passes"];
-  if (passes.size() > 5)
-    return makeError("{} passes: Shadertoy has four buffers and the image", passes.size());
+  auto buffers = bufferLetters(passes);
+  if (!buffers) return buffers.error();
   Writer w{doc, fs::path(dir), warnings};
-  std::map<std::string, int> buffers;
-  for (size_t i = 0; i + 1 < passes.size(); ++i) buffers[passes[i]["name"]] = int(i);
   Json renderpass = Json::array();
   for (size_t i = 0; i < passes.size(); ++i) {
-    const Json& p = passes[i];
-    std::string name = p["name"];
-    bool image = i + 1 == passes.size();
-    std::set<std::string> seen;
-    auto code = w.code((w.dir / p["fragment"].get<std::string>()).string(), seen, true);
-    if (!code) return makeError("pass '{}': {}", name, code.error().message);
-    if (!isShadertoy(ShaderSource{.text = withoutComments(w.common + *code)}))
-      return makeError("pass '{}' is no Shadertoy pass: it defines no mainImage (or a main)", name);
-    Json inputs = Json::array();
-    const Json& channels = p.contains("channels") ? p["channels"] : Json::array();
-    for (size_t c = 0; c < channels.size(); ++c) {
-      auto in = w.input(channels[c], int(c), buffers);
-      if (!in) return makeError("pass '{}': {}", name, in.error().message);
-      if (!in->is_null()) inputs.push_back(*in);
-    }
-    renderpass.push_back({{"inputs", inputs},
-                          {"outputs", {{{"id", image ? kImageId : kBufferIds[i]}, {"channel", 0}}}},
-                          {"code", *code},
-                          {"name", image ? "Image" : fmt::format("Buffer {}", char('A' + i))},
-                          {"description", ""},
-                          {"type", image ? "image" : "buffer"}});
+    auto pass = renderPass(w, passes[i], i + 1 == passes.size(), *buffers);
+    if (!pass) return pass.error();
+    renderpass.push_back(*pass);
   }
   if (!w.common.empty())
     renderpass.push_back({{"inputs", Json::array()},

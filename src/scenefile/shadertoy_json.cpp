@@ -26,6 +26,11 @@ constexpr BufferId kBuffers[] = {{"Buffer A", 257, "4dXGR8"},
                                  {"Buffer C", 259, "4sXGR8"},
                                  {"Buffer D", 260, "XdfGR8"}};
 constexpr const char* kPassNames[] = {"BufferA", "BufferB", "BufferC", "BufferD"};
+// Its one cube-map pass, Cube A: its output's id, and the preview an input reading it names.
+constexpr int kCubeNumber = 41;
+constexpr const char* kCubeOld = "4dX3Rr";
+constexpr const char* kCubeName = "CubeA";
+constexpr int kCubeSize = 1024;  // a face's size on the site
 
 // The buffer (0 to 3) an output's or input's id names, or -1.
 int bufferOfId(const Json& id) {
@@ -39,6 +44,15 @@ int bufferOfSrc(const std::string& src) {
   for (int i = 0; i < 4; ++i)
     if (src.ends_with(fmt::format("/media/previz/buffer0{}.png", i))) return i;
   return -1;
+}
+// Whether an input names Cube A: by its id, else by its preview.
+bool isCubeA(const JsonValue& input, const std::string& src) {
+  if (input.has("id")) {
+    const Json& id = input.at("id").json();
+    return (id.is_number_integer() && id.get<int>() == kCubeNumber) ||
+           (id.is_string() && (id == kCubeOld || id == std::to_string(kCubeNumber)));
+  }
+  return src.ends_with("/media/previz/cubemap00.png");
 }
 
 // The shader object in any of the three shapes.
@@ -73,10 +87,9 @@ struct Reader {
   Json textures = Json::object();
   std::map<std::string, std::string> files;       // a texture file's name: its key
   Json environment;                               // the sky, where a cube-map input reads one
-  std::vector<std::string> cubeDefines;           // the pass being read: its cube-map channels
-  int channelIndex = 0;                           // the input being read: its channel
   std::string commonFile;                         // the Common pass's inline file, or empty
   std::array<int, 4> bufferPass{-1, -1, -1, -1};  // renderpass index of each buffer
+  int cube = -1;                                  // of Cube A
   int image = -1;
 
   std::string dir() const { return fs::absolute(path).parent_path().string(); }
@@ -109,9 +122,12 @@ struct Reader {
         if (!which) return which.error();
         if (bufferPass[size_t(*which)] >= 0) return p.fail("a second {}", kBuffers[*which].name);
         bufferPass[size_t(*which)] = int(i);
+      } else if (*type == "cubemap") {
+        if (cube >= 0) return p.fail("a second cube-map pass (Shadertoy has one, Cube A)");
+        cube = int(i);
       } else {
-        warnings.push_back(fmt::format("{}: {} pass not run (the lab has no {} passes)", p.where(),
-                                       *type, *type == "sound" ? "sound" : "cube-map"));
+        warnings.push_back(
+            fmt::format("{}: sound pass not run (the lab has no sound passes)", p.where()));
       }
     }
     if (image < 0) return passes.fail("no pass of type \"image\"");
@@ -217,9 +233,12 @@ Result<Json> Reader::channel(const JsonValue& input) {
     out["source"] = kPassNames[b];
   } else if (*ctype == "texture") {
     out["source"] = textureFor(input, *src);
+  } else if (*ctype == "cubemap" && isCubeA(input, *src)) {
+    if (cube < 0) return input.fail("reads Cube A, which this shader has no pass for");
+    out["source"] = kCubeName;
+    texture = false;
   } else if (*ctype == "cubemap") {
     out["source"] = "environment";
-    cubeDefines.push_back(fmt::format("SHADELAB_CHANNEL{}_CUBE", channelIndex));
     cubeFor(input, *src);
   } else if (*ctype == "keyboard") {
     out["source"] = solid("keyboard", 0.0f);  // no key is down, none was pressed
@@ -259,7 +278,6 @@ Result<Json> Reader::pass(const JsonValue& p, const std::string& name) {
     prefix = fmt::format("#include \"{}\"\n#line 1\n", fs::path(commonFile).filename().string());
   setInlineShaderFile(file, prefix + *code);
   Json channels = Json::array();
-  cubeDefines.clear();
   if (p.has("inputs")) {
     JsonValue inputs = p.at("inputs");
     if (!inputs.isArray()) return inputs.fail("expected an array of inputs");
@@ -271,7 +289,6 @@ Result<Json> Reader::pass(const JsonValue& p, const std::string& name) {
       auto n = input.at("channel").integer(0, 3);
       if (!n) return n.error();
       if (!slots[size_t(*n)].is_null()) return input.fail("a second input on channel {}", *n);
-      channelIndex = *n;
       auto c = channel(input);
       if (!c) return c.error();
       slots[size_t(*n)] = *c;
@@ -283,7 +300,7 @@ Result<Json> Reader::pass(const JsonValue& p, const std::string& name) {
   }
   Json out = {{"name", name}, {"fragment", file}};
   if (!channels.empty()) out["channels"] = channels;
-  if (!cubeDefines.empty()) out["defines"] = cubeDefines;
+  if (name == kCubeName) out["cube"] = kCubeSize;
   return out;
 }
 
@@ -311,6 +328,11 @@ Result<Json> shadertoyScene(const Json& json, const std::string& path,
   for (int b = 0; b < 4; ++b) {
     if (reader.bufferPass[size_t(b)] < 0) continue;
     auto p = reader.pass(passes.at(size_t(reader.bufferPass[size_t(b)])), kPassNames[b]);
+    if (!p) return p.error();
+    list.push_back(*p);
+  }
+  if (reader.cube >= 0) {  // after the buffers, before the image, as the site draws them
+    auto p = reader.pass(passes.at(size_t(reader.cube)), kCubeName);
     if (!p) return p.error();
     list.push_back(*p);
   }
