@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <set>
 
 #include "base/file.h"
 #include "base/glsl_text.h"
@@ -53,6 +54,7 @@ struct Reader {
   bool structure = true;    // false: a re-read (an edit) rewrites lines, channels left alone
   std::string keyboard;     // the keyboard's inline file, once made
   std::string environment;  // the sky's faces, a pattern with '*', where a channel is a cube map
+  std::set<std::string> cubes;  // files that are Shadertoy's cube-map passes (mainCubemap)
 
   // A path written in `from` (line `line`), "file://" or not: found, inside the folder.
   Result<std::string> resolve(const std::string& from, size_t line, std::string written) {
@@ -104,6 +106,8 @@ Result<void> Reader::file(const std::string& path) {
     return rewriteLines(again, path, now);
   });
   order.push_back(path);
+  std::string code = withoutComments(*text);
+  if (hasWord(code, "mainCubemap") && !hasWord(code, "mainImage")) cubes.insert(path);
   return {};
 }
 
@@ -183,10 +187,13 @@ Result<void> Reader::setting(const std::string& path, size_t number, const std::
   } else if (key == "WrapMode" && (value == "Clamp" || value == "Repeat")) {
     c["wrap"] = value == "Clamp" ? "clamp" : "repeat";
   } else if (key == "Type" && value == "CubeMap") {
-    if (c.value("source", "") != "environment")  // a cube map is a pattern with '{}'
+    // A cube map is a pattern with '{}', or a cube-map pass (a file of mainCubemap).
+    std::string source = c.value("source", "");
+    if (source != "environment" && !cubes.count(source))
       warnings.push_back(fmt::format(
-          "{}:{}: iChannel{}: a cube map is a path with '{{}}'; this one is not drawn as one", path,
-          number, n));
+          "{}:{}: iChannel{}: a cube map is a path with '{{}}' or a file defining mainCubemap; "
+          "this one is not drawn as one",
+          path, number, n));
   } else {
     return makeError(
         "{}:{}: #iChannel{}::{} \"{}\": expected MinFilter or MagFilter \"Nearest\", "
@@ -296,6 +303,7 @@ Result<Json> shaderToyDirectivesScene(const std::string& path, std::vector<std::
     }
     Json p = {{"name", names[f]}, {"fragment", f}};
     if (!list.empty()) p["channels"] = list;
+    if (reader.cubes.count(f) && f != reader.order.back()) p["cube"] = 1024;  // Shadertoy's size
     passes.push_back(p);
   }
   Json doc = {{"shadelab", 1},

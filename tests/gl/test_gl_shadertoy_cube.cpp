@@ -92,8 +92,7 @@ TEST_F(ShadertoyCubeTest, CubeAIsDrawnFaceByFaceAndReadsItself) {
 
 // Catches a scene file's "cube" not read or not written back, a channel naming a cube-map pass
 // not declared a samplerCube, or export --shadertoy losing Cube A (its type, its id 41, an
-// input reading it); and a cube on the last pass, a size out of range, a second Cube A or an
-// input reading a missing one taken instead of one line naming the place.
+// input reading it).
 TEST_F(ShadertoyCubeTest, ASceneFilesCubePassAndItsWayBack) {
   dir.write("sky.frag",
             "void mainCubemap(out vec4 c, in vec2 p, in vec3 o, in vec3 d) {\n"
@@ -133,7 +132,11 @@ TEST_F(ShadertoyCubeTest, ASceneFilesCubePassAndItsWayBack) {
   ASSERT_EQ(b->passes.size(), 2u);
   EXPECT_EQ(b->passes[0].cube, 1024) << "Shadertoy's size";
   EXPECT_EQ(b->passes[1].channels, up->scene.passes[1].channels);
-  // What is wrong is one line naming its place.
+}
+
+// Catches a cube on the last pass, a size out of range, a second Cube A or an input reading a
+// missing one taken (or crashing) instead of one line naming the place.
+TEST_F(ShadertoyCubeTest, AWrongCubeMapPassIsOneLineNamingThePlace) {
   auto refused = [&](const std::string& text) {
     auto r = loadSceneFile(dir.write("bad.json", text));
     return r ? std::string("(no error)") : r.error().message;
@@ -183,6 +186,28 @@ TEST_F(ShadertoyCubeTest, ALoneCubeMapShaderIsShownAllRound) {
         << "(" << p.x << ", " << p.y << ") sees " << seen.x << " " << seen.y << " " << seen.z;
   }
   EXPECT_EQ(test::pixelAt(image, 3 * kW / 4, kH / 2).x > 240, true) << "+x a quarter right";
+}
+
+// Catches the shader-toy extension's cube-map buffer (a file of mainCubemap on a channel of
+// ::Type "CubeMap") drawn as a picture-sized pass read as a sampler2D, or warned about.
+TEST_F(ShadertoyCubeTest, TheShaderToyExtensionsCubeMapBufferIsACubePass) {
+  dir.write("cube.glsl",
+            "void mainCubemap(out vec4 c, in vec2 p, in vec3 o, in vec3 d) {\n"
+            "  c = vec4(0.5 + 0.5 * d, 1.0);\n}\n");
+  std::string main = dir.write("main.glsl",
+                               "#iChannel2 \"file://cube.glsl\"\n#iChannel2::Type \"CubeMap\"\n"
+                               "void mainImage(out vec4 c, in vec2 p) {\n"
+                               "  c = vec4(texture(iChannel2, vec3(0, 0, 1)).rgb, 1.0);\n}\n");
+  auto spec = openScene(main);
+  ASSERT_TRUE(spec) << spec.error().message;
+  std::vector<std::string> warnings;
+  auto up = test::uploadScene(**spec, kW, kH, warnings);
+  ASSERT_TRUE(up) << up.error().message;
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  ASSERT_EQ(up->scene.passes.size(), 2u);
+  EXPECT_EQ(up->scene.passes[0].cube, 1024);
+  up->renderer->render(up->scene);
+  EXPECT_EQ(test::pixelAt(up->renderer->readback(), 5, 5), glm::ivec3(128, 128, 255));
 }
 
 }  // namespace

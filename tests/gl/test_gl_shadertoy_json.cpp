@@ -179,6 +179,16 @@ TEST_F(ShadertoyJsonTest, ACubeMapInputIsItsSixFaces) {
   };
   EXPECT_EQ(at(2), colors[0]) << "+X: the file itself";
   EXPECT_EQ(at(20), colors[2]) << "+Y: its _2";
+  // export --shadertoy writes the sky back as the cube-map input it was.
+  std::string out = dir.path("back.json");
+  auto text = exportScene(*spec, defaultParams(*spec), 0.0f, out, warnings);
+  ASSERT_TRUE(text) << text.error().message;
+  auto doc = parseJson(*text, out);
+  ASSERT_TRUE(doc);
+  auto back = scene_file::shadertoyJson(*doc, dir.path(), warnings);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_NE(back->find("\"ctype\": \"cubemap\""), std::string::npos) << *back;
+  EXPECT_NE(back->find("\"src\": \"cube.png\""), std::string::npos) << *back;
   std::filesystem::remove(dir.path("cube_3.png"));
   warnings.clear();
   auto missing = load(toy);

@@ -63,6 +63,7 @@ const scenes = {
   'examples/dialects/sandbox.frag': 0.008,            // 0.0048: fwidth's rings
   'examples/dialects/three.json': 0.018,              // 0.0117
   'examples/dialects/shadertoy-life.json': 0.005,     // 0.0000
+  'examples/dialects/shadertoy-cube.json': 0.008,     // 0.0037: Cube A on WebGL2
   'examples/dialects/shader-toy/image.glsl': 0.005,   // 0.0000
 };
 
