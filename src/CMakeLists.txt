@@ -29,6 +29,7 @@ target_link_libraries(shadelab_base PUBLIC $<BUILD_INTERFACE:shadelab_flags> glm
 add_library(shadelab_scene STATIC
   scene/camera.cpp
   scene/environment.cpp
+  scene/keyboard.cpp
   scene/material.cpp
   scene/mesh.cpp
   scene/motion.cpp
@@ -266,6 +267,7 @@ add_library(shadelab_app STATIC
   app/shader_dir.cpp
   app/viewer.cpp
   app/viewer_input.cpp
+  app/viewer_keys.cpp
   app/viewer_panel.cpp
   app/viewer_record.cpp
   app/viewer_reference.cpp

@@ -16,6 +16,7 @@ add_executable(unit_tests
   unit/test_lecture_matrices.cpp
   unit/test_metrics.cpp
   unit/test_obj.cpp
+  unit/test_keyboard.cpp
   unit/test_orbit.cpp
   unit/test_params.cpp
   unit/test_plane.cpp
@@ -52,6 +53,7 @@ add_executable(gl_tests
   gl/test_gl_foreign.cpp
   gl/test_gl_screen.cpp
   gl/test_gl_channels.cpp
+  gl/test_gl_keyboard.cpp
   gl/test_gl_shadertoy_cube.cpp
   gl/test_gl_shadertoy_json.cpp
   gl/test_gl_wild.cpp

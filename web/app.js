@@ -14,6 +14,7 @@ import { hidePicture, stepReference, showReference, runCheck, probe, explaining,
 import { brdf, drawBrdf, scheduleBrdf } from './brdf.js';
 import { layout } from './layout.js';
 import { recordButton, recording } from './record.js';
+import { orbit, listenKeys } from './input.js';
 
 // Sets one Param; camera Params only move the view (the scene is posed from them every frame),
 // the others rebuild the scene. On failure the control goes back to the value in effect.
@@ -141,48 +142,6 @@ function applyEdit(text) {
   return error;
 }
 
-// --- the orbit camera -------------------------------------------------------------------------
-// The viewer's orbit camera (scene/orbit.h, through shadelab_orbit): a drag turns it about its
-// target, the wheel and a pinch zoom (each notch 10% closer).
-function orbit() {
-  const pointers = new Map();
-  const moved = () => { state.params = api.params(); refreshPanel(); };
-  // Shadertoy's iMouse: the canvas pixel under the pointer, from the bottom left.
-  const at = (e) => {
-    const r = canvas.getBoundingClientRect();
-    state.pointer.x = Math.floor((e.clientX - r.left) / r.width * canvas.width);
-    state.pointer.y = Math.floor(canvas.height - (e.clientY - r.top) / r.height * canvas.height);
-  };
-  canvas.addEventListener('pointerdown', (e) => {
-    if (e.shiftKey) return;  // a probe (explaining)
-    if (e.button === 0) { at(e); state.pointer.down = true; }
-    pointers.set(e.pointerId, [e.clientX, e.clientY]);
-    canvas.setPointerCapture(e.pointerId);
-  });
-  canvas.addEventListener('pointermove', (e) => {
-    if (!pointers.has(e.pointerId)) return;
-    if (state.pointer.down) at(e);
-    const [px, py] = pointers.get(e.pointerId);
-    if (pointers.size === 2) {  // pinch: the distance between the two fingers zooms
-      const other = [...pointers.entries()].find(([id]) => id !== e.pointerId)[1];
-      const before = Math.hypot(px - other[0], py - other[1]);
-      const after = Math.hypot(e.clientX - other[0], e.clientY - other[1]);
-      if (before > 0 && after > 0) api.orbit(0, 0, Math.log(before / after) / Math.log(0.9));
-    } else {
-      api.orbit(e.clientX - px, e.clientY - py, 0);
-    }
-    pointers.set(e.pointerId, [e.clientX, e.clientY]);
-    moved();
-  });
-  const end = (e) => { pointers.delete(e.pointerId); if (e.button === 0) state.pointer.down = false; };
-  canvas.addEventListener('pointerup', end);
-  canvas.addEventListener('pointercancel', end);
-  canvas.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    api.orbit(0, 0, -e.deltaY / 100);  // a notch is 100 pixels of delta in Chromium
-    moved();
-  }, { passive: false });
-}
 
 // --- files dropped on the view ----------------------------------------------------------------
 // All files of one drop go to /uploads (an OBJ with its .mtl and textures); then a scene file
@@ -360,12 +319,13 @@ async function main() {
     `${info.float_targets} | clip distances ${info.clip_distances ? 'extension' : 'by discard'}`);
 
   const frames = url.has('frames') ? Number(url.get('frames')) : 0;
+  listenKeys();
   if (url.get('panel') !== '0') {
     layout(url.has('size') ? size[0] : 0);
     buildPanel();
     buildEditor();
     controls();
-    orbit();
+    orbit(() => { state.params = api.params(); refreshPanel(); });
     dropping();
     explaining();
   }

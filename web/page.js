@@ -55,6 +55,7 @@ export const api = {
     call('shadelab_edit_file', 'string', ['string', 'string', 'number'], [path, text, t]),
   orbit: (dx, dy, zoom) => call('shadelab_orbit', null, ['number', 'number', 'number'], [dx, dy, zoom]),
   pointer: (x, y, down) => call('shadelab_pointer', null, ['number', 'number', 'number'], [x, y, down ? 1 : 0]),
+  key: (code, down) => call('shadelab_key', null, ['number', 'number'], [code, down ? 1 : 0]),
   glErrors: () => call('shadelab_gl_errors', 'string', [], []),
   watch: (spec, t) => JSON.parse(call('shadelab_watch', 'string', ['string', 'number'], [spec, t])),
   watchAt: (x, y) => JSON.parse(call('shadelab_watch_at', 'string', ['number', 'number'], [x, y])),

@@ -37,6 +37,7 @@
 #define SHADELAB_UNIT_WHITE 9           // sampler2D: white, for a custom shader's map the material lacks
 #define SHADELAB_UNIT_CHANNEL0 10       // sampler2D: a screen pass's channels, 10 to 13 (iChannel0-3)
 #define SHADELAB_UNIT_RECORDS 14        // sampler2DArray shadelabRecords: the tracer's hit records
+#define SHADELAB_UNIT_KEYBOARD 15       // sampler2D iKeyboard: the keys, 256x4 (a screen pass's)
 
 // Vertex attribute locations.
 #define SHADELAB_ATTRIBUTE_POSITION 0  // vec3 vPosition, model space

@@ -81,6 +81,7 @@ void Viewer::State::updateInputs(float dt, int frame) {
   glm::vec2 at = mousePixel({io.MousePos.x, io.MousePos.y}, windowSize, window.renderSize);
   live->pointer(at, down);
   keys.mouseDown = down;
+  feedKeys();
   live->frameInputs(frame, options.time ? 0.0f : dt, std::chrono::system_clock::now());
 }
 

@@ -109,6 +109,7 @@ struct Viewer::State {
   // The frame's inputs for the shaders (FrameInputs): the clock, the frame, iMouse from the left
   // button over the picture, iDate.
   void updateInputs(float dt, int frame);
+  void feedKeys();  // viewer_keys.cpp
   void drawPanel(float dt);
   void drawFrameTimes(float dt);
   void drawShaderError();

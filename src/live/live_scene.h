@@ -125,6 +125,9 @@ class LiveScene {
   // picture (pixels from the bottom left) and whether it is held; the frame's number and time
   // step, and the clock's `now`.
   void pointer(glm::vec2 at, bool down);
+  // A key went down or came up (its JavaScript key code: Shadertoy's keyboard, scene/keyboard.h);
+  // the next frameInputs() shows it.
+  void key(int code, bool down) { keys_.set(code, down); }
   void frameInputs(int frame, float timeDelta, std::chrono::system_clock::time_point now);
   // What the live reference would trace now, posed at t.
   ReferenceView referenceView(float t) const;
@@ -173,6 +176,7 @@ class LiveScene {
   FileWatch sceneFile_, shaderFiles_;
   uint64_t version_ = 0;
   bool pointerDown_ = false;
+  Keys keys_;
   std::map<std::string, std::deque<glm::mat4>> furRing_;  // newest first
   double lastRingSample_ = -1e9;
   std::shared_ptr<ProbeWorld> probeWorld_;  // shared_ptr: complete in live_probe.cpp alone

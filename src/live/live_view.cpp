@@ -64,6 +64,7 @@ void LiveScene::frameInputs(int frame, float timeDelta, std::chrono::system_cloc
   float fraction =
       std::chrono::duration<float>(now - std::chrono::system_clock::from_time_t(t)).count();
   in.date = shadertoyDate(t, fraction);
+  in.keys = keys_.frame();
 }
 
 ReferenceView LiveScene::referenceView(float t) const {

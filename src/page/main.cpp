@@ -183,7 +183,11 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_params() {
   return give(j.dump());
 }
 
-// Draws the scene at time t into the canvas.
+// A key went down or came up on the page: its JavaScript key code (Shadertoy's keyboard).
+EMSCRIPTEN_KEEPALIVE void shadelab_key(int code, int down) {
+  if (app().live->hasScene()) app().live->key(code, down != 0);
+}
+
 // The page's pointer over the canvas for the next frame: its pixel from the bottom left, and
 // whether the button is held (Shadertoy's iMouse).
 EMSCRIPTEN_KEEPALIVE void shadelab_pointer(float x, float y, int down) {

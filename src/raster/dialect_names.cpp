@@ -124,7 +124,8 @@ Dialect shadertoy() {
            {"iChannel2", "channel2"},
            {"iChannel3", "channel3"},
            {"iChannelResolution[]", "channels[].resolution"},
-           {"iChannelTime[]", "time"}}};
+           {"iChannelTime[]", "time"},
+           {"iKeyboard", "keyboard"}}};  // the shader-toy extension's
 }
 
 // glslViewer's on a screen pass: its u_tex0-3 as the channels.

@@ -146,6 +146,8 @@ std::optional<Value> frameValue(const Feed& f, int index, const FeedContext& c) 
       return Value{.v = glm::vec4(c.resolution.x / c.resolution.y, 1.0f, 0.0f, 0.0f)};
     case SystemValue::Channel:
       return number(float(f.light >= 0 && f.light < 4 ? c.channelUnits[f.light] : 0), true);
+    case SystemValue::Keyboard:
+      return number(float(SHADELAB_UNIT_KEYBOARD), true);
     case SystemValue::ChannelResolution: {
       int which = f.eachLight ? index : f.light;
       return Value{

@@ -165,6 +165,33 @@ void ScreenPasses::prepareChannels(const Scene& scene) {
   }
 }
 
+// The keyboard textures (R8, nearest) holding `keys`: rows from the bottom, as texelFetch counts.
+void ScreenPasses::showKeys(const KeyRows& keys) {
+  if (keyboard_.id() == 0) {
+    Image8 none = Image8::create(kKeyCodes, kKeyRows, 1, 0);
+    Texture2DDesc desc{.image = &none,
+                       .srgb = false,
+                       .mipmaps = false,
+                       .anisotropy = 1.0f,
+                       .nearest = true,
+                       .wrap = GL_CLAMP_TO_EDGE};
+    keyboardAll_ = Texture2D::create(desc);
+    none.height = 3;
+    none.pixels.resize(size_t(kKeyCodes * 3));
+    keyboard_ = Texture2D::create(desc);
+    keysShown_ = KeyRows();
+  }
+  if (keys == keysShown_) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  keyboardAll_.bind(0);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kKeyCodes, kKeyRows, GL_RED, GL_UNSIGNED_BYTE,
+                  keys.texels.data());
+  keyboard_.bind(0);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kKeyCodes, 3, GL_RED, GL_UNSIGNED_BYTE,
+                  keys.texels.data());
+  keysShown_ = keys;
+}
+
 // The scene's depth copy where a pass reads it, and the output.
 Result<void> ScreenPasses::prepareTargets(const Scene& scene, const FrameTargets& targets) {
   int width = targets.desc().width, height = targets.desc().height;
@@ -210,6 +237,8 @@ void ScreenPasses::bindChannels(const Scene& scene, size_t i, SceneGpu& gpu,
           &buffers_[size_t(channel.index)][size_t(latest_[size_t(channel.index)])].colorTexture();
     else if (channel.kind == PassChannel::Kind::Texture)
       texture = &channelTextures_.at(channelKey(scene, channel));
+    else if (channel.kind == PassChannel::Kind::Keyboard)
+      texture = &keyboard_;
     else if (given)
       texture = given;
     else
@@ -306,6 +335,8 @@ bool ScreenPasses::draw(const Scene& scene, SceneGpu& gpu, const FrameTargets& t
   glDisable(GL_FRAMEBUFFER_SRGB);  // a pass writes what it computes
 #endif
   if (sceneDepth_.id()) targets.scene().resolveTo(sceneDepth_, Framebuffer::Resolve::DepthOnly);
+  showKeys(scene.inputs.keys);
+  keyboardAll_.bind(SHADELAB_UNIT_KEYBOARD);
   for (size_t i = 0; i < scene.passes.size(); ++i)
     if (!drawPass(scene, i, gpu, targets, given, stats)) return false;
   int width = targets.desc().width, height = targets.desc().height;

@@ -48,6 +48,7 @@ class ScreenPasses {
   void bindChannels(const Scene& scene, size_t i, SceneGpu& gpu, const FrameTargets& targets,
                     const Texture2D* given, FeedContext& context) const;
   void prepareChannels(const Scene& scene);
+  void showKeys(const KeyRows& keys);
   Result<void> addBuffers(const ScreenPass& pass, int width, int height);
   Result<void> prepareTargets(const Scene& scene, const FrameTargets& targets);
   const ProgramFeeds* feedsFor(Program& program, const Scene& scene, size_t i, SceneGpu& gpu);
@@ -60,6 +61,9 @@ class ScreenPasses {
   std::map<ChannelKey, Texture2D> channelTextures_;   // texture channels
   std::vector<std::array<SamplerName, 4>> samplers_;  // per pass and channel: its settings, or 0
   std::vector<bool> mipmapped_;                       // per pass: read through mipmaps
+  Texture2D keyboard_;      // Shadertoy's keyboard channel: the keys' first three rows
+  Texture2D keyboardAll_;   // the shader-toy extension's iKeyboard: all four
+  KeyRows keysShown_;       // what they hold
   Texture2D given_;         // passesOver's picture, in place of the 3D one
   Framebuffer sceneDepth_;  // the "scene.depth" channel: the 3D depth, copied
   Framebuffer output_;

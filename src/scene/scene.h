@@ -13,6 +13,7 @@
 
 #include "scene/camera.h"
 #include "scene/environment.h"
+#include "scene/keyboard.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/node.h"
@@ -76,12 +77,13 @@ enum class Output { Linear, Display };
 // What a frame gives the shaders besides the scene, as the dialects name it
 // (docs/foreign-shaders.md): Shadertoy's iTimeDelta, iFrame, iMouse (pixels, from the bottom left:
 // xy where the button is held, zw where it went down, z negative while up, w negative after the
-// click frame) and iDate (year, month from 0, day, seconds into the day).
+// click frame), iDate (year, month from 0, day, seconds into the day) and the keyboard.
 struct FrameInputs {
   float timeDelta = 0.0f;
   int frame = 0;
   glm::vec4 mouse{0.0f};
   glm::vec4 date{0.0f};
+  KeyRows keys;  // the keyboard (scene/keyboard.h): none held where nothing feeds it
   bool operator==(const FrameInputs&) const = default;
 };
 
@@ -104,7 +106,8 @@ struct ChannelSampler {
 struct PassChannel {
   // SceneDepth: its depth buffer, in r; Environment: the sky's cube map. That and a cube-map
   // pass are samplerCube channels (the pass is compiled with SHADELAB_CHANNELn_CUBE defined).
-  enum class Kind { Pass, Texture, Scene, SceneDepth, Environment };
+  // Keyboard: the keys (scene/keyboard.h), Shadertoy's 256x3 texture.
+  enum class Kind { Pass, Texture, Scene, SceneDepth, Environment, Keyboard };
   Kind kind = Kind::Scene;
   int index = -1;  // Pass: which (itself or a later one: its previous frame); Texture: which
   // Set: the channel is sampled so (a sampler object); unset: as the texture is made (a

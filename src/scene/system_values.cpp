@@ -61,6 +61,7 @@ const SystemName kSystem[] = {
     {"sampleRate", SystemValue::SampleRate, Shape::Float},
     {"mouse.uv", SystemValue::MouseUv, Shape::Vec2},
     {"surfaceSize", SystemValue::SurfaceSize, Shape::Vec2},
+    {"keyboard", SystemValue::Keyboard, Shape::Sampler},
     {"channel0", SystemValue::Channel, Shape::Sampler},
     {"channel1", SystemValue::Channel, Shape::Sampler},
     {"channel2", SystemValue::Channel, Shape::Sampler},

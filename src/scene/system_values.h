@@ -70,6 +70,8 @@ enum class SystemValue {
   // the surface's size (the aspect ratio by 1).
   MouseUv,
   SurfaceSize,
+  // The shader-toy extension's iKeyboard: the keys as a 256x4 texture (scene/keyboard.h).
+  Keyboard,
   Param,
   Constant,
 };

@@ -223,9 +223,12 @@ struct Builder {
       auto name =
           p.has("name") ? p.at("name").string() : Result<std::string>(fmt::format("pass{}", i));
       if (!name) return name.error();
-      if (!isIdentifier(*name) || *name == "scene" || named.count(*name))
-        return p.fail("pass name \"{}\": expected a new identifier (not \"scene\")",
-                      printable(*name));
+      if (!isIdentifier(*name) || *name == "scene" || *name == "environment" ||
+          *name == "keyboard" || named.count(*name))
+        return p.fail(
+            "pass name \"{}\": expected a new identifier (not \"scene\", \"environment\" or "
+            "\"keyboard\")",
+            printable(*name));
       if (names.textures.count(*name))
         return p.fail("pass name \"{}\" is a texture's too", printable(*name));
       named[*name] = int(i);

@@ -124,6 +124,7 @@ Result<OrderedJson> passesJson(const Scene& scene, Exporter& e) {
       std::string source = c.kind == PassChannel::Kind::Scene         ? "scene"
                            : c.kind == PassChannel::Kind::SceneDepth  ? "scene.depth"
                            : c.kind == PassChannel::Kind::Environment ? "environment"
+                           : c.kind == PassChannel::Kind::Keyboard    ? "keyboard"
                            : c.kind == PassChannel::Kind::Pass ? scene.passes[size_t(c.index)].name
                                                                : "";
       if (c.kind == PassChannel::Kind::Texture) {

@@ -17,12 +17,15 @@ Result<PassChannel> channelSource(const JsonValue& v, const std::map<std::string
   if (*what == "scene") return PassChannel{.kind = PassChannel::Kind::Scene};
   if (*what == "scene.depth") return PassChannel{.kind = PassChannel::Kind::SceneDepth};
   if (*what == "environment") return PassChannel{.kind = PassChannel::Kind::Environment};
+  if (*what == "keyboard") return PassChannel{.kind = PassChannel::Kind::Keyboard};
   if (auto it = passes.find(*what); it != passes.end())
     return PassChannel{.kind = PassChannel::Kind::Pass, .index = it->second};
   if (auto it = textures.find(*what); it != textures.end())
     return PassChannel{.kind = PassChannel::Kind::Texture, .index = it->second};
-  return v.fail("no pass or texture named \"{}\" (or \"scene\", \"scene.depth\", \"environment\")",
-                printable(*what));
+  return v.fail(
+      "no pass or texture named \"{}\" (or \"scene\", \"scene.depth\", \"environment\", "
+      "\"keyboard\")",
+      printable(*what));
 }
 
 // The index of `v`'s string among `names`.

@@ -64,7 +64,7 @@ struct Writer {
   Result<Json> input(const Json& channel, int index, const std::map<std::string, int>& buffers) {
     std::string source =
         channel.is_string() ? channel.get<std::string>() : channel.value("source", "");
-    bool texture = !buffers.count(source) && source != "environment";
+    bool texture = !buffers.count(source) && source != "environment" && source != "keyboard";
     Json sampler = {{"filter", texture ? "mipmap" : "linear"},
                     {"wrap", texture ? "repeat" : "clamp"},
                     {"vflip", "true"},
@@ -82,6 +82,10 @@ struct Writer {
       return in;
     }
     if (source == "environment") return sky(in, index);
+    if (source == "keyboard") {
+      in.update({{"id", 33}, {"src", "/presets/tex00.jpg"}, {"ctype", "keyboard"}});
+      return in;
+    }
     if (!texture) {
       int b = buffers.at(source);
       in.update({{"id", kBufferIds[b]},
@@ -95,11 +99,7 @@ struct Writer {
     if (!textures.contains(source))
       return makeError("channel {} reads \"{}\", which is no buffer of Shadertoy's", index, source);
     const Json& t = textures[source];
-    if (!t.contains("file")) {  // the keyboard, a gap, or a texture Shadertoy cannot have
-      if (source == "keyboard" && t.value("procedural", "") == "checker") {
-        in.update({{"id", 33}, {"src", "/presets/tex00.jpg"}, {"ctype", "keyboard"}});
-        return in;
-      }
+    if (!t.contains("file")) {  // a gap, or a texture Shadertoy cannot have
       if (source != "black")
         warnings.push_back(fmt::format(
             "channel {}: texture \"{}\" is procedural, and Shadertoy takes files: left empty",

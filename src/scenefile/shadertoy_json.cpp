@@ -241,7 +241,8 @@ Result<Json> Reader::channel(const JsonValue& input) {
     out["source"] = "environment";
     cubeFor(input, *src);
   } else if (*ctype == "keyboard") {
-    out["source"] = solid("keyboard", 0.0f);  // no key is down, none was pressed
+    out["source"] = "keyboard";  // the keys (scene/keyboard.h)
+    texture = false;
   } else {
     warnings.push_back(
         fmt::format("{}: a {} input is not fed: drawn neutral grey", input.where(), *ctype));

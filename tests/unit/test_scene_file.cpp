@@ -126,7 +126,7 @@ const BadFile kBadFiles[] = {
     {R"({"nodes": [{"name": "a"}, {"name": "a"}]})", "a second node named \"a\""},
     {R"({"passes": [{"name": "A", "fragment": "a.glsl", "channels": ["B"]}]})",
      "passes[0].channels[0]: no pass or texture named \"B\" (or \"scene\", \"scene.depth\", "
-     "\"environment\")"},
+     "\"environment\", \"keyboard\")"},
     {R"({"passes": [{"name": "A"}]})", "passes[0]: a pass names its \"fragment\" shader"},
     {R"({"passes": [{"name": "A", "fragment": "a"}, {"name": "A", "fragment": "b"}]})",
      "pass name \"A\": expected a new identifier"},
