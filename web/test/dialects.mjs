@@ -1,7 +1,7 @@
 // The second wave of foreign shaders on the page (browser.mjs runs it): Shadertoy's own JSON
 // dropped on the view runs as the scene, as the desktop draws it; a #version 410 core file is one
 // line naming the version (WebGL2 has GLSL ES 3.00 only); GLSL Sandbox's #extension first line
-// compiles.
+// compiles; the page's keys reach #iKeyboard.
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -37,6 +37,25 @@ export async function dialectTests({ open, canvasPng, desktop, flip, check, tmp,
   const ran = await drop(page, 'sandbox.frag', sandbox);
   check(ran.scene === '/uploads/sandbox.frag' && ran.error === '',
     `GLSL Sandbox's #extension line compiles on the page (${ran.error || 'no error'})`);
+  // The page's keys are the shader-toy extension's #iKeyboard (Shadertoy's keyboard channel
+  // holds the same rows): held while down, toggled by the press.
+  const keys = '#iKeyboard\nvoid mainImage(out vec4 c, in vec2 p) {\n' +
+    '  c = vec4(isKeyDown(Key_A) ? 1.0 : 0.0, isKeyToggled(Key_A) ? 1.0 : 0.0, isKeyDown(Key_B) ? 1.0 : 0.0, 1.0);\n}\n';
+  const typed = await drop(page, 'keys.glsl', keys);
+  const pixel = () => page.evaluate(() => {
+    window.shadelab.api.frame(0.5);
+    const c = document.createElement('canvas');
+    [c.width, c.height] = [1, 1];
+    c.getContext('2d').drawImage(document.getElementById('canvas'), 0, 0, 1, 1, 0, 0, 1, 1);
+    return [...c.getContext('2d').getImageData(0, 0, 1, 1).data].slice(0, 3);
+  });
+  await page.evaluate(() => document.activeElement && document.activeElement.blur());
+  await page.keyboard.down('KeyA');
+  const held = await pixel();
+  await page.keyboard.up('KeyA');
+  const released = await pixel();
+  check(typed.error === '' && held.join() === '255,255,0' && released.join() === '0,255,0',
+    `the page's keys are #iKeyboard's: A held ${held}, let go ${released}${typed.error ? ': ' + typed.error : ''}`);
   check(problems.filter((p) => !/410/.test(p)).length === 0,
     `dialects: no console error ${problems.join(' | ')}`);
   await page.close();
