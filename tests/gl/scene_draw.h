@@ -14,7 +14,10 @@
 #include "base/error.h"
 #include "base/image.h"
 #include "builtin/scene_spec.h"
+#include "gl/gl_environment.h"
 #include "raster/renderer.h"
+#include "scenefile/scene_file.h"
+#include "test_support.h"
 
 namespace shadelab::test {
 
@@ -25,6 +28,20 @@ struct UploadedScene {
 // The build's warnings go to `warnings`; the upload's are the renderer's (warnings()).
 Result<UploadedScene> uploadScene(const SceneSpec& spec, int width, int height,
                                   std::vector<std::string>& warnings);
+
+// A GL test with a folder of its own: a file written there (Shadertoy's JSON, a scene file) and
+// loaded, or the one line its load fails with.
+class DialectFileTest : public GlTest {
+ protected:
+  Result<SceneSpec> load(const std::string& text) {
+    return loadSceneFile(dir.write("toy.json", text));
+  }
+  std::string error(const std::string& text) {
+    auto r = load(text);
+    return r ? std::string("(no error)") : r.error().message;
+  }
+  TempDir dir;
+};
 
 // Pixel (x, y) of an RGB8 read-back from the bottom left, as gl_FragCoord counts.
 inline glm::ivec3 pixelAt(const Image8& image, int x, int y) {

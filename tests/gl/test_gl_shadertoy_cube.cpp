@@ -43,17 +43,7 @@ glm::vec3 lookAt(int x, int y) {
   return {std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon)};
 }
 
-class ShadertoyCubeTest : public test::GlTest {
- protected:
-  Result<SceneSpec> load(const std::string& text) {
-    return loadSceneFile(dir.write("toy.json", text));
-  }
-  std::string error(const std::string& text) {
-    auto r = load(text);
-    return r ? std::string("(no error)") : r.error().message;
-  }
-  test::TempDir dir;
-};
+class ShadertoyCubeTest : public test::DialectFileTest {};
 
 // Catches a face drawn with another's rays (a corner of the table wrong, the faces out of GL's
 // order, a face's rows upside down), fragCoord scaled by the picture's size instead of the

@@ -49,17 +49,7 @@ constexpr const char* kToy = R"({"Shader": {
      "name": "Buffer B", "description": "", "type": "buffer"}
   ]}})";
 
-class ShadertoyJsonTest : public test::GlTest {
- protected:
-  Result<SceneSpec> load(const std::string& text) {
-    return loadSceneFile(dir.write("toy.json", text));
-  }
-  std::string error(const std::string& text) {
-    auto r = load(text);
-    return r ? std::string("(no error)") : r.error().message;
-  }
-  test::TempDir dir;
-};
+class ShadertoyJsonTest : public test::DialectFileTest {};
 
 // Catches the Common pass not prepended, Buffer A not reading its own previous frame, Buffer B
 // run before A (it would read A's last frame), the buffers' ids or channels mixed up, a nearest
