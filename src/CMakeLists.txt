@@ -42,6 +42,7 @@ add_library(shadelab_scene STATIC
   scene/system_values.cpp
   scene/surface_maps.cpp
   scene/tangents.cpp
+  scene/volume.cpp
   scene/teapot.cpp
 )
 target_link_libraries(shadelab_scene PUBLIC shadelab_base)
@@ -90,6 +91,7 @@ add_library(shadelab_raster STATIC
   raster/pass_mirrors.cpp
   raster/pass_records.cpp
   raster/pass_screen.cpp
+  raster/pass_screen_inputs.cpp
   raster/pass_shadow_debug.cpp
   raster/pass_shadows.cpp
   raster/pass_sky.cpp

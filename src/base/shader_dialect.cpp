@@ -62,13 +62,15 @@ bool usesPacking(const ShaderSource& source) {
   return std::regex_search(withoutComments(source.text), packing);
 }
 
-// iChannel0-3: each a sampler2D, or a samplerCube where the pass defines SHADELAB_CHANNELn_CUBE
-// (a cube-map input: Shadertoy declares each channel as its input's type).
+// iChannel0-3: each a sampler2D, a samplerCube where the pass defines SHADELAB_CHANNELn_CUBE (a
+// cube-map input) or a sampler3D where it defines SHADELAB_CHANNELn_3D (a volume): Shadertoy
+// declares each channel as its input's type.
 static std::string shadertoyChannels() {
   std::string out;
   for (int n = 0; n < 4; ++n)
     out += fmt::format(
-        "#ifdef SHADELAB_CHANNEL{0}_CUBE\nuniform samplerCube iChannel{0};\n#else\n"
+        "#if defined(SHADELAB_CHANNEL{0}_CUBE)\nuniform samplerCube iChannel{0};\n"
+        "#elif defined(SHADELAB_CHANNEL{0}_3D)\nuniform highp sampler3D iChannel{0};\n#else\n"
         "uniform sampler2D iChannel{0};\n#endif\n",
         n);
   return out;

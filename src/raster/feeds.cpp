@@ -227,8 +227,9 @@ class FeedResolver {
       wanted = feedShape(*f);
       // A number goes into a vector too, in every component ("u_tex0Resolution": 0).
       bool splat = f->value == SystemValue::Constant && fits(Shape::Vec3, u.type);
-      // A channel is a cube map where its pass makes it one (Shadertoy's cube-map inputs).
-      bool cube = f->value == SystemValue::Channel && u.type == GL_SAMPLER_CUBE;
+      // A channel is a cube map or a volume where its pass makes it one (Shadertoy's inputs).
+      bool cube = f->value == SystemValue::Channel &&
+                  (u.type == GL_SAMPLER_CUBE || u.type == GL_SAMPLER_3D);
       if (fits(wanted, u.type) || splat || cube) {
         feed = *f;
         chosen = alt;

@@ -37,6 +37,9 @@ ProgramFiles screenPassFiles(const Scene& scene, const ScreenPass& pass) {
       .vertex = kScreenVertexShader, .fragment = pass.fragment, .defines = pass.defines};
   files.defines.push_back(kPlatformDefine);
   if (pass.cube > 0) files.defines.push_back("SHADELAB_CUBE_PASS");
+  for (size_t c = 0; c < pass.channels.size() && c < 4; ++c)
+    if (pass.channels[c].kind == PassChannel::Kind::Volume)
+      files.defines.push_back(fmt::format("SHADELAB_CHANNEL{}_3D", c));
   for (size_t c = 0; c < pass.channels.size() && c < 4; ++c) {
     std::string cube = fmt::format("SHADELAB_CHANNEL{}_CUBE", c);
     if (readsCube(scene, pass.channels[c]) &&
@@ -117,81 +120,6 @@ Result<void> ScreenPasses::prepare(const Scene& scene, SceneGpu& gpu, const Fram
   return prepareTargets(scene, targets);
 }
 
-ScreenPasses::ChannelKey ScreenPasses::channelKey(const Scene& scene, const PassChannel& c) {
-  ChannelSampler s = c.sampler.value_or(defaultSampler(c.kind));
-  bool srgb = s.srgb < 0 ? scene.textures[size_t(c.index)].srgb : s.srgb == 1;
-  return {c.index, s.vflip, srgb};
-}
-
-// A sampler object for Shadertoy's settings of one channel.
-static SamplerName makeSampler(const ChannelSampler& s) {
-  GLuint id = 0;
-  glGenSamplers(1, &id);
-  SamplerName sampler(id);
-  using F = ChannelSampler::Filter;
-  GLint wrap = s.wrap == ChannelSampler::Wrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-  GLint mag = s.filter == F::Nearest ? GL_NEAREST : GL_LINEAR;
-  GLint min = s.filter == F::Mipmap ? GL_LINEAR_MIPMAP_LINEAR : mag;
-  glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, min);
-  glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, mag);
-  glSamplerParameteri(id, GL_TEXTURE_WRAP_S, wrap);
-  glSamplerParameteri(id, GL_TEXTURE_WRAP_T, wrap);
-  return sampler;
-}
-
-// Each texture channel's texture, as its sampler settings say (upright unless vflip is off:
-// row 0 of the image, its top, at the top of the channel, as Shadertoy's); each channel's
-// sampler object where it has settings; which passes are read mipmapped.
-void ScreenPasses::prepareChannels(const Scene& scene) {
-  channelTextures_.clear();
-  samplers_.clear();
-  mipmapped_.assign(scene.passes.size(), false);
-  for (const ScreenPass& pass : scene.passes) {
-    std::array<SamplerName, 4>& samplers = samplers_.emplace_back();
-    for (size_t k = 0; k < pass.channels.size() && k < 4; ++k) {
-      const PassChannel& c = pass.channels[k];
-      ChannelSampler s = c.sampler.value_or(defaultSampler(c.kind));
-      if (c.sampler) samplers[k] = makeSampler(s);
-      if (c.kind == PassChannel::Kind::Pass && c.sampler &&
-          s.filter == ChannelSampler::Filter::Mipmap)
-        mipmapped_[size_t(c.index)] = true;
-      if (c.kind != PassChannel::Kind::Texture) continue;
-      ChannelKey key = channelKey(scene, c);
-      if (channelTextures_.count(key)) continue;
-      Image8 image = scene.textures[size_t(c.index)].image;
-      if (std::get<1>(key)) flipVertical(image);
-      channelTextures_.emplace(key, Texture2D::create({.image = &image, .srgb = std::get<2>(key)}));
-    }
-  }
-}
-
-// The keyboard textures (R8, nearest) holding `keys`: rows from the bottom, as texelFetch counts.
-void ScreenPasses::showKeys(const KeyRows& keys) {
-  if (keyboard_.id() == 0) {
-    Image8 none = Image8::create(kKeyCodes, kKeyRows, 1, 0);
-    Texture2DDesc desc{.image = &none,
-                       .srgb = false,
-                       .mipmaps = false,
-                       .anisotropy = 1.0f,
-                       .nearest = true,
-                       .wrap = GL_CLAMP_TO_EDGE};
-    keyboardAll_ = Texture2D::create(desc);
-    none.height = 3;
-    none.pixels.resize(size_t(kKeyCodes * 3));
-    keyboard_ = Texture2D::create(desc);
-    keysShown_ = KeyRows();
-  }
-  if (keys == keysShown_) return;
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  keyboardAll_.bind(0);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kKeyCodes, kKeyRows, GL_RED, GL_UNSIGNED_BYTE,
-                  keys.texels.data());
-  keyboard_.bind(0);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kKeyCodes, 3, GL_RED, GL_UNSIGNED_BYTE,
-                  keys.texels.data());
-  keysShown_ = keys;
-}
-
 // The scene's depth copy where a pass reads it, and the output.
 Result<void> ScreenPasses::prepareTargets(const Scene& scene, const FrameTargets& targets) {
   int width = targets.desc().width, height = targets.desc().height;
@@ -250,6 +178,13 @@ void ScreenPasses::bindChannels(const Scene& scene, size_t i, SceneGpu& gpu,
     if (channel.kind == PassChannel::Kind::Environment) {  // on the unit's cube-map target
       gpu.sky().bind(unit);
       context.channelSizes[c] = glm::vec3(gpu.sky().size(), gpu.sky().size(), 1.0f);
+      continue;
+    }
+    if (channel.kind == PassChannel::Kind::Volume) {  // on the unit's 3D target
+      const Volume& v = scene.volumes[size_t(channel.index)];
+      glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+      glBindTexture(GL_TEXTURE_3D, volumes_[size_t(channel.index)].id());
+      context.channelSizes[c] = glm::vec3(v.width, v.height, v.depth);
       continue;
     }
     if (readsCube(scene, channel)) {  // a cube-map pass's latest

@@ -49,6 +49,7 @@ class ScreenPasses {
                     const Texture2D* given, FeedContext& context) const;
   void prepareChannels(const Scene& scene);
   void showKeys(const KeyRows& keys);
+  void prepareVolumes(const Scene& scene);
   Result<void> addBuffers(const ScreenPass& pass, int width, int height);
   Result<void> prepareTargets(const Scene& scene, const FrameTargets& targets);
   const ProgramFeeds* feedsFor(Program& program, const Scene& scene, size_t i, SceneGpu& gpu);
@@ -61,6 +62,7 @@ class ScreenPasses {
   std::map<ChannelKey, Texture2D> channelTextures_;   // texture channels
   std::vector<std::array<SamplerName, 4>> samplers_;  // per pass and channel: its settings, or 0
   std::vector<bool> mipmapped_;                       // per pass: read through mipmaps
+  std::vector<TextureName> volumes_;                  // Scene::volumes as 3D textures
   Texture2D keyboard_;      // Shadertoy's keyboard channel: the keys' first three rows
   Texture2D keyboardAll_;   // the shader-toy extension's iKeyboard: all four
   KeyRows keysShown_;       // what they hold

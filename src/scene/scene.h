@@ -17,6 +17,7 @@
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/node.h"
+#include "scene/volume.h"
 
 namespace shadelab {
 
@@ -106,10 +107,12 @@ struct ChannelSampler {
 struct PassChannel {
   // SceneDepth: its depth buffer, in r; Environment: the sky's cube map. That and a cube-map
   // pass are samplerCube channels (the pass is compiled with SHADELAB_CHANNELn_CUBE defined).
-  // Keyboard: the keys (scene/keyboard.h), Shadertoy's 256x3 texture.
-  enum class Kind { Pass, Texture, Scene, SceneDepth, Environment, Keyboard };
+  // Keyboard: the keys (scene/keyboard.h), Shadertoy's 256x3 texture; Volume: a 3D texture
+  // (Scene::volumes, a sampler3D channel: SHADELAB_CHANNELn_3D).
+  enum class Kind { Pass, Texture, Scene, SceneDepth, Environment, Keyboard, Volume };
   Kind kind = Kind::Scene;
-  int index = -1;  // Pass: which (itself or a later one: its previous frame); Texture: which
+  int index =
+      -1;  // Pass: which (itself or a later one: its previous frame); Texture, Volume: which
   // Set: the channel is sampled so (a sampler object); unset: as the texture is made (a
   // texture's mipmaps and anisotropy, a buffer's linear filter, clamped).
   std::optional<ChannelSampler> sampler;
@@ -136,6 +139,7 @@ struct ScreenPass {
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;
+  std::vector<Volume> volumes;  // the screen passes' 3D textures
   std::vector<Material> materials;
   Node root{.name = "root"};
   std::vector<Light> lights;

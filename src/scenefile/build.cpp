@@ -81,7 +81,7 @@ struct Builder {
   Scene& scene;
   Names names;
   std::set<std::string> nodeNames;
-  uint64_t vertices = 0, pixels = 0;
+  uint64_t vertices = 0, pixels = 0, volumeTexels = 0;
 
   Result<Node> node(const JsonValue& v, int depth) {
     if (depth > kMaxDepth) return v.fail("nodes nested deeper than {}", kMaxDepth);
@@ -174,6 +174,11 @@ struct Builder {
                        });
         !r)
       return r;
+    if (auto r =
+            table("volumes", names.volumes,
+                  [&](const JsonValue& v, const std::string& name) { return volume(v, name); });
+        !r)
+      return r;
     if (auto r = table("materials", names.materials,
                        [&](const JsonValue& v, const std::string& name) -> Result<int> {
                          auto m = material(doc, v, name, names, params);
@@ -246,12 +251,37 @@ struct Builder {
       JsonValue c = p.at("channels");
       if (!c.isArray() || c.size() > 4) return c.fail("expected an array of at most 4 channels");
       for (size_t k = 0; k < c.size(); ++k) {
-        auto channel = passChannel(c.at(k), named, names.textures);
+        auto channel = passChannel(c.at(k), {named, names.textures, names.volumes});
         if (!channel) return channel.error();
         scene.passes[i].channels.push_back(*channel);
       }
     }
     return {};
+  }
+
+  // "volumes": {"name": {"file": "noise.bin"} (Shadertoy's volume file) | {"grey": 0.5}}: the
+  // passes' 3D textures, their texels together at most kMaxVolumeTexels.
+  Result<int> volume(const JsonValue& v, const std::string& name) {
+    if (auto r = v.checkObject({"file", "grey"}); !r) return r.error();
+    if (names.textures.count(name))
+      return v.fail("volume name \"{}\" is a texture's too", printable(name));
+    Volume made = greyVolume(0.5f);
+    if (v.has("file")) {
+      auto file = v.at("file").string();
+      if (!file) return file.error();
+      auto loaded = loadShadertoyVolume(resolvePath(doc, *file));
+      if (!loaded) return v.at("file").fail("{}", loaded.error().message);
+      made = std::move(*loaded);
+    } else if (v.has("grey")) {
+      auto grey = v.at("grey").number(0.0f, 1.0f);
+      if (!grey) return grey.error();
+      made = greyVolume(*grey);
+    }
+    volumeTexels += uint64_t(made.width) * uint64_t(made.height) * uint64_t(made.depth);
+    if (volumeTexels > kMaxVolumeTexels)
+      return v.fail("the volumes add up to more than {} texels", kMaxVolumeTexels);
+    scene.volumes.push_back(std::move(made));
+    return int(scene.volumes.size() - 1);
   }
 
   // A cube-map pass's "cube": the size of its faces; the last pass, the picture, is none.

@@ -28,7 +28,7 @@ struct Doc {
 
 // Indices of what the document names (textures, materials, meshes), by name.
 struct Names {
-  std::map<std::string, int> textures, materials, meshes;
+  std::map<std::string, int> textures, materials, meshes, volumes;
 };
 
 // The index `v` names in `table` (what: "texture", "mesh", ...), or an error listing the names.

@@ -125,6 +125,7 @@ Result<OrderedJson> passesJson(const Scene& scene, Exporter& e) {
                            : c.kind == PassChannel::Kind::SceneDepth  ? "scene.depth"
                            : c.kind == PassChannel::Kind::Environment ? "environment"
                            : c.kind == PassChannel::Kind::Keyboard    ? "keyboard"
+                           : c.kind == PassChannel::Kind::Volume ? fmt::format("volume{}", c.index)
                            : c.kind == PassChannel::Kind::Pass ? scene.passes[size_t(c.index)].name
                                                                : "";
       if (c.kind == PassChannel::Kind::Texture) {
@@ -141,6 +142,18 @@ Result<OrderedJson> passesJson(const Scene& scene, Exporter& e) {
     passes.push_back(std::move(p));
   }
   return passes;
+}
+
+// The passes' volumes, by the keys their channels are written with: each its file or its grey.
+OrderedJson volumesJson(const Scene& scene, const Exporter& e) {
+  OrderedJson volumes = OrderedJson::object();
+  for (size_t i = 0; i < scene.volumes.size(); ++i) {
+    const Volume& v = scene.volumes[i];
+    volumes[fmt::format("volume{}", i)] = v.name == "grey"
+                                              ? OrderedJson{{"grey", floatJson(v.grey)}}
+                                              : OrderedJson{{"file", e.path(v.name)}};
+  }
+  return volumes;
 }
 
 }  // namespace
@@ -175,6 +188,7 @@ Result<std::string> exportScene(const SceneSpec& spec, const Params& params, flo
   if (auto r = e.tables(doc); !r) return r.error();
   if (!nodes.empty() || passes->empty()) doc["nodes"] = nodes;
   if (!passes->empty()) doc["passes"] = *passes;
+  if (!scene.volumes.empty()) doc["volumes"] = volumesJson(scene, e);
   if (!motion.is_null()) {
     doc["animation"] = motion;
     collectReferences(motion, e.referenced);

@@ -10,20 +10,21 @@ namespace {
 constexpr const char* kFilters[] = {"nearest", "linear", "mipmap"};
 constexpr const char* kWraps[] = {"clamp", "repeat"};
 
-Result<PassChannel> channelSource(const JsonValue& v, const std::map<std::string, int>& passes,
-                                  const std::map<std::string, int>& textures) {
+Result<PassChannel> channelSource(const JsonValue& v, const ChannelNames& names) {
   auto what = v.string();
   if (!what) return what.error();
   if (*what == "scene") return PassChannel{.kind = PassChannel::Kind::Scene};
   if (*what == "scene.depth") return PassChannel{.kind = PassChannel::Kind::SceneDepth};
   if (*what == "environment") return PassChannel{.kind = PassChannel::Kind::Environment};
   if (*what == "keyboard") return PassChannel{.kind = PassChannel::Kind::Keyboard};
-  if (auto it = passes.find(*what); it != passes.end())
+  if (auto it = names.passes.find(*what); it != names.passes.end())
     return PassChannel{.kind = PassChannel::Kind::Pass, .index = it->second};
-  if (auto it = textures.find(*what); it != textures.end())
+  if (auto it = names.textures.find(*what); it != names.textures.end())
     return PassChannel{.kind = PassChannel::Kind::Texture, .index = it->second};
+  if (auto it = names.volumes.find(*what); it != names.volumes.end())
+    return PassChannel{.kind = PassChannel::Kind::Volume, .index = it->second};
   return v.fail(
-      "no pass or texture named \"{}\" (or \"scene\", \"scene.depth\", \"environment\", "
+      "no pass, texture or volume named \"{}\" (or \"scene\", \"scene.depth\", \"environment\", "
       "\"keyboard\")",
       printable(*what));
 }
@@ -41,12 +42,11 @@ Result<int> among(const JsonValue& v, std::span<const char* const> names) {
 
 }  // namespace
 
-Result<PassChannel> passChannel(const JsonValue& v, const std::map<std::string, int>& passes,
-                                const std::map<std::string, int>& textures) {
-  if (!v.isObject()) return channelSource(v, passes, textures);
+Result<PassChannel> passChannel(const JsonValue& v, const ChannelNames& names) {
+  if (!v.isObject()) return channelSource(v, names);
   if (auto r = v.checkObject({"source", "filter", "wrap", "vflip", "srgb"}); !r) return r.error();
   if (!v.has("source")) return v.fail("a channel object names its \"source\"");
-  auto channel = channelSource(v.at("source"), passes, textures);
+  auto channel = channelSource(v.at("source"), names);
   if (!channel) return channel.error();
   ChannelSampler s = defaultSampler(channel->kind);
   if (v.has("filter")) {

@@ -56,7 +56,7 @@ Result<SceneSpec> parseDocument(std::shared_ptr<Doc> doc, std::string_view text)
           {"shadelab",   "description", "params",      "camera",        "exposure",   "ambient",
            "background", "lights",      "environment", "textures",      "shadow_map", "materials",
            "meshes",     "nodes",       "animation",   "mirror_method", "fur_lag",    "debug_view",
-           "shadows",    "output",      "passes"});
+           "shadows",    "output",      "passes",      "volumes"});
       !r)
     return r.error();
   if (root.has("shadelab")) {

@@ -93,6 +93,8 @@ struct Writer {
                  {"ctype", "buffer"}});
       return in;
     }
+    if (doc.contains("volumes") && doc["volumes"].contains(source))
+      return volume(in, index, source);
     if (source == "scene" || source == "scene.depth")
       return makeError("channel {} reads \"{}\": Shadertoy has no 3D scene", index, source);
     const Json& textures = doc.contains("textures") ? doc["textures"] : Json::object();
@@ -108,6 +110,20 @@ struct Writer {
     }
     std::string src = t["file"].get<std::string>();
     in.update({{"id", source}, {"src", src}, {"ctype", "texture"}});
+    return in;
+  }
+
+  // A volume as Shadertoy's input: its .bin file; a grey one (no file) left empty.
+  Json volume(Json in, int index, const std::string& key) {
+    const Json& v = doc["volumes"][key];
+    if (!v.contains("file")) {
+      warnings.push_back(
+          fmt::format("channel {}: volume \"{}\" is no file, and Shadertoy takes files: left empty",
+                      index, key));
+      return Json();
+    }
+    in.update({{"id", key}, {"src", v["file"].get<std::string>()}, {"ctype", "volume"}});
+    in["sampler"].erase("srgb");
     return in;
   }
 

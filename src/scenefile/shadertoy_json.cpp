@@ -85,6 +85,7 @@ struct Reader {
   const std::string& path;
   std::vector<std::string>& warnings;
   Json textures = Json::object();
+  Json volumes = Json::object();
   std::map<std::string, std::string> files;       // a texture file's name: its key
   Json environment;                               // the sky, where a cube-map input reads one
   std::string commonFile;                         // the Common pass's inline file, or empty
@@ -208,6 +209,24 @@ struct Reader {
                      {"sun_color", {0, 0, 0}}};
   }
 
+  // A volume input's .bin file (Shadertoy's format) beside the JSON, or under media/a/; one not
+  // there a warning and a grey volume.
+  std::string volumeFor(const JsonValue& input, const std::string& src) {
+    std::string name = fs::path(src).filename().string();
+    std::string key = fmt::format("volume{}", volumes.size());
+    for (fs::path candidate : {fs::path(name), fs::path("media") / "a" / name}) {
+      std::error_code ec;
+      if (name.empty() || !fs::is_regular_file(fs::path(dir()) / candidate, ec)) continue;
+      volumes[key] = {{"file", candidate.string()}};
+      return key;
+    }
+    warnings.push_back(fmt::format(
+        "{}: volume '{}' not found beside the JSON (as {} or media/a/{}): drawn neutral grey",
+        input.where(), src, name, name));
+    volumes[key] = {{"grey", 0.5}};
+    return key;
+  }
+
   Result<Json> channel(const JsonValue& input);
   Result<Json> pass(const JsonValue& p, const std::string& name);
 };
@@ -240,6 +259,8 @@ Result<Json> Reader::channel(const JsonValue& input) {
   } else if (*ctype == "cubemap") {
     out["source"] = "environment";
     cubeFor(input, *src);
+  } else if (*ctype == "volume") {
+    out["source"] = volumeFor(input, *src);
   } else if (*ctype == "keyboard") {
     out["source"] = "keyboard";  // the keys (scene/keyboard.h)
     texture = false;
@@ -263,7 +284,7 @@ Result<Json> Reader::channel(const JsonValue& input) {
   out["filter"] = *filter;
   out["wrap"] = *wrap;
   out["vflip"] = *vflip;
-  if (texture) out["srgb"] = *srgb;
+  if (texture && *ctype != "volume") out["srgb"] = *srgb;
   return out;
 }
 
@@ -351,6 +372,7 @@ Result<Json> shadertoyScene(const Json& json, const std::string& path,
   }
   Json doc = {{"shadelab", 1}, {"description", description}, {"passes", list}};
   if (!reader.textures.empty()) doc["textures"] = reader.textures;
+  if (!reader.volumes.empty()) doc["volumes"] = reader.volumes;
   if (!reader.environment.is_null()) doc["environment"] = reader.environment;
   return doc;
 }

@@ -208,7 +208,8 @@ TEST_F(ChannelTest, BadSettingsAreOneLineAndExportWritesThemBack) {
             std::string::npos);
   EXPECT_NE(bad(R"({"filter": "nearest"})").find("names its \"source\""), std::string::npos);
   EXPECT_NE(bad(R"({"source": "image", "flip": true})").find("flip"), std::string::npos);
-  EXPECT_NE(bad(R"({"source": "B"})").find("no pass or texture named \"B\""), std::string::npos);
+  EXPECT_NE(bad(R"({"source": "B"})").find("no pass, texture or volume named \"B\""),
+            std::string::npos);
   EXPECT_NE(bad(R"({"source": "image", "vflip": "yes"})").find("vflip"), std::string::npos);
 
   auto spec = load(R"([{"name": "image", "fragment": "show.glsl",

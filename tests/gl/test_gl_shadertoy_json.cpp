@@ -189,6 +189,63 @@ TEST_F(ShadertoyJsonTest, ACubeMapInputIsItsSixFaces) {
       << warnings[0];
 }
 
+// Shadertoy's volume file (its effect.js): a 20-byte header, then the texels, x fastest.
+std::string volumeBin(int x, int y, int z, int channels, const std::vector<uint8_t>& texels) {
+  std::string b(20, '\0');
+  auto put = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) b[at + size_t(i)] = char((v >> (8 * i)) & 0xff);
+  };
+  put(0, 0x4e494256);  // a signature, not read
+  put(4, uint32_t(x));
+  put(8, uint32_t(y));
+  put(12, uint32_t(z));
+  b[16] = char(channels);
+  return b + std::string(texels.begin(), texels.end());
+}
+
+// Catches a volume input declared a sampler2D (the shader would not compile), its texels out of
+// order (x, then y, then z), its size not the channel's resolution, a missing file failing the
+// load instead of a warning and grey, or a malformed one drawn instead of one line naming it.
+TEST_F(ShadertoyJsonTest, AVolumeInputIsItsFileOrGrey) {
+  dir.write("noise.bin",
+            volumeBin(2, 2, 3, 1, {0, 20, 40, 60, 80, 100, 120, 140, 160, 180, 200, 220}));
+  std::string toy = R"({"Shader": {"info": {"name": "volume"}, "renderpass": [{"type": "image",
+    "inputs": [{"id": 39, "src": "/media/a/noise.bin", "ctype": "volume", "channel": 2,
+                "sampler": {"filter": "nearest", "wrap": "repeat", "vflip": "true", "srgb": "false"}}],
+    "code": "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(texelFetch(iChannel2, ivec3(1, 0, 1), 0).r,\n    texture(iChannel2, vec3(0.25, 0.75, 0.25)).r, iChannelResolution[2].z / 8.0, 1.0);\n}\n"}]}})";
+  auto spec = load(toy);
+  ASSERT_TRUE(spec) << spec.error().message;
+  std::vector<std::string> warnings;
+  auto up = test::uploadScene(*spec, kW, kH, warnings);
+  ASSERT_TRUE(up) << up.error().message;
+  EXPECT_TRUE(warnings.empty() && up->renderer->warnings().empty());
+  up->renderer->render(up->scene);
+  EXPECT_EQ(test::pixelAt(up->renderer->readback(), 3, 3), glm::ivec3(100, 40, 96));
+  std::string out = dir.path("back.json");
+  auto text = exportScene(*spec, defaultParams(*spec), 0.0f, out, warnings);
+  ASSERT_TRUE(text) << text.error().message;
+  auto doc = parseJson(*text, out);
+  ASSERT_TRUE(doc);
+  auto back = scene_file::shadertoyJson(*doc, dir.path(), warnings);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_NE(back->find("\"ctype\": \"volume\""), std::string::npos) << *back;
+  dir.write("noise.bin", volumeBin(2, 2, 3, 1, {0, 30, 60}));
+  std::string e = error(toy);
+  EXPECT_NE(e.find("noise.bin: 3 bytes of texels where a 2x2x3 volume of 1 channels has 12"),
+            std::string::npos)
+      << e;
+  std::filesystem::remove(dir.path("noise.bin"));
+  auto missing = load(toy);
+  ASSERT_TRUE(missing) << missing.error().message;
+  warnings.clear();
+  auto grey = test::uploadScene(*missing, kW, kH, warnings);
+  ASSERT_TRUE(grey) << grey.error().message;
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("volume '/media/a/noise.bin' not found"), std::string::npos);
+  grey->renderer->render(grey->scene);
+  EXPECT_EQ(test::pixelAt(grey->renderer->readback(), 3, 3), glm::ivec3(128, 128, 255));
+}
+
 // Catches export --shadertoy losing a pass, the Common, a buffer's id or a sampler setting: the
 // file written reads back as the same scene, and draws the same frames.
 TEST_F(ShadertoyJsonTest, ExportWritesItBack) {

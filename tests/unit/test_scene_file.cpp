@@ -125,7 +125,7 @@ const BadFile kBadFiles[] = {
     {R"({"nodes": [{"name": "a", "scale": true}]})", "expected [x, y, z], found a boolean"},
     {R"({"nodes": [{"name": "a"}, {"name": "a"}]})", "a second node named \"a\""},
     {R"({"passes": [{"name": "A", "fragment": "a.glsl", "channels": ["B"]}]})",
-     "passes[0].channels[0]: no pass or texture named \"B\" (or \"scene\", \"scene.depth\", "
+     "passes[0].channels[0]: no pass, texture or volume named \"B\" (or \"scene\", \"scene.depth\", "
      "\"environment\", \"keyboard\")"},
     {R"({"passes": [{"name": "A"}]})", "passes[0]: a pass names its \"fragment\" shader"},
     {R"({"passes": [{"name": "A", "fragment": "a"}, {"name": "A", "fragment": "b"}]})",

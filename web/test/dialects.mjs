@@ -37,6 +37,14 @@ export async function dialectTests({ open, canvasPng, desktop, flip, check, tmp,
   const ran = await drop(page, 'sandbox.frag', sandbox);
   check(ran.scene === '/uploads/sandbox.frag' && ran.error === '',
     `GLSL Sandbox's #extension line compiles on the page (${ran.error || 'no error'})`);
+  // A volume input is a sampler3D on WebGL2 too (grey here: its file is not beside the drop).
+  const volume = JSON.stringify({ Shader: { info: { name: 'volume' }, renderpass: [{ type: 'image',
+    inputs: [{ id: 39, src: '/media/a/noise.bin', ctype: 'volume', channel: 0,
+      sampler: { filter: 'mipmap', wrap: 'repeat', vflip: 'true', srgb: 'false' } }],
+    code: 'void mainImage(out vec4 c, in vec2 p) { c = vec4(texture(iChannel0, vec3(p / 64.0, 0.5)).rrr, 1.0); }\n' }] } });
+  const cloud = await drop(page, 'volume.json', volume);
+  check(cloud.scene === '/uploads/volume.json' && cloud.error === '',
+    `a Shadertoy volume input compiles on the page (${cloud.error || 'no error'})`);
   // The page's keys are the shader-toy extension's #iKeyboard (Shadertoy's keyboard channel
   // holds the same rows): held while down, toggled by the press.
   const keys = '#iKeyboard\nvoid mainImage(out vec4 c, in vec2 p) {\n' +
