@@ -17,6 +17,7 @@ add_executable(unit_tests
   unit/test_metrics.cpp
   unit/test_obj.cpp
   unit/test_keyboard.cpp
+  unit/test_volume.cpp
   unit/test_orbit.cpp
   unit/test_params.cpp
   unit/test_plane.cpp
