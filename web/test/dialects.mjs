@@ -43,8 +43,9 @@ export async function dialectTests({ open, canvasPng, desktop, flip, check, tmp,
       sampler: { filter: 'mipmap', wrap: 'repeat', vflip: 'true', srgb: 'false' } }],
     code: 'void mainImage(out vec4 c, in vec2 p) { c = vec4(texture(iChannel0, vec3(p / 64.0, 0.5)).rrr, 1.0); }\n' }] } });
   const cloud = await drop(page, 'volume.json', volume);
-  check(cloud.scene === '/uploads/volume.json' && cloud.error === '',
-    `a Shadertoy volume input compiles on the page (${cloud.error || 'no error'})`);
+  const onlyWarnings = cloud.error.split('\n').filter((l) => l.trim()).every((l) => l.startsWith('warning:'));
+  check(cloud.scene === '/uploads/volume.json' && onlyWarnings && cloud.error.includes('drawn neutral grey'),
+    `a Shadertoy volume input compiles on the page, grey without its file (${cloud.error})`);
   // The page's keys are the shader-toy extension's #iKeyboard (Shadertoy's keyboard channel
   // holds the same rows): held while down, toggled by the press.
   const keys = '#iKeyboard\nvoid mainImage(out vec4 c, in vec2 p) {\n' +
