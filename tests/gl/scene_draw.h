@@ -29,10 +29,29 @@ struct UploadedScene {
 Result<UploadedScene> uploadScene(const SceneSpec& spec, int width, int height,
                                   std::vector<std::string>& warnings);
 
+// A scene file's spec exported beside `dir` and written back as Shadertoy's JSON
+// (export --shadertoy).
+Result<std::string> shadertoyBack(const SceneSpec& spec, const std::string& dir,
+                                  std::vector<std::string>& warnings);
+
 // A GL test with a folder of its own: a file written there (Shadertoy's JSON, a scene file) and
-// loaded, or the one line its load fails with.
+// loaded, or the one line its load fails with; loaded and uploaded without a warning (warned:
+// what the build and upload said); written back as Shadertoy's JSON.
 class DialectFileTest : public GlTest {
  protected:
+  Result<UploadedScene> upload(const std::string& text, int width, int height) {
+    auto spec = load(text);
+    if (!spec) return spec.error();
+    warned.clear();
+    auto up = uploadScene(*spec, width, height, warned);
+    if (up)
+      for (const std::string& w : up->renderer->warnings()) warned.push_back(w);
+    return up;
+  }
+  Result<std::string> back(const SceneSpec& spec) {
+    return shadertoyBack(spec, dir.path(), warned);
+  }
+  std::vector<std::string> warned;
   Result<SceneSpec> load(const std::string& text) {
     return loadSceneFile(dir.write("toy.json", text));
   }

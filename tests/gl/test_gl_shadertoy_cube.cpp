@@ -49,12 +49,9 @@ class ShadertoyCubeTest : public test::DialectFileTest {};
 // order, a face's rows upside down), fragCoord scaled by the picture's size instead of the
 // face's, Cube A not a samplerCube, drawn after the Image, or not reading its own last frame.
 TEST_F(ShadertoyCubeTest, CubeAIsDrawnFaceByFaceAndReadsItself) {
-  auto spec = load(kToy);
-  ASSERT_TRUE(spec) << spec.error().message;
-  std::vector<std::string> warnings;
-  auto up = test::uploadScene(*spec, kW, kH, warnings);
+  auto up = upload(kToy, kW, kH);
   ASSERT_TRUE(up) << up.error().message;
-  EXPECT_TRUE(warnings.empty() && up->renderer->warnings().empty());
+  EXPECT_TRUE(warned.empty());
   ASSERT_EQ(up->scene.passes.size(), 2u);
   EXPECT_EQ(up->scene.passes[0].name, "CubeA");
   EXPECT_EQ(up->scene.passes[0].cube, 1024);
@@ -109,15 +106,13 @@ TEST_F(ShadertoyCubeTest, ASceneFilesCubePassAndItsWayBack) {
   auto text = exportScene(*spec, defaultParams(*spec), 0.0f, out, warnings);
   ASSERT_TRUE(text) << text.error().message;
   EXPECT_NE(text->find("\"cube\": 8"), std::string::npos) << *text;
-  auto doc = parseJson(*text, out);
-  ASSERT_TRUE(doc);
-  auto toy = scene_file::shadertoyJson(*doc, dir.path(), warnings);
+  auto toy = back(*spec);
   ASSERT_TRUE(toy) << toy.error().message;
   EXPECT_NE(toy->find("\"type\": \"cubemap\""), std::string::npos) << *toy;
   EXPECT_NE(toy->find("\"ctype\": \"cubemap\""), std::string::npos) << *toy;
-  auto back = load(*toy);
-  ASSERT_TRUE(back) << back.error().message;
-  auto b = buildScene(*back, defaultParams(*back), 0.0f, warnings);
+  auto reread = load(*toy);
+  ASSERT_TRUE(reread) << reread.error().message;
+  auto b = buildScene(*reread, defaultParams(*reread), 0.0f, warnings);
   ASSERT_TRUE(b) << b.error().message;
   ASSERT_EQ(b->passes.size(), 2u);
   EXPECT_EQ(b->passes[0].cube, 1024) << "Shadertoy's size";

@@ -155,12 +155,9 @@ TEST_F(ShadertoyJsonTest, ACubeMapInputIsItsSixFaces) {
     "inputs": [{"id": 26, "src": "/media/a/cube.png", "ctype": "cubemap", "channel": 1,
                 "sampler": {"filter": "linear", "wrap": "clamp", "vflip": "false", "srgb": "false"}}],
     "code": "void mainImage(out vec4 c, in vec2 p) {\n  vec3 d = p.x < 12.0 ? vec3(1, 0, 0) : vec3(0, 1, 0);\n  c = vec4(texture(iChannel1, d).rgb, 1.0);\n}\n"}]}})";
-  auto spec = load(toy);
-  ASSERT_TRUE(spec) << spec.error().message;
-  std::vector<std::string> warnings;
-  auto up = test::uploadScene(*spec, kW, kH, warnings);
+  auto up = upload(toy, kW, kH);
   ASSERT_TRUE(up) << up.error().message;
-  EXPECT_TRUE(warnings.empty() && up->renderer->warnings().empty());
+  EXPECT_TRUE(warned.empty());
   up->renderer->render(up->scene);
   Image8 image = up->renderer->readback();
   auto at = [&](int x) {
@@ -170,23 +167,15 @@ TEST_F(ShadertoyJsonTest, ACubeMapInputIsItsSixFaces) {
   EXPECT_EQ(at(2), colors[0]) << "+X: the file itself";
   EXPECT_EQ(at(20), colors[2]) << "+Y: its _2";
   // export --shadertoy writes the sky back as the cube-map input it was.
-  std::string out = dir.path("back.json");
-  auto text = exportScene(*spec, defaultParams(*spec), 0.0f, out, warnings);
-  ASSERT_TRUE(text) << text.error().message;
-  auto doc = parseJson(*text, out);
-  ASSERT_TRUE(doc);
-  auto back = scene_file::shadertoyJson(*doc, dir.path(), warnings);
-  ASSERT_TRUE(back) << back.error().message;
-  EXPECT_NE(back->find("\"ctype\": \"cubemap\""), std::string::npos) << *back;
-  EXPECT_NE(back->find("\"src\": \"cube.png\""), std::string::npos) << *back;
+  auto written = back(*load(toy));
+  ASSERT_TRUE(written) << written.error().message;
+  EXPECT_NE(written->find("\"ctype\": \"cubemap\""), std::string::npos) << *written;
+  EXPECT_NE(written->find("\"src\": \"cube.png\""), std::string::npos) << *written;
   std::filesystem::remove(dir.path("cube_3.png"));
-  warnings.clear();
-  auto missing = load(toy);
-  ASSERT_TRUE(missing) << missing.error().message;
-  ASSERT_TRUE(buildScene(*missing, defaultParams(*missing), 0.0f, warnings));
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("cube map '/media/a/cube.png' not found"), std::string::npos)
-      << warnings[0];
+  ASSERT_TRUE(upload(toy, kW, kH));
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("cube map '/media/a/cube.png' not found"), std::string::npos)
+      << warned[0];
 }
 
 // Shadertoy's volume file (its effect.js): a 20-byte header, then the texels, x fastest.
@@ -213,35 +202,24 @@ TEST_F(ShadertoyJsonTest, AVolumeInputIsItsFileOrGrey) {
     "inputs": [{"id": 39, "src": "/media/a/noise.bin", "ctype": "volume", "channel": 2,
                 "sampler": {"filter": "nearest", "wrap": "repeat", "vflip": "true", "srgb": "false"}}],
     "code": "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(texelFetch(iChannel2, ivec3(1, 0, 1), 0).r,\n    texture(iChannel2, vec3(0.25, 0.75, 0.25)).r, iChannelResolution[2].z / 8.0, 1.0);\n}\n"}]}})";
-  auto spec = load(toy);
-  ASSERT_TRUE(spec) << spec.error().message;
-  std::vector<std::string> warnings;
-  auto up = test::uploadScene(*spec, kW, kH, warnings);
+  auto up = upload(toy, kW, kH);
   ASSERT_TRUE(up) << up.error().message;
-  EXPECT_TRUE(warnings.empty() && up->renderer->warnings().empty());
+  EXPECT_TRUE(warned.empty());
   up->renderer->render(up->scene);
   EXPECT_EQ(test::pixelAt(up->renderer->readback(), 3, 3), glm::ivec3(100, 40, 96));
-  std::string out = dir.path("back.json");
-  auto text = exportScene(*spec, defaultParams(*spec), 0.0f, out, warnings);
-  ASSERT_TRUE(text) << text.error().message;
-  auto doc = parseJson(*text, out);
-  ASSERT_TRUE(doc);
-  auto back = scene_file::shadertoyJson(*doc, dir.path(), warnings);
-  ASSERT_TRUE(back) << back.error().message;
-  EXPECT_NE(back->find("\"ctype\": \"volume\""), std::string::npos) << *back;
+  auto written = back(*load(toy));
+  ASSERT_TRUE(written) << written.error().message;
+  EXPECT_NE(written->find("\"ctype\": \"volume\""), std::string::npos) << *written;
   dir.write("noise.bin", volumeBin(2, 2, 3, 1, {0, 30, 60}));
   std::string e = error(toy);
   EXPECT_NE(e.find("noise.bin: 3 bytes of texels where a 2x2x3 volume of 1 channels has 12"),
             std::string::npos)
       << e;
   std::filesystem::remove(dir.path("noise.bin"));
-  auto missing = load(toy);
-  ASSERT_TRUE(missing) << missing.error().message;
-  warnings.clear();
-  auto grey = test::uploadScene(*missing, kW, kH, warnings);
+  auto grey = upload(toy, kW, kH);
   ASSERT_TRUE(grey) << grey.error().message;
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("volume '/media/a/noise.bin' not found"), std::string::npos);
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("volume '/media/a/noise.bin' not found"), std::string::npos);
   grey->renderer->render(grey->scene);
   EXPECT_EQ(test::pixelAt(grey->renderer->readback(), 3, 3), glm::ivec3(128, 128, 255));
 }
