@@ -204,8 +204,13 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   const drop = (name, text) => page.evaluate(async (n, t) => {
     const dt = new DataTransfer();
     dt.items.add(new File([t], n));
+    const errors = () => document.getElementById('errors').textContent, was = errors();
     document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true }));
+    // Loaded (the scene or the mesh is the file) or refused (the errors change), however busy the machine.
+    const done = () => window.shadelab.state.scene === `/uploads/${n}` || errors() !== was ||
+      (window.shadelab.api.params().find((p) => p.name === 'mesh') || {}).value === `/uploads/${n}`;
     await new Promise((r) => setTimeout(r, 300));
+    for (let i = 0; i < 200 && !done(); ++i) await new Promise((r) => setTimeout(r, 50));
     window.shadelab.api.frame(0.5);
     return { mesh: (window.shadelab.api.params().find((p) => p.name === 'mesh') || {}).value,
       error: document.getElementById('errors').textContent, scene: window.shadelab.state.scene };
@@ -290,9 +295,15 @@ for (const [without, bound] of [['WEBGL_clip_cull_distance', kFlipBound],
   const toy = 'void mainImage(out vec4 c, in vec2 p) { c = vec4(iMouse.xy / 255.0, iMouse.z > 0.0 ? 1.0 : 0.0, 1.0); }\n';
   const dropped = await page.evaluate(async (t) => {
     const dt = new DataTransfer();
-    dt.items.add(new File([t], 'toy.glsl'));
+    const n = 'toy.glsl';
+    dt.items.add(new File([t], n));
+    const errors = () => document.getElementById('errors').textContent, was = errors();
     document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true }));
+    // Loaded (the scene or the mesh is the file) or refused (the errors change), however busy the machine.
+    const done = () => window.shadelab.state.scene === `/uploads/${n}` || errors() !== was ||
+      (window.shadelab.api.params().find((p) => p.name === 'mesh') || {}).value === `/uploads/${n}`;
     await new Promise((r) => setTimeout(r, 300));
+    for (let i = 0; i < 200 && !done(); ++i) await new Promise((r) => setTimeout(r, 50));
     return { scene: window.shadelab.state.scene, file: window.shadelab.state.file,
       error: document.getElementById('errors').textContent };
   }, toy);

@@ -10,8 +10,13 @@ async function drop(page, name, text) {
   return page.evaluate(async (n, t) => {
     const dt = new DataTransfer();
     dt.items.add(new File([t], n));
+    const errors = () => document.getElementById('errors').textContent, was = errors();
     document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true }));
+    // Loaded (the scene or the mesh is the file) or refused (the errors change), however busy the machine.
+    const done = () => window.shadelab.state.scene === `/uploads/${n}` || errors() !== was ||
+      (window.shadelab.api.params().find((p) => p.name === 'mesh') || {}).value === `/uploads/${n}`;
     await new Promise((r) => setTimeout(r, 300));
+    for (let i = 0; i < 200 && !done(); ++i) await new Promise((r) => setTimeout(r, 50));
     window.shadelab.api.frame(0.5);
     return { scene: window.shadelab.state.scene, error: document.getElementById('errors').textContent };
   }, name, text);
